@@ -1,0 +1,30 @@
+//! Command-line front end: argument parsing and one module per subcommand.
+
+mod forward;
+mod params;
+
+use clap::{Parser, Subcommand};
+
+/// Inverse simulation of the NPS AUV II underwater vehicle (and its forward model).
+#[derive(Parser, Debug)]
+#[command(name = "invsim", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Run the forward model on an input history (CSV) and write the response (CSV).
+    Forward(forward::ForwardArgs),
+    /// List the model's parameters and settings with their defaults and units.
+    Params(params::ParamsArgs),
+}
+
+/// Run a parsed command line.
+pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
+    match cli.command {
+        Command::Forward(a) => forward::run(a),
+        Command::Params(a) => params::run(a),
+    }
+}

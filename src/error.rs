@@ -1,0 +1,89 @@
+//! Typed errors of every layer. Each names the offending item and the value it had, and says what
+//! was expected.
+
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// A parameter, setting or initial value that was refused.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ParamError {
+    #[error("unknown name '{name}'; valid names: {valid}")]
+    Unknown { name: String, valid: String },
+    #[error("bad value {value} for '{name}': expected {expected}")]
+    BadValue {
+        name: String,
+        value: f64,
+        expected: String,
+    },
+    #[error("bad value '{text}' for '{name}': expected {expected}")]
+    BadText {
+        name: String,
+        text: String,
+        expected: String,
+    },
+    #[error("the mass matrix M = M_RB + M_A is singular or ill-conditioned for these parameters")]
+    SingularMassMatrix,
+}
+
+/// Where the model's equations are undefined for the given state and input (model.md section 9).
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ModelError {
+    #[error("{what} is undefined for {variable} = {value}")]
+    Undefined {
+        what: &'static str,
+        variable: &'static str,
+        value: f64,
+    },
+    #[error("non-finite {variable} = {value} given to the model")]
+    NonFiniteInput { variable: &'static str, value: f64 },
+}
+
+/// A failed or refused simulation run.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SimError {
+    #[error("at t = {time} s: {source}")]
+    Model {
+        time: f64,
+        #[source]
+        source: ModelError,
+    },
+    #[error("at t = {time} s the state {variable} became non-finite ({value}); reduce the step")]
+    NonFinite {
+        time: f64,
+        variable: &'static str,
+        value: f64,
+    },
+    #[error("bad run setting: {0}")]
+    Config(String),
+}
+
+/// A CSV file that could not be read or written.
+#[derive(Debug, Error)]
+pub enum CsvError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}:{line}:{column}: {message}")]
+    Parse {
+        path: PathBuf,
+        line: usize,
+        column: usize,
+        message: String,
+    },
+}
+
+/// Any error of the crate, for front ends.
+#[derive(Debug, Error)]
+pub enum Error {
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error(transparent)]
+    Csv(#[from] CsvError),
+}

@@ -1,0 +1,144 @@
+//! Numeric CSV tables: a header row of names (optionally double-quoted), then rows of numbers.
+//! Blank lines and lines starting with '#' are skipped. Writes go to a temporary file that is
+//! renamed into place, so a failed run leaves nothing half-written.
+
+use crate::error::CsvError;
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// A numeric table with its source, for error messages.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    pub path: PathBuf,
+    pub names: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+    /// 1-based line number of each row in the file.
+    pub lines: Vec<usize>,
+    /// 1-based line number of the header.
+    pub header_line: usize,
+}
+
+impl Table {
+    /// A parse error at (line, column) of this table's file.
+    pub fn error(&self, line: usize, column: usize, message: impl Into<String>) -> CsvError {
+        CsvError::Parse {
+            path: self.path.clone(),
+            line,
+            column,
+            message: message.into(),
+        }
+    }
+}
+
+fn unquote(s: &str) -> &str {
+    let t = s.trim();
+    t.strip_prefix('"')
+        .and_then(|x| x.strip_suffix('"'))
+        .unwrap_or(t)
+}
+
+/// Read a numeric table.
+pub fn read_table(path: &Path) -> Result<Table, CsvError> {
+    let text = fs::read_to_string(path).map_err(|source| CsvError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    parse_table(path, &text)
+}
+
+/// Parse a numeric table from text (`path` is only used in messages).
+pub fn parse_table(path: &Path, text: &str) -> Result<Table, CsvError> {
+    let perr = |line, column, message: String| CsvError::Parse {
+        path: path.to_path_buf(),
+        line,
+        column,
+        message,
+    };
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (header_line, header) = lines
+        .next()
+        .ok_or_else(|| perr(1, 1, "empty file: expected a header row of column names".into()))?;
+    let names: Vec<String> = header.split(',').map(|s| unquote(s).to_string()).collect();
+    for (j, n) in names.iter().enumerate() {
+        if n.is_empty() {
+            return Err(perr(header_line, j + 1, "empty column name in the header".into()));
+        }
+        if names[..j].contains(n) {
+            return Err(perr(header_line, j + 1, format!("duplicate column '{n}'")));
+        }
+    }
+    let mut rows = Vec::new();
+    let mut line_nos = Vec::new();
+    for (ln, line) in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        if cells.len() != names.len() {
+            return Err(perr(
+                ln,
+                cells.len().min(names.len()) + 1,
+                format!("expected {} cells as in the header, found {}", names.len(), cells.len()),
+            ));
+        }
+        let mut row = Vec::with_capacity(cells.len());
+        for (j, c) in cells.iter().enumerate() {
+            let c = unquote(c);
+            let v: f64 = c.parse().map_err(|_| {
+                perr(ln, j + 1, format!("column '{}': '{}' is not a number", names[j], c))
+            })?;
+            if !v.is_finite() {
+                return Err(perr(ln, j + 1, format!("column '{}': {} is not finite", names[j], c)));
+            }
+            row.push(v);
+        }
+        rows.push(row);
+        line_nos.push(ln);
+    }
+    Ok(Table {
+        path: path.to_path_buf(),
+        names,
+        rows,
+        lines: line_nos,
+        header_line,
+    })
+}
+
+/// Write a table atomically: to `<path>.tmp<pid>` first, renamed to `path` when complete.
+pub fn write_table<'a>(
+    path: &Path,
+    names: &[&str],
+    rows: impl IntoIterator<Item = &'a [f64]>,
+) -> Result<(), CsvError> {
+    let io = |source| CsvError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut tmp_name = path.as_os_str().to_owned();
+    tmp_name.push(format!(".tmp{}", std::process::id()));
+    let tmp = PathBuf::from(tmp_name);
+    let result = (|| {
+        let f = fs::File::create(&tmp)?;
+        let mut w = std::io::BufWriter::new(f);
+        writeln!(w, "{}", names.join(","))?;
+        for row in rows {
+            let mut first = true;
+            for v in row {
+                if !first {
+                    w.write_all(b",")?;
+                }
+                first = false;
+                write!(w, "{v:?}")?;
+            }
+            w.write_all(b"\n")?;
+        }
+        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+        fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = fs::remove_file(&tmp);
+    }
+    result.map_err(io)
+}

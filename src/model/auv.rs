@@ -1,0 +1,247 @@
+//! The NPS AUV II: forces and moments (model.md section 6), accelerations through the mass matrix
+//! (section 7) and kinematics (section 8). Terms are named after their coefficients so the code
+//! can be read line by line against model.md.
+
+use super::Model;
+use super::actuators::Actuators;
+use super::config::{MassMatrixKind, Propulsion};
+use super::crossflow::crossflow;
+use super::kinematics::euler_rates;
+use super::mass::{invert, mass_matrix, mss_inverse};
+use super::params::Coeffs;
+use super::propulsion::{Propeller, propeller, shaft_torque};
+use crate::error::{ModelError, ParamError};
+use crate::scalar::Scalar;
+use nalgebra::{Matrix6, SVector, Vector6};
+
+pub const N_STATES: usize = 12;
+pub const N_INPUTS: usize = 6;
+/// State names, in state-vector order.
+pub const STATE_NAMES: [&str; N_STATES] = [
+    "u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi",
+];
+/// SI units of the states.
+pub const STATE_UNITS: [&str; N_STATES] = [
+    "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "m", "m", "m", "rad", "rad", "rad",
+];
+/// Input names, in input-vector order.
+pub const INPUT_NAMES: [&str; N_INPUTS] = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"];
+/// SI units of the inputs.
+pub const INPUT_UNITS: [&str; N_INPUTS] = ["rad", "rad", "rad", "rad", "rad/s", "N"];
+/// Further outputs: shaft torque [N.m], shaft power [W], thrust [N].
+pub const OUTPUT_NAMES: [&str; 3] = ["shaft_torque", "shaft_power", "thrust"];
+/// SI units of the further outputs.
+pub const OUTPUT_UNITS: [&str; 3] = ["N.m", "W", "N"];
+
+/// State vector `u v w p q r x y z phi theta psi`.
+pub type State<T> = SVector<T, N_STATES>;
+/// Input vector `delta_r delta_s delta_bp delta_bs n B`.
+pub type Input<T> = SVector<T, N_INPUTS>;
+
+/// The vehicle model with its parameters in scalar type `T` and its mass matrix factored once.
+#[derive(Clone, Debug)]
+pub struct AuvModel<T: Scalar> {
+    pub coeffs: Coeffs<T>,
+    pub propulsion: Propulsion,
+    pub mass_matrix: MassMatrixKind,
+    pub actuators: Actuators<N_INPUTS>,
+    minv: Matrix6<T>,
+}
+
+impl<T: Scalar> AuvModel<T> {
+    /// Build from already-validated parameters; factors the mass matrix.
+    pub fn new(
+        coeffs: Coeffs<T>,
+        propulsion: Propulsion,
+        mass_kind: MassMatrixKind,
+        actuators: Actuators<N_INPUTS>,
+    ) -> Result<Self, ParamError> {
+        let minv = match mass_kind {
+            MassMatrixKind::Exact => invert(&mass_matrix(&coeffs))?,
+            MassMatrixKind::Mss => mss_inverse().map(T::cst),
+        };
+        Ok(AuvModel {
+            coeffs,
+            propulsion,
+            mass_matrix: mass_kind,
+            actuators,
+            minv,
+        })
+    }
+
+    /// The inverse mass matrix the accelerations use.
+    pub fn mass_inverse(&self) -> &Matrix6<T> {
+        &self.minv
+    }
+
+    /// The propeller at surge speed `u` and shaft speed `n`.
+    pub fn propeller(&self, u: T, n: T) -> Result<Propeller<T>, ModelError> {
+        propeller(&self.coeffs, self.propulsion, u, n)
+    }
+
+    /// Generalized forces and moments [X Y Z K M N] for state `x` and applied input `inp`.
+    pub fn forces(&self, x: &State<T>, inp: &Input<T>) -> Result<Vector6<T>, ModelError> {
+        let c = &self.coeffs;
+        let (u, v, w, p, q, r) = (x[0], x[1], x[2], x[3], x[4], x[5]);
+        let (phi, theta) = (x[9], x[10]);
+        let (dr, ds, dbp, dbs, n, b) = (inp[0], inp[1], inp[2], inp[3], inp[4], inp[5]);
+
+        let half_rho = c.rho * 0.5;
+        let r2 = half_rho * c.L.powi(2);
+        let r3 = half_rho * c.L.powi(3);
+        let r4 = half_rho * c.L.powi(4);
+        let r5 = half_rho * c.L.powi(5);
+        let mp = c.m / r3; // m'
+        let u2 = u * u;
+        let (sphi, cphi) = phi.sin_cos();
+        let (sth, cth) = theta.sin_cos();
+        let wmb = c.W - b;
+
+        let prop = self.propeller(u, n)?;
+        let eps = prop.eps;
+
+        // Control forces (section 6).
+        let tau1 = r3 * (c.Xrdr * u * r * dr + (c.Xqds * ds + c.Xqdb2 * dbp + c.Xqdb2 * dbs) * u * q)
+            + r2 * (c.Xvdr * u * v * dr
+                + (c.Xwds * ds + c.Xwdb2 * dbs + c.Xwdb2 * dbp) * u * w
+                + (c.Xdsds * ds * ds + c.Xdrdr * dr * dr) * u2)
+            + r3 * c.Xqdsn * u * q * ds * eps
+            + r2 * (c.Xwdsn * u * w * ds + c.Xdsdsn * u2 * ds * ds) * eps
+            + prop.surge_force;
+        let tau2 = r2 * c.Ydr * u2 * dr;
+        let tau3 = r2 * u2 * (c.Zds * ds + c.Zdb2 * dbs + c.Zdb2 * dbp)
+            + r3 * c.Zqn * u * q * eps
+            + r2 * (c.Zwn * u * w + c.Zdsn * u2 * ds) * eps;
+        let tau4 = r4 * c.Kpn * u * p * eps
+            + r3 * u * u2 * c.Kprop // u^3 as MSS writes it
+            + r3 * u2 * (c.Kdb2 * dbp + c.Kdb2 * dbs);
+        let tau5 = r4 * c.Mqn * u * q * eps
+            + r3 * (c.Mwn * w * u + c.Mdsn * u2 * ds) * eps
+            + r3 * u2 * (c.Mds * ds + c.Mdb2 * dbp + c.Mdb2 * dbs);
+        let tau6 = r3 * u2 * c.Nprop + r3 * u2 * c.Ndr * dr;
+
+        let [cy, cz, cm, cn] = crossflow(c, v, w, q, r);
+
+        let fx = r3 * ((mp + c.Xvr) * v * r + (c.Xwq - mp) * w * q + c.Xvp * v * p)
+            + r4 * ((mp * c.xG / c.L + c.Xqq) * q * q + (mp * c.xG / c.L + c.Xrr) * r * r
+                - (mp * c.yG / c.L) * p * q
+                + (c.Xpr - mp * c.zG / c.L) * p * r
+                + c.Xpp * p * p)
+            + r2 * (c.Xvv * v * v + c.Xww * w * w)
+            - wmb * sth
+            + tau1;
+        let fy = r2 * (c.Yv * u * v + c.Yvw * v * w)
+            + r3 * (c.Yp * u * p + c.Yr * u * r + c.Yvq * v * q + c.Ywp * w * p + c.Ywr * w * r)
+            + r4 * (c.Ypq * p * q + c.Yqr * q * r)
+            + wmb * cth * sphi
+            - c.m * (u * r - w * p + c.xG * p * q - c.yG * (p * p + r * r) + c.zG * q * r)
+            + tau2
+            - half_rho * cy;
+        let fz = r2 * (c.Zw * w * u + c.Zvv * v * v)
+            + r3 * (c.Zq * u * q + c.Zvp * v * p + c.Zvr * v * r)
+            + r4 * (c.Zpp * p * p + c.Zpr * p * r + c.Zrr * r * r)
+            + wmb * cth * cphi
+            - c.m * (v * p - u * q + c.xG * p * r + c.yG * q * r - c.zG * (p * p + q * q))
+            + tau3
+            + half_rho * cz; // + as MSS classic (see crossflow.rs)
+        let fk = r3 * (c.Kv * u * v + c.Kvw * v * w)
+            + r4 * (c.Kp * u * p + c.Kr * u * r + c.Kvq * v * q + c.Kwp * w * p + c.Kwr * w * r)
+            + r5 * (c.Kpq * p * q + c.Kqr * q * r)
+            + (c.Iy - c.Iz) * q * r
+            - c.Ixy * p * r
+            - (r * r - q * q) * c.Iyz
+            + c.Ixz * p * q
+            - c.m * (c.yG * (v * p - u * q) - c.zG * (u * r - w * p))
+            + (c.yG * c.W - c.yB * b) * cphi * cth
+            - (c.zG * c.W - c.zB * b) * cth * sphi
+            + tau4;
+        let fm = r3 * (c.Muw * u * w + c.Mvv * v * v)
+            + r4 * (c.Muq * u * q + c.Mvp * v * p + c.Mvr * v * r)
+            + r5 * (c.Mpp * p * p + c.Mpr * p * r + c.Mrr * r * r)
+            - (c.xG * c.W - c.xB * b) * cphi * cth
+            - (c.zG * c.W - c.zB * b) * sth
+            + (c.Iz - c.Ix) * p * r
+            + c.Ixy * q * r
+            - c.Iyz * p * q
+            - (p * p - r * r) * c.Ixz
+            + c.m * (c.xG * (v * p - u * q) - c.zG * (w * q - v * r))
+            + tau5
+            - half_rho * cm;
+        let fn_ = r3 * (c.Nv * u * v + c.Nvw * v * w)
+            + r4 * (c.Np * u * p + c.Nr * u * r + c.Nvq * v * q + c.Nwp * w * p + c.Nwr * w * r)
+            + r5 * (c.Npq * p * q + c.Nqr * q * r)
+            + (c.xG * c.W - c.xB * b) * sphi * cth
+            + (c.yG * c.W - c.yB * b) * sth
+            + (c.Ix - c.Iy) * p * q
+            + (p * p - q * q) * c.Ixy
+            + c.Iyz * p * r
+            - c.Ixz * q * r
+            - c.m * (c.xG * (u * r - w * p) - c.yG * (w * q - v * r))
+            + tau6
+            - half_rho * cn;
+        Ok(Vector6::new(fx, fy, fz, fk, fm, fn_))
+    }
+}
+
+fn check_finite<T: Scalar, const N: usize>(
+    v: &SVector<T, N>,
+    names: &[&'static str; N],
+) -> Result<(), ModelError> {
+    for (i, name) in names.iter().enumerate() {
+        if !v[i].val().is_finite() {
+            return Err(ModelError::NonFiniteInput {
+                variable: name,
+                value: v[i].val(),
+            });
+        }
+    }
+    Ok(())
+}
+
+impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
+    fn state_names(&self) -> &'static [&'static str; N_STATES] {
+        &STATE_NAMES
+    }
+    fn input_names(&self) -> &'static [&'static str; N_INPUTS] {
+        &INPUT_NAMES
+    }
+    fn actuators(&self) -> &Actuators<N_INPUTS> {
+        &self.actuators
+    }
+
+    fn derivative(&self, x: &State<T>, inp: &Input<T>) -> Result<State<T>, ModelError> {
+        check_finite(x, &STATE_NAMES)?;
+        check_finite(inp, &INPUT_NAMES)?;
+        let f = self.forces(x, inp)?;
+        let acc = self.minv * f;
+        let nu = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        let kin = euler_rates(nu, x[9], x[10], x[11])?;
+        let mut dx = State::<T>::zeros();
+        for i in 0..6 {
+            dx[i] = acc[i];
+            dx[i + 6] = kin[i];
+        }
+        Ok(dx)
+    }
+
+    fn output_names(&self) -> &'static [&'static str] {
+        &OUTPUT_NAMES
+    }
+
+    fn outputs(
+        &self,
+        x: &State<f64>,
+        inp: &Input<f64>,
+        dudt: &Input<f64>,
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let c = self.coeffs.map(|_, v| v.val());
+        let n = inp[4];
+        let torque = shaft_torque(&c, n, dudt[4]);
+        let prop = propeller(&c, self.propulsion, x[0], n)?;
+        out[0] = torque;
+        out[1] = torque * n;
+        out[2] = prop.thrust;
+        Ok(())
+    }
+}

@@ -1,0 +1,31 @@
+//! ZYX Euler kinematics: Earth-fixed position and attitude rates from body velocities
+//! (model.md section 8).
+
+use crate::error::ModelError;
+use crate::scalar::Scalar;
+
+/// |cos theta| below which the Euler-angle rates are refused (theta = +-90 deg).
+pub const COS_THETA_MIN: f64 = 1e-9;
+
+/// (dx, dy, dz, dphi, dtheta, dpsi) from body velocities (u, v, w, p, q, r) and angles.
+pub fn euler_rates<T: Scalar>(nu: [T; 6], phi: T, theta: T, psi: T) -> Result<[T; 6], ModelError> {
+    let [u, v, w, p, q, r] = nu;
+    let (sphi, cphi) = phi.sin_cos();
+    let (sth, cth) = theta.sin_cos();
+    let (spsi, cpsi) = psi.sin_cos();
+    if cth.val().abs() < COS_THETA_MIN {
+        return Err(ModelError::Undefined {
+            what: "the Euler-angle kinematics (pitch at +-90 deg)",
+            variable: "theta",
+            value: theta.val(),
+        });
+    }
+    let tth = sth / cth;
+    let dx = cpsi * cth * u + (cpsi * sth * sphi - spsi * cphi) * v + (spsi * sphi + cpsi * cphi * sth) * w;
+    let dy = spsi * cth * u + (cphi * cpsi + sphi * sth * spsi) * v + (cphi * sth * spsi - cpsi * sphi) * w;
+    let dz = -sth * u + cth * sphi * v + cphi * cth * w;
+    let dphi = p + sphi * tth * q + cphi * tth * r;
+    let dtheta = cphi * q - sphi * r;
+    let dpsi = sphi / cth * q + cphi / cth * r;
+    Ok([dx, dy, dz, dphi, dtheta, dpsi])
+}

@@ -1,0 +1,75 @@
+//! Propulsion: the propeller-loading factor eps and the surge propulsion force of the two models,
+//! `bilinear` (Murray-Smith, the default) and `original` (Healey & Lienard / MSS). model.md section 4.
+
+use super::config::Propulsion;
+use super::params::Coeffs;
+use crate::error::ModelError;
+use crate::scalar::{Scalar, sign_of};
+
+/// Below this surge speed [m/s] the advance ratio is taken as 0 and sign(u) as +1 (model.md 9.1).
+pub const U_REST: f64 = 1e-6;
+
+/// What the propeller contributes at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct Propeller<T> {
+    /// Propeller-loading factor used by the X, Z, K, M terms that carry "n".
+    pub eps: T,
+    /// Thrust [N]: T of the bilinear model; r2 u^2 Cd0 |eta| eta for the original one.
+    pub thrust: T,
+    /// The surge propulsion force entering X [N].
+    pub surge_force: T,
+}
+
+/// Evaluate the propeller at surge speed `u` [m/s] and shaft speed `n` [rad/s, already clipped].
+pub fn propeller<T: Scalar>(
+    c: &Coeffs<T>,
+    kind: Propulsion,
+    u: T,
+    n: T,
+) -> Result<Propeller<T>, ModelError> {
+    let one = T::cst(1.0);
+    let (eta, sgn_u) = if u.val().abs() < U_REST {
+        (T::cst(0.0), 1.0)
+    } else {
+        (c.k_eta * n / u, sign_of(u.val()))
+    };
+    let sgn_n = sign_of(n.val());
+    let abs_eta_eta = eta.abs() * eta;
+    let l2 = c.L * c.L;
+    let ct = c.k_ct * l2 * abs_eta_eta * 0.5;
+    let ct1 = c.k_ct * l2 * 0.5;
+    if (ct + one).val() < 0.0 {
+        // MSS silently goes complex here (model.md 9.2).
+        return Err(ModelError::Undefined {
+            what: "the propeller loading sqrt(C_t + 1) (propeller reversed at low surge speed)",
+            variable: "n",
+            value: n.val(),
+        });
+    }
+    let eps = -one + ((ct + one).sqrt() - one) / ((ct1 + one).sqrt() - one) * (sgn_n / sgn_u);
+    let (thrust, surge_force) = match kind {
+        Propulsion::Bilinear => {
+            let tm = c.rho * c.D.powi(4) * c.alpha1;
+            let tnu = c.rho * c.D.powi(3) * c.alpha2;
+            let t = tm * n.abs() * n + tnu * n.abs() * u;
+            (t, c.eta_p * t)
+        }
+        Propulsion::Original => {
+            let r2u2 = c.rho * l2 * 0.5 * u * u;
+            (
+                r2u2 * c.Cd0 * abs_eta_eta,
+                r2u2 * c.Cd0 * (abs_eta_eta - one),
+            )
+        }
+    };
+    Ok(Propeller {
+        eps,
+        thrust,
+        surge_force,
+    })
+}
+
+/// Shaft torque the motor must supply [N.m]: I_o dn/dt + 0.5 rho C_D n^2 R_disc^3 (model.md 4).
+pub fn shaft_torque(c: &Coeffs<f64>, n: f64, dndt: f64) -> f64 {
+    c.I_o * dndt + 0.5 * c.rho * c.C_D * n * n * c.R_disc.powi(3)
+}

@@ -1,0 +1,10 @@
+//! The simulation layer: fixed-step RK4, input signals and forward runs, generic over any
+//! [`Model`](crate::model::Model). Knows nothing of files, FMI or loops.
+
+pub mod forward;
+pub mod rk4;
+pub mod signal;
+
+pub use forward::{Forward, RunSettings, Sample, Trajectory};
+pub use rk4::rk4_step;
+pub use signal::{InputSignal, ZohTable};
