@@ -43,19 +43,33 @@ fn bilinear_straight_run_trim_has_only_dx_nonzero() {
     }
     // Off trim the surge acceleration has the right sign.
     let u = bilinear_trim(1340.0 * RPM);
-    assert!(model.derivative(&state(u - 0.1), &input(0.0, 0.0, 1340.0)).unwrap()[0] > 0.0);
-    assert!(model.derivative(&state(u + 0.1), &input(0.0, 0.0, 1340.0)).unwrap()[0] < 0.0);
+    assert!(
+        model
+            .derivative(&state(u - 0.1), &input(0.0, 0.0, 1340.0))
+            .unwrap()[0]
+            > 0.0
+    );
+    assert!(
+        model
+            .derivative(&state(u + 0.1), &input(0.0, 0.0, 1340.0))
+            .unwrap()[0]
+            < 0.0
+    );
 }
 
 #[test]
 fn original_straight_run_trim_is_0_012_n() {
-    let mut cfg = AuvConfig::default();
-    cfg.propulsion = Propulsion::Original;
+    let cfg = AuvConfig {
+        propulsion: Propulsion::Original,
+        ..Default::default()
+    };
     let model = cfg.build().unwrap();
     let n = 1000.0 * RPM;
     let u = 0.012 * n;
     assert!((u - 1.256637).abs() < 1e-6);
-    let dx = model.derivative(&state(u), &input(0.0, 0.0, 1000.0)).unwrap();
+    let dx = model
+        .derivative(&state(u), &input(0.0, 0.0, 1000.0))
+        .unwrap();
     for i in (0..12).filter(|&i| i != 6) {
         assert!(dx[i].abs() < 1e-12, "d{i}/dt = {}", dx[i]);
     }
@@ -65,7 +79,9 @@ fn original_straight_run_trim_is_0_012_n() {
 fn straight_run_is_coupled_while_u_changes() {
     // zG and the products of inertia couple a surge acceleration into w, q.
     let model = AuvConfig::default().build().unwrap();
-    let dx = model.derivative(&state(3.0), &input(0.0, 0.0, 1340.0)).unwrap();
+    let dx = model
+        .derivative(&state(3.0), &input(0.0, 0.0, 1340.0))
+        .unwrap();
     assert!(dx[0] > 0.0);
     assert!(dx[2] != 0.0 && dx[2].abs() < 1e-3 * dx[0].abs());
     assert!(dx[4] != 0.0 && dx[4].abs() < 1e-2 * dx[0].abs());
@@ -92,13 +108,19 @@ fn actuators_clip_dead_zone_and_rate_limit() {
     let start = Input::zeros();
     let cmd = Input::from([0.3, 0.5f64.to_radians(), 0.0, 0.0, 0.0, 0.0]);
     let (a, lim) = act.shape(&cmd, Some(&start), 0.1);
-    assert!((a[0] - 0.5f64.to_radians()).abs() < 1e-15, "rate limit 5 deg/s over 0.1 s");
+    assert!(
+        (a[0] - 0.5f64.to_radians()).abs() < 1e-15,
+        "rate limit 5 deg/s over 0.1 s"
+    );
     assert_eq!(lim[0], Limit::Rate);
     assert_eq!(a[1], 0.0);
     assert_eq!(lim[1], Limit::DeadZone);
     let cmd = Input::from([0.0, 3f64.to_radians(), 0.0, 0.0, 0.0, 0.0]);
     let (a, _) = act.shape(&cmd, Some(&start), 0.1);
-    assert!((a[1] - 2f64.to_radians()).abs() < 1e-15, "dead zone subtracts its width");
+    assert!(
+        (a[1] - 2f64.to_radians()).abs() < 1e-15,
+        "dead zone subtracts its width"
+    );
 }
 
 #[test]
@@ -106,8 +128,12 @@ fn model_clips_nothing_itself_but_the_forward_run_does() {
     // The derivative takes applied inputs; saturation happens in the actuators (tested above) and
     // a forward run applies it before the model sees the input (tests/forward.rs).
     let model = AuvConfig::default().build().unwrap();
-    let a = model.derivative(&state(2.0), &input(0.3, 0.0, 1000.0)).unwrap();
-    let b = model.derivative(&state(2.0), &input(0.2, 0.0, 1000.0)).unwrap();
+    let a = model
+        .derivative(&state(2.0), &input(0.3, 0.0, 1000.0))
+        .unwrap();
+    let b = model
+        .derivative(&state(2.0), &input(0.2, 0.0, 1000.0))
+        .unwrap();
     assert!(a[5] != b[5]);
 }
 
@@ -115,15 +141,26 @@ fn model_clips_nothing_itself_but_the_forward_run_does() {
 fn no_nan_from_rest() {
     let model = AuvConfig::default().build().unwrap();
     for rpm in [0.0, 1000.0, -500.0] {
-        let dx = model.derivative(&state(0.0), &input(0.1, -0.1, rpm)).unwrap();
+        let dx = model
+            .derivative(&state(0.0), &input(0.1, -0.1, rpm))
+            .unwrap();
         assert!(dx.iter().all(|v| v.is_finite()), "{rpm} rpm: {dx}");
     }
-    let dx = model.derivative(&state(0.0), &input(0.0, 0.0, 1000.0)).unwrap();
-    assert!(dx[0] > 0.0, "the propeller accelerates the vehicle from rest");
-    let mut cfg = AuvConfig::default();
-    cfg.propulsion = Propulsion::Original;
+    let dx = model
+        .derivative(&state(0.0), &input(0.0, 0.0, 1000.0))
+        .unwrap();
+    assert!(
+        dx[0] > 0.0,
+        "the propeller accelerates the vehicle from rest"
+    );
+    let cfg = AuvConfig {
+        propulsion: Propulsion::Original,
+        ..Default::default()
+    };
     let model = cfg.build().unwrap();
-    let dx = model.derivative(&state(0.0), &input(0.1, 0.0, 1000.0)).unwrap();
+    let dx = model
+        .derivative(&state(0.0), &input(0.1, 0.0, 1000.0))
+        .unwrap();
     assert!(dx.iter().all(|v| v.is_finite()));
 }
 
@@ -131,24 +168,53 @@ fn no_nan_from_rest() {
 fn undefined_physics_is_an_error_not_a_nan() {
     let model = AuvConfig::default().build().unwrap();
     // Reversed propeller at low speed: sqrt(C_t + 1) of a negative number.
-    let e = model.derivative(&state(0.1), &input(0.0, 0.0, -1000.0)).unwrap_err();
-    assert!(matches!(e, ModelError::Undefined { variable: "n", .. }), "{e}");
+    let e = model
+        .derivative(&state(0.1), &input(0.0, 0.0, -1000.0))
+        .unwrap_err();
+    assert!(
+        matches!(e, ModelError::Undefined { variable: "n", .. }),
+        "{e}"
+    );
     // Pitch at 90 deg.
     let mut x = state(2.0);
     x[10] = PI / 2.0;
     let e = model.derivative(&x, &input(0.0, 0.0, 1000.0)).unwrap_err();
-    assert!(matches!(e, ModelError::Undefined { variable: "theta", .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            ModelError::Undefined {
+                variable: "theta",
+                ..
+            }
+        ),
+        "{e}"
+    );
     // Non-finite input.
     let mut u = input(0.0, 0.0, 1000.0);
     u[1] = f64::NAN;
     let e = model.derivative(&state(2.0), &u).unwrap_err();
-    assert!(matches!(e, ModelError::NonFiniteInput { variable: "delta_s", .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            ModelError::NonFiniteInput {
+                variable: "delta_s",
+                ..
+            }
+        ),
+        "{e}"
+    );
 }
 
 #[test]
 fn parameters_are_validated_by_name() {
     let mut cfg = AuvConfig::default();
-    for (name, text) in [("m", "0"), ("L", "-1"), ("rho", "nan"), ("delta_s_max", "-0.1"), ("Ix", "inf")] {
+    for (name, text) in [
+        ("m", "0"),
+        ("L", "-1"),
+        ("rho", "nan"),
+        ("delta_s_max", "-0.1"),
+        ("Ix", "inf"),
+    ] {
         let e = cfg.set(name, text).unwrap_err();
         let msg = e.to_string();
         assert!(msg.contains(name), "{msg}");
@@ -161,7 +227,10 @@ fn parameters_are_validated_by_name() {
     // Directly written bad values are caught when the model is built.
     cfg.coeffs.m = -3.0;
     let e = cfg.build().unwrap_err();
-    assert!(e.to_string().contains("'m'") && e.to_string().contains("-3"), "{e}");
+    assert!(
+        e.to_string().contains("'m'") && e.to_string().contains("-3"),
+        "{e}"
+    );
     // Display units.
     let mut cfg = AuvConfig::default();
     cfg.set("n_max", "1000rpm").unwrap();
@@ -177,7 +246,11 @@ fn mass_matrix_diagonal_and_mss_inverse() {
     let m = mass_matrix(&c);
     let diag = [6020.27, 9548.66, 23319.78, 4128.98, 49133.62, 20696.32];
     for i in 0..6 {
-        assert!((m[(i, i)] - diag[i]).abs() < 0.01, "M[{i},{i}] = {}", m[(i, i)]);
+        assert!(
+            (m[(i, i)] - diag[i]).abs() < 0.01,
+            "M[{i},{i}] = {}",
+            m[(i, i)]
+        );
     }
     let exact = AuvConfig::default().build().unwrap();
     let minv = exact.mass_inverse();
@@ -188,7 +261,10 @@ fn mass_matrix_diagonal_and_mss_inverse() {
             worst = worst.max((minv[(i, j)] - mss[(i, j)]).abs() / mss[(i, j)].abs());
         }
     }
-    assert!(worst < 3.6e-4 && worst > 1e-6, "worst relative difference {worst}");
+    assert!(
+        worst < 3.6e-4 && worst > 1e-6,
+        "worst relative difference {worst}"
+    );
     assert!((minv * m - nalgebra::Matrix6::identity()).abs().max() < 1e-12);
 }
 
@@ -210,15 +286,25 @@ fn added_mass_enters_only_through_the_mass_matrix() {
         let mut c2 = cfg.clone();
         let v = c2.coeffs.get(name).unwrap();
         c2.set(name, &(v * 2.0).to_string()).unwrap();
-        assert_eq!(c2.build().unwrap().derivative(&x, &u).unwrap(), base, "{name}");
+        assert_eq!(
+            c2.build().unwrap().derivative(&x, &u).unwrap(),
+            base,
+            "{name}"
+        );
         // With the exact inverse they do matter.
         c2.set("mass_matrix", "exact").unwrap();
-        assert_ne!(c2.build().unwrap().derivative(&x, &u).unwrap(), base, "{name}");
+        assert_ne!(
+            c2.build().unwrap().derivative(&x, &u).unwrap(),
+            base,
+            "{name}"
+        );
     }
 }
 
 fn busy_state() -> State<f64> {
-    State::from([2.5, 0.12, -0.07, 0.03, -0.02, 0.04, 1.0, 2.0, 3.0, 0.05, -0.1, 0.3])
+    State::from([
+        2.5, 0.12, -0.07, 0.03, -0.02, 0.04, 1.0, 2.0, 3.0, 0.05, -0.1, 0.3,
+    ])
 }
 
 #[test]
@@ -231,7 +317,8 @@ fn dual_numbers_give_the_same_value_and_the_finite_difference() {
     let dual_model = cfg.build_with(|_, v| Dual64::from(v)).unwrap();
     for k in 0..12 {
         // Seed state k.
-        let xd: State<Dual64> = State::from_fn(|i, _| Dual64::new(x[i], if i == k { 1.0 } else { 0.0 }));
+        let xd: State<Dual64> =
+            State::from_fn(|i, _| Dual64::new(x[i], if i == k { 1.0 } else { 0.0 }));
         let ud: Input<Dual64> = u.map(Dual64::from);
         let fd = dual_model.derivative(&xd, &ud).unwrap();
         let h = 1e-5 * x[k].abs().max(1.0);
@@ -242,7 +329,10 @@ fn dual_numbers_give_the_same_value_and_the_finite_difference() {
         let fm = model.derivative(&xm, &u).unwrap();
         for i in 0..12 {
             // Same value up to round-off (nalgebra may order the f64 products differently).
-            assert!((fd[i].re - f[i]).abs() <= 1e-14 * f[i].abs().max(1e-3), "real part of d{i}/dt");
+            assert!(
+                (fd[i].re - f[i]).abs() <= 1e-14 * f[i].abs().max(1e-3),
+                "real part of d{i}/dt"
+            );
             let fdiff = (fp[i] - fm[i]) / (2.0 * h);
             let scale = fdiff.abs().max(fd[i].eps.abs()).max(1e-8);
             assert!(
@@ -258,7 +348,9 @@ fn dual_numbers_give_the_same_value_and_the_finite_difference() {
         let dm = cfg
             .build_with(|n, v| Dual64::new(v, if n == pname { 1.0 } else { 0.0 }))
             .unwrap();
-        let fd = dm.derivative(&x.map(Dual64::from), &u.map(Dual64::from)).unwrap();
+        let fd = dm
+            .derivative(&x.map(Dual64::from), &u.map(Dual64::from))
+            .unwrap();
         let p0 = cfg.coeffs.get(pname).unwrap();
         let h = 1e-6 * p0.abs();
         let eval = |p: f64| {
@@ -270,18 +362,31 @@ fn dual_numbers_give_the_same_value_and_the_finite_difference() {
         for i in 0..6 {
             let fdiff = (fp[i] - fm[i]) / (2.0 * h);
             let scale = fdiff.abs().max(fd[i].eps.abs()).max(1e-12);
-            assert!((fd[i].eps - fdiff).abs() / scale < 1e-5, "{pname}: {} vs {}", fd[i].eps, fdiff);
+            assert!(
+                (fd[i].eps - fdiff).abs() / scale < 1e-5,
+                "{pname}: {} vs {}",
+                fd[i].eps,
+                fdiff
+            );
         }
     }
 }
 
 #[test]
 fn surge_time_constant_at_1000_rpm_is_about_44_s() {
-    let mut cfg = AuvConfig::default();
-    cfg.propulsion = Propulsion::Original;
+    let cfg = AuvConfig {
+        propulsion: Propulsion::Original,
+        ..Default::default()
+    };
     let dm = cfg.build_with(Dual64::from_name).unwrap();
     let n = 1000.0 * RPM;
-    let x: State<Dual64> = State::from_fn(|i, _| if i == 0 { Dual64::new(0.012 * n, 1.0) } else { Dual64::from(0.0) });
+    let x: State<Dual64> = State::from_fn(|i, _| {
+        if i == 0 {
+            Dual64::new(0.012 * n, 1.0)
+        } else {
+            Dual64::from(0.0)
+        }
+    });
     let u: Input<Dual64> = input(0.0, 0.0, 1000.0).map(Dual64::from);
     let a = dm.derivative(&x, &u).unwrap()[0].eps;
     let tau = -1.0 / a;
@@ -364,7 +469,11 @@ fn generic_model_trait_is_usable_with_any_scalar() {
         m.derivative(x, u).unwrap()[5]
     }
     let cfg = AuvConfig::default();
-    let a = rate(&cfg.build().unwrap(), &busy_state(), &input(0.1, 0.0, 1000.0));
+    let a = rate(
+        &cfg.build().unwrap(),
+        &busy_state(),
+        &input(0.1, 0.0, 1000.0),
+    );
     let b = rate(
         &cfg.build_with(|_, v| Dual64::from(v)).unwrap(),
         &busy_state().map(Dual64::from),

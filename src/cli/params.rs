@@ -14,12 +14,25 @@ pub fn run(_a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
         println!("{n:<16} {:>12} {u}", 0.0);
     }
     println!("\n# Options");
-    println!("{:<16} {:>12} one of {}", "propulsion", Propulsion::default(), Propulsion::NAMES.join(", "));
-    println!("{:<16} {:>12} one of {}", "mass_matrix", MassMatrixKind::default(), MassMatrixKind::NAMES.join(", "));
+    println!(
+        "{:<16} {:>12} one of {}",
+        "propulsion",
+        Propulsion::default(),
+        Propulsion::NAMES.join(", ")
+    );
+    println!(
+        "{:<16} {:>12} one of {}",
+        "mass_matrix",
+        MassMatrixKind::default(),
+        MassMatrixKind::NAMES.join(", ")
+    );
     println!("\n# Actuator limits (rate_max and dead_zone: 0 = off)");
     let cfg = AuvConfig::default();
     for name in AuvConfig::limit_names() {
-        let i = INPUT_NAMES.iter().position(|n| name.starts_with(&format!("{n}_"))).unwrap_or(0);
+        let i = INPUT_NAMES
+            .iter()
+            .position(|n| name.starts_with(&format!("{n}_")))
+            .unwrap_or(0);
         let a = &cfg.actuators;
         let (v, unit) = if name.ends_with("_rate_max") {
             (a.rate_max[i], format!("{}/s", INPUT_UNITS[i]))
@@ -32,7 +45,10 @@ pub fn run(_a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     println!("\n# Model parameters (model.md)");
     for p in COEFF_INFO {
-        println!("{:<16} {:>12} {:<6} {}", p.name, p.default, p.unit, p.description);
+        println!(
+            "{:<16} {:>12} {:<6} {}",
+            p.name, p.default, p.unit, p.description
+        );
     }
     Ok(())
 }

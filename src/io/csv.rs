@@ -60,13 +60,21 @@ pub fn parse_table(path: &Path, text: &str) -> Result<Table, CsvError> {
         .enumerate()
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
         .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (header_line, header) = lines
-        .next()
-        .ok_or_else(|| perr(1, 1, "empty file: expected a header row of column names".into()))?;
+    let (header_line, header) = lines.next().ok_or_else(|| {
+        perr(
+            1,
+            1,
+            "empty file: expected a header row of column names".into(),
+        )
+    })?;
     let names: Vec<String> = header.split(',').map(|s| unquote(s).to_string()).collect();
     for (j, n) in names.iter().enumerate() {
         if n.is_empty() {
-            return Err(perr(header_line, j + 1, "empty column name in the header".into()));
+            return Err(perr(
+                header_line,
+                j + 1,
+                "empty column name in the header".into(),
+            ));
         }
         if names[..j].contains(n) {
             return Err(perr(header_line, j + 1, format!("duplicate column '{n}'")));
@@ -80,17 +88,29 @@ pub fn parse_table(path: &Path, text: &str) -> Result<Table, CsvError> {
             return Err(perr(
                 ln,
                 cells.len().min(names.len()) + 1,
-                format!("expected {} cells as in the header, found {}", names.len(), cells.len()),
+                format!(
+                    "expected {} cells as in the header, found {}",
+                    names.len(),
+                    cells.len()
+                ),
             ));
         }
         let mut row = Vec::with_capacity(cells.len());
         for (j, c) in cells.iter().enumerate() {
             let c = unquote(c);
             let v: f64 = c.parse().map_err(|_| {
-                perr(ln, j + 1, format!("column '{}': '{}' is not a number", names[j], c))
+                perr(
+                    ln,
+                    j + 1,
+                    format!("column '{}': '{}' is not a number", names[j], c),
+                )
             })?;
             if !v.is_finite() {
-                return Err(perr(ln, j + 1, format!("column '{}': {} is not finite", names[j], c)));
+                return Err(perr(
+                    ln,
+                    j + 1,
+                    format!("column '{}': {} is not finite", names[j], c),
+                ));
             }
             row.push(v);
         }

@@ -14,9 +14,17 @@ pub fn input_signal<const NU: usize>(
     defaults: &SVector<f64, NU>,
 ) -> Result<ZohTable<NU>, CsvError> {
     let h = table.header_line;
-    let time_col = table.names.iter().position(|n| n == "time").ok_or_else(|| {
-        table.error(h, 1, format!("no 'time' column; columns are: {}", table.names.join(", ")))
-    })?;
+    let time_col = table
+        .names
+        .iter()
+        .position(|n| n == "time")
+        .ok_or_else(|| {
+            table.error(
+                h,
+                1,
+                format!("no 'time' column; columns are: {}", table.names.join(", ")),
+            )
+        })?;
     let mut map = Vec::new();
     for (j, n) in table.names.iter().enumerate() {
         if j == time_col {
@@ -26,7 +34,10 @@ pub fn input_signal<const NU: usize>(
             table.error(
                 h,
                 j + 1,
-                format!("unknown column '{n}'; expected time and any of: {}", names.join(", ")),
+                format!(
+                    "unknown column '{n}'; expected time and any of: {}",
+                    names.join(", ")
+                ),
             )
         })?;
         map.push((j, i));

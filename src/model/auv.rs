@@ -101,7 +101,8 @@ impl<T: Scalar> AuvModel<T> {
         let eps = prop.eps;
 
         // Control forces (section 6).
-        let tau1 = r3 * (c.Xrdr * u * r * dr + (c.Xqds * ds + c.Xqdb2 * dbp + c.Xqdb2 * dbs) * u * q)
+        let tau1 = r3
+            * (c.Xrdr * u * r * dr + (c.Xqds * ds + c.Xqdb2 * dbp + c.Xqdb2 * dbs) * u * q)
             + r2 * (c.Xvdr * u * v * dr
                 + (c.Xwds * ds + c.Xwdb2 * dbs + c.Xwdb2 * dbp) * u * w
                 + (c.Xdsds * ds * ds + c.Xdrdr * dr * dr) * u2)

@@ -60,7 +60,12 @@ macro_rules! text_enum {
         }
     };
 }
-text_enum!(Propulsion, "propulsion", Bilinear = "bilinear", Original = "original");
+text_enum!(
+    Propulsion,
+    "propulsion",
+    Bilinear = "bilinear",
+    Original = "original"
+);
 text_enum!(MassMatrixKind, "mass_matrix", Exact = "exact", Mss = "mss");
 
 /// Default amplitude limit of the control surfaces [rad] (20 deg).
@@ -98,7 +103,14 @@ pub struct AuvConfig {
 impl Default for AuvConfig {
     fn default() -> Self {
         let mut act = Actuators::unlimited();
-        act.max = [DELTA_MAX, DELTA_MAX, DELTA_MAX, DELTA_MAX, N_MAX, f64::INFINITY];
+        act.max = [
+            DELTA_MAX,
+            DELTA_MAX,
+            DELTA_MAX,
+            DELTA_MAX,
+            N_MAX,
+            f64::INFINITY,
+        ];
         AuvConfig {
             coeffs: Coeffs::default(),
             propulsion: Propulsion::default(),

@@ -21,8 +21,12 @@ pub fn euler_rates<T: Scalar>(nu: [T; 6], phi: T, theta: T, psi: T) -> Result<[T
         });
     }
     let tth = sth / cth;
-    let dx = cpsi * cth * u + (cpsi * sth * sphi - spsi * cphi) * v + (spsi * sphi + cpsi * cphi * sth) * w;
-    let dy = spsi * cth * u + (cphi * cpsi + sphi * sth * spsi) * v + (cphi * sth * spsi - cpsi * sphi) * w;
+    let dx = cpsi * cth * u
+        + (cpsi * sth * sphi - spsi * cphi) * v
+        + (spsi * sphi + cpsi * cphi * sth) * w;
+    let dy = spsi * cth * u
+        + (cphi * cpsi + sphi * sth * spsi) * v
+        + (cphi * sth * spsi - cpsi * sphi) * w;
     let dz = -sth * u + cth * sphi * v + cphi * cth * w;
     let dphi = p + sphi * tth * q + cphi * tth * r;
     let dtheta = cphi * q - sphi * r;

@@ -265,5 +265,9 @@ impl Coeffs<f64> {
 }
 
 fn valid_names() -> String {
-    COEFF_INFO.iter().map(|p| p.name).collect::<Vec<_>>().join(", ")
+    COEFF_INFO
+        .iter()
+        .map(|p| p.name)
+        .collect::<Vec<_>>()
+        .join(", ")
 }

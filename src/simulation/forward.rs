@@ -38,7 +38,11 @@ impl RunSettings {
             return bad("interval", self.interval, "a finite number of seconds > 0");
         }
         if !(self.stop.is_finite() && self.stop >= self.start) {
-            return bad("stop time", self.stop, &format!("a finite time >= start time {}", self.start));
+            return bad(
+                "stop time",
+                self.stop,
+                &format!("a finite time >= start time {}", self.start),
+            );
         }
         let ratio = self.interval / self.step;
         let per = ratio.round();
@@ -49,7 +53,9 @@ impl RunSettings {
                 &format!("a whole multiple of the step {}", self.step),
             );
         }
-        let nsteps = ((self.stop - self.start) / self.step * (1.0 - 1e-12)).ceil().max(0.0);
+        let nsteps = ((self.stop - self.start) / self.step * (1.0 - 1e-12))
+            .ceil()
+            .max(0.0);
         if nsteps > 1e9 {
             return bad("stop time", self.stop, "fewer than 1e9 internal steps");
         }

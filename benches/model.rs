@@ -1,0 +1,44 @@
+//! Benchmarks: one derivative evaluation (f64 and dual), and a 100 s forward run at h = 0.01 s.
+//! Run with `cargo bench --bench model`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use invsim::model::auv::{Input, State};
+use invsim::model::{AuvConfig, Model};
+use invsim::simulation::{Forward, RunSettings, ZohTable};
+use num_dual::Dual64;
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let cfg = AuvConfig::default();
+    let model = cfg.build().unwrap();
+    let x = State::from([2.5, 0.12, -0.07, 0.03, -0.02, 0.04, 1.0, 2.0, 3.0, 0.05, -0.1, 0.3]);
+    let u = Input::from([0.1, -0.08, 0.0, 0.0, 120.0, 53400.0]);
+    c.bench_function("derivative f64", |b| {
+        b.iter(|| model.derivative(black_box(&x), black_box(&u)).unwrap())
+    });
+    let dm = cfg.build_with(|_, v| Dual64::from(v)).unwrap();
+    let xd = State::from_fn(|i, _| Dual64::new(x[i], if i == 0 { 1.0 } else { 0.0 }));
+    let ud = u.map(Dual64::from);
+    c.bench_function("derivative dual", |b| {
+        b.iter(|| dm.derivative(black_box(&xd), black_box(&ud)).unwrap())
+    });
+    let signal = ZohTable::constant(u);
+    let mut x0 = State::zeros();
+    x0[0] = 3.0;
+    let run = Forward {
+        model: &model,
+        signal: &signal,
+        settings: RunSettings {
+            start: 0.0,
+            stop: 100.0,
+            step: 0.01,
+            interval: 0.1,
+        },
+    };
+    c.bench_function("forward 100 s at h = 0.01 s", |b| {
+        b.iter(|| run.run(black_box(x0)).unwrap())
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
