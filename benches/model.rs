@@ -11,7 +11,9 @@ use std::hint::black_box;
 fn bench(c: &mut Criterion) {
     let cfg = AuvConfig::default();
     let model = cfg.build().unwrap();
-    let x = State::from([2.5, 0.12, -0.07, 0.03, -0.02, 0.04, 1.0, 2.0, 3.0, 0.05, -0.1, 0.3]);
+    let x = State::from([
+        2.5, 0.12, -0.07, 0.03, -0.02, 0.04, 1.0, 2.0, 3.0, 0.05, -0.1, 0.3,
+    ]);
     let u = Input::from([0.1, -0.08, 0.0, 0.0, 120.0, 53400.0]);
     c.bench_function("derivative f64", |b| {
         b.iter(|| model.derivative(black_box(&x), black_box(&u)).unwrap())

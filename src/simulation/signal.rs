@@ -31,7 +31,10 @@ impl<const NU: usize> ZohTable<NU> {
                 values.len()
             )));
         }
-        if let Some(w) = times.windows(2).find(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
+        if let Some(w) = times
+            .windows(2)
+            .find(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        {
             return Err(SimError::Config(format!(
                 "input table times must increase strictly, got {} after {}",
                 w[1], w[0]
