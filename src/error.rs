@@ -86,4 +86,34 @@ pub enum Error {
     Sim(#[from] SimError),
     #[error(transparent)]
     Csv(#[from] CsvError),
+    #[error(transparent)]
+    Inverse(#[from] InverseError),
+}
+
+/// A failed inverse simulation.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum InverseError {
+    #[error("bad loop setup: {0}")]
+    Setup(String),
+    #[error("no closed-loop trim for the initial references: {0}")]
+    Trim(String),
+    #[error(
+        "the closed loop became unstable at t = {time} s ({symptom}); the likely cause is {loop_name} \
+         with gain {gain}: reduce that gain or the internal step (now {step} s)"
+    )]
+    Diverged {
+        time: f64,
+        symptom: String,
+        loop_name: String,
+        gain: f64,
+        step: f64,
+    },
+    #[error(transparent)]
+    Sim(#[from] SimError),
+}
+
+impl From<ModelError> for InverseError {
+    fn from(e: ModelError) -> Self {
+        InverseError::Trim(e.to_string())
+    }
 }

@@ -4,7 +4,9 @@
 //! Layers (data flows down): [`model`] (physics) -> [`simulation`] (RK4, input signals, forward
 //! runs) -> inverse and analysis (later) ; [`io`] reads and writes files at the edge.
 
+pub mod case;
 pub mod error;
+pub mod inverse;
 pub mod io;
 pub mod model;
 pub mod scalar;

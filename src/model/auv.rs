@@ -225,6 +225,16 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
         Ok(dx)
     }
 
+    fn drifts(&self, i: usize) -> bool {
+        (6..9).contains(&i) // x, y, z
+    }
+
+    fn default_input(&self) -> Input<f64> {
+        let mut u = Input::zeros();
+        u[5] = self.coeffs.W.val(); // neutral buoyancy
+        u
+    }
+
     fn output_names(&self) -> &'static [&'static str] {
         &OUTPUT_NAMES
     }
@@ -244,5 +254,18 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
         out[1] = torque * n;
         out[2] = prop.thrust;
         Ok(())
+    }
+}
+
+impl super::GenericModel<N_STATES, N_INPUTS> for AuvModel<f64> {
+    type In<T: Scalar> = AuvModel<T>;
+    fn lift<T: Scalar>(&self) -> AuvModel<T> {
+        AuvModel {
+            coeffs: self.coeffs.map(|_, v| T::cst(v)),
+            propulsion: self.propulsion,
+            mass_matrix: self.mass_matrix,
+            actuators: self.actuators,
+            minv: self.minv.map(T::cst),
+        }
     }
 }

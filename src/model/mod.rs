@@ -6,6 +6,7 @@ pub mod actuators;
 pub mod auv;
 pub mod config;
 pub mod crossflow;
+pub mod jacobian;
 pub mod kinematics;
 pub mod mass;
 pub mod params;
@@ -34,6 +35,15 @@ pub trait Model<T: Scalar, const NX: usize, const NU: usize> {
         x: &SVector<T, NX>,
         u: &SVector<T, NU>,
     ) -> Result<SVector<T, NX>, ModelError>;
+    /// Whether state `i` is a position that integrates a velocity: its derivative need not vanish
+    /// at a trim, and a trim holds it at its initial value.
+    fn drifts(&self, _i: usize) -> bool {
+        false
+    }
+    /// The command an input takes when nothing drives it (no loop, no table column).
+    fn default_input(&self) -> SVector<f64, NU> {
+        SVector::zeros()
+    }
     /// Names of further outputs computed by [`Model::outputs`].
     fn output_names(&self) -> &'static [&'static str] {
         &[]
@@ -49,4 +59,13 @@ pub trait Model<T: Scalar, const NX: usize, const NU: usize> {
     ) -> Result<(), ModelError> {
         Ok(())
     }
+}
+
+/// A model that can be re-expressed in any scalar type: the same parameters, evaluated in dual
+/// numbers for exact Jacobians, or carrying a parameter's derivative for sensitivities.
+pub trait GenericModel<const NX: usize, const NU: usize>: Model<f64, NX, NU> {
+    /// The model in scalar `T`.
+    type In<T: Scalar>: Model<T, NX, NU>;
+    /// This model with every parameter as a constant of type `T`.
+    fn lift<T: Scalar>(&self) -> Self::In<T>;
 }

@@ -104,10 +104,43 @@ impl<M, S> Forward<'_, M, S> {
         M: Model<f64, NX, NU>,
         S: InputSignal<NU>,
     {
+        self.run_impl(x0, true)
+    }
+
+    /// Like [`Forward::run`], for a signal of already-applied inputs (a replay of an inverse
+    /// solution): the actuators' dead zone and rate limit are not applied again, only the
+    /// amplitude limits are checked.
+    pub fn run_applied<const NX: usize, const NU: usize>(
+        &self,
+        x0: SVector<f64, NX>,
+    ) -> Result<Trajectory<NX, NU>, SimError>
+    where
+        M: Model<f64, NX, NU>,
+        S: InputSignal<NU>,
+    {
+        self.run_impl(x0, false)
+    }
+
+    fn run_impl<const NX: usize, const NU: usize>(
+        &self,
+        x0: SVector<f64, NX>,
+        shape: bool,
+    ) -> Result<Trajectory<NX, NU>, SimError>
+    where
+        M: Model<f64, NX, NU>,
+        S: InputSignal<NU>,
+    {
         let st = self.settings;
         let (per, nsteps) = st.grid()?;
         let model = self.model;
-        let act = model.actuators();
+        let act = if shape {
+            *model.actuators()
+        } else {
+            let mut a = *model.actuators();
+            a.rate_max = [0.0; NU];
+            a.dead_zone = [0.0; NU];
+            a
+        };
         let ny = model.output_names().len();
         let mut samples = Vec::with_capacity(nsteps / per + 2);
         let mut time_at_limit = [0.0; NU];

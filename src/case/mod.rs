@@ -1,0 +1,344 @@
+//! Case files: a small declarative JSON format describing an inverse simulation of the AUV
+//! (loops, reference profiles, initial states, parameters, step, interval, stop time), the
+//! built-in paper cases (the files under examples/cases), and overrides by name (`--set`).
+//!
+//! Numbers may be written with a display unit as a string: `"peak": "30deg"`, `"n_max": "1400rpm"`.
+
+pub mod builtin;
+
+use crate::error::ParamError;
+use crate::inverse::{Inverter, Loop};
+use crate::model::auv::{INPUT_NAMES, STATE_NAMES, State};
+use crate::model::{AuvConfig, AuvModel, Model};
+use crate::simulation::RunSettings;
+use crate::simulation::forward::{DEFAULT_INTERVAL, DEFAULT_STEP};
+use crate::simulation::profile::{PROFILE_FIELDS, Reference};
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// One loop as a case file writes it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoopSpec {
+    /// A state name: u v w p q r x y z phi theta psi.
+    pub output: String,
+    /// An input name: delta_r delta_s delta_bp delta_bs n B.
+    pub actuator: String,
+    /// Gain magnitude, SI units (actuator unit per output unit).
+    pub gain: f64,
+    /// Explicit loop sign (+1 or -1); by default derived from the control effectiveness.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sign: Option<f64>,
+    /// Integral gain magnitude; 0 (the default) is the paper's proportional loop.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub integral_gain: f64,
+    /// The required output: a list of profile terms that add.
+    pub reference: Reference,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// A repeated run over one setting.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sweep {
+    /// The setting varied, as `--set` names it (e.g. `loop3_peak`).
+    pub set: String,
+    pub values: Vec<f64>,
+}
+
+/// A case file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    /// What the paper reports for this case (documentation only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub paper: Option<String>,
+    #[serde(default)]
+    pub start_time: f64,
+    pub stop_time: f64,
+    #[serde(default = "default_step")]
+    pub step: f64,
+    #[serde(default = "default_interval")]
+    pub interval: f64,
+    /// States set explicitly; they override the closed-loop trim.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub initial: BTreeMap<String, f64>,
+    /// Commands of inputs no loop drives (default 0, B = W).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub inputs: BTreeMap<String, f64>,
+    /// Model parameters and settings by name (numbers, or strings for options).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub parameters: BTreeMap<String, Value>,
+    pub loops: Vec<LoopSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sweep: Option<Sweep>,
+}
+
+fn default_step() -> f64 {
+    DEFAULT_STEP
+}
+fn default_interval() -> f64 {
+    DEFAULT_INTERVAL
+}
+
+/// A loaded, validated case: the file plus the model configuration it implies.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Case {
+    pub file: CaseFile,
+    pub config: AuvConfig,
+}
+
+/// Replace strings with a display unit ("30deg", "1400rpm") by SI numbers, everywhere.
+fn convert_units(v: &mut Value) {
+    match v {
+        Value::String(s) => {
+            let t = s.trim();
+            if crate::units::DISPLAY_UNITS
+                .iter()
+                .any(|(u, _)| t.ends_with(u))
+                && let Ok(x) = crate::units::parse_value("", t)
+                && let Some(n) = serde_json::Number::from_f64(x)
+            {
+                *v = Value::Number(n);
+            }
+        }
+        Value::Array(a) => a.iter_mut().for_each(convert_units),
+        Value::Object(o) => o.values_mut().for_each(convert_units),
+        _ => {}
+    }
+}
+
+fn bad(name: &str, text: impl ToString, expected: impl ToString) -> ParamError {
+    ParamError::BadText {
+        name: name.to_string(),
+        text: text.to_string(),
+        expected: expected.to_string(),
+    }
+}
+
+impl Case {
+    /// A built-in case by name, or a case file by path.
+    pub fn load(name_or_path: &str) -> Result<Case, ParamError> {
+        if let Some(text) = builtin::text(name_or_path) {
+            return Case::parse(text, name_or_path);
+        }
+        let p = Path::new(name_or_path);
+        if !p.exists() {
+            return Err(bad(
+                "CASE",
+                name_or_path,
+                format!(
+                    "a case file, or a built-in case: {}",
+                    builtin::NAMES.join(", ")
+                ),
+            ));
+        }
+        let text = std::fs::read_to_string(p).map_err(|e| bad("CASE", name_or_path, e))?;
+        Case::parse(&text, name_or_path)
+    }
+
+    /// Parse case-file text (`origin` names it in messages).
+    pub fn parse(text: &str, origin: &str) -> Result<Case, ParamError> {
+        let mut v: Value = serde_json::from_str(text).map_err(|e| {
+            bad(
+                origin,
+                format!("line {} column {}", e.line(), e.column()),
+                format!("valid JSON: {e}"),
+            )
+        })?;
+        convert_units(&mut v);
+        let file: CaseFile = serde_json::from_value(v)
+            .map_err(|e| bad(origin, "the case file", format!("the case format: {e}")))?;
+        let mut config = AuvConfig::default();
+        for (name, value) in &file.parameters {
+            let text = match value {
+                Value::String(s) => s.clone(),
+                Value::Number(n) => n.to_string(),
+                other => return Err(bad(name, other, "a number or a string")),
+            };
+            config.set(name, &text)?;
+        }
+        let case = Case { file, config };
+        case.check_names()?;
+        Ok(case)
+    }
+
+    fn check_names(&self) -> Result<(), ParamError> {
+        for l in &self.file.loops {
+            state_index(&l.output)?;
+            input_index(&l.actuator)?;
+        }
+        for k in self.file.initial.keys() {
+            state_index(k)?;
+        }
+        for k in self.file.inputs.keys() {
+            input_index(k)?;
+        }
+        Ok(())
+    }
+
+    /// Names `--set` accepts besides the model's settings.
+    pub fn case_setting_names(&self) -> Vec<String> {
+        let mut v = Vec::new();
+        for k in 1..=self.file.loops.len() {
+            for f in ["gain", "sign", "integral_gain"]
+                .iter()
+                .chain(PROFILE_FIELDS.iter())
+            {
+                v.push(format!("loop{k}_{f}"));
+            }
+        }
+        v.extend(["start_time", "stop_time", "step", "interval"].map(String::from));
+        v
+    }
+
+    /// Override anything by name: `loopK_gain|sign|integral_gain|<profile field>`, a state
+    /// (initial value), an input (fixed command), run times, or a model setting.
+    pub fn set(&mut self, name: &str, text: &str) -> Result<(), ParamError> {
+        if let Some(rest) = name.strip_prefix("loop")
+            && let Some((k, field)) = rest.split_once('_')
+            && let Ok(k) = k.parse::<usize>()
+        {
+            let n = self.file.loops.len();
+            let l = self
+                .file
+                .loops
+                .get_mut(k.wrapping_sub(1))
+                .ok_or_else(|| bad(name, k, format!("a loop number 1..{n}")))?;
+            let v = crate::units::parse_value(name, text)?;
+            return match field {
+                "gain" => {
+                    l.gain = v;
+                    Ok(())
+                }
+                "integral_gain" => {
+                    l.integral_gain = v;
+                    Ok(())
+                }
+                "sign" => {
+                    l.sign = Some(v);
+                    Ok(())
+                }
+                f => l.reference.set(f, v).map_err(|e| bad(name, text, e)),
+            };
+        }
+        if STATE_NAMES.contains(&name) {
+            let v = crate::units::parse_value(name, text)?;
+            self.file.initial.insert(name.to_string(), v);
+            return Ok(());
+        }
+        if INPUT_NAMES.contains(&name) {
+            let v = crate::units::parse_value(name, text)?;
+            self.file.inputs.insert(name.to_string(), v);
+            return Ok(());
+        }
+        let f = &mut self.file;
+        let slot = match name {
+            "start_time" => Some(&mut f.start_time),
+            "stop_time" => Some(&mut f.stop_time),
+            "step" => Some(&mut f.step),
+            "interval" => Some(&mut f.interval),
+            _ => None,
+        };
+        if let Some(slot) = slot {
+            *slot = crate::units::parse_value(name, text)?;
+            return Ok(());
+        }
+        if AuvConfig::has_setting(name) {
+            return self.config.set(name, text);
+        }
+        let mut valid = self.case_setting_names();
+        valid.extend(STATE_NAMES.iter().map(|s| s.to_string()));
+        valid.extend(INPUT_NAMES.iter().map(|s| s.to_string()));
+        valid.extend(AuvConfig::setting_names());
+        Err(ParamError::Unknown {
+            name: name.to_string(),
+            valid: valid.join(", "),
+        })
+    }
+
+    /// Run settings of the case.
+    pub fn settings(&self) -> RunSettings {
+        RunSettings {
+            start: self.file.start_time,
+            stop: self.file.stop_time,
+            step: self.file.step,
+            interval: self.file.interval,
+        }
+    }
+
+    /// The loops in index form.
+    pub fn loops(&self) -> Result<Vec<Loop>, ParamError> {
+        self.file
+            .loops
+            .iter()
+            .map(|l| {
+                Ok(Loop {
+                    output: state_index(&l.output)?,
+                    actuator: input_index(&l.actuator)?,
+                    gain: l.gain,
+                    sign: l.sign,
+                    integral_gain: l.integral_gain,
+                    reference: l.reference.clone(),
+                })
+            })
+            .collect()
+    }
+
+    /// The inverse problem on `model` (built from [`Case::config`]).
+    pub fn inverter<'a>(
+        &self,
+        model: &'a AuvModel<f64>,
+    ) -> Result<Inverter<'a, AuvModel<f64>, 12, 6>, ParamError> {
+        let mut fixed: SVector<f64, 6> = model.default_input();
+        for (k, v) in &self.file.inputs {
+            fixed[input_index(k)?] = *v;
+        }
+        let mut initial = Vec::new();
+        let mut base = State::<f64>::zeros();
+        for (k, v) in &self.file.initial {
+            let i = state_index(k)?;
+            initial.push((i, *v));
+            base[i] = *v;
+        }
+        Ok(Inverter {
+            model,
+            loops: self.loops()?,
+            fixed,
+            base,
+            initial,
+            settings: self.settings(),
+        })
+    }
+}
+
+/// Index of a state by name.
+pub fn state_index(name: &str) -> Result<usize, ParamError> {
+    STATE_NAMES.iter().position(|s| *s == name).ok_or_else(|| {
+        bad(
+            "output",
+            name,
+            format!("a state: {}", STATE_NAMES.join(", ")),
+        )
+    })
+}
+
+/// Index of an input by name.
+pub fn input_index(name: &str) -> Result<usize, ParamError> {
+    INPUT_NAMES.iter().position(|s| *s == name).ok_or_else(|| {
+        bad(
+            "actuator",
+            name,
+            format!("an input: {}", INPUT_NAMES.join(", ")),
+        )
+    })
+}

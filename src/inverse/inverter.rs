@@ -1,0 +1,339 @@
+//! The inverse run: the closed loops integrated by RK4 from the closed-loop trim, with the
+//! actuators' limits in the loop, a record of when each actuator sits at a limit, and a watch for
+//! divergence (non-finite or runaway states, actuators chattering between opposite limits).
+
+use super::loops::{Loop, commands};
+use super::trim::{Trim, closed_loop_trim};
+use crate::error::InverseError;
+use crate::model::{GenericModel, Limit};
+use crate::simulation::rk4::{Augmented, rk4};
+use crate::simulation::{RunSettings, Sample};
+use nalgebra::SVector;
+
+/// An inverse simulation problem on `model`.
+pub struct Inverter<'a, M, const NX: usize, const NU: usize> {
+    pub model: &'a M,
+    pub loops: Vec<Loop>,
+    /// Commands of the inputs no loop drives.
+    pub fixed: SVector<f64, NU>,
+    /// Initial positions and other states the trim does not determine.
+    pub base: SVector<f64, NX>,
+    /// States set explicitly: they override the trim.
+    pub initial: Vec<(usize, f64)>,
+    pub settings: RunSettings,
+}
+
+/// The result of an inverse run.
+#[derive(Clone, Debug)]
+pub struct InverseRun<const NX: usize, const NU: usize> {
+    pub trim: Trim<NX, NU>,
+    /// The initial state used: the trim with the explicit states applied.
+    pub x0: SVector<f64, NX>,
+    /// One row per output interval: state, applied inputs (the inverse solution), outputs.
+    pub samples: Vec<Sample<NX, NU>>,
+    /// Per row, each loop's reference and error.
+    pub references: Vec<Vec<f64>>,
+    pub errors: Vec<Vec<f64>>,
+    /// The applied inputs of every internal step (for a replay at the internal step).
+    pub step_times: Vec<f64>,
+    pub step_inputs: Vec<SVector<f64, NU>>,
+    /// Per actuator, the intervals [start, end) during which it sat at a limit.
+    pub at_limit: Vec<Vec<(f64, f64)>>,
+    pub time_at_limit: [f64; NU],
+}
+
+/// Internal steps within which an actuator going from one amplitude limit to the opposite one
+/// counts as a chatter, and how many chatters in a row mean a limit cycle.
+const CHATTER_STEPS: usize = 10;
+const CHATTER_COUNT: usize = 6;
+/// A state beyond this magnitude is a runaway.
+const RUNAWAY: f64 = 1e9;
+
+impl<M, const NX: usize, const NU: usize> Inverter<'_, M, NX, NU>
+where
+    M: GenericModel<NX, NU>,
+{
+    /// "loop 1 (u -> n)".
+    pub fn loop_name(&self, k: usize) -> String {
+        let l = &self.loops[k];
+        format!(
+            "loop {} ({} -> {})",
+            k + 1,
+            self.model.state_names()[l.output],
+            self.model.input_names()[l.actuator]
+        )
+    }
+
+    /// Check the loop set: indices in range, positive finite gains, valid references, one loop
+    /// per actuator and per output.
+    pub fn validate(&self) -> Result<(), InverseError> {
+        let bad = |m: String| Err(InverseError::Setup(m));
+        if self.loops.is_empty() {
+            return bad("no loops: an inverse simulation needs at least one".into());
+        }
+        for (k, l) in self.loops.iter().enumerate() {
+            let n = k + 1;
+            if l.output >= NX {
+                return bad(format!("loop {n}: output index {} out of range", l.output));
+            }
+            if l.actuator >= NU {
+                return bad(format!(
+                    "loop {n}: actuator index {} out of range",
+                    l.actuator
+                ));
+            }
+            if !(l.gain.is_finite() && l.gain > 0.0) {
+                return bad(format!(
+                    "{}: gain {} must be a finite magnitude > 0 (the sign is derived)",
+                    self.loop_name(k),
+                    l.gain
+                ));
+            }
+            if !(l.integral_gain.is_finite() && l.integral_gain >= 0.0) {
+                return bad(format!(
+                    "{}: integral gain {} must be finite and >= 0",
+                    self.loop_name(k),
+                    l.integral_gain
+                ));
+            }
+            if let Some(s) = l.sign
+                && s != 1.0
+                && s != -1.0
+            {
+                return bad(format!("{}: sign {s} must be +1 or -1", self.loop_name(k)));
+            }
+            if let Err(e) = l.reference.validate() {
+                return bad(format!("{} reference: {e}", self.loop_name(k)));
+            }
+            if l.reference.terms.is_empty() {
+                return bad(format!("{}: the reference has no terms", self.loop_name(k)));
+            }
+            for (j, o) in self.loops[..k].iter().enumerate() {
+                if o.actuator == l.actuator {
+                    return bad(format!(
+                        "{} and {} drive the same actuator",
+                        self.loop_name(j),
+                        self.loop_name(k)
+                    ));
+                }
+                if o.output == l.output {
+                    return bad(format!(
+                        "{} and {} control the same output",
+                        self.loop_name(j),
+                        self.loop_name(k)
+                    ));
+                }
+            }
+        }
+        for &(i, v) in &self.initial {
+            if i >= NX || !v.is_finite() {
+                return bad(format!("initial state {i} = {v}: expected a finite value"));
+            }
+        }
+        self.settings.grid()?;
+        Ok(())
+    }
+
+    /// The closed-loop trim of the initial references.
+    pub fn trim(&self) -> Result<Trim<NX, NU>, InverseError> {
+        self.validate()?;
+        closed_loop_trim(
+            self.model,
+            &self.loops,
+            &self.fixed,
+            &self.base,
+            self.settings.start,
+        )
+    }
+
+    /// Trim, then run.
+    pub fn run(&self) -> Result<InverseRun<NX, NU>, InverseError> {
+        let trim = self.trim()?;
+        self.run_from(trim)
+    }
+
+    /// Run from a given trim (the explicit initial states still override it).
+    pub fn run_from(&self, trim: Trim<NX, NU>) -> Result<InverseRun<NX, NU>, InverseError> {
+        self.validate()?;
+        let st = self.settings;
+        let (per, nsteps) = st.grid()?;
+        let model = self.model;
+        let act = *model.actuators();
+        let signs = trim.signs.clone();
+        let loops = &self.loops;
+        let nl = loops.len();
+        let ny = model.output_names().len();
+
+        let mut x0 = trim.x;
+        for &(i, v) in &self.initial {
+            x0[i] = v;
+        }
+        let mut z = Augmented { x: x0, xi: trim.xi };
+        let mut samples = Vec::with_capacity(nsteps / per + 2);
+        let mut references = Vec::with_capacity(nsteps / per + 2);
+        let mut errors = Vec::with_capacity(nsteps / per + 2);
+        let mut step_times = Vec::with_capacity(nsteps + 1);
+        let mut step_inputs = Vec::with_capacity(nsteps + 1);
+        let mut at_limit: Vec<Vec<(f64, f64)>> = vec![Vec::new(); NU];
+        let mut limit_since: [Option<f64>; NU] = [None; NU];
+        let mut time_at_limit = [0.0; NU];
+        let mut chatter: Vec<(f64, usize, usize)> = vec![(0.0, 0, 0); nl]; // (side, step, count)
+        let mut prev_u: Option<SVector<f64, NU>> = None;
+        let mut prev_h = st.step;
+
+        for k in 0..=nsteps {
+            let t = st.time(k);
+            let h = st.time(k + 1) - t;
+            let h_rate = if k == nsteps { st.step } else { h };
+            let (cmd, err) = commands(loops, &signs, &self.fixed, t, &z.x, &z.xi);
+            let (u, limits) = act.shape(&cmd, prev_u.as_ref(), h_rate);
+            if k % per == 0 || k == nsteps {
+                let dudt = match prev_u {
+                    Some(p) => (u - p) / prev_h,
+                    None => SVector::zeros(),
+                };
+                let mut y = vec![0.0; ny];
+                model
+                    .outputs(&z.x, &u, &dudt, &mut y)
+                    .map_err(|source| crate::error::SimError::Model { time: t, source })?;
+                references.push(loops.iter().map(|l| l.reference.value(t)).collect());
+                errors.push((0..nl).map(|j| err[j]).collect());
+                samples.push(Sample {
+                    t,
+                    x: z.x,
+                    u,
+                    limits,
+                    y,
+                });
+            }
+            step_times.push(t);
+            step_inputs.push(u);
+            for i in 0..NU {
+                let at = matches!(limits[i], Limit::Amplitude | Limit::Rate);
+                match (at, limit_since[i]) {
+                    (true, None) => limit_since[i] = Some(t),
+                    (false, Some(s)) => {
+                        at_limit[i].push((s, t));
+                        limit_since[i] = None;
+                    }
+                    _ => {}
+                }
+                if at && k < nsteps {
+                    time_at_limit[i] += h;
+                }
+            }
+            // Chatter: an actuator flipping between opposite amplitude limits, again and again.
+            for (j, l) in loops.iter().enumerate() {
+                let a = l.actuator;
+                if limits[a] == Limit::Amplitude {
+                    let side = u[a].signum();
+                    let (last_side, last_k, count) = chatter[j];
+                    if side != last_side {
+                        let n = if last_side != 0.0 && k - last_k <= CHATTER_STEPS {
+                            count + 1
+                        } else {
+                            0
+                        };
+                        chatter[j] = (side, k, n);
+                        if n >= CHATTER_COUNT {
+                            return Err(self.diverged(
+                                j,
+                                t,
+                                format!(
+                                    "{} chatters between its limits +-{}",
+                                    model.input_names()[a],
+                                    act.max[a]
+                                ),
+                            ));
+                        }
+                    } else {
+                        chatter[j].1 = k;
+                    }
+                }
+            }
+            if k == nsteps {
+                break;
+            }
+            let fixed = &self.fixed;
+            let start = prev_u;
+            let step = rk4::<f64, _, crate::error::ModelError>(
+                |ts, zs: &Augmented<f64, NX, NU>| {
+                    let (c, e) = commands(loops, &signs, fixed, ts, &zs.x, &zs.xi);
+                    let (us, lim) = act.shape(&c, start.as_ref(), h_rate);
+                    let dx = model.derivative(&zs.x, &us)?;
+                    let mut dxi = SVector::<f64, NU>::zeros();
+                    for (j, l) in loops.iter().enumerate() {
+                        if l.integral_gain > 0.0 {
+                            // Conditional integration: hold the integral while the actuator is
+                            // at its limit and the error pushes it further (no wind-up).
+                            let pushes = (e[j] * signs[j]).signum() == us[l.actuator].signum();
+                            if !(lim[l.actuator] == Limit::Amplitude && pushes) {
+                                dxi[j] = e[j];
+                            }
+                        }
+                    }
+                    Ok(Augmented { x: dx, xi: dxi })
+                },
+                t,
+                &z,
+                h,
+            );
+            z = match step {
+                Ok(zn) => zn,
+                Err(e) => {
+                    return Err(self.diverged(
+                        self.stiffest(&trim),
+                        t,
+                        format!("the model failed: {e}"),
+                    ));
+                }
+            };
+            if let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY) {
+                return Err(self.diverged(
+                    self.stiffest(&trim),
+                    st.time(k + 1),
+                    format!("{} ran away to {}", model.state_names()[i], z.x[i]),
+                ));
+            }
+            prev_u = Some(u);
+            prev_h = h;
+        }
+        for i in 0..NU {
+            if let Some(s) = limit_since[i] {
+                at_limit[i].push((s, st.stop));
+            }
+        }
+        Ok(InverseRun {
+            trim,
+            x0,
+            samples,
+            references,
+            errors,
+            step_times,
+            step_inputs,
+            at_limit,
+            time_at_limit,
+        })
+    }
+
+    /// The loop with the largest gain times effectiveness: the fastest closed-loop pole.
+    fn stiffest(&self, trim: &Trim<NX, NU>) -> usize {
+        (0..self.loops.len())
+            .max_by(|&a, &b| {
+                let ka = self.loops[a].gain * trim.effectiveness[a].0.abs();
+                let kb = self.loops[b].gain * trim.effectiveness[b].0.abs();
+                ka.total_cmp(&kb)
+            })
+            .unwrap_or(0)
+    }
+
+    fn diverged(&self, k: usize, time: f64, symptom: String) -> InverseError {
+        InverseError::Diverged {
+            time,
+            symptom,
+            loop_name: self.loop_name(k),
+            gain: self.loops[k].gain,
+            step: self.settings.step,
+        }
+    }
+}

@@ -1,0 +1,71 @@
+//! One feedback loop: a model output paired with an actuator, a gain magnitude, an optional
+//! explicit sign and integral gain, and the required output history. Also the loop law and the
+//! loop sign from the control effectiveness.
+
+use crate::scalar::Scalar;
+use crate::simulation::profile::Reference;
+use nalgebra::{SMatrix, SVector};
+
+/// A loop: actuator command = sign (gain e + integral_gain * integral of e), e = reference - y.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Loop {
+    /// Index of the output state.
+    pub output: usize,
+    /// Index of the actuator input.
+    pub actuator: usize,
+    /// Proportional gain magnitude (actuator unit per output unit).
+    pub gain: f64,
+    /// Explicit sign (+1 or -1) overriding the one derived from the control effectiveness.
+    pub sign: Option<f64>,
+    /// Integral gain magnitude (0: proportional only, the paper's method).
+    pub integral_gain: f64,
+    /// The required output history.
+    pub reference: Reference,
+}
+
+/// The loop sign's source quantity: the first derivative of the output that the actuator
+/// affects, from the linearisation (A, B) at a trim: e_y' A^(k-1) B e_a for the smallest k with a
+/// non-zero value (k = 1 for a velocity and its force, k = 2 for theta and q, psi and r).
+pub fn effectiveness<const NX: usize, const NU: usize>(
+    a: &SMatrix<f64, NX, NX>,
+    b: &SMatrix<f64, NX, NU>,
+    output: usize,
+    actuator: usize,
+) -> (f64, usize) {
+    let mut v: SVector<f64, NX> = b.column(actuator).into_owned();
+    for k in 1..=NX {
+        let scale = v.amax();
+        if scale == 0.0 {
+            break;
+        }
+        if v[output].abs() > 1e-9 * scale {
+            return (v[output], k);
+        }
+        v = a * v;
+    }
+    (0.0, 0)
+}
+
+/// Actuator commands of all loops at (t, x, integrators); inputs no loop drives take `fixed`.
+/// Returns the commands and each loop's error (indexed by loop).
+pub fn commands<T: Scalar, const NX: usize, const NU: usize>(
+    loops: &[Loop],
+    signs: &[f64],
+    fixed: &SVector<f64, NU>,
+    t: f64,
+    x: &SVector<T, NX>,
+    xi: &SVector<T, NU>,
+) -> (SVector<T, NU>, SVector<T, NU>) {
+    let mut cmd = fixed.map(T::cst);
+    let mut err = SVector::<T, NU>::zeros();
+    for (k, l) in loops.iter().enumerate() {
+        let e = T::cst(l.reference.value(t)) - x[l.output];
+        let mut c = e * l.gain;
+        if l.integral_gain > 0.0 {
+            c += xi[k] * l.integral_gain;
+        }
+        cmd[l.actuator] = c * signs[k];
+        err[k] = e;
+    }
+    (cmd, err)
+}

@@ -1,0 +1,13 @@
+//! The feedback inverter (mission.md): closed loops with high-gain feedback around any
+//! [`Model`](crate::model::Model) turn required output histories into the actuator histories
+//! that produce them. Knows nothing of the AUV, files or FMI.
+
+pub mod inverter;
+pub mod loops;
+pub mod replay;
+pub mod trim;
+
+pub use inverter::{InverseRun, Inverter};
+pub use loops::Loop;
+pub use replay::{Replay, ReplayError, replay};
+pub use trim::Trim;

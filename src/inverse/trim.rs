@@ -1,0 +1,213 @@
+//! The closed-loop trim (mission.md, "Starting point"): the state at which the loops' own
+//! commands hold the model steady on the initial references, up to each proportional loop's
+//! steady-state error. Solved by Gauss-Newton with exact (dual-number) Jacobians in two phases:
+//! first the open-loop trim (outputs exactly on their references, actuators free), where the
+//! loop signs are taken; then the closed-loop trim, started from it, so the solver finds the
+//! trim with the actuators working rather than the n = 0 equilibrium a surge loop also has.
+
+use super::loops::{Loop, effectiveness};
+use crate::error::InverseError;
+use crate::model::GenericModel;
+use crate::model::jacobian::{jacobian, linearise};
+use nalgebra::{DVector, SVector};
+use num_dual::Dual64;
+
+/// The trim found for a set of loops.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trim<const NX: usize, const NU: usize> {
+    /// Open-loop trim: outputs exactly on their references.
+    pub open_x: SVector<f64, NX>,
+    pub open_u: SVector<f64, NU>,
+    /// Closed-loop trim state and the inputs the loops command there.
+    pub x: SVector<f64, NX>,
+    pub u: SVector<f64, NU>,
+    /// Control effectiveness of each loop at the open-loop trim, and its relative degree.
+    pub effectiveness: Vec<(f64, usize)>,
+    /// Loop signs in use (derived, or the explicit override).
+    pub signs: Vec<f64>,
+    /// Initial integrator state per loop (integral loops only; 0 otherwise).
+    pub xi: SVector<f64, NU>,
+}
+
+enum Phase<'a> {
+    Open,
+    Closed(&'a [f64]),
+}
+
+/// Solve the trim of `loops` at time `t0`; `base` holds the positions (and any state no loop
+/// or trim determines), `fixed` the commands of inputs no loop drives.
+pub fn closed_loop_trim<M, const NX: usize, const NU: usize>(
+    model: &M,
+    loops: &[Loop],
+    fixed: &SVector<f64, NU>,
+    base: &SVector<f64, NX>,
+    t0: f64,
+) -> Result<Trim<NX, NU>, InverseError>
+where
+    M: GenericModel<NX, NU>,
+{
+    let dm = model.lift::<Dual64>();
+    let free: Vec<usize> = (0..NX).filter(|&i| !model.drifts(i)).collect();
+    let nf = free.len();
+    let refs: Vec<f64> = loops.iter().map(|l| l.reference.value(t0)).collect();
+
+    let unpack = |z: &[Dual64]| {
+        let mut x = base.map(Dual64::from);
+        for (j, &i) in free.iter().enumerate() {
+            x[i] = z[j];
+        }
+        let mut u = fixed.map(Dual64::from);
+        for (k, l) in loops.iter().enumerate() {
+            u[l.actuator] = z[nf + k];
+        }
+        (x, u)
+    };
+    let residual = |z: &[Dual64], phase: &Phase| {
+        let (x, u) = unpack(z);
+        let f = crate::model::Model::derivative(&dm, &x, &u)?;
+        let mut r: Vec<Dual64> = free.iter().map(|&i| f[i]).collect();
+        for (k, l) in loops.iter().enumerate() {
+            let e = Dual64::from(refs[k]) - x[l.output];
+            r.push(match phase {
+                Phase::Open => -e,
+                Phase::Closed(signs) => {
+                    if l.integral_gain > 0.0 {
+                        -e // an integral loop settles with no error
+                    } else {
+                        u[l.actuator] / (signs[k] * l.gain) - e
+                    }
+                }
+            });
+        }
+        Ok::<_, crate::error::ModelError>(r)
+    };
+
+    // Initial guess: outputs on their references, actuators at half their range (away from
+    // degenerate equilibria at zero actuation such as n = 0).
+    let mut z = vec![0.0; nf + loops.len()];
+    for (j, &i) in free.iter().enumerate() {
+        z[j] = base[i];
+    }
+    for (k, l) in loops.iter().enumerate() {
+        if let Some(j) = free.iter().position(|&i| i == l.output) {
+            z[j] = refs[k];
+        }
+        let m = model.actuators().max[l.actuator];
+        z[nf + k] = if m.is_finite() {
+            0.5 * m
+        } else {
+            fixed[l.actuator]
+        };
+    }
+
+    let z_open = solve(|zz| residual(zz, &Phase::Open), z)?;
+    let (xo, uo) = unpack(&z_open.iter().map(|&v| Dual64::from(v)).collect::<Vec<_>>());
+    let open_x = xo.map(|d| d.re);
+    let open_u = uo.map(|d| d.re);
+
+    let (a, b) = linearise(model, &open_x, &open_u)?;
+    let mut eff = Vec::new();
+    let mut signs = Vec::new();
+    for (k, l) in loops.iter().enumerate() {
+        let e = effectiveness(&a, &b, l.output, l.actuator);
+        if e.0 == 0.0 && l.sign.is_none() {
+            return Err(InverseError::Setup(format!(
+                "loop {}: the actuator has no effect on the output at the trim of the initial references",
+                k + 1
+            )));
+        }
+        signs.push(l.sign.unwrap_or(e.0.signum()));
+        eff.push(e);
+    }
+
+    let z_closed = solve(|zz| residual(zz, &Phase::Closed(&signs)), z_open)?;
+    let (xc, uc) = unpack(
+        &z_closed
+            .iter()
+            .map(|&v| Dual64::from(v))
+            .collect::<Vec<_>>(),
+    );
+    let x = xc.map(|d| d.re);
+    let u = uc.map(|d| d.re);
+    let mut xi = SVector::<f64, NU>::zeros();
+    for (k, l) in loops.iter().enumerate() {
+        let m = model.actuators().max[l.actuator];
+        if u[l.actuator].abs() > m {
+            return Err(InverseError::Trim(format!(
+                "loop {} needs actuator value {} at the start, beyond its limit {}",
+                k + 1,
+                u[l.actuator],
+                m
+            )));
+        }
+        if l.integral_gain > 0.0 {
+            xi[k] = u[l.actuator] / (signs[k] * l.integral_gain);
+        }
+    }
+    Ok(Trim {
+        open_x,
+        open_u,
+        x,
+        u,
+        effectiveness: eff,
+        signs,
+        xi,
+    })
+}
+
+/// Damped Gauss-Newton with SVD least-squares steps (handles the redundant and the
+/// unobservable equations a trim has, e.g. heading when no loop holds it).
+fn solve(
+    res: impl Fn(&[Dual64]) -> Result<Vec<Dual64>, crate::error::ModelError>,
+    mut z: Vec<f64>,
+) -> Result<Vec<f64>, InverseError> {
+    let norm_at = |z: &[f64]| -> f64 {
+        let zd: Vec<Dual64> = z.iter().map(|&v| Dual64::from(v)).collect();
+        match res(&zd) {
+            Ok(r) => r.iter().map(|d| d.re * d.re).sum::<f64>().sqrt(),
+            Err(_) => f64::INFINITY,
+        }
+    };
+    let mut norm = f64::INFINITY;
+    for _ in 0..100 {
+        let (r, j) = jacobian(&res, &z)?;
+        norm = r.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !norm.is_finite() {
+            break;
+        }
+        if norm < 1e-13 {
+            return Ok(z);
+        }
+        let svd = j.svd(true, true);
+        let smax = svd.singular_values.max();
+        let rhs = -DVector::from_vec(r);
+        let step = svd
+            .solve(&rhs, 1e-12 * smax.max(1e-300))
+            .map_err(|e| InverseError::Trim(e.to_string()))?;
+        let mut alpha = 1.0;
+        let mut accepted = false;
+        while alpha > 1e-6 {
+            let trial: Vec<f64> = z
+                .iter()
+                .zip(step.iter())
+                .map(|(a, s)| a + alpha * s)
+                .collect();
+            if norm_at(&trial) < norm {
+                z = trial;
+                accepted = true;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    if norm < 1e-8 {
+        Ok(z)
+    } else {
+        Err(InverseError::Trim(format!(
+            "the solver stopped with residual {norm:e} (the references may be unreachable at the start)"
+        )))
+    }
+}
