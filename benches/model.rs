@@ -1,4 +1,5 @@
-//! Benchmarks: one derivative evaluation (f64 and dual), and a 100 s forward run at h = 0.01 s.
+//! Benchmarks: one derivative evaluation (f64 and dual), a 100 s forward run at h = 0.01 s, and
+//! the paper-4.1 inverse simulation end to end.
 //! Run with `cargo bench --bench model`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -42,5 +43,22 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+fn bench_inverse(c: &mut Criterion) {
+    let case = invsim::case::Case::load("paper-4.1").unwrap();
+    let model = case.config.build().unwrap();
+    let inv = case.inverter(&model).unwrap();
+    c.bench_function(
+        "inverse paper-4.1 end to end (trim + 100 s, 3 loops)",
+        |b| b.iter(|| inv.run().unwrap()),
+    );
+    let trim = inv.trim().unwrap();
+    c.bench_function("inverse paper-4.1 run from trim", |b| {
+        b.iter(|| inv.run_from(trim.clone()).unwrap())
+    });
+    c.bench_function("closed-loop trim paper-4.1", |b| {
+        b.iter(|| inv.trim().unwrap())
+    });
+}
+
+criterion_group!(benches, bench, bench_inverse);
 criterion_main!(benches);

@@ -9,6 +9,7 @@ pub mod error;
 pub mod inverse;
 pub mod io;
 pub mod model;
+pub mod report;
 pub mod scalar;
 pub mod simulation;
 pub mod units;

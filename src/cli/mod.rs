@@ -1,6 +1,7 @@
 //! Command-line front end: argument parsing and one module per subcommand.
 
 mod forward;
+mod inverse;
 mod params;
 
 use clap::{Parser, Subcommand};
@@ -17,6 +18,8 @@ pub struct Cli {
 enum Command {
     /// Run the forward model on an input history (CSV) and write the response (CSV).
     Forward(forward::ForwardArgs),
+    /// Run an inverse simulation case: find the actuator histories that fly a manoeuvre.
+    Inverse(inverse::InverseArgs),
     /// List the model's parameters and settings with their defaults and units.
     Params(params::ParamsArgs),
 }
@@ -26,5 +29,6 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
         Command::Forward(a) => forward::run(a),
         Command::Params(a) => params::run(a),
+        Command::Inverse(a) => inverse::run(a),
     }
 }

@@ -46,6 +46,23 @@ pub struct InverseRun<const NX: usize, const NU: usize> {
 /// counts as a chatter, and how many chatters in a row mean a limit cycle.
 const CHATTER_STEPS: usize = 10;
 const CHATTER_COUNT: usize = 6;
+/// An actuator whose RK4 stage values within one step spread over more than this fraction of
+/// its full range, for `SPREAD_STEPS` steps in a row, is in a numerical limit cycle: the loop is
+/// too stiff for the step (a healthy loop's command changes little within a step).
+const SPREAD_FRACTION: f64 = 0.1;
+const SPREAD_STEPS: usize = 20;
+/// An actuator whose step-to-step change flips sign on this many steps in a row, each change
+/// above `ALTERNATION_FRACTION` of its range, oscillates at the step frequency: a numerical
+/// instability (no physical response of the model is resolved at that frequency).
+const ALTERNATION_STEPS: usize = 50;
+const ALTERNATION_FRACTION: f64 = 1e-4;
+/// An unstable loop may also settle on a spurious fixed point of the RK4 map: the actuator then
+/// hardly moves from step to step while its stage values within each step keep spreading. Seen
+/// for `STUCK_STEPS` steps in a row (a stable transient decays well within that), it is a
+/// numerical instability.
+const STUCK_RATIO: f64 = 10.0;
+const STUCK_FRACTION: f64 = 1e-3;
+const STUCK_STEPS: usize = 100;
 /// A state beyond this magnitude is a runaway.
 const RUNAWAY: f64 = 1e9;
 
@@ -180,6 +197,9 @@ where
         let mut chatter: Vec<(f64, usize, usize)> = vec![(0.0, 0, 0); nl]; // (side, step, count)
         let mut prev_u: Option<SVector<f64, NU>> = None;
         let mut prev_h = st.step;
+        let mut spread_run = vec![0usize; nl];
+        let mut stuck_run = vec![0usize; nl];
+        let mut alternation: Vec<(f64, usize)> = vec![(0.0, 0); nl]; // (last change, run)
 
         for k in 0..=nsteps {
             let t = st.time(k);
@@ -222,6 +242,26 @@ where
                     time_at_limit[i] += h;
                 }
             }
+            if let Some(p) = prev_u {
+                for (j, l) in loops.iter().enumerate() {
+                    let a = l.actuator;
+                    let d = u[a] - p[a];
+                    let (last, run) = alternation[j];
+                    let big = d.abs() > ALTERNATION_FRACTION * 2.0 * act.max[a].min(1e300);
+                    let run = if big && d * last < 0.0 { run + 1 } else { 0 };
+                    alternation[j] = (if big { d } else { 0.0 }, run);
+                    if run >= ALTERNATION_STEPS {
+                        return Err(self.diverged(
+                            j,
+                            t,
+                            format!(
+                                "{} oscillates at the step frequency (its change flips sign every step)",
+                                model.input_names()[a]
+                            ),
+                        ));
+                    }
+                }
+            }
             // Chatter: an actuator flipping between opposite amplitude limits, again and again.
             for (j, l) in loops.iter().enumerate() {
                 let a = l.actuator;
@@ -256,10 +296,16 @@ where
             }
             let fixed = &self.fixed;
             let start = prev_u;
+            let mut lo = [f64::INFINITY; NU];
+            let mut hi = [f64::NEG_INFINITY; NU];
             let step = rk4::<f64, _, crate::error::ModelError>(
                 |ts, zs: &Augmented<f64, NX, NU>| {
                     let (c, e) = commands(loops, &signs, fixed, ts, &zs.x, &zs.xi);
                     let (us, lim) = act.shape(&c, start.as_ref(), h_rate);
+                    for i in 0..NU {
+                        lo[i] = lo[i].min(us[i]);
+                        hi[i] = hi[i].max(us[i]);
+                    }
                     let dx = model.derivative(&zs.x, &us)?;
                     let mut dxi = SVector::<f64, NU>::zeros();
                     for (j, l) in loops.iter().enumerate() {
@@ -288,6 +334,47 @@ where
                     ));
                 }
             };
+            for (j, l) in loops.iter().enumerate() {
+                let a = l.actuator;
+                let range = 2.0 * act.max[a];
+                if range.is_finite() && hi[a] - lo[a] > SPREAD_FRACTION * range {
+                    spread_run[j] += 1;
+                    if spread_run[j] >= SPREAD_STEPS {
+                        return Err(self.diverged(
+                            j,
+                            t,
+                            format!(
+                                "{} swings over {:.0} % of its range within each internal step (a numerical limit cycle)",
+                                model.input_names()[a],
+                                100.0 * (hi[a] - lo[a]) / range
+                            ),
+                        ));
+                    }
+                } else {
+                    spread_run[j] = 0;
+                }
+                let spread = hi[a] - lo[a];
+                let moved = prev_u.map_or(f64::INFINITY, |p| (u[a] - p[a]).abs());
+                if range.is_finite()
+                    && spread > STUCK_FRACTION * range
+                    && spread > STUCK_RATIO * moved
+                {
+                    stuck_run[j] += 1;
+                    if stuck_run[j] >= STUCK_STEPS {
+                        return Err(self.diverged(
+                            j,
+                            t,
+                            format!(
+                                "{} sits on a spurious fixed point of the integrator (its value within each step spreads over {:.2} % of its range while it does not move)",
+                                model.input_names()[a],
+                                100.0 * spread / range
+                            ),
+                        ));
+                    }
+                } else {
+                    stuck_run[j] = 0;
+                }
+            }
             if let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY) {
                 return Err(self.diverged(
                     self.stiffest(&trim),

@@ -29,6 +29,9 @@ pub struct Trim<const NX: usize, const NU: usize> {
     pub xi: SVector<f64, NU>,
 }
 
+/// Largest change of a state unknown per Newton step (its SI unit: m/s, rad/s, rad).
+const STATE_STEP: f64 = 0.05;
+
 enum Phase<'a> {
     Open,
     Closed(&'a [f64]),
@@ -82,8 +85,10 @@ where
         Ok::<_, crate::error::ModelError>(r)
     };
 
-    // Initial guess: outputs on their references, actuators at half their range (away from
-    // degenerate equilibria at zero actuation such as n = 0).
+    // Initial guess: outputs on their references, actuators at zero, except where zero actuation
+    // is a degenerate equilibrium of the loop: the output has no restoring or damping term of
+    // its own there (A[y][y] = 0) though the actuator acts on it directly. That is the surge loop
+    // at n = 0 with the bilinear thrust (no surge drag): start its actuator at half its range.
     let mut z = vec![0.0; nf + loops.len()];
     for (j, &i) in free.iter().enumerate() {
         z[j] = base[i];
@@ -92,15 +97,33 @@ where
         if let Some(j) = free.iter().position(|&i| i == l.output) {
             z[j] = refs[k];
         }
+    }
+    let mut x_guess = *base;
+    for (j, &i) in free.iter().enumerate() {
+        x_guess[i] = z[j];
+    }
+    let mut u_guess = *fixed;
+    for l in loops {
+        u_guess[l.actuator] = 0.0;
+    }
+    let (a0, b0) = linearise(model, &x_guess, &u_guess)?;
+    for (k, l) in loops.iter().enumerate() {
+        let (_, degree) = effectiveness(&a0, &b0, l.output, l.actuator);
+        let degenerate = degree == 1 && a0[(l.output, l.output)] == 0.0;
         let m = model.actuators().max[l.actuator];
-        z[nf + k] = if m.is_finite() {
+        z[nf + k] = if degenerate && m.is_finite() {
             0.5 * m
         } else {
-            fixed[l.actuator]
+            0.0
         };
     }
 
-    let z_open = solve(|zz| residual(zz, &Phase::Open), z)?;
+    // States move at most this far per Newton step, so the solver slides to the trim nearest the
+    // initial guess (and not, say, to the vehicle upside down at theta = pi).
+    let max_move: Vec<f64> = (0..nf + loops.len())
+        .map(|j| if j < nf { STATE_STEP } else { f64::INFINITY })
+        .collect();
+    let z_open = solve(|zz| residual(zz, &Phase::Open), z, &max_move)?;
     let (xo, uo) = unpack(&z_open.iter().map(|&v| Dual64::from(v)).collect::<Vec<_>>());
     let open_x = xo.map(|d| d.re);
     let open_u = uo.map(|d| d.re);
@@ -120,7 +143,7 @@ where
         eff.push(e);
     }
 
-    let z_closed = solve(|zz| residual(zz, &Phase::Closed(&signs)), z_open)?;
+    let z_closed = solve(|zz| residual(zz, &Phase::Closed(&signs)), z_open, &max_move)?;
     let (xc, uc) = unpack(
         &z_closed
             .iter()
@@ -160,6 +183,7 @@ where
 fn solve(
     res: impl Fn(&[Dual64]) -> Result<Vec<Dual64>, crate::error::ModelError>,
     mut z: Vec<f64>,
+    max_move: &[f64],
 ) -> Result<Vec<f64>, InverseError> {
     let norm_at = |z: &[f64]| -> f64 {
         let zd: Vec<Dual64> = z.iter().map(|&v| Dual64::from(v)).collect();
@@ -169,7 +193,7 @@ fn solve(
         }
     };
     let mut norm = f64::INFINITY;
-    for _ in 0..100 {
+    for _ in 0..200 {
         let (r, j) = jacobian(&res, &z)?;
         norm = r.iter().map(|v| v * v).sum::<f64>().sqrt();
         if !norm.is_finite() {
@@ -184,7 +208,13 @@ fn solve(
         let step = svd
             .solve(&rhs, 1e-12 * smax.max(1e-300))
             .map_err(|e| InverseError::Trim(e.to_string()))?;
-        let mut alpha = 1.0;
+        // Trust region: shrink the step so no unknown moves more than its allowance.
+        let mut alpha: f64 = 1.0;
+        for (s, m) in step.iter().zip(max_move) {
+            if s.abs() * alpha > *m {
+                alpha = m / s.abs();
+            }
+        }
         let mut accepted = false;
         while alpha > 1e-6 {
             let trial: Vec<f64> = z

@@ -1,0 +1,482 @@
+//! `invsim inverse`: run an inverse simulation case, write its histories (CSV), summary (JSON)
+//! and plot (PNG), and verify it by replay.
+
+use clap::Args;
+use invsim::case::{Case, builtin};
+use invsim::inverse::{InverseRun, replay};
+use invsim::io::csv::write_table;
+use invsim::model::auv::{INPUT_NAMES, INPUT_UNITS, OUTPUT_NAMES, STATE_NAMES};
+use invsim::model::{AuvModel, Model};
+use invsim::report::plot::{Line, Panel, render};
+use invsim::report::summary::{Names, Summary, summarize};
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+pub struct InverseArgs {
+    /// A built-in case (paper-4.1, paper-4.2, paper-4.3, paper-5.1a, paper-5.1b, paper-5.1-sweep,
+    /// paper-5.2a, paper-5.2b, paper-5.3) or a case file (JSON, see examples/cases).
+    #[arg(value_name = "CASE")]
+    case: String,
+    /// Histories: time, the 12 states, the 6 inputs (the inverse solution), shaft outputs, and
+    /// each loop's reference and error. For a sweep: one row per swept value.
+    #[arg(long, value_name = "OUT.csv")]
+    out: Option<PathBuf>,
+    /// A plot of required against achieved outputs and the actuators with their limits.
+    #[arg(long, value_name = "OUT.png")]
+    plot: Option<PathBuf>,
+    /// The summary: actuator ranges and time at limits, loop errors, replay errors, wall time.
+    #[arg(long, value_name = "OUT.json")]
+    summary: Option<PathBuf>,
+    /// Internal RK4 step [s] (default: the case's, 0.01).
+    #[arg(long, value_name = "H")]
+    step: Option<f64>,
+    /// Output interval [s] (default: the case's, 0.1).
+    #[arg(long, value_name = "DT")]
+    interval: Option<f64>,
+    /// Stop time [s] (default: the case's).
+    #[arg(long, value_name = "T")]
+    stop_time: Option<f64>,
+    /// Override anything in the case: loopK_gain, loopK_sign, loopK_integral_gain, loopK_value,
+    /// loopK_start, loopK_rate, loopK_size, loopK_peak, loopK_duration, an initial state (u=3.88),
+    /// an input's fixed command (B=53000), or a model parameter (Mds=-0.045, propulsion=original).
+    /// Values are SI or carry deg or rpm. Repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// List the built-in cases and exit.
+    #[arg(long)]
+    list: bool,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+const RPM: f64 = 60.0 / (2.0 * PI);
+
+/// Factor and unit to show a state or input in (deg, deg/s, rpm).
+fn display(name: &str) -> (f64, &'static str) {
+    match name {
+        "u" | "v" | "w" => (1.0, "m/s"),
+        "p" | "q" | "r" => (180.0 / PI, "deg/s"),
+        "x" | "y" | "z" => (1.0, "m"),
+        "phi" | "theta" | "psi" | "delta_r" | "delta_s" | "delta_bp" | "delta_bs" => {
+            (180.0 / PI, "deg")
+        }
+        "n" => (RPM, "rpm"),
+        "B" => (1.0, "N"),
+        _ => (1.0, ""),
+    }
+}
+
+pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
+    if a.list {
+        for name in builtin::NAMES {
+            let c = Case::load(name)?;
+            println!("{name:<16} {}", c.file.description);
+        }
+        return Ok(());
+    }
+    let mut case = Case::load(&a.case)?;
+    for item in &a.set {
+        let (name, value) = item
+            .split_once('=')
+            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
+        case.set(name.trim(), value.trim())?;
+    }
+    if let Some(h) = a.step {
+        case.file.step = h;
+    }
+    if let Some(dt) = a.interval {
+        case.file.interval = dt;
+    }
+    if let Some(t) = a.stop_time {
+        case.file.stop_time = t;
+    }
+    if let Some(sweep) = case.file.sweep.clone() {
+        return run_sweep(&a, &case, &sweep.set, &sweep.values);
+    }
+    let (run, summary) = run_case(&case)?;
+    if !a.quiet {
+        print_summary(&case, &summary);
+    }
+    if let Some(p) = &a.out {
+        write_histories(p, &case, &run)?;
+    }
+    if let Some(p) = &a.summary {
+        write_json(p, &summary)?;
+    }
+    if let Some(p) = &a.plot {
+        plot_run(p, &case, &run)?;
+    }
+    Ok(())
+}
+
+/// Run one case: trim, inverse run, both replays, summary.
+fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
+    let model = case.config.build()?;
+    let inv = case.inverter(&model)?;
+    let clock = Instant::now();
+    let run = inv.run()?;
+    let wall = clock.elapsed().as_secs_f64();
+    let settings = case.settings();
+    let rs = replay(&model, &inv.loops, &run, settings, false)?;
+    let ri = replay(&model, &inv.loops, &run, settings, true)?;
+    let names = Names {
+        states: &STATE_NAMES,
+        inputs: &INPUT_NAMES,
+        input_units: &INPUT_UNITS,
+        limits: &model.actuators().max,
+    };
+    let mut summary = summarize(
+        &case.file.name,
+        &names,
+        &inv.loops,
+        &run,
+        &rs,
+        &ri,
+        settings,
+        wall,
+    );
+    add_figures(&mut summary, &run, &model);
+    Ok((run, summary))
+}
+
+/// The figures the paper quotes: rise, lateral displacement, propeller change, surface maxima.
+fn add_figures(s: &mut Summary, run: &InverseRun<12, 6>, _model: &AuvModel<f64>) {
+    let f = &mut s.figures;
+    let z0 = run.samples[0].x[8];
+    let fold = |g: &dyn Fn(&invsim::simulation::Sample<12, 6>) -> f64| {
+        run.samples.iter().map(g).fold(f64::NEG_INFINITY, f64::max)
+    };
+    f.insert(
+        "rise_m".into(),
+        z0 - run
+            .samples
+            .iter()
+            .map(|p| p.x[8])
+            .fold(f64::INFINITY, f64::min),
+    );
+    f.insert("max_abs_y_m".into(), fold(&|p| p.x[7].abs()));
+    f.insert("max_abs_z_m".into(), fold(&|p| (p.x[8] - z0).abs()));
+    f.insert("n0_rpm".into(), run.samples[0].u[4] * RPM);
+    f.insert("max_n_rpm".into(), fold(&|p| p.u[4]) * RPM);
+    f.insert("min_n_rpm".into(), -fold(&|p| -p.u[4]) * RPM);
+    f.insert(
+        "max_abs_delta_s_deg".into(),
+        fold(&|p| p.u[1].abs()).to_degrees(),
+    );
+    f.insert(
+        "max_abs_delta_r_deg".into(),
+        fold(&|p| p.u[0].abs()).to_degrees(),
+    );
+    f.insert(
+        "max_abs_phi_deg".into(),
+        fold(&|p| p.x[9].abs()).to_degrees(),
+    );
+    f.insert(
+        "max_abs_psi_deg".into(),
+        fold(&|p| p.x[11].abs()).to_degrees(),
+    );
+    f.insert("max_abs_v_m_s".into(), fold(&|p| p.x[1].abs()));
+    let energy: f64 = run
+        .samples
+        .windows(2)
+        .map(|w| 0.5 * (w[0].y[1] + w[1].y[1]) * (w[1].t - w[0].t))
+        .sum();
+    f.insert("shaft_energy_J".into(), energy);
+}
+
+fn print_summary(case: &Case, s: &Summary) {
+    println!(
+        "{}: {} ({} internal steps of {} s, {:.1} ms)",
+        case.file.name,
+        case.file.description,
+        s.internal_steps,
+        s.step,
+        s.wall_time_s * 1e3
+    );
+    for (name, l) in &s.loops {
+        let (fo, uo) = display(l.output);
+        println!(
+            "  {name}: {} -> {}, gain {} (sign {:+}), max error {:.4} {uo}, rms {:.4} {uo}",
+            l.output,
+            l.actuator,
+            l.gain,
+            l.sign,
+            l.max_error * fo,
+            l.rms_error * fo
+        );
+    }
+    for (name, act) in &s.actuators {
+        let (f, u) = display(name);
+        print!(
+            "  {name}: {:.2} .. {:.2} {u} (limit {:.1} {u})",
+            act.min * f,
+            act.max * f,
+            act.limit * f
+        );
+        match act.first_at_limit {
+            Some(t0) => println!(
+                ", at its limit {:.2} s in all, first at {t0:.2} s",
+                act.seconds_at_limit
+            ),
+            None => println!(", never at its limit"),
+        }
+    }
+    for (label, rep) in [
+        ("internal step", &s.replay_step),
+        ("output interval", &s.replay_interval),
+    ] {
+        let parts: Vec<String> = rep
+            .iter()
+            .map(|(k, r)| {
+                let (f, u) = display(s.loops[k].output);
+                format!("{} {:.3e} {u}", s.loops[k].output, r.max_vs_inverse * f)
+            })
+            .collect();
+        println!(
+            "  replay, inputs held over the {label}: max deviation {}",
+            parts.join(", ")
+        );
+    }
+    let fig = &s.figures;
+    println!(
+        "  rise {:.2} m, max |y| {:.2} m, n(0) {:.1} rpm, max n {:.1} rpm, max |delta_s| {:.2} deg, max |delta_r| {:.2} deg",
+        fig["rise_m"],
+        fig["max_abs_y_m"],
+        fig["n0_rpm"],
+        fig["max_n_rpm"],
+        fig["max_abs_delta_s_deg"],
+        fig["max_abs_delta_r_deg"]
+    );
+    if let Some(p) = &case.file.paper {
+        println!("  the paper reports: {p}");
+    }
+}
+
+fn write_histories(
+    path: &Path,
+    case: &Case,
+    run: &InverseRun<12, 6>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut names: Vec<String> = vec!["time".into()];
+    names.extend(STATE_NAMES.iter().map(|s| s.to_string()));
+    names.extend(INPUT_NAMES.iter().map(|s| s.to_string()));
+    names.extend(OUTPUT_NAMES.iter().map(|s| s.to_string()));
+    for k in 1..=case.file.loops.len() {
+        names.push(format!("loop{k}_reference"));
+        names.push(format!("loop{k}_error"));
+    }
+    let rows: Vec<Vec<f64>> = run
+        .samples
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let mut r = vec![s.t];
+            r.extend(s.x.iter());
+            r.extend(s.u.iter());
+            r.extend(s.y.iter());
+            for (rf, e) in run.references[i].iter().zip(&run.errors[i]) {
+                r.push(*rf);
+                r.push(*e);
+            }
+            r
+        })
+        .collect();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    write_table(path, &refs, rows.iter().map(|r| r.as_slice()))?;
+    Ok(())
+}
+
+fn write_json(
+    path: &Path,
+    value: &impl serde::Serialize,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let text = serde_json::to_string_pretty(value)?;
+    let tmp = path.with_extension("json.tmp");
+    std::fs::write(&tmp, text + "\n").map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(())
+}
+
+fn plot_run(
+    path: &Path,
+    case: &Case,
+    run: &InverseRun<12, 6>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
+    let model = case.config.build()?;
+    let mut panels = Vec::new();
+    for (k, l) in case.loops()?.iter().enumerate() {
+        let oname = STATE_NAMES[l.output];
+        let (f, unit) = display(oname);
+        panels.push(Panel {
+            title: format!("loop {}: {oname} required and achieved", k + 1),
+            y_label: format!("{oname} [{unit}]"),
+            lines: vec![
+                Line {
+                    label: "required".into(),
+                    values: run.references.iter().map(|r| r[k] * f).collect(),
+                    secondary: true,
+                },
+                Line {
+                    label: "achieved".into(),
+                    values: run.samples.iter().map(|s| s.x[l.output] * f).collect(),
+                    secondary: false,
+                },
+            ],
+        });
+        let aname = INPUT_NAMES[l.actuator];
+        let (fa, ua) = display(aname);
+        let lim = model.actuators().max[l.actuator] * fa;
+        let mut lines = vec![Line {
+            label: aname.into(),
+            values: run.samples.iter().map(|s| s.u[l.actuator] * fa).collect(),
+            secondary: false,
+        }];
+        if lim.is_finite() {
+            for sgn in [1.0, -1.0] {
+                lines.push(Line {
+                    label: if sgn > 0.0 {
+                        "limit".into()
+                    } else {
+                        String::new()
+                    },
+                    values: vec![sgn * lim; t.len()],
+                    secondary: true,
+                });
+            }
+        }
+        panels.push(Panel {
+            title: format!("loop {}: actuator {aname}", k + 1),
+            y_label: format!("{aname} [{ua}]"),
+            lines,
+        });
+    }
+    let title = format!("{}: {}", case.file.name, case.file.description);
+    render(path, &title, "time [s]", &t, &panels, 2)?;
+    Ok(())
+}
+
+fn run_sweep(
+    a: &InverseArgs,
+    case: &Case,
+    name: &str,
+    values: &[f64],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let (f, unit) = name
+        .rsplit_once('_')
+        .map(|(lp, _)| {
+            let k: usize = lp.trim_start_matches("loop").parse().unwrap_or(1);
+            let out = case
+                .file
+                .loops
+                .get(k.wrapping_sub(1))
+                .map(|l| l.output.clone())
+                .unwrap_or_default();
+            display(&out)
+        })
+        .unwrap_or((1.0, ""));
+    let mut rows = Vec::new();
+    let mut summaries = Vec::new();
+    if !a.quiet {
+        println!("{}: {}", case.file.name, case.file.description);
+        println!(
+            "{:>12} {:>8} {:>14} {:>16} {:>16}",
+            format!("{name} [{unit}]"),
+            "rise [m]",
+            "max |ds| [deg]",
+            "ds first at lim",
+            "ds at limit [s]"
+        );
+    }
+    for &v in values {
+        let mut c = case.clone();
+        c.set(name, &v.to_string())?;
+        let (_, s) = run_case(&c)?;
+        let ds = s.actuators.get("delta_s");
+        let first = ds.and_then(|d| d.first_at_limit).unwrap_or(f64::NAN);
+        let at = ds.map_or(0.0, |d| d.seconds_at_limit);
+        let rise = s.figures["rise_m"];
+        let mds = s.figures["max_abs_delta_s_deg"];
+        if !a.quiet {
+            println!(
+                "{:>12.3} {:>8.2} {:>14.2} {:>16} {:>16.2}",
+                v * f,
+                rise,
+                mds,
+                if first.is_nan() {
+                    "-".to_string()
+                } else {
+                    format!("{first:.2} s")
+                },
+                at
+            );
+        }
+        rows.push(vec![
+            v * f,
+            rise,
+            mds,
+            if first.is_nan() { -1.0 } else { first },
+            at,
+        ]);
+        summaries.push(s);
+    }
+    if let Some(p) = &a.out {
+        let col = format!("{name}_{}", unit.replace('/', "_per_"));
+        write_table(
+            p,
+            &[
+                col.as_str(),
+                "rise_m",
+                "max_abs_delta_s_deg",
+                "delta_s_first_at_limit_s",
+                "delta_s_at_limit_s",
+            ],
+            rows.iter().map(|r| r.as_slice()),
+        )?;
+    }
+    if let Some(p) = &a.summary {
+        write_json(p, &summaries)?;
+    }
+    if let Some(p) = &a.plot {
+        let x: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+        let panels = vec![
+            Panel {
+                title: "rise against the swept value".into(),
+                y_label: "rise [m]".into(),
+                lines: vec![Line {
+                    label: "rise".into(),
+                    values: rows.iter().map(|r| r[1]).collect(),
+                    secondary: false,
+                }],
+            },
+            Panel {
+                title: "largest stern-plane angle".into(),
+                y_label: "max |delta_s| [deg]".into(),
+                lines: vec![
+                    Line {
+                        label: "max |delta_s|".into(),
+                        values: rows.iter().map(|r| r[2]).collect(),
+                        secondary: false,
+                    },
+                    Line {
+                        label: "limit".into(),
+                        values: vec![case.config.actuators.max[1].to_degrees(); rows.len()],
+                        secondary: true,
+                    },
+                ],
+            },
+        ];
+        render(
+            p,
+            &format!("{}: {}", case.file.name, case.file.description),
+            &format!("{name} [{unit}]"),
+            &x,
+            &panels,
+            2,
+        )?;
+    }
+    Ok(())
+}

@@ -1,0 +1,167 @@
+//! The summary of an inverse run: per actuator its range and time at a limit, per loop its
+//! tracking error, and the replay errors (inputs held over the internal step and over the output
+//! interval).
+
+use crate::inverse::{InverseRun, Loop, Replay};
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// One actuator's history in brief.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ActuatorSummary {
+    pub unit: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub limit: f64,
+    pub seconds_at_limit: f64,
+    /// When it first reached a limit [s], if it did.
+    pub first_at_limit: Option<f64>,
+    /// The [start, end) intervals at a limit [s].
+    pub intervals_at_limit: Vec<(f64, f64)>,
+}
+
+/// One loop's setup and tracking error.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct LoopSummary {
+    pub output: &'static str,
+    pub actuator: &'static str,
+    pub gain: f64,
+    pub sign: f64,
+    pub integral_gain: f64,
+    pub max_error: f64,
+    pub rms_error: f64,
+}
+
+/// A replay's error for one loop's output.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ReplaySummary {
+    pub max_vs_reference: f64,
+    pub rms_vs_reference: f64,
+    pub max_vs_inverse: f64,
+}
+
+/// The whole summary.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Summary {
+    pub case: String,
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step: f64,
+    pub interval: f64,
+    pub internal_steps: usize,
+    pub wall_time_s: f64,
+    /// The initial state used (the closed-loop trim, with explicit states applied), by name.
+    pub initial_state: BTreeMap<&'static str, f64>,
+    /// The inputs the loops command at the trim, by name.
+    pub trim_inputs: BTreeMap<&'static str, f64>,
+    pub actuators: BTreeMap<&'static str, ActuatorSummary>,
+    pub loops: BTreeMap<String, LoopSummary>,
+    pub replay_step: BTreeMap<String, ReplaySummary>,
+    pub replay_interval: BTreeMap<String, ReplaySummary>,
+    /// Case-specific figures (rise, lateral displacement...), by name.
+    pub figures: BTreeMap<String, f64>,
+}
+
+/// Names and units of the model's states and inputs, and the actuator limits.
+pub struct Names<'a, const NX: usize, const NU: usize> {
+    pub states: &'a [&'static str; NX],
+    pub inputs: &'a [&'static str; NU],
+    pub input_units: &'a [&'static str; NU],
+    pub limits: &'a [f64; NU],
+}
+
+/// Build the summary of `run`, its two replays, and the loops it ran.
+#[allow(clippy::too_many_arguments)]
+pub fn summarize<const NX: usize, const NU: usize>(
+    case: &str,
+    names: &Names<NX, NU>,
+    loops: &[Loop],
+    run: &InverseRun<NX, NU>,
+    replay_step: &Replay<NX, NU>,
+    replay_interval: &Replay<NX, NU>,
+    settings: crate::simulation::RunSettings,
+    wall_time_s: f64,
+) -> Summary {
+    let initial_state = (0..NX).map(|i| (names.states[i], run.x0[i])).collect();
+    let trim_inputs = loops
+        .iter()
+        .map(|l| (names.inputs[l.actuator], run.trim.u[l.actuator]))
+        .collect();
+    let actuators = loops
+        .iter()
+        .map(|l| {
+            let a = l.actuator;
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for u in &run.step_inputs {
+                lo = lo.min(u[a]);
+                hi = hi.max(u[a]);
+            }
+            let iv = run.at_limit[a].clone();
+            (
+                names.inputs[a],
+                ActuatorSummary {
+                    unit: names.input_units[a],
+                    min: lo,
+                    max: hi,
+                    limit: names.limits[a],
+                    seconds_at_limit: run.time_at_limit[a],
+                    first_at_limit: iv.first().map(|p| p.0),
+                    intervals_at_limit: iv,
+                },
+            )
+        })
+        .collect();
+    let loop_summaries = loops
+        .iter()
+        .enumerate()
+        .map(|(k, l)| {
+            let e: Vec<f64> = run.errors.iter().map(|row| row[k]).collect();
+            let max = e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let rms = (e.iter().map(|v| v * v).sum::<f64>() / e.len().max(1) as f64).sqrt();
+            (
+                format!("loop{}", k + 1),
+                LoopSummary {
+                    output: names.states[l.output],
+                    actuator: names.inputs[l.actuator],
+                    gain: l.gain,
+                    sign: run.trim.signs[k],
+                    integral_gain: l.integral_gain,
+                    max_error: max,
+                    rms_error: rms,
+                },
+            )
+        })
+        .collect();
+    let rep = |r: &Replay<NX, NU>| {
+        r.errors
+            .iter()
+            .enumerate()
+            .map(|(k, e)| {
+                (
+                    format!("loop{}", k + 1),
+                    ReplaySummary {
+                        max_vs_reference: e.max_vs_reference,
+                        rms_vs_reference: e.rms_vs_reference,
+                        max_vs_inverse: e.max_vs_inverse,
+                    },
+                )
+            })
+            .collect()
+    };
+    Summary {
+        case: case.to_string(),
+        start_time: settings.start,
+        stop_time: settings.stop,
+        step: settings.step,
+        interval: settings.interval,
+        internal_steps: run.step_times.len().saturating_sub(1),
+        wall_time_s,
+        initial_state,
+        trim_inputs,
+        actuators,
+        loops: loop_summaries,
+        replay_step: rep(replay_step),
+        replay_interval: rep(replay_interval),
+        figures: BTreeMap::new(),
+    }
+}
