@@ -205,3 +205,143 @@ fn help_and_params_listing() {
             && stdout.contains("delta_s_rate_max")
     );
 }
+
+#[test]
+fn inverse_writes_histories_summary_and_plot() {
+    let d = tmpdir("inverse");
+    let (csv, json, png) = (d.join("o.csv"), d.join("s.json"), d.join("p.png"));
+    let (code, stdout, stderr) = invsim(&[
+        "inverse",
+        "paper-5.2a",
+        "--out",
+        csv.to_str().unwrap(),
+        "--summary",
+        json.to_str().unwrap(),
+        "--plot",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stdout.contains("paper-5.2a") && stdout.contains("replay"),
+        "{stdout}"
+    );
+    let text = fs::read_to_string(&csv).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(header.starts_with("time,u,v,w,p,q,r,x,y,z,phi,theta,psi,delta_r,delta_s,delta_bp,delta_bs,n,B,shaft_torque,shaft_power,thrust,"));
+    assert!(header.ends_with(
+        "loop1_reference,loop1_error,loop2_reference,loop2_error,loop3_reference,loop3_error"
+    ));
+    assert_eq!(text.lines().count(), 602, "header + 0..60 s every 0.1 s");
+    let s: serde_json::Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+    let dr = &s["actuators"]["delta_r"];
+    assert!(dr["max"].as_f64().unwrap() > 0.0 && dr["seconds_at_limit"].as_f64().unwrap() == 0.0);
+    assert!(s["loops"]["loop2"]["max_error"].as_f64().unwrap() > 0.0);
+    assert!(s["replay_step"]["loop2"]["max_vs_reference"].is_number());
+    assert!(s["replay_interval"]["loop2"]["max_vs_inverse"].is_number());
+    assert!(s["wall_time_s"].as_f64().unwrap() > 0.0);
+    let y = s["figures"]["max_abs_y_m"].as_f64().unwrap();
+    assert!((28.0..36.0).contains(&y));
+    let png_bytes = fs::read(&png).unwrap();
+    assert_eq!(&png_bytes[..8], b"\x89PNG\r\n\x1a\n");
+    assert!(
+        png_bytes.len() > 20_000,
+        "a real picture, not an empty canvas"
+    );
+}
+
+#[test]
+fn inverse_set_overrides_and_errors() {
+    let d = tmpdir("inverse-set");
+    let json = d.join("s.json");
+    let (code, _, stderr) = invsim(&[
+        "inverse",
+        "paper-5.1a",
+        "--set",
+        "loop3_peak=20deg",
+        "--set",
+        "u=2.0",
+        "--stop-time",
+        "30",
+        "--summary",
+        json.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let s: serde_json::Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(s["stop_time"].as_f64().unwrap(), 30.0);
+    assert_eq!(s["initial_state"]["u"].as_f64().unwrap(), 2.0);
+    let max_ds = s["figures"]["max_abs_delta_s_deg"].as_f64().unwrap();
+    assert!(
+        max_ds < 10.0,
+        "smaller pitch needs less stern plane: {max_ds}"
+    );
+    let (code, _, stderr) = invsim(&["inverse", "paper-9.9"]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("paper-5.1a"),
+        "lists the built-in cases: {stderr}"
+    );
+    let (code, _, stderr) = invsim(&["inverse", "paper-4.1", "--set", "loop1_gain=3e5"]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("unstable") && stderr.contains("reduce"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = invsim(&["inverse", "paper-4.1", "--set", "loop1_wobble=1"]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("wobble") && stderr.contains("peak"),
+        "{stderr}"
+    );
+    let (code, stdout, _) = invsim(&["inverse", "x", "--list"]);
+    assert_eq!(code, 0);
+    assert_eq!(stdout.lines().count(), 9);
+}
+
+#[test]
+fn inverse_runs_a_case_file_and_a_sweep() {
+    let d = tmpdir("inverse-file");
+    let case = d.join("mine.json");
+    fs::write(
+        &case,
+        r#"{"name": "mine", "stop_time": 20,
+            "parameters": {"propulsion": "bilinear", "delta_s_max": "15deg"},
+            "loops": [
+              {"output": "u", "actuator": "n", "gain": 1e5, "reference": [{"kind": "constant", "value": 3}]},
+              {"output": "theta", "actuator": "delta_s", "gain": 100, "integral_gain": 0,
+               "reference": [{"kind": "smooth_step", "start": 2, "size": "10deg", "duration": 10}]}
+            ]}"#,
+    )
+    .unwrap();
+    let json = d.join("s.json");
+    let (code, _, stderr) = invsim(&[
+        "inverse",
+        case.to_str().unwrap(),
+        "--summary",
+        json.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let s: serde_json::Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(
+        (s["actuators"]["delta_s"]["limit"].as_f64().unwrap() - 15f64.to_radians()).abs() < 1e-12
+    );
+    fs::write(&case, r#"{"name": "bad", "stop_time": 20, "loops": [{"output": "speed", "actuator": "n", "gain": 1, "reference": []}]}"#).unwrap();
+    let (code, _, stderr) = invsim(&["inverse", case.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("'speed'"), "{stderr}");
+    // The sweep: one row per peak pitch.
+    let out = d.join("sweep.csv");
+    let (code, stdout, stderr) =
+        invsim(&["inverse", "paper-5.1-sweep", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("rise"), "{stdout}");
+    let text = fs::read_to_string(out).unwrap();
+    assert_eq!(text.lines().count(), 7);
+    assert!(
+        text.lines()
+            .next()
+            .unwrap()
+            .starts_with("loop3_peak_deg,rise_m")
+    );
+}

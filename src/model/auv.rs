@@ -5,11 +5,11 @@
 use super::Model;
 use super::actuators::Actuators;
 use super::config::{MassMatrixKind, Propulsion};
-use super::crossflow::crossflow;
-use super::kinematics::euler_rates;
+use super::crossflow::{Stations, crossflow_at};
+use super::kinematics::{Trig, euler_rates};
 use super::mass::{invert, mass_matrix, mss_inverse};
 use super::params::Coeffs;
-use super::propulsion::{Propeller, propeller, shaft_torque};
+use super::propulsion::{Propeller, PropellerConstants, propeller, propeller_with, shaft_torque};
 use crate::error::{ModelError, ParamError};
 use crate::scalar::Scalar;
 use nalgebra::{Matrix6, SVector, Vector6};
@@ -46,6 +46,48 @@ pub struct AuvModel<T: Scalar> {
     pub mass_matrix: MassMatrixKind,
     pub actuators: Actuators<N_INPUTS>,
     minv: Matrix6<T>,
+    k: Derived<T>,
+}
+
+/// Products of parameters the forces use, computed once per parameter change.
+#[derive(Clone, Copy, Debug)]
+struct Derived<T> {
+    half_rho: T,
+    r2: T,
+    r3: T,
+    r4: T,
+    r5: T,
+    /// m' = m / r3, and m' xG / L, m' yG / L, m' zG / L.
+    mp: T,
+    mp_xg: T,
+    mp_yg: T,
+    mp_zg: T,
+    prop: PropellerConstants<T>,
+    stations: Stations<T>,
+}
+
+impl<T: Scalar> Derived<T> {
+    fn new(c: &Coeffs<T>) -> Self {
+        let half_rho = c.rho * 0.5;
+        let r2 = half_rho * c.L * c.L;
+        let r3 = r2 * c.L;
+        let r4 = r3 * c.L;
+        let r5 = r4 * c.L;
+        let mp = c.m / r3;
+        Derived {
+            half_rho,
+            r2,
+            r3,
+            r4,
+            r5,
+            mp,
+            mp_xg: mp * c.xG / c.L,
+            mp_yg: mp * c.yG / c.L,
+            mp_zg: mp * c.zG / c.L,
+            prop: PropellerConstants::new(c),
+            stations: Stations::new(c),
+        }
+    }
 }
 
 impl<T: Scalar> AuvModel<T> {
@@ -61,6 +103,7 @@ impl<T: Scalar> AuvModel<T> {
             MassMatrixKind::Mss => mss_inverse().map(T::cst),
         };
         Ok(AuvModel {
+            k: Derived::new(&coeffs),
             coeffs,
             propulsion,
             mass_matrix: mass_kind,
@@ -76,25 +119,38 @@ impl<T: Scalar> AuvModel<T> {
 
     /// The propeller at surge speed `u` and shaft speed `n`.
     pub fn propeller(&self, u: T, n: T) -> Result<Propeller<T>, ModelError> {
-        propeller(&self.coeffs, self.propulsion, u, n)
+        propeller_with(&self.coeffs, &self.k.prop, self.propulsion, u, n)
     }
 
     /// Generalized forces and moments [X Y Z K M N] for state `x` and applied input `inp`.
     pub fn forces(&self, x: &State<T>, inp: &Input<T>) -> Result<Vector6<T>, ModelError> {
+        self.forces_with(x, inp, &Trig::of(x[9], x[10], x[11]))
+    }
+
+    fn forces_with(
+        &self,
+        x: &State<T>,
+        inp: &Input<T>,
+        tr: &Trig<T>,
+    ) -> Result<Vector6<T>, ModelError> {
         let c = &self.coeffs;
         let (u, v, w, p, q, r) = (x[0], x[1], x[2], x[3], x[4], x[5]);
-        let (phi, theta) = (x[9], x[10]);
         let (dr, ds, dbp, dbs, n, b) = (inp[0], inp[1], inp[2], inp[3], inp[4], inp[5]);
 
-        let half_rho = c.rho * 0.5;
-        let r2 = half_rho * c.L.powi(2);
-        let r3 = half_rho * c.L.powi(3);
-        let r4 = half_rho * c.L.powi(4);
-        let r5 = half_rho * c.L.powi(5);
-        let mp = c.m / r3; // m'
+        let Derived {
+            half_rho,
+            r2,
+            r3,
+            r4,
+            r5,
+            mp,
+            mp_xg,
+            mp_yg,
+            mp_zg,
+            ..
+        } = self.k;
         let u2 = u * u;
-        let (sphi, cphi) = phi.sin_cos();
-        let (sth, cth) = theta.sin_cos();
+        let (sphi, cphi, sth, cth) = (tr.sphi, tr.cphi, tr.sth, tr.cth);
         let wmb = c.W - b;
 
         let prop = self.propeller(u, n)?;
@@ -121,12 +177,11 @@ impl<T: Scalar> AuvModel<T> {
             + r3 * u2 * (c.Mds * ds + c.Mdb2 * dbp + c.Mdb2 * dbs);
         let tau6 = r3 * u2 * c.Nprop + r3 * u2 * c.Ndr * dr;
 
-        let [cy, cz, cm, cn] = crossflow(c, v, w, q, r);
+        let [cy, cz, cm, cn] = crossflow_at(&self.k.stations, v, w, q, r);
 
         let fx = r3 * ((mp + c.Xvr) * v * r + (c.Xwq - mp) * w * q + c.Xvp * v * p)
-            + r4 * ((mp * c.xG / c.L + c.Xqq) * q * q + (mp * c.xG / c.L + c.Xrr) * r * r
-                - (mp * c.yG / c.L) * p * q
-                + (c.Xpr - mp * c.zG / c.L) * p * r
+            + r4 * ((mp_xg + c.Xqq) * q * q + (mp_xg + c.Xrr) * r * r - mp_yg * p * q
+                + (c.Xpr - mp_zg) * p * r
                 + c.Xpp * p * p)
             + r2 * (c.Xvv * v * v + c.Xww * w * w)
             - wmb * sth
@@ -213,10 +268,11 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
     fn derivative(&self, x: &State<T>, inp: &Input<T>) -> Result<State<T>, ModelError> {
         check_finite(x, &STATE_NAMES)?;
         check_finite(inp, &INPUT_NAMES)?;
-        let f = self.forces(x, inp)?;
+        let tr = Trig::of(x[9], x[10], x[11]);
+        let f = self.forces_with(x, inp, &tr)?;
         let acc = self.minv * f;
         let nu = [x[0], x[1], x[2], x[3], x[4], x[5]];
-        let kin = euler_rates(nu, x[9], x[10], x[11])?;
+        let kin = euler_rates(nu, &tr, x[10].val())?;
         let mut dx = State::<T>::zeros();
         for i in 0..6 {
             dx[i] = acc[i];
@@ -260,8 +316,10 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
 impl super::GenericModel<N_STATES, N_INPUTS> for AuvModel<f64> {
     type In<T: Scalar> = AuvModel<T>;
     fn lift<T: Scalar>(&self) -> AuvModel<T> {
+        let coeffs = self.coeffs.map(|_, v| T::cst(v));
         AuvModel {
-            coeffs: self.coeffs.map(|_, v| T::cst(v)),
+            k: Derived::new(&coeffs),
+            coeffs,
             propulsion: self.propulsion,
             mass_matrix: self.mass_matrix,
             actuators: self.actuators,

@@ -7,17 +7,50 @@ use crate::scalar::Scalar;
 /// |cos theta| below which the Euler-angle rates are refused (theta = +-90 deg).
 pub const COS_THETA_MIN: f64 = 1e-9;
 
-/// (dx, dy, dz, dphi, dtheta, dpsi) from body velocities (u, v, w, p, q, r) and angles.
-pub fn euler_rates<T: Scalar>(nu: [T; 6], phi: T, theta: T, psi: T) -> Result<[T; 6], ModelError> {
+/// Sines and cosines of the Euler angles, computed once per derivative evaluation.
+#[derive(Clone, Copy, Debug)]
+pub struct Trig<T> {
+    pub sphi: T,
+    pub cphi: T,
+    pub sth: T,
+    pub cth: T,
+    pub spsi: T,
+    pub cpsi: T,
+}
+
+impl<T: Scalar> Trig<T> {
+    pub fn of(phi: T, theta: T, psi: T) -> Self {
+        let (sphi, cphi) = phi.sin_cos();
+        let (sth, cth) = theta.sin_cos();
+        let (spsi, cpsi) = psi.sin_cos();
+        Trig {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+        }
+    }
+}
+
+/// (dx, dy, dz, dphi, dtheta, dpsi) from body velocities (u, v, w, p, q, r) and the angles'
+/// sines and cosines; `theta` only names the value in an error.
+pub fn euler_rates<T: Scalar>(nu: [T; 6], tr: &Trig<T>, theta: f64) -> Result<[T; 6], ModelError> {
     let [u, v, w, p, q, r] = nu;
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
-    let (spsi, cpsi) = psi.sin_cos();
+    let Trig {
+        sphi,
+        cphi,
+        sth,
+        cth,
+        spsi,
+        cpsi,
+    } = *tr;
     if cth.val().abs() < COS_THETA_MIN {
         return Err(ModelError::Undefined {
             what: "the Euler-angle kinematics (pitch at +-90 deg)",
             variable: "theta",
-            value: theta.val(),
+            value: theta,
         });
     }
     let tth = sth / cth;

@@ -20,9 +20,48 @@ pub struct Propeller<T> {
     pub surge_force: T,
 }
 
+/// Propeller constants derived from the parameters once per parameter change.
+#[derive(Clone, Copy, Debug)]
+pub struct PropellerConstants<T> {
+    /// k_ct L^2 / 2: C_t = this |eta| eta.
+    ct_factor: T,
+    /// 1 / (sqrt(C_t1 + 1) - 1).
+    inv_ct1: T,
+    /// rho D^4 alpha1 and rho D^3 alpha2.
+    tm: T,
+    tnu: T,
+    /// rho L^2 / 2.
+    r2: T,
+}
+
+impl<T: Scalar> PropellerConstants<T> {
+    pub fn new(c: &Coeffs<T>) -> Self {
+        let one = T::cst(1.0);
+        let ct_factor = c.k_ct * c.L * c.L * 0.5;
+        PropellerConstants {
+            ct_factor,
+            inv_ct1: one / ((ct_factor + one).sqrt() - one),
+            tm: c.rho * c.D.powi(4) * c.alpha1,
+            tnu: c.rho * c.D.powi(3) * c.alpha2,
+            r2: c.rho * c.L * c.L * 0.5,
+        }
+    }
+}
+
 /// Evaluate the propeller at surge speed `u` [m/s] and shaft speed `n` [rad/s, already clipped].
 pub fn propeller<T: Scalar>(
     c: &Coeffs<T>,
+    kind: Propulsion,
+    u: T,
+    n: T,
+) -> Result<Propeller<T>, ModelError> {
+    propeller_with(c, &PropellerConstants::new(c), kind, u, n)
+}
+
+/// [`propeller`] with the constants precomputed.
+pub fn propeller_with<T: Scalar>(
+    c: &Coeffs<T>,
+    k: &PropellerConstants<T>,
     kind: Propulsion,
     u: T,
     n: T,
@@ -35,9 +74,7 @@ pub fn propeller<T: Scalar>(
     };
     let sgn_n = sign_of(n.val());
     let abs_eta_eta = eta.abs() * eta;
-    let l2 = c.L * c.L;
-    let ct = c.k_ct * l2 * abs_eta_eta * 0.5;
-    let ct1 = c.k_ct * l2 * 0.5;
+    let ct = k.ct_factor * abs_eta_eta;
     if (ct + one).val() < 0.0 {
         // MSS silently goes complex here (model.md 9.2).
         return Err(ModelError::Undefined {
@@ -46,16 +83,14 @@ pub fn propeller<T: Scalar>(
             value: n.val(),
         });
     }
-    let eps = -one + ((ct + one).sqrt() - one) / ((ct1 + one).sqrt() - one) * (sgn_n / sgn_u);
+    let eps = -one + ((ct + one).sqrt() - one) * k.inv_ct1 * (sgn_n / sgn_u);
     let (thrust, surge_force) = match kind {
         Propulsion::Bilinear => {
-            let tm = c.rho * c.D.powi(4) * c.alpha1;
-            let tnu = c.rho * c.D.powi(3) * c.alpha2;
-            let t = tm * n.abs() * n + tnu * n.abs() * u;
+            let t = (k.tm * n + k.tnu * u) * n.abs();
             (t, c.eta_p * t)
         }
         Propulsion::Original => {
-            let r2u2 = c.rho * l2 * 0.5 * u * u;
+            let r2u2 = k.r2 * u * u;
             (
                 r2u2 * c.Cd0 * abs_eta_eta,
                 r2u2 * c.Cd0 * (abs_eta_eta - one),
