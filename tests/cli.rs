@@ -330,6 +330,41 @@ fn inverse_runs_a_case_file_and_a_sweep() {
     let (code, _, stderr) = invsim(&["inverse", case.to_str().unwrap()]);
     assert_eq!(code, 2);
     assert!(stderr.contains("'speed'"), "{stderr}");
+    // A tabulated reference from a CSV file beside the case.
+    fs::write(d.join("theta.csv"), "time,theta\n0,0\n5,0.05\n20,0.05\n").unwrap();
+    fs::write(
+        &case,
+        r#"{"name": "tab", "stop_time": 20,
+            "loops": [
+              {"output": "u", "actuator": "n", "gain": 1e5, "reference": [{"kind": "constant", "value": 3}]},
+              {"output": "theta", "actuator": "delta_s", "gain": 100,
+               "reference": [{"kind": "table", "file": "theta.csv", "column": "theta"}]}
+            ]}"#,
+    )
+    .unwrap();
+    let out = d.join("tab.csv");
+    let (code, _, stderr) = invsim(&[
+        "inverse",
+        case.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let text = fs::read_to_string(&out).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "loop2_reference").unwrap();
+    let row25: Vec<f64> = text
+        .lines()
+        .nth(26)
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    assert!(
+        (row25[0] - 2.5).abs() < 1e-9 && (row25[col] - 0.025).abs() < 1e-12,
+        "{row25:?}"
+    );
     // The sweep: one row per peak pitch.
     let out = d.join("sweep.csv");
     let (code, stdout, stderr) =

@@ -117,6 +117,46 @@ fn convert_units(v: &mut Value) {
     }
 }
 
+/// Replace `{"kind": "table", "file": "f.csv", "column": "c"}` by the table's times and values
+/// (the file's `time` column and column `c`, linear interpolation between rows).
+fn load_tables(v: &mut Value, dir: &Path) -> Result<(), ParamError> {
+    match v {
+        Value::Array(a) => a.iter_mut().try_for_each(|x| load_tables(x, dir)),
+        Value::Object(o) => {
+            if o.get("kind").and_then(Value::as_str) == Some("table")
+                && let Some(file) = o.get("file").and_then(Value::as_str).map(String::from)
+            {
+                let column = o
+                    .get("column")
+                    .and_then(Value::as_str)
+                    .ok_or_else(|| bad("table", &file, "a \"column\" naming the table's column"))?
+                    .to_string();
+                let path = dir.join(&file);
+                let t = crate::io::csv::read_table(&path).map_err(|e| bad("table", &file, e))?;
+                let find = |name: &str| {
+                    t.names.iter().position(|n| n == name).ok_or_else(|| {
+                        bad(
+                            "table",
+                            &file,
+                            format!("a column '{name}'; it has {}", t.names.join(", ")),
+                        )
+                    })
+                };
+                let (ti, ci) = (find("time")?, find(&column)?);
+                let times: Vec<Value> = t.rows.iter().map(|r| Value::from(r[ti])).collect();
+                let values: Vec<Value> = t.rows.iter().map(|r| Value::from(r[ci])).collect();
+                o.remove("file");
+                o.remove("column");
+                o.insert("times".into(), Value::Array(times));
+                o.insert("values".into(), Value::Array(values));
+                return Ok(());
+            }
+            o.values_mut().try_for_each(|x| load_tables(x, dir))
+        }
+        _ => Ok(()),
+    }
+}
+
 fn bad(name: &str, text: impl ToString, expected: impl ToString) -> ParamError {
     ParamError::BadText {
         name: name.to_string(),
@@ -146,7 +186,8 @@ impl Case {
         Case::parse(&text, name_or_path)
     }
 
-    /// Parse case-file text (`origin` names it in messages).
+    /// Parse case-file text (`origin` names it in messages; a table term's `file` is read
+    /// relative to `origin`'s folder).
     pub fn parse(text: &str, origin: &str) -> Result<Case, ParamError> {
         let mut v: Value = serde_json::from_str(text).map_err(|e| {
             bad(
@@ -156,6 +197,8 @@ impl Case {
             )
         })?;
         convert_units(&mut v);
+        let dir = Path::new(origin).parent().unwrap_or(Path::new("."));
+        load_tables(&mut v, dir)?;
         let file: CaseFile = serde_json::from_value(v)
             .map_err(|e| bad(origin, "the case file", format!("the case format: {e}")))?;
         let mut config = AuvConfig::default();
