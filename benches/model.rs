@@ -45,8 +45,7 @@ fn bench(c: &mut Criterion) {
 
 fn bench_inverse(c: &mut Criterion) {
     let case = invsim::case::Case::load("paper-4.1").unwrap();
-    let model = case.config.build().unwrap();
-    let inv = case.inverter(&model).unwrap();
+    let inv = case.inverter().unwrap();
     c.bench_function(
         "inverse paper-4.1 end to end (trim + 100 s, 3 loops)",
         |b| b.iter(|| inv.run().unwrap()),

@@ -5,8 +5,7 @@ use invsim::case::{Case, builtin};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     for name in builtin::NAMES {
         let case = Case::load(name)?;
-        let model = case.config.build()?;
-        let inv = case.inverter(&model)?;
+        let inv = case.inverter()?;
         let t0 = std::time::Instant::now();
         let run = inv.run()?;
         let wall = t0.elapsed().as_secs_f64() * 1e3;

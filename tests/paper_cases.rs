@@ -23,7 +23,7 @@ fn run(name: &str, sets: &[(&str, &str)]) -> Ran {
         case.set(k, v).unwrap();
     }
     let model = case.config.build().unwrap();
-    let inv = case.inverter(&model).unwrap();
+    let inv = case.inverter().unwrap();
     let run = inv.run().unwrap_or_else(|e| panic!("{name}: {e}"));
     let loops = inv.loops.clone();
     Ran {
@@ -379,8 +379,7 @@ fn integral_option_removes_the_surge_steady_state_error() {
 fn unstable_gain_is_reported_not_nan() {
     let mut case = Case::load("paper-4.1").unwrap();
     case.set("loop1_gain", "3e5").unwrap();
-    let model = case.config.build().unwrap();
-    let e = case.inverter(&model).unwrap().run().unwrap_err();
+    let e = case.inverter().unwrap().run().unwrap_err();
     let msg = e.to_string();
     assert!(
         msg.contains("unstable") && msg.contains("loop 1 (u -> n)") && msg.contains("300000"),
@@ -390,7 +389,7 @@ fn unstable_gain_is_reported_not_nan() {
     // Rate loops at gain 1000 (the paper's limit cycles).
     let mut case = Case::load("paper-4.1").unwrap();
     case.set("loop2_gain", "1000").unwrap();
-    let e = case.inverter(&model).unwrap().run().unwrap_err();
+    let e = case.inverter().unwrap().run().unwrap_err();
     assert!(e.to_string().contains("loop 2 (q -> delta_s)"), "{e}");
 }
 
@@ -402,11 +401,9 @@ fn explicit_sign_override_and_bad_loops() {
     assert_eq!(r.run.trim.signs, vec![1.0, -1.0, 1.0]);
     let worst = r.run.errors.iter().map(|e| e[2].abs()).fold(0.0, f64::max) * DEG;
     assert!(worst > 45.0 && r.run.time_at_limit[1] > 30.0, "{worst} deg");
-    let case = Case::load("paper-5.1a").unwrap();
-    let model = case.config.build().unwrap();
     let mut case = Case::load("paper-5.1a").unwrap();
     case.set("loop3_gain", "-100").unwrap();
-    let e = case.inverter(&model).unwrap().run().unwrap_err();
+    let e = case.inverter().unwrap().run().unwrap_err();
     assert!(e.to_string().contains("gain -100"), "{e}");
     let e = Case::load("paper-5.1a")
         .unwrap()

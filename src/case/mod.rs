@@ -337,11 +337,9 @@ impl Case {
             .collect()
     }
 
-    /// The inverse problem on `model` (built from [`Case::config`]).
-    pub fn inverter<'a>(
-        &self,
-        model: &'a AuvModel<f64>,
-    ) -> Result<Inverter<'a, AuvModel<f64>, 12, 6>, ParamError> {
+    /// The inverse problem on the model [`Case::config`] describes.
+    pub fn inverter(&self) -> Result<Inverter<AuvModel<f64>, 12, 6>, ParamError> {
+        let model = self.config.build()?;
         let mut fixed: SVector<f64, 6> = model.default_input();
         for (k, v) in &self.file.inputs {
             fixed[input_index(k)?] = *v;

@@ -115,7 +115,7 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
 /// Run one case: trim, inverse run, both replays, summary.
 fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
     let model = case.config.build()?;
-    let inv = case.inverter(&model)?;
+    let inv = case.inverter()?;
     let clock = Instant::now();
     let run = inv.run()?;
     let wall = clock.elapsed().as_secs_f64();

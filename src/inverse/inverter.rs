@@ -1,6 +1,10 @@
 //! The inverse run: the closed loops integrated by RK4 from the closed-loop trim, with the
 //! actuators' limits in the loop, a record of when each actuator sits at a limit, and a watch for
-//! divergence (non-finite or runaway states, actuators chattering between opposite limits).
+//! divergence (non-finite or runaway states, actuators chattering between opposite limits,
+//! swinging within a step, oscillating at the step frequency or stuck on a spurious fixed point).
+//!
+//! The run is built from a [`Stepper`] (the dynamic state of the closed loops) advanced one
+//! internal step at a time, so a co-simulation component can drive the same code step by step.
 
 use super::loops::{Loop, commands};
 use super::trim::{Trim, closed_loop_trim};
@@ -11,8 +15,9 @@ use crate::simulation::{RunSettings, Sample};
 use nalgebra::SVector;
 
 /// An inverse simulation problem on `model`.
-pub struct Inverter<'a, M, const NX: usize, const NU: usize> {
-    pub model: &'a M,
+#[derive(Clone, Debug)]
+pub struct Inverter<M, const NX: usize, const NU: usize> {
+    pub model: M,
     pub loops: Vec<Loop>,
     /// Commands of the inputs no loop drives.
     pub fixed: SVector<f64, NU>,
@@ -42,19 +47,43 @@ pub struct InverseRun<const NX: usize, const NU: usize> {
     pub time_at_limit: [f64; NU],
 }
 
+/// The dynamic state of the closed loops between internal steps: the model and integrator
+/// states, the last applied input, the divergence watch. Plain numbers, so it can be copied,
+/// stored and restored (FMU state).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stepper<const NX: usize, const NU: usize> {
+    pub z: Augmented<f64, NX, NU>,
+    /// The input applied on the previous internal step (None before the first).
+    pub prev_u: Option<SVector<f64, NU>>,
+    pub prev_h: f64,
+    /// Internal steps taken.
+    pub steps: u64,
+    /// Loop signs and stiffness (gain times effectiveness), per loop.
+    pub signs: Vec<f64>,
+    pub stiffness: Vec<f64>,
+    /// Time each actuator spent at a limit [s].
+    pub time_at_limit: [f64; NU],
+    /// Divergence watch, per loop: (side, step, count) of limit flips; runs of wide stage spread,
+    /// of a stuck actuator; (last change, run) of step-to-step alternation.
+    pub chatter: Vec<(f64, u64, u64)>,
+    pub spread_run: Vec<u64>,
+    pub stuck_run: Vec<u64>,
+    pub alternation: Vec<(f64, u64)>,
+}
+
 /// Internal steps within which an actuator going from one amplitude limit to the opposite one
 /// counts as a chatter, and how many chatters in a row mean a limit cycle.
-const CHATTER_STEPS: usize = 10;
-const CHATTER_COUNT: usize = 6;
+const CHATTER_STEPS: u64 = 10;
+const CHATTER_COUNT: u64 = 6;
 /// An actuator whose RK4 stage values within one step spread over more than this fraction of
 /// its full range, for `SPREAD_STEPS` steps in a row, is in a numerical limit cycle: the loop is
 /// too stiff for the step (a healthy loop's command changes little within a step).
 const SPREAD_FRACTION: f64 = 0.1;
-const SPREAD_STEPS: usize = 20;
+const SPREAD_STEPS: u64 = 20;
 /// An actuator whose step-to-step change flips sign on this many steps in a row, each change
 /// above `ALTERNATION_FRACTION` of its range, oscillates at the step frequency: a numerical
 /// instability (no physical response of the model is resolved at that frequency).
-const ALTERNATION_STEPS: usize = 50;
+const ALTERNATION_STEPS: u64 = 50;
 const ALTERNATION_FRACTION: f64 = 1e-4;
 /// An unstable loop may also settle on a spurious fixed point of the RK4 map: the actuator then
 /// hardly moves from step to step while its stage values within each step keep spreading. Seen
@@ -62,11 +91,11 @@ const ALTERNATION_FRACTION: f64 = 1e-4;
 /// numerical instability.
 const STUCK_RATIO: f64 = 10.0;
 const STUCK_FRACTION: f64 = 1e-3;
-const STUCK_STEPS: usize = 100;
+const STUCK_STEPS: u64 = 100;
 /// A state beyond this magnitude is a runaway.
 const RUNAWAY: f64 = 1e9;
 
-impl<M, const NX: usize, const NU: usize> Inverter<'_, M, NX, NU>
+impl<M, const NX: usize, const NU: usize> Inverter<M, NX, NU>
 where
     M: GenericModel<NX, NU>,
 {
@@ -155,7 +184,7 @@ where
     pub fn trim(&self) -> Result<Trim<NX, NU>, InverseError> {
         self.validate()?;
         closed_loop_trim(
-            self.model,
+            &self.model,
             &self.loops,
             &self.fixed,
             &self.base,
@@ -169,58 +198,235 @@ where
         self.run_from(trim)
     }
 
+    /// The stepper at the start: the trim with the explicit initial states applied.
+    pub fn start(&self, trim: &Trim<NX, NU>) -> Stepper<NX, NU> {
+        let mut x0 = trim.x;
+        for &(i, v) in &self.initial {
+            x0[i] = v;
+        }
+        let nl = self.loops.len();
+        Stepper {
+            z: Augmented { x: x0, xi: trim.xi },
+            prev_u: None,
+            prev_h: self.settings.step,
+            steps: 0,
+            signs: trim.signs.clone(),
+            stiffness: (0..nl)
+                .map(|k| self.loops[k].gain * trim.effectiveness[k].0.abs())
+                .collect(),
+            time_at_limit: [0.0; NU],
+            chatter: vec![(0.0, 0, 0); nl],
+            spread_run: vec![0; nl],
+            stuck_run: vec![0; nl],
+            alternation: vec![(0.0, 0); nl],
+        }
+    }
+
+    /// The input applied on the internal step of length `h` that starts at `t`, which limit acts
+    /// on each actuator, and each loop's error (indexed by loop).
+    pub fn applied(
+        &self,
+        s: &Stepper<NX, NU>,
+        t: f64,
+        h: f64,
+    ) -> (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>) {
+        let (cmd, err) = commands(&self.loops, &s.signs, &self.fixed, t, &s.z.x, &s.z.xi);
+        let (u, limits) = self.model.actuators().shape(&cmd, s.prev_u.as_ref(), h);
+        (u, limits, err)
+    }
+
+    /// Advance the closed loops by one internal step of length `h` from time `t`, watching for
+    /// divergence.
+    pub fn advance(&self, s: &mut Stepper<NX, NU>, t: f64, h: f64) -> Result<(), InverseError> {
+        let model = &self.model;
+        let act = *model.actuators();
+        let loops = &self.loops;
+        let k = s.steps;
+        let (u, limits, _) = self.applied(s, t, h);
+        for i in 0..NU {
+            if matches!(limits[i], Limit::Amplitude | Limit::Rate) {
+                s.time_at_limit[i] += h;
+            }
+        }
+        if let Some(p) = s.prev_u {
+            for (j, l) in loops.iter().enumerate() {
+                let a = l.actuator;
+                let d = u[a] - p[a];
+                let (last, run) = s.alternation[j];
+                let big = d.abs() > ALTERNATION_FRACTION * 2.0 * act.max[a].min(1e300);
+                let run = if big && d * last < 0.0 { run + 1 } else { 0 };
+                s.alternation[j] = (if big { d } else { 0.0 }, run);
+                if run >= ALTERNATION_STEPS {
+                    return Err(self.diverged(
+                        j,
+                        t,
+                        format!(
+                            "{} oscillates at the step frequency (its change flips sign every step)",
+                            model.input_names()[a]
+                        ),
+                    ));
+                }
+            }
+        }
+        // Chatter: an actuator flipping between opposite amplitude limits, again and again.
+        for (j, l) in loops.iter().enumerate() {
+            let a = l.actuator;
+            if limits[a] == Limit::Amplitude {
+                let side = u[a].signum();
+                let (last_side, last_k, count) = s.chatter[j];
+                if side != last_side {
+                    let n = if last_side != 0.0 && k - last_k <= CHATTER_STEPS {
+                        count + 1
+                    } else {
+                        0
+                    };
+                    s.chatter[j] = (side, k, n);
+                    if n >= CHATTER_COUNT {
+                        return Err(self.diverged(
+                            j,
+                            t,
+                            format!(
+                                "{} chatters between its limits +-{}",
+                                model.input_names()[a],
+                                act.max[a]
+                            ),
+                        ));
+                    }
+                } else {
+                    s.chatter[j].1 = k;
+                }
+            }
+        }
+
+        let signs = &s.signs;
+        let fixed = &self.fixed;
+        let start = s.prev_u;
+        let mut lo = [f64::INFINITY; NU];
+        let mut hi = [f64::NEG_INFINITY; NU];
+        let step = rk4::<f64, _, crate::error::ModelError>(
+            |ts, zs: &Augmented<f64, NX, NU>| {
+                let (c, e) = commands(loops, signs, fixed, ts, &zs.x, &zs.xi);
+                let (us, lim) = act.shape(&c, start.as_ref(), h);
+                for i in 0..NU {
+                    lo[i] = lo[i].min(us[i]);
+                    hi[i] = hi[i].max(us[i]);
+                }
+                let dx = model.derivative(&zs.x, &us)?;
+                let mut dxi = SVector::<f64, NU>::zeros();
+                for (j, l) in loops.iter().enumerate() {
+                    if l.integral_gain > 0.0 {
+                        // Conditional integration: hold the integral while the actuator is at
+                        // its limit and the error pushes it further (no wind-up).
+                        let pushes = (e[j] * signs[j]).signum() == us[l.actuator].signum();
+                        if !(lim[l.actuator] == Limit::Amplitude && pushes) {
+                            dxi[j] = e[j];
+                        }
+                    }
+                }
+                Ok(Augmented { x: dx, xi: dxi })
+            },
+            t,
+            &s.z,
+            h,
+        );
+        let z = match step {
+            Ok(zn) => zn,
+            Err(e) => {
+                return Err(self.diverged(self.stiffest(s), t, format!("the model failed: {e}")));
+            }
+        };
+        for (j, l) in loops.iter().enumerate() {
+            let a = l.actuator;
+            let range = 2.0 * act.max[a];
+            if !range.is_finite() {
+                continue;
+            }
+            let spread = hi[a] - lo[a];
+            if spread > SPREAD_FRACTION * range {
+                s.spread_run[j] += 1;
+                if s.spread_run[j] >= SPREAD_STEPS {
+                    return Err(self.diverged(
+                        j,
+                        t,
+                        format!(
+                            "{} swings over {:.0} % of its range within each internal step (a numerical limit cycle)",
+                            model.input_names()[a],
+                            100.0 * spread / range
+                        ),
+                    ));
+                }
+            } else {
+                s.spread_run[j] = 0;
+            }
+            let moved = s.prev_u.map_or(f64::INFINITY, |p| (u[a] - p[a]).abs());
+            if spread > STUCK_FRACTION * range && spread > STUCK_RATIO * moved {
+                s.stuck_run[j] += 1;
+                if s.stuck_run[j] >= STUCK_STEPS {
+                    return Err(self.diverged(
+                        j,
+                        t,
+                        format!(
+                            "{} sits on a spurious fixed point of the integrator (its value within each step spreads over {:.2} % of its range while it does not move)",
+                            model.input_names()[a],
+                            100.0 * spread / range
+                        ),
+                    ));
+                }
+            } else {
+                s.stuck_run[j] = 0;
+            }
+        }
+        if let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY) {
+            return Err(self.diverged(
+                self.stiffest(s),
+                t + h,
+                format!("{} ran away to {}", model.state_names()[i], z.x[i]),
+            ));
+        }
+        s.z = z;
+        s.prev_u = Some(u);
+        s.prev_h = h;
+        s.steps += 1;
+        Ok(())
+    }
+
     /// Run from a given trim (the explicit initial states still override it).
     pub fn run_from(&self, trim: Trim<NX, NU>) -> Result<InverseRun<NX, NU>, InverseError> {
         self.validate()?;
         let st = self.settings;
         let (per, nsteps) = st.grid()?;
-        let model = self.model;
-        let act = *model.actuators();
-        let signs = trim.signs.clone();
-        let loops = &self.loops;
-        let nl = loops.len();
+        let model = &self.model;
         let ny = model.output_names().len();
-
-        let mut x0 = trim.x;
-        for &(i, v) in &self.initial {
-            x0[i] = v;
-        }
-        let mut z = Augmented { x: x0, xi: trim.xi };
-        let mut samples = Vec::with_capacity(nsteps / per + 2);
-        let mut references = Vec::with_capacity(nsteps / per + 2);
-        let mut errors = Vec::with_capacity(nsteps / per + 2);
+        let nl = self.loops.len();
+        let mut s = self.start(&trim);
+        let x0 = s.z.x;
+        let rows = nsteps / per + 2;
+        let mut samples = Vec::with_capacity(rows);
+        let mut references = Vec::with_capacity(rows);
+        let mut errors = Vec::with_capacity(rows);
         let mut step_times = Vec::with_capacity(nsteps + 1);
         let mut step_inputs = Vec::with_capacity(nsteps + 1);
         let mut at_limit: Vec<Vec<(f64, f64)>> = vec![Vec::new(); NU];
         let mut limit_since: [Option<f64>; NU] = [None; NU];
-        let mut time_at_limit = [0.0; NU];
-        let mut chatter: Vec<(f64, usize, usize)> = vec![(0.0, 0, 0); nl]; // (side, step, count)
-        let mut prev_u: Option<SVector<f64, NU>> = None;
-        let mut prev_h = st.step;
-        let mut spread_run = vec![0usize; nl];
-        let mut stuck_run = vec![0usize; nl];
-        let mut alternation: Vec<(f64, usize)> = vec![(0.0, 0); nl]; // (last change, run)
-
         for k in 0..=nsteps {
             let t = st.time(k);
             let h = st.time(k + 1) - t;
             let h_rate = if k == nsteps { st.step } else { h };
-            let (cmd, err) = commands(loops, &signs, &self.fixed, t, &z.x, &z.xi);
-            let (u, limits) = act.shape(&cmd, prev_u.as_ref(), h_rate);
+            let (u, limits, err) = self.applied(&s, t, h_rate);
             if k % per == 0 || k == nsteps {
-                let dudt = match prev_u {
-                    Some(p) => (u - p) / prev_h,
+                let dudt = match s.prev_u {
+                    Some(p) => (u - p) / s.prev_h,
                     None => SVector::zeros(),
                 };
                 let mut y = vec![0.0; ny];
                 model
-                    .outputs(&z.x, &u, &dudt, &mut y)
+                    .outputs(&s.z.x, &u, &dudt, &mut y)
                     .map_err(|source| crate::error::SimError::Model { time: t, source })?;
-                references.push(loops.iter().map(|l| l.reference.value(t)).collect());
+                references.push(self.loops.iter().map(|l| l.reference.value(t)).collect());
                 errors.push((0..nl).map(|j| err[j]).collect());
                 samples.push(Sample {
                     t,
-                    x: z.x,
+                    x: s.z.x,
                     u,
                     limits,
                     y,
@@ -232,162 +438,21 @@ where
                 let at = matches!(limits[i], Limit::Amplitude | Limit::Rate);
                 match (at, limit_since[i]) {
                     (true, None) => limit_since[i] = Some(t),
-                    (false, Some(s)) => {
-                        at_limit[i].push((s, t));
+                    (false, Some(since)) => {
+                        at_limit[i].push((since, t));
                         limit_since[i] = None;
                     }
                     _ => {}
-                }
-                if at && k < nsteps {
-                    time_at_limit[i] += h;
-                }
-            }
-            if let Some(p) = prev_u {
-                for (j, l) in loops.iter().enumerate() {
-                    let a = l.actuator;
-                    let d = u[a] - p[a];
-                    let (last, run) = alternation[j];
-                    let big = d.abs() > ALTERNATION_FRACTION * 2.0 * act.max[a].min(1e300);
-                    let run = if big && d * last < 0.0 { run + 1 } else { 0 };
-                    alternation[j] = (if big { d } else { 0.0 }, run);
-                    if run >= ALTERNATION_STEPS {
-                        return Err(self.diverged(
-                            j,
-                            t,
-                            format!(
-                                "{} oscillates at the step frequency (its change flips sign every step)",
-                                model.input_names()[a]
-                            ),
-                        ));
-                    }
-                }
-            }
-            // Chatter: an actuator flipping between opposite amplitude limits, again and again.
-            for (j, l) in loops.iter().enumerate() {
-                let a = l.actuator;
-                if limits[a] == Limit::Amplitude {
-                    let side = u[a].signum();
-                    let (last_side, last_k, count) = chatter[j];
-                    if side != last_side {
-                        let n = if last_side != 0.0 && k - last_k <= CHATTER_STEPS {
-                            count + 1
-                        } else {
-                            0
-                        };
-                        chatter[j] = (side, k, n);
-                        if n >= CHATTER_COUNT {
-                            return Err(self.diverged(
-                                j,
-                                t,
-                                format!(
-                                    "{} chatters between its limits +-{}",
-                                    model.input_names()[a],
-                                    act.max[a]
-                                ),
-                            ));
-                        }
-                    } else {
-                        chatter[j].1 = k;
-                    }
                 }
             }
             if k == nsteps {
                 break;
             }
-            let fixed = &self.fixed;
-            let start = prev_u;
-            let mut lo = [f64::INFINITY; NU];
-            let mut hi = [f64::NEG_INFINITY; NU];
-            let step = rk4::<f64, _, crate::error::ModelError>(
-                |ts, zs: &Augmented<f64, NX, NU>| {
-                    let (c, e) = commands(loops, &signs, fixed, ts, &zs.x, &zs.xi);
-                    let (us, lim) = act.shape(&c, start.as_ref(), h_rate);
-                    for i in 0..NU {
-                        lo[i] = lo[i].min(us[i]);
-                        hi[i] = hi[i].max(us[i]);
-                    }
-                    let dx = model.derivative(&zs.x, &us)?;
-                    let mut dxi = SVector::<f64, NU>::zeros();
-                    for (j, l) in loops.iter().enumerate() {
-                        if l.integral_gain > 0.0 {
-                            // Conditional integration: hold the integral while the actuator is
-                            // at its limit and the error pushes it further (no wind-up).
-                            let pushes = (e[j] * signs[j]).signum() == us[l.actuator].signum();
-                            if !(lim[l.actuator] == Limit::Amplitude && pushes) {
-                                dxi[j] = e[j];
-                            }
-                        }
-                    }
-                    Ok(Augmented { x: dx, xi: dxi })
-                },
-                t,
-                &z,
-                h,
-            );
-            z = match step {
-                Ok(zn) => zn,
-                Err(e) => {
-                    return Err(self.diverged(
-                        self.stiffest(&trim),
-                        t,
-                        format!("the model failed: {e}"),
-                    ));
-                }
-            };
-            for (j, l) in loops.iter().enumerate() {
-                let a = l.actuator;
-                let range = 2.0 * act.max[a];
-                if range.is_finite() && hi[a] - lo[a] > SPREAD_FRACTION * range {
-                    spread_run[j] += 1;
-                    if spread_run[j] >= SPREAD_STEPS {
-                        return Err(self.diverged(
-                            j,
-                            t,
-                            format!(
-                                "{} swings over {:.0} % of its range within each internal step (a numerical limit cycle)",
-                                model.input_names()[a],
-                                100.0 * (hi[a] - lo[a]) / range
-                            ),
-                        ));
-                    }
-                } else {
-                    spread_run[j] = 0;
-                }
-                let spread = hi[a] - lo[a];
-                let moved = prev_u.map_or(f64::INFINITY, |p| (u[a] - p[a]).abs());
-                if range.is_finite()
-                    && spread > STUCK_FRACTION * range
-                    && spread > STUCK_RATIO * moved
-                {
-                    stuck_run[j] += 1;
-                    if stuck_run[j] >= STUCK_STEPS {
-                        return Err(self.diverged(
-                            j,
-                            t,
-                            format!(
-                                "{} sits on a spurious fixed point of the integrator (its value within each step spreads over {:.2} % of its range while it does not move)",
-                                model.input_names()[a],
-                                100.0 * spread / range
-                            ),
-                        ));
-                    }
-                } else {
-                    stuck_run[j] = 0;
-                }
-            }
-            if let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY) {
-                return Err(self.diverged(
-                    self.stiffest(&trim),
-                    st.time(k + 1),
-                    format!("{} ran away to {}", model.state_names()[i], z.x[i]),
-                ));
-            }
-            prev_u = Some(u);
-            prev_h = h;
+            self.advance(&mut s, t, h)?;
         }
         for i in 0..NU {
-            if let Some(s) = limit_since[i] {
-                at_limit[i].push((s, st.stop));
+            if let Some(since) = limit_since[i] {
+                at_limit[i].push((since, st.stop));
             }
         }
         Ok(InverseRun {
@@ -399,18 +464,14 @@ where
             step_times,
             step_inputs,
             at_limit,
-            time_at_limit,
+            time_at_limit: s.time_at_limit,
         })
     }
 
     /// The loop with the largest gain times effectiveness: the fastest closed-loop pole.
-    fn stiffest(&self, trim: &Trim<NX, NU>) -> usize {
+    fn stiffest(&self, s: &Stepper<NX, NU>) -> usize {
         (0..self.loops.len())
-            .max_by(|&a, &b| {
-                let ka = self.loops[a].gain * trim.effectiveness[a].0.abs();
-                let kb = self.loops[b].gain * trim.effectiveness[b].0.abs();
-                ka.total_cmp(&kb)
-            })
+            .max_by(|&a, &b| s.stiffness[a].total_cmp(&s.stiffness[b]))
             .unwrap_or(0)
     }
 
