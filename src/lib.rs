@@ -6,9 +6,11 @@
 
 pub mod case;
 pub mod error;
+pub mod fmi2;
 pub mod inverse;
 pub mod io;
 pub mod model;
+pub mod package;
 pub mod report;
 pub mod scalar;
 pub mod simulation;

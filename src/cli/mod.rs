@@ -1,5 +1,6 @@
 //! Command-line front end: argument parsing and one module per subcommand.
 
+mod export;
 mod forward;
 mod inverse;
 mod params;
@@ -20,6 +21,8 @@ enum Command {
     Forward(forward::ForwardArgs),
     /// Run an inverse simulation case: find the actuator histories that fly a manoeuvre.
     Inverse(inverse::InverseArgs),
+    /// Build the FMUs NpsAuv.fmu and NpsAuvInverse.fmu (FMI 2.0 Co-Simulation, linux64).
+    Export(export::ExportArgs),
     /// List the model's parameters and settings with their defaults and units.
     Params(params::ParamsArgs),
 }
@@ -30,5 +33,6 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
         Command::Forward(a) => forward::run(a),
         Command::Params(a) => params::run(a),
         Command::Inverse(a) => inverse::run(a),
+        Command::Export(a) => export::run(a),
     }
 }

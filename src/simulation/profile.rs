@@ -90,6 +90,55 @@ impl Term {
         }
     }
 
+    /// The term's time derivative at `t` (0 at a step; the one-sided slope in a table).
+    pub fn derivative(&self, t: f64) -> f64 {
+        match *self {
+            Term::Constant { .. } | Term::Step { .. } => 0.0,
+            Term::Ramp { start, rate } => {
+                if t >= start {
+                    rate
+                } else {
+                    0.0
+                }
+            }
+            Term::Bell {
+                start,
+                peak,
+                duration,
+            } => {
+                let s = (t - start) / duration;
+                if (0.0..=1.0).contains(&s) {
+                    peak / 1.875 * (120.0 * s.powi(3) - 180.0 * s * s + 60.0 * s) / duration
+                } else {
+                    0.0
+                }
+            }
+            Term::SmoothStep {
+                start,
+                size,
+                duration,
+            } => {
+                let s = (t - start) / duration;
+                if (0.0..=1.0).contains(&s) {
+                    size * (30.0 * s.powi(4) - 60.0 * s.powi(3) + 30.0 * s * s) / duration
+                } else {
+                    0.0
+                }
+            }
+            Term::Table {
+                ref times,
+                ref values,
+            } => {
+                let i = times.partition_point(|&ti| ti <= t);
+                if i == 0 || i >= times.len() {
+                    0.0
+                } else {
+                    (values[i] - values[i - 1]) / (times[i] - times[i - 1])
+                }
+            }
+        }
+    }
+
     /// Check the term's numbers; returns what is wrong.
     pub fn validate(&self) -> Result<(), String> {
         let fin = |name: &str, v: f64| {
@@ -191,6 +240,10 @@ impl Reference {
     /// The reference at time `t`.
     pub fn value(&self, t: f64) -> f64 {
         self.terms.iter().map(|term| term.value(t)).sum()
+    }
+    /// The reference's time derivative at `t`.
+    pub fn derivative(&self, t: f64) -> f64 {
+        self.terms.iter().map(|term| term.derivative(t)).sum()
     }
     /// Check every term.
     pub fn validate(&self) -> Result<(), String> {

@@ -1,0 +1,48 @@
+//! `invsim export`: build NpsAuv.fmu and NpsAuvInverse.fmu.
+
+use clap::Args;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct ExportArgs {
+    /// Folder for the .fmu files.
+    #[arg(long, value_name = "DIR", default_value = "fmu")]
+    out: PathBuf,
+    /// The shared library to package (default: libinvsim.so beside this executable, as cargo
+    /// builds it).
+    #[arg(long, value_name = "LIB.so")]
+    library: Option<PathBuf>,
+    /// Also write the model descriptions into this folder (the committed copies live in
+    /// modelDescription/).
+    #[arg(long, value_name = "DIR")]
+    descriptions: Option<PathBuf>,
+}
+
+pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let lib = match a.library {
+        Some(l) => l,
+        None => {
+            let exe = std::env::current_exe()?;
+            let dir = exe.parent().ok_or("cannot find the executable's folder")?;
+            let cand = dir.join("libinvsim.so");
+            if !cand.exists() {
+                return Err(format!(
+                    "{} not found: build the library with the same profile first (cargo build --release), or pass --library",
+                    cand.display()
+                )
+                .into());
+            }
+            cand
+        }
+    };
+    for d in invsim::package::all() {
+        let p = invsim::package::build_fmu(d, &lib, &a.out)?;
+        println!("{} ({}, GUID {})", p.display(), d.info.model_name, d.guid);
+    }
+    if let Some(dir) = a.descriptions {
+        for p in invsim::package::write_descriptions(&dir)? {
+            println!("{}", p.display());
+        }
+    }
+    Ok(())
+}

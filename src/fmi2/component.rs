@@ -1,0 +1,55 @@
+//! What an FMU's model must provide to the generic co-simulation instance: its description and
+//! variable table, set-up from parameters, a communication step, derivatives, and its dynamic
+//! state in bytes.
+
+use super::state_bytes::{Reader, Writer};
+use super::variables::{ModelInfo, Store};
+use std::sync::OnceLock;
+
+/// The model description of an FMU, rendered once.
+pub struct Described {
+    pub info: ModelInfo,
+    pub xml: String,
+    pub guid: String,
+}
+
+impl Described {
+    pub fn new(info: ModelInfo) -> Self {
+        let (xml, guid) = super::description::model_description(&info);
+        Described { info, xml, guid }
+    }
+}
+
+/// A log message: category and text.
+pub type Log<'a> = &'a mut dyn FnMut(&'static str, String);
+
+/// The model behind an FMU.
+pub trait Component: Clone + Send + 'static {
+    /// The description (a `static OnceLock` in each implementation).
+    fn described() -> &'static Described;
+    /// A fresh component (before set-up).
+    fn new() -> Self;
+    /// Build the model from the store's parameters and start values at time `t0` and fill the
+    /// outputs. May run several times in initialisation mode.
+    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String>;
+    /// Advance from `t` by `h` and update the outputs.
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String>;
+    /// The `order`-th time derivative of output `index`.
+    fn output_derivative(&self, store: &Store, index: usize, order: i32) -> Result<f64, String>;
+    /// The `order`-th time derivative of input `index`, for the next steps.
+    fn set_input_derivative(&mut self, index: usize, order: i32, value: f64) -> Result<(), String>;
+    /// Input `index` was set: forget a derivative given for its previous value.
+    fn input_set(&mut self, index: usize);
+    /// The dynamic state (the store is written separately).
+    fn encode(&self, w: &mut Writer);
+    /// Restore the dynamic state into a component set up from the same store.
+    fn decode(&mut self, r: &mut Reader) -> Result<(), String>;
+}
+
+/// Helper for the `described()` statics.
+pub fn described_once(
+    cell: &'static OnceLock<Described>,
+    make: fn() -> ModelInfo,
+) -> &'static Described {
+    cell.get_or_init(|| Described::new(make()))
+}

@@ -1,0 +1,242 @@
+//! modelDescription.xml from the variable table, and the GUID derived from its content (so a
+//! changed interface can never be loaded with a stale binary).
+
+use super::variables::{Causality, Initial, ModelInfo, Value, VarType, Variability};
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use std::io::Cursor;
+
+fn fmt_real(v: f64) -> String {
+    if v == v.trunc() && v.abs() < 1e15 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:?}")
+    }
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// A 128-bit FNV-1a hash of `text`, formatted as a GUID.
+pub fn guid_of(text: &str) -> String {
+    let mut h: u128 = 0x6c62272e07bb014262b821756295c58d;
+    for b in text.as_bytes() {
+        h ^= u128::from(*b);
+        h = h.wrapping_mul(0x0000000001000000000000000000013B);
+    }
+    let x = format!("{h:032x}");
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &x[0..8],
+        &x[8..12],
+        &x[12..16],
+        &x[16..20],
+        &x[20..32]
+    )
+}
+
+/// The model description with its content-derived GUID, and the GUID.
+pub fn model_description(info: &ModelInfo) -> (String, String) {
+    let body = render(info, "");
+    let guid = guid_of(&body);
+    (render(info, &guid), guid)
+}
+
+fn render(info: &ModelInfo, guid: &str) -> String {
+    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
+    let mut emit = |e: Event| {
+        // Writing into a Vec cannot fail.
+        let _ = w.write_event(e);
+    };
+    emit(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
+    let mut root = BytesStart::new("fmiModelDescription");
+    let version = format!("invsim {}", env!("CARGO_PKG_VERSION"));
+    root.push_attribute(("fmiVersion", "2.0"));
+    root.push_attribute(("modelName", info.model_name));
+    root.push_attribute(("guid", guid));
+    root.push_attribute(("description", info.description));
+    root.push_attribute(("generationTool", version.as_str()));
+    root.push_attribute(("variableNamingConvention", "flat"));
+    root.push_attribute(("numberOfEventIndicators", "0"));
+    emit(Event::Start(root));
+
+    let mut cs = BytesStart::new("CoSimulation");
+    let order = info.max_output_derivative_order.to_string();
+    cs.push_attribute(("modelIdentifier", info.model_identifier));
+    cs.push_attribute(("needsExecutionTool", "false"));
+    cs.push_attribute(("canHandleVariableCommunicationStepSize", "true"));
+    cs.push_attribute((
+        "canInterpolateInputs",
+        if info.can_interpolate_inputs {
+            "true"
+        } else {
+            "false"
+        },
+    ));
+    cs.push_attribute(("maxOutputDerivativeOrder", order.as_str()));
+    cs.push_attribute(("canRunAsynchronuously", "false"));
+    cs.push_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"));
+    cs.push_attribute(("canNotUseMemoryManagementFunctions", "true"));
+    cs.push_attribute(("canGetAndSetFMUstate", "true"));
+    cs.push_attribute(("canSerializeFMUstate", "true"));
+    cs.push_attribute(("providesDirectionalDerivative", "false"));
+    emit(Event::Empty(cs));
+
+    emit(Event::Start(BytesStart::new("UnitDefinitions")));
+    for u in &info.units {
+        let mut e = BytesStart::new("Unit");
+        e.push_attribute(("name", u.name));
+        if u.display.is_empty() {
+            emit(Event::Empty(e));
+        } else {
+            emit(Event::Start(e));
+            for (d, f) in &u.display {
+                let mut du = BytesStart::new("DisplayUnit");
+                let fs = fmt_real(*f);
+                du.push_attribute(("name", *d));
+                du.push_attribute(("factor", fs.as_str()));
+                emit(Event::Empty(du));
+            }
+            emit(Event::End(BytesEnd::new("Unit")));
+        }
+    }
+    emit(Event::End(BytesEnd::new("UnitDefinitions")));
+
+    if !info.enums.is_empty() {
+        emit(Event::Start(BytesStart::new("TypeDefinitions")));
+        for t in &info.enums {
+            let mut st = BytesStart::new("SimpleType");
+            st.push_attribute(("name", t.name));
+            emit(Event::Start(st));
+            emit(Event::Start(BytesStart::new("Enumeration")));
+            for (i, (name, desc)) in t.items.iter().enumerate() {
+                let mut it = BytesStart::new("Item");
+                let v = (i + 1).to_string();
+                it.push_attribute(("name", name.as_str()));
+                it.push_attribute(("value", v.as_str()));
+                it.push_attribute(("description", desc.as_str()));
+                emit(Event::Empty(it));
+            }
+            emit(Event::End(BytesEnd::new("Enumeration")));
+            emit(Event::End(BytesEnd::new("SimpleType")));
+        }
+        emit(Event::End(BytesEnd::new("TypeDefinitions")));
+    }
+
+    emit(Event::Start(BytesStart::new("LogCategories")));
+    for (name, desc) in &info.log_categories {
+        let mut c = BytesStart::new("Category");
+        c.push_attribute(("name", *name));
+        c.push_attribute(("description", *desc));
+        emit(Event::Empty(c));
+    }
+    emit(Event::End(BytesEnd::new("LogCategories")));
+
+    let mut de = BytesStart::new("DefaultExperiment");
+    let stop = fmt_real(info.default_stop_time);
+    let step = fmt_real(info.default_step);
+    de.push_attribute(("startTime", "0.0"));
+    de.push_attribute(("stopTime", stop.as_str()));
+    de.push_attribute(("stepSize", step.as_str()));
+    emit(Event::Empty(de));
+
+    emit(Event::Start(BytesStart::new("ModelVariables")));
+    for (vr, v) in info.variables.iter().enumerate() {
+        let mut sv = BytesStart::new("ScalarVariable");
+        let vrs = vr.to_string();
+        sv.push_attribute(("name", v.name.as_str()));
+        sv.push_attribute(("valueReference", vrs.as_str()));
+        sv.push_attribute(("description", v.description.as_str()));
+        sv.push_attribute(("causality", causality(v.causality)));
+        sv.push_attribute(("variability", variability(v.variability)));
+        if let Some(i) = v.initial {
+            sv.push_attribute((
+                "initial",
+                match i {
+                    Initial::Exact => "exact",
+                    Initial::Calculated => "calculated",
+                },
+            ));
+        }
+        emit(Event::Start(sv));
+        let (tag, start) = match (&v.ty, &v.start) {
+            (VarType::Real, Value::Real(x)) => ("Real", fmt_real(*x)),
+            (VarType::Integer, val) | (VarType::Enumeration(_), val) => (
+                if v.ty == VarType::Integer {
+                    "Integer"
+                } else {
+                    "Enumeration"
+                },
+                val.integer().to_string(),
+            ),
+            (VarType::Boolean, val) => ("Boolean", val.boolean().to_string()),
+            (VarType::String, val) => ("String", val.text().to_string()),
+            (VarType::Real, val) => ("Real", fmt_real(val.real())),
+        };
+        let mut te = BytesStart::new(tag);
+        if let VarType::Enumeration(t) = v.ty {
+            te.push_attribute(("declaredType", t));
+        }
+        if let Some(u) = v.unit {
+            te.push_attribute(("unit", u));
+        }
+        if let Some(d) = v.display_unit {
+            te.push_attribute(("displayUnit", d));
+        }
+        if v.has_start() {
+            te.push_attribute(("start", start.as_str()));
+        }
+        emit(Event::Empty(te));
+        emit(Event::End(BytesEnd::new("ScalarVariable")));
+    }
+    emit(Event::End(BytesEnd::new("ModelVariables")));
+
+    emit(Event::Start(BytesStart::new("ModelStructure")));
+    let outputs: Vec<usize> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect();
+    let initial: Vec<usize> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+        .map(|(i, _)| i + 1)
+        .collect();
+    for (tag, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
+        if list.is_empty() {
+            continue;
+        }
+        emit(Event::Start(BytesStart::new(tag)));
+        for i in list {
+            let mut u = BytesStart::new("Unknown");
+            let s = i.to_string();
+            u.push_attribute(("index", s.as_str()));
+            emit(Event::Empty(u));
+        }
+        emit(Event::End(BytesEnd::new(tag)));
+    }
+    emit(Event::End(BytesEnd::new("ModelStructure")));
+    emit(Event::End(BytesEnd::new("fmiModelDescription")));
+    let mut s = String::from_utf8(w.into_inner().into_inner()).unwrap_or_default();
+    s.push('\n');
+    s
+}

@@ -1,0 +1,284 @@
+//! The NpsAuv FMU: the forward model. Inputs are the actuator commands (ramped linearly within
+//! a communication step when the master passes input derivatives); outputs the 12 states, whose
+//! start values are the initial state, and the shaft load and thrust.
+
+use super::component::{Component, Described, Log, described_once};
+use super::state_bytes::{Reader, Writer};
+use super::tables::{self, real_input, real_output};
+use super::variables::{Initial, ModelInfo, Store, Value};
+use crate::model::auv::{
+    INPUT_NAMES, INPUT_UNITS, Input, N_INPUTS, OUTPUT_NAMES, OUTPUT_UNITS, STATE_NAMES,
+    STATE_UNITS, State,
+};
+use crate::model::config::B_DEFAULT;
+use crate::model::{AuvConfig, AuvModel, Model};
+use crate::simulation::rk4_step;
+use std::sync::OnceLock;
+
+/// Variable indices: states 0..12, then the shaft outputs, the inputs, the parameters.
+const STATE0: usize = 0;
+const OUT0: usize = 12;
+const IN0: usize = 15;
+const PARAM0: usize = 21;
+
+fn info() -> ModelInfo {
+    let mut v = Vec::new();
+    let descr = [
+        "surge velocity",
+        "sway velocity",
+        "heave velocity",
+        "roll rate",
+        "pitch rate",
+        "yaw rate",
+        "North position",
+        "East position",
+        "Down position (positive down)",
+        "roll angle",
+        "pitch angle",
+        "yaw angle",
+    ];
+    for (i, n) in STATE_NAMES.iter().enumerate() {
+        v.push(real_output(
+            n,
+            STATE_UNITS[i],
+            Initial::Exact,
+            0.0,
+            &format!("State: {}; its start value is the initial state", descr[i]),
+        ));
+    }
+    let odesc = [
+        "Shaft torque the motor must supply: I_o dn/dt + 0.5 rho C_D n^2 R_disc^3",
+        "Shaft power: torque times n",
+        "Propeller thrust",
+    ];
+    for (i, n) in OUTPUT_NAMES.iter().enumerate() {
+        v.push(real_output(
+            n,
+            OUTPUT_UNITS[i],
+            Initial::Calculated,
+            0.0,
+            odesc[i],
+        ));
+    }
+    let idesc = [
+        "Rudder angle command (positive: turn to port)",
+        "Stern plane angle command (negative: nose up)",
+        "Port bow plane angle command",
+        "Starboard bow plane angle command",
+        "Propeller speed command",
+        "Buoyancy force (not clipped)",
+    ];
+    for (i, n) in INPUT_NAMES.iter().enumerate() {
+        let start = if i == 5 { B_DEFAULT } else { 0.0 };
+        v.push(real_input(n, INPUT_UNITS[i], start, idesc[i]));
+    }
+    debug_assert_eq!(v.len(), PARAM0);
+    tables::model_parameters(&mut v);
+    ModelInfo {
+        model_name: "NpsAuv",
+        model_identifier: "NpsAuv",
+        description: "NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey & Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4",
+        variables: v,
+        enums: tables::enums(),
+        units: tables::units(),
+        log_categories: tables::log_categories(),
+        default_stop_time: 60.0,
+        default_step: 0.1,
+        max_output_derivative_order: 0,
+        can_interpolate_inputs: true,
+    }
+}
+
+static DESCRIBED: OnceLock<Described> = OnceLock::new();
+
+/// The forward model's dynamic state.
+#[derive(Clone, Debug)]
+pub struct ForwardFmu {
+    model: Option<AuvModel<f64>>,
+    x: State<f64>,
+    prev_u: Option<Input<f64>>,
+    prev_h: f64,
+    du: Input<f64>,
+    h_int: f64,
+}
+
+fn read_config(store: &Store) -> Result<AuvConfig, String> {
+    let d = ForwardFmu::described();
+    let info = &d.info;
+    tables::config_from(
+        info,
+        &|name| info.index(name).map(|i| store.values[i].clone()),
+        AuvConfig::default(),
+        &|_| true,
+    )
+}
+
+impl ForwardFmu {
+    fn inputs(&self, store: &Store) -> Input<f64> {
+        Input::from_fn(|i, _| store.real(IN0 + i))
+    }
+
+    fn write_outputs(
+        &self,
+        store: &mut Store,
+        u: &Input<f64>,
+        dudt: &Input<f64>,
+    ) -> Result<(), String> {
+        let model = self.model.as_ref().ok_or("the model is not set up")?;
+        for i in 0..12 {
+            store.set_real(STATE0 + i, self.x[i]);
+        }
+        let mut y = [0.0; 3];
+        model
+            .outputs(&self.x, u, dudt, &mut y)
+            .map_err(|e| e.to_string())?;
+        for (i, v) in y.iter().enumerate() {
+            store.set_real(OUT0 + i, *v);
+        }
+        Ok(())
+    }
+}
+
+impl Component for ForwardFmu {
+    fn described() -> &'static Described {
+        described_once(&DESCRIBED, info)
+    }
+
+    fn new() -> Self {
+        ForwardFmu {
+            model: None,
+            x: State::zeros(),
+            prev_u: None,
+            prev_h: 0.01,
+            du: Input::zeros(),
+            h_int: 0.01,
+        }
+    }
+
+    fn setup(&mut self, store: &mut Store, _t0: f64, _log: Log) -> Result<(), String> {
+        let cfg = read_config(store)?;
+        let h = store.real(
+            Self::described()
+                .info
+                .index("integration_step")
+                .unwrap_or(PARAM0),
+        );
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "integration_step = {h}: expected a finite step > 0"
+            ));
+        }
+        self.h_int = h;
+        self.prev_h = h;
+        self.model = Some(cfg.build().map_err(|e| e.to_string())?);
+        self.x = State::from_fn(|i, _| store.real(STATE0 + i));
+        self.prev_u = None;
+        let model = self.model.as_ref().ok_or("no model")?;
+        let (u, _) = model.actuators.shape(&self.inputs(store), None, h);
+        self.write_outputs(store, &u, &Input::zeros())
+    }
+
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, _log: Log) -> Result<(), String> {
+        let model = self.model.clone().ok_or("the model is not set up")?;
+        let u0 = self.inputs(store);
+        let du = self.du;
+        let n = ((h / self.h_int) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let act = model.actuators;
+        let ramped = du != Input::zeros();
+        // The input ramps linearly within the communication step when derivatives are given.
+        let cmd = |tau: f64| u0 + du * (tau - t);
+        for j in 0..n {
+            let ts = t + j as f64 * self.h_int;
+            let hs = if j + 1 == n { t + h - ts } else { self.h_int };
+            let start = self.prev_u;
+            let (ua, _) = act.shape(&cmd(ts), start.as_ref(), hs);
+            self.x = rk4_step(
+                |tau, xs| {
+                    let u = if ramped {
+                        act.shape(&cmd(tau), start.as_ref(), hs).0
+                    } else {
+                        ua
+                    };
+                    model.derivative(xs, &u)
+                },
+                ts,
+                &self.x,
+                hs,
+            )
+            .map_err(|e| format!("at t = {ts}: {e}"))?;
+            if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {
+                return Err(format!(
+                    "state {} became non-finite at t = {}",
+                    STATE_NAMES[i],
+                    ts + hs
+                ));
+            }
+            self.prev_u = Some(ua);
+            self.prev_h = hs;
+        }
+        // Outputs at t + h, with the input applied on the step that starts there and its rate
+        // over the last internal step.
+        let (u_end, _) = act.shape(&cmd(t + h), self.prev_u.as_ref(), self.h_int);
+        let dudt = (u_end - self.prev_u.unwrap_or(u_end)) / self.prev_h;
+        self.write_outputs(store, &u_end, &dudt)
+    }
+
+    fn output_derivative(&self, _store: &Store, index: usize, _order: i32) -> Result<f64, String> {
+        Err(format!(
+            "NpsAuv provides no output derivatives (maxOutputDerivativeOrder=0); asked for {}",
+            Self::described().info.variables[index].name
+        ))
+    }
+
+    fn set_input_derivative(&mut self, index: usize, order: i32, value: f64) -> Result<(), String> {
+        if order != 1 {
+            return Err(format!(
+                "derivative order {order}: only first-order input derivatives are used"
+            ));
+        }
+        let i = index
+            .checked_sub(IN0)
+            .filter(|&i| i < N_INPUTS)
+            .ok_or("not an input")?;
+        self.du[i] = value;
+        Ok(())
+    }
+
+    fn input_set(&mut self, index: usize) {
+        if let Some(i) = index.checked_sub(IN0).filter(|&i| i < N_INPUTS) {
+            self.du[i] = 0.0;
+        }
+    }
+
+    fn encode(&self, w: &mut Writer) {
+        w.f64s(self.x.as_slice());
+        w.bool(self.prev_u.is_some());
+        w.f64s(self.prev_u.unwrap_or_else(Input::zeros).as_slice());
+        w.f64(self.prev_h);
+        w.f64s(self.du.as_slice());
+    }
+
+    fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+        let x = r.f64s()?;
+        let has_prev = r.bool()?;
+        let p = r.f64s()?;
+        let prev_h = r.f64()?;
+        let du = r.f64s()?;
+        if x.len() != 12 || p.len() != 6 || du.len() != 6 {
+            return Err("FMU state corrupt: wrong vector sizes".into());
+        }
+        self.x = State::from_column_slice(&x);
+        self.prev_u = has_prev.then(|| Input::from_column_slice(&p));
+        self.prev_h = prev_h;
+        self.du = Input::from_column_slice(&du);
+        Ok(())
+    }
+}
+
+/// Value of the input `name` in a store of this FMU (for tests and tools).
+pub fn value(store: &Store, name: &str) -> Option<Value> {
+    ForwardFmu::described()
+        .info
+        .index(name)
+        .map(|i| store.values[i].clone())
+}

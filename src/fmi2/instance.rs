@@ -1,0 +1,590 @@
+//! One generic co-simulation instance: the FMI 2.0 state machine (every call checked against the
+//! standard's table of legal calls), logging, value access through the variable table, stepping
+//! on the instance's own clock, and FMU states. Safe code: the C ABI layer (abi.rs) wraps it.
+
+use super::component::Component;
+use super::state_bytes::{Reader, Writer};
+use super::variables::{Causality, Initial, Store, Value, VarType, Variability};
+use std::any::Any;
+
+/// fmi2Status.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// The instance's state in the FMI 2.0 calling sequence.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    Initialization,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl Phase {
+    fn bit(self) -> u8 {
+        match self {
+            Phase::Instantiated => 1,
+            Phase::Initialization => 2,
+            Phase::StepComplete => 4,
+            Phase::StepFailed => 8,
+            Phase::Terminated => 16,
+            Phase::Error => 32,
+            Phase::Fatal => 64,
+        }
+    }
+}
+
+/// Legal phases per function, as bit masks (FMI 2.0, section 4.2.4 and docs/fmi2.md).
+pub mod legal {
+    pub const ALWAYS: u8 = 1 | 2 | 4 | 8 | 16 | 32;
+    pub const SETUP: u8 = 1;
+    pub const EXIT_INIT: u8 = 2;
+    pub const TERMINATE: u8 = 4 | 8;
+    pub const GET: u8 = 2 | 4 | 8 | 16 | 32;
+    pub const SET: u8 = 1 | 2 | 4;
+    pub const DO_STEP: u8 = 4;
+    pub const STATUS: u8 = 4 | 8 | 16;
+    pub const INPUT_DERIVATIVES: u8 = 1 | 2 | 4;
+    pub const OUTPUT_DERIVATIVES: u8 = 4 | 8 | 16 | 32;
+    pub const RESET: u8 = 1 | 2 | 4 | 8 | 16 | 32;
+}
+
+/// Where log messages go (the master's logger, behind the ABI layer).
+pub trait Sink: Send {
+    fn log(&self, instance: &str, status: Status, category: &str, message: &str);
+}
+
+/// A snapshot for fmi2GetFMUstate / fmi2SetFMUstate.
+#[derive(Clone)]
+pub struct Snapshot<C> {
+    phase: Phase,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    store: Store,
+    comp: C,
+    set_up: bool,
+}
+
+/// The generic instance.
+pub struct Instance<C: Component> {
+    pub name: String,
+    sink: Box<dyn Sink>,
+    logging_on: bool,
+    categories: Vec<&'static str>,
+    pub phase: Phase,
+    pub store: Store,
+    comp: C,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    /// The component has been set up from the current parameters.
+    set_up: bool,
+    last_successful_time: f64,
+}
+
+const TIME_TOL: f64 = 1e-9;
+
+impl<C: Component> Instance<C> {
+    pub fn new(name: &str, sink: Box<dyn Sink>, logging_on: bool) -> Self {
+        let info = &C::described().info;
+        Instance {
+            name: name.to_string(),
+            sink,
+            logging_on,
+            categories: info.log_categories.iter().map(|c| c.0).collect(),
+            phase: Phase::Instantiated,
+            store: Store::new(info),
+            comp: C::new(),
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            set_up: false,
+            last_successful_time: 0.0,
+        }
+    }
+
+    /// Log in `category` if logging is on and the category enabled; errors always go out.
+    pub fn log(&self, status: Status, category: &str, message: &str) {
+        if status >= Status::Error || (self.logging_on && self.categories.contains(&category)) {
+            self.sink.log(&self.name, status, category, message);
+        }
+    }
+
+    /// An error: logged, returned.
+    pub fn error(&self, message: &str) -> Status {
+        self.log(Status::Error, "logStatusError", message);
+        Status::Error
+    }
+
+    /// Check the phase for `function` against its legal mask.
+    pub fn check(&self, function: &str, mask: u8) -> Result<(), Status> {
+        if self.phase.bit() & mask == 0 {
+            return Err(self.error(&format!(
+                "illegal call sequence: {function} in state {:?}",
+                self.phase
+            )));
+        }
+        self.log(Status::Ok, "logAll", &format!("{function}"));
+        Ok(())
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        let known: Vec<&'static str> = C::described()
+            .info
+            .log_categories
+            .iter()
+            .map(|c| c.0)
+            .collect();
+        for c in categories {
+            if !known.contains(&c.as_str()) {
+                return self.error(&format!(
+                    "fmi2SetDebugLogging: unknown log category '{c}'; declared: {}",
+                    known.join(", ")
+                ));
+            }
+        }
+        self.logging_on = on;
+        self.categories = if categories.is_empty() {
+            known
+        } else {
+            known
+                .into_iter()
+                .filter(|k| categories.iter().any(|c| c == k))
+                .collect()
+        };
+        Status::Ok
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        if !start.is_finite() {
+            return self.error(&format!(
+                "fmi2SetupExperiment: startTime {start} is not finite"
+            ));
+        }
+        if let Some(s) = stop
+            && !(s.is_finite() && s >= start)
+        {
+            return self.error(&format!(
+                "fmi2SetupExperiment: stopTime {s} must be finite and >= startTime {start}"
+            ));
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        self.time = start;
+        self.last_successful_time = start;
+        Status::Ok
+    }
+
+    pub fn enter_initialization(&mut self) -> Status {
+        self.phase = Phase::Initialization;
+        self.set_up = false;
+        Status::Ok
+    }
+
+    fn ensure_set_up(&mut self) -> Result<(), Status> {
+        if self.set_up {
+            return Ok(());
+        }
+        let mut msgs = Vec::new();
+        let r = self
+            .comp
+            .setup(&mut self.store, self.start_time, &mut |c, m| {
+                msgs.push((c, m))
+            });
+        for (c, m) in msgs {
+            self.log(Status::Ok, c, &m);
+        }
+        match r {
+            Ok(()) => {
+                self.set_up = true;
+                Ok(())
+            }
+            Err(e) => Err(self.error(&e)),
+        }
+    }
+
+    pub fn exit_initialization(&mut self) -> Status {
+        match self.ensure_set_up() {
+            Ok(()) => {
+                self.phase = Phase::StepComplete;
+                Status::Ok
+            }
+            Err(s) => {
+                self.phase = Phase::Error;
+                s
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        self.phase = Phase::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        let info = &C::described().info;
+        self.phase = Phase::Instantiated;
+        self.store = Store::new(info);
+        self.comp = C::new();
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.set_up = false;
+        self.last_successful_time = 0.0;
+        Status::Ok
+    }
+
+    fn lookup(&self, vr: u32, want: &[VarType], function: &str) -> Result<usize, Status> {
+        let info = &C::described().info;
+        let i = vr as usize;
+        match info.variables.get(i) {
+            Some(v)
+                if want
+                    .iter()
+                    .any(|w| std::mem::discriminant(w) == std::mem::discriminant(&v.ty)) =>
+            {
+                Ok(i)
+            }
+            Some(v) => Err(self.error(&format!(
+                "{function}: value reference {vr} is {} of type {:?}",
+                v.name, v.ty
+            ))),
+            None => Err(self.error(&format!(
+                "{function}: unknown value reference {vr} (this FMU has 0..{})",
+                info.variables.len().saturating_sub(1)
+            ))),
+        }
+    }
+
+    /// Get values of the given type; set-up runs first in initialisation mode.
+    pub fn get(
+        &mut self,
+        function: &str,
+        ty: &[VarType],
+        vrs: &[u32],
+    ) -> Result<Vec<Value>, Status> {
+        if self.phase == Phase::Initialization {
+            self.ensure_set_up()?;
+        }
+        let mut out = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let i = self.lookup(vr, ty, function)?;
+            out.push(self.store.values[i].clone());
+        }
+        Ok(out)
+    }
+
+    /// Set values, checking each against what the standard allows in the current phase.
+    pub fn set(
+        &mut self,
+        function: &str,
+        ty: &[VarType],
+        vrs: &[u32],
+        values: Vec<Value>,
+    ) -> Status {
+        let info = &C::described().info;
+        let mut idx = Vec::with_capacity(vrs.len());
+        for (&vr, val) in vrs.iter().zip(&values) {
+            let i = match self.lookup(vr, ty, function) {
+                Ok(i) => i,
+                Err(s) => return s,
+            };
+            let v = &info.variables[i];
+            let allowed = match self.phase {
+                Phase::Instantiated => {
+                    v.causality == Causality::Input || v.initial == Some(Initial::Exact)
+                }
+                Phase::Initialization => {
+                    v.causality == Causality::Input
+                        || (v.initial == Some(Initial::Exact)
+                            && v.causality != Causality::Independent)
+                }
+                _ => {
+                    v.causality == Causality::Input
+                        || (v.causality == Causality::Parameter
+                            && v.variability == Variability::Tunable)
+                }
+            };
+            if !allowed {
+                return self.error(&format!(
+                    "{function}: {} ({:?} {:?}) cannot be set in state {:?}",
+                    v.name, v.causality, v.variability, self.phase
+                ));
+            }
+            if let Value::Real(x) = val
+                && !x.is_finite()
+            {
+                return self.error(&format!(
+                    "{function}: {} = {x} refused: expected a finite number",
+                    v.name
+                ));
+            }
+            if let (VarType::Enumeration(t), Value::Integer(k)) = (&v.ty, val) {
+                let n = info
+                    .enums
+                    .iter()
+                    .find(|e| e.name == *t)
+                    .map_or(0, |e| e.items.len());
+                if *k < 1 || *k as usize > n {
+                    return self.error(&format!(
+                        "{function}: {} = {k} refused: expected an item 1..{n} of {t}",
+                        v.name
+                    ));
+                }
+            }
+            idx.push(i);
+        }
+        for (i, val) in idx.into_iter().zip(values) {
+            self.store.values[i] = val;
+            self.store.explicit[i] = true;
+            if info.variables[i].causality == Causality::Input {
+                self.comp.input_set(i);
+            } else {
+                self.set_up = false;
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if !(h.is_finite() && h > 0.0) {
+            return self.error(&format!(
+                "fmi2DoStep: communicationStepSize {h} must be finite and > 0"
+            ));
+        }
+        if !t.is_finite() || (t - self.time).abs() > TIME_TOL * self.time.abs().max(1.0) {
+            return self.error(&format!(
+                "fmi2DoStep: currentCommunicationPoint {t} is not the FMU's time {}",
+                self.time
+            ));
+        }
+        if let Some(stop) = self.stop_time
+            && self.time + h > stop + TIME_TOL * stop.abs().max(1.0)
+        {
+            return self.error(&format!(
+                "fmi2DoStep: step to {} goes past the stop time {stop}",
+                self.time + h
+            ));
+        }
+        let mut msgs = Vec::new();
+        let r = self
+            .comp
+            .step(&mut self.store, self.time, h, &mut |c, m| msgs.push((c, m)));
+        for (c, m) in msgs {
+            self.log(Status::Ok, c, &m);
+        }
+        match r {
+            Ok(()) => {
+                // The master's time: t + h (a master compares with its own sum).
+                self.time = t + h;
+                self.last_successful_time = self.time;
+                Status::Ok
+            }
+            Err(e) => {
+                self.phase = Phase::Error;
+                self.error(&format!("fmi2DoStep at t = {t}: {e}"))
+            }
+        }
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    pub fn output_derivatives(&mut self, vrs: &[u32], orders: &[i32]) -> Result<Vec<f64>, Status> {
+        let mut out = Vec::with_capacity(vrs.len());
+        for (&vr, &o) in vrs.iter().zip(orders) {
+            let i = self.lookup(vr, &[VarType::Real], "fmi2GetRealOutputDerivatives")?;
+            match self.comp.output_derivative(&self.store, i, o) {
+                Ok(v) => out.push(v),
+                Err(e) => return Err(self.error(&format!("fmi2GetRealOutputDerivatives: {e}"))),
+            }
+        }
+        Ok(out)
+    }
+
+    pub fn input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
+        let info = &C::described().info;
+        for ((&vr, &o), &v) in vrs.iter().zip(orders).zip(values) {
+            let i = match self.lookup(vr, &[VarType::Real], "fmi2SetRealInputDerivatives") {
+                Ok(i) => i,
+                Err(s) => return s,
+            };
+            if info.variables[i].causality != Causality::Input {
+                return self.error(&format!(
+                    "fmi2SetRealInputDerivatives: {} is not an input",
+                    info.variables[i].name
+                ));
+            }
+            if !v.is_finite() {
+                return self.error(&format!(
+                    "fmi2SetRealInputDerivatives: derivative {v} of {} is not finite",
+                    info.variables[i].name
+                ));
+            }
+            if let Err(e) = self.comp.set_input_derivative(i, o, v) {
+                return self.error(&format!("fmi2SetRealInputDerivatives: {e}"));
+            }
+        }
+        Status::Ok
+    }
+
+    /// A snapshot of everything (fmi2GetFMUstate).
+    pub fn snapshot(&self) -> Box<dyn Any + Send> {
+        Box::new(Snapshot {
+            phase: self.phase,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            store: self.store.clone(),
+            comp: self.comp.clone(),
+            set_up: self.set_up,
+        })
+    }
+
+    /// Restore a snapshot (fmi2SetFMUstate); one of another FMU is refused.
+    pub fn restore(&mut self, state: &(dyn Any + Send)) -> Status {
+        match state.downcast_ref::<Snapshot<C>>() {
+            Some(s) => {
+                self.phase = s.phase;
+                self.time = s.time;
+                self.last_successful_time = s.time;
+                self.start_time = s.start_time;
+                self.stop_time = s.stop_time;
+                self.store = s.store.clone();
+                self.comp = s.comp.clone();
+                self.set_up = s.set_up;
+                Status::Ok
+            }
+            None => self.error("fmi2SetFMUstate: the state belongs to another FMU"),
+        }
+    }
+
+    /// Serialize a snapshot (self-contained bytes).
+    pub fn serialize(&self, state: &(dyn Any + Send)) -> Result<Vec<u8>, Status> {
+        let s = state
+            .downcast_ref::<Snapshot<C>>()
+            .ok_or_else(|| self.error("fmi2SerializeFMUstate: the state belongs to another FMU"))?;
+        let mut w = Writer::header(&C::described().guid);
+        w.u32(match s.phase {
+            Phase::Instantiated => 0,
+            Phase::Initialization => 1,
+            Phase::StepComplete => 2,
+            Phase::StepFailed => 3,
+            Phase::Terminated => 4,
+            Phase::Error => 5,
+            Phase::Fatal => 6,
+        });
+        w.f64(s.time);
+        w.f64(s.start_time);
+        w.bool(s.stop_time.is_some());
+        w.f64(s.stop_time.unwrap_or(0.0));
+        w.bool(s.set_up);
+        w.u64(s.store.values.len() as u64);
+        for (v, e) in s.store.values.iter().zip(&s.store.explicit) {
+            w.bool(*e);
+            match v {
+                Value::Real(x) => {
+                    w.u32(0);
+                    w.f64(*x)
+                }
+                Value::Integer(k) => {
+                    w.u32(1);
+                    w.u64(*k as i64 as u64)
+                }
+                Value::Boolean(b) => {
+                    w.u32(2);
+                    w.bool(*b)
+                }
+                Value::String(t) => {
+                    w.u32(3);
+                    w.str(t)
+                }
+            }
+        }
+        s.comp.encode(&mut w);
+        Ok(w.bytes)
+    }
+
+    /// Rebuild a snapshot from bytes; anything wrong is an error, never a crash.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Status> {
+        let fail = |e: String| self.error(&format!("fmi2DeSerializeFMUstate: {e}"));
+        let info = &C::described().info;
+        let mut r = Reader::open(bytes, &C::described().guid).map_err(fail)?;
+        let inner = (|| -> Result<Snapshot<C>, String> {
+            let phase = match r.u32()? {
+                0 => Phase::Instantiated,
+                1 => Phase::Initialization,
+                2 => Phase::StepComplete,
+                3 => Phase::StepFailed,
+                4 => Phase::Terminated,
+                5 => Phase::Error,
+                6 => Phase::Fatal,
+                k => return Err(format!("unknown phase {k}")),
+            };
+            let time = r.f64()?;
+            let start_time = r.f64()?;
+            let has_stop = r.bool()?;
+            let stop = r.f64()?;
+            let set_up = r.bool()?;
+            let n = r.u64()?;
+            if n != info.variables.len() as u64 {
+                return Err(format!(
+                    "{n} variables, this FMU has {}",
+                    info.variables.len()
+                ));
+            }
+            let mut store = Store::new(info);
+            for i in 0..info.variables.len() {
+                store.explicit[i] = r.bool()?;
+                let v = match r.u32()? {
+                    0 => Value::Real(r.f64()?),
+                    1 => Value::Integer(r.u64()? as i64 as i32),
+                    2 => Value::Boolean(r.bool()?),
+                    3 => Value::String(r.str()?),
+                    k => return Err(format!("unknown value tag {k}")),
+                };
+                if std::mem::discriminant(&v) != std::mem::discriminant(&store.values[i]) {
+                    return Err(format!(
+                        "variable {} has the wrong type",
+                        info.variables[i].name
+                    ));
+                }
+                store.values[i] = v;
+            }
+            let mut comp = C::new();
+            if set_up {
+                // Rebuild the model from the parameters, then restore the stored values and
+                // the dynamic state on top.
+                let mut scratch = store.clone();
+                comp.setup(&mut scratch, start_time, &mut |_, _| {})?;
+            }
+            comp.decode(&mut r)?;
+            r.finish()?;
+            Ok(Snapshot {
+                phase,
+                time,
+                start_time,
+                stop_time: has_stop.then_some(stop),
+                store,
+                comp,
+                set_up,
+            })
+        })();
+        inner
+            .map(|s| Box::new(s) as Box<dyn Any + Send>)
+            .map_err(fail)
+    }
+}

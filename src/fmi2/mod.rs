@@ -1,0 +1,18 @@
+//! FMI 2.0 Co-Simulation export: the C ABI (abi.rs, the only place with raw pointers), one
+//! generic co-simulation instance (instance.rs), the variable tables of the two FMUs
+//! (forward_fmu.rs: NpsAuv; inverse_fmu.rs: NpsAuvInverse) and the model description generated
+//! from them. Never used by the importer.
+
+pub mod abi;
+pub mod component;
+pub mod description;
+pub mod forward_fmu;
+pub mod instance;
+pub mod inverse_fmu;
+pub mod state_bytes;
+pub mod tables;
+pub mod variables;
+
+pub use component::{Component, Described};
+pub use forward_fmu::ForwardFmu;
+pub use inverse_fmu::InverseFmu;

@@ -1,0 +1,136 @@
+//! Self-contained bytes for serialized FMU states: little-endian numbers behind a header with a
+//! magic, the format version and the GUID. Reading is bounds-checked: corrupt or truncated bytes
+//! give an error, never a crash.
+
+/// Magic at the start of every serialized state.
+pub const MAGIC: &[u8; 8] = b"INVSIMST";
+/// Format version of the serialized state.
+pub const VERSION: u32 = 1;
+
+/// Builds serialized bytes.
+#[derive(Default)]
+pub struct Writer {
+    pub bytes: Vec<u8>,
+}
+
+impl Writer {
+    pub fn header(guid: &str) -> Self {
+        let mut w = Writer::default();
+        w.bytes.extend_from_slice(MAGIC);
+        w.u32(VERSION);
+        w.str(guid);
+        w
+    }
+    pub fn u32(&mut self, v: u32) {
+        self.bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn u64(&mut self, v: u64) {
+        self.bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn f64(&mut self, v: f64) {
+        self.bytes.extend_from_slice(&v.to_bits().to_le_bytes());
+    }
+    pub fn bool(&mut self, v: bool) {
+        self.bytes.push(u8::from(v));
+    }
+    pub fn str(&mut self, s: &str) {
+        self.u64(s.len() as u64);
+        self.bytes.extend_from_slice(s.as_bytes());
+    }
+    pub fn f64s(&mut self, v: &[f64]) {
+        self.u64(v.len() as u64);
+        for x in v {
+            self.f64(*x);
+        }
+    }
+}
+
+/// Reads serialized bytes.
+pub struct Reader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    /// Check the header: magic, version and GUID.
+    pub fn open(bytes: &'a [u8], guid: &str) -> Result<Self, String> {
+        let mut r = Reader { bytes, pos: 0 };
+        if r.take(8)? != MAGIC {
+            return Err("not an invsim FMU state (bad magic)".into());
+        }
+        let v = r.u32()?;
+        if v != VERSION {
+            return Err(format!(
+                "FMU state format version {v}, this FMU reads version {VERSION}"
+            ));
+        }
+        let g = r.str()?;
+        if g != guid {
+            return Err(format!(
+                "FMU state of another FMU (GUID {g}, this FMU has {guid})"
+            ));
+        }
+        Ok(r)
+    }
+    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|&e| e <= self.bytes.len())
+            .ok_or_else(|| {
+                format!(
+                    "FMU state truncated: needs {} more bytes at offset {}, has {}",
+                    n,
+                    self.pos,
+                    self.bytes.len()
+                )
+            })?;
+        let s = &self.bytes[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+    pub fn u32(&mut self) -> Result<u32, String> {
+        let b = self.take(4)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+    pub fn u64(&mut self) -> Result<u64, String> {
+        let b = self.take(8)?;
+        let mut a = [0u8; 8];
+        a.copy_from_slice(b);
+        Ok(u64::from_le_bytes(a))
+    }
+    pub fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+    pub fn bool(&mut self) -> Result<bool, String> {
+        match self.take(1)?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(format!("FMU state corrupt: boolean byte {b}")),
+        }
+    }
+    pub fn str(&mut self) -> Result<String, String> {
+        let n = self.u64()?;
+        let n = usize::try_from(n).map_err(|_| "FMU state corrupt: string length".to_string())?;
+        let b = self.take(n)?;
+        String::from_utf8(b.to_vec()).map_err(|_| "FMU state corrupt: string not UTF-8".into())
+    }
+    pub fn f64s(&mut self) -> Result<Vec<f64>, String> {
+        let n = self.u64()?;
+        if n > (self.bytes.len() as u64) / 8 {
+            return Err(format!("FMU state corrupt: {n} numbers announced"));
+        }
+        (0..n).map(|_| self.f64()).collect()
+    }
+    /// All bytes consumed?
+    pub fn finish(&self) -> Result<(), String> {
+        if self.pos == self.bytes.len() {
+            Ok(())
+        } else {
+            Err(format!(
+                "FMU state corrupt: {} trailing bytes",
+                self.bytes.len() - self.pos
+            ))
+        }
+    }
+}

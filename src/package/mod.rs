@@ -1,0 +1,153 @@
+//! Packaging: the .fmu archives (modelDescription.xml, the shared library renamed to the model
+//! identifier, documentation generated from the variable table, the licence) and the committed
+//! model descriptions.
+
+use crate::fmi2::variables::{Causality, ModelInfo, VarType};
+use crate::fmi2::{Component, Described, ForwardFmu, InverseFmu};
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+
+/// The descriptions of both FMUs.
+pub fn all() -> [&'static Described; 2] {
+    [ForwardFmu::described(), InverseFmu::described()]
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// documentation/index.html: what the FMU does, every variable, a usage example.
+pub fn documentation(info: &ModelInfo) -> String {
+    let mut h = String::new();
+    h.push_str(&format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{0}</title>\
+         <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head><body>\n<h1>{0}</h1>\n<p>{1}</p>\n",
+        esc(info.model_name),
+        esc(info.description)
+    ));
+    h.push_str("<p>FMI 2.0 Co-Simulation, built by invsim. Units are SI; display units (deg, deg/s, rpm) are declared. \
+                Internal fixed-step RK4 (parameter <code>integration_step</code>, default 0.01 s) within each communication step.</p>\n");
+    h.push_str("<h2>Usage (Python, fmpy)</h2>\n<pre>\nfrom fmpy import simulate_fmu\n");
+    if info.model_name == "NpsAuvInverse" {
+        h.push_str("res = simulate_fmu('NpsAuvInverse.fmu', stop_time=60, output_interval=0.1,\n                  start_values={'case': 'paper-5.1b'})\nprint(res['delta_s'].max())   # stern plane [rad]\n");
+    } else {
+        h.push_str("import numpy as np\nsig = np.array([(0.0, 140.3), (60.0, 140.3)], dtype=[('time', float), ('n', float)])\nres = simulate_fmu('NpsAuv.fmu', stop_time=60, input=sig, start_values={'u': 5.0})\n");
+    }
+    h.push_str("</pre>\n");
+    for (title, c) in [
+        ("Inputs", Causality::Input),
+        ("Outputs", Causality::Output),
+        ("Parameters", Causality::Parameter),
+    ] {
+        h.push_str(&format!("<h2>{title}</h2>\n<table><tr><th>name</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n"));
+        for v in info.variables.iter().filter(|v| v.causality == c) {
+            let ty = match &v.ty {
+                VarType::Enumeration(t) => {
+                    let items = info
+                        .enums
+                        .iter()
+                        .find(|e| e.name == *t)
+                        .map(|e| {
+                            e.items
+                                .iter()
+                                .enumerate()
+                                .map(|(i, (n, _))| format!("{}={n}", i + 1))
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        })
+                        .unwrap_or_default();
+                    format!("{t} ({items})")
+                }
+                t => format!("{t:?}"),
+            };
+            let start = if v.has_start() {
+                match &v.start {
+                    crate::fmi2::variables::Value::Real(x) => format!("{x}"),
+                    other => format!(
+                        "{}",
+                        match other {
+                            crate::fmi2::variables::Value::Integer(k) => k.to_string(),
+                            crate::fmi2::variables::Value::Boolean(b) => b.to_string(),
+                            crate::fmi2::variables::Value::String(s) => s.clone(),
+                            crate::fmi2::variables::Value::Real(x) => x.to_string(),
+                        }
+                    ),
+                }
+            } else {
+                "calculated".into()
+            };
+            h.push_str(&format!(
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                esc(&v.name),
+                esc(&ty),
+                v.unit.unwrap_or(""),
+                esc(&start),
+                esc(&v.description)
+            ));
+        }
+        h.push_str("</table>\n");
+    }
+    h.push_str("</body></html>\n");
+    h
+}
+
+const LICENCE: &str = "invsim FMUs: MIT licence. Copyright (c) 2026 the invsim authors.\n\
+Permission is hereby granted, free of charge, to any person obtaining a copy of this software, to deal in it without \
+restriction, subject to including this notice. THE SOFTWARE IS PROVIDED \"AS IS\", WITHOUT WARRANTY OF ANY KIND.\n\
+The model follows Healey & Lienard (1993) and the classic MSS npsauv.m (Fossen); the inverse method follows Murray-Smith.\n";
+
+/// Write `<out>/<modelIdentifier>.fmu` holding `library` as binaries/linux64/<id>.so.
+pub fn build_fmu(d: &Described, library: &Path, out: &Path) -> Result<PathBuf, String> {
+    let id = d.info.model_identifier;
+    let lib = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+    fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let path = out.join(format!("{id}.fmu"));
+    let tmp = out.join(format!(".{id}.fmu.tmp"));
+    let write = || -> Result<(), Box<dyn std::error::Error>> {
+        let f = fs::File::create(&tmp)?;
+        let mut z = zip::ZipWriter::new(f);
+        let opt = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+        z.start_file("modelDescription.xml", opt)?;
+        z.write_all(d.xml.as_bytes())?;
+        z.start_file(
+            format!("binaries/linux64/{id}.so"),
+            opt.unix_permissions(0o755),
+        )?;
+        z.write_all(&lib)?;
+        z.start_file("documentation/index.html", opt)?;
+        z.write_all(documentation(&d.info).as_bytes())?;
+        z.start_file("documentation/LICENSE.txt", opt)?;
+        z.write_all(LICENCE.as_bytes())?;
+        z.start_file("resources/README.txt", opt)?;
+        z.write_all(
+            b"No resources are needed: the built-in cases are compiled into the binary.\n",
+        )?;
+        z.finish()?;
+        Ok(())
+    };
+    write().map_err(|e| {
+        let _ = fs::remove_file(&tmp);
+        format!("{}: {e}", path.display())
+    })?;
+    fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
+/// Write the model descriptions as `<dir>/<modelName>.xml`.
+pub fn write_descriptions(dir: &Path) -> Result<Vec<PathBuf>, String> {
+    fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    all()
+        .iter()
+        .map(|d| {
+            let p = dir.join(format!("{}.xml", d.info.model_name));
+            fs::write(&p, &d.xml).map_err(|e| format!("{}: {e}", p.display()))?;
+            Ok(p)
+        })
+        .collect()
+}
