@@ -1,0 +1,112 @@
+"""Shared fixtures: the FMUs built by `invsim export` and the invsim command line.
+
+scripts/test builds the crate and exports the FMUs into target/fmu before pytest runs; the
+environment variables INVSIM_BIN and INVSIM_FMU_DIR point elsewhere if needed."""
+
+import csv
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = Path(__file__).resolve().parents[2]
+BIN = Path(os.environ.get("INVSIM_BIN", ROOT / "target" / "debug" / "invsim"))
+FMU_DIR = Path(os.environ.get("INVSIM_FMU_DIR", ROOT / "target" / "fmu"))
+CASES = ["paper-4.1", "paper-4.2", "paper-4.3", "paper-5.1a", "paper-5.1b",
+         "paper-5.2a", "paper-5.2b", "paper-5.3"]
+
+
+@pytest.fixture(scope="session")
+def fmus():
+    inv, fwd = FMU_DIR / "NpsAuvInverse.fmu", FMU_DIR / "NpsAuv.fmu"
+    if not (inv.exists() and fwd.exists()):
+        subprocess.run([str(BIN), "export", "--out", str(FMU_DIR)], check=True)
+    return {"inverse": str(inv), "forward": str(fwd)}
+
+
+def run_cli(*args):
+    """Run invsim; return its stdout."""
+    return subprocess.run([str(BIN), *args], check=True, capture_output=True, text=True).stdout
+
+
+def read_csv(path):
+    """A CSV as a dict of numpy columns."""
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    names = [n.strip('"') for n in rows[0]]
+    data = np.array([[float(c) for c in r] for r in rows[1:]])
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+def cli_inverse(case, *extra):
+    with tempfile.TemporaryDirectory() as d:
+        out = Path(d) / "out.csv"
+        run_cli("inverse", case, "--out", str(out), "-q", *extra)
+        return read_csv(out)
+
+
+class Slave:
+    """An fmpy FMU2Slave with name-based access."""
+
+    def __init__(self, path, name, logger=None):
+        self.md = read_model_description(path)
+        self.dir = extract(path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.var = {v.name: v for v in self.md.modelVariables}
+        kw = {}
+        if logger is not None:
+            kw["fmiCallLogger"] = None
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.fmu.instantiate(loggingOn=False, callbacks=logger)
+
+    def start(self, start_values=None, t0=0.0, stop=None):
+        self.fmu.setupExperiment(startTime=t0, stopTime=stop)
+        self.set(start_values or {})
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def set(self, values):
+        for name, v in values.items():
+            var = self.var[name]
+            if var.type == "Real":
+                self.fmu.setReal([var.valueReference], [float(v)])
+            elif var.type in ("Integer", "Enumeration"):
+                self.fmu.setInteger([var.valueReference], [int(v)])
+            elif var.type == "Boolean":
+                self.fmu.setBoolean([var.valueReference], [bool(v)])
+            else:
+                self.fmu.setString([var.valueReference], [str(v)])
+
+    def get(self, names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def free(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+
+
+@pytest.fixture
+def slave_factory(fmus):
+    made = []
+
+    def make(kind, name="instance", logger=None):
+        s = Slave(fmus[kind], name, logger)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        try:
+            s.free()
+        except Exception:
+            pass
