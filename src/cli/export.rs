@@ -16,6 +16,9 @@ pub struct ExportArgs {
     /// modelDescription/).
     #[arg(long, value_name = "DIR")]
     descriptions: Option<PathBuf>,
+    /// Also build Trivial.fmu, the benchmark reference (a master's own cost per step).
+    #[arg(long)]
+    trivial: bool,
 }
 
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
@@ -38,6 +41,10 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     for d in invsim::package::all() {
         let p = invsim::package::build_fmu(d, &lib, &a.out)?;
         println!("{} ({}, GUID {})", p.display(), d.info.model_name, d.guid);
+    }
+    if a.trivial {
+        let p = invsim::package::build_fmu(invsim::package::trivial(), &lib, &a.out)?;
+        println!("{} (benchmark reference)", p.display());
     }
     if let Some(dir) = a.descriptions {
         for p in invsim::package::write_descriptions(&dir)? {

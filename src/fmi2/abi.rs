@@ -8,6 +8,7 @@ use super::component::Component;
 use super::forward_fmu::ForwardFmu;
 use super::instance::{Instance, Phase, Sink, Status, legal};
 use super::inverse_fmu::InverseFmu;
+use super::trivial_fmu::TrivialFmu;
 use super::variables::{Value, VarType};
 use std::any::Any;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
@@ -68,8 +69,9 @@ impl Sink for CSink {
 }
 
 enum Model {
-    Forward(Instance<ForwardFmu>),
-    Inverse(Instance<InverseFmu>),
+    Forward(Box<Instance<ForwardFmu>>),
+    Inverse(Box<Instance<InverseFmu>>),
+    Trivial(Box<Instance<TrivialFmu>>),
 }
 
 /// What fmi2Component points to.
@@ -84,6 +86,7 @@ macro_rules! with {
         match &mut $h.model {
             Model::Forward($i) => $body,
             Model::Inverse($i) => $body,
+            Model::Trivial($i) => $body,
         }
     };
 }
@@ -227,9 +230,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         let on = logging_on != 0;
         let model = if guid == ForwardFmu::described().guid {
-            Model::Forward(Instance::new(&name, Box::new(sink), on))
+            Model::Forward(Box::new(Instance::new(&name, Box::new(sink), on)))
         } else if guid == InverseFmu::described().guid {
-            Model::Inverse(Instance::new(&name, Box::new(sink), on))
+            Model::Inverse(Box::new(Instance::new(&name, Box::new(sink), on)))
+        } else if guid == TrivialFmu::described().guid {
+            Model::Trivial(Box::new(Instance::new(&name, Box::new(sink), on)))
         } else {
             return fail(&format!(
                 "fmi2Instantiate: fmuGUID {guid} matches neither NpsAuv ({}) nor NpsAuvInverse ({}): the binary and modelDescription.xml do not belong together",

@@ -103,7 +103,13 @@ impl<C: Component> Instance<C> {
             name: name.to_string(),
             sink,
             logging_on,
-            categories: info.log_categories.iter().map(|c| c.0).collect(),
+            // Every category but the per-call trace until fmi2SetDebugLogging says otherwise.
+            categories: info
+                .log_categories
+                .iter()
+                .map(|c| c.0)
+                .filter(|c| *c != "logAll")
+                .collect(),
             phase: Phase::Instantiated,
             store: Store::new(info),
             comp: C::new(),
@@ -136,7 +142,7 @@ impl<C: Component> Instance<C> {
                 self.phase
             )));
         }
-        self.log(Status::Ok, "logAll", &format!("{function}"));
+        self.log(Status::Ok, "logAll", function);
         Ok(())
     }
 

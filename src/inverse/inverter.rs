@@ -243,8 +243,8 @@ where
         let loops = &self.loops;
         let k = s.steps;
         let (u, limits, _) = self.applied(s, t, h);
-        for i in 0..NU {
-            if matches!(limits[i], Limit::Amplitude | Limit::Rate) {
+        for (i, l) in limits.iter().enumerate() {
+            if matches!(l, Limit::Amplitude | Limit::Rate) {
                 s.time_at_limit[i] += h;
             }
         }

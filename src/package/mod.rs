@@ -2,8 +2,8 @@
 //! identifier, documentation generated from the variable table, the licence) and the committed
 //! model descriptions.
 
-use crate::fmi2::variables::{Causality, ModelInfo, VarType};
-use crate::fmi2::{Component, Described, ForwardFmu, InverseFmu};
+use crate::fmi2::variables::{Causality, ModelInfo, Value, VarType};
+use crate::fmi2::{Component, Described, ForwardFmu, InverseFmu, TrivialFmu};
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -12,6 +12,11 @@ use zip::write::SimpleFileOptions;
 /// The descriptions of both FMUs.
 pub fn all() -> [&'static Described; 2] {
     [ForwardFmu::described(), InverseFmu::described()]
+}
+
+/// The benchmark reference FMU's description.
+pub fn trivial() -> &'static Described {
+    TrivialFmu::described()
 }
 
 fn esc(s: &str) -> String {
@@ -68,16 +73,10 @@ pub fn documentation(info: &ModelInfo) -> String {
             };
             let start = if v.has_start() {
                 match &v.start {
-                    crate::fmi2::variables::Value::Real(x) => format!("{x}"),
-                    other => format!(
-                        "{}",
-                        match other {
-                            crate::fmi2::variables::Value::Integer(k) => k.to_string(),
-                            crate::fmi2::variables::Value::Boolean(b) => b.to_string(),
-                            crate::fmi2::variables::Value::String(s) => s.clone(),
-                            crate::fmi2::variables::Value::Real(x) => x.to_string(),
-                        }
-                    ),
+                    Value::Real(x) => x.to_string(),
+                    Value::Integer(k) => k.to_string(),
+                    Value::Boolean(b) => b.to_string(),
+                    Value::String(s) => s.clone(),
                 }
             } else {
                 "calculated".into()

@@ -1,0 +1,61 @@
+//! Trivial: the smallest FMU the generic instance can make (one input, one output, y = integral
+//! of the input). It exists to measure a master's own cost per communication step, against which
+//! the cost of NpsAuvInverse is quoted (tests/python/bench_fmpy.py).
+
+use super::component::{Component, Described, Log, described_once};
+use super::state_bytes::{Reader, Writer};
+use super::tables::{real_input, real_output};
+use super::variables::{Initial, ModelInfo, Store};
+use std::sync::OnceLock;
+
+fn info() -> ModelInfo {
+    ModelInfo {
+        model_name: "Trivial",
+        model_identifier: "Trivial",
+        description: "Benchmark reference: y integrates u (a master's own cost per step)",
+        variables: vec![
+            real_output("y", "1", Initial::Exact, 0.0, "Integral of u"),
+            real_input("u", "1", 1.0, "Rate of y"),
+        ],
+        enums: vec![],
+        units: super::tables::units(),
+        log_categories: super::tables::log_categories(),
+        default_stop_time: 60.0,
+        default_step: 0.1,
+        max_output_derivative_order: 0,
+        can_interpolate_inputs: false,
+    }
+}
+
+static DESCRIBED: OnceLock<Described> = OnceLock::new();
+
+#[derive(Clone, Debug)]
+pub struct TrivialFmu;
+
+impl Component for TrivialFmu {
+    fn described() -> &'static Described {
+        described_once(&DESCRIBED, info)
+    }
+    fn new() -> Self {
+        TrivialFmu
+    }
+    fn setup(&mut self, _store: &mut Store, _t0: f64, _log: Log) -> Result<(), String> {
+        Ok(())
+    }
+    fn step(&mut self, store: &mut Store, _t: f64, h: f64, _log: Log) -> Result<(), String> {
+        let y = store.real(0) + store.real(1) * h;
+        store.set_real(0, y);
+        Ok(())
+    }
+    fn output_derivative(&self, _s: &Store, _i: usize, _o: i32) -> Result<f64, String> {
+        Err("no output derivatives".into())
+    }
+    fn set_input_derivative(&mut self, _i: usize, _o: i32, _v: f64) -> Result<(), String> {
+        Err("no input derivatives".into())
+    }
+    fn input_set(&mut self, _i: usize) {}
+    fn encode(&self, _w: &mut Writer) {}
+    fn decode(&mut self, _r: &mut Reader) -> Result<(), String> {
+        Ok(())
+    }
+}

@@ -1,0 +1,93 @@
+"""NpsAuvInverse driving NpsAuv: the chained verification with held inputs and with the input
+derivatives passed on (first-order hold), and the same systems under libcosim."""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import CASES
+
+ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
+STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
+
+
+def chained(slave_factory, case, derivatives, h=0.1):
+    inv = slave_factory("inverse", f"inv-{case}")
+    inv.start({"case": case})
+    fwd = slave_factory("forward", f"fwd-{case}")
+    x0 = dict(zip(STATES, inv.get(STATES)))
+    fwd.start(x0)
+    stop = 100.0 if case.startswith("paper-4") else 60.0
+    avr = [inv.vr[a] for a in ACTUATORS]
+    fvr = [fwd.vr[a] for a in ACTUATORS]
+    worst = {s: 0.0 for s in STATES}
+    t = 0.0
+    for _ in range(int(round(stop / h))):
+        u = inv.fmu.getReal(avr)
+        fwd.fmu.setReal(fvr, u)
+        if derivatives:
+            du = inv.fmu.getRealOutputDerivatives(avr, [1] * 6)
+            fwd.fmu.setRealInputDerivatives(fvr, [1] * 6, du)
+        inv.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        fwd.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        for s, a, b in zip(STATES, inv.get(STATES), fwd.get(STATES)):
+            worst[s] = max(worst[s], abs(a - b))
+    return worst
+
+
+REPORT = {}
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_chained_inverse_drives_forward(slave_factory, case):
+    held = chained(slave_factory, case, False)
+    ramp = chained(slave_factory, case, True)
+    REPORT[case] = (held, ramp)
+    deg = 180 / math.pi
+    print(f"\n{case}: largest |forward - inverse|, held / first-order hold: "
+          + ", ".join(f"{s} {held[s] * (deg if s in ('phi', 'theta', 'psi') else 1):.2e} / "
+                      f"{ramp[s] * (deg if s in ('phi', 'theta', 'psi') else 1):.2e}"
+                      for s in ["u", "theta", "psi", "y", "z"]))
+    # The forward model follows the inverse solution.
+    assert held["u"] < 0.05 and ramp["u"] < 0.05
+    if case == "paper-5.1a":
+        assert held["theta"] >= 10 * ramp["theta"], (held["theta"], ramp["theta"])
+    if case == "paper-5.2a":
+        assert held["psi"] >= 10 * ramp["psi"], (held["psi"], ramp["psi"])
+        # mission: held inputs put the heading about 0.12 deg off.
+        assert 0.05 < held["psi"] * 180 / math.pi < 0.3
+
+
+def test_libcosim_runs_the_inverse_alone_and_driving_the_forward_model(fmus):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+
+    ex = CosimExecution.from_step_size(step_size=int(0.1e9))
+    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["inverse"], instance_name="inverse"))
+    fwd = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["forward"], instance_name="forward"))
+    vars_inv = {v.name.decode(): v.reference for v in ex.slave_variables(inv)}
+    vars_fwd = {v.name.decode(): v.reference for v in ex.slave_variables(fwd)}
+    ex.string_initial_value(inv, vars_inv["case"], "paper-5.2a")
+    # The forward model starts where the inverse starts (its trim at 3 m/s).
+    ref = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
+                       start_values={"case": "paper-5.2a"})
+    for s in STATES:
+        ex.real_initial_value(fwd, vars_fwd[s], float(ref[s][0]))
+    for a in ACTUATORS:
+        ex.connect_real_variables(inv, vars_inv[a], fwd, vars_fwd[a])
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(60e9))
+    got = obs.last_real_values(inv, [vars_inv[n] for n in ACTUATORS + STATES])
+    want = [ref[n][-1] for n in ACTUATORS + STATES]
+    np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-12)
+    f = obs.last_real_values(fwd, [vars_fwd[n] for n in ["psi", "y"]])
+    assert abs(f[0] - ref["psi"][-1]) < math.radians(0.3)
+    assert abs(f[1] - ref["y"][-1]) < 0.5
