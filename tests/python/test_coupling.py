@@ -2,6 +2,7 @@
 derivatives passed on (first-order hold), and the same systems under libcosim."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -41,6 +42,20 @@ def chained(slave_factory, case, derivatives, h=0.1):
 REPORT = {}
 
 
+@pytest.fixture(scope="module", autouse=True)
+def write_report():
+    """The largest differences per case, for the README and the closing note."""
+    yield
+    if REPORT:
+        out = Path(__file__).resolve().parents[2] / "target" / "chained-report.txt"
+        out.parent.mkdir(exist_ok=True)
+        lines = ["case, state: largest |forward - inverse| with held inputs / with input derivatives"]
+        for case, (held, ramp) in REPORT.items():
+            for s in STATES:
+                lines.append(f"{case} {s}: {held[s]:.3e} / {ramp[s]:.3e}")
+        out.write_text("\n".join(lines) + "\n")
+
+
 @pytest.mark.parametrize("case", CASES)
 def test_chained_inverse_drives_forward(slave_factory, case):
     held = chained(slave_factory, case, False)
@@ -59,6 +74,26 @@ def test_chained_inverse_drives_forward(slave_factory, case):
         assert held["psi"] >= 10 * ramp["psi"], (held["psi"], ramp["psi"])
         # mission: held inputs put the heading about 0.12 deg off.
         assert 0.05 < held["psi"] * 180 / math.pi < 0.3
+
+
+def test_libcosim_runs_the_inverse_alone_like_fmpy(fmus):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_step_size(step_size=int(0.1e9))
+    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["inverse"], instance_name="alone"))
+    vrs = {v.name.decode(): v.reference for v in ex.slave_variables(inv)}
+    ex.string_initial_value(inv, vrs["case"], "paper-5.1b")
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(30e9))
+    ref = simulate_fmu(fmus["inverse"], stop_time=30, output_interval=0.1,
+                       start_values={"case": "paper-5.1b"})
+    got = obs.last_real_values(inv, [vrs[n] for n in ACTUATORS + STATES])
+    np.testing.assert_allclose(got, [ref[n][-1] for n in ACTUATORS + STATES], rtol=1e-9, atol=1e-12)
 
 
 def test_libcosim_runs_the_inverse_alone_and_driving_the_forward_model(fmus):
