@@ -117,3 +117,25 @@ impl From<ModelError> for InverseError {
         InverseError::Trim(e.to_string())
     }
 }
+
+/// A refused or failed FMU import or co-simulation.
+#[derive(Debug, Error)]
+pub enum ImportError {
+    #[error("{path}: {message}")]
+    Archive { path: PathBuf, message: String },
+    #[error("modelDescription.xml: {0}")]
+    Description(String),
+    #[error("{library}: {message}")]
+    Library { library: PathBuf, message: String },
+    #[error("{instance}: {function} returned {status}{log}")]
+    Call {
+        instance: String,
+        function: &'static str,
+        status: &'static str,
+        log: String,
+    },
+    #[error("{0}")]
+    Usage(String),
+    #[error(transparent)]
+    Csv(#[from] CsvError),
+}

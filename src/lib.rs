@@ -7,6 +7,7 @@
 pub mod case;
 pub mod error;
 pub mod fmi2;
+pub mod import;
 pub mod inverse;
 pub mod io;
 pub mod model;

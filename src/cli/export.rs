@@ -42,6 +42,16 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
         let p = invsim::package::build_fmu(d, &lib, &a.out)?;
         println!("{} ({}, GUID {})", p.display(), d.info.model_name, d.guid);
     }
+    // The verification system: an .ssp holding both FMUs, and the OSP description beside them.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/verification");
+    let ssd = root.join("SystemStructure.ssd");
+    if ssd.exists() {
+        let p = invsim::package::build_ssp(&ssd, &a.out)?;
+        println!("{}", p.display());
+        let osp = a.out.join("OspSystemStructure.xml");
+        std::fs::copy(root.join("OspSystemStructure.xml"), &osp)?;
+        println!("{}", osp.display());
+    }
     if a.trivial {
         let p = invsim::package::build_fmu(invsim::package::trivial(), &lib, &a.out)?;
         println!("{} (benchmark reference)", p.display());

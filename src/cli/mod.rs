@@ -4,6 +4,7 @@ mod export;
 mod forward;
 mod inverse;
 mod params;
+mod simulate;
 
 use clap::{Parser, Subcommand};
 
@@ -23,6 +24,10 @@ enum Command {
     Inverse(inverse::InverseArgs),
     /// Build the FMUs NpsAuv.fmu and NpsAuvInverse.fmu (FMI 2.0 Co-Simulation, linux64).
     Export(export::ExportArgs),
+    /// Run any FMI 2.0 Co-Simulation FMU (fmpy-like) and write its outputs.
+    Simulate(simulate::SimulateArgs),
+    /// Run a system of connected FMUs from an .ssp, .ssd or OspSystemStructure.xml.
+    Cosim(simulate::CosimArgs),
     /// List the model's parameters and settings with their defaults and units.
     Params(params::ParamsArgs),
 }
@@ -34,5 +39,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
         Command::Params(a) => params::run(a),
         Command::Inverse(a) => inverse::run(a),
         Command::Export(a) => export::run(a),
+        Command::Simulate(a) => simulate::run_simulate(a),
+        Command::Cosim(a) => simulate::run_cosim(a),
     }
 }

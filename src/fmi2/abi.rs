@@ -18,7 +18,7 @@ type Fmi2Status = c_int;
 const ERROR: Fmi2Status = Status::Error as c_int;
 const OK: Fmi2Status = Status::Ok as c_int;
 
-/// fmi2CallbackLogger: C-variadic; called with the format "%s" and the message.
+/// fmi2CallbackLogger: C-variadic; called with the message as a format that converts nothing.
 pub type Logger = unsafe extern "C" fn(
     env: *mut c_void,
     instance: *const c_char,
@@ -51,16 +51,19 @@ fn cstring(s: &str) -> CString {
 impl Sink for CSink {
     fn log(&self, instance: &str, status: Status, category: &str, message: &str) {
         if let Some(logger) = self.logger {
-            let (i, c, m) = (cstring(instance), cstring(category), cstring(message));
+            // The message goes as the format with every '%' doubled and no further arguments:
+            // a printf-style master prints it unchanged, and a master that reads only the fixed
+            // arguments (it cannot read C varargs, as a Rust importer) still gets the text.
+            let (i, c) = (cstring(instance), cstring(category));
+            let m = cstring(&message.replace('%', "%%"));
             // SAFETY: the logger is the master's C function; every pointer is a live CString
-            // and the format "%s" consumes exactly the one string argument passed.
+            // and the format has no conversion that would read an argument.
             unsafe {
                 logger(
                     self.env as *mut c_void,
                     i.as_ptr(),
                     status as c_int,
                     c.as_ptr(),
-                    c"%s".as_ptr(),
                     m.as_ptr(),
                 )
             };

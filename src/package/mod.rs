@@ -150,3 +150,23 @@ pub fn write_descriptions(dir: &Path) -> Result<Vec<PathBuf>, String> {
         })
         .collect()
 }
+
+/// `<out>/verification.ssp`: the SystemStructure.ssd with the FMUs of `out` as resources.
+pub fn build_ssp(ssd: &Path, out: &Path) -> Result<PathBuf, String> {
+    let path = out.join("verification.ssp");
+    let write = || -> Result<(), Box<dyn std::error::Error>> {
+        let f = fs::File::create(&path)?;
+        let mut z = zip::ZipWriter::new(f);
+        let opt = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+        z.start_file("SystemStructure.ssd", opt)?;
+        z.write_all(&fs::read(ssd)?)?;
+        for name in ["NpsAuvInverse.fmu", "NpsAuv.fmu"] {
+            z.start_file(format!("resources/{name}"), opt)?;
+            z.write_all(&fs::read(out.join(name))?)?;
+        }
+        z.finish()?;
+        Ok(())
+    };
+    write().map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}

@@ -1,0 +1,143 @@
+//! `invsim simulate` and `invsim cosim`: run any FMI 2.0 CS FMU, or a system of them.
+
+use clap::Args;
+use invsim::import::Fmu;
+use invsim::import::cosim::{CosimOptions, cosim};
+use invsim::import::simulate::{Options, simulate, write_results};
+use invsim::import::system::System;
+use invsim::io::csv::read_table;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// The FMU (FMI 2.0 Co-Simulation, linux64).
+    #[arg(value_name = "FMU")]
+    fmu: PathBuf,
+    /// Start time [s] (default: the FMU's DefaultExperiment, or 0).
+    #[arg(long, value_name = "T")]
+    start_time: Option<f64>,
+    /// Stop time [s] (default: the FMU's DefaultExperiment).
+    #[arg(long, value_name = "T")]
+    stop_time: Option<f64>,
+    /// Communication step and output interval [s] (default: the FMU's DefaultExperiment stepSize).
+    #[arg(long, value_name = "H")]
+    step: Option<f64>,
+    /// A start value; Reals accept the variable's display units (n=1340rpm, delta_s=5deg).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Input signals: a time column and Real input columns, linear in between, a repeated time
+    /// for a step (as fmpy).
+    #[arg(long, value_name = "IN.csv")]
+    input: Option<PathBuf>,
+    /// Result CSV (first column time, quoted variable names).
+    #[arg(long, value_name = "OUT.csv")]
+    out: Option<PathBuf>,
+    /// The variables to record (default: every output).
+    #[arg(long, value_name = "a,b,c", value_delimiter = ',')]
+    outputs: Option<Vec<String>>,
+}
+
+#[derive(Args, Debug)]
+pub struct CosimArgs {
+    /// The system: an .ssp, a SystemStructure.ssd, or an OspSystemStructure.xml.
+    #[arg(value_name = "SYSTEM")]
+    system: PathBuf,
+    #[arg(long, value_name = "T")]
+    start_time: Option<f64>,
+    #[arg(long, value_name = "T")]
+    stop_time: Option<f64>,
+    /// Communication step [s] (default: the system's, or 0.1).
+    #[arg(long, value_name = "H")]
+    step: Option<f64>,
+    /// Hold inputs over each step even where output derivatives could be passed on.
+    #[arg(long)]
+    hold: bool,
+    /// Result CSV.
+    #[arg(long, value_name = "OUT.csv")]
+    out: Option<PathBuf>,
+    /// component.variable names to record (default: every Real output).
+    #[arg(long, value_name = "c.a,c.b", value_delimiter = ',')]
+    outputs: Option<Vec<String>>,
+}
+
+fn pairs(sets: &[String]) -> Result<Vec<(String, String)>, String> {
+    sets.iter()
+        .map(|s| {
+            s.split_once('=')
+                .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
+                .ok_or_else(|| format!("--set '{s}': expected NAME=VALUE"))
+        })
+        .collect()
+}
+
+pub fn run_simulate(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let fmu = Fmu::open(&a.fmu)?;
+    let input = a.input.as_deref().map(read_table).transpose()?;
+    let o = Options {
+        start: a.start_time,
+        stop: a.stop_time,
+        step: a.step,
+        start_values: pairs(&a.set)?,
+        input,
+        outputs: a.outputs,
+        progress: std::io::stderr().is_terminal(),
+    };
+    let r = simulate(&fmu, &o)?;
+    match &a.out {
+        Some(p) => {
+            write_results(p, &r)?;
+            println!(
+                "{}: {} rows of {} variables, t = {} .. {} s -> {}",
+                fmu.md.model_name,
+                r.rows.len(),
+                r.names.len() - 1,
+                r.rows.first().map_or(0.0, |x| x[0]),
+                r.rows.last().map_or(0.0, |x| x[0]),
+                p.display()
+            );
+        }
+        None => {
+            println!("{}", r.names.join(","));
+            if let Some(last) = r.rows.last() {
+                println!(
+                    "{}",
+                    last.iter()
+                        .map(|v| format!("{v}"))
+                        .collect::<Vec<_>>()
+                        .join(",")
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+pub fn run_cosim(a: CosimArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let sys = System::load(&a.system)?;
+    let o = CosimOptions {
+        start: a.start_time,
+        stop: a.stop_time,
+        step: a.step,
+        hold_only: a.hold,
+        outputs: a.outputs,
+    };
+    let (r, log) = cosim(&sys, &o)?;
+    for l in &log {
+        eprintln!("cosim: {l}");
+    }
+    if let Some(p) = &a.out {
+        write_results(p, &r)?;
+    }
+    println!(
+        "{}: {} components, {} connections, {} rows{}",
+        sys.name,
+        sys.components.len(),
+        sys.connections.len(),
+        r.rows.len(),
+        a.out
+            .as_ref()
+            .map_or(String::new(), |p| format!(" -> {}", p.display()))
+    );
+    Ok(())
+}

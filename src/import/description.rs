@@ -1,0 +1,462 @@
+//! modelDescription.xml of any FMI 2.0 Co-Simulation FMU, parsed (quick-xml + serde) into typed
+//! structures and validated; errors name the offending element.
+
+use crate::error::ImportError;
+use serde::Deserialize;
+use std::collections::HashSet;
+
+#[derive(Deserialize, Debug)]
+struct RawMd {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: String,
+    #[serde(rename = "@modelName")]
+    model_name: String,
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "@description", default)]
+    description: String,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: Option<RawCs>,
+    #[serde(rename = "UnitDefinitions")]
+    units: Option<RawUnits>,
+    #[serde(rename = "TypeDefinitions")]
+    types: Option<RawTypes>,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: Option<RawDefault>,
+    #[serde(rename = "ModelVariables")]
+    variables: Option<RawVars>,
+    #[serde(rename = "ModelStructure")]
+    structure: Option<RawStructure>,
+}
+
+#[derive(Deserialize, Debug)]
+struct RawCs {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: String,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    variable_step: Option<String>,
+    #[serde(rename = "@canInterpolateInputs")]
+    interpolate_inputs: Option<String>,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: Option<u32>,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    get_set_state: Option<String>,
+    #[serde(rename = "@canSerializeFMUstate")]
+    serialize_state: Option<String>,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    directional: Option<String>,
+}
+
+#[derive(Deserialize, Debug)]
+struct RawUnits {
+    #[serde(rename = "Unit", default)]
+    units: Vec<RawUnit>,
+}
+#[derive(Deserialize, Debug)]
+struct RawUnit {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "DisplayUnit", default)]
+    display: Vec<RawDisplay>,
+}
+#[derive(Deserialize, Debug)]
+struct RawDisplay {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@factor")]
+    factor: Option<f64>,
+    #[serde(rename = "@offset")]
+    offset: Option<f64>,
+}
+
+#[derive(Deserialize, Debug)]
+struct RawTypes {
+    #[serde(rename = "SimpleType", default)]
+    types: Vec<RawSimpleType>,
+}
+#[derive(Deserialize, Debug)]
+struct RawSimpleType {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "Enumeration")]
+    enumeration: Option<RawEnum>,
+}
+#[derive(Deserialize, Debug)]
+struct RawEnum {
+    #[serde(rename = "Item", default)]
+    items: Vec<RawItem>,
+}
+#[derive(Deserialize, Debug)]
+struct RawItem {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@value")]
+    value: i32,
+}
+
+#[derive(Deserialize, Debug)]
+struct RawDefault {
+    #[serde(rename = "@startTime")]
+    start: Option<f64>,
+    #[serde(rename = "@stopTime")]
+    stop: Option<f64>,
+    #[serde(rename = "@stepSize")]
+    step: Option<f64>,
+}
+
+#[derive(Deserialize, Debug)]
+struct RawVars {
+    #[serde(rename = "ScalarVariable", default)]
+    vars: Vec<RawVar>,
+}
+#[derive(Deserialize, Debug)]
+struct RawVar {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@description", default)]
+    description: String,
+    #[serde(rename = "@causality")]
+    causality: Option<String>,
+    #[serde(rename = "@variability")]
+    variability: Option<String>,
+    #[serde(rename = "@initial")]
+    initial: Option<String>,
+    #[serde(rename = "Real")]
+    real: Option<RawType>,
+    #[serde(rename = "Integer")]
+    integer: Option<RawType>,
+    #[serde(rename = "Boolean")]
+    boolean: Option<RawType>,
+    #[serde(rename = "String")]
+    string: Option<RawType>,
+    #[serde(rename = "Enumeration")]
+    enumeration: Option<RawType>,
+}
+#[derive(Deserialize, Debug)]
+struct RawType {
+    #[serde(rename = "@start")]
+    start: Option<String>,
+    #[serde(rename = "@unit")]
+    unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    display_unit: Option<String>,
+    #[serde(rename = "@declaredType")]
+    declared_type: Option<String>,
+}
+
+#[derive(Deserialize, Debug)]
+struct RawStructure {
+    #[serde(rename = "Outputs")]
+    outputs: Option<RawUnknowns>,
+    #[serde(rename = "InitialUnknowns")]
+    initial_unknowns: Option<RawUnknowns>,
+}
+#[derive(Deserialize, Debug)]
+struct RawUnknowns {
+    #[serde(rename = "Unknown", default)]
+    unknowns: Vec<RawUnknown>,
+}
+#[derive(Deserialize, Debug)]
+struct RawUnknown {
+    #[serde(rename = "@index")]
+    index: usize,
+}
+
+/// A variable's type.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    /// Enumeration of the named type.
+    Enumeration(String),
+}
+
+/// One model variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub kind: Kind,
+    pub causality: String,
+    pub variability: String,
+    pub initial: Option<String>,
+    pub start: Option<String>,
+    pub unit: Option<String>,
+    pub display_unit: Option<String>,
+    pub description: String,
+}
+
+/// A unit and its display units (name, factor, offset).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unit {
+    pub name: String,
+    pub display: Vec<(String, f64, f64)>,
+}
+
+/// An Enumeration type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Enumeration {
+    pub name: String,
+    pub items: Vec<(String, i32)>,
+}
+
+/// The Co-Simulation capabilities.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Capabilities {
+    pub model_identifier: String,
+    pub variable_step: bool,
+    pub interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+    pub get_set_state: bool,
+    pub serialize_state: bool,
+    pub directional_derivative: bool,
+}
+
+/// The default experiment.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct DefaultExperiment {
+    pub start: Option<f64>,
+    pub stop: Option<f64>,
+    pub step: Option<f64>,
+}
+
+/// A validated model description.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub description: String,
+    pub cs: Capabilities,
+    pub units: Vec<Unit>,
+    pub enums: Vec<Enumeration>,
+    pub default: DefaultExperiment,
+    pub variables: Vec<Variable>,
+    /// Indices (0-based) of the outputs and initial unknowns.
+    pub outputs: Vec<usize>,
+    pub initial_unknowns: Vec<usize>,
+}
+
+fn flag(v: &Option<String>) -> bool {
+    matches!(v.as_deref(), Some("true") | Some("1"))
+}
+
+fn bad(m: String) -> ImportError {
+    ImportError::Description(m)
+}
+
+impl ModelDescription {
+    /// Parse and validate.
+    pub fn parse(xml: &str) -> Result<Self, ImportError> {
+        let raw: RawMd = quick_xml::de::from_str(xml)
+            .map_err(|e| bad(format!("not a valid FMI 2.0 model description: {e}")))?;
+        if raw.fmi_version != "2.0" {
+            return Err(bad(format!(
+                "fmiModelDescription fmiVersion=\"{}\": this importer reads FMI 2.0",
+                raw.fmi_version
+            )));
+        }
+        let cs = raw.co_simulation.ok_or_else(|| {
+            bad("no CoSimulation element: only Co-Simulation FMUs can be run".into())
+        })?;
+        let id = cs.model_identifier.clone();
+        if id.is_empty() || id.contains('/') || id.contains('\\') || id.contains("..") {
+            return Err(bad(format!(
+                "CoSimulation modelIdentifier=\"{id}\" is not a plain file name"
+            )));
+        }
+        let units: Vec<Unit> = raw
+            .units
+            .map(|u| u.units)
+            .unwrap_or_default()
+            .into_iter()
+            .map(|u| Unit {
+                name: u.name,
+                display: u
+                    .display
+                    .into_iter()
+                    .map(|d| (d.name, d.factor.unwrap_or(1.0), d.offset.unwrap_or(0.0)))
+                    .collect(),
+            })
+            .collect();
+        let enums: Vec<Enumeration> = raw
+            .types
+            .map(|t| t.types)
+            .unwrap_or_default()
+            .into_iter()
+            .filter_map(|t| {
+                t.enumeration.map(|e| Enumeration {
+                    name: t.name,
+                    items: e.items.into_iter().map(|i| (i.name, i.value)).collect(),
+                })
+            })
+            .collect();
+        let mut variables = Vec::new();
+        let mut names = HashSet::new();
+        for v in raw.variables.map(|v| v.vars).unwrap_or_default() {
+            let where_ = format!("ScalarVariable '{}'", v.name);
+            let (kind, t) = match (v.real, v.integer, v.boolean, v.string, v.enumeration) {
+                (Some(t), None, None, None, None) => (Kind::Real, t),
+                (None, Some(t), None, None, None) => (Kind::Integer, t),
+                (None, None, Some(t), None, None) => (Kind::Boolean, t),
+                (None, None, None, Some(t), None) => (Kind::String, t),
+                (None, None, None, None, Some(t)) => {
+                    let dt = t.declared_type.clone().ok_or_else(|| {
+                        bad(format!("{where_}: Enumeration without declaredType"))
+                    })?;
+                    if !enums.iter().any(|e| e.name == dt) {
+                        return Err(bad(format!("{where_}: declaredType '{dt}' is not defined")));
+                    }
+                    (Kind::Enumeration(dt), t)
+                }
+                _ => {
+                    return Err(bad(format!(
+                        "{where_}: needs exactly one of Real, Integer, Boolean, String, Enumeration"
+                    )));
+                }
+            };
+            if !names.insert(v.name.clone()) {
+                return Err(bad(format!("{where_}: the name is used twice")));
+            }
+            let causality = v.causality.unwrap_or_else(|| "local".into());
+            if ![
+                "parameter",
+                "calculatedParameter",
+                "input",
+                "output",
+                "local",
+                "independent",
+            ]
+            .contains(&causality.as_str())
+            {
+                return Err(bad(format!("{where_}: unknown causality '{causality}'")));
+            }
+            if causality == "input" && t.start.is_none() {
+                return Err(bad(format!("{where_}: an input needs a start value")));
+            }
+            if let Some(u) = &t.unit
+                && !units.is_empty()
+                && !units.iter().any(|x| &x.name == u)
+            {
+                return Err(bad(format!(
+                    "{where_}: unit '{u}' is not in UnitDefinitions"
+                )));
+            }
+            variables.push(Variable {
+                name: v.name,
+                vr: v.vr,
+                kind,
+                causality,
+                variability: v.variability.unwrap_or_else(|| "continuous".into()),
+                initial: v.initial,
+                start: t.start,
+                unit: t.unit,
+                display_unit: t.display_unit,
+                description: v.description,
+            });
+        }
+        let index = |u: &RawUnknown, list: &str| {
+            if u.index == 0 || u.index > variables.len() {
+                Err(bad(format!(
+                    "ModelStructure/{list}: Unknown index {} out of range 1..{}",
+                    u.index,
+                    variables.len()
+                )))
+            } else {
+                Ok(u.index - 1)
+            }
+        };
+        let (outputs, initial_unknowns) = match raw.structure {
+            Some(s) => (
+                s.outputs
+                    .map(|o| o.unknowns)
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|u| index(u, "Outputs"))
+                    .collect::<Result<Vec<_>, _>>()?,
+                s.initial_unknowns
+                    .map(|o| o.unknowns)
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|u| index(u, "InitialUnknowns"))
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+            None => (Vec::new(), Vec::new()),
+        };
+        let d = raw.default_experiment;
+        Ok(ModelDescription {
+            fmi_version: raw.fmi_version,
+            model_name: raw.model_name,
+            guid: raw.guid,
+            description: raw.description,
+            cs: Capabilities {
+                model_identifier: id,
+                variable_step: flag(&cs.variable_step),
+                interpolate_inputs: flag(&cs.interpolate_inputs),
+                max_output_derivative_order: cs.max_output_derivative_order.unwrap_or(0),
+                get_set_state: flag(&cs.get_set_state),
+                serialize_state: flag(&cs.serialize_state),
+                directional_derivative: flag(&cs.directional),
+            },
+            units,
+            enums,
+            default: DefaultExperiment {
+                start: d.as_ref().and_then(|d| d.start),
+                stop: d.as_ref().and_then(|d| d.stop),
+                step: d.as_ref().and_then(|d| d.step),
+            },
+            variables,
+            outputs,
+            initial_unknowns,
+        })
+    }
+
+    /// A variable by name.
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// A value as text for `v` in SI, accepting a display unit suffix of its unit
+    /// (`1340rpm` for a rad/s variable with DisplayUnit rpm).
+    pub fn parse_real(&self, v: &Variable, text: &str) -> Result<f64, String> {
+        let t = text.trim();
+        if let Ok(x) = t.parse::<f64>() {
+            return if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(format!("{} = {t}: not finite", v.name))
+            };
+        }
+        let unit = v
+            .unit
+            .as_ref()
+            .and_then(|u| self.units.iter().find(|x| &x.name == u));
+        if let Some(u) = unit {
+            for (d, factor, offset) in &u.display {
+                if let Some(num) = t.strip_suffix(d.as_str())
+                    && let Ok(x) = num.trim().parse::<f64>()
+                    && x.is_finite()
+                {
+                    return Ok((x - offset) / factor);
+                }
+            }
+        }
+        let units: Vec<String> = unit
+            .map(|u| u.display.iter().map(|d| d.0.clone()).collect())
+            .unwrap_or_default();
+        Err(format!(
+            "{} = '{t}': expected a number in {}{}",
+            v.name,
+            v.unit.as_deref().unwrap_or("its unit"),
+            if units.is_empty() {
+                String::new()
+            } else {
+                format!(" or with a display unit {}", units.join(", "))
+            }
+        ))
+    }
+}

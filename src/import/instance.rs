@@ -1,0 +1,358 @@
+//! A typed, safe API over an imported FMU: [`Fmu::open`] unpacks, parses and loads; an
+//! [`Instance`] follows the FMI state machine in its methods, collects the FMU's log messages,
+//! and frees itself on drop (the library unloads when the last instance and the Fmu are gone).
+
+use super::archive::{MAX_UNPACKED, TempDir, unpack};
+use super::description::ModelDescription;
+use super::library::{Api, Callbacks};
+use crate::error::ImportError;
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+/// Instances alive in this process (for leak tests).
+pub static LIVE_INSTANCES: AtomicUsize = AtomicUsize::new(0);
+
+/// An opened FMU: its unpacked files, description and loaded binary.
+pub struct Fmu {
+    pub md: ModelDescription,
+    api: Arc<Api>,
+    dir: Arc<TempDir>,
+}
+
+/// A log message from an instance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LogMessage {
+    pub status: i32,
+    pub category: String,
+    pub message: String,
+}
+
+struct LogContext {
+    messages: Mutex<Vec<LogMessage>>,
+    echo: bool,
+}
+
+/// The logger passed to every FMU: reads only the fixed arguments (a C-variadic function cannot
+/// be defined in stable Rust), so a message is its format string, shown with "%%" as "%".
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    if env.is_null() {
+        return;
+    }
+    // SAFETY: env is the LogContext this module passed at instantiation; it outlives the
+    // instance. The strings are NUL-terminated C strings or NULL.
+    let ctx = unsafe { &*(env as *const LogContext) };
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    let m = LogMessage {
+        status,
+        category: text(category),
+        message: text(message).replace("%%", "%"),
+    };
+    if ctx.echo {
+        eprintln!("[{}] {}", m.category, m.message);
+    }
+    if let Ok(mut v) = ctx.messages.lock() {
+        v.push(m);
+    }
+}
+
+fn status_name(s: c_int) -> &'static str {
+    match s {
+        0 => "fmi2OK",
+        1 => "fmi2Warning",
+        2 => "fmi2Discard",
+        3 => "fmi2Error",
+        4 => "fmi2Fatal",
+        5 => "fmi2Pending",
+        _ => "an unknown status",
+    }
+}
+
+impl Fmu {
+    /// Open an .fmu: unpack it safely, parse and validate its description, load its binary.
+    pub fn open(path: &Path) -> Result<Fmu, ImportError> {
+        Self::open_with_limit(path, MAX_UNPACKED)
+    }
+
+    /// [`Fmu::open`] with a limit on the unpacked size [bytes].
+    pub fn open_with_limit(path: &Path, limit: u64) -> Result<Fmu, ImportError> {
+        let dir = unpack(path, limit)?;
+        let md_path = dir.path.join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&md_path).map_err(|_| ImportError::Archive {
+            path: path.to_path_buf(),
+            message: "no modelDescription.xml at the root of the archive".into(),
+        })?;
+        let md = ModelDescription::parse(&xml)?;
+        let lib = dir
+            .path
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{}.so", md.cs.model_identifier));
+        let api = Api::load(&lib)?;
+        Ok(Fmu {
+            md,
+            api: Arc::new(api),
+            dir: Arc::new(dir),
+        })
+    }
+
+    /// The unpacked folder (valid while this Fmu or one of its instances lives).
+    pub fn dir(&self) -> &Path {
+        &self.dir.path
+    }
+
+    /// A new Co-Simulation instance.
+    pub fn instantiate(
+        &self,
+        name: &str,
+        logging_on: bool,
+        echo: bool,
+    ) -> Result<Instance, ImportError> {
+        let ctx = Box::new(LogContext {
+            messages: Mutex::new(Vec::new()),
+            echo,
+        });
+        let callbacks = Box::new(Callbacks {
+            logger: Some(logger),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: &*ctx as *const LogContext as *mut c_void,
+        });
+        let cname = CString::new(name)
+            .map_err(|_| ImportError::Usage("instance name contains NUL".into()))?;
+        let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
+        let res = self.dir.path.join("resources");
+        let uri = CString::new(format!("file://{}", res.display())).unwrap_or_default();
+        // SAFETY: all pointers are live for the call; the callbacks and their environment are
+        // kept by the Instance for its whole life.
+        let c = unsafe {
+            (self.api.instantiate)(
+                cname.as_ptr(),
+                1,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                &*callbacks,
+                0,
+                c_int::from(logging_on),
+            )
+        };
+        let log = ctx.messages.lock().map(|v| v.clone()).unwrap_or_default();
+        if c.is_null() {
+            return Err(ImportError::Call {
+                instance: name.to_string(),
+                function: "fmi2Instantiate",
+                status: "NULL",
+                log: log.iter().map(|m| format!("; {}", m.message)).collect(),
+            });
+        }
+        LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
+        Ok(Instance {
+            name: name.to_string(),
+            api: self.api.clone(),
+            _dir: self.dir.clone(),
+            c,
+            ctx,
+            _callbacks: callbacks,
+            strings: Vec::new(),
+        })
+    }
+}
+
+/// One instance. Not Sync; Send because the FMU must allow stepping from another thread.
+pub struct Instance {
+    pub name: String,
+    api: Arc<Api>,
+    _dir: Arc<TempDir>,
+    c: *mut c_void,
+    ctx: Box<LogContext>,
+    _callbacks: Box<Callbacks>,
+    strings: Vec<CString>,
+}
+
+// SAFETY: the instance is used by one thread at a time (no Sync); FMI 2.0 allows an instance to
+// be called from another thread than the one that created it, provided calls do not overlap.
+unsafe impl Send for Instance {}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: c was returned by fmi2Instantiate and is freed once, here.
+        unsafe { (self.api.free_instance)(self.c) };
+        LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+impl Instance {
+    fn check(&self, function: &'static str, s: c_int) -> Result<c_int, ImportError> {
+        if s <= 1 {
+            return Ok(s);
+        }
+        let log: String = self
+            .ctx
+            .messages
+            .lock()
+            .map(|v| {
+                v.iter()
+                    .rev()
+                    .take(3)
+                    .rev()
+                    .map(|m| format!("; {}", m.message))
+                    .collect()
+            })
+            .unwrap_or_default();
+        Err(ImportError::Call {
+            instance: self.name.clone(),
+            function,
+            status: status_name(s),
+            log,
+        })
+    }
+
+    /// The log messages so far.
+    pub fn messages(&self) -> Vec<LogMessage> {
+        self.ctx
+            .messages
+            .lock()
+            .map(|v| v.clone())
+            .unwrap_or_default()
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), ImportError> {
+        let s = unsafe {
+            (self.api.setup_experiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                c_int::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s).map(|_| ())
+    }
+    pub fn enter_initialization_mode(&mut self) -> Result<(), ImportError> {
+        let s = unsafe { (self.api.enter_initialization_mode)(self.c) };
+        self.check("fmi2EnterInitializationMode", s).map(|_| ())
+    }
+    pub fn exit_initialization_mode(&mut self) -> Result<(), ImportError> {
+        let s = unsafe { (self.api.exit_initialization_mode)(self.c) };
+        self.check("fmi2ExitInitializationMode", s).map(|_| ())
+    }
+    pub fn terminate(&mut self) -> Result<(), ImportError> {
+        let s = unsafe { (self.api.terminate)(self.c) };
+        self.check("fmi2Terminate", s).map(|_| ())
+    }
+    pub fn reset(&mut self) -> Result<(), ImportError> {
+        let s = unsafe { (self.api.reset)(self.c) };
+        self.check("fmi2Reset", s).map(|_| ())
+    }
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<c_int, ImportError> {
+        let s = unsafe { (self.api.do_step)(self.c, t, h, 1) };
+        self.check("fmi2DoStep", s)
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
+        let mut out = vec![0.0; vrs.len()];
+        let s = unsafe { (self.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetReal", s).map(|_| out)
+    }
+    pub fn get_integer(&mut self, vrs: &[u32]) -> Result<Vec<i32>, ImportError> {
+        let mut out = vec![0; vrs.len()];
+        let s =
+            unsafe { (self.api.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetInteger", s).map(|_| out)
+    }
+    pub fn get_boolean(&mut self, vrs: &[u32]) -> Result<Vec<bool>, ImportError> {
+        let mut out = vec![0; vrs.len()];
+        let s =
+            unsafe { (self.api.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetBoolean", s)
+            .map(|_| out.into_iter().map(|b| b != 0).collect())
+    }
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, ImportError> {
+        let mut out = vec![std::ptr::null::<c_char>(); vrs.len()];
+        let s = unsafe { (self.api.get_string)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetString", s)?;
+        Ok(out
+            .into_iter()
+            .map(|p| {
+                if p.is_null() {
+                    String::new()
+                } else {
+                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+                }
+            })
+            .collect())
+    }
+    pub fn set_real(&mut self, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
+        let n = vrs.len().min(v.len());
+        let s = unsafe { (self.api.set_real)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
+        self.check("fmi2SetReal", s).map(|_| ())
+    }
+    pub fn set_integer(&mut self, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
+        let n = vrs.len().min(v.len());
+        let s = unsafe { (self.api.set_integer)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
+        self.check("fmi2SetInteger", s).map(|_| ())
+    }
+    pub fn set_boolean(&mut self, vrs: &[u32], v: &[bool]) -> Result<(), ImportError> {
+        let b: Vec<c_int> = v.iter().map(|x| c_int::from(*x)).collect();
+        let n = vrs.len().min(b.len());
+        let s = unsafe { (self.api.set_boolean)(self.c, vrs.as_ptr(), n, b.as_ptr()) };
+        self.check("fmi2SetBoolean", s).map(|_| ())
+    }
+    pub fn set_string(&mut self, vrs: &[u32], v: &[String]) -> Result<(), ImportError> {
+        self.strings = v
+            .iter()
+            .map(|t| CString::new(t.replace('\0', " ")).unwrap_or_default())
+            .collect();
+        let ptrs: Vec<*const c_char> = self.strings.iter().map(|c| c.as_ptr()).collect();
+        let n = vrs.len().min(ptrs.len());
+        let s = unsafe { (self.api.set_string)(self.c, vrs.as_ptr(), n, ptrs.as_ptr()) };
+        self.check("fmi2SetString", s).map(|_| ())
+    }
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        v: &[f64],
+    ) -> Result<(), ImportError> {
+        let order = vec![1 as c_int; vrs.len()];
+        let n = vrs.len().min(v.len());
+        let s = unsafe {
+            (self.api.set_real_input_derivatives)(
+                self.c,
+                vrs.as_ptr(),
+                n,
+                order.as_ptr(),
+                v.as_ptr(),
+            )
+        };
+        self.check("fmi2SetRealInputDerivatives", s).map(|_| ())
+    }
+    pub fn get_real_output_derivatives(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
+        let order = vec![1 as c_int; vrs.len()];
+        let mut out = vec![0.0; vrs.len()];
+        let s = unsafe {
+            (self.api.get_real_output_derivatives)(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                order.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetRealOutputDerivatives", s).map(|_| out)
+    }
+}

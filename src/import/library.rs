@@ -1,0 +1,91 @@
+//! Loading an FMU's binary and resolving all 36 FMI 2.0 functions (a missing one is an error
+//! naming it). The function pointers stay valid while the library is loaded: the [`Api`] keeps
+//! the library and is shared by every instance of the FMU.
+
+use crate::error::ImportError;
+use std::ffi::{c_char, c_int, c_void};
+use std::path::{Path, PathBuf};
+
+pub type Component = *mut c_void;
+pub type Status = c_int;
+
+/// The non-variadic logger this importer passes (it reads only the fixed arguments).
+pub type Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+
+/// fmi2CallbackFunctions.
+#[repr(C)]
+pub struct Callbacks {
+    pub logger: Option<Logger>,
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    pub component_environment: *mut c_void,
+}
+
+macro_rules! api {
+    ($($field:ident : $name:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+        /// The resolved FMI 2.0 functions of one loaded binary.
+        pub struct Api {
+            $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
+            pub path: PathBuf,
+            _lib: libloading::Library,
+        }
+
+        impl Api {
+            /// Load `path` and resolve every function.
+            pub fn load(path: &Path) -> Result<Api, ImportError> {
+                let err = |message: String| ImportError::Library { library: path.to_path_buf(), message };
+                if !path.exists() {
+                    return Err(err("the FMU has no binary for this platform (binaries/linux64/<modelIdentifier>.so)".into()));
+                }
+                // SAFETY: loading a library runs its initialisers; an FMU binary is trusted code
+                // once the user chooses to run it (as in every FMI master).
+                let lib = unsafe { libloading::Library::new(path) }.map_err(|e| err(e.to_string()))?;
+                $(
+                    // SAFETY: the symbol has the FMI 2.0 signature declared in fmi2FunctionTypes.h.
+                    let $field = *unsafe { lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>(concat!($name, "\0").as_bytes()) }
+                        .map_err(|_| err(format!("the binary does not export {}", $name)))?;
+                )*
+                Ok(Api { $($field,)* path: path.to_path_buf(), _lib: lib })
+            }
+        }
+    };
+}
+
+api! {
+    get_types_platform: "fmi2GetTypesPlatform" => fn() -> *const c_char;
+    get_version: "fmi2GetVersion" => fn() -> *const c_char;
+    set_debug_logging: "fmi2SetDebugLogging" => fn(Component, c_int, usize, *const *const c_char) -> Status;
+    instantiate: "fmi2Instantiate" => fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component;
+    free_instance: "fmi2FreeInstance" => fn(Component);
+    setup_experiment: "fmi2SetupExperiment" => fn(Component, c_int, f64, f64, c_int, f64) -> Status;
+    enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Component) -> Status;
+    exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Component) -> Status;
+    terminate: "fmi2Terminate" => fn(Component) -> Status;
+    reset: "fmi2Reset" => fn(Component) -> Status;
+    get_real: "fmi2GetReal" => fn(Component, *const u32, usize, *mut f64) -> Status;
+    get_integer: "fmi2GetInteger" => fn(Component, *const u32, usize, *mut c_int) -> Status;
+    get_boolean: "fmi2GetBoolean" => fn(Component, *const u32, usize, *mut c_int) -> Status;
+    get_string: "fmi2GetString" => fn(Component, *const u32, usize, *mut *const c_char) -> Status;
+    set_real: "fmi2SetReal" => fn(Component, *const u32, usize, *const f64) -> Status;
+    set_integer: "fmi2SetInteger" => fn(Component, *const u32, usize, *const c_int) -> Status;
+    set_boolean: "fmi2SetBoolean" => fn(Component, *const u32, usize, *const c_int) -> Status;
+    set_string: "fmi2SetString" => fn(Component, *const u32, usize, *const *const c_char) -> Status;
+    get_fmu_state: "fmi2GetFMUstate" => fn(Component, *mut *mut c_void) -> Status;
+    set_fmu_state: "fmi2SetFMUstate" => fn(Component, *mut c_void) -> Status;
+    free_fmu_state: "fmi2FreeFMUstate" => fn(Component, *mut *mut c_void) -> Status;
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(Component, *mut c_void, *mut usize) -> Status;
+    serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Component, *mut c_void, *mut u8, usize) -> Status;
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Component, *const u8, usize, *mut *mut c_void) -> Status;
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> Status;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Component, *const u32, usize, *const c_int, *const f64) -> Status;
+    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Component, *const u32, usize, *const c_int, *mut f64) -> Status;
+    do_step: "fmi2DoStep" => fn(Component, f64, f64, c_int) -> Status;
+    cancel_step: "fmi2CancelStep" => fn(Component) -> Status;
+    get_status: "fmi2GetStatus" => fn(Component, c_int, *mut c_int) -> Status;
+    get_real_status: "fmi2GetRealStatus" => fn(Component, c_int, *mut f64) -> Status;
+    get_integer_status: "fmi2GetIntegerStatus" => fn(Component, c_int, *mut c_int) -> Status;
+    get_boolean_status: "fmi2GetBooleanStatus" => fn(Component, c_int, *mut c_int) -> Status;
+    get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut *const c_char) -> Status;
+}

@@ -1,0 +1,15 @@
+//! The FMI 2.0 Co-Simulation importer and master: open an .fmu safely, read its model
+//! description into typed structures, load its binary, drive instances through a safe API that
+//! follows the FMI state machine; run one FMU (`invsim simulate`) or a connected system of them
+//! (`invsim cosim`). Separate from the export side: it works on any FMI 2.0 CS FMU.
+
+pub mod archive;
+pub mod cosim;
+pub mod description;
+pub mod instance;
+pub mod library;
+pub mod simulate;
+pub mod system;
+
+pub use description::ModelDescription;
+pub use instance::{Fmu, Instance};

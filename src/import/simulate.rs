@@ -1,0 +1,342 @@
+//! Running one FMU the way fmpy's simulate_fmu does (same calling sequence, same communication
+//! points start + k h, inputs interpolated linearly with repeated times as discontinuities), so
+//! the two give the same numbers.
+
+use super::description::{Kind, ModelDescription, Variable};
+use super::instance::{Fmu, Instance};
+use crate::error::ImportError;
+use crate::io::csv::Table;
+
+/// What to run.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    pub start: Option<f64>,
+    pub stop: Option<f64>,
+    /// Communication step and output interval [s].
+    pub step: Option<f64>,
+    /// NAME=VALUE start values (display units accepted for Reals).
+    pub start_values: Vec<(String, String)>,
+    pub input: Option<Table>,
+    /// Variables to record (default: every output).
+    pub outputs: Option<Vec<String>>,
+    /// Print a progress bar to stderr.
+    pub progress: bool,
+}
+
+/// Recorded results: a time column and one column per recorded variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Results {
+    pub names: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+fn isclose(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
+}
+
+/// A typed start value for `v` from text.
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// Parse a start value for `v`.
+pub fn parse_start(md: &ModelDescription, v: &Variable, text: &str) -> Result<Start, ImportError> {
+    let err = |m: String| ImportError::Usage(m);
+    Ok(match &v.kind {
+        Kind::Real => Start::Real(md.parse_real(v, text).map_err(err)?),
+        Kind::Integer => Start::Integer(
+            text.trim()
+                .parse()
+                .map_err(|_| err(format!("{} = '{text}': expected an integer", v.name)))?,
+        ),
+        Kind::Enumeration(t) => {
+            let e = md.enums.iter().find(|e| &e.name == t);
+            match text.trim().parse() {
+                Ok(k) => Start::Integer(k),
+                Err(_) => {
+                    let items = e.map(|e| e.items.clone()).unwrap_or_default();
+                    let k = items
+                        .iter()
+                        .find(|(n, _)| n == text.trim())
+                        .map(|i| i.1)
+                        .ok_or_else(|| {
+                            err(format!(
+                                "{} = '{text}': expected one of {}",
+                                v.name,
+                                items
+                                    .iter()
+                                    .map(|i| format!("{} ({})", i.0, i.1))
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            ))
+                        })?;
+                    Start::Integer(k)
+                }
+            }
+        }
+        Kind::Boolean => Start::Boolean(match text.trim() {
+            "true" | "1" => true,
+            "false" | "0" => false,
+            _ => {
+                return Err(err(format!(
+                    "{} = '{text}': expected true or false",
+                    v.name
+                )));
+            }
+        }),
+        Kind::String => Start::String(text.to_string()),
+    })
+}
+
+/// Set one start value on an instance.
+pub fn apply_start(inst: &mut Instance, v: &Variable, s: &Start) -> Result<(), ImportError> {
+    match s {
+        Start::Real(x) => inst.set_real(&[v.vr], &[*x]),
+        Start::Integer(k) => inst.set_integer(&[v.vr], &[*k]),
+        Start::Boolean(b) => inst.set_boolean(&[v.vr], &[*b]),
+        Start::String(t) => inst.set_string(&[v.vr], std::slice::from_ref(t)),
+    }
+}
+
+/// Whether fmpy would set `v` before fmi2EnterInitializationMode.
+pub fn settable_in_instantiated(v: &Variable) -> bool {
+    v.variability != "constant"
+        && (v.causality == "input"
+            || matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
+            || (v.initial.is_none() && v.causality == "parameter"))
+}
+
+/// Input signals: times (repeated for a discontinuity) and one column per input variable.
+struct Inputs {
+    t: Vec<f64>,
+    cols: Vec<(u32, Vec<f64>)>,
+    events: Vec<f64>,
+}
+
+impl Inputs {
+    fn new(md: &ModelDescription, table: &Table) -> Result<Self, ImportError> {
+        let ti = table
+            .names
+            .iter()
+            .position(|n| n == "time")
+            .ok_or_else(|| {
+                ImportError::Usage(format!("{}: no 'time' column", table.path.display()))
+            })?;
+        let t: Vec<f64> = table.rows.iter().map(|r| r[ti]).collect();
+        if let Some(w) = t.windows(2).find(|w| w[1] < w[0]) {
+            return Err(ImportError::Usage(format!(
+                "{}: time {} after {} decreases",
+                table.path.display(),
+                w[1],
+                w[0]
+            )));
+        }
+        let mut cols = Vec::new();
+        for (j, n) in table.names.iter().enumerate() {
+            if j == ti {
+                continue;
+            }
+            let v = md
+                .variable(n)
+                .filter(|v| v.causality == "input" && v.kind == Kind::Real)
+                .ok_or_else(|| {
+                    ImportError::Usage(format!(
+                        "{}: column '{n}' is not a Real input of {}; its inputs: {}",
+                        table.path.display(),
+                        md.model_name,
+                        md.variables
+                            .iter()
+                            .filter(|v| v.causality == "input")
+                            .map(|v| v.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ))
+                })?;
+            cols.push((v.vr, table.rows.iter().map(|r| r[j]).collect()));
+        }
+        let events = t
+            .windows(2)
+            .filter(|w| w[0] == w[1])
+            .map(|w| w[0])
+            .collect();
+        Ok(Inputs { t, cols, events })
+    }
+
+    /// The value at `time` (fmpy's Input.interpolate, after an event).
+    fn value(&self, col: &[f64], time: f64) -> f64 {
+        let t = &self.t;
+        if t.len() < 2 {
+            return col[0];
+        }
+        let mut i0 = t.partition_point(|&x| x < time);
+        if i0 == 0 {
+            return col[0];
+        }
+        if i0 == t.len() {
+            return col[col.len() - 1];
+        }
+        if isclose(time, t[i0]) && i0 < t.len() - 1 && isclose(t[i0], t[i0 + 1]) {
+            while i0 < t.len() - 1 && isclose(t[i0], t[i0 + 1]) {
+                i0 += 1;
+            }
+            return col[i0];
+        }
+        let (a, b) = (i0 - 1, i0);
+        let w0 = (t[b] - time) / (t[b] - t[a]);
+        let w1 = 1.0 - w0;
+        w0 * col[a] + w1 * col[b]
+    }
+
+    fn next_event(&self, time: f64) -> f64 {
+        self.events
+            .iter()
+            .copied()
+            .find(|&e| e > time && !isclose(e, time))
+            .unwrap_or(f64::INFINITY)
+    }
+
+    fn apply(&self, inst: &mut Instance, time: f64) -> Result<(), ImportError> {
+        let vrs: Vec<u32> = self.cols.iter().map(|c| c.0).collect();
+        let vals: Vec<f64> = self.cols.iter().map(|c| self.value(&c.1, time)).collect();
+        inst.set_real(&vrs, &vals)
+    }
+}
+
+/// Run `fmu` as fmpy's simulate_fmu would.
+pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
+    let md = &fmu.md;
+    let start = o.start.or(md.default.start).unwrap_or(0.0);
+    let stop = o.stop.or(md.default.stop).unwrap_or(start + 1.0);
+    if !(start.is_finite() && stop.is_finite() && stop >= start) {
+        return Err(ImportError::Usage(format!(
+            "start time {start} and stop time {stop}: expected finite times, stop >= start"
+        )));
+    }
+    let h = o.step.or(md.default.step).unwrap_or((stop - start) / 500.0);
+    if !(h.is_finite() && h > 0.0) {
+        return Err(ImportError::Usage(format!(
+            "step {h}: expected a finite step > 0"
+        )));
+    }
+    let recorded: Vec<&Variable> = match &o.outputs {
+        Some(names) => names
+            .iter()
+            .map(|n| {
+                md.variable(n).ok_or_else(|| {
+                    ImportError::Usage(format!(
+                        "--outputs: {} has no variable '{n}'",
+                        md.model_name
+                    ))
+                })
+            })
+            .collect::<Result<_, _>>()?,
+        None => md
+            .variables
+            .iter()
+            .filter(|v| v.causality == "output")
+            .collect(),
+    };
+    let mut starts = Vec::new();
+    for (name, text) in &o.start_values {
+        let v = md.variable(name).ok_or_else(|| {
+            ImportError::Usage(format!("--set: {} has no variable '{name}'", md.model_name))
+        })?;
+        starts.push((v, parse_start(md, v, text)?));
+    }
+    let inputs = o.input.as_ref().map(|t| Inputs::new(md, t)).transpose()?;
+
+    let mut inst = fmu.instantiate(&md.model_name, false, false)?;
+    inst.setup_experiment(start, Some(stop))?;
+    let (early, late): (Vec<_>, Vec<_>) = starts
+        .iter()
+        .partition(|(v, _)| settable_in_instantiated(v));
+    for (v, s) in &early {
+        apply_start(&mut inst, v, s)?;
+    }
+    inst.enter_initialization_mode()?;
+    for (v, s) in &late {
+        apply_start(&mut inst, v, s)?;
+    }
+    if let Some(i) = &inputs {
+        i.apply(&mut inst, start)?;
+    }
+    inst.exit_initialization_mode()?;
+
+    let mut names = vec!["time".to_string()];
+    names.extend(recorded.iter().map(|v| v.name.clone()));
+    let mut rows = Vec::new();
+    let record = |inst: &mut Instance,
+                  t: f64,
+                  rows: &mut Vec<Vec<f64>>|
+     -> Result<(), ImportError> {
+        let mut row = vec![t];
+        for v in &recorded {
+            row.push(match v.kind {
+                Kind::Real => inst.get_real(&[v.vr])?[0],
+                Kind::Integer | Kind::Enumeration(_) => f64::from(inst.get_integer(&[v.vr])?[0]),
+                Kind::Boolean => f64::from(u8::from(inst.get_boolean(&[v.vr])?[0])),
+                Kind::String => f64::NAN,
+            });
+        }
+        rows.push(row);
+        Ok(())
+    };
+    record(&mut inst, start, &mut rows)?;
+    let mut time = start;
+    let mut n: u64 = 0;
+    let total = ((stop - start) / h).ceil().max(1.0);
+    let mut shown = -1i64;
+    while !(time > stop || isclose(time, stop)) {
+        let regular = start + (n + 1) as f64 * h;
+        let mut next = regular;
+        if let Some(i) = &inputs {
+            let ev = i.next_event(time);
+            if md.cs.variable_step && next > ev && !isclose(next, ev) {
+                next = ev;
+            }
+        }
+        if next > stop && !isclose(next, stop) {
+            if md.cs.variable_step {
+                next = stop;
+            } else {
+                break;
+            }
+        }
+        if let Some(i) = &inputs {
+            i.apply(&mut inst, time)?;
+        }
+        inst.do_step(time, next - time)?;
+        time = next;
+        record(&mut inst, time, &mut rows)?;
+        if isclose(time, regular) {
+            n += 1;
+        }
+        if o.progress {
+            let pct = (n as f64 / total * 100.0) as i64;
+            if pct != shown {
+                shown = pct;
+                eprint!(
+                    "\r{:>3}% [{:<40}] t = {time:.2} s",
+                    pct,
+                    "#".repeat((pct as usize * 40) / 100)
+                );
+            }
+        }
+    }
+    if o.progress {
+        eprintln!();
+    }
+    inst.terminate()?;
+    Ok(Results { names, rows })
+}
+
+/// Write results in the cross-check convention: first column time, quoted variable names.
+pub fn write_results(path: &std::path::Path, r: &Results) -> Result<(), ImportError> {
+    let quoted: Vec<String> = r.names.iter().map(|n| format!("\"{n}\"")).collect();
+    let names: Vec<&str> = quoted.iter().map(|s| s.as_str()).collect();
+    crate::io::csv::write_table(path, &names, r.rows.iter().map(|v| v.as_slice()))?;
+    Ok(())
+}
