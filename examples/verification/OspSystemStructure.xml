@@ -4,6 +4,7 @@
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
   <StartTime>0.0</StartTime>
   <BaseStepSize>0.1</BaseStepSize>
+  <Algorithm>fixedStep</Algorithm>
   <Simulators>
     <Simulator name="inverse" source="NpsAuvInverse.fmu">
       <InitialValues>

@@ -1,0 +1,206 @@
+//! The importer on broken and malicious archives (built on the fly), and instances freed and
+//! libraries unloaded on every path.
+
+use invsim::error::ImportError;
+use invsim::import::Fmu;
+use invsim::import::instance::LIVE_INSTANCES;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::Ordering;
+use zip::write::SimpleFileOptions;
+
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("invsim-import-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+enum Entry<'a> {
+    File(&'a str, &'a [u8]),
+    Link(&'a str, &'a str),
+}
+
+fn archive(dir: &Path, entries: &[Entry]) -> PathBuf {
+    let p = dir.join("test.fmu");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    let o = SimpleFileOptions::default();
+    for e in entries {
+        match e {
+            Entry::File(n, b) => {
+                z.start_file(*n, o).unwrap();
+                z.write_all(b).unwrap();
+            }
+            Entry::Link(n, t) => z.add_symlink(*n, *t, o).unwrap(),
+        }
+    }
+    z.finish().unwrap();
+    p
+}
+
+fn message(r: Result<Fmu, ImportError>) -> String {
+    match r {
+        Ok(_) => panic!("the archive was accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+const MD: &str = r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" modelName="M" guid="{1}">
+<CoSimulation modelIdentifier="M"/><ModelVariables>
+<ScalarVariable name="y" valueReference="0" causality="output"><Real/></ScalarVariable></ModelVariables>
+<ModelStructure><Outputs><Unknown index="1"/></Outputs></ModelStructure></fmiModelDescription>"#;
+
+#[test]
+fn malicious_and_broken_archives_are_refused_clearly() {
+    let d = scratch("bad");
+    let outside = std::env::temp_dir().join("invsim-evil.txt");
+    let _ = std::fs::remove_file(&outside);
+    let v1 = MD.replace("2.0\"", "1.0\"");
+    let cases: Vec<(Vec<Entry>, &str)> = vec![
+        (vec![Entry::File("../../invsim-evil.txt", b"x")], "zip-slip"),
+        (
+            vec![Entry::File("/tmp/invsim-evil.txt", b"x")],
+            "absolute path",
+        ),
+        (
+            vec![Entry::Link("binaries/linux64/M.so", "/etc/passwd")],
+            "symbolic link",
+        ),
+        (
+            vec![Entry::File("resources/readme.txt", b"x")],
+            "no modelDescription.xml",
+        ),
+        (
+            vec![Entry::File("modelDescription.xml", b"<fmiModelDescription")],
+            "not a valid FMI 2.0",
+        ),
+        (
+            vec![Entry::File("modelDescription.xml", v1.as_bytes())],
+            "fmiVersion=\"1.0\"",
+        ),
+        (
+            vec![Entry::File("modelDescription.xml", MD.as_bytes())],
+            "no binary",
+        ),
+    ];
+    for (entries, expect) in cases {
+        let p = archive(&d, &entries);
+        let m = message(Fmu::open(&p));
+        assert!(m.contains(expect), "expected '{expect}' in: {m}");
+    }
+    assert!(
+        !outside.exists(),
+        "nothing is written outside the temporary folder"
+    );
+    // Oversized: a limit of 1000 bytes and an entry of 5000.
+    let big = vec![b'a'; 5000];
+    let p = archive(
+        &d,
+        &[
+            Entry::File("modelDescription.xml", MD.as_bytes()),
+            Entry::File("resources/big", &big),
+        ],
+    );
+    let m = message(Fmu::open_with_limit(&p, 1000));
+    assert!(m.contains("zip bomb"), "{m}");
+    // A binary that lacks the FMI functions.
+    let libm = [
+        "/lib/x86_64-linux-gnu/libm.so.6",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+    ]
+    .iter()
+    .map(Path::new)
+    .find(|p| p.exists())
+    .expect("libm");
+    let lib = std::fs::read(libm).unwrap();
+    let p = archive(
+        &d,
+        &[
+            Entry::File("modelDescription.xml", MD.as_bytes()),
+            Entry::File("binaries/linux64/M.so", &lib),
+        ],
+    );
+    let m = message(Fmu::open(&p));
+    assert!(m.contains("does not export fmi2GetTypesPlatform"), "{m}");
+    // Not a zip at all.
+    std::fs::write(d.join("junk.fmu"), b"hello").unwrap();
+    assert!(message(Fmu::open(&d.join("junk.fmu"))).contains("not a zip archive"));
+}
+
+fn own_fmu(dir: &Path) -> PathBuf {
+    // The cdylib is not rebuilt by `cargo test`: build it, then package the inverse FMU.
+    let status = std::process::Command::new(env!("CARGO"))
+        .args(["build", "--lib", "--quiet"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let target = std::env::var("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
+    let lib = target.join("debug").join("libinvsim.so");
+    let d = invsim::package::all()[1];
+    invsim::package::build_fmu(d, &lib, dir).unwrap()
+}
+
+fn rss_kib() -> u64 {
+    let s = std::fs::read_to_string("/proc/self/statm").unwrap();
+    let pages: u64 = s.split_whitespace().nth(1).unwrap().parse().unwrap();
+    pages * 4
+}
+
+#[test]
+fn instances_are_freed_and_the_library_unloaded_on_every_path() {
+    let _g = SERIAL.lock().unwrap();
+    let d = scratch("leak");
+    let path = own_fmu(&d);
+    let fmu = Fmu::open(&path).unwrap();
+    let dir = fmu.dir().to_path_buf();
+    assert_eq!(LIVE_INSTANCES.load(Ordering::SeqCst), 0);
+    // Error paths: a failed step and a refused call still free the instance.
+    {
+        let mut i = fmu.instantiate("a", false, false).unwrap();
+        assert!(i.do_step(0.0, 0.1).is_err(), "DoStep before initialisation");
+        let e = i.do_step(0.0, 0.1).unwrap_err().to_string();
+        assert!(
+            e.contains("fmi2DoStep") && e.contains("illegal call sequence"),
+            "{e}"
+        );
+        assert_eq!(LIVE_INSTANCES.load(Ordering::SeqCst), 1);
+    }
+    assert_eq!(LIVE_INSTANCES.load(Ordering::SeqCst), 0);
+    for _ in 0..100 {
+        drop(fmu.instantiate("warm", false, false).unwrap());
+    }
+    let before = rss_kib();
+    for k in 0..1000 {
+        let mut i = fmu.instantiate(&format!("i{k}"), false, false).unwrap();
+        if k % 100 == 0 {
+            i.setup_experiment(0.0, None).unwrap();
+            i.enter_initialization_mode().unwrap();
+            i.exit_initialization_mode().unwrap();
+            i.do_step(0.0, 0.1).unwrap();
+        }
+    }
+    let growth = rss_kib().saturating_sub(before);
+    assert_eq!(LIVE_INSTANCES.load(Ordering::SeqCst), 0);
+    assert!(
+        growth < 2048,
+        "memory grew by {growth} KiB over 1000 instantiate/free cycles"
+    );
+    let maps = std::fs::read_to_string("/proc/self/maps").unwrap();
+    assert!(
+        maps.contains(dir.to_str().unwrap()),
+        "loaded while the Fmu lives"
+    );
+    drop(fmu);
+    let maps = std::fs::read_to_string("/proc/self/maps").unwrap();
+    assert!(
+        !maps.contains(dir.to_str().unwrap()),
+        "the library is unloaded with the last user"
+    );
+    assert!(!dir.exists(), "the unpacked folder is removed");
+}

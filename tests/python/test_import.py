@@ -1,0 +1,140 @@
+"""invsim's own importer and master against fmpy and libcosim: `invsim simulate` on both FMUs
+and on a C FMU built here, `invsim cosim` of the verification system."""
+
+import math
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import BIN, FMU_DIR, ROOT, read_csv, run_cli
+
+ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
+STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
+
+
+def close(a, b, rel, what):
+    scale = max(np.max(np.abs(b)), 1e-300)
+    err = np.max(np.abs(np.asarray(a) - np.asarray(b)))
+    assert err <= rel * scale, f"{what}: {err:.3e} vs scale {scale:.3e}"
+
+
+@pytest.fixture(scope="module")
+def oscillator():
+    out = subprocess.run([str(ROOT / "tests" / "c_fmu" / "build.sh"), str(FMU_DIR)],
+                         check=True, capture_output=True, text=True).stdout.strip()
+    return out
+
+
+def test_simulate_inverse_equals_fmpy(fmus, tmp_path):
+    out = tmp_path / "o.csv"
+    run_cli("simulate", fmus["inverse"], "--set", "case=paper-5.1b", "--stop-time", "60",
+            "--step", "0.1", "--out", str(out))
+    mine = read_csv(out)
+    ref = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
+                       start_values={"case": "paper-5.1b"})
+    np.testing.assert_array_equal(mine["time"], ref["time"])
+    for n in ACTUATORS + STATES + ["loop3_error", "shaft_energy"]:
+        close(mine[n], ref[n], 1e-12, n)
+
+
+def test_simulate_forward_with_inputs_and_display_units_equals_fmpy(fmus, tmp_path):
+    csv = tmp_path / "in.csv"
+    csv.write_text("time,delta_r,n\n0,0,130\n10,0.1,140\n10,0.05,140\n20,0.05,100\n")
+    out = tmp_path / "o.csv"
+    run_cli("simulate", fmus["forward"], "--input", str(csv), "--set", "u=4.5",
+            "--set", "delta_s_max=15deg", "--stop-time", "20", "--step", "0.1", "--out", str(out))
+    mine = read_csv(out)
+    sig = np.array([(0, 0, 130), (10, 0.1, 140), (10, 0.05, 140), (20, 0.05, 100)],
+                   dtype=[("time", float), ("delta_r", float), ("n", float)])
+    ref = simulate_fmu(fmus["forward"], stop_time=20, output_interval=0.1, input=sig,
+                       start_values={"u": 4.5, "delta_s_max": math.radians(15)})
+    for n in STATES + ["thrust", "shaft_torque"]:
+        close(mine[n], ref[n], 1e-12, n)
+
+
+def test_the_importer_runs_an_fmu_it_did_not_build(oscillator, tmp_path):
+    out = tmp_path / "o.csv"
+    run_cli("simulate", oscillator, "--set", "omega=0.5Hz", "--set", "zeta=0.05", "--out", str(out))
+    mine = read_csv(out)
+    ref = simulate_fmu(oscillator, start_values={"omega": math.pi, "zeta": 0.05})
+    np.testing.assert_array_equal(mine["time"], ref["time"])
+    close(mine["x"], ref["x"], 1e-12, "x")
+    close(mine["v"], ref["v"], 1e-12, "v")
+    assert abs(mine["x"][-1]) < 1.0 and len(mine["x"]) == 201
+
+
+def fmpy_chained(fmus, derivatives, stop=60.0, h=0.1):
+    from conftest import Slave
+    inv = Slave(fmus["inverse"], "inv")
+    fwd = Slave(fmus["forward"], "fwd")
+    inv.start({"case": "paper-5.2a"})
+    fwd.start({"u": 2.999158131050933})
+    avr = [inv.vr[a] for a in ACTUATORS]
+    fvr = [fwd.vr[a] for a in ACTUATORS]
+    rows = [inv.get(["psi"]) + fwd.get(["psi", "y"])]
+    for k in range(int(round(stop / h))):
+        t = k * h
+        u = inv.fmu.getReal(avr)
+        du = inv.fmu.getRealOutputDerivatives(avr, [1] * 6) if derivatives else None
+        fwd.fmu.setReal(fvr, u)
+        if derivatives:
+            fwd.fmu.setRealInputDerivatives(fvr, [1] * 6, du)
+        inv.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        fwd.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        rows.append(inv.get(["psi"]) + fwd.get(["psi", "y"]))
+    inv.free()
+    fwd.free()
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("hold", [False, True])
+def test_cosim_of_the_verification_system_equals_fmpy_chained(fmus, tmp_path, hold):
+    out = tmp_path / "c.csv"
+    args = ["cosim", str(FMU_DIR / "verification.ssp"), "--out", str(out),
+            "--outputs", "inverse.psi,forward.psi,forward.y"]
+    if hold:
+        args.append("--hold")
+    run_cli(*args)
+    mine = read_csv(out)
+    ref = fmpy_chained(fmus, derivatives=not hold)
+    close(mine["inverse.psi"], ref[:, 0], 1e-9, "inverse.psi")
+    close(mine["forward.psi"], ref[:, 1], 1e-9, "forward.psi")
+    close(mine["forward.y"], ref[:, 2], 1e-9, "forward.y")
+
+
+def test_cosim_of_the_osp_system_equals_libcosim(fmus, tmp_path):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    log_output_level(CosimLogLevel.WARNING)
+    osp = FMU_DIR / "OspSystemStructure.xml"
+    ex = CosimExecution.from_osp_config_file(osp_path=str(osp))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(60e9))
+    names = {}
+    for i, info in enumerate(ex.slave_infos()):
+        names[info.name.decode()] = (info.index,
+                                     {v.name.decode(): v.reference for v in ex.slave_variables(info.index)})
+    fi, fv = names["forward"]
+    ii, iv = names["inverse"]
+    lib = obs.last_real_values(fi, [fv["psi"], fv["y"]]) + obs.last_real_values(ii, [iv["psi"]])
+    out = tmp_path / "o.csv"
+    # libcosim holds inputs over each step: compare with the held run.
+    run_cli("cosim", str(osp), "--hold", "--stop-time", "60", "--out", str(out),
+            "--outputs", "forward.psi,forward.y,inverse.psi")
+    mine = read_csv(out)
+    got = [mine["forward.psi"][-1], mine["forward.y"][-1], mine["inverse.psi"][-1]]
+    np.testing.assert_allclose(got, lib, rtol=1e-9, atol=1e-12)
+
+
+def test_fmpy_ssp_runner_runs_the_verification_ssp(fmus):
+    from fmpy.ssp.simulation import simulate_ssp
+    res = simulate_ssp(str(FMU_DIR / "verification.ssp"), stop_time=60, step_size=0.1)
+    # fmpy's runner records the connectors declared in the .ssd; it ignores parameter bindings
+    # (fmi2.md), so the inverse runs its default case 5.1a (rudder near 0) rather than 5.2a.
+    assert len(res) > 500 and np.all(np.isfinite(res["inverse.n"]))
+    print(f"fmpy simulate_ssp: {len(res)} rows, max |delta_r| {np.max(np.abs(res['inverse.delta_r'])):.3e} rad")
