@@ -4,6 +4,7 @@
 //! Layers (data flows down): [`model`] (physics) -> [`simulation`] (RK4, input signals, forward
 //! runs) -> inverse and analysis (later) ; [`io`] reads and writes files at the edge.
 
+pub mod analysis;
 pub mod case;
 pub mod error;
 pub mod fmi2;

@@ -93,6 +93,7 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(t) = a.stop_time {
         case.file.stop_time = t;
     }
+    warn_if_unstable(&case);
     if let Some(sweep) = case.file.sweep.clone() {
         return run_sweep(&a, &case, &sweep.set, &sweep.values);
     }
@@ -479,4 +480,34 @@ fn run_sweep(
         )?;
     }
     Ok(())
+}
+
+/// Warn before running when the linearised closed loop predicts a numerical instability.
+fn warn_if_unstable(case: &Case) {
+    let Ok(an) = super::analyse::analyse_case(case, case.file.start_time) else {
+        return;
+    };
+    if let Some(h) = an.max_stable_step
+        && h < case.file.step
+    {
+        eprintln!(
+            "warning: the linearised closed loop is unstable for RK4 at step {} s (largest stable step {h:.5} s)",
+            case.file.step
+        );
+    }
+    for (k, g) in an.max_stable_gain.iter().enumerate() {
+        let l = &case.file.loops[k];
+        if let Some(g) = g
+            && l.gain > *g
+        {
+            eprintln!(
+                "warning: loop {} ({} -> {}) gain {} is above the largest stable {g:.4e} at step {} s: expect divergence",
+                k + 1,
+                l.output,
+                l.actuator,
+                l.gain,
+                case.file.step
+            );
+        }
+    }
 }

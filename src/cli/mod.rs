@@ -1,5 +1,6 @@
 //! Command-line front end: argument parsing and one module per subcommand.
 
+mod analyse;
 mod export;
 mod forward;
 mod inverse;
@@ -28,6 +29,10 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Run a system of connected FMUs from an .ssp, .ssd or OspSystemStructure.xml.
     Cosim(simulate::CosimArgs),
+    /// Linearise a case's closed loop: eigenvalues, the largest stable step and gains.
+    Analyse(analyse::AnalyseArgs),
+    /// Recommend output-actuator pairs by the relative gain array.
+    Pairing(analyse::PairingArgs),
     /// List the model's parameters and settings with their defaults and units.
     Params(params::ParamsArgs),
 }
@@ -41,5 +46,7 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
         Command::Export(a) => export::run(a),
         Command::Simulate(a) => simulate::run_simulate(a),
         Command::Cosim(a) => simulate::run_cosim(a),
+        Command::Analyse(a) => analyse::run_analyse(a),
+        Command::Pairing(a) => analyse::run_pairing(a),
     }
 }

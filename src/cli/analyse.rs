@@ -1,0 +1,237 @@
+//! `invsim analyse` (closed-loop eigenvalues, step and gain advice) and `invsim pairing` (RGA).
+
+use clap::Args;
+use invsim::analysis::linear::stepper_at;
+use invsim::analysis::pairing::pairing;
+use invsim::analysis::stability::{Analysis, analyse};
+use invsim::case::{Case, input_index, state_index};
+use invsim::model::AuvConfig;
+use invsim::model::auv::{INPUT_NAMES, STATE_NAMES};
+
+#[derive(Args, Debug)]
+pub struct AnalyseArgs {
+    /// A built-in case or a case file.
+    #[arg(value_name = "CASE")]
+    case: String,
+    /// Linearise at this time of the run [s] (default: the start, the closed-loop trim).
+    #[arg(long, value_name = "T", default_value_t = 0.0)]
+    at: f64,
+    /// Internal step to judge stability for [s] (default: the case's).
+    #[arg(long, value_name = "H")]
+    step: Option<f64>,
+    /// Override anything in the case, as for `invsim inverse`.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Print JSON: {"eigenvalues": [[re, im], ...], "max_stable_step": s, "max_stable_gain": {...}}.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct PairingArgs {
+    /// Straight-run speed of the trim [m/s].
+    #[arg(long, value_name = "V", default_value_t = 3.0)]
+    speed: f64,
+    /// Frequency [rad/s] (default 0: steady state; rates have no useful steady-state gain).
+    #[arg(long, value_name = "W", default_value_t = 0.0)]
+    frequency: f64,
+    /// Outputs to pair (default: u,theta,r at steady state, u,theta,psi at a frequency).
+    #[arg(long, value_delimiter = ',')]
+    outputs: Option<Vec<String>>,
+    /// Actuators to pair.
+    #[arg(long, value_delimiter = ',', default_value = "n,delta_s,delta_r")]
+    inputs: Vec<String>,
+    /// Model parameters (as for `invsim forward`).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+}
+
+/// Load a case with `--set` overrides.
+pub fn load_case(
+    name: &str,
+    sets: &[String],
+    step: Option<f64>,
+) -> Result<Case, Box<dyn std::error::Error>> {
+    let mut case = Case::load(name)?;
+    for item in sets {
+        let (n, v) = item
+            .split_once('=')
+            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
+        case.set(n.trim(), v.trim())?;
+    }
+    if let Some(h) = step {
+        case.file.step = h;
+    }
+    Ok(case)
+}
+
+/// Analyse a case at time `at`.
+pub fn analyse_case(case: &Case, at: f64) -> Result<Analysis, Box<dyn std::error::Error>> {
+    let inv = case.inverter()?;
+    let s = stepper_at(&inv, at)?;
+    Ok(analyse(&inv, &s, at, case.file.step)?)
+}
+
+pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let case = load_case(&a.case, &a.set, a.step)?;
+    let an = analyse_case(&case, a.at)?;
+    let loops = &case.file.loops;
+    if a.json {
+        let gains: serde_json::Map<String, serde_json::Value> = an
+            .max_stable_gain
+            .iter()
+            .enumerate()
+            .map(|(k, g)| {
+                (
+                    format!("loop{}", k + 1),
+                    g.map_or(serde_json::Value::Null, serde_json::Value::from),
+                )
+            })
+            .collect();
+        let v = serde_json::json!({
+            "case": case.file.name,
+            "time": an.time,
+            "step": an.step,
+            "eigenvalues": an.eigenvalues.iter().map(|l| [l.re, l.im]).collect::<Vec<_>>(),
+            "max_stable_step": an.max_stable_step,
+            "max_stable_gain": gains,
+            "unstable_modes": an.unstable_modes.iter().map(|l| [l.re, l.im]).collect::<Vec<_>>(),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!(
+        "{}: closed loop linearised at t = {} s, internal step {} s",
+        case.file.name, an.time, an.step
+    );
+    println!("  fastest eigenvalues [1/s] and the loop that moves each most:");
+    for (l, k) in &an.fastest {
+        let who = k.map_or("no loop (open-loop dynamics)".to_string(), |k| {
+            format!(
+                "loop {} ({} -> {}, gain {})",
+                k + 1,
+                loops[k].output,
+                loops[k].actuator,
+                loops[k].gain
+            )
+        });
+        println!(
+            "    {:>12.4} {:+.4}i   |lambda h| = {:.3}   {who}",
+            l.re,
+            l.im,
+            l.norm() * an.step
+        );
+    }
+    match an.max_stable_step {
+        Some(h) => println!(
+            "  largest stable RK4 step: {h:.5} s ({})",
+            if h >= an.step {
+                "the step is stable"
+            } else {
+                "THE STEP IS UNSTABLE"
+            }
+        ),
+        None => println!("  no eigenvalue limits the RK4 step"),
+    }
+    for (k, g) in an.max_stable_gain.iter().enumerate() {
+        let l = &loops[k];
+        match g {
+            Some(g) => println!(
+                "  loop {} ({} -> {}): gain {} of a largest stable {:.4e} at h = {} s{}",
+                k + 1,
+                l.output,
+                l.actuator,
+                l.gain,
+                g,
+                an.step,
+                if l.gain > *g {
+                    "  <- UNSTABLE: reduce the gain or the step"
+                } else {
+                    ""
+                }
+            ),
+            None => println!(
+                "  loop {} ({} -> {}): gain {} stable up to at least 1e4 times",
+                k + 1,
+                l.output,
+                l.actuator,
+                l.gain
+            ),
+        }
+    }
+    if !an.unstable_modes.is_empty() {
+        println!(
+            "  physically unstable modes: {:?}",
+            an.unstable_modes
+                .iter()
+                .map(|l| (l.re, l.im))
+                .collect::<Vec<_>>()
+        );
+    }
+    Ok(())
+}
+
+pub fn run_pairing(a: PairingArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let mut cfg = AuvConfig::default();
+    for item in &a.set {
+        let (n, v) = item
+            .split_once('=')
+            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
+        cfg.set(n.trim(), v.trim())?;
+    }
+    let model = cfg.build()?;
+    let outs: Vec<String> = a.outputs.clone().unwrap_or_else(|| {
+        if a.frequency > 0.0 {
+            vec!["u".into(), "theta".into(), "psi".into()]
+        } else {
+            vec!["u".into(), "theta".into(), "r".into()]
+        }
+    });
+    let outputs: Vec<usize> = outs
+        .iter()
+        .map(|o| state_index(o))
+        .collect::<Result<_, _>>()?;
+    let inputs: Vec<usize> = a
+        .inputs
+        .iter()
+        .map(|i| input_index(i))
+        .collect::<Result<_, _>>()?;
+    let p = pairing(&model, a.speed, a.frequency, &outputs, &inputs)?;
+    let what = if a.frequency > 0.0 {
+        format!("at {} rad/s", a.frequency)
+    } else {
+        "at steady state".into()
+    };
+    println!(
+        "Pairing of the NPS AUV II on a straight run at {} m/s, {what}:",
+        a.speed
+    );
+    let header: Vec<String> = inputs
+        .iter()
+        .map(|&j| format!("{:>22}", INPUT_NAMES[j]))
+        .collect();
+    println!("  gain |G|        {}", header.join(""));
+    for (i, &o) in outputs.iter().enumerate() {
+        let row: Vec<String> = (0..inputs.len())
+            .map(|j| format!("{:>22.4e}", p.gain[(i, j)].norm()))
+            .collect();
+        println!("  {:<14}{}", STATE_NAMES[o], row.join(""));
+    }
+    println!("  RGA (re, im)    {}", header.join(""));
+    for (i, &o) in outputs.iter().enumerate() {
+        let row: Vec<String> = (0..inputs.len())
+            .map(|j| {
+                format!(
+                    "{:>22}",
+                    format!("{:.3} {:+.3}i", p.rga[(i, j)].re, p.rga[(i, j)].im)
+                )
+            })
+            .collect();
+        println!("  {:<14}{}", STATE_NAMES[o], row.join(""));
+    }
+    println!("  recommended pairs:");
+    for e in &p.explanation {
+        println!("    {e}");
+    }
+    Ok(())
+}

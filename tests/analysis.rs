@@ -1,0 +1,146 @@
+//! Linearised analysis: RK4's stability region, the predicted largest stable gains and step
+//! checked against the outcome of the nonlinear runs on both sides of the boundary, and the
+//! pairing by RGA.
+
+use invsim::analysis::linear::stepper_at;
+use invsim::analysis::pairing::pairing;
+use invsim::analysis::stability::{analyse, max_step_for, rk4_amplification};
+use invsim::case::Case;
+use invsim::error::InverseError;
+use invsim::model::AuvConfig;
+use nalgebra::Complex;
+
+fn case(name: &str, sets: &[(&str, String)]) -> Case {
+    let mut c = Case::load(name).unwrap();
+    for (k, v) in sets {
+        c.set(k, v).unwrap();
+    }
+    c
+}
+
+fn predicted(c: &Case) -> invsim::analysis::stability::Analysis {
+    let inv = c.inverter().unwrap();
+    let s = stepper_at(&inv, 0.0).unwrap();
+    analyse(&inv, &s, 0.0, c.file.step).unwrap()
+}
+
+fn outcome(c: &Case) -> Result<(), InverseError> {
+    c.inverter().unwrap().run().map(|_| ())
+}
+
+#[test]
+fn rk4_stability_region_on_the_axes() {
+    assert!((rk4_amplification(Complex::new(-2.785293563, 0.0)) - 1.0).abs() < 1e-6);
+    let real = max_step_for(Complex::new(-1.0, 0.0)).unwrap();
+    assert!((real - 2.785293563).abs() < 1e-6, "{real}");
+    // Near the imaginary axis the region reaches 2 sqrt(2).
+    let imag = max_step_for(Complex::new(-1e-4, 1.0)).unwrap();
+    assert!((imag - 2.0 * 2f64.sqrt()).abs() < 1e-2, "{imag}");
+    assert!(
+        max_step_for(Complex::new(0.5, 1.0)).is_none(),
+        "physically unstable: no step helps"
+    );
+}
+
+#[test]
+fn surge_gain_prediction_matches_the_nonlinear_runs() {
+    let base = case("paper-4.1", &[]);
+    let an = predicted(&base);
+    let g = an.max_stable_gain[0].unwrap();
+    // mission.md: fast pole K M^-1_11 eta_p |Tnu| u; limit |lambda h| = 2.785 -> about 1.11e5 at 5 m/s.
+    assert!(
+        (g - 1.109e5).abs() < 0.01e5,
+        "largest stable surge gain {g}"
+    );
+    assert!(g > 1e5 && g < 1.2e5, "1e5 is stable but close to the limit");
+    outcome(&case(
+        "paper-4.1",
+        &[("loop1_gain", format!("{}", 0.95 * g))],
+    ))
+    .unwrap();
+    let e = outcome(&case(
+        "paper-4.1",
+        &[("loop1_gain", format!("{}", 1.25 * g))],
+    ))
+    .unwrap_err();
+    assert!(matches!(e, InverseError::Diverged { .. }), "{e}");
+    assert!(e.to_string().contains("loop 1 (u -> n)"), "{e}");
+}
+
+#[test]
+fn rate_loop_gains_of_1000_are_predicted_and_found_unstable() {
+    let an = predicted(&case("paper-4.1", &[]));
+    for k in [1, 2] {
+        let g = an.max_stable_gain[k].unwrap();
+        assert!(
+            g > 100.0 && g < 1000.0,
+            "loop {} largest stable gain {g}",
+            k + 1
+        );
+        let name = format!("loop{}_gain", k + 1);
+        outcome(&case(
+            "paper-4.1",
+            &[(name.as_str(), format!("{}", 0.8 * g))],
+        ))
+        .unwrap();
+        let e = outcome(&case(
+            "paper-4.1",
+            &[(name.as_str(), format!("{}", 1.3 * g))],
+        ))
+        .unwrap_err();
+        assert!(matches!(e, InverseError::Diverged { .. }), "{e}");
+        let e = outcome(&case("paper-4.1", &[(name.as_str(), "1000".into())])).unwrap_err();
+        assert!(e.to_string().contains(&format!("loop {}", k + 1)), "{e}");
+    }
+}
+
+#[test]
+fn step_prediction_matches_the_nonlinear_runs() {
+    let an = predicted(&case("paper-4.1", &[]));
+    let h = an.max_stable_step.unwrap();
+    assert!(h > 0.01 && h < 0.012, "largest stable step {h}");
+    // Beyond the largest stable step (0.1 s stays a whole multiple) the run diverges.
+    let e = outcome(&case("paper-4.1", &[("step", "0.0125".into())])).unwrap_err();
+    assert!(matches!(e, InverseError::Diverged { .. }), "{e}");
+    outcome(&case("paper-4.1", &[("step", "0.005".into())])).unwrap();
+    // The eigenvalue behind the limit is the surge loop's.
+    assert_eq!(an.fastest[0].1, Some(0));
+    assert!(
+        (an.fastest[0].0.re + 251.3).abs() < 1.0,
+        "{:?}",
+        an.fastest[0]
+    );
+}
+
+#[test]
+fn pairing_recommends_the_papers_loops() {
+    let model = AuvConfig::default().build().unwrap();
+    let (u, q, r, theta, psi) = (0, 4, 5, 10, 11);
+    let (dr, ds, n) = (0, 1, 4);
+    let inputs = [n, ds, dr];
+    for (outs, w) in [
+        ([u, theta, r], 0.0),
+        ([u, theta, psi], 0.5),
+        ([u, q, r], 0.5),
+        ([u, q, r], 2.0),
+    ] {
+        let p = pairing(&model, 3.0, w, &outs, &inputs).unwrap();
+        assert_eq!(
+            p.pairs,
+            vec![(0, 0), (1, 1), (2, 2)],
+            "outputs {outs:?} at {w} rad/s: {:?}",
+            p.explanation
+        );
+        for (i, j) in p.pairs {
+            assert!((p.rga[(i, j)].re - 1.0).abs() < 0.05, "{}", p.rga);
+        }
+    }
+    // Rates have no steady-state gain in pitch: q at steady state is refused with a reason.
+    let e = pairing(&model, 3.0, 0.0, &[u, q, r], &inputs).unwrap_err();
+    assert!(
+        e.contains("q has no useful gain") && e.contains("steady state"),
+        "{e}"
+    );
+    let e = pairing(&model, 3.0, 0.0, &[u, theta, psi], &inputs).unwrap_err();
+    assert!(e.contains("psi"), "{e}");
+}
