@@ -5,4 +5,5 @@
 
 pub mod linear;
 pub mod pairing;
+pub mod sensitivity;
 pub mod stability;

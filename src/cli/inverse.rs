@@ -2,6 +2,7 @@
 //! and plot (PNG), and verify it by replay.
 
 use clap::Args;
+use invsim::analysis::sensitivity::{Sensitivity, sensitivity};
 use invsim::case::{Case, builtin};
 use invsim::inverse::{InverseRun, replay};
 use invsim::io::csv::write_table;
@@ -44,6 +45,13 @@ pub struct InverseArgs {
     /// Values are SI or carry deg or rpm. Repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
+    /// Model parameters whose sensitivity models run alongside (d(history)/d(parameter) by dual
+    /// numbers): OUT.csv gains columns d_<variable>_d_<parameter>.
+    #[arg(long, value_name = "P1,P2", value_delimiter = ',')]
+    sensitivity: Vec<String>,
+    /// A plot of the sensitivities of the looped actuators.
+    #[arg(long, value_name = "OUT.png")]
+    sensitivity_plot: Option<PathBuf>,
     /// List the built-in cases and exit.
     #[arg(long)]
     list: bool,
@@ -101,8 +109,16 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     if !a.quiet {
         print_summary(&case, &summary);
     }
+    let sens: Vec<Sensitivity> = a
+        .sensitivity
+        .iter()
+        .map(|p| sensitivity(&case, p.trim()))
+        .collect::<Result<_, _>>()?;
     if let Some(p) = &a.out {
-        write_histories(p, &case, &run)?;
+        write_histories(p, &case, &run, &sens)?;
+    }
+    if let Some(p) = &a.sensitivity_plot {
+        plot_sensitivity(p, &case, &sens)?;
     }
     if let Some(p) = &a.summary {
         write_json(p, &summary)?;
@@ -260,6 +276,7 @@ fn write_histories(
     path: &Path,
     case: &Case,
     run: &InverseRun<12, 6>,
+    sens: &[Sensitivity],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let mut names: Vec<String> = vec!["time".into()];
     names.extend(STATE_NAMES.iter().map(|s| s.to_string()));
@@ -268,6 +285,11 @@ fn write_histories(
     for k in 1..=case.file.loops.len() {
         names.push(format!("loop{k}_reference"));
         names.push(format!("loop{k}_error"));
+    }
+    for sv in sens {
+        for n in INPUT_NAMES.iter().chain(STATE_NAMES.iter()) {
+            names.push(format!("d_{n}_d_{}", sv.parameter));
+        }
     }
     let rows: Vec<Vec<f64>> = run
         .samples
@@ -281,6 +303,10 @@ fn write_histories(
             for (rf, e) in run.references[i].iter().zip(&run.errors[i]) {
                 r.push(*rf);
                 r.push(*e);
+            }
+            for sv in sens {
+                r.extend(sv.d_inputs[i].iter());
+                r.extend(sv.d_states[i].iter());
             }
             r
         })
@@ -510,4 +536,35 @@ fn warn_if_unstable(case: &Case) {
             );
         }
     }
+}
+
+fn plot_sensitivity(
+    path: &Path,
+    case: &Case,
+    sens: &[Sensitivity],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let Some(first) = sens.first() else {
+        return Err("--sensitivity-plot needs --sensitivity".into());
+    };
+    let t = first.times.clone();
+    let mut panels = Vec::new();
+    for sv in sens {
+        let unit = invsim::model::params::coeff_info(&sv.parameter).map_or("1", |p| p.unit);
+        for l in case.loops()? {
+            let a = INPUT_NAMES[l.actuator];
+            let (f, u) = display(a);
+            panels.push(Panel {
+                title: format!("d {a} / d {}", sv.parameter),
+                y_label: format!("[{u} per {unit}]"),
+                lines: vec![Line {
+                    label: format!("d {a}/d {}", sv.parameter),
+                    values: sv.d_inputs.iter().map(|d| d[l.actuator] * f).collect(),
+                    secondary: false,
+                }],
+            });
+        }
+    }
+    let title = format!("{}: sensitivity of the inverse solution", case.file.name);
+    render(path, &title, "time [s]", &t, &panels, 3)?;
+    Ok(())
 }

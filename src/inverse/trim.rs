@@ -9,6 +9,7 @@ use super::loops::{Loop, effectiveness};
 use crate::error::InverseError;
 use crate::model::GenericModel;
 use crate::model::jacobian::{jacobian, linearise};
+use crate::scalar::Scalar;
 use nalgebra::{DVector, SVector};
 use num_dual::Dual64;
 
@@ -37,6 +38,117 @@ enum Phase<'a> {
     Closed(&'a [f64]),
 }
 
+/// The trim equations: unknowns z = (free states, loop actuators), residuals = derivatives of
+/// the free states and one equation per loop. Generic over the scalar, so the same equations give
+/// the Jacobian (dual states) and the parameter sensitivity (dual parameters).
+struct TrimProblem<'a, const NX: usize, const NU: usize> {
+    free: Vec<usize>,
+    loops: &'a [Loop],
+    refs: Vec<f64>,
+    fixed: SVector<f64, NU>,
+    base: SVector<f64, NX>,
+}
+
+impl<'a, const NX: usize, const NU: usize> TrimProblem<'a, NX, NU> {
+    fn new<M: GenericModel<NX, NU>>(
+        model: &M,
+        loops: &'a [Loop],
+        fixed: &SVector<f64, NU>,
+        base: &SVector<f64, NX>,
+        t0: f64,
+    ) -> Self {
+        TrimProblem {
+            free: (0..NX).filter(|&i| !model.drifts(i)).collect(),
+            loops,
+            refs: loops.iter().map(|l| l.reference.value(t0)).collect(),
+            fixed: *fixed,
+            base: *base,
+        }
+    }
+
+    fn unpack<T: Scalar>(&self, z: &[T]) -> (SVector<T, NX>, SVector<T, NU>) {
+        let nf = self.free.len();
+        let mut x = self.base.map(T::cst);
+        for (j, &i) in self.free.iter().enumerate() {
+            x[i] = z[j];
+        }
+        let mut u = self.fixed.map(T::cst);
+        for (k, l) in self.loops.iter().enumerate() {
+            u[l.actuator] = z[nf + k];
+        }
+        (x, u)
+    }
+
+    fn residual<T: Scalar, Mm: crate::model::Model<T, NX, NU>>(
+        &self,
+        m: &Mm,
+        z: &[T],
+        phase: &Phase,
+    ) -> Result<Vec<T>, crate::error::ModelError> {
+        let (x, u) = self.unpack(z);
+        let f = m.derivative(&x, &u)?;
+        let mut r: Vec<T> = self.free.iter().map(|&i| f[i]).collect();
+        for (k, l) in self.loops.iter().enumerate() {
+            let e = T::cst(self.refs[k]) - x[l.output];
+            r.push(match phase {
+                Phase::Open => -e,
+                Phase::Closed(signs) => {
+                    if l.integral_gain > 0.0 {
+                        -e // an integral loop settles with no error
+                    } else {
+                        u[l.actuator] / (signs[k] * l.gain) - e
+                    }
+                }
+            });
+        }
+        Ok(r)
+    }
+}
+
+/// d(trim)/d(parameter): the closed-loop trim's state and integrator sensitivities, by the
+/// implicit function theorem, dz/dp = -J_z^+ dr/dp, with J_z from dual states and dr/dp from
+/// `model_p`, the model whose parameter carries a unit dual part.
+pub fn trim_sensitivity<M, Mp, const NX: usize, const NU: usize>(
+    model: &M,
+    model_p: &Mp,
+    loops: &[Loop],
+    fixed: &SVector<f64, NU>,
+    base: &SVector<f64, NX>,
+    t0: f64,
+    trim: &Trim<NX, NU>,
+) -> Result<(SVector<f64, NX>, SVector<f64, NU>), InverseError>
+where
+    M: GenericModel<NX, NU>,
+    Mp: crate::model::Model<Dual64, NX, NU>,
+{
+    let dm = model.lift::<Dual64>();
+    let problem = TrimProblem::new(model, loops, fixed, base, t0);
+    let nf = problem.free.len();
+    let mut z: Vec<f64> = problem.free.iter().map(|&i| trim.x[i]).collect();
+    z.extend(loops.iter().map(|l| trim.u[l.actuator]));
+    let phase = Phase::Closed(&trim.signs);
+    let (_, j) = jacobian(|zz| problem.residual(&dm, zz, &phase), &z)?;
+    let zd: Vec<Dual64> = z.iter().map(|&v| Dual64::from(v)).collect();
+    let rp = problem.residual(model_p, &zd, &phase)?;
+    let rhs = -DVector::from_iterator(rp.len(), rp.iter().map(|d| d.eps));
+    let svd = j.svd(true, true);
+    let smax = svd.singular_values.max();
+    let dz = svd
+        .solve(&rhs, 1e-12 * smax.max(1e-300))
+        .map_err(|e| InverseError::Trim(e.to_string()))?;
+    let mut dx = SVector::<f64, NX>::zeros();
+    for (j, &i) in problem.free.iter().enumerate() {
+        dx[i] = dz[j];
+    }
+    let mut dxi = SVector::<f64, NU>::zeros();
+    for (k, l) in loops.iter().enumerate() {
+        if l.integral_gain > 0.0 {
+            dxi[k] = dz[nf + k] / (trim.signs[k] * l.integral_gain);
+        }
+    }
+    Ok((dx, dxi))
+}
+
 /// Solve the trim of `loops` at time `t0`; `base` holds the positions (and any state no loop
 /// or trim determines), `fixed` the commands of inputs no loop drives.
 pub fn closed_loop_trim<M, const NX: usize, const NU: usize>(
@@ -50,40 +162,12 @@ where
     M: GenericModel<NX, NU>,
 {
     let dm = model.lift::<Dual64>();
-    let free: Vec<usize> = (0..NX).filter(|&i| !model.drifts(i)).collect();
-    let nf = free.len();
-    let refs: Vec<f64> = loops.iter().map(|l| l.reference.value(t0)).collect();
-
-    let unpack = |z: &[Dual64]| {
-        let mut x = base.map(Dual64::from);
-        for (j, &i) in free.iter().enumerate() {
-            x[i] = z[j];
-        }
-        let mut u = fixed.map(Dual64::from);
-        for (k, l) in loops.iter().enumerate() {
-            u[l.actuator] = z[nf + k];
-        }
-        (x, u)
-    };
-    let residual = |z: &[Dual64], phase: &Phase| {
-        let (x, u) = unpack(z);
-        let f = crate::model::Model::derivative(&dm, &x, &u)?;
-        let mut r: Vec<Dual64> = free.iter().map(|&i| f[i]).collect();
-        for (k, l) in loops.iter().enumerate() {
-            let e = Dual64::from(refs[k]) - x[l.output];
-            r.push(match phase {
-                Phase::Open => -e,
-                Phase::Closed(signs) => {
-                    if l.integral_gain > 0.0 {
-                        -e // an integral loop settles with no error
-                    } else {
-                        u[l.actuator] / (signs[k] * l.gain) - e
-                    }
-                }
-            });
-        }
-        Ok::<_, crate::error::ModelError>(r)
-    };
+    let problem = TrimProblem::new(model, loops, fixed, base, t0);
+    let nf = problem.free.len();
+    let free = problem.free.clone();
+    let refs = problem.refs.clone();
+    let unpack = |z: &[Dual64]| problem.unpack(z);
+    let residual = |z: &[Dual64], phase: &Phase| problem.residual(&dm, z, phase);
 
     // Initial guess: outputs on their references, actuators at zero, except where zero actuation
     // is a degenerate equilibrium of the loop: the output has no restoring or damping term of

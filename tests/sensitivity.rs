@@ -1,0 +1,82 @@
+//! Sensitivity models against central finite differences of whole inverse runs.
+
+use invsim::analysis::sensitivity::sensitivity;
+use invsim::case::Case;
+
+fn run_inputs(case: &Case) -> Vec<Vec<f64>> {
+    let r = case.inverter().unwrap().run().unwrap();
+    r.samples
+        .iter()
+        .map(|s| s.u.iter().chain(s.x.iter()).copied().collect())
+        .collect()
+}
+
+#[test]
+fn sensitivities_equal_central_differences_of_whole_runs() {
+    for (name, param) in [
+        ("paper-5.1a", "Mds"),
+        ("paper-5.1a", "alpha1"),
+        ("paper-5.2a", "Ndr"),
+    ] {
+        let case = Case::load(name).unwrap();
+        let sens = sensitivity(&case, param).unwrap();
+        let base = run_inputs(&case);
+        // The real parts are the plain inverse solution.
+        for (a, b) in sens.inputs.iter().zip(&base) {
+            for i in 0..6 {
+                assert!(
+                    (a[i] - b[i]).abs() <= 1e-9 * b[i].abs().max(1e-9),
+                    "{name} {param} input {i}"
+                );
+            }
+        }
+        let p = case.config.coeffs.get(param).unwrap();
+        // Central differences with a relative step of 1e-5: their own truncation error is then
+        // well below 1e-5 (at 1e-4 it reaches 1e-5 on the weakly coupled rudder).
+        let d = 1e-5 * p.abs();
+        let at = |v: f64| {
+            let mut c = case.clone();
+            c.set(param, &v.to_string()).unwrap();
+            run_inputs(&c)
+        };
+        let (plus, minus) = (at(p + d), at(p - d));
+        // Columns: delta_r delta_s delta_bp delta_bs n B, then the 12 states.
+        for col in [0usize, 1, 4, 6 + 0, 6 + 7, 6 + 8, 6 + 10, 6 + 11] {
+            let fd: Vec<f64> = plus
+                .iter()
+                .zip(&minus)
+                .map(|(a, b)| (a[col] - b[col]) / (2.0 * d))
+                .collect();
+            let dual: Vec<f64> = (0..fd.len())
+                .map(|k| {
+                    if col < 6 {
+                        sens.d_inputs[k][col]
+                    } else {
+                        sens.d_states[k][col - 6]
+                    }
+                })
+                .collect();
+            let scale = fd.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let err = fd
+                .iter()
+                .zip(&dual)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            if scale < 1e-12 {
+                assert!(err < 1e-9, "{name} d(col {col})/d{param}: {err}");
+                continue;
+            }
+            assert!(
+                err <= 1e-5 * scale,
+                "{name} d(col {col})/d{param}: max error {err:.3e}, scale {scale:.3e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn unknown_sensitivity_parameter_is_refused() {
+    let case = Case::load("paper-5.1a").unwrap();
+    let e = sensitivity(&case, "Mdx").unwrap_err().to_string();
+    assert!(e.contains("'Mdx'") && e.contains("Mds"), "{e}");
+}
