@@ -41,7 +41,8 @@ fn sensitivities_equal_central_differences_of_whole_runs() {
         };
         let (plus, minus) = (at(p + d), at(p - d));
         // Columns: delta_r delta_s delta_bp delta_bs n B, then the 12 states.
-        for col in [0usize, 1, 4, 6 + 0, 6 + 7, 6 + 8, 6 + 10, 6 + 11] {
+        // delta_r, delta_s, n; then u, y, z, theta, psi (6 + state index).
+        for col in [0usize, 1, 4, 6, 13, 14, 16, 17] {
             let fd: Vec<f64> = plus
                 .iter()
                 .zip(&minus)

@@ -69,7 +69,8 @@ pub struct Analysis {
     pub eigenvalues: Vec<Complex<f64>>,
     /// The largest stable internal step (None: no eigenvalue limits it).
     pub max_stable_step: Option<f64>,
-    /// Per loop, the largest gain stable at `step` (None: above 1e4 times the present one).
+    /// Per loop, the largest gain stable at `step` with the other loops as they are (None: above
+    /// 1e4 times the present one; 0: none, another loop or the step makes the loop unstable).
     pub max_stable_gain: Vec<Option<f64>>,
     /// The fastest eigenvalues with the index of the loop that moves each most.
     pub fastest: Vec<(Complex<f64>, Option<usize>)>,
@@ -129,6 +130,11 @@ where
             while !stable(lo)? && lo > g0 * 1e-4 {
                 hi = lo;
                 lo /= 2.0;
+            }
+            if !stable(lo)? {
+                // Unstable whatever this loop's gain: another loop (or the step) is the cause.
+                max_gain.push(Some(0.0));
+                continue;
             }
         }
         while hi / lo > 1.0 + 1e-4 {

@@ -136,6 +136,12 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
     for (k, g) in an.max_stable_gain.iter().enumerate() {
         let l = &loops[k];
         match g {
+            Some(g) if *g == 0.0 => println!(
+                "  loop {} ({} -> {}): no gain is stable while the other loops stay as they are",
+                k + 1,
+                l.output,
+                l.actuator
+            ),
             Some(g) => println!(
                 "  loop {} ({} -> {}): gain {} of a largest stable {:.4e} at h = {} s{}",
                 k + 1,

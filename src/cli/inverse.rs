@@ -524,6 +524,7 @@ fn warn_if_unstable(case: &Case) {
     for (k, g) in an.max_stable_gain.iter().enumerate() {
         let l = &case.file.loops[k];
         if let Some(g) = g
+            && *g > 0.0
             && l.gain > *g
         {
             eprintln!(
