@@ -8,8 +8,9 @@ use crate::case::Case;
 use crate::error::InverseError;
 use crate::inverse::loops::commands;
 use crate::inverse::trim::trim_sensitivity;
+use crate::inverse::{Inverter, Trim};
 use crate::model::params::COEFF_INFO;
-use crate::model::{Limit, Model};
+use crate::model::{AuvConfig, AuvModel, Limit, Model};
 use crate::simulation::rk4::{Augmented, rk4};
 use nalgebra::SVector;
 use num_dual::Dual64;
@@ -27,68 +28,99 @@ pub struct Sensitivity {
     pub inputs: Vec<SVector<f64, 6>>,
 }
 
-/// The sensitivity of `case`'s inverse solution to model parameter `parameter`.
-pub fn sensitivity(case: &Case, parameter: &str) -> Result<Sensitivity, InverseError> {
-    if !COEFF_INFO.iter().any(|p| p.name == parameter) {
-        return Err(InverseError::Setup(format!(
-            "unknown parameter '{parameter}' for a sensitivity; valid: {}",
-            COEFF_INFO
-                .iter()
-                .map(|p| p.name)
-                .collect::<Vec<_>>()
-                .join(", ")
-        )));
-    }
-    let inv = case
-        .inverter()
-        .map_err(|e| InverseError::Setup(e.to_string()))?;
-    let trim = inv.trim()?;
-    let mp = case
-        .config
-        .build_with(|n, v| Dual64::new(v, if n == parameter { 1.0 } else { 0.0 }))
-        .map_err(|e| InverseError::Setup(e.to_string()))?;
-    let st = inv.settings;
-    let (dx0, dxi0) = trim_sensitivity(
-        &inv.model, &mp, &inv.loops, &inv.fixed, &inv.base, st.start, &trim,
-    )?;
-    let mut x0 = SVector::<Dual64, 12>::from_fn(|i, _| Dual64::new(trim.x[i], dx0[i]));
-    for &(i, v) in &inv.initial {
-        x0[i] = Dual64::from(v); // set explicitly: independent of the parameter
-    }
-    let mut z = Augmented {
-        x: x0,
-        xi: SVector::<Dual64, 6>::from_fn(|i, _| Dual64::new(trim.xi[i], dxi0[i])),
-    };
-    let (per, nsteps) = st.grid()?;
-    let act = mp.actuators;
-    let loops = &inv.loops;
-    let signs = &trim.signs;
-    let fixed = &inv.fixed;
-    let mut out = Sensitivity {
-        parameter: parameter.to_string(),
-        times: Vec::new(),
-        d_inputs: Vec::new(),
-        d_states: Vec::new(),
-        inputs: Vec::new(),
-    };
-    let mut prev: Option<SVector<Dual64, 6>> = None;
-    for k in 0..=nsteps {
-        let t = st.time(k);
-        let h = st.time(k + 1) - t;
-        let h_rate = if k == nsteps { st.step } else { h };
-        let (cmd, _) = commands(loops, signs, fixed, t, &z.x, &z.xi);
-        let (u, _) = act.shape(&cmd, prev.as_ref(), h_rate);
-        if k % per == 0 || k == nsteps {
-            out.times.push(t);
-            out.d_inputs.push(u.map(|d| d.eps));
-            out.inputs.push(u.map(|d| d.re));
-            out.d_states.push(z.x.map(|d| d.eps));
+/// The closed loops integrated in dual numbers whose dual part follows one parameter: the
+/// forward sensitivity equations, stepped alongside an inverse run (CLI or FMU).
+#[derive(Clone, Debug)]
+pub struct DualRun {
+    pub parameter: String,
+    model: AuvModel<Dual64>,
+    pub z: Augmented<Dual64, 12, 6>,
+    prev: Option<SVector<Dual64, 6>>,
+}
+
+impl DualRun {
+    /// Start at the trim's sensitivity (explicit initial states have none).
+    pub fn new(
+        cfg: &AuvConfig,
+        inv: &Inv,
+        trim: &Trim<12, 6>,
+        parameter: &str,
+    ) -> Result<Self, InverseError> {
+        if !COEFF_INFO.iter().any(|p| p.name == parameter) {
+            return Err(InverseError::Setup(format!(
+                "unknown parameter '{parameter}' for a sensitivity; valid: {}",
+                COEFF_INFO
+                    .iter()
+                    .map(|p| p.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
         }
-        if k == nsteps {
-            break;
+        let model = cfg
+            .build_with(|n, v| Dual64::new(v, if n == parameter { 1.0 } else { 0.0 }))
+            .map_err(|e| InverseError::Setup(e.to_string()))?;
+        let (dx0, dxi0) = trim_sensitivity(
+            &inv.model,
+            &model,
+            &inv.loops,
+            &inv.fixed,
+            &inv.base,
+            inv.settings.start,
+            trim,
+        )?;
+        let mut x0 = SVector::<Dual64, 12>::from_fn(|i, _| Dual64::new(trim.x[i], dx0[i]));
+        for &(i, v) in &inv.initial {
+            x0[i] = Dual64::from(v);
         }
-        let start = prev;
-        z = rk4::<Dual64, _, crate::error::ModelError>(
+        Ok(DualRun {
+            parameter: parameter.to_string(),
+            model,
+            z: Augmented {
+                x: x0,
+                xi: SVector::<Dual64, 6>::from_fn(|i, _| Dual64::new(trim.xi[i], dxi0[i])),
+            },
+            prev: None,
+        })
+    }
+
+    /// The last applied input as (re, eps) pairs, and whether there is one (for FMU states).
+    pub fn prev_parts(&self) -> (Vec<f64>, bool) {
+        match self.prev {
+            Some(p) => (p.iter().flat_map(|v| [v.re, v.eps]).collect(), true),
+            None => (vec![0.0; 12], false),
+        }
+    }
+
+    /// Restore the dual state from (re, eps) pairs: 12 states then 6 integrators, and the last
+    /// applied input.
+    pub fn restore(&mut self, z: &[f64], prev: Option<&[f64]>) {
+        for i in 0..12 {
+            self.z.x[i] = Dual64::new(z[2 * i], z[2 * i + 1]);
+        }
+        for i in 0..6 {
+            self.z.xi[i] = Dual64::new(z[24 + 2 * i], z[24 + 2 * i + 1]);
+        }
+        self.prev = prev.map(|p| SVector::from_fn(|i, _| Dual64::new(p[2 * i], p[2 * i + 1])));
+    }
+
+    /// The input applied on the step of length `h` that starts at `t`.
+    pub fn applied(&self, inv: &Inv, signs: &[f64], t: f64, h: f64) -> SVector<Dual64, 6> {
+        let (cmd, _) = commands(&inv.loops, signs, &inv.fixed, t, &self.z.x, &self.z.xi);
+        self.model.actuators.shape(&cmd, self.prev.as_ref(), h).0
+    }
+
+    /// One internal step.
+    pub fn advance(
+        &mut self,
+        inv: &Inv,
+        signs: &[f64],
+        t: f64,
+        h: f64,
+    ) -> Result<(), InverseError> {
+        let u = self.applied(inv, signs, t, h);
+        let start = self.prev;
+        let (loops, fixed, act, mp) = (&inv.loops, &inv.fixed, self.model.actuators, &self.model);
+        self.z = rk4::<Dual64, _, crate::error::ModelError>(
             |ts, zs: &Augmented<Dual64, 12, 6>| {
                 let (c, e) = commands(loops, signs, fixed, ts, &zs.x, &zs.xi);
                 let (us, lim) = act.shape(&c, start.as_ref(), h);
@@ -105,11 +137,48 @@ pub fn sensitivity(case: &Case, parameter: &str) -> Result<Sensitivity, InverseE
                 Ok(Augmented { x: dx, xi: dxi })
             },
             t,
-            &z,
+            &self.z,
             h,
         )
         .map_err(|e| InverseError::Setup(format!("sensitivity run failed at t = {t}: {e}")))?;
-        prev = Some(u);
+        self.prev = Some(u);
+        Ok(())
+    }
+}
+
+type Inv = Inverter<AuvModel<f64>, 12, 6>;
+
+/// The sensitivity of `case`'s inverse solution to model parameter `parameter`.
+pub fn sensitivity(case: &Case, parameter: &str) -> Result<Sensitivity, InverseError> {
+    let inv = case
+        .inverter()
+        .map_err(|e| InverseError::Setup(e.to_string()))?;
+    let trim = inv.trim()?;
+    let mut d = DualRun::new(&case.config, &inv, &trim, parameter)?;
+    let st = inv.settings;
+    let (per, nsteps) = st.grid()?;
+    let mut out = Sensitivity {
+        parameter: parameter.to_string(),
+        times: Vec::new(),
+        d_inputs: Vec::new(),
+        d_states: Vec::new(),
+        inputs: Vec::new(),
+    };
+    for k in 0..=nsteps {
+        let t = st.time(k);
+        let h = st.time(k + 1) - t;
+        let h_rate = if k == nsteps { st.step } else { h };
+        if k % per == 0 || k == nsteps {
+            let u = d.applied(&inv, &trim.signs, t, h_rate);
+            out.times.push(t);
+            out.d_inputs.push(u.map(|v| v.eps));
+            out.inputs.push(u.map(|v| v.re));
+            out.d_states.push(d.z.x.map(|v| v.eps));
+        }
+        if k == nsteps {
+            break;
+        }
+        d.advance(&inv, &trim.signs, t, h)?;
     }
     Ok(out)
 }

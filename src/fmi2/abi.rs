@@ -624,18 +624,29 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: *mut c_void,
-    _unknown: *const u32,
-    _nu: usize,
-    _known: *const u32,
-    _nk: usize,
-    _dv_known: *const f64,
-    _dv_unknown: *mut f64,
+    unknown: *const u32,
+    nu: usize,
+    known: *const u32,
+    nk: usize,
+    dv_known: *const f64,
+    dv_unknown: *mut f64,
 ) -> Fmi2Status {
     unsafe {
-        guarded(
-            c,
-            |h| with!(h, i => i.error("fmi2GetDirectionalDerivative: not provided by this FMU (providesDirectionalDerivative=\"false\")") as c_int),
-        )
+        guarded(c, |h| {
+            with!(h, i => {
+                let f = "fmi2GetDirectionalDerivative";
+                if let Err(s) = i.check(f, legal::GET) { return s as c_int; }
+                let (Some(u), Some(k), Some(seed), Some(out)) =
+                    (slice(unknown, nu), slice(known, nk), slice(dv_known, nk), slice_mut(dv_unknown, nu))
+                else {
+                    return null_error(i, f, "an array");
+                };
+                match i.directional(u, k, seed) {
+                    Ok(v) => { out.copy_from_slice(&v); OK }
+                    Err(s) => s as c_int,
+                }
+            })
+        })
     }
 }
 

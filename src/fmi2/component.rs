@@ -40,6 +40,19 @@ pub trait Component: Clone + Send + 'static {
     fn set_input_derivative(&mut self, index: usize, order: i32, value: f64) -> Result<(), String>;
     /// Input `index` was set: forget a derivative given for its previous value.
     fn input_set(&mut self, index: usize);
+    /// d(output `unknown`)/d(input `known`) now (direct feedthrough).
+    fn directional_derivative(
+        &self,
+        _store: &Store,
+        _unknown: usize,
+        _known: usize,
+    ) -> Result<f64, String> {
+        Err("this FMU provides no directional derivatives".into())
+    }
+    /// Bring the outputs up to date with inputs set since the last step (before a Get).
+    fn refresh(&mut self, _store: &mut Store) -> Result<(), String> {
+        Ok(())
+    }
     /// The dynamic state (the store is written separately).
     fn encode(&self, w: &mut Writer);
     /// Restore the dynamic state into a component set up from the same store.

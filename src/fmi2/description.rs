@@ -94,7 +94,14 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     cs.push_attribute(("canNotUseMemoryManagementFunctions", "true"));
     cs.push_attribute(("canGetAndSetFMUstate", "true"));
     cs.push_attribute(("canSerializeFMUstate", "true"));
-    cs.push_attribute(("providesDirectionalDerivative", "false"));
+    cs.push_attribute((
+        "providesDirectionalDerivative",
+        if info.provides_directional_derivative {
+            "true"
+        } else {
+            "false"
+        },
+    ));
     emit(Event::Empty(cs));
 
     emit(Event::Start(BytesStart::new("UnitDefinitions")));

@@ -86,6 +86,7 @@ fn info() -> ModelInfo {
         default_step: 0.1,
         max_output_derivative_order: 0,
         can_interpolate_inputs: true,
+        provides_directional_derivative: false,
     }
 }
 

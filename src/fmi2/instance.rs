@@ -284,6 +284,11 @@ impl<C: Component> Instance<C> {
         if self.phase == Phase::Initialization {
             self.ensure_set_up()?;
         }
+        if self.phase == Phase::StepComplete
+            && let Err(e) = self.comp.refresh(&mut self.store)
+        {
+            return Err(self.error(&format!("{function}: {e}")));
+        }
         let mut out = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let i = self.lookup(vr, ty, function)?;
@@ -417,6 +422,50 @@ impl<C: Component> Instance<C> {
                 Ok(v) => out.push(v),
                 Err(e) => return Err(self.error(&format!("fmi2GetRealOutputDerivatives: {e}"))),
             }
+        }
+        Ok(out)
+    }
+
+    /// fmi2GetDirectionalDerivative: sum over the knowns of d(unknown)/d(known) times the seed.
+    pub fn directional(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> Result<Vec<f64>, Status> {
+        let f = "fmi2GetDirectionalDerivative";
+        if self.phase == Phase::Initialization {
+            self.ensure_set_up()?;
+        }
+        let info = &C::described().info;
+        let mut ki = Vec::with_capacity(knowns.len());
+        for &k in knowns {
+            let i = self.lookup(k, &[VarType::Real], f)?;
+            if info.variables[i].causality != Causality::Input {
+                return Err(self.error(&format!(
+                    "{f}: known {} is not an input",
+                    info.variables[i].name
+                )));
+            }
+            ki.push(i);
+        }
+        let mut out = Vec::with_capacity(unknowns.len());
+        for &u in unknowns {
+            let i = self.lookup(u, &[VarType::Real], f)?;
+            if info.variables[i].causality != Causality::Output {
+                return Err(self.error(&format!(
+                    "{f}: unknown {} is not an output",
+                    info.variables[i].name
+                )));
+            }
+            let mut sum = 0.0;
+            for (&k, &sd) in ki.iter().zip(seed) {
+                match self.comp.directional_derivative(&self.store, i, k) {
+                    Ok(d) => sum += d * sd,
+                    Err(e) => return Err(self.error(&format!("{f}: {e}"))),
+                }
+            }
+            out.push(sum);
         }
         Ok(out)
     }

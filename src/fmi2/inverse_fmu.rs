@@ -11,11 +11,12 @@ use super::tables::{self, int_param, real_input, real_output, real_param};
 use super::variables::{
     Causality, EnumType, Initial, ModelInfo, Store, Value, VarDef, VarType, Variability,
 };
+use crate::analysis::sensitivity::DualRun;
 use crate::case::{Case, builtin};
 use crate::inverse::inverter::Stepper;
 use crate::inverse::{Inverter, Loop};
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, N_INPUTS, STATE_NAMES, STATE_UNITS};
-use crate::model::{AuvModel, Limit, Model};
+use crate::model::{AuvConfig, AuvModel, Limit, Model};
 use crate::simulation::RunSettings;
 use crate::simulation::profile::{Reference, Term};
 use nalgebra::SVector;
@@ -220,6 +221,33 @@ fn info() -> ModelInfo {
     }
     debug_assert_eq!(v.len(), MODEL0);
     tables::model_parameters(&mut v);
+    v.push(VarDef {
+        name: "sensitivity_parameter".into(),
+        ty: VarType::String,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        start: Value::String(String::new()),
+        unit: None,
+        display_unit: None,
+        description: "A model parameter (e.g. Mds, alpha1): the outputs d_<variable>_d_parameter give the inverse solution's sensitivity to it (sensitivity models, dual numbers); empty = none".into(),
+    });
+    for (i, n) in INPUT_NAMES.iter().chain(STATE_NAMES.iter()).enumerate() {
+        let unit = if i < 6 {
+            INPUT_UNITS[i]
+        } else {
+            STATE_UNITS[i - 6]
+        };
+        let mut d = real_output(
+            &format!("d_{n}_d_parameter"),
+            "1",
+            Initial::Calculated,
+            0.0,
+            &format!("Sensitivity of {n} [{unit}] to sensitivity_parameter (per its unit)"),
+        );
+        d.display_unit = None;
+        v.push(d);
+    }
     let mut enums = tables::enums();
     enums.push(EnumType {
         name: "ProfileKind",
@@ -250,6 +278,7 @@ fn info() -> ModelInfo {
         default_step: 0.1,
         max_output_derivative_order: 1,
         can_interpolate_inputs: true,
+        provides_directional_derivative: true,
     }
 }
 
@@ -321,10 +350,21 @@ pub struct InverseFmu {
     limits: [bool; N_INPUTS],
     u: SVector<f64, 6>,
     time: f64,
+    /// The sensitivity run, when a parameter is chosen.
+    dual: Option<DualRun>,
+    /// An external reference input was set since the outputs were computed.
+    inputs_changed: bool,
+}
+
+/// Index of the first sensitivity output and of the parameter naming it.
+fn sens_indices() -> (usize, usize) {
+    let info = &InverseFmu::described().info;
+    let p = info.index("sensitivity_parameter").unwrap_or(0);
+    (p + 1, p)
 }
 
 impl InverseFmu {
-    fn read(&self, store: &mut Store, t0: f64) -> Result<Inv, String> {
+    fn read(&self, store: &mut Store, t0: f64) -> Result<(Inv, AuvConfig), String> {
         let info = &Self::described().info;
         let name = store.values[CASE].text().to_string();
         let case = Case::load(&name).map_err(|e| format!("case: {e}"))?;
@@ -456,12 +496,8 @@ impl InverseFmu {
         };
         // The settings only name the step in messages here; the FMU steps itself.
         inv.settings.stop = t0;
-        self.check_external(&external)?;
-        Ok(inv)
-    }
-
-    fn check_external(&self, _e: &[bool]) -> Result<(), String> {
-        Ok(())
+        let _ = external;
+        Ok((inv, cfg))
     }
 
     fn write_outputs(&mut self, store: &mut Store, t: f64, log: Log) -> Result<(), String> {
@@ -508,6 +544,16 @@ impl InverseFmu {
         store.set_real(SHAFT0, y[0]);
         store.set_real(SHAFT0 + 1, y[1]);
         store.set_real(SHAFT0 + 2, self.energy);
+        let (s0, _) = sens_indices();
+        if let Some(d) = &self.dual {
+            let du = d.applied(inv, &s.signs, t, self.h_int);
+            for i in 0..6 {
+                store.set_real(s0 + i, du[i].eps);
+            }
+            for i in 0..12 {
+                store.set_real(s0 + 6 + i, d.z.x[i].eps);
+            }
+        }
         self.u = u;
         self.time = t;
         Ok(())
@@ -530,11 +576,13 @@ impl Component for InverseFmu {
             limits: [false; N_INPUTS],
             u: SVector::zeros(),
             time: 0.0,
+            dual: None,
+            inputs_changed: false,
         }
     }
 
     fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String> {
-        let inv = self.read(store, t0)?;
+        let (inv, cfg) = self.read(store, t0)?;
         self.external = inv
             .loops
             .iter()
@@ -546,7 +594,18 @@ impl Component for InverseFmu {
             .collect();
         let trim = inv.trim().map_err(|e| e.to_string())?;
         self.h_int = inv.settings.step;
+        let (_, pi) = sens_indices();
+        let param = store.values[pi].text().trim().to_string();
+        self.dual = if param.is_empty() {
+            None
+        } else {
+            Some(
+                DualRun::new(&cfg, &inv, &trim, &param)
+                    .map_err(|e| format!("sensitivity_parameter: {e}"))?,
+            )
+        };
         self.stepper = Some(inv.start(&trim));
+        self.inputs_changed = false;
         self.inv = Some(inv);
         self.energy = 0.0;
         self.limits = [false; N_INPUTS];
@@ -579,6 +638,12 @@ impl Component for InverseFmu {
             if inv.model.outputs(&s.z.x, &u, &dudt, &mut y).is_ok() {
                 self.energy += y[1] * hs;
             }
+            if let Some(d) = self.dual.as_mut()
+                && let Err(e) = d.advance(&inv, &s.signs, ts, hs)
+            {
+                result = Err(e.to_string());
+                break;
+            }
             if let Err(e) = inv.advance(&mut s, ts, hs) {
                 result = Err(e.to_string());
                 break;
@@ -587,6 +652,7 @@ impl Component for InverseFmu {
         self.stepper = Some(s);
         self.inv = Some(inv);
         result?;
+        self.inputs_changed = false;
         self.write_outputs(store, t + h, log)
     }
 
@@ -663,7 +729,73 @@ impl Component for InverseFmu {
     fn input_set(&mut self, index: usize) {
         if let Some(k) = index.checked_sub(REFIN0).filter(|&k| k < MAX_LOOPS) {
             self.ref_derivative[k] = 0.0;
+            self.inputs_changed = true;
         }
+    }
+
+    fn refresh(&mut self, store: &mut Store) -> Result<(), String> {
+        if !self.inputs_changed || self.inv.is_none() {
+            return Ok(());
+        }
+        self.inputs_changed = false;
+        let t = self.time;
+        if let Some(inv) = self.inv.as_mut() {
+            for (k, ext) in self.external.iter().enumerate() {
+                if *ext {
+                    inv.loops[k].reference = Reference {
+                        terms: vec![
+                            Term::Constant {
+                                value: store.real(REFIN0 + k),
+                            },
+                            Term::Ramp {
+                                start: t,
+                                rate: self.ref_derivative[k],
+                            },
+                        ],
+                    };
+                }
+            }
+        }
+        self.write_outputs(store, t, &mut |_, _| {})
+    }
+
+    fn directional_derivative(
+        &self,
+        _store: &Store,
+        unknown: usize,
+        known: usize,
+    ) -> Result<f64, String> {
+        let inv = self.inv.as_ref().ok_or("not set up")?;
+        let s = self.stepper.as_ref().ok_or("not set up")?;
+        // The only inputs are the external references; each feeds its loop's target, error and
+        // actuator (through the loop law, unless the actuator sits at a limit) directly.
+        let Some(k) = known
+            .checked_sub(REFIN0)
+            .filter(|&k| k < inv.loops.len() && self.external[k])
+        else {
+            return Ok(0.0);
+        };
+        let l = &inv.loops[k];
+        let (_, limits, _) = inv.applied(s, self.time, self.h_int);
+        let dw = if limits[l.actuator] == Limit::Free {
+            s.signs[k] * l.gain
+        } else {
+            0.0
+        };
+        let c = &inv.model.coeffs;
+        let n = self.u[4];
+        let dtorque_dn = c.I_o / s.prev_h + c.rho * c.C_D * n * c.R_disc.powi(3);
+        Ok(match unknown {
+            i if i == ACT0 + l.actuator => dw,
+            i if i == TARGET0 + k || i == ERROR0 + k => 1.0,
+            i if i == SHAFT0 && l.actuator == 4 => dtorque_dn * dw,
+            i if i == SHAFT0 + 1 && l.actuator == 4 => {
+                let torque = 0.5 * c.rho * c.C_D * n * n * c.R_disc.powi(3)
+                    + c.I_o * s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
+                (dtorque_dn * n + torque) * dw
+            }
+            _ => 0.0,
+        })
     }
 
     fn encode(&self, w: &mut Writer) {
@@ -698,6 +830,19 @@ impl Component for InverseFmu {
         w.f64s(&self.limits.map(|b| f64::from(u8::from(b))));
         w.f64s(self.u.as_slice());
         w.f64(self.time);
+        w.bool(self.dual.is_some());
+        if let Some(d) = &self.dual {
+            let zs: Vec<f64> =
+                d.z.x
+                    .iter()
+                    .chain(d.z.xi.iter())
+                    .flat_map(|v| [v.re, v.eps])
+                    .collect();
+            w.f64s(&zs);
+            let (p, has) = d.prev_parts();
+            w.bool(has);
+            w.f64s(&p);
+        }
     }
 
     fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
@@ -768,6 +913,18 @@ impl Component for InverseFmu {
         sizes(&u, 6)?;
         self.u = SVector::from_column_slice(&u);
         self.time = r.f64()?;
+        if r.bool()? {
+            let d = self
+                .dual
+                .as_mut()
+                .ok_or("FMU state with a sensitivity run for an instance without one")?;
+            let zs = r.f64s()?;
+            sizes(&zs, 36)?;
+            let has = r.bool()?;
+            let p = r.f64s()?;
+            sizes(&p, 12)?;
+            d.restore(&zs, has.then_some(p.as_slice()));
+        }
         Ok(())
     }
 }

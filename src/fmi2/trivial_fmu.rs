@@ -24,6 +24,7 @@ fn info() -> ModelInfo {
         default_step: 0.1,
         max_output_derivative_order: 0,
         can_interpolate_inputs: false,
+        provides_directional_derivative: false,
     }
 }
 

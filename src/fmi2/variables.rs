@@ -121,6 +121,7 @@ pub struct ModelInfo {
     /// Highest order of output derivatives the FMU provides (0: none).
     pub max_output_derivative_order: u32,
     pub can_interpolate_inputs: bool,
+    pub provides_directional_derivative: bool,
 }
 
 impl ModelInfo {

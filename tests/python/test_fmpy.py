@@ -224,3 +224,37 @@ def test_get_and_set_in_initialization_mode_like_libcosim(slave_factory):
     assert abs(n0 * 60 / (2 * math.pi) - 1339.9) < 0.05
     s.fmu.exitInitializationMode()
     assert s.get(["n"])[0] == n0
+
+
+def test_sensitivity_outputs_equal_the_cli(fmus, tmp_path):
+    res = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
+                       start_values={"case": "paper-5.1a", "sensitivity_parameter": "Mds"})
+    out = tmp_path / "s.csv"
+    run_cli("inverse", "paper-5.1a", "-q", "--sensitivity", "Mds", "--out", str(out))
+    cli = read_csv(out)
+    for n in ["delta_s", "n", "theta", "z"]:
+        assert_close(res[f"d_{n}_d_parameter"], cli[f"d_{n}_d_Mds"], 1e-9, n)
+    assert np.max(np.abs(res["d_delta_s_d_parameter"])) > 1.0
+
+
+def test_directional_derivatives_equal_finite_differences(slave_factory):
+    s = slave_factory("inverse", "dd")
+    # Case 5.2a with its heading reference fed from outside (a guidance FMU would).
+    s.start({"case": "paper-5.2a", "loop2_kind": 6})
+    t = 0.0
+    ref = s.vr["loop2_reference"]
+    for k in range(50):
+        s.fmu.setReal([ref], [math.radians(-10) * min(1.0, t / 4)])
+        s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.1)
+        t += 0.1
+    names = ["delta_r", "loop2_target", "loop2_error", "n", "psi"]
+    vrs = [s.vr[n] for n in names]
+    y0 = np.array(s.fmu.getReal(vrs))
+    dd = np.array(s.fmu.getDirectionalDerivative(vrs, [ref], [1.0]))
+    r0 = s.fmu.getReal([ref])[0]
+    h = 1e-6
+    s.fmu.setReal([ref], [r0 + h])
+    y1 = np.array(s.fmu.getReal(vrs))
+    fd = (y1 - y0) / h
+    np.testing.assert_allclose(dd, fd, rtol=1e-6, atol=1e-6)
+    assert dd[0] != 0.0 and dd[1] == 1.0 and dd[4] == 0.0, dd
