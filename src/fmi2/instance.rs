@@ -434,6 +434,11 @@ impl<C: Component> Instance<C> {
         seed: &[f64],
     ) -> Result<Vec<f64>, Status> {
         let f = "fmi2GetDirectionalDerivative";
+        if !C::described().info.provides_directional_derivative {
+            return Err(self.error(&format!(
+                "{f}: not provided by this FMU (providesDirectionalDerivative=\"false\")"
+            )));
+        }
         if self.phase == Phase::Initialization {
             self.ensure_set_up()?;
         }
