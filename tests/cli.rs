@@ -380,3 +380,72 @@ fn inverse_runs_a_case_file_and_a_sweep() {
             .starts_with("loop3_peak_deg,rise_m")
     );
 }
+
+#[test]
+fn sweep_is_full_factorial_deterministic_and_matches_single_runs() {
+    let d = tmpdir("sweep");
+    let (a, b) = (d.join("one.csv"), d.join("two.csv"));
+    for (out, threads) in [(&a, "1"), (&b, "2")] {
+        let (code, stdout, stderr) = invsim(&[
+            "sweep",
+            "paper-5.1a",
+            "--vary",
+            "loop3_peak=20deg:60deg:3",
+            "--vary",
+            "loop1_value=2:3:2",
+            "--threads",
+            threads,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        assert!(stdout.contains("6 manoeuvres"), "{stdout}");
+    }
+    let one = fs::read_to_string(&a).unwrap();
+    assert_eq!(
+        one,
+        fs::read_to_string(&b).unwrap(),
+        "threads do not change results"
+    );
+    let lines: Vec<&str> = one.lines().collect();
+    assert_eq!(lines.len(), 7);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(&header[..2], ["loop3_peak", "loop1_value"]);
+    let rise = header.iter().position(|h| *h == "rise_m").unwrap();
+    let lim = header
+        .iter()
+        .position(|h| *h == "delta_s_at_limit_s")
+        .unwrap();
+    // Row order: the first axis outermost. 40 deg at 2 m/s is the paper-5.1a family.
+    let row: Vec<f64> = lines[3].split(',').map(|c| c.parse().unwrap()).collect();
+    assert!(
+        (row[0] - 40f64.to_radians()).abs() < 1e-12 && row[1] == 2.0,
+        "{row:?}"
+    );
+    let single = d.join("single.json");
+    let (code, _, stderr) = invsim(&[
+        "inverse",
+        "paper-5.1a",
+        "--set",
+        "loop3_peak=40deg",
+        "-q",
+        "--summary",
+        single.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let s: serde_json::Value = serde_json::from_str(&fs::read_to_string(&single).unwrap()).unwrap();
+    // The grid value 20 + 40/2 deg differs from 40 deg in the last bit: round-off only.
+    let want = s["figures"]["rise_m"].as_f64().unwrap();
+    assert!(
+        (row[rise] - want).abs() < 1e-9 * want,
+        "{} vs {want}",
+        row[rise]
+    );
+    // 60 deg at 2 m/s saturates the stern plane; 20 deg does not.
+    let r60: Vec<f64> = lines[5].split(',').map(|c| c.parse().unwrap()).collect();
+    let r20: Vec<f64> = lines[1].split(',').map(|c| c.parse().unwrap()).collect();
+    assert!(r60[lim] > 0.0 && r20[lim] == 0.0);
+    let (code, _, stderr) = invsim(&["sweep", "paper-5.1a", "--vary", "loop3_peek=1:2:2"]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("peek"), "{stderr}");
+}

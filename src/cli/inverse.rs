@@ -63,7 +63,7 @@ pub struct InverseArgs {
 const RPM: f64 = 60.0 / (2.0 * PI);
 
 /// Factor and unit to show a state or input in (deg, deg/s, rpm).
-fn display(name: &str) -> (f64, &'static str) {
+pub fn display(name: &str) -> (f64, &'static str) {
     match name {
         "u" | "v" | "w" => (1.0, "m/s"),
         "p" | "q" | "r" => (180.0 / PI, "deg/s"),
@@ -130,7 +130,7 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// Run one case: trim, inverse run, both replays, summary.
-fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
+pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
     let model = case.config.build()?;
     let inv = case.inverter()?;
     let clock = Instant::now();

@@ -6,6 +6,7 @@ mod forward;
 mod inverse;
 mod params;
 mod simulate;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 
@@ -33,6 +34,8 @@ enum Command {
     Analyse(analyse::AnalyseArgs),
     /// Recommend output-actuator pairs by the relative gain array.
     Pairing(analyse::PairingArgs),
+    /// Sweep a case over settings (full factorial, all cores): a manoeuvre envelope.
+    Sweep(sweep::SweepArgs),
     /// List the model's parameters and settings with their defaults and units.
     Params(params::ParamsArgs),
 }
@@ -48,5 +51,6 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
         Command::Cosim(a) => simulate::run_cosim(a),
         Command::Analyse(a) => analyse::run_analyse(a),
         Command::Pairing(a) => analyse::run_pairing(a),
+        Command::Sweep(a) => sweep::run(a),
     }
 }

@@ -18,6 +18,13 @@ pub struct Line {
     pub secondary: bool,
 }
 
+impl Line {
+    /// Points marked by circles rather than joined (`markers` in the label's legend too).
+    pub fn is_markers(&self) -> bool {
+        self.label.starts_with('o')
+    }
+}
+
 /// One panel: a title, a y-axis label and its lines over a shared time axis.
 pub struct Panel {
     pub title: String,
@@ -25,11 +32,14 @@ pub struct Panel {
     pub lines: Vec<Line>,
 }
 
-const COLORS: [RGBColor; 4] = [
+const COLORS: [RGBColor; 7] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
 ];
 
 /// Render `panels` over the shared abscissa `t` (labelled `x_label`) into a PNG at `path`, in
@@ -55,10 +65,9 @@ pub fn render(
         .titled(title, ("sans-serif", 22))
         .map_err(|e| err(&e))?;
     let areas = root.split_evenly((rows, columns));
-    let (t0, t1) = (
-        t.first().copied().unwrap_or(0.0),
-        t.last().copied().unwrap_or(1.0),
-    );
+    let t0 = t.iter().copied().fold(f64::INFINITY, f64::min);
+    let t1 = t.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let (t0, t1) = if t0.is_finite() { (t0, t1) } else { (0.0, 1.0) };
     for (panel, area) in panels.iter().zip(areas.iter()) {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for l in &panel.lines {
@@ -100,12 +109,20 @@ pub fn render(
                 .filter(|(_, v)| v.is_finite())
                 .map(|(a, b)| (*a, *b))
                 .collect();
-            let series = chart
-                .draw_series(LineSeries::new(pts, style))
-                .map_err(|e| err(&e))?;
-            if !l.label.is_empty() {
+            let series = if l.is_markers() {
+                let mark = RGBColor(214, 39, 40).stroke_width(2);
+                chart
+                    .draw_series(pts.into_iter().map(|p| Circle::new(p, 5, mark)))
+                    .map_err(|e| err(&e))?
+            } else {
+                chart
+                    .draw_series(LineSeries::new(pts, style))
+                    .map_err(|e| err(&e))?
+            };
+            if !l.label.is_empty() && l.label != "o" {
+                let text = l.label.strip_prefix("o ").unwrap_or(&l.label).to_string();
                 series
-                    .label(l.label.clone())
+                    .label(text)
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
             }
         }
