@@ -1,0 +1,154 @@
+"""A manoeuvre envelope on Dask: NpsAuvInverse.fmu run by fmpy on every worker.
+
+Each worker keeps one FMU instance and resets it (fmi2Reset) between manoeuvres; the grid goes
+out in chunks. The figures are those of `invsim sweep` (computed from the 0.1 s output samples):
+rise, largest |y|, each loop's largest error.
+
+    python examples/python/dask_sweep.py fmu/NpsAuvInverse.fmu paper-5.1a \\
+        --vary loop3_peak=10deg:60deg:6 --vary loop1_value=1:3:3 --out dask.csv
+    # on a cluster: --scheduler tcp://host:8786 (the FMU path must exist on every worker)
+"""
+
+import argparse
+import csv
+import itertools
+import math
+import time
+
+UNITS = {"deg": math.pi / 180, "rpm": 2 * math.pi / 60}
+
+
+def parse_value(text):
+    t = text.strip()
+    for suffix, factor in UNITS.items():
+        if t.endswith(suffix):
+            return float(t[: -len(suffix)]) * factor
+    return float(t)
+
+
+def parse_axis(spec):
+    name, rng = spec.split("=", 1)
+    a, b, n = rng.split(":")
+    a, b, n = parse_value(a), parse_value(b), int(n)
+    return name, [a if n == 1 else a + (b - a) * i / (n - 1) for i in range(n)]
+
+
+def grid_of(axes):
+    return [list(p) for p in itertools.product(*[v for _, v in axes])]
+
+
+class Runner:
+    """One FMU instance on a worker, reset between manoeuvres."""
+
+    def __init__(self, fmu_path):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+        self.md = read_model_description(fmu_path)
+        self.var = {v.name: v for v in self.md.modelVariables}
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(fmu_path),
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName="sweep")
+        self.fmu.instantiate()
+        self.fresh = True
+
+    def set(self, name, value):
+        v = self.var[name]
+        if v.type == "Real":
+            self.fmu.setReal([v.valueReference], [float(value)])
+        elif v.type in ("Integer", "Enumeration"):
+            self.fmu.setInteger([v.valueReference], [int(value)])
+        else:
+            self.fmu.setString([v.valueReference], [str(value)])
+
+    def run(self, case, names, values, stop, step=0.1):
+        if not self.fresh:
+            self.fmu.reset()
+        self.fresh = False
+        self.fmu.setupExperiment(startTime=0.0)
+        self.set("case", case)
+        for n, v in zip(names, values):
+            self.set(n, v)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        nl = self.fmu.getInteger([self.var["loop_count"].valueReference])[0]
+        vrs = [self.var[n].valueReference for n in ["z", "y"]] + \
+              [self.var[f"loop{k}_error"].valueReference for k in range(1, nl + 1)]
+        rows = [self.fmu.getReal(vrs)]
+        steps = int(round(stop / step))
+        try:
+            for k in range(steps):
+                self.fmu.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+                rows.append(self.fmu.getReal(vrs))
+        except Exception:
+            self.fresh = True  # the instance is in its error state: start a new one next time
+            self.fmu.freeInstance()
+            self.__init__(self.fmu_path)
+            return {"diverged": 1.0}
+        z0 = rows[0][0]
+        out = {"diverged": 0.0,
+               "rise_m": z0 - min(r[0] for r in rows),
+               "max_abs_y_m": max(abs(r[1]) for r in rows)}
+        for k in range(nl):
+            out[f"loop{k + 1}_max_error"] = max(abs(r[2 + k]) for r in rows)
+        return out
+
+
+def run_chunk(fmu_path, case, names, stop, chunk):
+    """Run (index, values) pairs on this worker's cached instance."""
+    from distributed import get_worker
+    w = get_worker()
+    runner = getattr(w, "_invsim_runner", None)
+    if runner is None:
+        runner = Runner(fmu_path)
+        runner.fmu_path = fmu_path
+        w._invsim_runner = runner
+    return [(i, runner.run(case, names, values, stop)) for i, values in chunk]
+
+
+def sweep(client, fmu_path, case, axes, stop, chunk_size=10):
+    names = [n for n, _ in axes]
+    points = list(enumerate(grid_of(axes)))
+    chunks = [points[i:i + chunk_size] for i in range(0, len(points), chunk_size)]
+    futures = [client.submit(run_chunk, fmu_path, case, names, stop, c, pure=False, retries=3)
+               for c in chunks]
+    results = {}
+    for f in futures:
+        for i, r in f.result():
+            results[i] = r
+    return [(points[i][1], results[i]) for i in range(len(points))]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("fmu")
+    ap.add_argument("case")
+    ap.add_argument("--vary", action="append", required=True, help="NAME=START:STOP:COUNT")
+    ap.add_argument("--stop-time", type=float, default=None)
+    ap.add_argument("--scheduler", default=None, help="tcp://host:port of a running scheduler")
+    ap.add_argument("--workers", type=int, default=2, help="LocalCluster workers (default 2)")
+    ap.add_argument("--chunk", type=int, default=10)
+    ap.add_argument("--out", default=None)
+    a = ap.parse_args()
+    from distributed import Client, LocalCluster
+    axes = [parse_axis(s) for s in a.vary]
+    stop = a.stop_time or (100.0 if a.case.startswith("paper-4") else 60.0)
+    if a.scheduler:
+        client = Client(a.scheduler)
+    else:
+        client = Client(LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True))
+    t0 = time.perf_counter()
+    rows = sweep(client, a.fmu, a.case, axes, stop, a.chunk)
+    wall = time.perf_counter() - t0
+    print(f"{a.case}: {len(rows)} manoeuvres in {wall:.2f} s ({len(rows) / wall:.1f} per second)")
+    if a.out:
+        keys = sorted({k for _, r in rows for k in r})
+        with open(a.out, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow([n for n, _ in axes] + keys)
+            for values, r in rows:
+                w.writerow([repr(v) for v in values] + [repr(r.get(k, float("nan"))) for k in keys])
+    client.close()
+
+
+if __name__ == "__main__":
+    main()
