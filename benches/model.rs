@@ -38,6 +38,12 @@ fn bench(c: &mut Criterion) {
             interval: 0.1,
         },
     };
+    c.bench_function("one RK4 step", |b| {
+        b.iter(|| {
+            invsim::simulation::rk4_step(|_, xs| model.derivative(xs, &u), 0.0, black_box(&x), 0.01)
+                .unwrap()
+        })
+    });
     c.bench_function("forward 100 s at h = 0.01 s", |b| {
         b.iter(|| run.run(black_box(x0)).unwrap())
     });

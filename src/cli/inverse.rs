@@ -52,6 +52,10 @@ pub struct InverseArgs {
     /// A plot of the sensitivities of the looped actuators.
     #[arg(long, value_name = "OUT.png")]
     sensitivity_plot: Option<PathBuf>,
+    /// The inverse method: feedback (the paper's, default) or newton (the classical
+    /// integration-based method: Newton iteration on inputs held over each output interval).
+    #[arg(long, default_value = "feedback", value_parser = ["feedback", "newton"])]
+    method: String,
     /// List the built-in cases and exit.
     #[arg(long)]
     list: bool,
@@ -105,7 +109,7 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(sweep) = case.file.sweep.clone() {
         return run_sweep(&a, &case, &sweep.set, &sweep.values);
     }
-    let (run, summary) = run_case(&case)?;
+    let (run, summary) = run_case_with(&case, a.method == "newton")?;
     if !a.quiet {
         print_summary(&case, &summary);
     }
@@ -131,10 +135,26 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
 
 /// Run one case: trim, inverse run, both replays, summary.
 pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
+    run_case_with(case, false)
+}
+
+/// [`run_case`] with the feedback method or the Newton method.
+pub fn run_case_with(
+    case: &Case,
+    newton: bool,
+) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
     let model = case.config.build()?;
     let inv = case.inverter()?;
     let clock = Instant::now();
-    let run = inv.run()?;
+    let mut failures = None;
+    let run = if newton {
+        let trim = inv.trim()?;
+        let nt = invsim::inverse::newton::newton_inverse(&inv, trim)?;
+        failures = Some(nt.failures.len());
+        nt.run
+    } else {
+        inv.run()?
+    };
     let wall = clock.elapsed().as_secs_f64();
     let settings = case.settings();
     let rs = replay(&model, &inv.loops, &run, settings, false)?;
@@ -156,6 +176,11 @@ pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std
         wall,
     );
     add_figures(&mut summary, &run, &model);
+    if let Some(f) = failures {
+        summary
+            .figures
+            .insert("newton_failed_intervals".into(), f as f64);
+    }
     Ok((run, summary))
 }
 
@@ -267,6 +292,11 @@ fn print_summary(case: &Case, s: &Summary) {
         fig["max_abs_delta_s_deg"],
         fig["max_abs_delta_r_deg"]
     );
+    if let Some(f) = fig.get("newton_failed_intervals") {
+        println!(
+            "  Newton method: {f} output intervals could not meet their requirement (an actuator at its limit)"
+        );
+    }
     if let Some(p) = &case.file.paper {
         println!("  the paper reports: {p}");
     }
