@@ -216,9 +216,9 @@ where
     }
     out.run.step_times.push(st.stop);
     out.run.step_inputs.push(w);
-    for i in 0..NU {
-        if let Some(s) = limit_since[i] {
-            out.run.at_limit[i].push((s, st.stop));
+    for (i, since) in limit_since.iter().enumerate() {
+        if let Some(s) = since {
+            out.run.at_limit[i].push((*s, st.stop));
         }
     }
     Ok(out)
