@@ -75,10 +75,20 @@ class Runner:
               [self.var[f"loop{k}_error"].valueReference for k in range(1, nl + 1)]
         rows = [self.fmu.getReal(vrs)]
         steps = int(round(stop / step))
+        # The raw C functions with preallocated arrays: fmpy's wrappers cost more per step than
+        # a tenth of the model's own work.
+        import ctypes
+        n = len(vrs)
+        vr_arr = (ctypes.c_uint * n)(*vrs)
+        val = (ctypes.c_double * n)()
+        comp = self.fmu.component
+        get, do = self.fmu.fmi2GetReal, self.fmu.fmi2DoStep
         try:
             for k in range(steps):
-                self.fmu.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
-                rows.append(self.fmu.getReal(vrs))
+                if do(comp, k * step, step, 1) > 1:
+                    raise RuntimeError("fmi2DoStep failed")
+                get(comp, vr_arr, n, val)
+                rows.append(list(val))
         except Exception:
             self.fresh = True  # the instance is in its error state: start a new one next time
             self.fmu.freeInstance()
