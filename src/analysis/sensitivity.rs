@@ -6,11 +6,11 @@
 
 use crate::case::Case;
 use crate::error::InverseError;
-use crate::inverse::loops::commands;
+use crate::inverse::loops::{closed_loop_rhs, commands};
 use crate::inverse::trim::trim_sensitivity;
 use crate::inverse::{Inverter, Trim};
 use crate::model::params::COEFF_INFO;
-use crate::model::{AuvConfig, AuvModel, Limit, Model};
+use crate::model::{AuvConfig, AuvModel};
 use crate::simulation::rk4::{Augmented, rk4};
 use nalgebra::SVector;
 use num_dual::Dual64;
@@ -122,19 +122,8 @@ impl DualRun {
         let (loops, fixed, act, mp) = (&inv.loops, &inv.fixed, self.model.actuators, &self.model);
         self.z = rk4::<Dual64, _, crate::error::ModelError>(
             |ts, zs: &Augmented<Dual64, 12, 6>| {
-                let (c, e) = commands(loops, signs, fixed, ts, &zs.x, &zs.xi);
-                let (us, lim) = act.shape(&c, start.as_ref(), h);
-                let dx = mp.derivative(&zs.x, &us)?;
-                let mut dxi = SVector::<Dual64, 6>::zeros();
-                for (j, l) in loops.iter().enumerate() {
-                    if l.integral_gain > 0.0 {
-                        let pushes = (e[j].re * signs[j]).signum() == us[l.actuator].re.signum();
-                        if !(lim[l.actuator] == Limit::Amplitude && pushes) {
-                            dxi[j] = e[j];
-                        }
-                    }
-                }
-                Ok(Augmented { x: dx, xi: dxi })
+                closed_loop_rhs(mp, &act, loops, signs, fixed, start.as_ref(), h, ts, zs)
+                    .map(|r| r.0)
             },
             t,
             &self.z,

@@ -6,7 +6,7 @@
 //! The run is built from a [`Stepper`] (the dynamic state of the closed loops) advanced one
 //! internal step at a time, so a co-simulation component can drive the same code step by step.
 
-use super::loops::{Loop, commands};
+use super::loops::{Loop, closed_loop_rhs, commands};
 use super::trim::{Trim, closed_loop_trim};
 use crate::error::InverseError;
 use crate::model::{GenericModel, Limit};
@@ -305,25 +305,13 @@ where
         let mut hi = [f64::NEG_INFINITY; NU];
         let step = rk4::<f64, _, crate::error::ModelError>(
             |ts, zs: &Augmented<f64, NX, NU>| {
-                let (c, e) = commands(loops, signs, fixed, ts, &zs.x, &zs.xi);
-                let (us, lim) = act.shape(&c, start.as_ref(), h);
+                let (dz, us) =
+                    closed_loop_rhs(model, &act, loops, signs, fixed, start.as_ref(), h, ts, zs)?;
                 for i in 0..NU {
                     lo[i] = lo[i].min(us[i]);
                     hi[i] = hi[i].max(us[i]);
                 }
-                let dx = model.derivative(&zs.x, &us)?;
-                let mut dxi = SVector::<f64, NU>::zeros();
-                for (j, l) in loops.iter().enumerate() {
-                    if l.integral_gain > 0.0 {
-                        // Conditional integration: hold the integral while the actuator is at
-                        // its limit and the error pushes it further (no wind-up).
-                        let pushes = (e[j] * signs[j]).signum() == us[l.actuator].signum();
-                        if !(lim[l.actuator] == Limit::Amplitude && pushes) {
-                            dxi[j] = e[j];
-                        }
-                    }
-                }
-                Ok(Augmented { x: dx, xi: dxi })
+                Ok(dz)
             },
             t,
             &s.z,

@@ -2,8 +2,11 @@
 //! explicit sign and integral gain, and the required output history. Also the loop law and the
 //! loop sign from the control effectiveness.
 
+use crate::error::ModelError;
+use crate::model::{Actuators, Limit, Model};
 use crate::scalar::Scalar;
 use crate::simulation::profile::Reference;
+use crate::simulation::rk4::Augmented;
 use nalgebra::{SMatrix, SVector};
 
 /// A loop: actuator command = sign (gain e + integral_gain * integral of e), e = reference - y.
@@ -68,4 +71,36 @@ pub fn commands<T: Scalar, const NX: usize, const NU: usize>(
         err[k] = e;
     }
     (cmd, err)
+}
+
+/// The closed loops' right-hand side at stage time `t`: the model derivative under the loops'
+/// commands (through the actuators, rate-limited against the step's `start` input over `h`),
+/// and the integrators' rates (conditional integration: an integral holds while its actuator is
+/// at a limit and the error pushes it further). Returns the derivative and the applied input.
+/// The one definition the inverse run, its sensitivity run and the FMU step.
+#[allow(clippy::too_many_arguments)]
+pub fn closed_loop_rhs<T: Scalar, M: Model<T, NX, NU>, const NX: usize, const NU: usize>(
+    model: &M,
+    act: &Actuators<NU>,
+    loops: &[Loop],
+    signs: &[f64],
+    fixed: &SVector<f64, NU>,
+    start: Option<&SVector<T, NU>>,
+    h: f64,
+    t: f64,
+    z: &Augmented<T, NX, NU>,
+) -> Result<(Augmented<T, NX, NU>, SVector<T, NU>), ModelError> {
+    let (c, e) = commands(loops, signs, fixed, t, &z.x, &z.xi);
+    let (us, lim) = act.shape(&c, start, h);
+    let dx = model.derivative(&z.x, &us)?;
+    let mut dxi = SVector::<T, NU>::zeros();
+    for (j, l) in loops.iter().enumerate() {
+        if l.integral_gain > 0.0 {
+            let pushes = (e[j].val() * signs[j]).signum() == us[l.actuator].val().signum();
+            if !(lim[l.actuator] == Limit::Amplitude && pushes) {
+                dxi[j] = e[j];
+            }
+        }
+    }
+    Ok((Augmented { x: dx, xi: dxi }, us))
 }
