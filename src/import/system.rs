@@ -64,6 +64,18 @@ fn local(e: &BytesStart) -> String {
 }
 
 impl System {
+    fn empty(name: &str) -> System {
+        System {
+            name: name.to_string(),
+            components: Vec::new(),
+            connections: Vec::new(),
+            start: None,
+            stop: None,
+            step: None,
+            _dir: None,
+        }
+    }
+
     /// Read a system from an .ssp, a .ssd or an OspSystemStructure.xml.
     pub fn load(path: &Path) -> Result<System, ImportError> {
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
@@ -89,15 +101,7 @@ impl System {
         let text = std::fs::read_to_string(path).map_err(|e| err(path, e.to_string()))?;
         let base = path.parent().unwrap_or(Path::new("."));
         let mut r = quick_xml::Reader::from_str(&text);
-        let mut sys = System {
-            name: String::new(),
-            components: Vec::new(),
-            connections: Vec::new(),
-            start: None,
-            stop: None,
-            step: None,
-            _dir: None,
-        };
+        let mut sys = System::empty("");
         let mut param: Option<String> = None;
         loop {
             let ev = r
@@ -154,15 +158,7 @@ impl System {
     fn load_osp(path: &Path, text: &str) -> Result<System, ImportError> {
         let base = path.parent().unwrap_or(Path::new("."));
         let mut r = quick_xml::Reader::from_str(text);
-        let mut sys = System {
-            name: "OspSystemStructure".into(),
-            components: Vec::new(),
-            connections: Vec::new(),
-            start: None,
-            stop: None,
-            step: None,
-            _dir: None,
-        };
+        let mut sys = System::empty("OspSystemStructure");
         let mut initial: Option<String> = None;
         let mut pending: Vec<(String, String)> = Vec::new();
         let mut text_of: Option<String> = None;
