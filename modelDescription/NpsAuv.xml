@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NpsAuv" guid="{b3ba0019-04d5-3a4c-42b4-f62098209cf2}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NpsAuv" guid="{ef539611-7bf8-5e29-ce53-d10786375f28}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NpsAuv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -65,6 +65,7 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Discarded steps (a numerical fault: the cause and the last good time)"/>
     <Category name="logStatusError" description="Errors"/>
     <Category name="logAll" description="Everything, including each call"/>
     <Category name="logSaturation" description="An actuator reaching or leaving a limit"/>

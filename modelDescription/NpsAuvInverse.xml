@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{8420f1f5-da2d-a92d-b454-17080239346a}" description="Inverse simulation of the NPS AUV II by high-gain feedback (Murray-Smith): the actuator histories that fly a required manoeuvre, with actuator limits in the loop" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{cdb02880-de0f-91e9-749c-80683010e868}" description="Inverse simulation of the NPS AUV II by high-gain feedback (Murray-Smith): the actuator histories that fly a required manoeuvre, with actuator limits in the loop" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NpsAuvInverse" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -75,6 +75,7 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Discarded steps (a numerical fault: the cause and the last good time)"/>
     <Category name="logStatusError" description="Errors"/>
     <Category name="logAll" description="Everything, including each call"/>
     <Category name="logSaturation" description="An actuator reaching or leaving a limit"/>

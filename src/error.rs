@@ -53,6 +53,8 @@ pub enum SimError {
         variable: &'static str,
         value: f64,
     },
+    #[error("at t = {time} s: {message}")]
+    OutOfDomain { time: f64, message: String },
     #[error("bad run setting: {0}")]
     Config(String),
 }
@@ -108,6 +110,8 @@ pub enum InverseError {
         gain: f64,
         step: f64,
     },
+    #[error("the manoeuvre left the model's valid domain at t = {time} s: {message}")]
+    OutOfDomain { time: f64, message: String },
     #[error(transparent)]
     Sim(#[from] SimError),
 }

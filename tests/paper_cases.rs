@@ -395,12 +395,18 @@ fn unstable_gain_is_reported_not_nan() {
 
 #[test]
 fn explicit_sign_override_and_bad_loops() {
-    // An explicit sign is honoured: the wrong one makes the pitch loop positive feedback, and
-    // the vehicle leaves its requirement with the stern plane pinned at a limit.
-    let r = run("paper-5.1a", &[("loop3_sign", "1")]);
-    assert_eq!(r.run.trim.signs, vec![1.0, -1.0, 1.0]);
-    let worst = r.run.errors.iter().map(|e| e[2].abs()).fold(0.0, f64::max) * DEG;
-    assert!(worst > 45.0 && r.run.time_at_limit[1] > 30.0, "{worst} deg");
+    // An explicit sign is honoured: the wrong one makes the pitch loop positive feedback; with
+    // the stern plane pinned at a limit the vehicle pitches over to -90 deg, where the Euler
+    // angles end the run with a clear error.
+    let mut case = Case::load("paper-5.1a").unwrap();
+    case.set("loop3_sign", "1").unwrap();
+    let inv = case.inverter().unwrap();
+    assert_eq!(inv.loops[2].sign, Some(1.0));
+    let e = inv.run().unwrap_err().to_string();
+    assert!(
+        e.contains("theta = -89") && e.contains("Euler-angle kinematics are singular"),
+        "{e}"
+    );
     let mut case = Case::load("paper-5.1a").unwrap();
     case.set("loop3_gain", "-100").unwrap();
     let e = case.inverter().unwrap().run().unwrap_err();

@@ -12,7 +12,9 @@ use super::trivial_fmu::TrivialFmu;
 use super::variables::{Value, VarType};
 use std::any::Any;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::collections::BTreeSet;
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Mutex;
 
 type Fmi2Status = c_int;
 const ERROR: Fmi2Status = Status::Error as c_int;
@@ -94,9 +96,45 @@ macro_rules! with {
     };
 }
 
+/// Addresses of the live instances and FMU states this library made: a pointer not in its set
+/// (NULL, freed, or never ours) is refused before it is dereferenced.
+struct Registry(Mutex<BTreeSet<usize>>);
+
+impl Registry {
+    const fn new() -> Self {
+        Registry(Mutex::new(BTreeSet::new()))
+    }
+    fn set(&self) -> std::sync::MutexGuard<'_, BTreeSet<usize>> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
+    }
+    fn add(&self, p: *mut c_void) {
+        self.set().insert(p as usize);
+    }
+    fn remove(&self, p: *mut c_void) -> bool {
+        self.set().remove(&(p as usize))
+    }
+    fn contains(&self, p: *mut c_void) -> bool {
+        self.set().contains(&(p as usize))
+    }
+}
+
+static INSTANCES: Registry = Registry::new();
+static STATES: Registry = Registry::new();
+
+/// The number of live instances in this process (for leak tests).
+pub fn live_instances() -> usize {
+    INSTANCES.set().len()
+}
+
+/// The number of live FMU states in this process (for leak tests).
+pub fn live_states() -> usize {
+    STATES.set().len()
+}
+
 /// Run `f` on the instance behind `c`, catching panics.
 unsafe fn guarded(c: *mut c_void, f: impl FnOnce(&mut Handle) -> Fmi2Status) -> Fmi2Status {
-    if c.is_null() {
+    if !INSTANCES.contains(c) {
+        // NULL, freed or foreign: there is no instance to log through.
         return ERROR;
     }
     // SAFETY: a non-NULL fmi2Component is a Handle created by fmi2Instantiate and not yet freed
@@ -245,21 +283,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 InverseFmu::described().guid
             ));
         };
-        Box::into_raw(Box::new(Handle {
+        let p = Box::into_raw(Box::new(Handle {
             model,
             strings: Vec::new(),
-        })) as *mut c_void
+        })) as *mut c_void;
+        INSTANCES.add(p);
+        p
     }));
     r.unwrap_or(std::ptr::null_mut())
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-    if c.is_null() {
+    // NULL, an instance freed before, or a pointer that is not ours: nothing to free.
+    if !INSTANCES.remove(c) {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: created by Box::into_raw in fmi2Instantiate, freed once (master's obligation).
+        // SAFETY: created by Box::into_raw in fmi2Instantiate and still registered, so not freed.
         drop(unsafe { Box::from_raw(c as *mut Handle) });
     }));
 }
@@ -489,6 +530,36 @@ pub unsafe extern "C" fn fmi2SetString(
 
 type StateBox = Box<dyn Any + Send>;
 
+/// Store a new snapshot in `*state`, or overwrite the registered one it points to.
+unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), String> {
+    // SAFETY: `state` is non-NULL (checked by the callers) and points to the master's variable.
+    let old = unsafe { *state };
+    if old.is_null() {
+        let p = Box::into_raw(Box::new(snap)) as *mut c_void;
+        STATES.add(p);
+        unsafe { *state = p };
+        Ok(())
+    } else if STATES.contains(old) {
+        // SAFETY: registered, so made by this library and not freed.
+        unsafe { *(old as *mut StateBox) = snap };
+        Ok(())
+    } else {
+        Err(format!("FMUstate {old:p} was not made by this FMU or has been freed"))
+    }
+}
+
+/// The snapshot behind a registered state pointer.
+unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, String> {
+    if state.is_null() {
+        Err("FMUstate is NULL".into())
+    } else if STATES.contains(state) {
+        // SAFETY: registered, so made by this library and not freed.
+        Ok(unsafe { &*(state as *const StateBox) })
+    } else {
+        Err(format!("FMUstate {state:p} was not made by this FMU or has been freed"))
+    }
+}
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
     unsafe {
@@ -496,14 +567,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void
             with!(h, i => {
                 if let Err(s) = i.check("fmi2GetFMUstate", legal::ALWAYS) { return s as c_int; }
                 if state.is_null() { return null_error(i, "fmi2GetFMUstate", "FMUstate"); }
-                let snap = i.snapshot();
-                if (*state).is_null() {
-                    *state = Box::into_raw(Box::new(snap)) as *mut c_void;
-                } else {
-                    // SAFETY: a non-NULL state given back to us was made by this library.
-                    *(*state as *mut StateBox) = snap;
+                match put_state(state, i.snapshot()) {
+                    Ok(()) => OK,
+                    Err(e) => i.error(&format!("fmi2GetFMUstate: {e}")) as c_int,
                 }
-                OK
             })
         })
     }
@@ -515,10 +582,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> 
         guarded(c, |h| {
             with!(h, i => {
                 if let Err(s) = i.check("fmi2SetFMUstate", legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, "fmi2SetFMUstate", "FMUstate"); }
-                // SAFETY: made by fmi2GetFMUstate or fmi2DeSerializeFMUstate of this library.
-                let snap = &*(state as *const StateBox);
-                i.restore(snap.as_ref()) as c_int
+                match get_state(state) {
+                    Ok(snap) => i.restore(snap.as_ref()) as c_int,
+                    Err(e) => i.error(&format!("fmi2SetFMUstate: {e}")) as c_int,
+                }
             })
         })
     }
@@ -531,11 +598,16 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_voi
             with!(h, i => {
                 if let Err(s) = i.check("fmi2FreeFMUstate", legal::ALWAYS) { return s as c_int; }
                 if state.is_null() { return null_error(i, "fmi2FreeFMUstate", "FMUstate"); }
-                if !(*state).is_null() {
-                    // SAFETY: made by this library, freed once.
-                    drop(Box::from_raw(*state as *mut StateBox));
-                    *state = std::ptr::null_mut();
+                let p = *state;
+                if p.is_null() {
+                    return OK;
                 }
+                if !STATES.remove(p) {
+                    return i.error(&format!("fmi2FreeFMUstate: FMUstate {p:p} was not made by this FMU or has been freed")) as c_int;
+                }
+                // SAFETY: was registered, so made by this library; unregistered now, freed once.
+                drop(Box::from_raw(p as *mut StateBox));
+                *state = std::ptr::null_mut();
                 OK
             })
         })
@@ -553,8 +625,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             with!(h, i => {
                 let f = "fmi2SerializedFMUstateSize";
                 if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() || size.is_null() { return null_error(i, f, "FMUstate or size"); }
-                let snap = &*(state as *const StateBox);
+                if size.is_null() { return null_error(i, f, "size"); }
+                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
                 match i.serialize(snap.as_ref()) {
                     Ok(b) => { *size = b.len(); OK }
                     Err(s) => s as c_int,
@@ -576,8 +648,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             with!(h, i => {
                 let f = "fmi2SerializeFMUstate";
                 if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() || bytes.is_null() { return null_error(i, f, "FMUstate or buffer"); }
-                let snap = &*(state as *const StateBox);
+                if bytes.is_null() { return null_error(i, f, "serializedState"); }
+                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
                 match i.serialize(snap.as_ref()) {
                     Ok(b) if b.len() == size => {
                         std::ptr::copy_nonoverlapping(b.as_ptr(), bytes, size);
@@ -606,14 +678,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 if state.is_null() { return null_error(i, f, "FMUstate"); }
                 let Some(b) = slice(bytes, size) else { return null_error(i, f, "serializedState"); };
                 match i.deserialize(b) {
-                    Ok(snap) => {
-                        if (*state).is_null() {
-                            *state = Box::into_raw(Box::new(snap)) as *mut c_void;
-                        } else {
-                            *(*state as *mut StateBox) = snap;
-                        }
-                        OK
-                    }
+                    Ok(snap) => match put_state(state, snap) {
+                        Ok(()) => OK,
+                        Err(e) => i.error(&format!("{f}: {e}")) as c_int,
+                    },
                     Err(s) => s as c_int,
                 }
             })
@@ -717,46 +785,78 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> Fmi2Status {
     unsafe {
-        guarded(
-            c,
-            |h| with!(h, i => i.error("fmi2CancelStep: this FMU steps synchronously (nothing to cancel)") as c_int),
-        )
+        // Legal only in stepInProgress, which this FMU never enters (DoStep is synchronous).
+        guarded(c, |h| {
+            with!(h, i => match i.check("fmi2CancelStep", 0) { Err(s) => s as c_int, Ok(()) => OK })
+        })
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(
+/// fmi2StatusKind values.
+const DO_STEP_STATUS: c_int = 0;
+const PENDING_STATUS: c_int = 1;
+const LAST_SUCCESSFUL_TIME: c_int = 2;
+const TERMINATED: c_int = 3;
+
+fn kind_name(kind: c_int) -> String {
+    match kind {
+        DO_STEP_STATUS => "fmi2DoStepStatus".into(),
+        PENDING_STATUS => "fmi2PendingStatus".into(),
+        LAST_SUCCESSFUL_TIME => "fmi2LastSuccessfulTime".into(),
+        TERMINATED => "fmi2Terminated".into(),
+        k => format!("{k} (not an fmi2StatusKind)"),
+    }
+}
+
+/// A status the FMU cannot give: fmi2Discard, as the standard asks (section 4.2.3).
+fn unavailable<C: Component>(i: &Instance<C>, function: &str, kind: c_int, why: &str) -> Fmi2Status {
+    let msg = format!("{function}: status {} is not available: {why}", kind_name(kind));
+    i.log(Status::Discard, "logStatusDiscard", &msg);
+    Status::Discard as c_int
+}
+
+/// The status functions share the state check and the NULL check of the value pointer.
+unsafe fn status_call<T>(
     c: *mut c_void,
-    _kind: c_int,
-    _value: *mut c_int,
+    f: &'static str,
+    value: *mut T,
+    body: impl FnOnce(&mut Handle, &mut T) -> Fmi2Status,
 ) -> Fmi2Status {
     unsafe {
         guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check("fmi2GetStatus", legal::STATUS) { return s as c_int; }
-                i.error("fmi2GetStatus: no asynchronous step is pending (fmi2DoStep never returns fmi2Pending)") as c_int
-            })
+            let ok = with!(h, i => {
+                if let Err(s) = i.check(f, legal::STATUS) { Err(s as c_int) }
+                else if value.is_null() { Err(null_error(i, f, "value")) }
+                else { Ok(()) }
+            });
+            match ok {
+                // SAFETY: non-NULL pointer to the master's variable.
+                Ok(()) => body(h, &mut *value),
+                Err(s) => s,
+            }
         })
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(
-    c: *mut c_void,
-    kind: c_int,
-    value: *mut f64,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(c: *mut c_void, kind: c_int, value: *mut c_int) -> Fmi2Status {
     unsafe {
-        guarded(c, |h| {
+        status_call(c, "fmi2GetStatus", value, |h, _| {
+            with!(h, i => unavailable(i.as_ref(), "fmi2GetStatus", kind, "fmi2DoStep is synchronous and never returns fmi2Pending"))
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, value: *mut f64) -> Fmi2Status {
+    unsafe {
+        status_call(c, "fmi2GetRealStatus", value, |h, v| {
             with!(h, i => {
-                let f = "fmi2GetRealStatus";
-                if let Err(s) = i.check(f, legal::STATUS) { return s as c_int; }
-                if value.is_null() { return null_error(i, f, "value"); }
-                if kind == 2 {
-                    *value = i.last_successful_time();
+                if kind == LAST_SUCCESSFUL_TIME {
+                    *v = i.last_successful_time();
                     OK
                 } else {
-                    i.error(&format!("{f}: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)")) as c_int
+                    unavailable(i.as_ref(), "fmi2GetRealStatus", kind, "the Real status is fmi2LastSuccessfulTime only")
                 }
             })
         })
@@ -764,38 +864,25 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: *mut c_void,
-    kind: c_int,
-    _value: *mut c_int,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: *mut c_void, kind: c_int, value: *mut c_int) -> Fmi2Status {
     unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check("fmi2GetIntegerStatus", legal::STATUS) { return s as c_int; }
-                i.error(&format!("fmi2GetIntegerStatus: status kind {kind} has no Integer value")) as c_int
-            })
+        status_call(c, "fmi2GetIntegerStatus", value, |h, _| {
+            with!(h, i => unavailable(i.as_ref(), "fmi2GetIntegerStatus", kind, "FMI 2.0 defines no Integer status"))
         })
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: *mut c_void,
-    kind: c_int,
-    value: *mut c_int,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: *mut c_void, kind: c_int, value: *mut c_int) -> Fmi2Status {
     unsafe {
-        guarded(c, |h| {
+        status_call(c, "fmi2GetBooleanStatus", value, |h, v| {
             with!(h, i => {
-                let f = "fmi2GetBooleanStatus";
-                if let Err(s) = i.check(f, legal::STATUS) { return s as c_int; }
-                if value.is_null() { return null_error(i, f, "value"); }
-                if kind == 3 {
-                    *value = c_int::from(i.phase == Phase::Terminated);
+                if kind == TERMINATED {
+                    // After a discarded step the instance cannot go on: it asks the master to stop.
+                    *v = c_int::from(matches!(i.phase, Phase::Terminated | Phase::StepFailed));
                     OK
                 } else {
-                    i.error(&format!("{f}: status kind {kind} has no Boolean value (only fmi2Terminated)")) as c_int
+                    unavailable(i.as_ref(), "fmi2GetBooleanStatus", kind, "the Boolean status is fmi2Terminated only")
                 }
             })
         })
@@ -806,14 +893,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: *mut c_void,
     kind: c_int,
-    _value: *mut *const c_char,
+    value: *mut *const c_char,
 ) -> Fmi2Status {
     unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check("fmi2GetStringStatus", legal::STATUS) { return s as c_int; }
-                i.error(&format!("fmi2GetStringStatus: status kind {kind} has no String value")) as c_int
-            })
+        status_call(c, "fmi2GetStringStatus", value, |h, _| {
+            with!(h, i => unavailable(i.as_ref(), "fmi2GetStringStatus", kind, "fmi2PendingStatus is never set (no asynchronous step)"))
         })
     }
 }

@@ -179,6 +179,10 @@ impl Component for ForwardFmu {
         self.write_outputs(store, &u, &Input::zeros())
     }
 
+    fn internal_step(&self) -> f64 {
+        self.h_int
+    }
+
     fn step(&mut self, store: &mut Store, t: f64, h: f64, _log: Log) -> Result<(), String> {
         let model = self.model.clone().ok_or("the model is not set up")?;
         let u0 = self.inputs(store);
@@ -188,12 +192,14 @@ impl Component for ForwardFmu {
         let ramped = du != Input::zeros();
         // The input ramps linearly within the communication step when derivatives are given.
         let cmd = |tau: f64| u0 + du * (tau - t);
+        // Work on copies: a failed step leaves the instance where it was.
+        let (mut x, mut prev_u, mut prev_h) = (self.x, self.prev_u, self.prev_h);
         for j in 0..n {
             let ts = t + j as f64 * self.h_int;
             let hs = if j + 1 == n { t + h - ts } else { self.h_int };
-            let start = self.prev_u;
+            let start = prev_u;
             let (ua, _) = act.shape(&cmd(ts), start.as_ref(), hs);
-            self.x = rk4_step(
+            x = rk4_step(
                 |tau, xs| {
                     let u = if ramped {
                         act.shape(&cmd(tau), start.as_ref(), hs).0
@@ -203,20 +209,24 @@ impl Component for ForwardFmu {
                     model.derivative(xs, &u)
                 },
                 ts,
-                &self.x,
+                &x,
                 hs,
             )
             .map_err(|e| format!("at t = {ts}: {e}"))?;
-            if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {
+            if let Some(i) = x.iter().position(|v| !v.is_finite()) {
                 return Err(format!(
                     "state {} became non-finite at t = {}",
                     STATE_NAMES[i],
                     ts + hs
                 ));
             }
-            self.prev_u = Some(ua);
-            self.prev_h = hs;
+            model
+                .check_state(&x)
+                .map_err(|e| format!("at t = {} s: {e}", ts + hs))?;
+            prev_u = Some(ua);
+            prev_h = hs;
         }
+        (self.x, self.prev_u, self.prev_h) = (x, prev_u, prev_h);
         // Outputs at t + h, with the input applied on the step that starts there and its rate
         // over the last internal step.
         let (u_end, _) = act.shape(&cmd(t + h), self.prev_u.as_ref(), self.h_int);

@@ -95,6 +95,8 @@ pub struct Instance<C: Component> {
 }
 
 const TIME_TOL: f64 = 1e-9;
+/// The most internal steps one fmi2DoStep may take (a 1e6 s step is refused, not run for hours).
+pub const MAX_INTERNAL_STEPS: f64 = 1e7;
 
 impl<C: Component> Instance<C> {
     pub fn new(name: &str, sink: Box<dyn Sink>, logging_on: bool) -> Self {
@@ -121,9 +123,10 @@ impl<C: Component> Instance<C> {
         }
     }
 
-    /// Log in `category` if logging is on and the category enabled; errors always go out.
+    /// Log in `category` if logging is on and the category enabled; discards and errors always go
+    /// out.
     pub fn log(&self, status: Status, category: &str, message: &str) {
-        if status >= Status::Error || (self.logging_on && self.categories.contains(&category)) {
+        if status >= Status::Discard || (self.logging_on && self.categories.contains(&category)) {
             self.sink.log(&self.name, status, category, message);
         }
     }
@@ -389,6 +392,26 @@ impl<C: Component> Instance<C> {
                 self.time + h
             ));
         }
+        let steps = (h / self.comp.internal_step()).ceil();
+        if steps > MAX_INTERNAL_STEPS {
+            return self.error(&format!(
+                "fmi2DoStep: communicationStepSize {h} s needs {steps:.3e} internal steps of {} s; \
+                 at most {MAX_INTERNAL_STEPS:.0e} per call (some seconds of computing): use shorter \
+                 communication steps",
+                self.comp.internal_step()
+            ));
+        }
+        // The Real values before the step: a step that fails or produces a non-finite output
+        // leaves them as they were (a master never reads NaN).
+        let before: Vec<f64> = self
+            .store
+            .values
+            .iter()
+            .map(|v| match v {
+                Value::Real(x) => *x,
+                _ => 0.0,
+            })
+            .collect();
         let mut msgs = Vec::new();
         let r = self
             .comp
@@ -396,6 +419,10 @@ impl<C: Component> Instance<C> {
         for (c, m) in msgs {
             self.log(Status::Ok, c, &m);
         }
+        let r = r.and_then(|()| match self.non_finite() {
+            Some(name) => Err(format!("output {name} became non-finite")),
+            None => Ok(()),
+        });
         match r {
             Ok(()) => {
                 // The master's time: t + h (a master compares with its own sum).
@@ -404,10 +431,36 @@ impl<C: Component> Instance<C> {
                 Status::Ok
             }
             Err(e) => {
-                self.phase = Phase::Error;
-                self.error(&format!("fmi2DoStep at t = {t}: {e}"))
+                for (v, x) in self.store.values.iter_mut().zip(before) {
+                    if let Value::Real(y) = v {
+                        *y = x;
+                    }
+                }
+                self.phase = Phase::StepFailed;
+                self.log(
+                    Status::Discard,
+                    "logStatusDiscard",
+                    &format!(
+                        "fmi2DoStep from t = {t} s by {h} s discarded: {e}. Outputs keep their \
+                         values at fmi2LastSuccessfulTime = {} s; the instance asks to terminate \
+                         (fmi2Terminated = true); fmi2SetFMUstate or fmi2Reset can restart it",
+                        self.last_successful_time
+                    ),
+                );
+                Status::Discard
             }
         }
+    }
+
+    /// The name of the first Real variable with a non-finite value, if any.
+    fn non_finite(&self) -> Option<&'static str> {
+        let info = &C::described().info;
+        self.store
+            .values
+            .iter()
+            .zip(&info.variables)
+            .find(|(v, _)| matches!(v, Value::Real(x) if !x.is_finite()))
+            .map(|(_, var)| var.name.as_str())
     }
 
     pub fn last_successful_time(&self) -> f64 {
@@ -575,7 +628,7 @@ impl<C: Component> Instance<C> {
             }
         }
         s.comp.encode(&mut w);
-        Ok(w.bytes)
+        Ok(w.finish())
     }
 
     /// Rebuild a snapshot from bytes; anything wrong is an error, never a crash.

@@ -501,8 +501,8 @@ impl InverseFmu {
     }
 
     fn write_outputs(&mut self, store: &mut Store, t: f64, log: Log) -> Result<(), String> {
-        let inv = self.inv.as_ref().ok_or("not set up")?;
-        let s = self.stepper.as_ref().ok_or("not set up")?;
+        let inv = self.inv.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
+        let s = self.stepper.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
         let (u, limits, err) = inv.applied(s, t, self.h_int);
         for i in 0..6 {
             store.set_real(ACT0 + i, u[i]);
@@ -612,8 +612,12 @@ impl Component for InverseFmu {
         self.write_outputs(store, t0, log)
     }
 
+    fn internal_step(&self) -> f64 {
+        self.h_int
+    }
+
     fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
-        let mut inv = self.inv.take().ok_or("not set up")?;
+        let mut inv = self.inv.take().ok_or("the model is not set up (set-up failed or has not run)")?;
         for (k, ext) in self.external.iter().enumerate() {
             if *ext {
                 let v = store.real(REFIN0 + k);
@@ -626,7 +630,8 @@ impl Component for InverseFmu {
                 };
             }
         }
-        let mut s = self.stepper.take().ok_or("not set up")?;
+        let saved = (self.stepper.clone(), self.energy, self.dual.clone());
+        let mut s = self.stepper.take().ok_or("the model is not set up (set-up failed or has not run)")?;
         let n = ((h / self.h_int) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let mut result = Ok(());
         for j in 0..n {
@@ -651,9 +656,17 @@ impl Component for InverseFmu {
         }
         self.stepper = Some(s);
         self.inv = Some(inv);
-        result?;
-        self.inputs_changed = false;
-        self.write_outputs(store, t + h, log)
+        let limits = self.limits;
+        let result = result.and_then(|()| self.write_outputs(store, t + h, log));
+        if result.is_err() {
+            // A failed step leaves the instance where it was (the store's Real values are put
+            // back by the instance).
+            (self.stepper, self.energy, self.dual) = saved;
+            self.limits = limits;
+        } else {
+            self.inputs_changed = false;
+        }
+        result
     }
 
     fn output_derivative(&self, store: &Store, index: usize, order: i32) -> Result<f64, String> {
@@ -663,8 +676,8 @@ impl Component for InverseFmu {
                 "{name}: only first derivatives are provided (order {order})"
             ));
         }
-        let inv = self.inv.as_ref().ok_or("not set up")?;
-        let s = self.stepper.as_ref().ok_or("not set up")?;
+        let inv = self.inv.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
+        let s = self.stepper.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
         let t = self.time;
         let f = inv
             .model
@@ -765,8 +778,8 @@ impl Component for InverseFmu {
         unknown: usize,
         known: usize,
     ) -> Result<f64, String> {
-        let inv = self.inv.as_ref().ok_or("not set up")?;
-        let s = self.stepper.as_ref().ok_or("not set up")?;
+        let inv = self.inv.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
+        let s = self.stepper.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
         // The only inputs are the external references; each feeds its loop's target, error and
         // actuator (through the loop law, unless the actuator sits at a limit) directly.
         let Some(k) = known

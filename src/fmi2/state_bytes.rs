@@ -1,11 +1,12 @@
 //! Self-contained bytes for serialized FMU states: little-endian numbers behind a header with a
-//! magic, the format version and the GUID. Reading is bounds-checked: corrupt or truncated bytes
-//! give an error, never a crash.
+//! magic, the format version and the GUID, and a 64-bit FNV-1a checksum of everything before it
+//! at the end. Reading checks the checksum first and is bounds-checked: corrupt or truncated
+//! bytes give an error, never a crash.
 
 /// Magic at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"INVSIMST";
 /// Format version of the serialized state.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 
 /// Builds serialized bytes.
 #[derive(Default)]
@@ -43,6 +44,19 @@ impl Writer {
             self.f64(*x);
         }
     }
+    /// The bytes with their checksum appended.
+    pub fn finish(mut self) -> Vec<u8> {
+        let sum = fnv1a(&self.bytes);
+        self.u64(sum);
+        self.bytes
+    }
+}
+
+/// 64-bit FNV-1a hash.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 /// Reads serialized bytes.
@@ -54,16 +68,34 @@ pub struct Reader<'a> {
 impl<'a> Reader<'a> {
     /// Check the header: magic, version and GUID.
     pub fn open(bytes: &'a [u8], guid: &str) -> Result<Self, String> {
-        let mut r = Reader { bytes, pos: 0 };
-        if r.take(8)? != MAGIC {
+        if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
             return Err("not an invsim FMU state (bad magic)".into());
         }
-        let v = r.u32()?;
+        if bytes.len() < MAGIC.len() + 12 + 8 {
+            return Err(format!("FMU state truncated: {} bytes", bytes.len()));
+        }
+        let mut v = [0u8; 4];
+        v.copy_from_slice(&bytes[MAGIC.len()..MAGIC.len() + 4]);
+        let v = u32::from_le_bytes(v);
         if v != VERSION {
             return Err(format!(
                 "FMU state format version {v}, this FMU reads version {VERSION}"
             ));
         }
+        let (body, sum) = bytes.split_at(bytes.len() - 8);
+        let mut s = [0u8; 8];
+        s.copy_from_slice(sum);
+        if u64::from_le_bytes(s) != fnv1a(body) {
+            return Err(format!(
+                "FMU state corrupt or truncated: checksum mismatch over {} bytes",
+                bytes.len()
+            ));
+        }
+        let mut r = Reader {
+            bytes: body,
+            pos: MAGIC.len(),
+        };
+        r.u32()?;
         let g = r.str()?;
         if g != guid {
             return Err(format!(

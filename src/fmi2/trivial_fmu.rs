@@ -43,6 +43,9 @@ impl Component for TrivialFmu {
     fn setup(&mut self, _store: &mut Store, _t0: f64, _log: Log) -> Result<(), String> {
         Ok(())
     }
+    fn internal_step(&self) -> f64 {
+        f64::INFINITY
+    }
     fn step(&mut self, store: &mut Store, _t: f64, h: f64, _log: Log) -> Result<(), String> {
         let y = store.real(0) + store.real(1) * h;
         store.set_real(0, y);

@@ -371,6 +371,12 @@ where
                 format!("{} ran away to {}", model.state_names()[i], z.x[i]),
             ));
         }
+        model
+            .check_state(&z.x)
+            .map_err(|message| InverseError::OutOfDomain {
+                time: t + h,
+                message,
+            })?;
         s.z = z;
         s.prev_u = Some(u);
         s.prev_h = h;

@@ -254,7 +254,23 @@ fn check_finite<T: Scalar, const N: usize>(
     Ok(())
 }
 
+/// How close to +-90 deg the pitch angle may come [deg]: there the Euler-angle rates divide by
+/// cos(theta), and a manoeuvre that needs more pitch cannot be flown in this state space.
+pub const PITCH_MARGIN_DEG: f64 = 1.0;
+
 impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
+    fn check_state(&self, x: &SVector<f64, N_STATES>) -> Result<(), String> {
+        let theta = x[10];
+        if theta.cos().abs() < PITCH_MARGIN_DEG.to_radians().sin() {
+            return Err(format!(
+                "pitch angle theta = {:.2} deg is within {PITCH_MARGIN_DEG} deg of +-90 deg, where the \
+                 Euler-angle kinematics are singular (model.md section 9): this manoeuvre cannot be \
+                 flown by this model",
+                theta.to_degrees()
+            ));
+        }
+        Ok(())
+    }
     fn state_names(&self) -> &'static [&'static str; N_STATES] {
         &STATE_NAMES
     }

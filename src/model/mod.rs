@@ -40,6 +40,11 @@ pub trait Model<T: Scalar, const NX: usize, const NU: usize> {
     fn drifts(&self, _i: usize) -> bool {
         false
     }
+    /// Whether state `x` lies where the model is valid; an error names the state, its value and
+    /// why the model breaks there. Integrators check it after each step.
+    fn check_state(&self, _x: &SVector<f64, NX>) -> Result<(), String> {
+        Ok(())
+    }
     /// The command an input takes when nothing drives it (no loop, no table column).
     fn default_input(&self) -> SVector<f64, NU> {
         SVector::zeros()

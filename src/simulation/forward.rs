@@ -180,6 +180,12 @@ impl<M, S> Forward<'_, M, S> {
                     value: x[i],
                 });
             }
+            model
+                .check_state(&x)
+                .map_err(|message| SimError::OutOfDomain {
+                    time: st.time(k + 1),
+                    message,
+                })?;
             prev_u = Some(u);
             prev_h = h;
         }
