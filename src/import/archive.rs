@@ -84,7 +84,16 @@ fn entry_path(archive: &Path, name: &str) -> Result<PathBuf, ImportError> {
 /// unpacked bytes.
 pub fn unpack(archive: &Path, limit: u64) -> Result<TempDir, ImportError> {
     let file = fs::File::open(archive).map_err(|e| refuse(archive, e.to_string()))?;
-    let mut zip = zip::ZipArchive::new(file)
+    unpack_from(file, archive, limit)
+}
+
+/// Unpack the archive read from `reader` (named `archive` in errors), as [`unpack`].
+pub fn unpack_from<R: std::io::Read + std::io::Seek>(
+    reader: R,
+    archive: &Path,
+    limit: u64,
+) -> Result<TempDir, ImportError> {
+    let mut zip = zip::ZipArchive::new(reader)
         .map_err(|e| refuse(archive, format!("not a zip archive (an .fmu is one): {e}")))?;
     // Check every entry before writing anything.
     let mut total: u64 = 0;
