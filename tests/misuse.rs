@@ -77,15 +77,22 @@ fn reach(kind: Kind, s: St) -> Fmu {
 fn legal(function: &str, s: St) -> bool {
     use St::*;
     match function {
-        "fmi2SetDebugLogging" | "fmi2Reset" | "fmi2GetFMUstate" | "fmi2SetFMUstate"
-        | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate"
+        "fmi2SetDebugLogging"
+        | "fmi2Reset"
+        | "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
         | "fmi2DeSerializeFMUstate" => true,
         "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => s == Instantiated,
         "fmi2ExitInitializationMode" => s == Initialization,
         "fmi2Terminate" => matches!(s, StepComplete | StepFailed),
         "fmi2GetDirectionalDerivative" => s != Instantiated,
         "fmi2SetRealInputDerivatives" => matches!(s, Instantiated | Initialization | StepComplete),
-        "fmi2GetRealOutputDerivatives" => matches!(s, StepComplete | StepFailed | Terminated | Error),
+        "fmi2GetRealOutputDerivatives" => {
+            matches!(s, StepComplete | StepFailed | Terminated | Error)
+        }
         "fmi2DoStep" => s == StepComplete,
         "fmi2CancelStep" => false, // stepInProgress only, never entered (synchronous DoStep)
         f if f.ends_with("Status") => matches!(s, StepComplete | StepFailed | Terminated),
@@ -102,8 +109,7 @@ fn settable(v: &VarDef, s: St) -> bool {
         St::Instantiated => input || v.initial == Some(Initial::Exact),
         St::Initialization => input || v.initial == Some(Initial::Exact),
         St::StepComplete => {
-            input
-                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+            input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
         }
         _ => false,
     }
@@ -187,7 +193,10 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
             }
             "fmi2SetReal" => {
                 // An input: settable in the most states; its start value.
-                let vr = vars.iter().position(|v| v.causality == Causality::Input).unwrap();
+                let vr = vars
+                    .iter()
+                    .position(|v| v.causality == Causality::Input)
+                    .unwrap();
                 fmi2SetReal(c, [vr as u32].as_ptr(), 1, [vars[vr].start.real()].as_ptr())
             }
             "fmi2SetInteger" => {
@@ -201,9 +210,9 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
             }
             "fmi2SetString" => {
                 let (vr, n) = one("String", true);
-                let v = vr
-                    .first()
-                    .map_or(String::new(), |&i| vars[i as usize].start.text().to_string());
+                let v = vr.first().map_or(String::new(), |&i| {
+                    vars[i as usize].start.text().to_string()
+                });
                 let s = CString::new(v).unwrap();
                 fmi2SetString(c, vr.as_ptr(), n, [s.as_ptr()].as_ptr())
             }
@@ -234,8 +243,14 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
                 r
             }
             "fmi2GetDirectionalDerivative" => {
-                let out = vars.iter().position(|v| v.causality == Causality::Output).unwrap();
-                let inp = vars.iter().position(|v| v.causality == Causality::Input).unwrap();
+                let out = vars
+                    .iter()
+                    .position(|v| v.causality == Causality::Output)
+                    .unwrap();
+                let inp = vars
+                    .iter()
+                    .position(|v| v.causality == Causality::Input)
+                    .unwrap();
                 let mut d = [0.0];
                 fmi2GetDirectionalDerivative(
                     c,
@@ -248,8 +263,17 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
                 )
             }
             "fmi2SetRealInputDerivatives" => {
-                let inp = vars.iter().position(|v| v.causality == Causality::Input).unwrap();
-                fmi2SetRealInputDerivatives(c, [inp as u32].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr())
+                let inp = vars
+                    .iter()
+                    .position(|v| v.causality == Causality::Input)
+                    .unwrap();
+                fmi2SetRealInputDerivatives(
+                    c,
+                    [inp as u32].as_ptr(),
+                    1,
+                    [1].as_ptr(),
+                    [0.0].as_ptr(),
+                )
             }
             "fmi2GetRealOutputDerivatives" => {
                 let out = match k {
@@ -304,9 +328,7 @@ fn legal_outcome(kind: Kind, function: &str, s: St) -> (i32, &'static str) {
             (DISCARD, "is not available")
         }
         "fmi2GetDirectionalDerivative" if kind == Kind::Forward => (ERROR, "not provided"),
-        "fmi2GetRealOutputDerivatives" if kind == Kind::Forward => {
-            (ERROR, "no output derivatives")
-        }
+        "fmi2GetRealOutputDerivatives" if kind == Kind::Forward => (ERROR, "no output derivatives"),
         // In the error state set-up failed: there is no model to differentiate.
         "fmi2GetDirectionalDerivative" | "fmi2GetRealOutputDerivatives" if s == St::Error => {
             (ERROR, "not set up")
@@ -352,7 +374,9 @@ fn matrix(kind: Kind) -> String {
                     ));
                 }
                 if want != OK && !msgs.iter().any(|(_, m)| m.contains(why)) {
-                    failures.push(format!("{function} in {s:?}: no log with '{why}': {msgs:?}"));
+                    failures.push(format!(
+                        "{function} in {s:?}: no log with '{why}': {msgs:?}"
+                    ));
                 }
                 cell = if want == OK {
                     "OK".to_string()
@@ -362,13 +386,21 @@ fn matrix(kind: Kind) -> String {
             } else {
                 let wanted = format!("illegal call sequence: {function} in state");
                 if got != ERROR {
-                    failures.push(format!("{function} in {s:?}: illegal, returned {}", status_name(got)));
+                    failures.push(format!(
+                        "{function} in {s:?}: illegal, returned {}",
+                        status_name(got)
+                    ));
                 }
-                if !msgs.iter().any(|(st, m)| *st == ERROR && m.contains(&wanted)) {
+                if !msgs
+                    .iter()
+                    .any(|(st, m)| *st == ERROR && m.contains(&wanted))
+                {
                     failures.push(format!("{function} in {s:?}: no '{wanted}' log: {msgs:?}"));
                 }
                 if before != after {
-                    failures.push(format!("{function} in {s:?}: an illegal call changed the instance"));
+                    failures.push(format!(
+                        "{function} in {s:?}: an illegal call changed the instance"
+                    ));
                 }
                 cell = "illegal: Error".to_string();
             }
@@ -428,7 +460,14 @@ struct Case {
     log: String,
 }
 
-fn check_case(cases: &mut Vec<Case>, what: &str, want: i32, got: i32, f: Option<&Fmu>, needle: &str) {
+fn check_case(
+    cases: &mut Vec<Case>,
+    what: &str,
+    want: i32,
+    got: i32,
+    f: Option<&Fmu>,
+    needle: &str,
+) {
     let msgs = f.map(|f| f.messages()).unwrap_or_default();
     let log = msgs.last().map(|(_, m)| m.clone()).unwrap_or_default();
     assert_eq!(got, want, "{what}: {msgs:?}");
@@ -454,18 +493,53 @@ fn misuse_cases(kind: Kind) -> String {
     let vars = kind.vars();
     unsafe {
         // NULL, freed and foreign instance pointers.
-        check_case(&mut cases, "NULL component to fmi2DoStep", ERROR, fmi2DoStep(ptr::null_mut(), 0.0, 0.1, 1), None, "");
+        check_case(
+            &mut cases,
+            "NULL component to fmi2DoStep",
+            ERROR,
+            fmi2DoStep(ptr::null_mut(), 0.0, 0.1, 1),
+            None,
+            "",
+        );
         let mut v = [0.0];
-        check_case(&mut cases, "NULL component to fmi2GetReal", ERROR, fmi2GetReal(ptr::null_mut(), [0].as_ptr(), 1, v.as_mut_ptr()), None, "");
+        check_case(
+            &mut cases,
+            "NULL component to fmi2GetReal",
+            ERROR,
+            fmi2GetReal(ptr::null_mut(), [0].as_ptr(), 1, v.as_mut_ptr()),
+            None,
+            "",
+        );
         let freed = Fmu::new(kind);
         let c = freed.c;
         fmi2FreeInstance(c);
-        check_case(&mut cases, "freed component to fmi2DoStep", ERROR, fmi2DoStep(c, 0.0, 0.1, 1), None, "");
-        check_case(&mut cases, "freed component to fmi2Terminate", ERROR, fmi2Terminate(c), None, "");
+        check_case(
+            &mut cases,
+            "freed component to fmi2DoStep",
+            ERROR,
+            fmi2DoStep(c, 0.0, 0.1, 1),
+            None,
+            "",
+        );
+        check_case(
+            &mut cases,
+            "freed component to fmi2Terminate",
+            ERROR,
+            fmi2Terminate(c),
+            None,
+            "",
+        );
         fmi2FreeInstance(c); // twice: ignored
         let mut junk = [7u64; 64];
         let foreign = junk.as_mut_ptr() as *mut c_void;
-        check_case(&mut cases, "foreign pointer as component to fmi2Reset", ERROR, fmi2Reset(foreign), None, "");
+        check_case(
+            &mut cases,
+            "foreign pointer as component to fmi2Reset",
+            ERROR,
+            fmi2Reset(foreign),
+            None,
+            "",
+        );
         std::mem::forget(freed); // already freed above
 
         // Instantiation arguments.
@@ -478,7 +552,12 @@ fn misuse_cases(kind: Kind) -> String {
             let c = fmi2Instantiate(n, ty, g, res, &cb, 0, 0);
             let ok = !c.is_null();
             fmi2FreeInstance(c);
-            let m = log.lock().unwrap().last().map(|x: &(i32, String)| x.1.clone()).unwrap_or_default();
+            let m = log
+                .lock()
+                .unwrap()
+                .last()
+                .map(|x: &(i32, String)| x.1.clone())
+                .unwrap_or_default();
             log.lock().unwrap().clear();
             (if ok { OK } else { ERROR }, m)
         };
@@ -487,20 +566,97 @@ fn misuse_cases(kind: Kind) -> String {
         let badpct = CString::new("file:///tmp/%zz").unwrap();
         let good = CString::new("file:///tmp").unwrap();
         for (what, n, ty, g, r, want, needle) in [
-            ("fmi2Instantiate with a wrong GUID: NULL", name.as_ptr(), 1, bad_guid.as_ptr(), ptr::null(), ERROR, "matches neither"),
-            ("fmi2Instantiate with a NULL GUID: NULL", name.as_ptr(), 1, ptr::null(), ptr::null(), ERROR, "fmuGUID is NULL"),
-            ("fmi2Instantiate with a NULL instance name: NULL", ptr::null(), 1, guid.as_ptr(), ptr::null(), ERROR, "instanceName is empty or NULL"),
-            ("fmi2Instantiate with an empty instance name: NULL", empty.as_ptr(), 1, guid.as_ptr(), ptr::null(), ERROR, "instanceName is empty or NULL"),
-            ("fmi2Instantiate as Model Exchange: NULL", name.as_ptr(), 0, guid.as_ptr(), ptr::null(), ERROR, "Co-Simulation only"),
-            ("fmi2Instantiate with a non-file resource URI: NULL", name.as_ptr(), 1, guid.as_ptr(), http.as_ptr(), ERROR, "is not a file URI"),
-            ("fmi2Instantiate with an unparseable resource URI: NULL", name.as_ptr(), 1, guid.as_ptr(), badpct.as_ptr(), ERROR, "is not a file URI"),
-            ("fmi2Instantiate with file:///tmp: an instance", name.as_ptr(), 1, guid.as_ptr(), good.as_ptr(), OK, ""),
-            ("fmi2Instantiate with a NULL resource URI: an instance", name.as_ptr(), 1, guid.as_ptr(), ptr::null(), OK, ""),
+            (
+                "fmi2Instantiate with a wrong GUID: NULL",
+                name.as_ptr(),
+                1,
+                bad_guid.as_ptr(),
+                ptr::null(),
+                ERROR,
+                "matches neither",
+            ),
+            (
+                "fmi2Instantiate with a NULL GUID: NULL",
+                name.as_ptr(),
+                1,
+                ptr::null(),
+                ptr::null(),
+                ERROR,
+                "fmuGUID is NULL",
+            ),
+            (
+                "fmi2Instantiate with a NULL instance name: NULL",
+                ptr::null(),
+                1,
+                guid.as_ptr(),
+                ptr::null(),
+                ERROR,
+                "instanceName is empty or NULL",
+            ),
+            (
+                "fmi2Instantiate with an empty instance name: NULL",
+                empty.as_ptr(),
+                1,
+                guid.as_ptr(),
+                ptr::null(),
+                ERROR,
+                "instanceName is empty or NULL",
+            ),
+            (
+                "fmi2Instantiate as Model Exchange: NULL",
+                name.as_ptr(),
+                0,
+                guid.as_ptr(),
+                ptr::null(),
+                ERROR,
+                "Co-Simulation only",
+            ),
+            (
+                "fmi2Instantiate with a non-file resource URI: NULL",
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                http.as_ptr(),
+                ERROR,
+                "is not a file URI",
+            ),
+            (
+                "fmi2Instantiate with an unparseable resource URI: NULL",
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                badpct.as_ptr(),
+                ERROR,
+                "is not a file URI",
+            ),
+            (
+                "fmi2Instantiate with file:///tmp: an instance",
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                good.as_ptr(),
+                OK,
+                "",
+            ),
+            (
+                "fmi2Instantiate with a NULL resource URI: an instance",
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                ptr::null(),
+                OK,
+                "",
+            ),
         ] {
             let (got, m) = inst(n, ty, g, r);
             assert_eq!(got, want, "{what}: {m}");
             assert!(m.contains(needle), "{what}: log '{m}' lacks '{needle}'");
-            cases.push(Case { what: what.into(), want, got, log: scrub(&m).chars().take(110).collect() });
+            cases.push(Case {
+                what: what.into(),
+                want,
+                got,
+                log: scrub(&m).chars().take(110).collect(),
+            });
         }
 
         // Arrays and value references.
@@ -508,59 +664,233 @@ fn misuse_cases(kind: Kind) -> String {
         let c = f.c;
         let mut out = [0.0];
         let mut iout = [0];
-        check_case(&mut cases, "fmi2GetReal with NULL arrays and nvr = 1", ERROR, fmi2GetReal(c, ptr::null(), 1, ptr::null_mut()), Some(&f), "is NULL");
-        check_case(&mut cases, "fmi2SetReal with NULL arrays and nvr = 1", ERROR, fmi2SetReal(c, ptr::null(), 1, ptr::null()), Some(&f), "is NULL");
-        check_case(&mut cases, "fmi2GetString with NULL arrays and nvr = 1", ERROR, fmi2GetString(c, ptr::null(), 1, ptr::null_mut()), Some(&f), "is NULL");
-        check_case(&mut cases, "fmi2SetString with a NULL string", ERROR, fmi2SetString(c, [0].as_ptr(), 1, [ptr::null()].as_ptr()), Some(&f), "is NULL");
-        check_case(&mut cases, "fmi2GetDirectionalDerivative with NULL arrays", ERROR, fmi2GetDirectionalDerivative(c, ptr::null(), 1, ptr::null(), 1, ptr::null(), ptr::null_mut()), Some(&f), "");
-        check_case(&mut cases, "fmi2GetRealOutputDerivatives with NULL arrays", ERROR, fmi2GetRealOutputDerivatives(c, ptr::null(), 1, ptr::null(), ptr::null_mut()), Some(&f), "is NULL");
-        check_case(&mut cases, "fmi2SetRealInputDerivatives with NULL arrays", ERROR, fmi2SetRealInputDerivatives(c, ptr::null(), 1, ptr::null(), ptr::null()), Some(&f), "is NULL");
-        check_case(&mut cases, "fmi2GetRealStatus with a NULL value", ERROR, fmi2GetRealStatus(c, 2, ptr::null_mut()), Some(&f), "is NULL");
-        check_case(&mut cases, "fmi2SetDebugLogging with NULL categories and n = 1", ERROR, fmi2SetDebugLogging(c, 1, 1, ptr::null()), Some(&f), "is NULL");
+        check_case(
+            &mut cases,
+            "fmi2GetReal with NULL arrays and nvr = 1",
+            ERROR,
+            fmi2GetReal(c, ptr::null(), 1, ptr::null_mut()),
+            Some(&f),
+            "is NULL",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetReal with NULL arrays and nvr = 1",
+            ERROR,
+            fmi2SetReal(c, ptr::null(), 1, ptr::null()),
+            Some(&f),
+            "is NULL",
+        );
+        check_case(
+            &mut cases,
+            "fmi2GetString with NULL arrays and nvr = 1",
+            ERROR,
+            fmi2GetString(c, ptr::null(), 1, ptr::null_mut()),
+            Some(&f),
+            "is NULL",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetString with a NULL string",
+            ERROR,
+            fmi2SetString(c, [0].as_ptr(), 1, [ptr::null()].as_ptr()),
+            Some(&f),
+            "is NULL",
+        );
+        check_case(
+            &mut cases,
+            "fmi2GetDirectionalDerivative with NULL arrays",
+            ERROR,
+            fmi2GetDirectionalDerivative(
+                c,
+                ptr::null(),
+                1,
+                ptr::null(),
+                1,
+                ptr::null(),
+                ptr::null_mut(),
+            ),
+            Some(&f),
+            "",
+        );
+        check_case(
+            &mut cases,
+            "fmi2GetRealOutputDerivatives with NULL arrays",
+            ERROR,
+            fmi2GetRealOutputDerivatives(c, ptr::null(), 1, ptr::null(), ptr::null_mut()),
+            Some(&f),
+            "is NULL",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetRealInputDerivatives with NULL arrays",
+            ERROR,
+            fmi2SetRealInputDerivatives(c, ptr::null(), 1, ptr::null(), ptr::null()),
+            Some(&f),
+            "is NULL",
+        );
+        check_case(
+            &mut cases,
+            "fmi2GetRealStatus with a NULL value",
+            ERROR,
+            fmi2GetRealStatus(c, 2, ptr::null_mut()),
+            Some(&f),
+            "is NULL",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetDebugLogging with NULL categories and n = 1",
+            ERROR,
+            fmi2SetDebugLogging(c, 1, 1, ptr::null()),
+            Some(&f),
+            "is NULL",
+        );
         let unknown = CString::new("logNothing").unwrap();
-        check_case(&mut cases, "fmi2SetDebugLogging with an unknown category", ERROR, fmi2SetDebugLogging(c, 1, 1, [unknown.as_ptr()].as_ptr()), Some(&f), "unknown log category");
+        check_case(
+            &mut cases,
+            "fmi2SetDebugLogging with an unknown category",
+            ERROR,
+            fmi2SetDebugLogging(c, 1, 1, [unknown.as_ptr()].as_ptr()),
+            Some(&f),
+            "unknown log category",
+        );
         for (what, r) in [
-            ("fmi2GetReal with nvr = 0 and NULL arrays", fmi2GetReal(c, ptr::null(), 0, ptr::null_mut())),
-            ("fmi2SetReal with nvr = 0 and NULL arrays", fmi2SetReal(c, ptr::null(), 0, ptr::null())),
-            ("fmi2GetInteger with nvr = 0 and NULL arrays", fmi2GetInteger(c, ptr::null(), 0, ptr::null_mut())),
-            ("fmi2SetBoolean with nvr = 0 and NULL arrays", fmi2SetBoolean(c, ptr::null(), 0, ptr::null())),
-            ("fmi2GetString with nvr = 0 and NULL arrays", fmi2GetString(c, ptr::null(), 0, ptr::null_mut())),
+            (
+                "fmi2GetReal with nvr = 0 and NULL arrays",
+                fmi2GetReal(c, ptr::null(), 0, ptr::null_mut()),
+            ),
+            (
+                "fmi2SetReal with nvr = 0 and NULL arrays",
+                fmi2SetReal(c, ptr::null(), 0, ptr::null()),
+            ),
+            (
+                "fmi2GetInteger with nvr = 0 and NULL arrays",
+                fmi2GetInteger(c, ptr::null(), 0, ptr::null_mut()),
+            ),
+            (
+                "fmi2SetBoolean with nvr = 0 and NULL arrays",
+                fmi2SetBoolean(c, ptr::null(), 0, ptr::null()),
+            ),
+            (
+                "fmi2GetString with nvr = 0 and NULL arrays",
+                fmi2GetString(c, ptr::null(), 0, ptr::null_mut()),
+            ),
         ] {
             check_case(&mut cases, what, OK, r, Some(&f), "");
         }
         let n_vars = vars.len() as u32;
-        check_case(&mut cases, "fmi2GetReal of an unknown value reference", ERROR, fmi2GetReal(c, [n_vars].as_ptr(), 1, out.as_mut_ptr()), Some(&f), "unknown value reference");
-        check_case(&mut cases, "fmi2SetReal of value reference 4294967295", ERROR, fmi2SetReal(c, [u32::MAX].as_ptr(), 1, [1.0].as_ptr()), Some(&f), "unknown value reference");
+        check_case(
+            &mut cases,
+            "fmi2GetReal of an unknown value reference",
+            ERROR,
+            fmi2GetReal(c, [n_vars].as_ptr(), 1, out.as_mut_ptr()),
+            Some(&f),
+            "unknown value reference",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetReal of value reference 4294967295",
+            ERROR,
+            fmi2SetReal(c, [u32::MAX].as_ptr(), 1, [1.0].as_ptr()),
+            Some(&f),
+            "unknown value reference",
+        );
         let real_vr = kind.probe("Real", false).unwrap();
-        check_case(&mut cases, "fmi2GetInteger of a Real variable (wrong type)", ERROR, fmi2GetInteger(c, [real_vr].as_ptr(), 1, iout.as_mut_ptr()), Some(&f), "of type");
-        check_case(&mut cases, "fmi2GetBoolean of a Real variable (wrong type)", ERROR, fmi2GetBoolean(c, [real_vr].as_ptr(), 1, iout.as_mut_ptr()), Some(&f), "of type");
-        let fixed = vars.iter().position(|v| v.causality == Causality::Parameter && v.variability == Variability::Fixed && v.ty == VarType::Real).unwrap() as u32;
+        check_case(
+            &mut cases,
+            "fmi2GetInteger of a Real variable (wrong type)",
+            ERROR,
+            fmi2GetInteger(c, [real_vr].as_ptr(), 1, iout.as_mut_ptr()),
+            Some(&f),
+            "of type",
+        );
+        check_case(
+            &mut cases,
+            "fmi2GetBoolean of a Real variable (wrong type)",
+            ERROR,
+            fmi2GetBoolean(c, [real_vr].as_ptr(), 1, iout.as_mut_ptr()),
+            Some(&f),
+            "of type",
+        );
+        let fixed = vars
+            .iter()
+            .position(|v| {
+                v.causality == Causality::Parameter
+                    && v.variability == Variability::Fixed
+                    && v.ty == VarType::Real
+            })
+            .unwrap() as u32;
         let before = f.bytes();
-        check_case(&mut cases, "fmi2SetReal of a fixed parameter after initialisation", ERROR, fmi2SetReal(c, [fixed].as_ptr(), 1, [1.0].as_ptr()), Some(&f), "cannot be set in state");
-        let output = vars.iter().position(|v| v.causality == Causality::Output && v.ty == VarType::Real).unwrap() as u32;
-        check_case(&mut cases, "fmi2SetReal of an output after initialisation", ERROR, fmi2SetReal(c, [output].as_ptr(), 1, [1.0].as_ptr()), Some(&f), "cannot be set in state");
-        let enum_vr = vars.iter().position(|v| matches!(v.ty, VarType::Enumeration(_))).unwrap();
+        check_case(
+            &mut cases,
+            "fmi2SetReal of a fixed parameter after initialisation",
+            ERROR,
+            fmi2SetReal(c, [fixed].as_ptr(), 1, [1.0].as_ptr()),
+            Some(&f),
+            "cannot be set in state",
+        );
+        let output = vars
+            .iter()
+            .position(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+            .unwrap() as u32;
+        check_case(
+            &mut cases,
+            "fmi2SetReal of an output after initialisation",
+            ERROR,
+            fmi2SetReal(c, [output].as_ptr(), 1, [1.0].as_ptr()),
+            Some(&f),
+            "cannot be set in state",
+        );
+        let enum_vr = vars
+            .iter()
+            .position(|v| matches!(v.ty, VarType::Enumeration(_)))
+            .unwrap();
         let fresh = Fmu::new(kind);
-        check_case(&mut cases, "fmi2SetInteger of an enumeration to an item it lacks (0)", ERROR, fmi2SetInteger(fresh.c, [enum_vr as u32].as_ptr(), 1, [0].as_ptr()), Some(&fresh), "expected an item");
+        check_case(
+            &mut cases,
+            "fmi2SetInteger of an enumeration to an item it lacks (0)",
+            ERROR,
+            fmi2SetInteger(fresh.c, [enum_vr as u32].as_ptr(), 1, [0].as_ptr()),
+            Some(&fresh),
+            "expected an item",
+        );
         assert_eq!(before, f.bytes(), "refused Set calls changed the instance");
 
         // Non-finite values to every Real input and parameter: refused, value unchanged.
         let mut refused = 0;
         for (i, v) in vars.iter().enumerate() {
-            if v.ty != VarType::Real || !matches!(v.causality, Causality::Input | Causality::Parameter) {
+            if v.ty != VarType::Real
+                || !matches!(v.causality, Causality::Input | Causality::Parameter)
+            {
                 continue;
             }
             for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                assert_eq!(fmi2SetReal(fresh.c, [i as u32].as_ptr(), 1, [x].as_ptr()), ERROR, "{} = {x}", v.name);
-                assert!(fresh.messages().iter().any(|(_, m)| m.contains("expected a finite number")));
+                assert_eq!(
+                    fmi2SetReal(fresh.c, [i as u32].as_ptr(), 1, [x].as_ptr()),
+                    ERROR,
+                    "{} = {x}",
+                    v.name
+                );
+                assert!(
+                    fresh
+                        .messages()
+                        .iter()
+                        .any(|(_, m)| m.contains("expected a finite number"))
+                );
                 fresh.clear();
                 refused += 1;
             }
         }
         fresh.init();
-        assert_eq!(fresh.exit(), OK, "after the refused values the start values still hold");
+        assert_eq!(
+            fresh.exit(),
+            OK,
+            "after the refused values the start values still hold"
+        );
         cases.push(Case {
-            what: format!("NaN, +Inf and -Inf to each of the {} Real inputs and parameters", refused / 3),
+            what: format!(
+                "NaN, +Inf and -Inf to each of the {} Real inputs and parameters",
+                refused / 3
+            ),
             want: ERROR,
             got: ERROR,
             log: "NAME = NaN refused: expected a finite number (each one)".into(),
@@ -568,11 +898,46 @@ fn misuse_cases(kind: Kind) -> String {
 
         // Communication steps.
         let before = f.bytes();
-        check_case(&mut cases, "fmi2DoStep with h = 0", ERROR, f.step(0.0, 0.0), Some(&f), "must be finite and > 0");
-        check_case(&mut cases, "fmi2DoStep with h = -0.1", ERROR, f.step(0.0, -0.1), Some(&f), "must be finite and > 0");
-        check_case(&mut cases, "fmi2DoStep with h = NaN", ERROR, f.step(0.0, f64::NAN), Some(&f), "must be finite and > 0");
-        check_case(&mut cases, "fmi2DoStep at the wrong time (t = 5 at 0)", ERROR, f.step(5.0, 0.1), Some(&f), "is not the FMU's time");
-        check_case(&mut cases, "fmi2DoStep past stopTime (100 s)", ERROR, f.step(0.0, 100.5), Some(&f), "past the stop time");
+        check_case(
+            &mut cases,
+            "fmi2DoStep with h = 0",
+            ERROR,
+            f.step(0.0, 0.0),
+            Some(&f),
+            "must be finite and > 0",
+        );
+        check_case(
+            &mut cases,
+            "fmi2DoStep with h = -0.1",
+            ERROR,
+            f.step(0.0, -0.1),
+            Some(&f),
+            "must be finite and > 0",
+        );
+        check_case(
+            &mut cases,
+            "fmi2DoStep with h = NaN",
+            ERROR,
+            f.step(0.0, f64::NAN),
+            Some(&f),
+            "must be finite and > 0",
+        );
+        check_case(
+            &mut cases,
+            "fmi2DoStep at the wrong time (t = 5 at 0)",
+            ERROR,
+            f.step(5.0, 0.1),
+            Some(&f),
+            "is not the FMU's time",
+        );
+        check_case(
+            &mut cases,
+            "fmi2DoStep past stopTime (100 s)",
+            ERROR,
+            f.step(0.0, 100.5),
+            Some(&f),
+            "past the stop time",
+        );
         assert_eq!(before, f.bytes(), "refused steps changed the instance");
         let long = reach(kind, St::Instantiated);
         assert_eq!(fmi2SetupExperiment(long.c, 0, 0.0, 0.0, 0, 0.0), OK);
@@ -580,45 +945,145 @@ fn misuse_cases(kind: Kind) -> String {
         assert_eq!(long.exit(), OK);
         long.clear();
         let before = long.bytes();
-        check_case(&mut cases, "fmi2DoStep of 1e6 s (no stop time)", ERROR, long.step(0.0, 1e6), Some(&long), "internal steps");
+        check_case(
+            &mut cases,
+            "fmi2DoStep of 1e6 s (no stop time)",
+            ERROR,
+            long.step(0.0, 1e6),
+            Some(&long),
+            "internal steps",
+        );
         assert_eq!(before, long.bytes());
-        check_case(&mut cases, "fmi2DoStep of 0.1 s after the refused 1e6 s step", OK, long.step(0.0, 0.1), Some(&long), "");
+        check_case(
+            &mut cases,
+            "fmi2DoStep of 0.1 s after the refused 1e6 s step",
+            OK,
+            long.step(0.0, 0.1),
+            Some(&long),
+            "",
+        );
 
         // FMU states: foreign, freed, unknown, truncated and corrupted.
-        let other = reach(if kind == Kind::Inverse { Kind::Forward } else { Kind::Inverse }, St::StepComplete);
+        let other = reach(
+            if kind == Kind::Inverse {
+                Kind::Forward
+            } else {
+                Kind::Inverse
+            },
+            St::StepComplete,
+        );
         let mut foreign_state: *mut c_void = ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(other.c, &mut foreign_state), OK);
         let foreign_bytes = other.bytes();
-        check_case(&mut cases, "fmi2SetFMUstate with a state of the other FMU", ERROR, fmi2SetFMUstate(c, foreign_state), Some(&f), "belongs to another FMU");
+        check_case(
+            &mut cases,
+            "fmi2SetFMUstate with a state of the other FMU",
+            ERROR,
+            fmi2SetFMUstate(c, foreign_state),
+            Some(&f),
+            "belongs to another FMU",
+        );
         let mut n = 0;
-        check_case(&mut cases, "fmi2SerializedFMUstateSize of the other FMU's state", ERROR, fmi2SerializedFMUstateSize(c, foreign_state, &mut n), Some(&f), "belongs to another FMU");
+        check_case(
+            &mut cases,
+            "fmi2SerializedFMUstateSize of the other FMU's state",
+            ERROR,
+            fmi2SerializedFMUstateSize(c, foreign_state, &mut n),
+            Some(&f),
+            "belongs to another FMU",
+        );
         fmi2FreeFMUstate(other.c, &mut foreign_state);
         let mut st: *mut c_void = ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c, &mut st), OK);
         let dangling = st;
         assert_eq!(fmi2FreeFMUstate(c, &mut st), OK);
         assert!(st.is_null(), "fmi2FreeFMUstate sets the state to NULL");
-        check_case(&mut cases, "fmi2SetFMUstate with a freed state", ERROR, fmi2SetFMUstate(c, dangling), Some(&f), "has been freed");
+        check_case(
+            &mut cases,
+            "fmi2SetFMUstate with a freed state",
+            ERROR,
+            fmi2SetFMUstate(c, dangling),
+            Some(&f),
+            "has been freed",
+        );
         let mut again = dangling;
-        check_case(&mut cases, "fmi2FreeFMUstate of a freed state", ERROR, fmi2FreeFMUstate(c, &mut again), Some(&f), "has been freed");
+        check_case(
+            &mut cases,
+            "fmi2FreeFMUstate of a freed state",
+            ERROR,
+            fmi2FreeFMUstate(c, &mut again),
+            Some(&f),
+            "has been freed",
+        );
         let mut over = dangling;
-        check_case(&mut cases, "fmi2GetFMUstate into a freed state", ERROR, fmi2GetFMUstate(c, &mut over), Some(&f), "has been freed");
-        check_case(&mut cases, "fmi2SetFMUstate with a pointer not made by the FMU", ERROR, fmi2SetFMUstate(c, foreign), Some(&f), "not made by this FMU");
-        check_case(&mut cases, "fmi2SetFMUstate with NULL", ERROR, fmi2SetFMUstate(c, ptr::null_mut()), Some(&f), "NULL");
+        check_case(
+            &mut cases,
+            "fmi2GetFMUstate into a freed state",
+            ERROR,
+            fmi2GetFMUstate(c, &mut over),
+            Some(&f),
+            "has been freed",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetFMUstate with a pointer not made by the FMU",
+            ERROR,
+            fmi2SetFMUstate(c, foreign),
+            Some(&f),
+            "not made by this FMU",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetFMUstate with NULL",
+            ERROR,
+            fmi2SetFMUstate(c, ptr::null_mut()),
+            Some(&f),
+            "NULL",
+        );
         let mut nul = st;
-        check_case(&mut cases, "fmi2FreeFMUstate of NULL: nothing to do", OK, fmi2FreeFMUstate(c, &mut nul), Some(&f), "");
+        check_case(
+            &mut cases,
+            "fmi2FreeFMUstate of NULL: nothing to do",
+            OK,
+            fmi2FreeFMUstate(c, &mut nul),
+            Some(&f),
+            "",
+        );
         let good = f.bytes();
         let mut out_state: *mut c_void = ptr::null_mut();
-        check_case(&mut cases, "fmi2DeSerializeFMUstate of the other FMU's bytes", ERROR, fmi2DeSerializeFMUstate(c, foreign_bytes.as_ptr(), foreign_bytes.len(), &mut out_state), Some(&f), "");
+        check_case(
+            &mut cases,
+            "fmi2DeSerializeFMUstate of the other FMU's bytes",
+            ERROR,
+            fmi2DeSerializeFMUstate(
+                c,
+                foreign_bytes.as_ptr(),
+                foreign_bytes.len(),
+                &mut out_state,
+            ),
+            Some(&f),
+            "",
+        );
         for len in 0..good.len() {
-            assert_eq!(fmi2DeSerializeFMUstate(c, good.as_ptr(), len, &mut out_state), ERROR, "truncated to {len}");
+            assert_eq!(
+                fmi2DeSerializeFMUstate(c, good.as_ptr(), len, &mut out_state),
+                ERROR,
+                "truncated to {len}"
+            );
             assert!(out_state.is_null());
         }
         cases.push(Case {
-            what: format!("fmi2DeSerializeFMUstate of the state truncated to each of 0..{} bytes", good.len()),
+            what: format!(
+                "fmi2DeSerializeFMUstate of the state truncated to each of 0..{} bytes",
+                good.len()
+            ),
             want: ERROR,
             got: ERROR,
-            log: f.messages().last().map(|m| scrub(&m.1).chars().take(110).collect()).unwrap_or_default(),
+            log: f
+                .messages()
+                .last()
+                .map(|m| scrub(&m.1).chars().take(110).collect())
+                .unwrap_or_default(),
         });
         f.clear();
         let mut flipped = 0;
@@ -626,7 +1091,11 @@ fn misuse_cases(kind: Kind) -> String {
             for bit in [0x01u8, 0x80] {
                 let mut b = good.clone();
                 b[i] ^= bit;
-                assert_eq!(fmi2DeSerializeFMUstate(c, b.as_ptr(), b.len(), &mut out_state), ERROR, "byte {i} ^ {bit:#x}");
+                assert_eq!(
+                    fmi2DeSerializeFMUstate(c, b.as_ptr(), b.len(), &mut out_state),
+                    ERROR,
+                    "byte {i} ^ {bit:#x}"
+                );
                 flipped += 1;
             }
         }
@@ -639,14 +1108,49 @@ fn misuse_cases(kind: Kind) -> String {
         f.clear();
         let mut longer = good.clone();
         longer.push(0);
-        check_case(&mut cases, "fmi2DeSerializeFMUstate with a byte appended", ERROR, fmi2DeSerializeFMUstate(c, longer.as_ptr(), longer.len(), &mut out_state), Some(&f), "");
-        check_case(&mut cases, "fmi2DeSerializeFMUstate with NULL bytes and size > 0", ERROR, fmi2DeSerializeFMUstate(c, ptr::null(), 100, &mut out_state), Some(&f), "is NULL");
+        check_case(
+            &mut cases,
+            "fmi2DeSerializeFMUstate with a byte appended",
+            ERROR,
+            fmi2DeSerializeFMUstate(c, longer.as_ptr(), longer.len(), &mut out_state),
+            Some(&f),
+            "",
+        );
+        check_case(
+            &mut cases,
+            "fmi2DeSerializeFMUstate with NULL bytes and size > 0",
+            ERROR,
+            fmi2DeSerializeFMUstate(c, ptr::null(), 100, &mut out_state),
+            Some(&f),
+            "is NULL",
+        );
         let mut st: *mut c_void = ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c, &mut st), OK);
         let mut small = vec![0u8; 10];
-        check_case(&mut cases, "fmi2SerializeFMUstate into a buffer of the wrong size", ERROR, fmi2SerializeFMUstate(c, st, small.as_mut_ptr(), small.len()), Some(&f), "the state needs");
-        check_case(&mut cases, "fmi2DeSerializeFMUstate of good bytes into a new state", OK, fmi2DeSerializeFMUstate(c, good.as_ptr(), good.len(), &mut out_state), Some(&f), "");
-        check_case(&mut cases, "fmi2SetFMUstate with the deserialized state", OK, fmi2SetFMUstate(c, out_state), Some(&f), "");
+        check_case(
+            &mut cases,
+            "fmi2SerializeFMUstate into a buffer of the wrong size",
+            ERROR,
+            fmi2SerializeFMUstate(c, st, small.as_mut_ptr(), small.len()),
+            Some(&f),
+            "the state needs",
+        );
+        check_case(
+            &mut cases,
+            "fmi2DeSerializeFMUstate of good bytes into a new state",
+            OK,
+            fmi2DeSerializeFMUstate(c, good.as_ptr(), good.len(), &mut out_state),
+            Some(&f),
+            "",
+        );
+        check_case(
+            &mut cases,
+            "fmi2SetFMUstate with the deserialized state",
+            OK,
+            fmi2SetFMUstate(c, out_state),
+            Some(&f),
+            "",
+        );
         assert_eq!(f.bytes(), good, "a state round trip is exact");
         fmi2FreeFMUstate(c, &mut out_state);
         fmi2FreeFMUstate(c, &mut st);
@@ -676,7 +1180,10 @@ fn faults() -> String {
     let mut row = |what: &str, f: &Fmu, t0: f64, h: f64, needle: &str| {
         let vars = f.kind.vars();
         let outs: Vec<u32> = (0..vars.len() as u32)
-            .filter(|&i| vars[i as usize].causality == Causality::Output && vars[i as usize].ty == VarType::Real)
+            .filter(|&i| {
+                vars[i as usize].causality == Causality::Output
+                    && vars[i as usize].ty == VarType::Real
+            })
             .collect();
         let mut good = vec![0.0; outs.len()];
         unsafe { fmi2GetReal(f.c, outs.as_ptr(), outs.len(), good.as_mut_ptr()) };
@@ -684,7 +1191,11 @@ fn faults() -> String {
         let s = f.step(t0, h);
         let msgs = f.messages();
         assert_eq!(s, DISCARD, "{what}: {msgs:?}");
-        let m = msgs.iter().find(|(st, _)| *st == DISCARD).map(|x| x.1.clone()).unwrap_or_default();
+        let m = msgs
+            .iter()
+            .find(|(st, _)| *st == DISCARD)
+            .map(|x| x.1.clone())
+            .unwrap_or_default();
         assert!(m.contains(needle), "{what}: '{m}' lacks '{needle}'");
         let mut last = f64::NAN;
         let mut term = 0;
@@ -695,20 +1206,37 @@ fn faults() -> String {
         assert_eq!(last, t0, "{what}: last successful time");
         assert_eq!(term, 1, "{what}: the instance asks to terminate");
         let mut now = vec![0.0; outs.len()];
-        assert_eq!(unsafe { fmi2GetReal(f.c, outs.as_ptr(), outs.len(), now.as_mut_ptr()) }, OK);
-        assert!(now.iter().all(|x| x.is_finite()), "{what}: non-finite output");
+        assert_eq!(
+            unsafe { fmi2GetReal(f.c, outs.as_ptr(), outs.len(), now.as_mut_ptr()) },
+            OK
+        );
+        assert!(
+            now.iter().all(|x| x.is_finite()),
+            "{what}: non-finite output"
+        );
         assert_eq!(now, good, "{what}: outputs changed by a discarded step");
         assert_eq!(f.step(t0, h), ERROR, "{what}: no step after a discard");
         assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
         let cause = m.split(" discarded: ").nth(1).unwrap_or(&m);
-        writeln!(t, "| {what} | Discard | {last} | finite, unchanged | {} |", cause.chars().take(120).collect::<String>()).unwrap();
+        writeln!(
+            t,
+            "| {what} | Discard | {last} | finite, unchanged | {} |",
+            cause.chars().take(120).collect::<String>()
+        )
+        .unwrap();
     };
     // An unstable surge loop.
     let f = Fmu::new(Kind::Inverse);
     assert_eq!(f.set_real("loop1_gain", 1e9), OK);
     f.init();
     assert_eq!(f.exit(), OK);
-    row("NpsAuvInverse, loop1_gain = 1e9 (unstable)", &f, 0.0, 5.0, "loop 1 (u -> n)");
+    row(
+        "NpsAuvInverse, loop1_gain = 1e9 (unstable)",
+        &f,
+        0.0,
+        5.0,
+        "loop 1 (u -> n)",
+    );
     // A pitch manoeuvre past 90 deg (5.1a at 5 m/s, bell peak 120 deg, stern plane to 80 deg).
     let f = Fmu::new(Kind::Inverse);
     assert_eq!(f.set_real("loop1_value", 5.0), OK);
@@ -731,20 +1259,38 @@ fn faults() -> String {
     for k in 0..t0 as usize {
         assert_eq!(f.step(k as f64, 1.0), OK);
     }
-    row(&format!("NpsAuvInverse, pitch bell to 120 deg at 5 m/s (fails in the step from {t0} s)"), &f, t0, 1.0, "Euler-angle kinematics are singular");
+    row(
+        &format!("NpsAuvInverse, pitch bell to 120 deg at 5 m/s (fails in the step from {t0} s)"),
+        &f,
+        t0,
+        1.0,
+        "Euler-angle kinematics are singular",
+    );
     // The forward model pitched up through 90 deg.
     let f = Fmu::new(Kind::Forward);
     assert_eq!(f.set_real("theta", 88.5f64.to_radians()), OK);
     assert_eq!(f.set_real("q", 0.2), OK);
     f.init();
     assert_eq!(f.exit(), OK);
-    row("NpsAuv, theta(0) = 88.5 deg, q(0) = 0.2 rad/s", &f, 0.0, 1.0, "Euler-angle kinematics are singular");
+    row(
+        "NpsAuv, theta(0) = 88.5 deg, q(0) = 0.2 rad/s",
+        &f,
+        0.0,
+        1.0,
+        "Euler-angle kinematics are singular",
+    );
     // A finite but absurd ballast force: the states overflow.
     let f = Fmu::new(Kind::Forward);
     f.init();
     assert_eq!(f.exit(), OK);
     assert_eq!(f.set_real("B", 1e305), OK);
-    row("NpsAuv, B = 1e305 N (states overflow)", &f, 0.0, 1.0, "non-finite");
+    row(
+        "NpsAuv, B = 1e305 N (states overflow)",
+        &f,
+        0.0,
+        1.0,
+        "non-finite",
+    );
     t
 }
 

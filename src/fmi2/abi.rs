@@ -11,8 +11,8 @@ use super::inverse_fmu::InverseFmu;
 use super::trivial_fmu::TrivialFmu;
 use super::variables::{Value, VarType};
 use std::any::Any;
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::collections::BTreeSet;
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Mutex;
 
@@ -544,7 +544,9 @@ unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), Strin
         unsafe { *(old as *mut StateBox) = snap };
         Ok(())
     } else {
-        Err(format!("FMUstate {old:p} was not made by this FMU or has been freed"))
+        Err(format!(
+            "FMUstate {old:p} was not made by this FMU or has been freed"
+        ))
     }
 }
 
@@ -556,7 +558,9 @@ unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, String> {
         // SAFETY: registered, so made by this library and not freed.
         Ok(unsafe { &*(state as *const StateBox) })
     } else {
-        Err(format!("FMUstate {state:p} was not made by this FMU or has been freed"))
+        Err(format!(
+            "FMUstate {state:p} was not made by this FMU or has been freed"
+        ))
     }
 }
 
@@ -786,9 +790,10 @@ pub unsafe extern "C" fn fmi2DoStep(
 pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> Fmi2Status {
     unsafe {
         // Legal only in stepInProgress, which this FMU never enters (DoStep is synchronous).
-        guarded(c, |h| {
-            with!(h, i => match i.check("fmi2CancelStep", 0) { Err(s) => s as c_int, Ok(()) => OK })
-        })
+        guarded(
+            c,
+            |h| with!(h, i => match i.check("fmi2CancelStep", 0) { Err(s) => s as c_int, Ok(()) => OK }),
+        )
     }
 }
 
@@ -809,8 +814,16 @@ fn kind_name(kind: c_int) -> String {
 }
 
 /// A status the FMU cannot give: fmi2Discard, as the standard asks (section 4.2.3).
-fn unavailable<C: Component>(i: &Instance<C>, function: &str, kind: c_int, why: &str) -> Fmi2Status {
-    let msg = format!("{function}: status {} is not available: {why}", kind_name(kind));
+fn unavailable<C: Component>(
+    i: &Instance<C>,
+    function: &str,
+    kind: c_int,
+    why: &str,
+) -> Fmi2Status {
+    let msg = format!(
+        "{function}: status {} is not available: {why}",
+        kind_name(kind)
+    );
     i.log(Status::Discard, "logStatusDiscard", &msg);
     Status::Discard as c_int
 }
@@ -839,16 +852,27 @@ unsafe fn status_call<T>(
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: *mut c_void, kind: c_int, value: *mut c_int) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: *mut c_void,
+    kind: c_int,
+    value: *mut c_int,
+) -> Fmi2Status {
     unsafe {
-        status_call(c, "fmi2GetStatus", value, |h, _| {
-            with!(h, i => unavailable(i.as_ref(), "fmi2GetStatus", kind, "fmi2DoStep is synchronous and never returns fmi2Pending"))
-        })
+        status_call(
+            c,
+            "fmi2GetStatus",
+            value,
+            |h, _| with!(h, i => unavailable(i.as_ref(), "fmi2GetStatus", kind, "fmi2DoStep is synchronous and never returns fmi2Pending")),
+        )
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, value: *mut f64) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: *mut c_void,
+    kind: c_int,
+    value: *mut f64,
+) -> Fmi2Status {
     unsafe {
         status_call(c, "fmi2GetRealStatus", value, |h, v| {
             with!(h, i => {
@@ -864,16 +888,27 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, value: *
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: *mut c_void, kind: c_int, value: *mut c_int) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: *mut c_void,
+    kind: c_int,
+    value: *mut c_int,
+) -> Fmi2Status {
     unsafe {
-        status_call(c, "fmi2GetIntegerStatus", value, |h, _| {
-            with!(h, i => unavailable(i.as_ref(), "fmi2GetIntegerStatus", kind, "FMI 2.0 defines no Integer status"))
-        })
+        status_call(
+            c,
+            "fmi2GetIntegerStatus",
+            value,
+            |h, _| with!(h, i => unavailable(i.as_ref(), "fmi2GetIntegerStatus", kind, "FMI 2.0 defines no Integer status")),
+        )
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: *mut c_void, kind: c_int, value: *mut c_int) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: *mut c_void,
+    kind: c_int,
+    value: *mut c_int,
+) -> Fmi2Status {
     unsafe {
         status_call(c, "fmi2GetBooleanStatus", value, |h, v| {
             with!(h, i => {
@@ -896,8 +931,11 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut *const c_char,
 ) -> Fmi2Status {
     unsafe {
-        status_call(c, "fmi2GetStringStatus", value, |h, _| {
-            with!(h, i => unavailable(i.as_ref(), "fmi2GetStringStatus", kind, "fmi2PendingStatus is never set (no asynchronous step)"))
-        })
+        status_call(
+            c,
+            "fmi2GetStringStatus",
+            value,
+            |h, _| with!(h, i => unavailable(i.as_ref(), "fmi2GetStringStatus", kind, "fmi2PendingStatus is never set (no asynchronous step)")),
+        )
     }
 }

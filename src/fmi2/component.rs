@@ -69,3 +69,47 @@ pub fn described_once(
 ) -> &'static Described {
     cell.get_or_init(|| Described::new(make()))
 }
+
+/// The internal steps of one communication step from `t` by `h`, on the grid `t0 + k h_int` that
+/// the command line runs on, so that an FMU and the CLI take bit-identical steps. A master's `t`
+/// (a sum of its steps) is snapped to the grid point it rounds to; an end off the grid shortens
+/// the last step.
+pub struct Substeps {
+    grid: Option<(f64, f64, f64)>,
+    t: f64,
+    end: f64,
+    h_int: f64,
+    /// Number of internal steps.
+    pub n: usize,
+}
+
+impl Substeps {
+    pub fn new(t0: f64, h_int: f64, t: f64, h: f64) -> Self {
+        let n = ((h / h_int) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let k = ((t - t0) / h_int).round();
+        let on = |x: f64| (x - t0 - ((x - t0) / h_int).round() * h_int).abs() <= 1e-9 * h_int;
+        Substeps {
+            grid: on(t).then_some((t0, k, h_int)),
+            t,
+            end: t + h,
+            h_int,
+            n,
+        }
+    }
+    /// Start and length of internal step `j`.
+    pub fn get(&self, j: usize) -> (f64, f64) {
+        let at = |i: usize| match self.grid {
+            Some((t0, k, h)) => t0 + (k + i as f64) * h,
+            None => self.t + i as f64 * self.h_int,
+        };
+        let ts = at(j);
+        let te = if j + 1 < self.n {
+            at(j + 1)
+        } else if (at(j + 1) - self.end).abs() <= 1e-9 * self.h_int {
+            at(j + 1)
+        } else {
+            self.end
+        };
+        (ts, te - ts)
+    }
+}

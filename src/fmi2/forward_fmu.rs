@@ -2,7 +2,7 @@
 //! a communication step when the master passes input derivatives); outputs the 12 states, whose
 //! start values are the initial state, and the shaft load and thrust.
 
-use super::component::{Component, Described, Log, described_once};
+use super::component::{Component, Described, Log, Substeps, described_once};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store, Value};
@@ -101,6 +101,8 @@ pub struct ForwardFmu {
     prev_h: f64,
     du: Input<f64>,
     h_int: f64,
+    /// Start time: the internal grid is t0 + k h_int.
+    t0: f64,
 }
 
 fn read_config(store: &Store) -> Result<AuvConfig, String> {
@@ -153,10 +155,12 @@ impl Component for ForwardFmu {
             prev_h: 0.01,
             du: Input::zeros(),
             h_int: 0.01,
+            t0: 0.0,
         }
     }
 
-    fn setup(&mut self, store: &mut Store, _t0: f64, _log: Log) -> Result<(), String> {
+    fn setup(&mut self, store: &mut Store, t0: f64, _log: Log) -> Result<(), String> {
+        self.t0 = t0;
         let cfg = read_config(store)?;
         let h = store.real(
             Self::described()
@@ -187,16 +191,15 @@ impl Component for ForwardFmu {
         let model = self.model.clone().ok_or("the model is not set up")?;
         let u0 = self.inputs(store);
         let du = self.du;
-        let n = ((h / self.h_int) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let grid = Substeps::new(self.t0, self.h_int, t, h);
         let act = model.actuators;
         let ramped = du != Input::zeros();
         // The input ramps linearly within the communication step when derivatives are given.
         let cmd = |tau: f64| u0 + du * (tau - t);
         // Work on copies: a failed step leaves the instance where it was.
         let (mut x, mut prev_u, mut prev_h) = (self.x, self.prev_u, self.prev_h);
-        for j in 0..n {
-            let ts = t + j as f64 * self.h_int;
-            let hs = if j + 1 == n { t + h - ts } else { self.h_int };
+        for j in 0..grid.n {
+            let (ts, hs) = grid.get(j);
             let start = prev_u;
             let (ua, _) = act.shape(&cmd(ts), start.as_ref(), hs);
             x = rk4_step(

@@ -5,7 +5,7 @@
 //! the shaft load and energy. The parameter `case` loads a built-in paper case; explicit start
 //! values override it.
 
-use super::component::{Component, Described, Log, described_once};
+use super::component::{Component, Described, Log, Substeps, described_once};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, int_param, real_input, real_output, real_param};
 use super::variables::{
@@ -346,6 +346,8 @@ pub struct InverseFmu {
     external: Vec<bool>,
     ref_derivative: [f64; MAX_LOOPS],
     h_int: f64,
+    /// Start time: the internal grid is t0 + k h_int.
+    t0: f64,
     energy: f64,
     limits: [bool; N_INPUTS],
     u: SVector<f64, 6>,
@@ -501,8 +503,14 @@ impl InverseFmu {
     }
 
     fn write_outputs(&mut self, store: &mut Store, t: f64, log: Log) -> Result<(), String> {
-        let inv = self.inv.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
-        let s = self.stepper.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
+        let inv = self
+            .inv
+            .as_ref()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let s = self
+            .stepper
+            .as_ref()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
         let (u, limits, err) = inv.applied(s, t, self.h_int);
         for i in 0..6 {
             store.set_real(ACT0 + i, u[i]);
@@ -572,6 +580,7 @@ impl Component for InverseFmu {
             external: Vec::new(),
             ref_derivative: [0.0; MAX_LOOPS],
             h_int: 0.01,
+            t0: 0.0,
             energy: 0.0,
             limits: [false; N_INPUTS],
             u: SVector::zeros(),
@@ -583,6 +592,7 @@ impl Component for InverseFmu {
 
     fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String> {
         let (inv, cfg) = self.read(store, t0)?;
+        self.t0 = t0;
         self.external = inv
             .loops
             .iter()
@@ -617,7 +627,10 @@ impl Component for InverseFmu {
     }
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
-        let mut inv = self.inv.take().ok_or("the model is not set up (set-up failed or has not run)")?;
+        let mut inv = self
+            .inv
+            .take()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
         for (k, ext) in self.external.iter().enumerate() {
             if *ext {
                 let v = store.real(REFIN0 + k);
@@ -631,12 +644,14 @@ impl Component for InverseFmu {
             }
         }
         let saved = (self.stepper.clone(), self.energy, self.dual.clone());
-        let mut s = self.stepper.take().ok_or("the model is not set up (set-up failed or has not run)")?;
-        let n = ((h / self.h_int) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let mut s = self
+            .stepper
+            .take()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let grid = Substeps::new(self.t0, self.h_int, t, h);
         let mut result = Ok(());
-        for j in 0..n {
-            let ts = t + j as f64 * self.h_int;
-            let hs = if j + 1 == n { t + h - ts } else { self.h_int };
+        for j in 0..grid.n {
+            let (ts, hs) = grid.get(j);
             let (u, _, _) = inv.applied(&s, ts, hs);
             let dudt = s.prev_u.map_or(SVector::zeros(), |p| (u - p) / s.prev_h);
             let mut y = [0.0; 3];
@@ -657,7 +672,8 @@ impl Component for InverseFmu {
         self.stepper = Some(s);
         self.inv = Some(inv);
         let limits = self.limits;
-        let result = result.and_then(|()| self.write_outputs(store, t + h, log));
+        let (tl, hl) = grid.get(grid.n - 1);
+        let result = result.and_then(|()| self.write_outputs(store, tl + hl, log));
         if result.is_err() {
             // A failed step leaves the instance where it was (the store's Real values are put
             // back by the instance).
@@ -676,8 +692,14 @@ impl Component for InverseFmu {
                 "{name}: only first derivatives are provided (order {order})"
             ));
         }
-        let inv = self.inv.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
-        let s = self.stepper.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
+        let inv = self
+            .inv
+            .as_ref()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let s = self
+            .stepper
+            .as_ref()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
         let t = self.time;
         let f = inv
             .model
@@ -778,8 +800,14 @@ impl Component for InverseFmu {
         unknown: usize,
         known: usize,
     ) -> Result<f64, String> {
-        let inv = self.inv.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
-        let s = self.stepper.as_ref().ok_or("the model is not set up (set-up failed or has not run)")?;
+        let inv = self
+            .inv
+            .as_ref()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let s = self
+            .stepper
+            .as_ref()
+            .ok_or("the model is not set up (set-up failed or has not run)")?;
         // The only inputs are the external references; each feeds its loop's target, error and
         // actuator (through the loop law, unless the actuator sits at a limit) directly.
         let Some(k) = known

@@ -304,7 +304,10 @@ pub fn config_into(cfg: &AuvConfig, put: &mut dyn FnMut(&str, Value)) {
 pub fn log_categories() -> Vec<(&'static str, &'static str)> {
     vec![
         ("logStatusWarning", "Warnings"),
-        ("logStatusDiscard", "Discarded steps (a numerical fault: the cause and the last good time)"),
+        (
+            "logStatusDiscard",
+            "Discarded steps (a numerical fault: the cause and the last good time)",
+        ),
         ("logStatusError", "Errors"),
         ("logAll", "Everything, including each call"),
         ("logSaturation", "An actuator reaching or leaving a limit"),
