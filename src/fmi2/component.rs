@@ -103,10 +103,9 @@ impl Substeps {
             None => self.t + i as f64 * self.h_int,
         };
         let ts = at(j);
-        let te = if j + 1 < self.n {
-            at(j + 1)
-        } else if (at(j + 1) - self.end).abs() <= 1e-9 * self.h_int {
-            at(j + 1)
+        let next = at(j + 1);
+        let te = if j + 1 < self.n || (next - self.end).abs() <= 1e-9 * self.h_int {
+            next
         } else {
             self.end
         };
