@@ -363,8 +363,7 @@ fn matrix(kind: Kind) -> String {
             let msgs = f.messages();
             let after = f.bytes();
             unsafe { fmi2FreeFMUstate(f.c, &mut st) };
-            let cell;
-            if legal(function, s) {
+            let cell = if legal(function, s) {
                 let (want, why) = legal_outcome(kind, function, s);
                 if got != want {
                     failures.push(format!(
@@ -378,11 +377,11 @@ fn matrix(kind: Kind) -> String {
                         "{function} in {s:?}: no log with '{why}': {msgs:?}"
                     ));
                 }
-                cell = if want == OK {
+                if want == OK {
                     "OK".to_string()
                 } else {
                     format!("{} ({why})", status_name(got))
-                };
+                }
             } else {
                 let wanted = format!("illegal call sequence: {function} in state");
                 if got != ERROR {
@@ -402,8 +401,8 @@ fn matrix(kind: Kind) -> String {
                         "{function} in {s:?}: an illegal call changed the instance"
                     ));
                 }
-                cell = "illegal: Error".to_string();
-            }
+                "illegal: Error".to_string()
+            };
             write!(row, " {cell} |").unwrap();
         }
         table.push_str(&row);
