@@ -204,3 +204,54 @@ fn instances_are_freed_and_the_library_unloaded_on_every_path() {
     );
     assert!(!dir.exists(), "the unpacked folder is removed");
 }
+
+#[test]
+fn loading_and_unloading_the_library_loses_no_memory() {
+    // A master that loads the FMU's binary for every run (fmpy's simulate_fmu does) must not
+    // lose the model descriptions each time: they are freed when the library is unloaded.
+    let _g = SERIAL.lock().unwrap();
+    let d = scratch("reload");
+    let path = own_fmu(&d);
+    let fmu = Fmu::open(&path).unwrap();
+    let lib = d.join("reload.so");
+    std::fs::copy(
+        fmu.dir()
+            .join("binaries/linux64")
+            .join(format!("{}.so", fmu.md.cs.model_identifier)),
+        &lib,
+    )
+    .unwrap();
+    let guid = std::ffi::CString::new(fmu.md.guid.clone()).unwrap();
+    // Nothing else may hold the library, or it is never unloaded.
+    drop(fmu);
+    let cycle = || {
+        let api = invsim::import::library::Api::load(&lib).unwrap();
+        let name = c"reload";
+        // SAFETY: the FMI functions of a loaded library, called in a legal sequence.
+        unsafe {
+            let c = (api.instantiate)(
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            );
+            assert!(!c.is_null());
+            (api.free_instance)(c);
+        }
+    };
+    for _ in 0..10 {
+        cycle();
+    }
+    let before = rss_kib();
+    for _ in 0..100 {
+        cycle();
+    }
+    let growth = rss_kib().saturating_sub(before);
+    assert!(
+        growth < 2048,
+        "memory grew by {growth} KiB over 100 load/instantiate/free/unload cycles"
+    );
+}

@@ -121,6 +121,27 @@ impl Registry {
 static INSTANCES: Registry = Registry::new();
 static STATES: Registry = Registry::new();
 
+/// Run when the library is unloaded (dlclose) or the process exits: free the model descriptions
+/// if no instance is alive, so that loading and unloading the FMU for every run loses nothing.
+extern "C" fn release_statics() {
+    if INSTANCES.set().is_empty() && STATES.set().is_empty() {
+        // SAFETY: no instance or state is alive, and the library's code is being unloaded: no
+        // reference to a description is used after this.
+        unsafe {
+            super::forward_fmu::DESCRIBED.release();
+            super::inverse_fmu::DESCRIBED.release();
+            super::trivial_fmu::DESCRIBED.release();
+        }
+        // An emptied BTreeSet keeps its root node.
+        drop(std::mem::take(&mut *INSTANCES.set()));
+        drop(std::mem::take(&mut *STATES.set()));
+    }
+}
+
+#[used]
+#[unsafe(link_section = ".fini_array")]
+static RELEASE_STATICS: extern "C" fn() = release_statics;
+
 /// The number of live instances in this process (for leak tests).
 pub fn live_instances() -> usize {
     INSTANCES.set().len()

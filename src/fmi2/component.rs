@@ -4,7 +4,7 @@
 
 use super::state_bytes::{Reader, Writer};
 use super::variables::{ModelInfo, Store};
-use std::sync::OnceLock;
+use std::sync::atomic::{AtomicPtr, Ordering};
 
 /// The model description of an FMU, rendered once.
 pub struct Described {
@@ -25,7 +25,7 @@ pub type Log<'a> = &'a mut dyn FnMut(&'static str, String);
 
 /// The model behind an FMU.
 pub trait Component: Clone + Send + 'static {
-    /// The description (a `static OnceLock` in each implementation).
+    /// The description (a `static DescribedCell` in each implementation).
     fn described() -> &'static Described;
     /// A fresh component (before set-up).
     fn new() -> Self;
@@ -62,12 +62,54 @@ pub trait Component: Clone + Send + 'static {
     fn decode(&mut self, r: &mut Reader) -> Result<(), String>;
 }
 
-/// Helper for the `described()` statics.
-pub fn described_once(
-    cell: &'static OnceLock<Described>,
-    make: fn() -> ModelInfo,
-) -> &'static Described {
-    cell.get_or_init(|| Described::new(make()))
+/// The lazily built description of one FMU, freed again when the library is unloaded (see
+/// `abi::release_statics`): a master that loads and unloads the FMU for every run must not lose
+/// the description's memory each time.
+pub struct DescribedCell(AtomicPtr<Described>);
+
+impl DescribedCell {
+    pub const fn new() -> Self {
+        DescribedCell(AtomicPtr::new(std::ptr::null_mut()))
+    }
+
+    /// The description, built by `make` on first use.
+    pub fn get(&'static self, make: fn() -> ModelInfo) -> &'static Described {
+        let p = self.0.load(Ordering::Acquire);
+        if !p.is_null() {
+            // SAFETY: a non-NULL pointer is a leaked Box, freed only at unload.
+            return unsafe { &*p };
+        }
+        let b = Box::into_raw(Box::new(Described::new(make())));
+        match self
+            .0
+            .compare_exchange(std::ptr::null_mut(), b, Ordering::AcqRel, Ordering::Acquire)
+        {
+            // SAFETY: as above; `b` is now the cell's.
+            Ok(_) => unsafe { &*b },
+            Err(other) => {
+                // Another thread won: drop ours (never shared).
+                drop(unsafe { Box::from_raw(b) });
+                unsafe { &*other }
+            }
+        }
+    }
+
+    /// Free the description.
+    ///
+    /// # Safety
+    /// No reference returned by [`DescribedCell::get`] may be used afterwards.
+    pub unsafe fn release(&self) {
+        let p = self.0.swap(std::ptr::null_mut(), Ordering::AcqRel);
+        if !p.is_null() {
+            drop(unsafe { Box::from_raw(p) });
+        }
+    }
+}
+
+impl Default for DescribedCell {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// The internal steps of one communication step from `t` by `h`, on the grid `t0 + k h_int` that

@@ -2,7 +2,7 @@
 //! a communication step when the master passes input derivatives); outputs the 12 states, whose
 //! start values are the initial state, and the shaft load and thrust.
 
-use super::component::{Component, Described, Log, Substeps, described_once};
+use super::component::{Component, Described, DescribedCell, Log, Substeps};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store, Value};
@@ -13,7 +13,6 @@ use crate::model::auv::{
 use crate::model::config::B_DEFAULT;
 use crate::model::{AuvConfig, AuvModel, Model};
 use crate::simulation::rk4_step;
-use std::sync::OnceLock;
 
 /// Variable indices: states 0..12, then the shaft outputs, the inputs, the parameters.
 const STATE0: usize = 0;
@@ -90,7 +89,7 @@ fn info() -> ModelInfo {
     }
 }
 
-static DESCRIBED: OnceLock<Described> = OnceLock::new();
+pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
 
 /// The forward model's dynamic state.
 #[derive(Clone, Debug)]
@@ -144,7 +143,7 @@ impl ForwardFmu {
 
 impl Component for ForwardFmu {
     fn described() -> &'static Described {
-        described_once(&DESCRIBED, info)
+        DESCRIBED.get(info)
     }
 
     fn new() -> Self {

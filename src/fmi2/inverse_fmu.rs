@@ -5,7 +5,7 @@
 //! the shaft load and energy. The parameter `case` loads a built-in paper case; explicit start
 //! values override it.
 
-use super::component::{Component, Described, Log, Substeps, described_once};
+use super::component::{Component, Described, DescribedCell, Log, Substeps};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, int_param, real_input, real_output, real_param};
 use super::variables::{
@@ -20,7 +20,6 @@ use crate::model::{AuvConfig, AuvModel, Limit, Model};
 use crate::simulation::RunSettings;
 use crate::simulation::profile::{Reference, Term};
 use nalgebra::SVector;
-use std::sync::OnceLock;
 
 /// Most loops an instance can run.
 pub const MAX_LOOPS: usize = 6;
@@ -334,7 +333,7 @@ fn reference_of(kind: usize, f: &[f64; 6]) -> Reference {
     Reference { terms }
 }
 
-static DESCRIBED: OnceLock<Described> = OnceLock::new();
+pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
 
 type Inv = Inverter<AuvModel<f64>, 12, 6>;
 
@@ -570,7 +569,7 @@ impl InverseFmu {
 
 impl Component for InverseFmu {
     fn described() -> &'static Described {
-        described_once(&DESCRIBED, info)
+        DESCRIBED.get(info)
     }
 
     fn new() -> Self {

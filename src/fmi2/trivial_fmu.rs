@@ -2,11 +2,10 @@
 //! of the input). It exists to measure a master's own cost per communication step, against which
 //! the cost of NpsAuvInverse is quoted (tests/python/bench_fmpy.py).
 
-use super::component::{Component, Described, Log, described_once};
+use super::component::{Component, Described, DescribedCell, Log};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store};
-use std::sync::OnceLock;
 
 fn info() -> ModelInfo {
     ModelInfo {
@@ -28,14 +27,14 @@ fn info() -> ModelInfo {
     }
 }
 
-static DESCRIBED: OnceLock<Described> = OnceLock::new();
+pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
 
 #[derive(Clone, Debug)]
 pub struct TrivialFmu;
 
 impl Component for TrivialFmu {
     fn described() -> &'static Described {
-        described_once(&DESCRIBED, info)
+        DESCRIBED.get(info)
     }
     fn new() -> Self {
         TrivialFmu
