@@ -1,8 +1,8 @@
 """A manoeuvre envelope on Dask: NpsAuvInverse.fmu run by fmpy on every worker.
 
 Each worker keeps one FMU instance and resets it (fmi2Reset) between manoeuvres; the grid goes
-out in chunks. The figures are those of `invsim sweep` (computed from the 0.1 s output samples):
-rise, largest |y|, each loop's largest error.
+out in chunks. Each manoeuvre is one fmi2DoStep; its figures are the FMU's running figures (rise, largest |y|,
+each loop's largest error), sampled every 0.1 s exactly as `invsim sweep` samples them.
 
     python examples/python/dask_sweep.py fmu/NpsAuvInverse.fmu paper-5.1a \\
         --vary loop3_peak=10deg:60deg:6 --vary loop1_value=1:3:3 --out dask.csv
@@ -71,35 +71,23 @@ class Runner:
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
         nl = self.fmu.getInteger([self.var["loop_count"].valueReference])[0]
-        vrs = [self.var[n].valueReference for n in ["z", "y"]] + \
-              [self.var[f"loop{k}_error"].valueReference for k in range(1, nl + 1)]
-        rows = [self.fmu.getReal(vrs)]
-        steps = int(round(stop / step))
-        # The raw C functions with preallocated arrays: fmpy's wrappers cost more per step than
-        # a tenth of the model's own work.
-        import ctypes
-        n = len(vrs)
-        vr_arr = (ctypes.c_uint * n)(*vrs)
-        val = (ctypes.c_double * n)()
-        comp = self.fmu.component
-        get, do = self.fmu.fmi2GetReal, self.fmu.fmi2DoStep
+        names = ["rise", "max_abs_y"] + [f"loop{k}_max_error" for k in range(1, nl + 1)]
+        vrs = [self.var[n].valueReference for n in names]
+        # The whole manoeuvre in one fmi2DoStep: the FMU keeps the running figures, sampled
+        # every summary_interval (0.1 s) as `invsim inverse` samples its rows, so one call in and
+        # one out replace a call pair per output interval.
+        from fmpy.fmi1 import FMICallException
+        t0 = time.perf_counter()
         try:
-            for k in range(steps):
-                if do(comp, k * step, step, 1) > 1:
-                    raise RuntimeError("fmi2DoStep failed")
-                get(comp, vr_arr, n, val)
-                rows.append(list(val))
-        except Exception:
-            self.fresh = True  # the instance is in its error state: start a new one next time
-            self.fmu.freeInstance()
-            self.__init__(self.fmu_path)
+            self.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=stop)
+            self.last_step_seconds = time.perf_counter() - t0
+        except FMICallException:
+            # A discarded step (the closed loop diverged): the instance is reset next time.
             return {"diverged": 1.0}
-        z0 = rows[0][0]
-        out = {"diverged": 0.0,
-               "rise_m": z0 - min(r[0] for r in rows),
-               "max_abs_y_m": max(abs(r[1]) for r in rows)}
+        got = self.fmu.getReal(vrs)
+        out = {"diverged": 0.0, "rise_m": got[0], "max_abs_y_m": got[1]}
         for k in range(nl):
-            out[f"loop{k + 1}_max_error"] = max(abs(r[2 + k]) for r in rows)
+            out[f"loop{k + 1}_max_error"] = got[2 + k]
         return out
 
 

@@ -138,6 +138,13 @@ impl Substeps {
             n,
         }
     }
+    /// The grid index t0 + k h_int at which internal step `j` ends, if it ends on the grid.
+    pub fn end_index(&self, j: usize) -> Option<u64> {
+        let (t0, k, h) = self.grid?;
+        let (ts, hs) = self.get(j);
+        let end = k + j as f64 + 1.0;
+        ((ts + hs - (t0 + end * h)).abs() <= 1e-9 * h).then_some(end as u64)
+    }
     /// Start and length of internal step `j`.
     pub fn get(&self, j: usize) -> (f64, f64) {
         let at = |i: usize| match self.grid {

@@ -247,6 +247,39 @@ fn info() -> ModelInfo {
         d.display_unit = None;
         v.push(d);
     }
+    // Running figures of the manoeuvre, sampled like `invsim inverse` samples its output rows:
+    // a master can run a whole manoeuvre in one fmi2DoStep and read them once (a sweep).
+    v.push(real_param(
+        "summary_interval",
+        0.1,
+        "s",
+        "Sampling interval of the running figures (a multiple of integration_step; the CLI's output interval)",
+    ));
+    v.push(real_output(
+        "rise",
+        "m",
+        Initial::Calculated,
+        0.0,
+        "Running figure: z(0) minus the least z sampled so far (how far the vehicle rose)",
+    ));
+    v.push(real_output(
+        "max_abs_y",
+        "m",
+        Initial::Calculated,
+        0.0,
+        "Running figure: the largest |y| sampled so far (lateral displacement)",
+    ));
+    for k in 1..=MAX_LOOPS {
+        let mut e = real_output(
+            &format!("loop{k}_max_error"),
+            "1",
+            Initial::Calculated,
+            0.0,
+            &format!("Running figure: the largest |loop{k}_error| sampled so far"),
+        );
+        e.display_unit = None;
+        v.push(e);
+    }
     let mut enums = tables::enums();
     enums.push(EnumType {
         name: "ProfileKind",
@@ -333,6 +366,37 @@ fn reference_of(kind: usize, f: &[f64; 6]) -> Reference {
     Reference { terms }
 }
 
+/// Running figures over the samples t0 + k summary_interval (as the CLI's summary computes them
+/// from its output rows).
+#[derive(Clone, Copy, Debug, Default)]
+struct Figures {
+    z0: f64,
+    min_z: f64,
+    max_abs_y: f64,
+    max_error: [f64; MAX_LOOPS],
+}
+
+impl Figures {
+    fn sample(&mut self, x: &SVector<f64, 12>, errors: impl Iterator<Item = f64>) {
+        self.min_z = self.min_z.min(x[8]);
+        self.max_abs_y = self.max_abs_y.max(x[7].abs());
+        for (m, e) in self.max_error.iter_mut().zip(errors) {
+            *m = m.max(e.abs());
+        }
+    }
+}
+
+/// Index of `summary_interval`; the figure outputs follow it.
+fn figure_index() -> usize {
+    static I: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *I.get_or_init(|| {
+        InverseFmu::described()
+            .info
+            .index("summary_interval")
+            .unwrap_or(0)
+    })
+}
+
 pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
 
 type Inv = Inverter<AuvModel<f64>, 12, 6>;
@@ -347,6 +411,9 @@ pub struct InverseFmu {
     h_int: f64,
     /// Start time: the internal grid is t0 + k h_int.
     t0: f64,
+    /// The running figures sample every `per` internal steps.
+    per: u64,
+    figures: Figures,
     energy: f64,
     limits: [bool; N_INPUTS],
     u: SVector<f64, 6>,
@@ -551,6 +618,13 @@ impl InverseFmu {
         store.set_real(SHAFT0, y[0]);
         store.set_real(SHAFT0 + 1, y[1]);
         store.set_real(SHAFT0 + 2, self.energy);
+        let f = &self.figures;
+        let fi = figure_index();
+        store.set_real(fi + 1, f.z0 - f.min_z);
+        store.set_real(fi + 2, f.max_abs_y);
+        for (k, e) in f.max_error.iter().enumerate() {
+            store.set_real(fi + 3 + k, *e);
+        }
         let (s0, _) = sens_indices();
         if let Some(d) = &self.dual {
             let du = d.applied(inv, &s.signs, t, self.h_int);
@@ -580,6 +654,8 @@ impl Component for InverseFmu {
             ref_derivative: [0.0; MAX_LOOPS],
             h_int: 0.01,
             t0: 0.0,
+            per: 10,
+            figures: Figures::default(),
             energy: 0.0,
             limits: [false; N_INPUTS],
             u: SVector::zeros(),
@@ -613,7 +689,26 @@ impl Component for InverseFmu {
                     .map_err(|e| format!("sensitivity_parameter: {e}"))?,
             )
         };
-        self.stepper = Some(inv.start(&trim));
+        let si = store.real(figure_index());
+        let per = (si / self.h_int).round();
+        if !(per >= 1.0 && (si / self.h_int - per).abs() <= 1e-9 * per) {
+            return Err(format!(
+                "summary_interval = {si} s: expected a positive multiple of integration_step = {} s",
+                self.h_int
+            ));
+        }
+        self.per = per as u64;
+        let stepper = inv.start(&trim);
+        let (_, _, err) = inv.applied(&stepper, t0, self.h_int);
+        let x = stepper.z.x;
+        self.figures = Figures {
+            z0: x[8],
+            min_z: x[8],
+            ..Figures::default()
+        };
+        self.figures
+            .sample(&x, (0..inv.loops.len()).map(|k| err[k]));
+        self.stepper = Some(stepper);
         self.inputs_changed = false;
         self.inv = Some(inv);
         self.energy = 0.0;
@@ -642,7 +737,12 @@ impl Component for InverseFmu {
                 };
             }
         }
-        let saved = (self.stepper.clone(), self.energy, self.dual.clone());
+        let saved = (
+            self.stepper.clone(),
+            self.energy,
+            self.dual.clone(),
+            self.figures,
+        );
         let mut s = self
             .stepper
             .take()
@@ -667,6 +767,11 @@ impl Component for InverseFmu {
                 result = Err(e.to_string());
                 break;
             }
+            if grid.end_index(j).is_some_and(|k| k % self.per == 0) {
+                let (_, _, err) = inv.applied(&s, ts + hs, self.h_int);
+                self.figures
+                    .sample(&s.z.x, (0..inv.loops.len()).map(|k| err[k]));
+            }
         }
         self.stepper = Some(s);
         self.inv = Some(inv);
@@ -676,7 +781,7 @@ impl Component for InverseFmu {
         if result.is_err() {
             // A failed step leaves the instance where it was (the store's Real values are put
             // back by the instance).
-            (self.stepper, self.energy, self.dual) = saved;
+            (self.stepper, self.energy, self.dual, self.figures) = saved;
             self.limits = limits;
         } else {
             self.inputs_changed = false;
@@ -867,6 +972,9 @@ impl Component for InverseFmu {
         }
         w.f64s(&self.ref_derivative);
         w.f64(self.energy);
+        let f = &self.figures;
+        w.f64s(&[f.z0, f.min_z, f.max_abs_y]);
+        w.f64s(&f.max_error);
         w.f64s(&self.limits.map(|b| f64::from(u8::from(b))));
         w.f64s(self.u.as_slice());
         w.f64(self.time);
@@ -944,6 +1052,16 @@ impl Component for InverseFmu {
         sizes(&rd, MAX_LOOPS)?;
         self.ref_derivative.copy_from_slice(&rd);
         self.energy = r.f64()?;
+        let f = r.f64s()?;
+        sizes(&f, 3)?;
+        let e = r.f64s()?;
+        sizes(&e, MAX_LOOPS)?;
+        self.figures = Figures {
+            z0: f[0],
+            min_z: f[1],
+            max_abs_y: f[2],
+            max_error: std::array::from_fn(|k| e[k]),
+        };
         let lim = r.f64s()?;
         sizes(&lim, N_INPUTS)?;
         for (i, v) in lim.iter().enumerate() {

@@ -38,7 +38,7 @@ def test_dask_sweep_equals_invsim_sweep(fmus, client, tmp_path):
     for k, (values, r) in enumerate(rows):
         assert values == [cli["loop3_peak"][k], cli["loop1_value"][k]]
         for name in ["rise_m", "max_abs_y_m", "loop1_max_error", "loop3_max_error"]:
-            assert abs(r[name] - cli[name][k]) <= 1e-9 * abs(cli[name][k]), (k, name, r[name], cli[name][k])
+            assert r[name] == cli[name][k], (k, name, r[name], cli[name][k])
 
 
 def test_a_worker_lost_mid_sweep_loses_no_result(fmus, client):

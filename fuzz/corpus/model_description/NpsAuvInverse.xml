@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{cdb02880-de0f-91e9-749c-80683010e868}" description="Inverse simulation of the NPS AUV II by high-gain feedback (Murray-Smith): the actuator histories that fly a required manoeuvre, with actuator limits in the loop" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{a118dfdb-1913-7d6c-f67a-36e85a90ddce}" description="Inverse simulation of the NPS AUV II by high-gain feedback (Murray-Smith): the actuator histories that fly a required manoeuvre, with actuator limits in the loop" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NpsAuvInverse" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -949,6 +949,33 @@
     <ScalarVariable name="d_psi_d_parameter" valueReference="288" description="Sensitivity of psi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="summary_interval" valueReference="289" description="Sampling interval of the running figures (a multiple of integration_step; the CLI&apos;s output interval)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rise" valueReference="290" description="Running figure: z(0) minus the least z sampled so far (how far the vehicle rose)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_abs_y" valueReference="291" description="Running figure: the largest |y| sampled so far (lateral displacement)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop1_max_error" valueReference="292" description="Running figure: the largest |loop1_error| sampled so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop2_max_error" valueReference="293" description="Running figure: the largest |loop2_error| sampled so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop3_max_error" valueReference="294" description="Running figure: the largest |loop3_error| sampled so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop4_max_error" valueReference="295" description="Running figure: the largest |loop4_error| sampled so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop5_max_error" valueReference="296" description="Running figure: the largest |loop5_error| sampled so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop6_max_error" valueReference="297" description="Running figure: the largest |loop6_error| sampled so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1009,6 +1036,14 @@
       <Unknown index="287"/>
       <Unknown index="288"/>
       <Unknown index="289"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -1068,6 +1103,14 @@
       <Unknown index="287"/>
       <Unknown index="288"/>
       <Unknown index="289"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
