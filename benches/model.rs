@@ -63,6 +63,9 @@ fn bench_inverse(c: &mut Criterion) {
     c.bench_function("closed-loop trim paper-4.1", |b| {
         b.iter(|| inv.trim().unwrap())
     });
+    c.bench_function("Newton inverse paper-4.1 run from trim", |b| {
+        b.iter(|| invsim::inverse::newton::newton_inverse(&inv, trim.clone()).unwrap())
+    });
 }
 
 criterion_group!(benches, bench, bench_inverse);

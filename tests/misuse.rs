@@ -1039,6 +1039,24 @@ fn misuse_cases(kind: Kind) -> String {
             Some(&f),
             "NULL",
         );
+        let mut n = 0;
+        check_case(
+            &mut cases,
+            "fmi2SerializedFMUstateSize of a freed state",
+            ERROR,
+            fmi2SerializedFMUstateSize(c, dangling, &mut n),
+            Some(&f),
+            "has been freed",
+        );
+        let mut buf = vec![0u8; 64];
+        check_case(
+            &mut cases,
+            "fmi2SerializeFMUstate of a freed state",
+            ERROR,
+            fmi2SerializeFMUstate(c, dangling, buf.as_mut_ptr(), buf.len()),
+            Some(&f),
+            "has been freed",
+        );
         let mut nul = st;
         check_case(
             &mut cases,
@@ -1300,7 +1318,9 @@ fn misuse_matrix() {
          Every FMI 2.0 function of both FMUs in every state, with valid arguments: legal calls \
          succeed, illegal ones return fmi2Error, log `illegal call sequence: ...` and leave the \
          serialized instance byte for byte unchanged. Then bad arguments, FMU states and numerical \
-         faults. fmi2GetTypesPlatform and fmi2GetVersion take no instance and always succeed.\n"
+         faults. fmi2GetTypesPlatform and fmi2GetVersion take no instance and always succeed. Neither FMU \
+         has a constant variable (the variable table cannot declare one), so Set of a constant \
+         cannot arise; Set of fixed parameters and of outputs after initialisation is below.\n"
         .to_string();
     for kind in [Kind::Inverse, Kind::Forward] {
         doc.push_str(&matrix(kind));

@@ -1,5 +1,7 @@
-//! The FMI 2.0 Co-Simulation C API: all 36 functions. The only place with raw pointers. Every
-//! function catches panics, checks NULL pointers and the calling state, then calls safe code in
+//! The FMI 2.0 Co-Simulation C API: all 34 functions (25 common, 9 for Co-Simulation; the
+//! standard's headers declare no more). The only place with raw pointers. Every function catches
+//! panics, checks its instance and state pointers against the registries of live ones and the
+//! calling state, then calls safe code in
 //! instance.rs. The library serves both FMUs: fmi2Instantiate picks the model by its GUID.
 
 #![allow(clippy::missing_safety_doc)]

@@ -50,6 +50,38 @@ def cli_inverse(case, *extra):
         return read_csv(out)
 
 
+_KEEP_ALIVE = []
+
+
+def kept_logger():
+    """fmi2 callbacks whose logger records (status, category, message).
+
+    fmpy's logger proxy (fmpy 0.3.32) has one process-wide slot that points at the last logger
+    registered with it: a logger freed while the slot still points at it crashes the process at
+    the next message of any FMU instance using fmpy's default logger (as after
+    `simulate_fmu(logger=...)` returns). Loggers made here therefore live as long as the process.
+    """
+    import ctypes
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+
+    messages = []
+
+    def logger(env, name, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    cb = fmi2CallbackFunctions()
+    f = fmi2CallbackLoggerTYPE(logger)
+    cb.logger = f
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(ctypes.byref(cb))
+    _KEEP_ALIVE.append((cb, f, logger))
+    return cb, messages
+
+
 class Slave:
     """An fmpy FMU2Slave with name-based access."""
 

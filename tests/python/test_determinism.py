@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import cli_inverse, read_csv, run_cli
+from conftest import Slave, cli_inverse, kept_logger, read_csv, run_cli
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -67,32 +67,30 @@ def test_libcosim_is_bit_identical_to_fmpy(fmus, fmpy_run):
         same_bits(got, [fmpy_run[n][row] for n in NAMES], f"libcosim vs fmpy at t = {t} s")
 
 
-def test_a_diverging_run_ends_at_the_last_good_time_without_nan(fmus):
-    logs = []
-
-    def logger(*args):
-        logs.append(args)
-
+def run_logged(fmus, start_values):
+    """simulate_fmu on an instance whose logger outlives it (see conftest.kept_logger)."""
+    cb, messages = kept_logger()
+    slave = Slave(fmus["inverse"], "fault", cb)
     res = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
-                       start_values={"case": "paper-5.1a", "loop1_gain": 1e9},
-                       logger=logger, debug_logging=False)
+                       start_values=start_values, fmu_instance=slave.fmu)
+    slave.fmu.freeInstance()
+    return res, " ".join(m for _, _, m in messages)
+
+
+def test_a_diverging_run_ends_at_the_last_good_time_without_nan(fmus):
+    res, text = run_logged(fmus, {"case": "paper-5.1a", "loop1_gain": 1e9})
     t_end = res["time"][-1]
     assert 1.0 < t_end < 2.5, t_end
     for n in NAMES:
         assert np.all(np.isfinite(res[n])), n
-    text = " ".join(str(a) for a in logs)
     assert "discarded" in text and "loop 1 (u -> n)" in text, text[:2000]
 
 
 def test_an_impossible_pitch_names_the_euler_singularity(fmus):
-    logs = []
-    res = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
-                       start_values={"case": "paper-5.1a", "loop1_value": 5.0,
-                                     "loop3_peak": math.radians(120),
-                                     "delta_s_max": math.radians(80)},
-                       logger=lambda *a: logs.append(a))
+    res, text = run_logged(fmus, {"case": "paper-5.1a", "loop1_value": 5.0,
+                                  "loop3_peak": math.radians(120),
+                                  "delta_s_max": math.radians(80)})
     assert res["time"][-1] < 20
     assert np.max(np.abs(res["theta"])) < math.radians(89.5)
     assert np.all(np.isfinite(res["n"]))
-    text = " ".join(str(a) for a in logs)
     assert "Euler-angle kinematics are singular" in text, text[:2000]

@@ -8,14 +8,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import calloc, free, simulate_fmu
-from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.logging import addLoggerProxy
 from fmpy.validation import validate_fmu
 
-from conftest import CASES, cli_inverse, read_csv, run_cli
+from conftest import CASES, cli_inverse, kept_logger, read_csv, run_cli
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -28,19 +25,8 @@ def assert_close(a, b, rel, what):
 
 
 def capture():
-    """Callbacks whose logger records (status, category, message)."""
-    messages = []
-
-    def logger(env, name, status, category, message):
-        messages.append((status, category.decode(), message.decode()))
-
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(logger)
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(ctypes.byref(cb))
-    cb._keep = logger
-    return cb, messages
+    """Callbacks whose logger records (status, category, message), alive for the process."""
+    return kept_logger()
 
 
 @pytest.mark.parametrize("kind", ["forward", "inverse"])
