@@ -280,6 +280,11 @@ impl Component for ForwardFmu {
         if x.len() != 12 || p.len() != 6 || du.len() != 6 {
             return Err("FMU state corrupt: wrong vector sizes".into());
         }
+        if x.iter().chain(&p).chain(&du).any(|v| !v.is_finite())
+            || !(prev_h.is_finite() && prev_h > 0.0)
+        {
+            return Err("FMU state corrupt: a non-finite state, input or step".into());
+        }
         self.x = State::from_column_slice(&x);
         self.prev_u = has_prev.then(|| Input::from_column_slice(&p));
         self.prev_h = prev_h;

@@ -649,8 +649,16 @@ impl<C: Component> Instance<C> {
             };
             let time = r.f64()?;
             let start_time = r.f64()?;
+            if !(time.is_finite() && start_time.is_finite()) {
+                return Err(format!(
+                    "FMU state corrupt: time {time}, start time {start_time}"
+                ));
+            }
             let has_stop = r.bool()?;
             let stop = r.f64()?;
+            if has_stop && !stop.is_finite() {
+                return Err(format!("FMU state corrupt: stop time {stop}"));
+            }
             let set_up = r.bool()?;
             let n = r.u64()?;
             if n != info.variables.len() as u64 {
@@ -663,7 +671,16 @@ impl<C: Component> Instance<C> {
             for i in 0..info.variables.len() {
                 store.explicit[i] = r.bool()?;
                 let v = match r.u32()? {
-                    0 => Value::Real(r.f64()?),
+                    0 => {
+                        let x = r.f64()?;
+                        if !x.is_finite() {
+                            return Err(format!(
+                                "FMU state corrupt: {} = {x}",
+                                info.variables[i].name
+                            ));
+                        }
+                        Value::Real(x)
+                    }
                     1 => Value::Integer(r.u64()? as i64 as i32),
                     2 => Value::Boolean(r.bool()?),
                     3 => Value::String(r.str()?),

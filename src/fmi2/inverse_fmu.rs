@@ -994,6 +994,22 @@ impl Component for InverseFmu {
     }
 
     fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+        // A counter is a whole number of steps; anything else is a corrupt state.
+        let count = |v: f64| {
+            if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v < 9.0e15 {
+                Ok(v as u64)
+            } else {
+                Err(format!("FMU state corrupt: step count {v}"))
+            }
+        };
+        let finite = |v: f64| {
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(format!("FMU state corrupt: non-finite value {v}"))
+            }
+        };
+        let all_finite = |v: &[f64]| v.iter().try_for_each(|x| finite(*x).map(|_| ()));
         let sizes = |v: &Vec<f64>, n: usize| {
             if v.len() == n {
                 Ok(())
@@ -1017,45 +1033,66 @@ impl Component for InverseFmu {
             let has_prev = r.bool()?;
             let p = r.f64s()?;
             sizes(&p, 6)?;
+            all_finite(&x)?;
+            all_finite(&xi)?;
+            all_finite(&p)?;
             s.z.x = SVector::from_column_slice(&x);
             s.z.xi = SVector::from_column_slice(&xi);
             s.prev_u = has_prev.then(|| SVector::from_column_slice(&p));
             s.prev_h = r.f64()?;
+            if !(s.prev_h.is_finite() && s.prev_h > 0.0) {
+                return Err(format!("FMU state corrupt: step {}", s.prev_h));
+            }
             s.steps = r.u64()?;
             let signs = r.f64s()?;
             sizes(&signs, nl)?;
+            if signs.iter().any(|v| v.abs() != 1.0) {
+                return Err("FMU state corrupt: a loop sign other than +-1".into());
+            }
             s.signs = signs;
             let st = r.f64s()?;
             sizes(&st, nl)?;
+            all_finite(&st)?;
             s.stiffness = st;
             let tl = r.f64s()?;
             sizes(&tl, 6)?;
+            all_finite(&tl)?;
             s.time_at_limit.copy_from_slice(&tl);
             let ch = r.f64s()?;
             sizes(&ch, 3 * nl)?;
-            s.chatter = ch
-                .chunks(3)
-                .map(|c| (c[0], c[1] as u64, c[2] as u64))
-                .collect();
+            let mut chatter = Vec::with_capacity(nl);
+            for c in ch.chunks(3) {
+                if !(c[0] == 0.0 || c[0].abs() == 1.0) {
+                    return Err(format!("FMU state corrupt: limit side {}", c[0]));
+                }
+                chatter.push((c[0], count(c[1])?, count(c[2])?));
+            }
+            s.chatter = chatter;
             let sp = r.f64s()?;
             sizes(&sp, nl)?;
-            s.spread_run = sp.iter().map(|v| *v as u64).collect();
+            s.spread_run = sp.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
             let su = r.f64s()?;
             sizes(&su, nl)?;
-            s.stuck_run = su.iter().map(|v| *v as u64).collect();
+            s.stuck_run = su.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
             let al = r.f64s()?;
             sizes(&al, 2 * nl)?;
-            s.alternation = al.chunks(2).map(|c| (c[0], c[1] as u64)).collect();
+            s.alternation = al
+                .chunks(2)
+                .map(|c| Ok((finite(c[0])?, count(c[1])?)))
+                .collect::<Result<_, String>>()?;
             self.stepper = Some(s);
         }
         let rd = r.f64s()?;
         sizes(&rd, MAX_LOOPS)?;
+        all_finite(&rd)?;
         self.ref_derivative.copy_from_slice(&rd);
-        self.energy = r.f64()?;
+        self.energy = finite(r.f64()?)?;
         let f = r.f64s()?;
         sizes(&f, 3)?;
         let e = r.f64s()?;
         sizes(&e, MAX_LOOPS)?;
+        all_finite(&f)?;
+        all_finite(&e)?;
         self.figures = Figures {
             z0: f[0],
             min_z: f[1],
@@ -1069,8 +1106,9 @@ impl Component for InverseFmu {
         }
         let u = r.f64s()?;
         sizes(&u, 6)?;
+        all_finite(&u)?;
         self.u = SVector::from_column_slice(&u);
-        self.time = r.f64()?;
+        self.time = finite(r.f64()?)?;
         if r.bool()? {
             let d = self
                 .dual
@@ -1081,6 +1119,8 @@ impl Component for InverseFmu {
             let has = r.bool()?;
             let p = r.f64s()?;
             sizes(&p, 12)?;
+            all_finite(&zs)?;
+            all_finite(&p)?;
             d.restore(&zs, has.then_some(p.as_slice()));
         }
         Ok(())

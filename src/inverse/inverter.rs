@@ -254,7 +254,11 @@ where
                 let d = u[a] - p[a];
                 let (last, run) = s.alternation[j];
                 let big = d.abs() > ALTERNATION_FRACTION * 2.0 * act.max[a].min(1e300);
-                let run = if big && d * last < 0.0 { run + 1 } else { 0 };
+                let run = if big && d * last < 0.0 {
+                    run.saturating_add(1)
+                } else {
+                    0
+                };
                 s.alternation[j] = (if big { d } else { 0.0 }, run);
                 if run >= ALTERNATION_STEPS {
                     return Err(self.diverged(
@@ -275,8 +279,8 @@ where
                 let side = u[a].signum();
                 let (last_side, last_k, count) = s.chatter[j];
                 if side != last_side {
-                    let n = if last_side != 0.0 && k - last_k <= CHATTER_STEPS {
-                        count + 1
+                    let n = if last_side != 0.0 && k.saturating_sub(last_k) <= CHATTER_STEPS {
+                        count.saturating_add(1)
                     } else {
                         0
                     };
@@ -331,7 +335,7 @@ where
             }
             let spread = hi[a] - lo[a];
             if spread > SPREAD_FRACTION * range {
-                s.spread_run[j] += 1;
+                s.spread_run[j] = s.spread_run[j].saturating_add(1);
                 if s.spread_run[j] >= SPREAD_STEPS {
                     return Err(self.diverged(
                         j,
@@ -348,7 +352,7 @@ where
             }
             let moved = s.prev_u.map_or(f64::INFINITY, |p| (u[a] - p[a]).abs());
             if spread > STUCK_FRACTION * range && spread > STUCK_RATIO * moved {
-                s.stuck_run[j] += 1;
+                s.stuck_run[j] = s.stuck_run[j].saturating_add(1);
                 if s.stuck_run[j] >= STUCK_STEPS {
                     return Err(self.diverged(
                         j,
@@ -380,7 +384,7 @@ where
         s.z = z;
         s.prev_u = Some(u);
         s.prev_h = h;
-        s.steps += 1;
+        s.steps = s.steps.saturating_add(1);
         Ok(())
     }
 
