@@ -126,7 +126,11 @@ static STATES: Registry = Registry::new();
 /// Run when the library is unloaded (dlclose) or the process exits: free the model descriptions
 /// if no instance is alive, so that loading and unloading the FMU for every run loses nothing.
 extern "C" fn release_statics() {
-    if INSTANCES.set().is_empty() && STATES.set().is_empty() {
+    // try_lock: at process exit another thread may still be inside a call; then keep everything.
+    let (Ok(mut instances), Ok(mut states)) = (INSTANCES.0.try_lock(), STATES.0.try_lock()) else {
+        return;
+    };
+    if instances.is_empty() && states.is_empty() {
         // SAFETY: no instance or state is alive, and the library's code is being unloaded: no
         // reference to a description is used after this.
         unsafe {
@@ -135,8 +139,8 @@ extern "C" fn release_statics() {
             super::trivial_fmu::DESCRIBED.release();
         }
         // An emptied BTreeSet keeps its root node.
-        drop(std::mem::take(&mut *INSTANCES.set()));
-        drop(std::mem::take(&mut *STATES.set()));
+        drop(std::mem::take(&mut *instances));
+        drop(std::mem::take(&mut *states));
     }
 }
 
