@@ -1340,3 +1340,45 @@ fn misuse_matrix() {
     );
     assert_eq!(live_states(), 0, "every FMU state was freed");
 }
+
+/// The fuzz seeds of the FMU-state target (among them inputs that once crashed it) replay through
+/// the C ABI as the fuzz target runs them, without a panic caught at the ABI.
+#[test]
+fn fuzz_seeds_of_fmu_states_replay_without_a_panic() {
+    use invsim::fmi2::state_bytes::fnv1a;
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/fmu_state");
+    let fmus = [
+        reach(Kind::Inverse, St::StepComplete),
+        reach(Kind::Forward, St::StepComplete),
+    ];
+    let mut n = 0;
+    for e in std::fs::read_dir(dir).unwrap() {
+        let data = std::fs::read(e.unwrap().path()).unwrap();
+        let Some((&mode, body)) = data.split_first() else {
+            continue;
+        };
+        let mut bytes = body.to_vec();
+        if mode & 1 == 1 {
+            bytes.extend_from_slice(&fnv1a(body).to_le_bytes());
+        }
+        let f = &fmus[usize::from(mode & 2 != 0)];
+        unsafe {
+            let mut st: *mut c_void = ptr::null_mut();
+            if fmi2DeSerializeFMUstate(f.c, bytes.as_ptr(), bytes.len(), &mut st) == OK {
+                if fmi2SetFMUstate(f.c, st) == OK {
+                    let mut t = 0.0;
+                    fmi2GetRealStatus(f.c, 2, &mut t);
+                    fmi2DoStep(f.c, t, 0.05, 1);
+                }
+                fmi2FreeFMUstate(f.c, &mut st);
+            }
+        }
+        n += 1;
+        let msgs = f.messages();
+        assert!(
+            !msgs.iter().any(|(_, m)| m.contains("panic")),
+            "a seed made the FMU panic: {msgs:?}"
+        );
+    }
+    assert!(n >= 9, "{n} seeds");
+}
