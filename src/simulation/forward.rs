@@ -21,6 +21,9 @@ pub struct RunSettings {
     pub interval: f64,
 }
 
+/// The most internal steps a run may take.
+pub const MAX_STEPS: f64 = 2e7;
+
 impl RunSettings {
     /// The grid: number of internal steps per output interval, and number of internal steps
     /// (the last one may be shorter, to land exactly on the stop time).
@@ -56,8 +59,16 @@ impl RunSettings {
         let nsteps = ((self.stop - self.start) / self.step * (1.0 - 1e-12))
             .ceil()
             .max(0.0);
-        if nsteps > 1e9 {
-            return bad("stop time", self.stop, "fewer than 1e9 internal steps");
+        // A run keeps every internal step's input (56 bytes a step): cap it near 1 GB.
+        if nsteps > MAX_STEPS {
+            return bad(
+                "stop time",
+                self.stop,
+                &format!(
+                    "at most {MAX_STEPS:.0e} internal steps of {} s (this needs {nsteps:.3e})",
+                    self.step
+                ),
+            );
         }
         Ok((per as usize, nsteps as usize))
     }
