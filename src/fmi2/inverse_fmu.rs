@@ -431,7 +431,17 @@ fn sens_indices() -> (usize, usize) {
     (p + 1, p)
 }
 
+const NOT_SET_UP: &str = "the model is not set up (set-up failed or has not run)";
+
 impl InverseFmu {
+    /// The inverter and its stepper, once set up.
+    fn parts(&self) -> Result<(&Inv, &Stepper<12, 6>), String> {
+        match (&self.inv, &self.stepper) {
+            (Some(inv), Some(s)) => Ok((inv, s)),
+            _ => Err(NOT_SET_UP.into()),
+        }
+    }
+
     fn read(&self, store: &mut Store, t0: f64) -> Result<(Inv, AuvConfig), String> {
         let info = &Self::described().info;
         let name = store.values[CASE].text().to_string();
@@ -569,14 +579,10 @@ impl InverseFmu {
     }
 
     fn write_outputs(&mut self, store: &mut Store, t: f64, log: Log) -> Result<(), String> {
-        let inv = self
-            .inv
-            .as_ref()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
-        let s = self
-            .stepper
-            .as_ref()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        // Field borrows (not `parts`): the limits are updated below.
+        let (Some(inv), Some(s)) = (&self.inv, &self.stepper) else {
+            return Err(NOT_SET_UP.into());
+        };
         let (u, limits, err) = inv.applied(s, t, self.h_int);
         for i in 0..6 {
             store.set_real(ACT0 + i, u[i]);
@@ -721,10 +727,7 @@ impl Component for InverseFmu {
     }
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
-        let mut inv = self
-            .inv
-            .take()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let mut inv = self.inv.take().ok_or(NOT_SET_UP)?;
         for (k, ext) in self.external.iter().enumerate() {
             if *ext {
                 let v = store.real(REFIN0 + k);
@@ -743,10 +746,7 @@ impl Component for InverseFmu {
             self.dual.clone(),
             self.figures,
         );
-        let mut s = self
-            .stepper
-            .take()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let mut s = self.stepper.take().ok_or(NOT_SET_UP)?;
         let grid = Substeps::new(self.t0, self.h_int, t, h);
         let mut result = Ok(());
         for j in 0..grid.n {
@@ -796,14 +796,7 @@ impl Component for InverseFmu {
                 "{name}: only first derivatives are provided (order {order})"
             ));
         }
-        let inv = self
-            .inv
-            .as_ref()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
-        let s = self
-            .stepper
-            .as_ref()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let (inv, s) = self.parts()?;
         let t = self.time;
         let f = inv
             .model
@@ -904,14 +897,7 @@ impl Component for InverseFmu {
         unknown: usize,
         known: usize,
     ) -> Result<f64, String> {
-        let inv = self
-            .inv
-            .as_ref()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
-        let s = self
-            .stepper
-            .as_ref()
-            .ok_or("the model is not set up (set-up failed or has not run)")?;
+        let (inv, s) = self.parts()?;
         // The only inputs are the external references; each feeds its loop's target, error and
         // actuator (through the loop law, unless the actuator sits at a limit) directly.
         let Some(k) = known
