@@ -6,7 +6,7 @@
 
 use crate::case::Case;
 use crate::error::InverseError;
-use crate::inverse::loops::{closed_loop_rhs, commands};
+use crate::inverse::loops::{closed_loop_rhs, commands, reference_values};
 use crate::inverse::trim::trim_sensitivity;
 use crate::inverse::{Inverter, Trim};
 use crate::model::params::COEFF_INFO;
@@ -105,7 +105,8 @@ impl DualRun {
 
     /// The input applied on the step of length `h` that starts at `t`.
     pub fn applied(&self, inv: &Inv, signs: &[f64], t: f64, h: f64) -> SVector<Dual64, 6> {
-        let (cmd, _) = commands(&inv.loops, signs, &inv.fixed, t, &self.z.x, &self.z.xi);
+        let refs = reference_values(&inv.loops, t);
+        let (cmd, _) = commands(&inv.loops, signs, &inv.fixed, &refs, &self.z.x, &self.z.xi);
         self.model.actuators.shape(&cmd, self.prev.as_ref(), h).0
     }
 
@@ -122,7 +123,8 @@ impl DualRun {
         let (loops, fixed, act, mp) = (&inv.loops, &inv.fixed, self.model.actuators, &self.model);
         self.z = rk4::<Dual64, _, crate::error::ModelError>(
             |ts, zs: &Augmented<Dual64, 12, 6>| {
-                closed_loop_rhs(mp, &act, loops, signs, fixed, start.as_ref(), h, ts, zs)
+                let refs = reference_values(loops, ts);
+                closed_loop_rhs(mp, &act, loops, signs, fixed, start.as_ref(), h, &refs, zs)
                     .map(|r| r.0)
             },
             t,

@@ -6,7 +6,7 @@
 //! The run is built from a [`Stepper`] (the dynamic state of the closed loops) advanced one
 //! internal step at a time, so a co-simulation component can drive the same code step by step.
 
-use super::loops::{Loop, closed_loop_rhs, commands};
+use super::loops::{Loop, closed_loop_rhs, commands, reference_values};
 use super::trim::{Trim, closed_loop_trim};
 use crate::error::InverseError;
 use crate::model::{GenericModel, Limit};
@@ -230,7 +230,18 @@ where
         t: f64,
         h: f64,
     ) -> (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>) {
-        let (cmd, err) = commands(&self.loops, &s.signs, &self.fixed, t, &s.z.x, &s.z.xi);
+        let refs = reference_values(&self.loops, t);
+        self.applied_for(s, &refs, h)
+    }
+
+    /// [`Inverter::applied`] for the loops' reference values at the step's start.
+    fn applied_for(
+        &self,
+        s: &Stepper<NX, NU>,
+        refs: &[f64; NU],
+        h: f64,
+    ) -> (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>) {
+        let (cmd, err) = commands(&self.loops, &s.signs, &self.fixed, refs, &s.z.x, &s.z.xi);
         let (u, limits) = self.model.actuators().shape(&cmd, s.prev_u.as_ref(), h);
         (u, limits, err)
     }
@@ -242,7 +253,12 @@ where
         let act = *model.actuators();
         let loops = &self.loops;
         let k = s.steps;
-        let (u, limits, _) = self.applied(s, t, h);
+        // The references at the RK4 stage times t, t + h/2 (twice) and t + h, evaluated once.
+        let (t_mid, t_end) = (t + 0.5 * h, t + h);
+        let r0 = reference_values(loops, t);
+        let r_mid = reference_values(loops, t_mid);
+        let r_end = reference_values(loops, t_end);
+        let (u, limits, _) = self.applied_for(s, &r0, h);
         for (i, l) in limits.iter().enumerate() {
             if matches!(l, Limit::Amplitude | Limit::Rate) {
                 s.time_at_limit[i] += h;
@@ -309,8 +325,24 @@ where
         let mut hi = [f64::NEG_INFINITY; NU];
         let step = rk4::<f64, _, crate::error::ModelError>(
             |ts, zs: &Augmented<f64, NX, NU>| {
-                let (dz, us) =
-                    closed_loop_rhs(model, &act, loops, signs, fixed, start.as_ref(), h, ts, zs)?;
+                let refs = if ts == t {
+                    &r0
+                } else if ts == t_end {
+                    &r_end
+                } else {
+                    &r_mid
+                };
+                let (dz, us) = closed_loop_rhs(
+                    model,
+                    &act,
+                    loops,
+                    signs,
+                    fixed,
+                    start.as_ref(),
+                    h,
+                    refs,
+                    zs,
+                )?;
                 for i in 0..NU {
                     lo[i] = lo[i].min(us[i]);
                     hi[i] = hi[i].max(us[i]);

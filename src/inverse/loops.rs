@@ -49,20 +49,31 @@ pub fn effectiveness<const NX: usize, const NU: usize>(
     (0.0, 0)
 }
 
-/// Actuator commands of all loops at (t, x, integrators); inputs no loop drives take `fixed`.
+/// Each loop's reference value at time `t`, indexed by loop (slots past the last loop are 0;
+/// a valid loop set has at most one loop per actuator, so at most `NU`).
+pub fn reference_values<const NU: usize>(loops: &[Loop], t: f64) -> [f64; NU] {
+    let mut r = [0.0; NU];
+    for (slot, l) in r.iter_mut().zip(loops) {
+        *slot = l.reference.value(t);
+    }
+    r
+}
+
+/// Actuator commands of all loops for the loops' reference values `refs` (from
+/// [`reference_values`]) and (x, integrators); inputs no loop drives take `fixed`.
 /// Returns the commands and each loop's error (indexed by loop).
 pub fn commands<T: Scalar, const NX: usize, const NU: usize>(
     loops: &[Loop],
     signs: &[f64],
     fixed: &SVector<f64, NU>,
-    t: f64,
+    refs: &[f64; NU],
     x: &SVector<T, NX>,
     xi: &SVector<T, NU>,
 ) -> (SVector<T, NU>, SVector<T, NU>) {
     let mut cmd = fixed.map(T::cst);
     let mut err = SVector::<T, NU>::zeros();
     for (k, l) in loops.iter().enumerate() {
-        let e = T::cst(l.reference.value(t)) - x[l.output];
+        let e = T::cst(refs[k]) - x[l.output];
         let mut c = e * l.gain;
         if l.integral_gain > 0.0 {
             c += xi[k] * l.integral_gain;
@@ -73,7 +84,8 @@ pub fn commands<T: Scalar, const NX: usize, const NU: usize>(
     (cmd, err)
 }
 
-/// The closed loops' right-hand side at stage time `t`: the model derivative under the loops'
+/// The closed loops' right-hand side for the loops' reference values `refs` at the stage time:
+/// the model derivative under the loops'
 /// commands (through the actuators, rate-limited against the step's `start` input over `h`),
 /// and the integrators' rates (conditional integration: an integral holds while its actuator is
 /// at a limit and the error pushes it further). Returns the derivative and the applied input.
@@ -87,10 +99,10 @@ pub fn closed_loop_rhs<T: Scalar, M: Model<T, NX, NU>, const NX: usize, const NU
     fixed: &SVector<f64, NU>,
     start: Option<&SVector<T, NU>>,
     h: f64,
-    t: f64,
+    refs: &[f64; NU],
     z: &Augmented<T, NX, NU>,
 ) -> Result<(Augmented<T, NX, NU>, SVector<T, NU>), ModelError> {
-    let (c, e) = commands(loops, signs, fixed, t, &z.x, &z.xi);
+    let (c, e) = commands(loops, signs, fixed, refs, &z.x, &z.xi);
     let (us, lim) = act.shape(&c, start, h);
     let dx = model.derivative(&z.x, &us)?;
     let mut dxi = SVector::<T, NU>::zeros();

@@ -6,6 +6,7 @@ use super::Model;
 use super::actuators::Actuators;
 use super::config::{MassMatrixKind, Propulsion};
 use super::crossflow::{Stations, crossflow_at};
+use super::kernel::Kernel;
 use super::kinematics::{Trig, euler_rates};
 use super::mass::{invert, mass_matrix, mss_inverse};
 use super::params::Coeffs;
@@ -13,6 +14,7 @@ use super::propulsion::{Propeller, PropellerConstants, propeller, propeller_with
 use crate::error::{ModelError, ParamError};
 use crate::scalar::Scalar;
 use nalgebra::{Matrix6, SVector, Vector6};
+use std::any::Any;
 
 pub const N_STATES: usize = 12;
 pub const N_INPUTS: usize = 6;
@@ -47,6 +49,8 @@ pub struct AuvModel<T: Scalar> {
     pub actuators: Actuators<N_INPUTS>,
     minv: Matrix6<T>,
     k: Derived<T>,
+    /// The same model folded for fast f64 evaluation (the real parts of the parameters).
+    kernel: Kernel,
 }
 
 /// Products of parameters the forces use, computed once per parameter change.
@@ -103,6 +107,11 @@ impl<T: Scalar> AuvModel<T> {
             MassMatrixKind::Mss => mss_inverse().map(T::cst),
         };
         Ok(AuvModel {
+            kernel: Kernel::new(
+                &coeffs.map(|_, v| v.val()),
+                propulsion,
+                &minv.map(|v| v.val()),
+            ),
             k: Derived::new(&coeffs),
             coeffs,
             propulsion,
@@ -110,6 +119,28 @@ impl<T: Scalar> AuvModel<T> {
             actuators,
             minv,
         })
+    }
+
+    /// The state derivative evaluated term by term as model.md writes it, in `T`: the reference
+    /// the f64 kernel is checked against, and the code for dual numbers.
+    pub fn reference_derivative(
+        &self,
+        x: &State<T>,
+        inp: &Input<T>,
+    ) -> Result<State<T>, ModelError> {
+        check_finite(x, &STATE_NAMES)?;
+        check_finite(inp, &INPUT_NAMES)?;
+        let tr = Trig::of(x[9], x[10], x[11]);
+        let f = self.forces_with(x, inp, &tr)?;
+        let acc = self.minv * f;
+        let nu = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        let kin = euler_rates(nu, &tr, x[10].val())?;
+        let mut dx = State::<T>::zeros();
+        for i in 0..6 {
+            dx[i] = acc[i];
+            dx[i + 6] = kin[i];
+        }
+        Ok(dx)
     }
 
     /// The inverse mass matrix the accelerations use.
@@ -282,19 +313,22 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
     }
 
     fn derivative(&self, x: &State<T>, inp: &Input<T>) -> Result<State<T>, ModelError> {
-        check_finite(x, &STATE_NAMES)?;
-        check_finite(inp, &INPUT_NAMES)?;
-        let tr = Trig::of(x[9], x[10], x[11]);
-        let f = self.forces_with(x, inp, &tr)?;
-        let acc = self.minv * f;
-        let nu = [x[0], x[1], x[2], x[3], x[4], x[5]];
-        let kin = euler_rates(nu, &tr, x[10].val())?;
-        let mut dx = State::<T>::zeros();
-        for i in 0..6 {
-            dx[i] = acc[i];
-            dx[i + 6] = kin[i];
+        // In f64, the folded kernel (same equations, arranged for speed; kernel.rs).
+        if let (Some(x64), Some(u64)) = (
+            (x as &dyn Any).downcast_ref::<State<f64>>(),
+            (inp as &dyn Any).downcast_ref::<Input<f64>>(),
+        ) {
+            let sum: f64 = x64.iter().chain(u64.iter()).sum();
+            if !sum.is_finite() {
+                check_finite(x64, &STATE_NAMES)?;
+                check_finite(u64, &INPUT_NAMES)?;
+            }
+            let dx = self.kernel.derivative(x64, u64)?;
+            if let Some(dx) = (&dx as &dyn Any).downcast_ref::<State<T>>() {
+                return Ok(*dx);
+            }
         }
-        Ok(dx)
+        self.reference_derivative(x, inp)
     }
 
     fn drifts(&self, i: usize) -> bool {
@@ -334,6 +368,7 @@ impl super::GenericModel<N_STATES, N_INPUTS> for AuvModel<f64> {
     fn lift<T: Scalar>(&self) -> AuvModel<T> {
         let coeffs = self.coeffs.map(|_, v| T::cst(v));
         AuvModel {
+            kernel: self.kernel.clone(),
             k: Derived::new(&coeffs),
             coeffs,
             propulsion: self.propulsion,

@@ -7,10 +7,12 @@ pub mod auv;
 pub mod config;
 pub mod crossflow;
 pub mod jacobian;
+pub mod kernel;
 pub mod kinematics;
 pub mod mass;
 pub mod params;
 pub mod propulsion;
+mod simd;
 
 use crate::error::ModelError;
 use crate::scalar::Scalar;

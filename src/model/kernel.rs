@@ -1,0 +1,507 @@
+//! The AUV derivative in plain f64, arranged for speed: an inverse run of 100 s evaluates it
+//! 40 000 times. The same equations as auv.rs, which stays the reference (read it against
+//! model.md) and the code for dual numbers; tests check the two agree.
+//!
+//! Every force and moment of section 6 is a sum of terms "constant x monomial of (state,
+//! input)". The constants, rho/2 L^k, the rigid-body terms and the inverse mass matrix are
+//! folded once per parameter change into a 6 x [`N_MONO`] matrix, so the accelerations are that
+//! matrix times the vector of monomials: a loop the compiler runs two or four rows per
+//! instruction. The cross-flow strip sum runs two stations per instruction.
+
+use super::auv::{Input, State};
+use super::config::Propulsion;
+use super::crossflow::Stations;
+use super::kinematics::{Trig, euler_rates};
+use super::params::Coeffs;
+use super::propulsion::{PropellerConstants, propeller_with};
+use super::simd::F2;
+use crate::error::ModelError;
+use nalgebra::Matrix6;
+
+// Rows: the force and moment components.
+const X: usize = 0;
+const Y: usize = 1;
+const Z: usize = 2;
+const K: usize = 3;
+const M: usize = 4;
+const N: usize = 5;
+
+// Monomials. Body velocities (u v w p q r), their products:
+const UV: usize = 0;
+const UW: usize = 1;
+const UP: usize = 2;
+const UQ: usize = 3;
+const UR: usize = 4;
+const VW: usize = 5;
+const VP: usize = 6;
+const VQ: usize = 7;
+const VR: usize = 8;
+const WP: usize = 9;
+const WQ: usize = 10;
+const WR: usize = 11;
+const PQ: usize = 12;
+const PR: usize = 13;
+const QR: usize = 14;
+const PP: usize = 15;
+const QQ: usize = 16;
+const RR: usize = 17;
+const VV: usize = 18;
+const WW: usize = 19;
+const UU: usize = 20;
+const UUU: usize = 21;
+// Weight and buoyancy B: sin(theta), cos(theta) sin(phi), cos(theta) cos(phi), and each times B.
+const STH: usize = 22;
+const CS: usize = 23;
+const CC: usize = 24;
+const BSTH: usize = 25;
+const BCS: usize = 26;
+const BCC: usize = 27;
+// Cross-flow strip sums C_y C_z C_m C_n, and the propeller's surge force.
+const CY: usize = 28;
+const CZ: usize = 29;
+const CM: usize = 30;
+const CN: usize = 31;
+const SURGE: usize = 32;
+// Control terms: dr, ds, db = delta_bp + delta_bs (the bow planes share their coefficients), and
+// E = the propeller-loading factor eps.
+const URDR: usize = 33;
+const UQDS: usize = 34;
+const UQDB: usize = 35;
+const UVDR: usize = 36;
+const UWDS: usize = 37;
+const UWDB: usize = 38;
+const UUDSDS: usize = 39;
+const UUDRDR: usize = 40;
+const EUQDS: usize = 41;
+const EUWDS: usize = 42;
+const EUUDSDS: usize = 43;
+const UUDR: usize = 44;
+const UUDS: usize = 45;
+const UUDB: usize = 46;
+const EUQ: usize = 47;
+const EUW: usize = 48;
+const EUUDS: usize = 49;
+const EUP: usize = 50;
+/// Number of monomials.
+pub const N_MONO: usize = 51;
+
+/// The folded model: accelerations = `acc` times the monomial vector.
+#[derive(Clone, Debug)]
+pub struct Kernel {
+    /// Column j: the accelerations (u' v' w' p' q' r') per unit of monomial j, in lane pairs.
+    acc: [[F2; 3]; N_MONO],
+    coeffs: Coeffs<f64>,
+    prop: PropellerConstants<f64>,
+    propulsion: Propulsion,
+    /// Cross-flow stations in pairs (the 12th a dummy at x = 0 with zero weight).
+    xs: [F2; 6],
+    weight: [F2; 6],
+    dx: f64,
+}
+
+/// The force and moment columns of section 6, term by term in the order of auv.rs.
+fn force_columns(c: &Coeffs<f64>) -> [[f64; 6]; N_MONO] {
+    let half_rho = c.rho * 0.5;
+    let r2 = half_rho * c.L * c.L;
+    let r3 = r2 * c.L;
+    let r4 = r3 * c.L;
+    let r5 = r4 * c.L;
+    let mp = c.m / r3;
+    let (mp_xg, mp_yg, mp_zg) = (mp * c.xG / c.L, mp * c.yG / c.L, mp * c.zG / c.L);
+    let (m, w) = (c.m, c.W);
+    let mut f = [[0.0; 6]; N_MONO];
+    let mut set = |mono: usize, row: usize, v: f64| f[mono][row] += v;
+
+    // tau1 .. tau6: control forces.
+    set(URDR, X, r3 * c.Xrdr);
+    set(UQDS, X, r3 * c.Xqds);
+    set(UQDB, X, r3 * c.Xqdb2);
+    set(UVDR, X, r2 * c.Xvdr);
+    set(UWDS, X, r2 * c.Xwds);
+    set(UWDB, X, r2 * c.Xwdb2);
+    set(UUDSDS, X, r2 * c.Xdsds);
+    set(UUDRDR, X, r2 * c.Xdrdr);
+    set(EUQDS, X, r3 * c.Xqdsn);
+    set(EUWDS, X, r2 * c.Xwdsn);
+    set(EUUDSDS, X, r2 * c.Xdsdsn);
+    set(SURGE, X, 1.0);
+    set(UUDR, Y, r2 * c.Ydr);
+    set(UUDS, Z, r2 * c.Zds);
+    set(UUDB, Z, r2 * c.Zdb2);
+    set(EUQ, Z, r3 * c.Zqn);
+    set(EUW, Z, r2 * c.Zwn);
+    set(EUUDS, Z, r2 * c.Zdsn);
+    set(EUP, K, r4 * c.Kpn);
+    set(UUU, K, r3 * c.Kprop);
+    set(UUDB, K, r3 * c.Kdb2);
+    set(EUQ, M, r4 * c.Mqn);
+    set(EUW, M, r3 * c.Mwn);
+    set(EUUDS, M, r3 * c.Mdsn);
+    set(UUDS, M, r3 * c.Mds);
+    set(UUDB, M, r3 * c.Mdb2);
+    set(UU, N, r3 * c.Nprop);
+    set(UUDR, N, r3 * c.Ndr);
+
+    // X
+    set(VR, X, r3 * (mp + c.Xvr));
+    set(WQ, X, r3 * (c.Xwq - mp));
+    set(VP, X, r3 * c.Xvp);
+    set(QQ, X, r4 * (mp_xg + c.Xqq));
+    set(RR, X, r4 * (mp_xg + c.Xrr));
+    set(PQ, X, -r4 * mp_yg);
+    set(PR, X, r4 * (c.Xpr - mp_zg));
+    set(PP, X, r4 * c.Xpp);
+    set(VV, X, r2 * c.Xvv);
+    set(WW, X, r2 * c.Xww);
+    set(STH, X, -w); // - (W - B) sin(theta)
+    set(BSTH, X, 1.0);
+
+    // Y
+    set(UV, Y, r2 * c.Yv);
+    set(VW, Y, r2 * c.Yvw);
+    set(UP, Y, r3 * c.Yp);
+    set(UR, Y, r3 * c.Yr);
+    set(VQ, Y, r3 * c.Yvq);
+    set(WP, Y, r3 * c.Ywp);
+    set(WR, Y, r3 * c.Ywr);
+    set(PQ, Y, r4 * c.Ypq);
+    set(QR, Y, r4 * c.Yqr);
+    set(CS, Y, w); // + (W - B) cos(theta) sin(phi)
+    set(BCS, Y, -1.0);
+    // - m (u r - w p + xG p q - yG (p^2 + r^2) + zG q r)
+    set(UR, Y, -m);
+    set(WP, Y, m);
+    set(PQ, Y, -m * c.xG);
+    set(PP, Y, m * c.yG);
+    set(RR, Y, m * c.yG);
+    set(QR, Y, -m * c.zG);
+    set(CY, Y, -half_rho);
+
+    // Z
+    set(UW, Z, r2 * c.Zw);
+    set(VV, Z, r2 * c.Zvv);
+    set(UQ, Z, r3 * c.Zq);
+    set(VP, Z, r3 * c.Zvp);
+    set(VR, Z, r3 * c.Zvr);
+    set(PP, Z, r4 * c.Zpp);
+    set(PR, Z, r4 * c.Zpr);
+    set(RR, Z, r4 * c.Zrr);
+    set(CC, Z, w); // + (W - B) cos(theta) cos(phi)
+    set(BCC, Z, -1.0);
+    // - m (v p - u q + xG p r + yG q r - zG (p^2 + q^2))
+    set(VP, Z, -m);
+    set(UQ, Z, m);
+    set(PR, Z, -m * c.xG);
+    set(QR, Z, -m * c.yG);
+    set(PP, Z, m * c.zG);
+    set(QQ, Z, m * c.zG);
+    set(CZ, Z, half_rho); // + as MSS classic (see crossflow.rs)
+
+    // K
+    set(UV, K, r3 * c.Kv);
+    set(VW, K, r3 * c.Kvw);
+    set(UP, K, r4 * c.Kp);
+    set(UR, K, r4 * c.Kr);
+    set(VQ, K, r4 * c.Kvq);
+    set(WP, K, r4 * c.Kwp);
+    set(WR, K, r4 * c.Kwr);
+    set(PQ, K, r5 * c.Kpq);
+    set(QR, K, r5 * c.Kqr);
+    set(QR, K, c.Iy - c.Iz);
+    set(PR, K, -c.Ixy);
+    set(RR, K, -c.Iyz); // - (r^2 - q^2) Iyz
+    set(QQ, K, c.Iyz);
+    set(PQ, K, c.Ixz);
+    // - m (yG (v p - u q) - zG (u r - w p))
+    set(VP, K, -m * c.yG);
+    set(UQ, K, m * c.yG);
+    set(UR, K, m * c.zG);
+    set(WP, K, -m * c.zG);
+    set(CC, K, c.yG * w); // + (yG W - yB B) cos(phi) cos(theta)
+    set(BCC, K, -c.yB);
+    set(CS, K, -c.zG * w); // - (zG W - zB B) cos(theta) sin(phi)
+    set(BCS, K, c.zB);
+
+    // M
+    set(UW, M, r3 * c.Muw);
+    set(VV, M, r3 * c.Mvv);
+    set(UQ, M, r4 * c.Muq);
+    set(VP, M, r4 * c.Mvp);
+    set(VR, M, r4 * c.Mvr);
+    set(PP, M, r5 * c.Mpp);
+    set(PR, M, r5 * c.Mpr);
+    set(RR, M, r5 * c.Mrr);
+    set(CC, M, -c.xG * w); // - (xG W - xB B) cos(phi) cos(theta)
+    set(BCC, M, c.xB);
+    set(STH, M, -c.zG * w); // - (zG W - zB B) sin(theta)
+    set(BSTH, M, c.zB);
+    set(PR, M, c.Iz - c.Ix);
+    set(QR, M, c.Ixy);
+    set(PQ, M, -c.Iyz);
+    set(PP, M, -c.Ixz); // - (p^2 - r^2) Ixz
+    set(RR, M, c.Ixz);
+    // + m (xG (v p - u q) - zG (w q - v r))
+    set(VP, M, m * c.xG);
+    set(UQ, M, -m * c.xG);
+    set(WQ, M, -m * c.zG);
+    set(VR, M, m * c.zG);
+    set(CM, M, -half_rho);
+
+    // N
+    set(UV, N, r3 * c.Nv);
+    set(VW, N, r3 * c.Nvw);
+    set(UP, N, r4 * c.Np);
+    set(UR, N, r4 * c.Nr);
+    set(VQ, N, r4 * c.Nvq);
+    set(WP, N, r4 * c.Nwp);
+    set(WR, N, r4 * c.Nwr);
+    set(PQ, N, r5 * c.Npq);
+    set(QR, N, r5 * c.Nqr);
+    set(CS, N, c.xG * w); // + (xG W - xB B) sin(phi) cos(theta)
+    set(BCS, N, -c.xB);
+    set(STH, N, c.yG * w); // + (yG W - yB B) sin(theta)
+    set(BSTH, N, -c.yB);
+    set(PQ, N, c.Ix - c.Iy);
+    set(PP, N, c.Ixy); // + (p^2 - q^2) Ixy
+    set(QQ, N, -c.Ixy);
+    set(PR, N, c.Iyz);
+    set(QR, N, -c.Ixz);
+    // - m (xG (u r - w p) - yG (w q - v r))
+    set(UR, N, -m * c.xG);
+    set(WP, N, m * c.xG);
+    set(WQ, N, m * c.yG);
+    set(VR, N, -m * c.yG);
+    set(CN, N, -half_rho);
+    f
+}
+
+impl Kernel {
+    /// Fold the parameters and the inverse mass matrix `minv`.
+    pub fn new(c: &Coeffs<f64>, propulsion: Propulsion, minv: &Matrix6<f64>) -> Self {
+        let forces = force_columns(c);
+        let acc = forces.map(|f| {
+            let a: [f64; 6] = std::array::from_fn(|i| (0..6).map(|j| minv[(i, j)] * f[j]).sum());
+            [0, 2, 4].map(|i| F2::new(a[i], a[i + 1]))
+        });
+        let st = Stations::new(c);
+        let mut x = [0.0; 12];
+        let mut wt = [0.0; 12];
+        x[..11].copy_from_slice(&st.x);
+        wt[..11].fill(1.0);
+        let pairs = |a: [f64; 12]| std::array::from_fn(|j| F2::new(a[2 * j], a[2 * j + 1]));
+        let (xs, weight) = (pairs(x), pairs(wt));
+        Kernel {
+            acc,
+            coeffs: *c,
+            prop: PropellerConstants::new(c),
+            propulsion,
+            xs,
+            weight,
+            dx: st.dx,
+        }
+    }
+
+    /// The state derivative, as [`super::AuvModel::derivative`].
+    pub fn derivative(&self, x: &State<f64>, inp: &Input<f64>) -> Result<State<f64>, ModelError> {
+        let (u, v, w, p, q, r) = (x[0], x[1], x[2], x[3], x[4], x[5]);
+        let (dr, ds, db, n, b) = (inp[0], inp[1], inp[2] + inp[3], inp[4], inp[5]);
+        let tr = Trig::of(x[9], x[10], x[11]);
+        let prop = propeller_with(&self.coeffs, &self.prop, self.propulsion, u, n)?;
+        let e = prop.eps;
+        let [cy, cz, cm, cn] = self.crossflow(v, w, q, r);
+        let (u2, uq, uw) = (u * u, u * q, u * w);
+        let (cs, cc) = (tr.cth * tr.sphi, tr.cth * tr.cphi);
+        let mut mono = [0.0; N_MONO];
+        mono[UV] = u * v;
+        mono[UW] = uw;
+        mono[UP] = u * p;
+        mono[UQ] = uq;
+        mono[UR] = u * r;
+        mono[VW] = v * w;
+        mono[VP] = v * p;
+        mono[VQ] = v * q;
+        mono[VR] = v * r;
+        mono[WP] = w * p;
+        mono[WQ] = w * q;
+        mono[WR] = w * r;
+        mono[PQ] = p * q;
+        mono[PR] = p * r;
+        mono[QR] = q * r;
+        mono[PP] = p * p;
+        mono[QQ] = q * q;
+        mono[RR] = r * r;
+        mono[VV] = v * v;
+        mono[WW] = w * w;
+        mono[UU] = u2;
+        mono[UUU] = u * u2;
+        mono[STH] = tr.sth;
+        mono[CS] = cs;
+        mono[CC] = cc;
+        mono[BSTH] = b * tr.sth;
+        mono[BCS] = b * cs;
+        mono[BCC] = b * cc;
+        mono[CY] = cy;
+        mono[CZ] = cz;
+        mono[CM] = cm;
+        mono[CN] = cn;
+        mono[SURGE] = prop.surge_force;
+        mono[URDR] = u * r * dr;
+        mono[UQDS] = uq * ds;
+        mono[UQDB] = uq * db;
+        mono[UVDR] = u * v * dr;
+        mono[UWDS] = uw * ds;
+        mono[UWDB] = uw * db;
+        mono[UUDSDS] = u2 * ds * ds;
+        mono[UUDRDR] = u2 * dr * dr;
+        mono[EUQDS] = e * uq * ds;
+        mono[EUWDS] = e * uw * ds;
+        mono[EUUDSDS] = e * u2 * ds * ds;
+        mono[UUDR] = u2 * dr;
+        mono[UUDS] = u2 * ds;
+        mono[UUDB] = u2 * db;
+        mono[EUQ] = e * uq;
+        mono[EUW] = e * uw;
+        mono[EUUDS] = e * u2 * ds;
+        mono[EUP] = e * u * p;
+        let acc = self.accelerations(&mono);
+        let kin = euler_rates([u, v, w, p, q, r], &tr, x[10])?;
+        let mut dx = State::zeros();
+        for i in 0..6 {
+            dx[i] = acc[i];
+            dx[i + 6] = kin[i];
+        }
+        Ok(dx)
+    }
+
+    /// The folded matrix times the monomials.
+    fn accelerations(&self, mono: &[f64; N_MONO]) -> [f64; 6] {
+        let mut a = [F2::splat(0.0); 3];
+        for (col, &m) in self.acc.iter().zip(mono) {
+            let m = F2::splat(m);
+            for i in 0..3 {
+                a[i] = a[i] + col[i] * m;
+            }
+        }
+        let [a0, a1, a2] = a.map(F2::lanes);
+        [a0[0], a0[1], a1[0], a1[1], a2[0], a2[1]]
+    }
+
+    /// Strip sums (C_y, C_z, C_m, C_n) as [`super::crossflow::crossflow_at`], two stations at a time.
+    fn crossflow(&self, v: f64, w: f64, q: f64, r: f64) -> [f64; 4] {
+        // The whole block is zero on a straight run, as in MSS (the sum is discontinuous there).
+        if v == 0.0 && w == 0.0 {
+            return [0.0; 4];
+        }
+        let (v2, w2, q2, r2) = (F2::splat(v), F2::splat(w), F2::splat(q), F2::splat(r));
+        let (c3, c6) = (F2::splat(0.3), F2::splat(0.6));
+        let mut s = [F2::splat(0.0); 4];
+        for (&xi, &wt) in self.xs.iter().zip(&self.weight) {
+            let a = v2 + xi * r2;
+            let b = w2 - xi * q2;
+            let a2 = a * a;
+            let b2 = b * b;
+            let uc2 = a2 + b2;
+            // A station with U_i = 0 contributes 0 (never 0/0): its denominator is taken as 1.
+            let k = wt * (a2 * c3 + b2 * c6) / (uc2 + uc2.one_where_not_positive()).sqrt();
+            let ka = k * a;
+            s[0] = s[0] + ka;
+            s[1] = s[1] + k * b;
+            s[2] = s[2] + k * (w2 + xi * q2) * xi;
+            s[3] = s[3] + ka * xi;
+        }
+        s.map(|p| p.sum() * self.dx)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::model::auv::{Input, State};
+    use crate::model::{AuvConfig, MassMatrixKind, Model, Propulsion};
+
+    /// A small deterministic generator (no dependency needed for test inputs).
+    struct Lcg(u64);
+    impl Lcg {
+        fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+        }
+    }
+
+    #[test]
+    fn the_kernel_agrees_with_the_term_by_term_reference() {
+        let mut rng = Lcg(7);
+        let mut worst = 0.0f64;
+        for (propulsion, mass) in [
+            (Propulsion::Bilinear, MassMatrixKind::Exact),
+            (Propulsion::Original, MassMatrixKind::Mss),
+        ] {
+            let mut cfg = AuvConfig::default();
+            cfg.propulsion = propulsion;
+            cfg.mass_matrix = mass;
+            // Off-centre masses and buoyancy so that every coupling term is exercised.
+            for (name, v) in [
+                ("xG", 0.05),
+                ("yG", -0.02),
+                ("xB", 0.03),
+                ("yB", 0.01),
+                ("zB", -0.02),
+            ] {
+                cfg.set_number(name, v).unwrap();
+            }
+            let model = cfg.build().unwrap();
+            for case in 0..2000 {
+                let mut x = State::from_fn(|i, _| match i {
+                    0 => rng.uniform(0.5, 6.0),
+                    1..=2 => rng.uniform(-1.0, 1.0),
+                    3..=5 => rng.uniform(-0.5, 0.5),
+                    6..=8 => rng.uniform(-100.0, 100.0),
+                    _ => rng.uniform(-1.5, 1.5),
+                });
+                if case % 10 == 0 {
+                    // Straight runs: the cross-flow block is exactly zero.
+                    x[1] = 0.0;
+                    x[2] = 0.0;
+                }
+                let u = Input::from_fn(|i, _| match i {
+                    0..=3 => rng.uniform(-0.4, 0.4),
+                    4 => rng.uniform(0.0, 150.0),
+                    _ => rng.uniform(50000.0, 56000.0),
+                });
+                let fast = model.derivative(&x, &u).unwrap();
+                let reference = model.reference_derivative(&x, &u).unwrap();
+                for i in 0..12 {
+                    let scale = 1.0 + reference[i].abs();
+                    let e = (fast[i] - reference[i]).abs() / scale;
+                    worst = worst.max(e);
+                    assert!(
+                        e < 1e-12,
+                        "state {i}: kernel {} reference {} at x = {x:?}, u = {u:?}",
+                        fast[i],
+                        reference[i]
+                    );
+                }
+            }
+        }
+        assert!(
+            worst > 0.0,
+            "the two evaluations should differ by rounding only"
+        );
+    }
+
+    #[test]
+    fn the_kernel_names_a_non_finite_input_as_the_reference_does() {
+        let model = AuvConfig::default().build().unwrap();
+        let mut x = State::zeros();
+        x[0] = 2.0;
+        let mut u = Input::zeros();
+        u[5] = 53400.0;
+        u[1] = f64::NAN;
+        let fast = model.derivative(&x, &u).unwrap_err().to_string();
+        let reference = model.reference_derivative(&x, &u).unwrap_err().to_string();
+        assert_eq!(fast, reference);
+        assert!(fast.contains("delta_s"), "{fast}");
+    }
+}
