@@ -751,7 +751,8 @@ impl Component for InverseFmu {
         let mut result = Ok(());
         for j in 0..grid.n {
             let (ts, hs) = grid.get(j);
-            let (u, _, _) = inv.applied(&s, ts, hs);
+            let applied = inv.applied(&s, ts, hs);
+            let u = applied.0;
             let dudt = s.prev_u.map_or(SVector::zeros(), |p| (u - p) / s.prev_h);
             let mut y = [0.0; 3];
             if inv.model.outputs(&s.z.x, &u, &dudt, &mut y).is_ok() {
@@ -763,7 +764,7 @@ impl Component for InverseFmu {
                 result = Err(e.to_string());
                 break;
             }
-            if let Err(e) = inv.advance(&mut s, ts, hs) {
+            if let Err(e) = inv.advance_from(&mut s, ts, hs, applied) {
                 result = Err(e.to_string());
                 break;
             }

@@ -6,11 +6,13 @@
 //! The run is built from a [`Stepper`] (the dynamic state of the closed loops) advanced one
 //! internal step at a time, so a co-simulation component can drive the same code step by step.
 
-use super::loops::{Loop, closed_loop_rhs, commands, reference_values};
+use super::loops::{Loop, commands, reference_values};
+#[cfg(doc)]
+use super::loops::closed_loop_rhs;
 use super::trim::{Trim, closed_loop_trim};
 use crate::error::InverseError;
 use crate::model::{GenericModel, Limit};
-use crate::simulation::rk4::{Augmented, rk4};
+use crate::simulation::rk4::Augmented;
 use crate::simulation::{RunSettings, Sample};
 use nalgebra::SVector;
 
@@ -249,16 +251,28 @@ where
     /// Advance the closed loops by one internal step of length `h` from time `t`, watching for
     /// divergence.
     pub fn advance(&self, s: &mut Stepper<NX, NU>, t: f64, h: f64) -> Result<(), InverseError> {
+        let applied = self.applied(s, t, h);
+        self.advance_from(s, t, h, applied)
+    }
+
+    /// [`Inverter::advance`] for a caller that already has [`Inverter::applied`] at (`t`, `h`).
+    ///
+    /// The RK4 step of [`closed_loop_rhs`] written out for f64 (bit-identical to `rk4` over it;
+    /// a test checks): the first stage reuses the applied input, the references are evaluated
+    /// once per stage time, and only the loops' actuators are shaped again at the later stages
+    /// (the others keep their command, hence their applied value, over the step).
+    pub fn advance_from(
+        &self,
+        s: &mut Stepper<NX, NU>,
+        t: f64,
+        h: f64,
+        applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
+    ) -> Result<(), InverseError> {
         let model = &self.model;
         let act = *model.actuators();
         let loops = &self.loops;
         let k = s.steps;
-        // The references at the RK4 stage times t, t + h/2 (twice) and t + h, evaluated once.
-        let (t_mid, t_end) = (t + 0.5 * h, t + h);
-        let r0 = reference_values(loops, t);
-        let r_mid = reference_values(loops, t_mid);
-        let r_end = reference_values(loops, t_end);
-        let (u, limits, _) = self.applied_for(s, &r0, h);
+        let (u, limits, err) = applied;
         for (i, l) in limits.iter().enumerate() {
             if matches!(l, Limit::Amplitude | Limit::Rate) {
                 s.time_at_limit[i] += h;
@@ -318,41 +332,24 @@ where
             }
         }
 
-        let signs = &s.signs;
-        let fixed = &self.fixed;
-        let start = s.prev_u;
+        // Each loop actuator's lowest and highest value over the RK4 stages.
         let mut lo = [f64::INFINITY; NU];
         let mut hi = [f64::NEG_INFINITY; NU];
-        let step = rk4::<f64, _, crate::error::ModelError>(
-            |ts, zs: &Augmented<f64, NX, NU>| {
-                let refs = if ts == t {
-                    &r0
-                } else if ts == t_end {
-                    &r_end
-                } else {
-                    &r_mid
-                };
-                let (dz, us) = closed_loop_rhs(
-                    model,
-                    &act,
-                    loops,
-                    signs,
-                    fixed,
-                    start.as_ref(),
-                    h,
-                    refs,
-                    zs,
-                )?;
-                for i in 0..NU {
-                    lo[i] = lo[i].min(us[i]);
-                    hi[i] = hi[i].max(us[i]);
-                }
-                Ok(dz)
-            },
-            t,
-            &s.z,
-            h,
-        );
+        for l in loops {
+            lo[l.actuator] = u[l.actuator];
+            hi[l.actuator] = u[l.actuator];
+        }
+        let r_mid = reference_values(loops, t + 0.5 * h);
+        let r_end = reference_values(loops, t + h);
+        let z0 = s.z;
+        let step = (|| {
+            let half = 0.5 * h;
+            let k1 = self.stage_rhs(s, &z0, &u, &limits, &err)?;
+            let k2 = self.stage(s, &r_mid, &(z0 + k1 * half), &u, h, &mut lo, &mut hi)?;
+            let k3 = self.stage(s, &r_mid, &(z0 + k2 * half), &u, h, &mut lo, &mut hi)?;
+            let k4 = self.stage(s, &r_end, &(z0 + k3 * h), &u, h, &mut lo, &mut hi)?;
+            Ok::<_, crate::error::ModelError>(z0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
+        })();
         let z = match step {
             Ok(zn) => zn,
             Err(e) => {
@@ -420,6 +417,65 @@ where
         Ok(())
     }
 
+    /// One later RK4 stage at state `z`, for the loops' references `refs` at its time: the loop
+    /// law and the shaping of the loops' actuators (against the step's start input), the other
+    /// inputs as applied at the step's start (`u0`). Widens `lo`/`hi` by the stage's values.
+    #[allow(clippy::too_many_arguments)]
+    fn stage(
+        &self,
+        s: &Stepper<NX, NU>,
+        refs: &[f64; NU],
+        z: &Augmented<f64, NX, NU>,
+        u0: &SVector<f64, NU>,
+        h: f64,
+        lo: &mut [f64; NU],
+        hi: &mut [f64; NU],
+    ) -> Result<Augmented<f64, NX, NU>, crate::error::ModelError> {
+        let act = self.model.actuators();
+        let mut u = *u0;
+        let mut limits = [Limit::Free; NU];
+        let mut err = SVector::<f64, NU>::zeros();
+        for (k, l) in self.loops.iter().enumerate() {
+            // As `commands`, then `Actuators::shape`, for this loop's actuator.
+            let e = refs[k] - z.x[l.output];
+            let mut c = e * l.gain;
+            if l.integral_gain > 0.0 {
+                c += z.xi[k] * l.integral_gain;
+            }
+            let a = l.actuator;
+            let (ua, limit) = act.shape_one(a, c * s.signs[k], s.prev_u.map(|p| p[a]), h);
+            u[a] = ua;
+            limits[a] = limit;
+            lo[a] = lo[a].min(ua);
+            hi[a] = hi[a].max(ua);
+            err[k] = e;
+        }
+        self.stage_rhs(s, z, &u, &limits, &err)
+    }
+
+    /// The closed loops' right-hand side at state `z` under the applied input `u` (limits and
+    /// loop errors alongside), as [`closed_loop_rhs`].
+    fn stage_rhs(
+        &self,
+        s: &Stepper<NX, NU>,
+        z: &Augmented<f64, NX, NU>,
+        u: &SVector<f64, NU>,
+        limits: &[Limit; NU],
+        err: &SVector<f64, NU>,
+    ) -> Result<Augmented<f64, NX, NU>, crate::error::ModelError> {
+        let dx = self.model.derivative(&z.x, u)?;
+        let mut dxi = SVector::<f64, NU>::zeros();
+        for (j, l) in self.loops.iter().enumerate() {
+            if l.integral_gain > 0.0 {
+                let pushes = (err[j] * s.signs[j]).signum() == u[l.actuator].signum();
+                if !(limits[l.actuator] == Limit::Amplitude && pushes) {
+                    dxi[j] = err[j];
+                }
+            }
+        }
+        Ok(Augmented { x: dx, xi: dxi })
+    }
+
     /// Run from a given trim (the explicit initial states still override it).
     pub fn run_from(&self, trim: Trim<NX, NU>) -> Result<InverseRun<NX, NU>, InverseError> {
         self.validate()?;
@@ -478,7 +534,7 @@ where
             if k == nsteps {
                 break;
             }
-            self.advance(&mut s, t, h)?;
+            self.advance_from(&mut s, t, h, (u, limits, err))?;
         }
         for i in 0..NU {
             if let Some(since) = limit_since[i] {
@@ -512,6 +568,75 @@ where
             loop_name: self.loop_name(k),
             gain: self.loops[k].gain,
             step: self.settings.step,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::loops::closed_loop_rhs;
+    use super::*;
+    use crate::simulation::rk4::rk4;
+
+    /// One step of the generic definition: `rk4` over `closed_loop_rhs`.
+    fn generic_step<M: GenericModel<NX, NU>, const NX: usize, const NU: usize>(
+        inv: &Inverter<M, NX, NU>,
+        s: &Stepper<NX, NU>,
+        t: f64,
+        h: f64,
+    ) -> Augmented<f64, NX, NU> {
+        let act = *inv.model.actuators();
+        rk4::<f64, _, crate::error::ModelError>(
+            |ts, zs| {
+                let refs = reference_values(&inv.loops, ts);
+                closed_loop_rhs(
+                    &inv.model,
+                    &act,
+                    &inv.loops,
+                    &s.signs,
+                    &inv.fixed,
+                    s.prev_u.as_ref(),
+                    h,
+                    &refs,
+                    zs,
+                )
+                .map(|r| r.0)
+            },
+            t,
+            &s.z,
+            h,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn the_written_out_step_is_bit_identical_to_rk4_over_the_closed_loop_rhs() {
+        // (case, add integral action, rate limit and dead zone, a limit acts in the first 30 s)
+        for (name, tweak, limited) in [
+            ("paper-5.1b", false, true),
+            ("paper-5.3", false, false),
+            ("paper-4.1", true, true),
+        ] {
+            let mut inv = crate::case::Case::load(name).unwrap().inverter().unwrap();
+            if tweak {
+                // Integral action, a rate limit and a dead zone, so every branch is taken.
+                inv.loops[0].integral_gain = 2e4;
+                inv.model.actuators.rate_max[1] = 0.02;
+                inv.model.actuators.dead_zone[0] = 1e-4;
+            }
+            let trim = inv.trim().unwrap();
+            let mut s = inv.start(&trim);
+            let h = inv.settings.step;
+            let mut saturated = 0;
+            for k in 0..3000 {
+                let t = inv.settings.time(k);
+                let expected = generic_step(&inv, &s, t, h);
+                let (_, limits, _) = inv.applied(&s, t, h);
+                saturated += limits.iter().filter(|l| **l != Limit::Free).count();
+                inv.advance(&mut s, t, h).unwrap();
+                assert_eq!(s.z, expected, "{name}: step {k}");
+            }
+            assert_eq!(saturated > 0, limited, "{name}: limits acting");
         }
     }
 }

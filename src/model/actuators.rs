@@ -49,40 +49,47 @@ impl<const N: usize> Actuators<N> {
         let mut out = *cmd;
         let mut limits = [Limit::Free; N];
         for i in 0..N {
-            let mut a = cmd[i];
-            let d = self.dead_zone[i];
-            if d > 0.0 {
-                let c = a.val();
-                if c.abs() <= d {
-                    a = T::cst(0.0);
-                    limits[i] = Limit::DeadZone;
-                } else {
-                    a -= d * c.signum();
-                }
-            }
-            if let Some(s) = start {
-                let rate = self.rate_max[i];
-                if rate > 0.0 {
-                    let s0 = s[i].val();
-                    let step = rate * h;
-                    let lo = s0 - step;
-                    let hi = s0 + step;
-                    if a.val() > hi {
-                        a = s[i] + step;
-                        limits[i] = Limit::Rate;
-                    } else if a.val() < lo {
-                        a = s[i] - step;
-                        limits[i] = Limit::Rate;
-                    }
-                }
-            }
-            let m = self.max[i];
-            if a.val().abs() >= m {
-                a = clamp(a, -m, m);
-                limits[i] = Limit::Amplitude;
-            }
-            out[i] = a;
+            (out[i], limits[i]) = self.shape_one(i, cmd[i], start.map(|s| s[i]), h);
         }
         (out, limits)
+    }
+
+    /// [`Actuators::shape`] for actuator `i` alone.
+    #[inline]
+    pub fn shape_one<T: Scalar>(&self, i: usize, cmd: T, start: Option<T>, h: f64) -> (T, Limit) {
+        let mut a = cmd;
+        let mut limit = Limit::Free;
+        let d = self.dead_zone[i];
+        if d > 0.0 {
+            let c = a.val();
+            if c.abs() <= d {
+                a = T::cst(0.0);
+                limit = Limit::DeadZone;
+            } else {
+                a -= d * c.signum();
+            }
+        }
+        if let Some(s) = start {
+            let rate = self.rate_max[i];
+            if rate > 0.0 {
+                let s0 = s.val();
+                let step = rate * h;
+                let lo = s0 - step;
+                let hi = s0 + step;
+                if a.val() > hi {
+                    a = s + step;
+                    limit = Limit::Rate;
+                } else if a.val() < lo {
+                    a = s - step;
+                    limit = Limit::Rate;
+                }
+            }
+        }
+        let m = self.max[i];
+        if a.val().abs() >= m {
+            a = clamp(a, -m, m);
+            limit = Limit::Amplitude;
+        }
+        (a, limit)
     }
 }

@@ -14,7 +14,7 @@ use super::crossflow::Stations;
 use super::kinematics::{Trig, euler_rates};
 use super::params::Coeffs;
 use super::propulsion::{PropellerConstants, propeller_with};
-use super::simd::F2;
+use super::simd::{Columns, Isa, ROWS, Strips, matvec, strip_sums};
 use crate::error::ModelError;
 use nalgebra::Matrix6;
 
@@ -88,15 +88,15 @@ pub const N_MONO: usize = 51;
 /// The folded model: accelerations = `acc` times the monomial vector.
 #[derive(Clone, Debug)]
 pub struct Kernel {
-    /// Column j: the accelerations (u' v' w' p' q' r') per unit of monomial j, in lane pairs.
-    acc: [[F2; 3]; N_MONO],
+    /// Column j: the accelerations (u' v' w' p' q' r') per unit of monomial j.
+    acc: Columns<N_MONO>,
     coeffs: Coeffs<f64>,
     prop: PropellerConstants<f64>,
     propulsion: Propulsion,
-    /// Cross-flow stations in pairs (the 12th a dummy at x = 0 with zero weight).
-    xs: [F2; 6],
-    weight: [F2; 6],
+    /// Cross-flow stations (the 12th a dummy at x = 0 with zero weight) and strip width.
+    strips: Strips,
     dx: f64,
+    isa: Isa,
 }
 
 /// The force and moment columns of section 6, term by term in the order of auv.rs.
@@ -279,25 +279,32 @@ impl Kernel {
     /// Fold the parameters and the inverse mass matrix `minv`.
     pub fn new(c: &Coeffs<f64>, propulsion: Propulsion, minv: &Matrix6<f64>) -> Self {
         let forces = force_columns(c);
-        let acc = forces.map(|f| {
-            let a: [f64; 6] = std::array::from_fn(|i| (0..6).map(|j| minv[(i, j)] * f[j]).sum());
-            [0, 2, 4].map(|i| F2::new(a[i], a[i + 1]))
-        });
+        let acc = Columns(forces.map(|f| {
+            std::array::from_fn::<f64, ROWS, _>(|i| {
+                if i < 6 {
+                    (0..6).map(|j| minv[(i, j)] * f[j]).sum()
+                } else {
+                    0.0
+                }
+            })
+        }));
         let st = Stations::new(c);
-        let mut x = [0.0; 12];
-        let mut wt = [0.0; 12];
-        x[..11].copy_from_slice(&st.x);
-        wt[..11].fill(1.0);
-        let pairs = |a: [f64; 12]| std::array::from_fn(|j| F2::new(a[2 * j], a[2 * j + 1]));
-        let (xs, weight) = (pairs(x), pairs(wt));
+        let mut strips = Strips {
+            x: [[0.0; 4]; 3],
+            weight: [[0.0; 4]; 3],
+        };
+        for (i, &x) in st.x.iter().enumerate() {
+            strips.x[i / 4][i % 4] = x;
+            strips.weight[i / 4][i % 4] = 1.0;
+        }
         Kernel {
             acc,
             coeffs: *c,
             prop: PropellerConstants::new(c),
             propulsion,
-            xs,
-            weight,
+            strips,
             dx: st.dx,
+            isa: Isa::detect(),
         }
     }
 
@@ -363,7 +370,7 @@ impl Kernel {
         mono[EUW] = e * uw;
         mono[EUUDS] = e * u2 * ds;
         mono[EUP] = e * u * p;
-        let acc = self.accelerations(&mono);
+        let acc = matvec(self.isa, &self.acc, &mono);
         let kin = euler_rates([u, v, w, p, q, r], &tr, x[10])?;
         let mut dx = State::zeros();
         for i in 0..6 {
@@ -373,43 +380,13 @@ impl Kernel {
         Ok(dx)
     }
 
-    /// The folded matrix times the monomials.
-    fn accelerations(&self, mono: &[f64; N_MONO]) -> [f64; 6] {
-        let mut a = [F2::splat(0.0); 3];
-        for (col, &m) in self.acc.iter().zip(mono) {
-            let m = F2::splat(m);
-            for i in 0..3 {
-                a[i] = a[i] + col[i] * m;
-            }
-        }
-        let [a0, a1, a2] = a.map(F2::lanes);
-        [a0[0], a0[1], a1[0], a1[1], a2[0], a2[1]]
-    }
-
-    /// Strip sums (C_y, C_z, C_m, C_n) as [`super::crossflow::crossflow_at`], two stations at a time.
+    /// Strip sums (C_y, C_z, C_m, C_n) as [`super::crossflow::crossflow_at`].
     fn crossflow(&self, v: f64, w: f64, q: f64, r: f64) -> [f64; 4] {
         // The whole block is zero on a straight run, as in MSS (the sum is discontinuous there).
         if v == 0.0 && w == 0.0 {
             return [0.0; 4];
         }
-        let (v2, w2, q2, r2) = (F2::splat(v), F2::splat(w), F2::splat(q), F2::splat(r));
-        let (c3, c6) = (F2::splat(0.3), F2::splat(0.6));
-        let mut s = [F2::splat(0.0); 4];
-        for (&xi, &wt) in self.xs.iter().zip(&self.weight) {
-            let a = v2 + xi * r2;
-            let b = w2 - xi * q2;
-            let a2 = a * a;
-            let b2 = b * b;
-            let uc2 = a2 + b2;
-            // A station with U_i = 0 contributes 0 (never 0/0): its denominator is taken as 1.
-            let k = wt * (a2 * c3 + b2 * c6) / (uc2 + uc2.one_where_not_positive()).sqrt();
-            let ka = k * a;
-            s[0] = s[0] + ka;
-            s[1] = s[1] + k * b;
-            s[2] = s[2] + k * (w2 + xi * q2) * xi;
-            s[3] = s[3] + ka * xi;
-        }
-        s.map(|p| p.sum() * self.dx)
+        strip_sums(self.isa, &self.strips, v, w, q, r).map(|s| s * self.dx)
     }
 }
 
@@ -438,9 +415,11 @@ mod tests {
             (Propulsion::Bilinear, MassMatrixKind::Exact),
             (Propulsion::Original, MassMatrixKind::Mss),
         ] {
-            let mut cfg = AuvConfig::default();
-            cfg.propulsion = propulsion;
-            cfg.mass_matrix = mass;
+            let mut cfg = AuvConfig {
+                propulsion,
+                mass_matrix: mass,
+                ..AuvConfig::default()
+            };
             // Off-centre masses and buoyancy so that every coupling term is exercised.
             for (name, v) in [
                 ("xG", 0.05),
