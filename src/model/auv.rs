@@ -318,6 +318,7 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
             (x as &dyn Any).downcast_ref::<State<f64>>(),
             (inp as &dyn Any).downcast_ref::<Input<f64>>(),
         ) {
+            // A sum is finite only if every term is (the detailed check names the culprit).
             let sum: f64 = x64.iter().chain(u64.iter()).sum();
             if !sum.is_finite() {
                 check_finite(x64, &STATE_NAMES)?;

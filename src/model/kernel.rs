@@ -14,7 +14,7 @@ use super::crossflow::Stations;
 use super::kinematics::{Trig, euler_rates};
 use super::params::Coeffs;
 use super::propulsion::{PropellerConstants, propeller_with};
-use super::simd::{Columns, Isa, ROWS, Strips, matvec, strip_sums};
+use super::simd::{Columns, Isa, ROWS, Strips, matvec, sin_cos3, strip_sums};
 use crate::error::ModelError;
 use nalgebra::Matrix6;
 
@@ -312,7 +312,15 @@ impl Kernel {
     pub fn derivative(&self, x: &State<f64>, inp: &Input<f64>) -> Result<State<f64>, ModelError> {
         let (u, v, w, p, q, r) = (x[0], x[1], x[2], x[3], x[4], x[5]);
         let (dr, ds, db, n, b) = (inp[0], inp[1], inp[2] + inp[3], inp[4], inp[5]);
-        let tr = Trig::of(x[9], x[10], x[11]);
+        let [(sphi, cphi), (sth, cth), (spsi, cpsi)] = sin_cos3(self.isa, [x[9], x[10], x[11]]);
+        let tr = Trig {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+        };
         let prop = propeller_with(&self.coeffs, &self.prop, self.propulsion, u, n)?;
         let e = prop.eps;
         let [cy, cz, cm, cn] = self.crossflow(v, w, q, r);

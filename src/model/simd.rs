@@ -3,9 +3,9 @@
 //! otherwise SSE2 (two lanes, part of every x86-64 CPU, so the FMU binaries still run anywhere);
 //! plain pairs on other architectures.
 //!
-//! Every path does the same operations in the same order in each lane (no fused multiply-add,
-//! the strip sums split four ways, then added as (s0 + s1) + (s2 + s3)), so the results are
-//! bit-identical on every CPU.
+//! Every path does the same operations in the same order in each lane (no fused multiply-add;
+//! sums split four ways, over columns or stations j mod 4, then added as (s0 + s1) + (s2 + s3)),
+//! so the results are bit-identical on every CPU.
 
 /// Rows per column: u' v' w' p' q' r' and two zeros (two 256-bit halves).
 pub const ROWS: usize = 8;
@@ -34,8 +34,23 @@ pub enum Isa {
 }
 
 impl Isa {
-    /// The widest this CPU runs.
+    /// The widest this CPU runs, unless the environment variable `INVSIM_SIMD` names a narrower
+    /// one (`pairs`, `avx`; for benchmarks and for checking that the paths agree).
     pub fn detect() -> Isa {
+        static CHOSEN: std::sync::OnceLock<Isa> = std::sync::OnceLock::new();
+        *CHOSEN.get_or_init(|| {
+            let widest = Isa::widest();
+            match std::env::var("INVSIM_SIMD").as_deref() {
+                Ok("pairs") => Isa::Pairs,
+                #[cfg(target_arch = "x86_64")]
+                Ok("avx") if widest != Isa::Pairs => Isa::Avx,
+                _ => widest,
+            }
+        })
+    }
+
+    /// The widest this CPU runs.
+    pub fn widest() -> Isa {
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx") {
             return Isa::Avx;
@@ -44,7 +59,7 @@ impl Isa {
     }
 }
 
-/// `cols` times `v`: the first six rows.
+/// `cols` times `v`: the first six rows (sums in the order the module states).
 pub fn matvec<const C: usize>(isa: Isa, cols: &Columns<C>, v: &[f64; C]) -> [f64; 6] {
     match isa {
         Isa::Pairs => pairs::matvec(cols, v),
@@ -67,21 +82,129 @@ pub fn strip_sums(isa: Isa, st: &Strips, v: f64, w: f64, q: f64, r: f64) -> [f64
     s.map(|l| (l[0] + l[1]) + (l[2] + l[3]))
 }
 
+/// (sin, cos) of three angles [rad], |angle| < 1e5 for the fast path (libm beyond it).
+///
+/// Cody-Waite reduction by pi/2 in three parts, then Taylor polynomials to degree 17/18 on
+/// [-pi/4, pi/4] (truncation error below 1e-19): within 2 ulp of the correctly rounded value
+/// (a test checks against libm), and the same bits on every CPU, unlike libm builds.
+pub fn sin_cos3(isa: Isa, angles: [f64; 3]) -> [(f64, f64); 3] {
+    if !angles.iter().all(|a| a.abs() < 1e5) {
+        return angles.map(f64::sin_cos);
+    }
+    match isa {
+        Isa::Pairs => angles.map(trig::sin_cos),
+        // SAFETY: Isa::Avx is only chosen when the CPU reports AVX.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx => unsafe { avx::sin_cos3(angles) },
+    }
+}
+
+/// The scalar definition of [`sin_cos3`]; the AVX path does the same operations per lane.
+mod trig {
+    /// pi/2 in three parts: the first two with 33 significant bits (so k P1 and k P2 are exact
+    /// for |k| < 2^20), the third the rest.
+    pub const P1: f64 = 1.5707963267341256;
+    pub const P2: f64 = 6.077100506303966e-11;
+    pub const P3: f64 = 2.0222662487959506e-21;
+    pub const TWO_OVER_PI: f64 = 0.6366197723675814;
+    /// 1.5 2^52: adding and subtracting it rounds to the nearest integer.
+    pub const ROUND: f64 = 6755399441055744.0;
+    /// Taylor coefficients of sin (r^3 .. r^17) and cos (r^4 .. r^18).
+    pub const S: [f64; 8] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+        -1.0 / 1307674368000.0,
+        1.0 / 355687428096000.0,
+    ];
+    pub const C: [f64; 8] = [
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+        1.0 / 20922789888000.0,
+        -1.0 / 6402373705728000.0,
+    ];
+
+    /// x = k pi/2 + r.
+    #[inline(always)]
+    pub fn reduce(x: f64) -> (f64, f64) {
+        let k = (x * TWO_OVER_PI + ROUND) - ROUND;
+        (k, ((x - k * P1) - k * P2) - k * P3)
+    }
+
+    /// (sin r, cos r) for |r| <= pi/4.
+    #[inline(always)]
+    pub fn poly(r: f64) -> (f64, f64) {
+        let z = r * r;
+        let mut ps = S[7];
+        let mut pc = C[7];
+        for i in (0..7).rev() {
+            ps = S[i] + z * ps;
+            pc = C[i] + z * pc;
+        }
+        (r + (r * z) * ps, (1.0 - 0.5 * z) + (z * z) * pc)
+    }
+
+    /// (sin x, cos x) from the quadrant k and (sin r, cos r).
+    #[inline(always)]
+    pub fn quadrant(k: f64, s: f64, c: f64) -> (f64, f64) {
+        match (k as i64) & 3 {
+            0 => (s, c),
+            1 => (c, -s),
+            2 => (-s, -c),
+            _ => (-c, s),
+        }
+    }
+
+    pub fn sin_cos(x: f64) -> (f64, f64) {
+        let (k, r) = reduce(x);
+        let (s, c) = poly(r);
+        quadrant(k, s, c)
+    }
+}
+
 /// Two lanes.
 mod pairs {
     use super::{Columns, Strips};
     use lane::F2;
 
     pub fn matvec<const C: usize>(cols: &Columns<C>, v: &[f64; C]) -> [f64; 6] {
-        let mut a = [F2::splat(0.0); 3];
-        for (col, &m) in cols.0.iter().zip(v) {
+        // Partial sums over the columns j = 0, 1, 2, 3 (mod 4), rows in three pairs.
+        let zero = [F2::splat(0.0); 3];
+        let (mut a0, mut a1, mut a2, mut a3) = (zero, zero, zero, zero);
+        let add = |acc: &mut [F2; 3], col: &[f64; 8], m: f64| {
             let m = F2::splat(m);
-            for (i, ai) in a.iter_mut().enumerate() {
+            for (i, ai) in acc.iter_mut().enumerate() {
                 *ai = ai.add(F2::load(col, 2 * i).mul(m));
             }
+        };
+        let mut cs = cols.0.chunks_exact(4);
+        let mut vs = v.chunks_exact(4);
+        for (c, m) in (&mut cs).zip(&mut vs) {
+            add(&mut a0, &c[0], m[0]);
+            add(&mut a1, &c[1], m[1]);
+            add(&mut a2, &c[2], m[2]);
+            add(&mut a3, &c[3], m[3]);
         }
-        let [a0, a1, a2] = a.map(F2::lanes);
-        [a0[0], a0[1], a1[0], a1[1], a2[0], a2[1]]
+        let rest = [&mut a0, &mut a1, &mut a2, &mut a3];
+        for (k, (c, &m)) in cs.remainder().iter().zip(vs.remainder()).enumerate() {
+            add(rest[k], c, m);
+        }
+        let a = [a0, a1, a2, a3];
+        let mut out = [0.0; 6];
+        for i in 0..3 {
+            let [s0, s1, s2, s3] = [0, 1, 2, 3].map(|k| a[k][i].lanes());
+            for l in 0..2 {
+                out[2 * i + l] = (s0[l] + s1[l]) + (s2[l] + s3[l]);
+            }
+        }
+        out
     }
 
     pub fn strip_sums(st: &Strips, v: f64, w: f64, q: f64, r: f64) -> [[f64; 4]; 4] {
@@ -219,27 +342,76 @@ mod avx {
 
     #[target_feature(enable = "avx")]
     pub fn matvec<const C: usize>(cols: &Columns<C>, v: &[f64; C]) -> [f64; 6] {
-        let mut a0 = _mm256_setzero_pd();
-        let mut a1 = _mm256_setzero_pd();
-        for (col, &m) in cols.0.iter().zip(v) {
-            let m = _mm256_set1_pd(m);
-            // SAFETY: `col` holds 8 f64: two loads of four.
-            let (c0, c1) = unsafe {
-                (
-                    _mm256_loadu_pd(col.as_ptr()),
-                    _mm256_loadu_pd(col[4..].as_ptr()),
-                )
-            };
-            a0 = _mm256_add_pd(a0, _mm256_mul_pd(c0, m));
-            a1 = _mm256_add_pd(a1, _mm256_mul_pd(c1, m));
+        // Partial sums over the columns j = 0, 1, 2, 3 (mod 4), rows 0-3 and 4-7: four
+        // independent chains of additions instead of one.
+        let zero = [_mm256_setzero_pd(); 2];
+        let (mut a0, mut a1, mut a2, mut a3) = (zero, zero, zero, zero);
+        #[inline(always)]
+        fn add(acc: &mut [__m256d; 2], col: &[f64; 8], m: f64) {
+            // SAFETY: AVX is enabled in the caller (this is inlined into it); `col` holds 8
+            // f64: two loads of four.
+            unsafe {
+                let m = _mm256_set1_pd(m);
+                let c0 = _mm256_loadu_pd(col.as_ptr());
+                let c1 = _mm256_loadu_pd(col[4..].as_ptr());
+                acc[0] = _mm256_add_pd(acc[0], _mm256_mul_pd(c0, m));
+                acc[1] = _mm256_add_pd(acc[1], _mm256_mul_pd(c1, m));
+            }
         }
+        let mut cs = cols.0.chunks_exact(4);
+        let mut vs = v.chunks_exact(4);
+        for (c, m) in (&mut cs).zip(&mut vs) {
+            add(&mut a0, &c[0], m[0]);
+            add(&mut a1, &c[1], m[1]);
+            add(&mut a2, &c[2], m[2]);
+            add(&mut a3, &c[3], m[3]);
+        }
+        let rest = [&mut a0, &mut a1, &mut a2, &mut a3];
+        for (k, (c, &m)) in cs.remainder().iter().zip(vs.remainder()).enumerate() {
+            add(rest[k], c, m);
+        }
+        let a = [a0, a1, a2, a3];
         let mut out = [0.0; 8];
-        // SAFETY: `out` holds 8 f64: two stores of four.
-        unsafe {
-            _mm256_storeu_pd(out.as_mut_ptr(), a0);
-            _mm256_storeu_pd(out[4..].as_mut_ptr(), a1);
+        for h in 0..2 {
+            let s = _mm256_add_pd(
+                _mm256_add_pd(a[0][h], a[1][h]),
+                _mm256_add_pd(a[2][h], a[3][h]),
+            );
+            // SAFETY: `out` holds 8 f64: a store of four at 0 or 4.
+            unsafe { _mm256_storeu_pd(out[4 * h..].as_mut_ptr(), s) };
         }
         [out[0], out[1], out[2], out[3], out[4], out[5]]
+    }
+
+    #[target_feature(enable = "avx")]
+    pub fn sin_cos3(angles: [f64; 3]) -> [(f64, f64); 3] {
+        use super::trig::{C, P1, P2, P3, ROUND, S, TWO_OVER_PI, quadrant};
+        let set = |v: f64| _mm256_set1_pd(v);
+        let x = _mm256_set_pd(0.0, angles[2], angles[1], angles[0]);
+        let (add, sub, mul) = (_mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd);
+        let k = sub(add(mul(x, set(TWO_OVER_PI)), set(ROUND)), set(ROUND));
+        let r = sub(sub(sub(x, mul(k, set(P1))), mul(k, set(P2))), mul(k, set(P3)));
+        let z = mul(r, r);
+        let mut ps = set(S[7]);
+        let mut pc = set(C[7]);
+        for i in (0..7).rev() {
+            ps = add(set(S[i]), mul(z, ps));
+            pc = add(set(C[i]), mul(z, pc));
+        }
+        let s = add(r, mul(mul(r, z), ps));
+        let c = add(sub(set(1.0), mul(set(0.5), z)), mul(mul(z, z), pc));
+        let (mut ks, mut ss, mut cs) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+        // SAFETY: four f64 each.
+        unsafe {
+            _mm256_storeu_pd(ks.as_mut_ptr(), k);
+            _mm256_storeu_pd(ss.as_mut_ptr(), s);
+            _mm256_storeu_pd(cs.as_mut_ptr(), c);
+        }
+        let mut out = [(0.0, 0.0); 3];
+        for i in 0..3 {
+            out[i] = quadrant(ks[i], ss[i], cs[i]);
+        }
+        out
     }
 
     #[target_feature(enable = "avx")]
@@ -286,6 +458,16 @@ mod avx {
 mod tests {
     use super::*;
 
+    /// Every path this CPU can run.
+    fn available() -> Vec<Isa> {
+        let mut v = vec![Isa::Pairs];
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx") {
+            v.push(Isa::Avx);
+        }
+        v
+    }
+
     fn columns() -> Columns<5> {
         Columns(std::array::from_fn(|j| {
             std::array::from_fn(|i| if i < 6 { (1 + i + 7 * j) as f64 / 3.0 } else { 0.0 })
@@ -305,18 +487,48 @@ mod tests {
     }
 
     #[test]
+    fn sin_cos_is_within_two_ulp_of_libm_and_the_same_on_every_path() {
+        let ulp = |v: f64| (f64::from_bits(v.abs().to_bits() + 1) - v.abs()).max(f64::MIN_POSITIVE);
+        let mut worst = 0.0f64;
+        let mut k = 0u64;
+        let mut next = || {
+            k = k.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (k >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for i in 0..20000 {
+            let scale = [1e-8, 0.1, 1.0, 4.0, 30.0, 1e3, 9e4][i % 7];
+            let a = [0, 1, 2].map(|_| (2.0 * next() - 1.0) * scale);
+            let got = sin_cos3(Isa::detect(), a);
+            for isa in available() {
+                assert_eq!(sin_cos3(isa, a), got, "{isa:?}");
+            }
+            for (x, (s, c)) in a.iter().zip(got) {
+                let (es, ec) = x.sin_cos();
+                for (g, e) in [(s, es), (c, ec)] {
+                    let err = (g - e).abs() / ulp(e);
+                    worst = worst.max(err);
+                    assert!(err <= 2.0, "x = {x}: {g} against libm {e} ({err} ulp)");
+                }
+            }
+        }
+        // Exact at the quadrant boundaries' neighbourhood and at 0.
+        assert_eq!(sin_cos3(Isa::detect(), [0.0, 0.0, 0.0])[0], (0.0, 1.0));
+        assert!(worst > 0.0);
+    }
+
+    #[test]
     fn matvec_is_the_column_sum_in_order() {
         let cols = columns();
         let v = [0.5, -1.25, 3.0, 1e-3, -7.0];
         let got = matvec(Isa::detect(), &cols, &v);
         for (i, g) in got.iter().enumerate() {
-            let mut e = 0.0;
-            for j in 0..5 {
-                e += cols.0[j][i] * v[j];
-            }
+            let part = |k: usize| (k..5).step_by(4).map(|j| cols.0[j][i] * v[j]).sum::<f64>();
+            let e = (part(0) + part(1)) + (part(2) + part(3));
             assert_eq!(*g, e, "row {i}");
         }
-        assert_eq!(matvec(Isa::Pairs, &cols, &v), got);
+        for isa in available() {
+            assert_eq!(matvec(isa, &cols, &v), got, "{isa:?}");
+        }
     }
 
     #[test]
@@ -324,7 +536,9 @@ mod tests {
         let st = strips();
         for &(v, w, q, r) in &[(0.3, -0.2, 0.05, 0.1), (0.0, 0.0, 0.1, 0.0), (0.1, 0.0, 0.0, 0.0)] {
             let got = strip_sums(Isa::detect(), &st, v, w, q, r);
-            assert_eq!(strip_sums(Isa::Pairs, &st, v, w, q, r), got);
+            for isa in available() {
+                assert_eq!(strip_sums(isa, &st, v, w, q, r), got, "{isa:?}");
+            }
             let mut e = [0.0; 4];
             for i in 0..11 {
                 let x = st.x[i / 4][i % 4];

@@ -34,6 +34,7 @@ pub enum Term {
 
 impl Term {
     /// The term's value at time `t`.
+    #[inline]
     pub fn value(&self, t: f64) -> f64 {
         match *self {
             Term::Constant { value } => value,
@@ -75,18 +76,7 @@ impl Term {
             Term::Table {
                 ref times,
                 ref values,
-            } => {
-                let i = times.partition_point(|&ti| ti <= t);
-                if i == 0 {
-                    values[0]
-                } else if i >= times.len() {
-                    values[values.len() - 1]
-                } else {
-                    let (t0, t1) = (times[i - 1], times[i]);
-                    let a = (t - t0) / (t1 - t0);
-                    values[i - 1] + a * (values[i] - values[i - 1])
-                }
-            }
+            } => table_value(times, values, t),
         }
     }
 
@@ -209,6 +199,21 @@ impl Term {
             | (Term::SmoothStep { duration, .. }, "duration") => Some(duration),
             _ => None,
         }
+    }
+}
+
+/// Linear interpolation in a table (kept out of line so that [`Term::value`]'s other arms inline).
+#[inline(never)]
+fn table_value(times: &[f64], values: &[f64], t: f64) -> f64 {
+    let i = times.partition_point(|&ti| ti <= t);
+    if i == 0 {
+        values[0]
+    } else if i >= times.len() {
+        values[values.len() - 1]
+    } else {
+        let (t0, t1) = (times[i - 1], times[i]);
+        let a = (t - t0) / (t1 - t0);
+        values[i - 1] + a * (values[i] - values[i - 1])
     }
 }
 
