@@ -328,10 +328,13 @@ fn dual_numbers_give_the_same_value_and_the_finite_difference() {
         let fp = model.derivative(&xp, &u).unwrap();
         let fm = model.derivative(&xm, &u).unwrap();
         for i in 0..12 {
-            // Same value up to round-off (nalgebra may order the f64 products differently).
+            // Same value up to round-off: the f64 path is the folded kernel (kernel.rs), which
+            // sums the same terms in another order (kernel.rs checks the bound on 4000 states).
             assert!(
-                (fd[i].re - f[i]).abs() <= 1e-14 * f[i].abs().max(1e-3),
-                "real part of d{i}/dt"
+                (fd[i].re - f[i]).abs() <= 1e-12 * f[i].abs().max(1.0),
+                "real part of d{i}/dt: dual {} against f64 {}",
+                fd[i].re,
+                f[i]
             );
             let fdiff = (fp[i] - fm[i]) / (2.0 * h);
             let scale = fdiff.abs().max(fd[i].eps.abs()).max(1e-8);
@@ -352,7 +355,9 @@ fn dual_numbers_give_the_same_value_and_the_finite_difference() {
             .derivative(&x.map(Dual64::from), &u.map(Dual64::from))
             .unwrap();
         let p0 = cfg.coeffs.get(pname).unwrap();
-        let h = 1e-6 * p0.abs();
+        // A central difference: truncation error ~ h^2, round-off ~ eps |f| / h (the f64 kernel
+        // cancels large terms, so h must not be too small).
+        let h = 1e-4 * p0.abs();
         let eval = |p: f64| {
             let mut c = cfg.clone();
             c.coeffs.set(pname, p).unwrap();

@@ -21,12 +21,16 @@ fn sensitivities_equal_central_differences_of_whole_runs() {
         let case = Case::load(name).unwrap();
         let sens = sensitivity(&case, param).unwrap();
         let base = run_inputs(&case);
-        // The real parts are the plain inverse solution.
+        // The real parts are the plain inverse solution, up to round-off (the f64 run uses the
+        // folded kernel, the dual run the term-by-term model; inputs near 0 are compared on a
+        // floor of 1e-6 of their unit).
         for (a, b) in sens.inputs.iter().zip(&base) {
             for i in 0..6 {
                 assert!(
-                    (a[i] - b[i]).abs() <= 1e-9 * b[i].abs().max(1e-9),
-                    "{name} {param} input {i}"
+                    (a[i] - b[i]).abs() <= 1e-9 * b[i].abs().max(1e-6),
+                    "{name} {param} input {i}: dual {} against f64 {}",
+                    a[i],
+                    b[i]
                 );
             }
         }

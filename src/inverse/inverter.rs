@@ -6,9 +6,9 @@
 //! The run is built from a [`Stepper`] (the dynamic state of the closed loops) advanced one
 //! internal step at a time, so a co-simulation component can drive the same code step by step.
 
-use super::loops::{Loop, commands, reference_values};
 #[cfg(doc)]
 use super::loops::closed_loop_rhs;
+use super::loops::{Loop, commands, reference_values};
 use super::trim::{Trim, closed_loop_trim};
 use crate::error::InverseError;
 use crate::model::{GenericModel, Limit};
@@ -268,8 +268,20 @@ where
         h: f64,
         applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
     ) -> Result<(), InverseError> {
+        self.step(s, t, h, applied).map(|_| ())
+    }
+
+    /// [`Inverter::advance_from`], returning the loops' references at `t + h` (the next step's
+    /// start, when the grid puts it exactly there).
+    fn step(
+        &self,
+        s: &mut Stepper<NX, NU>,
+        t: f64,
+        h: f64,
+        applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
+    ) -> Result<[f64; NU], InverseError> {
         let model = &self.model;
-        let act = *model.actuators();
+        let act = model.actuators();
         let loops = &self.loops;
         let k = s.steps;
         let (u, limits, err) = applied;
@@ -414,13 +426,14 @@ where
         s.prev_u = Some(u);
         s.prev_h = h;
         s.steps = s.steps.saturating_add(1);
-        Ok(())
+        Ok(r_end)
     }
 
     /// One later RK4 stage at state `z`, for the loops' references `refs` at its time: the loop
     /// law and the shaping of the loops' actuators (against the step's start input), the other
     /// inputs as applied at the step's start (`u0`). Widens `lo`/`hi` by the stage's values.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn stage(
         &self,
         s: &Stepper<NX, NU>,
@@ -455,6 +468,7 @@ where
 
     /// The closed loops' right-hand side at state `z` under the applied input `u` (limits and
     /// loop errors alongside), as [`closed_loop_rhs`].
+    #[inline(always)]
     fn stage_rhs(
         &self,
         s: &Stepper<NX, NU>,
@@ -494,11 +508,17 @@ where
         let mut step_inputs = Vec::with_capacity(nsteps + 1);
         let mut at_limit: Vec<Vec<(f64, f64)>> = vec![Vec::new(); NU];
         let mut limit_since: [Option<f64>; NU] = [None; NU];
+        let mut carried: Option<(f64, [f64; NU])> = None;
         for k in 0..=nsteps {
             let t = st.time(k);
             let h = st.time(k + 1) - t;
             let h_rate = if k == nsteps { st.step } else { h };
-            let (u, limits, err) = self.applied(&s, t, h_rate);
+            // The references at t: the last step's end values when it ended exactly at t.
+            let refs = match carried {
+                Some((te, r)) if te == t => r,
+                _ => reference_values(&self.loops, t),
+            };
+            let (u, limits, err) = self.applied_for(&s, &refs, h_rate);
             if k % per == 0 || k == nsteps {
                 let dudt = match s.prev_u {
                     Some(p) => (u - p) / s.prev_h,
@@ -508,7 +528,7 @@ where
                 model
                     .outputs(&s.z.x, &u, &dudt, &mut y)
                     .map_err(|source| crate::error::SimError::Model { time: t, source })?;
-                references.push(self.loops.iter().map(|l| l.reference.value(t)).collect());
+                references.push(refs[..nl].to_vec());
                 errors.push((0..nl).map(|j| err[j]).collect());
                 samples.push(Sample {
                     t,
@@ -534,7 +554,7 @@ where
             if k == nsteps {
                 break;
             }
-            self.advance_from(&mut s, t, h, (u, limits, err))?;
+            carried = Some((t + h, self.step(&mut s, t, h, (u, limits, err))?));
         }
         for i in 0..NU {
             if let Some(since) = limit_since[i] {

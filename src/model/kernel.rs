@@ -4,9 +4,10 @@
 //!
 //! Every force and moment of section 6 is a sum of terms "constant x monomial of (state,
 //! input)". The constants, rho/2 L^k, the rigid-body terms and the inverse mass matrix are
-//! folded once per parameter change into a 6 x [`N_MONO`] matrix, so the accelerations are that
-//! matrix times the vector of monomials: a loop the compiler runs two or four rows per
-//! instruction. The cross-flow strip sum runs two stations per instruction.
+//! folded once per parameter change into a 6-row matrix, so the accelerations are that matrix
+//! times the vector of monomials, two or four rows per instruction (simd.rs); the monomials that
+//! enter the X force only are summed into it first. The cross-flow strip sum and the Euler
+//! angles' sines and cosines run several lanes per instruction too.
 
 use super::auv::{Input, State};
 use super::config::Propulsion;
@@ -26,7 +27,7 @@ const K: usize = 3;
 const M: usize = 4;
 const N: usize = 5;
 
-// Monomials. Body velocities (u v w p q r), their products:
+// Monomials. Products of the body velocities (u v w p q r), u^2, u^3;
 const UV: usize = 0;
 const UW: usize = 1;
 const UP: usize = 2;
@@ -46,50 +47,59 @@ const PP: usize = 15;
 const QQ: usize = 16;
 const RR: usize = 17;
 const VV: usize = 18;
-const WW: usize = 19;
-const UU: usize = 20;
-const UUU: usize = 21;
+const UU: usize = 19;
+const UUU: usize = 20;
 // Weight and buoyancy B: sin(theta), cos(theta) sin(phi), cos(theta) cos(phi), and each times B.
-const STH: usize = 22;
-const CS: usize = 23;
-const CC: usize = 24;
-const BSTH: usize = 25;
-const BCS: usize = 26;
-const BCC: usize = 27;
-// Cross-flow strip sums C_y C_z C_m C_n, and the propeller's surge force.
-const CY: usize = 28;
-const CZ: usize = 29;
-const CM: usize = 30;
-const CN: usize = 31;
-const SURGE: usize = 32;
+const STH: usize = 21;
+const CS: usize = 22;
+const CC: usize = 23;
+const BSTH: usize = 24;
+const BCS: usize = 25;
+const BCC: usize = 26;
+// Cross-flow strip sums C_y C_z C_m C_n.
+const CY: usize = 27;
+const CZ: usize = 28;
+const CM: usize = 29;
+const CN: usize = 30;
 // Control terms: dr, ds, db = delta_bp + delta_bs (the bow planes share their coefficients), and
 // E = the propeller-loading factor eps.
-const URDR: usize = 33;
-const UQDS: usize = 34;
-const UQDB: usize = 35;
-const UVDR: usize = 36;
-const UWDS: usize = 37;
-const UWDB: usize = 38;
-const UUDSDS: usize = 39;
-const UUDRDR: usize = 40;
-const EUQDS: usize = 41;
-const EUWDS: usize = 42;
-const EUUDSDS: usize = 43;
-const UUDR: usize = 44;
-const UUDS: usize = 45;
-const UUDB: usize = 46;
-const EUQ: usize = 47;
-const EUW: usize = 48;
-const EUUDS: usize = 49;
-const EUP: usize = 50;
+const UUDR: usize = 31;
+const UUDS: usize = 32;
+const UUDB: usize = 33;
+const EUQ: usize = 34;
+const EUW: usize = 35;
+const EUUDS: usize = 36;
+const EUP: usize = 37;
+/// Monomials that enter the X force only, from here on (w^2, the propeller's surge force and the
+/// control terms of tau1): summed into X first, then one column (the first of M^-1) carries it.
+const N_SHARED: usize = 38;
+const WW: usize = N_SHARED + 0;
+const SURGE: usize = N_SHARED + 1;
+const URDR: usize = N_SHARED + 2;
+const UQDS: usize = N_SHARED + 3;
+const UQDB: usize = N_SHARED + 4;
+const UVDR: usize = N_SHARED + 5;
+const UWDS: usize = N_SHARED + 6;
+const UWDB: usize = N_SHARED + 7;
+const UUDSDS: usize = N_SHARED + 8;
+const UUDRDR: usize = N_SHARED + 9;
+const EUQDS: usize = N_SHARED + 10;
+const EUWDS: usize = N_SHARED + 11;
+const EUUDSDS: usize = N_SHARED + 12;
 /// Number of monomials.
 pub const N_MONO: usize = 51;
+const N_X_ONLY: usize = N_MONO - N_SHARED;
+/// Columns of the folded matrix: the shared monomials, then the X force.
+const N_COLS: usize = N_SHARED + 1;
 
 /// The folded model: accelerations = `acc` times the monomial vector.
 #[derive(Clone, Debug)]
 pub struct Kernel {
-    /// Column j: the accelerations (u' v' w' p' q' r') per unit of monomial j.
-    acc: Columns<N_MONO>,
+    /// Column j < N_SHARED: the accelerations (u' v' w' p' q' r') per unit of monomial j; the
+    /// last column, per unit of X force.
+    acc: Columns<N_COLS>,
+    /// X force per unit of each X-only monomial.
+    x_only: [f64; N_X_ONLY],
     coeffs: Coeffs<f64>,
     prop: PropellerConstants<f64>,
     propulsion: Propulsion,
@@ -279,7 +289,7 @@ impl Kernel {
     /// Fold the parameters and the inverse mass matrix `minv`.
     pub fn new(c: &Coeffs<f64>, propulsion: Propulsion, minv: &Matrix6<f64>) -> Self {
         let forces = force_columns(c);
-        let acc = Columns(forces.map(|f| {
+        let fold = |f: &[f64; 6]| {
             std::array::from_fn::<f64, ROWS, _>(|i| {
                 if i < 6 {
                     (0..6).map(|j| minv[(i, j)] * f[j]).sum()
@@ -287,7 +297,15 @@ impl Kernel {
                     0.0
                 }
             })
+        };
+        let acc = Columns(std::array::from_fn(|j| {
+            if j < N_SHARED {
+                fold(&forces[j])
+            } else {
+                fold(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+            }
         }));
+        let x_only = std::array::from_fn(|i| forces[N_SHARED + i][X]);
         let st = Stations::new(c);
         let mut strips = Strips {
             x: [[0.0; 4]; 3],
@@ -299,6 +317,7 @@ impl Kernel {
         }
         Kernel {
             acc,
+            x_only,
             coeffs: *c,
             prop: PropellerConstants::new(c),
             propulsion,
@@ -326,7 +345,8 @@ impl Kernel {
         let [cy, cz, cm, cn] = self.crossflow(v, w, q, r);
         let (u2, uq, uw) = (u * u, u * q, u * w);
         let (cs, cc) = (tr.cth * tr.sphi, tr.cth * tr.cphi);
-        let mut mono = [0.0; N_MONO];
+        let mut mono = [0.0; N_COLS];
+        let mut xo = [0.0; N_X_ONLY];
         mono[UV] = u * v;
         mono[UW] = uw;
         mono[UP] = u * p;
@@ -346,7 +366,7 @@ impl Kernel {
         mono[QQ] = q * q;
         mono[RR] = r * r;
         mono[VV] = v * v;
-        mono[WW] = w * w;
+        xo[WW - N_SHARED] = w * w;
         mono[UU] = u2;
         mono[UUU] = u * u2;
         mono[STH] = tr.sth;
@@ -359,18 +379,18 @@ impl Kernel {
         mono[CZ] = cz;
         mono[CM] = cm;
         mono[CN] = cn;
-        mono[SURGE] = prop.surge_force;
-        mono[URDR] = u * r * dr;
-        mono[UQDS] = uq * ds;
-        mono[UQDB] = uq * db;
-        mono[UVDR] = u * v * dr;
-        mono[UWDS] = uw * ds;
-        mono[UWDB] = uw * db;
-        mono[UUDSDS] = u2 * ds * ds;
-        mono[UUDRDR] = u2 * dr * dr;
-        mono[EUQDS] = e * uq * ds;
-        mono[EUWDS] = e * uw * ds;
-        mono[EUUDSDS] = e * u2 * ds * ds;
+        xo[SURGE - N_SHARED] = prop.surge_force;
+        xo[URDR - N_SHARED] = u * r * dr;
+        xo[UQDS - N_SHARED] = uq * ds;
+        xo[UQDB - N_SHARED] = uq * db;
+        xo[UVDR - N_SHARED] = u * v * dr;
+        xo[UWDS - N_SHARED] = uw * ds;
+        xo[UWDB - N_SHARED] = uw * db;
+        xo[UUDSDS - N_SHARED] = u2 * ds * ds;
+        xo[UUDRDR - N_SHARED] = u2 * dr * dr;
+        xo[EUQDS - N_SHARED] = e * uq * ds;
+        xo[EUWDS - N_SHARED] = e * uw * ds;
+        xo[EUUDSDS - N_SHARED] = e * u2 * ds * ds;
         mono[UUDR] = u2 * dr;
         mono[UUDS] = u2 * ds;
         mono[UUDB] = u2 * db;
@@ -378,6 +398,11 @@ impl Kernel {
         mono[EUW] = e * uw;
         mono[EUUDS] = e * u2 * ds;
         mono[EUP] = e * u * p;
+        let mut fx = 0.0;
+        for (k, m) in self.x_only.iter().zip(&xo) {
+            fx += k * m;
+        }
+        mono[N_SHARED] = fx;
         let acc = matvec(self.isa, &self.acc, &mono);
         let kin = euler_rates([u, v, w, p, q, r], &tr, x[10])?;
         let mut dx = State::zeros();
@@ -476,6 +501,18 @@ mod tests {
             worst > 0.0,
             "the two evaluations should differ by rounding only"
         );
+    }
+
+    #[test]
+    fn the_x_only_monomials_enter_no_other_row() {
+        let mut c = crate::model::params::Coeffs::default();
+        // Every coefficient non-zero, so that no entry is zero by accident of the defaults.
+        c = c.map(|_, v| if v == 0.0 { 0.125 } else { v });
+        let f = super::force_columns(&c);
+        for (j, col) in f.iter().enumerate().skip(super::N_SHARED) {
+            let others = col[1..].iter().any(|&v| v != 0.0);
+            assert!(!others && col[0] != 0.0, "monomial {j}: {col:?}");
+        }
     }
 
     #[test]

@@ -390,7 +390,10 @@ mod avx {
         let x = _mm256_set_pd(0.0, angles[2], angles[1], angles[0]);
         let (add, sub, mul) = (_mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd);
         let k = sub(add(mul(x, set(TWO_OVER_PI)), set(ROUND)), set(ROUND));
-        let r = sub(sub(sub(x, mul(k, set(P1))), mul(k, set(P2))), mul(k, set(P3)));
+        let r = sub(
+            sub(sub(x, mul(k, set(P1))), mul(k, set(P2))),
+            mul(k, set(P3)),
+        );
         let z = mul(r, r);
         let mut ps = set(S[7]);
         let mut pc = set(C[7]);
@@ -435,7 +438,10 @@ mod avx {
             let uc2 = _mm256_add_pd(a2, b2);
             let guard = _mm256_and_pd(_mm256_cmp_pd::<_CMP_NGT_UQ>(uc2, zero), one);
             let k = _mm256_div_pd(
-                _mm256_mul_pd(wt, _mm256_add_pd(_mm256_mul_pd(a2, c3), _mm256_mul_pd(b2, c6))),
+                _mm256_mul_pd(
+                    wt,
+                    _mm256_add_pd(_mm256_mul_pd(a2, c3), _mm256_mul_pd(b2, c6)),
+                ),
                 _mm256_sqrt_pd(_mm256_add_pd(uc2, guard)),
             );
             let ka = _mm256_mul_pd(k, a);
@@ -470,7 +476,13 @@ mod tests {
 
     fn columns() -> Columns<5> {
         Columns(std::array::from_fn(|j| {
-            std::array::from_fn(|i| if i < 6 { (1 + i + 7 * j) as f64 / 3.0 } else { 0.0 })
+            std::array::from_fn(|i| {
+                if i < 6 {
+                    (1 + i + 7 * j) as f64 / 3.0
+                } else {
+                    0.0
+                }
+            })
         }))
     }
 
@@ -492,7 +504,9 @@ mod tests {
         let mut worst = 0.0f64;
         let mut k = 0u64;
         let mut next = || {
-            k = k.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            k = k
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (k >> 11) as f64 / (1u64 << 53) as f64
         };
         for i in 0..20000 {
@@ -534,7 +548,11 @@ mod tests {
     #[test]
     fn strip_sums_match_the_scalar_sum_and_agree_across_paths() {
         let st = strips();
-        for &(v, w, q, r) in &[(0.3, -0.2, 0.05, 0.1), (0.0, 0.0, 0.1, 0.0), (0.1, 0.0, 0.0, 0.0)] {
+        for &(v, w, q, r) in &[
+            (0.3, -0.2, 0.05, 0.1),
+            (0.0, 0.0, 0.1, 0.0),
+            (0.1, 0.0, 0.0, 0.0),
+        ] {
             let got = strip_sums(Isa::detect(), &st, v, w, q, r);
             for isa in available() {
                 assert_eq!(strip_sums(isa, &st, v, w, q, r), got, "{isa:?}");
@@ -544,14 +562,21 @@ mod tests {
                 let x = st.x[i / 4][i % 4];
                 let (a, b) = (v + x * r, w - x * q);
                 let uc2 = a * a + b * b;
-                let k = if uc2 > 0.0 { (0.3 * a * a + 0.6 * b * b) / uc2.sqrt() } else { 0.0 };
+                let k = if uc2 > 0.0 {
+                    (0.3 * a * a + 0.6 * b * b) / uc2.sqrt()
+                } else {
+                    0.0
+                };
                 e[0] += k * a;
                 e[1] += k * b;
                 e[2] += k * (w + x * q) * x;
                 e[3] += k * a * x;
             }
             for i in 0..4 {
-                assert!((got[i] - e[i]).abs() <= 1e-14 * (1.0 + e[i].abs()), "{got:?} {e:?}");
+                assert!(
+                    (got[i] - e[i]).abs() <= 1e-14 * (1.0 + e[i].abs()),
+                    "{got:?} {e:?}"
+                );
             }
             assert!(got.iter().all(|s| s.is_finite()));
         }
