@@ -73,7 +73,7 @@ const EUP: usize = 37;
 /// Monomials that enter the X force only, from here on (w^2, the propeller's surge force and the
 /// control terms of tau1): summed into X first, then one column (the first of M^-1) carries it.
 const N_SHARED: usize = 38;
-const WW: usize = N_SHARED + 0;
+const WW: usize = N_SHARED;
 const SURGE: usize = N_SHARED + 1;
 const URDR: usize = N_SHARED + 2;
 const UQDS: usize = N_SHARED + 3;

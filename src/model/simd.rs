@@ -106,7 +106,7 @@ mod trig {
     pub const P1: f64 = 1.5707963267341256;
     pub const P2: f64 = 6.077100506303966e-11;
     pub const P3: f64 = 2.0222662487959506e-21;
-    pub const TWO_OVER_PI: f64 = 0.6366197723675814;
+    pub const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
     /// 1.5 2^52: adding and subtracting it rounds to the nearest integer.
     pub const ROUND: f64 = 6755399441055744.0;
     /// Taylor coefficients of sin (r^3 .. r^17) and cos (r^4 .. r^18).
@@ -210,10 +210,10 @@ mod pairs {
     pub fn strip_sums(st: &Strips, v: f64, w: f64, q: f64, r: f64) -> [[f64; 4]; 4] {
         let (v, w, q, r) = (F2::splat(v), F2::splat(w), F2::splat(q), F2::splat(r));
         let (c3, c6) = (F2::splat(0.3), F2::splat(0.6));
-        // Accumulators per sum, for the lanes 0-1 and 2-3 of each chunk of four stations.
-        let mut s = [[F2::splat(0.0); 2]; 4];
+        // Accumulators for the lanes 0-1 and 2-3 of each chunk of four stations, per sum.
+        let mut acc = [[F2::splat(0.0); 4]; 2];
         for (x4, w4) in st.x.iter().zip(&st.weight) {
-            for h in 0..2 {
+            for (h, s) in acc.iter_mut().enumerate() {
                 let x = F2::load(x4, 2 * h);
                 let wt = F2::load(w4, 2 * h);
                 let a = v.add(x.mul(r));
@@ -225,14 +225,14 @@ mod pairs {
                     .mul(a2.mul(c3).add(b2.mul(c6)))
                     .div(uc2.add(uc2.one_where_not_positive()).sqrt());
                 let ka = k.mul(a);
-                s[0][h] = s[0][h].add(ka);
-                s[1][h] = s[1][h].add(k.mul(b));
-                s[2][h] = s[2][h].add(k.mul(w.add(x.mul(q))).mul(x));
-                s[3][h] = s[3][h].add(ka.mul(x));
+                s[0] = s[0].add(ka);
+                s[1] = s[1].add(k.mul(b));
+                s[2] = s[2].add(k.mul(w.add(x.mul(q))).mul(x));
+                s[3] = s[3].add(ka.mul(x));
             }
         }
-        s.map(|[lo, hi]| {
-            let ([a, b], [c, d]) = (lo.lanes(), hi.lanes());
+        std::array::from_fn(|i| {
+            let ([a, b], [c, d]) = (acc[0][i].lanes(), acc[1][i].lanes());
             [a, b, c, d]
         })
     }
