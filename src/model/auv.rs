@@ -270,6 +270,12 @@ impl<T: Scalar> AuvModel<T> {
     }
 }
 
+/// The first non-finite state or input, as the error that names it.
+pub(super) fn non_finite(x: &State<f64>, inp: &Input<f64>) -> Result<(), ModelError> {
+    check_finite(x, &STATE_NAMES)?;
+    check_finite(inp, &INPUT_NAMES)
+}
+
 fn check_finite<T: Scalar, const N: usize>(
     v: &SVector<T, N>,
     names: &[&'static str; N],
@@ -318,12 +324,6 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
             (x as &dyn Any).downcast_ref::<State<f64>>(),
             (inp as &dyn Any).downcast_ref::<Input<f64>>(),
         ) {
-            // A sum is finite only if every term is (the detailed check names the culprit).
-            let sum: f64 = x64.iter().chain(u64.iter()).sum();
-            if !sum.is_finite() {
-                check_finite(x64, &STATE_NAMES)?;
-                check_finite(u64, &INPUT_NAMES)?;
-            }
             let dx = self.kernel.derivative(x64, u64)?;
             if let Some(dx) = (&dx as &dyn Any).downcast_ref::<State<T>>() {
                 return Ok(*dx);

@@ -9,7 +9,7 @@
 //! enter the X force only are summed into it first. The cross-flow strip sum and the Euler
 //! angles' sines and cosines run several lanes per instruction too.
 
-use super::auv::{Input, State};
+use super::auv::{Input, State, non_finite};
 use super::config::Propulsion;
 use super::crossflow::Stations;
 use super::kinematics::{Trig, euler_rates};
@@ -329,8 +329,37 @@ impl Kernel {
 
     /// The state derivative, as [`super::AuvModel::derivative`].
     pub fn derivative(&self, x: &State<f64>, inp: &Input<f64>) -> Result<State<f64>, ModelError> {
+        #[cfg(target_arch = "x86_64")]
+        if self.isa == Isa::Avx {
+            // SAFETY: Isa::Avx is only chosen when the CPU reports AVX.
+            return unsafe { self.derivative_avx(x, inp) };
+        }
+        self.derivative_body(x, inp)
+    }
+
+    /// [`Kernel::derivative`] compiled for AVX as a whole (three-operand instructions, the vector
+    /// loops inlined); the same operations, so the same results.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn derivative_avx(&self, x: &State<f64>, inp: &Input<f64>) -> Result<State<f64>, ModelError> {
+        self.derivative_body(x, inp)
+    }
+
+    #[inline(always)]
+    fn derivative_body(
+        &self,
+        x: &State<f64>,
+        inp: &Input<f64>,
+    ) -> Result<State<f64>, ModelError> {
         let (u, v, w, p, q, r) = (x[0], x[1], x[2], x[3], x[4], x[5]);
         let (dr, ds, db, n, b) = (inp[0], inp[1], inp[2] + inp[3], inp[4], inp[5]);
+        // A sum is finite only if every term is; the detailed check names the culprit (and
+        // finds none if the sum merely overflowed).
+        let sum = (((u + v) + (w + p)) + ((q + r) + (x[6] + x[7])))
+            + (((x[8] + x[9]) + (x[10] + x[11])) + ((dr + ds) + (db + (n + b))));
+        if !sum.is_finite() {
+            non_finite(x, inp)?;
+        }
         let [(sphi, cphi), (sth, cth), (spsi, cpsi)] = sin_cos3(self.isa, [x[9], x[10], x[11]]);
         let tr = Trig {
             sphi,
@@ -414,6 +443,7 @@ impl Kernel {
     }
 
     /// Strip sums (C_y, C_z, C_m, C_n) as [`super::crossflow::crossflow_at`].
+    #[inline(always)]
     fn crossflow(&self, v: f64, w: f64, q: f64, r: f64) -> [f64; 4] {
         // The whole block is zero on a straight run, as in MSS (the sum is discontinuous there).
         if v == 0.0 && w == 0.0 {

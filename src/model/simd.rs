@@ -60,6 +60,7 @@ impl Isa {
 }
 
 /// `cols` times `v`: the first six rows (sums in the order the module states).
+#[inline(always)]
 pub fn matvec<const C: usize>(isa: Isa, cols: &Columns<C>, v: &[f64; C]) -> [f64; 6] {
     match isa {
         Isa::Pairs => pairs::matvec(cols, v),
@@ -72,6 +73,7 @@ pub fn matvec<const C: usize>(isa: Isa, cols: &Columns<C>, v: &[f64; C]) -> [f64
 /// The four cross-flow strip sums over the stations, before the factor dx: sum over stations of
 /// k a, k b, k (w + x q) x, k a x, with k = (0.3 a^2 + 0.6 b^2) / sqrt(a^2 + b^2), a = v + x r,
 /// b = w - x q (a station with a = b = 0 gives k = 0).
+#[inline(always)]
 pub fn strip_sums(isa: Isa, st: &Strips, v: f64, w: f64, q: f64, r: f64) -> [f64; 4] {
     let s = match isa {
         Isa::Pairs => pairs::strip_sums(st, v, w, q, r),
@@ -87,6 +89,7 @@ pub fn strip_sums(isa: Isa, st: &Strips, v: f64, w: f64, q: f64, r: f64) -> [f64
 /// Cody-Waite reduction by pi/2 in three parts, then Taylor polynomials to degree 17/18 on
 /// [-pi/4, pi/4] (truncation error below 1e-19): within 2 ulp of the correctly rounded value
 /// (a test checks against libm), and the same bits on every CPU, unlike libm builds.
+#[inline(always)]
 pub fn sin_cos3(isa: Isa, angles: [f64; 3]) -> [(f64, f64); 3] {
     if !angles.iter().all(|a| a.abs() < 1e5) {
         return angles.map(f64::sin_cos);
