@@ -351,8 +351,13 @@ where
             lo[l.actuator] = u[l.actuator];
             hi[l.actuator] = u[l.actuator];
         }
-        let r_mid = reference_values(loops, t + 0.5 * h);
-        let r_end = reference_values(loops, t + h);
+        // Filled in place (a returned array would be copied right after its scalar stores, which
+        // stalls the store-to-load forwarding).
+        let (mut r_mid, mut r_end) = ([0.0; NU], [0.0; NU]);
+        for (k, l) in loops.iter().enumerate() {
+            r_mid[k] = l.reference.value(t + 0.5 * h);
+            r_end[k] = l.reference.value(t + h);
+        }
         let z0 = s.z;
         let step = (|| {
             let half = 0.5 * h;
