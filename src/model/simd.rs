@@ -141,16 +141,32 @@ mod trig {
         (k, ((x - k * P1) - k * P2) - k * P3)
     }
 
+    /// c[0] + c[1] z + ... + c[7] z^7 by Estrin's scheme (three levels deep instead of Horner's
+    /// seven: the sines and cosines sit on the critical path of every RK4 stage). Generic over the
+    /// lane type so that the scalar and the vector paths do the same operations.
+    #[inline(always)]
+    pub fn estrin<T: Copy>(
+        z: T,
+        c: &[f64; 8],
+        set: impl Fn(f64) -> T,
+        add: impl Fn(T, T) -> T,
+        mul: impl Fn(T, T) -> T,
+    ) -> T {
+        let z2 = mul(z, z);
+        let z4 = mul(z2, z2);
+        let pair = |i: usize| add(set(c[i]), mul(set(c[i + 1]), z));
+        let (p01, p23, p45, p67) = (pair(0), pair(2), pair(4), pair(6));
+        let p03 = add(p01, mul(z2, p23));
+        let p47 = add(p45, mul(z2, p67));
+        add(p03, mul(z4, p47))
+    }
+
     /// (sin r, cos r) for |r| <= pi/4.
     #[inline(always)]
     pub fn poly(r: f64) -> (f64, f64) {
         let z = r * r;
-        let mut ps = S[7];
-        let mut pc = C[7];
-        for i in (0..7).rev() {
-            ps = S[i] + z * ps;
-            pc = C[i] + z * pc;
-        }
+        let ps = estrin(z, &S, |v| v, |a, b| a + b, |a, b| a * b);
+        let pc = estrin(z, &C, |v| v, |a, b| a + b, |a, b| a * b);
         (r + (r * z) * ps, (1.0 - 0.5 * z) + (z * z) * pc)
     }
 
@@ -388,22 +404,27 @@ mod avx {
 
     #[target_feature(enable = "avx")]
     pub fn sin_cos3(angles: [f64; 3]) -> [(f64, f64); 3] {
-        use super::trig::{C, P1, P2, P3, ROUND, S, TWO_OVER_PI, quadrant};
+        use super::trig::{C, P1, P2, P3, ROUND, S, TWO_OVER_PI, estrin, quadrant};
         let set = |v: f64| _mm256_set1_pd(v);
+        let add = |a, b| _mm256_add_pd(a, b);
+        let sub = |a, b| _mm256_sub_pd(a, b);
+        let mul = |a, b| _mm256_mul_pd(a, b);
         let x = _mm256_set_pd(0.0, angles[2], angles[1], angles[0]);
-        let (add, sub, mul) = (_mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd);
-        let k = sub(add(mul(x, set(TWO_OVER_PI)), set(ROUND)), set(ROUND));
-        let r = sub(
-            sub(sub(x, mul(k, set(P1))), mul(k, set(P2))),
-            mul(k, set(P3)),
-        );
+        // Within +-pi/4 the reduction gives k = 0 and r = x exactly: skip it (and the quadrant).
+        let small = angles.iter().all(|a| a.abs() <= 0.78);
+        let (k, r) = if small {
+            (_mm256_setzero_pd(), x)
+        } else {
+            let k = sub(add(mul(x, set(TWO_OVER_PI)), set(ROUND)), set(ROUND));
+            let r = sub(
+                sub(sub(x, mul(k, set(P1))), mul(k, set(P2))),
+                mul(k, set(P3)),
+            );
+            (k, r)
+        };
         let z = mul(r, r);
-        let mut ps = set(S[7]);
-        let mut pc = set(C[7]);
-        for i in (0..7).rev() {
-            ps = add(set(S[i]), mul(z, ps));
-            pc = add(set(C[i]), mul(z, pc));
-        }
+        let ps = estrin(z, &S, set, add, mul);
+        let pc = estrin(z, &C, set, add, mul);
         let s = add(r, mul(mul(r, z), ps));
         let c = add(sub(set(1.0), mul(set(0.5), z)), mul(mul(z, z), pc));
         let (mut ks, mut ss, mut cs) = ([0.0; 4], [0.0; 4], [0.0; 4]);
@@ -415,7 +436,11 @@ mod avx {
         }
         let mut out = [(0.0, 0.0); 3];
         for i in 0..3 {
-            out[i] = quadrant(ks[i], ss[i], cs[i]);
+            out[i] = if small {
+                (ss[i], cs[i])
+            } else {
+                quadrant(ks[i], ss[i], cs[i])
+            };
         }
         out
     }
