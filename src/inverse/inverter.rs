@@ -414,7 +414,11 @@ where
                 s.stuck_run[j] = 0;
             }
         }
-        if let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY) {
+        // One sum of magnitudes first (finite and small in a healthy run), the search after.
+        let size: f64 = z.x.iter().map(|v| v.abs()).sum();
+        if !(size <= RUNAWAY)
+            && let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY)
+        {
             return Err(self.diverged(
                 self.stiffest(s),
                 t + h,
@@ -464,8 +468,13 @@ where
             let (ua, limit) = act.shape_one(a, c * s.signs[k], s.prev_u.map(|p| p[a]), h);
             u[a] = ua;
             limits[a] = limit;
-            lo[a] = lo[a].min(ua);
-            hi[a] = hi[a].max(ua);
+            // (Plain comparisons: `ua` is finite, and f64::min/max spend instructions on NaN.)
+            if ua < lo[a] {
+                lo[a] = ua;
+            }
+            if ua > hi[a] {
+                hi[a] = ua;
+            }
             err[k] = e;
         }
         self.stage_rhs(s, z, &u, &limits, &err)

@@ -298,7 +298,10 @@ pub const PITCH_MARGIN_DEG: f64 = 1.0;
 impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
     fn check_state(&self, x: &SVector<f64, N_STATES>) -> Result<(), String> {
         let theta = x[10];
-        if theta.cos().abs() < PITCH_MARGIN_DEG.to_radians().sin() {
+        // (Within 89 deg of level, without the cosine.)
+        if theta.abs() >= (90.0 - PITCH_MARGIN_DEG).to_radians()
+            && theta.cos().abs() < PITCH_MARGIN_DEG.to_radians().sin()
+        {
             return Err(format!(
                 "pitch angle theta = {:.2} deg is within {PITCH_MARGIN_DEG} deg of +-90 deg, where the \
                  Euler-angle kinematics are singular (model.md section 9): this manoeuvre cannot be \

@@ -243,6 +243,7 @@ impl Reference {
         }
     }
     /// The reference at time `t`.
+    #[inline]
     pub fn value(&self, t: f64) -> f64 {
         self.terms.iter().map(|term| term.value(t)).sum()
     }
