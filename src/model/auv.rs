@@ -143,6 +143,12 @@ impl<T: Scalar> AuvModel<T> {
         Ok(dx)
     }
 
+    /// The f64 kernel (tests compare its vector paths).
+    #[cfg(test)]
+    pub(crate) fn kernel_for_tests(&self) -> &Kernel {
+        &self.kernel
+    }
+
     /// The inverse mass matrix the accelerations use.
     pub fn mass_inverse(&self) -> &Matrix6<T> {
         &self.minv

@@ -327,6 +327,13 @@ impl Kernel {
         }
     }
 
+    /// The same kernel on another vector path (tests compare the paths).
+    #[cfg(test)]
+    pub fn with_isa(mut self, isa: Isa) -> Self {
+        self.isa = isa;
+        self
+    }
+
     /// The state derivative, as [`super::AuvModel::derivative`].
     pub fn derivative(&self, x: &State<f64>, inp: &Input<f64>) -> Result<State<f64>, ModelError> {
         #[cfg(target_arch = "x86_64")]
@@ -346,11 +353,7 @@ impl Kernel {
     }
 
     #[inline(always)]
-    fn derivative_body(
-        &self,
-        x: &State<f64>,
-        inp: &Input<f64>,
-    ) -> Result<State<f64>, ModelError> {
+    fn derivative_body(&self, x: &State<f64>, inp: &Input<f64>) -> Result<State<f64>, ModelError> {
         let (u, v, w, p, q, r) = (x[0], x[1], x[2], x[3], x[4], x[5]);
         let (dr, ds, db, n, b) = (inp[0], inp[1], inp[2] + inp[3], inp[4], inp[5]);
         // A sum is finite only if every term is; the detailed check names the culprit (and
@@ -455,6 +458,7 @@ impl Kernel {
 
 #[cfg(test)]
 mod tests {
+    use super::Isa;
     use crate::model::auv::{Input, State};
     use crate::model::{AuvConfig, MassMatrixKind, Model, Propulsion};
 
@@ -531,6 +535,37 @@ mod tests {
             worst > 0.0,
             "the two evaluations should differ by rounding only"
         );
+    }
+
+    #[test]
+    fn every_vector_path_gives_the_same_bits() {
+        let mut cfg = AuvConfig::default();
+        cfg.set_number("yG", 0.01).unwrap();
+        let model = cfg.build().unwrap();
+        let kernel = model.kernel_for_tests();
+        let pairs = kernel.clone().with_isa(Isa::Pairs);
+        let mut rng = Lcg(11);
+        for _ in 0..2000 {
+            let x = State::from_fn(|i, _| match i {
+                0 => rng.uniform(-1.0, 6.0),
+                9..=11 => rng.uniform(-7.0, 7.0),
+                _ => rng.uniform(-1.0, 1.0),
+            });
+            let u = Input::from_fn(|i, _| match i {
+                4 => rng.uniform(-150.0, 150.0),
+                5 => rng.uniform(50000.0, 56000.0),
+                _ => rng.uniform(-0.4, 0.4),
+            });
+            let (a, b) = (kernel.derivative(&x, &u), pairs.derivative(&x, &u));
+            match (a, b) {
+                (Ok(a), Ok(b)) => {
+                    for i in 0..12 {
+                        assert_eq!(a[i].to_bits(), b[i].to_bits(), "state {i} at {x:?} {u:?}");
+                    }
+                }
+                (a, b) => assert_eq!(a.is_err(), b.is_err()),
+            }
+        }
     }
 
     #[test]
