@@ -416,7 +416,7 @@ where
         }
         // One sum of magnitudes first (finite and small in a healthy run), the search after.
         let size: f64 = z.x.iter().map(|v| v.abs()).sum();
-        if !(size <= RUNAWAY)
+        if (!size.is_finite() || size > RUNAWAY)
             && let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY)
         {
             return Err(self.diverged(
