@@ -245,7 +245,12 @@ impl Reference {
     /// The reference at time `t`.
     #[inline]
     pub fn value(&self, t: f64) -> f64 {
-        self.terms.iter().map(|term| term.value(t)).sum()
+        // -0.0: the additive identity (x + -0.0 = x for every x, +0.0 included).
+        let mut v = -0.0;
+        for term in &self.terms {
+            v += term.value(t);
+        }
+        v
     }
     /// The reference's time derivative at `t`.
     pub fn derivative(&self, t: f64) -> f64 {
