@@ -68,8 +68,10 @@ class Runner:
         self.set("case", case)
         for n, v in zip(names, values):
             self.set(n, v)
+        t_init = time.perf_counter()
         self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
+        self.fmu.exitInitializationMode()  # the closed-loop trim runs here
+        init_seconds = time.perf_counter() - t_init
         nl = self.fmu.getInteger([self.var["loop_count"].valueReference])[0]
         names = ["rise", "max_abs_y"] + [f"loop{k}_max_error" for k in range(1, nl + 1)]
         vrs = [self.var[n].valueReference for n in names]
@@ -81,6 +83,8 @@ class Runner:
         try:
             self.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=stop)
             self.last_step_seconds = time.perf_counter() - t0
+            # The manoeuvre's own compute: its trim and its run.
+            self.last_compute_seconds = init_seconds + self.last_step_seconds
         except FMICallException:
             # A discarded step (the closed loop diverged): the instance is reset next time.
             return {"diverged": 1.0}
@@ -103,9 +107,15 @@ def run_chunk(fmu_path, case, names, stop, chunk):
     return [(i, runner.run(case, names, values, stop)) for i, values in chunk]
 
 
-def sweep(client, fmu_path, case, axes, stop, chunk_size=10):
+def sweep(client, fmu_path, case, axes, stop, chunk_size=None):
+    """The grid on the cluster. Chunks default to a quarter of the grid's share per worker: few
+    enough that the scheduler's per-task cost stays small against the manoeuvres (a few ms
+    each), enough that the workers stay balanced and a lost worker loses little."""
     names = [n for n, _ in axes]
     points = list(enumerate(grid_of(axes)))
+    if chunk_size is None:
+        workers = max(1, len(client.scheduler_info().get("workers", {})))
+        chunk_size = max(1, -(-len(points) // (4 * workers)))
     chunks = [points[i:i + chunk_size] for i in range(0, len(points), chunk_size)]
     futures = [client.submit(run_chunk, fmu_path, case, names, stop, c, pure=False, retries=3)
                for c in chunks]
@@ -124,7 +134,8 @@ def main():
     ap.add_argument("--stop-time", type=float, default=None)
     ap.add_argument("--scheduler", default=None, help="tcp://host:port of a running scheduler")
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster workers (default 2)")
-    ap.add_argument("--chunk", type=int, default=10)
+    ap.add_argument("--chunk", type=int, default=None,
+                    help="manoeuvres per task (default: a quarter of each worker's share)")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     from distributed import Client, LocalCluster

@@ -1,6 +1,7 @@
 """The Dask sweep's throughput with 1 and 2 workers on the same 200-manoeuvre grid, and the
 per-manoeuvre overhead of the Dask path (fmpy, fmi2Reset and set-up, chunking, scheduling)
-against the manoeuvre's own compute (its single fmi2DoStep).
+against the manoeuvre's own compute (its trim in fmi2ExitInitializationMode and its single
+fmi2DoStep).
 
     .venv/bin/python tests/python/bench_dask.py [fmu/NpsAuvInverse.fmu]   (a release FMU)
 """
@@ -19,15 +20,18 @@ GRID = dask_sweep.grid_of(AXES)
 
 
 def compute_only():
-    """Seconds per manoeuvre in its fmi2DoStep alone, and through Runner.run, in this process."""
+    """Seconds per manoeuvre in its own compute (trim and fmi2DoStep), in its fmi2DoStep alone,
+    and through Runner.run, in this process."""
     r = dask_sweep.Runner(FMU)
-    step = run = 0.0
+    compute = step = run = 0.0
     for values in GRID:
         t0 = time.perf_counter()
         r.run(CASE, NAMES, values, STOP)
         run += time.perf_counter() - t0
         step += r.last_step_seconds
-    return step / len(GRID), run / len(GRID)
+        compute += r.last_compute_seconds
+    n = len(GRID)
+    return compute / n, step / n, run / n
 
 
 def dask_rate(workers):
@@ -35,7 +39,8 @@ def dask_rate(workers):
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                            dashboard_address=None)
     client = Client(cluster)
-    dask_sweep.sweep(client, FMU, CASE, AXES[:1], STOP)  # warm the workers (load, first use)
+    client.wait_for_workers(workers)
+    dask_sweep.sweep(client, FMU, CASE, AXES, STOP)  # warm every worker (load, first use)
     t0 = time.perf_counter()
     rows = dask_sweep.sweep(client, FMU, CASE, AXES, STOP)
     wall = time.perf_counter() - t0
@@ -46,17 +51,18 @@ def dask_rate(workers):
 
 
 def main():
-    step, run = compute_only()
+    compute, step, run = compute_only()
     r1 = dask_rate(1)
     r2 = dask_rate(2)
     per_manoeuvre_1 = 1.0 / r1
     print(f"{len(GRID)} manoeuvres of {CASE} ({STOP:.0f} s each), {FMU}")
-    print(f"  one fmi2DoStep over the manoeuvre     {step * 1e3:7.2f} ms (the manoeuvre's own compute)")
+    print(f"  one fmi2DoStep over the manoeuvre     {step * 1e3:7.2f} ms")
+    print(f"  its trim and that step (the manoeuvre's own compute)  {compute * 1e3:7.2f} ms")
     print(f"  Runner.run in-process (reset, set-up, trim, step, read)  {run * 1e3:7.2f} ms")
     print(f"  Dask, 1 worker: {r1:6.1f} manoeuvres/s = {per_manoeuvre_1 * 1e3:6.2f} ms each")
     print(f"  Dask, 2 workers: {r2:6.1f} manoeuvres/s, ratio {r2 / r1:.2f}")
     print(f"  overhead of the Dask path (1 worker) over the compute: "
-          f"{(per_manoeuvre_1 - step) / step * 100:5.1f} %")
+          f"{(per_manoeuvre_1 - compute) / compute * 100:5.1f} %")
 
 
 if __name__ == "__main__":
