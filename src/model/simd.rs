@@ -1,7 +1,7 @@
-//! The two vector loops of the f64 kernel: the folded matrix times the monomial vector, and the
-//! cross-flow strip sums. AVX (four lanes) where the CPU has it, checked once at run time;
-//! otherwise SSE2 (two lanes, part of every x86-64 CPU, so the FMU binaries still run anywhere);
-//! plain pairs on other architectures.
+//! The vector code of the f64 kernel: the folded matrix times the monomial vector, the cross-flow
+//! strip sums, and the sines and cosines of the three Euler angles. AVX (four lanes) where the
+//! CPU has it, checked once at run time; otherwise SSE2 (two lanes, part of every x86-64 CPU, so
+//! the FMU binaries still run anywhere); plain pairs on other architectures.
 //!
 //! Every path does the same operations in the same order in each lane (no fused multiply-add;
 //! sums split four ways, over columns or stations j mod 4, then added as (s0 + s1) + (s2 + s3)),
