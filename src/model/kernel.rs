@@ -334,7 +334,7 @@ impl Kernel {
         self
     }
 
-    /// The state derivative, as [`super::AuvModel::derivative`].
+    /// The state derivative, as [`super::Model::derivative`] of [`super::AuvModel`].
     pub fn derivative(&self, x: &State<f64>, inp: &Input<f64>) -> Result<State<f64>, ModelError> {
         #[cfg(target_arch = "x86_64")]
         if self.isa == Isa::Avx {
