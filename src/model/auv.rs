@@ -55,23 +55,23 @@ pub struct AuvModel<T: Scalar> {
 
 /// Products of parameters the forces use, computed once per parameter change.
 #[derive(Clone, Copy, Debug)]
-struct Derived<T> {
-    half_rho: T,
-    r2: T,
-    r3: T,
-    r4: T,
-    r5: T,
+pub(super) struct Derived<T> {
+    pub(super) half_rho: T,
+    pub(super) r2: T,
+    pub(super) r3: T,
+    pub(super) r4: T,
+    pub(super) r5: T,
     /// m' = m / r3, and m' xG / L, m' yG / L, m' zG / L.
-    mp: T,
-    mp_xg: T,
-    mp_yg: T,
-    mp_zg: T,
-    prop: PropellerConstants<T>,
-    stations: Stations<T>,
+    pub(super) mp: T,
+    pub(super) mp_xg: T,
+    pub(super) mp_yg: T,
+    pub(super) mp_zg: T,
+    pub(super) prop: PropellerConstants<T>,
+    pub(super) stations: Stations<T>,
 }
 
 impl<T: Scalar> Derived<T> {
-    fn new(c: &Coeffs<T>) -> Self {
+    pub(super) fn new(c: &Coeffs<T>) -> Self {
         let half_rho = c.rho * 0.5;
         let r2 = half_rho * c.L * c.L;
         let r3 = r2 * c.L;

@@ -9,9 +9,8 @@
 //! enter the X force only are summed into it first. The cross-flow strip sum and the Euler
 //! angles' sines and cosines run several lanes per instruction too.
 
-use super::auv::{Input, State, non_finite};
+use super::auv::{Derived, Input, State, non_finite};
 use super::config::Propulsion;
-use super::crossflow::Stations;
 use super::kinematics::{Trig, euler_rates};
 use super::params::Coeffs;
 use super::propulsion::{PropellerConstants, propeller_with};
@@ -110,14 +109,19 @@ pub struct Kernel {
 }
 
 /// The force and moment columns of section 6, term by term in the order of auv.rs.
-fn force_columns(c: &Coeffs<f64>) -> [[f64; 6]; N_MONO] {
-    let half_rho = c.rho * 0.5;
-    let r2 = half_rho * c.L * c.L;
-    let r3 = r2 * c.L;
-    let r4 = r3 * c.L;
-    let r5 = r4 * c.L;
-    let mp = c.m / r3;
-    let (mp_xg, mp_yg, mp_zg) = (mp * c.xG / c.L, mp * c.yG / c.L, mp * c.zG / c.L);
+fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
+    let Derived {
+        half_rho,
+        r2,
+        r3,
+        r4,
+        r5,
+        mp,
+        mp_xg,
+        mp_yg,
+        mp_zg,
+        ..
+    } = *k;
     let (m, w) = (c.m, c.W);
     let mut f = [[0.0; 6]; N_MONO];
     let mut set = |mono: usize, row: usize, v: f64| f[mono][row] += v;
@@ -288,7 +292,8 @@ fn force_columns(c: &Coeffs<f64>) -> [[f64; 6]; N_MONO] {
 impl Kernel {
     /// Fold the parameters and the inverse mass matrix `minv`.
     pub fn new(c: &Coeffs<f64>, propulsion: Propulsion, minv: &Matrix6<f64>) -> Self {
-        let forces = force_columns(c);
+        let k = Derived::new(c);
+        let forces = force_columns(c, &k);
         let fold = |f: &[f64; 6]| {
             std::array::from_fn::<f64, ROWS, _>(|i| {
                 if i < 6 {
@@ -306,7 +311,7 @@ impl Kernel {
             }
         }));
         let x_only = std::array::from_fn(|i| forces[N_SHARED + i][X]);
-        let st = Stations::new(c);
+        let st = k.stations;
         let mut strips = Strips {
             x: [[0.0; 4]; 3],
             weight: [[0.0; 4]; 3],
@@ -319,7 +324,7 @@ impl Kernel {
             acc,
             x_only,
             coeffs: *c,
-            prop: PropellerConstants::new(c),
+            prop: k.prop,
             propulsion,
             strips,
             dx: st.dx,
@@ -363,15 +368,7 @@ impl Kernel {
         if !sum.is_finite() {
             non_finite(x, inp)?;
         }
-        let [(sphi, cphi), (sth, cth), (spsi, cpsi)] = sin_cos3(self.isa, [x[9], x[10], x[11]]);
-        let tr = Trig {
-            sphi,
-            cphi,
-            sth,
-            cth,
-            spsi,
-            cpsi,
-        };
+        let tr = Trig::from_sin_cos(sin_cos3(self.isa, [x[9], x[10], x[11]]));
         let prop = propeller_with(&self.coeffs, &self.prop, self.propulsion, u, n)?;
         let e = prop.eps;
         let [cy, cz, cm, cn] = self.crossflow(v, w, q, r);
@@ -573,7 +570,7 @@ mod tests {
         let mut c = crate::model::params::Coeffs::default();
         // Every coefficient non-zero, so that no entry is zero by accident of the defaults.
         c = c.map(|_, v| if v == 0.0 { 0.125 } else { v });
-        let f = super::force_columns(&c);
+        let f = super::force_columns(&c, &super::Derived::new(&c));
         for (j, col) in f.iter().enumerate().skip(super::N_SHARED) {
             let others = col[1..].iter().any(|&v| v != 0.0);
             assert!(!others && col[0] != 0.0, "monomial {j}: {col:?}");

@@ -20,9 +20,12 @@ pub struct Trig<T> {
 
 impl<T: Scalar> Trig<T> {
     pub fn of(phi: T, theta: T, psi: T) -> Self {
-        let (sphi, cphi) = phi.sin_cos();
-        let (sth, cth) = theta.sin_cos();
-        let (spsi, cpsi) = psi.sin_cos();
+        Self::from_sin_cos([phi.sin_cos(), theta.sin_cos(), psi.sin_cos()])
+    }
+
+    /// From the (sin, cos) pairs of phi, theta, psi.
+    pub fn from_sin_cos(pairs: [(T, T); 3]) -> Self {
+        let [(sphi, cphi), (sth, cth), (spsi, cpsi)] = pairs;
         Trig {
             sphi,
             cphi,
