@@ -12,11 +12,11 @@ use zip::write::SimpleFileOptions;
 
 static SERIAL: Mutex<()> = Mutex::new(());
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("invsim-import-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+#[path = "common/scratch.rs"]
+mod scratch_dir;
+
+fn scratch(name: &str) -> scratch_dir::Scratch {
+    scratch_dir::Scratch::new("import", name)
 }
 
 enum Entry<'a> {

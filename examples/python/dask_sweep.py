@@ -13,6 +13,8 @@ import argparse
 import csv
 import itertools
 import math
+import os
+import shutil
 import time
 
 UNITS = {"deg": math.pi / 180, "rpm": 2 * math.pi / 60}
@@ -40,16 +42,28 @@ def grid_of(axes):
 class Runner:
     """One FMU instance on a worker, reset between manoeuvres."""
 
-    def __init__(self, fmu_path):
+    def __init__(self, fmu_path, unzipdir=None):
+        """Unpacks the FMU into unzipdir (a worker's own scratch folder: Dask removes it with the
+        worker, or at the next worker's start if the worker was killed) or into a temporary
+        folder that close() removes."""
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
         self.md = read_model_description(fmu_path)
         self.var = {v.name: v for v in self.md.modelVariables}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(fmu_path),
+        self.dir = extract(fmu_path, unzipdir=unzipdir)
+        self.own_dir = unzipdir is None
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
                              instanceName="sweep")
         self.fmu.instantiate()
         self.fresh = True
+
+    def close(self):
+        try:
+            self.fmu.freeInstance()
+        finally:
+            if self.own_dir:
+                shutil.rmtree(self.dir, ignore_errors=True)
 
     def set(self, name, value):
         v = self.var[name]
@@ -101,7 +115,7 @@ def run_chunk(fmu_path, case, names, stop, chunk):
     w = get_worker()
     runner = getattr(w, "_invsim_runner", None)
     if runner is None:
-        runner = Runner(fmu_path)
+        runner = Runner(fmu_path, unzipdir=os.path.join(w.local_directory, "invsim-fmu"))
         runner.fmu_path = fmu_path
         w._invsim_runner = runner
     return [(i, runner.run(case, names, values, stop)) for i, values in chunk]

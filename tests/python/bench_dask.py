@@ -30,6 +30,7 @@ def compute_only():
         run += time.perf_counter() - t0
         step += r.last_step_seconds
         compute += r.last_compute_seconds
+    r.close()
     n = len(GRID)
     return compute / n, step / n, run / n
 

@@ -5,6 +5,7 @@ environment variables INVSIM_BIN and INVSIM_FMU_DIR point elsewhere if needed.""
 
 import csv
 import os
+import shutil
 import subprocess
 import tempfile
 from pathlib import Path
@@ -119,12 +120,20 @@ class Slave:
     def get(self, names):
         return self.fmu.getReal([self.vr[n] for n in names])
 
+    def close(self):
+        """Free the instance and remove the folder the FMU was unpacked into (each holds a copy
+        of the binary: left behind, they fill the disk over a few test runs)."""
+        try:
+            self.fmu.freeInstance()
+        finally:
+            shutil.rmtree(self.dir, ignore_errors=True)
+
     def free(self):
         try:
             self.fmu.terminate()
         except Exception:
             pass
-        self.fmu.freeInstance()
+        self.close()
 
 
 @pytest.fixture

@@ -73,7 +73,7 @@ def run_logged(fmus, start_values):
     slave = Slave(fmus["inverse"], "fault", cb)
     res = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
                        start_values=start_values, fmu_instance=slave.fmu)
-    slave.fmu.freeInstance()
+    slave.close()
     return res, " ".join(m for _, _, m in messages)
 
 
