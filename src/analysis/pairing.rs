@@ -14,7 +14,7 @@ pub struct Pairing {
     pub frequency: f64,
     pub outputs: Vec<usize>,
     pub inputs: Vec<usize>,
-    /// G[i][j]: output i per input j.
+    /// `G[i][j]`: output i per input j.
     pub gain: DMatrix<Complex<f64>>,
     pub rga: DMatrix<Complex<f64>>,
     /// Recommended (output, input) pairs, as indices into `outputs` and `inputs`.

@@ -32,7 +32,7 @@ pub trait Component: Clone + Send + 'static {
     /// Build the model from the store's parameters and start values at time `t0` and fill the
     /// outputs. May run several times in initialisation mode.
     fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String>;
-    /// The internal integration step [s] (a communication step takes about h / this many).
+    /// The internal integration step \[s\] (a communication step takes about h / this many).
     fn internal_step(&self) -> f64;
     /// Advance from `t` by `h` and update the outputs. On failure the component's dynamic state
     /// and the store are left as they were before the call.

@@ -8,7 +8,7 @@ use std::io::Read;
 use std::path::{Component, Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
-/// Default limit on the unpacked size of an archive [bytes].
+/// Default limit on the unpacked size of an archive \[bytes\].
 pub const MAX_UNPACKED: u64 = 1 << 30;
 
 /// A temporary folder, removed when dropped.

@@ -87,7 +87,7 @@ impl Fmu {
         Self::open_with_limit(path, MAX_UNPACKED)
     }
 
-    /// [`Fmu::open`] with a limit on the unpacked size [bytes].
+    /// [`Fmu::open`] with a limit on the unpacked size \[bytes\].
     pub fn open_with_limit(path: &Path, limit: u64) -> Result<Fmu, ImportError> {
         let dir = unpack(path, limit)?;
         let md_path = dir.path.join("modelDescription.xml");

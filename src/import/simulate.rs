@@ -12,7 +12,7 @@ use crate::io::csv::Table;
 pub struct Options {
     pub start: Option<f64>,
     pub stop: Option<f64>,
-    /// Communication step and output interval [s].
+    /// Communication step and output interval \[s\].
     pub step: Option<f64>,
     /// NAME=VALUE start values (display units accepted for Reals).
     pub start_values: Vec<(String, String)>,

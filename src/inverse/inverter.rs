@@ -63,7 +63,7 @@ pub struct Stepper<const NX: usize, const NU: usize> {
     /// Loop signs and stiffness (gain times effectiveness), per loop.
     pub signs: Vec<f64>,
     pub stiffness: Vec<f64>,
-    /// Time each actuator spent at a limit [s].
+    /// Time each actuator spent at a limit \[s\].
     pub time_at_limit: [f64; NU],
     /// Divergence watch, per loop: (side, step, count) of limit flips; runs of wide stage spread,
     /// of a stuck actuator; (last change, run) of step-to-step alternation.

@@ -30,7 +30,7 @@ pub const STATE_UNITS: [&str; N_STATES] = [
 pub const INPUT_NAMES: [&str; N_INPUTS] = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"];
 /// SI units of the inputs.
 pub const INPUT_UNITS: [&str; N_INPUTS] = ["rad", "rad", "rad", "rad", "rad/s", "N"];
-/// Further outputs: shaft torque [N.m], shaft power [W], thrust [N].
+/// Further outputs: shaft torque \[N.m\], shaft power \[W\], thrust \[N\].
 pub const OUTPUT_NAMES: [&str; 3] = ["shaft_torque", "shaft_power", "thrust"];
 /// SI units of the further outputs.
 pub const OUTPUT_UNITS: [&str; 3] = ["N.m", "W", "N"];
@@ -297,7 +297,7 @@ fn check_finite<T: Scalar, const N: usize>(
     Ok(())
 }
 
-/// How close to +-90 deg the pitch angle may come [deg]: there the Euler-angle rates divide by
+/// How close to +-90 deg the pitch angle may come \[deg\]: there the Euler-angle rates divide by
 /// cos(theta), and a manoeuvre that needs more pitch cannot be flown in this state space.
 pub const PITCH_MARGIN_DEG: f64 = 1.0;
 

@@ -68,11 +68,11 @@ text_enum!(
 );
 text_enum!(MassMatrixKind, "mass_matrix", Exact = "exact", Mss = "mss");
 
-/// Default amplitude limit of the control surfaces [rad] (20 deg).
+/// Default amplitude limit of the control surfaces \[rad\] (20 deg).
 pub const DELTA_MAX: f64 = 20.0 * PI / 180.0;
 /// Default propeller speed limit [rad/s] (exactly 1500 rpm).
 pub const N_MAX: f64 = 1500.0 * 2.0 * PI / 60.0;
-/// Default buoyancy [N] (= W: neutral).
+/// Default buoyancy \[N\] (= W: neutral).
 pub const B_DEFAULT: f64 = 53400.0;
 
 /// Kind of actuator-limit setting.

@@ -14,9 +14,9 @@ pub const U_REST: f64 = 1e-6;
 pub struct Propeller<T> {
     /// Propeller-loading factor used by the X, Z, K, M terms that carry "n".
     pub eps: T,
-    /// Thrust [N]: T of the bilinear model; r2 u^2 Cd0 |eta| eta for the original one.
+    /// Thrust \[N\]: T of the bilinear model; r2 u^2 Cd0 |eta| eta for the original one.
     pub thrust: T,
-    /// The surge propulsion force entering X [N].
+    /// The surge propulsion force entering X \[N\].
     pub surge_force: T,
 }
 

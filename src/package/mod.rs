@@ -101,7 +101,7 @@ Permission is hereby granted, free of charge, to any person obtaining a copy of 
 restriction, subject to including this notice. THE SOFTWARE IS PROVIDED \"AS IS\", WITHOUT WARRANTY OF ANY KIND.\n\
 The model follows Healey & Lienard (1993) and the classic MSS npsauv.m (Fossen); the inverse method follows Murray-Smith.\n";
 
-/// Write `<out>/<modelIdentifier>.fmu` holding `library` as binaries/linux64/<id>.so.
+/// Write `<out>/<modelIdentifier>.fmu` holding `library` as `binaries/linux64/<id>.so`.
 pub fn build_fmu(d: &Described, library: &Path, out: &Path) -> Result<PathBuf, String> {
     let id = d.info.model_identifier;
     let lib = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;

@@ -14,9 +14,9 @@ pub struct ActuatorSummary {
     pub max: f64,
     pub limit: f64,
     pub seconds_at_limit: f64,
-    /// When it first reached a limit [s], if it did.
+    /// When it first reached a limit \[s\], if it did.
     pub first_at_limit: Option<f64>,
-    /// The [start, end) intervals at a limit [s].
+    /// The \[start, end) intervals at a limit \[s\].
     pub intervals_at_limit: Vec<(f64, f64)>,
 }
 

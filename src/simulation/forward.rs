@@ -7,12 +7,12 @@ use crate::error::SimError;
 use crate::model::{Limit, Model};
 use nalgebra::SVector;
 
-/// Default internal step [s].
+/// Default internal step \[s\].
 pub const DEFAULT_STEP: f64 = 0.01;
-/// Default output interval [s].
+/// Default output interval \[s\].
 pub const DEFAULT_INTERVAL: f64 = 0.1;
 
-/// Start, stop, internal step and output interval of a run [s].
+/// Start, stop, internal step and output interval of a run \[s\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunSettings {
     pub start: f64,
@@ -93,7 +93,7 @@ pub struct Sample<const NX: usize, const NU: usize> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Trajectory<const NX: usize, const NU: usize> {
     pub samples: Vec<Sample<NX, NU>>,
-    /// Time each actuator spent at a limit (amplitude or rate) [s], counted per internal step.
+    /// Time each actuator spent at a limit (amplitude or rate) \[s\], counted per internal step.
     pub time_at_limit: [f64; NU],
 }
 
