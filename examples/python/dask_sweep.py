@@ -96,12 +96,13 @@ class Runner:
         t0 = time.perf_counter()
         try:
             self.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=stop)
-            self.last_step_seconds = time.perf_counter() - t0
-            # The manoeuvre's own compute: its trim and its run.
-            self.last_compute_seconds = init_seconds + self.last_step_seconds
         except FMICallException:
             # A discarded step (the closed loop diverged): the instance is reset next time.
             return {"diverged": 1.0}
+        finally:
+            self.last_step_seconds = time.perf_counter() - t0
+            # The manoeuvre's own compute: its trim and its run.
+            self.last_compute_seconds = init_seconds + self.last_step_seconds
         got = self.fmu.getReal(vrs)
         out = {"diverged": 0.0, "rise_m": got[0], "max_abs_y_m": got[1]}
         for k in range(nl):
@@ -110,7 +111,8 @@ class Runner:
 
 
 def run_chunk(fmu_path, case, names, stop, chunk):
-    """Run (index, values) pairs on this worker's cached instance."""
+    """Run (index, values) pairs on this worker's cached instance; returns (index, figures,
+    seconds of the manoeuvre's own compute: its trim and its fmi2DoStep) triples."""
     from distributed import get_worker
     w = get_worker()
     runner = getattr(w, "_invsim_runner", None)
@@ -118,13 +120,18 @@ def run_chunk(fmu_path, case, names, stop, chunk):
         runner = Runner(fmu_path, unzipdir=os.path.join(w.local_directory, "invsim-fmu"))
         runner.fmu_path = fmu_path
         w._invsim_runner = runner
-    return [(i, runner.run(case, names, values, stop)) for i, values in chunk]
+    out = []
+    for i, values in chunk:
+        figures = runner.run(case, names, values, stop)
+        out.append((i, figures, runner.last_compute_seconds))
+    return out
 
 
-def sweep(client, fmu_path, case, axes, stop, chunk_size=None):
+def sweep(client, fmu_path, case, axes, stop, chunk_size=None, stats=None):
     """The grid on the cluster. Chunks default to a quarter of the grid's share per worker: few
     enough that the scheduler's per-task cost stays small against the manoeuvres (a few ms
-    each), enough that the workers stay balanced and a lost worker loses little."""
+    each), enough that the workers stay balanced and a lost worker loses little. A dict passed
+    as stats gets "compute_seconds": the manoeuvres' own compute summed over the workers."""
     names = [n for n, _ in axes]
     points = list(enumerate(grid_of(axes)))
     if chunk_size is None:
@@ -134,9 +141,13 @@ def sweep(client, fmu_path, case, axes, stop, chunk_size=None):
     futures = [client.submit(run_chunk, fmu_path, case, names, stop, c, pure=False, retries=3)
                for c in chunks]
     results = {}
+    compute = 0.0
     for f in futures:
-        for i, r in f.result():
+        for i, r, seconds in f.result():
             results[i] = r
+            compute += seconds
+    if stats is not None:
+        stats["compute_seconds"] = compute
     return [(points[i][1], results[i]) for i in range(len(points))]
 
 

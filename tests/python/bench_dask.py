@@ -1,7 +1,7 @@
 """The Dask sweep's throughput with 1 and 2 workers on the same 200-manoeuvre grid, and the
 per-manoeuvre overhead of the Dask path (fmpy, fmi2Reset and set-up, chunking, scheduling)
 against the manoeuvre's own compute (its trim in fmi2ExitInitializationMode and its single
-fmi2DoStep).
+fmi2DoStep), both measured on the workers in the same sweep.
 
     .venv/bin/python tests/python/bench_dask.py [fmu/NpsAuvInverse.fmu]   (a release FMU)
 """
@@ -35,35 +35,45 @@ def compute_only():
     return compute / n, step / n, run / n
 
 
-def dask_rate(workers):
+def dask_rate(workers, repeats=3):
+    """Best of `repeats` timed sweeps on one LocalCluster (every worker warmed first): the
+    manoeuvres per second, and the overhead of the Dask path in that sweep, the workers' wall
+    time (workers x sweep time) over the manoeuvres' own compute measured on the workers."""
     from distributed import Client, LocalCluster
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                            dashboard_address=None)
     client = Client(cluster)
     client.wait_for_workers(workers)
     dask_sweep.sweep(client, FMU, CASE, AXES, STOP)  # warm every worker (load, first use)
-    t0 = time.perf_counter()
-    rows = dask_sweep.sweep(client, FMU, CASE, AXES, STOP)
-    wall = time.perf_counter() - t0
+    best = None
+    for _ in range(repeats):
+        stats = {}
+        t0 = time.perf_counter()
+        rows = dask_sweep.sweep(client, FMU, CASE, AXES, STOP, stats=stats)
+        wall = time.perf_counter() - t0
+        assert len(rows) == len(GRID)
+        if best is None or wall < best[0]:
+            best = (wall, stats["compute_seconds"])
     client.close()
     cluster.close()
-    assert len(rows) == len(GRID)
-    return len(rows) / wall
+    wall, compute = best
+    return len(GRID) / wall, (workers * wall - compute) / compute, compute / len(GRID)
 
 
 def main():
     compute, step, run = compute_only()
-    r1 = dask_rate(1)
-    r2 = dask_rate(2)
-    per_manoeuvre_1 = 1.0 / r1
+    r1, over1, c1 = dask_rate(1)
+    r2, over2, c2 = dask_rate(2)
     print(f"{len(GRID)} manoeuvres of {CASE} ({STOP:.0f} s each), {FMU}")
-    print(f"  one fmi2DoStep over the manoeuvre     {step * 1e3:7.2f} ms")
-    print(f"  its trim and that step (the manoeuvre's own compute)  {compute * 1e3:7.2f} ms")
-    print(f"  Runner.run in-process (reset, set-up, trim, step, read)  {run * 1e3:7.2f} ms")
-    print(f"  Dask, 1 worker: {r1:6.1f} manoeuvres/s = {per_manoeuvre_1 * 1e3:6.2f} ms each")
-    print(f"  Dask, 2 workers: {r2:6.1f} manoeuvres/s, ratio {r2 / r1:.2f}")
-    print(f"  overhead of the Dask path (1 worker) over the compute: "
-          f"{(per_manoeuvre_1 - compute) / compute * 100:5.1f} %")
+    print("  in this process:")
+    print(f"    one fmi2DoStep over the manoeuvre                    {step * 1e3:7.2f} ms")
+    print(f"    its trim and that step (the manoeuvre's own compute) {compute * 1e3:7.2f} ms")
+    print(f"    Runner.run (reset, set-up, trim, step, read)         {run * 1e3:7.2f} ms")
+    print("  Dask (best of 3 sweeps each; compute and overhead measured on the workers):")
+    for n, r, c, over in [(1, r1, c1, over1), (2, r2, c2, over2)]:
+        print(f"    {n} worker{'s' if n > 1 else ' '}: {r:6.1f} manoeuvres/s, compute {c * 1e3:5.2f} ms "
+              f"per manoeuvre, overhead {over * 100:5.1f} %")
+    print(f"    ratio 2 workers / 1 worker: {r2 / r1:.2f}")
 
 
 if __name__ == "__main__":

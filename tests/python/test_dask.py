@@ -55,7 +55,7 @@ def test_a_worker_lost_mid_sweep_loses_no_result(fmus, client):
     os.kill(pid, signal.SIGKILL)
     got = {}
     for f in futures:
-        for i, r in f.result(timeout=300):
+        for i, r, _ in f.result(timeout=300):
             assert i not in got, f"grid point {i} twice"
             got[i] = r
     assert sorted(got) == list(range(len(points)))
