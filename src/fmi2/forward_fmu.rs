@@ -2,7 +2,7 @@
 //! a communication step when the master passes input derivatives); outputs the 12 states, whose
 //! start values are the initial state, and the shaft load and thrust.
 
-use super::component::{Component, Described, DescribedCell, Log, Substeps};
+use super::component::{Component, Described, DescribedCell, Log};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store, Value};
@@ -12,6 +12,7 @@ use crate::model::auv::{
 };
 use crate::model::config::B_DEFAULT;
 use crate::model::{AuvConfig, AuvModel, Model};
+use crate::simulation::Grid;
 use crate::simulation::rk4_step;
 
 /// Variable indices: states 0..12, then the shaft outputs, the inputs, the parameters.
@@ -190,15 +191,15 @@ impl Component for ForwardFmu {
         let model = self.model.clone().ok_or("the model is not set up")?;
         let u0 = self.inputs(store);
         let du = self.du;
-        let grid = Substeps::new(self.t0, self.h_int, t, h);
+        let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
         let act = model.actuators;
         let ramped = du != Input::zeros();
         // The input ramps linearly within the communication step when derivatives are given.
         let cmd = |tau: f64| u0 + du * (tau - t);
         // Work on copies: a failed step leaves the instance where it was.
         let (mut x, mut prev_u, mut prev_h) = (self.x, self.prev_u, self.prev_h);
-        for j in 0..grid.n {
-            let (ts, hs) = grid.get(j);
+        for sub in grid {
+            let (ts, hs) = (sub.start, sub.len);
             let start = prev_u;
             let (ua, _) = act.shape(&cmd(ts), start.as_ref(), hs);
             x = rk4_step(

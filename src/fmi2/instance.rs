@@ -96,7 +96,7 @@ pub struct Instance<C: Component> {
 
 const TIME_TOL: f64 = 1e-9;
 /// The most internal steps one fmi2DoStep may take (a 1e6 s step is refused, not run for hours).
-pub const MAX_INTERNAL_STEPS: f64 = 1e7;
+pub use crate::simulation::grid::MAX_STEPS as MAX_INTERNAL_STEPS;
 
 impl<C: Component> Instance<C> {
     pub fn new(name: &str, sink: Box<dyn Sink>, logging_on: bool) -> Self {

@@ -5,7 +5,7 @@
 //! the shaft load and energy. The parameter `case` loads a built-in paper case; explicit start
 //! values override it.
 
-use super::component::{Component, Described, DescribedCell, Log, Substeps};
+use super::component::{Component, Described, DescribedCell, Log};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, int_param, real_input, real_output, real_param};
 use super::variables::{
@@ -17,6 +17,7 @@ use crate::inverse::inverter::Stepper;
 use crate::inverse::{Inverter, Loop};
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, N_INPUTS, STATE_NAMES, STATE_UNITS};
 use crate::model::{AuvConfig, AuvModel, Limit, Model};
+use crate::simulation::Grid;
 use crate::simulation::RunSettings;
 use crate::simulation::profile::{Reference, Term};
 use nalgebra::SVector;
@@ -747,10 +748,11 @@ impl Component for InverseFmu {
             self.figures,
         );
         let mut s = self.stepper.take().ok_or(NOT_SET_UP)?;
-        let grid = Substeps::new(self.t0, self.h_int, t, h);
+        let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
+        let end = grid.end();
         let mut result = Ok(());
-        for j in 0..grid.n {
-            let (ts, hs) = grid.get(j);
+        for sub in grid {
+            let (ts, hs) = (sub.start, sub.len);
             let applied = inv.applied(&s, ts, hs);
             let u = applied.0;
             let dudt = s.prev_u.map_or(SVector::zeros(), |p| (u - p) / s.prev_h);
@@ -768,8 +770,8 @@ impl Component for InverseFmu {
                 result = Err(e.to_string());
                 break;
             }
-            if grid.end_index(j).is_some_and(|k| k % self.per == 0) {
-                let (_, _, err) = inv.applied(&s, ts + hs, self.h_int);
+            if sub.end_index.is_some_and(|k| k % self.per == 0) {
+                let (_, _, err) = inv.applied(&s, sub.end, self.h_int);
                 self.figures
                     .sample(&s.z.x, (0..inv.loops.len()).map(|k| err[k]));
             }
@@ -777,8 +779,7 @@ impl Component for InverseFmu {
         self.stepper = Some(s);
         self.inv = Some(inv);
         let limits = self.limits;
-        let (tl, hl) = grid.get(grid.n - 1);
-        let result = result.and_then(|()| self.write_outputs(store, tl + hl, log));
+        let result = result.and_then(|()| self.write_outputs(store, end, log));
         if result.is_err() {
             // A failed step leaves the instance where it was (the store's Real values are put
             // back by the instance).

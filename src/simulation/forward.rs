@@ -21,8 +21,7 @@ pub struct RunSettings {
     pub interval: f64,
 }
 
-/// The most internal steps a run may take.
-pub const MAX_STEPS: f64 = 2e7;
+pub use super::grid::MAX_STEPS;
 
 impl RunSettings {
     /// The grid: number of internal steps per output interval, and number of internal steps
@@ -74,7 +73,9 @@ impl RunSettings {
     }
     /// Time of grid point k.
     pub fn time(&self, k: usize) -> f64 {
-        (self.start + k as f64 * self.step).min(self.stop)
+        super::grid::Grid::new(self.start, self.step)
+            .point(k as u64)
+            .min(self.stop)
     }
 }
 
