@@ -52,7 +52,7 @@ fn reach(kind: Kind, s: St) -> Fmu {
         St::StepFailed => {
             // A numerical fault: an unstable loop (inverse), a pitch past 90 deg (forward).
             match kind {
-                Kind::Inverse => assert_eq!(f.set_real("loop1_gain", 1e9), OK),
+                Kind::Inverse | Kind::Popup => assert_eq!(f.set_real("loop3_gain", 1e6), OK),
                 Kind::Forward => {
                     assert_eq!(f.set_real("theta", 88.5f64.to_radians()), OK);
                     assert_eq!(f.set_real("q", 0.2), OK);
@@ -64,7 +64,7 @@ fn reach(kind: Kind, s: St) -> Fmu {
         }
         St::Error => {
             // Set-up fails on an impossible parameter: the instance is in the error state.
-            assert_eq!(f.set_real("m", -1.0), OK);
+            assert_eq!(f.set_real("m", 0.0), OK);
             f.init();
             assert_eq!(f.exit(), ERROR);
         }
@@ -206,7 +206,10 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
             }
             "fmi2SetBoolean" => {
                 let (vr, n) = one("Boolean", true);
-                fmi2SetBoolean(c, vr.as_ptr(), n, [0].as_ptr())
+                let v = vr
+                    .first()
+                    .map_or(0, |&i| i32::from(vars[i as usize].start.boolean()));
+                fmi2SetBoolean(c, vr.as_ptr(), n, [v].as_ptr())
             }
             "fmi2SetString" => {
                 let (vr, n) = one("String", true);
@@ -277,7 +280,7 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
             }
             "fmi2GetRealOutputDerivatives" => {
                 let out = match k {
-                    Kind::Inverse => k.vr("n"),
+                    Kind::Inverse | Kind::Popup => k.vr("n"),
                     Kind::Forward => k.vr("u"),
                 };
                 let mut d = [0.0];
@@ -335,6 +338,7 @@ fn legal_outcome(kind: Kind, function: &str, s: St) -> (i32, &'static str) {
         }
         "fmi2SetInteger" if !probe_settable("Integer") => (ERROR, "cannot be set"),
         "fmi2SetString" if !probe_settable("String") => (ERROR, "cannot be set"),
+        "fmi2SetBoolean" if !probe_settable("Boolean") => (ERROR, "cannot be set"),
         _ => (OK, ""),
     }
 }
@@ -563,7 +567,15 @@ fn misuse_cases(kind: Kind) -> String {
         let bad_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
         let http = CString::new("http://example.com/resources").unwrap();
         let badpct = CString::new("file:///tmp/%zz").unwrap();
-        let good = CString::new("file:///tmp").unwrap();
+        let good = kind
+            .resources()
+            .unwrap_or_else(|| CString::new("file:///tmp").unwrap());
+        // An inverse FMU exported for a case needs its resources (resources/case.json).
+        let (null_res, null_needle) = match kind {
+            Kind::Inverse => (ERROR, "do not belong together"),
+            Kind::Popup => (OK, ""),
+            Kind::Forward => (OK, ""),
+        };
         for (what, n, ty, g, r, want, needle) in [
             (
                 "fmi2Instantiate with a wrong GUID: NULL",
@@ -629,7 +641,7 @@ fn misuse_cases(kind: Kind) -> String {
                 "is not a file URI",
             ),
             (
-                "fmi2Instantiate with file:///tmp: an instance",
+                "fmi2Instantiate with its resources folder: an instance",
                 name.as_ptr(),
                 1,
                 guid.as_ptr(),
@@ -638,13 +650,13 @@ fn misuse_cases(kind: Kind) -> String {
                 "",
             ),
             (
-                "fmi2Instantiate with a NULL resource URI: an instance",
+                "fmi2Instantiate with a NULL resource URI: the forward FMU runs, the inverse FMU refuses (its case is in its resources)",
                 name.as_ptr(),
                 1,
                 guid.as_ptr(),
                 ptr::null(),
-                OK,
-                "",
+                null_res,
+                null_needle,
             ),
         ] {
             let (got, m) = inst(n, ty, g, r);
@@ -1243,7 +1255,7 @@ fn faults() -> String {
         .unwrap();
     };
     // An unstable surge loop.
-    let f = Fmu::new(Kind::Inverse);
+    let f = Fmu::new(Kind::Popup);
     assert_eq!(f.set_real("loop1_gain", 1e9), OK);
     f.init();
     assert_eq!(f.exit(), OK);
@@ -1255,7 +1267,7 @@ fn faults() -> String {
         "loop 1 (u -> n)",
     );
     // A pitch manoeuvre past 90 deg (5.1a at 5 m/s, bell peak 120 deg, stern plane to 80 deg).
-    let f = Fmu::new(Kind::Inverse);
+    let f = Fmu::new(Kind::Popup);
     assert_eq!(f.set_real("loop1_value", 5.0), OK);
     assert_eq!(f.set_real("loop3_peak", 120f64.to_radians()), OK);
     assert_eq!(f.set_real("delta_s_max", 80f64.to_radians()), OK);

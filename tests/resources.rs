@@ -32,7 +32,7 @@ fn sixty_four_instances_on_eight_threads_match_sequential_runs() {
     const STEPS: usize = 50;
     let peak = |k: usize| 10.0 + 5.0 * (k % 8) as f64;
     let sequential: Vec<Vec<u64>> = (0..8)
-        .map(|k| inverse_run(&Fmu::new(Kind::Inverse), peak(k), STEPS))
+        .map(|k| inverse_run(&Fmu::new(Kind::Popup), peak(k), STEPS))
         .collect();
     // 64 instances, 8 per thread, stepped in turns so that all are alive and interleaved.
     let results: Vec<(usize, Vec<u64>)> = std::thread::scope(|s| {
@@ -40,8 +40,8 @@ fn sixty_four_instances_on_eight_threads_match_sequential_runs() {
             .map(|t| {
                 s.spawn(move || {
                     let ids: Vec<usize> = (0..8).map(|j| t * 8 + j).collect();
-                    let fmus: Vec<Fmu> = ids.iter().map(|_| Fmu::new(Kind::Inverse)).collect();
-                    let outs = Kind::Inverse.outputs();
+                    let fmus: Vec<Fmu> = ids.iter().map(|_| Fmu::new(Kind::Popup)).collect();
+                    let outs = Kind::Popup.outputs();
                     let mut bits = vec![Vec::new(); fmus.len()];
                     for (f, &id) in fmus.iter().zip(&ids) {
                         assert_eq!(f.set_real("loop3_peak", peak(id).to_radians()), OK);
@@ -113,12 +113,12 @@ fn ten_thousand_cycles_keep_memory_flat() {
     for _ in 0..200 {
         cycle(Kind::Forward);
     }
-    cycle(Kind::Inverse);
+    cycle(Kind::Popup);
     let mut rss = vec![rss_kib()];
     for k in 1..=10_000 {
         // Every 200th cycle is the inverse FMU (its set-up solves a trim: slower in debug builds).
         cycle(if k % 200 == 0 {
-            Kind::Inverse
+            Kind::Popup
         } else {
             Kind::Forward
         });

@@ -1,16 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The verification system for libcosim (OSP): NpsAuvInverse (case 5.2a) drives NpsAuv.
-     invsim export copies it beside the FMUs. -->
+<!-- The verification system for libcosim (OSP): NpsAuvInverse exported for case 5.2a
+     (invsim export writes it as NpsAuvInverse-paper-5.2a.fmu) drives NpsAuv.
+     invsim export copies this file beside the FMUs. -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
   <StartTime>0.0</StartTime>
   <BaseStepSize>0.1</BaseStepSize>
   <Algorithm>fixedStep</Algorithm>
   <Simulators>
-    <Simulator name="inverse" source="NpsAuvInverse.fmu">
-      <InitialValues>
-        <InitialValue variable="case"><String value="paper-5.2a"/></InitialValue>
-      </InitialValues>
-    </Simulator>
+    <Simulator name="inverse" source="NpsAuvInverse-paper-5.2a.fmu"/>
     <Simulator name="forward" source="NpsAuv.fmu">
       <InitialValues>
         <InitialValue variable="u"><Real value="2.999158131050933"/></InitialValue>

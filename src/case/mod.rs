@@ -37,10 +37,19 @@ pub struct LoopSpec {
     pub integral_gain: f64,
     /// The required output: a list of profile terms that add.
     pub reference: Reference,
+    /// In an FMU exported for this case, the reference comes from the input
+    /// `loopK_reference_input` (a guidance component drives it; its start value is `reference` at
+    /// the start time). `invsim inverse` follows `reference`.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub external: bool,
 }
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
+}
+
+fn is_false(v: &bool) -> bool {
+    !*v
 }
 
 /// A repeated run over one setting.
@@ -244,20 +253,55 @@ impl Case {
         v
     }
 
-    /// Override anything by name: `loopK_gain|sign|integral_gain|<profile field>`, a state
-    /// (initial value), an input (fixed command), run times, or a model setting.
+    /// Override anything by name: `loopK_gain|sign|integral_gain|<profile field>`, a state or
+    /// `initial_<state>` (initial value), an input (fixed command), run times, or a model
+    /// setting. Numbers may carry a display unit (`30deg`). The FMU applies its parameters
+    /// through the same names ([`Case::set_number`]).
     pub fn set(&mut self, name: &str, text: &str) -> Result<(), ParamError> {
-        if let Some(rest) = name.strip_prefix("loop")
-            && let Some((k, field)) = rest.split_once('_')
-            && let Ok(k) = k.parse::<usize>()
-        {
+        if name == "propulsion" || name == "mass_matrix" {
+            return self.config.set(name, text);
+        }
+        if !self.has_setting(name) {
+            return Err(self.unknown(name));
+        }
+        let v = crate::units::parse_value(name, text)?;
+        self.set_number(name, v)
+    }
+
+    /// Whether [`Case::set`] takes `name`.
+    pub fn has_setting(&self, name: &str) -> bool {
+        if let Some((_, field)) = loop_setting(name) {
+            // A loop number out of range is reported by set_number, naming the range.
+            return ["gain", "sign", "integral_gain"].contains(&field)
+                || PROFILE_FIELDS.contains(&field);
+        }
+        let state = name.strip_prefix("initial_").unwrap_or(name);
+        STATE_NAMES.contains(&state)
+            || INPUT_NAMES.contains(&name)
+            || ["start_time", "stop_time", "step", "interval"].contains(&name)
+            || AuvConfig::has_setting(name)
+    }
+
+    fn unknown(&self, name: &str) -> ParamError {
+        let mut valid = self.case_setting_names();
+        valid.extend(STATE_NAMES.iter().map(|s| s.to_string()));
+        valid.extend(INPUT_NAMES.iter().map(|s| s.to_string()));
+        valid.extend(AuvConfig::setting_names());
+        ParamError::Unknown {
+            name: name.to_string(),
+            valid: valid.join(", "),
+        }
+    }
+
+    /// Set a numeric setting by name (SI value); `loopK_sign = 0` restores the derived sign.
+    pub fn set_number(&mut self, name: &str, v: f64) -> Result<(), ParamError> {
+        if let Some((k, field)) = loop_setting(name) {
             let n = self.file.loops.len();
             let l = self
                 .file
                 .loops
                 .get_mut(k.wrapping_sub(1))
                 .ok_or_else(|| bad(name, k, format!("a loop number 1..{n}")))?;
-            let v = crate::units::parse_value(name, text)?;
             return match field {
                 "gain" => {
                     l.gain = v;
@@ -268,19 +312,18 @@ impl Case {
                     Ok(())
                 }
                 "sign" => {
-                    l.sign = Some(v);
+                    l.sign = (v != 0.0).then_some(v);
                     Ok(())
                 }
-                f => l.reference.set(f, v).map_err(|e| bad(name, text, e)),
+                f => l.reference.set(f, v).map_err(|e| bad(name, v, e)),
             };
         }
-        if STATE_NAMES.contains(&name) {
-            let v = crate::units::parse_value(name, text)?;
-            self.file.initial.insert(name.to_string(), v);
+        let state = name.strip_prefix("initial_").unwrap_or(name);
+        if STATE_NAMES.contains(&state) {
+            self.file.initial.insert(state.to_string(), v);
             return Ok(());
         }
         if INPUT_NAMES.contains(&name) {
-            let v = crate::units::parse_value(name, text)?;
             self.file.inputs.insert(name.to_string(), v);
             return Ok(());
         }
@@ -293,20 +336,13 @@ impl Case {
             _ => None,
         };
         if let Some(slot) = slot {
-            *slot = crate::units::parse_value(name, text)?;
+            *slot = v;
             return Ok(());
         }
         if AuvConfig::has_setting(name) {
-            return self.config.set(name, text);
+            return self.config.set_number(name, v);
         }
-        let mut valid = self.case_setting_names();
-        valid.extend(STATE_NAMES.iter().map(|s| s.to_string()));
-        valid.extend(INPUT_NAMES.iter().map(|s| s.to_string()));
-        valid.extend(AuvConfig::setting_names());
-        Err(ParamError::Unknown {
-            name: name.to_string(),
-            valid: valid.join(", "),
-        })
+        Err(self.unknown(name))
     }
 
     /// Run settings of the case.
@@ -360,6 +396,13 @@ impl Case {
             settings: self.settings(),
         })
     }
+}
+
+/// `loopK_field` as (K, field).
+fn loop_setting(name: &str) -> Option<(usize, &str)> {
+    let rest = name.strip_prefix("loop")?;
+    let (k, field) = rest.split_once('_')?;
+    Some((k.parse().ok()?, field))
 }
 
 /// Index of a state by name.

@@ -1,4 +1,4 @@
-//! `invsim export`: build NpsAuv.fmu and NpsAuvInverse.fmu.
+//! `invsim export`: build NpsAuv.fmu and NpsAuvInverse.fmu, or an inverse FMU for one case.
 
 use clap::Args;
 use std::path::PathBuf;
@@ -19,6 +19,11 @@ pub struct ExportArgs {
     /// Also build Trivial.fmu, the benchmark reference (a master's own cost per step).
     #[arg(long)]
     trivial: bool,
+    /// Write only an inverse FMU exported for this case (a built-in case or a case file):
+    /// `<out>/NpsAuvInverse-<case name>.fmu`, whose start values, units and reference inputs
+    /// are that case's.
+    #[arg(long, value_name = "CASE")]
+    case: Option<String>,
 }
 
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
@@ -38,10 +43,30 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
             cand
         }
     };
+    let inverse_for =
+        |case: &invsim::case::Case| -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
+            let d = invsim::fmi2::inverse_table::described_for_case(case)?;
+            let file = invsim::package::inverse_file_name(&case.file.name);
+            let p = invsim::package::build_fmu_as(d, &lib, &a.out, &file)?;
+            println!(
+                "{} (NpsAuvInverse for case {}, GUID {})",
+                p.display(),
+                case.file.name,
+                d.guid
+            );
+            Ok(p)
+        };
+    if let Some(name) = &a.case {
+        inverse_for(&invsim::case::Case::load(name)?)?;
+        return Ok(());
+    }
     for d in invsim::package::all() {
         let p = invsim::package::build_fmu(d, &lib, &a.out)?;
         println!("{} ({}, GUID {})", p.display(), d.info.model_name, d.guid);
     }
+    inverse_for(&invsim::case::Case::load(
+        invsim::package::VERIFICATION_CASE,
+    )?)?;
     // The verification system: an .ssp holding both FMUs, and the OSP description beside them.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/verification");
     let ssd = root.join("SystemStructure.ssd");

@@ -135,7 +135,7 @@ extern "C" fn release_statics() {
         // reference to a description is used after this.
         unsafe {
             super::forward_fmu::DESCRIBED.release();
-            super::inverse_fmu::DESCRIBED.release();
+            super::inverse_table::release_cases();
             super::trivial_fmu::DESCRIBED.release();
         }
         // An emptied BTreeSet keeps its root node.
@@ -280,6 +280,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(guid) = (unsafe { text(guid) }) else {
             return fail("fmi2Instantiate: fmuGUID is NULL");
         };
+        let mut resources = None;
         if let Some(loc) = unsafe { text(resource_location) } {
             match uri_to_path(&loc) {
                 None => {
@@ -291,24 +292,41 @@ pub unsafe extern "C" fn fmi2Instantiate(
                     &name,
                     Status::Warning,
                     "logStatusWarning",
-                    &format!("fmuResourceLocation {p} does not exist (no resources are needed)"),
+                    &format!(
+                        "fmuResourceLocation {p} does not exist (an inverse FMU then runs its built-in default case)"
+                    ),
                 ),
-                Some(_) => {}
+                Some(p) => resources = Some(std::path::PathBuf::from(p)),
             }
         }
         let on = logging_on != 0;
         let model = if guid == ForwardFmu::described().guid {
-            Model::Forward(Box::new(Instance::new(&name, Box::new(sink), on)))
-        } else if guid == InverseFmu::described().guid {
-            Model::Inverse(Box::new(Instance::new(&name, Box::new(sink), on)))
+            Model::Forward(Box::new(Instance::new(
+                &name,
+                Box::new(sink),
+                on,
+                ForwardFmu::described(),
+            )))
         } else if guid == TrivialFmu::described().guid {
-            Model::Trivial(Box::new(Instance::new(&name, Box::new(sink), on)))
+            Model::Trivial(Box::new(Instance::new(
+                &name,
+                Box::new(sink),
+                on,
+                TrivialFmu::described(),
+            )))
         } else {
-            return fail(&format!(
-                "fmi2Instantiate: fmuGUID {guid} matches neither NpsAuv ({}) nor NpsAuvInverse ({}): the binary and modelDescription.xml do not belong together",
-                ForwardFmu::described().guid,
-                InverseFmu::described().guid
-            ));
+            let inverse = match InverseFmu::described_for(resources.as_deref()) {
+                Ok(d) => d,
+                Err(e) => return fail(&format!("fmi2Instantiate: {e}")),
+            };
+            if guid != inverse.guid {
+                return fail(&format!(
+                    "fmi2Instantiate: fmuGUID {guid} matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
+                    ForwardFmu::described().guid,
+                    inverse.guid
+                ));
+            }
+            Model::Inverse(Box::new(Instance::new(&name, Box::new(sink), on, inverse)))
         };
         let p = Box::into_raw(Box::new(Handle {
             model,

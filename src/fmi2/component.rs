@@ -6,17 +6,24 @@ use super::state_bytes::{Reader, Writer};
 use super::variables::{ModelInfo, Store};
 use std::sync::atomic::{AtomicPtr, Ordering};
 
-/// The model description of an FMU, rendered once.
+/// The model description of an FMU, rendered once, and what the component needs besides to
+/// build its model (the inverse FMU: the case it was exported for and its variables' layout).
 pub struct Described {
     pub info: ModelInfo,
     pub xml: String,
     pub guid: String,
+    pub spec: Option<Box<dyn std::any::Any + Send + Sync>>,
 }
 
 impl Described {
     pub fn new(info: ModelInfo) -> Self {
         let (xml, guid) = super::description::model_description(&info);
-        Described { info, xml, guid }
+        Described {
+            info,
+            xml,
+            guid,
+            spec: None,
+        }
     }
 }
 
@@ -25,10 +32,17 @@ pub type Log<'a> = &'a mut dyn FnMut(&'static str, String);
 
 /// The model behind an FMU.
 pub trait Component: Clone + Send + 'static {
-    /// The description (a `static DescribedCell` in each implementation).
+    /// The default description (a `static DescribedCell` in each implementation).
     fn described() -> &'static Described;
-    /// A fresh component (before set-up).
-    fn new() -> Self;
+    /// The description of the FMU unpacked at `resources` (its resources folder): the default
+    /// one unless the FMU's resources say otherwise (an inverse FMU exported for a case).
+    fn described_for(_resources: Option<&std::path::Path>) -> Result<&'static Described, String> {
+        Ok(Self::described())
+    }
+    /// A fresh component of the FMU `desc` describes (before set-up).
+    fn new(desc: &'static Described) -> Self;
+    /// A parameter was set (the component may check it against the others at set-up).
+    fn parameter_set(&mut self, _index: usize) {}
     /// Build the model from the store's parameters and start values at time `t0` and fill the
     /// outputs. May run several times in initialisation mode.
     fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String>;

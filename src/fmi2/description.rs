@@ -69,7 +69,11 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     root.push_attribute(("fmiVersion", "2.0"));
     root.push_attribute(("modelName", info.model_name));
     root.push_attribute(("guid", guid));
-    root.push_attribute(("description", info.description));
+    root.push_attribute(("description", info.description.as_str()));
+    root.push_attribute(("author", "the invsim authors"));
+    root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
+    root.push_attribute(("copyright", "Copyright (c) 2026 the invsim authors"));
+    root.push_attribute(("license", "MIT (documentation/LICENSE.txt)"));
     root.push_attribute(("generationTool", version.as_str()));
     root.push_attribute(("variableNamingConvention", "flat"));
     root.push_attribute(("numberOfEventIndicators", "0"));
@@ -107,20 +111,28 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     emit(Event::Start(BytesStart::new("UnitDefinitions")));
     for u in &info.units {
         let mut e = BytesStart::new("Unit");
-        e.push_attribute(("name", u.name));
-        if u.display.is_empty() {
-            emit(Event::Empty(e));
-        } else {
-            emit(Event::Start(e));
-            for (d, f) in &u.display {
-                let mut du = BytesStart::new("DisplayUnit");
-                let fs = fmt_real(*f);
-                du.push_attribute(("name", *d));
-                du.push_attribute(("factor", fs.as_str()));
-                emit(Event::Empty(du));
-            }
-            emit(Event::End(BytesEnd::new("Unit")));
+        e.push_attribute(("name", u.name.as_str()));
+        emit(Event::Start(e));
+        let mut b = BytesStart::new("BaseUnit");
+        let exps: Vec<(String, &str)> = u
+            .dims
+            .iter()
+            .zip(["kg", "m", "s", "rad"])
+            .filter(|(e, _)| **e != 0)
+            .map(|(e, n)| (e.to_string(), n))
+            .collect();
+        for (e, n) in &exps {
+            b.push_attribute((*n, e.as_str()));
         }
+        emit(Event::Empty(b));
+        for (d, f) in &u.display {
+            let mut du = BytesStart::new("DisplayUnit");
+            let fs = fmt_real(*f);
+            du.push_attribute(("name", *d));
+            du.push_attribute(("factor", fs.as_str()));
+            emit(Event::Empty(du));
+        }
+        emit(Event::End(BytesEnd::new("Unit")));
     }
     emit(Event::End(BytesEnd::new("UnitDefinitions")));
 
@@ -157,8 +169,11 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     let mut de = BytesStart::new("DefaultExperiment");
     let stop = fmt_real(info.default_stop_time);
     let step = fmt_real(info.default_step);
-    de.push_attribute(("startTime", "0.0"));
+    let start = fmt_real(info.default_start_time);
+    de.push_attribute(("startTime", start.as_str()));
     de.push_attribute(("stopTime", stop.as_str()));
+    let tol = fmt_real(info.default_tolerance);
+    de.push_attribute(("tolerance", tol.as_str()));
     de.push_attribute(("stepSize", step.as_str()));
     emit(Event::Empty(de));
 
@@ -199,11 +214,24 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         if let VarType::Enumeration(t) = v.ty {
             te.push_attribute(("declaredType", t));
         }
-        if let Some(u) = v.unit {
-            te.push_attribute(("unit", u));
+        if let Some(u) = &v.unit {
+            te.push_attribute(("unit", u.as_str()));
         }
         if let Some(d) = v.display_unit {
             te.push_attribute(("displayUnit", d));
+        }
+        let bound = |x: f64| {
+            if v.ty == VarType::Real {
+                fmt_real(x)
+            } else {
+                (x as i64).to_string()
+            }
+        };
+        if let Some(m) = v.min {
+            te.push_attribute(("min", bound(m).as_str()));
+        }
+        if let Some(m) = v.max {
+            te.push_attribute(("max", bound(m).as_str()));
         }
         if v.has_start() {
             te.push_attribute(("start", start.as_str()));
@@ -219,24 +247,36 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| i + 1)
+        .map(|(i, _)| i)
         .collect();
-    let initial: Vec<usize> = info
-        .variables
+    let initial: Vec<usize> = outputs
         .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output && v.initial != Some(Initial::Exact))
-        .map(|(i, _)| i + 1)
+        .copied()
+        .filter(|&i| info.variables[i].initial != Some(Initial::Exact))
         .collect();
-    for (tag, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
+    // Outputs: the inputs each depends on directly. InitialUnknowns: no list, so each may
+    // depend on every known (the trim at initialisation uses every parameter and input).
+    for (tag, list, deps) in [
+        ("Outputs", &outputs, true),
+        ("InitialUnknowns", &initial, false),
+    ] {
         if list.is_empty() {
             continue;
         }
         emit(Event::Start(BytesStart::new(tag)));
-        for i in list {
+        for &i in list {
             let mut u = BytesStart::new("Unknown");
-            let s = i.to_string();
+            let s = (i + 1).to_string();
             u.push_attribute(("index", s.as_str()));
+            if deps {
+                let d = &info.variables[i].depends;
+                let list: Vec<String> = d.iter().map(|k| (k + 1).to_string()).collect();
+                let kinds = vec!["dependent"; d.len()].join(" ");
+                u.push_attribute(("dependencies", list.join(" ").as_str()));
+                if !d.is_empty() {
+                    u.push_attribute(("dependenciesKind", kinds.as_str()));
+                }
+            }
             emit(Event::Empty(u));
         }
         emit(Event::End(BytesEnd::new(tag)));

@@ -51,14 +51,12 @@ fn info() -> ModelInfo {
         "Shaft power: torque times n",
         "Propeller thrust",
     ];
+    // Each depends directly on the propeller speed command n (the states on no input).
     for (i, n) in OUTPUT_NAMES.iter().enumerate() {
-        v.push(real_output(
-            n,
-            OUTPUT_UNITS[i],
-            Initial::Calculated,
-            0.0,
-            odesc[i],
-        ));
+        v.push(
+            real_output(n, OUTPUT_UNITS[i], Initial::Calculated, 0.0, odesc[i])
+                .depends_on(vec![IN0 + 4]),
+        );
     }
     let idesc = [
         "Rudder angle command (positive: turn to port)",
@@ -73,21 +71,27 @@ fn info() -> ModelInfo {
         v.push(real_input(n, INPUT_UNITS[i], start, idesc[i]));
     }
     debug_assert_eq!(v.len(), PARAM0);
-    tables::model_parameters(&mut v);
-    ModelInfo {
+    tables::model_parameters(
+        &mut v,
+        &AuvConfig::default(),
+        crate::simulation::forward::DEFAULT_STEP,
+    );
+    tables::finish(ModelInfo {
         model_name: "NpsAuv",
         model_identifier: "NpsAuv",
-        description: "NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey & Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4",
+        description: "NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey & Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4".into(),
         variables: v,
         enums: tables::enums(),
-        units: tables::units(),
+        units: Vec::new(),
         log_categories: tables::log_categories(),
+        default_start_time: 0.0,
         default_stop_time: 60.0,
         default_step: 0.1,
+        default_tolerance: 1e-6,
         max_output_derivative_order: 0,
         can_interpolate_inputs: true,
         provides_directional_derivative: false,
-    }
+    })
 }
 
 pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
@@ -103,17 +107,13 @@ pub struct ForwardFmu {
     h_int: f64,
     /// Start time: the internal grid is t0 + k h_int.
     t0: f64,
+    /// An input was set since the outputs were computed.
+    inputs_changed: bool,
 }
 
 fn read_config(store: &Store) -> Result<AuvConfig, String> {
-    let d = ForwardFmu::described();
-    let info = &d.info;
-    tables::config_from(
-        info,
-        &|name| info.index(name).map(|i| store.values[i].clone()),
-        AuvConfig::default(),
-        &|_| true,
-    )
+    let info = &ForwardFmu::described().info;
+    tables::config_from(&|name| info.index(name).map(|i| store.values[i].clone()))
 }
 
 impl ForwardFmu {
@@ -147,7 +147,7 @@ impl Component for ForwardFmu {
         DESCRIBED.get(info)
     }
 
-    fn new() -> Self {
+    fn new(_desc: &'static Described) -> Self {
         ForwardFmu {
             model: None,
             x: State::zeros(),
@@ -156,22 +156,16 @@ impl Component for ForwardFmu {
             du: Input::zeros(),
             h_int: 0.01,
             t0: 0.0,
+            inputs_changed: false,
         }
     }
 
     fn setup(&mut self, store: &mut Store, t0: f64, _log: Log) -> Result<(), String> {
         self.t0 = t0;
         let cfg = read_config(store)?;
-        let h = store.real(
-            Self::described()
-                .info
-                .index("integration_step")
-                .unwrap_or(PARAM0),
-        );
+        let h = store.real(Self::described().info.index("step").unwrap_or(PARAM0));
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "integration_step = {h}: expected a finite step > 0"
-            ));
+            return Err(format!("step = {h}: expected a finite step > 0"));
         }
         self.h_int = h;
         self.prev_h = h;
@@ -234,7 +228,25 @@ impl Component for ForwardFmu {
         // over the last internal step.
         let (u_end, _) = act.shape(&cmd(t + h), self.prev_u.as_ref(), self.h_int);
         let dudt = (u_end - self.prev_u.unwrap_or(u_end)) / self.prev_h;
+        self.inputs_changed = false;
         self.write_outputs(store, &u_end, &dudt)
+    }
+
+    fn refresh(&mut self, store: &mut Store) -> Result<(), String> {
+        // The shaft outputs follow an input set after a step (direct feedthrough from n).
+        if !self.inputs_changed {
+            return Ok(());
+        }
+        self.inputs_changed = false;
+        let model = self.model.as_ref().ok_or("the model is not set up")?;
+        let (u, _) = model
+            .actuators
+            .shape(&self.inputs(store), self.prev_u.as_ref(), self.h_int);
+        let dudt = match self.prev_u {
+            Some(p) => (u - p) / self.prev_h,
+            None => Input::zeros(),
+        };
+        self.write_outputs(store, &u, &dudt)
     }
 
     fn output_derivative(&self, _store: &Store, index: usize, _order: i32) -> Result<f64, String> {
@@ -261,6 +273,7 @@ impl Component for ForwardFmu {
     fn input_set(&mut self, index: usize) {
         if let Some(i) = index.checked_sub(IN0).filter(|&i| i < N_INPUTS) {
             self.du[i] = 0.0;
+            self.inputs_changed = true;
         }
     }
 

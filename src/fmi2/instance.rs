@@ -80,6 +80,7 @@ pub struct Snapshot<C> {
 /// The generic instance.
 pub struct Instance<C: Component> {
     pub name: String,
+    desc: &'static super::component::Described,
     sink: Box<dyn Sink>,
     logging_on: bool,
     categories: Vec<&'static str>,
@@ -99,10 +100,16 @@ const TIME_TOL: f64 = 1e-9;
 pub use crate::simulation::grid::MAX_STEPS as MAX_INTERNAL_STEPS;
 
 impl<C: Component> Instance<C> {
-    pub fn new(name: &str, sink: Box<dyn Sink>, logging_on: bool) -> Self {
-        let info = &C::described().info;
+    pub fn new(
+        name: &str,
+        sink: Box<dyn Sink>,
+        logging_on: bool,
+        desc: &'static super::component::Described,
+    ) -> Self {
+        let info = &desc.info;
         Instance {
             name: name.to_string(),
+            desc,
             sink,
             logging_on,
             // Every category but the per-call trace until fmi2SetDebugLogging says otherwise.
@@ -114,7 +121,7 @@ impl<C: Component> Instance<C> {
                 .collect(),
             phase: Phase::Instantiated,
             store: Store::new(info),
-            comp: C::new(),
+            comp: C::new(desc),
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
@@ -150,12 +157,7 @@ impl<C: Component> Instance<C> {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        let known: Vec<&'static str> = C::described()
-            .info
-            .log_categories
-            .iter()
-            .map(|c| c.0)
-            .collect();
+        let known: Vec<&'static str> = self.desc.info.log_categories.iter().map(|c| c.0).collect();
         for c in categories {
             if !known.contains(&c.as_str()) {
                 return self.error(&format!(
@@ -243,10 +245,10 @@ impl<C: Component> Instance<C> {
     }
 
     pub fn reset(&mut self) -> Status {
-        let info = &C::described().info;
+        let info = &self.desc.info;
         self.phase = Phase::Instantiated;
         self.store = Store::new(info);
-        self.comp = C::new();
+        self.comp = C::new(self.desc);
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
@@ -256,7 +258,7 @@ impl<C: Component> Instance<C> {
     }
 
     fn lookup(&self, vr: u32, want: &[VarType], function: &str) -> Result<usize, Status> {
-        let info = &C::described().info;
+        let info = &self.desc.info;
         let i = vr as usize;
         match info.variables.get(i) {
             Some(v)
@@ -308,7 +310,7 @@ impl<C: Component> Instance<C> {
         vrs: &[u32],
         values: Vec<Value>,
     ) -> Status {
-        let info = &C::described().info;
+        let info = &self.desc.info;
         let mut idx = Vec::with_capacity(vrs.len());
         for (&vr, val) in vrs.iter().zip(&values) {
             let i = match self.lookup(vr, ty, function) {
@@ -345,6 +347,21 @@ impl<C: Component> Instance<C> {
                     v.name
                 ));
             }
+            let number = match val {
+                Value::Real(x) => Some(*x),
+                Value::Integer(k) => Some(f64::from(*k)),
+                _ => None,
+            };
+            if let Some(x) = number
+                && (v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m))
+            {
+                return self.error(&format!(
+                    "{function}: {} = {x} refused: expected a value in [{}, {}]",
+                    v.name,
+                    v.min.map_or("-inf".to_string(), |m| m.to_string()),
+                    v.max.map_or("inf".to_string(), |m| m.to_string())
+                ));
+            }
             if let (VarType::Enumeration(t), Value::Integer(k)) = (&v.ty, val) {
                 let n = info
                     .enums
@@ -362,10 +379,15 @@ impl<C: Component> Instance<C> {
         }
         for (i, val) in idx.into_iter().zip(values) {
             self.store.values[i] = val;
-            self.store.explicit[i] = true;
             if info.variables[i].causality == Causality::Input {
                 self.comp.input_set(i);
+                // Before the first step an input is part of the initial problem (the inverse
+                // FMU trims at its external references): set up again.
+                if matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
+                    self.set_up = false;
+                }
             } else {
+                self.comp.parameter_set(i);
                 self.set_up = false;
             }
         }
@@ -454,7 +476,7 @@ impl<C: Component> Instance<C> {
 
     /// The name of the first Real variable with a non-finite value, if any.
     fn non_finite(&self) -> Option<&'static str> {
-        let info = &C::described().info;
+        let info = &self.desc.info;
         self.store
             .values
             .iter()
@@ -487,7 +509,7 @@ impl<C: Component> Instance<C> {
         seed: &[f64],
     ) -> Result<Vec<f64>, Status> {
         let f = "fmi2GetDirectionalDerivative";
-        if !C::described().info.provides_directional_derivative {
+        if !self.desc.info.provides_directional_derivative {
             return Err(self.error(&format!(
                 "{f}: not provided by this FMU (providesDirectionalDerivative=\"false\")"
             )));
@@ -495,7 +517,7 @@ impl<C: Component> Instance<C> {
         if self.phase == Phase::Initialization {
             self.ensure_set_up()?;
         }
-        let info = &C::described().info;
+        let info = &self.desc.info;
         let mut ki = Vec::with_capacity(knowns.len());
         for &k in knowns {
             let i = self.lookup(k, &[VarType::Real], f)?;
@@ -529,7 +551,7 @@ impl<C: Component> Instance<C> {
     }
 
     pub fn input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
-        let info = &C::described().info;
+        let info = &self.desc.info;
         for ((&vr, &o), &v) in vrs.iter().zip(orders).zip(values) {
             let i = match self.lookup(vr, &[VarType::Real], "fmi2SetRealInputDerivatives") {
                 Ok(i) => i,
@@ -590,7 +612,7 @@ impl<C: Component> Instance<C> {
         let s = state
             .downcast_ref::<Snapshot<C>>()
             .ok_or_else(|| self.error("fmi2SerializeFMUstate: the state belongs to another FMU"))?;
-        let mut w = Writer::header(&C::described().guid);
+        let mut w = Writer::header(&self.desc.guid);
         w.u32(match s.phase {
             Phase::Instantiated => 0,
             Phase::Initialization => 1,
@@ -606,8 +628,7 @@ impl<C: Component> Instance<C> {
         w.f64(s.stop_time.unwrap_or(0.0));
         w.bool(s.set_up);
         w.u64(s.store.values.len() as u64);
-        for (v, e) in s.store.values.iter().zip(&s.store.explicit) {
-            w.bool(*e);
+        for v in &s.store.values {
             match v {
                 Value::Real(x) => {
                     w.u32(0);
@@ -634,8 +655,8 @@ impl<C: Component> Instance<C> {
     /// Rebuild a snapshot from bytes; anything wrong is an error, never a crash.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Status> {
         let fail = |e: String| self.error(&format!("fmi2DeSerializeFMUstate: {e}"));
-        let info = &C::described().info;
-        let mut r = Reader::open(bytes, &C::described().guid).map_err(fail)?;
+        let info = &self.desc.info;
+        let mut r = Reader::open(bytes, &self.desc.guid).map_err(fail)?;
         let inner = (|| -> Result<Snapshot<C>, String> {
             let phase = match r.u32()? {
                 0 => Phase::Instantiated,
@@ -669,7 +690,6 @@ impl<C: Component> Instance<C> {
             }
             let mut store = Store::new(info);
             for i in 0..info.variables.len() {
-                store.explicit[i] = r.bool()?;
                 let v = match r.u32()? {
                     0 => {
                         let x = r.f64()?;
@@ -694,7 +714,7 @@ impl<C: Component> Instance<C> {
                 }
                 store.values[i] = v;
             }
-            let mut comp = C::new();
+            let mut comp = C::new(self.desc);
             if set_up {
                 // Rebuild the model from the parameters, then restore the stored values and
                 // the dynamic state on top.

@@ -10,6 +10,8 @@ pub mod description;
 pub mod forward_fmu;
 pub mod instance;
 pub mod inverse_fmu;
+pub mod inverse_state;
+pub mod inverse_table;
 pub mod state_bytes;
 pub mod tables;
 pub mod trivial_fmu;

@@ -2,37 +2,11 @@
 //! options, actuator limits, the internal step, and reading them back into an [`AuvConfig`].
 
 use super::variables::{
-    Causality, EnumType, Initial, ModelInfo, UnitDef, Value, VarDef, VarType, Variability,
+    Causality, EnumType, Initial, ModelInfo, Value, VarDef, VarType, Variability,
 };
-use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
-use crate::model::params::COEFF_INFO;
+use crate::model::auv::{INPUT_NAMES, INPUT_UNITS};
+use crate::model::params::{COEFF_INFO, Check};
 use crate::model::{AuvConfig, MassMatrixKind, Propulsion};
-use std::f64::consts::PI;
-
-pub const DEG: f64 = 180.0 / PI;
-pub const RPM: f64 = 60.0 / (2.0 * PI);
-
-/// Every unit either FMU uses, with display units.
-pub fn units() -> Vec<UnitDef> {
-    let u = |name, display: Vec<(&'static str, f64)>| UnitDef { name, display };
-    vec![
-        u("1", vec![]),
-        u("m", vec![]),
-        u("m/s", vec![]),
-        u("rad", vec![("deg", DEG)]),
-        u("rad/s", vec![("deg/s", DEG), ("rpm", RPM)]),
-        u("rad/s2", vec![]),
-        u("N", vec![]),
-        u("N.m", vec![]),
-        u("W", vec![]),
-        u("J", vec![]),
-        u("kg", vec![]),
-        u("kg/m3", vec![]),
-        u("kg.m2", vec![]),
-        u("m/rad", vec![]),
-        u("s", vec![]),
-    ]
-}
 
 /// The display unit users expect for a variable of SI unit `unit` named `name`.
 pub fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
@@ -40,29 +14,14 @@ pub fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
         "rad" => Some("deg"),
         "rad/s" if name.starts_with('n') => Some("rpm"),
         "rad/s" => Some("deg/s"),
+        "rad/s2" => Some("deg/s2"),
         _ => None,
     }
 }
 
-/// Enumerations: the states, the inputs, the propulsion and mass-matrix options.
+/// Enumerations: the propulsion and mass-matrix options.
 pub fn enums() -> Vec<EnumType> {
     vec![
-        EnumType {
-            name: "State",
-            items: STATE_NAMES
-                .iter()
-                .zip(STATE_UNITS)
-                .map(|(n, u)| (n.to_string(), format!("state {n} [{u}]")))
-                .collect(),
-        },
-        EnumType {
-            name: "Actuator",
-            items: INPUT_NAMES
-                .iter()
-                .zip(INPUT_UNITS)
-                .map(|(n, u)| (n.to_string(), format!("input {n} [{u}]")))
-                .collect(),
-        },
         EnumType {
             name: "Propulsion",
             items: vec![
@@ -92,41 +51,80 @@ pub fn enums() -> Vec<EnumType> {
     ]
 }
 
-fn unit_static(u: &str) -> Option<&'static str> {
-    units().into_iter().map(|d| d.name).find(|n| *n == u)
+fn var(
+    name: &str,
+    ty: VarType,
+    causality: Causality,
+    variability: Variability,
+    initial: Option<Initial>,
+    start: Value,
+    unit: Option<&str>,
+    description: &str,
+) -> VarDef {
+    VarDef {
+        name: name.to_string(),
+        ty,
+        causality,
+        variability,
+        initial,
+        start,
+        display_unit: unit.and_then(|u| display_unit(name, u)),
+        unit: unit.map(String::from),
+        description: description.to_string(),
+        min: None,
+        max: None,
+        depends: Vec::new(),
+    }
 }
 
 /// A fixed Real parameter.
 pub fn real_param(name: &str, start: f64, unit: &str, description: &str) -> VarDef {
-    VarDef {
-        name: name.to_string(),
-        ty: VarType::Real,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start: Value::Real(start),
-        unit: unit_static(unit),
-        display_unit: display_unit(name, unit),
-        description: description.to_string(),
-    }
+    var(
+        name,
+        VarType::Real,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Initial::Exact),
+        Value::Real(start),
+        Some(unit),
+        description,
+    )
 }
 
-/// A fixed Enumeration or Integer parameter.
+/// A fixed Enumeration, Integer or Boolean parameter (Boolean starts: 0 false, 1 true).
 pub fn int_param(name: &str, ty: VarType, start: i32, description: &str) -> VarDef {
-    VarDef {
-        name: name.to_string(),
+    let value = if ty == VarType::Boolean {
+        Value::Boolean(start != 0)
+    } else {
+        Value::Integer(start)
+    };
+    var(
+        name,
         ty,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start: Value::Integer(start),
-        unit: None,
-        display_unit: None,
-        description: description.to_string(),
-    }
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Initial::Exact),
+        value,
+        None,
+        description,
+    )
 }
 
-/// A continuous Real output.
+/// A fixed String parameter.
+pub fn string_param(name: &str, start: &str, description: &str) -> VarDef {
+    var(
+        name,
+        VarType::String,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Initial::Exact),
+        Value::String(start.to_string()),
+        None,
+        description,
+    )
+}
+
+/// A continuous Real output (no direct feedthrough until [`VarDef::depends_on`] says so).
 pub fn real_output(
     name: &str,
     unit: &str,
@@ -134,170 +132,168 @@ pub fn real_output(
     start: f64,
     description: &str,
 ) -> VarDef {
-    VarDef {
-        name: name.to_string(),
-        ty: VarType::Real,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Some(initial),
-        start: Value::Real(start),
-        unit: unit_static(unit),
-        display_unit: display_unit(name, unit),
-        description: description.to_string(),
-    }
+    var(
+        name,
+        VarType::Real,
+        Causality::Output,
+        Variability::Continuous,
+        Some(initial),
+        Value::Real(start),
+        Some(unit),
+        description,
+    )
+}
+
+/// A discrete Boolean output.
+pub fn bool_output(name: &str, description: &str) -> VarDef {
+    var(
+        name,
+        VarType::Boolean,
+        Causality::Output,
+        Variability::Discrete,
+        Some(Initial::Calculated),
+        Value::Boolean(false),
+        None,
+        description,
+    )
 }
 
 /// A continuous Real input.
 pub fn real_input(name: &str, unit: &str, start: f64, description: &str) -> VarDef {
-    VarDef {
-        name: name.to_string(),
-        ty: VarType::Real,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        initial: None,
-        start: Value::Real(start),
-        unit: unit_static(unit),
-        display_unit: display_unit(name, unit),
-        description: description.to_string(),
-    }
+    var(
+        name,
+        VarType::Real,
+        Causality::Input,
+        Variability::Continuous,
+        None,
+        Value::Real(start),
+        Some(unit),
+        description,
+    )
 }
 
-/// The model's options, parameters, actuator limits and internal step.
-pub fn model_parameters(vars: &mut Vec<VarDef>) {
-    let cfg = AuvConfig::default();
+/// The model's options, parameters and actuator limits, starting at `cfg`'s values, and the
+/// internal step `step`. Limits are non-negative, and so is every parameter the model requires
+/// to be.
+pub fn model_parameters(vars: &mut Vec<VarDef>, cfg: &AuvConfig, step: f64) {
+    let (p, m) = config_options(cfg);
     vars.push(int_param(
         "propulsion",
         VarType::Enumeration("Propulsion"),
-        1,
+        p,
         "Propulsion model: bilinear (default) or original",
     ));
     vars.push(int_param(
         "mass_matrix",
         VarType::Enumeration("MassMatrix"),
-        1,
+        m,
         "Inverse mass matrix: exact (default) or mss",
     ));
     for (i, inp) in INPUT_NAMES.iter().enumerate() {
         let u = INPUT_UNITS[i];
-        let rate_unit = match u {
-            "rad" => "rad/s",
-            "rad/s" => "rad/s2",
-            _ => "1",
-        };
+        let rate_unit = crate::units::ratio(u, "s");
         if i != 5 {
-            vars.push(real_param(
-                &format!("{inp}_max"),
-                cfg.actuators.max[i],
-                u,
-                &format!("Amplitude limit of {inp}: |{inp}| <= this"),
-            ));
+            vars.push(
+                real_param(
+                    &format!("{inp}_max"),
+                    cfg.actuators.max[i],
+                    u,
+                    &format!("Amplitude limit of {inp}: |{inp}| <= this"),
+                )
+                .non_negative(),
+            );
         }
-        let mut rate = real_param(
-            &format!("{inp}_rate_max"),
-            0.0,
-            rate_unit,
-            &format!("Rate limit of {inp} (0 = none)"),
+        vars.push(
+            real_param(
+                &format!("{inp}_rate_max"),
+                cfg.actuators.rate_max[i],
+                &rate_unit,
+                &format!("Rate limit of {inp} (0 = none)"),
+            )
+            .non_negative(),
         );
-        if rate_unit == "rad/s" {
-            rate.display_unit = Some("deg/s");
-        }
-        vars.push(rate);
-        vars.push(real_param(
-            &format!("{inp}_dead_zone"),
-            0.0,
-            u,
-            &format!("Dead-zone half-width on the {inp} command (0 = none)"),
-        ));
+        vars.push(
+            real_param(
+                &format!("{inp}_dead_zone"),
+                cfg.actuators.dead_zone[i],
+                u,
+                &format!("Dead-zone half-width on the {inp} command (0 = none)"),
+            )
+            .non_negative(),
+        );
     }
-    vars.push(real_param(
-        "integration_step",
-        0.01,
-        "s",
-        "Internal fixed RK4 step; a communication step that is not a multiple ends with a short step",
-    ));
+    vars.push(
+        real_param(
+            "step",
+            step,
+            "s",
+            "Internal fixed RK4 step; the internal grid is start + k step, and a communication \
+             step ending off it ends with a shorter step",
+        )
+        .non_negative(),
+    );
     for p in COEFF_INFO {
-        vars.push(real_param(p.name, p.default, p.unit, p.description));
+        let v = real_param(
+            p.name,
+            cfg.coeffs.get(p.name).unwrap_or(p.default),
+            p.unit,
+            p.description,
+        );
+        vars.push(match p.check {
+            Check::Finite => v,
+            Check::Positive | Check::NonNegative => v.non_negative(),
+        });
     }
 }
 
-/// Read the model configuration back from the store (`value_of` gives a variable's value by
-/// name), naming a refused value.
-pub fn config_from(
-    info: &ModelInfo,
-    value_of: &dyn Fn(&str) -> Option<Value>,
-    mut cfg: AuvConfig,
-    only_explicit: &dyn Fn(&str) -> bool,
-) -> Result<AuvConfig, String> {
-    let _ = info;
-    if only_explicit("propulsion")
-        && let Some(v) = value_of("propulsion")
-    {
-        cfg.propulsion = match v.integer() {
-            1 => Propulsion::Bilinear,
-            2 => Propulsion::Original,
-            k => {
-                return Err(format!(
-                    "propulsion = {k}: expected 1 (bilinear) or 2 (original)"
-                ));
-            }
-        };
+/// The enumeration values of the propulsion and mass-matrix options.
+pub fn config_options(cfg: &AuvConfig) -> (i32, i32) {
+    (
+        match cfg.propulsion {
+            Propulsion::Bilinear => 1,
+            Propulsion::Original => 2,
+        },
+        match cfg.mass_matrix {
+            MassMatrixKind::Exact => 1,
+            MassMatrixKind::Mss => 2,
+        },
+    )
+}
+
+/// The text `--set` takes for an option's enumeration value.
+pub fn option_text(name: &str, k: i32) -> Result<&'static str, String> {
+    match (name, k) {
+        ("propulsion", 1) => Ok("bilinear"),
+        ("propulsion", 2) => Ok("original"),
+        ("mass_matrix", 1) => Ok("exact"),
+        ("mass_matrix", 2) => Ok("mss"),
+        ("propulsion", _) => Err(format!(
+            "propulsion = {k}: expected 1 (bilinear) or 2 (original)"
+        )),
+        _ => Err(format!("{name} = {k}: expected 1 (exact) or 2 (mss)")),
     }
-    if only_explicit("mass_matrix")
-        && let Some(v) = value_of("mass_matrix")
-    {
-        cfg.mass_matrix = match v.integer() {
-            1 => MassMatrixKind::Exact,
-            2 => MassMatrixKind::Mss,
-            k => return Err(format!("mass_matrix = {k}: expected 1 (exact) or 2 (mss)")),
-        };
-    }
-    let mut names: Vec<String> = AuvConfig::limit_names();
-    names.extend(COEFF_INFO.iter().map(|p| p.name.to_string()));
-    for name in names {
-        if only_explicit(&name)
-            && let Some(v) = value_of(&name)
-        {
+}
+
+/// Read the model configuration from the store (`value_of` gives a variable's value by name),
+/// naming a refused value: every setting is applied as it stands.
+pub fn config_from(value_of: &dyn Fn(&str) -> Option<Value>) -> Result<AuvConfig, String> {
+    let mut cfg = AuvConfig::default();
+    for name in AuvConfig::setting_names() {
+        let Some(v) = value_of(&name) else { continue };
+        if name == "propulsion" || name == "mass_matrix" {
+            cfg.set(&name, option_text(&name, v.integer())?)
+                .map_err(|e| e.to_string())?;
+        } else {
             cfg.set_number(&name, v.real()).map_err(|e| e.to_string())?;
         }
     }
     Ok(cfg)
 }
 
-/// Write a configuration's values into the store's model parameters (`put` by name).
-pub fn config_into(cfg: &AuvConfig, put: &mut dyn FnMut(&str, Value)) {
-    put(
-        "propulsion",
-        Value::Integer(match cfg.propulsion {
-            Propulsion::Bilinear => 1,
-            Propulsion::Original => 2,
-        }),
-    );
-    put(
-        "mass_matrix",
-        Value::Integer(match cfg.mass_matrix {
-            MassMatrixKind::Exact => 1,
-            MassMatrixKind::Mss => 2,
-        }),
-    );
-    for (i, inp) in INPUT_NAMES.iter().enumerate() {
-        if i != 5 {
-            put(&format!("{inp}_max"), Value::Real(cfg.actuators.max[i]));
-        }
-        put(
-            &format!("{inp}_rate_max"),
-            Value::Real(cfg.actuators.rate_max[i]),
-        );
-        put(
-            &format!("{inp}_dead_zone"),
-            Value::Real(cfg.actuators.dead_zone[i]),
-        );
-    }
-    for p in COEFF_INFO {
-        put(
-            p.name,
-            Value::Real(cfg.coeffs.get(p.name).unwrap_or(p.default)),
-        );
-    }
+/// The model information both FMUs share: log categories, metadata and the unit table.
+pub fn finish(mut info: ModelInfo) -> ModelInfo {
+    info.units = super::variables::UnitDef::used_by(&info.variables);
+    info
 }
 
 /// The log categories both FMUs declare.

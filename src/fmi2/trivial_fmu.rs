@@ -8,23 +8,25 @@ use super::tables::{real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store};
 
 fn info() -> ModelInfo {
-    ModelInfo {
+    super::tables::finish(ModelInfo {
         model_name: "Trivial",
         model_identifier: "Trivial",
-        description: "Benchmark reference: y integrates u (a master's own cost per step)",
+        description: "Benchmark reference: y integrates u (a master's own cost per step)".into(),
         variables: vec![
             real_output("y", "1", Initial::Exact, 0.0, "Integral of u"),
             real_input("u", "1", 1.0, "Rate of y"),
         ],
         enums: vec![],
-        units: super::tables::units(),
+        units: Vec::new(),
         log_categories: super::tables::log_categories(),
+        default_start_time: 0.0,
         default_stop_time: 60.0,
         default_step: 0.1,
+        default_tolerance: 1e-6,
         max_output_derivative_order: 0,
         can_interpolate_inputs: false,
         provides_directional_derivative: false,
-    }
+    })
 }
 
 pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
@@ -36,7 +38,7 @@ impl Component for TrivialFmu {
     fn described() -> &'static Described {
         DESCRIBED.get(info)
     }
-    fn new() -> Self {
+    fn new(_desc: &'static Described) -> Self {
         TrivialFmu
     }
     fn setup(&mut self, _store: &mut Store, _t0: f64, _log: Log) -> Result<(), String> {

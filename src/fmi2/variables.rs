@@ -80,12 +80,37 @@ pub struct VarDef {
     pub variability: Variability,
     pub initial: Option<Initial>,
     pub start: Value,
-    pub unit: Option<&'static str>,
+    /// SI unit (declared in UnitDefinitions with its BaseUnit).
+    pub unit: Option<String>,
     pub display_unit: Option<&'static str>,
     pub description: String,
+    /// Bounds of a Real or Integer value (min/max in the model description; a value outside
+    /// them is refused).
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// For an output: the indices of the inputs it depends on directly (ModelStructure
+    /// dependencies). Every output declares them.
+    pub depends: Vec<usize>,
 }
 
 impl VarDef {
+    /// With bounds.
+    pub fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
+        self.min = min;
+        self.max = max;
+        self
+    }
+    /// Bounded below by 0.
+    pub fn non_negative(self) -> Self {
+        let max = self.max;
+        self.range(Some(0.0), max)
+    }
+    /// Depending directly on these inputs (variable indices).
+    pub fn depends_on(mut self, inputs: Vec<usize>) -> Self {
+        self.depends = inputs;
+        self
+    }
+
     /// Whether the start value is written to the model description.
     pub fn has_start(&self) -> bool {
         self.causality != Causality::Independent && self.initial != Some(Initial::Calculated)
@@ -99,11 +124,30 @@ pub struct EnumType {
     pub items: Vec<(String, String)>,
 }
 
-/// A unit and its display units (name, factor, offset): value_display = factor * value + offset.
+/// A unit, its dimensions in SI base units (kg, m, s, rad) and its display units (name,
+/// factor): value_display = factor * value.
 #[derive(Clone, Debug, PartialEq)]
 pub struct UnitDef {
-    pub name: &'static str,
+    pub name: String,
+    pub dims: crate::units::Dims,
     pub display: Vec<(&'static str, f64)>,
+}
+
+impl UnitDef {
+    /// Every unit the variables use, each once, in order of first use.
+    pub fn used_by(vars: &[VarDef]) -> Vec<UnitDef> {
+        let mut out: Vec<UnitDef> = Vec::new();
+        for u in vars.iter().filter_map(|v| v.unit.as_deref()) {
+            if !out.iter().any(|d| d.name == u) {
+                out.push(UnitDef {
+                    name: u.to_string(),
+                    dims: crate::units::dims(u).unwrap_or_default(),
+                    display: crate::units::display_units(u).to_vec(),
+                });
+            }
+        }
+        out
+    }
 }
 
 /// Everything the model description of an FMU says.
@@ -111,13 +155,17 @@ pub struct UnitDef {
 pub struct ModelInfo {
     pub model_name: &'static str,
     pub model_identifier: &'static str,
-    pub description: &'static str,
+    pub description: String,
     pub variables: Vec<VarDef>,
     pub enums: Vec<EnumType>,
     pub units: Vec<UnitDef>,
     pub log_categories: Vec<(&'static str, &'static str)>,
+    pub default_start_time: f64,
     pub default_stop_time: f64,
     pub default_step: f64,
+    /// DefaultExperiment tolerance (the fixed-step RK4's local error is far below it; masters
+    /// that integrate read it).
+    pub default_tolerance: f64,
     /// Highest order of output derivatives the FMU provides (0: none).
     pub max_output_derivative_order: u32,
     pub can_interpolate_inputs: bool,
@@ -131,11 +179,11 @@ impl ModelInfo {
     }
 }
 
-/// The current value of every variable, and which ones the master set explicitly.
+/// The current value of every variable. A start value is a value: nothing records whether the
+/// master wrote it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Store {
     pub values: Vec<Value>,
-    pub explicit: Vec<bool>,
 }
 
 impl Store {
@@ -143,7 +191,6 @@ impl Store {
     pub fn new(info: &ModelInfo) -> Self {
         Store {
             values: info.variables.iter().map(|v| v.start.clone()).collect(),
-            explicit: vec![false; info.variables.len()],
         }
     }
     pub fn real(&self, i: usize) -> f64 {

@@ -34,7 +34,7 @@ pub fn documentation(info: &ModelInfo) -> String {
          <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head><body>\n<h1>{0}</h1>\n<p>{1}</p>\n",
         esc(info.model_name),
-        esc(info.description)
+        esc(&info.description)
     ));
     h.push_str("<p>FMI 2.0 Co-Simulation, built by invsim. Units are SI; display units (deg, deg/s, rpm) are declared. \
                 Internal fixed-step RK4 (parameter <code>integration_step</code>, default 0.01 s) within each communication step.</p>\n");
@@ -85,7 +85,7 @@ pub fn documentation(info: &ModelInfo) -> String {
                 "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
                 esc(&v.name),
                 esc(&ty),
-                v.unit.unwrap_or(""),
+                v.unit.as_deref().unwrap_or(""),
                 esc(&start),
                 esc(&v.description)
             ));
@@ -103,11 +103,22 @@ The model follows Healey & Lienard (1993) and the classic MSS npsauv.m (Fossen);
 
 /// Write `<out>/<modelIdentifier>.fmu` holding `library` as `binaries/linux64/<id>.so`.
 pub fn build_fmu(d: &Described, library: &Path, out: &Path) -> Result<PathBuf, String> {
+    build_fmu_as(d, library, out, d.info.model_identifier)
+}
+
+/// Write `<out>/<file>.fmu` holding `library` as `binaries/linux64/<id>.so` (an inverse FMU
+/// exported for a case carries it in resources/case.json).
+pub fn build_fmu_as(
+    d: &Described,
+    library: &Path,
+    out: &Path,
+    file: &str,
+) -> Result<PathBuf, String> {
     let id = d.info.model_identifier;
     let lib = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
     fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let path = out.join(format!("{id}.fmu"));
-    let tmp = out.join(format!(".{id}.fmu.tmp"));
+    let path = out.join(format!("{file}.fmu"));
+    let tmp = out.join(format!(".{file}.fmu.tmp"));
     let write = || -> Result<(), Box<dyn std::error::Error>> {
         let f = fs::File::create(&tmp)?;
         let mut z = zip::ZipWriter::new(f);
@@ -123,10 +134,20 @@ pub fn build_fmu(d: &Described, library: &Path, out: &Path) -> Result<PathBuf, S
         z.write_all(documentation(&d.info).as_bytes())?;
         z.start_file("documentation/LICENSE.txt", opt)?;
         z.write_all(LICENCE.as_bytes())?;
-        z.start_file("resources/README.txt", opt)?;
-        z.write_all(
-            b"No resources are needed: the built-in cases are compiled into the binary.\n",
-        )?;
+        match d
+            .spec
+            .as_ref()
+            .and_then(|s| s.downcast_ref::<crate::fmi2::inverse_table::CaseSpec>())
+        {
+            Some(spec) => {
+                z.start_file("resources/case.json", opt)?;
+                z.write_all(spec.text.as_bytes())?;
+            }
+            None => {
+                z.start_file("resources/README.txt", opt)?;
+                z.write_all(b"No resources are needed.\n")?;
+            }
+        }
         z.finish()?;
         Ok(())
     };
@@ -151,6 +172,26 @@ pub fn write_descriptions(dir: &Path) -> Result<Vec<PathBuf>, String> {
         .collect()
 }
 
+/// The case of the verification system's inverse FMU.
+pub const VERIFICATION_CASE: &str = "paper-5.2a";
+/// Its file beside the other FMUs.
+pub const VERIFICATION_INVERSE: &str = "NpsAuvInverse-paper-5.2a.fmu";
+
+/// The file name (without .fmu) of the inverse FMU exported for the case named `name`.
+pub fn inverse_file_name(name: &str) -> String {
+    let safe: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '.' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    format!("NpsAuvInverse-{safe}")
+}
+
 /// `<out>/verification.ssp`: the SystemStructure.ssd with the FMUs of `out` as resources.
 pub fn build_ssp(ssd: &Path, out: &Path) -> Result<PathBuf, String> {
     let path = out.join("verification.ssp");
@@ -160,9 +201,12 @@ pub fn build_ssp(ssd: &Path, out: &Path) -> Result<PathBuf, String> {
         let opt = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
         z.start_file("SystemStructure.ssd", opt)?;
         z.write_all(&fs::read(ssd)?)?;
-        for name in ["NpsAuvInverse.fmu", "NpsAuv.fmu"] {
+        for (name, file) in [
+            ("NpsAuvInverse.fmu", VERIFICATION_INVERSE),
+            ("NpsAuv.fmu", "NpsAuv.fmu"),
+        ] {
             z.start_file(format!("resources/{name}"), opt)?;
-            z.write_all(&fs::read(out.join(name))?)?;
+            z.write_all(&fs::read(out.join(file))?)?;
         }
         z.finish()?;
         Ok(())

@@ -260,6 +260,26 @@ impl Reference {
     pub fn validate(&self) -> Result<(), String> {
         self.terms.iter().try_for_each(Term::validate)
     }
+    /// The fields [`Reference::set`] changes, with their values now: `value` (0 when there is
+    /// no constant term) and each other field of the first term that has it, in
+    /// [`PROFILE_FIELDS`] order.
+    pub fn fields(&self) -> Vec<(&'static str, f64)> {
+        let mut copy = self.clone();
+        PROFILE_FIELDS
+            .iter()
+            .filter_map(|f| {
+                let v = copy
+                    .terms
+                    .iter_mut()
+                    .find_map(|t| t.field_mut(f).map(|x| *x));
+                match (f, v) {
+                    (&"value", None) => Some((*f, 0.0)),
+                    (_, v) => v.map(|v| (*f, v)),
+                }
+            })
+            .collect()
+    }
+
     /// Set a field on the first term that has it; `value` adds a constant term if there is none.
     pub fn set(&mut self, field: &str, v: f64) -> Result<(), String> {
         if !PROFILE_FIELDS.contains(&field) {

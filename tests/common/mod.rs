@@ -2,9 +2,11 @@
 //! logger that records every message, created and freed through the C ABI.
 #![allow(dead_code)]
 
+use invsim::case::Case;
 use invsim::fmi2::abi::*;
+use invsim::fmi2::inverse_table::{case_text, described_for_case};
 use invsim::fmi2::variables::{Causality, VarDef, VarType};
-use invsim::fmi2::{Component, ForwardFmu, InverseFmu};
+use invsim::fmi2::{Component, Described, ForwardFmu, InverseFmu};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr;
 use std::sync::Mutex;
@@ -57,26 +59,62 @@ pub fn callbacks(env: *const Messages) -> CallbackFunctions {
 
 #[derive(Clone, Copy, PartialEq, Debug)]
 pub enum Kind {
+    /// NpsAuvInverse exported for [`INVERSE_CASE`] (it has a reference input).
     Inverse,
     Forward,
+    /// The default NpsAuvInverse (case 5.1a, the pop-up: no inputs, needs no resources).
+    Popup,
+}
+
+/// The case of the inverse FMU these tests drive: one with an external reference, so that it
+/// has an input.
+pub const INVERSE_CASE: &str = "paper-5.2a-guided";
+
+/// The inverse FMU's description for [`INVERSE_CASE`].
+pub fn inverse_described() -> &'static Described {
+    described_for_case(&Case::load(INVERSE_CASE).unwrap()).unwrap()
+}
+
+/// A resources folder holding the case (as an exported FMU's), as a file URI.
+pub fn inverse_resources() -> CString {
+    static URI: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
+    URI.get_or_init(write_inverse_resources).clone()
+}
+
+fn write_inverse_resources() -> CString {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("inverse-resources");
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = case_text(&Case::load(INVERSE_CASE).unwrap());
+    let file = dir.join("case.json");
+    if std::fs::read_to_string(&file).ok().as_deref() != Some(text.as_str()) {
+        let tmp = dir.join(format!("case.json.{}", std::process::id()));
+        std::fs::write(&tmp, text).unwrap();
+        std::fs::rename(&tmp, &file).unwrap();
+    }
+    CString::new(format!("file://{}", dir.display())).unwrap()
 }
 
 impl Kind {
-    pub fn guid(self) -> &'static str {
+    pub fn described(self) -> &'static Described {
         match self {
-            Kind::Inverse => &InverseFmu::described().guid,
-            Kind::Forward => &ForwardFmu::described().guid,
+            Kind::Inverse => inverse_described(),
+            Kind::Forward => ForwardFmu::described(),
+            Kind::Popup => InverseFmu::described(),
         }
     }
+    pub fn guid(self) -> &'static str {
+        &self.described().guid
+    }
     pub fn vars(self) -> &'static [VarDef] {
-        match self {
-            Kind::Inverse => &InverseFmu::described().info.variables,
-            Kind::Forward => &ForwardFmu::described().info.variables,
-        }
+        &self.described().info.variables
+    }
+    /// The resource location to instantiate with (NULL for the forward FMU).
+    pub fn resources(self) -> Option<CString> {
+        (self == Kind::Inverse).then(inverse_resources)
     }
     pub fn name(self) -> &'static str {
         match self {
-            Kind::Inverse => "NpsAuvInverse",
+            Kind::Inverse | Kind::Popup => "NpsAuvInverse",
             Kind::Forward => "NpsAuv",
         }
     }
@@ -127,7 +165,9 @@ impl Fmu {
         let cb = callbacks(&*log);
         let name = CString::new("misuse").unwrap();
         let guid = CString::new(kind.guid()).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), ptr::null(), &cb, 0, 0) };
+        let res = kind.resources();
+        let rp = res.as_ref().map_or(ptr::null(), |r| r.as_ptr());
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), rp, &cb, 0, 0) };
         assert!(!c.is_null());
         Fmu { c, log, kind }
     }

@@ -1,7 +1,9 @@
 """Shared fixtures: the FMUs built by `invsim export` and the invsim command line.
 
 scripts/test builds the crate and exports the FMUs into target/fmu before pytest runs; the
-environment variables INVSIM_BIN and INVSIM_FMU_DIR point elsewhere if needed."""
+environment variables INVSIM_BIN and INVSIM_FMU_DIR point elsewhere if needed. An inverse FMU
+is exported for one case: `fmus["paper-5.2a"]` exports the case's FMU on first use
+(`invsim export --case paper-5.2a`), `fmus["inverse"]` is the default one (case 5.1a)."""
 
 import csv
 import os
@@ -22,12 +24,43 @@ CASES = ["paper-4.1", "paper-4.2", "paper-4.3", "paper-5.1a", "paper-5.1b",
          "paper-5.2a", "paper-5.2b", "paper-5.3"]
 
 
+class FmuPaths(dict):
+    """FMU paths by kind ("inverse", "forward") or case name (exported when first asked for)."""
+
+    def __missing__(self, case):
+        path = FMU_DIR / f"NpsAuvInverse-{case}.fmu"
+        if not path.exists():
+            subprocess.run([str(BIN), "export", "--case", case, "--out", str(FMU_DIR)],
+                           check=True, capture_output=True)
+        self[case] = str(path)
+        return self[case]
+
+
 @pytest.fixture(scope="session")
 def fmus():
     inv, fwd = FMU_DIR / "NpsAuvInverse.fmu", FMU_DIR / "NpsAuv.fmu"
     if not (inv.exists() and fwd.exists()):
         subprocess.run([str(BIN), "export", "--out", str(FMU_DIR)], check=True)
-    return {"inverse": str(inv), "forward": str(fwd)}
+    return FmuPaths({"inverse": str(inv), "forward": str(fwd)})
+
+
+def start_values(md, reverse=False):
+    """Every declared start value of the parameters and inputs, as a master that writes them all
+    would (OMSimulator, Simulink, Dymola), in value-reference order or reversed."""
+    out = {}
+    for v in md.modelVariables:
+        if v.causality not in ("parameter", "input") or v.start is None:
+            continue
+        if v.type == "Real":
+            x = float(v.start)
+        elif v.type in ("Integer", "Enumeration"):
+            x = int(v.start)
+        elif v.type == "Boolean":
+            x = v.start in (True, "true", "1", 1)
+        else:
+            x = str(v.start)
+        out[v.name] = x
+    return dict(reversed(list(out.items()))) if reverse else out
 
 
 def run_cli(*args):

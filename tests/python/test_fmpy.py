@@ -12,7 +12,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import CASES, cli_inverse, kept_logger, read_csv, run_cli
+from conftest import CASES, Slave, cli_inverse, kept_logger, read_csv, run_cli, start_values
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -29,16 +29,15 @@ def capture():
     return kept_logger()
 
 
-@pytest.mark.parametrize("kind", ["forward", "inverse"])
+@pytest.mark.parametrize("kind", ["forward", "inverse", "paper-5.2a-guided"])
 def test_fmpy_validate_reports_no_problems(fmus, kind):
     assert validate_fmu(fmus[kind]) == []
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_every_paper_case_through_fmpy_equals_the_cli(fmus, case):
-    stop = 100.0 if case.startswith("paper-4") else 60.0
-    res = simulate_fmu(fmus["inverse"], stop_time=stop, output_interval=0.1,
-                       start_values={"case": case})
+    # Each case's own FMU, its default experiment, no start values: the case itself.
+    res = simulate_fmu(fmus[case], output_interval=0.1)
     cli = cli_inverse(case)
     assert len(res) == len(cli["time"])
     np.testing.assert_allclose(res["time"], cli["time"], atol=1e-9)
@@ -46,16 +45,89 @@ def test_every_paper_case_through_fmpy_equals_the_cli(fmus, case):
         assert_close(res[name], cli[name], 1e-9, f"{case} {name}")
 
 
-def test_explicit_start_values_override_the_case(fmus):
-    # The default case is 5.1a (u, psi, theta loops); explicit values turn it into 5.2a.
-    res = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1, start_values={
-        "loop1_value": 3.0,
-        "loop2_kind": 4, "loop2_start": 0.0, "loop2_peak": math.radians(-30), "loop2_duration": 40.0,
-        "loop3_kind": 1, "loop3_peak": 0.0,
-    })
-    cli = cli_inverse("paper-5.2a")
-    for name in ["delta_r", "n", "psi", "y"]:
+def run_with(path, values, stop, h=0.1, before_and_inside=True):
+    """A bare FMU2Slave master: `values` written before initialisation and again inside it (as
+    fmpy and OMSimulator do), then fixed 0.1 s steps; the actuators and states at each step."""
+    s = Slave(path, "all-starts")
+    try:
+        s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        s.set(values)
+        s.fmu.enterInitializationMode()
+        if before_and_inside:
+            s.set(values)
+        s.fmu.exitInitializationMode()
+        rows, t = [s.get(ACTUATORS + STATES)], 0.0
+        for k in range(1, int(round(stop / h)) + 1):
+            s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=k * h - t)
+            t = k * h
+            rows.append(s.get(ACTUATORS + STATES))
+        s.fmu.terminate()
+        return np.array(rows)
+    finally:
+        s.close()
+
+
+@pytest.mark.parametrize("kind,case", [("inverse", "paper-5.1a"), ("paper-5.2a", "paper-5.2a"),
+                                       ("paper-4.2", "paper-4.2")])
+def test_writing_every_start_value_changes_nothing(fmus, kind, case):
+    from fmpy import read_model_description
+    md = read_model_description(fmus[kind])
+    stop = 100.0 if case.startswith("paper-4") else 60.0
+    none = run_with(fmus[kind], {}, stop)
+    for reverse in (False, True):
+        every = start_values(md, reverse)
+        assert len(every) > 100, len(every)
+        got = run_with(fmus[kind], every, stop)
+        assert np.array_equal(got, none), f"{case}: writing every start value changed the run"
+    cli = cli_inverse(case)
+    for j, name in enumerate(ACTUATORS + STATES):
+        assert_close(none[:, j], cli[name], 1e-9, f"{case} {name}")
+
+
+def test_a_start_value_changed_changes_the_manoeuvre(fmus):
+    # The pop-up to 40 deg instead of 30 (5.1a's loop 3 is the pitch bell): the same as the CLI
+    # run with --set loop3_peak=40deg.
+    peak = math.radians(40)
+    res = simulate_fmu(fmus["inverse"], output_interval=0.1, start_values={"loop3_peak": peak})
+    cli = cli_inverse("paper-5.1a", "--set", "loop3_peak=40deg")
+    for name in ["delta_s", "theta", "z"]:
         assert_close(res[name], cli[name], 1e-9, name)
+    # start_at_trim = false with the trim's own initial states (the start values) is the same run.
+    same = simulate_fmu(fmus["inverse"], output_interval=0.1, start_values={"start_at_trim": False})
+    base = simulate_fmu(fmus["inverse"], output_interval=0.1)
+    for name in ["delta_s", "theta", "z"]:
+        assert_close(same[name], base[name], 1e-12, name)
+
+
+@pytest.mark.parametrize("kind", ["forward", "inverse", "paper-5.2a-guided"])
+@pytest.mark.parametrize("steps", ["ragged", "accumulated", "off-grid"])
+def test_any_legal_step_sequence_runs_to_the_end(fmus, kind, steps):
+    s = Slave(fmus[kind], f"steps-{steps}")
+    try:
+        stop = 60.0
+        s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        if kind == "forward":
+            s.set({"u": 3.0, "n": 100.0})
+        s.fmu.enterInitializationMode()
+        s.fmu.exitInitializationMode()
+        names = [v.name for v in s.md.modelVariables
+                 if v.causality == "output" and v.type == "Real"]
+        t, k = 0.0, 0
+        while t < stop - 1e-9:
+            if steps == "ragged":   # 0.1 s steps ragged by round-off, as fmuCheck makes them
+                h = 0.1 + (1e-13 if k % 2 else -1e-13)
+            elif steps == "accumulated":
+                h = 0.12
+            else:
+                h = 0.07
+            h = min(h, stop - t)
+            s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+            k += 1
+            assert np.all(np.isfinite(s.get(names))), f"{kind}: a non-finite output at t = {t}"
+        assert abs(t - stop) < 1e-9
+    finally:
+        s.free()
 
 
 def test_forward_fmu_with_an_input_signal_equals_the_cli(fmus, tmp_path):
@@ -96,15 +168,15 @@ def run_inverse(slave, t0, t1, h=0.1):
 
 
 def test_fmu_state_serialize_and_restore_is_bit_identical(slave_factory):
-    a = slave_factory("inverse", "a")
-    a.start({"case": "paper-5.1b"})
+    a = slave_factory("paper-5.1b", "a")
+    a.start()
     run_inverse(a, 0.0, 20.0)
     state = a.fmu.getFMUstate()
     data = a.fmu.serializeFMUstate(state)
     a.fmu.freeFMUstate(state)
     first = run_inverse(a, 20.0, 40.0)
-    b = slave_factory("inverse", "b")
-    b.start({"case": "paper-5.1b"})
+    b = slave_factory("paper-5.1b", "b")
+    b.start()
     restored = b.fmu.deSerializeFMUstate(data)
     b.fmu.setFMUstate(restored)
     b.fmu.freeFMUstate(restored)
@@ -116,15 +188,16 @@ def test_fmu_state_serialize_and_restore_is_bit_identical(slave_factory):
             b.fmu.deSerializeFMUstate(bad)
 
 
-def test_reset_then_another_case_equals_a_fresh_instance(slave_factory):
+def test_reset_then_other_parameters_equals_a_fresh_instance(slave_factory):
     a = slave_factory("inverse", "a")
-    a.start({"case": "paper-5.1a"})
+    a.start()
     run_inverse(a, 0.0, 10.0)
     a.fmu.reset()
-    a.start({"case": "paper-5.3"})
+    other = {"loop3_peak": math.radians(45), "loop1_value": 2.5}
+    a.start(other)
     after_reset = run_inverse(a, 0.0, 20.0)
     b = slave_factory("inverse", "b")
-    b.start({"case": "paper-5.3"})
+    b.start(other)
     fresh = run_inverse(b, 0.0, 20.0)
     assert np.array_equal(after_reset, fresh)
 
@@ -132,13 +205,13 @@ def test_reset_then_another_case_equals_a_fresh_instance(slave_factory):
 def test_two_instances_and_other_threads_do_not_interfere(slave_factory):
     ref = {}
     for case in ["paper-5.1a", "paper-5.2a"]:
-        s = slave_factory("inverse", case)
-        s.start({"case": case})
+        s = slave_factory(case, case)
+        s.start()
         ref[case] = run_inverse(s, 0.0, 30.0)
-    a = slave_factory("inverse", "ta")
-    b = slave_factory("inverse", "tb")
-    a.start({"case": "paper-5.1a"})
-    b.start({"case": "paper-5.2a"})
+    a = slave_factory("paper-5.1a", "ta")
+    b = slave_factory("paper-5.2a", "tb")
+    a.start()
+    b.start()
     got = {}
 
     def work(slave, case):
@@ -156,7 +229,7 @@ def test_two_instances_and_other_threads_do_not_interfere(slave_factory):
 
 def test_illegal_calls_return_errors_and_name_the_problem(fmus, slave_factory):
     cb, messages = capture()
-    s = slave_factory("inverse", "illegal", logger=cb)
+    s = slave_factory("paper-5.2a-guided", "illegal", logger=cb)
     with pytest.raises(FMICallException):
         s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
     assert any("illegal call sequence: fmi2DoStep" in m for _, _, m in messages)
@@ -167,8 +240,8 @@ def test_illegal_calls_return_errors_and_name_the_problem(fmus, slave_factory):
         s.fmu.setReal([s.vr["loop1_gain"]], [2e5])
     assert any("loop1_gain" in m and "cannot be set" in m for _, _, m in messages)
     with pytest.raises(FMICallException):
-        s.fmu.setReal([s.vr["loop1_reference"]], [float("nan")])
-    assert any("nan" in m.lower() and "loop1_reference" in m for _, _, m in messages)
+        s.fmu.setReal([s.vr["loop2_reference_input"]], [float("nan")])
+    assert any("nan" in m.lower() and "loop2_reference_input" in m for _, _, m in messages)
     with pytest.raises(FMICallException):
         s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=-0.1)
     assert any("communicationStepSize -0.1" in m for _, _, m in messages)
@@ -192,9 +265,9 @@ def test_illegal_calls_return_errors_and_name_the_problem(fmus, slave_factory):
 
 def test_saturation_events_are_logged_when_asked(slave_factory):
     cb, messages = capture()
-    s = slave_factory("inverse", "sat", logger=cb)
+    s = slave_factory("paper-5.1b", "sat", logger=cb)
     s.fmu.setDebugLogging(True, ["logSaturation"])
-    s.start({"case": "paper-5.1b"})
+    s.start()
     run_inverse(s, 0.0, 20.0)
     sat = [m for _, c, m in messages if c == "logSaturation"]
     assert any("delta_s reached its limit" in m for m in sat), messages[:5]
@@ -202,10 +275,10 @@ def test_saturation_events_are_logged_when_asked(slave_factory):
 
 
 def test_get_and_set_in_initialization_mode_like_libcosim(slave_factory):
-    s = slave_factory("inverse", "init")
+    s = slave_factory("paper-4.1", "init")
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
-    s.set({"case": "paper-4.1"})
+    s.set({"loop1_gain": 1e5})
     n0 = s.get(["n"])[0]
     assert abs(n0 * 60 / (2 * math.pi) - 1339.9) < 0.05
     s.fmu.exitInitializationMode()
@@ -214,7 +287,7 @@ def test_get_and_set_in_initialization_mode_like_libcosim(slave_factory):
 
 def test_sensitivity_outputs_equal_the_cli(fmus, tmp_path):
     res = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
-                       start_values={"case": "paper-5.1a", "sensitivity_parameter": "Mds"})
+                       start_values={"sensitivity_parameter": "Mds"})
     out = tmp_path / "s.csv"
     run_cli("inverse", "paper-5.1a", "-q", "--sensitivity", "Mds", "--out", str(out))
     cli = read_csv(out)
@@ -224,16 +297,16 @@ def test_sensitivity_outputs_equal_the_cli(fmus, tmp_path):
 
 
 def test_directional_derivatives_equal_finite_differences(slave_factory):
-    s = slave_factory("inverse", "dd")
+    s = slave_factory("paper-5.2a-guided", "dd")
     # Case 5.2a with its heading reference fed from outside (a guidance FMU would).
-    s.start({"case": "paper-5.2a", "loop2_kind": 6})
+    s.start()
     t = 0.0
-    ref = s.vr["loop2_reference"]
+    ref = s.vr["loop2_reference_input"]
     for k in range(50):
         s.fmu.setReal([ref], [math.radians(-10) * min(1.0, t / 4)])
         s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.1)
         t += 0.1
-    names = ["delta_r", "loop2_target", "loop2_error", "n", "psi"]
+    names = ["delta_r", "loop2_reference", "loop2_error", "n", "psi"]
     vrs = [s.vr[n] for n in names]
     y0 = np.array(s.fmu.getReal(vrs))
     dd = np.array(s.fmu.getDirectionalDerivative(vrs, [ref], [1.0]))
@@ -244,3 +317,50 @@ def test_directional_derivatives_equal_finite_differences(slave_factory):
     fd = (y1 - y0) / h
     np.testing.assert_allclose(dd, fd, rtol=1e-6, atol=1e-6)
     assert dd[0] != 0.0 and dd[1] == 1.0 and dd[4] == 0.0, dd
+
+
+@pytest.mark.parametrize("kind", ["forward", "paper-5.2a-guided", "paper-5.2b"])
+def test_declared_dependencies_match_a_finite_difference_probe(fmus, kind):
+    """Each output changes with an input set after a step exactly when ModelStructure says it
+    depends on it (probed at three times, each input nudged by a small step)."""
+    from fmpy import read_model_description
+    md = read_model_description(fmus[kind])
+    inputs = [v for v in md.modelVariables if v.causality == "input"]
+    outputs = [u.variable for u in md.outputs if u.variable.type == "Real"]
+    declared = {u.variable.name: {d.name for d in (u.dependencies or [])} for u in md.outputs}
+    if kind == "paper-5.2b":
+        # No external reference: no inputs, so nothing may depend on one.
+        assert not inputs and all(not d for d in declared.values())
+        return
+    s = Slave(fmus[kind], "deps")
+    try:
+        s.fmu.setupExperiment(startTime=0.0, stopTime=30.0)
+        if kind == "forward":
+            s.set({"u": 3.0, "n": 100.0, "delta_r": 0.05})
+        s.fmu.enterInitializationMode()
+        s.fmu.exitInitializationMode()
+        seen = {o.name: set() for o in outputs}
+        t = 0.0
+        for stop in (2.0, 7.0, 15.0):
+            while t < stop - 1e-9:
+                s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.1)
+                t += 0.1
+            y0 = np.array(s.get([o.name for o in outputs]))
+            for inp in inputs:
+                x0 = s.fmu.getReal([inp.valueReference])[0]
+                dx = 1e-4 * max(1.0, abs(x0))
+                s.fmu.setReal([inp.valueReference], [x0 + dx])
+                y1 = np.array(s.get([o.name for o in outputs]))
+                s.fmu.setReal([inp.valueReference], [x0])
+                for o, a, b in zip(outputs, y0, y1):
+                    if a != b:
+                        seen[o.name].add(inp.name)
+            assert np.array_equal(np.array(s.get([o.name for o in outputs])), y0)
+        for o in outputs:
+            assert seen[o.name] <= declared[o.name], \
+                f"{o.name} changes with {seen[o.name] - declared[o.name]} but does not declare it"
+            assert seen[o.name] == declared[o.name], \
+                f"{o.name} declares {declared[o.name]} but moved only with {seen[o.name]}"
+        assert any(declared.values()), "some output has direct feedthrough"
+    finally:
+        s.free()

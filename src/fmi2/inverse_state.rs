@@ -1,0 +1,194 @@
+//! The NpsAuvInverse FMU's dynamic state as bytes (fmi2SerializeFMUstate): the stepper, the
+//! divergence watch, the running figures and the sensitivity run. Decoding validates every
+//! number: a corrupt state is an error, never a crash or a NaN.
+
+use super::inverse_fmu::{Figures, InverseFmu};
+use super::inverse_table::MAX_LOOPS;
+use super::state_bytes::{Reader, Writer};
+use crate::model::auv::N_INPUTS;
+use nalgebra::SVector;
+
+impl InverseFmu {
+    pub(super) fn encode_state(&self, w: &mut Writer) {
+        w.bool(self.stepper.is_some());
+        if let Some(s) = &self.stepper {
+            w.f64s(s.z.x.as_slice());
+            w.f64s(s.z.xi.as_slice());
+            w.bool(s.prev_u.is_some());
+            w.f64s(s.prev_u.unwrap_or_else(SVector::zeros).as_slice());
+            w.f64(s.prev_h);
+            w.u64(s.steps);
+            w.f64s(&s.signs);
+            w.f64s(&s.stiffness);
+            w.f64s(&s.time_at_limit);
+            let flat: Vec<f64> = s
+                .chatter
+                .iter()
+                .flat_map(|c| [c.0, c.1 as f64, c.2 as f64])
+                .collect();
+            w.f64s(&flat);
+            w.f64s(&s.spread_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
+            w.f64s(&s.stuck_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
+            let alt: Vec<f64> = s
+                .alternation
+                .iter()
+                .flat_map(|a| [a.0, a.1 as f64])
+                .collect();
+            w.f64s(&alt);
+        }
+        w.f64s(&self.ref_derivative);
+        w.f64(self.energy);
+        let f = &self.figures;
+        w.f64s(&[f.z0, f.min_z, f.max_abs_y]);
+        w.f64s(&f.max_error);
+        w.f64s(&self.limits.map(|b| f64::from(u8::from(b))));
+        w.f64s(self.u.as_slice());
+        w.f64(self.time);
+        w.bool(self.dual.is_some());
+        if let Some(d) = &self.dual {
+            let zs: Vec<f64> =
+                d.z.x
+                    .iter()
+                    .chain(d.z.xi.iter())
+                    .flat_map(|v| [v.re, v.eps])
+                    .collect();
+            w.f64s(&zs);
+            let (p, has) = d.prev_parts();
+            w.bool(has);
+            w.f64s(&p);
+        }
+    }
+
+    pub(super) fn decode_state(&mut self, r: &mut Reader) -> Result<(), String> {
+        // A counter is a whole number of steps; anything else is a corrupt state.
+        let count = |v: f64| {
+            if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v < 9.0e15 {
+                Ok(v as u64)
+            } else {
+                Err(format!("FMU state corrupt: step count {v}"))
+            }
+        };
+        let finite = |v: f64| {
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(format!("FMU state corrupt: non-finite value {v}"))
+            }
+        };
+        let all_finite = |v: &[f64]| v.iter().try_for_each(|x| finite(*x).map(|_| ()));
+        let sizes = |v: &Vec<f64>, n: usize| {
+            if v.len() == n {
+                Ok(())
+            } else {
+                Err(format!(
+                    "FMU state corrupt: {} numbers where {n} belong",
+                    v.len()
+                ))
+            }
+        };
+        if r.bool()? {
+            let mut s = self
+                .stepper
+                .clone()
+                .ok_or("FMU state of a set-up instance for one that is not")?;
+            let nl = s.signs.len();
+            let x = r.f64s()?;
+            sizes(&x, 12)?;
+            let xi = r.f64s()?;
+            sizes(&xi, 6)?;
+            let has_prev = r.bool()?;
+            let p = r.f64s()?;
+            sizes(&p, 6)?;
+            all_finite(&x)?;
+            all_finite(&xi)?;
+            all_finite(&p)?;
+            s.z.x = SVector::from_column_slice(&x);
+            s.z.xi = SVector::from_column_slice(&xi);
+            s.prev_u = has_prev.then(|| SVector::from_column_slice(&p));
+            s.prev_h = r.f64()?;
+            if !(s.prev_h.is_finite() && s.prev_h > 0.0) {
+                return Err(format!("FMU state corrupt: step {}", s.prev_h));
+            }
+            s.steps = r.u64()?;
+            let signs = r.f64s()?;
+            sizes(&signs, nl)?;
+            if signs.iter().any(|v| v.abs() != 1.0) {
+                return Err("FMU state corrupt: a loop sign other than +-1".into());
+            }
+            s.signs = signs;
+            let st = r.f64s()?;
+            sizes(&st, nl)?;
+            all_finite(&st)?;
+            s.stiffness = st;
+            let tl = r.f64s()?;
+            sizes(&tl, 6)?;
+            all_finite(&tl)?;
+            s.time_at_limit.copy_from_slice(&tl);
+            let ch = r.f64s()?;
+            sizes(&ch, 3 * nl)?;
+            let mut chatter = Vec::with_capacity(nl);
+            for c in ch.chunks(3) {
+                if !(c[0] == 0.0 || c[0].abs() == 1.0) {
+                    return Err(format!("FMU state corrupt: limit side {}", c[0]));
+                }
+                chatter.push((c[0], count(c[1])?, count(c[2])?));
+            }
+            s.chatter = chatter;
+            let sp = r.f64s()?;
+            sizes(&sp, nl)?;
+            s.spread_run = sp.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
+            let su = r.f64s()?;
+            sizes(&su, nl)?;
+            s.stuck_run = su.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
+            let al = r.f64s()?;
+            sizes(&al, 2 * nl)?;
+            s.alternation = al
+                .chunks(2)
+                .map(|c| Ok((finite(c[0])?, count(c[1])?)))
+                .collect::<Result<_, String>>()?;
+            self.stepper = Some(s);
+        }
+        let rd = r.f64s()?;
+        sizes(&rd, MAX_LOOPS)?;
+        all_finite(&rd)?;
+        self.ref_derivative.copy_from_slice(&rd);
+        self.energy = finite(r.f64()?)?;
+        let f = r.f64s()?;
+        sizes(&f, 3)?;
+        let e = r.f64s()?;
+        sizes(&e, MAX_LOOPS)?;
+        all_finite(&f)?;
+        all_finite(&e)?;
+        self.figures = Figures {
+            z0: f[0],
+            min_z: f[1],
+            max_abs_y: f[2],
+            max_error: std::array::from_fn(|k| e[k]),
+        };
+        let lim = r.f64s()?;
+        sizes(&lim, N_INPUTS)?;
+        for (i, v) in lim.iter().enumerate() {
+            self.limits[i] = *v != 0.0;
+        }
+        let u = r.f64s()?;
+        sizes(&u, 6)?;
+        all_finite(&u)?;
+        self.u = SVector::from_column_slice(&u);
+        self.time = finite(r.f64()?)?;
+        if r.bool()? {
+            let d = self
+                .dual
+                .as_mut()
+                .ok_or("FMU state with a sensitivity run for an instance without one")?;
+            let zs = r.f64s()?;
+            sizes(&zs, 36)?;
+            let has = r.bool()?;
+            let p = r.f64s()?;
+            sizes(&p, 12)?;
+            all_finite(&zs)?;
+            all_finite(&p)?;
+            d.restore(&zs, has.then_some(p.as_slice()));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,504 @@
+//! The variable table of an NpsAuvInverse FMU exported for one case: the case's loops, each
+//! loop's quantities in its output's unit, its gains and profile fields as parameters starting
+//! at the case's values, a reference input only for a loop whose reference is external, the
+//! initial states (the case's closed-loop trim), the model's settings, and the exact direct
+//! feedthrough of every output. Every start value is the value the case uses, so a master that
+//! writes them all runs the case unchanged.
+//!
+//! The exported case travels in the FMU as resources/case.json; the binary builds the same
+//! table from it (and so the same GUID), once per case and process.
+
+use super::component::Described;
+use super::tables::{self, bool_output, int_param, real_input, real_output, real_param};
+use super::variables::{Initial, ModelInfo, VarDef, VarType};
+use crate::case::{Case, builtin};
+use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
+use crate::units::ratio;
+use std::sync::Mutex;
+
+/// Most loops an FMU can run (one per actuator).
+pub const MAX_LOOPS: usize = 6;
+
+/// The case an inverse FMU is exported for when none is named.
+pub const DEFAULT_CASE: &str = "paper-5.1a";
+
+/// Where one loop's variables are.
+#[derive(Clone, Debug)]
+pub struct LoopVars {
+    pub reference: usize,
+    pub error: usize,
+    pub max_error: usize,
+    /// The reference input, for a loop whose reference is external.
+    pub input: Option<usize>,
+}
+
+/// Where the variables are (value reference = index).
+#[derive(Clone, Debug)]
+pub struct Layout {
+    /// The 6 actuator outputs, in input order.
+    pub act0: usize,
+    /// The 12 states.
+    pub state0: usize,
+    pub loops: Vec<LoopVars>,
+    /// The 6 at-limit flags.
+    pub limit0: usize,
+    /// shaft_torque, shaft_power, shaft_energy.
+    pub shaft0: usize,
+    pub rise: usize,
+    pub max_abs_y: usize,
+    pub start_at_trim: usize,
+    /// The 12 initial_<state> parameters.
+    pub initial0: usize,
+    /// Numeric parameters applied through [`Case::set_number`] under their own names.
+    pub settings: Vec<usize>,
+    /// The propulsion and mass-matrix options.
+    pub options: Vec<usize>,
+    pub sensitivity_parameter: usize,
+    /// The 18 sensitivity outputs (6 actuators, 12 states).
+    pub sens0: usize,
+}
+
+/// What the component needs beside the model description: the case and the layout.
+pub struct CaseSpec {
+    /// The case as exported (resources/case.json).
+    pub text: String,
+    pub case: Case,
+    pub layout: Layout,
+}
+
+/// The case's file text as the FMU carries it (tables inlined, units converted to SI).
+pub fn case_text(case: &Case) -> String {
+    let mut t = serde_json::to_string_pretty(&case.file).unwrap_or_default();
+    t.push('\n');
+    t
+}
+
+fn loop_output_unit(case: &Case, k: usize) -> &'static str {
+    let out = &case.file.loops[k].output;
+    STATE_NAMES
+        .iter()
+        .position(|s| s == out)
+        .map_or("1", |i| STATE_UNITS[i])
+}
+
+fn actuator_index(case: &Case, k: usize) -> usize {
+    let a = &case.file.loops[k].actuator;
+    INPUT_NAMES.iter().position(|s| s == a).unwrap_or(0)
+}
+
+/// The table and layout of the FMU exported for `case`.
+pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
+    let nl = case.file.loops.len();
+    if !(1..=MAX_LOOPS).contains(&nl) {
+        return Err(format!(
+            "case {}: {nl} loops; an FMU runs 1..{MAX_LOOPS}",
+            case.file.name
+        ));
+    }
+    // The initial state the case starts from: its closed-loop trim with its held states.
+    let inv = case.inverter().map_err(|e| e.to_string())?;
+    let trim = inv
+        .trim()
+        .map_err(|e| format!("case {}: {e}", case.file.name))?;
+    let x0 = inv.start(&trim).z.x;
+    let t0 = case.file.start_time;
+
+    let mut v: Vec<VarDef> = Vec::new();
+    // Inputs are placed after the outputs; their indices are known up front.
+    let n_outputs = 6 + 12 + 2 * nl + 6 + 3 + 2 + nl;
+    let mut inputs = Vec::new();
+    for (k, l) in case.file.loops.iter().enumerate() {
+        if l.external {
+            inputs.push((k, n_outputs + inputs.len()));
+        }
+    }
+    let input_of = |k: usize| inputs.iter().find(|(j, _)| *j == k).map(|(_, i)| *i);
+    // Inputs that move actuator `a` directly: the references of the external loops driving it.
+    let moves = |a: usize| -> Vec<usize> {
+        (0..nl)
+            .filter(|&k| actuator_index(case, k) == a)
+            .filter_map(input_of)
+            .collect()
+    };
+
+    let act0 = v.len();
+    for (i, n) in INPUT_NAMES.iter().enumerate() {
+        v.push(
+            real_output(
+                n,
+                INPUT_UNITS[i],
+                Initial::Calculated,
+                0.0,
+                &format!(
+                    "Inverse solution: the {n} the manoeuvre needs (after the actuator limits)"
+                ),
+            )
+            .depends_on(moves(i)),
+        );
+    }
+    let state0 = v.len();
+    for (i, n) in STATE_NAMES.iter().enumerate() {
+        v.push(real_output(
+            n,
+            STATE_UNITS[i],
+            Initial::Calculated,
+            0.0,
+            &format!("State {n} of the closed loops"),
+        ));
+    }
+    let mut loops = Vec::new();
+    for k in 0..nl {
+        let u = loop_output_unit(case, k);
+        let l = &case.file.loops[k];
+        let dep: Vec<usize> = input_of(k).into_iter().collect();
+        let reference = v.len();
+        v.push(
+            real_output(
+                &format!("loop{}_reference", k + 1),
+                u,
+                Initial::Calculated,
+                0.0,
+                &format!("Loop {}: the required {} now", k + 1, l.output),
+            )
+            .depends_on(dep.clone()),
+        );
+        let error = v.len();
+        v.push(
+            real_output(
+                &format!("loop{}_error", k + 1),
+                u,
+                Initial::Calculated,
+                0.0,
+                &format!("Loop {}: required minus achieved {}", k + 1, l.output),
+            )
+            .depends_on(dep),
+        );
+        loops.push(LoopVars {
+            reference,
+            error,
+            max_error: 0,
+            input: input_of(k),
+        });
+    }
+    let limit0 = v.len();
+    for (i, n) in INPUT_NAMES.iter().enumerate() {
+        v.push(
+            bool_output(
+                &format!("{n}_at_limit"),
+                &format!("True while {n} sits at its amplitude or rate limit"),
+            )
+            .depends_on(moves(i)),
+        );
+    }
+    let shaft0 = v.len();
+    v.push(
+        real_output(
+            "shaft_torque",
+            "N.m",
+            Initial::Calculated,
+            0.0,
+            "Shaft torque the motor must supply",
+        )
+        .depends_on(moves(4)),
+    );
+    v.push(
+        real_output(
+            "shaft_power",
+            "W",
+            Initial::Calculated,
+            0.0,
+            "Shaft power: torque times n",
+        )
+        .depends_on(moves(4)),
+    );
+    v.push(real_output(
+        "shaft_energy",
+        "J",
+        Initial::Calculated,
+        0.0,
+        "Shaft energy since the start",
+    ));
+    // Running figures of the manoeuvre, sampled like `invsim inverse` samples its output rows:
+    // a master can run a whole manoeuvre in one fmi2DoStep and read them once (a sweep).
+    let rise = v.len();
+    v.push(real_output(
+        "rise",
+        "m",
+        Initial::Calculated,
+        0.0,
+        "Running figure: z(0) minus the least z sampled so far (how far the vehicle rose)",
+    ));
+    let max_abs_y = v.len();
+    v.push(real_output(
+        "max_abs_y",
+        "m",
+        Initial::Calculated,
+        0.0,
+        "Running figure: the largest |y| sampled so far (lateral displacement)",
+    ));
+    for (k, lv) in loops.iter_mut().enumerate() {
+        lv.max_error = v.len();
+        v.push(real_output(
+            &format!("loop{}_max_error", k + 1),
+            loop_output_unit(case, k),
+            Initial::Calculated,
+            0.0,
+            &format!(
+                "Running figure: the largest |loop{}_error| sampled so far",
+                k + 1
+            ),
+        ));
+    }
+    debug_assert_eq!(v.len(), n_outputs);
+    for &(k, _) in &inputs {
+        let l = &case.file.loops[k];
+        v.push(real_input(
+            &format!("loop{}_reference_input", k + 1),
+            loop_output_unit(case, k),
+            l.reference.value(t0),
+            &format!(
+                "Loop {}: the required {} (external reference; ramped within a step when its derivative is given)",
+                k + 1,
+                l.output
+            ),
+        ));
+    }
+
+    let mut settings = Vec::new();
+    let start_at_trim = v.len();
+    v.push(int_param(
+        "start_at_trim",
+        VarType::Boolean,
+        1,
+        "Start at the closed-loop trim of the initial references (the states the case holds keep their initial_<state>); false: start at the initial_<state> values",
+    ));
+    let held: Vec<&str> = case.file.initial.keys().map(String::as_str).collect();
+    let initial0 = v.len();
+    for (i, n) in STATE_NAMES.iter().enumerate() {
+        let used = if held.contains(n) {
+            "always (the case holds it)"
+        } else {
+            "when start_at_trim = false"
+        };
+        v.push(real_param(
+            &format!("initial_{n}"),
+            x0[i],
+            STATE_UNITS[i],
+            &format!("Initial {n}, used {used}; the start value is the case's trim"),
+        ));
+    }
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let u = loop_output_unit(case, k);
+        let a = INPUT_UNITS[actuator_index(case, k)];
+        let p = |f: &str| format!("loop{}_{f}", k + 1);
+        settings.push(v.len());
+        v.push(
+            real_param(
+                &p("gain"),
+                l.gain,
+                &ratio(a, u),
+                &format!(
+                    "Loop {}: gain magnitude ({} per {})",
+                    k + 1,
+                    l.actuator,
+                    l.output
+                ),
+            )
+            .non_negative(),
+        );
+        settings.push(v.len());
+        v.push(
+            int_param(
+                &p("sign"),
+                VarType::Integer,
+                l.sign.map_or(0, |s| s as i32),
+                &format!(
+                    "Loop {}: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it",
+                    k + 1
+                ),
+            )
+            .range(Some(-1.0), Some(1.0)),
+        );
+        settings.push(v.len());
+        v.push(
+            real_param(
+                &p("integral_gain"),
+                l.integral_gain,
+                &ratio(&ratio(a, u), "s"),
+                &format!(
+                    "Loop {}: integral gain (0 = proportional, the paper's method)",
+                    k + 1
+                ),
+            )
+            .non_negative(),
+        );
+        if l.external {
+            continue;
+        }
+        for (f, x) in l.reference.fields() {
+            let (unit, what) = match f {
+                "start" => ("s".to_string(), "start time of its term"),
+                "duration" => ("s".to_string(), "duration of its term"),
+                "rate" => (ratio(u, "s"), "ramp rate"),
+                "value" => (u.to_string(), "constant part"),
+                "size" => (u.to_string(), "step size"),
+                _ => (u.to_string(), "bell peak"),
+            };
+            settings.push(v.len());
+            let d = real_param(
+                &p(f),
+                x,
+                &unit,
+                &format!("Loop {}: reference {what} ({f})", k + 1),
+            );
+            v.push(if f == "duration" { d.non_negative() } else { d });
+        }
+    }
+    settings.push(v.len());
+    v.push(
+        real_param(
+            "interval",
+            case.file.interval,
+            "s",
+            "Sampling interval of the running figures (a multiple of step; the CLI's output interval)",
+        )
+        .non_negative(),
+    );
+    let model0 = v.len();
+    tables::model_parameters(&mut v, &case.config, case.file.step);
+    let options = vec![model0, model0 + 1];
+    settings.extend(model0 + 2..v.len());
+    let sensitivity_parameter = v.len();
+    v.push(tables::string_param(
+        "sensitivity_parameter",
+        "",
+        "A model parameter (e.g. Mds, alpha1): the outputs d_<variable>_d_parameter give the inverse solution's sensitivity to it (sensitivity models, dual numbers); empty = none",
+    ));
+    let sens0 = v.len();
+    for (i, n) in INPUT_NAMES.iter().chain(STATE_NAMES.iter()).enumerate() {
+        let unit = if i < 6 {
+            INPUT_UNITS[i]
+        } else {
+            STATE_UNITS[i - 6]
+        };
+        let mut d = real_output(
+            &format!("d_{n}_d_parameter"),
+            "1",
+            Initial::Calculated,
+            0.0,
+            &format!("Sensitivity of {n} [{unit}] to sensitivity_parameter (per its unit)"),
+        );
+        d.unit = None;
+        d.display_unit = None;
+        v.push(d);
+    }
+    let mut enums = tables::enums();
+    enums.retain(|e| e.name == "Propulsion" || e.name == "MassMatrix");
+    let loops_text: Vec<String> = case
+        .file
+        .loops
+        .iter()
+        .map(|l| {
+            format!(
+                "{} -> {}{}",
+                l.output,
+                l.actuator,
+                if l.external { " (external)" } else { "" }
+            )
+        })
+        .collect();
+    let info = tables::finish(ModelInfo {
+        model_name: "NpsAuvInverse",
+        model_identifier: "NpsAuvInverse",
+        description: format!(
+            "Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case {}: {}",
+            case.file.name,
+            loops_text.join(", ")
+        ),
+        variables: v,
+        enums,
+        units: Vec::new(),
+        log_categories: tables::log_categories(),
+        default_start_time: t0,
+        default_stop_time: case.file.stop_time,
+        default_step: case.file.interval,
+        default_tolerance: 1e-6,
+        max_output_derivative_order: 1,
+        can_interpolate_inputs: true,
+        provides_directional_derivative: true,
+    });
+    Ok((
+        info,
+        Layout {
+            act0,
+            state0,
+            loops,
+            limit0,
+            shaft0,
+            rise,
+            max_abs_y,
+            start_at_trim,
+            initial0,
+            settings,
+            options,
+            sensitivity_parameter,
+            sens0,
+        },
+    ))
+}
+
+/// The descriptions built so far in this process, one per case text (freed at unload).
+static CASES: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+/// The description of the FMU exported for the case file `text`: built on first use.
+pub fn described_for_text(text: &str) -> Result<&'static Described, String> {
+    let mut cases = CASES.lock().unwrap_or_else(|e| e.into_inner());
+    for &p in cases.iter() {
+        // SAFETY: every entry is a leaked Box<Described>, freed only by release_cases.
+        let d = unsafe { &*(p as *const Described) };
+        if d.spec
+            .as_ref()
+            .and_then(|s| s.downcast_ref::<CaseSpec>())
+            .is_some_and(|s| s.text == text)
+        {
+            return Ok(d);
+        }
+    }
+    let case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
+    let (info, layout) = build(&case)?;
+    let mut d = Described::new(info);
+    d.spec = Some(Box::new(CaseSpec {
+        text: text.to_string(),
+        case,
+        layout,
+    }));
+    let p = Box::into_raw(Box::new(d));
+    cases.push(p as usize);
+    // SAFETY: just leaked; freed only by release_cases.
+    Ok(unsafe { &*p })
+}
+
+/// The description of the FMU exported for `case`.
+pub fn described_for_case(case: &Case) -> Result<&'static Described, String> {
+    described_for_text(&case_text(case))
+}
+
+/// The default inverse FMU's description (case [`DEFAULT_CASE`]).
+pub fn default_described() -> &'static Described {
+    let case = builtin::text(DEFAULT_CASE)
+        .and_then(|t| Case::parse(t, DEFAULT_CASE).ok())
+        .expect("the default case is built in and valid");
+    described_for_case(&case).expect("the default case builds an FMU")
+}
+
+/// Free every description (at unload, when no instance or state is alive).
+///
+/// # Safety
+/// No reference returned by [`described_for_text`] may be used afterwards.
+pub unsafe fn release_cases() {
+    let mut cases = CASES.lock().unwrap_or_else(|e| e.into_inner());
+    for p in cases.drain(..) {
+        drop(unsafe { Box::from_raw(p as *mut Described) });
+    }
+    *cases = Vec::new();
+}
