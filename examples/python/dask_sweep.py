@@ -1,4 +1,7 @@
-"""A manoeuvre envelope on Dask: NpsAuvInverse.fmu run by fmpy on every worker.
+"""A manoeuvre envelope on Dask: an NpsAuvInverse FMU run by fmpy on every worker.
+
+The FMU is the one exported for the case (`invsim export --case CASE`; fmu/NpsAuvInverse.fmu is
+case paper-5.1a's); the grid varies its parameters.
 
 Each worker keeps one FMU instance and resets it (fmi2Reset) between manoeuvres; the grid goes
 out in chunks. Each manoeuvre is one fmi2DoStep; its figures are the FMU's running figures (rise, largest |y|,
@@ -56,6 +59,12 @@ class Runner:
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
                              instanceName="sweep")
         self.fmu.instantiate()
+
+    def check_case(self, case):
+        """The FMU must be the one exported for `case` (its description names it)."""
+        if f"Exported for case {case}:" not in (self.md.description or ""):
+            raise SystemExit(f"{case}: this FMU is not exported for it ({self.md.description!r}); "
+                             f"run `invsim export --case {case}` and pass that FMU")
         self.fresh = True
 
     def close(self):
@@ -79,14 +88,13 @@ class Runner:
             self.fmu.reset()
         self.fresh = False
         self.fmu.setupExperiment(startTime=0.0)
-        self.set("case", case)
         for n, v in zip(names, values):
             self.set(n, v)
         t_init = time.perf_counter()
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()  # the closed-loop trim runs here
         init_seconds = time.perf_counter() - t_init
-        nl = self.fmu.getInteger([self.var["loop_count"].valueReference])[0]
+        nl = sum(1 for n in self.var if n.startswith("loop") and n.endswith("_max_error"))
         names = ["rise", "max_abs_y"] + [f"loop{k}_max_error" for k in range(1, nl + 1)]
         vrs = [self.var[n].valueReference for n in names]
         # The whole manoeuvre in one fmi2DoStep: the FMU keeps the running figures, sampled
@@ -153,7 +161,7 @@ def sweep(client, fmu_path, case, axes, stop, chunk_size=None, stats=None):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("fmu")
+    ap.add_argument("fmu", help="NpsAuvInverse FMU exported for CASE (invsim export --case CASE)")
     ap.add_argument("case")
     ap.add_argument("--vary", action="append", required=True, help="NAME=START:STOP:COUNT")
     ap.add_argument("--stop-time", type=float, default=None)
@@ -165,6 +173,9 @@ def main():
     a = ap.parse_args()
     from distributed import Client, LocalCluster
     axes = [parse_axis(s) for s in a.vary]
+    probe = Runner(a.fmu)
+    probe.check_case(a.case)
+    probe.close()
     stop = a.stop_time or (100.0 if a.case.startswith("paper-4") else 60.0)
     if a.scheduler:
         client = Client(a.scheduler)

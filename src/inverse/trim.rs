@@ -193,7 +193,9 @@ where
     let (a0, b0) = linearise(model, &x_guess, &u_guess)?;
     for (k, l) in loops.iter().enumerate() {
         let (_, degree) = effectiveness(&a0, &b0, l.output, l.actuator);
-        let degenerate = degree == 1 && a0[(l.output, l.output)] == 0.0;
+        // Within round-off of zero: initial states of 1e-18 (a trim written out and read back)
+        // must not turn the guess into another one.
+        let degenerate = degree == 1 && a0[(l.output, l.output)].abs() <= 1e-9;
         let m = model.actuators().max[l.actuator];
         z[nf + k] = if degenerate && m.is_finite() {
             0.5 * m

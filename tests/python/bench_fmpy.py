@@ -60,7 +60,7 @@ def bare(fmu, strings, read, repeats=5):
     return best / STEPS, len(outs)
 
 
-case = {"case": "paper-5.1a"}
+case = {}  # NpsAuvInverse.fmu is exported for case 5.1a
 rows = [
     ("simulate_fmu (all in)", simulate(fmu_dir / "Trivial.fmu"),
      simulate(fmu_dir / "NpsAuvInverse.fmu", start_values=case)),

@@ -18,8 +18,8 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 ROOT = Path(__file__).resolve().parents[2]
-BIN = Path(os.environ.get("INVSIM_BIN", ROOT / "target" / "debug" / "invsim"))
-FMU_DIR = Path(os.environ.get("INVSIM_FMU_DIR", ROOT / "target" / "fmu"))
+BIN = Path(os.environ.get("INVSIM_BIN", ROOT / "target" / "debug" / "invsim")).resolve()
+FMU_DIR = Path(os.environ.get("INVSIM_FMU_DIR", ROOT / "target" / "fmu")).resolve()
 CASES = ["paper-4.1", "paper-4.2", "paper-4.3", "paper-5.1a", "paper-5.1b",
          "paper-5.2a", "paper-5.2b", "paper-5.3"]
 

@@ -15,8 +15,8 @@ STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
 
 
 def chained(slave_factory, case, derivatives, h=0.1):
-    inv = slave_factory("inverse", f"inv-{case}")
-    inv.start({"case": case})
+    inv = slave_factory(case, f"inv-{case}")
+    inv.start()
     fwd = slave_factory("forward", f"fwd-{case}")
     x0 = dict(zip(STATES, inv.get(STATES)))
     fwd.start(x0)
@@ -84,14 +84,12 @@ def test_libcosim_runs_the_inverse_alone_like_fmpy(fmus):
 
     log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_step_size(step_size=int(0.1e9))
-    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["inverse"], instance_name="alone"))
+    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["paper-5.1b"], instance_name="alone"))
     vrs = {v.name.decode(): v.reference for v in ex.slave_variables(inv)}
-    ex.string_initial_value(inv, vrs["case"], "paper-5.1b")
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     assert ex.simulate_until(target_time=int(30e9))
-    ref = simulate_fmu(fmus["inverse"], stop_time=30, output_interval=0.1,
-                       start_values={"case": "paper-5.1b"})
+    ref = simulate_fmu(fmus["paper-5.1b"], stop_time=30, output_interval=0.1)
     got = obs.last_real_values(inv, [vrs[n] for n in ACTUATORS + STATES])
     np.testing.assert_allclose(got, [ref[n][-1] for n in ACTUATORS + STATES], rtol=1e-9, atol=1e-12)
 
@@ -105,14 +103,12 @@ def test_libcosim_runs_the_inverse_alone_and_driving_the_forward_model(fmus):
     log_output_level(CosimLogLevel.WARNING)
 
     ex = CosimExecution.from_step_size(step_size=int(0.1e9))
-    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["inverse"], instance_name="inverse"))
+    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["paper-5.2a"], instance_name="inverse"))
     fwd = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["forward"], instance_name="forward"))
     vars_inv = {v.name.decode(): v.reference for v in ex.slave_variables(inv)}
     vars_fwd = {v.name.decode(): v.reference for v in ex.slave_variables(fwd)}
-    ex.string_initial_value(inv, vars_inv["case"], "paper-5.2a")
     # The forward model starts where the inverse starts (its trim at 3 m/s).
-    ref = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
-                       start_values={"case": "paper-5.2a"})
+    ref = simulate_fmu(fmus["paper-5.2a"], stop_time=60, output_interval=0.1)
     for s in STATES:
         ex.real_initial_value(fwd, vars_fwd[s], float(ref[s][0]))
     for a in ACTUATORS:

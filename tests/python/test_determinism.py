@@ -27,8 +27,7 @@ def same_bits(a, b, what):
 
 @pytest.fixture(scope="module")
 def fmpy_run(fmus):
-    return simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
-                        start_values={"case": CASE})
+    return simulate_fmu(fmus[CASE], stop_time=60, output_interval=0.1)
 
 
 def test_cli_twice_and_fmpy_are_bit_identical(fmpy_run):
@@ -40,7 +39,7 @@ def test_cli_twice_and_fmpy_are_bit_identical(fmpy_run):
 
 def test_own_master_is_bit_identical_to_fmpy(fmus, fmpy_run, tmp_path):
     out = tmp_path / "own.csv"
-    run_cli("simulate", fmus["inverse"], "--set", f"case={CASE}", "--stop-time", "60",
+    run_cli("simulate", fmus[CASE], "--stop-time", "60",
             "--step", "0.1", "--out", str(out))
     own = read_csv(out)
     for n in NAMES:
@@ -55,9 +54,8 @@ def test_libcosim_is_bit_identical_to_fmpy(fmus, fmpy_run):
 
     log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_step_size(step_size=int(0.1e9))
-    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["inverse"], instance_name="det"))
+    inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus[CASE], instance_name="det"))
     vrs = {v.name.decode(): v.reference for v in ex.slave_variables(inv)}
-    ex.string_initial_value(inv, vrs["case"], CASE)
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     for k, t in enumerate([5, 17.5, 30, 60]):
@@ -78,7 +76,7 @@ def run_logged(fmus, start_values):
 
 
 def test_a_diverging_run_ends_at_the_last_good_time_without_nan(fmus):
-    res, text = run_logged(fmus, {"case": "paper-5.1a", "loop1_gain": 1e9})
+    res, text = run_logged(fmus, {"loop1_gain": 1e9})
     t_end = res["time"][-1]
     assert 1.0 < t_end < 2.5, t_end
     for n in NAMES:
@@ -87,7 +85,7 @@ def test_a_diverging_run_ends_at_the_last_good_time_without_nan(fmus):
 
 
 def test_an_impossible_pitch_names_the_euler_singularity(fmus):
-    res, text = run_logged(fmus, {"case": "paper-5.1a", "loop1_value": 5.0,
+    res, text = run_logged(fmus, {"loop1_value": 5.0,
                                   "loop3_peak": math.radians(120),
                                   "delta_s_max": math.radians(80)})
     assert res["time"][-1] < 20

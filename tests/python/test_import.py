@@ -30,11 +30,10 @@ def oscillator():
 
 def test_simulate_inverse_equals_fmpy(fmus, tmp_path):
     out = tmp_path / "o.csv"
-    run_cli("simulate", fmus["inverse"], "--set", "case=paper-5.1b", "--stop-time", "60",
+    run_cli("simulate", fmus["paper-5.1b"], "--stop-time", "60",
             "--step", "0.1", "--out", str(out))
     mine = read_csv(out)
-    ref = simulate_fmu(fmus["inverse"], stop_time=60, output_interval=0.1,
-                       start_values={"case": "paper-5.1b"})
+    ref = simulate_fmu(fmus["paper-5.1b"], stop_time=60, output_interval=0.1)
     np.testing.assert_array_equal(mine["time"], ref["time"])
     for n in ACTUATORS + STATES + ["loop3_error", "shaft_energy"]:
         close(mine[n], ref[n], 1e-12, n)
@@ -68,9 +67,9 @@ def test_the_importer_runs_an_fmu_it_did_not_build(oscillator, tmp_path):
 
 def fmpy_chained(fmus, derivatives, stop=60.0, h=0.1):
     from conftest import Slave
-    inv = Slave(fmus["inverse"], "inv")
+    inv = Slave(fmus["paper-5.2a"], "inv")
     fwd = Slave(fmus["forward"], "fwd")
-    inv.start({"case": "paper-5.2a"})
+    inv.start()
     fwd.start({"u": 2.999158131050933})
     avr = [inv.vr[a] for a in ACTUATORS]
     fvr = [fwd.vr[a] for a in ACTUATORS]
@@ -134,7 +133,9 @@ def test_cosim_of_the_osp_system_equals_libcosim(fmus, tmp_path):
 def test_fmpy_ssp_runner_runs_the_verification_ssp(fmus):
     from fmpy.ssp.simulation import simulate_ssp
     res = simulate_ssp(str(FMU_DIR / "verification.ssp"), stop_time=60, step_size=0.1)
-    # fmpy's runner records the connectors declared in the .ssd; it ignores parameter bindings
-    # (fmi2.md), so the inverse runs its default case 5.1a (rudder near 0) rather than 5.2a.
+    # fmpy's runner ignores parameter bindings (fmi2.md); the SSP's inverse FMU is exported for
+    # case 5.2a, so it runs the side-step (rudder about 4 deg) all the same.
     assert len(res) > 500 and np.all(np.isfinite(res["inverse.n"]))
-    print(f"fmpy simulate_ssp: {len(res)} rows, max |delta_r| {np.max(np.abs(res['inverse.delta_r'])):.3e} rad")
+    peak = np.max(np.abs(res["inverse.delta_r"]))
+    assert math.radians(3.5) < peak < math.radians(4.5), math.degrees(peak)
+    print(f"fmpy simulate_ssp: {len(res)} rows, max |delta_r| {math.degrees(peak):.2f} deg")
