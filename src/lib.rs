@@ -8,6 +8,7 @@ pub mod analysis;
 pub mod case;
 pub mod error;
 pub mod fmi2;
+pub mod fmi2_types;
 pub mod import;
 pub mod inverse;
 pub mod io;

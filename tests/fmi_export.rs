@@ -24,6 +24,62 @@ fn committed_model_descriptions_are_current() {
 }
 
 #[test]
+fn the_generated_variable_reference_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/fmus.md");
+    let page = invsim::package::reference_page().unwrap();
+    if std::env::var_os("INVSIM_BLESS").is_some() {
+        std::fs::create_dir_all(concat!(env!("CARGO_MANIFEST_DIR"), "/docs")).unwrap();
+        std::fs::write(path, &page).unwrap();
+    }
+    let committed = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        committed == page,
+        "{path} is stale: run INVSIM_BLESS=1 cargo test --test fmi_export and commit it"
+    );
+}
+
+#[test]
+fn per_case_exports_declare_their_case() {
+    use invsim::case::Case;
+    use invsim::fmi2::inverse_table::described_for_case;
+    // 4.2 holds u at 3.88 m/s: its initial_u starts there; its surge loop's quantities are m/s.
+    let d = described_for_case(&Case::load("paper-4.2").unwrap()).unwrap();
+    let v = |n: &str| {
+        d.info
+            .variables
+            .iter()
+            .find(|v| v.name == n)
+            .unwrap_or_else(|| panic!("{n}"))
+    };
+    assert_eq!(v("initial_u").start.real(), 3.88);
+    assert_eq!(v("loop1_reference").unit.as_deref(), Some("m/s"));
+    assert_eq!(v("loop1_gain").unit.as_deref(), Some("rad/m"));
+    assert_eq!(d.info.default_stop_time, 100.0);
+    // No external loop: no inputs, and nothing depends on one.
+    assert!(
+        d.info
+            .variables
+            .iter()
+            .all(|v| v.causality != invsim::fmi2::variables::Causality::Input)
+    );
+    // The guided side-step: one input; the rudder, its flag and the heading loop's reference
+    // and error depend on it, the states on nothing.
+    let g = described_for_case(&Case::load("paper-5.2a-guided").unwrap()).unwrap();
+    let i = g
+        .info
+        .index("loop2_reference_input")
+        .expect("an input for the external loop");
+    let dep = |n: &str| g.info.variables[g.info.index(n).unwrap()].depends.clone();
+    assert_eq!(dep("delta_r"), vec![i]);
+    assert_eq!(dep("delta_r_at_limit"), vec![i]);
+    assert_eq!(dep("loop2_reference"), vec![i]);
+    assert_eq!(dep("loop2_error"), vec![i]);
+    assert!(dep("psi").is_empty() && dep("n").is_empty() && dep("delta_s").is_empty());
+    assert!(g.xml.contains("BaseUnit"));
+    assert_ne!(g.guid, d.guid);
+}
+
+#[test]
 fn guid_follows_the_content() {
     let a = ForwardFmu::described();
     let b = InverseFmu::described();

@@ -59,13 +59,13 @@ class Runner:
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
                              instanceName="sweep")
         self.fmu.instantiate()
+        self.fresh = True
 
     def check_case(self, case):
         """The FMU must be the one exported for `case` (its description names it)."""
         if f"Exported for case {case}:" not in (self.md.description or ""):
             raise SystemExit(f"{case}: this FMU is not exported for it ({self.md.description!r}); "
                              f"run `invsim export --case {case}` and pass that FMU")
-        self.fresh = True
 
     def close(self):
         try:

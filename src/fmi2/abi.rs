@@ -22,25 +22,9 @@ type Fmi2Status = c_int;
 const ERROR: Fmi2Status = Status::Error as c_int;
 const OK: Fmi2Status = Status::Ok as c_int;
 
-/// fmi2CallbackLogger: C-variadic; called with the message as a format that converts nothing.
-pub type Logger = unsafe extern "C" fn(
-    env: *mut c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
-
-/// fmi2CallbackFunctions.
-#[repr(C)]
-pub struct CallbackFunctions {
-    pub logger: Option<Logger>,
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    pub component_environment: *mut c_void,
-}
+/// The logger and callbacks as a master passes them (shared with the importer).
+pub use crate::fmi2_types::VariadicLogger as Logger;
+pub type CallbackFunctions = crate::fmi2_types::CallbackFunctions<Logger>;
 
 /// The master's logger, copied at instantiation (the callback struct is only valid then).
 struct CSink {

@@ -5,18 +5,19 @@
 use super::component::Component;
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Causality, Initial, Store, Value, VarType, Variability};
+use crate::fmi2_types::status;
 use std::any::Any;
 
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 #[repr(i32)]
 pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
+    Ok = status::OK,
+    Warning = status::WARNING,
+    Discard = status::DISCARD,
+    Error = status::ERROR,
+    Fatal = status::FATAL,
+    Pending = status::PENDING,
 }
 
 /// The instance's state in the FMI 2.0 calling sequence.
@@ -93,6 +94,9 @@ pub struct Instance<C: Component> {
     /// The component has been set up from the current parameters.
     set_up: bool,
     last_successful_time: f64,
+    /// The Real values before the step in progress (kept to put back after a failed step; a
+    /// buffer reused from step to step).
+    before: Vec<f64>,
 }
 
 const TIME_TOL: f64 = 1e-9;
@@ -127,6 +131,7 @@ impl<C: Component> Instance<C> {
             time: 0.0,
             set_up: false,
             last_successful_time: 0.0,
+            before: Vec::new(),
         }
     }
 
@@ -425,15 +430,12 @@ impl<C: Component> Instance<C> {
         }
         // The Real values before the step: a step that fails or produces a non-finite output
         // leaves them as they were (a master never reads NaN).
-        let before: Vec<f64> = self
-            .store
-            .values
-            .iter()
-            .map(|v| match v {
+        self.before.clear();
+        self.before
+            .extend(self.store.values.iter().map(|v| match v {
                 Value::Real(x) => *x,
                 _ => 0.0,
-            })
-            .collect();
+            }));
         let mut msgs = Vec::new();
         let r = self
             .comp
@@ -453,7 +455,7 @@ impl<C: Component> Instance<C> {
                 Status::Ok
             }
             Err(e) => {
-                for (v, x) in self.store.values.iter_mut().zip(before) {
+                for (v, &x) in self.store.values.iter_mut().zip(&self.before) {
                     if let Value::Real(y) = v {
                         *y = x;
                     }

@@ -64,6 +64,30 @@ pub struct InverseFmu {
     pub(super) dual: Option<DualRun>,
     /// An external reference input was set since the outputs were computed.
     inputs_changed: bool,
+    /// The stepper before the step in progress (put back if it fails; reused, not allocated).
+    backup: Option<Stepper<12, 6>>,
+}
+
+/// `dst = src`, reusing `dst`'s allocations.
+fn copy_stepper(dst: &mut Option<Stepper<12, 6>>, src: &Stepper<12, 6>) {
+    match dst {
+        Some(d) => {
+            d.z = src.z;
+            d.prev_u = src.prev_u;
+            d.prev_h = src.prev_h;
+            d.steps = src.steps;
+            d.signs.clone_from(&src.signs);
+            d.stiffness.clone_from(&src.stiffness);
+            d.time_at_limit = src.time_at_limit;
+            d.chatter.clone_from(&src.chatter);
+            d.spread_run.clone_from(&src.spread_run);
+            d.stuck_run.clone_from(&src.stuck_run);
+            d.alternation.clone_from(&src.alternation);
+            // Every field is copied (a field added to Stepper must be added here).
+            debug_assert_eq!(d, src);
+        }
+        None => *dst = Some(src.clone()),
+    }
 }
 
 impl std::fmt::Debug for InverseFmu {
@@ -259,6 +283,7 @@ impl Component for InverseFmu {
             time: 0.0,
             dual: None,
             inputs_changed: false,
+            backup: None,
         }
     }
 
@@ -309,16 +334,12 @@ impl Component for InverseFmu {
     fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
         let mut inv = self.inv.take().ok_or(NOT_SET_UP)?;
         self.external_references(&mut inv, store, t);
-        let saved = (
-            self.stepper.clone(),
-            self.energy,
-            self.dual.clone(),
-            self.figures,
-        );
         let Some(mut s) = self.stepper.take() else {
             self.inv = Some(inv);
             return Err(NOT_SET_UP.into());
         };
+        copy_stepper(&mut self.backup, &s);
+        let saved = (self.energy, self.dual.clone(), self.figures);
         let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
         let end = grid.end();
         let mut result = Ok(());
@@ -354,7 +375,8 @@ impl Component for InverseFmu {
         if result.is_err() {
             // A failed step leaves the instance where it was (the store's Real values are put
             // back by the instance).
-            (self.stepper, self.energy, self.dual, self.figures) = saved;
+            std::mem::swap(&mut self.stepper, &mut self.backup);
+            (self.energy, self.dual, self.figures) = saved;
             self.limits = limits;
         } else {
             self.inputs_changed = false;

@@ -69,17 +69,7 @@ unsafe extern "C" fn logger(
     }
 }
 
-fn status_name(s: c_int) -> &'static str {
-    match s {
-        0 => "fmi2OK",
-        1 => "fmi2Warning",
-        2 => "fmi2Discard",
-        3 => "fmi2Error",
-        4 => "fmi2Fatal",
-        5 => "fmi2Pending",
-        _ => "an unknown status",
-    }
-}
+use crate::fmi2_types::status::{WARNING, name as status_name};
 
 impl Fmu {
     /// Open an .fmu: unpack it safely, parse and validate its description, load its binary.
@@ -197,7 +187,7 @@ impl Drop for Instance {
 
 impl Instance {
     fn check(&self, function: &'static str, s: c_int) -> Result<c_int, ImportError> {
-        if s <= 1 {
+        if s <= WARNING {
             return Ok(s);
         }
         let log: String = self

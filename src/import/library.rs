@@ -10,18 +10,10 @@ pub type Component = *mut c_void;
 pub type Status = c_int;
 
 /// The non-variadic logger this importer passes (it reads only the fixed arguments).
-pub type Logger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+pub use crate::fmi2_types::FixedLogger as Logger;
 
-/// fmi2CallbackFunctions.
-#[repr(C)]
-pub struct Callbacks {
-    pub logger: Option<Logger>,
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    pub component_environment: *mut c_void,
-}
+/// fmi2CallbackFunctions with that logger.
+pub type Callbacks = crate::fmi2_types::CallbackFunctions<Logger>;
 
 macro_rules! api {
     ($($field:ident : $name:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {

@@ -26,6 +26,29 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// A variable's type as the documentation shows it: an enumeration with its items' values.
+fn type_text(info: &ModelInfo, v: &crate::fmi2::variables::VarDef) -> String {
+    match &v.ty {
+        VarType::Enumeration(t) => {
+            let items = info
+                .enums
+                .iter()
+                .find(|e| e.name == *t)
+                .map(|e| {
+                    e.items
+                        .iter()
+                        .enumerate()
+                        .map(|(k, (n, _))| format!("{}={n}", k + 1))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .unwrap_or_default();
+            format!("{t} ({items})")
+        }
+        t => format!("{t:?}"),
+    }
+}
+
 /// documentation/index.html: what the FMU does, every variable, a usage example.
 pub fn documentation(info: &ModelInfo) -> String {
     let mut h = String::new();
@@ -37,10 +60,10 @@ pub fn documentation(info: &ModelInfo) -> String {
         esc(&info.description)
     ));
     h.push_str("<p>FMI 2.0 Co-Simulation, built by invsim. Units are SI; display units (deg, deg/s, rpm) are declared. \
-                Internal fixed-step RK4 (parameter <code>integration_step</code>, default 0.01 s) within each communication step.</p>\n");
+                Internal fixed-step RK4 (parameter <code>step</code>, default 0.01 s) within each communication step.</p>\n");
     h.push_str("<h2>Usage (Python, fmpy)</h2>\n<pre>\nfrom fmpy import simulate_fmu\n");
     if info.model_name == "NpsAuvInverse" {
-        h.push_str("res = simulate_fmu('NpsAuvInverse.fmu', stop_time=60, output_interval=0.1,\n                  start_values={'case': 'paper-5.1b'})\nprint(res['delta_s'].max())   # stern plane [rad]\n");
+        h.push_str("res = simulate_fmu('NpsAuvInverse.fmu', output_interval=0.1)   # the case it was exported for\nprint(res['delta_s'].max())   # stern plane [rad]\n");
     } else {
         h.push_str("import numpy as np\nsig = np.array([(0.0, 140.3), (60.0, 140.3)], dtype=[('time', float), ('n', float)])\nres = simulate_fmu('NpsAuv.fmu', stop_time=60, input=sig, start_values={'u': 5.0})\n");
     }
@@ -52,25 +75,7 @@ pub fn documentation(info: &ModelInfo) -> String {
     ] {
         h.push_str(&format!("<h2>{title}</h2>\n<table><tr><th>name</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n"));
         for v in info.variables.iter().filter(|v| v.causality == c) {
-            let ty = match &v.ty {
-                VarType::Enumeration(t) => {
-                    let items = info
-                        .enums
-                        .iter()
-                        .find(|e| e.name == *t)
-                        .map(|e| {
-                            e.items
-                                .iter()
-                                .enumerate()
-                                .map(|(i, (n, _))| format!("{}={n}", i + 1))
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        })
-                        .unwrap_or_default();
-                    format!("{t} ({items})")
-                }
-                t => format!("{t:?}"),
-            };
+            let ty = type_text(info, v);
             let start = if v.has_start() {
                 match &v.start {
                     Value::Real(x) => x.to_string(),
@@ -94,6 +99,89 @@ pub fn documentation(info: &ModelInfo) -> String {
     }
     h.push_str("</body></html>\n");
     h
+}
+
+/// A Markdown reference of an FMU's variables (docs/fmus.md is generated from it): name,
+/// causality, type, unit, start, bounds, direct feedthrough, description.
+pub fn markdown_reference(info: &ModelInfo) -> String {
+    let mut m = format!(
+        "## {} ({} variables)\n\n{}\n\nDefault experiment: {} s to {} s, communication step {} s.\n\n",
+        info.model_name,
+        info.variables.len(),
+        info.description,
+        info.default_start_time,
+        info.default_stop_time,
+        info.default_step
+    );
+    m.push_str("| vr | name | causality | type | unit (display) | start | min..max | depends on | description |\n|---|---|---|---|---|---|---|---|---|\n");
+    for (i, v) in info.variables.iter().enumerate() {
+        let ty = type_text(info, v);
+        let unit = match (&v.unit, v.display_unit) {
+            (Some(u), Some(d)) => format!("{u} ({d})"),
+            (Some(u), None) => u.clone(),
+            _ => String::new(),
+        };
+        let start = if v.has_start() {
+            match &v.start {
+                Value::Real(x) => format!("{x}"),
+                Value::Integer(k) => k.to_string(),
+                Value::Boolean(b) => b.to_string(),
+                Value::String(s) => format!("\"{s}\""),
+            }
+        } else {
+            "calculated".into()
+        };
+        let range = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (a, b) => format!(
+                "{}..{}",
+                a.map_or(String::new(), |x| x.to_string()),
+                b.map_or(String::new(), |x| x.to_string())
+            ),
+        };
+        let deps = if v.causality == Causality::Output {
+            if v.depends.is_empty() {
+                "none".to_string()
+            } else {
+                v.depends
+                    .iter()
+                    .map(|&k| info.variables[k].name.clone())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            }
+        } else {
+            String::new()
+        };
+        let causality = format!("{:?}", v.causality).to_lowercase();
+        m.push_str(&format!(
+            "| {i} | `{}` | {causality} | {ty} | {unit} | {start} | {range} | {deps} | {} |\n",
+            v.name,
+            v.description.replace('|', "/")
+        ));
+    }
+    m.push('\n');
+    m
+}
+
+/// docs/fmus.md: the variables of NpsAuv, the default NpsAuvInverse and the guided one.
+pub fn reference_page() -> Result<String, String> {
+    let guided = crate::case::Case::load("paper-5.2a-guided").map_err(|e| e.to_string())?;
+    let g = crate::fmi2::inverse_table::described_for_case(&guided)?;
+    let mut page = String::from(
+        "# The FMUs' variables\n\nGenerated from the variable tables (`INVSIM_BLESS=1 cargo test --test fmi_export` \
+         rewrites it; a test fails when it is stale). Value references are the `vr` column. Units are SI \
+         with the display unit in brackets; `depends on` lists the inputs an output follows within the \
+         same communication point (ModelStructure dependencies). An inverse FMU exported for another case \
+         (`invsim export --case CASE`) has that case's loops, units and start values.\n\n",
+    );
+    for info in [
+        &ForwardFmu::described().info,
+        &InverseFmu::described().info,
+        &g.info,
+    ] {
+        page.push_str(&markdown_reference(info));
+    }
+    Ok(page)
 }
 
 const LICENCE: &str = "invsim FMUs: MIT licence. Copyright (c) 2026 the invsim authors.\n\

@@ -14,19 +14,13 @@ use std::sync::Mutex;
 /// Tests that count live instances run one at a time.
 pub static SERIAL: Mutex<()> = Mutex::new(());
 
-pub const OK: i32 = 0;
-pub const DISCARD: i32 = 2;
-pub const ERROR: i32 = 3;
+pub use invsim::fmi2_types::status::{DISCARD, ERROR, OK};
 
+/// A status as the matrix shows it ("OK", "Discard", ...).
 pub fn status_name(s: i32) -> &'static str {
-    match s {
-        0 => "OK",
-        1 => "Warning",
-        2 => "Discard",
-        3 => "Error",
-        4 => "Fatal",
-        _ => "?",
-    }
+    invsim::fmi2_types::status::name(s)
+        .strip_prefix("fmi2")
+        .unwrap_or("?")
 }
 
 pub type Messages = Mutex<Vec<(i32, String)>>;

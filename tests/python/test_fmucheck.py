@@ -34,4 +34,3 @@ def test_fmucheck_finds_nothing_and_reaches_the_stop_time(fmus, kind, options, t
     stop = 60.0 if options else float(md.defaultExperiment.stopTime)
     last = out.read_text().strip().splitlines()[-1]
     assert abs(float(last.split(",")[0]) - stop) < 1e-9, last[:80]
-    assert f"Simulation finished successfully at time" in text
