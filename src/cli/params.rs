@@ -1,4 +1,5 @@
-//! `invsim params`: the parameter table (name, default, unit, description).
+//! `invsim params`: the parameter table (name, default, unit, description); with `--case`, the
+//! settings of that case by the names `--set`, the case file and its inverse FMU share.
 
 use clap::Args;
 use invsim::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
@@ -6,9 +7,63 @@ use invsim::model::params::COEFF_INFO;
 use invsim::model::{AuvConfig, MassMatrixKind, Propulsion};
 
 #[derive(Args, Debug)]
-pub struct ParamsArgs {}
+pub struct ParamsArgs {
+    /// List the settings of this case (a built-in case or a case file) with the case's values
+    /// and units: the parameters of its inverse FMU (`invsim export --case CASE`), which
+    /// `invsim inverse CASE --set NAME=VALUE` takes by the same names.
+    #[arg(long, value_name = "CASE")]
+    case: Option<String>,
+}
 
-pub fn run(_a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
+/// The case's settings: every parameter of its inverse FMU.
+fn case_settings(name: &str) -> Result<(), Box<dyn std::error::Error>> {
+    use invsim::fmi2::variables::{Causality, Value};
+    let case = invsim::case::Case::load(name)?;
+    let d = invsim::fmi2::inverse_table::described_for_case(&case)?;
+    println!(
+        "# {} ({}): settings by name (--set NAME=VALUE, the FMU parameter of the same name)",
+        case.file.name, case.file.description
+    );
+    for v in d
+        .info
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+    {
+        let start = match &v.start {
+            Value::Real(x) => format!("{x:?}"),
+            Value::Integer(k) => k.to_string(),
+            Value::Boolean(b) => b.to_string(),
+            Value::String(t) => format!("\"{t}\""),
+        };
+        println!(
+            "{:<24} {:>22} {:<10} {}",
+            v.name,
+            start,
+            v.unit.as_deref().unwrap_or(""),
+            v.description
+        );
+    }
+    let inputs: Vec<&str> = d
+        .info
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name.as_str())
+        .collect();
+    if !inputs.is_empty() {
+        println!(
+            "\n# FMU inputs (external references): {}",
+            inputs.join(", ")
+        );
+    }
+    Ok(())
+}
+
+pub fn run(a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
+    if let Some(name) = &a.case {
+        return case_settings(name);
+    }
     println!("# Initial states (--set NAME=VALUE; default 0)");
     for (n, u) in STATE_NAMES.iter().zip(STATE_UNITS) {
         println!("{n:<16} {:>12} {u}", 0.0);

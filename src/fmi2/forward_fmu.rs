@@ -113,7 +113,7 @@ pub struct ForwardFmu {
 
 fn read_config(store: &Store) -> Result<AuvConfig, String> {
     let info = &ForwardFmu::described().info;
-    tables::config_from(&|name| info.index(name).map(|i| store.values[i].clone()))
+    tables::config_from(&|name| info.index(name).map(|i| store.value(i)))
 }
 
 impl ForwardFmu {
@@ -312,5 +312,5 @@ pub fn value(store: &Store, name: &str) -> Option<Value> {
     ForwardFmu::described()
         .info
         .index(name)
-        .map(|i| store.values[i].clone())
+        .map(|i| store.value(i))
 }

@@ -94,8 +94,9 @@ pub struct Instance<C: Component> {
     /// The component has been set up from the current parameters.
     set_up: bool,
     last_successful_time: f64,
-    /// The Real values before the step in progress (kept to put back after a failed step; a
-    /// buffer reused from step to step).
+    /// The Real outputs (all a step writes) and their values before the step in progress (put
+    /// back after a failed step; a buffer reused from step to step).
+    real_outputs: Vec<usize>,
     before: Vec<f64>,
 }
 
@@ -131,6 +132,13 @@ impl<C: Component> Instance<C> {
             time: 0.0,
             set_up: false,
             last_successful_time: 0.0,
+            real_outputs: info
+                .variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Output && v.ty == VarType::Real)
+                .map(|(i, _)| i)
+                .collect(),
             before: Vec::new(),
         }
     }
@@ -302,7 +310,7 @@ impl<C: Component> Instance<C> {
         let mut out = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let i = self.lookup(vr, ty, function)?;
-            out.push(self.store.values[i].clone());
+            out.push(self.store.value(i));
         }
         Ok(out)
     }
@@ -383,7 +391,7 @@ impl<C: Component> Instance<C> {
             idx.push(i);
         }
         for (i, val) in idx.into_iter().zip(values) {
-            self.store.values[i] = val;
+            self.store.set(i, val);
             if info.variables[i].causality == Causality::Input {
                 self.comp.input_set(i);
                 // Before the first step an input is part of the initial problem (the inverse
@@ -431,11 +439,7 @@ impl<C: Component> Instance<C> {
         // The Real values before the step: a step that fails or produces a non-finite output
         // leaves them as they were (a master never reads NaN).
         self.before.clear();
-        self.before
-            .extend(self.store.values.iter().map(|v| match v {
-                Value::Real(x) => *x,
-                _ => 0.0,
-            }));
+        self.before.extend_from_slice(self.store.reals());
         let mut msgs = Vec::new();
         let r = self
             .comp
@@ -455,11 +459,7 @@ impl<C: Component> Instance<C> {
                 Status::Ok
             }
             Err(e) => {
-                for (v, &x) in self.store.values.iter_mut().zip(&self.before) {
-                    if let Value::Real(y) = v {
-                        *y = x;
-                    }
-                }
+                self.store.reals_mut().copy_from_slice(&self.before);
                 self.phase = Phase::StepFailed;
                 self.log(
                     Status::Discard,
@@ -476,15 +476,15 @@ impl<C: Component> Instance<C> {
         }
     }
 
-    /// The name of the first Real variable with a non-finite value, if any.
+    /// The name of the first Real output with a non-finite value, if any (inputs and
+    /// parameters are checked when they are set).
     fn non_finite(&self) -> Option<&'static str> {
         let info = &self.desc.info;
-        self.store
-            .values
+        let reals = self.store.reals();
+        self.real_outputs
             .iter()
-            .zip(&info.variables)
-            .find(|(v, _)| matches!(v, Value::Real(x) if !x.is_finite()))
-            .map(|(_, var)| var.name.as_str())
+            .find(|&&i| !reals[i].is_finite())
+            .map(|&i| info.variables[i].name.as_str())
     }
 
     pub fn last_successful_time(&self) -> f64 {
@@ -629,9 +629,9 @@ impl<C: Component> Instance<C> {
         w.bool(s.stop_time.is_some());
         w.f64(s.stop_time.unwrap_or(0.0));
         w.bool(s.set_up);
-        w.u64(s.store.values.len() as u64);
-        for v in &s.store.values {
-            match v {
+        w.u64(s.store.len() as u64);
+        for i in 0..s.store.len() {
+            match &s.store.value(i) {
                 Value::Real(x) => {
                     w.u32(0);
                     w.f64(*x)
@@ -708,13 +708,13 @@ impl<C: Component> Instance<C> {
                     3 => Value::String(r.str()?),
                     k => return Err(format!("unknown value tag {k}")),
                 };
-                if std::mem::discriminant(&v) != std::mem::discriminant(&store.values[i]) {
+                if std::mem::discriminant(&v) != std::mem::discriminant(&store.value(i)) {
                     return Err(format!(
                         "variable {} has the wrong type",
                         info.variables[i].name
                     ));
                 }
-                store.values[i] = v;
+                store.set(i, v);
             }
             let mut comp = C::new(self.desc);
             if set_up {

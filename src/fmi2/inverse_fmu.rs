@@ -14,7 +14,9 @@ use crate::analysis::sensitivity::DualRun;
 use crate::case::Case;
 use crate::inverse::Inverter;
 use crate::inverse::inverter::Stepper;
+use crate::inverse::loops::reference_values;
 use crate::model::auv::{N_INPUTS, STATE_NAMES};
+use crate::model::propulsion::shaft_torque;
 use crate::model::{AuvModel, Limit, Model};
 use crate::simulation::Grid;
 use crate::simulation::profile::{Reference, Term};
@@ -66,7 +68,13 @@ pub struct InverseFmu {
     inputs_changed: bool,
     /// The stepper before the step in progress (put back if it fails; reused, not allocated).
     backup: Option<Stepper<12, 6>>,
+    /// What the outputs computed at the last communication point: its time, the references and
+    /// the applied input of an internal step from there (the next step's first, when it starts
+    /// there with a whole step and no input changed).
+    pub(super) at_point: Option<(f64, [f64; 6], Applied)>,
 }
+
+type Applied = (SVector<f64, 6>, [Limit; 6], SVector<f64, 6>);
 
 /// `dst = src`, reusing `dst`'s allocations.
 fn copy_stepper(dst: &mut Option<Stepper<12, 6>>, src: &Stepper<12, 6>) {
@@ -96,6 +104,32 @@ impl std::fmt::Debug for InverseFmu {
             .field("case", &self.spec.case.file.name)
             .field("time", &self.time)
             .finish_non_exhaustive()
+    }
+}
+
+/// The external references from the inputs: their value, ramped from `t` at the derivative the
+/// master gave.
+fn set_external_references(
+    lay: &Layout,
+    derivative: &[f64; MAX_LOOPS],
+    inv: &mut Inv,
+    store: &Store,
+    t: f64,
+) {
+    for (k, lv) in lay.loops.iter().enumerate() {
+        if let Some(i) = lv.input {
+            inv.loops[k].reference = Reference {
+                terms: vec![
+                    Term::Constant {
+                        value: store.real(i),
+                    },
+                    Term::Ramp {
+                        start: t,
+                        rate: derivative[k],
+                    },
+                ],
+            };
+        }
     }
 }
 
@@ -132,26 +166,6 @@ impl InverseFmu {
         }
     }
 
-    /// The external references from the inputs: their value, ramped from `t` at the derivative
-    /// the master gave.
-    fn external_references(&self, inv: &mut Inv, store: &Store, t: f64) {
-        for (k, lv) in self.layout().loops.iter().enumerate() {
-            if let Some(i) = lv.input {
-                inv.loops[k].reference = Reference {
-                    terms: vec![
-                        Term::Constant {
-                            value: store.real(i),
-                        },
-                        Term::Ramp {
-                            start: t,
-                            rate: self.ref_derivative[k],
-                        },
-                    ],
-                };
-            }
-        }
-    }
-
     /// The run the parameters describe, built as the CLI builds it: the exported case, each
     /// parameter applied by name, the initial states, then [`Case::inverter`].
     fn case_from(&self, store: &Store, t0: f64) -> Result<Case, String> {
@@ -165,10 +179,10 @@ impl InverseFmu {
         }
         for &i in &lay.options {
             let name = &info.variables[i].name;
-            let text = option_text(name, store.values[i].integer())?;
+            let text = option_text(name, store.integer(i))?;
             case.set(name, text).map_err(|e| e.to_string())?;
         }
-        let at_trim = store.values[lay.start_at_trim].boolean();
+        let at_trim = store.boolean(lay.start_at_trim);
         for (i, n) in STATE_NAMES.iter().enumerate() {
             if !at_trim || self.spec.case.file.initial.contains_key(*n) {
                 case.set_number(&format!("initial_{n}"), store.real(lay.initial0 + i))
@@ -185,13 +199,29 @@ impl InverseFmu {
         self.desc
     }
 
-    fn write_outputs(&mut self, store: &mut Store, t: f64, log: Log) -> Result<(), String> {
+    /// Write every output at time `t` (`refs`: the loops' references there, when known);
+    /// `sample` also samples the running figures there.
+    fn write_outputs(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        refs: Option<[f64; 6]>,
+        sample: bool,
+        log: Log,
+    ) -> Result<(), String> {
         let lay = self.layout();
         // Field borrows (not `parts`): the limits are updated below.
         let (Some(inv), Some(s)) = (&self.inv, &self.stepper) else {
             return Err(NOT_SET_UP.into());
         };
-        let (u, limits, err) = inv.applied(s, t, self.h_int);
+        let refs = refs.unwrap_or_else(|| reference_values(&inv.loops, t));
+        let applied = inv.applied_for(s, &refs, self.h_int);
+        self.at_point = Some((t, refs, applied));
+        let (u, limits, err) = applied;
+        if sample {
+            self.figures
+                .sample(&s.z.x, (0..inv.loops.len()).map(|k| err[k]));
+        }
         for i in 0..6 {
             store.set_real(lay.act0 + i, u[i]);
         }
@@ -199,12 +229,12 @@ impl InverseFmu {
             store.set_real(lay.state0 + i, s.z.x[i]);
         }
         for (k, lv) in lay.loops.iter().enumerate() {
-            store.set_real(lv.reference, inv.loops[k].reference.value(t));
+            store.set_real(lv.reference, refs[k]);
             store.set_real(lv.error, err[k]);
             store.set_real(lv.max_error, self.figures.max_error[k]);
         }
-        for i in 0..N_INPUTS {
-            let at = matches!(limits[i], Limit::Amplitude | Limit::Rate);
+        for (i, l) in limits.iter().enumerate() {
+            let at = matches!(l, Limit::Amplitude | Limit::Rate);
             if at != self.limits[i] {
                 log(
                     "logSaturation",
@@ -216,18 +246,15 @@ impl InverseFmu {
                 );
             }
             self.limits[i] = at;
-            store.values[lay.limit0 + i] = Value::Boolean(at);
+            store.set(lay.limit0 + i, Value::Boolean(at));
         }
-        let dudt = match s.prev_u {
-            Some(p) => (u - p) / s.prev_h,
-            None => SVector::zeros(),
-        };
-        let mut y = [0.0; 3];
-        inv.model
-            .outputs(&s.z.x, &u, &dudt, &mut y)
-            .map_err(|e| e.to_string())?;
-        store.set_real(lay.shaft0, y[0]);
-        store.set_real(lay.shaft0 + 1, y[1]);
+        // The shaft load (the model's shaft outputs, without its thrust, which this FMU does not
+        // report): torque from n and its rate over the last internal step.
+        let n = u[4];
+        let dndt = s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
+        let torque = shaft_torque(&inv.model.coeffs, n, dndt);
+        store.set_real(lay.shaft0, torque);
+        store.set_real(lay.shaft0 + 1, torque * n);
         store.set_real(lay.shaft0 + 2, self.energy);
         let f = &self.figures;
         store.set_real(lay.rise, f.z0 - f.min_z);
@@ -284,6 +311,7 @@ impl Component for InverseFmu {
             dual: None,
             inputs_changed: false,
             backup: None,
+            at_point: None,
         }
     }
 
@@ -291,11 +319,12 @@ impl Component for InverseFmu {
         let lay = self.layout();
         let case = self.case_from(store, t0)?;
         let mut inv = case.inverter().map_err(|e| e.to_string())?;
-        self.external_references(&mut inv, store, t0);
+        set_external_references(lay, &self.ref_derivative, &mut inv, store, t0);
         self.t0 = t0;
         let trim = inv.trim().map_err(|e| e.to_string())?;
         self.h_int = inv.settings.step;
-        let param = store.values[lay.sensitivity_parameter]
+        let param = store
+            .value(lay.sensitivity_parameter)
             .text()
             .trim()
             .to_string();
@@ -324,7 +353,7 @@ impl Component for InverseFmu {
         self.inv = Some(inv);
         self.energy = 0.0;
         self.limits = [false; N_INPUTS];
-        self.write_outputs(store, t0, log)
+        self.write_outputs(store, t0, None, false, log)
     }
 
     fn internal_step(&self) -> f64 {
@@ -332,51 +361,72 @@ impl Component for InverseFmu {
     }
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
-        let mut inv = self.inv.take().ok_or(NOT_SET_UP)?;
-        self.external_references(&mut inv, store, t);
-        let Some(mut s) = self.stepper.take() else {
-            self.inv = Some(inv);
+        let lay = self.layout();
+        // Field borrows, not moves: the inverter holds the model's folded kernel (kilobytes).
+        let (Some(inv), Some(s)) = (self.inv.as_mut(), self.stepper.as_mut()) else {
             return Err(NOT_SET_UP.into());
         };
-        copy_stepper(&mut self.backup, &s);
+        set_external_references(lay, &self.ref_derivative, inv, store, t);
+        let inv = &*inv;
+        copy_stepper(&mut self.backup, s);
         let saved = (self.energy, self.dual.clone(), self.figures);
         let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
         let end = grid.end();
+        let mut sample_at_end = false;
         let mut result = Ok(());
+        // The references at the end of the last internal step (the next one's start).
+        let mut carried: Option<(f64, [f64; 6])> = None;
+        let reuse = if self.inputs_changed {
+            None
+        } else {
+            self.at_point.take()
+        };
         for sub in grid {
             let (ts, hs) = (sub.start, sub.len);
-            let applied = inv.applied(&s, ts, hs);
-            let u = applied.0;
-            let dudt = s.prev_u.map_or(SVector::zeros(), |p| (u - p) / s.prev_h);
-            let mut y = [0.0; 3];
-            if inv.model.outputs(&s.z.x, &u, &dudt, &mut y).is_ok() {
-                self.energy += y[1] * hs;
-            }
+            let applied = match (carried, reuse) {
+                (Some((te, refs)), _) if te == ts => inv.applied_for(s, &refs, hs),
+                (None, Some((tp, _, a))) if tp == ts && hs == self.h_int => a,
+                (None, Some((tp, refs, _))) if tp == ts => inv.applied_for(s, &refs, hs),
+                _ => inv.applied(s, ts, hs),
+            };
+            // Shaft energy: the shaft power (torque times n) over the step.
+            let n = applied.0[4];
+            let dndt = s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
+            self.energy += shaft_torque(&inv.model.coeffs, n, dndt) * n * hs;
             if let Some(d) = self.dual.as_mut()
-                && let Err(e) = d.advance(&inv, &s.signs, ts, hs)
+                && let Err(e) = d.advance(inv, &s.signs, ts, hs)
             {
                 result = Err(e.to_string());
                 break;
             }
-            if let Err(e) = inv.advance_from(&mut s, ts, hs, applied) {
-                result = Err(e.to_string());
-                break;
+            match inv.advance_carrying(s, ts, hs, applied) {
+                Ok(refs) => carried = Some((sub.end, refs)),
+                Err(e) => {
+                    result = Err(e.to_string());
+                    break;
+                }
             }
             if sub.end_index.is_some_and(|k| k % self.per == 0) {
-                let (_, _, err) = inv.applied(&s, sub.end, self.h_int);
-                self.figures
-                    .sample(&s.z.x, (0..inv.loops.len()).map(|k| err[k]));
+                if sub.end == end {
+                    // The outputs at the end compute the same errors: sample there.
+                    sample_at_end = true;
+                } else if let Some((_, refs)) = carried {
+                    let (_, _, err) = inv.applied_for(s, &refs, self.h_int);
+                    self.figures
+                        .sample(&s.z.x, (0..inv.loops.len()).map(|k| err[k]));
+                }
             }
         }
-        self.stepper = Some(s);
-        self.inv = Some(inv);
+        let end_refs = carried.filter(|(te, _)| *te == end).map(|(_, r)| r);
         let limits = self.limits;
-        let result = result.and_then(|()| self.write_outputs(store, end, log));
+        let result =
+            result.and_then(|()| self.write_outputs(store, end, end_refs, sample_at_end, log));
         if result.is_err() {
             // A failed step leaves the instance where it was (the store's Real values are put
             // back by the instance).
             std::mem::swap(&mut self.stepper, &mut self.backup);
             (self.energy, self.dual, self.figures) = saved;
+            self.at_point = reuse;
             self.limits = limits;
         } else {
             self.inputs_changed = false;
@@ -410,7 +460,7 @@ impl Component for InverseFmu {
             let Some(k) = inv.loops.iter().position(|l| l.actuator == a) else {
                 return Ok(0.0);
             };
-            if self.limits[a] || store.values[lay.limit0 + a].boolean() {
+            if self.limits[a] || store.boolean(lay.limit0 + a) {
                 return Ok(0.0);
             }
             let l = &inv.loops[k];
@@ -466,11 +516,10 @@ impl Component for InverseFmu {
         }
         self.inputs_changed = false;
         let t = self.time;
-        if let Some(mut inv) = self.inv.take() {
-            self.external_references(&mut inv, store, t);
-            self.inv = Some(inv);
+        if let Some(inv) = self.inv.as_mut() {
+            set_external_references(&self.spec.layout, &self.ref_derivative, inv, store, t);
         }
-        self.write_outputs(store, t, &mut |_, _| {})
+        self.write_outputs(store, t, None, false, &mut |_, _| {})
     }
 
     fn directional_derivative(

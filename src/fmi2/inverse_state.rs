@@ -60,6 +60,8 @@ impl InverseFmu {
     }
 
     pub(super) fn decode_state(&mut self, r: &mut Reader) -> Result<(), String> {
+        // What set-up computed at its start time is not this state's.
+        self.at_point = None;
         // A counter is a whole number of steps; anything else is a corrupt state.
         let count = |v: f64| {
             if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v < 9.0e15 {

@@ -47,7 +47,7 @@ pub struct Layout {
     pub rise: usize,
     pub max_abs_y: usize,
     pub start_at_trim: usize,
-    /// The 12 initial_<state> parameters.
+    /// The 12 `initial_<state>` parameters.
     pub initial0: usize,
     /// Numeric parameters applied through [`Case::set_number`] under their own names.
     pub settings: Vec<usize>,

@@ -8,15 +8,14 @@ use crate::model::auv::{INPUT_NAMES, INPUT_UNITS};
 use crate::model::params::{COEFF_INFO, Check};
 use crate::model::{AuvConfig, MassMatrixKind, Propulsion};
 
-/// The display unit users expect for a variable of SI unit `unit` named `name`.
+/// The display unit users expect for a variable of SI unit `unit` named `name`: the unit's
+/// first display unit ([`crate::units::display_units`]), rpm for a propeller speed.
 pub fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
-    match unit {
-        "rad" => Some("deg"),
-        "rad/s" if name.starts_with('n') => Some("rpm"),
-        "rad/s" => Some("deg/s"),
-        "rad/s2" => Some("deg/s2"),
-        _ => None,
+    let d = crate::units::display_units(unit);
+    if unit == "rad/s" && name.starts_with('n') {
+        return d.iter().map(|(n, _)| *n).find(|n| *n == "rpm");
     }
+    d.first().map(|(n, _)| *n)
 }
 
 /// Enumerations: the propulsion and mass-matrix options.
@@ -51,12 +50,13 @@ pub fn enums() -> Vec<EnumType> {
     ]
 }
 
+/// A variable's causality, variability and initial.
+type Role = (Causality, Variability, Option<Initial>);
+
 fn var(
     name: &str,
     ty: VarType,
-    causality: Causality,
-    variability: Variability,
-    initial: Option<Initial>,
+    (causality, variability, initial): Role,
     start: Value,
     unit: Option<&str>,
     description: &str,
@@ -82,9 +82,11 @@ pub fn real_param(name: &str, start: f64, unit: &str, description: &str) -> VarD
     var(
         name,
         VarType::Real,
-        Causality::Parameter,
-        Variability::Fixed,
-        Some(Initial::Exact),
+        (
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+        ),
         Value::Real(start),
         Some(unit),
         description,
@@ -101,9 +103,11 @@ pub fn int_param(name: &str, ty: VarType, start: i32, description: &str) -> VarD
     var(
         name,
         ty,
-        Causality::Parameter,
-        Variability::Fixed,
-        Some(Initial::Exact),
+        (
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+        ),
         value,
         None,
         description,
@@ -115,9 +119,11 @@ pub fn string_param(name: &str, start: &str, description: &str) -> VarDef {
     var(
         name,
         VarType::String,
-        Causality::Parameter,
-        Variability::Fixed,
-        Some(Initial::Exact),
+        (
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+        ),
         Value::String(start.to_string()),
         None,
         description,
@@ -135,9 +141,7 @@ pub fn real_output(
     var(
         name,
         VarType::Real,
-        Causality::Output,
-        Variability::Continuous,
-        Some(initial),
+        (Causality::Output, Variability::Continuous, Some(initial)),
         Value::Real(start),
         Some(unit),
         description,
@@ -149,9 +153,11 @@ pub fn bool_output(name: &str, description: &str) -> VarDef {
     var(
         name,
         VarType::Boolean,
-        Causality::Output,
-        Variability::Discrete,
-        Some(Initial::Calculated),
+        (
+            Causality::Output,
+            Variability::Discrete,
+            Some(Initial::Calculated),
+        ),
         Value::Boolean(false),
         None,
         description,
@@ -163,9 +169,7 @@ pub fn real_input(name: &str, unit: &str, start: f64, description: &str) -> VarD
     var(
         name,
         VarType::Real,
-        Causality::Input,
-        Variability::Continuous,
-        None,
+        (Causality::Input, Variability::Continuous, None),
         Value::Real(start),
         Some(unit),
         description,

@@ -180,23 +180,78 @@ impl ModelInfo {
 }
 
 /// The current value of every variable. A start value is a value: nothing records whether the
-/// master wrote it.
+/// master wrote it. Real values are kept in one contiguous array (a step's rollback copies it
+/// whole); the others as [`Value`]s.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Store {
-    pub values: Vec<Value>,
+    reals: Vec<f64>,
+    values: Vec<Value>,
 }
 
 impl Store {
     /// Every variable at its start value.
     pub fn new(info: &ModelInfo) -> Self {
-        Store {
-            values: info.variables.iter().map(|v| v.start.clone()).collect(),
+        let mut s = Store {
+            reals: vec![0.0; info.variables.len()],
+            values: Vec::with_capacity(info.variables.len()),
+        };
+        for (i, v) in info.variables.iter().enumerate() {
+            s.set(i, v.start.clone());
+        }
+        s
+    }
+    /// Number of variables.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+    /// The value of variable `i`.
+    pub fn value(&self, i: usize) -> Value {
+        match self.values[i] {
+            Value::Real(_) => Value::Real(self.reals[i]),
+            ref v => v.clone(),
         }
     }
-    pub fn real(&self, i: usize) -> f64 {
-        self.values[i].real()
+    /// Set variable `i` (of the value's type).
+    pub fn set(&mut self, i: usize, v: Value) {
+        let v = match v {
+            // The value lives in `reals`; the slot only says the variable is Real.
+            Value::Real(x) => {
+                self.reals[i] = x;
+                Value::Real(0.0)
+            }
+            v => v,
+        };
+        if i < self.values.len() {
+            self.values[i] = v;
+        } else {
+            self.values.push(v);
+        }
     }
+    #[inline]
+    pub fn real(&self, i: usize) -> f64 {
+        match self.values[i] {
+            Value::Real(_) => self.reals[i],
+            ref v => v.real(),
+        }
+    }
+    #[inline]
     pub fn set_real(&mut self, i: usize, v: f64) {
-        self.values[i] = Value::Real(v);
+        self.reals[i] = v;
+    }
+    pub fn integer(&self, i: usize) -> i32 {
+        self.values[i].integer()
+    }
+    pub fn boolean(&self, i: usize) -> bool {
+        self.values[i].boolean()
+    }
+    /// Every Real value, by index (other variables' slots hold 0).
+    pub fn reals(&self) -> &[f64] {
+        &self.reals
+    }
+    pub fn reals_mut(&mut self) -> &mut [f64] {
+        &mut self.reals
     }
 }

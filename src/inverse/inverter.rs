@@ -237,7 +237,7 @@ where
     }
 
     /// [`Inverter::applied`] for the loops' reference values at the step's start.
-    fn applied_for(
+    pub fn applied_for(
         &self,
         s: &Stepper<NX, NU>,
         refs: &[f64; NU],
@@ -269,6 +269,18 @@ where
         applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
     ) -> Result<(), InverseError> {
         self.step(s, t, h, applied).map(|_| ())
+    }
+
+    /// [`Inverter::advance_from`], returning the loops' references at `t + h`: the next step's
+    /// [`Inverter::applied_for`] takes them when it starts exactly there (as the CLI's run does).
+    pub fn advance_carrying(
+        &self,
+        s: &mut Stepper<NX, NU>,
+        t: f64,
+        h: f64,
+        applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
+    ) -> Result<[f64; NU], InverseError> {
+        self.step(s, t, h, applied)
     }
 
     /// [`Inverter::advance_from`], returning the loops' references at `t + h` (the next step's

@@ -123,7 +123,7 @@ pub fn markdown_reference(info: &ModelInfo) -> String {
         };
         let start = if v.has_start() {
             match &v.start {
-                Value::Real(x) => format!("{x}"),
+                Value::Real(x) => format!("{x:?}"),
                 Value::Integer(k) => k.to_string(),
                 Value::Boolean(b) => b.to_string(),
                 Value::String(s) => format!("\"{s}\""),

@@ -14,6 +14,7 @@ use std::sync::Mutex;
 /// Tests that count live instances run one at a time.
 pub static SERIAL: Mutex<()> = Mutex::new(());
 
+#[allow(unused_imports)]
 pub use invsim::fmi2_types::status::{DISCARD, ERROR, OK};
 
 /// A status as the matrix shows it ("OK", "Discard", ...).
