@@ -28,13 +28,17 @@ def simulate(fmu, repeats=5, **kw):
     return best / STEPS
 
 
-def bare(fmu, strings, read, repeats=5):
-    """Best of `repeats` runs of STEPS fmi2DoStep calls on one instance (reset between runs)."""
+def bare(fmu, strings, read, repeats=5, six=False):
+    """Best of `repeats` runs of STEPS fmi2DoStep calls on one instance (reset between runs);
+    `read`: each followed by fmi2GetReal of every Real output, or of six (`six`: what a master
+    passing the six actuators on reads; Trivial's one output six times)."""
     md = read_model_description(str(fmu))
     unzipped = extract(str(fmu))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     outs = [v.valueReference for v in md.modelVariables
             if v.causality == "output" and v.type == "Real"]
+    if six:
+        outs = (outs * 6)[:6]
     f = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
     try:
@@ -70,9 +74,11 @@ rows = [
 t_read, n_trivial = bare(fmu_dir / "Trivial.fmu", {}, True)
 i_read, n_inverse = bare(fmu_dir / "NpsAuvInverse.fmu", case, True)
 rows.append(("fmi2DoStep + fmi2GetReal of the outputs", t_read, i_read))
+rows.append(("fmi2DoStep + fmi2GetReal of 6 outputs", bare(fmu_dir / "Trivial.fmu", {}, True, six=True)[0],
+             bare(fmu_dir / "NpsAuvInverse.fmu", case, True, six=True)[0]))
 print(f"fmpy, {STEPS} communication steps of {H} s (case 5.1a: 10 internal RK4 steps per "
       f"communication step), best of 5, us per step:")
-print(f"  {'':42s} {'Trivial':>9s} {'NpsAuvInverse':>14s}")
+print(f"  {'':42s} {'Trivial':>9s} {'NpsAuvInverse':>14s} {'ratio':>6s}")
 for name, t, i in rows:
-    print(f"  {name:42s} {t * 1e6:9.1f} {i * 1e6:14.1f}")
+    print(f"  {name:42s} {t * 1e6:9.1f} {i * 1e6:14.1f} {i / t:6.2f}")
 print(f"  (Real outputs: Trivial {n_trivial}, NpsAuvInverse {n_inverse})")

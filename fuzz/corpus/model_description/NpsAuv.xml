@@ -1,55 +1,58 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NpsAuv" guid="{ef539611-7bf8-5e29-ce53-d10786375f28}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NpsAuv" guid="{382cd09f-4176-342d-f3f8-caa43b92c20f}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NpsAuv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="1"/>
-    <Unit name="m"/>
-    <Unit name="m/s"/>
-    <Unit name="rad">
-      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
     </Unit>
     <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
     </Unit>
-    <Unit name="rad/s2"/>
-    <Unit name="N"/>
-    <Unit name="N.m"/>
-    <Unit name="W"/>
-    <Unit name="J"/>
-    <Unit name="kg"/>
-    <Unit name="kg/m3"/>
-    <Unit name="kg.m2"/>
-    <Unit name="m/rad"/>
-    <Unit name="s"/>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m/rad">
+      <BaseUnit m="1" rad="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
-    <SimpleType name="State">
-      <Enumeration>
-        <Item name="u" value="1" description="state u [m/s]"/>
-        <Item name="v" value="2" description="state v [m/s]"/>
-        <Item name="w" value="3" description="state w [m/s]"/>
-        <Item name="p" value="4" description="state p [rad/s]"/>
-        <Item name="q" value="5" description="state q [rad/s]"/>
-        <Item name="r" value="6" description="state r [rad/s]"/>
-        <Item name="x" value="7" description="state x [m]"/>
-        <Item name="y" value="8" description="state y [m]"/>
-        <Item name="z" value="9" description="state z [m]"/>
-        <Item name="phi" value="10" description="state phi [rad]"/>
-        <Item name="theta" value="11" description="state theta [rad]"/>
-        <Item name="psi" value="12" description="state psi [rad]"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Actuator">
-      <Enumeration>
-        <Item name="delta_r" value="1" description="input delta_r [rad]"/>
-        <Item name="delta_s" value="2" description="input delta_s [rad]"/>
-        <Item name="delta_bp" value="3" description="input delta_bp [rad]"/>
-        <Item name="delta_bs" value="4" description="input delta_bs [rad]"/>
-        <Item name="n" value="5" description="input n [rad/s]"/>
-        <Item name="B" value="6" description="input B [N]"/>
-      </Enumeration>
-    </SimpleType>
     <SimpleType name="Propulsion">
       <Enumeration>
         <Item name="bilinear" value="1" description="Murray-Smith bilinear thrust (default)"/>
@@ -70,7 +73,7 @@
     <Category name="logAll" description="Everything, including each call"/>
     <Category name="logSaturation" description="An actuator reaching or leaving a limit"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.1"/>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-6" stepSize="0.1"/>
   <ModelVariables>
     <ScalarVariable name="u" valueReference="0" description="State: surge velocity; its start value is the initial state" causality="output" variability="continuous" initial="exact">
       <Real unit="m/s" start="0.0"/>
@@ -142,70 +145,70 @@
       <Enumeration declaredType="MassMatrix" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="delta_r_max" valueReference="23" description="Amplitude limit of delta_r: |delta_r| &lt;= this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="delta_r_rate_max" valueReference="24" description="Rate limit of delta_r (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_r_dead_zone" valueReference="25" description="Dead-zone half-width on the delta_r command (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_s_max" valueReference="26" description="Amplitude limit of delta_s: |delta_s| &lt;= this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="delta_s_rate_max" valueReference="27" description="Rate limit of delta_s (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_s_dead_zone" valueReference="28" description="Dead-zone half-width on the delta_s command (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_bp_max" valueReference="29" description="Amplitude limit of delta_bp: |delta_bp| &lt;= this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="delta_bp_rate_max" valueReference="30" description="Rate limit of delta_bp (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_bp_dead_zone" valueReference="31" description="Dead-zone half-width on the delta_bp command (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_bs_max" valueReference="32" description="Amplitude limit of delta_bs: |delta_bs| &lt;= this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="delta_bs_rate_max" valueReference="33" description="Rate limit of delta_bs (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_bs_dead_zone" valueReference="34" description="Dead-zone half-width on the delta_bs command (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="n_max" valueReference="35" description="Amplitude limit of n: |n| &lt;= this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" start="157.07963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="n_rate_max" valueReference="36" description="Rate limit of n (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="n_dead_zone" valueReference="37" description="Dead-zone half-width on the n command (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="B_rate_max" valueReference="38" description="Rate limit of B (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real unit="N/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="B_dead_zone" valueReference="39" description="Dead-zone half-width on the B command (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="integration_step" valueReference="40" description="Internal fixed RK4 step; a communication step that is not a multiple ends with a short step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01"/>
+    <ScalarVariable name="step" valueReference="40" description="Internal fixed RK4 step; the internal grid is start + k step, and a communication step ending off it ends with a shorter step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="L" valueReference="41" description="Vehicle length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="5.3"/>
+      <Real unit="m" min="0.0" start="5.3"/>
     </ScalarVariable>
     <ScalarVariable name="rho" valueReference="42" description="Water density (MSS classic; current MSS uses 1025)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1000.0"/>
+      <Real unit="kg/m3" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="43" description="Vehicle mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="5454.54"/>
+      <Real unit="kg" min="0.0" start="5454.54"/>
     </ScalarVariable>
     <ScalarVariable name="W" valueReference="44" description="Vehicle weight (separate from m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="53400.0"/>
+      <Real unit="N" min="0.0" start="53400.0"/>
     </ScalarVariable>
     <ScalarVariable name="xG" valueReference="45" description="Centre of gravity, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
@@ -226,13 +229,13 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ix" valueReference="51" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2038.0"/>
+      <Real unit="kg.m2" min="0.0" start="2038.0"/>
     </ScalarVariable>
     <ScalarVariable name="Iy" valueReference="52" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="13587.0"/>
+      <Real unit="kg.m2" min="0.0" start="13587.0"/>
     </ScalarVariable>
     <ScalarVariable name="Iz" valueReference="53" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="13587.0"/>
+      <Real unit="kg.m2" min="0.0" start="13587.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ixy" valueReference="54" description="Product of inertia xy" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="-13.58"/>
@@ -247,13 +250,13 @@
       <Real unit="1" start="0.00385"/>
     </ScalarVariable>
     <ScalarVariable name="k_eta" valueReference="58" description="Propeller advance ratio constant: eta = k_eta n / u (original: u* = k_eta n)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/rad" start="0.012"/>
+      <Real unit="m/rad" min="0.0" start="0.012"/>
     </ScalarVariable>
     <ScalarVariable name="k_ct" valueReference="59" description="Thrust loading constant: C_t = k_ct L^2 |eta| eta / 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.008"/>
     </ScalarVariable>
     <ScalarVariable name="D" valueReference="60" description="Propeller diameter (bilinear model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.3"/>
+      <Real unit="m" min="0.0" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="alpha1" valueReference="61" description="Bilinear thrust coefficient of |n| n: Tm = rho D^4 alpha1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.019"/>
@@ -262,16 +265,16 @@
       <Real unit="1" start="-0.16"/>
     </ScalarVariable>
     <ScalarVariable name="eta_p" valueReference="63" description="Propeller efficiency: surge force = eta_p T (bilinear model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.7"/>
+      <Real unit="1" min="0.0" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="C_D" valueReference="64" description="Propeller shaft torque coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.001369"/>
+      <Real unit="1" min="0.0" start="0.001369"/>
     </ScalarVariable>
     <ScalarVariable name="R_disc" valueReference="65" description="Propeller disc radius for the shaft load (assumed D/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.15"/>
+      <Real unit="m" min="0.0" start="0.15"/>
     </ScalarVariable>
     <ScalarVariable name="I_o" valueReference="66" description="Shaft and propeller rotational inertia (assumed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.05"/>
+      <Real unit="kg.m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="Xpp" valueReference="67" description="Surge coefficient Xpp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.007"/>
@@ -555,21 +558,21 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="1"/>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies="20" dependenciesKind="dependent"/>
+      <Unknown index="14" dependencies="20" dependenciesKind="dependent"/>
+      <Unknown index="15" dependencies="20" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="13"/>
