@@ -1358,8 +1358,9 @@ fn misuse_matrix() {
 fn fuzz_seeds_of_fmu_states_replay_without_a_panic() {
     use invsim::fmi2::state_bytes::fnv1a;
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/fmu_state");
+    // The fuzz target's instances: the default inverse FMU (case 5.1a) and the forward one.
     let fmus = [
-        reach(Kind::Inverse, St::StepComplete),
+        reach(Kind::Popup, St::StepComplete),
         reach(Kind::Forward, St::StepComplete),
     ];
     let mut n = 0;

@@ -131,7 +131,14 @@ where
     let zd: Vec<Dual64> = z.iter().map(|&v| Dual64::from(v)).collect();
     let rp = problem.residual(model_p, &zd, &phase)?;
     let rhs = -DVector::from_iterator(rp.len(), rp.iter().map(|d| d.eps));
-    let svd = j.svd(true, true);
+    if j.iter().any(|v| !v.is_finite()) {
+        return Err(InverseError::Trim(
+            "the trim's Jacobian is not finite: no sensitivity".into(),
+        ));
+    }
+    let svd = j
+        .try_svd(true, true, f64::EPSILON, 10_000)
+        .ok_or_else(|| InverseError::Trim("the trim's SVD did not converge".into()))?;
     let smax = svd.singular_values.max();
     let dz = svd
         .solve(&rhs, 1e-12 * smax.max(1e-300))
@@ -288,7 +295,14 @@ fn solve(
         if norm < 1e-13 {
             return Ok(z);
         }
-        let svd = j.svd(true, true);
+        // An SVD of non-finite or extreme entries may not converge: bounded iterations, and a
+        // Jacobian that is not finite ends the solve (found by fuzzing decoded FMU states).
+        if j.iter().any(|v| !v.is_finite()) {
+            break;
+        }
+        let Some(svd) = j.try_svd(true, true, f64::EPSILON, 10_000) else {
+            break;
+        };
         let smax = svd.singular_values.max();
         let rhs = -DVector::from_vec(r);
         let step = svd
