@@ -137,7 +137,7 @@ where
         ));
     }
     let svd = j
-        .try_svd(true, true, f64::EPSILON, 10_000)
+        .try_svd(true, true, 5.0 * f64::EPSILON, 10_000)
         .ok_or_else(|| InverseError::Trim("the trim's SVD did not converge".into()))?;
     let smax = svd.singular_values.max();
     let dz = svd
@@ -295,12 +295,13 @@ fn solve(
         if norm < 1e-13 {
             return Ok(z);
         }
-        // An SVD of non-finite or extreme entries may not converge: bounded iterations, and a
+        // An SVD of non-finite or extreme entries may not converge: bounded iterations (at the
+        // tolerance `svd` uses, so the same bits), and a
         // Jacobian that is not finite ends the solve (found by fuzzing decoded FMU states).
         if j.iter().any(|v| !v.is_finite()) {
             break;
         }
-        let Some(svd) = j.try_svd(true, true, f64::EPSILON, 10_000) else {
+        let Some(svd) = j.try_svd(true, true, 5.0 * f64::EPSILON, 10_000) else {
             break;
         };
         let smax = svd.singular_values.max();
