@@ -52,11 +52,6 @@ impl Grid {
         self.snap(x).map_or(x, |k| self.point(k))
     }
 
-    /// Number of internal steps from `t0` to `stop` (the last may be shorter).
-    pub fn count_to(&self, stop: f64) -> usize {
-        self.substeps(self.t0, stop).count()
-    }
-
     /// The internal steps from `t` to `end` (`end` > `t`; none if both stand for the same
     /// grid point).
     pub fn substeps(&self, t: f64, end: f64) -> Substeps {
@@ -185,6 +180,6 @@ mod tests {
         let ends: Vec<f64> = g.substeps(2.0, 2.05).map(|s| s.end).collect();
         let want: Vec<f64> = (1..=5).map(|k| 2.0 + k as f64 * 0.01).collect();
         assert_eq!(ends, want);
-        assert_eq!(g.count_to(2.055), 6);
+        assert_eq!(g.substeps(2.0, 2.055).count(), 6);
     }
 }
