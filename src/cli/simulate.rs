@@ -40,11 +40,14 @@ pub struct SimulateArgs {
 
 #[derive(Args, Debug)]
 pub struct CosimArgs {
-    /// The system: an .ssp, a SystemStructure.ssd, or an OspSystemStructure.xml.
+    /// The system: an .ssp, a SystemStructure.ssd, an OspSystemStructure.xml, or a JSON system
+    /// file ({"components": [{"name": .., "fmu": ..}], "connections": ["a.y -> b.u"]}).
     #[arg(value_name = "SYSTEM")]
     system: PathBuf,
+    /// Start time [s] (default: the system's, or 0).
     #[arg(long, value_name = "T")]
     start_time: Option<f64>,
+    /// Stop time [s] (default: the system's, or the first FMU's DefaultExperiment).
     #[arg(long, value_name = "T")]
     stop_time: Option<f64>,
     /// Communication step [s] (default: the system's, or 0.1).
@@ -53,6 +56,10 @@ pub struct CosimArgs {
     /// Hold inputs over each step even where output derivatives could be passed on.
     #[arg(long)]
     hold: bool,
+    /// Exchange every value at once (Jacobi): each input takes its source's value from before
+    /// the exchange, ignoring direct feedthrough; runs systems with algebraic loops.
+    #[arg(long)]
+    jacobi: bool,
     /// Result CSV.
     #[arg(long, value_name = "OUT.csv")]
     out: Option<PathBuf>,
@@ -120,7 +127,9 @@ pub fn run_cosim(a: CosimArgs) -> Result<(), Box<dyn std::error::Error>> {
         stop: a.stop_time,
         step: a.step,
         hold_only: a.hold,
+        jacobi: a.jacobi,
         outputs: a.outputs,
+        progress: std::io::stderr().is_terminal(),
     };
     let (r, log) = cosim(&sys, &o)?;
     for l in &log {

@@ -1,14 +1,26 @@
-//! A fixed-step Jacobi master for a system of connected FMUs: every communication step, all
-//! connected outputs are read, then all inputs set, then every FMU steps. Where the source
-//! provides output derivatives and the target can interpolate inputs, the derivatives are passed
-//! on (first-order hold). Unconnected inputs keep their start values. Errors name the component
-//! and variable.
+//! A fixed-step co-simulation master for a system of connected FMUs.
+//!
+//! At each communication point the master exchanges values, then steps every FMU over the same
+//! interval. By default the exchange follows the direct-feedthrough graph (see [`super::graph`]):
+//! outputs are read and passed on in topological order, so an output that depends directly on an
+//! input (an inverse model's actuator on its reference input) is read after that input has
+//! received this communication point's value. A cycle of such dependencies (an algebraic loop) is
+//! refused before the run, naming it. With `jacobi`, or on a connection declared `delay`, the
+//! input takes the value its source had before any input of this point was set (the classic
+//! Jacobi scheme: a delay of one step on every connection). Where the source provides output
+//! derivatives and the target interpolates inputs, derivatives are passed on (first-order hold),
+//! cut so that they do not carry an input past the declared bounds within the step.
+//! Unconnected inputs keep their start values; errors name the component and variable.
 
+use super::coupling::{Convert, End, Link, Value, get, set};
 use super::description::Kind;
+use super::graph::Graph;
 use super::instance::{Fmu, Instance};
+use super::progress::Progress;
 use super::simulate::{Results, apply_start, parse_start, settable_in_instantiated};
 use super::system::System;
 use crate::error::ImportError;
+use std::collections::HashMap;
 
 /// Settings of a co-simulation run (unset: the system's, then 0 / the first FMU's stop / 0.1).
 #[derive(Clone, Debug, Default)]
@@ -16,16 +28,40 @@ pub struct CosimOptions {
     pub start: Option<f64>,
     pub stop: Option<f64>,
     pub step: Option<f64>,
-    /// Pass output derivatives on where both sides can (default true).
+    /// Hold every input over each step (no output derivatives passed on).
     pub hold_only: bool,
-    /// component.variable names to record (default: every output of every component).
+    /// Exchange all values at once (each input gets its source's value from before the
+    /// exchange): the Jacobi scheme, which also runs systems with algebraic loops.
+    pub jacobi: bool,
+    /// component.variable names to record (default: every Real output of every component).
     pub outputs: Option<Vec<String>>,
+    /// Draw a progress bar on stderr.
+    pub progress: bool,
 }
 
-struct Link {
-    from: (usize, u32),
-    to: (usize, u32),
-    derivative: bool,
+/// One action of an exchange.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Op {
+    /// Read output node `k` (value and, if needed, derivative) before any input is set: the
+    /// value delayed connections pass on.
+    Snapshot(usize),
+    /// Read output node `k` now.
+    Read(usize),
+    /// Set the input of link `l`.
+    Write(usize),
+}
+
+/// The exchange plan: connected outputs, links and the order of reads and writes.
+struct Plan {
+    /// (component, variable index) of each connected output.
+    outputs: Vec<(usize, usize)>,
+    /// Whether any link from output `k` passes its derivative on.
+    wants_derivative: Vec<bool>,
+    links: Vec<Link>,
+    /// Output node of each link.
+    source: Vec<usize>,
+    delayed: Vec<bool>,
+    ops: Vec<Op>,
 }
 
 /// Run `system`; returns the recorded results and the master's log lines.
@@ -39,63 +75,7 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
                 .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))
         })
         .collect::<Result<_, _>>()?;
-    let index = |name: &str| {
-        system
-            .components
-            .iter()
-            .position(|c| c.name == name)
-            .ok_or_else(|| {
-                ImportError::Usage(format!("connection names an unknown component '{name}'"))
-            })
-    };
-    let mut links = Vec::new();
-    for c in &system.connections {
-        let (fi, ti) = (index(&c.from.0)?, index(&c.to.0)?);
-        let fv = fmus[fi].md.variable(&c.from.1).ok_or_else(|| {
-            ImportError::Usage(format!(
-                "component '{}' has no variable '{}'",
-                c.from.0, c.from.1
-            ))
-        })?;
-        let tv = fmus[ti].md.variable(&c.to.1).ok_or_else(|| {
-            ImportError::Usage(format!(
-                "component '{}' has no variable '{}'",
-                c.to.0, c.to.1
-            ))
-        })?;
-        if fv.causality != "output" {
-            return Err(ImportError::Usage(format!(
-                "{}.{} is not an output",
-                c.from.0, c.from.1
-            )));
-        }
-        if tv.causality != "input" {
-            return Err(ImportError::Usage(format!(
-                "{}.{} is not an input",
-                c.to.0, c.to.1
-            )));
-        }
-        if fv.kind != Kind::Real || tv.kind != Kind::Real {
-            return Err(ImportError::Usage(format!(
-                "{}.{} -> {}.{}: only Real connections are supported",
-                c.from.0, c.from.1, c.to.0, c.to.1
-            )));
-        }
-        let derivative = !o.hold_only
-            && fmus[fi].md.cs.max_output_derivative_order >= 1
-            && fmus[ti].md.cs.interpolate_inputs;
-        if derivative {
-            log.push(format!(
-                "{}.{} -> {}.{}: output derivatives passed on (first-order hold)",
-                c.from.0, c.from.1, c.to.0, c.to.1
-            ));
-        }
-        links.push(Link {
-            from: (fi, fv.vr),
-            to: (ti, tv.vr),
-            derivative,
-        });
-    }
+    let plan = plan(system, &fmus, o, &mut log)?;
     let start = o.start.or(system.start).unwrap_or(0.0);
     let stop = o
         .stop
@@ -103,94 +83,86 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         .or(fmus.first().and_then(|f| f.md.default.stop))
         .unwrap_or(start + 1.0);
     let h = o.step.or(system.step).unwrap_or(0.1);
-    if !(h.is_finite() && h > 0.0 && stop.is_finite() && stop >= start) {
+    if !(h.is_finite() && h > 0.0 && start.is_finite() && stop.is_finite() && stop >= start) {
         return Err(ImportError::Usage(format!(
             "step {h}, start {start}, stop {stop}: expected a step > 0 and stop >= start"
         )));
     }
+    let recorded = recorded(system, &fmus, o)?;
 
     let mut insts: Vec<Instance> = Vec::new();
     for (c, f) in system.components.iter().zip(&fmus) {
         let mut i = f.instantiate(&c.name, false, false)?;
         i.setup_experiment(start, Some(stop))?;
+        let mut late = Vec::new();
         for (p, text) in &c.parameters {
             let v = f.md.variable(p).ok_or_else(|| {
                 ImportError::Usage(format!("component '{}' has no parameter '{p}'", c.name))
             })?;
+            let value = parse_start(&f.md, v, text)
+                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))?;
             if settable_in_instantiated(v) {
-                apply_start(&mut i, v, &parse_start(&f.md, v, text)?)?;
+                apply_start(&mut i, v, &value)?;
+            } else {
+                late.push((v, value));
             }
         }
         i.enter_initialization_mode()?;
-        for (p, text) in &c.parameters {
-            if let Some(v) = f.md.variable(p)
-                && !settable_in_instantiated(v)
-            {
-                apply_start(&mut i, v, &parse_start(&f.md, v, text)?)?;
-            }
+        for (v, value) in &late {
+            apply_start(&mut i, v, value)?;
         }
         insts.push(i);
     }
-    // Initial exchange in initialisation mode, then leave it.
-    exchange(&mut insts, &links, false)?;
+    // The initial exchange in initialisation mode (no derivatives), then leave it.
+    exchange(&mut insts, &fmus, &plan, None)?;
     for i in insts.iter_mut() {
         i.exit_initialization_mode()?;
     }
 
-    let mut recorded: Vec<(usize, u32, String)> = Vec::new();
-    match &o.outputs {
-        Some(names) => {
-            for n in names {
-                let (c, v) = n.split_once('.').ok_or_else(|| {
-                    ImportError::Usage(format!("--outputs '{n}': expected component.variable"))
-                })?;
-                let ci = index(c)?;
-                let var = fmus[ci].md.variable(v).ok_or_else(|| {
-                    ImportError::Usage(format!("component '{c}' has no variable '{v}'"))
-                })?;
-                recorded.push((ci, var.vr, n.clone()));
-            }
-        }
-        None => {
-            for (ci, f) in fmus.iter().enumerate() {
-                for v in
-                    f.md.variables
-                        .iter()
-                        .filter(|v| v.causality == "output" && v.kind == Kind::Real)
-                {
-                    recorded.push((
-                        ci,
-                        v.vr,
-                        format!("{}.{}", system.components[ci].name, v.name),
-                    ));
-                }
-            }
-        }
-    }
     let mut names = vec!["time".to_string()];
     names.extend(recorded.iter().map(|r| r.2.clone()));
     let mut rows = Vec::new();
-    let sample =
-        |insts: &mut Vec<Instance>, t: f64, rows: &mut Vec<Vec<f64>>| -> Result<(), ImportError> {
-            let mut row = vec![t];
-            for (ci, vr, _) in &recorded {
-                row.push(insts[*ci].get_real(&[*vr])?[0]);
-            }
-            rows.push(row);
-            Ok(())
-        };
-    sample(&mut insts, start, &mut rows)?;
+    let sample = |insts: &mut Vec<Instance>, t: f64| -> Result<Vec<f64>, ImportError> {
+        let mut row = vec![t];
+        for (ci, vi, _) in &recorded {
+            row.push(match get(&mut insts[*ci], &fmus[*ci].md.variables[*vi])? {
+                Value::Real(x) => x,
+                Value::Integer(k) => f64::from(k),
+                Value::Boolean(b) => f64::from(u8::from(b)),
+                Value::String(_) => f64::NAN,
+            });
+        }
+        Ok(row)
+    };
+    rows.push(sample(&mut insts, start)?);
+    let mut progress = Progress::new(o.progress, start, stop);
     let mut k: u64 = 0;
     let mut t = start;
     while t < stop && (stop - t) > 1e-9 * stop.abs().max(1.0) {
-        exchange(&mut insts, &links, true)?;
         let next = (start + (k + 1) as f64 * h).min(stop);
+        if k > 0 {
+            exchange(&mut insts, &fmus, &plan, Some(next - t))?;
+            // The outputs at t after this point's inputs: the row of t.
+            let last = rows.len() - 1;
+            rows[last] = sample(&mut insts, t)?;
+        } else if plan.links.iter().any(|l| l.derivative) {
+            // The initial exchange set values only; now the derivatives for the first step.
+            exchange(&mut insts, &fmus, &plan, Some(next - t))?;
+        }
         for i in insts.iter_mut() {
             i.do_step(t, next - t)?;
         }
         k += 1;
         t = next;
-        sample(&mut insts, t, &mut rows)?;
+        rows.push(sample(&mut insts, t)?);
+        progress.at(t);
+    }
+    progress.done();
+    // The last point's inputs, so that its row shows the outputs they give.
+    if k > 0 {
+        exchange(&mut insts, &fmus, &plan, None)?;
+        let last = rows.len() - 1;
+        rows[last] = sample(&mut insts, t)?;
     }
     for i in insts.iter_mut() {
         i.terminate()?;
@@ -198,22 +170,246 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     Ok((Results { names, rows }, log))
 }
 
-/// Jacobi exchange: read every connected output (and derivative), then set every input.
-fn exchange(insts: &mut [Instance], links: &[Link], derivatives: bool) -> Result<(), ImportError> {
-    let mut values = Vec::with_capacity(links.len());
-    for l in links {
-        let v = insts[l.from.0].get_real(&[l.from.1])?[0];
-        let d = if derivatives && l.derivative {
-            Some(insts[l.from.0].get_real_output_derivatives(&[l.from.1])?[0])
+/// Check every connection, build the feedthrough graph and the exchange order.
+fn plan(
+    system: &System,
+    fmus: &[Fmu],
+    o: &CosimOptions,
+    log: &mut Vec<String>,
+) -> Result<Plan, ImportError> {
+    let index = |name: &str| {
+        system
+            .components
+            .iter()
+            .position(|c| c.name == name)
+            .ok_or_else(|| {
+                ImportError::Usage(format!(
+                    "a connection names an unknown component '{name}' (the system has {})",
+                    system
+                        .components
+                        .iter()
+                        .map(|c| c.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
+            })
+    };
+    let var = |ci: usize, name: &str| {
+        fmus[ci].md.index_of(name).ok_or_else(|| {
+            ImportError::Usage(format!(
+                "component '{}' has no variable '{name}'",
+                system.components[ci].name
+            ))
+        })
+    };
+    let mut graph = Graph::default();
+    // Graph node -> what the exchange does there.
+    let mut node_op: Vec<Op> = Vec::new();
+    let mut output_of: HashMap<(usize, usize), usize> = HashMap::new();
+    let mut outputs: Vec<(usize, usize)> = Vec::new();
+    let mut output_node: Vec<usize> = Vec::new();
+    let mut input_node: Vec<usize> = Vec::new();
+    let mut links: Vec<Link> = Vec::new();
+    let mut source = Vec::new();
+    let mut delayed = Vec::new();
+    let mut fed: HashMap<(usize, usize), usize> = HashMap::new();
+    for c in &system.connections {
+        let (fi, ti) = (index(&c.from.0)?, index(&c.to.0)?);
+        let from = (fi, var(fi, &c.from.1)?);
+        let to = (ti, var(ti, &c.to.1)?);
+        let end = |(ci, vi): (usize, usize)| End {
+            component: &system.components[ci].name,
+            md: &fmus[ci].md,
+            var: &fmus[ci].md.variables[vi],
+        };
+        let link = Link::new(&end(from), &end(to), from, to, !o.hold_only)?;
+        if let Some(&other) = fed.get(&to) {
+            return Err(ImportError::Usage(format!(
+                "{}.{} is connected twice: {} and {}",
+                c.to.0, c.to.1, links[other].name, link.name
+            )));
+        }
+        fed.insert(to, links.len());
+        if link.derivative {
+            log.push(format!(
+                "{}: output derivatives passed on (first-order hold)",
+                link.name
+            ));
+        }
+        if let Convert::Linear { factor, offset } = link.convert {
+            log.push(format!(
+                "{}: converted from {} to {} (x {factor} + {offset})",
+                link.name,
+                end(from).var.unit.as_deref().unwrap_or("?"),
+                end(to).var.unit.as_deref().unwrap_or("?")
+            ));
+        }
+        let j = match output_of.get(&from) {
+            Some(&j) => j,
+            None => {
+                let j = outputs.len();
+                outputs.push(from);
+                output_of.insert(from, j);
+                output_node.push(graph.add_node(format!("{}.{}", c.from.0, c.from.1)));
+                node_op.push(Op::Read(j));
+                j
+            }
+        };
+        let i = graph.add_node(format!("{}.{}", c.to.0, c.to.1));
+        node_op.push(Op::Write(links.len()));
+        input_node.push(i);
+        let delay = o.jacobi || c.delay;
+        if !delay {
+            graph.add_edge(output_node[j], i);
+        }
+        source.push(j);
+        delayed.push(delay);
+        links.push(link);
+    }
+    // Inside each component: an input feeds the outputs that depend on it directly.
+    let mut feeds_through = vec![false; outputs.len()];
+    for (j, &(ci, vo)) in outputs.iter().enumerate() {
+        for dep in fmus[ci].md.feedthrough(vo) {
+            if let Some(&l) = fed.get(&(ci, dep)) {
+                graph.add_edge(input_node[l], output_node[j]);
+                feeds_through[j] = true;
+            }
+        }
+    }
+    let order = graph.order().map_err(|cycle| {
+        ImportError::Usage(format!(
+            "algebraic loop: {}: each output on it depends directly on the input before it \
+             (ModelStructure), so no order of exchange gives every input this step's value. \
+             Run with --jacobi (every input takes its source's value from the step before), or \
+             declare one of its connections a delay (\"delay\": true in a JSON system)",
+            graph.describe(&cycle)
+        ))
+    })?;
+    let mut wants_derivative = vec![false; outputs.len()];
+    let mut snapshot = vec![false; outputs.len()];
+    for ((l, &j), &d) in links.iter().zip(&source).zip(&delayed) {
+        wants_derivative[j] |= l.derivative;
+        snapshot[j] |= d;
+    }
+    let mut ops: Vec<Op> = (0..outputs.len())
+        .filter(|&j| snapshot[j])
+        .map(Op::Snapshot)
+        .collect();
+    ops.extend(order.iter().map(|&n| node_op[n]));
+    let direct = (0..links.len())
+        .filter(|&l| !delayed[l] && feeds_through[source[l]])
+        .count();
+    log.push(if o.jacobi {
+        "scheme: Jacobi (every input takes its source's value from before the exchange)".into()
+    } else {
+        format!(
+            "scheme: exchange in direct-feedthrough order ({direct} of {} connections pass on \
+             an output that depends directly on an input set before it in the same exchange)",
+            links.len()
+        )
+    });
+    Ok(Plan {
+        outputs,
+        wants_derivative,
+        links,
+        source,
+        delayed,
+        ops,
+    })
+}
+
+/// The variables to record: (component, variable index, column name).
+fn recorded(
+    system: &System,
+    fmus: &[Fmu],
+    o: &CosimOptions,
+) -> Result<Vec<(usize, usize, String)>, ImportError> {
+    let mut out = Vec::new();
+    match &o.outputs {
+        Some(names) => {
+            for n in names {
+                let (c, v) = n.split_once('.').ok_or_else(|| {
+                    ImportError::Usage(format!("--outputs '{n}': expected component.variable"))
+                })?;
+                let ci = system
+                    .components
+                    .iter()
+                    .position(|x| x.name == c)
+                    .ok_or_else(|| {
+                        ImportError::Usage(format!("--outputs '{n}': no component '{c}'"))
+                    })?;
+                let vi = fmus[ci].md.index_of(v).ok_or_else(|| {
+                    ImportError::Usage(format!(
+                        "--outputs '{n}': component '{c}' has no variable '{v}'"
+                    ))
+                })?;
+                if fmus[ci].md.variables[vi].kind == Kind::String {
+                    return Err(ImportError::Usage(format!(
+                        "--outputs '{n}': a String cannot be recorded in a numeric result"
+                    )));
+                }
+                out.push((ci, vi, n.clone()));
+            }
+        }
+        None => {
+            for (ci, f) in fmus.iter().enumerate() {
+                for (vi, v) in f.md.variables.iter().enumerate() {
+                    if v.causality == "output" && v.kind == Kind::Real {
+                        out.push((ci, vi, format!("{}.{}", system.components[ci].name, v.name)));
+                    }
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// One exchange: the plan's reads and writes; `step` is the coming step's length when
+/// derivatives are to be passed on.
+fn exchange(
+    insts: &mut [Instance],
+    fmus: &[Fmu],
+    plan: &Plan,
+    step: Option<f64>,
+) -> Result<(), ImportError> {
+    let n = plan.outputs.len();
+    let mut now: Vec<Option<(Value, Option<f64>)>> = vec![None; n];
+    let mut before: Vec<Option<(Value, Option<f64>)>> = vec![None; n];
+    let read = |insts: &mut [Instance], k: usize| -> Result<(Value, Option<f64>), ImportError> {
+        let (ci, vi) = plan.outputs[k];
+        let v = &fmus[ci].md.variables[vi];
+        let value = get(&mut insts[ci], v)?;
+        let d = if step.is_some() && plan.wants_derivative[k] {
+            Some(insts[ci].get_real_output_derivatives(&[v.vr])?[0])
         } else {
             None
         };
-        values.push((v, d));
-    }
-    for (l, (v, d)) in links.iter().zip(values) {
-        insts[l.to.0].set_real(&[l.to.1], &[v])?;
-        if let Some(d) = d {
-            insts[l.to.0].set_real_input_derivatives(&[l.to.1], &[d])?;
+        Ok((value, d))
+    };
+    for op in &plan.ops {
+        match *op {
+            Op::Snapshot(k) => before[k] = Some(read(insts, k)?),
+            Op::Read(k) => now[k] = Some(read(insts, k)?),
+            Op::Write(l) => {
+                let link = &plan.links[l];
+                let s = plan.source[l];
+                let got = if plan.delayed[l] { &before[s] } else { &now[s] };
+                let Some((value, d)) = got else {
+                    return Err(ImportError::Usage(format!(
+                        "{}: internal error: the output was not read before the input",
+                        link.name
+                    )));
+                };
+                let value = link.apply(value)?;
+                let (ti, tv) = link.to;
+                let var = &fmus[ti].md.variables[tv];
+                set(&mut insts[ti], var, &value)?;
+                if let (Some(h), Some(d), true, Value::Real(x)) = (step, d, link.derivative, &value)
+                {
+                    let d = link.derivative_for(*x, *d, h);
+                    insts[ti].set_real_input_derivatives(&[var.vr], &[d])?;
+                }
+            }
         }
     }
     Ok(())

@@ -56,8 +56,33 @@ struct RawUnits {
 struct RawUnit {
     #[serde(rename = "@name")]
     name: String,
+    #[serde(rename = "BaseUnit")]
+    base: Option<RawBase>,
     #[serde(rename = "DisplayUnit", default)]
     display: Vec<RawDisplay>,
+}
+#[derive(Deserialize, Debug, Default)]
+struct RawBase {
+    #[serde(rename = "@kg", default)]
+    kg: i32,
+    #[serde(rename = "@m", default)]
+    m: i32,
+    #[serde(rename = "@s", default)]
+    s: i32,
+    #[serde(rename = "@A", default)]
+    a: i32,
+    #[serde(rename = "@K", default)]
+    k: i32,
+    #[serde(rename = "@mol", default)]
+    mol: i32,
+    #[serde(rename = "@cd", default)]
+    cd: i32,
+    #[serde(rename = "@rad", default)]
+    rad: i32,
+    #[serde(rename = "@factor")]
+    factor: Option<f64>,
+    #[serde(rename = "@offset")]
+    offset: Option<f64>,
 }
 #[derive(Deserialize, Debug)]
 struct RawDisplay {
@@ -144,6 +169,10 @@ struct RawType {
     display_unit: Option<String>,
     #[serde(rename = "@declaredType")]
     declared_type: Option<String>,
+    #[serde(rename = "@min")]
+    min: Option<String>,
+    #[serde(rename = "@max")]
+    max: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -162,6 +191,8 @@ struct RawUnknowns {
 struct RawUnknown {
     #[serde(rename = "@index")]
     index: usize,
+    #[serde(rename = "@dependencies")]
+    dependencies: Option<String>,
 }
 
 /// A variable's type.
@@ -187,14 +218,34 @@ pub struct Variable {
     pub start: Option<String>,
     pub unit: Option<String>,
     pub display_unit: Option<String>,
+    /// Declared bounds (Real, Integer, Enumeration), in the variable's unit.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
     pub description: String,
 }
 
-/// A unit and its display units (name, factor, offset).
+/// A unit, its SI base (when declared) and its display units (name, factor, offset).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unit {
     pub name: String,
+    pub base: Option<BaseUnit>,
     pub display: Vec<(String, f64, f64)>,
+}
+
+/// A unit's BaseUnit: exponents of kg, m, s, A, K, mol, cd, rad, and value_SI = factor v + offset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BaseUnit {
+    pub exponents: [i32; 8],
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// One output of ModelStructure/Outputs and the inputs it depends on directly (indices into
+/// `variables`); `None` when the FMU did not say, which FMI 2.0 reads as "depends on every input".
+#[derive(Clone, Debug, PartialEq)]
+pub struct Output {
+    pub index: usize,
+    pub dependencies: Option<Vec<usize>>,
 }
 
 /// An Enumeration type.
@@ -236,8 +287,8 @@ pub struct ModelDescription {
     pub enums: Vec<Enumeration>,
     pub default: DefaultExperiment,
     pub variables: Vec<Variable>,
-    /// Indices (0-based) of the outputs and initial unknowns.
-    pub outputs: Vec<usize>,
+    /// The outputs (0-based indices) with their direct dependencies, and the initial unknowns.
+    pub outputs: Vec<Output>,
     pub initial_unknowns: Vec<usize>,
 }
 
@@ -276,6 +327,11 @@ impl ModelDescription {
             .into_iter()
             .map(|u| Unit {
                 name: u.name,
+                base: u.base.map(|b| BaseUnit {
+                    exponents: [b.kg, b.m, b.s, b.a, b.k, b.mol, b.cd, b.rad],
+                    factor: b.factor.unwrap_or(1.0),
+                    offset: b.offset.unwrap_or(0.0),
+                }),
                 display: u
                     .display
                     .into_iter()
@@ -346,6 +402,16 @@ impl ModelDescription {
                     "{where_}: unit '{u}' is not in UnitDefinitions"
                 )));
             }
+            let bound =
+                |b: &Option<String>, which: &str| -> Result<Option<f64>, ImportError> {
+                    match b {
+                        None => Ok(None),
+                        Some(text) => text.trim().parse::<f64>().map(Some).map_err(|_| {
+                            bad(format!("{where_}: {which}=\"{text}\" is not a number"))
+                        }),
+                    }
+                };
+            let (min, max) = (bound(&t.min, "min")?, bound(&t.max, "max")?);
             variables.push(Variable {
                 name: v.name,
                 vr: v.vr,
@@ -356,6 +422,8 @@ impl ModelDescription {
                 start: t.start,
                 unit: t.unit,
                 display_unit: t.display_unit,
+                min,
+                max,
                 description: v.description,
             });
         }
@@ -376,8 +444,31 @@ impl ModelDescription {
                     .map(|o| o.unknowns)
                     .unwrap_or_default()
                     .iter()
-                    .map(|u| index(u, "Outputs"))
-                    .collect::<Result<Vec<_>, _>>()?,
+                    .map(|u| {
+                        let i = index(u, "Outputs")?;
+                        let dependencies = match &u.dependencies {
+                            None => None,
+                            Some(text) => Some(
+                                text.split_whitespace()
+                                    .map(|d| {
+                                        d.parse::<usize>()
+                                            .ok()
+                                            .filter(|&k| k >= 1 && k <= variables.len())
+                                            .map(|k| k - 1)
+                                            .ok_or_else(|| {
+                                                bad(format!(
+                                                    "ModelStructure/Outputs: Unknown index {}: dependency '{d}' is not an index 1..{}",
+                                                    u.index,
+                                                    variables.len()
+                                                ))
+                                            })
+                                    })
+                                    .collect::<Result<Vec<_>, _>>()?,
+                            ),
+                        };
+                        Ok(Output { index: i, dependencies })
+                    })
+                    .collect::<Result<Vec<_>, ImportError>>()?,
                 s.initial_unknowns
                     .map(|o| o.unknowns)
                     .unwrap_or_default()
@@ -418,6 +509,34 @@ impl ModelDescription {
     /// A variable by name.
     pub fn variable(&self, name: &str) -> Option<&Variable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The index of a variable by name.
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.variables.iter().position(|v| v.name == name)
+    }
+
+    /// The inputs (indices) output `index` depends on directly: its declared dependencies that
+    /// are inputs, or every input when it declares none (FMI 2.0's reading of a missing
+    /// attribute). Not an output of ModelStructure: every input too (the safe assumption).
+    pub fn feedthrough(&self, index: usize) -> Vec<usize> {
+        let declared = self
+            .outputs
+            .iter()
+            .find(|o| o.index == index)
+            .and_then(|o| o.dependencies.as_ref());
+        let is_input = |k: &usize| self.variables[*k].causality == "input";
+        match declared {
+            Some(d) => d.iter().copied().filter(is_input).collect(),
+            None => (0..self.variables.len()).filter(is_input).collect(),
+        }
+    }
+
+    /// The unit definition of `v`, if it names one.
+    pub fn unit_of(&self, v: &Variable) -> Option<&Unit> {
+        v.unit
+            .as_ref()
+            .and_then(|u| self.units.iter().find(|x| &x.name == u))
     }
 
     /// A value as text for `v` in SI, accepting a display unit suffix of its unit

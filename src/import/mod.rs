@@ -5,9 +5,12 @@
 
 pub mod archive;
 pub mod cosim;
+pub mod coupling;
 pub mod description;
+pub mod graph;
 pub mod instance;
 pub mod library;
+pub mod progress;
 pub mod simulate;
 pub mod system;
 

@@ -287,8 +287,7 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
     record(&mut inst, start, &mut rows)?;
     let mut time = start;
     let mut n: u64 = 0;
-    let total = ((stop - start) / h).ceil().max(1.0);
-    let mut shown = -1i64;
+    let mut progress = super::progress::Progress::new(o.progress, start, stop);
     while !(time > stop || isclose(time, stop)) {
         let regular = start + (n + 1) as f64 * h;
         let mut next = regular;
@@ -314,21 +313,9 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
         if isclose(time, regular) {
             n += 1;
         }
-        if o.progress {
-            let pct = (n as f64 / total * 100.0) as i64;
-            if pct != shown {
-                shown = pct;
-                eprint!(
-                    "\r{:>3}% [{:<40}] t = {time:.2} s",
-                    pct,
-                    "#".repeat((pct as usize * 40) / 100)
-                );
-            }
-        }
+        progress.at(time);
     }
-    if o.progress {
-        eprintln!();
-    }
+    progress.done();
     inst.terminate()?;
     Ok(Results { names, rows })
 }

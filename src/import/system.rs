@@ -1,6 +1,7 @@
 //! Co-simulation systems read from SSP (an .ssp archive or a SystemStructure.ssd: components,
-//! connections, parameter bindings, default experiment) or from libcosim's
-//! OspSystemStructure.xml. Elements are matched by local name, whatever their namespace prefix.
+//! connections, parameter bindings, default experiment), from libcosim's OspSystemStructure.xml,
+//! or from a short JSON system file (see [`System::load_json`]). XML elements are matched by
+//! local name, whatever their namespace prefix.
 
 use super::archive::{MAX_UNPACKED, TempDir, unpack};
 use crate::error::ImportError;
@@ -20,6 +21,9 @@ pub struct ComponentSpec {
 pub struct Connection {
     pub from: (String, String),
     pub to: (String, String),
+    /// The input takes its source's value from before this communication point's exchange (a
+    /// declared delay of one step, which breaks an algebraic loop).
+    pub delay: bool,
 }
 
 /// A system of connected FMUs.
@@ -76,9 +80,13 @@ impl System {
         }
     }
 
-    /// Read a system from an .ssp, a .ssd or an OspSystemStructure.xml.
+    /// Read a system from an .ssp, a .ssd, an OspSystemStructure.xml or a .json system file.
     pub fn load(path: &Path) -> Result<System, ImportError> {
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if ext == "json" {
+            let text = std::fs::read_to_string(path).map_err(|e| err(path, e.to_string()))?;
+            return Self::load_json(path, &text);
+        }
         if ext == "ssp" {
             let dir = unpack(path, MAX_UNPACKED)?;
             let ssd = dir.path.join("SystemStructure.ssd");
@@ -95,6 +103,136 @@ impl System {
         } else {
             Self::load_ssd(path)
         }
+    }
+
+    /// A JSON system file: FMU paths relative to the file, parameters as numbers, booleans or
+    /// text (display units and Enumeration item names accepted), connections as
+    /// `"component.output -> component.input"` or `{"from": .., "to": .., "delay": true}`:
+    ///
+    /// ```json
+    /// {
+    ///   "name": "guided",
+    ///   "start": 0, "stop": 60, "step": 0.1,
+    ///   "components": [
+    ///     {"name": "guidance", "fmu": "Guidance.fmu", "parameters": {"amplitude": "20deg"}},
+    ///     {"name": "inverse", "fmu": "NpsAuvInverse-paper-5.2a-guided.fmu"},
+    ///     {"name": "forward", "fmu": "NpsAuv.fmu"}
+    ///   ],
+    ///   "connections": [
+    ///     "guidance.psi -> inverse.loop2_reference_input",
+    ///     "inverse.delta_r -> forward.delta_r"
+    ///   ]
+    /// }
+    /// ```
+    pub fn load_json(path: &Path, text: &str) -> Result<System, ImportError> {
+        #[derive(serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct RawSystem {
+            #[serde(default)]
+            name: String,
+            start: Option<f64>,
+            stop: Option<f64>,
+            step: Option<f64>,
+            components: Vec<RawComponent>,
+            #[serde(default)]
+            connections: Vec<RawConnection>,
+        }
+        #[derive(serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct RawComponent {
+            name: String,
+            fmu: PathBuf,
+            #[serde(default)]
+            parameters: serde_json::Map<String, serde_json::Value>,
+        }
+        #[derive(serde::Deserialize)]
+        #[serde(untagged)]
+        enum RawConnection {
+            Text(String),
+            Full {
+                from: String,
+                to: String,
+                #[serde(default)]
+                delay: bool,
+            },
+        }
+        let raw: RawSystem = serde_json::from_str(text).map_err(|e| {
+            err(
+                path,
+                format!(
+                    "not a system file: {e} (expected {{\"components\": [{{\"name\": .., \"fmu\": ..}}], \"connections\": [\"a.y -> b.u\"]}})"
+                ),
+            )
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        let mut sys = System::empty(if raw.name.is_empty() {
+            path.file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or("system")
+        } else {
+            &raw.name
+        });
+        (sys.start, sys.stop, sys.step) = (raw.start, raw.stop, raw.step);
+        for c in raw.components {
+            if sys.components.iter().any(|x| x.name == c.name) {
+                return Err(err(path, format!("component '{}' is named twice", c.name)));
+            }
+            let mut parameters = Vec::new();
+            for (k, v) in c.parameters {
+                let text = match v {
+                    serde_json::Value::String(s) => s,
+                    serde_json::Value::Number(n) => n.to_string(),
+                    serde_json::Value::Bool(b) => b.to_string(),
+                    other => {
+                        return Err(err(
+                            path,
+                            format!(
+                                "component '{}', parameter '{k}' = {other}: expected a number, true/false or text",
+                                c.name
+                            ),
+                        ));
+                    }
+                };
+                parameters.push((k, text));
+            }
+            sys.components.push(ComponentSpec {
+                name: c.name,
+                source: base.join(c.fmu),
+                parameters,
+            });
+        }
+        let split = |end: &str, what: &str| -> Result<(String, String), ImportError> {
+            end.trim()
+                .split_once('.')
+                .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
+                .filter(|(a, b)| !a.is_empty() && !b.is_empty())
+                .ok_or_else(|| {
+                    err(
+                        path,
+                        format!("connection {what} '{end}': expected component.variable"),
+                    )
+                })
+        };
+        for c in raw.connections {
+            let (from, to, delay) = match c {
+                RawConnection::Text(t) => {
+                    let (a, b) = t.split_once("->").ok_or_else(|| {
+                        err(
+                            path,
+                            format!(
+                                "connection '{t}': expected \"component.output -> component.input\""
+                            ),
+                        )
+                    })?;
+                    (split(a, "source")?, split(b, "target")?, false)
+                }
+                RawConnection::Full { from, to, delay } => {
+                    (split(&from, "source")?, split(&to, "target")?, delay)
+                }
+            };
+            sys.connections.push(Connection { from, to, delay });
+        }
+        Ok(sys)
     }
 
     fn load_ssd(path: &Path) -> Result<System, ImportError> {
@@ -143,6 +281,7 @@ impl System {
                     sys.connections.push(Connection {
                         from: (g("startElement")?, g("startConnector")?),
                         to: (g("endElement")?, g("endConnector")?),
+                        delay: false,
                     });
                 }
                 "DefaultExperiment" => {
@@ -198,7 +337,11 @@ impl System {
                         if pending.len() == 2 {
                             let to = pending.pop().unwrap_or_default();
                             let from = pending.pop().unwrap_or_default();
-                            sys.connections.push(Connection { from, to });
+                            sys.connections.push(Connection {
+                                from,
+                                to,
+                                delay: false,
+                            });
                         }
                     }
                     "StartTime" | "BaseStepSize" | "StopTime" => text_of = Some(local(e)),
