@@ -67,6 +67,18 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     inverse_for(&invsim::case::Case::load(
         invsim::package::VERIFICATION_CASE,
     )?)?;
+    // The guidance example's inverse FMU (heading reference from outside) and its system file.
+    inverse_for(&invsim::case::Case::load("paper-5.2a-guided")?)?;
+    let guided =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/guidance/guided.json");
+    if guided.exists() {
+        let p = a.out.join("guided.json");
+        std::fs::copy(&guided, &p)?;
+        println!(
+            "{} (needs ZigZag.fmu: pythonfmu build -f examples/guidance/zigzag.py)",
+            p.display()
+        );
+    }
     // The verification system: an .ssp holding both FMUs, and the OSP description beside them.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/verification");
     let ssd = root.join("SystemStructure.ssd");

@@ -466,7 +466,11 @@ impl Component for InverseFmu {
             let l = &inv.loops[k];
             let e = l.reference.value(t) - s.z.x[l.output];
             let edot = ref_rate(k) - f[l.output];
-            return Ok(s.signs[k] * (l.gain * edot + l.integral_gain * e));
+            let d = s.signs[k] * (l.gain * edot + l.integral_gain * e);
+            // The actuator cannot move faster than its rate limit: a master extrapolating
+            // with this derivative must not either.
+            let rate = inv.model.actuators().rate_max[a];
+            return Ok(if rate > 0.0 { d.clamp(-rate, rate) } else { d });
         }
         if (lay.state0..lay.state0 + 12).contains(&index) {
             return Ok(f[index - lay.state0]);

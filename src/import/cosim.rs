@@ -33,6 +33,9 @@ pub struct CosimOptions {
     /// Exchange all values at once (each input gets its source's value from before the
     /// exchange): the Jacobi scheme, which also runs systems with algebraic loops.
     pub jacobi: bool,
+    /// Where a source gives no output derivatives but the target interpolates inputs, pass on
+    /// the slope between the last two communication points.
+    pub extrapolate: bool,
     /// component.variable names to record (default: every Real output of every component).
     pub outputs: Option<Vec<String>>,
     /// Draw a progress bar on stderr.
@@ -114,7 +117,8 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         insts.push(i);
     }
     // The initial exchange in initialisation mode (no derivatives), then leave it.
-    exchange(&mut insts, &fmus, &plan, None)?;
+    let mut memory = vec![None; plan.links.len()];
+    exchange(&mut insts, &fmus, &plan, &mut memory, start, None)?;
     for i in insts.iter_mut() {
         i.exit_initialization_mode()?;
     }
@@ -141,13 +145,13 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     while t < stop && (stop - t) > 1e-9 * stop.abs().max(1.0) {
         let next = (start + (k + 1) as f64 * h).min(stop);
         if k > 0 {
-            exchange(&mut insts, &fmus, &plan, Some(next - t))?;
+            exchange(&mut insts, &fmus, &plan, &mut memory, t, Some(next - t))?;
             // The outputs at t after this point's inputs: the row of t.
             let last = rows.len() - 1;
             rows[last] = sample(&mut insts, t)?;
         } else if plan.links.iter().any(|l| l.derivative) {
             // The initial exchange set values only; now the derivatives for the first step.
-            exchange(&mut insts, &fmus, &plan, Some(next - t))?;
+            exchange(&mut insts, &fmus, &plan, &mut memory, t, Some(next - t))?;
         }
         for i in insts.iter_mut() {
             i.do_step(t, next - t)?;
@@ -160,7 +164,7 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     progress.done();
     // The last point's inputs, so that its row shows the outputs they give.
     if k > 0 {
-        exchange(&mut insts, &fmus, &plan, None)?;
+        exchange(&mut insts, &fmus, &plan, &mut memory, t, None)?;
         let last = rows.len() - 1;
         rows[last] = sample(&mut insts, t)?;
     }
@@ -222,7 +226,7 @@ fn plan(
             md: &fmus[ci].md,
             var: &fmus[ci].md.variables[vi],
         };
-        let link = Link::new(&end(from), &end(to), from, to, !o.hold_only)?;
+        let link = Link::new(&end(from), &end(to), from, to, !o.hold_only, o.extrapolate)?;
         if let Some(&other) = fed.get(&to) {
             return Err(ImportError::Usage(format!(
                 "{}.{} is connected twice: {} and {}",
@@ -233,6 +237,12 @@ fn plan(
         if link.derivative {
             log.push(format!(
                 "{}: output derivatives passed on (first-order hold)",
+                link.name
+            ));
+        }
+        if link.estimate {
+            log.push(format!(
+                "{}: the source gives no derivatives; the slope over the last step is passed on",
                 link.name
             ));
         }
@@ -370,6 +380,8 @@ fn exchange(
     insts: &mut [Instance],
     fmus: &[Fmu],
     plan: &Plan,
+    memory: &mut [Option<(f64, f64)>],
+    t: f64,
     step: Option<f64>,
 ) -> Result<(), ImportError> {
     let n = plan.outputs.len();
@@ -400,14 +412,28 @@ fn exchange(
                         link.name
                     )));
                 };
+                let raw = match value {
+                    Value::Real(x) => Some(*x),
+                    _ => None,
+                };
                 let value = link.apply(value)?;
                 let (ti, tv) = link.to;
                 let var = &fmus[ti].md.variables[tv];
                 set(&mut insts[ti], var, &value)?;
-                if let (Some(h), Some(d), true, Value::Real(x)) = (step, d, link.derivative, &value)
-                {
-                    let d = link.derivative_for(*x, *d, h);
-                    insts[ti].set_real_input_derivatives(&[var.vr], &[d])?;
+                if let (Value::Real(x), Some(y)) = (&value, raw) {
+                    // d in the source's unit (derivative_for converts it).
+                    let d = match (link.derivative, link.estimate, d, memory[l]) {
+                        (true, _, Some(d), _) => Some(*d),
+                        (_, true, _, Some((t0, y0))) if t > t0 => Some((y - y0) / (t - t0)),
+                        _ => None,
+                    };
+                    if link.estimate {
+                        memory[l] = Some((t, y));
+                    }
+                    if let (Some(h), Some(d)) = (step, d) {
+                        let d = link.derivative_for(*x, d, h);
+                        insts[ti].set_real_input_derivatives(&[var.vr], &[d])?;
+                    }
                 }
             }
         }

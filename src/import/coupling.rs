@@ -64,6 +64,10 @@ pub struct Link {
     /// Pass the output's first derivative on (Reals whose source provides it and whose target
     /// interpolates inputs, unless the run holds inputs).
     pub derivative: bool,
+    /// Pass on a derivative estimated from the last two communication points instead (Reals
+    /// whose source provides no derivatives and whose target interpolates inputs, when the run
+    /// asks for it).
+    pub estimate: bool,
     /// The range the target input may take, in its unit, from the declared min/max of both ends.
     pub lower: Option<f64>,
     pub upper: Option<f64>,
@@ -144,6 +148,7 @@ impl Link {
         from: (usize, usize),
         to: (usize, usize),
         pass_derivatives: bool,
+        estimate_derivatives: bool,
     ) -> Result<Link, ImportError> {
         let name = format!("{} -> {}", a.name(), b.name());
         if a.var.causality != "output" {
@@ -190,10 +195,12 @@ impl Link {
                 )));
             }
         };
-        let derivative = pass_derivatives
-            && a.var.kind == Kind::Real
-            && a.md.cs.max_output_derivative_order >= 1
-            && b.md.cs.interpolate_inputs;
+        let real = a.var.kind == Kind::Real && b.md.cs.interpolate_inputs;
+        let derivative = pass_derivatives && real && a.md.cs.max_output_derivative_order >= 1;
+        let estimate = pass_derivatives
+            && estimate_derivatives
+            && real
+            && a.md.cs.max_output_derivative_order == 0;
         // The source's bounds in the target's unit, intersected with the target's own.
         let map = |x: f64| match convert {
             Convert::Linear { factor, offset } => factor * x + offset,
@@ -213,6 +220,7 @@ impl Link {
             name,
             convert,
             derivative,
+            estimate,
             lower: pick(lower, b.var.min, f64::max),
             upper: pick(upper, b.var.max, f64::min),
         })
@@ -308,7 +316,7 @@ mod tests {
             md,
             var: md.variable(n).unwrap(),
         };
-        Link::new(&end(a), &end(b), (0, 0), (0, 1), true)
+        Link::new(&end(a), &end(b), (0, 0), (0, 1), true, false)
     }
 
     #[test]

@@ -15,6 +15,25 @@ pub use crate::fmi2_types::FixedLogger as Logger;
 /// fmi2CallbackFunctions with that logger.
 pub type Callbacks = crate::fmi2_types::CallbackFunctions<Logger>;
 
+/// The loader's own reason (libloading keeps dlerror()'s text in the error's source), and what
+/// to do where the reason is a known one.
+fn loader_message(e: &libloading::Error) -> String {
+    let mut m = e.to_string();
+    let mut src = std::error::Error::source(e);
+    while let Some(s) = src {
+        m = format!("{m}: {s}");
+        src = s.source();
+    }
+    if m.contains("undefined symbol: _Py") || m.contains("undefined symbol: Py") {
+        m.push_str(
+            " (the binary expects the Python runtime in the host process, as FMUs built with \
+             PythonFMU do: run with LD_PRELOAD set to the libpython3.x.so of the Python it was \
+             built for, e.g. LD_PRELOAD=$(python3 -c \"import sysconfig as s; print(s.get_config_var('LIBDIR') + '/' + s.get_config_var('LDLIBRARY'))\"))",
+        );
+    }
+    m
+}
+
 macro_rules! api {
     ($($field:ident : $name:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
         /// The resolved FMI 2.0 functions of one loaded binary.
@@ -33,7 +52,7 @@ macro_rules! api {
                 }
                 // SAFETY: loading a library runs its initialisers; an FMU binary is trusted code
                 // once the user chooses to run it (as in every FMI master).
-                let lib = unsafe { libloading::Library::new(path) }.map_err(|e| err(e.to_string()))?;
+                let lib = unsafe { libloading::Library::new(path) }.map_err(|e| err(loader_message(&e)))?;
                 $(
                     // SAFETY: the symbol has the FMI 2.0 signature declared in fmi2FunctionTypes.h.
                     let $field = *unsafe { lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>(concat!($name, "\0").as_bytes()) }
