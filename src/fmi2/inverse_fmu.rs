@@ -66,6 +66,9 @@ pub struct InverseFmu {
     pub(super) dual: Option<DualRun>,
     /// An external reference input was set since the outputs were computed.
     inputs_changed: bool,
+    /// Loops whose external reference input was set since the last step: the reference may
+    /// jump at the step's start, and the actuator with it.
+    reference_set: [bool; MAX_LOOPS],
     /// The stepper before the step in progress (put back if it fails; reused, not allocated).
     backup: Option<Stepper<12, 6>>,
     /// What the outputs computed at the last communication point: its time, the references and
@@ -310,6 +313,7 @@ impl Component for InverseFmu {
             time: 0.0,
             dual: None,
             inputs_changed: false,
+            reference_set: [false; MAX_LOOPS],
             backup: None,
             at_point: None,
         }
@@ -369,6 +373,16 @@ impl Component for InverseFmu {
         set_external_references(lay, &self.ref_derivative, inv, store, t);
         let inv = &*inv;
         copy_stepper(&mut self.backup, s);
+        // A reference held over each communication step is a staircase: the actuator jumps up
+        // at each point and eases back within the step, a sign flip of its change that is the
+        // input's doing, not a numerical oscillation. The step-frequency watch starts afresh.
+        for (k, set) in self.reference_set.iter_mut().enumerate() {
+            if std::mem::take(set)
+                && let Some(a) = s.alternation.get_mut(k)
+            {
+                *a = (0.0, 0);
+            }
+        }
         let saved = (self.energy, self.dual.clone(), self.figures);
         let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
         let end = grid.end();
@@ -511,6 +525,7 @@ impl Component for InverseFmu {
         {
             self.ref_derivative[k] = 0.0;
             self.inputs_changed = true;
+            self.reference_set[k] = true;
         }
     }
 

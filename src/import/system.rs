@@ -209,7 +209,10 @@ impl System {
                 .ok_or_else(|| {
                     err(
                         path,
-                        format!("connection {what} '{end}': expected component.variable"),
+                        format!(
+                            "connection {what} '{}': expected component.variable",
+                            end.trim()
+                        ),
                     )
                 })
         };
@@ -363,5 +366,63 @@ impl System {
             }
         }
         Ok(sys)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: &str) -> Result<System, ImportError> {
+        System::load_json(Path::new("/sys/x.json"), text)
+    }
+
+    #[test]
+    fn reads_a_json_system() {
+        let s = load(
+            r#"{"stop": 5, "components": [
+                {"name": "a", "fmu": "A.fmu", "parameters": {"k": 2, "on": true, "m": "Fast"}},
+                {"name": "b", "fmu": "/abs/B.fmu"}],
+              "connections": ["a.y -> b.u", {"from": "b.y", "to": "a.u", "delay": true}]}"#,
+        )
+        .unwrap();
+        assert_eq!(s.name, "x");
+        assert_eq!(s.stop, Some(5.0));
+        assert_eq!(s.components[0].source, Path::new("/sys/A.fmu"));
+        assert_eq!(s.components[1].source, Path::new("/abs/B.fmu"));
+        assert_eq!(
+            s.components[0].parameters,
+            vec![
+                ("k".into(), "2".into()),
+                ("m".into(), "Fast".into()),
+                ("on".into(), "true".into())
+            ]
+        );
+        assert_eq!(
+            s.connections[0],
+            Connection {
+                from: ("a".into(), "y".into()),
+                to: ("b".into(), "u".into()),
+                delay: false
+            }
+        );
+        assert!(s.connections[1].delay);
+    }
+
+    #[test]
+    fn json_errors_name_what_is_wrong() {
+        let e = |t: &str| load(t).unwrap_err().to_string();
+        let m = e(r#"{"components": [{"name": "a", "fmu": "A.fmu"}], "connections": ["a.y b.u"]}"#);
+        assert!(m.contains("connection 'a.y b.u'"), "{m}");
+        let m =
+            e(r#"{"components": [{"name": "a", "fmu": "A.fmu"}], "connections": ["a -> b.u"]}"#);
+        assert!(m.contains("'a': expected component.variable"), "{m}");
+        let m =
+            e(r#"{"components": [{"name": "a", "fmu": "A.fmu"}, {"name": "a", "fmu": "B.fmu"}]}"#);
+        assert!(m.contains("'a' is named twice"), "{m}");
+        let m = e(r#"{"components": [{"name": "a", "fmu": "A.fmu", "parameters": {"k": [1]}}]}"#);
+        assert!(m.contains("parameter 'k' = [1]"), "{m}");
+        let m = e(r#"{"componets": []}"#);
+        assert!(m.contains("componets"), "{m}");
     }
 }

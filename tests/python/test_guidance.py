@@ -103,6 +103,15 @@ def test_guided_chain_follows_the_inverse_as_closely_as_the_cli_replay(system, t
     assert errors["jacobi, held"] > 1.3 * errors["feedthrough order, held"], errors
 
 
+def test_a_held_reference_staircase_is_not_taken_for_an_instability(system, tmp_path):
+    # Held over 0.02 s (two internal steps), the reference steps at every point and the rudder
+    # jumps and eases back: a sign flip of its change every internal step, which the
+    # divergence watch once took for a numerical oscillation (the step was discarded at 5.86 s).
+    path, _ = system
+    r = cosim(path, tmp_path / "o.csv", "--step", "0.02", "--hold", "--stop-time", "10")
+    assert "10 rows" not in r.stdout and "501 rows" in r.stdout, r.stdout
+
+
 def test_guided_chain_equals_a_gauss_seidel_loop_in_fmpy(system, tmp_path):
     path, sysj = system
     h, stop = 0.1, 60.0
