@@ -234,3 +234,93 @@ def test_a_pythonfmu_binary_without_libpython_says_why(system, tmp_path):
     assert r.returncode != 0
     assert "component 'guidance'" in r.stderr and "undefined symbol" in r.stderr, r.stderr
     assert "LD_PRELOAD" in r.stderr, r.stderr
+
+
+SOURCE = '''
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Integer, Real, String
+
+
+class Source(Fmi2Slave):
+    """Counts steps: an Integer, a Boolean (odd step), a String and a Real."""
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.count = 0
+        self.odd = False
+        self.label = "step 0"
+        self.x = 0.0
+        self.register_variable(Integer("count", causality=Fmi2Causality.output))
+        self.register_variable(Boolean("odd", causality=Fmi2Causality.output))
+        self.register_variable(String("label", causality=Fmi2Causality.output))
+        self.register_variable(Real("x", causality=Fmi2Causality.output))
+
+    def do_step(self, current_time, step_size):
+        self.count += 1
+        self.odd = self.count % 2 == 1
+        self.label = f"step {self.count}"
+        self.x = 0.5 * self.count
+        return True
+'''
+
+SINK = '''
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Integer, Real, String
+
+
+class Sink(Fmi2Slave):
+    """Echoes what it receives, so the master's record shows what arrived."""
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.n = 0
+        self.flag = False
+        self.text = ""
+        self.v = 0.0
+        self.n_seen = 0
+        self.flag_seen = False
+        self.text_length = 0
+        self.v_seen = 0.0
+        for cls, name in [(Integer, "n"), (Boolean, "flag"), (String, "text"), (Real, "v")]:
+            self.register_variable(cls(name, causality=Fmi2Causality.input))
+        for cls, name in [(Integer, "n_seen"), (Boolean, "flag_seen"), (Integer, "text_length"),
+                          (Real, "v_seen")]:
+            self.register_variable(cls(name, causality=Fmi2Causality.output))
+
+    def do_step(self, current_time, step_size):
+        self.n_seen, self.flag_seen, self.v_seen = self.n, self.flag, self.v
+        self.text_length = len(self.text)
+        return True
+'''
+
+
+def test_connections_of_every_type(tmp_path):
+    for name, text in [("source", SOURCE), ("sink", SINK)]:
+        script = tmp_path / f"{name}.py"
+        script.write_text(text)
+        build_pythonfmu(script, tmp_path)
+    sysj = {"components": [{"name": "a", "fmu": "Source.fmu"}, {"name": "b", "fmu": "Sink.fmu"}],
+            "connections": ["a.count -> b.n", "a.odd -> b.flag", "a.label -> b.text",
+                            "a.x -> b.v"], "stop": 1.0, "step": 0.1}
+    path = tmp_path / "types.json"
+    path.write_text(json.dumps(sysj))
+    out = tmp_path / "o.csv"
+    r = subprocess.run([str(BIN), "cosim", str(path), "--out", str(out), "--outputs",
+                        "a.count,b.n_seen,b.flag_seen,b.text_length,b.v_seen"],
+                       capture_output=True, text=True, env=HOST_ENV)
+    assert r.returncode == 0, r.stderr
+    got = read_csv(out)
+    # At the end of step k the sink has seen what the source gave at its start: k - 1.
+    k = np.arange(len(got["time"]))
+    seen = np.maximum(k - 1, 0)
+    np.testing.assert_array_equal(got["a.count"], k)
+    np.testing.assert_array_equal(got["b.n_seen"], seen)
+    np.testing.assert_array_equal(got["b.flag_seen"], seen % 2)
+    np.testing.assert_array_equal(got["b.text_length"],
+                                  [0] + [len(f"step {s}") for s in seen[1:]])
+    np.testing.assert_array_equal(got["b.v_seen"], 0.5 * seen)
+    # A type mismatch is refused before the run, naming the connection.
+    sysj["connections"] = ["a.count -> b.v"]
+    path.write_text(json.dumps(sysj))
+    r = subprocess.run([str(BIN), "cosim", str(path)], capture_output=True, text=True,
+                       env=HOST_ENV)
+    assert r.returncode != 0
+    assert "a.count -> b.v: the output is Integer, the input Real" in r.stderr, r.stderr
