@@ -295,7 +295,7 @@ fn inverse_set_overrides_and_errors() {
     );
     let (code, stdout, _) = invsim(&["inverse", "x", "--list"]);
     assert_eq!(code, 0);
-    assert_eq!(stdout.lines().count(), 10);
+    assert_eq!(stdout.lines().count(), invsim::case::builtin::NAMES.len());
 }
 
 #[test]

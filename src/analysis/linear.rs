@@ -8,19 +8,21 @@ use crate::inverse::inverter::Stepper;
 use crate::model::{GenericModel, Limit};
 use nalgebra::{Complex, DMatrix};
 
-/// The closed-loop Jacobian at time `t` and stepper state `s`, with the loops' gains replaced
-/// by `gains` (one per loop), for internal step `h` (rate limits act over it).
+/// The closed-loop Jacobian at time `t` and stepper state `s`, with the loops' gains and rate
+/// gains replaced by `gains` and `rate_gains` (one per loop), for internal step `h` (rate limits
+/// act over it).
 ///
 /// The operating point (state, applied inputs, which actuators sit at a limit) is the run's; the
 /// gains change only the feedback around it: J = [A + B F, B G; -C, 0] with A, B the model's
-/// exact Jacobians (dual numbers), F = -s K on each free actuator's output column, G = s K_i for
-/// integral loops. A saturated actuator feeds nothing back, as in the run.
+/// exact Jacobians (dual numbers), F = -s K on each free actuator's output column (and
+/// -s K_d A[output, :] for a rate term), G = s K_i for integral loops. A saturated actuator feeds nothing back, as in the run.
 pub fn closed_loop_jacobian<M, const NX: usize, const NU: usize>(
     inv: &Inverter<M, NX, NU>,
     s: &Stepper<NX, NU>,
     t: f64,
     h: f64,
     gains: &[f64],
+    rate_gains: &[f64],
 ) -> Result<DMatrix<f64>, ModelError>
 where
     M: GenericModel<NX, NU>,
@@ -44,6 +46,15 @@ where
         let sk = s.signs[k];
         for r in 0..NX {
             j[(r, l.output)] -= b[(r, l.actuator)] * sk * gains[k];
+        }
+        if rate_gains[k] > 0.0 {
+            // u_a += s K_d (r' - y'), y' = A[output, :] x near the point (a kinematic output's
+            // rate does not depend on the inputs).
+            for r in 0..NX {
+                for c in 0..NX {
+                    j[(r, c)] -= b[(r, l.actuator)] * sk * rate_gains[k] * a[(l.output, c)];
+                }
+            }
         }
         if let Some(col) = integral.iter().position(|&q| q == k) {
             for r in 0..NX {

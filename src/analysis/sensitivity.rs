@@ -6,7 +6,7 @@
 
 use crate::case::Case;
 use crate::error::InverseError;
-use crate::inverse::loops::{closed_loop_rhs, commands, reference_values};
+use crate::inverse::loops::{closed_loop_rhs, commands, output_rates, reference_values};
 use crate::inverse::trim::trim_sensitivity;
 use crate::inverse::{Inverter, Trim};
 use crate::model::params::COEFF_INFO;
@@ -106,7 +106,11 @@ impl DualRun {
     /// The input applied on the step of length `h` that starts at `t`.
     pub fn applied(&self, inv: &Inv, signs: &[f64], t: f64, h: f64) -> SVector<Dual64, 6> {
         let refs = reference_values(&inv.loops, t);
-        let (cmd, _) = commands(&inv.loops, signs, &inv.fixed, &refs, &self.z.x, &self.z.xi);
+        let ydot =
+            output_rates(&self.model, &inv.loops, &self.z.x).unwrap_or_else(|_| SVector::zeros());
+        let (cmd, _) = commands(
+            &inv.loops, signs, &inv.fixed, &refs, &self.z.x, &self.z.xi, &ydot,
+        );
         self.model.actuators.shape(&cmd, self.prev.as_ref(), h).0
     }
 

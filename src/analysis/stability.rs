@@ -1,12 +1,14 @@
 //! Fixed-step RK4 against the closed loop's eigenvalues: the stability region |R(lambda h)| <= 1
 //! with R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 (the whole complex region, not only the real
-//! axis), the largest stable internal step, the largest stable gain per loop at a step, and the
-//! loop behind each fast eigenvalue.
+//! axis), the largest stable internal step, the largest stable gain per loop at a step, the
+//! loop behind each fast eigenvalue, and for angle and position loops a rate gain for a chosen
+//! damping with the largest stable one.
 
 use super::linear::{closed_loop_jacobian, eigenvalues};
 use crate::error::{InverseError, ModelError};
 use crate::inverse::Inverter;
 use crate::inverse::inverter::Stepper;
+use crate::inverse::loops::effectiveness;
 use crate::model::GenericModel;
 use nalgebra::Complex;
 
@@ -76,6 +78,69 @@ pub struct Analysis {
     pub fastest: Vec<(Complex<f64>, Option<usize>)>,
     /// Eigenvalues with a positive real part (a physically unstable closed loop).
     pub unstable_modes: Vec<Complex<f64>>,
+    /// Per loop, output-rate advice where a rate term applies (positions and angles whose
+    /// actuator acts on the output's second derivative).
+    pub rate: Vec<Option<RateAdvice>>,
+}
+
+/// Output-rate advice for one loop: the loop seen as y'' = c u (c its control effectiveness at
+/// the point), closed by u = s (K e + K_d e'), has lambda^2 + |c| K_d lambda + |c| K = 0, natural
+/// frequency sqrt(|c| K) and damping |c| K_d / (2 sqrt(|c| K)). The vehicle's own damping comes on
+/// top (the eigenvalues of the full closed loop include it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RateAdvice {
+    /// The damping asked for.
+    pub damping: f64,
+    /// sqrt(|c| K) [rad/s].
+    pub natural_frequency: f64,
+    /// The loop's damping with its present rate gain (from the formula above).
+    pub present_damping: f64,
+    /// K_d = 2 damping sqrt(K / |c|).
+    pub suggested: f64,
+    /// Whether the whole closed loop is stable at the step with the suggested rate gain.
+    pub suggested_stable: bool,
+    /// The largest rate gain stable at the step with the other gains as they are (None: above
+    /// 1e4 times the suggested one; 0: none).
+    pub max_stable: Option<f64>,
+}
+
+/// The largest value of a gain for which `stable` holds, from `g0 > 0` (None: above 1e4 g0;
+/// Some(0): not even g0 / 1e4), to a relative 1e-4.
+fn largest_stable(
+    g0: f64,
+    stable: &dyn Fn(f64) -> Result<bool, ModelError>,
+) -> Result<Option<f64>, ModelError> {
+    let (mut lo, mut hi);
+    if stable(g0)? {
+        lo = g0;
+        hi = g0 * 2.0;
+        while stable(hi)? {
+            lo = hi;
+            hi *= 2.0;
+            if hi > g0 * 1e4 {
+                return Ok(None);
+            }
+        }
+    } else {
+        hi = g0;
+        lo = g0 / 2.0;
+        while !stable(lo)? && lo > g0 * 1e-4 {
+            hi = lo;
+            lo /= 2.0;
+        }
+        if !stable(lo)? {
+            return Ok(Some(0.0));
+        }
+    }
+    while hi / lo > 1.0 + 1e-4 {
+        let mid = (lo * hi).sqrt();
+        if stable(mid)? {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(Some(lo))
 }
 
 /// Linearise the closed loop at `s` (time `t`) and analyse it for internal step `h`.
@@ -88,10 +153,29 @@ pub fn analyse<M, const NX: usize, const NU: usize>(
 where
     M: GenericModel<NX, NU>,
 {
+    analyse_for(inv, s, t, h, DEFAULT_DAMPING)
+}
+
+/// The damping `invsim analyse` suggests rate gains for.
+pub const DEFAULT_DAMPING: f64 = 0.7;
+
+/// [`analyse`], suggesting rate gains for `damping`.
+pub fn analyse_for<M, const NX: usize, const NU: usize>(
+    inv: &Inverter<M, NX, NU>,
+    s: &Stepper<NX, NU>,
+    t: f64,
+    h: f64,
+    damping: f64,
+) -> Result<Analysis, InverseError>
+where
+    M: GenericModel<NX, NU>,
+{
     let gains: Vec<f64> = inv.loops.iter().map(|l| l.gain).collect();
-    let eig_at = |g: &[f64]| -> Result<Vec<Complex<f64>>, ModelError> {
-        Ok(eigenvalues(&closed_loop_jacobian(inv, s, t, h, g)?))
+    let rates: Vec<f64> = inv.loops.iter().map(|l| l.rate_gain).collect();
+    let eig_with = |g: &[f64], r: &[f64]| -> Result<Vec<Complex<f64>>, ModelError> {
+        Ok(eigenvalues(&closed_loop_jacobian(inv, s, t, h, g, r)?))
     };
+    let eig_at = |g: &[f64]| eig_with(g, &rates);
     let eig = eig_at(&gains)?;
     let scale = eig.iter().map(|l| l.norm()).fold(0.0, f64::max).max(1e-300);
     let max_stable_step = eig.iter().filter_map(|l| max_step_for(*l)).reduce(f64::min);
@@ -108,44 +192,37 @@ where
             gs[k] = g;
             Ok(stable_at(&eig_at(&gs)?, h))
         };
-        let g0 = gains[k];
-        let (mut lo, mut hi);
-        if stable(g0)? {
-            lo = g0;
-            hi = g0 * 2.0;
-            while stable(hi)? {
-                lo = hi;
-                hi *= 2.0;
-                if hi > g0 * 1e4 {
-                    break;
-                }
-            }
-            if hi > g0 * 1e4 {
-                max_gain.push(None);
-                continue;
-            }
-        } else {
-            hi = g0;
-            lo = g0 / 2.0;
-            while !stable(lo)? && lo > g0 * 1e-4 {
-                hi = lo;
-                lo /= 2.0;
-            }
-            if !stable(lo)? {
-                // Unstable whatever this loop's gain: another loop (or the step) is the cause.
-                max_gain.push(Some(0.0));
-                continue;
-            }
+        max_gain.push(largest_stable(gains[k], &stable)?);
+    }
+
+    // Rate advice for loops on a kinematic output of relative degree two.
+    let (u, _, _) = inv.applied(s, t, h);
+    let (a, b) = crate::model::jacobian::linearise(&inv.model, &s.z.x, &u)?;
+    let mut rate = Vec::new();
+    for (k, l) in inv.loops.iter().enumerate() {
+        let (c, order) = effectiveness(&a, &b, l.output, l.actuator);
+        if order != 2 || inv.model.state_rate(&s.z.x, l.output).is_none() {
+            rate.push(None);
+            continue;
         }
-        while hi / lo > 1.0 + 1e-4 {
-            let mid = (lo * hi).sqrt();
-            if stable(mid)? {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        max_gain.push(Some(lo));
+        let c = c.abs();
+        let wn = (c * l.gain).sqrt();
+        let suggested = 2.0 * damping * (l.gain / c).sqrt();
+        let with_rate = |kd: f64| -> Result<Vec<Complex<f64>>, ModelError> {
+            let mut r = rates.clone();
+            r[k] = kd;
+            eig_with(&gains, &r)
+        };
+        let suggested_stable = stable_at(&with_rate(suggested)?, h);
+        let stable = |kd: f64| -> Result<bool, ModelError> { Ok(stable_at(&with_rate(kd)?, h)) };
+        rate.push(Some(RateAdvice {
+            damping,
+            natural_frequency: wn,
+            present_damping: c * l.rate_gain / (2.0 * wn),
+            suggested,
+            suggested_stable,
+            max_stable: largest_stable(suggested, &stable)?,
+        }));
     }
 
     // Attribute the fastest eigenvalues to the loop whose gain moves them most.
@@ -187,5 +264,6 @@ where
         max_stable_gain: max_gain,
         fastest,
         unstable_modes,
+        rate,
     })
 }

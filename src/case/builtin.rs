@@ -1,29 +1,33 @@
 //! The built-in paper cases: the case files under examples/cases, compiled in.
 
 /// Built-in case names.
-pub const NAMES: [&str; 10] = [
+pub const NAMES: [&str; 12] = [
     "paper-4.1",
     "paper-4.2",
     "paper-4.3",
     "paper-5.1a",
     "paper-5.1b",
+    "paper-5.1b-rate",
     "paper-5.1-sweep",
     "paper-5.2a",
     "paper-5.2a-guided",
     "paper-5.2b",
+    "paper-5.2b-rate",
     "paper-5.3",
 ];
 
-const TEXTS: [&str; 10] = [
+const TEXTS: [&str; 12] = [
     include_str!("../../examples/cases/paper-4.1.json"),
     include_str!("../../examples/cases/paper-4.2.json"),
     include_str!("../../examples/cases/paper-4.3.json"),
     include_str!("../../examples/cases/paper-5.1a.json"),
     include_str!("../../examples/cases/paper-5.1b.json"),
+    include_str!("../../examples/cases/paper-5.1b-rate.json"),
     include_str!("../../examples/cases/paper-5.1-sweep.json"),
     include_str!("../../examples/cases/paper-5.2a.json"),
     include_str!("../../examples/cases/paper-5.2a-guided.json"),
     include_str!("../../examples/cases/paper-5.2b.json"),
+    include_str!("../../examples/cases/paper-5.2b-rate.json"),
     include_str!("../../examples/cases/paper-5.3.json"),
 ];
 

@@ -35,6 +35,11 @@ pub struct LoopSpec {
     /// Integral gain magnitude; 0 (the default) is the paper's proportional loop.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub integral_gain: f64,
+    /// Output-rate gain magnitude (actuator unit per output unit per second): the loop adds
+    /// rate_gain (reference' - output'); 0 (the default) is the paper's method. For positions
+    /// and angles (their rate follows from the body velocities).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub rate_gain: f64,
     /// The required output: a list of profile terms that add.
     pub reference: Reference,
     /// In an FMU exported for this case, the reference comes from the input
@@ -43,6 +48,9 @@ pub struct LoopSpec {
     #[serde(default, skip_serializing_if = "is_false")]
     pub external: bool,
 }
+
+/// A loop's own settings (`loopK_<field>`), besides its profile's.
+pub const LOOP_FIELDS: [&str; 4] = ["gain", "sign", "integral_gain", "rate_gain"];
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
@@ -242,10 +250,7 @@ impl Case {
     pub fn case_setting_names(&self) -> Vec<String> {
         let mut v = Vec::new();
         for k in 1..=self.file.loops.len() {
-            for f in ["gain", "sign", "integral_gain"]
-                .iter()
-                .chain(PROFILE_FIELDS.iter())
-            {
+            for f in LOOP_FIELDS.iter().chain(PROFILE_FIELDS.iter()) {
                 v.push(format!("loop{k}_{f}"));
             }
         }
@@ -272,8 +277,7 @@ impl Case {
     pub fn has_setting(&self, name: &str) -> bool {
         if let Some((_, field)) = loop_setting(name) {
             // A loop number out of range is reported by set_number, naming the range.
-            return ["gain", "sign", "integral_gain"].contains(&field)
-                || PROFILE_FIELDS.contains(&field);
+            return LOOP_FIELDS.contains(&field) || PROFILE_FIELDS.contains(&field);
         }
         let state = name.strip_prefix("initial_").unwrap_or(name);
         STATE_NAMES.contains(&state)
@@ -309,6 +313,10 @@ impl Case {
                 }
                 "integral_gain" => {
                     l.integral_gain = v;
+                    Ok(())
+                }
+                "rate_gain" => {
+                    l.rate_gain = v;
                     Ok(())
                 }
                 "sign" => {
@@ -367,6 +375,7 @@ impl Case {
                     gain: l.gain,
                     sign: l.sign,
                     integral_gain: l.integral_gain,
+                    rate_gain: l.rate_gain,
                     reference: l.reference.clone(),
                 })
             })

@@ -3,7 +3,7 @@
 use clap::Args;
 use invsim::analysis::linear::stepper_at;
 use invsim::analysis::pairing::pairing;
-use invsim::analysis::stability::{Analysis, analyse};
+use invsim::analysis::stability::{Analysis, analyse_for};
 use invsim::case::{Case, input_index, state_index};
 use invsim::model::AuvConfig;
 use invsim::model::auv::{INPUT_NAMES, STATE_NAMES};
@@ -22,7 +22,11 @@ pub struct AnalyseArgs {
     /// Override anything in the case, as for `invsim inverse`.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
-    /// Print JSON: {"eigenvalues": [[re, im], ...], "max_stable_step": s, "max_stable_gain": {...}}.
+    /// The damping to suggest output-rate gains for (angle and position loops).
+    #[arg(long, value_name = "ZETA", default_value_t = invsim::analysis::stability::DEFAULT_DAMPING)]
+    damping: f64,
+    /// Print JSON: {"eigenvalues": [[re, im], ...], "max_stable_step": s, "max_stable_gain": {...},
+    /// "rate": {"loopK": {"suggested": .., "max_stable": .., ...}}}.
     #[arg(long)]
     json: bool,
 }
@@ -67,14 +71,30 @@ pub fn load_case(
 
 /// Analyse a case at time `at`.
 pub fn analyse_case(case: &Case, at: f64) -> Result<Analysis, Box<dyn std::error::Error>> {
+    analyse_case_for(case, at, invsim::analysis::stability::DEFAULT_DAMPING)
+}
+
+/// [`analyse_case`], suggesting rate gains for `damping`.
+pub fn analyse_case_for(
+    case: &Case,
+    at: f64,
+    damping: f64,
+) -> Result<Analysis, Box<dyn std::error::Error>> {
     let inv = case.inverter()?;
     let s = stepper_at(&inv, at)?;
-    Ok(analyse(&inv, &s, at, case.file.step)?)
+    Ok(analyse_for(&inv, &s, at, case.file.step, damping)?)
 }
 
 pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
+    if !(a.damping.is_finite() && a.damping > 0.0) {
+        return Err(format!(
+            "--damping {}: expected a damping ratio > 0 (0.7 is usual)",
+            a.damping
+        )
+        .into());
+    }
     let case = load_case(&a.case, &a.set, a.step)?;
-    let an = analyse_case(&case, a.at)?;
+    let an = analyse_case_for(&case, a.at, a.damping)?;
     let loops = &case.file.loops;
     if a.json {
         let gains: serde_json::Map<String, serde_json::Value> = an
@@ -96,6 +116,18 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
             "max_stable_step": an.max_stable_step,
             "max_stable_gain": gains,
             "unstable_modes": an.unstable_modes.iter().map(|l| [l.re, l.im]).collect::<Vec<_>>(),
+            "rate": an.rate.iter().enumerate().filter_map(|(k, r)| r.as_ref().map(|r| (
+                format!("loop{}", k + 1),
+                serde_json::json!({
+                    "damping": r.damping,
+                    "natural_frequency": r.natural_frequency,
+                    "present_rate_gain": loops[k].rate_gain,
+                    "present_damping": r.present_damping,
+                    "suggested": r.suggested,
+                    "suggested_stable": r.suggested_stable,
+                    "max_stable": r.max_stable,
+                }),
+            ))).collect::<serde_json::Map<_, _>>(),
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
@@ -164,6 +196,35 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
                 l.gain
             ),
         }
+    }
+    for (k, r) in an.rate.iter().enumerate() {
+        let Some(r) = r else { continue };
+        let l = &loops[k];
+        let max = match r.max_stable {
+            Some(0.0) => "no rate gain is stable at this step".to_string(),
+            Some(m) => format!("largest stable {m:.4}"),
+            None => "stable up to at least 1e4 times that".to_string(),
+        };
+        println!(
+            "  loop {} ({} -> {}): natural frequency {:.3} rad/s, damping {:.2} with rate gain {}; \
+             rate gain {:.4} for damping {} ({} at h = {} s; {max}; --set loop{}_rate_gain={:.4})",
+            k + 1,
+            l.output,
+            l.actuator,
+            r.natural_frequency,
+            r.present_damping,
+            l.rate_gain,
+            r.suggested,
+            r.damping,
+            if r.suggested_stable {
+                "stable"
+            } else {
+                "UNSTABLE"
+            },
+            an.step,
+            k + 1,
+            r.suggested
+        );
     }
     if !an.unstable_modes.is_empty() {
         println!(

@@ -282,6 +282,9 @@ fn print_summary(case: &Case, s: &Summary) {
             parts.join(", ")
         );
     }
+    for w in &s.warnings {
+        println!("  warning: {w}");
+    }
     let fig = &s.figures;
     println!(
         "  rise {:.2} m, max |y| {:.2} m, n(0) {:.1} rpm, max n {:.1} rpm, max |delta_s| {:.2} deg, max |delta_r| {:.2} deg",
@@ -383,6 +386,7 @@ fn plot_run(
                     secondary: false,
                 },
             ],
+            ..Panel::default()
         });
         let aname = INPUT_NAMES[l.actuator];
         let (fa, ua) = display(aname);
@@ -409,9 +413,50 @@ fn plot_run(
             title: format!("loop {}: actuator {aname}", k + 1),
             y_label: format!("{aname} [{ua}]"),
             lines,
+            shaded: run.at_limit[l.actuator].clone(),
         });
     }
-    let title = format!("{}: {}", case.file.name, case.file.description);
+    // Depth and track, where the manoeuvre moves the vehicle off its line.
+    let z0 = run.samples.first().map_or(0.0, |s| s.x[8]);
+    let rise: Vec<f64> = run.samples.iter().map(|s| z0 - s.x[8]).collect();
+    let track: Vec<f64> = run.samples.iter().map(|s| s.x[7]).collect();
+    let moved = |v: &[f64]| v.iter().any(|x| x.abs() > 0.5);
+    if moved(&rise) || moved(&track) {
+        let mut lines = Vec::new();
+        if moved(&rise) {
+            lines.push(Line {
+                label: "rise (z0 - z)".into(),
+                values: rise,
+                secondary: false,
+            });
+        }
+        if moved(&track) {
+            lines.push(Line {
+                label: "track offset y".into(),
+                values: track,
+                secondary: false,
+            });
+        }
+        panels.push(Panel {
+            title: "where the vehicle goes".into(),
+            y_label: "[m]".into(),
+            lines,
+            ..Panel::default()
+        });
+    }
+    let title = if case.file.description.is_empty() {
+        case.file.name.clone()
+    } else {
+        format!("{}: {}", case.file.name, case.file.description)
+    };
+    // A title longer than the figure is cut at a word.
+    let width = 2 * 62;
+    let title = if title.chars().count() > width {
+        let cut: String = title.chars().take(width).collect();
+        format!("{}...", cut.rsplit_once(' ').map_or(cut.as_str(), |c| c.0))
+    } else {
+        title
+    };
     render(path, &title, "time [s]", &t, &panels, 2)?;
     Ok(())
 }
@@ -508,6 +553,7 @@ fn run_sweep(
                     values: rows.iter().map(|r| r[1]).collect(),
                     secondary: false,
                 }],
+                ..Panel::default()
             },
             Panel {
                 title: "largest stern-plane angle".into(),
@@ -524,6 +570,7 @@ fn run_sweep(
                         secondary: true,
                     },
                 ],
+                ..Panel::default()
             },
         ];
         render(
@@ -592,6 +639,7 @@ fn plot_sensitivity(
                     values: sv.d_inputs.iter().map(|d| d[l.actuator] * f).collect(),
                     secondary: false,
                 }],
+                ..Panel::default()
             });
         }
     }

@@ -261,6 +261,7 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
             title: format!("{} against {}", a.figure, x.name),
             y_label: a.figure.clone(),
             lines,
+            ..Panel::default()
         }];
         render(
             p,

@@ -445,7 +445,12 @@ impl<C: Component> Instance<C> {
             .comp
             .step(&mut self.store, self.time, h, &mut |c, m| msgs.push((c, m)));
         for (c, m) in msgs {
-            self.log(Status::Ok, c, &m);
+            let status = if c == "logStatusWarning" {
+                Status::Warning
+            } else {
+                Status::Ok
+            };
+            self.log(status, c, &m);
         }
         let r = r.and_then(|()| match self.non_finite() {
             Some(name) => Err(format!("output {name} became non-finite")),

@@ -14,7 +14,7 @@ use crate::analysis::sensitivity::DualRun;
 use crate::case::Case;
 use crate::inverse::Inverter;
 use crate::inverse::inverter::Stepper;
-use crate::inverse::loops::reference_values;
+use crate::inverse::loops::{Refs, reference_values};
 use crate::model::auv::{N_INPUTS, STATE_NAMES};
 use crate::model::propulsion::shaft_torque;
 use crate::model::{AuvModel, Limit, Model};
@@ -69,12 +69,15 @@ pub struct InverseFmu {
     /// Loops whose external reference input was set since the last step: the reference may
     /// jump at the step's start, and the actuator with it.
     reference_set: [bool; MAX_LOOPS],
+    /// The limit-to-limit swing watch of each loop (warnings only: not part of the FMU state,
+    /// it starts afresh after fmi2SetFMUstate).
+    swing_watches: Vec<(usize, crate::inverse::swing::SwingWatch)>,
     /// The stepper before the step in progress (put back if it fails; reused, not allocated).
     backup: Option<Stepper<12, 6>>,
     /// What the outputs computed at the last communication point: its time, the references and
     /// the applied input of an internal step from there (the next step's first, when it starts
     /// there with a whole step and no input changed).
-    pub(super) at_point: Option<(f64, [f64; 6], Applied)>,
+    pub(super) at_point: Option<(f64, Refs<6>, Applied)>,
 }
 
 type Applied = (SVector<f64, 6>, [Limit; 6], SVector<f64, 6>);
@@ -208,7 +211,7 @@ impl InverseFmu {
         &mut self,
         store: &mut Store,
         t: f64,
-        refs: Option<[f64; 6]>,
+        refs: Option<Refs<6>>,
         sample: bool,
         log: Log,
     ) -> Result<(), String> {
@@ -232,7 +235,7 @@ impl InverseFmu {
             store.set_real(lay.state0 + i, s.z.x[i]);
         }
         for (k, lv) in lay.loops.iter().enumerate() {
-            store.set_real(lv.reference, refs[k]);
+            store.set_real(lv.reference, refs.value[k]);
             store.set_real(lv.error, err[k]);
             store.set_real(lv.max_error, self.figures.max_error[k]);
         }
@@ -314,6 +317,7 @@ impl Component for InverseFmu {
             dual: None,
             inputs_changed: false,
             reference_set: [false; MAX_LOOPS],
+            swing_watches: Vec::new(),
             backup: None,
             at_point: None,
         }
@@ -354,6 +358,7 @@ impl Component for InverseFmu {
             .sample(&x, (0..inv.loops.len()).map(|k| err[k]));
         self.stepper = Some(stepper);
         self.inputs_changed = false;
+        self.swing_watches = inv.swing_watches(&trim);
         self.inv = Some(inv);
         self.energy = 0.0;
         self.limits = [false; N_INPUTS];
@@ -389,7 +394,7 @@ impl Component for InverseFmu {
         let mut sample_at_end = false;
         let mut result = Ok(());
         // The references at the end of the last internal step (the next one's start).
-        let mut carried: Option<(f64, [f64; 6])> = None;
+        let mut carried: Option<(f64, Refs<6>)> = None;
         let reuse = if self.inputs_changed {
             None
         } else {
@@ -412,6 +417,27 @@ impl Component for InverseFmu {
             {
                 result = Err(e.to_string());
                 break;
+            }
+            for (k, (a, w)) in self.swing_watches.iter_mut().enumerate() {
+                if let Some(sw) = w.observe(ts, applied.0[*a]) {
+                    let l = &inv.loops[k];
+                    log(
+                        "logStatusWarning",
+                        format!(
+                            "{} swings from its {} limit (t = {:.2} s) to the opposite one at t = {:.2} s, \
+                             faster than loop {} ({} -> {}) moves it smoothly (within {:.2} s): {}",
+                            crate::model::auv::INPUT_NAMES[*a],
+                            if sw.from > 0 { "upper" } else { "lower" },
+                            sw.left_at,
+                            sw.reached_at,
+                            k + 1,
+                            crate::model::auv::STATE_NAMES[l.output],
+                            crate::model::auv::INPUT_NAMES[*a],
+                            sw.window,
+                            crate::inverse::swing::REMEDY
+                        ),
+                    );
+                }
             }
             match inv.advance_carrying(s, ts, hs, applied) {
                 Ok(refs) => carried = Some((sub.end, refs)),

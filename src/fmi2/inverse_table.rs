@@ -332,6 +332,20 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
             )
             .non_negative(),
         );
+        settings.push(v.len());
+        v.push(
+            real_param(
+                &p("rate_gain"),
+                l.rate_gain,
+                &ratio(a, &ratio(u, "s")),
+                &format!(
+                    "Loop {}: output-rate gain, adds rate_gain (reference' - {}') (0 = none, the paper's method; positions and angles only)",
+                    k + 1,
+                    l.output
+                ),
+            )
+            .non_negative(),
+        );
         if l.external {
             continue;
         }

@@ -8,7 +8,7 @@
 
 #[cfg(doc)]
 use super::loops::closed_loop_rhs;
-use super::loops::{Loop, commands, reference_values};
+use super::loops::{Loop, Refs, commands, output_rates, reference_values};
 use super::trim::{Trim, closed_loop_trim};
 use crate::error::InverseError;
 use crate::model::{GenericModel, Limit};
@@ -47,6 +47,8 @@ pub struct InverseRun<const NX: usize, const NU: usize> {
     /// Per actuator, the intervals [start, end) during which it sat at a limit.
     pub at_limit: Vec<Vec<(f64, f64)>>,
     pub time_at_limit: [f64; NU],
+    /// Limit-to-limit swings of the loops' actuators (warnings; see [`super::swing`]).
+    pub swings: Vec<super::swing::Swing>,
 }
 
 /// The dynamic state of the closed loops between internal steps: the model and integrator
@@ -142,6 +144,22 @@ where
                     "{}: integral gain {} must be finite and >= 0",
                     self.loop_name(k),
                     l.integral_gain
+                ));
+            }
+            if !(l.rate_gain.is_finite() && l.rate_gain >= 0.0) {
+                return bad(format!(
+                    "{}: rate gain {} must be finite and >= 0",
+                    self.loop_name(k),
+                    l.rate_gain
+                ));
+            }
+            if l.rate_gain > 0.0 && self.model.state_rate(&SVector::zeros(), l.output).is_none() {
+                return bad(format!(
+                    "{}: a rate gain needs an output whose rate follows from the state alone (a \
+                     position or an angle: x y z phi theta psi); {}'s rate depends on the \
+                     actuators directly, so a rate term would make the loop law implicit",
+                    self.loop_name(k),
+                    self.model.state_names()[l.output]
                 ));
             }
             if let Some(s) = l.sign
@@ -240,10 +258,22 @@ where
     pub fn applied_for(
         &self,
         s: &Stepper<NX, NU>,
-        refs: &[f64; NU],
+        refs: &Refs<NU>,
         h: f64,
     ) -> (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>) {
-        let (cmd, err) = commands(&self.loops, &s.signs, &self.fixed, refs, &s.z.x, &s.z.xi);
+        // The kinematics fail only at pitch +-90 deg, which the step's own derivative then
+        // reports; the rate term is 0 there meanwhile.
+        let ydot =
+            output_rates(&self.model, &self.loops, &s.z.x).unwrap_or_else(|_| SVector::zeros());
+        let (cmd, err) = commands(
+            &self.loops,
+            &s.signs,
+            &self.fixed,
+            refs,
+            &s.z.x,
+            &s.z.xi,
+            &ydot,
+        );
         let (u, limits) = self.model.actuators().shape(&cmd, s.prev_u.as_ref(), h);
         (u, limits, err)
     }
@@ -279,7 +309,7 @@ where
         t: f64,
         h: f64,
         applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
-    ) -> Result<[f64; NU], InverseError> {
+    ) -> Result<Refs<NU>, InverseError> {
         self.step(s, t, h, applied)
     }
 
@@ -291,7 +321,7 @@ where
         t: f64,
         h: f64,
         applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
-    ) -> Result<[f64; NU], InverseError> {
+    ) -> Result<Refs<NU>, InverseError> {
         let model = &self.model;
         let act = model.actuators();
         let loops = &self.loops;
@@ -365,11 +395,23 @@ where
         }
         // Filled in place (a returned array would be copied right after its scalar stores, which
         // stalls the store-to-load forwarding).
-        let (mut r_mid, mut r_end) = ([0.0; NU], [0.0; NU]);
-        for (k, l) in loops.iter().enumerate() {
-            r_mid[k] = l.reference.value(t + 0.5 * h);
-            r_end[k] = l.reference.value(t + h);
-        }
+        let (r_mid, r_end) = if super::loops::any_rate(loops) {
+            (
+                reference_values(loops, t + 0.5 * h),
+                reference_values(loops, t + h),
+            )
+        } else {
+            let mut mid = Refs {
+                value: [0.0; NU],
+                rate: [0.0; NU],
+            };
+            let mut end = mid;
+            for (k, l) in loops.iter().enumerate() {
+                mid.value[k] = l.reference.value(t + 0.5 * h);
+                end.value[k] = l.reference.value(t + h);
+            }
+            (mid, end)
+        };
         let z0 = s.z;
         let step = (|| {
             let half = 0.5 * h;
@@ -458,7 +500,7 @@ where
     fn stage(
         &self,
         s: &Stepper<NX, NU>,
-        refs: &[f64; NU],
+        refs: &Refs<NU>,
         z: &Augmented<f64, NX, NU>,
         u0: &SVector<f64, NU>,
         h: f64,
@@ -469,10 +511,18 @@ where
         let mut u = *u0;
         let mut limits = [Limit::Free; NU];
         let mut err = SVector::<f64, NU>::zeros();
+        let ydot = if super::loops::any_rate(&self.loops) {
+            output_rates(&self.model, &self.loops, &z.x)?
+        } else {
+            SVector::zeros()
+        };
         for (k, l) in self.loops.iter().enumerate() {
             // As `commands`, then `Actuators::shape`, for this loop's actuator.
-            let e = refs[k] - z.x[l.output];
+            let e = refs.value[k] - z.x[l.output];
             let mut c = e * l.gain;
+            if l.rate_gain > 0.0 {
+                c += (refs.rate[k] - ydot[k]) * l.rate_gain;
+            }
             if l.integral_gain > 0.0 {
                 c += z.xi[k] * l.integral_gain;
             }
@@ -534,7 +584,9 @@ where
         let mut step_inputs = Vec::with_capacity(nsteps + 1);
         let mut at_limit: Vec<Vec<(f64, f64)>> = vec![Vec::new(); NU];
         let mut limit_since: [Option<f64>; NU] = [None; NU];
-        let mut carried: Option<(f64, [f64; NU])> = None;
+        let mut carried: Option<(f64, Refs<NU>)> = None;
+        let mut watches = self.swing_watches(&trim);
+        let mut swings = Vec::new();
         for k in 0..=nsteps {
             let t = st.time(k);
             let h = st.time(k + 1) - t;
@@ -554,7 +606,7 @@ where
                 model
                     .outputs(&s.z.x, &u, &dudt, &mut y)
                     .map_err(|source| crate::error::SimError::Model { time: t, source })?;
-                references.push(refs[..nl].to_vec());
+                references.push(refs.value[..nl].to_vec());
                 errors.push((0..nl).map(|j| err[j]).collect());
                 samples.push(Sample {
                     t,
@@ -566,6 +618,9 @@ where
             }
             step_times.push(t);
             step_inputs.push(u);
+            for w in watches.iter_mut() {
+                swings.extend(w.1.observe(t, u[w.0]));
+            }
             for i in 0..NU {
                 let at = matches!(limits[i], Limit::Amplitude | Limit::Rate);
                 match (at, limit_since[i]) {
@@ -597,7 +652,26 @@ where
             step_inputs,
             at_limit,
             time_at_limit: s.time_at_limit,
+            swings,
         })
+    }
+
+    /// One swing watch per loop (actuator index, watch), windows from the trim's control
+    /// effectiveness.
+    pub fn swing_watches(&self, trim: &Trim<NX, NU>) -> Vec<(usize, super::swing::SwingWatch)> {
+        let act = self.model.actuators();
+        self.loops
+            .iter()
+            .enumerate()
+            .map(|(k, l)| {
+                let (c, order) = trim.effectiveness[k];
+                let window = super::swing::window(c, order, l.gain);
+                (
+                    l.actuator,
+                    super::swing::SwingWatch::new(k, l.actuator, act.max[l.actuator], window),
+                )
+            })
+            .collect()
     }
 
     /// The loop with the largest gain times effectiveness: the fastest closed-loop pole.

@@ -6,6 +6,7 @@ pub mod inverter;
 pub mod loops;
 pub mod newton;
 pub mod replay;
+pub mod swing;
 pub mod trim;
 
 pub use inverter::{InverseRun, Inverter};

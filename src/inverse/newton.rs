@@ -82,6 +82,7 @@ where
             step_inputs: Vec::new(),
             at_limit: vec![Vec::new(); NU],
             time_at_limit: [0.0; NU],
+            swings: Vec::new(),
         },
         iterations: Vec::new(),
         failures: Vec::new(),
@@ -216,6 +217,13 @@ where
     }
     out.run.step_times.push(st.stop);
     out.run.step_inputs.push(w);
+    // The same swing watch as the feedback run's, over the held inputs.
+    let mut watches = inv.swing_watches(&out.run.trim);
+    for (t, u) in out.run.step_times.iter().zip(&out.run.step_inputs) {
+        for w in watches.iter_mut() {
+            out.run.swings.extend(w.1.observe(*t, u[w.0]));
+        }
+    }
     for (i, since) in limit_since.iter().enumerate() {
         if let Some(s) = since {
             out.run.at_limit[i].push((*s, st.stop));

@@ -45,6 +45,8 @@ struct TrimProblem<'a, const NX: usize, const NU: usize> {
     free: Vec<usize>,
     loops: &'a [Loop],
     refs: Vec<f64>,
+    /// The references' rates at the start (loops with a rate term).
+    rates: Vec<f64>,
     fixed: SVector<f64, NU>,
     base: SVector<f64, NX>,
 }
@@ -61,6 +63,7 @@ impl<'a, const NX: usize, const NU: usize> TrimProblem<'a, NX, NU> {
             free: (0..NX).filter(|&i| !model.drifts(i)).collect(),
             loops,
             refs: loops.iter().map(|l| l.reference.value(t0)).collect(),
+            rates: loops.iter().map(|l| l.reference.derivative(t0)).collect(),
             fixed: *fixed,
             base: *base,
         }
@@ -95,6 +98,14 @@ impl<'a, const NX: usize, const NU: usize> TrimProblem<'a, NX, NU> {
                 Phase::Closed(signs) => {
                     if l.integral_gain > 0.0 {
                         -e // an integral loop settles with no error
+                    } else if l.rate_gain > 0.0 {
+                        // u = s (K e + K_d (r' - y')), y' from the kinematics.
+                        let ydot = m
+                            .state_rate(&x, l.output)
+                            .unwrap_or_else(|| Ok(T::cst(0.0)))?;
+                        u[l.actuator] / (signs[k] * l.gain)
+                            - e
+                            - (T::cst(self.rates[k]) - ydot) * (l.rate_gain / l.gain)
                     } else {
                         u[l.actuator] / (signs[k] * l.gain) - e
                     }

@@ -326,6 +326,15 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
     fn actuators(&self) -> &Actuators<N_INPUTS> {
         &self.actuators
     }
+    fn state_rate(&self, x: &State<T>, i: usize) -> Option<Result<T, ModelError>> {
+        // x, y, z, phi, theta, psi: the kinematics of the body velocities, whatever the inputs.
+        if !(6..12).contains(&i) {
+            return None;
+        }
+        let tr = Trig::of(x[9], x[10], x[11]);
+        let nu = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        Some(euler_rates(nu, &tr, x[10].val()).map(|k| k[i - 6]))
+    }
 
     fn derivative(&self, x: &State<T>, inp: &Input<T>) -> Result<State<T>, ModelError> {
         // In f64, the folded kernel (same equations, arranged for speed; kernel.rs).

@@ -42,6 +42,12 @@ pub trait Model<T: Scalar, const NX: usize, const NU: usize> {
     fn drifts(&self, _i: usize) -> bool {
         false
     }
+    /// The rate of state `i` where it depends on the state alone (a kinematic state: a position
+    /// or an angle, whose rate the body velocities give), for output-rate feedback; `None`
+    /// where it depends on the inputs too.
+    fn state_rate(&self, _x: &SVector<T, NX>, _i: usize) -> Option<Result<T, ModelError>> {
+        None
+    }
     /// Whether state `x` lies where the model is valid; an error names the state, its value and
     /// why the model breaks there. Integrators check it after each step.
     fn check_state(&self, _x: &SVector<f64, NX>) -> Result<(), String> {

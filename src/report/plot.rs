@@ -25,11 +25,34 @@ impl Line {
     }
 }
 
-/// One panel: a title, a y-axis label and its lines over a shared time axis.
+/// One panel: a title, a y-axis label and its lines over a shared time axis, with intervals of
+/// the abscissa to shade (an actuator's time at its limit).
+#[derive(Default)]
 pub struct Panel {
     pub title: String,
     pub y_label: String,
     pub lines: Vec<Line>,
+    pub shaded: Vec<(f64, f64)>,
+}
+
+/// Width of the legend column right of each panel's plot [px].
+const LEGEND_W: u32 = 150;
+
+/// A tick label on an axis spanning `span`: as many decimals as a tenth of the span needs (so
+/// neighbouring ticks differ), trailing zeros dropped: whole numbers print without decimals.
+fn tick(v: f64, span: f64) -> String {
+    let decimals = if span > 0.0 && span.is_finite() {
+        (-(span / 10.0).log10()).ceil().clamp(0.0, 12.0) as usize
+    } else {
+        3
+    };
+    let s = format!("{v:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" { "0".into() } else { s }
 }
 
 const COLORS: [RGBColor; 7] = [
@@ -41,6 +64,21 @@ const COLORS: [RGBColor; 7] = [
     RGBColor(140, 86, 75),
     RGBColor(23, 190, 207),
 ];
+
+/// `text` in lines of at most about `width` characters, broken at spaces.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for word in text.split(' ') {
+        match out.last_mut() {
+            Some(l) if l.len() + 1 + word.len() <= width => {
+                l.push(' ');
+                l.push_str(word);
+            }
+            _ => out.push(word.to_string()),
+        }
+    }
+    out
+}
 
 /// Render `panels` over the shared abscissa `t` (labelled `x_label`) into a PNG at `path`, in
 /// `columns` columns.
@@ -57,7 +95,7 @@ pub fn render(
     });
     let columns = columns.max(1);
     let rows = panels.len().div_ceil(columns).max(1);
-    let (w, h) = (560 * columns as u32, 60 + 300 * rows as u32);
+    let (w, h) = ((560 + LEGEND_W) * columns as u32, 60 + 300 * rows as u32);
     let err = |e: &dyn std::fmt::Display| format!("plot {}: {e}", path.display());
     let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
@@ -83,6 +121,7 @@ pub fn render(
         let mut chart = ChartBuilder::on(area)
             .caption(&panel.title, ("sans-serif", 16))
             .margin(8)
+            .margin_right(8 + LEGEND_W)
             .x_label_area_size(32)
             .y_label_area_size(64)
             .build_cartesian_2d(t0..t1.max(t0 + 1e-9), (lo - pad)..(hi + pad))
@@ -91,49 +130,116 @@ pub fn render(
             .configure_mesh()
             .x_desc(x_label)
             .y_desc(panel.y_label.as_str())
+            .x_label_formatter(&|v| tick(*v, t1 - t0))
+            .y_label_formatter(&|v| tick(*v, hi - lo + 2.0 * pad))
             .label_style(("sans-serif", 12))
             .draw()
             .map_err(|e| err(&e))?;
+        let shade = RGBColor(255, 160, 0).mix(0.18).filled();
+        for &(a, b) in &panel.shaded {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(a.max(t0), lo - pad), (b.min(t1), hi + pad)],
+                    shade,
+                )))
+                .map_err(|e| err(&e))?;
+        }
+        // Colours in the order the lines are given; the thick traces first, the thin
+        // (requirements, limits) over them, so a requirement stays visible under its trace.
+        let mut styles = Vec::new();
         let mut color_i = 0;
         for l in &panel.lines {
-            let style: ShapeStyle = if l.secondary {
-                RGBColor(120, 120, 120).stroke_width(1)
+            styles.push(if l.secondary {
+                RGBColor(60, 60, 60).stroke_width(1)
             } else {
                 let c = COLORS[color_i % COLORS.len()];
                 color_i += 1;
                 c.stroke_width(2)
-            };
+            });
+        }
+        let order = (0..panel.lines.len())
+            .filter(|&i| !panel.lines[i].secondary)
+            .chain((0..panel.lines.len()).filter(|&i| panel.lines[i].secondary));
+        for i in order {
+            let (l, style) = (&panel.lines[i], styles[i]);
             let pts: Vec<(f64, f64)> = t
                 .iter()
                 .zip(&l.values)
                 .filter(|(_, v)| v.is_finite())
                 .map(|(a, b)| (*a, *b))
                 .collect();
-            let series = if l.is_markers() {
+            if l.is_markers() {
                 let mark = RGBColor(214, 39, 40).stroke_width(2);
                 chart
                     .draw_series(pts.into_iter().map(|p| Circle::new(p, 5, mark)))
-                    .map_err(|e| err(&e))?
+                    .map_err(|e| err(&e))?;
             } else {
                 chart
                     .draw_series(LineSeries::new(pts, style))
-                    .map_err(|e| err(&e))?
-            };
-            if !l.label.is_empty() && l.label != "o" {
-                let text = l.label.strip_prefix("o ").unwrap_or(&l.label).to_string();
-                series
-                    .label(text)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+                    .map_err(|e| err(&e))?;
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 12))
-            .draw()
-            .map_err(|e| err(&e))?;
+        // The legend in its own column, right of the plot: it covers no trace.
+        let (aw, _) = area.dim_in_pixel();
+        let x = aw as i32 - LEGEND_W as i32;
+        let mut y = 40;
+        let mut entries: Vec<(String, ShapeStyle, bool)> = panel
+            .lines
+            .iter()
+            .zip(&styles)
+            .filter(|(l, _)| !l.label.is_empty() && l.label != "o")
+            .map(|(l, s)| {
+                (
+                    l.label.strip_prefix("o ").unwrap_or(&l.label).to_string(),
+                    *s,
+                    l.is_markers(),
+                )
+            })
+            .collect();
+        if !panel.shaded.is_empty() {
+            entries.push(("at its limit".into(), shade, false));
+        }
+        for (text, style, markers) in entries {
+            if markers {
+                area.draw(&Circle::new((x + 9, y), 4, style))
+                    .map_err(|e| err(&e))?;
+            } else if style.filled {
+                area.draw(&Rectangle::new([(x, y - 5), (x + 18, y + 5)], style))
+                    .map_err(|e| err(&e))?;
+            } else {
+                area.draw(&PathElement::new(vec![(x, y), (x + 18, y)], style))
+                    .map_err(|e| err(&e))?;
+            }
+            // Long labels wrap at the column's width (about 18 characters a line).
+            for (j, line) in wrap(&text, 18).iter().enumerate() {
+                area.draw(&Text::new(
+                    line.clone(),
+                    (x + 24, y - 7 + 14 * j as i32),
+                    ("sans-serif", 12),
+                ))
+                .map_err(|e| err(&e))?;
+                if j > 0 {
+                    y += 14;
+                }
+            }
+            y += 20;
+        }
     }
     root.present().map_err(|e| err(&e))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick;
+
+    #[test]
+    fn tick_labels_are_whole_where_they_can_be_and_distinct_where_they_cannot() {
+        assert_eq!(tick(10.0, 60.0), "10");
+        assert_eq!(tick(-0.0, 60.0), "0");
+        assert_eq!(tick(2.5, 5.0), "2.5");
+        // A narrow axis (1.999 .. 2.0005 m/s) keeps enough decimals to tell ticks apart.
+        assert_eq!(tick(1.9995, 0.0015), "1.9995");
+        assert_ne!(tick(1.9995, 0.0015), tick(2.0, 0.0015));
+    }
 }

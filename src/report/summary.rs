@@ -18,6 +18,21 @@ pub struct ActuatorSummary {
     pub first_at_limit: Option<f64>,
     /// The \[start, end) intervals at a limit \[s\].
     pub intervals_at_limit: Vec<(f64, f64)>,
+    /// The largest rate of the applied value between internal steps [unit/s].
+    pub max_rate: f64,
+}
+
+/// A limit-to-limit swing of a loop's actuator, by name.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct SwingSummary {
+    pub actuator: &'static str,
+    #[serde(rename = "loop")]
+    pub loop_name: String,
+    /// The limit left: "upper" or "lower".
+    pub from: &'static str,
+    pub left_at: f64,
+    pub reached_at: f64,
+    pub window: f64,
 }
 
 /// One loop's setup and tracking error.
@@ -28,6 +43,7 @@ pub struct LoopSummary {
     pub gain: f64,
     pub sign: f64,
     pub integral_gain: f64,
+    pub rate_gain: f64,
     pub max_error: f64,
     pub rms_error: f64,
 }
@@ -60,6 +76,9 @@ pub struct Summary {
     pub replay_interval: BTreeMap<String, ReplaySummary>,
     /// Case-specific figures (rise, lateral displacement...), by name.
     pub figures: BTreeMap<String, f64>,
+    /// Limit-to-limit swings of the loops' actuators, and the warnings they give.
+    pub swings: Vec<SwingSummary>,
+    pub warnings: Vec<String>,
 }
 
 /// Names and units of the model's states and inputs, and the actuator limits.
@@ -97,6 +116,13 @@ pub fn summarize<const NX: usize, const NU: usize>(
                 hi = hi.max(u[a]);
             }
             let iv = run.at_limit[a].clone();
+            let max_rate = run
+                .step_times
+                .windows(2)
+                .zip(run.step_inputs.windows(2))
+                .filter(|(t, _)| t[1] > t[0])
+                .map(|(t, u)| (u[1][a] - u[0][a]).abs() / (t[1] - t[0]))
+                .fold(0.0f64, f64::max);
             (
                 names.inputs[a],
                 ActuatorSummary {
@@ -107,6 +133,7 @@ pub fn summarize<const NX: usize, const NU: usize>(
                     seconds_at_limit: run.time_at_limit[a],
                     first_at_limit: iv.first().map(|p| p.0),
                     intervals_at_limit: iv,
+                    max_rate,
                 },
             )
         })
@@ -126,6 +153,7 @@ pub fn summarize<const NX: usize, const NU: usize>(
                     gain: l.gain,
                     sign: run.trim.signs[k],
                     integral_gain: l.integral_gain,
+                    rate_gain: l.rate_gain,
                     max_error: max,
                     rms_error: rms,
                 },
@@ -163,5 +191,52 @@ pub fn summarize<const NX: usize, const NU: usize>(
         replay_step: rep(replay_step),
         replay_interval: rep(replay_interval),
         figures: BTreeMap::new(),
+        swings: run
+            .swings
+            .iter()
+            .map(|w| SwingSummary {
+                actuator: names.inputs[w.actuator],
+                loop_name: format!(
+                    "loop{} ({} -> {})",
+                    w.loop_index + 1,
+                    names.states[loops[w.loop_index].output],
+                    names.inputs[w.actuator]
+                ),
+                from: if w.from > 0 { "upper" } else { "lower" },
+                left_at: w.left_at,
+                reached_at: w.reached_at,
+                window: w.window,
+            })
+            .collect(),
+        warnings: swing_warnings(&run.swings, names, loops),
     }
+}
+
+/// One warning per actuator that swings: its times and the remedy.
+pub fn swing_warnings<const NX: usize, const NU: usize>(
+    swings: &[crate::inverse::swing::Swing],
+    names: &Names<NX, NU>,
+    loops: &[Loop],
+) -> Vec<String> {
+    let mut out = Vec::new();
+    for (k, l) in loops.iter().enumerate() {
+        let mine: Vec<_> = swings.iter().filter(|w| w.loop_index == k).collect();
+        let Some(first) = mine.first() else { continue };
+        let times: Vec<String> = mine
+            .iter()
+            .map(|w| format!("{:.2}-{:.2} s", w.left_at, w.reached_at))
+            .collect();
+        out.push(format!(
+            "{} swings from limit to limit faster than loop {} ({} -> {}) moves it smoothly \
+             (within {:.2} s, half its natural period) at {}: {}",
+            names.inputs[l.actuator],
+            k + 1,
+            names.states[l.output],
+            names.inputs[l.actuator],
+            first.window,
+            times.join(", "),
+            crate::inverse::swing::REMEDY
+        ));
+    }
+    out
 }

@@ -274,6 +274,23 @@ def test_saturation_events_are_logged_when_asked(slave_factory):
     assert not any(c == "logAll" for _, c, _ in messages)
 
 
+@pytest.mark.parametrize("case, swings", [("paper-5.1b", True), ("paper-5.1b-rate", False)])
+def test_a_limit_to_limit_swing_is_a_logged_warning(slave_factory, case, swings):
+    cb, messages = capture()
+    s = slave_factory(case, "swing", logger=cb)
+    s.fmu.setDebugLogging(True, ["logStatusWarning"])
+    s.start()
+    run_inverse(s, 0.0, 21.0)
+    warned = [(st, m) for st, c, m in messages if "swings from its" in m]
+    if swings:
+        # fmi2Warning = 1; the CLI warns about the same swing (18.87-19.10 s).
+        assert warned and all(st == 1 for st, _ in warned), messages[:5]
+        assert "delta_s swings from its lower limit (t = 18.87 s)" in warned[0][1], warned
+        assert "rate_gain" in warned[0][1]
+    else:
+        assert not warned, warned
+
+
 def test_get_and_set_in_initialization_mode_like_libcosim(slave_factory):
     s = slave_factory("paper-4.1", "init")
     s.fmu.setupExperiment(startTime=0.0)
