@@ -293,7 +293,7 @@ fn inverse_set_overrides_and_errors() {
         stderr.contains("wobble") && stderr.contains("peak"),
         "{stderr}"
     );
-    let (code, stdout, _) = invsim(&["inverse", "x", "--list"]);
+    let (code, stdout, _) = invsim(&["inverse", "--list"]);
     assert_eq!(code, 0);
     assert_eq!(stdout.lines().count(), invsim::case::builtin::NAMES.len());
 }

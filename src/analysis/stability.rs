@@ -91,7 +91,7 @@ pub struct Analysis {
 pub struct RateAdvice {
     /// The damping asked for.
     pub damping: f64,
-    /// sqrt(|c| K) [rad/s].
+    /// sqrt(|c| K) \[rad/s\].
     pub natural_frequency: f64,
     /// The loop's damping with its present rate gain (from the formula above).
     pub present_damping: f64,

@@ -16,10 +16,11 @@ use std::time::Instant;
 
 #[derive(Args, Debug)]
 pub struct InverseArgs {
-    /// A built-in case (paper-4.1, paper-4.2, paper-4.3, paper-5.1a, paper-5.1b, paper-5.1-sweep,
-    /// paper-5.2a, paper-5.2b, paper-5.3) or a case file (JSON, see examples/cases).
-    #[arg(value_name = "CASE")]
-    case: String,
+    /// A built-in case (paper-4.1, paper-4.2, paper-4.3, paper-5.1a, paper-5.1b, paper-5.1b-rate,
+    /// paper-5.1-sweep, paper-5.2a, paper-5.2a-guided, paper-5.2b, paper-5.2b-rate, paper-5.3;
+    /// --list describes them) or a case file (JSON, see examples/cases).
+    #[arg(value_name = "CASE", required_unless_present = "list")]
+    case: Option<String>,
     /// Histories: time, the 12 states, the 6 inputs (the inverse solution), shaft outputs, and
     /// each loop's reference and error. For a sweep: one row per swept value.
     #[arg(long, value_name = "OUT.csv")]
@@ -89,7 +90,10 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
         }
         return Ok(());
     }
-    let mut case = Case::load(&a.case)?;
+    let Some(name) = a.case.as_deref() else {
+        return Err("a CASE is needed (invsim inverse --list names the built-in ones)".into());
+    };
+    let mut case = Case::load(name)?;
     for item in &a.set {
         let (name, value) = item
             .split_once('=')

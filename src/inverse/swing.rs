@@ -13,12 +13,12 @@ pub struct Swing {
     pub loop_index: usize,
     /// Index of the actuator.
     pub actuator: usize,
-    /// The limit left (+1 upper, -1 lower) and when the actuator was last there [s].
+    /// The limit left (+1 upper, -1 lower) and when the actuator was last there \[s\].
     pub from: i8,
     pub left_at: f64,
-    /// When it reached the opposite limit [s].
+    /// When it reached the opposite limit \[s\].
     pub reached_at: f64,
-    /// The window it counts within: pi / natural frequency [s].
+    /// The window it counts within: pi / natural frequency \[s\].
     pub window: f64,
 }
 

@@ -18,7 +18,7 @@ pub struct ActuatorSummary {
     pub first_at_limit: Option<f64>,
     /// The \[start, end) intervals at a limit \[s\].
     pub intervals_at_limit: Vec<(f64, f64)>,
-    /// The largest rate of the applied value between internal steps [unit/s].
+    /// The largest rate of the applied value between internal steps \[unit/s\].
     pub max_rate: f64,
 }
 
