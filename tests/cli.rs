@@ -293,6 +293,13 @@ fn inverse_set_overrides_and_errors() {
         stderr.contains("wobble") && stderr.contains("peak"),
         "{stderr}"
     );
+    // A step that does not divide the interval: the message offers the intervals that fit.
+    let (code, _, stderr) = invsim(&["inverse", "paper-5.1a", "--step", "0.03"]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("set interval=0.09 or interval=0.12"),
+        "{stderr}"
+    );
     let (code, stdout, _) = invsim(&["inverse", "--list"]);
     assert_eq!(code, 0);
     assert_eq!(stdout.lines().count(), invsim::case::builtin::NAMES.len());

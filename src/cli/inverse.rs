@@ -40,10 +40,12 @@ pub struct InverseArgs {
     /// Stop time [s] (default: the case's).
     #[arg(long, value_name = "T")]
     stop_time: Option<f64>,
-    /// Override anything in the case: loopK_gain, loopK_sign, loopK_integral_gain, loopK_value,
-    /// loopK_start, loopK_rate, loopK_size, loopK_peak, loopK_duration, an initial state (u=3.88),
-    /// an input's fixed command (B=53000), or a model parameter (Mds=-0.045, propulsion=original).
-    /// Values are SI or carry deg or rpm. Repeatable.
+    /// Override anything in the case: loopK_gain, loopK_sign, loopK_integral_gain,
+    /// loopK_rate_gain, loopK_value, loopK_start, loopK_rate, loopK_size, loopK_peak,
+    /// loopK_duration, start_time, stop_time, step, interval, an initial state (u=3.88 or
+    /// initial_u=3.88), an input's fixed command (B=53000), or a model parameter (Mds=-0.045,
+    /// propulsion=original; `invsim params` lists them). Values are SI or carry deg or rpm.
+    /// Repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// Model parameters whose sensitivity models run alongside (d(history)/d(parameter) by dual

@@ -49,10 +49,21 @@ impl RunSettings {
         let ratio = self.interval / self.step;
         let per = ratio.round();
         if per < 1.0 || (ratio - per).abs() > 1e-9 * ratio {
+            // The nearest whole multiples either side, as the fix to offer.
+            let lo = (ratio.floor().max(1.0) * self.step * 1e9).round() / 1e9;
+            let hi = (ratio.ceil().max(1.0) * self.step * 1e9).round() / 1e9;
+            let fix = if lo == hi {
+                format!("interval={lo}")
+            } else {
+                format!("interval={lo} or interval={hi}")
+            };
             return bad(
                 "interval",
                 self.interval,
-                &format!("a whole multiple of the step {}", self.step),
+                &format!(
+                    "a whole multiple of the step {} (set {fix}, or a step that divides {})",
+                    self.step, self.interval
+                ),
             );
         }
         let nsteps = ((self.stop - self.start) / self.step * (1.0 - 1e-12))
