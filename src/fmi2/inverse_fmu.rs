@@ -139,6 +139,19 @@ fn set_external_references(
     }
 }
 
+/// The second derivative of kinematic state `i` (a position or an angle) along the state
+/// derivative `f`: its rate from the kinematics, differentiated in dual numbers.
+fn output_acceleration(x: &SVector<f64, 12>, f: &SVector<f64, 12>, i: usize) -> f64 {
+    use crate::model::kinematics::{Trig, euler_rates};
+    use num_dual::Dual64;
+    if !(6..12).contains(&i) {
+        return 0.0;
+    }
+    let d: [Dual64; 12] = std::array::from_fn(|j| Dual64::new(x[j], f[j]));
+    let tr = Trig::of(d[9], d[10], d[11]);
+    euler_rates([d[0], d[1], d[2], d[3], d[4], d[5]], &tr, x[10]).map_or(0.0, |k| k[i - 6].eps)
+}
+
 const NOT_SET_UP: &str = "the model is not set up (set-up failed or has not run)";
 
 /// The description and case spec of an inverse FMU (the default one if `desc` has none).
@@ -506,7 +519,20 @@ impl Component for InverseFmu {
             let l = &inv.loops[k];
             let e = l.reference.value(t) - s.z.x[l.output];
             let edot = ref_rate(k) - f[l.output];
-            let d = s.signs[k] * (l.gain * edot + l.integral_gain * e);
+            let mut c = l.gain * edot + l.integral_gain * e;
+            if l.rate_gain > 0.0 {
+                // d/dt of rate_gain (r' - y'): r'' by a central difference of the profile's
+                // exact rate (0 for an external reference, a ramp over the step), y'' exactly,
+                // the kinematics in dual numbers along the state's derivative.
+                let r2 = if lay.loops[k].input.is_some() {
+                    0.0
+                } else {
+                    const DT: f64 = 1e-5;
+                    (l.reference.derivative(t + DT) - l.reference.derivative(t - DT)) / (2.0 * DT)
+                };
+                c += l.rate_gain * (r2 - output_acceleration(&s.z.x, &f, l.output));
+            }
+            let d = s.signs[k] * c;
             // The actuator cannot move faster than its rate limit: a master extrapolating
             // with this derivative must not either.
             let rate = inv.model.actuators().rate_max[a];

@@ -381,3 +381,25 @@ def test_declared_dependencies_match_a_finite_difference_probe(fmus, kind):
         assert any(declared.values()), "some output has direct feedthrough"
     finally:
         s.free()
+
+
+@pytest.mark.parametrize("case", ["paper-5.2b", "paper-5.2b-rate"])
+def test_actuator_output_derivatives_match_the_history(slave_factory, case):
+    # The rudder of the slow side-step, unsaturated with the rate term: its reported derivative
+    # (with the rate term's d/dt: the reference's and the heading's second derivatives) against
+    # a central difference of its history at the internal step.
+    s = slave_factory(case, "deriv")
+    s.start()
+    h, vr = 0.01, s.vr["delta_r"]
+    t, values, derivatives = 0.0, [], []
+    while t < 30.0 - 1e-9:
+        values.append(s.fmu.getReal([vr])[0])
+        derivatives.append(s.fmu.getRealOutputDerivatives([vr], [1])[0])
+        s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+    values, derivatives = np.array(values), np.array(derivatives)
+    k = np.arange(1500, 2900)  # 15 .. 29 s: the rudder away from its limits
+    central = (values[k + 1] - values[k - 1]) / (2 * h)
+    scale = np.max(np.abs(central))
+    assert np.max(np.abs(derivatives[k] - central)) < 0.02 * scale, \
+        (np.max(np.abs(derivatives[k] - central)), scale)
