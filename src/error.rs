@@ -41,19 +41,19 @@ pub enum ModelError {
 /// A failed or refused simulation run.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SimError {
-    #[error("at t = {time} s: {source}")]
+    #[error("at t = {} s: {source}", crate::units::time_text(.time))]
     Model {
         time: f64,
         #[source]
         source: ModelError,
     },
-    #[error("at t = {time} s the state {variable} became non-finite ({value}); reduce the step")]
+    #[error("at t = {} s the state {variable} became non-finite ({value}); reduce the step", crate::units::time_text(.time))]
     NonFinite {
         time: f64,
         variable: &'static str,
         value: f64,
     },
-    #[error("at t = {time} s: {message}")]
+    #[error("at t = {} s: {message}", crate::units::time_text(.time))]
     OutOfDomain { time: f64, message: String },
     #[error("bad run setting: {0}")]
     Config(String),
@@ -100,8 +100,9 @@ pub enum InverseError {
     #[error("no closed-loop trim for the initial references: {0}")]
     Trim(String),
     #[error(
-        "the closed loop became unstable at t = {time} s ({symptom}); the likely cause is {loop_name} \
-         with gain {gain}: reduce that gain or the internal step (now {step} s)"
+        "the closed loop became unstable at t = {} s ({symptom}); the likely cause is {loop_name} \
+         with gain {gain}: reduce that gain or the internal step (now {step} s)",
+        crate::units::time_text(.time)
     )]
     Diverged {
         time: f64,
@@ -110,7 +111,7 @@ pub enum InverseError {
         gain: f64,
         step: f64,
     },
-    #[error("the manoeuvre left the model's valid domain at t = {time} s: {message}")]
+    #[error("the manoeuvre left the model's valid domain at t = {} s: {message}", crate::units::time_text(.time))]
     OutOfDomain { time: f64, message: String },
     #[error(transparent)]
     Sim(#[from] SimError),

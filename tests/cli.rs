@@ -300,6 +300,17 @@ fn inverse_set_overrides_and_errors() {
         stderr.contains("set interval=0.09 or interval=0.12"),
         "{stderr}"
     );
+    // Analysed where an actuator is saturated, its loop is said to be open, not silently dropped.
+    let (code, stdout, _) = invsim(&["analyse", "paper-5.1b", "--at", "10"]);
+    assert_eq!(code, 0);
+    assert!(
+        stdout.contains("loop 3 (theta -> delta_s): delta_s sits at a limit at t = 10 s"),
+        "{stdout}"
+    );
+    assert!(
+        !stdout.contains("loop 3 (theta -> delta_s): gain"),
+        "{stdout}"
+    );
     let (code, stdout, _) = invsim(&["inverse", "--list"]);
     assert_eq!(code, 0);
     assert_eq!(stdout.lines().count(), invsim::case::builtin::NAMES.len());

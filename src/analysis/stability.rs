@@ -81,6 +81,9 @@ pub struct Analysis {
     /// Per loop, output-rate advice where a rate term applies (positions and angles whose
     /// actuator acts on the output's second derivative).
     pub rate: Vec<Option<RateAdvice>>,
+    /// Per loop, whether its actuator sits at a limit at the point: the loop is open there (it
+    /// feeds nothing back), so its gain bounds say nothing about it.
+    pub saturated: Vec<bool>,
 }
 
 /// Output-rate advice for one loop: the loop seen as y'' = c u (c its control effectiveness at
@@ -196,7 +199,12 @@ where
     }
 
     // Rate advice for loops on a kinematic output of relative degree two.
-    let (u, _, _) = inv.applied(s, t, h);
+    let (u, limits, _) = inv.applied(s, t, h);
+    let saturated = inv
+        .loops
+        .iter()
+        .map(|l| limits[l.actuator] != crate::model::Limit::Free)
+        .collect();
     let (a, b) = crate::model::jacobian::linearise(&inv.model, &s.z.x, &u)?;
     let mut rate = Vec::new();
     for (k, l) in inv.loops.iter().enumerate() {
@@ -265,5 +273,6 @@ where
         fastest,
         unstable_modes,
         rate,
+        saturated,
     })
 }

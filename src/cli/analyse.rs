@@ -116,6 +116,7 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
             "max_stable_step": an.max_stable_step,
             "max_stable_gain": gains,
             "unstable_modes": an.unstable_modes.iter().map(|l| [l.re, l.im]).collect::<Vec<_>>(),
+            "saturated": an.saturated.iter().enumerate().map(|(k, b)| (format!("loop{}", k + 1), serde_json::Value::from(*b))).collect::<serde_json::Map<_, _>>(),
             "rate": an.rate.iter().enumerate().filter_map(|(k, r)| r.as_ref().map(|r| (
                 format!("loop{}", k + 1),
                 serde_json::json!({
@@ -167,6 +168,18 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     for (k, g) in an.max_stable_gain.iter().enumerate() {
         let l = &loops[k];
+        if an.saturated[k] {
+            println!(
+                "  loop {} ({} -> {}): {} sits at a limit at t = {} s: the loop is open there and \
+                 feeds nothing back, so no gain bound applies (analyse another time with --at)",
+                k + 1,
+                l.output,
+                l.actuator,
+                l.actuator,
+                an.time
+            );
+            continue;
+        }
         match g {
             Some(g) if *g == 0.0 => println!(
                 "  loop {} ({} -> {}): no gain is stable while the other loops stay as they are",
@@ -199,6 +212,9 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     for (k, r) in an.rate.iter().enumerate() {
         let Some(r) = r else { continue };
+        if an.saturated[k] {
+            continue;
+        }
         let l = &loops[k];
         let max = match r.max_stable {
             Some(0.0) => "no rate gain is stable at this step".to_string(),

@@ -258,9 +258,10 @@ impl InverseFmu {
                 log(
                     "logSaturation",
                     format!(
-                        "{} {} its limit at t = {t}",
+                        "{} {} its limit at t = {} s",
                         crate::model::auv::INPUT_NAMES[i],
-                        if at { "reached" } else { "left" }
+                        if at { "reached" } else { "left" },
+                        crate::units::time_text(&t)
                     ),
                 );
             }
