@@ -34,13 +34,8 @@ fn isclose(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
 }
 
-/// A typed start value for `v` from text.
-pub enum Start {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
+/// A typed start value: a [`Value`](super::coupling::Value) of the variable's type.
+pub use super::coupling::Value as Start;
 
 /// Parse a start value for `v`.
 pub fn parse_start(md: &ModelDescription, v: &Variable, text: &str) -> Result<Start, ImportError> {
@@ -91,15 +86,8 @@ pub fn parse_start(md: &ModelDescription, v: &Variable, text: &str) -> Result<St
     })
 }
 
-/// Set one start value on an instance.
-pub fn apply_start(inst: &mut Instance, v: &Variable, s: &Start) -> Result<(), ImportError> {
-    match s {
-        Start::Real(x) => inst.set_real(&[v.vr], &[*x]),
-        Start::Integer(k) => inst.set_integer(&[v.vr], &[*k]),
-        Start::Boolean(b) => inst.set_boolean(&[v.vr], &[*b]),
-        Start::String(t) => inst.set_string(&[v.vr], std::slice::from_ref(t)),
-    }
-}
+/// Set one start value on an instance (as a connection sets an input).
+pub use super::coupling::set as apply_start;
 
 /// Whether fmpy would set `v` before fmi2EnterInitializationMode.
 pub fn settable_in_instantiated(v: &Variable) -> bool {
