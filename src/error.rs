@@ -7,8 +7,17 @@ use thiserror::Error;
 /// A parameter, setting or initial value that was refused.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ParamError {
-    #[error("unknown name '{name}'; valid names: {valid}")]
+    #[error("unknown name '{name}'{}; valid names: {valid}", did_you_mean(.name, .valid))]
     Unknown { name: String, valid: String },
+    /// A case file that is not valid JSON or not a valid case: where (the line, and the JSON path
+    /// such as `loops[1].gain`) and what is wrong.
+    #[error("{origin}{}: {message}", case_location(.line, .path))]
+    CaseFile {
+        origin: String,
+        line: Option<usize>,
+        path: String,
+        message: String,
+    },
     #[error("bad value {value} for '{name}': expected {expected}")]
     BadValue {
         name: String,
@@ -25,7 +34,51 @@ pub enum ParamError {
     SingularMassMatrix,
 }
 
-/// Where the model's equations are undefined for the given state and input (model.md section 9).
+/// ":7: loops[1].gain (loop 2)" for a case-file error's location.
+fn case_location(line: &Option<usize>, path: &str) -> String {
+    let mut s = line.map(|l| format!(":{l}")).unwrap_or_default();
+    if !path.is_empty() {
+        s.push_str(": ");
+        s.push_str(path);
+        if let Some(rest) = path.strip_prefix("loops[")
+            && let Some((i, _)) = rest.split_once(']')
+            && let Ok(i) = i.parse::<usize>()
+        {
+            s.push_str(&format!(" (loop {})", i + 1));
+        }
+    }
+    s
+}
+
+/// " (did you mean 'loop1_size'?)" when one valid name is within two edits of `name`.
+fn did_you_mean(name: &str, valid: &str) -> String {
+    let best = valid
+        .split(", ")
+        .map(|v| (edit_distance(&name.to_lowercase(), &v.to_lowercase()), v))
+        .min_by_key(|(d, _)| *d);
+    match best {
+        Some((d, v)) if d > 0 && d <= 2 && d < name.len() => format!(" (did you mean '{v}'?)"),
+        _ => String::new(),
+    }
+}
+
+/// Levenshtein distance (insertions, deletions, substitutions) between two short names.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+/// Where the model's equations are undefined for the given state and input (docs/model.md section 9).
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ModelError {
     #[error("{what} is undefined for {variable} = {value}")]

@@ -428,18 +428,26 @@ fn sweep_is_full_factorial_deterministic_and_matches_single_runs() {
     let lines: Vec<&str> = one.lines().collect();
     assert_eq!(lines.len(), 7);
     let header: Vec<&str> = lines[0].split(',').collect();
-    assert_eq!(&header[..2], ["loop3_peak", "loop1_value"]);
+    assert_eq!(&header[..2], ["loop3_peak_deg", "loop1_value_m_per_s"]);
     let rise = header.iter().position(|h| *h == "rise_m").unwrap();
     let lim = header
         .iter()
         .position(|h| *h == "delta_s_at_limit_s")
         .unwrap();
     // Row order: the first axis outermost. 40 deg at 2 m/s is the paper-5.1a family.
-    let row: Vec<f64> = lines[3].split(',').map(|c| c.parse().unwrap()).collect();
-    assert!(
-        (row[0] - 40f64.to_radians()).abs() < 1e-12 && row[1] == 2.0,
-        "{row:?}"
-    );
+    let cells = |line: &str| -> Vec<f64> {
+        line.split(',')
+            .map(|c| {
+                if c.is_empty() {
+                    f64::NAN
+                } else {
+                    c.parse().unwrap()
+                }
+            })
+            .collect()
+    };
+    let row = cells(lines[3]);
+    assert!(row[0] == 40.0 && row[1] == 2.0, "{row:?}");
     let single = d.join("single.json");
     let (code, _, stderr) = invsim(&[
         "inverse",
@@ -460,10 +468,157 @@ fn sweep_is_full_factorial_deterministic_and_matches_single_runs() {
         row[rise]
     );
     // 60 deg at 2 m/s saturates the stern plane; 20 deg does not.
-    let r60: Vec<f64> = lines[5].split(',').map(|c| c.parse().unwrap()).collect();
-    let r20: Vec<f64> = lines[1].split(',').map(|c| c.parse().unwrap()).collect();
+    let (r60, r20) = (cells(lines[5]), cells(lines[1]));
     assert!(r60[lim] > 0.0 && r20[lim] == 0.0);
+    // First time at the limit: 4.63 s at 60 deg; never at 20 deg: an empty cell (null in JSON).
+    let first = header
+        .iter()
+        .position(|h| *h == "delta_s_first_at_limit_s")
+        .unwrap();
+    assert!(r60[first] > 4.0 && r60[first] < 5.0, "{r60:?}");
+    assert!(lines[1].split(',').nth(first) == Some(""), "{}", lines[1]);
+    // The terminal shows the results as a table in display units.
+    let (code, stdout, stderr) = invsim(&[
+        "sweep",
+        "paper-5.1a",
+        "--vary",
+        "loop3_peak=20deg:60deg:3",
+        "--threads",
+        "1",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let table: Vec<&str> = stdout.lines().collect();
+    assert!(
+        table[1].contains("loop3_peak [deg]") && table[1].contains("max |delta_s| [deg]"),
+        "{stdout}"
+    );
+    assert!(
+        table[2].trim_start().starts_with("20 ") && table[4].contains("20  "),
+        "{stdout}"
+    );
     let (code, _, stderr) = invsim(&["sweep", "paper-5.1a", "--vary", "loop3_peek=1:2:2"]);
     assert_eq!(code, 2);
     assert!(stderr.contains("peek"), "{stderr}");
+    // A wrong figure is refused before any run, with the figures there are.
+    let (code, stdout, stderr) = invsim(&[
+        "sweep",
+        "paper-5.1a",
+        "--vary",
+        "loop3_peak=20deg:60deg:300",
+        "--plot",
+        "x.png",
+        "--figure",
+        "rice",
+    ]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stdout.is_empty(), "{stdout}");
+    assert!(
+        stderr.contains("--figure rice: not a column of this sweep; expected one of loop3_peak_deg, diverged, n_max_abs_rpm"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn case_file_errors_give_the_line_the_path_and_the_fix() {
+    let d = tmpdir("case-errors");
+    let write = |name: &str, text: &str| {
+        let p = d.join(name);
+        fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let body = |loop2: &str, tail: &str| {
+        format!(
+            "{{\n  \"name\": \"typo\",\n  \"stop_time\": 10,\n  \"loops\": [\n    \
+             {{\"output\": \"u\", \"actuator\": \"n\", \"gain\": 100, \"reference\": [{{\"kind\": \"constant\", \"value\": 1.5}}]}},\n    \
+             {loop2}\n  ]{tail}\n}}\n"
+        )
+    };
+    let good2 = r#"{"output": "theta", "actuator": "delta_s", "gain": 2, "reference": [{"kind": "bell", "start": 1, "peak": "30deg", "duration": 3}]}"#;
+    let cases = [
+        (
+            body(good2, ",\n  \"duraton\": 3"),
+            ":8: duraton: unknown field `duraton`, expected one of",
+        ),
+        (
+            body(
+                &good2.replace("\"gain\": 2", "\"gain\": \"30 degrees\""),
+                "",
+            ),
+            ":6: loops[1].gain (loop 2): invalid type: string \"30 degrees\", expected f64: write a number in SI units, or a string of a number and a display unit (\"30deg\", \"1400rpm\")",
+        ),
+        (
+            body(&good2.replace("duration", "sise"), ""),
+            ":6: loops[1].reference[0] (loop 2): unknown field `sise`, expected one of `start`, `peak`, `duration`",
+        ),
+        (
+            body(&good2.replace("\"theta\"", "\"tehta\""), ""),
+            ":6: loops[1].output (loop 2): bad value 'tehta' for 'output': expected a state: u, v, w",
+        ),
+        (
+            "{\"name\": \"x\",\n \"loops\": [}\n".to_string(),
+            ":2: not valid JSON: expected value at line 2 column 12",
+        ),
+    ];
+    for (i, (text, want)) in cases.iter().enumerate() {
+        let path = write(&format!("case{i}.json"), text);
+        let (code, _, err) = invsim(&["inverse", &path]);
+        assert_eq!(code, 2, "{err}");
+        assert!(
+            err.contains(&format!("error: {path}{want}")),
+            "case {i}: {err}"
+        );
+    }
+    let (code, _, err) = invsim(&["inverse", "paper-5.1a", "--set", "loop1_sise=3"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("unknown name 'loop1_sise' (did you mean 'loop1_size'?)"),
+        "{err}"
+    );
+}
+
+#[test]
+fn the_original_propulsion_trims_from_its_flat_start() {
+    // Its force goes with |eta| eta, flat at n = 0: the trim once sat there and failed for
+    // every case. Its straight-run trim is u = 0.012 n; the surge loop's error is K-small.
+    let d = tmpdir("original");
+    let out = d.join("s.json");
+    let (code, _, err) = invsim(&[
+        "inverse",
+        "paper-5.3",
+        "--set",
+        "propulsion=original",
+        "-q",
+        "--summary",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let s: serde_json::Value = serde_json::from_str(&fs::read_to_string(out).unwrap()).unwrap();
+    let n0 = s["trim_inputs"]["n"].as_f64().unwrap();
+    let u0 = s["initial_state"]["u"].as_f64().unwrap();
+    assert!((u0 - 1.0).abs() < 1e-3, "{u0}");
+    assert!((n0 - u0 / 0.012).abs() < 1e-9 * n0, "{n0} {u0}");
+    // At 2 m/s it needs 1592 rpm, above the 1500 rpm limit: an error that says so.
+    let (code, _, err) = invsim(&["inverse", "paper-5.1a", "--set", "propulsion=original"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("loop 1 needs actuator value 166.5"), "{err}");
+}
+
+#[test]
+fn the_stability_warning_looks_along_the_run_not_only_at_the_start() {
+    // At a 0.02 s step paper-5.1a is stable at t = 0 and diverges at 8.32 s: the warning comes
+    // from the closed loop linearised along the run, before the divergence.
+    let (code, _, err) = invsim(&["inverse", "paper-5.1a", "--step", "0.02", "-q"]);
+    assert_eq!(code, 2, "{err}");
+    let warn = err
+        .find("warning: at t = 6 s the linearised closed loop is unstable for RK4 at step 0.02 s")
+        .unwrap_or_else(|| panic!("{err}"));
+    let fail = err
+        .find("error: the closed loop became unstable at t = 8.32 s")
+        .unwrap();
+    assert!(warn < fail, "{err}");
+    assert!(err.contains("`invsim analyse paper-5.1a --at 6`"), "{err}");
+    // At the paper's step: no warning.
+    let (code, _, err) = invsim(&["inverse", "paper-5.1a", "-q"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("warning"), "{err}");
 }

@@ -1,4 +1,4 @@
-//! Facts about the NPS AUV II model (model.md sections 2-10).
+//! Facts about the NPS AUV II model (docs/model.md sections 2-10).
 
 use invsim::error::{ModelError, ParamError};
 use invsim::model::auv::{Input, State};

@@ -163,6 +163,24 @@ where
 pub const DEFAULT_DAMPING: f64 = 0.7;
 
 /// [`analyse`], suggesting rate gains for `damping`.
+/// The largest stable RK4 step of the closed loop linearised at the stepper's state and time
+/// (None when no mode bounds it): one Jacobian and one eigenvalue problem, cheap enough to check
+/// along a whole run.
+pub fn max_stable_step_at<M, const NX: usize, const NU: usize>(
+    inv: &Inverter<M, NX, NU>,
+    s: &Stepper<NX, NU>,
+    t: f64,
+    h: f64,
+) -> Result<Option<f64>, ModelError>
+where
+    M: GenericModel<NX, NU>,
+{
+    let gains: Vec<f64> = inv.loops.iter().map(|l| l.gain).collect();
+    let rates: Vec<f64> = inv.loops.iter().map(|l| l.rate_gain).collect();
+    let eig = eigenvalues(&closed_loop_jacobian(inv, s, t, h, &gains, &rates)?);
+    Ok(eig.iter().filter_map(|l| max_step_for(*l)).reduce(f64::min))
+}
+
 pub fn analyse_for<M, const NX: usize, const NU: usize>(
     inv: &Inverter<M, NX, NU>,
     s: &Stepper<NX, NU>,

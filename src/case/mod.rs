@@ -5,6 +5,7 @@
 //! Numbers may be written with a display unit as a string: `"peak": "30deg"`, `"n_max": "1400rpm"`.
 
 pub mod builtin;
+pub mod locate;
 
 use crate::error::ParamError;
 use crate::inverse::{Inverter, Loop};
@@ -13,6 +14,7 @@ use crate::model::{AuvConfig, AuvModel, Model};
 use crate::simulation::RunSettings;
 use crate::simulation::forward::{DEFAULT_INTERVAL, DEFAULT_STEP};
 use crate::simulation::profile::{PROFILE_FIELDS, Reference};
+use locate::Step;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -174,6 +176,31 @@ fn load_tables(v: &mut Value, dir: &Path) -> Result<(), ParamError> {
     }
 }
 
+/// serde_path_to_error's path as locate's steps.
+fn steps(path: &serde_path_to_error::Path) -> Vec<Step> {
+    use serde_path_to_error::Segment;
+    path.iter()
+        .filter_map(|s| match s {
+            Segment::Seq { index } => Some(Step::Index(*index)),
+            Segment::Map { key } => Some(Step::Key(key.clone())),
+            Segment::Enum { variant } => Some(Step::Key(variant.clone())),
+            Segment::Unknown => None,
+        })
+        .collect()
+}
+
+/// serde's message, with the hint a reader needs where a number was written as words.
+fn format_message(message: &str) -> String {
+    if message.starts_with("invalid type: string") && message.ends_with("expected f64") {
+        format!(
+            "{message}: write a number in SI units, or a string of a number and a display unit \
+             (\"30deg\", \"1400rpm\")"
+        )
+    } else {
+        message.to_string()
+    }
+}
+
 fn bad(name: &str, text: impl ToString, expected: impl ToString) -> ParamError {
     ParamError::BadText {
         name: name.to_string(),
@@ -206,42 +233,58 @@ impl Case {
     /// Parse case-file text (`origin` names it in messages; a table term's `file` is read
     /// relative to `origin`'s folder).
     pub fn parse(text: &str, origin: &str) -> Result<Case, ParamError> {
-        let mut v: Value = serde_json::from_str(text).map_err(|e| {
-            bad(
-                origin,
-                format!("line {} column {}", e.line(), e.column()),
-                format!("valid JSON: {e}"),
-            )
+        let at = |path: Vec<Step>, message: String| ParamError::CaseFile {
+            origin: origin.to_string(),
+            line: locate::line_of(text, &path),
+            path: locate::path_text(&path),
+            message,
+        };
+        let mut v: Value = serde_json::from_str(text).map_err(|e| ParamError::CaseFile {
+            origin: origin.to_string(),
+            line: Some(e.line()),
+            path: String::new(),
+            message: format!("not valid JSON: {e}"),
         })?;
         convert_units(&mut v);
         let dir = Path::new(origin).parent().unwrap_or(Path::new("."));
         load_tables(&mut v, dir)?;
-        let file: CaseFile = serde_json::from_value(v)
-            .map_err(|e| bad(origin, "the case file", format!("the case format: {e}")))?;
+        let file: CaseFile = serde_path_to_error::deserialize(v).map_err(|e| {
+            let path = steps(e.path());
+            let message = format_message(&e.inner().to_string());
+            at(path, message)
+        })?;
         let mut config = AuvConfig::default();
         for (name, value) in &file.parameters {
+            let key = || vec![Step::Key("parameters".into()), Step::Key(name.clone())];
             let text = match value {
                 Value::String(s) => s.clone(),
                 Value::Number(n) => n.to_string(),
-                other => return Err(bad(name, other, "a number or a string")),
+                other => return Err(at(key(), format!("{other} is not a number or a string"))),
             };
-            config.set(name, &text)?;
+            config
+                .set(name, &text)
+                .map_err(|e| at(key(), e.to_string()))?;
         }
         let case = Case { file, config };
-        case.check_names()?;
+        case.check_names()
+            .map_err(|(path, e)| at(path, e.to_string()))?;
         Ok(case)
     }
 
-    fn check_names(&self) -> Result<(), ParamError> {
-        for l in &self.file.loops {
-            state_index(&l.output)?;
-            input_index(&l.actuator)?;
+    /// Every loop's output and actuator, and every initial state and input, is a name the
+    /// model has; else the path of the first that is not.
+    fn check_names(&self) -> Result<(), (Vec<Step>, ParamError)> {
+        let key = |k: &str| Step::Key(k.to_string());
+        for (i, l) in self.file.loops.iter().enumerate() {
+            let at = |field| vec![key("loops"), Step::Index(i), key(field)];
+            state_index(&l.output).map_err(|e| (at("output"), e))?;
+            input_index(&l.actuator).map_err(|e| (at("actuator"), e))?;
         }
         for k in self.file.initial.keys() {
-            state_index(k)?;
+            state_index(k).map_err(|e| (vec![key("initial"), key(k)], e))?;
         }
         for k in self.file.inputs.keys() {
-            input_index(k)?;
+            input_index(k).map_err(|e| (vec![key("inputs"), key(k)], e))?;
         }
         Ok(())
     }

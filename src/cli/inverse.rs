@@ -3,6 +3,7 @@
 
 use clap::Args;
 use invsim::analysis::sensitivity::{Sensitivity, sensitivity};
+use invsim::analysis::stability::max_stable_step_at;
 use invsim::case::{Case, builtin};
 use invsim::inverse::{InverseRun, replay};
 use invsim::io::csv::write_table;
@@ -84,6 +85,57 @@ pub fn display(name: &str) -> (f64, &'static str) {
     }
 }
 
+/// The display factor and unit of a setting as `--set` names it (`loop3_peak` of a pitch loop:
+/// deg; `loop1_start`: s; `delta_s_max`: deg; `n`: rpm), for sweep columns, tables and axes; a
+/// setting without one (gains, coefficients) is shown in SI with no unit.
+pub fn setting_display(case: &Case, name: &str) -> (f64, String) {
+    let plain = |n: &str| {
+        let (f, u) = display(n);
+        (f, u.to_string())
+    };
+    let per_second = |(f, u): (f64, String)| {
+        let u = if u.is_empty() { u } else { format!("{u}/s") };
+        (f, u)
+    };
+    let name = name.strip_prefix("initial_").unwrap_or(name);
+    if STATE_NAMES.contains(&name) || INPUT_NAMES.contains(&name) {
+        return plain(name);
+    }
+    if ["start_time", "stop_time", "step", "interval"].contains(&name) {
+        return (1.0, "s".into());
+    }
+    if let Some((lp, field)) = name.split_once('_')
+        && let Some(k) = lp
+            .strip_prefix("loop")
+            .and_then(|k| k.parse::<usize>().ok())
+        && let Some(l) = case.file.loops.get(k.wrapping_sub(1))
+    {
+        return match field {
+            "value" | "size" | "peak" => plain(&l.output),
+            "rate" => per_second(plain(&l.output)),
+            "start" | "duration" => (1.0, "s".into()),
+            _ => (1.0, String::new()),
+        };
+    }
+    for act in INPUT_NAMES {
+        match name.strip_prefix(act) {
+            Some("_max") | Some("_dead_zone") => return plain(act),
+            Some("_rate_max") => return per_second(plain(act)),
+            _ => {}
+        }
+    }
+    (1.0, String::new())
+}
+
+/// A column name with its unit: `loop3_peak_deg`, `u_m_per_s`; no unit, no suffix.
+pub fn column_name(name: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name}_{}", unit.replace('/', "_per_"))
+    }
+}
+
 pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     if a.list {
         for name in builtin::NAMES {
@@ -115,7 +167,7 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(sweep) = case.file.sweep.clone() {
         return run_sweep(&a, &case, &sweep.set, &sweep.values);
     }
-    let (run, summary) = run_case_with(&case, a.method == "newton")?;
+    let (run, summary) = run_case_with(&case, a.method == "newton", true)?;
     if !a.quiet {
         print_summary(&case, &summary);
     }
@@ -141,13 +193,16 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
 
 /// Run one case: trim, inverse run, both replays, summary.
 pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
-    run_case_with(case, false)
+    run_case_with(case, false, false)
 }
 
 /// [`run_case`] with the feedback method or the Newton method.
+/// With `watch_stability`, the closed loop linearised along the run is checked against RK4's
+/// stability region, and a warning printed where it leaves it.
 pub fn run_case_with(
     case: &Case,
     newton: bool,
+    watch_stability: bool,
 ) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
     let model = case.config.build()?;
     let inv = case.inverter()?;
@@ -158,6 +213,25 @@ pub fn run_case_with(
         let nt = invsim::inverse::newton::newton_inverse(&inv, trim)?;
         failures = Some(nt.failures.len());
         nt.run
+    } else if watch_stability {
+        let trim = inv.trim()?;
+        let st = inv.settings;
+        // Every second, or every fiftieth of the run if longer; the first warning only.
+        let (_, n_steps) = st.grid()?;
+        let every = ((1.0 / st.step).round() as usize).max(n_steps / 50).max(1);
+        let (mut k, mut warned) = (0usize, false);
+        inv.run_watched(trim, &mut |t, s| {
+            if k > 0
+                && k % every == 0
+                && !warned
+                && let Ok(Some(h)) = max_stable_step_at(&inv, s, t, st.step)
+                && h < st.step
+            {
+                step_warning(case, t, h);
+                warned = true;
+            }
+            k += 1;
+        })?
     } else {
         inv.run()?
     };
@@ -473,19 +547,7 @@ fn run_sweep(
     name: &str,
     values: &[f64],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let (f, unit) = name
-        .rsplit_once('_')
-        .map(|(lp, _)| {
-            let k: usize = lp.trim_start_matches("loop").parse().unwrap_or(1);
-            let out = case
-                .file
-                .loops
-                .get(k.wrapping_sub(1))
-                .map(|l| l.output.clone())
-                .unwrap_or_default();
-            display(&out)
-        })
-        .unwrap_or((1.0, ""));
+    let (f, unit) = setting_display(case, name);
     let mut rows = Vec::new();
     let mut summaries = Vec::new();
     if !a.quiet {
@@ -522,17 +584,11 @@ fn run_sweep(
                 at
             );
         }
-        rows.push(vec![
-            v * f,
-            rise,
-            mds,
-            if first.is_nan() { -1.0 } else { first },
-            at,
-        ]);
+        rows.push(vec![v * f, rise, mds, first, at]);
         summaries.push(s);
     }
     if let Some(p) = &a.out {
-        let col = format!("{name}_{}", unit.replace('/', "_per_"));
+        let col = column_name(name, &unit);
         write_table(
             p,
             &[
@@ -591,19 +647,14 @@ fn run_sweep(
     Ok(())
 }
 
-/// Warn before running when the linearised closed loop predicts a numerical instability.
+/// Warn before running when the linearised closed loop at the start predicts a numerical
+/// instability (gains and step; `run_case_with` checks the step along the run too: a manoeuvre
+/// can leave the stable region later, as paper-5.1a at a 0.02 s step does after 8 s).
 fn warn_if_unstable(case: &Case) {
     let Ok(an) = super::analyse::analyse_case(case, case.file.start_time) else {
         return;
     };
-    if let Some(h) = an.max_stable_step
-        && h < case.file.step
-    {
-        eprintln!(
-            "warning: the linearised closed loop is unstable for RK4 at step {} s (largest stable step {h:.5} s)",
-            case.file.step
-        );
-    }
+    let step = case.file.step;
     for (k, g) in an.max_stable_gain.iter().enumerate() {
         let l = &case.file.loops[k];
         if let Some(g) = g
@@ -611,15 +662,31 @@ fn warn_if_unstable(case: &Case) {
             && l.gain > *g
         {
             eprintln!(
-                "warning: loop {} ({} -> {}) gain {} is above the largest stable {g:.4e} at step {} s: expect divergence",
+                "warning: loop {} ({} -> {}) gain {} is above the largest stable {g:.4e} at step {step} s: expect divergence",
                 k + 1,
                 l.output,
                 l.actuator,
                 l.gain,
-                case.file.step
             );
         }
     }
+    if let Some(h) = an.max_stable_step
+        && h < step
+    {
+        step_warning(case, case.file.start_time, h);
+    }
+}
+
+/// The closed loop linearised at `t` is unstable for RK4 at the case's step: say when, and how
+/// to see why.
+fn step_warning(case: &Case, t: f64, h: f64) {
+    let tt = invsim::units::time_text(&t);
+    eprintln!(
+        "warning: at t = {tt} s the linearised closed loop is unstable for RK4 at step {} s \
+         (largest stable step {h:.5} s): expect divergence from about then \
+         (`invsim analyse {} --at {tt}` shows the modes; a smaller --step or gain avoids it)",
+        case.file.step, case.file.name,
+    );
 }
 
 fn plot_sensitivity(

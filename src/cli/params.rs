@@ -98,7 +98,7 @@ pub fn run(a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
         };
         println!("{name:<16} {v:>12.6} {unit}");
     }
-    println!("\n# Model parameters (model.md)");
+    println!("\n# Model parameters (docs/model.md)");
     for p in COEFF_INFO {
         println!(
             "{:<16} {:>12} {:<6} {}",

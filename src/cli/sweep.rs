@@ -1,7 +1,7 @@
 //! `invsim sweep`: a full-factorial sweep of a case over one or more settings on all cores
 //! (rayon), one row of summary figures per manoeuvre, and an envelope plot.
 
-use super::inverse::{display, run_case};
+use super::inverse::{column_name, display, run_case, setting_display};
 use clap::Args;
 use invsim::case::Case;
 use invsim::io::csv::write_table;
@@ -31,7 +31,9 @@ pub struct SweepArgs {
     /// second), saturated points marked.
     #[arg(long, value_name = "OUT.png")]
     plot: Option<PathBuf>,
-    /// The figure to plot (a column of OUT.csv).
+    /// The figure to plot, a column of OUT.csv: rise_m, max_abs_y_m, shaft_energy_J, and for
+    /// each loop's actuator <actuator>_max_abs_<unit> (delta_s_max_abs_deg, n_max_abs_rpm),
+    /// <actuator>_at_limit_s, <actuator>_first_at_limit_s, and loopK_max_error_<unit>.
     #[arg(long, default_value = "rise_m")]
     figure: String,
     /// Worker threads (default: all cores).
@@ -78,6 +80,56 @@ fn parse_axis(spec: &str) -> Result<Axis, String> {
     })
 }
 
+/// One result column: its name in OUT.csv (with its display unit), its heading in the terminal
+/// table (None: CSV only), and the factor from SI.
+struct Column {
+    name: String,
+    heading: Option<String>,
+    factor: f64,
+}
+
+/// The result columns a case's sweep writes, in order: `diverged`; per loop actuator its
+/// largest magnitude, seconds at a limit and first time there; per loop its largest error; the
+/// case figures. Known before any run, so a wrong --figure is refused at once.
+fn result_columns(case: &Case) -> Vec<Column> {
+    let col = |name: String, heading: Option<String>, factor: f64| Column {
+        name,
+        heading,
+        factor,
+    };
+    let mut v = vec![col("diverged".into(), None, 1.0)];
+    for l in &case.file.loops {
+        let (f, u) = display(&l.actuator);
+        let a = &l.actuator;
+        v.push(col(
+            column_name(&format!("{a}_max_abs"), u),
+            Some(format!("max |{a}| [{u}]")),
+            f,
+        ));
+        v.push(col(
+            format!("{a}_at_limit_s"),
+            Some(format!("{a} at limit [s]")),
+            1.0,
+        ));
+        v.push(col(format!("{a}_first_at_limit_s"), None, 1.0));
+    }
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let (f, u) = display(&l.output);
+        v.push(col(
+            column_name(&format!("loop{}_max_error", k + 1), u),
+            None,
+            f,
+        ));
+    }
+    v.push(col("rise_m".into(), Some("rise [m]".into()), 1.0));
+    v.push(col("max_abs_y_m".into(), Some("max |y| [m]".into()), 1.0));
+    v.push(col("shaft_energy_J".into(), None, 1.0));
+    v
+}
+
+/// Rows the terminal table shows before it says how many more OUT.csv holds.
+const TABLE_ROWS: usize = 40;
+
 pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
     let mut base = Case::load(&a.case)?;
     for item in &a.set {
@@ -96,6 +148,28 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
     for ax in &axes {
         base.clone().set(&ax.name, &ax.values[0].to_string())?;
     }
+    let axis_display: Vec<(f64, String)> = axes
+        .iter()
+        .map(|ax| setting_display(&base, &ax.name))
+        .collect();
+    let mut names: Vec<String> = axes
+        .iter()
+        .zip(&axis_display)
+        .map(|(ax, (_, u))| column_name(&ax.name, u))
+        .collect();
+    let columns = result_columns(&base);
+    names.extend(columns.iter().map(|c| c.name.clone()));
+    let figure = if a.plot.is_some() {
+        Some(names.iter().position(|n| n == &a.figure).ok_or_else(|| {
+            format!(
+                "--figure {}: not a column of this sweep; expected one of {}",
+                a.figure,
+                names.join(", ")
+            )
+        })?)
+    } else {
+        None
+    };
     let mut grid: Vec<Vec<f64>> = vec![vec![]];
     for ax in &axes {
         grid = grid
@@ -114,35 +188,36 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
     let done = AtomicUsize::new(0);
     let tty = std::io::stderr().is_terminal();
     let clock = Instant::now();
-    let results: Vec<Result<Vec<(String, f64)>, String>> = pool.install(|| {
+    let results: Vec<Result<Vec<f64>, String>> = pool.install(|| {
         grid.par_iter()
             .map(|point| {
                 let mut c = base.clone();
                 for (ax, v) in axes.iter().zip(point) {
                     c.set(&ax.name, &v.to_string()).map_err(|e| e.to_string())?;
                 }
+                // In SI, in the order of result_columns; NaN where there is no value.
                 let row = match run_case(&c) {
                     Ok((_, s)) => {
-                        let mut r = vec![("diverged".to_string(), 0.0)];
-                        for (name, act) in &s.actuators {
-                            r.push((format!("{name}_max_abs"), act.min.abs().max(act.max.abs())));
-                            r.push((format!("{name}_at_limit_s"), act.seconds_at_limit));
-                            r.push((
-                                format!("{name}_first_at_limit_s"),
-                                act.first_at_limit.unwrap_or(-1.0),
-                            ));
+                        let mut r = vec![0.0];
+                        for l in &c.file.loops {
+                            let act = &s.actuators[l.actuator.as_str()];
+                            r.push(act.min.abs().max(act.max.abs()));
+                            r.push(act.seconds_at_limit);
+                            r.push(act.first_at_limit.unwrap_or(f64::NAN));
                         }
-                        for (name, l) in &s.loops {
-                            r.push((format!("{name}_max_error"), l.max_error));
+                        for k in 1..=c.file.loops.len() {
+                            r.push(s.loops[&format!("loop{k}")].max_error);
                         }
                         for f in ["rise_m", "max_abs_y_m", "shaft_energy_J"] {
-                            r.push((f.to_string(), s.figures[f]));
+                            r.push(s.figures[f]);
                         }
                         r
                     }
                     // A diverging grid point is a result too (its figures are absent).
                     Err(e) if e.to_string().contains("unstable") => {
-                        vec![("diverged".to_string(), 1.0)]
+                        let mut r = vec![f64::NAN; columns.len()];
+                        r[0] = 1.0;
+                        r
                     }
                     Err(e) => return Err(e.to_string()),
                 };
@@ -161,22 +236,18 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
         eprintln!();
     }
     let wall = clock.elapsed().as_secs_f64();
-    let rows: Vec<Vec<(String, f64)>> = results.into_iter().collect::<Result<_, _>>()?;
-    let mut names: Vec<String> = axes.iter().map(|a| a.name.clone()).collect();
-    let figure_names: Vec<String> = rows
-        .iter()
-        .max_by_key(|r| r.len())
-        .map(|r| r.iter().map(|c| c.0.clone()).collect())
-        .unwrap_or_default();
-    names.extend(figure_names.iter().cloned());
+    let rows: Vec<Vec<f64>> = results.into_iter().collect::<Result<_, _>>()?;
+    // Display units throughout: the varied settings as given (deg, rpm), the results likewise.
     let table: Vec<Vec<f64>> = grid
         .iter()
         .zip(&rows)
         .map(|(p, r)| {
-            let mut v = p.clone();
-            for f in &figure_names {
-                v.push(r.iter().find(|c| &c.0 == f).map_or(f64::NAN, |c| c.1));
-            }
+            let mut v: Vec<f64> = p
+                .iter()
+                .zip(&axis_display)
+                .map(|(x, (f, _))| as_typed(x * f))
+                .collect();
+            v.extend(r.iter().zip(&columns).map(|(x, c)| x * c.factor));
             v
         })
         .collect();
@@ -186,18 +257,13 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
         total as f64 / wall,
         pool.current_num_threads()
     );
+    print_table(&axes, &axis_display, &columns, &table);
     if let Some(p) = &a.out {
         let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
         write_table(p, &refs, table.iter().map(|r| r.as_slice()))?;
+        println!("wrote {}", p.display());
     }
-    if let Some(p) = &a.plot {
-        let fi = names.iter().position(|n| n == &a.figure).ok_or_else(|| {
-            format!(
-                "--figure {}: not a column; columns: {}",
-                a.figure,
-                names.join(", ")
-            )
-        })?;
+    if let (Some(p), Some(fi)) = (&a.plot, figure) {
         let na = axes.len();
         let sat: Vec<bool> = table
             .iter()
@@ -209,22 +275,29 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
             })
             .collect();
         let x = &axes[0];
-        let out_name = x.name.rsplit_once('_').map_or(String::new(), |(lp, _)| {
-            let k: usize = lp.trim_start_matches("loop").parse().unwrap_or(0);
-            base.file
-                .loops
-                .get(k.wrapping_sub(1))
-                .map(|l| l.output.clone())
-                .unwrap_or_default()
-        });
-        let (fx, ux) = display(&out_name);
-        let xs: Vec<f64> = x.values.iter().map(|v| v * fx).collect();
+        let ux = &axis_display[0].1;
+        let xs: Vec<f64> = table
+            .iter()
+            .step_by(total / x.values.len())
+            .map(|r| r[0])
+            .collect();
         let groups = if na > 1 { axes[1].values.len() } else { 1 };
         let mut lines = Vec::new();
         for g in 0..groups {
-            let pick = |i: usize| if na > 1 { i * groups + g } else { i };
+            let pick = |i: usize| {
+                if na > 1 {
+                    i * (total / x.values.len()) + g
+                } else {
+                    i
+                }
+            };
             let label = if na > 1 {
-                format!("{} = {:.3}", axes[1].name, axes[1].values[g])
+                let (f, u) = &axis_display[1];
+                format!(
+                    "{} = {} {u}",
+                    axes[1].name,
+                    tick_free(axes[1].values[g] * f)
+                )
             } else {
                 a.figure.clone()
             };
@@ -263,14 +336,90 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
             lines,
             ..Panel::default()
         }];
+        let x_label = if ux.is_empty() {
+            x.name.clone()
+        } else {
+            format!("{} [{ux}]", x.name)
+        };
         render(
             p,
             &format!("{}: envelope", base.file.name),
-            &format!("{} [{ux}]", x.name),
+            &x_label,
             &xs,
             &panels,
             1,
         )?;
+        println!("wrote {}", p.display());
     }
     Ok(())
+}
+
+/// A grid value in display units as the user typed it: 40 deg, not 39.99999999999999 (rounded
+/// to 12 significant digits, below any meaningful setting's precision).
+fn as_typed(v: f64) -> f64 {
+    format!("{v:.11e}").parse().unwrap_or(v)
+}
+
+/// A value as a short label: 4 significant digits, no trailing zeros.
+fn tick_free(v: f64) -> String {
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
+}
+
+/// The results as a table on the terminal, in display units (the first TABLE_ROWS rows).
+fn print_table(
+    axes: &[Axis],
+    axis_display: &[(f64, String)],
+    columns: &[Column],
+    table: &[Vec<f64>],
+) {
+    let mut headings: Vec<(usize, String)> = axes
+        .iter()
+        .zip(axis_display)
+        .enumerate()
+        .map(|(i, (ax, (_, u)))| {
+            let h = if u.is_empty() {
+                ax.name.clone()
+            } else {
+                format!("{} [{u}]", ax.name)
+            };
+            (i, h)
+        })
+        .collect();
+    for (j, c) in columns.iter().enumerate() {
+        if let Some(h) = &c.heading {
+            headings.push((axes.len() + j, h.clone()));
+        }
+    }
+    let widths: Vec<usize> = headings.iter().map(|(_, h)| h.len().max(9)).collect();
+    let line: Vec<String> = headings
+        .iter()
+        .zip(&widths)
+        .map(|((_, h), w)| format!("{h:>w$}"))
+        .collect();
+    println!("{}", line.join("  "));
+    for row in table.iter().take(TABLE_ROWS) {
+        let diverged = row[axes.len()] == 1.0;
+        let cells: Vec<String> = headings
+            .iter()
+            .zip(&widths)
+            .enumerate()
+            .map(|(k, ((i, _), w))| {
+                let v = row[*i];
+                if diverged && k >= axes.len() {
+                    format!("{:>w$}", if k == axes.len() { "diverged" } else { "" })
+                } else {
+                    format!("{:>w$}", tick_free(v))
+                }
+            })
+            .collect();
+        println!("{}", cells.join("  "));
+    }
+    if table.len() > TABLE_ROWS {
+        println!(
+            "... {} more rows (--out writes them all)",
+            table.len() - TABLE_ROWS
+        );
+    }
 }

@@ -568,6 +568,16 @@ where
 
     /// Run from a given trim (the explicit initial states still override it).
     pub fn run_from(&self, trim: Trim<NX, NU>) -> Result<InverseRun<NX, NU>, InverseError> {
+        self.run_watched(trim, &mut |_, _| {})
+    }
+
+    /// [`Inverter::run_from`], showing `watch` the time and the stepper at the start of every
+    /// internal step (the CLI checks the linearised closed loop's stability along the run).
+    pub fn run_watched(
+        &self,
+        trim: Trim<NX, NU>,
+        watch: &mut dyn FnMut(f64, &Stepper<NX, NU>),
+    ) -> Result<InverseRun<NX, NU>, InverseError> {
         self.validate()?;
         let st = self.settings;
         let (per, nsteps) = st.grid()?;
@@ -635,6 +645,7 @@ where
             if k == nsteps {
                 break;
             }
+            watch(t, &s);
             carried = Some((t + h, self.step(&mut s, t, h, (u, limits, err))?));
         }
         for i in 0..NU {

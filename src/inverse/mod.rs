@@ -1,4 +1,4 @@
-//! The feedback inverter (mission.md): closed loops with high-gain feedback around any
+//! The feedback inverter (docs/method.md): closed loops with high-gain feedback around any
 //! [`Model`](crate::model::Model) turn required output histories into the actuator histories
 //! that produce them. Knows nothing of the AUV, files or FMI.
 

@@ -1,4 +1,4 @@
-//! The closed-loop trim (mission.md, "Starting point"): the state at which the loops' own
+//! The closed-loop trim (docs/method.md, "The starting point"): the state at which the loops' own
 //! commands hold the model steady on the initial references, up to each proportional loop's
 //! steady-state error. Solved by Gauss-Newton with exact (dual-number) Jacobians in two phases:
 //! first the open-loop trim (outputs exactly on their references, actuators free), where the
@@ -210,10 +210,12 @@ where
     }
     let (a0, b0) = linearise(model, &x_guess, &u_guess)?;
     for (k, l) in loops.iter().enumerate() {
-        let (_, degree) = effectiveness(&a0, &b0, l.output, l.actuator);
+        let (e, degree) = effectiveness(&a0, &b0, l.output, l.actuator);
         // Within round-off of zero: initial states of 1e-18 (a trim written out and read back)
-        // must not turn the guess into another one.
-        let degenerate = degree == 1 && a0[(l.output, l.output)].abs() <= 1e-9;
+        // must not turn the guess into another one. An actuator with no effect at 0 (the
+        // `original` propeller: its force goes with |eta| eta, flat at n = 0) starts at half its
+        // limit too, or the solver would sit on that stationary point.
+        let degenerate = (degree == 1 && a0[(l.output, l.output)].abs() <= 1e-9) || e == 0.0;
         let m = model.actuators().max[l.actuator];
         z[nf + k] = if degenerate && m.is_finite() {
             0.5 * m

@@ -126,7 +126,8 @@ pub fn parse_table(path: &Path, text: &str) -> Result<Table, CsvError> {
     })
 }
 
-/// Write a table atomically: to `<path>.tmp<pid>` first, renamed to `path` when complete.
+/// Write a table atomically: to `<path>.tmp<pid>` first, renamed to `path` when complete. A NaN
+/// is written as an empty cell: no value (an actuator never at its limit, a diverged run).
 pub fn write_table<'a>(
     path: &Path,
     names: &[&str],
@@ -150,7 +151,9 @@ pub fn write_table<'a>(
                     w.write_all(b",")?;
                 }
                 first = false;
-                write!(w, "{v:?}")?;
+                if !v.is_nan() {
+                    write!(w, "{v:?}")?;
+                }
             }
             w.write_all(b"\n")?;
         }

@@ -1,4 +1,4 @@
-//! Actuator shaping: dead zone, rate limit, amplitude limit, in that order (model.md section 1).
+//! Actuator shaping: dead zone, rate limit, amplitude limit, in that order (docs/model.md section 1).
 //! Generic over the scalar, so that a saturated actuator carries a zero derivative.
 
 use crate::scalar::{Scalar, clamp};

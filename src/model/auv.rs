@@ -1,6 +1,6 @@
-//! The NPS AUV II: forces and moments (model.md section 6), accelerations through the mass matrix
+//! The NPS AUV II: forces and moments (docs/model.md section 6), accelerations through the mass matrix
 //! (section 7) and kinematics (section 8). Terms are named after their coefficients so the code
-//! can be read line by line against model.md.
+//! can be read line by line against docs/model.md.
 
 use super::Model;
 use super::actuators::Actuators;
@@ -121,7 +121,7 @@ impl<T: Scalar> AuvModel<T> {
         })
     }
 
-    /// The state derivative evaluated term by term as model.md writes it, in `T`: the reference
+    /// The state derivative evaluated term by term as docs/model.md writes it, in `T`: the reference
     /// the f64 kernel is checked against, and the code for dual numbers.
     pub fn reference_derivative(
         &self,
@@ -310,7 +310,7 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
         {
             return Err(format!(
                 "pitch angle theta = {:.2} deg is within {PITCH_MARGIN_DEG} deg of +-90 deg, where the \
-                 Euler-angle kinematics are singular (model.md section 9): this manoeuvre cannot be \
+                 Euler-angle kinematics are singular (docs/model.md section 9): this manoeuvre cannot be \
                  flown by this model",
                 theta.to_degrees()
             ));

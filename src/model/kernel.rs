@@ -1,6 +1,6 @@
 //! The AUV derivative in plain f64, arranged for speed: an inverse run of 100 s evaluates it
 //! 40 000 times. The same equations as auv.rs, which stays the reference (read it against
-//! model.md) and the code for dual numbers; tests check the two agree.
+//! docs/model.md) and the code for dual numbers; tests check the two agree.
 //!
 //! Every force and moment of section 6 is a sum of terms "constant x monomial of (state,
 //! input)". The constants, rho/2 L^k, the rigid-body terms and the inverse mass matrix are

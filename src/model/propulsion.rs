@@ -1,12 +1,12 @@
 //! Propulsion: the propeller-loading factor eps and the surge propulsion force of the two models,
-//! `bilinear` (Murray-Smith, the default) and `original` (Healey & Lienard / MSS). model.md section 4.
+//! `bilinear` (Murray-Smith, the default) and `original` (Healey & Lienard / MSS). docs/model.md section 4.
 
 use super::config::Propulsion;
 use super::params::Coeffs;
 use crate::error::ModelError;
 use crate::scalar::{Scalar, sign_of};
 
-/// Below this surge speed [m/s] the advance ratio is taken as 0 and sign(u) as +1 (model.md 9.1).
+/// Below this surge speed [m/s] the advance ratio is taken as 0 and sign(u) as +1 (docs/model.md 9.1).
 pub const U_REST: f64 = 1e-6;
 
 /// What the propeller contributes at one instant.
@@ -76,7 +76,7 @@ pub fn propeller_with<T: Scalar>(
     let abs_eta_eta = eta.abs() * eta;
     let ct = k.ct_factor * abs_eta_eta;
     if (ct + one).val() < 0.0 {
-        // MSS silently goes complex here (model.md 9.2).
+        // MSS silently goes complex here (docs/model.md 9.2).
         return Err(ModelError::Undefined {
             what: "the propeller loading sqrt(C_t + 1) (propeller reversed at low surge speed)",
             variable: "n",
@@ -104,7 +104,7 @@ pub fn propeller_with<T: Scalar>(
     })
 }
 
-/// Shaft torque the motor must supply [N.m]: I_o dn/dt + 0.5 rho C_D n^2 R_disc^3 (model.md 4).
+/// Shaft torque the motor must supply [N.m]: I_o dn/dt + 0.5 rho C_D n^2 R_disc^3 (docs/model.md 4).
 pub fn shaft_torque(c: &Coeffs<f64>, n: f64, dndt: f64) -> f64 {
     c.I_o * dndt + 0.5 * c.rho * c.C_D * n * n * c.R_disc.powi(3)
 }

@@ -1,5 +1,5 @@
-//! Manoeuvre (reference) profiles, mission.md: constants, ramps, steps, the velocity-type bell
-//! (eq. 18), the position-type smooth step (eq. 17) and tabulated signals. A reference is a sum of
+//! Manoeuvre (reference) profiles (docs/method.md): constants, ramps, steps, the velocity-type
+//! bell, the position-type smooth step and tabulated signals. A reference is a sum of
 //! terms ("5 m/s, then a ramp from t = 20 s" is a constant plus a ramp).
 
 use serde::{Deserialize, Serialize};
@@ -14,14 +14,14 @@ pub enum Term {
     Ramp { start: f64, rate: f64 },
     /// 0 before `start`, then `size`.
     Step { start: f64, size: f64 },
-    /// Velocity-type bell (eq. 18) from `start` lasting `duration`, peaking at `peak` at its
+    /// Velocity-type bell from `start` lasting `duration`, peaking at `peak` at its
     /// middle: (h/Tm)(30 s^4 - 60 s^3 + 30 s^2), s = (t - start)/Tm, with 1.875 h/Tm = peak.
     Bell {
         start: f64,
         peak: f64,
         duration: f64,
     },
-    /// Position-type smooth step (eq. 17): size (6 s^5 - 15 s^4 + 10 s^3) over `duration`
+    /// Position-type smooth step: size (6 s^5 - 15 s^4 + 10 s^3) over `duration`
     /// from `start`, then `size`.
     SmoothStep {
         start: f64,

@@ -6,6 +6,7 @@ is exported for one case: `fmus["paper-5.2a"]` exports the case's FMU on first u
 (`invsim export --case paper-5.2a`), `fmus["inverse"]` is the default one (case 5.1a)."""
 
 import csv
+import math
 import os
 import shutil
 import subprocess
@@ -69,11 +70,11 @@ def run_cli(*args):
 
 
 def read_csv(path):
-    """A CSV as a dict of numpy columns."""
+    """A CSV as a dict of numpy columns (an empty cell, no value, is NaN)."""
     with open(path) as f:
         rows = list(csv.reader(f))
     names = [n.strip('"') for n in rows[0]]
-    data = np.array([[float(c) for c in r] for r in rows[1:]])
+    data = np.array([[float(c) if c else math.nan for c in r] for r in rows[1:]])
     return {n: data[:, i] for i, n in enumerate(names)}
 
 

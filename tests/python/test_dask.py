@@ -1,6 +1,7 @@
 """The envelope on Dask (examples/python/dask_sweep.py) equals `invsim sweep`, and survives a
 worker lost mid-sweep."""
 
+import math
 import os
 import signal
 import sys
@@ -35,10 +36,15 @@ def test_dask_sweep_equals_invsim_sweep(fmus, client, tmp_path):
     run_cli("sweep", "paper-5.1a", "--vary", AXES[0], "--vary", AXES[1], "--out", str(out))
     cli = read_csv(out)
     assert len(rows) == len(cli["rise_m"]) == 6
+    # `invsim sweep` writes display units (deg) and names its columns with them; the FMU gives SI.
+    deg = 180 / math.pi
     for k, (values, r) in enumerate(rows):
-        assert values == [cli["loop3_peak"][k], cli["loop1_value"][k]]
-        for name in ["rise_m", "max_abs_y_m", "loop1_max_error", "loop3_max_error"]:
-            assert r[name] == cli[name][k], (k, name, r[name], cli[name][k])
+        assert values[0] * deg == pytest.approx(cli["loop3_peak_deg"][k], rel=1e-12)
+        assert values[1] == cli["loop1_value_m_per_s"][k]
+        for name, col, factor in [("rise_m", "rise_m", 1.0), ("max_abs_y_m", "max_abs_y_m", 1.0),
+                                  ("loop1_max_error", "loop1_max_error_m_per_s", 1.0),
+                                  ("loop3_max_error", "loop3_max_error_deg", deg)]:
+            assert r[name] * factor == cli[col][k], (k, name, r[name], cli[col][k])
 
 
 def test_a_worker_lost_mid_sweep_loses_no_result(fmus, client):
