@@ -9,7 +9,8 @@ pub struct ExportArgs {
     #[arg(long, value_name = "DIR", default_value = "fmu")]
     out: PathBuf,
     /// The shared library to package (default: libinvsim.so beside this executable, as cargo
-    /// builds it).
+    /// builds it, else in the folder where the build of this executable left it: an invsim
+    /// installed by `cargo install --path .` finds the one in the source's target/release).
     #[arg(long, value_name = "LIB.so")]
     library: Option<PathBuf>,
     /// Also write the model descriptions into this folder (the committed copies live in
@@ -26,22 +27,31 @@ pub struct ExportArgs {
     case: Option<String>,
 }
 
+/// libinvsim.so beside the executable, else where this executable's build put it.
+fn default_library() -> Result<PathBuf, Box<dyn std::error::Error>> {
+    let exe = std::env::current_exe()?;
+    let dir = exe.parent().ok_or("cannot find the executable's folder")?;
+    let candidates = [
+        dir.join("libinvsim.so"),
+        PathBuf::from(env!("INVSIM_BUILD_DIR")).join("libinvsim.so"),
+    ];
+    if let Some(found) = candidates.iter().find(|p| p.is_file()) {
+        return Ok(found.clone());
+    }
+    Err(format!(
+        "the FMU library libinvsim.so is neither beside this executable ({}) nor where its build \
+         put it ({}): build it in the source folder with `cargo build --release --lib`, or pass \
+         --library PATH",
+        candidates[0].display(),
+        candidates[1].display()
+    )
+    .into())
+}
+
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     let lib = match a.library {
         Some(l) => l,
-        None => {
-            let exe = std::env::current_exe()?;
-            let dir = exe.parent().ok_or("cannot find the executable's folder")?;
-            let cand = dir.join("libinvsim.so");
-            if !cand.exists() {
-                return Err(format!(
-                    "{} not found: build the library with the same profile first (cargo build --release), or pass --library",
-                    cand.display()
-                )
-                .into());
-            }
-            cand
-        }
+        None => default_library()?,
     };
     let inverse_for =
         |case: &invsim::case::Case| -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {

@@ -1,0 +1,16 @@
+//! Records where cargo puts this build's artefacts, so that an installed `invsim` (`cargo
+//! install --path .` copies only the executable) still finds the FMU library libinvsim.so
+//! built beside it in the same build: `invsim export` looks there after its own folder.
+
+fn main() {
+    // OUT_DIR is <target dir>/<profile>/build/invsim-<hash>/out (with --target, <target
+    // dir>/<triple>/<profile>/...): three levels up is the folder of the built library.
+    let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR for build scripts");
+    let dir = std::path::Path::new(&out)
+        .ancestors()
+        .nth(3)
+        .map(|p| p.display().to_string())
+        .unwrap_or_default();
+    println!("cargo:rustc-env=INVSIM_BUILD_DIR={dir}");
+    println!("cargo:rerun-if-changed=build.rs");
+}
