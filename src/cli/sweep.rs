@@ -330,9 +330,15 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
                 });
             }
         }
+        // The figure as the table heads it ("max |delta_r| [deg]"), else its column name.
+        let y_label = columns
+            .iter()
+            .find(|c| c.name == a.figure)
+            .and_then(|c| c.heading.clone())
+            .unwrap_or_else(|| a.figure.clone());
         let panels = vec![Panel {
-            title: format!("{} against {}", a.figure, x.name),
-            y_label: a.figure.clone(),
+            title: format!("{y_label} against {}", x.name),
+            y_label,
             lines,
             ..Panel::default()
         }];
