@@ -54,3 +54,28 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
         Command::Sweep(a) => sweep::run(a),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// `--help` explains every command, argument and option: none is listed bare.
+    #[test]
+    fn every_command_argument_and_option_has_a_help_text() {
+        let cli = super::Cli::command();
+        let mut bare = Vec::new();
+        for sub in cli.get_subcommands() {
+            if sub.get_about().is_none() {
+                bare.push(sub.get_name().to_string());
+            }
+            for arg in sub.get_arguments() {
+                let id = arg.get_id().as_str();
+                if id != "help" && id != "version" && arg.get_help().is_none() {
+                    bare.push(format!("{} {id}", sub.get_name()));
+                }
+            }
+        }
+        assert!(bare.is_empty(), "no help text: {bare:?}");
+        assert!(cli.get_subcommands().count() >= 9);
+    }
+}
