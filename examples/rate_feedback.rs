@@ -15,8 +15,15 @@ struct Row {
     ms: f64,
 }
 
-fn run(name: &str) -> Result<Row, Box<dyn std::error::Error>> {
-    let case = Case::load(name)?;
+fn load(name: &str, set: &[(&str, &str)]) -> Result<Case, Box<dyn std::error::Error>> {
+    let mut case = Case::load(name)?;
+    for (k, v) in set {
+        case.set(k, v)?;
+    }
+    Ok(case)
+}
+
+fn run(case: &Case) -> Result<Row, Box<dyn std::error::Error>> {
     let inv = case.inverter()?;
     // The cost of a run: the best of three.
     let mut best = f64::INFINITY;
@@ -41,15 +48,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     println!("|---|---|---|---|---|---|---|---|");
     let mut histories = Vec::new();
-    for (name, actuator, lp) in [
-        ("paper-5.1b", 1usize, 2usize),
-        ("paper-5.1b-rate", 1, 2),
-        ("paper-5.2b", 0, 1),
-        ("paper-5.2b-rate", 0, 1),
+    // The last two: with a stern-plane rate limit, as a real actuator has (not the paper's).
+    let limited: &[(&str, &str)] = &[("delta_s_rate_max", "60deg")];
+    for (name, set, actuator, lp) in [
+        ("paper-5.1b", &[][..], 1usize, 2usize),
+        ("paper-5.1b-rate", &[], 1, 2),
+        ("paper-5.2b", &[], 0, 1),
+        ("paper-5.2b-rate", &[], 0, 1),
+        ("paper-5.1b", limited, 1, 2),
+        ("paper-5.1b-rate", limited, 1, 2),
     ] {
-        let case = Case::load(name)?;
+        let case = load(name, set)?;
         let inv = case.inverter()?;
-        let r = run(name)?;
+        let r = run(&case)?;
         let rate = r
             .run
             .step_times
@@ -64,8 +75,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .iter()
             .map(|(a, b)| format!("{a:.2}-{b:.2}"))
             .collect();
+        let label = if set.is_empty() {
+            name.to_string()
+        } else {
+            format!("{name}, delta_s_rate_max 60 deg/s")
+        };
         println!(
-            "| {name} | {} | {} | {:.1} | {:.3} | {:.4} | {} | {:.1} |",
+            "| {label} | {} | {} | {:.1} | {:.3} | {:.4} | {} | {:.1} |",
             ["delta_r", "delta_s"][actuator],
             if iv.is_empty() {
                 "none".to_string()
@@ -114,6 +130,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             lines: vec![
                 line(2, "paper's method (P)"),
                 line(3, "with output-rate feedback"),
+                limit(20.0),
+                limit(-20.0),
+            ],
+            ..Panel::default()
+        },
+        Panel {
+            title: "5.1b with a 60 deg/s stern-plane rate limit".into(),
+            y_label: "delta_s [deg]".into(),
+            lines: vec![
+                line(4, "paper's method (P)"),
+                line(5, "with output-rate feedback"),
                 limit(20.0),
                 limit(-20.0),
             ],
