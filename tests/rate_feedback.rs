@@ -150,3 +150,21 @@ fn a_rate_term_needs_an_output_whose_rate_the_state_gives() {
     let e = c.inverter().unwrap().run().unwrap_err().to_string();
     assert!(e.contains("rate gain -1 must be finite and >= 0"), "{e}");
 }
+
+#[test]
+fn with_a_rate_limited_stern_plane_only_the_rate_term_recovers_from_the_saturation() {
+    // A real actuator's rate limit (60 deg/s): the paper's proportional pitch loop slews between
+    // the limits to the end of the run; with the rate term it leaves the limit within a second.
+    let limited = [("delta_s_rate_max", "60deg")];
+    let p = run(&case("paper-5.1b", &limited)).unwrap();
+    let r = run(&case("paper-5.1b-rate", &limited)).unwrap();
+    assert!(p.swings.len() >= 10, "{} swings", p.swings.len());
+    let p_last = p.at_limit[1].last().unwrap();
+    assert!(p_last.1 >= 59.9, "the paper's loop is at a limit to the end: {p_last:?}");
+    assert!(r.swings.is_empty(), "{:?}", r.swings);
+    let r_last = r.at_limit[1].last().unwrap();
+    assert!(r_last.1 < 21.0, "the rate term's plane is off its limits after 21 s: {r_last:?}");
+    for run in [&p, &r] {
+        assert!(max_rate(run, 1) <= 60f64.to_radians() * (1.0 + 1e-9));
+    }
+}
