@@ -160,10 +160,16 @@ fn with_a_rate_limited_stern_plane_only_the_rate_term_recovers_from_the_saturati
     let r = run(&case("paper-5.1b-rate", &limited)).unwrap();
     assert!(p.swings.len() >= 10, "{} swings", p.swings.len());
     let p_last = p.at_limit[1].last().unwrap();
-    assert!(p_last.1 >= 59.9, "the paper's loop is at a limit to the end: {p_last:?}");
+    assert!(
+        p_last.1 >= 59.9,
+        "the paper's loop is at a limit to the end: {p_last:?}"
+    );
     assert!(r.swings.is_empty(), "{:?}", r.swings);
     let r_last = r.at_limit[1].last().unwrap();
-    assert!(r_last.1 < 21.0, "the rate term's plane is off its limits after 21 s: {r_last:?}");
+    assert!(
+        r_last.1 < 21.0,
+        "the rate term's plane is off its limits after 21 s: {r_last:?}"
+    );
     for run in [&p, &r] {
         assert!(max_rate(run, 1) <= 60f64.to_radians() * (1.0 + 1e-9));
     }
