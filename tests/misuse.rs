@@ -576,6 +576,15 @@ fn misuse_cases(kind: Kind) -> String {
             Kind::Popup => (OK, ""),
             Kind::Forward => (OK, ""),
         };
+        // NpsAuv offers Model Exchange; an inverse FMU does not.
+        let (me_what, me_res, me_needle) = match kind {
+            Kind::Forward => ("fmi2Instantiate as Model Exchange: an instance", OK, ""),
+            _ => (
+                "fmi2Instantiate as Model Exchange: NULL",
+                ERROR,
+                "Co-Simulation only",
+            ),
+        };
         for (what, n, ty, g, r, want, needle) in [
             (
                 "fmi2Instantiate with a wrong GUID: NULL",
@@ -614,13 +623,13 @@ fn misuse_cases(kind: Kind) -> String {
                 "instanceName is empty or NULL",
             ),
             (
-                "fmi2Instantiate as Model Exchange: NULL",
+                me_what,
                 name.as_ptr(),
                 0,
                 guid.as_ptr(),
                 ptr::null(),
-                ERROR,
-                "Co-Simulation only",
+                me_res,
+                me_needle,
             ),
             (
                 "fmi2Instantiate with a non-file resource URI: NULL",

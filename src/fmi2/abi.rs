@@ -256,11 +256,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if name.is_empty() {
             return fail("fmi2Instantiate: instanceName is empty or NULL");
         }
-        if fmu_type != 1 {
-            return fail(
-                "fmi2Instantiate: this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation)",
-            );
+        // fmi2ModelExchange = 0, fmi2CoSimulation = 1.
+        if fmu_type != 0 && fmu_type != 1 {
+            return fail(&format!(
+                "fmi2Instantiate: fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+            ));
         }
+        let model_exchange = fmu_type == 0;
         let Some(guid) = (unsafe { text(guid) }) else {
             return fail("fmi2Instantiate: fmuGUID is NULL");
         };
@@ -284,12 +286,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
         }
         let on = logging_on != 0;
+        if model_exchange && guid != ForwardFmu::described().guid {
+            return fail(
+                "fmi2Instantiate: this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation); NpsAuv offers Model Exchange",
+            );
+        }
         let model = if guid == ForwardFmu::described().guid {
-            Model::Forward(Box::new(Instance::new(
+            Model::Forward(Box::new(Instance::new_for(
                 &name,
                 Box::new(sink),
                 on,
                 ForwardFmu::described(),
+                model_exchange,
             )))
         } else if guid == TrivialFmu::described().guid {
             Model::Trivial(Box::new(Instance::new(
@@ -823,6 +831,183 @@ pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> Fmi2Status {
             c,
             |h| with!(h, i => match i.check("fmi2CancelStep", 0) { Err(s) => s as c_int, Ok(()) => OK }),
         )
+    }
+}
+
+// Model Exchange (NpsAuv only; an instance made for Co-Simulation refuses these with a message).
+
+/// fmi2EventInfo.
+#[repr(C)]
+pub struct EventInfoC {
+    pub new_discrete_states_needed: c_int,
+    pub terminate_simulation: c_int,
+    pub nominals_of_continuous_states_changed: c_int,
+    pub values_of_continuous_states_changed: c_int,
+    pub next_event_time_defined: c_int,
+    pub next_event_time: f64,
+}
+
+macro_rules! me_simple {
+    ($fname:ident, $mask:expr, $method:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $fname(c: *mut c_void) -> Fmi2Status {
+            unsafe {
+                guarded(c, |h| {
+                    with!(h, i => {
+                        if let Err(s) = i.check_me(stringify!($fname), $mask) { return s as c_int; }
+                        i.$method() as c_int
+                    })
+                })
+            }
+        }
+    };
+}
+
+me_simple!(fmi2EnterEventMode, legal::ENTER_EVENT, enter_event_mode);
+me_simple!(
+    fmi2EnterContinuousTimeMode,
+    legal::EVENT_MODE,
+    enter_continuous_time_mode
+);
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: *mut c_void,
+    info: *mut EventInfoC,
+) -> Fmi2Status {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                let f = "fmi2NewDiscreteStates";
+                if let Err(s) = i.check_me(f, legal::EVENT_MODE) { return s as c_int; }
+                let Some(out) = info.as_mut() else { return null_error(i, f, "fmi2eventInfo"); };
+                match i.new_discrete_states() {
+                    Ok(e) => {
+                        *out = EventInfoC {
+                            new_discrete_states_needed: c_int::from(e.new_discrete_states_needed),
+                            terminate_simulation: c_int::from(e.terminate_simulation),
+                            nominals_of_continuous_states_changed: c_int::from(e.nominals_changed),
+                            values_of_continuous_states_changed: c_int::from(e.values_changed),
+                            next_event_time_defined: c_int::from(e.next_event_time.is_some()),
+                            next_event_time: e.next_event_time.unwrap_or(0.0),
+                        };
+                        OK
+                    }
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: *mut c_void,
+    _no_set_fmu_state_prior: c_int,
+    enter_event_mode: *mut c_int,
+    terminate_simulation: *mut c_int,
+) -> Fmi2Status {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                let f = "fmi2CompletedIntegratorStep";
+                if let Err(s) = i.check_me(f, legal::CONTINUOUS_MODE) { return s as c_int; }
+                let (Some(e), Some(t)) = (enter_event_mode.as_mut(), terminate_simulation.as_mut()) else {
+                    return null_error(i, f, "enterEventMode or terminateSimulation");
+                };
+                match i.completed_integrator_step() {
+                    Ok((ev, term)) => {
+                        *e = c_int::from(ev);
+                        *t = c_int::from(term);
+                        OK
+                    }
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetTime(c: *mut c_void, time: f64) -> Fmi2Status {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check_me("fmi2SetTime", legal::SET_TIME) { return s as c_int; }
+                i.set_time(time) as c_int
+            })
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: *mut c_void,
+    x: *const f64,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                let f = "fmi2SetContinuousStates";
+                if let Err(s) = i.check_me(f, legal::CONTINUOUS_MODE) { return s as c_int; }
+                let Some(x) = slice(x, nx) else { return null_error(i, f, "x"); };
+                i.set_continuous_states(x) as c_int
+            })
+        })
+    }
+}
+
+macro_rules! me_array {
+    ($fname:ident, $mask:expr, $method:ident, $what:literal) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $fname(c: *mut c_void, out: *mut f64, n: usize) -> Fmi2Status {
+            unsafe {
+                guarded(c, |h| {
+                    with!(h, i => {
+                        let f = stringify!($fname);
+                        if let Err(s) = i.check_me(f, $mask) { return s as c_int; }
+                        let Some(out) = slice_mut(out, n) else { return null_error(i, f, $what); };
+                        i.$method(out) as c_int
+                    })
+                })
+            }
+        }
+    };
+}
+
+me_array!(
+    fmi2GetDerivatives,
+    legal::GET_STATES,
+    derivatives,
+    "derivatives"
+);
+me_array!(
+    fmi2GetContinuousStates,
+    legal::GET_STATES,
+    continuous_states,
+    "x"
+);
+me_array!(
+    fmi2GetNominalsOfContinuousStates,
+    legal::GET_NOMINALS,
+    nominals,
+    "x_nominal"
+);
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: *mut c_void,
+    _out: *mut f64,
+    ni: usize,
+) -> Fmi2Status {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check_me("fmi2GetEventIndicators", legal::GET_STATES) { return s as c_int; }
+                i.event_indicators(ni) as c_int
+            })
+        })
     }
 }
 

@@ -70,6 +70,19 @@ pub trait Component: Clone + Send + 'static {
     fn refresh(&mut self, _store: &mut Store) -> Result<(), String> {
         Ok(())
     }
+    /// Model Exchange: the continuous states now (as many as the description's derivative
+    /// variables).
+    fn me_states(&self, _out: &mut [f64]) -> Result<(), String> {
+        Err("this FMU offers no Model Exchange".into())
+    }
+    /// Model Exchange: set the continuous states (the outputs follow at the next Get).
+    fn me_set_states(&mut self, _store: &mut Store, _x: &[f64]) -> Result<(), String> {
+        Err("this FMU offers no Model Exchange".into())
+    }
+    /// Model Exchange: the states' time derivatives at the current states and inputs.
+    fn me_derivatives(&mut self, _store: &mut Store, _out: &mut [f64]) -> Result<(), String> {
+        Err("this FMU offers no Model Exchange".into())
+    }
     /// The dynamic state (the store is written separately).
     fn encode(&self, w: &mut Writer);
     /// Restore the dynamic state into a component set up from the same store.

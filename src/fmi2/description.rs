@@ -20,6 +20,7 @@ fn causality(c: Causality) -> &'static str {
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Independent => "independent",
+        Causality::Local => "local",
     }
 }
 
@@ -78,6 +79,19 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     root.push_attribute(("variableNamingConvention", "flat"));
     root.push_attribute(("numberOfEventIndicators", "0"));
     emit(Event::Start(root));
+
+    if info.model_exchange {
+        let mut me = BytesStart::new("ModelExchange");
+        me.push_attribute(("modelIdentifier", info.model_identifier));
+        me.push_attribute(("needsExecutionTool", "false"));
+        me.push_attribute(("completedIntegratorStepNotNeeded", "true"));
+        me.push_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"));
+        me.push_attribute(("canNotUseMemoryManagementFunctions", "true"));
+        me.push_attribute(("canGetAndSetFMUstate", "true"));
+        me.push_attribute(("canSerializeFMUstate", "true"));
+        me.push_attribute(("providesDirectionalDerivative", "false"));
+        emit(Event::Empty(me));
+    }
 
     let mut cs = BytesStart::new("CoSimulation");
     let order = info.max_output_derivative_order.to_string();
@@ -217,6 +231,10 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         if let Some(u) = &v.unit {
             te.push_attribute(("unit", u.as_str()));
         }
+        let state = v.derivative_of.map(|s| (s + 1).to_string());
+        if let Some(s) = &state {
+            te.push_attribute(("derivative", s.as_str()));
+        }
         if let Some(d) = v.display_unit {
             te.push_attribute(("displayUnit", d));
         }
@@ -249,15 +267,20 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, _)| i)
         .collect();
-    let initial: Vec<usize> = outputs
+    let derivatives: Vec<usize> = info.states().iter().map(|&(_, d)| d).collect();
+    let mut initial: Vec<usize> = outputs
         .iter()
         .copied()
         .filter(|&i| info.variables[i].initial != Some(Initial::Exact))
+        .chain(derivatives.iter().copied())
         .collect();
-    // Outputs: the inputs each depends on directly. InitialUnknowns: no list, so each may
-    // depend on every known (the trim at initialisation uses every parameter and input).
+    initial.sort_unstable();
+    // Outputs: the inputs each depends on directly. Derivatives and InitialUnknowns: no list,
+    // so each may depend on every known (a derivative on every state and input; the trim at
+    // initialisation uses every parameter and input).
     for (tag, list, deps) in [
         ("Outputs", &outputs, true),
+        ("Derivatives", &derivatives, false),
         ("InitialUnknowns", &initial, false),
     ] {
         if list.is_empty() {

@@ -1,6 +1,7 @@
 //! The NpsAuv FMU: the forward model. Inputs are the actuator commands (ramped linearly within
 //! a communication step when the master passes input derivatives); outputs the 12 states, whose
-//! start values are the initial state, and the shaft load and thrust.
+//! start values are the initial state, and the shaft load and thrust. The same model is offered
+//! for Model Exchange: the 12 states, their derivatives `der(u)`... from the same kernel.
 
 use super::component::{Component, Described, DescribedCell, Log};
 use super::state_bytes::{Reader, Writer};
@@ -76,6 +77,18 @@ fn info() -> ModelInfo {
         &AuvConfig::default(),
         crate::simulation::forward::DEFAULT_STEP,
     );
+    // The state derivatives last, so that the value references before them stay as they were.
+    for (i, n) in STATE_NAMES.iter().enumerate() {
+        let unit = format!("{}/s", STATE_UNITS[i])
+            .replace("m/s/s", "m/s2")
+            .replace("rad/s/s", "rad/s2");
+        v.push(tables::state_derivative(
+            STATE0 + i,
+            n,
+            &unit,
+            &format!("Time derivative of {} ({n})", descr[i]),
+        ));
+    }
     tables::finish(ModelInfo {
         model_name: "NpsAuv",
         model_identifier: "NpsAuv",
@@ -91,6 +104,7 @@ fn info() -> ModelInfo {
         max_output_derivative_order: 0,
         can_interpolate_inputs: true,
         provides_directional_derivative: false,
+        model_exchange: true,
     })
 }
 
@@ -107,8 +121,10 @@ pub struct ForwardFmu {
     h_int: f64,
     /// Start time: the internal grid is t0 + k h_int.
     t0: f64,
-    /// An input was set since the outputs were computed.
+    /// An input (or, in Model Exchange, the state) was set since the outputs were computed.
     inputs_changed: bool,
+    /// Index of `der(u)`, the first state derivative.
+    der0: usize,
 }
 
 fn read_config(store: &Store) -> Result<AuvConfig, String> {
@@ -138,7 +154,30 @@ impl ForwardFmu {
         for (i, v) in y.iter().enumerate() {
             store.set_real(OUT0 + i, *v);
         }
+        // The state derivatives at the applied input (no rate limit acts within an instant).
+        let f = model.derivative(&self.x, u).map_err(|e| e.to_string())?;
+        for i in 0..12 {
+            store.set_real(self.der0 + i, f[i]);
+        }
         Ok(())
+    }
+
+    /// The input Model Exchange applies: the commands through the dead zone and the amplitude
+    /// limits. A rate limit needs the start of an integrator step, which Model Exchange does not
+    /// have: refused with a message, not ignored.
+    fn me_input(&self, store: &Store) -> Result<Input<f64>, String> {
+        let model = self.model.as_ref().ok_or("the model is not set up")?;
+        if let Some(i) = model.actuators.rate_max.iter().position(|&r| r > 0.0) {
+            return Err(format!(
+                "{}_rate_max = {}: a rate limit needs the start of each integrator step, which \
+                 Model Exchange does not have; set it to 0, or use the Co-Simulation interface",
+                INPUT_NAMES[i], model.actuators.rate_max[i]
+            ));
+        }
+        Ok(model
+            .actuators
+            .shape(&self.inputs(store), None, self.h_int)
+            .0)
     }
 }
 
@@ -157,6 +196,7 @@ impl Component for ForwardFmu {
             h_int: 0.01,
             t0: 0.0,
             inputs_changed: false,
+            der0: Self::described().info.index("der(u)").unwrap_or(0),
         }
     }
 
@@ -275,6 +315,55 @@ impl Component for ForwardFmu {
             self.du[i] = 0.0;
             self.inputs_changed = true;
         }
+    }
+
+    fn me_states(&self, out: &mut [f64]) -> Result<(), String> {
+        if out.len() != 12 {
+            return Err(format!(
+                "NpsAuv has 12 continuous states, asked for {}",
+                out.len()
+            ));
+        }
+        out.copy_from_slice(self.x.as_slice());
+        Ok(())
+    }
+
+    fn me_set_states(&mut self, _store: &mut Store, x: &[f64]) -> Result<(), String> {
+        if x.len() != 12 {
+            return Err(format!(
+                "NpsAuv has 12 continuous states, given {}",
+                x.len()
+            ));
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "state {} = {} refused: expected a finite number",
+                STATE_NAMES[i], x[i]
+            ));
+        }
+        self.x = State::from_column_slice(x);
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    fn me_derivatives(&mut self, store: &mut Store, out: &mut [f64]) -> Result<(), String> {
+        if out.len() != 12 {
+            return Err(format!(
+                "NpsAuv has 12 state derivatives, asked for {}",
+                out.len()
+            ));
+        }
+        let u = self.me_input(store)?;
+        let model = self.model.as_ref().ok_or("the model is not set up")?;
+        let f = model.derivative(&self.x, &u).map_err(|e| e.to_string())?;
+        if let Some(i) = f.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "the derivative of {} is {} at this state",
+                STATE_NAMES[i], f[i]
+            ));
+        }
+        out.copy_from_slice(f.as_slice());
+        Ok(())
     }
 
     fn encode(&self, w: &mut Writer) {

@@ -1,6 +1,7 @@
-//! One generic co-simulation instance: the FMI 2.0 state machine (every call checked against the
+//! One generic FMU instance: the FMI 2.0 state machine (every call checked against the
 //! standard's table of legal calls), logging, value access through the variable table, stepping
-//! on the instance's own clock, and FMU states. Safe code: the C ABI layer (abi.rs) wraps it.
+//! on the instance's own clock (Co-Simulation) or states and derivatives for the master's
+//! integrator (Model Exchange), and FMU states. Safe code: the C ABI layer (abi.rs) wraps it.
 
 use super::component::Component;
 use super::state_bytes::{Reader, Writer};
@@ -30,10 +31,14 @@ pub enum Phase {
     Terminated,
     Error,
     Fatal,
+    /// Model Exchange: event mode (after initialisation, and at events).
+    EventMode,
+    /// Model Exchange: the master integrates.
+    ContinuousTimeMode,
 }
 
 impl Phase {
-    fn bit(self) -> u8 {
+    fn bit(self) -> u16 {
         match self {
             Phase::Instantiated => 1,
             Phase::Initialization => 2,
@@ -42,23 +47,47 @@ impl Phase {
             Phase::Terminated => 16,
             Phase::Error => 32,
             Phase::Fatal => 64,
+            Phase::EventMode => 128,
+            Phase::ContinuousTimeMode => 256,
         }
     }
 }
 
 /// Legal phases per function, as bit masks (FMI 2.0, section 4.2.4 and docs/fmi2.md).
+/// The Model Exchange phases (128 event mode, 256 continuous-time mode) appear only in an
+/// instance made for Model Exchange, the step phases (4, 8) only in one for Co-Simulation.
 pub mod legal {
-    pub const ALWAYS: u8 = 1 | 2 | 4 | 8 | 16 | 32;
-    pub const SETUP: u8 = 1;
-    pub const EXIT_INIT: u8 = 2;
-    pub const TERMINATE: u8 = 4 | 8;
-    pub const GET: u8 = 2 | 4 | 8 | 16 | 32;
-    pub const SET: u8 = 1 | 2 | 4;
-    pub const DO_STEP: u8 = 4;
-    pub const STATUS: u8 = 4 | 8 | 16;
-    pub const INPUT_DERIVATIVES: u8 = 1 | 2 | 4;
-    pub const OUTPUT_DERIVATIVES: u8 = 4 | 8 | 16 | 32;
-    pub const RESET: u8 = 1 | 2 | 4 | 8 | 16 | 32;
+    const EVENT: u16 = 128;
+    const CONTINUOUS: u16 = 256;
+    pub const ALWAYS: u16 = 1 | 2 | 4 | 8 | 16 | 32 | EVENT | CONTINUOUS;
+    pub const SETUP: u16 = 1;
+    pub const EXIT_INIT: u16 = 2;
+    pub const TERMINATE: u16 = 4 | 8 | EVENT | CONTINUOUS;
+    pub const GET: u16 = 2 | 4 | 8 | 16 | 32 | EVENT | CONTINUOUS;
+    pub const SET: u16 = 1 | 2 | 4 | EVENT | CONTINUOUS;
+    pub const DO_STEP: u16 = 4;
+    pub const STATUS: u16 = 4 | 8 | 16;
+    pub const INPUT_DERIVATIVES: u16 = 1 | 2 | 4;
+    pub const OUTPUT_DERIVATIVES: u16 = 4 | 8 | 16 | 32;
+    pub const RESET: u16 = 1 | 2 | 4 | 8 | 16 | 32 | EVENT | CONTINUOUS;
+    /// fmi2EnterEventMode (from continuous-time mode; at an event again: harmless).
+    pub const ENTER_EVENT: u16 = EVENT | CONTINUOUS;
+    pub const EVENT_MODE: u16 = EVENT;
+    pub const CONTINUOUS_MODE: u16 = CONTINUOUS;
+    pub const SET_TIME: u16 = EVENT | CONTINUOUS;
+    /// fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates.
+    pub const GET_STATES: u16 = 2 | 16 | 32 | EVENT | CONTINUOUS;
+    pub const GET_NOMINALS: u16 = 1 | 2 | 16 | 32 | EVENT | CONTINUOUS;
+}
+
+/// What fmi2NewDiscreteStates reports (this FMU has no events: nothing ever changes).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+    pub next_event_time: Option<f64>,
 }
 
 /// Where log messages go (the master's logger, behind the ABI layer).
@@ -98,6 +127,8 @@ pub struct Instance<C: Component> {
     /// back after a failed step; a buffer reused from step to step).
     real_outputs: Vec<usize>,
     before: Vec<f64>,
+    /// Instantiated for Model Exchange (else Co-Simulation).
+    pub model_exchange: bool,
 }
 
 const TIME_TOL: f64 = 1e-9;
@@ -105,11 +136,24 @@ const TIME_TOL: f64 = 1e-9;
 pub use crate::simulation::grid::MAX_STEPS as MAX_INTERNAL_STEPS;
 
 impl<C: Component> Instance<C> {
+    /// A Co-Simulation instance.
     pub fn new(
         name: &str,
         sink: Box<dyn Sink>,
         logging_on: bool,
         desc: &'static super::component::Described,
+    ) -> Self {
+        Self::new_for(name, sink, logging_on, desc, false)
+    }
+
+    /// An instance for Co-Simulation or (`model_exchange`, where the description offers it)
+    /// Model Exchange.
+    pub fn new_for(
+        name: &str,
+        sink: Box<dyn Sink>,
+        logging_on: bool,
+        desc: &'static super::component::Described,
+        model_exchange: bool,
     ) -> Self {
         let info = &desc.info;
         Instance {
@@ -140,6 +184,7 @@ impl<C: Component> Instance<C> {
                 .map(|(i, _)| i)
                 .collect(),
             before: Vec::new(),
+            model_exchange,
         }
     }
 
@@ -158,7 +203,7 @@ impl<C: Component> Instance<C> {
     }
 
     /// Check the phase for `function` against its legal mask.
-    pub fn check(&self, function: &str, mask: u8) -> Result<(), Status> {
+    pub fn check(&self, function: &str, mask: u16) -> Result<(), Status> {
         if self.phase.bit() & mask == 0 {
             return Err(self.error(&format!(
                 "illegal call sequence: {function} in state {:?}",
@@ -242,7 +287,11 @@ impl<C: Component> Instance<C> {
     pub fn exit_initialization(&mut self) -> Status {
         match self.ensure_set_up() {
             Ok(()) => {
-                self.phase = Phase::StepComplete;
+                self.phase = if self.model_exchange {
+                    Phase::EventMode
+                } else {
+                    Phase::StepComplete
+                };
                 Status::Ok
             }
             Err(s) => {
@@ -302,8 +351,10 @@ impl<C: Component> Instance<C> {
         if self.phase == Phase::Initialization {
             self.ensure_set_up()?;
         }
-        if self.phase == Phase::StepComplete
-            && let Err(e) = self.comp.refresh(&mut self.store)
+        if matches!(
+            self.phase,
+            Phase::StepComplete | Phase::EventMode | Phase::ContinuousTimeMode
+        ) && let Err(e) = self.comp.refresh(&mut self.store)
         {
             return Err(self.error(&format!("{function}: {e}")));
         }
@@ -583,6 +634,168 @@ impl<C: Component> Instance<C> {
         Status::Ok
     }
 
+    /// A Model Exchange function on an instance made for Co-Simulation: an error saying so.
+    fn require_model_exchange(&self, function: &str) -> Result<(), Status> {
+        if self.model_exchange {
+            Ok(())
+        } else {
+            Err(self.error(&format!(
+                "{function}: this instance was instantiated for Co-Simulation (fmuType \
+                 fmi2CoSimulation); Model Exchange functions need fmi2ModelExchange"
+            )))
+        }
+    }
+
+    /// [`Instance::check`] for a Model Exchange function: first that the instance is one.
+    pub fn check_me(&self, function: &str, mask: u16) -> Result<(), Status> {
+        self.require_model_exchange(function)?;
+        self.check(function, mask)
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> Status {
+        if let Err(s) = self.require_model_exchange("fmi2EnterEventMode") {
+            return s;
+        }
+        self.phase = Phase::EventMode;
+        Status::Ok
+    }
+
+    /// fmi2NewDiscreteStates: no events, nothing changes.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
+        self.require_model_exchange("fmi2NewDiscreteStates")?;
+        Ok(EventInfo::default())
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        if let Err(s) = self.require_model_exchange("fmi2EnterContinuousTimeMode") {
+            return s;
+        }
+        self.phase = Phase::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// fmi2CompletedIntegratorStep: (enter event mode, terminate simulation), never needed.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Status> {
+        self.require_model_exchange("fmi2CompletedIntegratorStep")?;
+        Ok((false, false))
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> Status {
+        if let Err(s) = self.require_model_exchange("fmi2SetTime") {
+            return s;
+        }
+        if !t.is_finite() {
+            return self.error(&format!("fmi2SetTime: time {t} is not finite"));
+        }
+        self.time = t;
+        self.last_successful_time = t;
+        Status::Ok
+    }
+
+    /// The number of continuous states (Model Exchange).
+    pub fn state_count(&self) -> usize {
+        self.desc.info.states().len()
+    }
+
+    fn check_count(&self, function: &str, n: usize, what: &str) -> Result<(), Status> {
+        let want = self.state_count();
+        if n != want {
+            return Err(self.error(&format!(
+                "{function}: {what} = {n}, expected {want} (the model's continuous states)"
+            )));
+        }
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        let f = "fmi2SetContinuousStates";
+        if let Err(s) = self
+            .require_model_exchange(f)
+            .and_then(|_| self.check_count(f, x.len(), "nx"))
+        {
+            return s;
+        }
+        match self.comp.me_set_states(&mut self.store, x) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.error(&format!("{f}: {e}")),
+        }
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn continuous_states(&mut self, out: &mut [f64]) -> Status {
+        let f = "fmi2GetContinuousStates";
+        if let Err(s) = self
+            .require_model_exchange(f)
+            .and_then(|_| self.check_count(f, out.len(), "nx"))
+        {
+            return s;
+        }
+        if self.phase == Phase::Initialization
+            && let Err(s) = self.ensure_set_up()
+        {
+            return s;
+        }
+        match self.comp.me_states(out) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.error(&format!("{f}: {e}")),
+        }
+    }
+
+    /// fmi2GetDerivatives: an undefined model state is an error naming the variable.
+    pub fn derivatives(&mut self, out: &mut [f64]) -> Status {
+        let f = "fmi2GetDerivatives";
+        if let Err(s) = self
+            .require_model_exchange(f)
+            .and_then(|_| self.check_count(f, out.len(), "nx"))
+        {
+            return s;
+        }
+        if self.phase == Phase::Initialization
+            && let Err(s) = self.ensure_set_up()
+        {
+            return s;
+        }
+        let t = self.time;
+        match self.comp.me_derivatives(&mut self.store, out) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.error(&format!(
+                "{f} at t = {} s: {e}",
+                crate::units::time_text(&t)
+            )),
+        }
+    }
+
+    /// fmi2GetNominalsOfContinuousStates: 1 for every state.
+    pub fn nominals(&mut self, out: &mut [f64]) -> Status {
+        let f = "fmi2GetNominalsOfContinuousStates";
+        if let Err(s) = self
+            .require_model_exchange(f)
+            .and_then(|_| self.check_count(f, out.len(), "nx"))
+        {
+            return s;
+        }
+        out.fill(1.0);
+        Status::Ok
+    }
+
+    /// fmi2GetEventIndicators: this FMU has none.
+    pub fn event_indicators(&mut self, n: usize) -> Status {
+        let f = "fmi2GetEventIndicators";
+        if let Err(s) = self.require_model_exchange(f) {
+            return s;
+        }
+        if n != 0 {
+            return self.error(&format!(
+                "{f}: ni = {n}, expected 0 (numberOfEventIndicators is 0)"
+            ));
+        }
+        Status::Ok
+    }
+
     /// A snapshot of everything (fmi2GetFMUstate).
     pub fn snapshot(&self) -> Box<dyn Any + Send> {
         Box::new(Snapshot {
@@ -628,6 +841,8 @@ impl<C: Component> Instance<C> {
             Phase::Terminated => 4,
             Phase::Error => 5,
             Phase::Fatal => 6,
+            Phase::EventMode => 7,
+            Phase::ContinuousTimeMode => 8,
         });
         w.f64(s.time);
         w.f64(s.start_time);
@@ -673,6 +888,8 @@ impl<C: Component> Instance<C> {
                 4 => Phase::Terminated,
                 5 => Phase::Error,
                 6 => Phase::Fatal,
+                7 => Phase::EventMode,
+                8 => Phase::ContinuousTimeMode,
                 k => return Err(format!("unknown phase {k}")),
             };
             let time = r.f64()?;

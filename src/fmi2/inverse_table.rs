@@ -440,6 +440,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         max_output_derivative_order: 1,
         can_interpolate_inputs: true,
         provides_directional_derivative: true,
+        model_exchange: false,
     });
     Ok((
         info,

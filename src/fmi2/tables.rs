@@ -74,6 +74,7 @@ fn var(
         min: None,
         max: None,
         depends: Vec::new(),
+        derivative_of: None,
     }
 }
 
@@ -162,6 +163,25 @@ pub fn bool_output(name: &str, description: &str) -> VarDef {
         None,
         description,
     )
+}
+
+/// The time derivative of state variable `state` (index), named `der(<name>)`: a local,
+/// calculated from the state and the inputs (Model Exchange's fmi2GetDerivatives, and readable
+/// by fmi2GetReal in both interfaces).
+pub fn state_derivative(state: usize, name: &str, unit: &str, description: &str) -> VarDef {
+    var(
+        &format!("der({name})"),
+        VarType::Real,
+        (
+            Causality::Local,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+        ),
+        Value::Real(0.0),
+        Some(unit),
+        description,
+    )
+    .derivative_of(state)
 }
 
 /// A continuous Real input.

@@ -26,6 +26,7 @@ fn info() -> ModelInfo {
         max_output_derivative_order: 0,
         can_interpolate_inputs: false,
         provides_directional_derivative: false,
+        model_exchange: false,
     })
 }
 

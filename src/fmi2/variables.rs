@@ -18,6 +18,8 @@ pub enum Causality {
     Input,
     Output,
     Independent,
+    /// Not an interface variable: a state derivative `der(x)` of a Model Exchange FMU.
+    Local,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,6 +93,8 @@ pub struct VarDef {
     /// For an output: the indices of the inputs it depends on directly (ModelStructure
     /// dependencies). Every output declares them.
     pub depends: Vec<usize>,
+    /// For a state derivative (Model Exchange): the index of its state.
+    pub derivative_of: Option<usize>,
 }
 
 impl VarDef {
@@ -104,6 +108,11 @@ impl VarDef {
     pub fn non_negative(self) -> Self {
         let max = self.max;
         self.range(Some(0.0), max)
+    }
+    /// The time derivative of state `state` (a variable index), for Model Exchange.
+    pub fn derivative_of(mut self, state: usize) -> Self {
+        self.derivative_of = Some(state);
+        self
     }
     /// Depending directly on these inputs (variable indices).
     pub fn depends_on(mut self, inputs: Vec<usize>) -> Self {
@@ -170,9 +179,21 @@ pub struct ModelInfo {
     pub max_output_derivative_order: u32,
     pub can_interpolate_inputs: bool,
     pub provides_directional_derivative: bool,
+    /// The FMU offers Model Exchange besides Co-Simulation (its continuous states are the
+    /// variables the `derivative_of` variables point to, in that order).
+    pub model_exchange: bool,
 }
 
 impl ModelInfo {
+    /// The continuous states (Model Exchange): (state index, its derivative's index), in the
+    /// order of the derivative variables.
+    pub fn states(&self) -> Vec<(usize, usize)> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter_map(|(i, v)| v.derivative_of.map(|s| (s, i)))
+            .collect()
+    }
     /// Index of a variable by name.
     pub fn index(&self, name: &str) -> Option<usize> {
         self.variables.iter().position(|v| v.name == name)
