@@ -215,9 +215,10 @@ fn loading_and_unloading_the_library_loses_no_memory() {
     let fmu = Fmu::open(&path).unwrap();
     let lib = d.join("reload.so");
     std::fs::copy(
-        fmu.dir()
-            .join("binaries/linux64")
-            .join(format!("{}.so", fmu.md.cs.model_identifier)),
+        fmu.dir().join("binaries/linux64").join(format!(
+            "{}.so",
+            fmu.md.co_simulation().unwrap().model_identifier
+        )),
         &lib,
     )
     .unwrap();

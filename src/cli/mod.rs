@@ -24,9 +24,9 @@ enum Command {
     Forward(forward::ForwardArgs),
     /// Run an inverse simulation case: find the actuator histories that fly a manoeuvre.
     Inverse(inverse::InverseArgs),
-    /// Build the FMUs NpsAuv.fmu and NpsAuvInverse.fmu (FMI 2.0 Co-Simulation, linux64).
+    /// Build the FMUs NpsAuv.fmu (FMI 2.0 Co-Simulation and Model Exchange) and NpsAuvInverse.fmu (Co-Simulation), linux64.
     Export(export::ExportArgs),
-    /// Run any FMI 2.0 Co-Simulation FMU (fmpy-like) and write its outputs.
+    /// Run any FMI 2.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (by RK4), and write its outputs.
     Simulate(simulate::SimulateArgs),
     /// Run a system of connected FMUs from an .ssp, .ssd or OspSystemStructure.xml.
     Cosim(simulate::CosimArgs),

@@ -1,8 +1,10 @@
-//! `invsim simulate` and `invsim cosim`: run any FMI 2.0 CS FMU, or a system of them.
+//! `invsim simulate` and `invsim cosim`: run any FMI 2.0 FMU (Co-Simulation, or Model Exchange
+//! by RK4), or a system of Co-Simulation FMUs.
 
 use clap::Args;
 use invsim::import::Fmu;
 use invsim::import::cosim::{CosimOptions, cosim};
+use invsim::import::instance::Interface;
 use invsim::import::simulate::{Options, simulate, write_results};
 use invsim::import::system::System;
 use invsim::io::csv::read_table;
@@ -11,9 +13,18 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// The FMU (FMI 2.0 Co-Simulation, linux64).
+    /// The FMU (FMI 2.0 Co-Simulation or Model Exchange, linux64).
     #[arg(value_name = "FMU")]
     fmu: PathBuf,
+    /// The interface to run: co-simulation (the FMU steps itself) or model-exchange (invsim
+    /// integrates its derivatives by fixed-step RK4). Default: co-simulation where the FMU
+    /// offers it.
+    #[arg(long, value_name = "KIND", value_parser = ["co-simulation", "model-exchange"])]
+    interface: Option<String>,
+    /// Model Exchange: the RK4 step [s] (default: the largest of at most 1 ms that divides the
+    /// communication step).
+    #[arg(long, value_name = "H")]
+    solver_step: Option<f64>,
     /// Start time [s] (default: the FMU's DefaultExperiment, or 0).
     #[arg(long, value_name = "T")]
     start_time: Option<f64>,
@@ -94,6 +105,11 @@ pub fn run_simulate(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
         input,
         outputs: a.outputs,
         progress: std::io::stderr().is_terminal(),
+        interface: a.interface.as_deref().map(|k| match k {
+            "model-exchange" => Interface::ModelExchange,
+            _ => Interface::CoSimulation,
+        }),
+        solver_step: a.solver_step,
     };
     let r = simulate(&fmu, &o)?;
     match &a.out {

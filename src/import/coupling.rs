@@ -195,12 +195,14 @@ impl Link {
                 )));
             }
         };
-        let real = a.var.kind == Kind::Real && b.md.cs.interpolate_inputs;
-        let derivative = pass_derivatives && real && a.md.cs.max_output_derivative_order >= 1;
-        let estimate = pass_derivatives
-            && estimate_derivatives
-            && real
-            && a.md.cs.max_output_derivative_order == 0;
+        let order =
+            a.md.cs
+                .as_ref()
+                .map_or(0, |c| c.max_output_derivative_order);
+        let real =
+            a.var.kind == Kind::Real && b.md.cs.as_ref().is_some_and(|c| c.interpolate_inputs);
+        let derivative = pass_derivatives && real && order >= 1;
+        let estimate = pass_derivatives && estimate_derivatives && real && order == 0;
         // The source's bounds in the target's unit, intersected with the target's own.
         let map = |x: f64| match convert {
             Convert::Linear { factor, offset } => factor * x + offset,

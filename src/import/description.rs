@@ -1,4 +1,4 @@
-//! modelDescription.xml of any FMI 2.0 Co-Simulation FMU, parsed (quick-xml + serde) into typed
+//! modelDescription.xml of any FMI 2.0 FMU (Co-Simulation, Model Exchange or both), parsed (quick-xml + serde) into typed
 //! structures and validated; errors name the offending element.
 
 use crate::error::ImportError;
@@ -15,6 +15,10 @@ struct RawMd {
     guid: String,
     #[serde(rename = "@description", default)]
     description: String,
+    #[serde(rename = "@numberOfEventIndicators")]
+    event_indicators: Option<usize>,
+    #[serde(rename = "ModelExchange")]
+    model_exchange: Option<RawMe>,
     #[serde(rename = "CoSimulation")]
     co_simulation: Option<RawCs>,
     #[serde(rename = "UnitDefinitions")]
@@ -43,6 +47,14 @@ struct RawCs {
     get_set_state: Option<String>,
     #[serde(rename = "@canSerializeFMUstate")]
     serialize_state: Option<String>,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    directional: Option<String>,
+}
+
+#[derive(Deserialize, Debug)]
+struct RawMe {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: String,
     #[serde(rename = "@providesDirectionalDerivative")]
     directional: Option<String>,
 }
@@ -173,6 +185,8 @@ struct RawType {
     min: Option<String>,
     #[serde(rename = "@max")]
     max: Option<String>,
+    #[serde(rename = "@derivative")]
+    derivative: Option<usize>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -222,6 +236,8 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: String,
+    /// For a state derivative (Model Exchange): the index of its state in `variables`.
+    pub derivative: Option<usize>,
 }
 
 /// A unit, its SI base (when declared) and its display units (name, factor, offset).
@@ -267,6 +283,13 @@ pub struct Capabilities {
     pub directional_derivative: bool,
 }
 
+/// The Model Exchange capabilities.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct MeCapabilities {
+    pub model_identifier: String,
+    pub directional_derivative: bool,
+}
+
 /// The default experiment.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct DefaultExperiment {
@@ -282,7 +305,12 @@ pub struct ModelDescription {
     pub model_name: String,
     pub guid: String,
     pub description: String,
-    pub cs: Capabilities,
+    /// The Co-Simulation interface, where the FMU offers it.
+    pub cs: Option<Capabilities>,
+    /// The Model Exchange interface, where the FMU offers it.
+    pub me: Option<MeCapabilities>,
+    /// numberOfEventIndicators.
+    pub event_indicators: usize,
     pub units: Vec<Unit>,
     pub enums: Vec<Enumeration>,
     pub default: DefaultExperiment,
@@ -311,14 +339,26 @@ impl ModelDescription {
                 raw.fmi_version
             )));
         }
-        let cs = raw.co_simulation.ok_or_else(|| {
-            bad("no CoSimulation element: only Co-Simulation FMUs can be run".into())
-        })?;
-        let id = cs.model_identifier.clone();
-        if id.is_empty() || id.contains('/') || id.contains('\\') || id.contains("..") {
-            return Err(bad(format!(
-                "CoSimulation modelIdentifier=\"{id}\" is not a plain file name"
-            )));
+        if raw.co_simulation.is_none() && raw.model_exchange.is_none() {
+            return Err(bad(
+                "neither a CoSimulation nor a ModelExchange element: the FMU offers no interface"
+                    .into(),
+            ));
+        }
+        let plain = |element: &str, id: &str| {
+            if id.is_empty() || id.contains('/') || id.contains('\\') || id.contains("..") {
+                Err(bad(format!(
+                    "{element} modelIdentifier=\"{id}\" is not a plain file name"
+                )))
+            } else {
+                Ok(())
+            }
+        };
+        if let Some(cs) = &raw.co_simulation {
+            plain("CoSimulation", &cs.model_identifier)?;
+        }
+        if let Some(me) = &raw.model_exchange {
+            plain("ModelExchange", &me.model_identifier)?;
         }
         let units: Vec<Unit> = raw
             .units
@@ -412,6 +452,7 @@ impl ModelDescription {
                     }
                 };
             let (min, max) = (bound(&t.min, "min")?, bound(&t.max, "max")?);
+            let derivative = t.derivative.map(|k| k.wrapping_sub(1));
             variables.push(Variable {
                 name: v.name,
                 vr: v.vr,
@@ -425,7 +466,20 @@ impl ModelDescription {
                 min,
                 max,
                 description: v.description,
+                derivative,
             });
+        }
+        for (i, v) in variables.iter().enumerate() {
+            if let Some(k) = v.derivative
+                && (k >= variables.len() || k == i || variables[k].kind != Kind::Real)
+            {
+                return Err(bad(format!(
+                    "ScalarVariable '{}': derivative=\"{}\" is not the index of another Real variable 1..{}",
+                    v.name,
+                    k.wrapping_add(1),
+                    variables.len()
+                )));
+            }
         }
         let index = |u: &RawUnknown, list: &str| {
             if u.index == 0 || u.index > variables.len() {
@@ -484,15 +538,20 @@ impl ModelDescription {
             model_name: raw.model_name,
             guid: raw.guid,
             description: raw.description,
-            cs: Capabilities {
-                model_identifier: id,
+            cs: raw.co_simulation.map(|cs| Capabilities {
+                model_identifier: cs.model_identifier,
                 variable_step: flag(&cs.variable_step),
                 interpolate_inputs: flag(&cs.interpolate_inputs),
                 max_output_derivative_order: cs.max_output_derivative_order.unwrap_or(0),
                 get_set_state: flag(&cs.get_set_state),
                 serialize_state: flag(&cs.serialize_state),
                 directional_derivative: flag(&cs.directional),
-            },
+            }),
+            me: raw.model_exchange.map(|me| MeCapabilities {
+                model_identifier: me.model_identifier,
+                directional_derivative: flag(&me.directional),
+            }),
+            event_indicators: raw.event_indicators.unwrap_or(0),
             units,
             enums,
             default: DefaultExperiment {
@@ -504,6 +563,27 @@ impl ModelDescription {
             outputs,
             initial_unknowns,
         })
+    }
+
+    /// The Co-Simulation capabilities, or an error for an FMU that offers Model Exchange only.
+    pub fn co_simulation(&self) -> Result<&Capabilities, ImportError> {
+        self.cs.as_ref().ok_or_else(|| {
+            bad(format!(
+                "{} offers Model Exchange only (no CoSimulation element): run it with \
+                 --interface model-exchange",
+                self.model_name
+            ))
+        })
+    }
+
+    /// The continuous states (Model Exchange): (state index, its derivative's index), in the
+    /// order of the derivatives in the variable list, which is the order of the state vector.
+    pub fn states(&self) -> Vec<(usize, usize)> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter_map(|(i, v)| v.derivative.map(|s| (s, i)))
+            .collect()
     }
 
     /// A variable by name.

@@ -4,7 +4,7 @@
 
 use super::archive::{MAX_UNPACKED, TempDir, unpack};
 use super::description::ModelDescription;
-use super::library::{Api, Callbacks};
+use super::library::{Api, Callbacks, CsApi, EventInfo, MeApi};
 use crate::error::ImportError;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::Path;
@@ -18,7 +18,17 @@ pub static LIVE_INSTANCES: AtomicUsize = AtomicUsize::new(0);
 pub struct Fmu {
     pub md: ModelDescription,
     api: Arc<Api>,
+    /// The interfaces' functions, or why they could not be loaded (an error only when used).
+    cs: Result<Arc<CsApi>, String>,
+    me: Result<Arc<MeApi>, String>,
     dir: Arc<TempDir>,
+}
+
+/// The FMI 2.0 interface an instance is made for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
 }
 
 /// A log message from an instance.
@@ -86,15 +96,41 @@ impl Fmu {
             message: "no modelDescription.xml at the root of the archive".into(),
         })?;
         let md = ModelDescription::parse(&xml)?;
+        let cs_id = md.cs.as_ref().map(|c| c.model_identifier.clone());
+        let me_id = md.me.as_ref().map(|c| c.model_identifier.clone());
+        if let (Some(a), Some(b)) = (&cs_id, &me_id)
+            && a != b
+        {
+            return Err(ImportError::Description(format!(
+                "the CoSimulation ({a}) and ModelExchange ({b}) modelIdentifiers differ: this \
+                 importer loads one binary per FMU"
+            )));
+        }
+        let id = cs_id.or(me_id).unwrap_or_default();
         let lib = dir
             .path
             .join("binaries")
             .join("linux64")
-            .join(format!("{}.so", md.cs.model_identifier));
+            .join(format!("{id}.so"));
         let api = Api::load(&lib)?;
+        let group = |offered: bool, what: &str| {
+            if offered {
+                Ok(())
+            } else {
+                Err(format!("{} does not offer {what}", md.model_name))
+            }
+        };
+        let cs = group(md.cs.is_some(), "Co-Simulation")
+            .and_then(|_| CsApi::load(&lib).map_err(|e| e.to_string()))
+            .map(Arc::new);
+        let me = group(md.me.is_some(), "Model Exchange")
+            .and_then(|_| MeApi::load(&lib).map_err(|e| e.to_string()))
+            .map(Arc::new);
         Ok(Fmu {
             md,
             api: Arc::new(api),
+            cs,
+            me,
             dir: Arc::new(dir),
         })
     }
@@ -111,6 +147,25 @@ impl Fmu {
         logging_on: bool,
         echo: bool,
     ) -> Result<Instance, ImportError> {
+        self.instantiate_for(Interface::CoSimulation, name, logging_on, echo)
+    }
+
+    /// A new instance for `interface`.
+    pub fn instantiate_for(
+        &self,
+        interface: Interface,
+        name: &str,
+        logging_on: bool,
+        echo: bool,
+    ) -> Result<Instance, ImportError> {
+        let usage = |m: &String| ImportError::Usage(m.clone());
+        let (cs, me) = match interface {
+            Interface::CoSimulation => {
+                self.md.co_simulation()?;
+                (Some(self.cs.clone().map_err(|m| usage(&m))?), None)
+            }
+            Interface::ModelExchange => (None, Some(self.me.clone().map_err(|m| usage(&m))?)),
+        };
         let ctx = Box::new(LogContext {
             messages: Mutex::new(Vec::new()),
             echo,
@@ -132,7 +187,10 @@ impl Fmu {
         let c = unsafe {
             (self.api.instantiate)(
                 cname.as_ptr(),
-                1,
+                match interface {
+                    Interface::ModelExchange => 0,
+                    Interface::CoSimulation => 1,
+                },
                 guid.as_ptr(),
                 uri.as_ptr(),
                 &*callbacks,
@@ -153,6 +211,8 @@ impl Fmu {
         Ok(Instance {
             name: name.to_string(),
             api: self.api.clone(),
+            cs,
+            me,
             _dir: self.dir.clone(),
             c,
             ctx,
@@ -166,6 +226,8 @@ impl Fmu {
 pub struct Instance {
     pub name: String,
     api: Arc<Api>,
+    cs: Option<Arc<CsApi>>,
+    me: Option<Arc<MeApi>>,
     _dir: Arc<TempDir>,
     c: *mut c_void,
     ctx: Box<LogContext>,
@@ -249,9 +311,85 @@ impl Instance {
         let s = unsafe { (self.api.reset)(self.c) };
         self.check("fmi2Reset", s).map(|_| ())
     }
+    fn cs(&self, function: &str) -> Result<Arc<CsApi>, ImportError> {
+        self.cs.clone().ok_or_else(|| {
+            ImportError::Usage(format!(
+                "{}: {function} on a Model Exchange instance",
+                self.name
+            ))
+        })
+    }
+    fn me(&self, function: &str) -> Result<Arc<MeApi>, ImportError> {
+        self.me.clone().ok_or_else(|| {
+            ImportError::Usage(format!(
+                "{}: {function} on a Co-Simulation instance",
+                self.name
+            ))
+        })
+    }
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<c_int, ImportError> {
-        let s = unsafe { (self.api.do_step)(self.c, t, h, 1) };
+        let cs = self.cs("fmi2DoStep")?;
+        let s = unsafe { (cs.do_step)(self.c, t, h, 1) };
         self.check("fmi2DoStep", s)
+    }
+
+    /// Model Exchange: fmi2NewDiscreteStates until the FMU needs no more (at most 100 rounds),
+    /// then whether it asks to terminate.
+    pub fn settle_discrete_states(&mut self) -> Result<bool, ImportError> {
+        let me = self.me("fmi2NewDiscreteStates")?;
+        for _ in 0..100 {
+            let mut info = EventInfo::default();
+            let s = unsafe { (me.new_discrete_states)(self.c, &mut info) };
+            self.check("fmi2NewDiscreteStates", s)?;
+            if info.terminate_simulation != 0 {
+                return Ok(true);
+            }
+            if info.new_discrete_states_needed == 0 {
+                return Ok(false);
+            }
+        }
+        Err(ImportError::Usage(format!(
+            "{}: fmi2NewDiscreteStates still asks for another round after 100",
+            self.name
+        )))
+    }
+    pub fn enter_event_mode(&mut self) -> Result<(), ImportError> {
+        let me = self.me("fmi2EnterEventMode")?;
+        let s = unsafe { (me.enter_event_mode)(self.c) };
+        self.check("fmi2EnterEventMode", s).map(|_| ())
+    }
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), ImportError> {
+        let me = self.me("fmi2EnterContinuousTimeMode")?;
+        let s = unsafe { (me.enter_continuous_time_mode)(self.c) };
+        self.check("fmi2EnterContinuousTimeMode", s).map(|_| ())
+    }
+    /// fmi2CompletedIntegratorStep: (enter event mode, terminate simulation).
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), ImportError> {
+        let me = self.me("fmi2CompletedIntegratorStep")?;
+        let (mut e, mut t) = (0, 0);
+        let s = unsafe { (me.completed_integrator_step)(self.c, 1, &mut e, &mut t) };
+        self.check("fmi2CompletedIntegratorStep", s)?;
+        Ok((e != 0, t != 0))
+    }
+    pub fn set_time(&mut self, t: f64) -> Result<(), ImportError> {
+        let me = self.me("fmi2SetTime")?;
+        let s = unsafe { (me.set_time)(self.c, t) };
+        self.check("fmi2SetTime", s).map(|_| ())
+    }
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ImportError> {
+        let me = self.me("fmi2SetContinuousStates")?;
+        let s = unsafe { (me.set_continuous_states)(self.c, x.as_ptr(), x.len()) };
+        self.check("fmi2SetContinuousStates", s).map(|_| ())
+    }
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), ImportError> {
+        let me = self.me("fmi2GetContinuousStates")?;
+        let s = unsafe { (me.get_continuous_states)(self.c, x.as_mut_ptr(), x.len()) };
+        self.check("fmi2GetContinuousStates", s).map(|_| ())
+    }
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), ImportError> {
+        let me = self.me("fmi2GetDerivatives")?;
+        let s = unsafe { (me.get_derivatives)(self.c, dx.as_mut_ptr(), dx.len()) };
+        self.check("fmi2GetDerivatives", s).map(|_| ())
     }
 
     pub fn get_real(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
@@ -320,22 +458,18 @@ impl Instance {
     ) -> Result<(), ImportError> {
         let order = vec![1 as c_int; vrs.len()];
         let n = vrs.len().min(v.len());
+        let cs = self.cs("fmi2SetRealInputDerivatives")?;
         let s = unsafe {
-            (self.api.set_real_input_derivatives)(
-                self.c,
-                vrs.as_ptr(),
-                n,
-                order.as_ptr(),
-                v.as_ptr(),
-            )
+            (cs.set_real_input_derivatives)(self.c, vrs.as_ptr(), n, order.as_ptr(), v.as_ptr())
         };
         self.check("fmi2SetRealInputDerivatives", s).map(|_| ())
     }
     pub fn get_real_output_derivatives(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
         let order = vec![1 as c_int; vrs.len()];
         let mut out = vec![0.0; vrs.len()];
+        let cs = self.cs("fmi2GetRealOutputDerivatives")?;
         let s = unsafe {
-            (self.api.get_real_output_derivatives)(
+            (cs.get_real_output_derivatives)(
                 self.c,
                 vrs.as_ptr(),
                 vrs.len(),

@@ -1,5 +1,6 @@
-//! Loading an FMU's binary and resolving all 36 FMI 2.0 functions (a missing one is an error
-//! naming it). The function pointers stay valid while the library is loaded: the [`Api`] keeps
+//! Loading an FMU's binary and resolving its FMI 2.0 functions in three groups: those every FMU
+//! exports, the Co-Simulation ones and the Model Exchange ones (a missing one is an error naming
+//! it; an interface the run does not use is not looked up). The function pointers stay valid while the library is loaded: the [`Api`] keeps
 //! the library and is shared by every instance of the FMU.
 
 use crate::error::ImportError;
@@ -35,17 +36,18 @@ fn loader_message(e: &libloading::Error) -> String {
 }
 
 macro_rules! api {
-    ($($field:ident : $name:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
-        /// The resolved FMI 2.0 functions of one loaded binary.
-        pub struct Api {
+    ($(#[$doc:meta])* $api:ident { $($field:ident : $name:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)* }) => {
+        $(#[$doc])*
+        pub struct $api {
             $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
             pub path: PathBuf,
             _lib: libloading::Library,
         }
 
-        impl Api {
-            /// Load `path` and resolve every function.
-            pub fn load(path: &Path) -> Result<Api, ImportError> {
+        impl $api {
+            /// Load `path` (a library loaded before is shared, not loaded twice) and resolve
+            /// every function of this group.
+            pub fn load(path: &Path) -> Result<$api, ImportError> {
                 let err = |message: String| ImportError::Library { library: path.to_path_buf(), message };
                 if !path.exists() {
                     return Err(err("the FMU has no binary for this platform (binaries/linux64/<modelIdentifier>.so)".into()));
@@ -58,13 +60,15 @@ macro_rules! api {
                     let $field = *unsafe { lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>(concat!($name, "\0").as_bytes()) }
                         .map_err(|_| err(format!("the binary does not export {}", $name)))?;
                 )*
-                Ok(Api { $($field,)* path: path.to_path_buf(), _lib: lib })
+                Ok($api { $($field,)* path: path.to_path_buf(), _lib: lib })
             }
         }
     };
 }
 
 api! {
+    /// The FMI 2.0 functions every FMU exports, whatever its interface.
+    Api {
     get_types_platform: "fmi2GetTypesPlatform" => fn() -> *const c_char;
     get_version: "fmi2GetVersion" => fn() -> *const c_char;
     set_debug_logging: "fmi2SetDebugLogging" => fn(Component, c_int, usize, *const *const c_char) -> Status;
@@ -90,6 +94,12 @@ api! {
     serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Component, *mut c_void, *mut u8, usize) -> Status;
     deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Component, *const u8, usize, *mut *mut c_void) -> Status;
     get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> Status;
+    }
+}
+
+api! {
+    /// The Co-Simulation functions.
+    CsApi {
     set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Component, *const u32, usize, *const c_int, *const f64) -> Status;
     get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Component, *const u32, usize, *const c_int, *mut f64) -> Status;
     do_step: "fmi2DoStep" => fn(Component, f64, f64, c_int) -> Status;
@@ -99,4 +109,33 @@ api! {
     get_integer_status: "fmi2GetIntegerStatus" => fn(Component, c_int, *mut c_int) -> Status;
     get_boolean_status: "fmi2GetBooleanStatus" => fn(Component, c_int, *mut c_int) -> Status;
     get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut *const c_char) -> Status;
+    }
+}
+
+/// fmi2EventInfo.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: c_int,
+    pub terminate_simulation: c_int,
+    pub nominals_of_continuous_states_changed: c_int,
+    pub values_of_continuous_states_changed: c_int,
+    pub next_event_time_defined: c_int,
+    pub next_event_time: f64,
+}
+
+api! {
+    /// The Model Exchange functions.
+    MeApi {
+    enter_event_mode: "fmi2EnterEventMode" => fn(Component) -> Status;
+    new_discrete_states: "fmi2NewDiscreteStates" => fn(Component, *mut EventInfo) -> Status;
+    enter_continuous_time_mode: "fmi2EnterContinuousTimeMode" => fn(Component) -> Status;
+    completed_integrator_step: "fmi2CompletedIntegratorStep" => fn(Component, c_int, *mut c_int, *mut c_int) -> Status;
+    set_time: "fmi2SetTime" => fn(Component, f64) -> Status;
+    set_continuous_states: "fmi2SetContinuousStates" => fn(Component, *const f64, usize) -> Status;
+    get_derivatives: "fmi2GetDerivatives" => fn(Component, *mut f64, usize) -> Status;
+    get_event_indicators: "fmi2GetEventIndicators" => fn(Component, *mut f64, usize) -> Status;
+    get_continuous_states: "fmi2GetContinuousStates" => fn(Component, *mut f64, usize) -> Status;
+    get_nominals_of_continuous_states: "fmi2GetNominalsOfContinuousStates" => fn(Component, *mut f64, usize) -> Status;
+    }
 }

@@ -1,7 +1,8 @@
-//! The FMI 2.0 Co-Simulation importer and master: open an .fmu safely, read its model
-//! description into typed structures, load its binary, drive instances through a safe API that
-//! follows the FMI state machine; run one FMU (`invsim simulate`) or a connected system of them
-//! (`invsim cosim`). Separate from the export side: it works on any FMI 2.0 CS FMU.
+//! The FMI 2.0 importer and master: open an .fmu safely, read its model description into typed
+//! structures, load its binary, drive instances (Co-Simulation or Model Exchange) through a safe
+//! API that follows the FMI state machine; run one FMU (`invsim simulate`) or a connected system
+//! of Co-Simulation FMUs (`invsim cosim`). Separate from the export side: it works on any FMI 2.0
+//! FMU.
 
 pub mod archive;
 pub mod cosim;

@@ -1,9 +1,10 @@
 //! Running one FMU the way fmpy's simulate_fmu does (same calling sequence, same communication
 //! points start + k h, inputs interpolated linearly with repeated times as discontinuities), so
-//! the two give the same numbers.
+//! the two give the same numbers; a Model Exchange FMU is integrated by fixed-step RK4 (the
+//! crate's), its inputs held over each communication step.
 
 use super::description::{Kind, ModelDescription, Variable};
-use super::instance::{Fmu, Instance};
+use super::instance::{Fmu, Instance, Interface};
 use crate::error::ImportError;
 use crate::io::csv::Table;
 
@@ -21,6 +22,12 @@ pub struct Options {
     pub outputs: Option<Vec<String>>,
     /// Print a progress bar to stderr.
     pub progress: bool,
+    /// The interface to run (default: Co-Simulation where the FMU offers it, else Model
+    /// Exchange).
+    pub interface: Option<Interface>,
+    /// Model Exchange: the RK4 step \[s\] (default: the largest step of at most 1 ms that
+    /// divides the communication step).
+    pub solver_step: Option<f64>,
 }
 
 /// Recorded results: a time column and one column per recorded variable.
@@ -236,6 +243,23 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
     }
     let inputs = o.input.as_ref().map(|t| Inputs::new(md, t)).transpose()?;
 
+    let interface = match o.interface {
+        Some(i) => i,
+        None if md.cs.is_some() => Interface::CoSimulation,
+        None => Interface::ModelExchange,
+    };
+    if interface == Interface::ModelExchange {
+        let run = MeRun {
+            start,
+            stop,
+            h,
+            recorded: &recorded,
+            starts: &starts,
+            inputs: inputs.as_ref(),
+        };
+        return simulate_me(fmu, o, &run);
+    }
+    let variable_step = md.co_simulation()?.variable_step;
     let mut inst = fmu.instantiate(&md.model_name, false, false)?;
     inst.setup_experiment(start, Some(stop))?;
     let (early, late): (Vec<_>, Vec<_>) = starts
@@ -281,12 +305,12 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
         let mut next = regular;
         if let Some(i) = &inputs {
             let ev = i.next_event(time);
-            if md.cs.variable_step && next > ev && !isclose(next, ev) {
+            if variable_step && next > ev && !isclose(next, ev) {
                 next = ev;
             }
         }
         if next > stop && !isclose(next, stop) {
-            if md.cs.variable_step {
+            if variable_step {
                 next = stop;
             } else {
                 break;
@@ -301,6 +325,145 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
         if isclose(time, regular) {
             n += 1;
         }
+        progress.at(time);
+    }
+    progress.done();
+    inst.terminate()?;
+    Ok(Results { names, rows })
+}
+
+/// What a Model Exchange run shares with the Co-Simulation one: the times, the recorded
+/// variables, the start values and the inputs.
+struct MeRun<'a> {
+    start: f64,
+    stop: f64,
+    h: f64,
+    recorded: &'a [&'a Variable],
+    starts: &'a [(&'a Variable, Start)],
+    inputs: Option<&'a Inputs>,
+}
+
+fn record_row(
+    inst: &mut Instance,
+    recorded: &[&Variable],
+    t: f64,
+) -> Result<Vec<f64>, ImportError> {
+    let mut row = vec![t];
+    for v in recorded {
+        row.push(match v.kind {
+            Kind::Real => inst.get_real(&[v.vr])?[0],
+            Kind::Integer | Kind::Enumeration(_) => f64::from(inst.get_integer(&[v.vr])?[0]),
+            Kind::Boolean => f64::from(u8::from(inst.get_boolean(&[v.vr])?[0])),
+            Kind::String => f64::NAN,
+        });
+    }
+    Ok(row)
+}
+
+/// A Model Exchange run: fixed-step RK4 over the FMU's derivatives, results and inputs at each
+/// communication point. FMUs with event indicators are refused (no state-event location here).
+fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<Results, ImportError> {
+    let md = &fmu.md;
+    if md.me.is_none() {
+        return Err(ImportError::Usage(format!(
+            "{} does not offer Model Exchange (no ModelExchange element)",
+            md.model_name
+        )));
+    }
+    if md.event_indicators > 0 {
+        return Err(ImportError::Usage(format!(
+            "{} has {} event indicators: this importer integrates Model Exchange FMUs without \
+             locating state events; run its Co-Simulation interface, if it has one",
+            md.model_name, md.event_indicators
+        )));
+    }
+    let (start, stop, h) = (run.start, run.stop, run.h);
+    let per = match o.solver_step {
+        Some(s) if s.is_finite() && s > 0.0 => (h / s).round().max(1.0),
+        Some(s) => {
+            return Err(ImportError::Usage(format!(
+                "--solver-step {s}: expected a finite step > 0"
+            )));
+        }
+        None => (h / 1e-3).ceil().max(1.0),
+    };
+    let hs = h / per;
+    let nx = md.states().len();
+    let mut inst = fmu.instantiate_for(Interface::ModelExchange, &md.model_name, false, false)?;
+    inst.setup_experiment(start, Some(stop))?;
+    let (early, late): (Vec<_>, Vec<_>) = run
+        .starts
+        .iter()
+        .partition(|(v, _)| settable_in_instantiated(v));
+    for (v, s) in &early {
+        apply_start(&mut inst, v, s)?;
+    }
+    inst.enter_initialization_mode()?;
+    for (v, s) in &late {
+        apply_start(&mut inst, v, s)?;
+    }
+    if let Some(i) = run.inputs {
+        i.apply(&mut inst, start)?;
+    }
+    inst.exit_initialization_mode()?;
+    let mut names = vec!["time".to_string()];
+    names.extend(run.recorded.iter().map(|v| v.name.clone()));
+    let mut rows = Vec::new();
+    let terminated = inst.settle_discrete_states()?;
+    inst.enter_continuous_time_mode()?;
+    let mut x = vec![0.0; nx];
+    inst.get_continuous_states(&mut x)?;
+    rows.push(record_row(&mut inst, run.recorded, start)?);
+    let grid = crate::simulation::Grid::new(start, hs);
+    let mut progress = super::progress::Progress::new(o.progress, start, stop);
+    let mut n: u64 = 0;
+    let mut time = start;
+    while !(terminated || time > stop || isclose(time, stop)) {
+        let mut next = start + (n + 1) as f64 * h;
+        if next > stop && !isclose(next, stop) {
+            next = stop;
+        }
+        if let Some(i) = run.inputs {
+            i.apply(&mut inst, time)?;
+        }
+        for sub in grid.substeps(time, next) {
+            let mut dx = vec![0.0; nx];
+            x = crate::simulation::rk4::rk4_dyn(
+                |tau, xs: &[f64]| -> Result<Vec<f64>, ImportError> {
+                    inst.set_time(tau)?;
+                    inst.set_continuous_states(xs)?;
+                    inst.get_derivatives(&mut dx)?;
+                    Ok(dx.clone())
+                },
+                sub.start,
+                &x,
+                sub.len,
+            )?;
+            if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+                return Err(ImportError::Usage(format!(
+                    "at t = {} s the state {} became {}: the step {hs} s is too large or the \
+                     model diverges",
+                    crate::units::time_text(&(sub.start + sub.len)),
+                    md.variables[md.states()[k].0].name,
+                    x[k]
+                )));
+            }
+            inst.set_time(sub.start + sub.len)?;
+            inst.set_continuous_states(&x)?;
+            let (event, stop_now) = inst.completed_integrator_step()?;
+            if stop_now {
+                break;
+            }
+            if event {
+                inst.enter_event_mode()?;
+                inst.settle_discrete_states()?;
+                inst.enter_continuous_time_mode()?;
+                inst.get_continuous_states(&mut x)?;
+            }
+        }
+        time = next;
+        rows.push(record_row(&mut inst, run.recorded, time)?);
+        n += 1;
         progress.at(time);
     }
     progress.done();

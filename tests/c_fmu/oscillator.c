@@ -1,6 +1,7 @@
-/* A small FMI 2.0 Co-Simulation FMU in plain C, independent of invsim's exporter: a damped
- * oscillator x'' + 2 zeta omega x' + omega^2 x = u, integrated by RK4 with 10 internal steps per
- * communication step. The tests compile it against the FMI 2.0 headers shipped in fmpy and run
+/* A small FMI 2.0 FMU in plain C, independent of invsim's exporter: a damped oscillator
+ * x'' + 2 zeta omega x' + omega^2 x = u. Co-Simulation: integrated by RK4 with 10 internal steps
+ * per communication step. Model Exchange: the states (x, v) and their derivatives for the
+ * master's integrator. The tests compile it against the FMI 2.0 headers shipped in fmpy and run
  * it through invsim's importer and through fmpy. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,12 +9,13 @@
 #include "fmi2Functions.h"
 
 #define GUID "{8c4e810f-3df3-4a00-8276-176fa3c9f000}"
-enum { VR_X, VR_V, VR_U, VR_OMEGA, VR_ZETA, NVARS };
+enum { VR_X, VR_V, VR_U, VR_OMEGA, VR_ZETA, VR_DX, VR_DV, NVARS };
 
 typedef struct {
     fmi2Real r[NVARS];
     fmi2Real time;
     int initialised;
+    int model_exchange;
     fmi2CallbackFunctions cb;
     char name[64];
 } Osc;
@@ -35,7 +37,7 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const 
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String res,
                               const fmi2CallbackFunctions *cb, fmi2Boolean vis, fmi2Boolean log) {
     (void)res; (void)vis; (void)log;
-    if (!name || !guid || strcmp(guid, GUID) != 0 || type != fmi2CoSimulation) {
+    if (!name || !guid || strcmp(guid, GUID) != 0 || (type != fmi2CoSimulation && type != fmi2ModelExchange)) {
         if (cb && cb->logger) cb->logger(cb->componentEnvironment, name ? name : "?", fmi2Error, "log", "wrong GUID or type");
         return NULL;
     }
@@ -43,6 +45,7 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     if (!o) return NULL;
     if (cb) o->cb = *cb;
     strncpy(o->name, name, sizeof(o->name) - 1);
+    o->model_exchange = type == fmi2ModelExchange;
     o->r[VR_X] = 1.0; o->r[VR_V] = 0.0; o->r[VR_U] = 0.0; o->r[VR_OMEGA] = 2.0; o->r[VR_ZETA] = 0.1;
     return o;
 }
@@ -59,6 +62,9 @@ fmi2Status fmi2Reset(fmi2Component c) {
 }
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
     Osc *o = c;
+    fmi2Real y[2] = {o->r[VR_X], o->r[VR_V]}, d[2];
+    deriv(o, y, d);
+    o->r[VR_DX] = d[0]; o->r[VR_DV] = d[1];
     for (size_t i = 0; i < n; i++) { if (vr[i] >= NVARS) { logmsg(o, fmi2Error, "bad vr"); return fmi2Error; } v[i] = o->r[vr[i]]; }
     return fmi2OK;
 }
@@ -109,3 +115,39 @@ fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind k, fmi2Real *
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind k, fmi2Integer *v) { (void)c; (void)k; (void)v; return fmi2Error; }
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind k, fmi2Boolean *v) { (void)c; if (k == fmi2Terminated) { *v = fmi2False; return fmi2OK; } return fmi2Error; }
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind k, fmi2String *v) { (void)c; (void)k; (void)v; return fmi2Error; }
+
+/* Model Exchange. */
+fmi2Status fmi2EnterEventMode(fmi2Component c) { (void)c; return fmi2OK; }
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *e) {
+    (void)c;
+    e->newDiscreteStatesNeeded = fmi2False; e->terminateSimulation = fmi2False;
+    e->nominalsOfContinuousStatesChanged = fmi2False; e->valuesOfContinuousStatesChanged = fmi2False;
+    e->nextEventTimeDefined = fmi2False; e->nextEventTime = 0.0;
+    return fmi2OK;
+}
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) { (void)c; return fmi2OK; }
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean nsp, fmi2Boolean *e, fmi2Boolean *t) {
+    (void)c; (void)nsp; *e = fmi2False; *t = fmi2False; return fmi2OK;
+}
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real t) { ((Osc *)c)->time = t; return fmi2OK; }
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx) {
+    Osc *o = c;
+    if (nx != 2) { logmsg(o, fmi2Error, "fmi2SetContinuousStates: nx must be 2"); return fmi2Error; }
+    o->r[VR_X] = x[0]; o->r[VR_V] = x[1]; return fmi2OK;
+}
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real d[], size_t nx) {
+    Osc *o = c;
+    if (nx != 2) { logmsg(o, fmi2Error, "fmi2GetDerivatives: nx must be 2"); return fmi2Error; }
+    fmi2Real y[2] = {o->r[VR_X], o->r[VR_V]};
+    deriv(o, y, d);
+    return fmi2OK;
+}
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real z[], size_t ni) { (void)c; (void)z; return ni ? fmi2Error : fmi2OK; }
+fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
+    Osc *o = c;
+    if (nx != 2) return fmi2Error;
+    x[0] = o->r[VR_X]; x[1] = o->r[VR_V]; return fmi2OK;
+}
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
+    (void)c; for (size_t i = 0; i < nx; i++) x[i] = 1.0; return fmi2OK;
+}

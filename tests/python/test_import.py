@@ -65,6 +65,40 @@ def test_the_importer_runs_an_fmu_it_did_not_build(oscillator, tmp_path):
     assert abs(mine["x"][-1]) < 1.0 and len(mine["x"]) == 201
 
 
+def test_model_exchange_by_invsim_s_rk4_matches_the_fmus_own_and_fmpy_s_cvode(oscillator, fmus,
+                                                                            tmp_path):
+    # The C oscillator integrates itself by RK4 at h/10 in Co-Simulation; invsim's RK4 over its
+    # Model Exchange derivatives at the same step gives the same numbers (to the last bits of
+    # the step lengths: invsim's substeps are grid differences), and fmpy's CVode agrees.
+    cs, me = tmp_path / "cs.csv", tmp_path / "me.csv"
+    run_cli("simulate", oscillator, "--set", "u=0.3", "--out", str(cs))
+    run_cli("simulate", oscillator, "--interface", "model-exchange", "--solver-step", "0.005",
+            "--set", "u=0.3", "--out", str(me))
+    a, b = read_csv(cs), read_csv(me)
+    np.testing.assert_array_equal(a["time"], b["time"])
+    for n in ["x", "v"]:
+        close(b[n], a[n], 1e-13, n)
+    ref = simulate_fmu(oscillator, fmi_type="ModelExchange", start_values={"u": 0.3},
+                       relative_tolerance=1e-10, output_interval=0.05)
+    for n in ["x", "v"]:
+        close(b[n], ref[n], 1e-7, n)
+    # NpsAuv's Model Exchange under invsim's RK4 at its own step is its Co-Simulation, bit for
+    # bit: the same kernel, the same RK4, the same grid.
+    sets = ["--set", "u=4.99", "--set", "n=1340rpm", "--set", "delta_r=5deg",
+            "--set", "delta_s=3deg", "--stop-time", "20"]
+    run_cli("simulate", fmus["forward"], *sets, "--out", str(cs))
+    run_cli("simulate", fmus["forward"], "--interface", "model-exchange", "--solver-step", "0.01",
+            *sets, "--out", str(me))
+    assert cs.read_bytes() == me.read_bytes()
+
+
+def test_model_exchange_is_refused_where_the_fmu_has_none(fmus):
+    r = subprocess.run([str(BIN), "simulate", fmus["inverse"], "--interface", "model-exchange"],
+                       capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "NpsAuvInverse does not offer Model Exchange" in r.stderr, r.stderr
+
+
 def fmpy_chained(fmus, derivatives, stop=60.0, h=0.1):
     from conftest import Slave
     inv = Slave(fmus["paper-5.2a"], "inv")
