@@ -179,3 +179,101 @@ fn file_uris_are_decoded() {
     assert_eq!(uri_to_path("http://example.com/x"), None);
     assert_eq!(uri_to_path("file:///tmp/%zz"), None);
 }
+
+#[test]
+fn model_exchange_follows_its_state_machine_and_refuses_bad_arguments() {
+    let name = CString::new("me").unwrap();
+    let g = CString::new(ForwardFmu::described().guid.clone()).unwrap();
+    let inv = CString::new(InverseFmu::described().guid.clone()).unwrap();
+    unsafe {
+        // The inverse FMU has no Model Exchange.
+        assert!(
+            fmi2Instantiate(
+                name.as_ptr(),
+                0,
+                inv.as_ptr(),
+                ptr::null(),
+                ptr::null(),
+                0,
+                0
+            )
+            .is_null()
+        );
+        let c = fmi2Instantiate(name.as_ptr(), 0, g.as_ptr(), ptr::null(), ptr::null(), 0, 0);
+        assert!(!c.is_null());
+        let mut x = [0.0; 12];
+        let mut dx = [0.0; 12];
+        // Before initialisation: no states, derivatives or time yet.
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), 12), 3);
+        assert_eq!(fmi2SetTime(c, 0.0), 3);
+        let u = ForwardFmu::described().info.index("u").unwrap() as u32;
+        assert_eq!(fmi2SetReal(c, [u].as_ptr(), 1, [3.0].as_ptr()), 0);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+        // Event mode: no DoStep (Co-Simulation only), no states set, then continuous time.
+        assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), 3);
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 12), 3);
+        let mut e = EventInfoC {
+            new_discrete_states_needed: 1,
+            terminate_simulation: 1,
+            nominals_of_continuous_states_changed: 1,
+            values_of_continuous_states_changed: 1,
+            next_event_time_defined: 1,
+            next_event_time: 1.0,
+        };
+        assert_eq!(fmi2NewDiscreteStates(c, &mut e), 0);
+        assert_eq!(
+            (
+                e.new_discrete_states_needed,
+                e.terminate_simulation,
+                e.next_event_time_defined
+            ),
+            (0, 0, 0)
+        );
+        assert_eq!(fmi2NewDiscreteStates(c, ptr::null_mut()), 3);
+        assert_eq!(fmi2EnterContinuousTimeMode(c), 0);
+        assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 12), 0);
+        assert_eq!(x[0], 3.0);
+        // Wrong sizes, NULL arrays and non-finite states are errors; nothing crashes.
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), 11), 3);
+        assert_eq!(fmi2GetDerivatives(c, ptr::null_mut(), 12), 3);
+        assert_eq!(fmi2SetContinuousStates(c, ptr::null(), 12), 3);
+        let mut bad = x;
+        bad[10] = f64::NAN;
+        assert_eq!(fmi2SetContinuousStates(c, bad.as_ptr(), 12), 3);
+        assert_eq!(fmi2GetEventIndicators(c, ptr::null_mut(), 1), 3);
+        assert_eq!(fmi2GetEventIndicators(c, ptr::null_mut(), 0), 0);
+        assert_eq!(fmi2SetTime(c, f64::INFINITY), 3);
+        // The derivatives are the model's at the state set.
+        assert_eq!(fmi2SetTime(c, 1.0), 0);
+        x[10] = 0.1; // theta
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 12), 0);
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), 12), 0);
+        let model = invsim::model::AuvConfig::default().build().unwrap();
+        use invsim::model::Model;
+        let want = model
+            .derivative(
+                &nalgebra::SVector::from_column_slice(&x),
+                &model.default_input(),
+            )
+            .unwrap();
+        assert_eq!(dx.as_slice(), want.as_slice());
+        // At pitch 90 deg the kinematics are undefined: an error, not a NaN.
+        x[10] = std::f64::consts::FRAC_PI_2;
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 12), 0);
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), 12), 3);
+        let (mut ev, mut term) = (1, 1);
+        assert_eq!(fmi2CompletedIntegratorStep(c, 1, &mut ev, &mut term), 0);
+        assert_eq!((ev, term), (0, 0));
+        let mut nom = [0.0; 12];
+        assert_eq!(
+            fmi2GetNominalsOfContinuousStates(c, nom.as_mut_ptr(), 12),
+            0
+        );
+        assert!(nom.iter().all(|&v| v == 1.0));
+        assert_eq!(fmi2EnterEventMode(c), 0);
+        assert_eq!(fmi2Terminate(c), 0);
+        fmi2FreeInstance(c);
+    }
+}

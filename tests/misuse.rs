@@ -76,6 +76,9 @@ fn reach(kind: Kind, s: St) -> Fmu {
 /// Whether the standard allows `function` in state `s` (docs/fmi2.md, FMI 2.0 section 4.2.4).
 fn legal(function: &str, s: St) -> bool {
     use St::*;
+    if ME_FUNCTIONS.contains(&function) {
+        return false;
+    }
     match function {
         "fmi2SetDebugLogging"
         | "fmi2Reset"
@@ -115,8 +118,23 @@ fn settable(v: &VarDef, s: St) -> bool {
     }
 }
 
-/// The 30 functions that take an instance, each called with valid arguments.
-const FUNCTIONS: [&str; 30] = [
+/// The Model Exchange functions: an instance made for Co-Simulation refuses every one, in every
+/// state, with a message saying so.
+const ME_FUNCTIONS: [&str; 10] = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
+/// The 40 functions that take an instance, each called with valid arguments.
+const FUNCTIONS: [&str; 40] = [
     "fmi2SetDebugLogging",
     "fmi2SetupExperiment",
     "fmi2EnterInitializationMode",
@@ -147,6 +165,16 @@ const FUNCTIONS: [&str; 30] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 /// Call `function` on `f` with valid arguments; `state` is a state made by the same instance.
@@ -313,6 +341,38 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
                 let mut v = ptr::null();
                 fmi2GetStringStatus(c, 1, &mut v)
             }
+            "fmi2EnterEventMode" => fmi2EnterEventMode(c),
+            "fmi2NewDiscreteStates" => {
+                let mut e = EventInfoC {
+                    new_discrete_states_needed: 0,
+                    terminate_simulation: 0,
+                    nominals_of_continuous_states_changed: 0,
+                    values_of_continuous_states_changed: 0,
+                    next_event_time_defined: 0,
+                    next_event_time: 0.0,
+                };
+                fmi2NewDiscreteStates(c, &mut e)
+            }
+            "fmi2EnterContinuousTimeMode" => fmi2EnterContinuousTimeMode(c),
+            "fmi2CompletedIntegratorStep" => {
+                let (mut e, mut t) = (0, 0);
+                fmi2CompletedIntegratorStep(c, 1, &mut e, &mut t)
+            }
+            "fmi2SetTime" => fmi2SetTime(c, 0.0),
+            "fmi2SetContinuousStates" => fmi2SetContinuousStates(c, [0.0; 12].as_ptr(), 12),
+            "fmi2GetDerivatives" => {
+                let mut d = [0.0; 12];
+                fmi2GetDerivatives(c, d.as_mut_ptr(), 12)
+            }
+            "fmi2GetEventIndicators" => fmi2GetEventIndicators(c, ptr::null_mut(), 0),
+            "fmi2GetContinuousStates" => {
+                let mut x = [0.0; 12];
+                fmi2GetContinuousStates(c, x.as_mut_ptr(), 12)
+            }
+            "fmi2GetNominalsOfContinuousStates" => {
+                let mut x = [0.0; 12];
+                fmi2GetNominalsOfContinuousStates(c, x.as_mut_ptr(), 12)
+            }
             f => panic!("unknown function {f}"),
         }
     }
@@ -387,7 +447,11 @@ fn matrix(kind: Kind) -> String {
                     format!("{} ({why})", status_name(got))
                 }
             } else {
-                let wanted = format!("illegal call sequence: {function} in state");
+                let wanted = if ME_FUNCTIONS.contains(&function) {
+                    format!("{function}: this instance was instantiated for Co-Simulation")
+                } else {
+                    format!("illegal call sequence: {function} in state")
+                };
                 if got != ERROR {
                     failures.push(format!(
                         "{function} in {s:?}: illegal, returned {}",
