@@ -89,6 +89,9 @@ pub enum ModelError {
     },
     #[error("non-finite {variable} = {value} given to the model")]
     NonFiniteInput { variable: &'static str, value: f64 },
+    /// A plant FMU's call failed (its own message, and the FMU's log).
+    #[error("the plant FMU: {0}")]
+    Plant(String),
 }
 
 /// A failed or refused simulation run.

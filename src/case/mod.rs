@@ -62,6 +62,26 @@ fn is_false(v: &bool) -> bool {
     !*v
 }
 
+/// A plant FMU in place of the built-in vehicle: loops, `initial`, `inputs` and `parameters`
+/// then name the plant's variables.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantSpec {
+    /// The .fmu, relative to the case file.
+    pub fmu: String,
+    /// `model-exchange` (the default; the only one so far).
+    #[serde(default = "default_plant_kind")]
+    pub kind: String,
+    /// Amplitude limits of the looped inputs, by name (SI, or with a display unit); an input
+    /// without one takes its declared min/max (symmetric), else none.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub limits: BTreeMap<String, f64>,
+}
+
+fn default_plant_kind() -> String {
+    "model-exchange".into()
+}
+
 /// A repeated run over one setting.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -100,6 +120,9 @@ pub struct CaseFile {
     pub loops: Vec<LoopSpec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<Sweep>,
+    /// A plant FMU instead of the built-in NPS AUV II.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plant: Option<PlantSpec>,
 }
 
 fn default_step() -> f64 {
@@ -114,6 +137,8 @@ fn default_interval() -> f64 {
 pub struct Case {
     pub file: CaseFile,
     pub config: AuvConfig,
+    /// The folder of the case file (a plant FMU's path is relative to it).
+    pub dir: std::path::PathBuf,
 }
 
 /// Replace strings with a display unit ("30deg", "1400rpm") by SI numbers, everywhere.
@@ -254,7 +279,9 @@ impl Case {
             at(path, message)
         })?;
         let mut config = AuvConfig::default();
-        for (name, value) in &file.parameters {
+        // A plant case names the plant's variables: they are checked when the plant opens.
+        let plant = file.plant.is_some();
+        for (name, value) in file.parameters.iter().filter(|_| !plant) {
             let key = || vec![Step::Key("parameters".into()), Step::Key(name.clone())];
             let text = match value {
                 Value::String(s) => s.clone(),
@@ -265,9 +292,15 @@ impl Case {
                 .set(name, &text)
                 .map_err(|e| at(key(), e.to_string()))?;
         }
-        let case = Case { file, config };
-        case.check_names()
-            .map_err(|(path, e)| at(path, e.to_string()))?;
+        let case = Case {
+            file,
+            config,
+            dir: dir.to_path_buf(),
+        };
+        if !plant {
+            case.check_names()
+                .map_err(|(path, e)| at(path, e.to_string()))?;
+        }
         Ok(case)
     }
 

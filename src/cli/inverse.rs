@@ -163,6 +163,15 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(t) = a.stop_time {
         case.file.stop_time = t;
     }
+    if case.file.plant.is_some() {
+        let o = super::plant::Outputs {
+            out: a.out.as_deref(),
+            summary: a.summary.as_deref(),
+            plot: a.plot.as_deref(),
+            quiet: a.quiet,
+        };
+        return super::plant::run_plant(&case, &o);
+    }
     warn_if_unstable(&case);
     if let Some(sweep) = case.file.sweep.clone() {
         return run_sweep(&a, &case, &sweep.set, &sweep.values);

@@ -5,6 +5,7 @@ mod export;
 mod forward;
 mod inverse;
 mod params;
+mod plant;
 mod simulate;
 mod sweep;
 

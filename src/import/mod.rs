@@ -11,6 +11,7 @@ pub mod description;
 pub mod graph;
 pub mod instance;
 pub mod library;
+pub mod plant;
 pub mod progress;
 pub mod simulate;
 pub mod system;

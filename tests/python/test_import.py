@@ -15,6 +15,13 @@ ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
 
 
+def c_fmus():
+    """The C test FMUs (tests/c_fmu/build.sh), by model name."""
+    out = subprocess.run([str(ROOT / "tests" / "c_fmu" / "build.sh"), str(FMU_DIR)],
+                         check=True, capture_output=True, text=True).stdout.split()
+    return {Path(p).stem: p for p in out}
+
+
 def close(a, b, rel, what):
     scale = max(np.max(np.abs(b)), 1e-300)
     err = np.max(np.abs(np.asarray(a) - np.asarray(b)))
@@ -23,9 +30,7 @@ def close(a, b, rel, what):
 
 @pytest.fixture(scope="module")
 def oscillator():
-    out = subprocess.run([str(ROOT / "tests" / "c_fmu" / "build.sh"), str(FMU_DIR)],
-                         check=True, capture_output=True, text=True).stdout.strip()
-    return out
+    return c_fmus()["Oscillator"]
 
 
 def test_simulate_inverse_equals_fmpy(fmus, tmp_path):

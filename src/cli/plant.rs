@@ -1,0 +1,178 @@
+//! `invsim inverse CASE.json` for a case that names a plant FMU: the inverse run on the plant,
+//! both replays on it, and the histories (CSV: time, the plant's states and inputs by their own
+//! names, each loop's reference and error), the summary (JSON) and a plot.
+
+use invsim::case::Case;
+use invsim::import::plant::{MAX_INPUTS, MAX_STATES, plant_inverter};
+use invsim::inverse::replay;
+use invsim::io::csv::write_table;
+use invsim::model::Model;
+use invsim::report::plot::{Line, Panel, render};
+use invsim::report::summary::{Names, summarize};
+use std::path::Path;
+use std::time::Instant;
+
+/// Where the results go.
+pub struct Outputs<'a> {
+    pub out: Option<&'a Path>,
+    pub summary: Option<&'a Path>,
+    pub plot: Option<&'a Path>,
+    pub quiet: bool,
+}
+
+pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Error>> {
+    let (inv, info) = plant_inverter(case)?;
+    let clock = Instant::now();
+    let run = inv.run()?;
+    let wall = clock.elapsed().as_secs_f64();
+    let calls = inv.model.calls();
+    let settings = case.settings();
+    let rs = replay(&inv.model, &inv.loops, &run, settings, false)?;
+    let ri = replay(&inv.model, &inv.loops, &run, settings, true)?;
+    let units: Vec<String> = (0..MAX_INPUTS)
+        .map(|k| info.input_units.get(k).cloned().unwrap_or_default())
+        .collect();
+    let units: [&'static str; MAX_INPUTS] =
+        std::array::from_fn(|k| &*Box::leak(units[k].clone().into_boxed_str()));
+    let names = Names::<MAX_STATES, MAX_INPUTS> {
+        states: inv.model.state_names(),
+        inputs: inv.model.input_names(),
+        input_units: &units,
+        limits: &inv.model.actuators().max,
+    };
+    let mut summary = summarize(
+        &case.file.name,
+        &names,
+        &inv.loops,
+        &run,
+        &rs,
+        &ri,
+        settings,
+        wall,
+    );
+    summary.initial_state.retain(|k, _| !k.starts_with("_pad"));
+    if !o.quiet {
+        println!(
+            "{} on plant {} ({} states, {} inputs): {} internal steps in {:.1} ms, {calls} \
+             derivative evaluations",
+            case.file.name,
+            info.model_name,
+            info.nx,
+            info.nu,
+            run.step_times.len().saturating_sub(1),
+            wall * 1e3
+        );
+        for (k, l) in inv.loops.iter().enumerate() {
+            let s = &summary.loops[&format!("loop{}", k + 1)];
+            let a = &summary.actuators[info.input_names[l.actuator].as_str()];
+            println!(
+                "  loop{}: {} -> {}, gain {} (sign {:+}), max error {:.4e}; {} in [{:.6}, {:.6}], \
+                 {:.2} s at its limit",
+                k + 1,
+                info.state_names[l.output],
+                info.input_names[l.actuator],
+                l.gain,
+                run.trim.signs[k],
+                s.max_error,
+                info.input_names[l.actuator],
+                a.min,
+                a.max,
+                a.seconds_at_limit
+            );
+        }
+        for (k, _) in inv.loops.iter().enumerate() {
+            let r = &summary.replay_interval[&format!("loop{}", k + 1)];
+            println!(
+                "  replay held over {} s, loop{}: max deviation from the inverse run {:.3e}",
+                case.file.interval,
+                k + 1,
+                r.max_vs_inverse
+            );
+        }
+    }
+    if let Some(p) = o.out {
+        let mut cols: Vec<String> = vec!["time".into()];
+        cols.extend(info.state_names.iter().cloned());
+        cols.extend(info.input_names.iter().cloned());
+        for k in 1..=inv.loops.len() {
+            cols.push(format!("loop{k}_reference"));
+            cols.push(format!("loop{k}_error"));
+        }
+        let rows: Vec<Vec<f64>> = run
+            .samples
+            .iter()
+            .enumerate()
+            .map(|(r, s)| {
+                let mut row = vec![s.t];
+                row.extend(&s.x.as_slice()[..info.nx]);
+                row.extend(&s.u.as_slice()[..info.nu]);
+                for k in 0..inv.loops.len() {
+                    row.push(run.references[r][k]);
+                    row.push(run.errors[r][k]);
+                }
+                row
+            })
+            .collect();
+        let refs: Vec<&str> = cols.iter().map(|s| s.as_str()).collect();
+        write_table(p, &refs, rows.iter().map(|r| r.as_slice()))?;
+    }
+    if let Some(p) = o.summary {
+        let text = serde_json::to_string_pretty(&summary)?;
+        std::fs::write(p, text + "\n").map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    if let Some(p) = o.plot {
+        let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
+        let mut panels = Vec::new();
+        for (k, l) in inv.loops.iter().enumerate() {
+            let out = &info.state_names[l.output];
+            let act = &info.input_names[l.actuator];
+            panels.push(Panel {
+                title: format!("loop{}: {out}", k + 1),
+                y_label: out.clone(),
+                lines: vec![
+                    Line {
+                        label: "required".into(),
+                        values: run.references.iter().map(|r| r[k]).collect(),
+                        secondary: false,
+                    },
+                    Line {
+                        label: "achieved".into(),
+                        values: run.samples.iter().map(|s| s.x[l.output]).collect(),
+                        secondary: false,
+                    },
+                ],
+                ..Panel::default()
+            });
+            let mut lines = vec![Line {
+                label: act.clone(),
+                values: run.samples.iter().map(|s| s.u[l.actuator]).collect(),
+                secondary: false,
+            }];
+            let m = inv.model.actuators().max[l.actuator];
+            if m.is_finite() {
+                for v in [m, -m] {
+                    lines.push(Line {
+                        label: format!("limit {v:+}"),
+                        values: vec![v; t.len()],
+                        secondary: true,
+                    });
+                }
+            }
+            panels.push(Panel {
+                title: format!("loop{}: {act} (the inverse solution)", k + 1),
+                y_label: act.clone(),
+                lines,
+                ..Panel::default()
+            });
+        }
+        render(
+            p,
+            &format!("{} on plant {}", case.file.name, info.model_name),
+            "time [s]",
+            &t,
+            &panels,
+            2,
+        )?;
+    }
+    Ok(())
+}

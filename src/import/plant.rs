@@ -1,0 +1,421 @@
+//! An imported Model Exchange FMU as a [`Model`]: the plant the feedback inverter closes its
+//! loops around when a case names one (`"plant": {"fmu": "Plant.fmu"}`), in place of the
+//! built-in vehicle. The same RK4, loop law, trim and replay then run on the FMU's derivatives.
+//!
+//! The inverter's models have sizes fixed at compile time; a plant's are known only when it is
+//! opened, so a plant is padded to [`MAX_STATES`] states and [`MAX_INPUTS`] inputs (padding
+//! states have zero derivative and are held, padding inputs drive nothing). Jacobians (the trim,
+//! the loop signs, `invsim analyse`) come from central differences of the FMU's derivatives
+//! where the inverter evaluates the model in dual numbers. The plant must be autonomous (its
+//! derivatives depend on states and inputs, not on time) and have no event indicators.
+
+use super::description::Kind;
+use super::instance::{Fmu, Instance, Interface};
+use super::simulate::{apply_start, parse_start, settable_in_instantiated};
+use crate::case::Case;
+use crate::error::{ImportError, ModelError};
+use crate::inverse::{Inverter, Loop};
+use crate::model::{Actuators, GenericModel, Model};
+use crate::scalar::Scalar;
+use nalgebra::SVector;
+use num_dual::Dual64;
+use std::any::Any;
+use std::cell::{Cell, RefCell};
+use std::marker::PhantomData;
+use std::rc::Rc;
+
+/// The most continuous states a plant may have.
+pub const MAX_STATES: usize = 24;
+/// The most Real inputs a plant may have.
+pub const MAX_INPUTS: usize = 6;
+
+/// The instance behind every copy of a plant model (the inverter lifts the model into dual
+/// numbers and back; all copies drive the one instance).
+struct Shared {
+    inst: RefCell<Instance>,
+    nx: usize,
+    nu: usize,
+    input_vrs: Vec<u32>,
+    /// Derivative evaluations so far (each: one SetReal, one SetContinuousStates, one
+    /// GetDerivatives).
+    calls: Cell<u64>,
+}
+
+/// A plant FMU as a model in scalar `T` (f64, or [`Dual64`] for Jacobians).
+#[derive(Clone)]
+pub struct FmuPlant<T> {
+    shared: Rc<Shared>,
+    state_names: &'static [&'static str; MAX_STATES],
+    input_names: &'static [&'static str; MAX_INPUTS],
+    actuators: Actuators<MAX_INPUTS>,
+    default_u: SVector<f64, MAX_INPUTS>,
+    drift: [bool; MAX_STATES],
+    _scalar: PhantomData<T>,
+}
+
+/// The plant model the inverter runs.
+pub type Plant = FmuPlant<f64>;
+
+/// What a plant case's run needs besides the inverter: the plant's own sizes and names.
+pub struct PlantInfo {
+    pub model_name: String,
+    pub nx: usize,
+    pub nu: usize,
+    pub state_names: Vec<String>,
+    pub input_names: Vec<String>,
+    pub input_units: Vec<String>,
+}
+
+fn plant_err(e: impl std::fmt::Display) -> ModelError {
+    ModelError::Plant(e.to_string())
+}
+
+fn leak_names<const N: usize>(names: &[String]) -> &'static [&'static str; N] {
+    let mut out = [""; N];
+    for (k, slot) in out.iter_mut().enumerate() {
+        let name = names.get(k).cloned().unwrap_or_else(|| format!("_pad{k}"));
+        *slot = Box::leak(name.into_boxed_str());
+    }
+    Box::leak(Box::new(out))
+}
+
+/// A value of one type as another that is the same type (checked at run time).
+fn same<A: 'static, B: 'static>(a: A) -> Result<B, ModelError> {
+    (Box::new(a) as Box<dyn Any>)
+        .downcast::<B>()
+        .map(|b| *b)
+        .map_err(|_| plant_err("internal: a scalar type the plant does not support"))
+}
+
+impl<T> FmuPlant<T> {
+    /// The derivatives at (x, u): inputs and states set, derivatives read; padding gives 0.
+    fn eval(
+        &self,
+        x: &SVector<f64, MAX_STATES>,
+        u: &SVector<f64, MAX_INPUTS>,
+    ) -> Result<SVector<f64, MAX_STATES>, ModelError> {
+        let s = &self.shared;
+        s.calls.set(s.calls.get() + 1);
+        let mut inst = s.inst.borrow_mut();
+        if s.nu > 0 {
+            inst.set_real(&s.input_vrs, &u.as_slice()[..s.nu])
+                .map_err(plant_err)?;
+        }
+        inst.set_continuous_states(&x.as_slice()[..s.nx])
+            .map_err(plant_err)?;
+        let mut dx = vec![0.0; s.nx];
+        inst.get_derivatives(&mut dx).map_err(plant_err)?;
+        if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(plant_err(format!(
+                "the derivative of {} is {}",
+                self.state_names[i], dx[i]
+            )));
+        }
+        let mut out = SVector::<f64, MAX_STATES>::zeros();
+        out.as_mut_slice()[..s.nx].copy_from_slice(&dx);
+        Ok(out)
+    }
+
+    /// Derivative evaluations so far.
+    pub fn calls(&self) -> u64 {
+        self.shared.calls.get()
+    }
+}
+
+impl<T: Scalar> Model<T, MAX_STATES, MAX_INPUTS> for FmuPlant<T> {
+    fn state_names(&self) -> &'static [&'static str; MAX_STATES] {
+        self.state_names
+    }
+    fn input_names(&self) -> &'static [&'static str; MAX_INPUTS] {
+        self.input_names
+    }
+    fn actuators(&self) -> &Actuators<MAX_INPUTS> {
+        &self.actuators
+    }
+    fn derivative(
+        &self,
+        x: &SVector<T, MAX_STATES>,
+        u: &SVector<T, MAX_INPUTS>,
+    ) -> Result<SVector<T, MAX_STATES>, ModelError> {
+        let (xa, ua) = (x as &dyn Any, u as &dyn Any);
+        if let (Some(x), Some(u)) = (
+            xa.downcast_ref::<SVector<f64, MAX_STATES>>(),
+            ua.downcast_ref::<SVector<f64, MAX_INPUTS>>(),
+        ) {
+            return same(self.eval(x, u)?);
+        }
+        if let (Some(x), Some(u)) = (
+            xa.downcast_ref::<SVector<Dual64, MAX_STATES>>(),
+            ua.downcast_ref::<SVector<Dual64, MAX_INPUTS>>(),
+        ) {
+            let (x0, dx) = (x.map(|d| d.re), x.map(|d| d.eps));
+            let (u0, du) = (u.map(|d| d.re), u.map(|d| d.eps));
+            let f0 = self.eval(&x0, &u0)?;
+            let norm = dx.amax().max(du.amax());
+            let slope = if norm == 0.0 {
+                SVector::zeros()
+            } else {
+                // Central differences along the direction, the step relative to the size of
+                // the variables it moves (an input of 53 400 N beside a speed of 2 m/s).
+                let size = x0
+                    .iter()
+                    .zip(&dx)
+                    .chain(u0.iter().zip(&du))
+                    .filter(|(_, d)| **d != 0.0)
+                    .map(|(v, _)| v.abs().max(1.0))
+                    .fold(1.0, f64::max);
+                let h = 6e-6 * size / norm;
+                let fp = self.eval(&(x0 + dx * h), &(u0 + du * h))?;
+                let fm = self.eval(&(x0 - dx * h), &(u0 - du * h))?;
+                (fp - fm) / (2.0 * h)
+            };
+            let out = SVector::<Dual64, MAX_STATES>::from_fn(|i, _| Dual64::new(f0[i], slope[i]));
+            return same(out);
+        }
+        Err(plant_err(
+            "a plant FMU is evaluated in f64 and first-order dual numbers only",
+        ))
+    }
+    fn drifts(&self, i: usize) -> bool {
+        self.drift[i]
+    }
+    fn default_input(&self) -> SVector<f64, MAX_INPUTS> {
+        self.default_u
+    }
+}
+
+impl GenericModel<MAX_STATES, MAX_INPUTS> for FmuPlant<f64> {
+    type In<T: Scalar> = FmuPlant<T>;
+    fn lift<T: Scalar>(&self) -> FmuPlant<T> {
+        FmuPlant {
+            shared: self.shared.clone(),
+            state_names: self.state_names,
+            input_names: self.input_names,
+            actuators: self.actuators,
+            default_u: self.default_u,
+            drift: self.drift,
+            _scalar: PhantomData,
+        }
+    }
+}
+
+fn usage(m: String) -> ImportError {
+    ImportError::Usage(m)
+}
+
+/// Open the plant a case names and build its inverse problem: the loops by the plant's variable
+/// names, `parameters` and `initial` set on the plant, `inputs` fixed, limits from the case or
+/// the inputs' min/max.
+pub fn plant_inverter(
+    case: &Case,
+) -> Result<(Inverter<Plant, MAX_STATES, MAX_INPUTS>, PlantInfo), ImportError> {
+    let spec = case
+        .file
+        .plant
+        .as_ref()
+        .ok_or_else(|| usage("the case names no plant".into()))?;
+    if spec.kind != "model-exchange" {
+        return Err(usage(format!(
+            "plant kind '{}': expected model-exchange (co-simulation plants are not supported yet)",
+            spec.kind
+        )));
+    }
+    let path = case.dir.join(&spec.fmu);
+    let fmu = Fmu::open(&path)?;
+    let md = fmu.md.clone();
+    if md.me.is_none() {
+        return Err(usage(format!(
+            "plant {}: {} offers no Model Exchange",
+            path.display(),
+            md.model_name
+        )));
+    }
+    if md.event_indicators > 0 {
+        return Err(usage(format!(
+            "plant {}: {} has {} event indicators; plants with events are not supported",
+            path.display(),
+            md.model_name,
+            md.event_indicators
+        )));
+    }
+    let states = md.states();
+    let nx = states.len();
+    if nx == 0 || nx > MAX_STATES {
+        return Err(usage(format!(
+            "plant {}: {nx} continuous states; expected 1..{MAX_STATES}",
+            md.model_name
+        )));
+    }
+    let inputs: Vec<usize> = md
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == "input" && v.kind == Kind::Real)
+        .map(|(i, _)| i)
+        .collect();
+    let nu = inputs.len();
+    if nu > MAX_INPUTS {
+        return Err(usage(format!(
+            "plant {}: {nu} Real inputs; expected at most {MAX_INPUTS}",
+            md.model_name
+        )));
+    }
+    let state_names: Vec<String> = states
+        .iter()
+        .map(|&(s, _)| md.variables[s].name.clone())
+        .collect();
+    let input_names: Vec<String> = inputs.iter().map(|&i| md.variables[i].name.clone()).collect();
+    let find = |list: &[String], name: &str, what: &str| {
+        list.iter().position(|n| n == name).ok_or_else(|| {
+            usage(format!(
+                "plant {}: no {what} '{name}'; its {what}s: {}",
+                md.model_name,
+                list.join(", ")
+            ))
+        })
+    };
+
+    let mut inst = fmu.instantiate_for(Interface::ModelExchange, "plant", false, false)?;
+    inst.setup_experiment(case.file.start_time, None)?;
+    let mut starts = Vec::new();
+    for (name, value) in &case.file.parameters {
+        let v = md.variable(name).ok_or_else(|| {
+            usage(format!("plant {}: no parameter '{name}'", md.model_name))
+        })?;
+        let text = match value {
+            serde_json::Value::String(s) => s.clone(),
+            other => other.to_string(),
+        };
+        starts.push((v.clone(), parse_start(&md, v, &text)?));
+    }
+    for (name, value) in &case.file.initial {
+        find(&state_names, name, "state")?;
+        let v = md.variable(name).ok_or_else(|| usage(format!("no variable '{name}'")))?;
+        starts.push((v.clone(), super::coupling::Value::Real(*value)));
+    }
+    let (early, late): (Vec<_>, Vec<_>) = starts
+        .iter()
+        .partition(|(v, _)| settable_in_instantiated(v));
+    for (v, s) in &early {
+        apply_start(&mut inst, v, s)?;
+    }
+    inst.enter_initialization_mode()?;
+    for (v, s) in &late {
+        apply_start(&mut inst, v, s)?;
+    }
+    inst.exit_initialization_mode()?;
+    inst.settle_discrete_states()?;
+    inst.enter_continuous_time_mode()?;
+    let mut x0 = vec![0.0; nx];
+    inst.get_continuous_states(&mut x0)?;
+
+    let mut default_u = SVector::<f64, MAX_INPUTS>::zeros();
+    for (k, &i) in inputs.iter().enumerate() {
+        let v = &md.variables[i];
+        default_u[k] = v
+            .start
+            .as_deref()
+            .map(|t| md.parse_real(v, t))
+            .transpose()
+            .map_err(usage)?
+            .unwrap_or(0.0);
+    }
+    for (k, v) in &case.file.inputs {
+        default_u[find(&input_names, k, "input")?] = *v;
+    }
+    let mut actuators = Actuators::<MAX_INPUTS>::unlimited();
+    for (k, &i) in inputs.iter().enumerate() {
+        let v = &md.variables[i];
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            actuators.max[k] = lo.abs().min(hi.abs());
+        }
+    }
+    for (name, limit) in &spec.limits {
+        let k = find(&input_names, name, "input")?;
+        if !(limit.is_finite() && *limit > 0.0) {
+            return Err(usage(format!(
+                "plant limit {name} = {limit}: expected a finite limit > 0"
+            )));
+        }
+        actuators.max[k] = *limit;
+    }
+    let input_units = inputs
+        .iter()
+        .map(|&i| md.variables[i].unit.clone().unwrap_or_default())
+        .collect();
+    let shared = Rc::new(Shared {
+        inst: RefCell::new(inst),
+        nx,
+        nu,
+        input_vrs: inputs.iter().map(|&i| md.variables[i].vr).collect(),
+        calls: Cell::new(0),
+    });
+    let mut plant = FmuPlant {
+        shared,
+        state_names: leak_names(&state_names),
+        input_names: leak_names(&input_names),
+        actuators,
+        default_u,
+        drift: [true; MAX_STATES],
+        _scalar: PhantomData,
+    };
+    let mut base = SVector::<f64, MAX_STATES>::zeros();
+    base.as_mut_slice()[..nx].copy_from_slice(&x0);
+    // A state nothing depends on (no derivative moves when it does) is a position: it need not
+    // be steady at the trim, and the trim holds it. Padding states are such states.
+    let f0 = plant.eval(&base, &default_u).map_err(|e| usage(e.to_string()))?;
+    for i in 0..nx {
+        let mut moved = base;
+        moved[i] += 1e-3 * base[i].abs().max(1.0);
+        let f = plant.eval(&moved, &default_u).map_err(|e| usage(e.to_string()))?;
+        plant.drift[i] = f == f0;
+    }
+    let loops = case
+        .file
+        .loops
+        .iter()
+        .map(|l| {
+            Ok(Loop {
+                output: find(&state_names, &l.output, "state")?,
+                actuator: find(&input_names, &l.actuator, "input")?,
+                gain: l.gain,
+                sign: l.sign,
+                integral_gain: l.integral_gain,
+                rate_gain: l.rate_gain,
+                reference: l.reference.clone(),
+            })
+        })
+        .collect::<Result<Vec<_>, ImportError>>()?;
+    if let Some(l) = loops.iter().find(|l| l.rate_gain != 0.0) {
+        return Err(usage(format!(
+            "loop on {}: a rate term needs the output's rate from the state, which a plant FMU \
+             does not declare; use rate_gain 0",
+            state_names[l.output]
+        )));
+    }
+    let initial = case
+        .file
+        .initial
+        .iter()
+        .map(|(k, v)| Ok((find(&state_names, k, "state")?, *v)))
+        .collect::<Result<Vec<_>, ImportError>>()?;
+    let info = PlantInfo {
+        model_name: md.model_name.clone(),
+        nx,
+        nu,
+        state_names,
+        input_names,
+        input_units,
+    };
+    Ok((
+        Inverter {
+            model: plant,
+            loops,
+            fixed: default_u,
+            base,
+            initial,
+            settings: case.settings(),
+        },
+        info,
+    ))
+}

@@ -1,0 +1,106 @@
+"""Inverse simulation of a plant FMU (`"plant": {"fmu": ...}` in a case file): NpsAuv.fmu as a
+Model Exchange plant gives the built-in inverse simulation, and a tank written in C by the tests
+(tests/c_fmu/tank.c) gives its exact inverse to within the error the loop gain predicts."""
+
+import json
+import math
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import BIN, ROOT, read_csv, run_cli
+from test_import import c_fmus
+
+
+def write_case(path, case):
+    path.write_text(json.dumps(case, indent=1))
+    return str(path)
+
+
+def test_npsauv_as_a_plant_gives_the_built_in_inverse_simulation(fmus, tmp_path):
+    case = json.loads((ROOT / "examples" / "cases" / "paper-5.2a.json").read_text())
+    case["name"] = "npsauv-plant-5.2a"
+    case["plant"] = {"fmu": str(Path(fmus["forward"]).resolve()),
+                     "limits": {"n": "1500rpm", "delta_r": "20deg", "delta_s": "20deg"}}
+    plant_csv, builtin_csv = tmp_path / "plant.csv", tmp_path / "builtin.csv"
+    out = run_cli("inverse", write_case(tmp_path / "plant.json", case), "--out", str(plant_csv))
+    assert "on plant NpsAuv (12 states, 6 inputs)" in out, out
+    run_cli("inverse", "paper-5.2a", "-q", "--out", str(builtin_csv))
+    plant, builtin = read_csv(plant_csv), read_csv(builtin_csv)
+    np.testing.assert_array_equal(plant["time"], builtin["time"])
+    compared = 0
+    for name, values in plant.items():
+        if name == "time":
+            continue
+        ref = builtin[name]
+        span = max(np.ptp(ref), 1e-300)
+        assert np.max(np.abs(values - ref)) <= 1e-9 * span, name
+        compared += 1
+    # The 12 states, the 6 inputs and each loop's reference and error.
+    assert compared == 12 + 6 + 2 * 3
+
+
+def tank_case(tank, gain):
+    return {
+        "name": f"tank-fill-{gain}",
+        "plant": {"fmu": tank},
+        "stop_time": 60,
+        "loops": [{"output": "h", "actuator": "q_in", "gain": gain,
+                   "reference": [{"kind": "constant", "value": 1},
+                                 {"kind": "smooth_step", "start": 5, "size": 1,
+                                  "duration": 40}]}],
+    }
+
+
+def test_a_foreign_tank_gives_its_exact_inverse_to_the_error_the_gain_predicts(tmp_path):
+    tank = c_fmus()["Tank"]
+    a, c = 2.0, 0.5  # the tank's A and c (their start values)
+
+    def h_ref(t):
+        s = np.clip((t - 5) / 40, 0, 1)
+        return 1 + 6 * s**5 - 15 * s**4 + 10 * s**3
+
+    def exact(t):  # q_in = A h_ref' + c sqrt(h_ref)
+        s = np.clip((t - 5) / 40, 0, 1)
+        return a * (30 * s**4 - 60 * s**3 + 30 * s**2) / 40 + c * np.sqrt(h_ref(t))
+
+    worst = {}
+    for gain in [100, 400]:
+        out = tmp_path / f"tank{gain}.csv"
+        run_cli("inverse", write_case(tmp_path / f"tank{gain}.json", tank_case(tank, gain)),
+                "-q", "--out", str(out))
+        r = read_csv(out)
+        t, q = r["time"], r["q_in"]
+        q_star = exact(t)
+        # To first order in 1/K: e = h_ref - h = q*/K, and A h' + c sqrt(h) = q gives
+        # q - q* = -A e' - c e / (2 sqrt(h_ref)) = -(A q*' + c q* / (2 sqrt(h_ref))) / K.
+        dq = np.gradient(q_star, t)
+        predicted = -(a * dq + c * q_star / (2 * np.sqrt(h_ref(t)))) / gain
+        err = q - q_star
+        late = t > 0.5  # after the start's transient (the loop's time constant A/K <= 0.02 s)
+        assert np.max(np.abs(err - predicted)[late]) < 0.05 * np.max(np.abs(predicted)), gain
+        worst[gain] = np.max(np.abs(err))
+    # First order in 1/K: four times the gain, a quarter of the error.
+    assert 3.6 < worst[100] / worst[400] < 4.4, worst
+    assert 1.5e-3 < worst[100] < 1.9e-3, worst
+
+
+def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
+    tank = c_fmus()["Tank"]
+    case = tank_case(tank, 100)
+    case["loops"][0]["output"] = "level"
+    r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "a.json", case)],
+                       capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "plant Tank: no state 'level'; its states: h" in r.stderr, r.stderr
+    case = tank_case(tank, 100)
+    case["plant"]["kind"] = "co-simulation"
+    r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "b.json", case)],
+                       capture_output=True, text=True)
+    assert "plant kind 'co-simulation': expected model-exchange" in r.stderr, r.stderr
+    case = tank_case(str(Path(fmus["inverse"]).resolve()), 100)
+    r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "c.json", case)],
+                       capture_output=True, text=True)
+    assert "NpsAuvInverse offers no Model Exchange" in r.stderr, r.stderr
