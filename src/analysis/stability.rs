@@ -29,8 +29,9 @@ pub fn max_step_for(lambda: Complex<f64>) -> Option<f64> {
     if r == 0.0 || lambda.re >= -NEUTRAL * r {
         return None;
     }
-    // Scan |lambda h| from 0 to 3.5 (beyond the region) for the first exit, then bisect.
-    let n = 3500;
+    // Scan |lambda h| from 0 to 3.5 (beyond the region) in steps of 0.01 for the first exit,
+    // then bisect (the region is crossed once along a ray; 0.01 keeps a check along a run cheap).
+    let n = 350;
     let mut prev = 0.0;
     for i in 1..=n {
         let h = 3.5 * i as f64 / n as f64 / r;

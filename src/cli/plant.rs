@@ -123,12 +123,19 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
     if let Some(p) = o.plot {
         let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
         let mut panels = Vec::new();
+        let label = |name: &str, unit: &str| {
+            if unit.is_empty() {
+                name.to_string()
+            } else {
+                format!("{name} [{unit}]")
+            }
+        };
         for (k, l) in inv.loops.iter().enumerate() {
             let out = &info.state_names[l.output];
             let act = &info.input_names[l.actuator];
             panels.push(Panel {
                 title: format!("loop{}: {out}", k + 1),
-                y_label: out.clone(),
+                y_label: label(out, &info.state_units[l.output]),
                 lines: vec![
                     Line {
                         label: "required".into(),
@@ -160,7 +167,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
             }
             panels.push(Panel {
                 title: format!("loop{}: {act} (the inverse solution)", k + 1),
-                y_label: act.clone(),
+                y_label: label(act, &info.input_units[l.actuator]),
                 lines,
                 ..Panel::default()
             });

@@ -319,8 +319,8 @@ impl Instance {
             ))
         })
     }
-    fn me(&self, function: &str) -> Result<Arc<MeApi>, ImportError> {
-        self.me.clone().ok_or_else(|| {
+    fn me(&self, function: &str) -> Result<&MeApi, ImportError> {
+        self.me.as_deref().ok_or_else(|| {
             ImportError::Usage(format!(
                 "{}: {function} on a Co-Simulation instance",
                 self.name
@@ -354,13 +354,15 @@ impl Instance {
         )))
     }
     pub fn enter_event_mode(&mut self) -> Result<(), ImportError> {
-        let me = self.me("fmi2EnterEventMode")?;
-        let s = unsafe { (me.enter_event_mode)(self.c) };
+        let f = self.me("fmi2EnterEventMode")?.enter_event_mode;
+        let s = unsafe { f(self.c) };
         self.check("fmi2EnterEventMode", s).map(|_| ())
     }
     pub fn enter_continuous_time_mode(&mut self) -> Result<(), ImportError> {
-        let me = self.me("fmi2EnterContinuousTimeMode")?;
-        let s = unsafe { (me.enter_continuous_time_mode)(self.c) };
+        let f = self
+            .me("fmi2EnterContinuousTimeMode")?
+            .enter_continuous_time_mode;
+        let s = unsafe { f(self.c) };
         self.check("fmi2EnterContinuousTimeMode", s).map(|_| ())
     }
     /// fmi2CompletedIntegratorStep: (enter event mode, terminate simulation).
@@ -372,23 +374,23 @@ impl Instance {
         Ok((e != 0, t != 0))
     }
     pub fn set_time(&mut self, t: f64) -> Result<(), ImportError> {
-        let me = self.me("fmi2SetTime")?;
-        let s = unsafe { (me.set_time)(self.c, t) };
+        let f = self.me("fmi2SetTime")?.set_time;
+        let s = unsafe { f(self.c, t) };
         self.check("fmi2SetTime", s).map(|_| ())
     }
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ImportError> {
-        let me = self.me("fmi2SetContinuousStates")?;
-        let s = unsafe { (me.set_continuous_states)(self.c, x.as_ptr(), x.len()) };
+        let f = self.me("fmi2SetContinuousStates")?.set_continuous_states;
+        let s = unsafe { f(self.c, x.as_ptr(), x.len()) };
         self.check("fmi2SetContinuousStates", s).map(|_| ())
     }
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), ImportError> {
-        let me = self.me("fmi2GetContinuousStates")?;
-        let s = unsafe { (me.get_continuous_states)(self.c, x.as_mut_ptr(), x.len()) };
+        let f = self.me("fmi2GetContinuousStates")?.get_continuous_states;
+        let s = unsafe { f(self.c, x.as_mut_ptr(), x.len()) };
         self.check("fmi2GetContinuousStates", s).map(|_| ())
     }
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), ImportError> {
-        let me = self.me("fmi2GetDerivatives")?;
-        let s = unsafe { (me.get_derivatives)(self.c, dx.as_mut_ptr(), dx.len()) };
+        let f = self.me("fmi2GetDerivatives")?.get_derivatives;
+        let s = unsafe { f(self.c, dx.as_mut_ptr(), dx.len()) };
         self.check("fmi2GetDerivatives", s).map(|_| ())
     }
 

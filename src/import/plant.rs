@@ -36,6 +36,8 @@ struct Shared {
     nx: usize,
     nu: usize,
     input_vrs: Vec<u32>,
+    /// The derivatives' buffer, reused from call to call.
+    dx: RefCell<Vec<f64>>,
     /// Derivative evaluations so far (each: one SetReal, one SetContinuousStates, one
     /// GetDerivatives).
     calls: Cell<u64>,
@@ -63,6 +65,7 @@ pub struct PlantInfo {
     pub nu: usize,
     pub state_names: Vec<String>,
     pub input_names: Vec<String>,
+    pub state_units: Vec<String>,
     pub input_units: Vec<String>,
 }
 
@@ -103,7 +106,7 @@ impl<T> FmuPlant<T> {
         }
         inst.set_continuous_states(&x.as_slice()[..s.nx])
             .map_err(plant_err)?;
-        let mut dx = vec![0.0; s.nx];
+        let mut dx = s.dx.borrow_mut();
         inst.get_derivatives(&mut dx).map_err(plant_err)?;
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             return Err(plant_err(format!(
@@ -112,7 +115,7 @@ impl<T> FmuPlant<T> {
             )));
         }
         let mut out = SVector::<f64, MAX_STATES>::zeros();
-        out.as_mut_slice()[..s.nx].copy_from_slice(&dx);
+        out.as_mut_slice()[..s.nx].copy_from_slice(&dx[..]);
         Ok(out)
     }
 
@@ -264,7 +267,10 @@ pub fn plant_inverter(
         .iter()
         .map(|&(s, _)| md.variables[s].name.clone())
         .collect();
-    let input_names: Vec<String> = inputs.iter().map(|&i| md.variables[i].name.clone()).collect();
+    let input_names: Vec<String> = inputs
+        .iter()
+        .map(|&i| md.variables[i].name.clone())
+        .collect();
     let find = |list: &[String], name: &str, what: &str| {
         list.iter().position(|n| n == name).ok_or_else(|| {
             usage(format!(
@@ -279,9 +285,9 @@ pub fn plant_inverter(
     inst.setup_experiment(case.file.start_time, None)?;
     let mut starts = Vec::new();
     for (name, value) in &case.file.parameters {
-        let v = md.variable(name).ok_or_else(|| {
-            usage(format!("plant {}: no parameter '{name}'", md.model_name))
-        })?;
+        let v = md
+            .variable(name)
+            .ok_or_else(|| usage(format!("plant {}: no parameter '{name}'", md.model_name)))?;
         let text = match value {
             serde_json::Value::String(s) => s.clone(),
             other => other.to_string(),
@@ -290,7 +296,9 @@ pub fn plant_inverter(
     }
     for (name, value) in &case.file.initial {
         find(&state_names, name, "state")?;
-        let v = md.variable(name).ok_or_else(|| usage(format!("no variable '{name}'")))?;
+        let v = md
+            .variable(name)
+            .ok_or_else(|| usage(format!("no variable '{name}'")))?;
         starts.push((v.clone(), super::coupling::Value::Real(*value)));
     }
     let (early, late): (Vec<_>, Vec<_>) = starts
@@ -339,6 +347,10 @@ pub fn plant_inverter(
         }
         actuators.max[k] = *limit;
     }
+    let state_units = states
+        .iter()
+        .map(|&(s, _)| md.variables[s].unit.clone().unwrap_or_default())
+        .collect();
     let input_units = inputs
         .iter()
         .map(|&i| md.variables[i].unit.clone().unwrap_or_default())
@@ -348,6 +360,7 @@ pub fn plant_inverter(
         nx,
         nu,
         input_vrs: inputs.iter().map(|&i| md.variables[i].vr).collect(),
+        dx: RefCell::new(vec![0.0; nx]),
         calls: Cell::new(0),
     });
     let mut plant = FmuPlant {
@@ -363,11 +376,15 @@ pub fn plant_inverter(
     base.as_mut_slice()[..nx].copy_from_slice(&x0);
     // A state nothing depends on (no derivative moves when it does) is a position: it need not
     // be steady at the trim, and the trim holds it. Padding states are such states.
-    let f0 = plant.eval(&base, &default_u).map_err(|e| usage(e.to_string()))?;
+    let f0 = plant
+        .eval(&base, &default_u)
+        .map_err(|e| usage(e.to_string()))?;
     for i in 0..nx {
         let mut moved = base;
         moved[i] += 1e-3 * base[i].abs().max(1.0);
-        let f = plant.eval(&moved, &default_u).map_err(|e| usage(e.to_string()))?;
+        let f = plant
+            .eval(&moved, &default_u)
+            .map_err(|e| usage(e.to_string()))?;
         plant.drift[i] = f == f0;
     }
     let loops = case
@@ -405,6 +422,7 @@ pub fn plant_inverter(
         nu,
         state_names,
         input_names,
+        state_units,
         input_units,
     };
     Ok((
