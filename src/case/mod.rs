@@ -460,6 +460,18 @@ impl Case {
 
     /// The inverse problem on the model [`Case::config`] describes.
     pub fn inverter(&self) -> Result<Inverter<AuvModel<f64>, 12, 6>, ParamError> {
+        if let Some(p) = &self.file.plant {
+            return Err(ParamError::CaseFile {
+                origin: self.file.name.clone(),
+                line: None,
+                path: "plant".into(),
+                message: format!(
+                    "this case names a plant FMU ({}); only `invsim inverse` runs plant cases so \
+                     far (not sweep, analyse or pairing)",
+                    p.fmu
+                ),
+            });
+        }
         let model = self.config.build()?;
         let mut fixed: SVector<f64, 6> = model.default_input();
         for (k, v) in &self.file.inputs {

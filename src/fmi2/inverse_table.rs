@@ -495,6 +495,13 @@ pub fn described_for_text(text: &str) -> Result<&'static Described, String> {
 
 /// The description of the FMU exported for `case`.
 pub fn described_for_case(case: &Case) -> Result<&'static Described, String> {
+    if let Some(p) = &case.file.plant {
+        return Err(format!(
+            "case {} names a plant FMU ({}): inverse FMUs of plants are not exported yet; \
+             `invsim inverse` runs the case",
+            case.file.name, p.fmu
+        ));
+    }
     described_for_text(&case_text(case))
 }
 

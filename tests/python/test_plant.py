@@ -104,3 +104,14 @@ def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "c.json", case)],
                        capture_output=True, text=True)
     assert "NpsAuvInverse offers no Model Exchange" in r.stderr, r.stderr
+
+
+def test_commands_that_do_not_run_plants_yet_say_so(tmp_path):
+    case = write_case(tmp_path / "t.json", tank_case(c_fmus()["Tank"], 100))
+    for args in [["analyse", case], ["sweep", case, "--vary", "loop1_value=1:2:2"]]:
+        r = subprocess.run([str(BIN), *args], capture_output=True, text=True)
+        assert r.returncode != 0
+        assert "this case names a plant FMU" in r.stderr, (args, r.stderr)
+    r = subprocess.run([str(BIN), "export", "--case", case, "--out", str(tmp_path)],
+                       capture_output=True, text=True)
+    assert "inverse FMUs of plants are not exported yet" in r.stderr, r.stderr
