@@ -466,8 +466,8 @@ impl Case {
                 line: None,
                 path: "plant".into(),
                 message: format!(
-                    "this case names a plant FMU ({}); only `invsim inverse` runs plant cases so \
-                     far (not sweep, analyse or pairing)",
+                    "this case names a plant FMU ({}); only `invsim inverse` and `invsim \
+                     analyse` run plant cases so far (not sweep or pairing)",
                     p.fmu
                 ),
             });

@@ -80,6 +80,12 @@ pub fn analyse_case_for(
     at: f64,
     damping: f64,
 ) -> Result<Analysis, Box<dyn std::error::Error>> {
+    if case.file.plant.is_some() {
+        // A plant FMU: the same analysis, its Jacobians by central differences.
+        let (inv, _) = invsim::import::plant::plant_inverter(case)?;
+        let s = stepper_at(&inv, at)?;
+        return Ok(analyse_for(&inv, &s, at, case.file.step, damping)?);
+    }
     let inv = case.inverter()?;
     let s = stepper_at(&inv, at)?;
     Ok(analyse_for(&inv, &s, at, case.file.step, damping)?)

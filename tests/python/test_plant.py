@@ -108,10 +108,35 @@ def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
 
 def test_commands_that_do_not_run_plants_yet_say_so(tmp_path):
     case = write_case(tmp_path / "t.json", tank_case(c_fmus()["Tank"], 100))
-    for args in [["analyse", case], ["sweep", case, "--vary", "loop1_value=1:2:2"]]:
+    for args in [["sweep", case, "--vary", "loop1_value=1:2:2"]]:
         r = subprocess.run([str(BIN), *args], capture_output=True, text=True)
         assert r.returncode != 0
         assert "this case names a plant FMU" in r.stderr, (args, r.stderr)
     r = subprocess.run([str(BIN), "export", "--case", case, "--out", str(tmp_path)],
                        capture_output=True, text=True)
     assert "inverse FMUs of plants are not exported yet" in r.stderr, r.stderr
+
+
+def test_analyse_predicts_the_tank_s_gain_limit_on_both_sides(tmp_path):
+    # The closed loop A h' = K (h_ref - h) - c sqrt(h) has one eigenvalue,
+    # -(K/A + c / (2 A sqrt(h0))) at the trim level h0 (K (1 - h0) = c sqrt(h0)); RK4 at
+    # h = 0.01 s is stable up to |lambda h| = 2.7853: K_max = A (278.53 - c / (2 A sqrt(h0))).
+    tank = c_fmus()["Tank"]
+    a, c, k = 2.0, 0.5, 100.0
+    case = write_case(tmp_path / "t.json", tank_case(tank, k))
+    an = json.loads(run_cli("analyse", case, "--json"))
+    h0 = 1.0
+    for _ in range(50):
+        h0 = 1 - c * math.sqrt(h0) / k
+    lam = -(k / a + c / (2 * a * math.sqrt(h0)))
+    fastest = min(an["eigenvalues"], key=lambda e: e[0])
+    assert abs(fastest[0] - lam) < 1e-6 * abs(lam) and fastest[1] == 0.0, (fastest, lam)
+    k_max = an["max_stable_gain"]["loop1"]
+    assert abs(k_max - a * (2.785293563405282 / 0.01 - c / (2 * a * math.sqrt(h0)))) < 0.5, k_max
+    # And the nonlinear runs agree: 0.97 K_max runs, 1.04 K_max diverges.
+    for gain, ok in [(0.97 * k_max, True), (1.04 * k_max, False)]:
+        r = subprocess.run([str(BIN), "inverse", case, "-q", "--set", f"loop1_gain={gain}"],
+                           capture_output=True, text=True)
+        assert (r.returncode == 0) == ok, (gain, r.stderr)
+        if not ok:
+            assert "the closed loop became unstable" in r.stderr, r.stderr
