@@ -133,8 +133,8 @@ const ME_FUNCTIONS: [&str; 10] = [
     "fmi2GetNominalsOfContinuousStates",
 ];
 
-/// The 40 functions that take an instance, each called with valid arguments.
-const FUNCTIONS: [&str; 40] = [
+/// The 30 other functions that take an instance, each called with valid arguments.
+const FUNCTIONS: [&str; 30] = [
     "fmi2SetDebugLogging",
     "fmi2SetupExperiment",
     "fmi2EnterInitializationMode",
@@ -165,16 +165,6 @@ const FUNCTIONS: [&str; 40] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
 ];
 
 /// Call `function` on `f` with valid arguments; `state` is a state made by the same instance.
@@ -412,7 +402,7 @@ fn matrix(kind: Kind) -> String {
         "---|".repeat(STATES.len())
     );
     let mut failures = Vec::new();
-    for function in FUNCTIONS {
+    for function in FUNCTIONS.into_iter().chain(ME_FUNCTIONS) {
         let mut row = format!("| {function} |");
         for s in STATES {
             let f = reach(kind, s);

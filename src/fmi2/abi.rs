@@ -836,16 +836,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> Fmi2Status {
 
 // Model Exchange (NpsAuv only; an instance made for Co-Simulation refuses these with a message).
 
-/// fmi2EventInfo.
-#[repr(C)]
-pub struct EventInfoC {
-    pub new_discrete_states_needed: c_int,
-    pub terminate_simulation: c_int,
-    pub nominals_of_continuous_states_changed: c_int,
-    pub values_of_continuous_states_changed: c_int,
-    pub next_event_time_defined: c_int,
-    pub next_event_time: f64,
-}
+pub use crate::fmi2_types::EventInfo as EventInfoC;
 
 macro_rules! me_simple {
     ($fname:ident, $mask:expr, $method:ident) => {

@@ -710,72 +710,60 @@ impl<C: Component> Instance<C> {
         Ok(())
     }
 
+    /// The checks every state-vector function makes: a Model Exchange instance, `n` the number
+    /// of states, and (`set_up`, for those that read the model) in initialisation mode the
+    /// set-up done.
+    fn state_call(&mut self, function: &str, n: usize, set_up: bool) -> Result<(), Status> {
+        self.require_model_exchange(function)?;
+        self.check_count(function, n, "nx")?;
+        if set_up && self.phase == Phase::Initialization {
+            self.ensure_set_up()?;
+        }
+        Ok(())
+    }
+
+    /// A component's answer as a status; its error logged after `what`.
+    fn answer(&self, what: &str, r: Result<(), String>) -> Status {
+        match r {
+            Ok(()) => Status::Ok,
+            Err(e) => self.error(&format!("{what}: {e}")),
+        }
+    }
+
     /// fmi2SetContinuousStates.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
         let f = "fmi2SetContinuousStates";
-        if let Err(s) = self
-            .require_model_exchange(f)
-            .and_then(|_| self.check_count(f, x.len(), "nx"))
-        {
+        if let Err(s) = self.state_call(f, x.len(), false) {
             return s;
         }
-        match self.comp.me_set_states(&mut self.store, x) {
-            Ok(()) => Status::Ok,
-            Err(e) => self.error(&format!("{f}: {e}")),
-        }
+        let r = self.comp.me_set_states(&mut self.store, x);
+        self.answer(f, r)
     }
 
     /// fmi2GetContinuousStates.
     pub fn continuous_states(&mut self, out: &mut [f64]) -> Status {
         let f = "fmi2GetContinuousStates";
-        if let Err(s) = self
-            .require_model_exchange(f)
-            .and_then(|_| self.check_count(f, out.len(), "nx"))
-        {
+        if let Err(s) = self.state_call(f, out.len(), true) {
             return s;
         }
-        if self.phase == Phase::Initialization
-            && let Err(s) = self.ensure_set_up()
-        {
-            return s;
-        }
-        match self.comp.me_states(out) {
-            Ok(()) => Status::Ok,
-            Err(e) => self.error(&format!("{f}: {e}")),
-        }
+        let r = self.comp.me_states(out);
+        self.answer(f, r)
     }
 
     /// fmi2GetDerivatives: an undefined model state is an error naming the variable.
     pub fn derivatives(&mut self, out: &mut [f64]) -> Status {
         let f = "fmi2GetDerivatives";
-        if let Err(s) = self
-            .require_model_exchange(f)
-            .and_then(|_| self.check_count(f, out.len(), "nx"))
-        {
+        if let Err(s) = self.state_call(f, out.len(), true) {
             return s;
         }
-        if self.phase == Phase::Initialization
-            && let Err(s) = self.ensure_set_up()
-        {
-            return s;
-        }
-        let t = self.time;
-        match self.comp.me_derivatives(&mut self.store, out) {
-            Ok(()) => Status::Ok,
-            Err(e) => self.error(&format!(
-                "{f} at t = {} s: {e}",
-                crate::units::time_text(&t)
-            )),
-        }
+        let r = self.comp.me_derivatives(&mut self.store, out);
+        let at = format!("{f} at t = {} s", crate::units::time_text(&self.time));
+        self.answer(&at, r)
     }
 
     /// fmi2GetNominalsOfContinuousStates: 1 for every state.
     pub fn nominals(&mut self, out: &mut [f64]) -> Status {
-        let f = "fmi2GetNominalsOfContinuousStates";
-        if let Err(s) = self
-            .require_model_exchange(f)
-            .and_then(|_| self.check_count(f, out.len(), "nx"))
-        {
+        if let Err(s) = self.state_call("fmi2GetNominalsOfContinuousStates", out.len(), false) {
             return s;
         }
         out.fill(1.0);

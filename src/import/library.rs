@@ -112,17 +112,7 @@ api! {
     }
 }
 
-/// fmi2EventInfo.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default)]
-pub struct EventInfo {
-    pub new_discrete_states_needed: c_int,
-    pub terminate_simulation: c_int,
-    pub nominals_of_continuous_states_changed: c_int,
-    pub values_of_continuous_states_changed: c_int,
-    pub next_event_time_defined: c_int,
-    pub next_event_time: f64,
-}
+pub use crate::fmi2_types::EventInfo;
 
 api! {
     /// The Model Exchange functions.

@@ -11,7 +11,7 @@
 
 use super::description::Kind;
 use super::instance::{Fmu, Instance, Interface};
-use super::simulate::{apply_start, parse_start, settable_in_instantiated};
+use super::simulate::{enter_initialization, parse_start};
 use crate::case::Case;
 use crate::error::{ImportError, ModelError};
 use crate::inverse::{Inverter, Loop};
@@ -292,25 +292,16 @@ pub fn plant_inverter(
             serde_json::Value::String(s) => s.clone(),
             other => other.to_string(),
         };
-        starts.push((v.clone(), parse_start(&md, v, &text)?));
+        starts.push((v, parse_start(&md, v, &text)?));
     }
     for (name, value) in &case.file.initial {
         find(&state_names, name, "state")?;
         let v = md
             .variable(name)
             .ok_or_else(|| usage(format!("no variable '{name}'")))?;
-        starts.push((v.clone(), super::coupling::Value::Real(*value)));
+        starts.push((v, super::coupling::Value::Real(*value)));
     }
-    let (early, late): (Vec<_>, Vec<_>) = starts
-        .iter()
-        .partition(|(v, _)| settable_in_instantiated(v));
-    for (v, s) in &early {
-        apply_start(&mut inst, v, s)?;
-    }
-    inst.enter_initialization_mode()?;
-    for (v, s) in &late {
-        apply_start(&mut inst, v, s)?;
-    }
+    enter_initialization(&mut inst, &starts, None, case.file.start_time)?;
     inst.exit_initialization_mode()?;
     inst.settle_discrete_states()?;
     inst.enter_continuous_time_mode()?;

@@ -104,8 +104,33 @@ pub fn settable_in_instantiated(v: &Variable) -> bool {
             || (v.initial.is_none() && v.causality == "parameter"))
 }
 
+/// Into initialisation mode with the start values as fmpy sets them: those settable in the
+/// instantiated state first, then fmi2EnterInitializationMode, then the others and the inputs at
+/// `start`. The instance is left in initialisation mode.
+pub(crate) fn enter_initialization(
+    inst: &mut Instance,
+    starts: &[(&Variable, Start)],
+    inputs: Option<&Inputs>,
+    start: f64,
+) -> Result<(), ImportError> {
+    let (early, late): (Vec<_>, Vec<_>) = starts
+        .iter()
+        .partition(|(v, _)| settable_in_instantiated(v));
+    for (v, s) in &early {
+        apply_start(inst, v, s)?;
+    }
+    inst.enter_initialization_mode()?;
+    for (v, s) in &late {
+        apply_start(inst, v, s)?;
+    }
+    if let Some(i) = inputs {
+        i.apply(inst, start)?;
+    }
+    Ok(())
+}
+
 /// Input signals: times (repeated for a discontinuity) and one column per input variable.
-struct Inputs {
+pub(crate) struct Inputs {
     t: Vec<f64>,
     cols: Vec<(u32, Vec<f64>)>,
     events: Vec<f64>,
@@ -262,19 +287,7 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
     let variable_step = md.co_simulation()?.variable_step;
     let mut inst = fmu.instantiate(&md.model_name, false, false)?;
     inst.setup_experiment(start, Some(stop))?;
-    let (early, late): (Vec<_>, Vec<_>) = starts
-        .iter()
-        .partition(|(v, _)| settable_in_instantiated(v));
-    for (v, s) in &early {
-        apply_start(&mut inst, v, s)?;
-    }
-    inst.enter_initialization_mode()?;
-    for (v, s) in &late {
-        apply_start(&mut inst, v, s)?;
-    }
-    if let Some(i) = &inputs {
-        i.apply(&mut inst, start)?;
-    }
+    enter_initialization(&mut inst, &starts, inputs.as_ref(), start)?;
     inst.exit_initialization_mode()?;
 
     let mut names = vec!["time".to_string()];
@@ -391,20 +404,7 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<Results, ImportErr
     let nx = md.states().len();
     let mut inst = fmu.instantiate_for(Interface::ModelExchange, &md.model_name, false, false)?;
     inst.setup_experiment(start, Some(stop))?;
-    let (early, late): (Vec<_>, Vec<_>) = run
-        .starts
-        .iter()
-        .partition(|(v, _)| settable_in_instantiated(v));
-    for (v, s) in &early {
-        apply_start(&mut inst, v, s)?;
-    }
-    inst.enter_initialization_mode()?;
-    for (v, s) in &late {
-        apply_start(&mut inst, v, s)?;
-    }
-    if let Some(i) = run.inputs {
-        i.apply(&mut inst, start)?;
-    }
+    enter_initialization(&mut inst, run.starts, run.inputs, start)?;
     inst.exit_initialization_mode()?;
     let mut names = vec!["time".to_string()];
     names.extend(run.recorded.iter().map(|v| v.name.clone()));
