@@ -69,17 +69,16 @@ fn is_false(v: &bool) -> bool {
 pub struct PlantSpec {
     /// The .fmu, relative to the case file.
     pub fmu: String,
-    /// `model-exchange` (the default; the only one so far).
-    #[serde(default = "default_plant_kind")]
-    pub kind: String,
+    /// `model-exchange` or `co-simulation`; absent: Model Exchange where the FMU offers it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<String>,
+    /// Co-Simulation plants: `sampled` (the default) or `predictor-corrector`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scheme: Option<String>,
     /// Amplitude limits of the looped inputs, by name (SI, or with a display unit); an input
     /// without one takes its declared min/max (symmetric), else none.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub limits: BTreeMap<String, f64>,
-}
-
-fn default_plant_kind() -> String {
-    "model-exchange".into()
 }
 
 /// A repeated run over one setting.

@@ -3,8 +3,9 @@
 //! names, each loop's reference and error), the summary (JSON) and a plot.
 
 use invsim::case::Case;
-use invsim::import::plant::{MAX_INPUTS, MAX_STATES, plant_inverter};
+use invsim::import::plant::{MAX_INPUTS, MAX_STATES, PlantProblem, leak_names, plant_problem};
 use invsim::inverse::replay;
+use invsim::inverse::sampled::replay_stepped;
 use invsim::io::csv::write_table;
 use invsim::model::Model;
 use invsim::report::plot::{Line, Panel, render};
@@ -21,29 +22,59 @@ pub struct Outputs<'a> {
 }
 
 pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Error>> {
-    let (inv, info) = plant_inverter(case)?;
-    let clock = Instant::now();
-    let run = inv.run()?;
-    let wall = clock.elapsed().as_secs_f64();
-    let calls = inv.model.calls();
     let settings = case.settings();
-    let rs = replay(&inv.model, &inv.loops, &run, settings, false)?;
-    let ri = replay(&inv.model, &inv.loops, &run, settings, true)?;
+    let clock = Instant::now();
+    // The run and both replays on the plant, whichever interface it runs through.
+    let (info, loops, actuators, run, rs, ri, wall, work) = match plant_problem(case)? {
+        PlantProblem::ModelExchange(inv, info) => {
+            let run = inv.run()?;
+            let wall = clock.elapsed().as_secs_f64();
+            let calls = inv.model.calls();
+            let rs = replay(&inv.model, &inv.loops, &run, settings, false)?;
+            let ri = replay(&inv.model, &inv.loops, &run, settings, true)?;
+            let work = format!("{calls} derivative evaluations");
+            (
+                info,
+                inv.loops,
+                *inv.model.actuators(),
+                run,
+                rs,
+                ri,
+                wall,
+                work,
+            )
+        }
+        PlantProblem::CoSimulation(p) => {
+            let mut plant = p.instance()?;
+            let run = p.inverter.run(&mut plant)?;
+            let wall = clock.elapsed().as_secs_f64();
+            let work = format!(
+                "{} plant steps ({} scheme)",
+                plant.steps,
+                p.inverter.scheme.name()
+            );
+            let loops = &p.inverter.loops;
+            let rs = replay_stepped(&mut p.instance()?, loops, &run, settings, false)?;
+            let ri = replay_stepped(&mut p.instance()?, loops, &run, settings, true)?;
+            let (l, a) = (p.inverter.loops.clone(), p.inverter.actuators);
+            (p.info, l, a, run, rs, ri, wall, work)
+        }
+    };
     let units: Vec<String> = (0..MAX_INPUTS)
         .map(|k| info.input_units.get(k).cloned().unwrap_or_default())
         .collect();
     let units: [&'static str; MAX_INPUTS] =
         std::array::from_fn(|k| &*Box::leak(units[k].clone().into_boxed_str()));
     let names = Names::<MAX_STATES, MAX_INPUTS> {
-        states: inv.model.state_names(),
-        inputs: inv.model.input_names(),
+        states: leak_names(&info.state_names),
+        inputs: leak_names(&info.input_names),
         input_units: &units,
-        limits: &inv.model.actuators().max,
+        limits: &actuators.max,
     };
     let mut summary = summarize(
         &case.file.name,
         &names,
-        &inv.loops,
+        &loops,
         &run,
         &rs,
         &ri,
@@ -53,16 +84,21 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
     summary.initial_state.retain(|k, _| !k.starts_with("_pad"));
     if !o.quiet {
         println!(
-            "{} on plant {} ({} states, {} inputs): {} internal steps in {:.1} ms, {calls} \
-             derivative evaluations",
+            "{} on plant {} ({}, {} {}, {} inputs): {} steps in {:.1} ms, {work}",
             case.file.name,
             info.model_name,
+            info.interface,
             info.nx,
+            if info.interface == "co-simulation" {
+                "outputs"
+            } else {
+                "states"
+            },
             info.nu,
             run.step_times.len().saturating_sub(1),
             wall * 1e3
         );
-        for (k, l) in inv.loops.iter().enumerate() {
+        for (k, l) in loops.iter().enumerate() {
             let s = &summary.loops[&format!("loop{}", k + 1)];
             let a = &summary.actuators[info.input_names[l.actuator].as_str()];
             println!(
@@ -80,7 +116,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                 a.seconds_at_limit
             );
         }
-        for (k, _) in inv.loops.iter().enumerate() {
+        for (k, _) in loops.iter().enumerate() {
             let r = &summary.replay_interval[&format!("loop{}", k + 1)];
             println!(
                 "  replay held over {} s, loop{}: max deviation from the inverse run {:.3e}",
@@ -94,7 +130,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
         let mut cols: Vec<String> = vec!["time".into()];
         cols.extend(info.state_names.iter().cloned());
         cols.extend(info.input_names.iter().cloned());
-        for k in 1..=inv.loops.len() {
+        for k in 1..=loops.len() {
             cols.push(format!("loop{k}_reference"));
             cols.push(format!("loop{k}_error"));
         }
@@ -106,7 +142,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                 let mut row = vec![s.t];
                 row.extend(&s.x.as_slice()[..info.nx]);
                 row.extend(&s.u.as_slice()[..info.nu]);
-                for k in 0..inv.loops.len() {
+                for k in 0..loops.len() {
                     row.push(run.references[r][k]);
                     row.push(run.errors[r][k]);
                 }
@@ -130,7 +166,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                 format!("{name} [{unit}]")
             }
         };
-        for (k, l) in inv.loops.iter().enumerate() {
+        for (k, l) in loops.iter().enumerate() {
             let out = &info.state_names[l.output];
             let act = &info.input_names[l.actuator];
             panels.push(Panel {
@@ -155,7 +191,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                 values: run.samples.iter().map(|s| s.u[l.actuator]).collect(),
                 secondary: false,
             }];
-            let m = inv.model.actuators().max[l.actuator];
+            let m = actuators.max[l.actuator];
             if m.is_finite() {
                 for v in [m, -m] {
                     lines.push(Line {

@@ -218,6 +218,7 @@ impl Fmu {
             ctx,
             _callbacks: callbacks,
             strings: Vec::new(),
+            saved: std::ptr::null_mut(),
         })
     }
 }
@@ -233,6 +234,8 @@ pub struct Instance {
     ctx: Box<LogContext>,
     _callbacks: Box<Callbacks>,
     strings: Vec<CString>,
+    /// The FMU state kept by [`Instance::save_state`] (NULL: none).
+    saved: *mut c_void,
 }
 
 // SAFETY: the instance is used by one thread at a time (no Sync); FMI 2.0 allows an instance to
@@ -241,6 +244,10 @@ unsafe impl Send for Instance {}
 
 impl Drop for Instance {
     fn drop(&mut self) {
+        if !self.saved.is_null() {
+            // SAFETY: the state was returned by fmi2GetFMUstate for this instance.
+            unsafe { (self.api.free_fmu_state)(self.c, &mut self.saved) };
+        }
         // SAFETY: c was returned by fmi2Instantiate and is freed once, here.
         unsafe { (self.api.free_instance)(self.c) };
         LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
@@ -248,6 +255,27 @@ impl Drop for Instance {
 }
 
 impl Instance {
+    /// Keep the FMU's state (fmi2GetFMUstate into the one slot this instance keeps, reused from
+    /// call to call), for [`Instance::restore_state`].
+    pub fn save_state(&mut self) -> Result<(), ImportError> {
+        // SAFETY: `saved` is NULL or a state of this instance, which the FMU then overwrites.
+        let s = unsafe { (self.api.get_fmu_state)(self.c, &mut self.saved) };
+        self.check("fmi2GetFMUstate", s).map(|_| ())
+    }
+
+    /// Put back the state kept by the last [`Instance::save_state`].
+    pub fn restore_state(&mut self) -> Result<(), ImportError> {
+        if self.saved.is_null() {
+            return Err(ImportError::Usage(format!(
+                "{}: no FMU state was saved",
+                self.name
+            )));
+        }
+        // SAFETY: a state of this instance, alive until Drop.
+        let s = unsafe { (self.api.set_fmu_state)(self.c, self.saved) };
+        self.check("fmi2SetFMUstate", s).map(|_| ())
+    }
+
     fn check(&self, function: &'static str, s: c_int) -> Result<c_int, ImportError> {
         if s <= WARNING {
             return Ok(s);

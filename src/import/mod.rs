@@ -7,6 +7,7 @@
 pub mod archive;
 pub mod cosim;
 pub mod coupling;
+pub mod cs_plant;
 pub mod description;
 pub mod graph;
 pub mod instance;

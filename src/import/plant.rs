@@ -9,9 +9,9 @@
 //! where the inverter evaluates the model in dual numbers. The plant must be autonomous (its
 //! derivatives depend on states and inputs, not on time) and have no event indicators.
 
-use super::description::Kind;
+use super::description::{Kind, ModelDescription};
 use super::instance::{Fmu, Instance, Interface};
-use super::simulate::{enter_initialization, parse_start};
+use super::simulate::{Start, enter_initialization, parse_start};
 use crate::case::Case;
 use crate::error::{ImportError, ModelError};
 use crate::inverse::{Inverter, Loop};
@@ -61,6 +61,8 @@ pub type Plant = FmuPlant<f64>;
 /// What a plant case's run needs besides the inverter: the plant's own sizes and names.
 pub struct PlantInfo {
     pub model_name: String,
+    /// `model-exchange` or `co-simulation`.
+    pub interface: &'static str,
     pub nx: usize,
     pub nu: usize,
     pub state_names: Vec<String>,
@@ -73,7 +75,7 @@ fn plant_err(e: impl std::fmt::Display) -> ModelError {
     ModelError::Plant(e.to_string())
 }
 
-fn leak_names<const N: usize>(names: &[String]) -> &'static [&'static str; N] {
+pub fn leak_names<const N: usize>(names: &[String]) -> &'static [&'static str; N] {
     let mut out = [""; N];
     for (k, slot) in out.iter_mut().enumerate() {
         let name = names.get(k).cloned().unwrap_or_else(|| format!("_pad{k}"));
@@ -206,41 +208,255 @@ fn usage(m: String) -> ImportError {
     ImportError::Usage(m)
 }
 
-/// Open the plant a case names and build its inverse problem: the loops by the plant's variable
-/// names, `parameters` and `initial` set on the plant, `inputs` fixed, limits from the case or
-/// the inputs' min/max.
+/// What both kinds of plant share: the opened FMU, the interface the case runs it through, its
+/// Real inputs (names, start values with the case's `inputs` applied, limits) and the start
+/// values the case sets (`parameters`, `initial`).
+pub struct Setup {
+    pub fmu: Fmu,
+    pub md: ModelDescription,
+    pub interface: Interface,
+    /// Indices into `md.variables` of the Real inputs.
+    pub inputs: Vec<usize>,
+    pub input_names: Vec<String>,
+    pub input_units: Vec<String>,
+    pub default_u: SVector<f64, MAX_INPUTS>,
+    pub actuators: Actuators<MAX_INPUTS>,
+    /// (index into `md.variables`, value) set before initialisation.
+    starts: Vec<(usize, Start)>,
+    start_time: f64,
+}
+
+/// `name`'s position in `list`, or an error listing what there is.
+pub fn find(model: &str, list: &[String], name: &str, what: &str) -> Result<usize, ImportError> {
+    list.iter().position(|n| n == name).ok_or_else(|| {
+        usage(format!(
+            "plant {model}: no {what} '{name}'; its {what}s: {}",
+            list.join(", ")
+        ))
+    })
+}
+
+impl Setup {
+    /// Open the plant a case names (path relative to the case file), choose its interface
+    /// (the case's `kind`, else Model Exchange where the FMU offers it) and read the case's
+    /// start values, inputs and limits against its variables.
+    pub fn open(case: &Case) -> Result<Setup, ImportError> {
+        let spec = case
+            .file
+            .plant
+            .as_ref()
+            .ok_or_else(|| usage("the case names no plant".into()))?;
+        let path = case.dir.join(&spec.fmu);
+        let fmu = Fmu::open(&path)?;
+        let md = fmu.md.clone();
+        let interface = match spec.kind.as_deref() {
+            Some("model-exchange") => Interface::ModelExchange,
+            Some("co-simulation") => Interface::CoSimulation,
+            None if md.me.is_some() => Interface::ModelExchange,
+            None => Interface::CoSimulation,
+            Some(other) => {
+                return Err(usage(format!(
+                    "plant kind '{other}': expected model-exchange or co-simulation"
+                )));
+            }
+        };
+        let offered = match interface {
+            Interface::ModelExchange => md.me.is_some(),
+            Interface::CoSimulation => md.cs.is_some(),
+        };
+        if !offered {
+            return Err(usage(format!(
+                "plant {}: {} offers no {}",
+                path.display(),
+                md.model_name,
+                match interface {
+                    Interface::ModelExchange => "Model Exchange",
+                    Interface::CoSimulation => "Co-Simulation",
+                }
+            )));
+        }
+        if interface == Interface::ModelExchange && md.event_indicators > 0 {
+            return Err(usage(format!(
+                "plant {}: {} has {} event indicators; plants with events are not supported",
+                path.display(),
+                md.model_name,
+                md.event_indicators
+            )));
+        }
+        let inputs: Vec<usize> = md
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == "input" && v.kind == Kind::Real)
+            .map(|(i, _)| i)
+            .collect();
+        if inputs.len() > MAX_INPUTS {
+            return Err(usage(format!(
+                "plant {}: {} Real inputs; expected at most {MAX_INPUTS}",
+                md.model_name,
+                inputs.len()
+            )));
+        }
+        let input_names: Vec<String> = inputs
+            .iter()
+            .map(|&i| md.variables[i].name.clone())
+            .collect();
+        let input_units = inputs
+            .iter()
+            .map(|&i| md.variables[i].unit.clone().unwrap_or_default())
+            .collect();
+        let mut starts = Vec::new();
+        for (name, value) in &case.file.parameters {
+            let i = md
+                .index_of(name)
+                .ok_or_else(|| usage(format!("plant {}: no parameter '{name}'", md.model_name)))?;
+            let text = match value {
+                serde_json::Value::String(s) => s.clone(),
+                other => other.to_string(),
+            };
+            starts.push((i, parse_start(&md, &md.variables[i], &text)?));
+        }
+        for (name, value) in &case.file.initial {
+            let i = md.index_of(name).ok_or_else(|| {
+                usage(format!(
+                    "plant {}: no variable '{name}' to start",
+                    md.model_name
+                ))
+            })?;
+            starts.push((i, Start::Real(*value)));
+        }
+        let mut default_u = SVector::<f64, MAX_INPUTS>::zeros();
+        for (k, &i) in inputs.iter().enumerate() {
+            let v = &md.variables[i];
+            default_u[k] = v
+                .start
+                .as_deref()
+                .map(|t| md.parse_real(v, t))
+                .transpose()
+                .map_err(usage)?
+                .unwrap_or(0.0);
+        }
+        for (k, v) in &case.file.inputs {
+            default_u[find(&md.model_name, &input_names, k, "input")?] = *v;
+        }
+        let mut actuators = Actuators::<MAX_INPUTS>::unlimited();
+        for (k, &i) in inputs.iter().enumerate() {
+            let v = &md.variables[i];
+            if let (Some(lo), Some(hi)) = (v.min, v.max) {
+                actuators.max[k] = lo.abs().min(hi.abs());
+            }
+        }
+        for (name, limit) in &spec.limits {
+            let k = find(&md.model_name, &input_names, name, "input")?;
+            if !(limit.is_finite() && *limit > 0.0) {
+                return Err(usage(format!(
+                    "plant limit {name} = {limit}: expected a finite limit > 0"
+                )));
+            }
+            actuators.max[k] = *limit;
+        }
+        Ok(Setup {
+            fmu,
+            md,
+            interface,
+            inputs,
+            input_names,
+            input_units,
+            default_u,
+            actuators,
+            starts,
+            start_time: case.file.start_time,
+        })
+    }
+
+    /// A new instance of the plant, initialised with the case's start values and inputs:
+    /// a Model Exchange one in continuous-time mode, a Co-Simulation one ready to step.
+    pub fn instantiate(&self, name: &str) -> Result<Instance, ImportError> {
+        let mut inst = self
+            .fmu
+            .instantiate_for(self.interface, name, false, false)?;
+        inst.setup_experiment(self.start_time, None)?;
+        let starts: Vec<(&super::description::Variable, Start)> = self
+            .starts
+            .iter()
+            .map(|(i, v)| (&self.md.variables[*i], v.clone()))
+            .collect();
+        enter_initialization(&mut inst, &starts, None, self.start_time)?;
+        let vrs: Vec<u32> = self
+            .inputs
+            .iter()
+            .map(|&i| self.md.variables[i].vr)
+            .collect();
+        if !vrs.is_empty() {
+            inst.set_real(&vrs, &self.default_u.as_slice()[..vrs.len()])?;
+        }
+        inst.exit_initialization_mode()?;
+        if self.interface == Interface::ModelExchange {
+            inst.settle_discrete_states()?;
+            inst.enter_continuous_time_mode()?;
+        }
+        Ok(inst)
+    }
+
+    /// The Real outputs (indices into `md.variables`): what a Co-Simulation plant's loops see.
+    pub fn outputs(&self) -> Vec<usize> {
+        self.md
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == "output" && v.kind == Kind::Real)
+            .map(|(i, _)| i)
+            .collect()
+    }
+}
+
+/// The loops of a case by the plant's names: `outputs` are what the loops may follow.
+pub fn plant_loops(
+    case: &Case,
+    model: &str,
+    outputs: &[String],
+    output_what: &str,
+    input_names: &[String],
+) -> Result<Vec<Loop>, ImportError> {
+    case.file
+        .loops
+        .iter()
+        .map(|l| {
+            Ok(Loop {
+                output: find(model, outputs, &l.output, output_what)?,
+                actuator: find(model, input_names, &l.actuator, "input")?,
+                gain: l.gain,
+                sign: l.sign,
+                integral_gain: l.integral_gain,
+                rate_gain: l.rate_gain,
+                reference: l.reference.clone(),
+            })
+        })
+        .collect()
+}
+
+/// Open the plant a case names as a Model Exchange model and build its inverse problem: the
+/// loops by the plant's state and input names, `parameters` and `initial` set on the plant,
+/// `inputs` fixed, limits from the case or the inputs' min/max.
 pub fn plant_inverter(
     case: &Case,
 ) -> Result<(Inverter<Plant, MAX_STATES, MAX_INPUTS>, PlantInfo), ImportError> {
-    let spec = case
-        .file
-        .plant
-        .as_ref()
-        .ok_or_else(|| usage("the case names no plant".into()))?;
-    if spec.kind != "model-exchange" {
+    let setup = Setup::open(case)?;
+    if setup.interface != Interface::ModelExchange {
         return Err(usage(format!(
-            "plant kind '{}': expected model-exchange (co-simulation plants are not supported yet)",
-            spec.kind
+            "plant {} runs as co-simulation here; this needs Model Exchange",
+            setup.md.model_name
         )));
     }
-    let path = case.dir.join(&spec.fmu);
-    let fmu = Fmu::open(&path)?;
-    let md = fmu.md.clone();
-    if md.me.is_none() {
-        return Err(usage(format!(
-            "plant {}: {} offers no Model Exchange",
-            path.display(),
-            md.model_name
-        )));
-    }
-    if md.event_indicators > 0 {
-        return Err(usage(format!(
-            "plant {}: {} has {} event indicators; plants with events are not supported",
-            path.display(),
-            md.model_name,
-            md.event_indicators
-        )));
-    }
+    me_inverter(case, setup)
+}
+
+/// The Model Exchange inverse problem of an opened plant.
+pub fn me_inverter(
+    case: &Case,
+    setup: Setup,
+) -> Result<(Inverter<Plant, MAX_STATES, MAX_INPUTS>, PlantInfo), ImportError> {
+    let md = &setup.md;
     let states = md.states();
     let nx = states.len();
     if nx == 0 || nx > MAX_STATES {
@@ -249,116 +465,35 @@ pub fn plant_inverter(
             md.model_name
         )));
     }
-    let inputs: Vec<usize> = md
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == "input" && v.kind == Kind::Real)
-        .map(|(i, _)| i)
-        .collect();
-    let nu = inputs.len();
-    if nu > MAX_INPUTS {
-        return Err(usage(format!(
-            "plant {}: {nu} Real inputs; expected at most {MAX_INPUTS}",
-            md.model_name
-        )));
-    }
+    let nu = setup.inputs.len();
     let state_names: Vec<String> = states
         .iter()
         .map(|&(s, _)| md.variables[s].name.clone())
         .collect();
-    let input_names: Vec<String> = inputs
-        .iter()
-        .map(|&i| md.variables[i].name.clone())
-        .collect();
-    let find = |list: &[String], name: &str, what: &str| {
-        list.iter().position(|n| n == name).ok_or_else(|| {
-            usage(format!(
-                "plant {}: no {what} '{name}'; its {what}s: {}",
-                md.model_name,
-                list.join(", ")
-            ))
-        })
-    };
-
-    let mut inst = fmu.instantiate_for(Interface::ModelExchange, "plant", false, false)?;
-    inst.setup_experiment(case.file.start_time, None)?;
-    let mut starts = Vec::new();
-    for (name, value) in &case.file.parameters {
-        let v = md
-            .variable(name)
-            .ok_or_else(|| usage(format!("plant {}: no parameter '{name}'", md.model_name)))?;
-        let text = match value {
-            serde_json::Value::String(s) => s.clone(),
-            other => other.to_string(),
-        };
-        starts.push((v, parse_start(&md, v, &text)?));
+    for name in case.file.initial.keys() {
+        find(&md.model_name, &state_names, name, "state")?;
     }
-    for (name, value) in &case.file.initial {
-        find(&state_names, name, "state")?;
-        let v = md
-            .variable(name)
-            .ok_or_else(|| usage(format!("no variable '{name}'")))?;
-        starts.push((v, super::coupling::Value::Real(*value)));
-    }
-    enter_initialization(&mut inst, &starts, None, case.file.start_time)?;
-    inst.exit_initialization_mode()?;
-    inst.settle_discrete_states()?;
-    inst.enter_continuous_time_mode()?;
+    let mut inst = setup.instantiate("plant")?;
     let mut x0 = vec![0.0; nx];
     inst.get_continuous_states(&mut x0)?;
-
-    let mut default_u = SVector::<f64, MAX_INPUTS>::zeros();
-    for (k, &i) in inputs.iter().enumerate() {
-        let v = &md.variables[i];
-        default_u[k] = v
-            .start
-            .as_deref()
-            .map(|t| md.parse_real(v, t))
-            .transpose()
-            .map_err(usage)?
-            .unwrap_or(0.0);
-    }
-    for (k, v) in &case.file.inputs {
-        default_u[find(&input_names, k, "input")?] = *v;
-    }
-    let mut actuators = Actuators::<MAX_INPUTS>::unlimited();
-    for (k, &i) in inputs.iter().enumerate() {
-        let v = &md.variables[i];
-        if let (Some(lo), Some(hi)) = (v.min, v.max) {
-            actuators.max[k] = lo.abs().min(hi.abs());
-        }
-    }
-    for (name, limit) in &spec.limits {
-        let k = find(&input_names, name, "input")?;
-        if !(limit.is_finite() && *limit > 0.0) {
-            return Err(usage(format!(
-                "plant limit {name} = {limit}: expected a finite limit > 0"
-            )));
-        }
-        actuators.max[k] = *limit;
-    }
     let state_units = states
         .iter()
         .map(|&(s, _)| md.variables[s].unit.clone().unwrap_or_default())
-        .collect();
-    let input_units = inputs
-        .iter()
-        .map(|&i| md.variables[i].unit.clone().unwrap_or_default())
         .collect();
     let shared = Rc::new(Shared {
         inst: RefCell::new(inst),
         nx,
         nu,
-        input_vrs: inputs.iter().map(|&i| md.variables[i].vr).collect(),
+        input_vrs: setup.inputs.iter().map(|&i| md.variables[i].vr).collect(),
         dx: RefCell::new(vec![0.0; nx]),
         calls: Cell::new(0),
     });
+    let default_u = setup.default_u;
     let mut plant = FmuPlant {
         shared,
         state_names: leak_names(&state_names),
-        input_names: leak_names(&input_names),
-        actuators,
+        input_names: leak_names(&setup.input_names),
+        actuators: setup.actuators,
         default_u,
         drift: [true; MAX_STATES],
         _scalar: PhantomData,
@@ -378,22 +513,13 @@ pub fn plant_inverter(
             .map_err(|e| usage(e.to_string()))?;
         plant.drift[i] = f == f0;
     }
-    let loops = case
-        .file
-        .loops
-        .iter()
-        .map(|l| {
-            Ok(Loop {
-                output: find(&state_names, &l.output, "state")?,
-                actuator: find(&input_names, &l.actuator, "input")?,
-                gain: l.gain,
-                sign: l.sign,
-                integral_gain: l.integral_gain,
-                rate_gain: l.rate_gain,
-                reference: l.reference.clone(),
-            })
-        })
-        .collect::<Result<Vec<_>, ImportError>>()?;
+    let loops = plant_loops(
+        case,
+        &md.model_name,
+        &state_names,
+        "state",
+        &setup.input_names,
+    )?;
     if let Some(l) = loops.iter().find(|l| l.rate_gain != 0.0) {
         return Err(usage(format!(
             "loop on {}: a rate term needs the output's rate from the state, which a plant FMU \
@@ -405,16 +531,17 @@ pub fn plant_inverter(
         .file
         .initial
         .iter()
-        .map(|(k, v)| Ok((find(&state_names, k, "state")?, *v)))
+        .map(|(k, v)| Ok((find(&md.model_name, &state_names, k, "state")?, *v)))
         .collect::<Result<Vec<_>, ImportError>>()?;
     let info = PlantInfo {
         model_name: md.model_name.clone(),
+        interface: "model-exchange",
         nx,
         nu,
         state_names,
-        input_names,
+        input_names: setup.input_names.clone(),
         state_units,
-        input_units,
+        input_units: setup.input_units.clone(),
     };
     Ok((
         Inverter {
@@ -427,4 +554,25 @@ pub fn plant_inverter(
         },
         info,
     ))
+}
+
+/// A plant case's inverse problem, by the interface it runs through.
+pub enum PlantProblem {
+    ModelExchange(Inverter<Plant, MAX_STATES, MAX_INPUTS>, PlantInfo),
+    CoSimulation(super::cs_plant::CsProblem),
+}
+
+/// Open the plant a case names and build its inverse problem (Model Exchange: the inverter
+/// around its derivatives; Co-Simulation: the sampled loop law around its steps).
+pub fn plant_problem(case: &Case) -> Result<PlantProblem, ImportError> {
+    let setup = Setup::open(case)?;
+    Ok(match setup.interface {
+        Interface::ModelExchange => {
+            let (inv, info) = me_inverter(case, setup)?;
+            PlantProblem::ModelExchange(inv, info)
+        }
+        Interface::CoSimulation => {
+            PlantProblem::CoSimulation(super::cs_plant::CsProblem::new(case, setup)?)
+        }
+    })
 }

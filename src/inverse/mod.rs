@@ -6,6 +6,7 @@ pub mod inverter;
 pub mod loops;
 pub mod newton;
 pub mod replay;
+pub mod sampled;
 pub mod swing;
 pub mod trim;
 

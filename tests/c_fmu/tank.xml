@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="Tank" guid="{4f1c2b7e-58a1-4c3e-9d0a-7a1e5c2b9d10}"
     description="Tank with an orifice: A h' = q_in - c sqrt(h) (C test FMU)" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="Tank" completedIntegratorStepNotNeeded="true"/>
-  <CoSimulation modelIdentifier="Tank" canHandleVariableCommunicationStepSize="true"/>
+  <ModelExchange modelIdentifier="Tank" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true"/>
+  <CoSimulation modelIdentifier="Tank" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>

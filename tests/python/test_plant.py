@@ -26,7 +26,7 @@ def test_npsauv_as_a_plant_gives_the_built_in_inverse_simulation(fmus, tmp_path)
                      "limits": {"n": "1500rpm", "delta_r": "20deg", "delta_s": "20deg"}}
     plant_csv, builtin_csv = tmp_path / "plant.csv", tmp_path / "builtin.csv"
     out = run_cli("inverse", write_case(tmp_path / "plant.json", case), "--out", str(plant_csv))
-    assert "on plant NpsAuv (12 states, 6 inputs)" in out, out
+    assert "on plant NpsAuv (model-exchange, 12 states, 6 inputs)" in out, out
     run_cli("inverse", "paper-5.2a", "-q", "--out", str(builtin_csv))
     plant, builtin = read_csv(plant_csv), read_csv(builtin_csv)
     np.testing.assert_array_equal(plant["time"], builtin["time"])
@@ -87,6 +87,61 @@ def test_a_foreign_tank_gives_its_exact_inverse_to_the_error_the_gain_predicts(t
     assert 1.5e-3 < worst[100] < 1.9e-3, worst
 
 
+def test_a_co_simulation_tank_lags_by_the_hold_and_the_predictor_corrector_removes_most(tmp_path):
+    # A Co-Simulation plant integrates itself: the loop law u = u0 + K e is sampled at each
+    # step H and held. Continuous-loop error (u0 = 0.5, the inflow the tank starts steady at):
+    # e = (q* - u0)/K, q - q* = -(A q*' + c e / (2 sqrt(h_ref))) = `loop` below. The hold makes
+    # u_k the step's average requirement, that of t_k + H/2: q_k - q*(t_k) = loop + s q*' with
+    # s = H/2. The predictor-corrector applies (u_k + u_pred)/2; u_pred comes from a step under
+    # u_k alone, too early by (lambda H/2) of the step's change (lambda = K/A + c/(2 A sqrt h)),
+    # which leaves s = H/2 - H/(2 (1 - lambda H/2)): -H/6 at lambda H = 0.5.
+    tank = c_fmus()["Tank"]
+    a, c, gain, u0, step = 2.0, 0.5, 100.0, 0.5, 0.01
+
+    def h_ref(t):
+        s = np.clip((t - 5) / 40, 0, 1)
+        return 1 + 6 * s**5 - 15 * s**4 + 10 * s**3
+
+    def exact(t):
+        s = np.clip((t - 5) / 40, 0, 1)
+        return a * (30 * s**4 - 60 * s**3 + 30 * s**2) / 40 + c * np.sqrt(h_ref(t))
+
+    lam_h = (gain / a + c / (2 * a * 1.5**0.5)) * step  # at mid-manoeuvre
+    shifts = {"sampled": step / 2, "predictor-corrector": step / 2 - step / (2 * (1 - lam_h / 2))}
+    for scheme, shift in shifts.items():
+        case = tank_case(tank, gain)
+        case["plant"].update(kind="co-simulation", scheme=scheme)
+        out = tmp_path / f"{scheme}.csv"
+        text = run_cli("inverse", write_case(tmp_path / f"{scheme}.json", case), "--out", str(out))
+        assert "on plant Tank (co-simulation, 1 outputs, 1 inputs)" in text, text
+        assert f"({scheme} scheme)" in text, text
+        r = read_csv(out)
+        t, q = r["time"], r["q_in"]
+        q_star = exact(t)
+        dq = np.gradient(q_star, t)
+        loop = -(a * dq + c * (q_star - u0) / (2 * np.sqrt(h_ref(t)))) / gain
+        late = t > 0.5
+        res, d = (q - q_star - loop)[late], dq[late]
+        fitted = (res @ d) / (d @ d)
+        assert abs(fitted - shift) < 0.15 * step, (scheme, fitted / step, shift / step)
+        # What is left is a tenth of the hold's lag or less (second order in H).
+        assert np.max(np.abs(res - shift * d)) < 0.1 * np.max(np.abs(step / 2 * d)), scheme
+        # The replay on a fresh instance with the applied inputs gives the run again.
+        assert "replay held over 0.1 s" in text
+    # Without fmi2GetFMUstate there is no predictor-corrector (nor a loop sign without "sign").
+    osc = c_fmus()["Oscillator"]
+    case = tank_case(osc, 1.0)
+    case["loops"][0].update(output="x", actuator="u")
+    case["plant"].update(kind="co-simulation", scheme="predictor-corrector")
+    r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "osc.json", case)],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "needs canGetAndSetFMUstate" in r.stderr, r.stderr
+    case["plant"]["scheme"] = "sampled"
+    r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "osc2.json", case)],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "give the loop's \"sign\"" in r.stderr, r.stderr
+
+
 def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
     tank = c_fmus()["Tank"]
     case = tank_case(tank, 100)
@@ -96,11 +151,12 @@ def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
     assert r.returncode != 0
     assert "plant Tank: no state 'level'; its states: h" in r.stderr, r.stderr
     case = tank_case(tank, 100)
-    case["plant"]["kind"] = "co-simulation"
+    case["plant"]["kind"] = "cosim"
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "b.json", case)],
                        capture_output=True, text=True)
-    assert "plant kind 'co-simulation': expected model-exchange" in r.stderr, r.stderr
+    assert "plant kind 'cosim': expected model-exchange or co-simulation" in r.stderr, r.stderr
     case = tank_case(str(Path(fmus["inverse"]).resolve()), 100)
+    case["plant"]["kind"] = "model-exchange"
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "c.json", case)],
                        capture_output=True, text=True)
     assert "NpsAuvInverse offers no Model Exchange" in r.stderr, r.stderr

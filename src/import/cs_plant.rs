@@ -1,0 +1,145 @@
+//! An imported Co-Simulation FMU as a plant that integrates itself ([`SteppedPlant`]): the
+//! inverter sets its inputs, steps it over the case's step and reads its Real outputs, which the
+//! loops follow by name. The sampled loop law and the predictor-corrector are in
+//! [`crate::inverse::sampled`].
+
+use super::instance::Instance;
+use super::plant::{MAX_INPUTS, MAX_STATES, PlantInfo, Setup, plant_loops};
+use crate::case::Case;
+use crate::error::ImportError;
+use crate::inverse::sampled::{SampledInverter, Scheme, SteppedPlant};
+use nalgebra::SVector;
+
+/// One initialised Co-Simulation instance of the plant.
+pub struct CsPlant {
+    inst: Instance,
+    input_vrs: Vec<u32>,
+    output_vrs: Vec<u32>,
+    /// Plant steps taken (fmi2DoStep calls).
+    pub steps: u64,
+}
+
+impl SteppedPlant<MAX_STATES, MAX_INPUTS> for CsPlant {
+    fn outputs(&mut self) -> Result<SVector<f64, MAX_STATES>, String> {
+        let v = self
+            .inst
+            .get_real(&self.output_vrs)
+            .map_err(|e| e.to_string())?;
+        let mut y = SVector::<f64, MAX_STATES>::zeros();
+        y.as_mut_slice()[..v.len()].copy_from_slice(&v);
+        Ok(y)
+    }
+    fn set_inputs(&mut self, u: &SVector<f64, MAX_INPUTS>) -> Result<(), String> {
+        if self.input_vrs.is_empty() {
+            return Ok(());
+        }
+        self.inst
+            .set_real(&self.input_vrs, &u.as_slice()[..self.input_vrs.len()])
+            .map_err(|e| e.to_string())
+    }
+    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.steps += 1;
+        self.inst
+            .do_step(t, h)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    }
+    fn save(&mut self) -> Result<(), String> {
+        self.inst.save_state().map_err(|e| e.to_string())
+    }
+    fn restore(&mut self) -> Result<(), String> {
+        self.inst.restore_state().map_err(|e| e.to_string())
+    }
+}
+
+/// A Co-Simulation plant case: the inverse problem and the means to start fresh instances
+/// (the run, and each replay, start from the plant's initial state).
+pub struct CsProblem {
+    pub inverter: SampledInverter<MAX_STATES, MAX_INPUTS>,
+    pub info: PlantInfo,
+    setup: Setup,
+    output_vrs: Vec<u32>,
+}
+
+impl CsProblem {
+    /// Build the problem of a case whose plant runs as Co-Simulation.
+    pub fn new(case: &Case, setup: Setup) -> Result<CsProblem, ImportError> {
+        let md = &setup.md;
+        let outputs = setup.outputs();
+        if outputs.is_empty() || outputs.len() > MAX_STATES {
+            return Err(ImportError::Usage(format!(
+                "plant {}: {} Real outputs; expected 1..{MAX_STATES}",
+                md.model_name,
+                outputs.len()
+            )));
+        }
+        let output_names: Vec<String> = outputs
+            .iter()
+            .map(|&i| md.variables[i].name.clone())
+            .collect();
+        let loops = plant_loops(
+            case,
+            &md.model_name,
+            &output_names,
+            "output",
+            &setup.input_names,
+        )?;
+        let name = case
+            .file
+            .plant
+            .as_ref()
+            .and_then(|p| p.scheme.as_deref())
+            .unwrap_or("sampled");
+        let scheme = Scheme::parse(name).map_err(ImportError::Usage)?;
+        let can = md.co_simulation().map(|c| c.get_set_state).unwrap_or(false);
+        if scheme == Scheme::PredictorCorrector && !can {
+            return Err(ImportError::Usage(format!(
+                "plant {}: the predictor-corrector steps each step twice from the same state, \
+                 which needs canGetAndSetFMUstate; this FMU does not declare it: use \"scheme\": \
+                 \"sampled\"",
+                md.model_name
+            )));
+        }
+        let info = PlantInfo {
+            model_name: md.model_name.clone(),
+            interface: "co-simulation",
+            nx: outputs.len(),
+            nu: setup.inputs.len(),
+            state_units: outputs
+                .iter()
+                .map(|&i| md.variables[i].unit.clone().unwrap_or_default())
+                .collect(),
+            state_names: output_names,
+            input_names: setup.input_names.clone(),
+            input_units: setup.input_units.clone(),
+        };
+        Ok(CsProblem {
+            inverter: SampledInverter {
+                loops,
+                actuators: setup.actuators,
+                u0: setup.default_u,
+                settings: case.settings(),
+                scheme,
+            },
+            info,
+            output_vrs: outputs.iter().map(|&i| md.variables[i].vr).collect(),
+            setup,
+        })
+    }
+
+    /// A fresh instance at the plant's initial state.
+    pub fn instance(&self) -> Result<CsPlant, ImportError> {
+        let inst = self.setup.instantiate("plant")?;
+        Ok(CsPlant {
+            inst,
+            input_vrs: self
+                .setup
+                .inputs
+                .iter()
+                .map(|&i| self.setup.md.variables[i].vr)
+                .collect(),
+            output_vrs: self.output_vrs.clone(),
+            steps: 0,
+        })
+    }
+}
