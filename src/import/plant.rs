@@ -559,7 +559,7 @@ pub fn me_inverter(
 /// A plant case's inverse problem, by the interface it runs through.
 pub enum PlantProblem {
     ModelExchange(Inverter<Plant, MAX_STATES, MAX_INPUTS>, PlantInfo),
-    CoSimulation(super::cs_plant::CsProblem),
+    CoSimulation(Box<super::cs_plant::CsProblem>),
 }
 
 /// Open the plant a case names and build its inverse problem (Model Exchange: the inverter
@@ -572,7 +572,7 @@ pub fn plant_problem(case: &Case) -> Result<PlantProblem, ImportError> {
             PlantProblem::ModelExchange(inv, info)
         }
         Interface::CoSimulation => {
-            PlantProblem::CoSimulation(super::cs_plant::CsProblem::new(case, setup)?)
+            PlantProblem::CoSimulation(Box::new(super::cs_plant::CsProblem::new(case, setup)?))
         }
     })
 }
