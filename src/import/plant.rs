@@ -558,7 +558,7 @@ pub fn me_inverter(
 
 /// A plant case's inverse problem, by the interface it runs through.
 pub enum PlantProblem {
-    ModelExchange(Inverter<Plant, MAX_STATES, MAX_INPUTS>, PlantInfo),
+    ModelExchange(Box<Inverter<Plant, MAX_STATES, MAX_INPUTS>>, PlantInfo),
     CoSimulation(Box<super::cs_plant::CsProblem>),
 }
 
@@ -569,7 +569,7 @@ pub fn plant_problem(case: &Case) -> Result<PlantProblem, ImportError> {
     Ok(match setup.interface {
         Interface::ModelExchange => {
             let (inv, info) = me_inverter(case, setup)?;
-            PlantProblem::ModelExchange(inv, info)
+            PlantProblem::ModelExchange(Box::new(inv), info)
         }
         Interface::CoSimulation => {
             PlantProblem::CoSimulation(Box::new(super::cs_plant::CsProblem::new(case, setup)?))
