@@ -48,6 +48,48 @@ fn default_library() -> Result<PathBuf, Box<dyn std::error::Error>> {
     .into())
 }
 
+/// The inverse FMU of a plant case: the case (its plant path rewritten) and the plant FMU in a
+/// staging folder laid out as the FMU's resources, the description built from them as the
+/// binary will build it at instantiation, then the archive.
+fn plant_inverse(
+    case: &invsim::case::Case,
+    lib: &std::path::Path,
+    out: &std::path::Path,
+) -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
+    use invsim::fmi2::plant_table::{PLANT_FILE, described_for, packed_case_text};
+    let spec = case.file.plant.as_ref().ok_or("the case names no plant")?;
+    let source = case.dir.join(&spec.fmu);
+    if spec.kind.as_deref() == Some("co-simulation") {
+        return Err(format!(
+            "case {}: inverse FMUs of co-simulation plants are not exported (the exported FMU \
+             runs the plant through Model Exchange); `invsim inverse` runs the case",
+            case.file.name
+        )
+        .into());
+    }
+    let staging = invsim::import::archive::TempDir::new("invsim-export")?;
+    std::fs::copy(&source, staging.path.as_path().join(PLANT_FILE))
+        .map_err(|e| format!("{}: {e}", source.display()))?;
+    let text = packed_case_text(case);
+    std::fs::write(staging.path.as_path().join("case.json"), &text)?;
+    let d = described_for(&text, staging.path.as_path())?;
+    let file = format!(
+        "{}-{}",
+        d.info.model_name,
+        invsim::package::inverse_file_name(&case.file.name).trim_start_matches("NpsAuvInverse-")
+    );
+    let p = invsim::package::build_fmu_as(d, lib, out, &file)?;
+    println!(
+        "{} ({} for case {}, plant {} packed in its resources, GUID {})",
+        p.display(),
+        d.info.model_name,
+        case.file.name,
+        source.display(),
+        d.guid
+    );
+    Ok(p)
+}
+
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     let lib = match a.library {
         Some(l) => l,
@@ -67,7 +109,12 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
             Ok(p)
         };
     if let Some(name) = &a.case {
-        inverse_for(&invsim::case::Case::load(name)?)?;
+        let case = invsim::case::Case::load(name)?;
+        if case.file.plant.is_some() {
+            plant_inverse(&case, &lib, &a.out)?;
+        } else {
+            inverse_for(&case)?;
+        }
         return Ok(());
     }
     for d in invsim::package::all() {

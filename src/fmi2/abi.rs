@@ -10,6 +10,7 @@ use super::component::Component;
 use super::forward_fmu::ForwardFmu;
 use super::instance::{Instance, Phase, Sink, Status, legal};
 use super::inverse_fmu::InverseFmu;
+use super::plant_inverse_fmu::PlantInverseFmu;
 use super::trivial_fmu::TrivialFmu;
 use super::variables::{Value, VarType};
 use std::any::Any;
@@ -63,6 +64,7 @@ enum Model {
     Forward(Box<Instance<ForwardFmu>>),
     Inverse(Box<Instance<InverseFmu>>),
     Trivial(Box<Instance<TrivialFmu>>),
+    Plant(Box<Instance<PlantInverseFmu>>),
 }
 
 /// What fmi2Component points to.
@@ -78,6 +80,7 @@ macro_rules! with {
             Model::Forward($i) => $body,
             Model::Inverse($i) => $body,
             Model::Trivial($i) => $body,
+            Model::Plant($i) => $body,
         }
     };
 }
@@ -120,6 +123,7 @@ extern "C" fn release_statics() {
         unsafe {
             super::forward_fmu::DESCRIBED.release();
             super::inverse_table::release_cases();
+            super::plant_table::release_plants();
             super::trivial_fmu::DESCRIBED.release();
         }
         // An emptied BTreeSet keeps its root node.
@@ -306,6 +310,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 on,
                 TrivialFmu::described(),
             )))
+        } else if super::plant_table::names_a_plant(resources.as_deref()) {
+            let d = match PlantInverseFmu::described_for(resources.as_deref()) {
+                Ok(d) => d,
+                Err(e) => return fail(&format!("fmi2Instantiate: {e}")),
+            };
+            if guid != d.guid {
+                return fail(&format!(
+                    "fmi2Instantiate: fmuGUID {guid} does not match the {} of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
+                    d.info.model_name, d.guid
+                ));
+            }
+            Model::Plant(Box::new(Instance::new(&name, Box::new(sink), on, d)))
         } else {
             let inverse = match InverseFmu::described_for(resources.as_deref()) {
                 Ok(d) => d,

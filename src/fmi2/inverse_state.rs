@@ -6,35 +6,14 @@ use super::inverse_fmu::{Figures, InverseFmu};
 use super::inverse_table::MAX_LOOPS;
 use super::state_bytes::{Reader, Writer};
 use crate::model::auv::N_INPUTS;
+use crate::inverse::inverter::Stepper;
 use nalgebra::SVector;
 
 impl InverseFmu {
     pub(super) fn encode_state(&self, w: &mut Writer) {
         w.bool(self.stepper.is_some());
         if let Some(s) = &self.stepper {
-            w.f64s(s.z.x.as_slice());
-            w.f64s(s.z.xi.as_slice());
-            w.bool(s.prev_u.is_some());
-            w.f64s(s.prev_u.unwrap_or_else(SVector::zeros).as_slice());
-            w.f64(s.prev_h);
-            w.u64(s.steps);
-            w.f64s(&s.signs);
-            w.f64s(&s.stiffness);
-            w.f64s(&s.time_at_limit);
-            let flat: Vec<f64> = s
-                .chatter
-                .iter()
-                .flat_map(|c| [c.0, c.1 as f64, c.2 as f64])
-                .collect();
-            w.f64s(&flat);
-            w.f64s(&s.spread_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
-            w.f64s(&s.stuck_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
-            let alt: Vec<f64> = s
-                .alternation
-                .iter()
-                .flat_map(|a| [a.0, a.1 as f64])
-                .collect();
-            w.f64s(&alt);
+            write_stepper(w, s);
         }
         w.f64s(&self.ref_derivative);
         w.f64(self.energy);
@@ -62,92 +41,12 @@ impl InverseFmu {
     pub(super) fn decode_state(&mut self, r: &mut Reader) -> Result<(), String> {
         // What set-up computed at its start time is not this state's.
         self.at_point = None;
-        // A counter is a whole number of steps; anything else is a corrupt state.
-        let count = |v: f64| {
-            if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v < 9.0e15 {
-                Ok(v as u64)
-            } else {
-                Err(format!("FMU state corrupt: step count {v}"))
-            }
-        };
-        let finite = |v: f64| {
-            if v.is_finite() {
-                Ok(v)
-            } else {
-                Err(format!("FMU state corrupt: non-finite value {v}"))
-            }
-        };
-        let all_finite = |v: &[f64]| v.iter().try_for_each(|x| finite(*x).map(|_| ()));
-        let sizes = |v: &Vec<f64>, n: usize| {
-            if v.len() == n {
-                Ok(())
-            } else {
-                Err(format!(
-                    "FMU state corrupt: {} numbers where {n} belong",
-                    v.len()
-                ))
-            }
-        };
         if r.bool()? {
             let mut s = self
                 .stepper
                 .clone()
                 .ok_or("FMU state of a set-up instance for one that is not")?;
-            let nl = s.signs.len();
-            let x = r.f64s()?;
-            sizes(&x, 12)?;
-            let xi = r.f64s()?;
-            sizes(&xi, 6)?;
-            let has_prev = r.bool()?;
-            let p = r.f64s()?;
-            sizes(&p, 6)?;
-            all_finite(&x)?;
-            all_finite(&xi)?;
-            all_finite(&p)?;
-            s.z.x = SVector::from_column_slice(&x);
-            s.z.xi = SVector::from_column_slice(&xi);
-            s.prev_u = has_prev.then(|| SVector::from_column_slice(&p));
-            s.prev_h = r.f64()?;
-            if !(s.prev_h.is_finite() && s.prev_h > 0.0) {
-                return Err(format!("FMU state corrupt: step {}", s.prev_h));
-            }
-            s.steps = r.u64()?;
-            let signs = r.f64s()?;
-            sizes(&signs, nl)?;
-            if signs.iter().any(|v| v.abs() != 1.0) {
-                return Err("FMU state corrupt: a loop sign other than +-1".into());
-            }
-            s.signs = signs;
-            let st = r.f64s()?;
-            sizes(&st, nl)?;
-            all_finite(&st)?;
-            s.stiffness = st;
-            let tl = r.f64s()?;
-            sizes(&tl, 6)?;
-            all_finite(&tl)?;
-            s.time_at_limit.copy_from_slice(&tl);
-            let ch = r.f64s()?;
-            sizes(&ch, 3 * nl)?;
-            let mut chatter = Vec::with_capacity(nl);
-            for c in ch.chunks(3) {
-                if !(c[0] == 0.0 || c[0].abs() == 1.0) {
-                    return Err(format!("FMU state corrupt: limit side {}", c[0]));
-                }
-                chatter.push((c[0], count(c[1])?, count(c[2])?));
-            }
-            s.chatter = chatter;
-            let sp = r.f64s()?;
-            sizes(&sp, nl)?;
-            s.spread_run = sp.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
-            let su = r.f64s()?;
-            sizes(&su, nl)?;
-            s.stuck_run = su.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
-            let al = r.f64s()?;
-            sizes(&al, 2 * nl)?;
-            s.alternation = al
-                .chunks(2)
-                .map(|c| Ok((finite(c[0])?, count(c[1])?)))
-                .collect::<Result<_, String>>()?;
+            read_stepper(r, &mut s)?;
             self.stepper = Some(s);
         }
         let rd = r.f64s()?;
@@ -192,5 +91,129 @@ impl InverseFmu {
             d.restore(&zs, has.then_some(p.as_slice()));
         }
         Ok(())
+    }
+}
+
+/// A stepper's numbers (the closed loops' state and the divergence watch), for both inverse
+/// FMUs.
+pub(super) fn write_stepper<const NX: usize, const NU: usize>(w: &mut Writer, s: &Stepper<NX, NU>) {
+    w.f64s(s.z.x.as_slice());
+    w.f64s(s.z.xi.as_slice());
+    w.bool(s.prev_u.is_some());
+    w.f64s(s.prev_u.unwrap_or_else(SVector::zeros).as_slice());
+    w.f64(s.prev_h);
+    w.u64(s.steps);
+    w.f64s(&s.signs);
+    w.f64s(&s.stiffness);
+    w.f64s(&s.time_at_limit);
+    let flat: Vec<f64> = s
+        .chatter
+        .iter()
+        .flat_map(|c| [c.0, c.1 as f64, c.2 as f64])
+        .collect();
+    w.f64s(&flat);
+    w.f64s(&s.spread_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
+    w.f64s(&s.stuck_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
+    let alt: Vec<f64> = s
+        .alternation
+        .iter()
+        .flat_map(|a| [a.0, a.1 as f64])
+        .collect();
+    w.f64s(&alt);
+}
+
+/// Read back what [`write_stepper`] wrote into `s` (a stepper of the same loops), checking every
+/// number.
+pub(super) fn read_stepper<const NX: usize, const NU: usize>(
+    r: &mut Reader,
+    s: &mut Stepper<NX, NU>,
+) -> Result<(), String> {
+    let nl = s.signs.len();
+    let x = r.f64s()?;
+    sizes(&x, NX)?;
+    let xi = r.f64s()?;
+    sizes(&xi, NU)?;
+    let has_prev = r.bool()?;
+    let p = r.f64s()?;
+    sizes(&p, NU)?;
+    all_finite(&x)?;
+    all_finite(&xi)?;
+    all_finite(&p)?;
+    s.z.x = SVector::from_column_slice(&x);
+    s.z.xi = SVector::from_column_slice(&xi);
+    s.prev_u = has_prev.then(|| SVector::from_column_slice(&p));
+    s.prev_h = r.f64()?;
+    if !(s.prev_h.is_finite() && s.prev_h > 0.0) {
+        return Err(format!("FMU state corrupt: step {}", s.prev_h));
+    }
+    s.steps = r.u64()?;
+    let signs = r.f64s()?;
+    sizes(&signs, nl)?;
+    if signs.iter().any(|v| v.abs() != 1.0) {
+        return Err("FMU state corrupt: a loop sign other than +-1".into());
+    }
+    s.signs = signs;
+    let st = r.f64s()?;
+    sizes(&st, nl)?;
+    all_finite(&st)?;
+    s.stiffness = st;
+    let tl = r.f64s()?;
+    sizes(&tl, NU)?;
+    all_finite(&tl)?;
+    s.time_at_limit.copy_from_slice(&tl);
+    let ch = r.f64s()?;
+    sizes(&ch, 3 * nl)?;
+    let mut chatter = Vec::with_capacity(nl);
+    for c in ch.chunks(3) {
+        if !(c[0] == 0.0 || c[0].abs() == 1.0) {
+            return Err(format!("FMU state corrupt: limit side {}", c[0]));
+        }
+        chatter.push((c[0], count(c[1])?, count(c[2])?));
+    }
+    s.chatter = chatter;
+    let sp = r.f64s()?;
+    sizes(&sp, nl)?;
+    s.spread_run = sp.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
+    let su = r.f64s()?;
+    sizes(&su, nl)?;
+    s.stuck_run = su.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
+    let al = r.f64s()?;
+    sizes(&al, 2 * nl)?;
+    s.alternation = al
+        .chunks(2)
+        .map(|c| Ok((finite(c[0])?, count(c[1])?)))
+        .collect::<Result<_, String>>()?;
+    Ok(())
+}
+
+/// A counter is a whole number of steps; anything else is a corrupt state.
+pub(super) fn count(v: f64) -> Result<u64, String> {
+    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v < 9.0e15 {
+        Ok(v as u64)
+    } else {
+        Err(format!("FMU state corrupt: step count {v}"))
+    }
+}
+
+pub(super) fn finite(v: f64) -> Result<f64, String> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("FMU state corrupt: non-finite value {v}"))
+    }
+}
+
+pub(super) fn all_finite(v: &[f64]) -> Result<(), String> {
+    v.iter().try_for_each(|x| finite(*x).map(|_| ()))
+}
+
+pub(super) fn sizes(v: &[f64], n: usize) -> Result<(), String> {
+    if v.len() == n {
+        Ok(())
+    } else {
+        Err(format!(
+            "FMU state corrupt: {} numbers where {n} belong",
+            v.len()
+        ))
     }
 }

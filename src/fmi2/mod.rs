@@ -12,6 +12,8 @@ pub mod instance;
 pub mod inverse_fmu;
 pub mod inverse_state;
 pub mod inverse_table;
+pub mod plant_inverse_fmu;
+pub mod plant_table;
 pub mod state_bytes;
 pub mod tables;
 pub mod trivial_fmu;

@@ -20,9 +20,9 @@ use crate::scalar::Scalar;
 use nalgebra::SVector;
 use num_dual::Dual64;
 use std::any::Any;
-use std::cell::{Cell, RefCell};
 use std::marker::PhantomData;
-use std::rc::Rc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// The most continuous states a plant may have.
 pub const MAX_STATES: usize = 24;
@@ -30,23 +30,28 @@ pub const MAX_STATES: usize = 24;
 pub const MAX_INPUTS: usize = 6;
 
 /// The instance behind every copy of a plant model (the inverter lifts the model into dual
-/// numbers and back; all copies drive the one instance).
+/// numbers and back; all copies drive the one instance, which is why it sits behind a mutex:
+/// an inverse FMU of the plant is stepped from whichever thread its master uses).
 struct Shared {
-    inst: RefCell<Instance>,
+    inner: Mutex<Inner>,
     nx: usize,
     nu: usize,
     input_vrs: Vec<u32>,
-    /// The derivatives' buffer, reused from call to call.
-    dx: RefCell<Vec<f64>>,
     /// Derivative evaluations so far (each: one SetReal, one SetContinuousStates, one
     /// GetDerivatives).
-    calls: Cell<u64>,
+    calls: AtomicU64,
+}
+
+struct Inner {
+    inst: Instance,
+    /// The derivatives' buffer, reused from call to call.
+    dx: Vec<f64>,
 }
 
 /// A plant FMU as a model in scalar `T` (f64, or [`Dual64`] for Jacobians).
 #[derive(Clone)]
 pub struct FmuPlant<T> {
-    shared: Rc<Shared>,
+    shared: Arc<Shared>,
     state_names: &'static [&'static str; MAX_STATES],
     input_names: &'static [&'static str; MAX_INPUTS],
     actuators: Actuators<MAX_INPUTS>,
@@ -100,16 +105,16 @@ impl<T> FmuPlant<T> {
         u: &SVector<f64, MAX_INPUTS>,
     ) -> Result<SVector<f64, MAX_STATES>, ModelError> {
         let s = &self.shared;
-        s.calls.set(s.calls.get() + 1);
-        let mut inst = s.inst.borrow_mut();
+        s.calls.fetch_add(1, Ordering::Relaxed);
+        let mut guard = s.inner.lock().unwrap_or_else(|e| e.into_inner());
+        let Inner { inst, dx } = &mut *guard;
         if s.nu > 0 {
             inst.set_real(&s.input_vrs, &u.as_slice()[..s.nu])
                 .map_err(plant_err)?;
         }
         inst.set_continuous_states(&x.as_slice()[..s.nx])
             .map_err(plant_err)?;
-        let mut dx = s.dx.borrow_mut();
-        inst.get_derivatives(&mut dx).map_err(plant_err)?;
+        inst.get_derivatives(dx).map_err(plant_err)?;
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             return Err(plant_err(format!(
                 "the derivative of {} is {}",
@@ -123,7 +128,7 @@ impl<T> FmuPlant<T> {
 
     /// Derivative evaluations so far.
     pub fn calls(&self) -> u64 {
-        self.shared.calls.get()
+        self.shared.calls.load(Ordering::Relaxed)
     }
 }
 
@@ -480,13 +485,15 @@ pub fn me_inverter(
         .iter()
         .map(|&(s, _)| md.variables[s].unit.clone().unwrap_or_default())
         .collect();
-    let shared = Rc::new(Shared {
-        inst: RefCell::new(inst),
+    let shared = Arc::new(Shared {
+        inner: Mutex::new(Inner {
+            inst,
+            dx: vec![0.0; nx],
+        }),
         nx,
         nu,
         input_vrs: setup.inputs.iter().map(|&i| md.variables[i].vr).collect(),
-        dx: RefCell::new(vec![0.0; nx]),
-        calls: Cell::new(0),
+        calls: AtomicU64::new(0),
     });
     let default_u = setup.default_u;
     let mut plant = FmuPlant {

@@ -62,7 +62,7 @@ pub fn documentation(info: &ModelInfo) -> String {
     h.push_str("<p>FMI 2.0 Co-Simulation, built by invsim. Units are SI; display units (deg, deg/s, rpm) are declared. \
                 Internal fixed-step RK4 (parameter <code>step</code>, default 0.01 s) within each communication step.</p>\n");
     h.push_str("<h2>Usage (Python, fmpy)</h2>\n<pre>\nfrom fmpy import simulate_fmu\n");
-    if info.model_name == "NpsAuvInverse" {
+    if info.model_name.ends_with("Inverse") {
         h.push_str("res = simulate_fmu('NpsAuvInverse.fmu', output_interval=0.1)   # the case it was exported for\nprint(res['delta_s'].max())   # stern plane [rad]\n");
     } else {
         h.push_str("import numpy as np\nsig = np.array([(0.0, 140.3), (60.0, 140.3)], dtype=[('time', float), ('n', float)])\nres = simulate_fmu('NpsAuv.fmu', stop_time=60, input=sig, start_values={'u': 5.0})\n");
@@ -231,10 +231,26 @@ pub fn build_fmu_as(
                 z.start_file("resources/case.json", opt)?;
                 z.write_all(spec.text.as_bytes())?;
             }
-            None => {
-                z.start_file("resources/README.txt", opt)?;
+            None => match d
+                .spec
+                .as_ref()
+                .and_then(|s| s.downcast_ref::<crate::fmi2::plant_table::PlantCaseSpec>())
+            {
+                Some(spec) => {
+                    z.start_file("resources/case.json", opt)?;
+                    z.write_all(spec.text.as_bytes())?;
+                    let plant = spec.dir.join(crate::fmi2::plant_table::PLANT_FILE);
+                    z.start_file(
+                        format!("resources/{}", crate::fmi2::plant_table::PLANT_FILE),
+                        opt,
+                    )?;
+                    z.write_all(&fs::read(&plant).map_err(|e| format!("{}: {e}", plant.display()))?)?;
+                }
+                None => {
+                    z.start_file("resources/README.txt", opt)?;
                 z.write_all(b"No resources are needed.\n")?;
-            }
+                }
+            },
         }
         z.finish()?;
         Ok(())

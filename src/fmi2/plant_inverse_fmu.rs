@@ -1,0 +1,269 @@
+//! The inverse FMU of a plant FMU (plant_table.rs): the feedback inverter around the Model
+//! Exchange plant packed in its resources, for the case it was exported for. Set-up builds the
+//! run as `invsim inverse CASE.json` does (the case with the parameters applied by name, then
+//! the plant opened and trimmed); each communication step runs the same RK4 internal steps.
+
+use super::component::{Component, Described, Log};
+use super::inverse_state::{read_stepper, write_stepper};
+use super::plant_table::{PlantCaseSpec, PlantLayout};
+use super::state_bytes::{Reader, Writer};
+use super::variables::{Store, Value};
+use crate::case::Case;
+use crate::import::plant::{MAX_INPUTS, MAX_STATES, Plant, plant_inverter};
+use crate::inverse::Inverter;
+use crate::inverse::inverter::Stepper;
+use crate::inverse::loops::Refs;
+use crate::model::Limit;
+use crate::simulation::Grid;
+
+type Inv = Inverter<Plant, MAX_STATES, MAX_INPUTS>;
+
+/// The inverter's dynamic state in the FMU.
+#[derive(Clone)]
+pub struct PlantInverseFmu {
+    desc: &'static Described,
+    spec: &'static PlantCaseSpec,
+    inv: Option<Inv>,
+    stepper: Option<Stepper<MAX_STATES, MAX_INPUTS>>,
+    h_int: f64,
+    t0: f64,
+    per: u64,
+    max_error: Vec<f64>,
+    limits: [bool; MAX_INPUTS],
+    time: f64,
+}
+
+const NOT_SET_UP: &str = "the model is not set up (set-up failed or has not run)";
+
+fn spec_of(desc: &'static Described) -> Option<&'static PlantCaseSpec> {
+    desc.spec
+        .as_ref()
+        .and_then(|s| s.downcast_ref::<PlantCaseSpec>())
+}
+
+impl PlantInverseFmu {
+    fn layout(&self) -> &'static PlantLayout {
+        &self.spec.layout
+    }
+
+    /// The case the parameters describe: the exported one, each setting applied by name, the
+    /// initial states, the master's start time.
+    fn case_from(&self, store: &Store, t0: f64) -> Result<Case, String> {
+        let info = &self.desc.info;
+        let lay = self.layout();
+        let mut case = self.spec.case.clone();
+        for &i in &lay.settings {
+            let name = &info.variables[i].name;
+            case.set_number(name, store.real(i))
+                .map_err(|e| e.to_string())?;
+        }
+        let at_trim = store.boolean(lay.start_at_trim);
+        for (k, n) in self.spec.info.state_names.iter().enumerate() {
+            if !at_trim || self.spec.case.file.initial.contains_key(n) {
+                case.file
+                    .initial
+                    .insert(n.clone(), store.real(lay.initial0 + k));
+            }
+        }
+        case.file.start_time = t0;
+        case.file.stop_time = t0;
+        Ok(case)
+    }
+
+    /// Write every output at time `t` (`refs`: the loops' references there, when known).
+    fn write_outputs(&mut self, store: &mut Store, t: f64, refs: Option<Refs<MAX_INPUTS>>, log: Log) {
+        let lay = self.layout();
+        let (Some(inv), Some(s)) = (&self.inv, &self.stepper) else {
+            return;
+        };
+        let (u, limits, err) = match refs {
+            Some(r) => inv.applied_for(s, &r, self.h_int),
+            None => inv.applied(s, t, self.h_int),
+        };
+        let names = &self.spec.info;
+        for i in 0..names.nu {
+            store.set_real(lay.act0 + i, u[i]);
+            let at = matches!(limits[i], Limit::Amplitude | Limit::Rate);
+            if at != self.limits[i] {
+                log(
+                    "logSaturation",
+                    format!(
+                        "{} {} its limit at t = {} s",
+                        names.input_names[i],
+                        if at { "reached" } else { "left" },
+                        crate::units::time_text(&t)
+                    ),
+                );
+            }
+            self.limits[i] = at;
+            store.set(lay.limit0 + i, Value::Boolean(at));
+        }
+        for i in 0..names.nx {
+            store.set_real(lay.state0 + i, s.z.x[i]);
+        }
+        for (k, l) in inv.loops.iter().enumerate() {
+            let [r, e, m] = lay.loops[k];
+            store.set_real(r, l.reference.value(t));
+            store.set_real(e, err[k]);
+            store.set_real(m, self.max_error[k]);
+        }
+        self.time = t;
+    }
+
+    fn sample(&mut self, refs: Option<Refs<MAX_INPUTS>>, t: f64) {
+        if let (Some(inv), Some(s)) = (&self.inv, &self.stepper) {
+            let (_, _, err) = match refs {
+                Some(r) => inv.applied_for(s, &r, self.h_int),
+                None => inv.applied(s, t, self.h_int),
+            };
+            for (m, e) in self.max_error.iter_mut().zip(err.iter()) {
+                *m = m.max(e.abs());
+            }
+        }
+    }
+}
+
+impl Component for PlantInverseFmu {
+    fn described() -> &'static Described {
+        // A plant inverse FMU is always made from its resources (see `described_for`); the
+        // vehicle's inverse FMU stands in where none are given.
+        super::inverse_table::default_described()
+    }
+
+    fn described_for(resources: Option<&std::path::Path>) -> Result<&'static Described, String> {
+        let dir = resources.ok_or("an inverse FMU of a plant needs its resources folder")?;
+        let file = dir.join("case.json");
+        let text =
+            std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
+        super::plant_table::described_for(&text, dir).map_err(|e| format!("{}: {e}", file.display()))
+    }
+
+    fn new(desc: &'static Described) -> Self {
+        let spec = spec_of(desc).expect("a plant inverse FMU is made from a plant description");
+        PlantInverseFmu {
+            desc,
+            spec,
+            inv: None,
+            stepper: None,
+            h_int: 0.01,
+            t0: 0.0,
+            per: 10,
+            max_error: vec![0.0; spec.case.file.loops.len()],
+            limits: [false; MAX_INPUTS],
+            time: 0.0,
+        }
+    }
+
+    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String> {
+        let mut case = self.case_from(store, t0)?;
+        case.dir = self.spec.dir.clone();
+        let (inv, _) = plant_inverter(&case).map_err(|e| e.to_string())?;
+        inv.validate().map_err(|e| e.to_string())?;
+        let trim = inv.trim().map_err(|e| e.to_string())?;
+        self.h_int = inv.settings.step;
+        self.t0 = t0;
+        self.per = (inv.settings.interval / self.h_int).round().max(1.0) as u64;
+        self.stepper = Some(inv.start(&trim));
+        self.inv = Some(inv);
+        self.max_error.iter_mut().for_each(|m| *m = 0.0);
+        self.limits = [false; MAX_INPUTS];
+        self.sample(None, t0);
+        self.write_outputs(store, t0, None, log);
+        Ok(())
+    }
+
+    fn internal_step(&self) -> f64 {
+        self.h_int
+    }
+
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
+        let (Some(inv), Some(s)) = (self.inv.as_ref(), self.stepper.as_mut()) else {
+            return Err(NOT_SET_UP.into());
+        };
+        let backup = (s.clone(), self.max_error.clone());
+        let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
+        let end = grid.end();
+        let mut carried: Option<(f64, Refs<MAX_INPUTS>)> = None;
+        let mut samples = Vec::new();
+        let mut result = Ok(());
+        for sub in grid {
+            let applied = match carried {
+                Some((te, refs)) if te == sub.start => inv.applied_for(s, &refs, sub.len),
+                _ => inv.applied(s, sub.start, sub.len),
+            };
+            match inv.advance_carrying(s, sub.start, sub.len, applied) {
+                Ok(refs) => carried = Some((sub.end, refs)),
+                Err(e) => {
+                    result = Err(e.to_string());
+                    break;
+                }
+            }
+            if sub.end_index.is_some_and(|k| k % self.per == 0) {
+                let (_, _, err) = inv.applied_for(s, &carried.map(|c| c.1).unwrap_or_else(|| {
+                    crate::inverse::loops::reference_values(&inv.loops, sub.end)
+                }), self.h_int);
+                samples.push(err);
+            }
+        }
+        if let Err(e) = result {
+            let (st, me) = backup;
+            self.stepper = Some(st);
+            self.max_error = me;
+            return Err(e);
+        }
+        for err in samples {
+            for (m, e) in self.max_error.iter_mut().zip(err.iter()) {
+                *m = m.max(e.abs());
+            }
+        }
+        let end_refs = carried.filter(|(te, _)| *te == end).map(|(_, r)| r);
+        self.write_outputs(store, end, end_refs, log);
+        Ok(())
+    }
+
+    fn output_derivative(&self, _store: &Store, index: usize, _order: i32) -> Result<f64, String> {
+        Err(format!(
+            "{}: this FMU provides no output derivatives",
+            self.desc.info.variables[index].name
+        ))
+    }
+
+    fn set_input_derivative(&mut self, _index: usize, _order: i32, _value: f64) -> Result<(), String> {
+        Err("this FMU has no inputs".into())
+    }
+
+    fn input_set(&mut self, _index: usize) {}
+
+    fn encode(&self, w: &mut Writer) {
+        w.bool(self.stepper.is_some());
+        if let Some(s) = &self.stepper {
+            write_stepper(w, s);
+        }
+        w.f64s(&self.max_error);
+        w.f64s(&self.limits.map(|b| f64::from(u8::from(b))));
+        w.f64(self.time);
+    }
+
+    fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+        use super::inverse_state::{all_finite, finite, sizes};
+        if r.bool()? {
+            let mut s = self
+                .stepper
+                .clone()
+                .ok_or("FMU state of a set-up instance for one that is not")?;
+            read_stepper(r, &mut s)?;
+            self.stepper = Some(s);
+        }
+        let m = r.f64s()?;
+        sizes(&m, self.max_error.len())?;
+        all_finite(&m)?;
+        self.max_error = m;
+        let lim = r.f64s()?;
+        sizes(&lim, MAX_INPUTS)?;
+        for (i, v) in lim.iter().enumerate() {
+            self.limits[i] = *v != 0.0;
+        }
+        self.time = finite(r.f64()?)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,336 @@
+//! The variable table of an inverse FMU exported for a plant case (`invsim export --case
+//! PLANT.json`): the plant's inputs (the inverse solution) and states by the plant's own names,
+//! each loop's reference, error and running largest error, at-limit flags, and as parameters the
+//! loops' gains, signs and profile fields, the initial states (the case's closed-loop trim), the
+//! step and the interval. The plant FMU travels in the resources (resources/plant.fmu) beside the
+//! case (resources/case.json, whose plant path is rewritten to it); the binary builds the same
+//! table from them at instantiation, so the same GUID.
+
+use super::component::Described;
+use super::inverse_table::MAX_LOOPS;
+use super::tables::{self, bool_output, int_param, real_output, real_param};
+use super::variables::{Initial, ModelInfo, VarDef, VarType};
+use crate::case::Case;
+use crate::import::plant::{PlantInfo, plant_inverter};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The plant FMU's file name in the resources.
+pub const PLANT_FILE: &str = "plant.fmu";
+
+/// Where the variables are (value reference = index).
+#[derive(Clone, Debug)]
+pub struct PlantLayout {
+    /// The plant's inputs, in its order.
+    pub act0: usize,
+    /// The plant's states.
+    pub state0: usize,
+    /// Per loop: reference, error, largest error.
+    pub loops: Vec<[usize; 3]>,
+    pub limit0: usize,
+    pub start_at_trim: usize,
+    pub initial0: usize,
+    /// Numeric parameters applied through [`Case::set_number`] under their own names.
+    pub settings: Vec<usize>,
+}
+
+/// What the component needs beside the description.
+pub struct PlantCaseSpec {
+    pub text: String,
+    /// The resources folder (the case's plant path is relative to it).
+    pub dir: PathBuf,
+    pub case: Case,
+    pub info: PlantInfo,
+    pub layout: PlantLayout,
+}
+
+/// A model identifier from a name: letters, digits and underscores.
+fn identifier(name: &str) -> String {
+    let mut s: String = name
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect();
+    if !s.starts_with(|c: char| c.is_ascii_alphabetic()) {
+        s.insert(0, 'P');
+    }
+    s
+}
+
+/// The table and layout of the inverse FMU of `case` (whose plant path resolves).
+pub fn build(case: &Case) -> Result<(ModelInfo, PlantLayout, PlantInfo), String> {
+    let nl = case.file.loops.len();
+    if !(1..=MAX_LOOPS).contains(&nl) {
+        return Err(format!(
+            "case {}: {nl} loops; an FMU runs 1..{MAX_LOOPS}",
+            case.file.name
+        ));
+    }
+    if let Some(l) = case.file.loops.iter().find(|l| l.external) {
+        return Err(format!(
+            "loop on {}: external references are not exported for plant cases yet",
+            l.output
+        ));
+    }
+    let (inv, info) = plant_inverter(case).map_err(|e| e.to_string())?;
+    let trim = inv
+        .trim()
+        .map_err(|e| format!("case {}: {e}", case.file.name))?;
+    let x0 = inv.start(&trim).z.x;
+    let unit = |u: &str| if u.is_empty() { "1".to_string() } else { u.to_string() };
+    let mut v: Vec<VarDef> = Vec::new();
+    let act0 = v.len();
+    for (k, n) in info.input_names.iter().enumerate() {
+        v.push(real_output(
+            n,
+            &unit(&info.input_units[k]),
+            Initial::Calculated,
+            0.0,
+            &format!("Inverse solution: the {n} the required outputs need (after its limit)"),
+        ));
+    }
+    let state0 = v.len();
+    for (k, n) in info.state_names.iter().enumerate() {
+        v.push(real_output(
+            n,
+            &unit(&info.state_units[k]),
+            Initial::Calculated,
+            0.0,
+            &format!("State {n} of the plant in the closed loops"),
+        ));
+    }
+    let out_unit = |k: usize| unit(&info.state_units[inv.loops[k].output]);
+    let mut loops = Vec::new();
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let r = v.len();
+        v.push(real_output(
+            &format!("loop{}_reference", k + 1),
+            &out_unit(k),
+            Initial::Calculated,
+            0.0,
+            &format!("Loop {}: the required {} now", k + 1, l.output),
+        ));
+        v.push(real_output(
+            &format!("loop{}_error", k + 1),
+            &out_unit(k),
+            Initial::Calculated,
+            0.0,
+            &format!("Loop {}: required minus achieved {}", k + 1, l.output),
+        ));
+        v.push(real_output(
+            &format!("loop{}_max_error", k + 1),
+            &out_unit(k),
+            Initial::Calculated,
+            0.0,
+            &format!(
+                "Running figure: the largest |loop{}_error| sampled so far",
+                k + 1
+            ),
+        ));
+        loops.push([r, r + 1, r + 2]);
+    }
+    let limit0 = v.len();
+    for n in &info.input_names {
+        v.push(bool_output(
+            &format!("{n}_at_limit"),
+            &format!("True while {n} sits at its amplitude limit"),
+        ));
+    }
+    let start_at_trim = v.len();
+    v.push(int_param(
+        "start_at_trim",
+        VarType::Boolean,
+        1,
+        "Start at the closed-loop trim of the initial references (the states the case holds keep their initial_<state>); false: start at the initial_<state> values",
+    ));
+    let initial0 = v.len();
+    for (k, n) in info.state_names.iter().enumerate() {
+        v.push(real_param(
+            &format!("initial_{n}"),
+            x0[k],
+            &unit(&info.state_units[k]),
+            &format!("Initial {n}; the start value is the case's trim"),
+        ));
+    }
+    let mut settings = Vec::new();
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let p = |f: &str| format!("loop{}_{f}", k + 1);
+        settings.push(v.len());
+        v.push(
+            real_param(
+                &p("gain"),
+                l.gain,
+                "1",
+                &format!(
+                    "Loop {}: gain magnitude ({} per {})",
+                    k + 1,
+                    l.actuator,
+                    l.output
+                ),
+            )
+            .non_negative(),
+        );
+        settings.push(v.len());
+        v.push(
+            int_param(
+                &p("sign"),
+                VarType::Integer,
+                l.sign.map_or(0, |s| s as i32),
+                &format!(
+                    "Loop {}: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it",
+                    k + 1
+                ),
+            )
+            .range(Some(-1.0), Some(1.0)),
+        );
+        settings.push(v.len());
+        v.push(
+            real_param(
+                &p("integral_gain"),
+                l.integral_gain,
+                "1",
+                &format!("Loop {}: integral gain (0 = proportional)", k + 1),
+            )
+            .non_negative(),
+        );
+        for (f, x) in l.reference.fields() {
+            let u = match f {
+                "start" | "duration" => "s".to_string(),
+                "rate" => format!("{}/s", out_unit(k)),
+                _ => out_unit(k),
+            };
+            settings.push(v.len());
+            let d = real_param(
+                &p(f),
+                x,
+                &u,
+                &format!("Loop {}: reference field {f}", k + 1),
+            );
+            v.push(if f == "duration" { d.non_negative() } else { d });
+        }
+    }
+    for (name, x, what) in [
+        (
+            "step",
+            case.file.step,
+            "Internal RK4 step of the closed loops",
+        ),
+        (
+            "interval",
+            case.file.interval,
+            "Sampling interval of the running figures (a multiple of step)",
+        ),
+    ] {
+        settings.push(v.len());
+        v.push(real_param(name, x, "s", what).non_negative());
+    }
+    let model_name: &'static str =
+        Box::leak(format!("{}Inverse", info.model_name).into_boxed_str());
+    let model_identifier: &'static str = Box::leak(identifier(model_name).into_boxed_str());
+    let loops_text: Vec<String> = case
+        .file
+        .loops
+        .iter()
+        .map(|l| format!("{} -> {}", l.output, l.actuator))
+        .collect();
+    let mut info_md = tables::finish(ModelInfo {
+        model_name,
+        model_identifier,
+        description: format!(
+            "Inverse simulation of the plant FMU {} (packed in the resources, Model Exchange) by high-gain feedback, built by invsim for case {}: {}",
+            info.model_name,
+            case.file.name,
+            loops_text.join(", ")
+        ),
+        variables: v,
+        enums: Vec::new(),
+        units: Vec::new(),
+        log_categories: tables::log_categories(),
+        default_start_time: case.file.start_time,
+        default_stop_time: case.file.stop_time,
+        default_step: case.file.interval,
+        default_tolerance: 1e-6,
+        max_output_derivative_order: 0,
+        can_interpolate_inputs: false,
+        provides_directional_derivative: false,
+        model_exchange: false,
+    });
+    // Units the plant declares but invsim does not know stay without a base unit.
+    info_md.units.retain(|u| !u.name.is_empty());
+    Ok((
+        info_md,
+        PlantLayout {
+            act0,
+            state0,
+            loops,
+            limit0,
+            start_at_trim,
+            initial0,
+            settings,
+        },
+        info,
+    ))
+}
+
+/// Whether the resources folder `dir` holds a case that names a plant (an inverse FMU of a
+/// plant, not of the vehicle).
+pub fn names_a_plant(dir: Option<&Path>) -> bool {
+    dir.and_then(|d| std::fs::read_to_string(d.join("case.json")).ok())
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .is_some_and(|v| v.get("plant").is_some())
+}
+
+/// The case text an exported plant FMU carries: the plant path rewritten to [`PLANT_FILE`].
+pub fn packed_case_text(case: &Case) -> String {
+    let mut c = case.clone();
+    if let Some(p) = c.file.plant.as_mut() {
+        p.fmu = PLANT_FILE.into();
+    }
+    super::inverse_table::case_text(&c)
+}
+
+/// The descriptions built so far in this process (freed at unload).
+static PLANTS: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+/// The description of the plant inverse FMU whose resources folder is `dir` and whose case
+/// file text is `text`: built on first use (opens the plant FMU and finds the trim).
+pub fn described_for(text: &str, dir: &Path) -> Result<&'static Described, String> {
+    let mut plants = PLANTS.lock().unwrap_or_else(|e| e.into_inner());
+    for &p in plants.iter() {
+        // SAFETY: every entry is a leaked Box<Described>, freed only by release_plants.
+        let d = unsafe { &*(p as *const Described) };
+        if d.spec
+            .as_ref()
+            .and_then(|s| s.downcast_ref::<PlantCaseSpec>())
+            .is_some_and(|s| s.text == text && s.dir == dir)
+        {
+            return Ok(d);
+        }
+    }
+    let mut case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
+    case.dir = dir.to_path_buf();
+    let (info, layout, plant) = build(&case)?;
+    let mut d = Described::new(info);
+    d.spec = Some(Box::new(PlantCaseSpec {
+        text: text.to_string(),
+        dir: dir.to_path_buf(),
+        case,
+        info: plant,
+        layout,
+    }));
+    let p = Box::into_raw(Box::new(d));
+    plants.push(p as usize);
+    // SAFETY: just leaked; freed only by release_plants.
+    Ok(unsafe { &*p })
+}
+
+/// Free every description.
+///
+/// # Safety
+/// No reference returned by [`described_for`] may be used afterwards.
+pub unsafe fn release_plants() {
+    let mut plants = PLANTS.lock().unwrap_or_else(|e| e.into_inner());
+    for p in plants.drain(..) {
+        drop(unsafe { Box::from_raw(p as *mut Described) });
+    }
+    *plants = Vec::new();
+}
