@@ -5,8 +5,8 @@
 use super::inverse_fmu::{Figures, InverseFmu};
 use super::inverse_table::MAX_LOOPS;
 use super::state_bytes::{Reader, Writer};
-use crate::model::auv::N_INPUTS;
 use crate::inverse::inverter::Stepper;
+use crate::model::auv::N_INPUTS;
 use nalgebra::SVector;
 
 impl InverseFmu {

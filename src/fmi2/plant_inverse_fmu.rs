@@ -71,7 +71,13 @@ impl PlantInverseFmu {
     }
 
     /// Write every output at time `t` (`refs`: the loops' references there, when known).
-    fn write_outputs(&mut self, store: &mut Store, t: f64, refs: Option<Refs<MAX_INPUTS>>, log: Log) {
+    fn write_outputs(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        refs: Option<Refs<MAX_INPUTS>>,
+        log: Log,
+    ) {
         let lay = self.layout();
         let (Some(inv), Some(s)) = (&self.inv, &self.stepper) else {
             return;
@@ -135,7 +141,8 @@ impl Component for PlantInverseFmu {
         let file = dir.join("case.json");
         let text =
             std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-        super::plant_table::described_for(&text, dir).map_err(|e| format!("{}: {e}", file.display()))
+        super::plant_table::described_for(&text, dir)
+            .map_err(|e| format!("{}: {e}", file.display()))
     }
 
     fn new(desc: &'static Described) -> Self {
@@ -199,9 +206,13 @@ impl Component for PlantInverseFmu {
                 }
             }
             if sub.end_index.is_some_and(|k| k % self.per == 0) {
-                let (_, _, err) = inv.applied_for(s, &carried.map(|c| c.1).unwrap_or_else(|| {
-                    crate::inverse::loops::reference_values(&inv.loops, sub.end)
-                }), self.h_int);
+                let (_, _, err) = inv.applied_for(
+                    s,
+                    &carried.map(|c| c.1).unwrap_or_else(|| {
+                        crate::inverse::loops::reference_values(&inv.loops, sub.end)
+                    }),
+                    self.h_int,
+                );
                 samples.push(err);
             }
         }
@@ -228,7 +239,12 @@ impl Component for PlantInverseFmu {
         ))
     }
 
-    fn set_input_derivative(&mut self, _index: usize, _order: i32, _value: f64) -> Result<(), String> {
+    fn set_input_derivative(
+        &mut self,
+        _index: usize,
+        _order: i32,
+        _value: f64,
+    ) -> Result<(), String> {
         Err("this FMU has no inputs".into())
     }
 

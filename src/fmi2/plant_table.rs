@@ -76,7 +76,13 @@ pub fn build(case: &Case) -> Result<(ModelInfo, PlantLayout, PlantInfo), String>
         .trim()
         .map_err(|e| format!("case {}: {e}", case.file.name))?;
     let x0 = inv.start(&trim).z.x;
-    let unit = |u: &str| if u.is_empty() { "1".to_string() } else { u.to_string() };
+    let unit = |u: &str| {
+        if u.is_empty() {
+            "1".to_string()
+        } else {
+            u.to_string()
+        }
+    };
     let mut v: Vec<VarDef> = Vec::new();
     let act0 = v.len();
     for (k, n) in info.input_names.iter().enumerate() {

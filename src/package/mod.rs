@@ -244,11 +244,13 @@ pub fn build_fmu_as(
                         format!("resources/{}", crate::fmi2::plant_table::PLANT_FILE),
                         opt,
                     )?;
-                    z.write_all(&fs::read(&plant).map_err(|e| format!("{}: {e}", plant.display()))?)?;
+                    z.write_all(
+                        &fs::read(&plant).map_err(|e| format!("{}: {e}", plant.display()))?,
+                    )?;
                 }
                 None => {
                     z.start_file("resources/README.txt", opt)?;
-                z.write_all(b"No resources are needed.\n")?;
+                    z.write_all(b"No resources are needed.\n")?;
                 }
             },
         }

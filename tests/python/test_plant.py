@@ -168,9 +168,76 @@ def test_commands_that_do_not_run_plants_yet_say_so(tmp_path):
         r = subprocess.run([str(BIN), *args], capture_output=True, text=True)
         assert r.returncode != 0
         assert "this case names a plant FMU" in r.stderr, (args, r.stderr)
-    r = subprocess.run([str(BIN), "export", "--case", case, "--out", str(tmp_path)],
-                       capture_output=True, text=True)
-    assert "inverse FMUs of plants are not exported yet" in r.stderr, r.stderr
+    cs = tank_case(c_fmus()["Tank"], 100)
+    cs["plant"]["kind"] = "co-simulation"
+    r = subprocess.run([str(BIN), "export", "--case", write_case(tmp_path / "cs.json", cs),
+                        "--out", str(tmp_path)], capture_output=True, text=True)
+    assert "inverse FMUs of co-simulation plants are not exported" in r.stderr, r.stderr
+
+
+def test_the_inverse_fmu_of_the_tank_is_valid_and_equals_the_cli(tmp_path):
+    # `invsim export --case` on a plant case: TankInverse.fmu carries Tank.fmu and the case in
+    # its resources and runs the same inverse simulation in any master.
+    from fmpy import read_model_description, simulate_fmu
+    from fmpy.validation import validate_fmu
+    from conftest import start_values
+    from test_fmucheck import CHECKER
+
+    case = write_case(tmp_path / "tank.json", tank_case(c_fmus()["Tank"], 100))
+    out = run_cli("export", "--case", case, "--out", str(tmp_path / "fmu"))
+    fmu = str(tmp_path / "fmu" / "TankInverse-tank-fill-100.fmu")
+    assert "TankInverse for case tank-fill-100" in out, out
+    assert validate_fmu(fmu) == []
+    md = read_model_description(fmu)
+    names = [v.name for v in md.modelVariables]
+    assert names[:6] == ["q_in", "h", "loop1_reference", "loop1_error", "loop1_max_error",
+                         "q_in_at_limit"], names
+    refs = {}
+    for gain, starts in [(100, {}), (100, start_values(md)), (400, {"loop1_gain": 400.0})]:
+        cli = tmp_path / f"cli{gain}.csv"
+        run_cli("inverse", case, "-q", "--set", f"loop1_gain={gain}", "--out", str(cli))
+        ref = refs[gain] = read_csv(cli)
+        res = simulate_fmu(fmu, output_interval=0.1, start_values=starts)
+        np.testing.assert_allclose(res["time"], ref["time"], rtol=0, atol=1e-12)
+        for name in ["q_in", "h", "loop1_reference", "loop1_error"]:
+            span = np.ptp(ref[name])
+            assert np.max(np.abs(res[name] - ref[name])) <= 1e-9 * span, (gain, name)
+    # FMU state: serialised at 30 s, the second half run twice gives the same bits (the plant
+    # instance inside holds no state of its own between evaluations).
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu, str(tmp_path / "x")),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="t")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    vq = next(v.valueReference for v in md.modelVariables if v.name == "q_in")
+    t = 0.0
+    while t < 30.0 - 1e-9:
+        slave.doStep(t, 0.5)
+        t += 0.5
+    blob = slave.serializeFMUstate(slave.getFMUstate())
+    runs = []
+    for _ in range(2):
+        slave.setFMUstate(slave.deSerializeFMUstate(blob))
+        tt = 30.0
+        while tt < 60.0 - 1e-9:
+            slave.doStep(tt, 0.5)
+            tt += 0.5
+        runs.append(slave.getReal([vq])[0])
+    slave.terminate()
+    slave.freeInstance()
+    assert runs[0] == runs[1], runs
+    assert abs(runs[0] - refs[100]["q_in"][-1]) < 1e-9 * np.ptp(refs[100]["q_in"]), runs
+    if CHECKER.exists():
+        log = tmp_path / "check.txt"
+        r = subprocess.run([str(CHECKER), "-k", "cs", "-l", "3", "-e", str(log),
+                            "-o", str(tmp_path / "check.csv"), fmu],
+                           capture_output=True, text=True, cwd=tmp_path, timeout=600)
+        text = log.read_text()
+        assert r.returncode == 0, text[-3000:]
+        assert "0 warning(s) and error(s)" in text and "0 Error(s)" in text, text[-3000:]
 
 
 def test_analyse_predicts_the_tank_s_gain_limit_on_both_sides(tmp_path):
