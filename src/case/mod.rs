@@ -341,6 +341,24 @@ impl Case {
         if name == "propulsion" || name == "mass_matrix" {
             return self.config.set(name, text);
         }
+        if self.file.plant.is_some() && loop_setting(name).is_none() {
+            // A plant case: `initial_<state>` starts a plant state, any other name that is not
+            // a run setting is a plant parameter (checked against the plant when it opens).
+            if !["start_time", "stop_time", "step", "interval"].contains(&name) {
+                let v = crate::units::parse_value(name, text)?;
+                match name.strip_prefix("initial_") {
+                    Some(state) => {
+                        self.file.initial.insert(state.to_string(), v);
+                    }
+                    None => {
+                        self.file
+                            .parameters
+                            .insert(name.to_string(), serde_json::Value::from(v));
+                    }
+                }
+                return Ok(());
+            }
+        }
         if !self.has_setting(name) {
             return Err(self.unknown(name));
         }
@@ -465,8 +483,8 @@ impl Case {
                 line: None,
                 path: "plant".into(),
                 message: format!(
-                    "this case names a plant FMU ({}); only `invsim inverse` and `invsim \
-                     analyse` run plant cases so far (not sweep or pairing)",
+                    "this case names a plant FMU ({}); `invsim inverse`, `sweep`, `analyse` and \
+                     `export --case` run plant cases (not pairing)",
                     p.fmu
                 ),
             });

@@ -3,12 +3,17 @@
 //! names, each loop's reference and error), the summary (JSON) and a plot.
 
 use invsim::case::Case;
-use invsim::import::plant::{MAX_INPUTS, MAX_STATES, PlantProblem, leak_names, plant_problem};
+use invsim::import::plant::{
+    MAX_INPUTS, MAX_STATES, PlantInfo, PlantProblem, leak_names, plant_problem,
+};
 use invsim::inverse::replay;
 use invsim::inverse::sampled::replay_stepped;
+use invsim::inverse::{InverseRun, Loop};
 use invsim::io::csv::write_table;
+use invsim::model::Actuators;
 use invsim::model::Model;
 use invsim::report::plot::{Line, Panel, render};
+use invsim::report::summary::Summary;
 use invsim::report::summary::{Names, summarize};
 use std::path::Path;
 use std::time::Instant;
@@ -21,7 +26,21 @@ pub struct Outputs<'a> {
     pub quiet: bool,
 }
 
-pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Error>> {
+/// A plant case's run: the plant's names, the loops, the run, both replays, the summary.
+pub struct PlantResult {
+    pub info: PlantInfo,
+    pub loops: Vec<Loop>,
+    pub actuators: Actuators<MAX_INPUTS>,
+    pub run: InverseRun<MAX_STATES, MAX_INPUTS>,
+    pub summary: Summary,
+    pub wall: f64,
+    /// What the plant did (derivative evaluations or steps).
+    pub work: String,
+}
+
+/// Run a plant case: the inverse run and both replays on the plant, whichever interface it
+/// runs through, and the summary.
+pub fn plant_run(case: &Case) -> Result<PlantResult, Box<dyn std::error::Error + Send + Sync>> {
     let settings = case.settings();
     let clock = Instant::now();
     // The run and both replays on the plant, whichever interface it runs through.
@@ -82,6 +101,27 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
         wall,
     );
     summary.initial_state.retain(|k, _| !k.starts_with("_pad"));
+    Ok(PlantResult {
+        info,
+        loops,
+        actuators,
+        run,
+        summary,
+        wall,
+        work,
+    })
+}
+
+pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Error>> {
+    let PlantResult {
+        info,
+        loops,
+        actuators,
+        run,
+        summary,
+        wall,
+        work,
+    } = plant_run(case).map_err(|e| e.to_string())?;
     if !o.quiet {
         println!(
             "{} on plant {} ({}, {} {}, {} inputs): {} steps in {:.1} ms, {work}",

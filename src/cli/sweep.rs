@@ -127,6 +127,57 @@ fn result_columns(case: &Case) -> Vec<Column> {
     v
 }
 
+/// The result columns of a plant case's sweep: as [`result_columns`] without the vehicle's
+/// figures, every value in the plant's own units.
+fn plant_columns(case: &Case) -> Vec<Column> {
+    let col = |name: String, heading: Option<String>| Column {
+        name,
+        heading,
+        factor: 1.0,
+    };
+    let mut v = vec![col("diverged".into(), None)];
+    for l in &case.file.loops {
+        let a = &l.actuator;
+        v.push(col(format!("{a}_max_abs"), Some(format!("max |{a}|"))));
+        v.push(col(
+            format!("{a}_at_limit_s"),
+            Some(format!("{a} at limit [s]")),
+        ));
+        v.push(col(format!("{a}_first_at_limit_s"), None));
+    }
+    for k in 1..=case.file.loops.len() {
+        let name = format!("loop{k}_max_error");
+        v.push(col(name.clone(), Some(name)));
+    }
+    v
+}
+
+/// One plant case's row, in the order of [`plant_columns`].
+fn plant_row(c: &Case, n: usize) -> Result<Vec<f64>, String> {
+    match super::plant::plant_run(c) {
+        Ok(res) => {
+            let s = &res.summary;
+            let mut r = vec![0.0];
+            for l in &c.file.loops {
+                let act = &s.actuators[l.actuator.as_str()];
+                r.push(act.min.abs().max(act.max.abs()));
+                r.push(act.seconds_at_limit);
+                r.push(act.first_at_limit.unwrap_or(f64::NAN));
+            }
+            for k in 1..=c.file.loops.len() {
+                r.push(s.loops[&format!("loop{k}")].max_error);
+            }
+            Ok(r)
+        }
+        Err(e) if e.to_string().contains("unstable") || e.to_string().contains("diverge") => {
+            let mut r = vec![f64::NAN; n];
+            r[0] = 1.0;
+            Ok(r)
+        }
+        Err(e) => Err(e.to_string()),
+    }
+}
+
 /// Rows the terminal table shows before it says how many more OUT.csv holds.
 const TABLE_ROWS: usize = 40;
 
@@ -148,16 +199,34 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
     for ax in &axes {
         base.clone().set(&ax.name, &ax.values[0].to_string())?;
     }
+    let plant = base.file.plant.is_some();
+    // A plant's values are in its own units, shown as they are (the vehicle's deg and rpm
+    // conversions go by the vehicle's variable names).
     let axis_display: Vec<(f64, String)> = axes
         .iter()
-        .map(|ax| setting_display(&base, &ax.name))
+        .map(|ax| {
+            if !plant {
+                setting_display(&base, &ax.name)
+            } else if ["step", "interval", "start_time", "stop_time"].contains(&ax.name.as_str())
+                || ax.name.ends_with("_start")
+                || ax.name.ends_with("_duration")
+            {
+                (1.0, "s".into())
+            } else {
+                (1.0, String::new())
+            }
+        })
         .collect();
     let mut names: Vec<String> = axes
         .iter()
         .zip(&axis_display)
         .map(|(ax, (_, u))| column_name(&ax.name, u))
         .collect();
-    let columns = result_columns(&base);
+    let columns = if plant {
+        plant_columns(&base)
+    } else {
+        result_columns(&base)
+    };
     names.extend(columns.iter().map(|c| c.name.clone()));
     let figure = if a.plot.is_some() {
         Some(names.iter().position(|n| n == &a.figure).ok_or_else(|| {
@@ -196,30 +265,34 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
                     c.set(&ax.name, &v.to_string()).map_err(|e| e.to_string())?;
                 }
                 // In SI, in the order of result_columns; NaN where there is no value.
-                let row = match run_case(&c) {
-                    Ok((_, s)) => {
-                        let mut r = vec![0.0];
-                        for l in &c.file.loops {
-                            let act = &s.actuators[l.actuator.as_str()];
-                            r.push(act.min.abs().max(act.max.abs()));
-                            r.push(act.seconds_at_limit);
-                            r.push(act.first_at_limit.unwrap_or(f64::NAN));
+                let row = if plant {
+                    plant_row(&c, columns.len())?
+                } else {
+                    match run_case(&c) {
+                        Ok((_, s)) => {
+                            let mut r = vec![0.0];
+                            for l in &c.file.loops {
+                                let act = &s.actuators[l.actuator.as_str()];
+                                r.push(act.min.abs().max(act.max.abs()));
+                                r.push(act.seconds_at_limit);
+                                r.push(act.first_at_limit.unwrap_or(f64::NAN));
+                            }
+                            for k in 1..=c.file.loops.len() {
+                                r.push(s.loops[&format!("loop{k}")].max_error);
+                            }
+                            for f in ["rise_m", "max_abs_y_m", "shaft_energy_J"] {
+                                r.push(s.figures[f]);
+                            }
+                            r
                         }
-                        for k in 1..=c.file.loops.len() {
-                            r.push(s.loops[&format!("loop{k}")].max_error);
+                        // A diverging grid point is a result too (its figures are absent).
+                        Err(e) if e.to_string().contains("unstable") => {
+                            let mut r = vec![f64::NAN; columns.len()];
+                            r[0] = 1.0;
+                            r
                         }
-                        for f in ["rise_m", "max_abs_y_m", "shaft_energy_J"] {
-                            r.push(s.figures[f]);
-                        }
-                        r
+                        Err(e) => return Err(e.to_string()),
                     }
-                    // A diverging grid point is a result too (its figures are absent).
-                    Err(e) if e.to_string().contains("unstable") => {
-                        let mut r = vec![f64::NAN; columns.len()];
-                        r[0] = 1.0;
-                        r
-                    }
-                    Err(e) => return Err(e.to_string()),
                 };
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
                 if tty {

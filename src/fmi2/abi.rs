@@ -536,8 +536,8 @@ macro_rules! setter {
                         let (Some(vrs), Some(vals)) = (slice(vr, n), slice(value, n)) else {
                             return null_error(i, f, "vr or value");
                         };
-                        let vals: Vec<Value> = vals.iter().map($conv).collect();
-                        i.set(f, &$types, vrs, vals) as c_int
+                        let conv = $conv;
+                        i.set(f, &$types, vrs, &|k| conv(&vals[k])) as c_int
                     })
                 })
             }
@@ -575,7 +575,7 @@ pub unsafe extern "C" fn fmi2SetString(
                 for &p in ptrs {
                     match text(p) { Some(t) => vals.push(Value::String(t)), None => return null_error(i, f, "a string value") }
                 }
-                i.set(f, &[VarType::String], vrs, vals) as c_int
+                i.set(f, &[VarType::String], vrs, &|k| vals[k].clone()) as c_int
             })
         })
     }

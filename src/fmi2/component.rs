@@ -13,12 +13,15 @@ pub struct Described {
     pub xml: String,
     pub guid: String,
     pub spec: Option<Box<dyn std::any::Any + Send + Sync>>,
+    /// The number of continuous states (Model Exchange; counted once, checked at every call).
+    pub state_count: usize,
 }
 
 impl Described {
     pub fn new(info: ModelInfo) -> Self {
         let (xml, guid) = super::description::model_description(&info);
         Described {
+            state_count: info.states().len(),
             info,
             xml,
             guid,

@@ -372,11 +372,13 @@ impl<C: Component> Instance<C> {
         function: &str,
         ty: &[VarType],
         vrs: &[u32],
-        values: Vec<Value>,
+        value: &dyn Fn(usize) -> Value,
     ) -> Status {
         let info = &self.desc.info;
-        let mut idx = Vec::with_capacity(vrs.len());
-        for (&vr, val) in vrs.iter().zip(&values) {
+        // Every value is checked before any is set (a refused call changes nothing); no
+        // allocation on the way (a plant's inverter sets inputs at every RK4 stage).
+        for (k, &vr) in vrs.iter().enumerate() {
+            let val = &value(k);
             let i = match self.lookup(vr, ty, function) {
                 Ok(i) => i,
                 Err(s) => return s,
@@ -439,10 +441,10 @@ impl<C: Component> Instance<C> {
                     ));
                 }
             }
-            idx.push(i);
         }
-        for (i, val) in idx.into_iter().zip(values) {
-            self.store.set(i, val);
+        for (k, &vr) in vrs.iter().enumerate() {
+            let i = vr as usize;
+            self.store.set(i, value(k));
             if info.variables[i].causality == Causality::Input {
                 self.comp.input_set(i);
                 // Before the first step an input is part of the initial problem (the inverse
@@ -697,7 +699,7 @@ impl<C: Component> Instance<C> {
 
     /// The number of continuous states (Model Exchange).
     pub fn state_count(&self) -> usize {
-        self.desc.info.states().len()
+        self.desc.state_count
     }
 
     fn check_count(&self, function: &str, n: usize, what: &str) -> Result<(), Status> {
@@ -756,9 +758,13 @@ impl<C: Component> Instance<C> {
         if let Err(s) = self.state_call(f, out.len(), true) {
             return s;
         }
-        let r = self.comp.me_derivatives(&mut self.store, out);
-        let at = format!("{f} at t = {} s", crate::units::time_text(&self.time));
-        self.answer(&at, r)
+        match self.comp.me_derivatives(&mut self.store, out) {
+            Ok(()) => Status::Ok,
+            Err(e) => {
+                let at = format!("{f} at t = {} s", crate::units::time_text(&self.time));
+                self.answer(&at, Err(e))
+            }
+        }
     }
 
     /// fmi2GetNominalsOfContinuousStates: 1 for every state.

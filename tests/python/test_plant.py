@@ -162,12 +162,28 @@ def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
     assert "NpsAuvInverse offers no Model Exchange" in r.stderr, r.stderr
 
 
-def test_commands_that_do_not_run_plants_yet_say_so(tmp_path):
+def test_a_sweep_of_a_plant_case_finds_the_tank_s_gain_limit(tmp_path):
+    # Gains either side of the largest stable gain for RK4 at 0.01 s, K_max = A (278.53 -
+    # c / (2 A sqrt h0)) ~ A 278.4, for two cross-sections A (a plant parameter by name): the
+    # points beyond it diverge, the others give the single runs' figures.
     case = write_case(tmp_path / "t.json", tank_case(c_fmus()["Tank"], 100))
-    for args in [["sweep", case, "--vary", "loop1_value=1:2:2"]]:
-        r = subprocess.run([str(BIN), *args], capture_output=True, text=True)
-        assert r.returncode != 0
-        assert "this case names a plant FMU" in r.stderr, (args, r.stderr)
+    out = tmp_path / "sweep.csv"
+    text = run_cli("sweep", case, "--vary", "loop1_gain=250:310:2", "--vary", "A=1:1.1:2",
+                   "--out", str(out))
+    assert "4 manoeuvres" in text, text
+    r = read_csv(out)
+    for gain, a, diverged in zip(r["loop1_gain"], r["A"], r["diverged"]):
+        assert diverged == (1.0 if gain > a * 278.4 else 0.0), (gain, a, diverged)
+    single = tmp_path / "single.json"
+    run_cli("inverse", case, "-q", "--set", "loop1_gain=250", "--set", "A=1.1",
+            "--summary", str(single))
+    s = json.loads(single.read_text())
+    row = [i for i, (g, a) in enumerate(zip(r["loop1_gain"], r["A"])) if g == 250 and a == 1.1][0]
+    assert r["q_in_max_abs"][row] == pytest.approx(s["actuators"]["q_in"]["max"], rel=1e-12)
+    assert r["loop1_max_error"][row] == pytest.approx(s["loops"]["loop1"]["max_error"], rel=1e-12)
+
+
+def test_commands_that_do_not_run_plants_yet_say_so(tmp_path):
     cs = tank_case(c_fmus()["Tank"], 100)
     cs["plant"]["kind"] = "co-simulation"
     r = subprocess.run([str(BIN), "export", "--case", write_case(tmp_path / "cs.json", cs),
