@@ -51,7 +51,14 @@ pub fn plant_run(case: &Case) -> Result<PlantResult, Box<dyn std::error::Error +
             let calls = inv.model.calls();
             let rs = replay(&inv.model, &inv.loops, &run, settings, false)?;
             let ri = replay(&inv.model, &inv.loops, &run, settings, true)?;
-            let work = format!("{calls} derivative evaluations");
+            let work = format!(
+                "{calls} derivative evaluations, Jacobians by {}",
+                if inv.model.exact_jacobians() {
+                    "fmi2GetDirectionalDerivative"
+                } else {
+                    "central differences"
+                }
+            );
             (
                 info,
                 inv.loops,

@@ -86,6 +86,19 @@ pub trait Component: Clone + Send + 'static {
     fn me_derivatives(&mut self, _store: &mut Store, _out: &mut [f64]) -> Result<(), String> {
         Err("this FMU offers no Model Exchange".into())
     }
+    /// Model Exchange: `out[k]` = sum over j of d(unknowns[k])/d(knowns[j]) seed[j] at the current
+    /// states and inputs; unknowns are state derivatives, knowns states or inputs (variable
+    /// indices, checked by the instance).
+    fn me_directional(
+        &mut self,
+        _store: &mut Store,
+        _unknowns: &[usize],
+        _knowns: &[usize],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this FMU provides no directional derivatives in Model Exchange".into())
+    }
     /// The dynamic state (the store is written separately).
     fn encode(&self, w: &mut Writer);
     /// Restore the dynamic state into a component set up from the same store.

@@ -89,7 +89,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         me.push_attribute(("canNotUseMemoryManagementFunctions", "true"));
         me.push_attribute(("canGetAndSetFMUstate", "true"));
         me.push_attribute(("canSerializeFMUstate", "true"));
-        me.push_attribute(("providesDirectionalDerivative", "false"));
+        me.push_attribute(("providesDirectionalDerivative", "true"));
         emit(Event::Empty(me));
     }
 

@@ -366,6 +366,56 @@ impl Component for ForwardFmu {
         Ok(())
     }
 
+    fn me_directional(
+        &mut self,
+        store: &mut Store,
+        unknowns: &[usize],
+        knowns: &[usize],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        use crate::model::GenericModel;
+        use num_dual::Dual64;
+        let u = self.inputs(store);
+        let model = self.model.as_ref().ok_or("the model is not set up")?;
+        self.me_input(store)?;
+        // Seeds: a state's on its state, an input's on the command before the actuators (the
+        // limits then pass the seed on or stop it, as they do the value).
+        let mut xd = self.x.map(Dual64::from);
+        let mut ud = u.map(Dual64::from);
+        for (&k, &s) in knowns.iter().zip(seed) {
+            if let Some(i) = k
+                .checked_sub(STATE0)
+                .filter(|&i| i < crate::model::N_STATES)
+            {
+                xd[i].eps += s;
+            } else if let Some(i) = k.checked_sub(IN0).filter(|&i| i < N_INPUTS) {
+                ud[i].eps += s;
+            } else {
+                return Err(format!(
+                    "known {}: expected a state or an input",
+                    Self::described().info.variables[k].name
+                ));
+            }
+        }
+        let dual = model.lift::<Dual64>();
+        let (us, _) = model.actuators.shape(&ud, None, self.h_int);
+        let f = dual.derivative(&xd, &us).map_err(|e| e.to_string())?;
+        for (o, &k) in out.iter_mut().zip(unknowns) {
+            let i = k
+                .checked_sub(self.der0)
+                .filter(|&i| i < crate::model::N_STATES)
+                .ok_or_else(|| {
+                    format!(
+                        "unknown {}: expected a state derivative",
+                        Self::described().info.variables[k].name
+                    )
+                })?;
+            *o = f[i].eps;
+        }
+        Ok(())
+    }
+
     fn encode(&self, w: &mut Writer) {
         w.f64s(self.x.as_slice());
         w.bool(self.prev_u.is_some());

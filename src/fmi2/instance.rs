@@ -569,6 +569,9 @@ impl<C: Component> Instance<C> {
         seed: &[f64],
     ) -> Result<Vec<f64>, Status> {
         let f = "fmi2GetDirectionalDerivative";
+        if self.model_exchange {
+            return self.me_directional(unknowns, knowns, seed);
+        }
         if !self.desc.info.provides_directional_derivative {
             return Err(self.error(&format!(
                 "{f}: not provided by this FMU (providesDirectionalDerivative=\"false\")"
@@ -608,6 +611,56 @@ impl<C: Component> Instance<C> {
             out.push(sum);
         }
         Ok(out)
+    }
+
+    /// fmi2GetDirectionalDerivative in Model Exchange: of state derivatives with respect to
+    /// states and inputs, at the current states and inputs.
+    fn me_directional(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> Result<Vec<f64>, Status> {
+        let f = "fmi2GetDirectionalDerivative";
+        if !matches!(self.phase, Phase::EventMode | Phase::ContinuousTimeMode) {
+            return Err(self.error(&format!(
+                "{f}: in Model Exchange only in event or continuous-time mode (now {:?})",
+                self.phase
+            )));
+        }
+        let info = &self.desc.info;
+        let mut ki = Vec::with_capacity(knowns.len());
+        for &k in knowns {
+            let i = self.lookup(k, &[VarType::Real], f)?;
+            let v = &info.variables[i];
+            let is_state = info.variables.iter().any(|d| d.derivative_of == Some(i));
+            if !(is_state || v.causality == Causality::Input) {
+                return Err(self.error(&format!(
+                    "{f}: known {} is neither a continuous state nor an input",
+                    v.name
+                )));
+            }
+            ki.push(i);
+        }
+        let mut ui = Vec::with_capacity(unknowns.len());
+        for &u in unknowns {
+            let i = self.lookup(u, &[VarType::Real], f)?;
+            if info.variables[i].derivative_of.is_none() {
+                return Err(self.error(&format!(
+                    "{f}: unknown {} is not a state derivative (Model Exchange gives those)",
+                    info.variables[i].name
+                )));
+            }
+            ui.push(i);
+        }
+        let mut out = vec![0.0; ui.len()];
+        match self
+            .comp
+            .me_directional(&mut self.store, &ui, &ki, seed, &mut out)
+        {
+            Ok(()) => Ok(out),
+            Err(e) => Err(self.error(&format!("{f}: {e}"))),
+        }
     }
 
     pub fn input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {

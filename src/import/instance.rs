@@ -422,6 +422,30 @@ impl Instance {
         self.check("fmi2GetDerivatives", s).map(|_| ())
     }
 
+    /// fmi2GetDirectionalDerivative: `out[k]` = sum over j of d(unknowns[k])/d(knowns[j]) seed[j].
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ImportError> {
+        let n = knowns.len().min(seed.len());
+        let m = unknowns.len().min(out.len());
+        let s = unsafe {
+            (self.api.get_directional_derivative)(
+                self.c,
+                unknowns.as_ptr(),
+                m,
+                knowns.as_ptr(),
+                n,
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetDirectionalDerivative", s).map(|_| ())
+    }
+
     pub fn get_real(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
         let mut out = vec![0.0; vrs.len()];
         let s = unsafe { (self.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };

@@ -37,6 +37,9 @@ struct Shared {
     nx: usize,
     nu: usize,
     input_vrs: Vec<u32>,
+    /// Where the FMU provides directional derivatives: the value references of the state
+    /// derivatives (unknowns) and of the states then the inputs (knowns).
+    directional: Option<(Vec<u32>, Vec<u32>)>,
     /// Derivative evaluations so far (each: one SetReal, one SetContinuousStates, one
     /// GetDerivatives).
     calls: AtomicU64,
@@ -46,6 +49,40 @@ struct Inner {
     inst: Instance,
     /// The derivatives' buffer, reused from call to call.
     dx: Vec<f64>,
+}
+
+impl<T> FmuPlant<T> {
+    /// The derivative along (dx, du) at (x, u) from fmi2GetDirectionalDerivative.
+    fn directional(
+        &self,
+        x: &SVector<f64, MAX_STATES>,
+        u: &SVector<f64, MAX_INPUTS>,
+        dx: &SVector<f64, MAX_STATES>,
+        du: &SVector<f64, MAX_INPUTS>,
+        (unknowns, knowns): &(Vec<u32>, Vec<u32>),
+    ) -> Result<(SVector<f64, MAX_STATES>, SVector<f64, MAX_STATES>), ModelError> {
+        let f0 = self.eval(x, u)?;
+        let s = &self.shared;
+        let seed: Vec<f64> = dx.as_slice()[..s.nx]
+            .iter()
+            .chain(&du.as_slice()[..s.nu])
+            .copied()
+            .collect();
+        let mut out = vec![0.0; s.nx];
+        let mut guard = s.inner.lock().unwrap_or_else(|e| e.into_inner());
+        guard
+            .inst
+            .get_directional_derivative(unknowns, knowns, &seed, &mut out)
+            .map_err(plant_err)?;
+        let mut d = SVector::<f64, MAX_STATES>::zeros();
+        d.as_mut_slice()[..s.nx].copy_from_slice(&out);
+        Ok((f0, d))
+    }
+
+    /// Whether Jacobians come from the FMU's directional derivatives (else from differences).
+    pub fn exact_jacobians(&self) -> bool {
+        self.shared.directional.is_some()
+    }
 }
 
 /// A plant FMU as a model in scalar `T` (f64, or [`Dual64`] for Jacobians).
@@ -160,6 +197,12 @@ impl<T: Scalar> Model<T, MAX_STATES, MAX_INPUTS> for FmuPlant<T> {
         ) {
             let (x0, dx) = (x.map(|d| d.re), x.map(|d| d.eps));
             let (u0, du) = (u.map(|d| d.re), u.map(|d| d.eps));
+            if let Some(vrs) = &self.shared.directional {
+                let (f0, slope) = self.directional(&x0, &u0, &dx, &du, vrs)?;
+                let out =
+                    SVector::<Dual64, MAX_STATES>::from_fn(|i, _| Dual64::new(f0[i], slope[i]));
+                return same(out);
+            }
             let f0 = self.eval(&x0, &u0)?;
             let norm = dx.amax().max(du.amax());
             let slope = if norm == 0.0 {
@@ -493,6 +536,19 @@ pub fn me_inverter(
         nx,
         nu,
         input_vrs: setup.inputs.iter().map(|&i| md.variables[i].vr).collect(),
+        directional: md
+            .me
+            .as_ref()
+            .is_some_and(|m| m.directional_derivative)
+            .then(|| {
+                let unknowns = states.iter().map(|&(_, d)| md.variables[d].vr).collect();
+                let knowns = states
+                    .iter()
+                    .map(|&(s, _)| md.variables[s].vr)
+                    .chain(setup.inputs.iter().map(|&i| md.variables[i].vr))
+                    .collect();
+                (unknowns, knowns)
+            }),
         calls: AtomicU64::new(0),
     });
     let default_u = setup.default_u;

@@ -82,6 +82,54 @@ def test_the_derivatives_are_the_model_s_and_readable_as_der_variables(fmus, tmp
     f.freeInstance()
 
 
+def test_directional_derivatives_are_the_jacobian_of_the_derivatives(fmus, tmp_path):
+    # fmi2GetDirectionalDerivative in Model Exchange: d der(x) / d(x, u) along a seed, from dual
+    # numbers in the FMU; checked column by column against central differences of
+    # fmi2GetDerivatives at a turning dive (every coupling active), and refused for a known that
+    # is neither a state nor an input.
+    md, f, messages = _instance(fmus["forward"], tmp_path, FMU2Model, "jac")
+    assert md.modelExchange.providesDirectionalDerivative
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    inputs = ["delta_r", "delta_s", "delta_bs", "delta_bp", "n", "B"]
+    f.setupExperiment(startTime=0.0)
+    f.enterInitializationMode()
+    f.exitInitializationMode()
+    f.newDiscreteStates()
+    f.enterContinuousTimeMode()
+    x0 = np.array([4.9, 0.1, 0.2, 0.02, -0.03, 0.05, 10.0, 2.0, 5.0, 0.05, 0.08, 0.7])
+    u0 = np.array([math.radians(5), math.radians(3), 0.01, -0.02, 1340 * RPM, 0.0])
+
+    def deriv(x, u):
+        f.setReal([vr[n] for n in inputs], list(u))
+        f.setContinuousStates((ctypes.c_double * 12)(*x), 12)
+        d = (ctypes.c_double * 12)()
+        f.getDerivatives(d, 12)
+        return np.array(d)
+
+    unknowns = [vr[f"der({s})"] for s in STATES]
+    knowns = [vr[s] for s in STATES] + [vr[n] for n in inputs]
+    worst = 0.0
+    for j in range(18):
+        seed = np.zeros(18)
+        seed[j] = 1.0
+        h = 1e-6 * max(1.0, abs(np.concatenate([x0, u0])[j]))
+        dx, du = seed[:12] * h, seed[12:] * h
+        fd = (deriv(x0 + dx, u0 + du) - deriv(x0 - dx, u0 - du)) / (2 * h)
+        deriv(x0, u0)
+        dd = np.array(f.getDirectionalDerivative(unknowns, knowns, list(seed)))
+        scale = max(np.max(np.abs(fd)), 1e-6)
+        worst = max(worst, np.max(np.abs(dd - fd)) / scale)
+    # Differences at h = 1e-6 are good to about 1e-6 here (|u| u terms, the cross-flow
+    # integral); a wrong entry would be off by its own size.
+    assert worst < 2e-5, worst
+    with pytest.raises(FMICallException):
+        f.getDirectionalDerivative(unknowns, [vr["step"]], [1.0])
+    assert any("known step is neither a continuous state nor an input" in m[2]
+               for m in messages), messages
+    f.terminate()
+    f.freeInstance()
+
+
 def test_model_exchange_refuses_a_rate_limit_and_co_simulation_refuses_me_calls(fmus, tmp_path):
     md, f, messages = _instance(fmus["forward"], tmp_path, FMU2Model, "me")
     vr = {v.name: v.valueReference for v in md.modelVariables}

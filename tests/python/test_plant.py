@@ -27,6 +27,7 @@ def test_npsauv_as_a_plant_gives_the_built_in_inverse_simulation(fmus, tmp_path)
     plant_csv, builtin_csv = tmp_path / "plant.csv", tmp_path / "builtin.csv"
     out = run_cli("inverse", write_case(tmp_path / "plant.json", case), "--out", str(plant_csv))
     assert "on plant NpsAuv (model-exchange, 12 states, 6 inputs)" in out, out
+    assert "Jacobians by fmi2GetDirectionalDerivative" in out, out
     run_cli("inverse", "paper-5.2a", "-q", "--out", str(builtin_csv))
     plant, builtin = read_csv(plant_csv), read_csv(builtin_csv)
     np.testing.assert_array_equal(plant["time"], builtin["time"])
