@@ -22,7 +22,8 @@ pub struct ExportArgs {
     trivial: bool,
     /// Write only an inverse FMU exported for this case (a built-in case or a case file):
     /// `<out>/NpsAuvInverse-<case name>.fmu`, whose start values, units and reference inputs
-    /// are that case's.
+    /// are that case's; for a case that names a Model Exchange plant FMU,
+    /// `<out>/<Plant>Inverse-<case name>.fmu` with the plant FMU in its resources.
     #[arg(long, value_name = "CASE")]
     case: Option<String>,
 }
