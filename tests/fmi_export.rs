@@ -178,6 +178,24 @@ fn file_uris_are_decoded() {
     );
     assert_eq!(uri_to_path("http://example.com/x"), None);
     assert_eq!(uri_to_path("file:///tmp/%zz"), None);
+    // A Windows host: the drive letter after file:/// starts the path (as Wine and Windows
+    // masters pass it), also with localhost and escapes; a POSIX host keeps the slash.
+    assert_eq!(
+        uri_to_path_on("file:///C:/Users/a%20b/res", true).as_deref(),
+        Some("C:/Users/a b/res")
+    );
+    assert_eq!(
+        uri_to_path_on("file://localhost/Z:/tmp/x", true).as_deref(),
+        Some("Z:/tmp/x")
+    );
+    assert_eq!(
+        uri_to_path_on("file:///tmp/x", true).as_deref(),
+        Some("/tmp/x")
+    );
+    assert_eq!(
+        uri_to_path_on("file:///C:/x", false).as_deref(),
+        Some("/C:/x")
+    );
 }
 
 #[test]

@@ -132,9 +132,44 @@ extern "C" fn release_statics() {
     }
 }
 
+// The cleanup runs when the library is unloaded, on every platform: an ELF destructor (Linux
+// and the other ELF systems), a __cxa_atexit handler tied to this image (macOS: dlclose runs
+// it), DllMain's process detach (Windows).
+#[cfg(all(unix, not(target_vendor = "apple")))]
 #[used]
 #[unsafe(link_section = ".fini_array")]
 static RELEASE_STATICS: extern "C" fn() = release_statics;
+
+#[cfg(target_vendor = "apple")]
+mod apple_cleanup {
+    use std::ffi::{c_int, c_void};
+    unsafe extern "C" {
+        static __dso_handle: u8;
+        fn __cxa_atexit(f: extern "C" fn(*mut c_void), arg: *mut c_void, dso: *const u8) -> c_int;
+    }
+    extern "C" fn run(_: *mut c_void) {
+        super::release_statics();
+    }
+    extern "C" fn register() {
+        // SAFETY: __dso_handle identifies this image; the handler runs at its unload.
+        unsafe { __cxa_atexit(run, std::ptr::null_mut(), &raw const __dso_handle) };
+    }
+    #[used]
+    #[unsafe(link_section = "__DATA,__mod_init_func")]
+    static REGISTER: extern "C" fn() = register;
+}
+
+/// Windows: release the statics when the DLL is unloaded by FreeLibrary (not at process exit,
+/// where `reserved` is non-NULL and other threads may have been stopped inside a call).
+#[cfg(windows)]
+#[unsafe(no_mangle)]
+extern "system" fn DllMain(_module: *mut c_void, reason: u32, reserved: *mut c_void) -> c_int {
+    const DLL_PROCESS_DETACH: u32 = 0;
+    if reason == DLL_PROCESS_DETACH && reserved.is_null() {
+        release_statics();
+    }
+    1
+}
 
 /// The number of live instances in this process (for leak tests).
 pub fn live_instances() -> usize {
@@ -211,6 +246,21 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 
 /// Percent-decode a file URI to a path: file:///abs/path or file:/abs/path.
 pub fn uri_to_path(uri: &str) -> Option<String> {
+    uri_to_path_on(uri, cfg!(windows))
+}
+
+/// [`uri_to_path`] as a Windows host reads it (`windows`: `file:///C:/x` is `C:/x`) or a POSIX
+/// one.
+pub fn uri_to_path_on(uri: &str, windows: bool) -> Option<String> {
+    let path = decode_file_uri(uri)?;
+    let b = path.as_bytes();
+    if windows && b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && b[2] == b':' {
+        return Some(path[1..].to_string());
+    }
+    Some(path)
+}
+
+fn decode_file_uri(uri: &str) -> Option<String> {
     let rest = uri
         .strip_prefix("file://")
         .map(|r| r.strip_prefix("localhost").unwrap_or(r))

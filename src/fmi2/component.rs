@@ -86,7 +86,7 @@ pub trait Component: Clone + Send + 'static {
     fn me_derivatives(&mut self, _store: &mut Store, _out: &mut [f64]) -> Result<(), String> {
         Err("this FMU offers no Model Exchange".into())
     }
-    /// Model Exchange: `out[k]` = sum over j of d(unknowns[k])/d(knowns[j]) seed[j] at the current
+    /// Model Exchange: `out[k]` = the sum over j of `d(unknowns[k])/d(knowns[j]) * seed[j]` at the current
     /// states and inputs; unknowns are state derivatives, knowns states or inputs (variable
     /// indices, checked by the instance).
     fn me_directional(

@@ -107,11 +107,7 @@ impl Fmu {
             )));
         }
         let id = cs_id.or(me_id).unwrap_or_default();
-        let lib = dir
-            .path
-            .join("binaries")
-            .join("linux64")
-            .join(format!("{id}.so"));
+        let lib = platform_binary(&dir.path, &id);
         let api = Api::load(&lib)?;
         let group = |offered: bool, what: &str| {
             if offered {
@@ -180,8 +176,7 @@ impl Fmu {
         let cname = CString::new(name)
             .map_err(|_| ImportError::Usage("instance name contains NUL".into()))?;
         let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let res = self.dir.path.join("resources");
-        let uri = CString::new(format!("file://{}", res.display())).unwrap_or_default();
+        let uri = CString::new(file_uri(&self.dir.path.join("resources"))).unwrap_or_default();
         // SAFETY: all pointers are live for the call; the callbacks and their environment are
         // kept by the Instance for its whole life.
         let c = unsafe {
@@ -221,6 +216,51 @@ impl Fmu {
             saved: std::ptr::null_mut(),
         })
     }
+}
+
+/// The FMI 2.0 platform folders and library suffixes, the host's first: `binaries/win64`
+/// (.dll), `darwin64` (.dylib), `linux64` (.so); on Linux ARM `aarch64-linux` (the FMI 3 name,
+/// which invsim's FMUs carry) before `linux64` (where an FMU exported for that host puts it).
+pub const HOST_PLATFORMS: &[(&str, &str)] = if cfg!(windows) {
+    &[("win64", "dll")]
+} else if cfg!(target_vendor = "apple") {
+    &[("darwin64", "dylib")]
+} else if cfg!(target_arch = "aarch64") {
+    &[("aarch64-linux", "so"), ("linux64", "so")]
+} else {
+    &[("linux64", "so")]
+};
+
+/// The binary of model `id` for this host in the unpacked FMU at `dir` (the first platform
+/// folder that has it; the first candidate when none does, for the error message).
+pub fn platform_binary(dir: &Path, id: &str) -> std::path::PathBuf {
+    let candidates: Vec<_> = HOST_PLATFORMS
+        .iter()
+        .map(|(p, ext)| dir.join("binaries").join(p).join(format!("{id}.{ext}")))
+        .collect();
+    candidates
+        .iter()
+        .find(|p| p.exists())
+        .unwrap_or(&candidates[0])
+        .clone()
+}
+
+/// A file URI for a local folder: `file:///tmp/x`, and on Windows `file:///C:/x` (forward
+/// slashes; spaces and other reserved bytes percent-encoded).
+pub fn file_uri(path: &Path) -> String {
+    let text = path.display().to_string().replace('\\', "/");
+    let mut out = String::from("file://");
+    if !text.starts_with('/') {
+        out.push('/');
+    }
+    for b in text.bytes() {
+        if b.is_ascii_alphanumeric() || b"/-._~:".contains(&b) {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
 }
 
 /// One instance. Not Sync; Send because the FMU must allow stepping from another thread.
@@ -422,7 +462,7 @@ impl Instance {
         self.check("fmi2GetDerivatives", s).map(|_| ())
     }
 
-    /// fmi2GetDirectionalDerivative: `out[k]` = sum over j of d(unknowns[k])/d(knowns[j]) seed[j].
+    /// fmi2GetDirectionalDerivative: `out[k]` = the sum over j of `d(unknowns[k])/d(knowns[j]) * seed[j]`.
     pub fn get_directional_derivative(
         &mut self,
         unknowns: &[u32],

@@ -50,7 +50,11 @@ macro_rules! api {
             pub fn load(path: &Path) -> Result<$api, ImportError> {
                 let err = |message: String| ImportError::Library { library: path.to_path_buf(), message };
                 if !path.exists() {
-                    return Err(err("the FMU has no binary for this platform (binaries/linux64/<modelIdentifier>.so)".into()));
+                    return Err(err(format!(
+                        "the FMU has no binary for this platform (binaries/{}/<modelIdentifier>.{})",
+                        super::instance::HOST_PLATFORMS[0].0,
+                        super::instance::HOST_PLATFORMS[0].1
+                    )));
                 }
                 // SAFETY: loading a library runs its initialisers; an FMU binary is trusted code
                 // once the user chooses to run it (as in every FMI master).
