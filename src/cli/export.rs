@@ -20,6 +20,15 @@ pub struct ExportArgs {
     /// Also build Trivial.fmu, the benchmark reference (a master's own cost per step).
     #[arg(long)]
     trivial: bool,
+    /// The folder of the other platforms' libraries, one subfolder per FMI platform (win64,
+    /// aarch64-linux, darwin64, linux64), as scripts/cross-build leaves them (default:
+    /// target/platforms/<profile> beside the library).
+    #[arg(long, value_name = "DIR")]
+    platforms: Option<PathBuf>,
+    /// Export for one host instead: `aarch64-linux` packs the ARM Linux library as
+    /// binaries/linux64 alone (fmpy's FMI 2 loader on ARM Linux looks there only).
+    #[arg(long, value_name = "PLATFORM")]
+    platform: Option<String>,
     /// Write only an inverse FMU exported for this case (a built-in case or a case file):
     /// `<out>/NpsAuvInverse-<case name>.fmu`, whose start values, units and reference inputs
     /// are that case's; for a case that names a Model Exchange plant FMU,
@@ -54,7 +63,7 @@ fn default_library() -> Result<PathBuf, Box<dyn std::error::Error>> {
 /// binary will build it at instantiation, then the archive.
 fn plant_inverse(
     case: &invsim::case::Case,
-    lib: &std::path::Path,
+    libs: &[(String, PathBuf)],
     out: &std::path::Path,
 ) -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
     use invsim::fmi2::plant_table::{PLANT_FILE, described_for, packed_case_text};
@@ -79,7 +88,7 @@ fn plant_inverse(
         d.info.model_name,
         invsim::package::inverse_file_name(&case.file.name).trim_start_matches("NpsAuvInverse-")
     );
-    let p = invsim::package::build_fmu_as(d, lib, out, &file)?;
+    let p = invsim::package::build_fmu_for(d, libs, out, &file)?;
     println!(
         "{} ({} for case {}, plant {} packed in its resources, GUID {})",
         p.display(),
@@ -91,16 +100,109 @@ fn plant_inverse(
     Ok(p)
 }
 
+/// The FMI platforms an FMU can carry, their library's file name from cargo, and what builds it.
+const PLATFORMS: [(&str, &str, &str); 4] = [
+    (
+        "linux64",
+        "libinvsim.so",
+        "glibc 2.28 baseline: cargo-zigbuild and zig",
+    ),
+    ("win64", "invsim.dll", "x86_64-w64-mingw32-gcc"),
+    ("aarch64-linux", "libinvsim.so", "aarch64-linux-gnu-gcc"),
+    (
+        "darwin64",
+        "libinvsim.dylib",
+        "cargo-zigbuild, zig and llvm-lipo",
+    ),
+];
+
+/// The binaries to pack, by FMI platform folder: the host's library as linux64 unless a
+/// cross-built one is there and current, and every other platform found in `dir`; a platform
+/// missing or older than the host library is reported and left out.
+fn platform_libraries(
+    host: &std::path::Path,
+    dir: &std::path::Path,
+    only: Option<&str>,
+) -> Result<Vec<(String, PathBuf)>, Box<dyn std::error::Error>> {
+    let built = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let host_time = built(host);
+    let find = |platform: &str, file: &str| {
+        let p = dir.join(platform).join(file);
+        match (built(&p), host_time) {
+            (Some(t), Some(h)) if t >= h => Some(p),
+            (Some(_), _) => {
+                eprintln!(
+                    "export: {} is older than {}: not packed (run scripts/cross-build)",
+                    p.display(),
+                    host.display()
+                );
+                None
+            }
+            (None, _) => None,
+        }
+    };
+    if let Some(platform) = only {
+        if platform != "aarch64-linux" {
+            return Err(format!("--platform {platform}: expected aarch64-linux").into());
+        }
+        let p = find("aarch64-linux", "libinvsim.so").ok_or_else(|| {
+            format!(
+                "--platform aarch64-linux: no current {} (build it with `scripts/cross-build \
+                 aarch64-linux`)",
+                dir.join("aarch64-linux/libinvsim.so").display()
+            )
+        })?;
+        return Ok(vec![("linux64".into(), p)]);
+    }
+    let mut libs = Vec::new();
+    let mut missing = Vec::new();
+    for (platform, file, needs) in PLATFORMS {
+        match (platform, find(platform, file)) {
+            ("linux64", found) => libs.push((
+                "linux64".to_string(),
+                found.unwrap_or_else(|| host.to_path_buf()),
+            )),
+            (_, Some(p)) => libs.push((platform.to_string(), p)),
+            (_, None) => missing.push(format!("{platform} (needs {needs})")),
+        }
+    }
+    if !missing.is_empty() {
+        eprintln!(
+            "export: not packed: {}; `scripts/cross-build` builds them into {}",
+            missing.join(", "),
+            dir.display()
+        );
+    }
+    Ok(libs)
+}
+
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
-    let lib = match a.library {
-        Some(l) => l,
+    let lib = match &a.library {
+        Some(l) => l.clone(),
         None => default_library()?,
     };
+    let dir = a.platforms.clone().unwrap_or_else(|| {
+        let folder = lib.parent().unwrap_or(std::path::Path::new("."));
+        let profile = folder.file_name().unwrap_or_default();
+        folder
+            .parent()
+            .unwrap_or(std::path::Path::new("."))
+            .join("platforms")
+            .join(profile)
+    });
+    let libs = platform_libraries(&lib, &dir, a.platform.as_deref())?;
+    println!(
+        "platforms: {}",
+        libs.iter()
+            .map(|(p, l)| format!("{p} ({})", l.display()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     let inverse_for =
         |case: &invsim::case::Case| -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
             let d = invsim::fmi2::inverse_table::described_for_case(case)?;
             let file = invsim::package::inverse_file_name(&case.file.name);
-            let p = invsim::package::build_fmu_as(d, &lib, &a.out, &file)?;
+            let p = invsim::package::build_fmu_for(d, &libs, &a.out, &file)?;
             println!(
                 "{} (NpsAuvInverse for case {}, GUID {})",
                 p.display(),
@@ -112,14 +214,14 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(name) = &a.case {
         let case = invsim::case::Case::load(name)?;
         if case.file.plant.is_some() {
-            plant_inverse(&case, &lib, &a.out)?;
+            plant_inverse(&case, &libs, &a.out)?;
         } else {
             inverse_for(&case)?;
         }
         return Ok(());
     }
     for d in invsim::package::all() {
-        let p = invsim::package::build_fmu(d, &lib, &a.out)?;
+        let p = invsim::package::build_fmu_for(d, &libs, &a.out, d.info.model_identifier)?;
         println!("{} ({}, GUID {})", p.display(), d.info.model_name, d.guid);
     }
     inverse_for(&invsim::case::Case::load(
@@ -148,7 +250,8 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
         println!("{}", osp.display());
     }
     if a.trivial {
-        let p = invsim::package::build_fmu(invsim::package::trivial(), &lib, &a.out)?;
+        let t = invsim::package::trivial();
+        let p = invsim::package::build_fmu_for(t, &libs, &a.out, t.info.model_identifier)?;
         println!("{} (benchmark reference)", p.display());
     }
     if let Some(dir) = a.descriptions {

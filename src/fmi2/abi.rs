@@ -160,15 +160,20 @@ mod apple_cleanup {
 }
 
 /// Windows: release the statics when the DLL is unloaded by FreeLibrary (not at process exit,
-/// where `reserved` is non-NULL and other threads may have been stopped inside a call).
+/// where `reserved` is non-NULL and other threads may have been stopped inside a call). A TLS
+/// callback sees the same notifications as DllMain without being an export of the DLL.
 #[cfg(windows)]
-#[unsafe(no_mangle)]
-extern "system" fn DllMain(_module: *mut c_void, reason: u32, reserved: *mut c_void) -> c_int {
-    const DLL_PROCESS_DETACH: u32 = 0;
-    if reason == DLL_PROCESS_DETACH && reserved.is_null() {
-        release_statics();
+mod windows_cleanup {
+    use std::ffi::c_void;
+    extern "system" fn on_notify(_module: *mut c_void, reason: u32, reserved: *mut c_void) {
+        const DLL_PROCESS_DETACH: u32 = 0;
+        if reason == DLL_PROCESS_DETACH && reserved.is_null() {
+            super::release_statics();
+        }
     }
-    1
+    #[used]
+    #[unsafe(link_section = ".CRT$XLB")]
+    static ON_NOTIFY: extern "system" fn(*mut c_void, u32, *mut c_void) = on_notify;
 }
 
 /// The number of live instances in this process (for leak tests).

@@ -20,7 +20,7 @@ use super::progress::Progress;
 use super::simulate::{Results, apply_start, parse_start, settable_in_instantiated};
 use super::system::System;
 use crate::error::ImportError;
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 
 /// Settings of a co-simulation run (unset: the system's, then 0 / the first FMU's stop / 0.1).
 #[derive(Clone, Debug, Default)]
@@ -209,14 +209,14 @@ fn plan(
     let mut graph = Graph::default();
     // Graph node -> what the exchange does there.
     let mut node_op: Vec<Op> = Vec::new();
-    let mut output_of: HashMap<(usize, usize), usize> = HashMap::new();
+    let mut output_of: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     let mut outputs: Vec<(usize, usize)> = Vec::new();
     let mut output_node: Vec<usize> = Vec::new();
     let mut input_node: Vec<usize> = Vec::new();
     let mut links: Vec<Link> = Vec::new();
     let mut source = Vec::new();
     let mut delayed = Vec::new();
-    let mut fed: HashMap<(usize, usize), usize> = HashMap::new();
+    let mut fed: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     for c in &system.connections {
         let (fi, ti) = (index(&c.from.0)?, index(&c.to.0)?);
         let from = (fi, var(fi, &c.from.1)?);

@@ -3,7 +3,7 @@
 
 use crate::error::ImportError;
 use serde::Deserialize;
-use std::collections::HashSet;
+use std::collections::BTreeSet;
 
 #[derive(Deserialize, Debug)]
 struct RawMd {
@@ -392,7 +392,7 @@ impl ModelDescription {
             })
             .collect();
         let mut variables = Vec::new();
-        let mut names = HashSet::new();
+        let mut names = BTreeSet::new();
         for v in raw.variables.map(|v| v.vars).unwrap_or_default() {
             let where_ = format!("ScalarVariable '{}'", v.name);
             let (kind, t) = match (v.real, v.integer, v.boolean, v.string, v.enumeration) {

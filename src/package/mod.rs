@@ -202,8 +202,34 @@ pub fn build_fmu_as(
     out: &Path,
     file: &str,
 ) -> Result<PathBuf, String> {
+    build_fmu_for(d, &[("linux64".into(), library.to_path_buf())], out, file)
+}
+
+/// The file name of model `id`'s binary in FMI platform folder `platform`.
+pub fn binary_name(platform: &str, id: &str) -> String {
+    match platform {
+        "win64" => format!("{id}.dll"),
+        "darwin64" => format!("{id}.dylib"),
+        _ => format!("{id}.so"),
+    }
+}
+
+/// Write `<out>/<file>.fmu` with one binary per (FMI platform folder, library).
+pub fn build_fmu_for(
+    d: &Described,
+    libraries: &[(String, PathBuf)],
+    out: &Path,
+    file: &str,
+) -> Result<PathBuf, String> {
     let id = d.info.model_identifier;
-    let lib = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+    let mut libs = Vec::new();
+    for (platform, library) in libraries {
+        let bytes = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+        libs.push((
+            format!("binaries/{platform}/{}", binary_name(platform, id)),
+            bytes,
+        ));
+    }
     fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{file}.fmu"));
     let tmp = out.join(format!(".{file}.fmu.tmp"));
@@ -213,11 +239,10 @@ pub fn build_fmu_as(
         let opt = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
         z.start_file("modelDescription.xml", opt)?;
         z.write_all(d.xml.as_bytes())?;
-        z.start_file(
-            format!("binaries/linux64/{id}.so"),
-            opt.unix_permissions(0o755),
-        )?;
-        z.write_all(&lib)?;
+        for (name, bytes) in &libs {
+            z.start_file(name.as_str(), opt.unix_permissions(0o755))?;
+            z.write_all(bytes)?;
+        }
         z.start_file("documentation/index.html", opt)?;
         z.write_all(documentation(&d.info).as_bytes())?;
         z.start_file("documentation/LICENSE.txt", opt)?;

@@ -234,10 +234,16 @@ def test_the_inverse_fmu_of_the_tank_is_valid_and_equals_the_cli(tmp_path):
     while t < 30.0 - 1e-9:
         slave.doStep(t, 0.5)
         t += 0.5
-    blob = slave.serializeFMUstate(slave.getFMUstate())
+    state = slave.getFMUstate()
+    blob = slave.serializeFMUstate(state)
+    slave.freeFMUstate(state)
     runs = []
     for _ in range(2):
-        slave.setFMUstate(slave.deSerializeFMUstate(blob))
+        # A state holds the plant instance too: each is freed, or its unpacked plant FMU
+        # outlives the run.
+        restored = slave.deSerializeFMUstate(blob)
+        slave.setFMUstate(restored)
+        slave.freeFMUstate(restored)
         tt = 30.0
         while tt < 60.0 - 1e-9:
             slave.doStep(tt, 0.5)
