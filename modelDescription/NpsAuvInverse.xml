@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{28302240-7adb-3184-ec67-6e663406a320}" description="Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case paper-5.1a: u -&gt; n, psi -&gt; delta_r, theta -&gt; delta_s" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{870cd86e-d8a7-afc0-457c-2d977c2e4466}" description="Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case paper-5.1a: u -&gt; n, psi -&gt; delta_r, theta -&gt; delta_s" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NpsAuvInverse" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -211,19 +211,19 @@
       <Real unit="m/s" start="1.9994387540339553"/>
     </ScalarVariable>
     <ScalarVariable name="initial_v" valueReference="40" description="Initial v, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="-1.6325297427677695e-18"/>
+      <Real unit="m/s" start="-8.983190508449072e-22"/>
     </ScalarVariable>
     <ScalarVariable name="initial_w" valueReference="41" description="Initial w, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="-2.4051476666985955e-18"/>
+      <Real unit="m/s" start="-4.499830220545793e-22"/>
     </ScalarVariable>
     <ScalarVariable name="initial_p" valueReference="42" description="Initial p, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="-8.341586491082695e-19"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="5.5315758451007965e-21"/>
     </ScalarVariable>
     <ScalarVariable name="initial_q" valueReference="43" description="Initial q, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="-1.8147904816601763e-19"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="-2.5728623753365455e-20"/>
     </ScalarVariable>
     <ScalarVariable name="initial_r" valueReference="44" description="Initial r, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="7.091289125041416e-19"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="2.1951302823498894e-22"/>
     </ScalarVariable>
     <ScalarVariable name="initial_x" valueReference="45" description="Initial x, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
@@ -235,13 +235,13 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="initial_phi" valueReference="48" description="Initial phi, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-7.229430660743608e-20"/>
+      <Real unit="rad" displayUnit="deg" start="-1.7250436200687274e-20"/>
     </ScalarVariable>
     <ScalarVariable name="initial_theta" valueReference="49" description="Initial theta, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-5.282745303024753e-19"/>
+      <Real unit="rad" displayUnit="deg" start="4.502377154282438e-19"/>
     </ScalarVariable>
     <ScalarVariable name="initial_psi" valueReference="50" description="Initial psi, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.2039204784146527e-18"/>
+      <Real unit="rad" displayUnit="deg" start="-1.839959875047641e-22"/>
     </ScalarVariable>
     <ScalarVariable name="loop1_gain" valueReference="51" description="Loop 1: gain magnitude (n per u)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/m" min="0.0" start="100000.0"/>

@@ -20,6 +20,17 @@ pub trait Scalar: DualNum<Primitive = f64> + Copy + nalgebra::Scalar {
 
 impl<T: DualNum<Primitive = f64> + Copy + nalgebra::Scalar> Scalar for T {}
 
+/// (sin a, cos a) with the same bits on every platform: the kernel's own polynomial
+/// (model/simd.rs) on the real part, and for a first-order dual number its
+/// derivative part times cos and -sin (libm's sin and cos differ in the last bit between
+/// glibc, macOS and Windows, and would make the trim's Jacobians differ with them).
+pub fn sin_cos<T: Scalar>(a: T) -> (T, T) {
+    let x = a.val();
+    let (s, c) = crate::model::simd::sin_cos(x);
+    let d = a - T::cst(x);
+    (T::cst(s) + d * c, T::cst(c) - d * s)
+}
+
 /// MATLAB's sign: -1, 0 or +1 (0 for 0), taken on the real part.
 pub fn sign_of(v: f64) -> f64 {
     if v > 0.0 {

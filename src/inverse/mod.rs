@@ -4,6 +4,7 @@
 
 pub mod inverter;
 pub mod loops;
+pub mod lstsq;
 pub mod newton;
 pub mod replay;
 pub mod sampled;

@@ -6,6 +6,7 @@
 //! trim with the actuators working rather than the n = 0 equilibrium a surge loop also has.
 
 use super::loops::{Loop, effectiveness};
+use super::lstsq::{largest_singular_value, lstsq};
 use crate::error::InverseError;
 use crate::model::GenericModel;
 use crate::model::jacobian::{jacobian, linearise};
@@ -147,13 +148,10 @@ where
             "the trim's Jacobian is not finite: no sensitivity".into(),
         ));
     }
-    let svd = j
-        .try_svd(true, true, 5.0 * f64::EPSILON, 10_000)
-        .ok_or_else(|| InverseError::Trim("the trim's SVD did not converge".into()))?;
-    let smax = svd.singular_values.max();
-    let dz = svd
-        .solve(&rhs, 1e-12 * smax.max(1e-300))
-        .map_err(|e| InverseError::Trim(e.to_string()))?;
+    let smax = largest_singular_value(&j);
+    let dz = lstsq(&j, &rhs, 1e-12 * smax.max(1e-300)).ok_or_else(|| {
+        InverseError::Trim("the trim's least-squares solve did not converge".into())
+    })?;
     let mut dx = SVector::<f64, NX>::zeros();
     for (j, &i) in problem.free.iter().enumerate() {
         dx[i] = dz[j];
@@ -308,20 +306,16 @@ fn solve(
         if norm < 1e-13 {
             return Ok(z);
         }
-        // An SVD of non-finite or extreme entries may not converge: bounded iterations (at the
-        // tolerance `svd` uses, so the same bits), and a
+        // A solve with non-finite or extreme entries may not converge: bounded sweeps, and a
         // Jacobian that is not finite ends the solve (found by fuzzing decoded FMU states).
         if j.iter().any(|v| !v.is_finite()) {
             break;
         }
-        let Some(svd) = j.try_svd(true, true, 5.0 * f64::EPSILON, 10_000) else {
+        let smax = largest_singular_value(&j);
+        let rhs = -DVector::from_vec(r);
+        let Some(step) = lstsq(&j, &rhs, 1e-12 * smax.max(1e-300)) else {
             break;
         };
-        let smax = svd.singular_values.max();
-        let rhs = -DVector::from_vec(r);
-        let step = svd
-            .solve(&rhs, 1e-12 * smax.max(1e-300))
-            .map_err(|e| InverseError::Trim(e.to_string()))?;
         // Trust region: shrink the step so no unknown moves more than its allowance.
         let mut alpha: f64 = 1.0;
         for (s, m) in step.iter().zip(max_move) {

@@ -20,7 +20,8 @@ pub struct Trig<T> {
 
 impl<T: Scalar> Trig<T> {
     pub fn of(phi: T, theta: T, psi: T) -> Self {
-        Self::from_sin_cos([phi.sin_cos(), theta.sin_cos(), psi.sin_cos()])
+        use crate::scalar::sin_cos;
+        Self::from_sin_cos([sin_cos(phi), sin_cos(theta), sin_cos(psi)])
     }
 
     /// From the (sin, cos) pairs of phi, theta, psi.

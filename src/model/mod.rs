@@ -12,7 +12,7 @@ pub mod kinematics;
 pub mod mass;
 pub mod params;
 pub mod propulsion;
-mod simd;
+pub(crate) mod simd;
 
 use crate::error::ModelError;
 use crate::scalar::Scalar;

@@ -102,6 +102,15 @@ pub fn sin_cos3(isa: Isa, angles: [f64; 3]) -> [(f64, f64); 3] {
     }
 }
 
+/// (sin, cos) of one angle with the bits of [`sin_cos3`] (libm beyond |x| = 1e5).
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() < 1e5 {
+        trig::sin_cos(x)
+    } else {
+        x.sin_cos()
+    }
+}
+
 /// The scalar definition of [`sin_cos3`]; the AVX path does the same operations per lane.
 mod trig {
     /// pi/2 in three parts: the first two with 33 significant bits (so k P1 and k P2 are exact
