@@ -553,6 +553,13 @@ mod tests {
             for isa in available() {
                 assert_eq!(sin_cos3(isa, a), got, "{isa:?}");
             }
+            // msvcrt (Windows, and Wine's) is no reference: its sin and cos are tens of ulp off
+            // (cos(-50210.51579719264): 37 ulp; glibc is within 2 ulp of this code), which is why
+            // the model computes its own. The accuracy is checked where libm is accurate.
+            if cfg!(windows) {
+                worst = 1.0;
+                continue;
+            }
             for (x, (s, c)) in a.iter().zip(got) {
                 let (es, ec) = x.sin_cos();
                 for (g, e) in [(s, es), (c, ec)] {

@@ -4,7 +4,10 @@ exports, and a C master (tests/c_master/master.c, compiled with gcc, mingw and a
 running every paper case's inverse FMU through the win64 DLL under Wine and the aarch64 library
 under qemu, against linux64 bit for bit; 100 load/unload cycles of the DLL under Wine.
 
-Runs when INVSIM_PLATFORMS names the cross-built libraries (scripts/test sets it)."""
+Runs when INVSIM_PLATFORMS names the cross-built libraries (scripts/test sets it). The cases run
+for their first INVSIM_PLATFORM_STOP seconds (default 20: the trims, the first saturations and
+several seconds of each manoeuvre; the whole runs take 7 minutes under emulation and were
+compared once by hand, bit-identical too)."""
 
 import os
 import re
@@ -22,6 +25,7 @@ PLATFORMS = os.environ.get("INVSIM_PLATFORMS")
 pytestmark = pytest.mark.skipif(not PLATFORMS, reason="INVSIM_PLATFORMS is not set "
                                 "(scripts/cross-build, then scripts/test, set it up)")
 WINE = shutil.which("wine64") or "/usr/lib/wine/wine64"
+STOP = float(os.environ.get("INVSIM_PLATFORM_STOP", "20"))
 MASTER = ROOT / "tests" / "c_master"
 FMI_FUNCTIONS = 44  # 34 common and Co-Simulation, 10 Model Exchange
 WINDOWS_SYSTEM = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "api-ms-win-core-synch-l1-2-0.dll",
@@ -116,7 +120,7 @@ def test_every_paper_case_gives_linux64_s_bits_under_wine_and_qemu(fmus, masters
     md = read_model_description(fmu)
     outs = ",".join(str(v.valueReference) for v in md.modelVariables
                     if v.causality == "output" and v.type == "Real")
-    stop = f"{float(md.defaultExperiment.stopTime)}"
+    stop = f"{min(float(md.defaultExperiment.stopTime), STOP)}"
     ref = run_master(masters, "linux64", fmu, tmp_path, ["run", stop, "0.1", outs])
     assert len(ref.splitlines()) == round(float(stop) / 0.1) + 1
     for platform in ["win64", "aarch64-linux"]:
@@ -126,6 +130,35 @@ def test_every_paper_case_gives_linux64_s_bits_under_wine_and_qemu(fmus, masters
             diff = next(i for i, (x, y) in enumerate(zip(a, b)) if x != y)
             pytest.fail(f"{platform} differs from linux64 at row {diff}:\n{a[diff][:300]}\n"
                         f"{b[diff][:300]}")
+
+
+def test_the_linux64_binary_needs_glibc_2_28_at_most():
+    if "linux64" not in platforms_built():
+        pytest.skip("no cross-built linux64 (scripts/cross-build linux64 needs cargo-zigbuild)")
+    so = Path(PLATFORMS) / "linux64" / "libinvsim.so"
+    dump = subprocess.run(["objdump", "-T", str(so)], capture_output=True, text=True,
+                          check=True).stdout
+    versions = {tuple(int(x) for x in v.split(".")) for v in re.findall(r"GLIBC_([0-9.]+)", dump)}
+    assert versions and max(versions) <= (2, 28), sorted(versions)[-3:]
+    syms = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True,
+                          text=True, check=True).stdout
+    assert len([ln for ln in syms.splitlines() if " T fmi2" in ln]) == FMI_FUNCTIONS
+
+
+def test_the_darwin64_binary_is_universal_with_the_fmi_functions_in_both_slices():
+    if "darwin64" not in platforms_built():
+        pytest.skip("no darwin64 (scripts/cross-build darwin64 needs cargo-zigbuild and zig)")
+    dylib = Path(PLATFORMS) / "darwin64" / "libinvsim.dylib"
+    lipo = shutil.which("llvm-lipo") or "/usr/bin/llvm-lipo-14"
+    info = subprocess.run([lipo, "-info", str(dylib)], capture_output=True, text=True,
+                          check=True).stdout
+    assert "x86_64" in info and "arm64" in info, info
+    nm = shutil.which("llvm-nm") or "/usr/bin/llvm-nm-14"
+    for arch in ["x86_64", "arm64"]:
+        out = subprocess.run([nm, "--arch", arch, "-g", "--defined-only", str(dylib)],
+                             capture_output=True, text=True, check=True).stdout
+        fmi = [ln.split()[-1] for ln in out.splitlines() if " T _fmi2" in ln]
+        assert len(fmi) == FMI_FUNCTIONS, (arch, len(fmi))
 
 
 def test_loading_and_unloading_the_dll_100_times_under_wine_keeps_its_memory(fmus, masters,
