@@ -109,8 +109,8 @@ def test_each_fmu_carries_the_binaries_and_they_export_only_fmi(fmus):
     arm = Path(PLATFORMS) / "aarch64-linux" / "libinvsim.so"
     syms = subprocess.run(["aarch64-linux-gnu-nm", "-D", "--defined-only", str(arm)],
                           capture_output=True, text=True, check=True).stdout
-    fmi = [line.split()[-1] for line in syms.splitlines() if " T " in line]
-    assert sorted(fmi) == sorted(exports), set(fmi) ^ set(exports)
+    defined = [line.split()[-1] for line in syms.splitlines() if line.strip()]
+    assert sorted(defined) == sorted(exports), set(defined) ^ set(exports)
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -142,7 +142,8 @@ def test_the_linux64_binary_needs_glibc_2_28_at_most():
     assert versions and max(versions) <= (2, 28), sorted(versions)[-3:]
     syms = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True,
                           text=True, check=True).stdout
-    assert len([ln for ln in syms.splitlines() if " T fmi2" in ln]) == FMI_FUNCTIONS
+    defined = [ln.split()[-1] for ln in syms.splitlines() if ln.strip()]
+    assert len(defined) == FMI_FUNCTIONS and all(d.startswith("fmi2") for d in defined), defined
 
 
 def test_the_darwin64_binary_is_universal_with_the_fmi_functions_in_both_slices():
