@@ -25,6 +25,9 @@ pub struct ExportArgs {
     /// target/platforms/<profile> beside the library).
     #[arg(long, value_name = "DIR")]
     platforms: Option<PathBuf>,
+    /// Pack only this host's library (binaries/linux64): smaller FMUs, for local use.
+    #[arg(long, conflicts_with_all = ["platforms", "platform"])]
+    host_only: bool,
     /// Export for one host instead: `aarch64-linux` packs the ARM Linux library as
     /// binaries/linux64 alone (fmpy's FMI 2 loader on ARM Linux looks there only).
     #[arg(long, value_name = "PLATFORM")]
@@ -190,7 +193,11 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
             .join("platforms")
             .join(profile)
     });
-    let libs = platform_libraries(&lib, &dir, a.platform.as_deref())?;
+    let libs = if a.host_only {
+        vec![("linux64".to_string(), lib.clone())]
+    } else {
+        platform_libraries(&lib, &dir, a.platform.as_deref())?
+    };
     println!(
         "platforms: {}",
         libs.iter()

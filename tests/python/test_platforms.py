@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 from fmpy import read_model_description
 
-from conftest import CASES, ROOT
+from conftest import BIN, CASES, ROOT
 
 PLATFORMS = os.environ.get("INVSIM_PLATFORMS")
 pytestmark = pytest.mark.skipif(not PLATFORMS, reason="INVSIM_PLATFORMS is not set "
@@ -30,6 +30,20 @@ MASTER = ROOT / "tests" / "c_master"
 FMI_FUNCTIONS = 44  # 34 common and Co-Simulation, 10 Model Exchange
 WINDOWS_SYSTEM = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "api-ms-win-core-synch-l1-2-0.dll",
                   "bcryptprimitives.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll"}
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    """Both FMUs and every paper case's inverse FMU, exported with every platform's binary."""
+    d = tmp_path_factory.mktemp("fmus")
+    subprocess.run([str(BIN), "export", "--out", str(d), "--platforms", PLATFORMS], check=True,
+                   capture_output=True)
+    paths = {"forward": str(d / "NpsAuv.fmu"), "inverse": str(d / "NpsAuvInverse.fmu")}
+    for case in CASES:
+        subprocess.run([str(BIN), "export", "--case", case, "--out", str(d), "--platforms",
+                        PLATFORMS], check=True, capture_output=True)
+        paths[case] = str(d / f"NpsAuvInverse-{case}.fmu")
+    return paths
 
 
 def platforms_built():
