@@ -65,7 +65,9 @@ def masters(tmp_path_factory):
                     "-ladvapi32"], check=True)
     subprocess.run(["aarch64-linux-gnu-gcc", "-O2", "-Wall", "-Werror", "-o",
                     str(d / "master-arm"), src, "-ldl"], check=True)
-    env = dict(os.environ, WINEDEBUG="-all", WINEPREFIX=str(ROOT / "target" / "wineprefix"))
+    # Wine leaves a wine-* folder in TMPDIR: keep it inside this test's own folder.
+    env = dict(os.environ, WINEDEBUG="-all", WINEPREFIX=str(ROOT / "target" / "wineprefix"),
+               TMPDIR=str(d))
     return d, env
 
 
@@ -117,7 +119,8 @@ def test_each_fmu_carries_the_binaries_and_they_export_only_fmi(fmus):
                           text=True, check=True).stdout
     imports = {m.lower() for m in re.findall(r"DLL Name: (\S+)", dump)}
     assert imports <= WINDOWS_SYSTEM, imports - WINDOWS_SYSTEM
-    table = dump.split("[Ordinal/Name Pointer] Table")[1]
+    # The export name table ends at the first blank line (relocations and more follow).
+    table = dump.split("[Ordinal/Name Pointer] Table")[1].strip("\n").split("\n\n")[0]
     exports = re.findall(r"\[\s*\d+\] (\S+)", table)
     assert len(exports) == FMI_FUNCTIONS and all(e.startswith("fmi2") for e in exports), exports
     arm = Path(PLATFORMS) / "aarch64-linux" / "libinvsim.so"
