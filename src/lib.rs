@@ -127,6 +127,7 @@ pub mod case;
 pub mod error;
 pub mod fmi2;
 pub mod fmi2_types;
+pub mod fmi3;
 pub mod import;
 pub mod inverse;
 pub mod io;

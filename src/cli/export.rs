@@ -38,6 +38,11 @@ pub struct ExportArgs {
     /// `<out>/<Plant>Inverse-<case name>.fmu` with the plant FMU in its resources.
     #[arg(long, value_name = "CASE")]
     case: Option<String>,
+    /// The FMI version of the FMUs: 2 (FMI 2.0) or 3 (FMI 3.0: the same variables and value
+    /// references, plus the `states` and `actuators` arrays, intermediate update and early
+    /// return; binaries under the FMI 3 platform tuples). The same library serves both.
+    #[arg(long, value_name = "VERSION", default_value = "2", value_parser = ["2", "3"])]
+    fmi: String,
 }
 
 /// libinvsim.so beside the executable, else where this executable's build put it.
@@ -66,6 +71,7 @@ fn default_library() -> Result<PathBuf, Box<dyn std::error::Error>> {
 /// binary will build it at instantiation, then the archive.
 fn plant_inverse(
     case: &invsim::case::Case,
+    fmi: invsim::package::Fmi,
     libs: &[(String, PathBuf)],
     out: &std::path::Path,
 ) -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
@@ -91,7 +97,7 @@ fn plant_inverse(
         d.info.model_name,
         invsim::package::inverse_file_name(&case.file.name).trim_start_matches("NpsAuvInverse-")
     );
-    let p = invsim::package::build_fmu_for(d, libs, out, &file)?;
+    let p = invsim::package::build_fmu_version(d, fmi, libs, out, &file)?;
     println!(
         "{} ({} for case {}, plant {} packed in its resources, GUID {})",
         p.display(),
@@ -180,6 +186,11 @@ fn platform_libraries(
 }
 
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let fmi = if a.fmi == "3" {
+        invsim::package::Fmi::V3
+    } else {
+        invsim::package::Fmi::V2
+    };
     let lib = match &a.library {
         Some(l) => l.clone(),
         None => default_library()?,
@@ -209,7 +220,7 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
         |case: &invsim::case::Case| -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
             let d = invsim::fmi2::inverse_table::described_for_case(case)?;
             let file = invsim::package::inverse_file_name(&case.file.name);
-            let p = invsim::package::build_fmu_for(d, &libs, &a.out, &file)?;
+            let p = invsim::package::build_fmu_version(d, fmi, &libs, &a.out, &file)?;
             println!(
                 "{} (NpsAuvInverse for case {}, GUID {})",
                 p.display(),
@@ -221,15 +232,26 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(name) = &a.case {
         let case = invsim::case::Case::load(name)?;
         if case.file.plant.is_some() {
-            plant_inverse(&case, &libs, &a.out)?;
+            plant_inverse(&case, fmi, &libs, &a.out)?;
         } else {
             inverse_for(&case)?;
         }
         return Ok(());
     }
     for d in invsim::package::all() {
-        let p = invsim::package::build_fmu_for(d, &libs, &a.out, d.info.model_identifier)?;
-        println!("{} ({}, GUID {})", p.display(), d.info.model_name, d.guid);
+        let p = invsim::package::build_fmu_version(d, fmi, &libs, &a.out, d.info.model_identifier)?;
+        println!(
+            "{} ({} FMI {}, {} {})",
+            p.display(),
+            d.info.model_name,
+            a.fmi,
+            if fmi == invsim::package::Fmi::V3 {
+                "instantiationToken"
+            } else {
+                "GUID"
+            },
+            d.guid
+        );
     }
     inverse_for(&invsim::case::Case::load(
         invsim::package::VERIFICATION_CASE,
@@ -238,7 +260,8 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     inverse_for(&invsim::case::Case::load("paper-5.2a-guided")?)?;
     let guided =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/guidance/guided.json");
-    if guided.exists() {
+    // The system files name FMI 2 FMUs.
+    if fmi == invsim::package::Fmi::V2 && guided.exists() {
         let p = a.out.join("guided.json");
         std::fs::copy(&guided, &p)?;
         println!(
@@ -249,7 +272,7 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     // The verification system: an .ssp holding both FMUs, and the OSP description beside them.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/verification");
     let ssd = root.join("SystemStructure.ssd");
-    if ssd.exists() {
+    if fmi == invsim::package::Fmi::V2 && ssd.exists() {
         let p = invsim::package::build_ssp(&ssd, &a.out)?;
         println!("{}", p.display());
         let osp = a.out.join("OspSystemStructure.xml");
@@ -258,7 +281,7 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     if a.trivial {
         let t = invsim::package::trivial();
-        let p = invsim::package::build_fmu_for(t, &libs, &a.out, t.info.model_identifier)?;
+        let p = invsim::package::build_fmu_version(t, fmi, &libs, &a.out, t.info.model_identifier)?;
         println!("{} (benchmark reference)", p.display());
     }
     if let Some(dir) = a.descriptions {

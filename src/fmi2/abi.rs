@@ -19,21 +19,21 @@ use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Mutex;
 
-type Fmi2Status = c_int;
-const ERROR: Fmi2Status = Status::Error as c_int;
-const OK: Fmi2Status = Status::Ok as c_int;
+pub(crate) type Fmi2Status = c_int;
+pub(crate) const ERROR: Fmi2Status = Status::Error as c_int;
+pub(crate) const OK: Fmi2Status = Status::Ok as c_int;
 
 /// The logger and callbacks as a master passes them (shared with the importer).
 pub use crate::fmi2_types::VariadicLogger as Logger;
 pub type CallbackFunctions = crate::fmi2_types::CallbackFunctions<Logger>;
 
 /// The master's logger, copied at instantiation (the callback struct is only valid then).
-struct CSink {
+pub(crate) struct CSink {
     logger: Option<Logger>,
     env: usize,
 }
 
-fn cstring(s: &str) -> CString {
+pub(crate) fn cstring(s: &str) -> CString {
     CString::new(s.replace('\0', " ")).unwrap_or_default()
 }
 
@@ -60,7 +60,7 @@ impl Sink for CSink {
     }
 }
 
-enum Model {
+pub(crate) enum Model {
     Forward(Box<Instance<ForwardFmu>>),
     Inverse(Box<Instance<InverseFmu>>),
     Trivial(Box<Instance<TrivialFmu>>),
@@ -68,13 +68,15 @@ enum Model {
 }
 
 /// What fmi2Component points to.
-struct Handle {
-    model: Model,
+pub(crate) struct Handle {
+    pub(crate) model: Model,
     /// Strings returned by fmi2GetString stay valid until the next call.
-    strings: Vec<CString>,
+    pub(crate) strings: Vec<CString>,
+    /// What an FMI 3 master passed at instantiation (None: made through the FMI 2 API).
+    pub(crate) fmi3: Option<crate::fmi3::abi::Callbacks>,
 }
 
-macro_rules! with {
+macro_rules! with_instance {
     ($h:expr, $i:ident => $body:expr) => {
         match &mut $h.model {
             Model::Forward($i) => $body,
@@ -85,9 +87,11 @@ macro_rules! with {
     };
 }
 
+pub(crate) use with_instance as with;
+
 /// Addresses of the live instances and FMU states this library made: a pointer not in its set
 /// (NULL, freed, or never ours) is refused before it is dereferenced.
-struct Registry(Mutex<BTreeSet<usize>>);
+pub(crate) struct Registry(Mutex<BTreeSet<usize>>);
 
 impl Registry {
     const fn new() -> Self {
@@ -96,19 +100,22 @@ impl Registry {
     fn set(&self) -> std::sync::MutexGuard<'_, BTreeSet<usize>> {
         self.0.lock().unwrap_or_else(|e| e.into_inner())
     }
-    fn add(&self, p: *mut c_void) {
+    pub(crate) fn add(&self, p: *mut c_void) {
         self.set().insert(p as usize);
     }
-    fn remove(&self, p: *mut c_void) -> bool {
+    pub(crate) fn remove(&self, p: *mut c_void) -> bool {
         self.set().remove(&(p as usize))
     }
-    fn contains(&self, p: *mut c_void) -> bool {
+    pub(crate) fn contains(&self, p: *mut c_void) -> bool {
         self.set().contains(&(p as usize))
     }
 }
 
-static INSTANCES: Registry = Registry::new();
-static STATES: Registry = Registry::new();
+pub(crate) static INSTANCES: Registry = Registry::new();
+pub(crate) static STATES: Registry = Registry::new();
+/// Instances inside an FMI 3 intermediate-update callback: only the intermediate Get and Set
+/// reach them (served without touching the instance, which its fmi3DoStep holds).
+pub(crate) static BUSY: Registry = Registry::new();
 
 /// Run when the library is unloaded (dlclose) or the process exits: free the model descriptions
 /// if no instance is alive, so that loading and unloading the FMU for every run loses nothing.
@@ -187,9 +194,13 @@ pub fn live_states() -> usize {
 }
 
 /// Run `f` on the instance behind `c`, catching panics.
-unsafe fn guarded(c: *mut c_void, f: impl FnOnce(&mut Handle) -> Fmi2Status) -> Fmi2Status {
-    if !INSTANCES.contains(c) {
-        // NULL, freed or foreign: there is no instance to log through.
+pub(crate) unsafe fn guarded(
+    c: *mut c_void,
+    f: impl FnOnce(&mut Handle) -> Fmi2Status,
+) -> Fmi2Status {
+    if !INSTANCES.contains(c) || BUSY.contains(c) {
+        // NULL, freed or foreign: there is no instance to log through. Busy in a callback of
+        // its own step: the instance is in use.
         return ERROR;
     }
     // SAFETY: a non-NULL fmi2Component is a Handle created by fmi2Instantiate and not yet freed
@@ -204,7 +215,7 @@ unsafe fn guarded(c: *mut c_void, f: impl FnOnce(&mut Handle) -> Fmi2Status) -> 
     }
 }
 
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -215,7 +226,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -226,7 +237,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-unsafe fn text(p: *const c_char) -> Option<String> {
+pub(crate) unsafe fn text(p: *const c_char) -> Option<String> {
     if p.is_null() {
         None
     } else {
@@ -235,7 +246,7 @@ unsafe fn text(p: *const c_char) -> Option<String> {
     }
 }
 
-fn null_error<C: Component>(i: &Instance<C>, function: &str, what: &str) -> Fmi2Status {
+pub(crate) fn null_error<C: Component>(i: &Instance<C>, function: &str, what: &str) -> Fmi2Status {
     i.error(&format!("{function}: {what} is NULL")) as c_int
 }
 
@@ -287,6 +298,78 @@ fn decode_file_uri(uri: &str) -> Option<String> {
         }
     }
     String::from_utf8(out).ok()
+}
+
+/// The model a GUID (FMI 3: instantiation token) and resources name: NpsAuv, Trivial, the
+/// inverse FMU of a plant case, else the inverse FMU of the case in the resources. On failure
+/// the sink comes back with the reason, for the caller to log.
+#[allow(clippy::type_complexity)]
+pub(crate) fn new_model(
+    function: &str,
+    token: &str,
+    name: &str,
+    sink: Box<dyn Sink>,
+    on: bool,
+    guid: &str,
+    resources: Option<&std::path::Path>,
+    model_exchange: bool,
+) -> Result<Model, (Box<dyn Sink>, String)> {
+    if model_exchange && guid != ForwardFmu::described().guid {
+        return Err((
+            sink,
+            format!(
+                "{function}: this FMU supports Co-Simulation only (instantiate it for Co-Simulation); NpsAuv offers Model Exchange"
+            ),
+        ));
+    }
+    let model = if guid == ForwardFmu::described().guid {
+        Model::Forward(Box::new(Instance::new_for(
+            name,
+            sink,
+            on,
+            ForwardFmu::described(),
+            model_exchange,
+        )))
+    } else if guid == TrivialFmu::described().guid {
+        Model::Trivial(Box::new(Instance::new(
+            name,
+            sink,
+            on,
+            TrivialFmu::described(),
+        )))
+    } else if super::plant_table::names_a_plant(resources) {
+        let d = match PlantInverseFmu::described_for(resources) {
+            Ok(d) => d,
+            Err(e) => return Err((sink, format!("{function}: {e}"))),
+        };
+        if guid != d.guid {
+            return Err((
+                sink,
+                format!(
+                    "{function}: {token} {guid} does not match the {} of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
+                    d.info.model_name, d.guid
+                ),
+            ));
+        }
+        Model::Plant(Box::new(Instance::new(name, sink, on, d)))
+    } else {
+        let inverse = match InverseFmu::described_for(resources) {
+            Ok(d) => d,
+            Err(e) => return Err((sink, format!("{function}: {e}"))),
+        };
+        if guid != inverse.guid {
+            return Err((
+                sink,
+                format!(
+                    "{function}: {token} {guid} matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
+                    ForwardFmu::described().guid,
+                    inverse.guid
+                ),
+            ));
+        }
+        Model::Inverse(Box::new(Instance::new(name, sink, on, inverse)))
+    };
+    Ok(model)
 }
 
 #[unsafe(no_mangle)]
@@ -344,56 +427,26 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 Some(p) => resources = Some(std::path::PathBuf::from(p)),
             }
         }
-        let on = logging_on != 0;
-        if model_exchange && guid != ForwardFmu::described().guid {
-            return fail(
-                "fmi2Instantiate: this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation); NpsAuv offers Model Exchange",
-            );
-        }
-        let model = if guid == ForwardFmu::described().guid {
-            Model::Forward(Box::new(Instance::new_for(
-                &name,
-                Box::new(sink),
-                on,
-                ForwardFmu::described(),
-                model_exchange,
-            )))
-        } else if guid == TrivialFmu::described().guid {
-            Model::Trivial(Box::new(Instance::new(
-                &name,
-                Box::new(sink),
-                on,
-                TrivialFmu::described(),
-            )))
-        } else if super::plant_table::names_a_plant(resources.as_deref()) {
-            let d = match PlantInverseFmu::described_for(resources.as_deref()) {
-                Ok(d) => d,
-                Err(e) => return fail(&format!("fmi2Instantiate: {e}")),
-            };
-            if guid != d.guid {
-                return fail(&format!(
-                    "fmi2Instantiate: fmuGUID {guid} does not match the {} of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
-                    d.info.model_name, d.guid
-                ));
+        let model = match new_model(
+            "fmi2Instantiate",
+            "fmuGUID",
+            &name,
+            Box::new(sink),
+            logging_on != 0,
+            &guid,
+            resources.as_deref(),
+            model_exchange,
+        ) {
+            Ok(m) => m,
+            Err((sink, e)) => {
+                sink.log(&name, Status::Error, "logStatusError", &e);
+                return std::ptr::null_mut();
             }
-            Model::Plant(Box::new(Instance::new(&name, Box::new(sink), on, d)))
-        } else {
-            let inverse = match InverseFmu::described_for(resources.as_deref()) {
-                Ok(d) => d,
-                Err(e) => return fail(&format!("fmi2Instantiate: {e}")),
-            };
-            if guid != inverse.guid {
-                return fail(&format!(
-                    "fmi2Instantiate: fmuGUID {guid} matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
-                    ForwardFmu::described().guid,
-                    inverse.guid
-                ));
-            }
-            Model::Inverse(Box::new(Instance::new(&name, Box::new(sink), on, inverse)))
         };
         let p = Box::into_raw(Box::new(Handle {
             model,
             strings: Vec::new(),
+            fmi3: None,
         })) as *mut c_void;
         INSTANCES.add(p);
         p
@@ -403,8 +456,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-    // NULL, an instance freed before, or a pointer that is not ours: nothing to free.
-    if !INSTANCES.remove(c) {
+    // NULL, an instance freed before, or a pointer that is not ours: nothing to free. One inside
+    // a callback of its own step is in use: not freed.
+    if BUSY.contains(c) || !INSTANCES.remove(c) {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
@@ -636,10 +690,10 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-type StateBox = Box<dyn Any + Send>;
+pub(crate) type StateBox = Box<dyn Any + Send>;
 
 /// Store a new snapshot in `*state`, or overwrite the registered one it points to.
-unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), String> {
+pub(crate) unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), String> {
     // SAFETY: `state` is non-NULL (checked by the callers) and points to the master's variable.
     let old = unsafe { *state };
     if old.is_null() {
@@ -659,7 +713,7 @@ unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), Strin
 }
 
 /// The snapshot behind a registered state pointer.
-unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, String> {
+pub(crate) unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, String> {
     if state.is_null() {
         Err("FMUstate is NULL".into())
     } else if STATES.contains(state) {

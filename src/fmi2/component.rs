@@ -30,6 +30,26 @@ impl Described {
     }
 }
 
+/// The FMI 3 intermediate update as a component sees it.
+pub trait Intermediate {
+    /// Whether a master listens (else the component skips the intermediate values' upkeep).
+    fn active(&self) -> bool;
+    /// At internal time `t`, with the store holding the intermediate variables' values at `t`:
+    /// the master reads them and may set the intermediate inputs, which the component reads
+    /// from the store again for the internal step that starts at `t`.
+    fn at(&mut self, t: f64, store: &mut Store);
+}
+
+/// No master listening (FMI 2, or an FMI 3 master that passed no callback).
+pub struct NoIntermediate;
+
+impl Intermediate for NoIntermediate {
+    fn active(&self) -> bool {
+        false
+    }
+    fn at(&mut self, _t: f64, _store: &mut Store) {}
+}
+
 /// A log message: category and text.
 pub type Log<'a> = &'a mut dyn FnMut(&'static str, String);
 
@@ -54,6 +74,24 @@ pub trait Component: Clone + Send + 'static {
     /// Advance from `t` by `h` and update the outputs. On failure the component's dynamic state
     /// and the store are left as they were before the call.
     fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String>;
+    /// [`Component::step`] with an FMI 3 intermediate update at the start of each internal step
+    /// (components that declare intermediate variables in [`ModelInfo::intermediate`] override
+    /// it; `step` is then this with [`NoIntermediate`]).
+    fn step_with(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        log: Log,
+        _intermediate: &mut dyn Intermediate,
+    ) -> Result<(), String> {
+        self.step(store, t, h, log)
+    }
+    /// After a failed step: the start of the internal step that failed (the end of the last one
+    /// that succeeded), where an FMI 3 early return can stop instead.
+    fn failed_at(&self) -> Option<f64> {
+        None
+    }
     /// The `order`-th time derivative of output `index`.
     fn output_derivative(&self, store: &Store, index: usize, order: i32) -> Result<f64, String>;
     /// The `order`-th time derivative of input `index`, for the next steps.

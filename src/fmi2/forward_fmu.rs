@@ -3,7 +3,7 @@
 //! start values are the initial state, and the shaft load and thrust. The same model is offered
 //! for Model Exchange: the 12 states, their derivatives `der(u)`... from the same kernel.
 
-use super::component::{Component, Described, DescribedCell, Log};
+use super::component::{Component, Described, DescribedCell, Intermediate, Log, NoIntermediate};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store, Value};
@@ -104,6 +104,10 @@ fn info() -> ModelInfo {
         max_output_derivative_order: 0,
         can_interpolate_inputs: true,
         provides_directional_derivative: false,
+        // The states to read and the actuator commands to set at each internal step.
+        intermediate: (STATE0..STATE0 + 12).chain(IN0..IN0 + 6).collect(),
+        arrays: Vec::new(),
+        returns_early: false,
         model_exchange: true,
     })
 }
@@ -221,25 +225,46 @@ impl Component for ForwardFmu {
         self.h_int
     }
 
-    fn step(&mut self, store: &mut Store, t: f64, h: f64, _log: Log) -> Result<(), String> {
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
+        self.step_with(store, t, h, log, &mut NoIntermediate)
+    }
+
+    fn step_with(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        _log: Log,
+        intermediate: &mut dyn Intermediate,
+    ) -> Result<(), String> {
         let model = self.model.clone().ok_or("the model is not set up")?;
-        let u0 = self.inputs(store);
+        let mut u0 = self.inputs(store);
         let du = self.du;
         let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
         let act = model.actuators;
         let ramped = du != Input::zeros();
         // The input ramps linearly within the communication step when derivatives are given.
-        let cmd = |tau: f64| u0 + du * (tau - t);
+        let cmd = |u0: Input<f64>, tau: f64| u0 + du * (tau - t);
         // Work on copies: a failed step leaves the instance where it was.
         let (mut x, mut prev_u, mut prev_h) = (self.x, self.prev_u, self.prev_h);
+        let listening = intermediate.active();
         for sub in grid {
             let (ts, hs) = (sub.start, sub.len);
+            if listening {
+                // FMI 3 intermediate update: the states at ts out, the commands for the
+                // internal step from ts in (held over it).
+                for i in 0..12 {
+                    store.set_real(STATE0 + i, x[i]);
+                }
+                intermediate.at(ts, store);
+                u0 = self.inputs(store);
+            }
             let start = prev_u;
-            let (ua, _) = act.shape(&cmd(ts), start.as_ref(), hs);
+            let (ua, _) = act.shape(&cmd(u0, ts), start.as_ref(), hs);
             x = rk4_step(
                 |tau, xs| {
                     let u = if ramped {
-                        act.shape(&cmd(tau), start.as_ref(), hs).0
+                        act.shape(&cmd(u0, tau), start.as_ref(), hs).0
                     } else {
                         ua
                     };
@@ -266,7 +291,7 @@ impl Component for ForwardFmu {
         (self.x, self.prev_u, self.prev_h) = (x, prev_u, prev_h);
         // Outputs at t + h, with the input applied on the step that starts there and its rate
         // over the last internal step.
-        let (u_end, _) = act.shape(&cmd(t + h), self.prev_u.as_ref(), self.h_int);
+        let (u_end, _) = act.shape(&cmd(u0, t + h), self.prev_u.as_ref(), self.h_int);
         let dudt = (u_end - self.prev_u.unwrap_or(u_end)) / self.prev_h;
         self.inputs_changed = false;
         self.write_outputs(store, &u_end, &dudt)

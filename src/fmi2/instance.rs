@@ -3,7 +3,7 @@
 //! on the instance's own clock (Co-Simulation) or states and derivatives for the master's
 //! integrator (Model Exchange), and FMU states. Safe code: the C ABI layer (abi.rs) wraps it.
 
-use super::component::Component;
+use super::component::{Component, Intermediate, NoIntermediate};
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Causality, Initial, Store, Value, VarType, Variability};
 use crate::fmi2_types::status;
@@ -90,6 +90,15 @@ pub struct EventInfo {
     pub next_event_time: Option<f64>,
 }
 
+/// What a communication step ended with (FMI 3 reports all of it from fmi3DoStep).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepOutcome {
+    pub status: Status,
+    pub early_return: bool,
+    pub terminate: bool,
+    pub last_successful_time: f64,
+}
+
 /// Where log messages go (the master's logger, behind the ABI layer).
 pub trait Sink: Send {
     fn log(&self, instance: &str, status: Status, category: &str, message: &str);
@@ -129,6 +138,35 @@ pub struct Instance<C: Component> {
     before: Vec<f64>,
     /// Instantiated for Model Exchange (else Co-Simulation).
     pub model_exchange: bool,
+    /// Instantiated through the FMI 3 API (messages name the FMI 3 functions).
+    pub fmi3: bool,
+}
+
+/// A message of the FMI 2 state machine in FMI 3 terms: the functions by their FMI 3 names.
+fn fmi3_names(message: &str) -> String {
+    const NAMES: [(&str, &str); 16] = [
+        ("fmi2GetRealOutputDerivatives", "fmi3GetOutputDerivatives"),
+        ("fmi2GetReal", "fmi3GetFloat64"),
+        ("fmi2SetReal", "fmi3SetFloat64"),
+        ("fmi2GetInteger", "fmi3GetInt32/Int64"),
+        ("fmi2SetInteger", "fmi3SetInt32/Int64"),
+        ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+        ("fmi2GetFMUstate", "fmi3GetFMUState"),
+        ("fmi2SetFMUstate", "fmi3SetFMUState"),
+        ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
+        ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
+        ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
+        ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+        ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+        ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+        ("fmi2LastSuccessfulTime", "lastSuccessfulTime"),
+        ("fmi2Terminated = true", "terminateSimulation = true"),
+    ];
+    let mut m = message.to_string();
+    for (a, b) in NAMES {
+        m = m.replace(a, b);
+    }
+    m.replace("fmi2", "fmi3")
 }
 
 const TIME_TOL: f64 = 1e-9;
@@ -185,6 +223,7 @@ impl<C: Component> Instance<C> {
                 .collect(),
             before: Vec::new(),
             model_exchange,
+            fmi3: false,
         }
     }
 
@@ -192,8 +231,18 @@ impl<C: Component> Instance<C> {
     /// out.
     pub fn log(&self, status: Status, category: &str, message: &str) {
         if status >= Status::Discard || (self.logging_on && self.categories.contains(&category)) {
-            self.sink.log(&self.name, status, category, message);
+            if self.fmi3 {
+                self.sink
+                    .log(&self.name, status, category, &fmi3_names(message));
+            } else {
+                self.sink.log(&self.name, status, category, message);
+            }
         }
+    }
+
+    /// The description this instance was made from.
+    pub fn described(&self) -> &'static super::component::Described {
+        self.desc
     }
 
     /// An error: logged, returned.
@@ -461,6 +510,58 @@ impl<C: Component> Instance<C> {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        self.do_step_with(t, h, &mut NoIntermediate, false).status
+    }
+
+    /// A communication step with an FMI 3 intermediate update at each internal step and, where
+    /// `early_return` is allowed, a step that fails stopping at the start of the internal step
+    /// that failed (the instance then stands there, asking to terminate) instead of being
+    /// discarded whole.
+    pub fn do_step_with(
+        &mut self,
+        t: f64,
+        h: f64,
+        intermediate: &mut dyn Intermediate,
+        early_return: bool,
+    ) -> StepOutcome {
+        let status = self.step_checked(t, h, intermediate);
+        let mut out = StepOutcome {
+            status,
+            early_return: false,
+            terminate: self.phase == Phase::StepFailed,
+            last_successful_time: self.last_successful_time,
+        };
+        if status != Status::Discard || !early_return {
+            return out;
+        }
+        let Some(stop) = self.comp.failed_at().filter(|&ts| ts > t) else {
+            return out;
+        };
+        // The step again, to where it last succeeded: the same internal steps, so the same
+        // numbers (no intermediate update: the master has seen these points).
+        self.phase = Phase::StepComplete;
+        if self.step_checked(t, stop - t, &mut NoIntermediate) == Status::Ok {
+            self.log(
+                Status::Warning,
+                "logStatusWarning",
+                &format!(
+                    "fmi3DoStep returns early at t = {stop} s, where the step can go no further; \
+                     the FMU asks to terminate (terminateSimulation = true)"
+                ),
+            );
+            out = StepOutcome {
+                status: Status::Ok,
+                early_return: true,
+                terminate: true,
+                last_successful_time: stop,
+            };
+        } else {
+            self.phase = Phase::StepFailed;
+        }
+        out
+    }
+
+    fn step_checked(&mut self, t: f64, h: f64, intermediate: &mut dyn Intermediate) -> Status {
         if !(h.is_finite() && h > 0.0) {
             return self.error(&format!(
                 "fmi2DoStep: communicationStepSize {h} must be finite and > 0"
@@ -494,9 +595,18 @@ impl<C: Component> Instance<C> {
         self.before.clear();
         self.before.extend_from_slice(self.store.reals());
         let mut msgs = Vec::new();
-        let r = self
-            .comp
-            .step(&mut self.store, self.time, h, &mut |c, m| msgs.push((c, m)));
+        let r = if intermediate.active() {
+            self.comp.step_with(
+                &mut self.store,
+                self.time,
+                h,
+                &mut |c, m| msgs.push((c, m)),
+                intermediate,
+            )
+        } else {
+            self.comp
+                .step(&mut self.store, self.time, h, &mut |c, m| msgs.push((c, m)))
+        };
         for (c, m) in msgs {
             let status = if c == "logStatusWarning" {
                 Status::Warning
@@ -543,6 +653,11 @@ impl<C: Component> Instance<C> {
             .iter()
             .find(|&&i| !reals[i].is_finite())
             .map(|&i| info.variables[i].name.as_str())
+    }
+
+    /// The instance's time (the last communication point; Model Exchange: the master's).
+    pub fn current_time(&self) -> f64 {
+        self.time
     }
 
     pub fn last_successful_time(&self) -> f64 {

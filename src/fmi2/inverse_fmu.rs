@@ -5,7 +5,7 @@
 //! derivatives from the loop law, the states, each loop's reference and error, at-limit flags,
 //! the shaft load and energy, running figures and the sensitivity models.
 
-use super::component::{Component, Described, Log};
+use super::component::{Component, Described, Intermediate, Log, NoIntermediate};
 use super::inverse_table::{self, CaseSpec, Layout, MAX_LOOPS};
 use super::state_bytes::{Reader, Writer};
 use super::tables::option_text;
@@ -78,6 +78,8 @@ pub struct InverseFmu {
     /// the applied input of an internal step from there (the next step's first, when it starts
     /// there with a whole step and no input changed).
     pub(super) at_point: Option<(f64, Refs<6>, Applied)>,
+    /// The start of the internal step the last failed step failed in.
+    failed_at: Option<f64>,
 }
 
 type Applied = (SVector<f64, 6>, [Limit; 6], SVector<f64, 6>);
@@ -334,6 +336,7 @@ impl Component for InverseFmu {
             swing_watches: Vec::new(),
             backup: None,
             at_point: None,
+            failed_at: None,
         }
     }
 
@@ -384,7 +387,24 @@ impl Component for InverseFmu {
     }
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
+        self.step_with(store, t, h, log, &mut NoIntermediate)
+    }
+
+    fn failed_at(&self) -> Option<f64> {
+        self.failed_at
+    }
+
+    fn step_with(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        log: Log,
+        intermediate: &mut dyn Intermediate,
+    ) -> Result<(), String> {
         let lay = self.layout();
+        self.failed_at = None;
+        let listening = intermediate.active();
         // Field borrows, not moves: the inverter holds the model's folded kernel (kilobytes).
         let (Some(inv), Some(s)) = (self.inv.as_mut(), self.stepper.as_mut()) else {
             return Err(NOT_SET_UP.into());
@@ -422,6 +442,17 @@ impl Component for InverseFmu {
                 (None, Some((tp, refs, _))) if tp == ts => inv.applied_for(s, &refs, hs),
                 _ => inv.applied(s, ts, hs),
             };
+            if listening {
+                // FMI 3 intermediate update: the actuators applied over the internal step from
+                // ts (what a forward model must be given to follow) and the states at ts.
+                for i in 0..6 {
+                    store.set_real(lay.act0 + i, applied.0[i]);
+                }
+                for i in 0..12 {
+                    store.set_real(lay.state0 + i, s.z.x[i]);
+                }
+                intermediate.at(ts, store);
+            }
             // Shaft energy: the shaft power (torque times n) over the step.
             let n = applied.0[4];
             let dndt = s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
@@ -430,6 +461,7 @@ impl Component for InverseFmu {
                 && let Err(e) = d.advance(inv, &s.signs, ts, hs)
             {
                 result = Err(e.to_string());
+                self.failed_at = Some(ts);
                 break;
             }
             for (k, (a, w)) in self.swing_watches.iter_mut().enumerate() {
@@ -457,6 +489,7 @@ impl Component for InverseFmu {
                 Ok(refs) => carried = Some((sub.end, refs)),
                 Err(e) => {
                     result = Err(e.to_string());
+                    self.failed_at = Some(ts);
                     break;
                 }
             }

@@ -440,6 +440,10 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         max_output_derivative_order: 1,
         can_interpolate_inputs: true,
         provides_directional_derivative: true,
+        // The actuators applied on the internal step that starts, and the states there.
+        intermediate: (act0..act0 + 6).chain(state0..state0 + 12).collect(),
+        arrays: Vec::new(),
+        returns_early: true,
         model_exchange: false,
     });
     Ok((

@@ -258,6 +258,9 @@ pub fn build(case: &Case) -> Result<(ModelInfo, PlantLayout, PlantInfo), String>
         max_output_derivative_order: 0,
         can_interpolate_inputs: false,
         provides_directional_derivative: false,
+        intermediate: Vec::new(),
+        arrays: Vec::new(),
+        returns_early: false,
         model_exchange: false,
     });
     // Units the plant declares but invsim does not know stay without a base unit.

@@ -317,7 +317,44 @@ pub fn config_from(value_of: &dyn Fn(&str) -> Option<Value>) -> Result<AuvConfig
 /// The model information both FMUs share: log categories, metadata and the unit table.
 pub fn finish(mut info: ModelInfo) -> ModelInfo {
     info.units = super::variables::UnitDef::used_by(&info.variables);
+    info.arrays = auv_arrays(&info);
     info
+}
+
+/// The FMI 3 arrays of an AUV FMU: `states` (u, v, w, p, q, r, x, y, z, phi, theta, psi) and
+/// `actuators` (delta_r, delta_s, delta_bp, delta_bs, n, B), each where all its elements are
+/// variables of one causality.
+fn auv_arrays(info: &ModelInfo) -> Vec<super::variables::ArrayDef> {
+    use crate::model::auv::{INPUT_NAMES, STATE_NAMES};
+    let mut out = Vec::new();
+    for (name, description, names) in [
+        (
+            "states",
+            "The 12 states (u, v, w [m/s], p, q, r [rad/s], x, y, z [m], phi, theta, psi [rad]) as one array",
+            &STATE_NAMES[..],
+        ),
+        (
+            "actuators",
+            "The 6 actuators (delta_r, delta_s, delta_bp, delta_bs [rad], n [rad/s], B [N]) as one array",
+            &INPUT_NAMES[..],
+        ),
+    ] {
+        let elements: Option<Vec<usize>> = names.iter().map(|n| info.index(n)).collect();
+        if let Some(e) = elements
+            && e.iter().all(|&i| {
+                let v = &info.variables[i];
+                v.causality == info.variables[e[0]].causality
+                    && v.ty == super::variables::VarType::Real
+            })
+        {
+            out.push(super::variables::ArrayDef {
+                name,
+                description,
+                elements: e,
+            });
+        }
+    }
+    out
 }
 
 /// The log categories both FMUs declare.

@@ -26,6 +26,9 @@ fn info() -> ModelInfo {
         max_output_derivative_order: 0,
         can_interpolate_inputs: false,
         provides_directional_derivative: false,
+        intermediate: Vec::new(),
+        arrays: Vec::new(),
+        returns_early: false,
         model_exchange: false,
     })
 }

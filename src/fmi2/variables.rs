@@ -126,6 +126,15 @@ impl VarDef {
     }
 }
 
+/// An FMI 3 array of scalar variables of one causality (its value reference follows the
+/// scalars').
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrayDef {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub elements: Vec<usize>,
+}
+
 /// An Enumeration type: its name and its items (name, description), valued 1, 2, ...
 #[derive(Clone, Debug, PartialEq)]
 pub struct EnumType {
@@ -179,6 +188,14 @@ pub struct ModelInfo {
     pub max_output_derivative_order: u32,
     pub can_interpolate_inputs: bool,
     pub provides_directional_derivative: bool,
+    /// The variables a master may read (outputs) or set (inputs) in an FMI 3 intermediate update,
+    /// at the start of each internal step (empty: the FMU provides no intermediate update).
+    pub intermediate: Vec<usize>,
+    /// Float64 arrays of the FMI 3 description beside the scalars (FMI 2 has none): name,
+    /// description and the scalar variables that are its elements.
+    pub arrays: Vec<ArrayDef>,
+    /// A failed step can stop where it failed (FMI 3 early return, when the master allows it).
+    pub returns_early: bool,
     /// The FMU offers Model Exchange besides Co-Simulation (its continuous states are the
     /// variables the `derivative_of` variables point to, in that order).
     pub model_exchange: bool,

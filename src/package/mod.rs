@@ -59,7 +59,7 @@ pub fn documentation(info: &ModelInfo) -> String {
         esc(info.model_name),
         esc(&info.description)
     ));
-    h.push_str("<p>FMI 2.0 Co-Simulation, built by invsim. Units are SI; display units (deg, deg/s, rpm) are declared. \
+    h.push_str("<p>FMI 2.0 or 3.0 (modelDescription.xml says which; the binary serves both), built by invsim. Units are SI; display units (deg, deg/s, rpm) are declared. \
                 Internal fixed-step RK4 (parameter <code>step</code>, default 0.01 s) within each communication step.</p>\n");
     h.push_str("<h2>Usage (Python, fmpy)</h2>\n<pre>\nfrom fmpy import simulate_fmu\n");
     if info.model_name.ends_with("Inverse") {
@@ -214,9 +214,40 @@ pub fn binary_name(platform: &str, id: &str) -> String {
     }
 }
 
-/// Write `<out>/<file>.fmu` with one binary per (FMI platform folder, library).
+/// The FMI version of an export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+/// The FMI 3 platform tuples of an FMI 2 platform folder (the universal macOS library serves
+/// both macOS tuples).
+pub fn fmi3_platforms(platform: &str) -> &'static [&'static str] {
+    match platform {
+        "linux64" => &["x86_64-linux"],
+        "win64" => &["x86_64-windows"],
+        "darwin64" => &["x86_64-darwin", "aarch64-darwin"],
+        "aarch64-linux" => &["aarch64-linux"],
+        _ => &[],
+    }
+}
+
+/// Write `<out>/<file>.fmu` with one binary per (FMI 2 platform folder, library).
 pub fn build_fmu_for(
     d: &Described,
+    libraries: &[(String, PathBuf)],
+    out: &Path,
+    file: &str,
+) -> Result<PathBuf, String> {
+    build_fmu_version(d, Fmi::V2, libraries, out, file)
+}
+
+/// [`build_fmu_for`] as FMI 2.0 or FMI 3.0 (its model description and platform tuples; the
+/// same binaries, which serve both).
+pub fn build_fmu_version(
+    d: &Described,
+    fmi: Fmi,
     libraries: &[(String, PathBuf)],
     out: &Path,
     file: &str,
@@ -225,11 +256,24 @@ pub fn build_fmu_for(
     let mut libs = Vec::new();
     for (platform, library) in libraries {
         let bytes = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
-        libs.push((
-            format!("binaries/{platform}/{}", binary_name(platform, id)),
-            bytes,
-        ));
+        let folders: Vec<String> = match fmi {
+            Fmi::V2 => vec![platform.clone()],
+            Fmi::V3 => fmi3_platforms(platform)
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+        };
+        for folder in folders {
+            libs.push((
+                format!("binaries/{folder}/{}", binary_name(platform, id)),
+                bytes.clone(),
+            ));
+        }
     }
+    let xml = match fmi {
+        Fmi::V2 => d.xml.clone(),
+        Fmi::V3 => crate::fmi3::description::model_description(d),
+    };
     fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{file}.fmu"));
     let tmp = out.join(format!(".{file}.fmu.tmp"));
@@ -238,7 +282,7 @@ pub fn build_fmu_for(
         let mut z = zip::ZipWriter::new(f);
         let opt = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
         z.start_file("modelDescription.xml", opt)?;
-        z.write_all(d.xml.as_bytes())?;
+        z.write_all(xml.as_bytes())?;
         for (name, bytes) in &libs {
             z.start_file(name.as_str(), opt.unix_permissions(0o755))?;
             z.write_all(bytes)?;

@@ -1,0 +1,349 @@
+//! The FMI 3.0 modelDescription.xml of an FMU, from the same variable table as the FMI 2.0 one:
+//! the same value references, the FMI 2 GUID as the instantiation token (one content hash for
+//! both), Float64 arrays beside the scalars, the intermediate-update variables marked.
+
+use crate::fmi2::Described;
+use crate::fmi2::description::{causality, fmt_real, variability};
+use crate::fmi2::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use std::io::Cursor;
+
+/// The value reference of array `k` of `info` (after the scalars').
+pub fn array_vr(info: &ModelInfo, k: usize) -> u32 {
+    (info.variables.len() + k) as u32
+}
+
+/// The value reference of the independent variable `time` (FMI 3 requires one; after the
+/// arrays).
+pub fn time_vr(info: &ModelInfo) -> u32 {
+    (info.variables.len() + info.arrays.len()) as u32
+}
+
+fn flag(b: bool) -> &'static str {
+    if b { "true" } else { "false" }
+}
+
+/// FMI 3 type element name of a scalar.
+fn tag(ty: &VarType) -> &'static str {
+    match ty {
+        VarType::Real => "Float64",
+        VarType::Integer => "Int32",
+        VarType::Enumeration(_) => "Enumeration",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+fn start_text(v: &VarDef) -> String {
+    match (&v.ty, &v.start) {
+        (VarType::Real, val) => fmt_real(val.real()),
+        (VarType::Boolean, val) => val.boolean().to_string(),
+        (VarType::String, val) => val.text().to_string(),
+        (_, val) => val.integer().to_string(),
+    }
+}
+
+/// The FMI 3 model description of `d`.
+pub fn model_description(d: &Described) -> String {
+    let info = &d.info;
+    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
+    let mut emit = |e: Event| {
+        // Writing into a Vec cannot fail.
+        let _ = w.write_event(e);
+    };
+    emit(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
+    let mut root = BytesStart::new("fmiModelDescription");
+    let version = format!("invsim {}", env!("CARGO_PKG_VERSION"));
+    root.push_attribute(("fmiVersion", "3.0"));
+    root.push_attribute(("modelName", info.model_name));
+    root.push_attribute(("instantiationToken", d.guid.as_str()));
+    root.push_attribute(("description", info.description.as_str()));
+    root.push_attribute(("author", "the invsim authors"));
+    root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
+    root.push_attribute(("copyright", "Copyright (c) 2026 the invsim authors"));
+    root.push_attribute(("license", "MIT (documentation/LICENSE.txt)"));
+    root.push_attribute(("generationTool", version.as_str()));
+    root.push_attribute(("variableNamingConvention", "flat"));
+    emit(Event::Start(root));
+
+    let common = |e: &mut BytesStart, directional: bool| {
+        e.push_attribute(("modelIdentifier", info.model_identifier));
+        e.push_attribute(("needsExecutionTool", "false"));
+        e.push_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"));
+        e.push_attribute(("canGetAndSetFMUState", "true"));
+        e.push_attribute(("canSerializeFMUState", "true"));
+        e.push_attribute(("providesDirectionalDerivatives", flag(directional)));
+        e.push_attribute(("providesAdjointDerivatives", flag(directional)));
+    };
+    if info.model_exchange {
+        let mut me = BytesStart::new("ModelExchange");
+        common(&mut me, true);
+        me.push_attribute(("needsCompletedIntegratorStep", "false"));
+        emit(Event::Empty(me));
+    }
+    let mut cs = BytesStart::new("CoSimulation");
+    common(&mut cs, info.provides_directional_derivative);
+    let order = info.max_output_derivative_order.to_string();
+    cs.push_attribute(("canHandleVariableCommunicationStepSize", "true"));
+    cs.push_attribute(("maxOutputDerivativeOrder", order.as_str()));
+    cs.push_attribute((
+        "providesIntermediateUpdate",
+        flag(!info.intermediate.is_empty()),
+    ));
+    cs.push_attribute(("mightReturnEarlyFromDoStep", flag(info.returns_early)));
+    cs.push_attribute(("canReturnEarlyAfterIntermediateUpdate", "false"));
+    cs.push_attribute(("hasEventMode", "false"));
+    emit(Event::Empty(cs));
+
+    if !info.units.is_empty() {
+        emit(Event::Start(BytesStart::new("UnitDefinitions")));
+        for u in &info.units {
+            let mut e = BytesStart::new("Unit");
+            e.push_attribute(("name", u.name.as_str()));
+            emit(Event::Start(e));
+            let mut b = BytesStart::new("BaseUnit");
+            let exps: Vec<(String, &str)> = u
+                .dims
+                .iter()
+                .zip(["kg", "m", "s", "rad"])
+                .filter(|(e, _)| **e != 0)
+                .map(|(e, n)| (e.to_string(), n))
+                .collect();
+            for (e, n) in &exps {
+                b.push_attribute((*n, e.as_str()));
+            }
+            emit(Event::Empty(b));
+            for (dn, f) in &u.display {
+                let mut du = BytesStart::new("DisplayUnit");
+                let fs = fmt_real(*f);
+                du.push_attribute(("name", *dn));
+                du.push_attribute(("factor", fs.as_str()));
+                emit(Event::Empty(du));
+            }
+            emit(Event::End(BytesEnd::new("Unit")));
+        }
+        emit(Event::End(BytesEnd::new("UnitDefinitions")));
+    }
+
+    if !info.enums.is_empty() {
+        emit(Event::Start(BytesStart::new("TypeDefinitions")));
+        for t in &info.enums {
+            let mut st = BytesStart::new("EnumerationType");
+            st.push_attribute(("name", t.name));
+            emit(Event::Start(st));
+            for (i, (name, desc)) in t.items.iter().enumerate() {
+                let mut it = BytesStart::new("Item");
+                let v = (i + 1).to_string();
+                it.push_attribute(("name", name.as_str()));
+                it.push_attribute(("value", v.as_str()));
+                it.push_attribute(("description", desc.as_str()));
+                emit(Event::Empty(it));
+            }
+            emit(Event::End(BytesEnd::new("EnumerationType")));
+        }
+        emit(Event::End(BytesEnd::new("TypeDefinitions")));
+    }
+
+    emit(Event::Start(BytesStart::new("LogCategories")));
+    for (name, desc) in &info.log_categories {
+        let mut c = BytesStart::new("Category");
+        c.push_attribute(("name", *name));
+        c.push_attribute(("description", *desc));
+        emit(Event::Empty(c));
+    }
+    emit(Event::End(BytesEnd::new("LogCategories")));
+
+    let mut de = BytesStart::new("DefaultExperiment");
+    let (start, stop) = (
+        fmt_real(info.default_start_time),
+        fmt_real(info.default_stop_time),
+    );
+    let (tol, step) = (
+        fmt_real(info.default_tolerance),
+        fmt_real(info.default_step),
+    );
+    de.push_attribute(("startTime", start.as_str()));
+    de.push_attribute(("stopTime", stop.as_str()));
+    de.push_attribute(("tolerance", tol.as_str()));
+    de.push_attribute(("stepSize", step.as_str()));
+    emit(Event::Empty(de));
+
+    emit(Event::Start(BytesStart::new("ModelVariables")));
+    let intermediate = |i: usize| info.intermediate.contains(&i);
+    for (vr, v) in info.variables.iter().enumerate() {
+        let mut e = BytesStart::new(tag(&v.ty));
+        let vrs = vr.to_string();
+        e.push_attribute(("name", v.name.as_str()));
+        e.push_attribute(("valueReference", vrs.as_str()));
+        e.push_attribute(("description", v.description.as_str()));
+        e.push_attribute(("causality", causality(v.causality)));
+        e.push_attribute(("variability", variability(v.variability)));
+        if let Some(i) = v.initial {
+            e.push_attribute((
+                "initial",
+                match i {
+                    Initial::Exact => "exact",
+                    Initial::Calculated => "calculated",
+                },
+            ));
+        }
+        if intermediate(vr) {
+            e.push_attribute(("intermediateUpdate", "true"));
+        }
+        if let VarType::Enumeration(t) = v.ty {
+            e.push_attribute(("declaredType", t));
+        }
+        if let Some(u) = &v.unit {
+            e.push_attribute(("unit", u.as_str()));
+        }
+        if let Some(du) = v.display_unit {
+            e.push_attribute(("displayUnit", du));
+        }
+        let bound = |x: f64| {
+            if v.ty == VarType::Real {
+                fmt_real(x)
+            } else {
+                (x as i64).to_string()
+            }
+        };
+        if let Some(m) = v.min {
+            e.push_attribute(("min", bound(m).as_str()));
+        }
+        if let Some(m) = v.max {
+            e.push_attribute(("max", bound(m).as_str()));
+        }
+        let start = start_text(v);
+        let string_start = v.ty == VarType::String && v.has_start();
+        if v.has_start() && !string_start {
+            e.push_attribute(("start", start.as_str()));
+        }
+        let state = v.derivative_of.map(|s| s.to_string());
+        if let Some(s) = &state {
+            e.push_attribute(("derivative", s.as_str()));
+        }
+        if string_start {
+            emit(Event::Start(e));
+            let mut st = BytesStart::new("Start");
+            st.push_attribute(("value", start.as_str()));
+            emit(Event::Empty(st));
+            emit(Event::End(BytesEnd::new("String")));
+        } else {
+            emit(Event::Empty(e));
+        }
+    }
+    for (k, a) in info.arrays.iter().enumerate() {
+        let first = &info.variables[a.elements[0]];
+        let mut e = BytesStart::new("Float64");
+        let vrs = array_vr(info, k).to_string();
+        e.push_attribute(("name", a.name));
+        e.push_attribute(("valueReference", vrs.as_str()));
+        e.push_attribute(("description", a.description));
+        e.push_attribute(("causality", causality(first.causality)));
+        e.push_attribute(("variability", variability(first.variability)));
+        if let Some(i) = first.initial {
+            e.push_attribute((
+                "initial",
+                match i {
+                    Initial::Exact => "exact",
+                    Initial::Calculated => "calculated",
+                },
+            ));
+        }
+        if a.elements.iter().all(|&i| intermediate(i)) {
+            e.push_attribute(("intermediateUpdate", "true"));
+        }
+        let starts: Vec<String> = a
+            .elements
+            .iter()
+            .map(|&i| fmt_real(info.variables[i].start.real()))
+            .collect();
+        let starts = starts.join(" ");
+        if first.has_start() {
+            e.push_attribute(("start", starts.as_str()));
+        }
+        emit(Event::Start(e));
+        let mut dim = BytesStart::new("Dimension");
+        let n = a.elements.len().to_string();
+        dim.push_attribute(("start", n.as_str()));
+        emit(Event::Empty(dim));
+        emit(Event::End(BytesEnd::new("Float64")));
+    }
+    let mut time = BytesStart::new("Float64");
+    let tvr = time_vr(info).to_string();
+    time.push_attribute(("name", "time"));
+    time.push_attribute(("valueReference", tvr.as_str()));
+    time.push_attribute(("description", "Simulation time"));
+    time.push_attribute(("causality", "independent"));
+    time.push_attribute(("variability", "continuous"));
+    if info.units.iter().any(|u| u.name == "s") {
+        time.push_attribute(("unit", "s"));
+    }
+    emit(Event::Empty(time));
+    emit(Event::End(BytesEnd::new("ModelVariables")));
+
+    emit(Event::Start(BytesStart::new("ModelStructure")));
+    // (value reference, initial, its direct dependencies) of every output, scalars then arrays.
+    let mut outputs: Vec<(u32, Option<Initial>, Vec<usize>)> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| (i as u32, v.initial, v.depends.clone()))
+        .collect();
+    for (k, a) in info.arrays.iter().enumerate() {
+        let first = &info.variables[a.elements[0]];
+        if first.causality == Causality::Output {
+            let mut deps: Vec<usize> = a
+                .elements
+                .iter()
+                .flat_map(|&i| info.variables[i].depends.iter().copied())
+                .collect();
+            deps.sort_unstable();
+            deps.dedup();
+            outputs.push((array_vr(info, k), first.initial, deps));
+        }
+    }
+    for (vr, _, deps) in &outputs {
+        let mut u = BytesStart::new("Output");
+        let s = vr.to_string();
+        u.push_attribute(("valueReference", s.as_str()));
+        let list: Vec<String> = deps.iter().map(|k| k.to_string()).collect();
+        let kinds = vec!["dependent"; deps.len()].join(" ");
+        u.push_attribute(("dependencies", list.join(" ").as_str()));
+        if !deps.is_empty() {
+            u.push_attribute(("dependenciesKind", kinds.as_str()));
+        }
+        emit(Event::Empty(u));
+    }
+    let derivatives: Vec<usize> = if info.model_exchange {
+        info.states().iter().map(|&(_, d)| d).collect()
+    } else {
+        Vec::new()
+    };
+    for &d in &derivatives {
+        let mut u = BytesStart::new("ContinuousStateDerivative");
+        let s = d.to_string();
+        u.push_attribute(("valueReference", s.as_str()));
+        emit(Event::Empty(u));
+    }
+    let mut initial: Vec<u32> = outputs
+        .iter()
+        .filter(|(_, init, _)| *init != Some(Initial::Exact))
+        .map(|(vr, _, _)| *vr)
+        .chain(derivatives.iter().map(|&d| d as u32))
+        .collect();
+    initial.sort_unstable();
+    initial.dedup();
+    for vr in initial {
+        let mut u = BytesStart::new("InitialUnknown");
+        let s = vr.to_string();
+        u.push_attribute(("valueReference", s.as_str()));
+        emit(Event::Empty(u));
+    }
+    emit(Event::End(BytesEnd::new("ModelStructure")));
+    emit(Event::End(BytesEnd::new("fmiModelDescription")));
+    let mut s = String::from_utf8(w.into_inner().into_inner()).unwrap_or_default();
+    s.push('\n');
+    s
+}
