@@ -36,8 +36,10 @@ pub trait Intermediate {
     fn active(&self) -> bool;
     /// At internal time `t`, with the store holding the intermediate variables' values at `t`:
     /// the master reads them and may set the intermediate inputs, which the component reads
-    /// from the store again for the internal step that starts at `t`.
-    fn at(&mut self, t: f64, store: &mut Store);
+    /// from the store again for what follows. `finished`: `t` starts an internal step (the
+    /// values are on the solution); else `t` is a later RK4 stage inside one (the inputs the
+    /// stage applies, the stage's states).
+    fn at(&mut self, t: f64, store: &mut Store, finished: bool);
 }
 
 /// No master listening (FMI 2, or an FMI 3 master that passed no callback).
@@ -47,7 +49,7 @@ impl Intermediate for NoIntermediate {
     fn active(&self) -> bool {
         false
     }
-    fn at(&mut self, _t: f64, _store: &mut Store) {}
+    fn at(&mut self, _t: f64, _store: &mut Store, _finished: bool) {}
 }
 
 /// A log message: category and text.

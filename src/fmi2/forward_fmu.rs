@@ -252,18 +252,27 @@ impl Component for ForwardFmu {
             let (ts, hs) = (sub.start, sub.len);
             if listening {
                 // FMI 3 intermediate update: the states at ts out, the commands for the
-                // internal step from ts in (held over it).
+                // internal step's first RK4 stage in.
                 for i in 0..12 {
                     store.set_real(STATE0 + i, x[i]);
                 }
-                intermediate.at(ts, store);
+                intermediate.at(ts, store, true);
                 u0 = self.inputs(store);
             }
             let start = prev_u;
             let (ua, _) = act.shape(&cmd(u0, ts), start.as_ref(), hs);
+            let mut stage = 0;
             x = rk4_step(
                 |tau, xs| {
-                    let u = if ramped {
+                    stage += 1;
+                    let u = if listening && stage > 1 {
+                        // The later stages ask again (their states out, inside the step).
+                        for i in 0..12 {
+                            store.set_real(STATE0 + i, xs[i]);
+                        }
+                        intermediate.at(tau, store, false);
+                        act.shape(&self.inputs(store), start.as_ref(), hs).0
+                    } else if ramped {
                         act.shape(&cmd(u0, tau), start.as_ref(), hs).0
                     } else {
                         ua

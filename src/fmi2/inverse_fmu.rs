@@ -443,15 +443,26 @@ impl Component for InverseFmu {
                 _ => inv.applied(s, ts, hs),
             };
             if listening {
-                // FMI 3 intermediate update: the actuators applied over the internal step from
-                // ts (what a forward model must be given to follow) and the states at ts.
-                for i in 0..6 {
-                    store.set_real(lay.act0 + i, applied.0[i]);
-                }
+                // FMI 3 intermediate update: the states at ts and the actuators each RK4 stage
+                // of the internal step from ts applies (what a forward model integrating with
+                // the same RK4 must be given to follow to rounding).
                 for i in 0..12 {
                     store.set_real(lay.state0 + i, s.z.x[i]);
                 }
-                intermediate.at(ts, store);
+                let stages = match inv.stage_inputs(s, ts, hs, &applied) {
+                    Ok(u) => u,
+                    Err(e) => {
+                        result = Err(e.to_string());
+                        self.failed_at = Some(ts);
+                        break;
+                    }
+                };
+                for (k, (u, dt)) in stages.iter().zip([0.0, 0.5, 0.5, 1.0]).enumerate() {
+                    for i in 0..6 {
+                        store.set_real(lay.act0 + i, u[i]);
+                    }
+                    intermediate.at(ts + dt * hs, store, k == 0);
+                }
             }
             // Shaft energy: the shaft power (torque times n) over the step.
             let n = applied.0[4];

@@ -104,7 +104,7 @@ impl Intermediate for Relay {
     fn active(&self) -> bool {
         true
     }
-    fn at(&mut self, t: f64, store: &mut Store) {
+    fn at(&mut self, t: f64, store: &mut Store, finished: bool) {
         let s = Slot {
             store: store as *mut Store as usize,
             desc: self.desc,
@@ -126,7 +126,7 @@ impl Intermediate for Relay {
                 t,
                 self.settable,
                 true,
-                true,
+                finished,
                 false,
                 &mut early,
                 &mut early_time,

@@ -507,6 +507,24 @@ where
         lo: &mut [f64; NU],
         hi: &mut [f64; NU],
     ) -> Result<Augmented<f64, NX, NU>, crate::error::ModelError> {
+        let (u, limits, err) = self.stage_applied(s, refs, z, u0, h, lo, hi)?;
+        self.stage_rhs(s, z, &u, &limits, &err)
+    }
+
+    /// The input a later RK4 stage applies at state `z` (the loops' actuators shaped again,
+    /// the others as `u0`), with the limits and loop errors.
+    #[allow(clippy::type_complexity)]
+    #[inline(always)]
+    fn stage_applied(
+        &self,
+        s: &Stepper<NX, NU>,
+        refs: &Refs<NU>,
+        z: &Augmented<f64, NX, NU>,
+        u0: &SVector<f64, NU>,
+        h: f64,
+        lo: &mut [f64; NU],
+        hi: &mut [f64; NU],
+    ) -> Result<(SVector<f64, NU>, [Limit; NU], SVector<f64, NU>), crate::error::ModelError> {
         let act = self.model.actuators();
         let mut u = *u0;
         let mut limits = [Limit::Free; NU];
@@ -539,7 +557,37 @@ where
             }
             err[k] = e;
         }
-        self.stage_rhs(s, z, &u, &limits, &err)
+        Ok((u, limits, err))
+    }
+
+    /// The inputs the four RK4 stages of the internal step from (`t`, `h`) apply, given its
+    /// [`Inverter::applied`] (the first): what a forward model integrating with the same RK4
+    /// must be given at each stage to follow the inverse to rounding. Changes nothing.
+    pub fn stage_inputs(
+        &self,
+        s: &Stepper<NX, NU>,
+        t: f64,
+        h: f64,
+        applied: &(SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
+    ) -> Result<[SVector<f64, NU>; 4], crate::error::ModelError> {
+        let (u, limits, err) = applied;
+        let (r_mid, r_end) = (
+            reference_values(&self.loops, t + 0.5 * h),
+            reference_values(&self.loops, t + h),
+        );
+        let (mut lo, mut hi) = ([0.0; NU], [0.0; NU]);
+        let z0 = s.z;
+        let half = 0.5 * h;
+        let k1 = self.stage_rhs(s, &z0, u, limits, err)?;
+        let z2 = z0 + k1 * half;
+        let a2 = self.stage_applied(s, &r_mid, &z2, u, h, &mut lo, &mut hi)?;
+        let k2 = self.stage_rhs(s, &z2, &a2.0, &a2.1, &a2.2)?;
+        let z3 = z0 + k2 * half;
+        let a3 = self.stage_applied(s, &r_mid, &z3, u, h, &mut lo, &mut hi)?;
+        let k3 = self.stage_rhs(s, &z3, &a3.0, &a3.1, &a3.2)?;
+        let z4 = z0 + k3 * h;
+        let a4 = self.stage_applied(s, &r_end, &z4, u, h, &mut lo, &mut hi)?;
+        Ok([*u, a2.0, a3.0, a4.0])
     }
 
     /// The closed loops' right-hand side at state `z` under the applied input `u` (limits and

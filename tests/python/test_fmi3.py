@@ -1,0 +1,248 @@
+"""The FMI 3.0 FMUs (`invsim export --fmi 3`): fmpy validate, every paper case through fmpy's
+FMI 3 master bit for bit equal to the FMI 2 FMU, the chain inverse -> forward with intermediate
+update, NpsAuv FMI 3 Model Exchange under CVode against FMI 2, the arrays, early return, FMU
+state and adjoint derivatives."""
+
+import math
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi3 import FMU3Model, FMU3Slave
+from fmpy.validation import validate_fmu
+
+from conftest import BIN, CASES, FMU_DIR
+
+FMU3_DIR = FMU_DIR.parent / "fmu3"
+ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
+STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
+
+
+class Fmu3Paths(dict):
+    """FMI 3 FMU paths by kind or case (exported when first asked for)."""
+
+    def __missing__(self, case):
+        path = FMU3_DIR / f"NpsAuvInverse-{case}.fmu"
+        if not path.exists():
+            subprocess.run([str(BIN), "export", "--fmi", "3", "--host-only", "--case", case,
+                            "--out", str(FMU3_DIR)], check=True, capture_output=True)
+        self[case] = str(path)
+        return self[case]
+
+
+@pytest.fixture(scope="module")
+def fmus3():
+    subprocess.run([str(BIN), "export", "--fmi", "3", "--host-only", "--out", str(FMU3_DIR)],
+                   check=True, capture_output=True)
+    return Fmu3Paths({"inverse": str(FMU3_DIR / "NpsAuvInverse.fmu"),
+                      "forward": str(FMU3_DIR / "NpsAuv.fmu")})
+
+
+class Slave3:
+    """An fmpy FMU3Slave by name, with an optional intermediate-update callback."""
+
+    def __init__(self, path, name, intermediate=None, early_return=False):
+        self.md = read_model_description(path)
+        self.dir = extract(path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.fmu.instantiate(intermediateUpdate=intermediate, earlyReturnAllowed=early_return)
+
+    def start(self, values=None):
+        self.fmu.enterInitializationMode(startTime=0.0)
+        for name, v in (values or {}).items():
+            self.fmu.setFloat64([self.vr[name]], [float(v)])
+        self.fmu.exitInitializationMode()
+
+    def get(self, names):
+        return self.fmu.getFloat64([self.vr[n] for n in names])
+
+    def close(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def test_fmpy_validate_finds_no_problem(fmus3):
+    paths = [fmus3["forward"], fmus3["inverse"], fmus3["paper-5.2a"]]
+    for p in paths:
+        assert validate_fmu(p) == [], p
+        md = read_model_description(p)
+        assert md.fmiVersion == "3.0"
+    # The instantiation token is the FMI 2 GUID: one content hash for both descriptions.
+    for kind in ["NpsAuv.fmu", "NpsAuvInverse.fmu"]:
+        assert (read_model_description(FMU3_DIR / kind).instantiationToken
+                == read_model_description(FMU_DIR / kind).guid)
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_paper_case_through_fmi3_equals_fmi2_bit_for_bit(fmus, fmus3, case):
+    r2 = simulate_fmu(fmus[case], output_interval=0.1)
+    r3 = simulate_fmu(fmus3[case], output_interval=0.1,
+                      output=list(r2.dtype.names[1:]) + ["actuators", "states"])
+    assert len(r2) == len(r3) > 100
+    for n in r2.dtype.names:
+        a, b = r2[n].astype(float), r3[n].astype(float)
+        assert np.array_equal(a, b), (case, n, np.max(np.abs(a - b)))
+    # The arrays hold the scalars.
+    assert np.array_equal(r3["actuators"], np.column_stack([r3[a] for a in ACTUATORS]))
+    assert np.array_equal(r3["states"], np.column_stack([r3[s] for s in STATES]))
+
+
+def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(fmus3):
+    """5.2a at a 0.1 s communication step: within each step the inverse publishes the actuators
+    of every RK4 stage of every internal step, the forward model asks for its inputs at every
+    stage, and the master hands them over in order. The forward heading then follows the
+    inverse's to rounding (held inputs put it about 0.12 deg off, test_coupling.py)."""
+    queue = []
+    flags = set()
+    finished_times = []
+    # (An exception inside a ctypes callback is printed, not raised: the callbacks record, the
+    # test asserts afterwards.)
+
+    def on_inverse(env, t, set_requested, get_allowed, finished, can_return, early, early_t):
+        flags.add(("inverse", set_requested, get_allowed, can_return))
+        if finished:
+            finished_times.append(t)
+        queue.append((t, inv.fmu.getFloat64([inv.vr["actuators"]], nValues=6)))
+
+    def on_forward(env, t, set_requested, get_allowed, finished, can_return, early, early_t):
+        flags.add(("forward", set_requested, get_allowed, can_return))
+        t_inv, u = queue.pop(0)
+        if t_inv != t:
+            flags.add(("out of step", t_inv, t))
+        fwd.fmu.setFloat64([fwd.vr["actuators"]], u)
+
+    inv = Slave3(fmus3["paper-5.2a"], "inv", intermediate=on_inverse)
+    fwd = Slave3(fmus3["forward"], "fwd", intermediate=on_forward)
+    try:
+        inv.start()
+        fwd.start(dict(zip(STATES, inv.get(STATES))))
+        h, t, worst = 0.1, 0.0, 0.0
+        for _ in range(600):
+            inv.fmu.doStep(t, h)
+            fwd.fmu.doStep(t, h)
+            assert not queue
+            t += h
+            a, b = inv.get(["psi"])[0], fwd.get(["psi"])[0]
+            worst = max(worst, abs(a - b))
+        deg = worst * 180 / math.pi
+        print(f"\n5.2a, FMI 3 with intermediate update, 0.1 s steps: largest heading difference "
+              f"{deg:.3e} deg over 60 s ({len(finished_times)} internal steps, 4 stages each)")
+        assert flags == {("inverse", False, True, False), ("forward", True, True, False)}
+        assert len(finished_times) == 6000
+        assert deg < 1e-6, deg
+    finally:
+        inv.close()
+        fwd.close()
+
+
+def test_model_exchange_under_cvode_equals_fmi2(fmus, fmus3):
+    sig = np.array([(0.0, 140.3, 0.05), (60.0, 140.3, 0.05)],
+                   dtype=[("time", float), ("n", float), ("delta_r", float)])
+    kw = dict(fmi_type="ModelExchange", stop_time=60.0, input=sig, start_values={"u": 5.0},
+              relative_tolerance=1e-8, output_interval=0.5, output=["u", "psi", "y"])
+    r2 = simulate_fmu(fmus["forward"], **kw)
+    r3 = simulate_fmu(fmus3["forward"], **kw)
+    assert len(r2) == len(r3)
+    for n in ["u", "psi", "y"]:
+        scale = max(1.0, float(np.max(np.abs(r2[n]))))
+        d = float(np.max(np.abs(r2[n] - r3[n])))
+        print(f"\nME FMI 3 vs FMI 2 under CVode: {n} differs by {d:.2e} (scale {scale:.1f})")
+        assert d <= 1e-6 * scale, (n, d)
+    assert abs(r3["psi"][-1]) > 0.1  # it turned
+
+
+def test_model_exchange_states_and_adjoint(fmus3):
+    md = read_model_description(fmus3["forward"])
+    d = extract(fmus3["forward"])
+    try:
+        m = FMU3Model(guid=md.guid, unzipDirectory=d,
+                      modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+        m.instantiate()
+        m.enterInitializationMode()
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        m.setFloat64([vr["u"]], [2.0])
+        m.exitInitializationMode()
+        m.updateDiscreteStates()
+        m.enterContinuousTimeMode()
+        assert m.getNumberOfContinuousStates() == 12
+        ders = [vr[f"der({s})"] for s in STATES]
+        knowns = [vr[s] for s in STATES] + [vr[a] for a in ACTUATORS]
+        # The full Jacobian by directional derivatives; the adjoint must be its transpose.
+        jac = np.array([m.getDirectionalDerivative(ders, knowns, list(e))
+                        for e in np.eye(len(knowns))]).T
+        seed = np.linspace(0.5, 1.5, 12)
+        adj = m.getAdjointDerivative(ders, knowns, list(seed))
+        assert np.allclose(adj, jac.T @ seed, rtol=1e-12, atol=1e-12)
+        assert np.abs(jac).max() > 0
+        m.terminate()
+        m.freeInstance()
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def test_fmu_state_serialised_replays_the_second_half(fmus3):
+    s = Slave3(fmus3["paper-5.2a"], "state")
+    try:
+        s.start()
+        t = 0.0
+        for _ in range(100):
+            s.fmu.doStep(t, 0.1)
+            t += 0.1
+        state = s.fmu.getFMUState()
+        blob = s.fmu.serializeFMUState(state)
+        s.fmu.freeFMUState(state)
+        first = []
+        for k in range(50):
+            s.fmu.doStep(t + 0.1 * k, 0.1)
+            first.append(s.get(["psi", "delta_r"]))
+        state = s.fmu.deserializeFMUState(blob)
+        s.fmu.setFMUState(state)
+        s.fmu.freeFMUState(state)
+        again = []
+        for k in range(50):
+            s.fmu.doStep(t + 0.1 * k, 0.1)
+            again.append(s.get(["psi", "delta_r"]))
+        assert first == again
+    finally:
+        s.close()
+
+
+def test_early_return_where_the_inverse_diverges(fmus3, tmp_path):
+    """A gain far beyond the stable one: the inverse diverges inside a step. With early return
+    allowed the step stops at the last good internal step, asking to terminate; without, the
+    step is discarded whole."""
+    def run(early):
+        s = Slave3(fmus3["paper-5.2a"], f"early-{early}", early_return=early)
+        try:
+            s.fmu.enterInitializationMode(startTime=0.0)
+            s.fmu.setFloat64([s.vr["loop3_gain"]], [1e5])
+            s.fmu.exitInitializationMode()
+            t = 0.0
+            for _ in range(600):
+                try:
+                    _, term, early_ret, last = s.fmu.doStep(t, 1.0)
+                except Exception as e:
+                    return ("discarded", t, str(e))
+                if early_ret:
+                    return ("early", last, term)
+                t += 1.0
+            return ("ran", t, None)
+        finally:
+            s.close()
+
+    kind, last, term = run(True)
+    assert kind == "early" and term is True
+    assert last > 0 and abs(last * 100 - round(last * 100)) < 1e-6, last  # on the 0.01 s grid
+    kind2, t2, _ = run(False)
+    assert kind2 == "discarded"
+    # The early return stopped inside the step that the other run discards.
+    assert t2 < last < t2 + 1.0, (t2, last)
