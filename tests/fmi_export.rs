@@ -20,6 +20,19 @@ fn committed_model_descriptions_are_current() {
             committed == d.xml,
             "{path} is stale: run `cargo run -- export --descriptions modelDescription` and commit it"
         );
+        let path3 = format!(
+            "{}/modelDescription/fmi3/{}.xml",
+            env!("CARGO_MANIFEST_DIR"),
+            d.info.model_name
+        );
+        let committed = std::fs::read_to_string(&path3).unwrap_or_default();
+        let xml3 = invsim::fmi3::description::model_description(d);
+        assert!(
+            committed == xml3,
+            "{path3} is stale: run `cargo run -- export --descriptions modelDescription` and commit it"
+        );
+        // The same content hash: the FMI 3 instantiation token is the FMI 2 GUID.
+        assert!(xml3.contains(&format!("instantiationToken=\"{}\"", d.guid)));
     }
 }
 

@@ -334,17 +334,23 @@ pub fn build_fmu_version(
     Ok(path)
 }
 
-/// Write the model descriptions as `<dir>/<modelName>.xml`.
+/// Write the model descriptions as `<dir>/<modelName>.xml` (FMI 2.0) and
+/// `<dir>/fmi3/<modelName>.xml` (FMI 3.0).
 pub fn write_descriptions(dir: &Path) -> Result<Vec<PathBuf>, String> {
-    fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    all()
-        .iter()
-        .map(|d| {
-            let p = dir.join(format!("{}.xml", d.info.model_name));
-            fs::write(&p, &d.xml).map_err(|e| format!("{}: {e}", p.display()))?;
-            Ok(p)
-        })
-        .collect()
+    let v3 = dir.join("fmi3");
+    fs::create_dir_all(&v3).map_err(|e| format!("{}: {e}", v3.display()))?;
+    let mut out = Vec::new();
+    for d in all() {
+        for (folder, xml) in [
+            (dir, d.xml.clone()),
+            (v3.as_path(), crate::fmi3::description::model_description(d)),
+        ] {
+            let p = folder.join(format!("{}.xml", d.info.model_name));
+            fs::write(&p, xml).map_err(|e| format!("{}: {e}", p.display()))?;
+            out.push(p);
+        }
+    }
+    Ok(out)
 }
 
 /// The case of the verification system's inverse FMU.

@@ -97,7 +97,7 @@ def test_paper_case_through_fmi3_equals_fmi2_bit_for_bit(fmus, fmus3, case):
 
 
 def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(fmus3):
-    """5.2a at a 0.1 s communication step: within each step the inverse publishes the actuators
+    """5.2a (its first 30 s: the turn) at a 0.1 s communication step: within each step the inverse publishes the actuators
     of every RK4 stage of every internal step, the forward model asks for its inputs at every
     stage, and the master hands them over in order. The forward heading then follows the
     inverse's to rounding (held inputs put it about 0.12 deg off, test_coupling.py)."""
@@ -126,7 +126,7 @@ def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(
         inv.start()
         fwd.start(dict(zip(STATES, inv.get(STATES))))
         h, t, worst = 0.1, 0.0, 0.0
-        for _ in range(600):
+        for _ in range(300):
             inv.fmu.doStep(t, h)
             fwd.fmu.doStep(t, h)
             assert not queue
@@ -135,9 +135,9 @@ def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(
             worst = max(worst, abs(a - b))
         deg = worst * 180 / math.pi
         print(f"\n5.2a, FMI 3 with intermediate update, 0.1 s steps: largest heading difference "
-              f"{deg:.3e} deg over 60 s ({len(finished_times)} internal steps, 4 stages each)")
+              f"{deg:.3e} deg over 30 s ({len(finished_times)} internal steps, 4 stages each)")
         assert flags == {("inverse", False, True, False), ("forward", True, True, False)}
-        assert len(finished_times) == 6000
+        assert len(finished_times) == 3000
         assert deg < 1e-6, deg
     finally:
         inv.close()

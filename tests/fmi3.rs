@@ -1,0 +1,256 @@
+//! The FMI 3.0 C API from Rust: instantiation refuses what it cannot serve with a message, the
+//! arrays are their scalars, nValues is checked, types it has no variables of are errors, and in
+//! intermediate update mode only the intermediate variables are reachable (no other call reaches
+//! the instance its step holds).
+
+use invsim::fmi2::{Component, ForwardFmu, InverseFmu};
+use invsim::fmi3::abi::*;
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ptr;
+use std::sync::Mutex;
+
+static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn log(_env: *mut c_void, _s: c_int, _c: *const c_char, m: *const c_char) {
+    let m = unsafe { CStr::from_ptr(m) }.to_string_lossy().into_owned();
+    MESSAGES.lock().unwrap().push(m);
+}
+
+fn last_message() -> String {
+    MESSAGES.lock().unwrap().last().cloned().unwrap_or_default()
+}
+
+fn cs(token: &str, early: bool, cb: Option<IntermediateUpdate>, env: *mut c_void) -> *mut c_void {
+    let (name, token) = (CString::new("i").unwrap(), CString::new(token).unwrap());
+    unsafe {
+        fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            false,
+            false,
+            false,
+            early,
+            ptr::null(),
+            0,
+            env,
+            Some(log),
+            cb,
+        )
+    }
+}
+
+const OK: c_int = 0;
+const ERROR: c_int = 3;
+
+#[test]
+fn instantiation_refuses_what_it_cannot_serve() {
+    let name = CString::new("i").unwrap();
+    let token = CString::new(ForwardFmu::described().guid.as_str()).unwrap();
+    unsafe {
+        // A token of no FMU this library makes.
+        assert!(cs("{not-a-token}", false, None, ptr::null_mut()).is_null());
+        assert!(last_message().contains("instantiationToken {not-a-token} matches neither"));
+        // Event mode: the FMU has none.
+        let i = fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            false,
+            false,
+            true,
+            false,
+            ptr::null(),
+            0,
+            ptr::null_mut(),
+            Some(log),
+            None,
+        );
+        assert!(i.is_null());
+        assert!(last_message().contains("eventModeUsed"));
+        // Model Exchange: NpsAuv only.
+        let inv = CString::new(InverseFmu::described().guid.as_str()).unwrap();
+        let me = fmi3InstantiateModelExchange(
+            name.as_ptr(),
+            inv.as_ptr(),
+            ptr::null(),
+            false,
+            false,
+            ptr::null_mut(),
+            Some(log),
+        );
+        assert!(me.is_null());
+        assert!(last_message().contains("Co-Simulation only"));
+        let se = fmi3InstantiateScheduledExecution(
+            name.as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            false,
+            false,
+            ptr::null_mut(),
+            Some(log),
+            ptr::null(),
+            ptr::null(),
+            ptr::null(),
+        );
+        assert!(se.is_null());
+        assert!(last_message().contains("Scheduled Execution"));
+    }
+}
+
+#[test]
+fn arrays_types_and_counts_are_checked() {
+    let d = ForwardFmu::described();
+    let info = &d.info;
+    let i = cs(&d.guid, false, None, ptr::null_mut());
+    assert!(!i.is_null());
+    let vr = |n: &str| info.index(n).unwrap() as u32;
+    let states = invsim::fmi3::description::array_vr(info, 0);
+    let actuators = invsim::fmi3::description::array_vr(info, 1);
+    unsafe {
+        // Before initialisation: no Get.
+        let mut x = [0.0; 12];
+        assert_eq!(fmi3GetFloat64(i, &states, 1, x.as_mut_ptr(), 12), ERROR);
+        assert!(last_message().contains("illegal call sequence"));
+        assert_eq!(
+            fmi3EnterInitializationMode(i, false, 0.0, 0.0, true, 10.0),
+            OK
+        );
+        // The actuator array sets the six scalar inputs.
+        let u = [0.01, -0.02, 0.0, 0.0, 140.0, 53400.0];
+        assert_eq!(fmi3SetFloat64(i, &actuators, 1, u.as_ptr(), 6), OK);
+        let mut n = [0.0];
+        assert_eq!(fmi3GetFloat64(i, &vr("n"), 1, n.as_mut_ptr(), 1), OK);
+        assert_eq!(n[0], 140.0);
+        // nValues must count the array's elements.
+        assert_eq!(fmi3SetFloat64(i, &actuators, 1, u.as_ptr(), 5), ERROR);
+        assert!(
+            last_message().contains("stand for 6 values"),
+            "{}",
+            last_message()
+        );
+        assert_eq!(fmi3ExitInitializationMode(i), OK);
+        assert_eq!(fmi3GetFloat64(i, &states, 1, x.as_mut_ptr(), 12), OK);
+        let mut u_scalar = [0.0];
+        assert_eq!(fmi3GetFloat64(i, &vr("u"), 1, u_scalar.as_mut_ptr(), 1), OK);
+        assert_eq!(x[0], u_scalar[0]);
+        // The enumeration through Int64, not Int32; a type the FMU has no variables of.
+        let mut e = [0i64];
+        assert_eq!(fmi3GetInt64(i, &vr("propulsion"), 1, e.as_mut_ptr(), 1), OK);
+        assert_eq!(e[0], 1);
+        let mut k = [0i32];
+        assert_eq!(
+            fmi3GetInt32(i, &vr("propulsion"), 1, k.as_mut_ptr(), 1),
+            ERROR
+        );
+        let mut f = [0f32];
+        assert_eq!(fmi3GetFloat32(i, &vr("u"), 1, f.as_mut_ptr(), 1), ERROR);
+        assert!(last_message().contains("not a variable of this type"));
+        // A step and the time.
+        let (mut ev, mut term, mut early, mut last) = (true, true, true, 0.0);
+        assert_eq!(
+            fmi3DoStep(i, 0.0, 0.5, true, &mut ev, &mut term, &mut early, &mut last),
+            OK
+        );
+        assert!(!ev && !term && !early && last == 0.5);
+        let t = invsim::fmi3::description::time_vr(info);
+        let mut tv = [0.0];
+        assert_eq!(fmi3GetFloat64(i, &t, 1, tv.as_mut_ptr(), 1), OK);
+        assert_eq!(tv[0], 0.5);
+        // Messages name the FMI 3 functions.
+        assert_eq!(
+            fmi3DoStep(i, 0.0, 0.5, true, &mut ev, &mut term, &mut early, &mut last),
+            ERROR
+        );
+        assert!(last_message().starts_with("fmi3DoStep: currentCommunicationPoint"));
+        assert_eq!(fmi3EnterStepMode(i), ERROR);
+        assert_eq!(fmi3Terminate(i), OK);
+        fmi3FreeInstance(i);
+    }
+}
+
+/// What the callback below did, by instance environment.
+struct Probe {
+    instance: *mut c_void,
+    calls: usize,
+    statuses: Vec<c_int>,
+}
+
+unsafe extern "C" fn probe(
+    env: *mut c_void,
+    _t: f64,
+    set_requested: bool,
+    _get: bool,
+    _finished: bool,
+    _can_return: bool,
+    _early: *mut bool,
+    _early_t: *mut f64,
+) {
+    let p = unsafe { &mut *(env as *mut Probe) };
+    p.calls += 1;
+    if p.calls > 1 {
+        return;
+    }
+    let info = &ForwardFmu::described().info;
+    let vr = |n: &str| info.index(n).unwrap() as u32;
+    let i = p.instance;
+    let mut v = [0.0];
+    unsafe {
+        // An intermediate output and input: yes.
+        p.statuses
+            .push(fmi3GetFloat64(i, &vr("psi"), 1, v.as_mut_ptr(), 1));
+        p.statuses
+            .push(fmi3SetFloat64(i, &vr("delta_r"), 1, [0.1].as_ptr(), 1));
+        // Not intermediate, a non-finite input, a second step, a free: refused, nothing
+        // reaches the busy instance.
+        p.statuses
+            .push(fmi3GetFloat64(i, &vr("thrust"), 1, v.as_mut_ptr(), 1));
+        p.statuses
+            .push(fmi3SetFloat64(i, &vr("n"), 1, [f64::NAN].as_ptr(), 1));
+        let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
+        p.statuses.push(fmi3DoStep(
+            i, 0.0, 0.1, true, &mut a, &mut b, &mut c, &mut d,
+        ));
+        fmi3FreeInstance(i);
+        p.statuses.push(fmi3Reset(i));
+        assert!(set_requested);
+    }
+}
+
+#[test]
+fn intermediate_update_reaches_only_the_intermediate_variables() {
+    let d = ForwardFmu::described();
+    let mut p = Probe {
+        instance: ptr::null_mut(),
+        calls: 0,
+        statuses: Vec::new(),
+    };
+    let i = cs(
+        &d.guid,
+        false,
+        Some(probe),
+        &mut p as *mut Probe as *mut c_void,
+    );
+    p.instance = i;
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(i), OK);
+        let (mut a, mut b, mut c, mut t) = (false, false, false, 0.0);
+        assert_eq!(
+            fmi3DoStep(i, 0.0, 0.1, true, &mut a, &mut b, &mut c, &mut t),
+            OK
+        );
+        // 10 internal steps of 0.01 s, 4 RK4 stages each.
+        assert_eq!(p.calls, 40);
+        assert_eq!(p.statuses, vec![OK, OK, ERROR, ERROR, ERROR, ERROR]);
+        // The rudder set inside the step stays set, and the instance survived the free.
+        let vr = d.info.index("delta_r").unwrap() as u32;
+        let mut v = [0.0];
+        assert_eq!(fmi3GetFloat64(i, &vr, 1, v.as_mut_ptr(), 1), OK);
+        assert_eq!(v[0], 0.1);
+        fmi3FreeInstance(i);
+    }
+}
