@@ -1,27 +1,14 @@
 """A guidance component built by a third-party tool (PythonFMU): a zig-zag heading reference that
 switches between +amplitude and -amplitude every `period` seconds from t = `first`, each switch
 smoothed by the position-type smooth step s^3 (10 - 15 s + 6 s^2) over `duration` seconds. It has
-no inputs; its output is the value at the end of each step."""
+no inputs; its output is the value at the end of each step. Build it with its reference function:
+`pythonfmu build -f zigzag.py zigzag_reference.py`."""
 
 import math
 
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
 
-
-def smooth(s):
-    s = min(max(s, 0.0), 1.0)
-    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
-
-
-def zigzag(t, amplitude, first, period, duration, stop=1e9):
-    """The heading reference [rad] at time t [s]."""
-    value = amplitude * smooth((t - first) / duration)
-    k = 1
-    while first + k * period < stop and first + k * period <= t:
-        sign = -1.0 if k % 2 else 1.0
-        value += sign * 2.0 * amplitude * smooth((t - first - k * period) / duration)
-        k += 1
-    return value
+from zigzag_reference import zigzag
 
 
 class ZigZag(Fmi2Slave):

@@ -265,7 +265,7 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
         let p = a.out.join("guided.json");
         std::fs::copy(&guided, &p)?;
         println!(
-            "{} (needs ZigZag.fmu: pythonfmu build -f examples/guidance/zigzag.py)",
+            "{} (needs ZigZag.fmu: pythonfmu build -f examples/guidance/zigzag.py examples/guidance/zigzag_reference.py)",
             p.display()
         );
     }

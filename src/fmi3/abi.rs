@@ -682,8 +682,11 @@ fn set_values<C: crate::fmi2::Component>(
 
 macro_rules! getter {
     ($fname:ident, $cty:ty, $types:expr, $conv:expr) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fname(
+        getter!(#[unsafe(no_mangle)] pub extern "C" $fname, $cty, $types, $conv);
+    };
+    (#[$attr:meta] $vis:vis extern "C" $fname:ident, $cty:ty, $types:expr, $conv:expr) => {
+        #[$attr]
+        $vis unsafe extern "C" fn $fname(
             c: *mut c_void,
             vr: *const u32,
             nvr: usize,
@@ -719,8 +722,11 @@ macro_rules! getter {
 
 macro_rules! setter {
     ($fname:ident, $cty:ty, $types:expr, $conv:expr) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fname(
+        setter!(#[unsafe(no_mangle)] pub extern "C" $fname, $cty, $types, $conv);
+    };
+    (#[$attr:meta] $vis:vis extern "C" $fname:ident, $cty:ty, $types:expr, $conv:expr) => {
+        #[$attr]
+        $vis unsafe extern "C" fn $fname(
             c: *mut c_void,
             vr: *const u32,
             nvr: usize,
@@ -781,13 +787,14 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     }
 }
 
-getter!(fmi3_get_float64, f64, [VarType::Real], |v: &Value| Ok::<
+// Float64 outside an intermediate update: not exported (fmi3Get/SetFloat64 dispatch here).
+getter!(#[inline] extern "C" fmi3_get_float64, f64, [VarType::Real], |v: &Value| Ok::<
     f64,
     String,
 >(
     v.real()
 ));
-setter!(fmi3_set_float64, f64, [VarType::Real], |v: &f64| {
+setter!(#[inline] extern "C" fmi3_set_float64, f64, [VarType::Real], |v: &f64| {
     Value::Real(*v)
 });
 getter!(fmi3GetInt32, i32, [VarType::Integer], |v: &Value| Ok::<

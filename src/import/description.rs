@@ -1,4 +1,4 @@
-//! modelDescription.xml of any FMI 2.0 FMU (Co-Simulation, Model Exchange or both), parsed (quick-xml + serde) into typed
+//! modelDescription.xml of any FMI 2.0 FMU (FMI 3.0: description3.rs reads it into the same form) (Co-Simulation, Model Exchange or both), parsed (quick-xml + serde) into typed
 //! structures and validated; errors name the offending element.
 
 use crate::error::ImportError;
@@ -6,207 +6,207 @@ use serde::Deserialize;
 use std::collections::BTreeSet;
 
 #[derive(Deserialize, Debug)]
-struct RawMd {
+pub(super) struct RawMd {
     #[serde(rename = "@fmiVersion")]
-    fmi_version: String,
+    pub(super) fmi_version: String,
     #[serde(rename = "@modelName")]
-    model_name: String,
+    pub(super) model_name: String,
     #[serde(rename = "@guid")]
-    guid: String,
+    pub(super) guid: String,
     #[serde(rename = "@description", default)]
-    description: String,
+    pub(super) description: String,
     #[serde(rename = "@numberOfEventIndicators")]
-    event_indicators: Option<usize>,
+    pub(super) event_indicators: Option<usize>,
     #[serde(rename = "ModelExchange")]
-    model_exchange: Option<RawMe>,
+    pub(super) model_exchange: Option<RawMe>,
     #[serde(rename = "CoSimulation")]
-    co_simulation: Option<RawCs>,
+    pub(super) co_simulation: Option<RawCs>,
     #[serde(rename = "UnitDefinitions")]
-    units: Option<RawUnits>,
+    pub(super) units: Option<RawUnits>,
     #[serde(rename = "TypeDefinitions")]
-    types: Option<RawTypes>,
+    pub(super) types: Option<RawTypes>,
     #[serde(rename = "DefaultExperiment")]
-    default_experiment: Option<RawDefault>,
+    pub(super) default_experiment: Option<RawDefault>,
     #[serde(rename = "ModelVariables")]
-    variables: Option<RawVars>,
+    pub(super) variables: Option<RawVars>,
     #[serde(rename = "ModelStructure")]
-    structure: Option<RawStructure>,
+    pub(super) structure: Option<RawStructure>,
 }
 
 #[derive(Deserialize, Debug)]
-struct RawCs {
+pub(super) struct RawCs {
     #[serde(rename = "@modelIdentifier")]
-    model_identifier: String,
+    pub(super) model_identifier: String,
     #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    variable_step: Option<String>,
+    pub(super) variable_step: Option<String>,
     #[serde(rename = "@canInterpolateInputs")]
-    interpolate_inputs: Option<String>,
+    pub(super) interpolate_inputs: Option<String>,
     #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: Option<u32>,
+    pub(super) max_output_derivative_order: Option<u32>,
     #[serde(rename = "@canGetAndSetFMUstate")]
-    get_set_state: Option<String>,
+    pub(super) get_set_state: Option<String>,
     #[serde(rename = "@canSerializeFMUstate")]
-    serialize_state: Option<String>,
+    pub(super) serialize_state: Option<String>,
     #[serde(rename = "@providesDirectionalDerivative")]
-    directional: Option<String>,
+    pub(super) directional: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]
-struct RawMe {
+pub(super) struct RawMe {
     #[serde(rename = "@modelIdentifier")]
-    model_identifier: String,
+    pub(super) model_identifier: String,
     #[serde(rename = "@providesDirectionalDerivative")]
-    directional: Option<String>,
+    pub(super) directional: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]
-struct RawUnits {
+pub(super) struct RawUnits {
     #[serde(rename = "Unit", default)]
-    units: Vec<RawUnit>,
+    pub(super) units: Vec<RawUnit>,
 }
 #[derive(Deserialize, Debug)]
-struct RawUnit {
+pub(super) struct RawUnit {
     #[serde(rename = "@name")]
-    name: String,
+    pub(super) name: String,
     #[serde(rename = "BaseUnit")]
-    base: Option<RawBase>,
+    pub(super) base: Option<RawBase>,
     #[serde(rename = "DisplayUnit", default)]
-    display: Vec<RawDisplay>,
+    pub(super) display: Vec<RawDisplay>,
 }
 #[derive(Deserialize, Debug, Default)]
-struct RawBase {
+pub(super) struct RawBase {
     #[serde(rename = "@kg", default)]
-    kg: i32,
+    pub(super) kg: i32,
     #[serde(rename = "@m", default)]
-    m: i32,
+    pub(super) m: i32,
     #[serde(rename = "@s", default)]
-    s: i32,
+    pub(super) s: i32,
     #[serde(rename = "@A", default)]
-    a: i32,
+    pub(super) a: i32,
     #[serde(rename = "@K", default)]
-    k: i32,
+    pub(super) k: i32,
     #[serde(rename = "@mol", default)]
-    mol: i32,
+    pub(super) mol: i32,
     #[serde(rename = "@cd", default)]
-    cd: i32,
+    pub(super) cd: i32,
     #[serde(rename = "@rad", default)]
-    rad: i32,
+    pub(super) rad: i32,
     #[serde(rename = "@factor")]
-    factor: Option<f64>,
+    pub(super) factor: Option<f64>,
     #[serde(rename = "@offset")]
-    offset: Option<f64>,
+    pub(super) offset: Option<f64>,
 }
 #[derive(Deserialize, Debug)]
-struct RawDisplay {
+pub(super) struct RawDisplay {
     #[serde(rename = "@name")]
-    name: String,
+    pub(super) name: String,
     #[serde(rename = "@factor")]
-    factor: Option<f64>,
+    pub(super) factor: Option<f64>,
     #[serde(rename = "@offset")]
-    offset: Option<f64>,
+    pub(super) offset: Option<f64>,
 }
 
 #[derive(Deserialize, Debug)]
-struct RawTypes {
+pub(super) struct RawTypes {
     #[serde(rename = "SimpleType", default)]
-    types: Vec<RawSimpleType>,
+    pub(super) types: Vec<RawSimpleType>,
 }
 #[derive(Deserialize, Debug)]
-struct RawSimpleType {
+pub(super) struct RawSimpleType {
     #[serde(rename = "@name")]
-    name: String,
+    pub(super) name: String,
     #[serde(rename = "Enumeration")]
-    enumeration: Option<RawEnum>,
+    pub(super) enumeration: Option<RawEnum>,
 }
 #[derive(Deserialize, Debug)]
-struct RawEnum {
+pub(super) struct RawEnum {
     #[serde(rename = "Item", default)]
-    items: Vec<RawItem>,
+    pub(super) items: Vec<RawItem>,
 }
 #[derive(Deserialize, Debug)]
-struct RawItem {
+pub(super) struct RawItem {
     #[serde(rename = "@name")]
-    name: String,
+    pub(super) name: String,
     #[serde(rename = "@value")]
-    value: i32,
+    pub(super) value: i32,
 }
 
 #[derive(Deserialize, Debug)]
-struct RawDefault {
+pub(super) struct RawDefault {
     #[serde(rename = "@startTime")]
-    start: Option<f64>,
+    pub(super) start: Option<f64>,
     #[serde(rename = "@stopTime")]
-    stop: Option<f64>,
+    pub(super) stop: Option<f64>,
     #[serde(rename = "@stepSize")]
-    step: Option<f64>,
+    pub(super) step: Option<f64>,
 }
 
 #[derive(Deserialize, Debug)]
-struct RawVars {
+pub(super) struct RawVars {
     #[serde(rename = "ScalarVariable", default)]
-    vars: Vec<RawVar>,
+    pub(super) vars: Vec<RawVar>,
 }
 #[derive(Deserialize, Debug)]
-struct RawVar {
+pub(super) struct RawVar {
     #[serde(rename = "@name")]
-    name: String,
+    pub(super) name: String,
     #[serde(rename = "@valueReference")]
-    vr: u32,
+    pub(super) vr: u32,
     #[serde(rename = "@description", default)]
-    description: String,
+    pub(super) description: String,
     #[serde(rename = "@causality")]
-    causality: Option<String>,
+    pub(super) causality: Option<String>,
     #[serde(rename = "@variability")]
-    variability: Option<String>,
+    pub(super) variability: Option<String>,
     #[serde(rename = "@initial")]
-    initial: Option<String>,
+    pub(super) initial: Option<String>,
     #[serde(rename = "Real")]
-    real: Option<RawType>,
+    pub(super) real: Option<RawType>,
     #[serde(rename = "Integer")]
-    integer: Option<RawType>,
+    pub(super) integer: Option<RawType>,
     #[serde(rename = "Boolean")]
-    boolean: Option<RawType>,
+    pub(super) boolean: Option<RawType>,
     #[serde(rename = "String")]
-    string: Option<RawType>,
+    pub(super) string: Option<RawType>,
     #[serde(rename = "Enumeration")]
-    enumeration: Option<RawType>,
+    pub(super) enumeration: Option<RawType>,
 }
-#[derive(Deserialize, Debug)]
-struct RawType {
+#[derive(Deserialize, Debug, Clone)]
+pub(super) struct RawType {
     #[serde(rename = "@start")]
-    start: Option<String>,
+    pub(super) start: Option<String>,
     #[serde(rename = "@unit")]
-    unit: Option<String>,
+    pub(super) unit: Option<String>,
     #[serde(rename = "@displayUnit")]
-    display_unit: Option<String>,
+    pub(super) display_unit: Option<String>,
     #[serde(rename = "@declaredType")]
-    declared_type: Option<String>,
+    pub(super) declared_type: Option<String>,
     #[serde(rename = "@min")]
-    min: Option<String>,
+    pub(super) min: Option<String>,
     #[serde(rename = "@max")]
-    max: Option<String>,
+    pub(super) max: Option<String>,
     #[serde(rename = "@derivative")]
-    derivative: Option<usize>,
+    pub(super) derivative: Option<usize>,
 }
 
 #[derive(Deserialize, Debug)]
-struct RawStructure {
+pub(super) struct RawStructure {
     #[serde(rename = "Outputs")]
-    outputs: Option<RawUnknowns>,
+    pub(super) outputs: Option<RawUnknowns>,
     #[serde(rename = "InitialUnknowns")]
-    initial_unknowns: Option<RawUnknowns>,
+    pub(super) initial_unknowns: Option<RawUnknowns>,
 }
 #[derive(Deserialize, Debug)]
-struct RawUnknowns {
+pub(super) struct RawUnknowns {
     #[serde(rename = "Unknown", default)]
-    unknowns: Vec<RawUnknown>,
+    pub(super) unknowns: Vec<RawUnknown>,
 }
 #[derive(Deserialize, Debug)]
-struct RawUnknown {
+pub(super) struct RawUnknown {
     #[serde(rename = "@index")]
-    index: usize,
+    pub(super) index: usize,
     #[serde(rename = "@dependencies")]
-    dependencies: Option<String>,
+    pub(super) dependencies: Option<String>,
 }
 
 /// A variable's type.
@@ -318,6 +318,9 @@ pub struct ModelDescription {
     /// The outputs (0-based indices) with their direct dependencies, and the initial unknowns.
     pub outputs: Vec<Output>,
     pub initial_unknowns: Vec<usize>,
+    /// FMI 3.0: each variable's type element by value reference (Float64, Int32, ...; empty
+    /// for FMI 2.0), for the typed fmi3Get/Set functions.
+    pub fmi3_types: std::collections::BTreeMap<u32, String>,
 }
 
 fn flag(v: &Option<String>) -> bool {
@@ -329,13 +332,32 @@ fn bad(m: String) -> ImportError {
 }
 
 impl ModelDescription {
-    /// Parse and validate.
+    /// Parse and validate an FMI 2.0 or FMI 3.0 model description.
     pub fn parse(xml: &str) -> Result<Self, ImportError> {
+        #[derive(Deserialize)]
+        struct Version {
+            #[serde(rename = "@fmiVersion")]
+            fmi_version: String,
+        }
+        let version = quick_xml::de::from_str::<Version>(xml)
+            .map(|v| v.fmi_version)
+            .unwrap_or_default();
+        if version.starts_with("3.") {
+            let (raw, types) = super::description3::read(xml)?;
+            let mut md = Self::from_raw(raw)?;
+            md.fmi_version = version;
+            md.fmi3_types = types;
+            return Ok(md);
+        }
         let raw: RawMd = quick_xml::de::from_str(xml)
             .map_err(|e| bad(format!("not a valid FMI 2.0 model description: {e}")))?;
+        Self::from_raw(raw)
+    }
+
+    fn from_raw(raw: RawMd) -> Result<Self, ImportError> {
         if raw.fmi_version != "2.0" {
             return Err(bad(format!(
-                "fmiModelDescription fmiVersion=\"{}\": this importer reads FMI 2.0",
+                "fmiModelDescription fmiVersion=\"{}\": this importer reads FMI 2.0 and 3.0",
                 raw.fmi_version
             )));
         }
@@ -562,6 +584,7 @@ impl ModelDescription {
             variables,
             outputs,
             initial_unknowns,
+            fmi3_types: std::collections::BTreeMap::new(),
         })
     }
 

@@ -4,7 +4,7 @@
 
 use super::archive::{MAX_UNPACKED, TempDir, unpack};
 use super::description::ModelDescription;
-use super::library::{Api, Callbacks, CsApi, EventInfo, MeApi};
+use super::library::{Api, Api3, Callbacks, CsApi, EventInfo, MeApi};
 use crate::error::ImportError;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::Path;
@@ -17,7 +17,10 @@ pub static LIVE_INSTANCES: AtomicUsize = AtomicUsize::new(0);
 /// An opened FMU: its unpacked files, description and loaded binary.
 pub struct Fmu {
     pub md: ModelDescription,
-    api: Arc<Api>,
+    /// The FMI 2.0 functions every FMU exports (None for an FMI 3.0 FMU).
+    api: Option<Arc<Api>>,
+    /// An FMI 3.0 FMU's Co-Simulation functions.
+    api3: Option<Arc<Api3>>,
     /// The interfaces' functions, or why they could not be loaded (an error only when used).
     cs: Result<Arc<CsApi>, String>,
     me: Result<Arc<MeApi>, String>,
@@ -79,6 +82,17 @@ unsafe extern "C" fn logger(
     }
 }
 
+/// The FMI 3 logMessage passed to every FMI 3 FMU (the same context as [`logger`]).
+unsafe extern "C" fn logger3(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: as for `logger`; FMI 3 sends the message as text, not a format.
+    unsafe { logger(env, std::ptr::null(), status, category, message) }
+}
+
 use crate::fmi2_types::status::{WARNING, name as status_name};
 
 impl Fmu {
@@ -107,6 +121,24 @@ impl Fmu {
             )));
         }
         let id = cs_id.or(me_id).unwrap_or_default();
+        if md.fmi_version.starts_with("3.") {
+            let lib = platform_binary3(&dir.path, &id);
+            let api3 = Api3::load(&lib)?;
+            let unsupported = |what: &str| {
+                format!(
+                    "{} is an FMI 3.0 FMU: this importer runs its Co-Simulation interface, not {what}",
+                    md.model_name
+                )
+            };
+            return Ok(Fmu {
+                cs: Err(unsupported("the FMI 2 functions")),
+                me: Err(unsupported("Model Exchange")),
+                md,
+                api: None,
+                api3: Some(Arc::new(api3)),
+                dir: Arc::new(dir),
+            });
+        }
         let lib = platform_binary(&dir.path, &id);
         let api = Api::load(&lib)?;
         let group = |offered: bool, what: &str| {
@@ -124,7 +156,8 @@ impl Fmu {
             .map(Arc::new);
         Ok(Fmu {
             md,
-            api: Arc::new(api),
+            api: Some(Arc::new(api)),
+            api3: None,
             cs,
             me,
             dir: Arc::new(dir),
@@ -155,6 +188,19 @@ impl Fmu {
         echo: bool,
     ) -> Result<Instance, ImportError> {
         let usage = |m: &String| ImportError::Usage(m.clone());
+        if let Some(api3) = &self.api3 {
+            if interface == Interface::ModelExchange {
+                return Err(usage(&format!(
+                    "{} is an FMI 3.0 FMU: this importer runs its Co-Simulation interface, not Model Exchange",
+                    self.md.model_name
+                )));
+            }
+            return self.instantiate3(api3.clone(), name, logging_on, echo);
+        }
+        let api = self
+            .api
+            .clone()
+            .ok_or_else(|| usage(&"no FMI 2 functions".to_string()))?;
         let (cs, me) = match interface {
             Interface::CoSimulation => {
                 self.md.co_simulation()?;
@@ -180,7 +226,7 @@ impl Fmu {
         // SAFETY: all pointers are live for the call; the callbacks and their environment are
         // kept by the Instance for its whole life.
         let c = unsafe {
-            (self.api.instantiate)(
+            (api.instantiate)(
                 cname.as_ptr(),
                 match interface {
                     Interface::ModelExchange => 0,
@@ -205,7 +251,8 @@ impl Fmu {
         LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
         Ok(Instance {
             name: name.to_string(),
-            api: self.api.clone(),
+            api: Some(api),
+            v3: None,
             cs,
             me,
             _dir: self.dir.clone(),
@@ -214,8 +261,101 @@ impl Fmu {
             _callbacks: callbacks,
             strings: Vec::new(),
             saved: std::ptr::null_mut(),
+            experiment: (0.0, None),
         })
     }
+
+    /// An FMI 3.0 Co-Simulation instance (no event mode, no early return, no intermediate
+    /// update: the master steps it as an FMI 2 one).
+    fn instantiate3(
+        &self,
+        api3: Arc<Api3>,
+        name: &str,
+        logging_on: bool,
+        echo: bool,
+    ) -> Result<Instance, ImportError> {
+        self.md.co_simulation()?;
+        let ctx = Box::new(LogContext {
+            messages: Mutex::new(Vec::new()),
+            echo,
+        });
+        let cname = CString::new(name)
+            .map_err(|_| ImportError::Usage("instance name contains NUL".into()))?;
+        let token = CString::new(self.md.guid.clone()).unwrap_or_default();
+        // FMI 3: a path with a trailing separator, not a URI.
+        let mut resources = self.dir.path.join("resources").display().to_string();
+        resources.push(std::path::MAIN_SEPARATOR);
+        let resources = CString::new(resources).unwrap_or_default();
+        // SAFETY: all pointers are live for the call; the log context is kept by the Instance.
+        let c = unsafe {
+            (api3.instantiate_co_simulation)(
+                cname.as_ptr(),
+                token.as_ptr(),
+                resources.as_ptr(),
+                false,
+                logging_on,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                &*ctx as *const LogContext as *mut c_void,
+                Some(logger3),
+                std::ptr::null(),
+            )
+        };
+        let log = ctx.messages.lock().map(|v| v.clone()).unwrap_or_default();
+        if c.is_null() {
+            return Err(ImportError::Call {
+                instance: name.to_string(),
+                function: "fmi3InstantiateCoSimulation",
+                status: "NULL",
+                log: log.iter().map(|m| format!("; {}", m.message)).collect(),
+            });
+        }
+        LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
+        let callbacks = Box::new(Callbacks {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        });
+        Ok(Instance {
+            name: name.to_string(),
+            api: None,
+            v3: Some((api3, Arc::new(self.md.fmi3_types.clone()))),
+            cs: None,
+            me: None,
+            _dir: self.dir.clone(),
+            c,
+            ctx,
+            _callbacks: callbacks,
+            strings: Vec::new(),
+            saved: std::ptr::null_mut(),
+            experiment: (0.0, None),
+        })
+    }
+}
+
+/// The FMI 3.0 platform tuple of this host and its library suffix.
+pub const HOST_PLATFORM3: (&str, &str) = if cfg!(windows) {
+    ("x86_64-windows", "dll")
+} else if cfg!(target_vendor = "apple") {
+    if cfg!(target_arch = "aarch64") {
+        ("aarch64-darwin", "dylib")
+    } else {
+        ("x86_64-darwin", "dylib")
+    }
+} else if cfg!(target_arch = "aarch64") {
+    ("aarch64-linux", "so")
+} else {
+    ("x86_64-linux", "so")
+};
+
+/// The binary of model `id` for this host in an unpacked FMI 3.0 FMU.
+pub fn platform_binary3(dir: &Path, id: &str) -> std::path::PathBuf {
+    let (p, ext) = HOST_PLATFORM3;
+    dir.join("binaries").join(p).join(format!("{id}.{ext}"))
 }
 
 /// The FMI 2.0 platform folders and library suffixes, the host's first: `binaries/win64`
@@ -266,7 +406,10 @@ pub fn file_uri(path: &Path) -> String {
 /// One instance. Not Sync; Send because the FMU must allow stepping from another thread.
 pub struct Instance {
     pub name: String,
-    api: Arc<Api>,
+    /// FMI 2.0 (None: an FMI 3.0 instance, `v3`).
+    api: Option<Arc<Api>>,
+    /// FMI 3.0: the functions and each variable's FMI 3 type by value reference.
+    v3: Option<(Arc<Api3>, Arc<std::collections::BTreeMap<u32, String>>)>,
     cs: Option<Arc<CsApi>>,
     me: Option<Arc<MeApi>>,
     _dir: Arc<TempDir>,
@@ -276,6 +419,8 @@ pub struct Instance {
     strings: Vec<CString>,
     /// The FMU state kept by [`Instance::save_state`] (NULL: none).
     saved: *mut c_void,
+    /// Start and stop time, for fmi3EnterInitializationMode (FMI 3 has no SetupExperiment).
+    experiment: (f64, Option<f64>),
 }
 
 // SAFETY: the instance is used by one thread at a time (no Sync); FMI 2.0 allows an instance to
@@ -284,12 +429,20 @@ unsafe impl Send for Instance {}
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        if !self.saved.is_null() {
-            // SAFETY: the state was returned by fmi2GetFMUstate for this instance.
-            unsafe { (self.api.free_fmu_state)(self.c, &mut self.saved) };
+        if let Some((v3, _)) = &self.v3 {
+            // SAFETY: as below, through the FMI 3 functions.
+            if !self.saved.is_null() {
+                unsafe { (v3.free_fmu_state)(self.c, &mut self.saved) };
+            }
+            unsafe { (v3.free_instance)(self.c) };
+        } else if let Some(api) = &self.api {
+            if !self.saved.is_null() {
+                // SAFETY: the state was returned by fmi2GetFMUstate for this instance.
+                unsafe { (api.free_fmu_state)(self.c, &mut self.saved) };
+            }
+            // SAFETY: c was returned by fmi2Instantiate and is freed once, here.
+            unsafe { (api.free_instance)(self.c) };
         }
-        // SAFETY: c was returned by fmi2Instantiate and is freed once, here.
-        unsafe { (self.api.free_instance)(self.c) };
         LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
     }
 }
@@ -299,7 +452,12 @@ impl Instance {
     /// call to call), for [`Instance::restore_state`].
     pub fn save_state(&mut self) -> Result<(), ImportError> {
         // SAFETY: `saved` is NULL or a state of this instance, which the FMU then overwrites.
-        let s = unsafe { (self.api.get_fmu_state)(self.c, &mut self.saved) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let s = unsafe { (v3.get_fmu_state)(self.c, &mut self.saved) };
+            return self.check("fmi3GetFMUState", s).map(|_| ());
+        }
+        let api = self.api2("fmi2GetFMUstate")?;
+        let s = unsafe { (api.get_fmu_state)(self.c, &mut self.saved) };
         self.check("fmi2GetFMUstate", s).map(|_| ())
     }
 
@@ -312,7 +470,12 @@ impl Instance {
             )));
         }
         // SAFETY: a state of this instance, alive until Drop.
-        let s = unsafe { (self.api.set_fmu_state)(self.c, self.saved) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let s = unsafe { (v3.set_fmu_state)(self.c, self.saved) };
+            return self.check("fmi3SetFMUState", s).map(|_| ());
+        }
+        let api = self.api2("fmi2SetFMUstate")?;
+        let s = unsafe { (api.set_fmu_state)(self.c, self.saved) };
         self.check("fmi2SetFMUstate", s).map(|_| ())
     }
 
@@ -350,9 +513,33 @@ impl Instance {
             .unwrap_or_default()
     }
 
+    /// The FMI 2 functions (an error naming `function` on an FMI 3 instance).
+    fn api2(&self, function: &str) -> Result<Arc<Api>, ImportError> {
+        self.api.clone().ok_or_else(|| {
+            ImportError::Usage(format!(
+                "{}: {function} is not called on an FMI 3.0 FMU by this importer",
+                self.name
+            ))
+        })
+    }
+
+    /// The FMI 3 type of the variable `vr` (as the description declares it).
+    fn type3(&self, vr: u32) -> String {
+        self.v3
+            .as_ref()
+            .and_then(|(_, t)| t.get(&vr).cloned())
+            .unwrap_or_default()
+    }
+
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), ImportError> {
+        if self.v3.is_some() {
+            // FMI 3 passes them to fmi3EnterInitializationMode.
+            self.experiment = (start, stop);
+            return Ok(());
+        }
+        let api = self.api2("fmi2SetupExperiment")?;
         let s = unsafe {
-            (self.api.setup_experiment)(
+            (api.setup_experiment)(
                 self.c,
                 0,
                 0.0,
@@ -364,22 +551,59 @@ impl Instance {
         self.check("fmi2SetupExperiment", s).map(|_| ())
     }
     pub fn enter_initialization_mode(&mut self) -> Result<(), ImportError> {
-        let s = unsafe { (self.api.enter_initialization_mode)(self.c) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let (start, stop) = self.experiment;
+            let s = unsafe {
+                (v3.enter_initialization_mode)(
+                    self.c,
+                    false,
+                    0.0,
+                    start,
+                    stop.is_some(),
+                    stop.unwrap_or(0.0),
+                )
+            };
+            return self.check("fmi3EnterInitializationMode", s).map(|_| ());
+        }
+        let api = self.api2("fmi2EnterInitializationMode")?;
+        let s = unsafe { (api.enter_initialization_mode)(self.c) };
         self.check("fmi2EnterInitializationMode", s).map(|_| ())
     }
     pub fn exit_initialization_mode(&mut self) -> Result<(), ImportError> {
-        let s = unsafe { (self.api.exit_initialization_mode)(self.c) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let s = unsafe { (v3.exit_initialization_mode)(self.c) };
+            return self.check("fmi3ExitInitializationMode", s).map(|_| ());
+        }
+        let api = self.api2("fmi2ExitInitializationMode")?;
+        let s = unsafe { (api.exit_initialization_mode)(self.c) };
         self.check("fmi2ExitInitializationMode", s).map(|_| ())
     }
     pub fn terminate(&mut self) -> Result<(), ImportError> {
-        let s = unsafe { (self.api.terminate)(self.c) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let s = unsafe { (v3.terminate)(self.c) };
+            return self.check("fmi3Terminate", s).map(|_| ());
+        }
+        let api = self.api2("fmi2Terminate")?;
+        let s = unsafe { (api.terminate)(self.c) };
         self.check("fmi2Terminate", s).map(|_| ())
     }
     pub fn reset(&mut self) -> Result<(), ImportError> {
-        let s = unsafe { (self.api.reset)(self.c) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let s = unsafe { (v3.reset)(self.c) };
+            return self.check("fmi3Reset", s).map(|_| ());
+        }
+        let api = self.api2("fmi2Reset")?;
+        let s = unsafe { (api.reset)(self.c) };
         self.check("fmi2Reset", s).map(|_| ())
     }
     fn cs(&self, function: &str) -> Result<Arc<CsApi>, ImportError> {
+        if self.v3.is_some() {
+            return Err(ImportError::Usage(format!(
+                "{}: {function} does not exist for an FMI 3.0 FMU (FMI 3 has no input or \
+                 output derivative functions of this kind; run without derivatives)",
+                self.name
+            )));
+        }
         self.cs.clone().ok_or_else(|| {
             ImportError::Usage(format!(
                 "{}: {function} on a Model Exchange instance",
@@ -396,6 +620,30 @@ impl Instance {
         })
     }
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<c_int, ImportError> {
+        if let Some((v3, _)) = self.v3.clone() {
+            let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
+            let s = unsafe {
+                (v3.do_step)(
+                    self.c,
+                    t,
+                    h,
+                    true,
+                    &mut event,
+                    &mut terminate,
+                    &mut early,
+                    &mut last,
+                )
+            };
+            let s = self.check("fmi3DoStep", s)?;
+            if terminate {
+                return Err(ImportError::Usage(format!(
+                    "{}: fmi3DoStep from t = {t} s asks to terminate the simulation \
+                     (terminateSimulation = true, last successful time {last} s)",
+                    self.name
+                )));
+            }
+            return Ok(s);
+        }
         let cs = self.cs("fmi2DoStep")?;
         let s = unsafe { (cs.do_step)(self.c, t, h, 1) };
         self.check("fmi2DoStep", s)
@@ -472,8 +720,9 @@ impl Instance {
     ) -> Result<(), ImportError> {
         let n = knowns.len().min(seed.len());
         let m = unknowns.len().min(out.len());
+        let api = self.api2("fmi2GetDirectionalDerivative")?;
         let s = unsafe {
-            (self.api.get_directional_derivative)(
+            (api.get_directional_derivative)(
                 self.c,
                 unknowns.as_ptr(),
                 m,
@@ -488,26 +737,69 @@ impl Instance {
 
     pub fn get_real(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
         let mut out = vec![0.0; vrs.len()];
-        let s = unsafe { (self.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let n = vrs.len();
+            let s = unsafe { (v3.get_float64)(self.c, vrs.as_ptr(), n, out.as_mut_ptr(), n) };
+            return self.check("fmi3GetFloat64", s).map(|_| out);
+        }
+        let api = self.api2("fmi2GetReal")?;
+        let s = unsafe { (api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", s).map(|_| out)
     }
     pub fn get_integer(&mut self, vrs: &[u32]) -> Result<Vec<i32>, ImportError> {
         let mut out = vec![0; vrs.len()];
-        let s =
-            unsafe { (self.api.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        if let Some((v3, _)) = self.v3.clone() {
+            // One call per variable, by its FMI 3 type (Enumerations are Int64).
+            for (o, vr) in out.iter_mut().zip(vrs) {
+                match self.type3(*vr).as_str() {
+                    "Int32" => {
+                        let s = unsafe { (v3.get_int32)(self.c, vr, 1, o, 1) };
+                        self.check("fmi3GetInt32", s)?;
+                    }
+                    "Int64" | "Enumeration" => {
+                        let mut x = 0i64;
+                        let s = unsafe { (v3.get_int64)(self.c, vr, 1, &mut x, 1) };
+                        self.check("fmi3GetInt64", s)?;
+                        *o = i32::try_from(x).map_err(|_| {
+                            ImportError::Usage(format!(
+                                "{}: value reference {vr} = {x} does not fit an Integer",
+                                self.name
+                            ))
+                        })?;
+                    }
+                    t => return Err(self.untyped(*vr, t)),
+                }
+            }
+            return Ok(out);
+        }
+        let api = self.api2("fmi2GetInteger")?;
+        let s = unsafe { (api.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetInteger", s).map(|_| out)
     }
     pub fn get_boolean(&mut self, vrs: &[u32]) -> Result<Vec<bool>, ImportError> {
+        if let Some((v3, _)) = self.v3.clone() {
+            let mut out = vec![false; vrs.len()];
+            let n = vrs.len();
+            let s = unsafe { (v3.get_boolean)(self.c, vrs.as_ptr(), n, out.as_mut_ptr(), n) };
+            return self.check("fmi3GetBoolean", s).map(|_| out);
+        }
         let mut out = vec![0; vrs.len()];
-        let s =
-            unsafe { (self.api.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let api = self.api2("fmi2GetBoolean")?;
+        let s = unsafe { (api.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetBoolean", s)
             .map(|_| out.into_iter().map(|b| b != 0).collect())
     }
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, ImportError> {
         let mut out = vec![std::ptr::null::<c_char>(); vrs.len()];
-        let s = unsafe { (self.api.get_string)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetString", s)?;
+        if let Some((v3, _)) = self.v3.clone() {
+            let n = vrs.len();
+            let s = unsafe { (v3.get_string)(self.c, vrs.as_ptr(), n, out.as_mut_ptr(), n) };
+            self.check("fmi3GetString", s)?;
+        } else {
+            let api = self.api2("fmi2GetString")?;
+            let s = unsafe { (api.get_string)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+            self.check("fmi2GetString", s)?;
+        }
         Ok(out
             .into_iter()
             .map(|p| {
@@ -521,18 +813,47 @@ impl Instance {
     }
     pub fn set_real(&mut self, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
         let n = vrs.len().min(v.len());
-        let s = unsafe { (self.api.set_real)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let s = unsafe { (v3.set_float64)(self.c, vrs.as_ptr(), n, v.as_ptr(), n) };
+            return self.check("fmi3SetFloat64", s).map(|_| ());
+        }
+        let api = self.api2("fmi2SetReal")?;
+        let s = unsafe { (api.set_real)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
         self.check("fmi2SetReal", s).map(|_| ())
     }
     pub fn set_integer(&mut self, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
         let n = vrs.len().min(v.len());
-        let s = unsafe { (self.api.set_integer)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
+        if let Some((v3, _)) = self.v3.clone() {
+            for (vr, x) in vrs.iter().zip(v) {
+                match self.type3(*vr).as_str() {
+                    "Int32" => {
+                        let s = unsafe { (v3.set_int32)(self.c, vr, 1, x, 1) };
+                        self.check("fmi3SetInt32", s)?;
+                    }
+                    "Int64" | "Enumeration" => {
+                        let x = i64::from(*x);
+                        let s = unsafe { (v3.set_int64)(self.c, vr, 1, &x, 1) };
+                        self.check("fmi3SetInt64", s)?;
+                    }
+                    t => return Err(self.untyped(*vr, t)),
+                }
+            }
+            return Ok(());
+        }
+        let api = self.api2("fmi2SetInteger")?;
+        let s = unsafe { (api.set_integer)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
         self.check("fmi2SetInteger", s).map(|_| ())
     }
     pub fn set_boolean(&mut self, vrs: &[u32], v: &[bool]) -> Result<(), ImportError> {
+        if let Some((v3, _)) = self.v3.clone() {
+            let n = vrs.len().min(v.len());
+            let s = unsafe { (v3.set_boolean)(self.c, vrs.as_ptr(), n, v.as_ptr(), n) };
+            return self.check("fmi3SetBoolean", s).map(|_| ());
+        }
         let b: Vec<c_int> = v.iter().map(|x| c_int::from(*x)).collect();
         let n = vrs.len().min(b.len());
-        let s = unsafe { (self.api.set_boolean)(self.c, vrs.as_ptr(), n, b.as_ptr()) };
+        let api = self.api2("fmi2SetBoolean")?;
+        let s = unsafe { (api.set_boolean)(self.c, vrs.as_ptr(), n, b.as_ptr()) };
         self.check("fmi2SetBoolean", s).map(|_| ())
     }
     pub fn set_string(&mut self, vrs: &[u32], v: &[String]) -> Result<(), ImportError> {
@@ -542,9 +863,28 @@ impl Instance {
             .collect();
         let ptrs: Vec<*const c_char> = self.strings.iter().map(|c| c.as_ptr()).collect();
         let n = vrs.len().min(ptrs.len());
-        let s = unsafe { (self.api.set_string)(self.c, vrs.as_ptr(), n, ptrs.as_ptr()) };
+        if let Some((v3, _)) = self.v3.clone() {
+            let s = unsafe { (v3.set_string)(self.c, vrs.as_ptr(), n, ptrs.as_ptr(), n) };
+            return self.check("fmi3SetString", s).map(|_| ());
+        }
+        let api = self.api2("fmi2SetString")?;
+        let s = unsafe { (api.set_string)(self.c, vrs.as_ptr(), n, ptrs.as_ptr()) };
         self.check("fmi2SetString", s).map(|_| ())
     }
+    /// A variable of an FMI 3 integer type this importer does not call.
+    fn untyped(&self, vr: u32, t: &str) -> ImportError {
+        ImportError::Usage(format!(
+            "{}: value reference {vr} is an FMI 3 {}: this importer reads and writes Int32, \
+             Int64 and Enumeration integers",
+            self.name,
+            if t.is_empty() {
+                "variable of unknown type"
+            } else {
+                t
+            }
+        ))
+    }
+
     pub fn set_real_input_derivatives(
         &mut self,
         vrs: &[u32],
@@ -561,6 +901,20 @@ impl Instance {
     pub fn get_real_output_derivatives(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
         let order = vec![1 as c_int; vrs.len()];
         let mut out = vec![0.0; vrs.len()];
+        if let Some((v3, _)) = self.v3.clone() {
+            let n = vrs.len();
+            let s = unsafe {
+                (v3.get_output_derivatives)(
+                    self.c,
+                    vrs.as_ptr(),
+                    n,
+                    order.as_ptr(),
+                    out.as_mut_ptr(),
+                    n,
+                )
+            };
+            return self.check("fmi3GetOutputDerivatives", s).map(|_| out);
+        }
         let cs = self.cs("fmi2GetRealOutputDerivatives")?;
         let s = unsafe {
             (cs.get_real_output_derivatives)(

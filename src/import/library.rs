@@ -1,4 +1,5 @@
-//! Loading an FMU's binary and resolving its FMI 2.0 functions in three groups: those every FMU
+//! Loading an FMU's binary and resolving its FMI 2.0 functions in three groups (FMI 3.0: the
+//! Co-Simulation functions the importer calls, one group): those every FMU
 //! exports, the Co-Simulation ones and the Model Exchange ones (a missing one is an error naming
 //! it; an interface the run does not use is not looked up). The function pointers stay valid while the library is loaded: the [`Api`] keeps
 //! the library and is shared by every instance of the FMU.
@@ -131,5 +132,35 @@ api! {
     get_event_indicators: "fmi2GetEventIndicators" => fn(Component, *mut f64, usize) -> Status;
     get_continuous_states: "fmi2GetContinuousStates" => fn(Component, *mut f64, usize) -> Status;
     get_nominals_of_continuous_states: "fmi2GetNominalsOfContinuousStates" => fn(Component, *mut f64, usize) -> Status;
+    }
+}
+
+/// fmi3LogMessageCallback (FMI 3 passes no format and no instance name).
+pub type LogMessage3 = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
+
+api! {
+    /// The FMI 3.0 functions this importer calls on a Co-Simulation FMU.
+    Api3 {
+    instantiate_co_simulation: "fmi3InstantiateCoSimulation" => fn(*const c_char, *const c_char, *const c_char, bool, bool, bool, bool, *const u32, usize, *mut c_void, Option<LogMessage3>, *const c_void) -> Component;
+    free_instance: "fmi3FreeInstance" => fn(Component);
+    enter_initialization_mode: "fmi3EnterInitializationMode" => fn(Component, bool, f64, f64, bool, f64) -> Status;
+    exit_initialization_mode: "fmi3ExitInitializationMode" => fn(Component) -> Status;
+    terminate: "fmi3Terminate" => fn(Component) -> Status;
+    reset: "fmi3Reset" => fn(Component) -> Status;
+    get_float64: "fmi3GetFloat64" => fn(Component, *const u32, usize, *mut f64, usize) -> Status;
+    set_float64: "fmi3SetFloat64" => fn(Component, *const u32, usize, *const f64, usize) -> Status;
+    get_int32: "fmi3GetInt32" => fn(Component, *const u32, usize, *mut i32, usize) -> Status;
+    set_int32: "fmi3SetInt32" => fn(Component, *const u32, usize, *const i32, usize) -> Status;
+    get_int64: "fmi3GetInt64" => fn(Component, *const u32, usize, *mut i64, usize) -> Status;
+    set_int64: "fmi3SetInt64" => fn(Component, *const u32, usize, *const i64, usize) -> Status;
+    get_boolean: "fmi3GetBoolean" => fn(Component, *const u32, usize, *mut bool, usize) -> Status;
+    set_boolean: "fmi3SetBoolean" => fn(Component, *const u32, usize, *const bool, usize) -> Status;
+    get_string: "fmi3GetString" => fn(Component, *const u32, usize, *mut *const c_char, usize) -> Status;
+    set_string: "fmi3SetString" => fn(Component, *const u32, usize, *const *const c_char, usize) -> Status;
+    get_fmu_state: "fmi3GetFMUState" => fn(Component, *mut *mut c_void) -> Status;
+    set_fmu_state: "fmi3SetFMUState" => fn(Component, *mut c_void) -> Status;
+    free_fmu_state: "fmi3FreeFMUState" => fn(Component, *mut *mut c_void) -> Status;
+    do_step: "fmi3DoStep" => fn(Component, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
+    get_output_derivatives: "fmi3GetOutputDerivatives" => fn(Component, *const u32, usize, *const i32, *mut f64, usize) -> Status;
     }
 }

@@ -9,6 +9,7 @@ pub mod cosim;
 pub mod coupling;
 pub mod cs_plant;
 pub mod description;
+mod description3;
 pub mod graph;
 pub mod instance;
 pub mod library;

@@ -1,11 +1,17 @@
 """The FMI 3.0 FMUs (`invsim export --fmi 3`): fmpy validate, every paper case through fmpy's
 FMI 3 master bit for bit equal to the FMI 2 FMU, the chain inverse -> forward with intermediate
 update, NpsAuv FMI 3 Model Exchange under CVode against FMI 2, the arrays, early return, FMU
-state and adjoint derivatives."""
+state and adjoint derivatives; invsim's importer on FMI 3 FMUs, ours and one built by
+pythonfmu3."""
 
+import json
 import math
+import os
 import shutil
 import subprocess
+import sys
+import sysconfig
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,7 +19,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Model, FMU3Slave
 from fmpy.validation import validate_fmu
 
-from conftest import BIN, CASES, FMU_DIR
+from conftest import BIN, CASES, FMU_DIR, ROOT, read_csv
 
 FMU3_DIR = FMU_DIR.parent / "fmu3"
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
@@ -97,7 +103,7 @@ def test_paper_case_through_fmi3_equals_fmi2_bit_for_bit(fmus, fmus3, case):
 
 
 def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(fmus3):
-    """5.2a (its first 30 s: the turn) at a 0.1 s communication step: within each step the inverse publishes the actuators
+    """5.2a at a 0.1 s communication step: within each step the inverse publishes the actuators
     of every RK4 stage of every internal step, the forward model asks for its inputs at every
     stage, and the master hands them over in order. The forward heading then follows the
     inverse's to rounding (held inputs put it about 0.12 deg off, test_coupling.py)."""
@@ -126,7 +132,7 @@ def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(
         inv.start()
         fwd.start(dict(zip(STATES, inv.get(STATES))))
         h, t, worst = 0.1, 0.0, 0.0
-        for _ in range(300):
+        for _ in range(600):
             inv.fmu.doStep(t, h)
             fwd.fmu.doStep(t, h)
             assert not queue
@@ -135,9 +141,9 @@ def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(
             worst = max(worst, abs(a - b))
         deg = worst * 180 / math.pi
         print(f"\n5.2a, FMI 3 with intermediate update, 0.1 s steps: largest heading difference "
-              f"{deg:.3e} deg over 30 s ({len(finished_times)} internal steps, 4 stages each)")
+              f"{deg:.3e} deg over 60 s ({len(finished_times)} internal steps, 4 stages each)")
         assert flags == {("inverse", False, True, False), ("forward", True, True, False)}
-        assert len(finished_times) == 3000
+        assert len(finished_times) == 6000
         assert deg < 1e-6, deg
     finally:
         inv.close()
@@ -180,7 +186,8 @@ def test_model_exchange_states_and_adjoint(fmus3):
         jac = np.array([m.getDirectionalDerivative(ders, knowns, list(e))
                         for e in np.eye(len(knowns))]).T
         seed = np.linspace(0.5, 1.5, 12)
-        adj = m.getAdjointDerivative(ders, knowns, list(seed))
+        # (fmpy 0.3.32 sizes the sensitivity by the unknowns unless told.)
+        adj = m.getAdjointDerivative(ders, knowns, list(seed), nSensitivity=len(knowns))
         assert np.allclose(adj, jac.T @ seed, rtol=1e-12, atol=1e-12)
         assert np.abs(jac).max() > 0
         m.terminate()
@@ -224,7 +231,9 @@ def test_early_return_where_the_inverse_diverges(fmus3, tmp_path):
         s = Slave3(fmus3["paper-5.2a"], f"early-{early}", early_return=early)
         try:
             s.fmu.enterInitializationMode(startTime=0.0)
-            s.fmu.setFloat64([s.vr["loop3_gain"]], [1e5])
+            # The heading loop at 10 000: unstable, the inverse diverges at about 15 s (the
+            # CLI says so for `--set loop2_gain=1e4`).
+            s.fmu.setFloat64([s.vr["loop2_gain"]], [1e4])
             s.fmu.exitInitializationMode()
             t = 0.0
             for _ in range(600):
@@ -246,3 +255,66 @@ def test_early_return_where_the_inverse_diverges(fmus3, tmp_path):
     assert kind2 == "discarded"
     # The early return stopped inside the step that the other run discards.
     assert t2 < last < t2 + 1.0, (t2, last)
+    print(f"\nloop2_gain 1e4, 1 s steps: early return at {last} s; without, the step from {t2} s "
+          "is discarded")
+
+
+# invsim's own importer on FMI 3 FMUs, and on one a third-party tool built.
+
+GUIDANCE = ROOT / "examples" / "guidance"
+VENV_BIN = Path(sys.executable).parent
+LIBPYTHON = Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var("LDLIBRARY")
+HOST_ENV = dict(os.environ, LD_PRELOAD=str(LIBPYTHON))
+
+
+def build(tool, script, out):
+    subprocess.run([str(VENV_BIN / tool), "build", "-f", str(script),
+                    str(GUIDANCE / "zigzag_reference.py"), "-d", str(out)],
+                   check=True, capture_output=True, cwd=out)
+
+
+def test_invsim_simulate_runs_the_fmi3_inverse_as_the_fmi2_one(fmus, fmus3, tmp_path):
+    out2, out3 = tmp_path / "2.csv", tmp_path / "3.csv"
+    for path, out in [(fmus["paper-5.2a"], out2), (fmus3["paper-5.2a"], out3)]:
+        subprocess.run([str(BIN), "simulate", path, "--out", str(out), "--set",
+                        "propulsion=1"], check=True, capture_output=True)
+    assert out2.read_bytes() == out3.read_bytes()
+    # A bad enumeration item through fmi3SetInt64 is refused with the FMU's reason.
+    r = subprocess.run([str(BIN), "simulate", fmus3["paper-5.2a"], "--set", "propulsion=7"],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "fmi3SetInt64" in r.stderr, r.stderr
+
+
+def test_a_pythonfmu3_fmu_in_invsim_simulate_and_cosim(fmus, fmus3, tmp_path):
+    """ZigZag3 (pythonfmu3, FMI 3) gives what ZigZag (PythonFMU, FMI 2) gives, and the guided
+    system of FMI 3 FMUs under invsim cosim equals the FMI 2 system with held inputs (FMI 3 has
+    no input derivatives) byte for byte."""
+    build("pythonfmu3", GUIDANCE / "zigzag3.py", tmp_path)
+    build("pythonfmu", GUIDANCE / "zigzag.py", tmp_path)
+    md = read_model_description(tmp_path / "ZigZag3.fmu")
+    assert md.fmiVersion == "3.0" and md.generationTool.startswith("PythonFMU3")
+    outs = {}
+    for name in ["ZigZag", "ZigZag3"]:
+        outs[name] = tmp_path / f"{name}.csv"
+        subprocess.run([str(BIN), "simulate", str(tmp_path / f"{name}.fmu"), "--stop-time", "60",
+                        "--step", "0.5", "--out", str(outs[name])], check=True,
+                       capture_output=True, env=HOST_ENV)
+    assert outs["ZigZag"].read_bytes() == outs["ZigZag3"].read_bytes()
+    system = json.loads((GUIDANCE / "guided.json").read_text())
+    results = {}
+    for version, guidance, paths, flags in [
+            ("2", "ZigZag.fmu", fmus, ["--hold"]), ("3", "ZigZag3.fmu", fmus3, [])]:
+        s = json.loads(json.dumps(system))
+        fmu = {"guidance": str(tmp_path / guidance), "inverse": paths["paper-5.2a-guided"],
+               "forward": paths["forward"]}
+        for c in s["components"]:
+            c["fmu"] = fmu[c["name"]]
+        path = tmp_path / f"guided{version}.json"
+        path.write_text(json.dumps(s))
+        results[version] = tmp_path / f"o{version}.csv"
+        subprocess.run([str(BIN), "cosim", str(path), "--out", str(results[version]),
+                        "--outputs", "inverse.psi,forward.psi,inverse.delta_r,guidance.psi",
+                        *flags], check=True, capture_output=True, env=HOST_ENV)
+    assert results["2"].read_bytes() == results["3"].read_bytes()
+    r = read_csv(results["3"])
+    assert np.max(np.abs(r["inverse.delta_r"])) * 180 / math.pi == pytest.approx(20.0, abs=1e-6)

@@ -27,16 +27,16 @@ LIBPYTHON = Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var(
 HOST_ENV = dict(os.environ, LD_PRELOAD=str(LIBPYTHON))
 
 
-def build_pythonfmu(script, out):
-    subprocess.run([str(VENV_BIN / "pythonfmu"), "build", "-f", str(script), "-d", str(out)],
-                   check=True, capture_output=True, cwd=out)
+def build_pythonfmu(script, out, *project, tool="pythonfmu"):
+    subprocess.run([str(VENV_BIN / tool), "build", "-f", str(script), *map(str, project),
+                    "-d", str(out)], check=True, capture_output=True, cwd=out)
 
 
 @pytest.fixture(scope="module")
 def system(fmus, tmp_path_factory):
     """The guided system file, beside the FMUs it names (absolute paths)."""
     d = tmp_path_factory.mktemp("guided")
-    build_pythonfmu(GUIDANCE / "zigzag.py", d)
+    build_pythonfmu(GUIDANCE / "zigzag.py", d, GUIDANCE / "zigzag_reference.py")
     sysj = json.loads((GUIDANCE / "guided.json").read_text())
     paths = {"guidance": d / "ZigZag.fmu", "inverse": Path(fmus["paper-5.2a-guided"]),
              "forward": Path(fmus["forward"])}

@@ -27,7 +27,8 @@ pytestmark = pytest.mark.skipif(not PLATFORMS, reason="INVSIM_PLATFORMS is not s
 WINE = shutil.which("wine64") or "/usr/lib/wine/wine64"
 STOP = float(os.environ.get("INVSIM_PLATFORM_STOP", "20"))
 MASTER = ROOT / "tests" / "c_master"
-FMI_FUNCTIONS = 44  # 34 common and Co-Simulation, 10 Model Exchange
+# FMI 2.0: 34 common and Co-Simulation, 10 Model Exchange; FMI 3.0: all 75 of its headers.
+FMI_FUNCTIONS = 44 + 75
 WINDOWS_SYSTEM = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "api-ms-win-core-synch-l1-2-0.dll",
                   "bcryptprimitives.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll"}
 
@@ -122,7 +123,7 @@ def test_each_fmu_carries_the_binaries_and_they_export_only_fmi(fmus):
     # The export name table ends at the first blank line (relocations and more follow).
     table = dump.split("[Ordinal/Name Pointer] Table")[1].strip("\n").split("\n\n")[0]
     exports = re.findall(r"\[\s*\d+\] (\S+)", table)
-    assert len(exports) == FMI_FUNCTIONS and all(e.startswith("fmi2") for e in exports), exports
+    assert len(exports) == FMI_FUNCTIONS and all(e.startswith(("fmi2", "fmi3")) for e in exports), exports
     arm = Path(PLATFORMS) / "aarch64-linux" / "libinvsim.so"
     syms = subprocess.run(["aarch64-linux-gnu-nm", "-D", "--defined-only", str(arm)],
                           capture_output=True, text=True, check=True).stdout
@@ -160,7 +161,7 @@ def test_the_linux64_binary_needs_glibc_2_28_at_most():
     syms = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True,
                           text=True, check=True).stdout
     defined = [ln.split()[-1] for ln in syms.splitlines() if ln.strip()]
-    assert len(defined) == FMI_FUNCTIONS and all(d.startswith("fmi2") for d in defined), defined
+    assert len(defined) == FMI_FUNCTIONS and all(d.startswith(("fmi2", "fmi3")) for d in defined), defined
 
 
 def test_the_darwin64_binary_is_universal_with_the_fmi_functions_in_both_slices():
@@ -175,7 +176,7 @@ def test_the_darwin64_binary_is_universal_with_the_fmi_functions_in_both_slices(
     for arch in ["x86_64", "arm64"]:
         out = subprocess.run([nm, "--arch", arch, "-g", "--defined-only", str(dylib)],
                              capture_output=True, text=True, check=True).stdout
-        fmi = [ln.split()[-1] for ln in out.splitlines() if " T _fmi2" in ln]
+        fmi = [ln.split()[-1] for ln in out.splitlines() if " T _fmi2" in ln or " T _fmi3" in ln]
         assert len(fmi) == FMI_FUNCTIONS, (arch, len(fmi))
 
 
