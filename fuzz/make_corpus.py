@@ -54,11 +54,16 @@ for mode, model in ((0, "NpsAuvInverse"), (2, "NpsAuv")):
         put("fmu_state", f"{model}-{k}-nosum", bytes([mode | 1]) + b[:-8])
     lib.fmi2FreeInstance(c)
 
-for f in os.listdir(os.path.join(root, "modelDescription")):
+for f in sorted(x for x in os.listdir(os.path.join(root, "modelDescription")) if x.endswith(".xml")):
     shutil.copy(os.path.join(root, "modelDescription", f), os.path.join(corpus, "model_description", f)) \
         if os.path.isdir(os.path.join(corpus, "model_description")) else put(
             "model_description", f, open(os.path.join(root, "modelDescription", f), "rb").read())
 put("model_description", "oscillator.xml", open(os.path.join(root, "tests", "c_fmu", "modelDescription.xml"), "rb").read())
+# FMI 3.0: ours, and one pythonfmu3 generated (examples/guidance/zigzag3.py).
+for f in ("NpsAuv.xml", "NpsAuvInverse.xml"):
+    put("model_description", "fmi3-" + f, open(os.path.join(root, "modelDescription", "fmi3", f), "rb").read())
+put("model_description", "fmi3-pythonfmu3-zigzag.xml",
+    open(os.path.join(root, "fuzz", "seeds", "fmi3-pythonfmu3-zigzag.xml"), "rb").read())
 
 for f in os.listdir(os.path.join(root, "examples", "cases")):
     put("case_file", f, open(os.path.join(root, "examples", "cases", f), "rb").read())

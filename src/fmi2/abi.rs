@@ -303,7 +303,7 @@ fn decode_file_uri(uri: &str) -> Option<String> {
 /// The model a GUID (FMI 3: instantiation token) and resources name: NpsAuv, Trivial, the
 /// inverse FMU of a plant case, else the inverse FMU of the case in the resources. On failure
 /// the sink comes back with the reason, for the caller to log.
-#[allow(clippy::type_complexity)]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 pub(crate) fn new_model(
     function: &str,
     token: &str,

@@ -583,13 +583,13 @@ macro_rules! no_clock_fn {
 no_clock_fn!(fmi3GetClock, _vr: *const u32, _n: usize, _v: *mut bool);
 no_clock_fn!(fmi3SetClock, _vr: *const u32, _n: usize, _v: *const bool);
 no_clock_fn!(fmi3GetIntervalDecimal, _vr: *const u32, _n: usize, _i: *mut f64, _q: *mut c_int);
-no_clock_fn!(fmi3GetIntervalFraction, _vr: *const u32, _n: usize, _c: *mut u64, _r: *mut u64, _q: *mut c_int);
+no_clock_fn!(fmi3GetIntervalFraction, _vr: *const u32, _n: usize, _counter: *mut u64, _r: *mut u64, _q: *mut c_int);
 no_clock_fn!(fmi3GetShiftDecimal, _vr: *const u32, _n: usize, _s: *mut f64);
-no_clock_fn!(fmi3GetShiftFraction, _vr: *const u32, _n: usize, _c: *mut u64, _r: *mut u64);
+no_clock_fn!(fmi3GetShiftFraction, _vr: *const u32, _n: usize, _counter: *mut u64, _r: *mut u64);
 no_clock_fn!(fmi3SetIntervalDecimal, _vr: *const u32, _n: usize, _i: *const f64);
-no_clock_fn!(fmi3SetIntervalFraction, _vr: *const u32, _n: usize, _c: *const u64, _r: *const u64);
+no_clock_fn!(fmi3SetIntervalFraction, _vr: *const u32, _n: usize, _counter: *const u64, _r: *const u64);
 no_clock_fn!(fmi3SetShiftDecimal, _vr: *const u32, _n: usize, _s: *const f64);
-no_clock_fn!(fmi3SetShiftFraction, _vr: *const u32, _n: usize, _c: *const u64, _r: *const u64);
+no_clock_fn!(fmi3SetShiftFraction, _vr: *const u32, _n: usize, _counter: *const u64, _r: *const u64);
 no_clock_fn!(fmi3ActivateModelPartition, _clock: u32, _t: f64);
 
 #[unsafe(no_mangle)]

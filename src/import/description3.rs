@@ -77,7 +77,7 @@ struct EnumType3 {
 
 /// Every FMI 3 type definition element (only the enumerations are used; the others are named
 /// so that a description holding them parses).
-#[allow(dead_code)]
+#[allow(dead_code, clippy::enum_variant_names)]
 #[derive(Deserialize, Debug)]
 enum TypeDef3 {
     Float32Type(Named),

@@ -403,13 +403,16 @@ pub fn file_uri(path: &Path) -> String {
     out
 }
 
+/// Each variable's FMI 3 type by value reference.
+type Fmi3Types = std::collections::BTreeMap<u32, String>;
+
 /// One instance. Not Sync; Send because the FMU must allow stepping from another thread.
 pub struct Instance {
     pub name: String,
     /// FMI 2.0 (None: an FMI 3.0 instance, `v3`).
     api: Option<Arc<Api>>,
     /// FMI 3.0: the functions and each variable's FMI 3 type by value reference.
-    v3: Option<(Arc<Api3>, Arc<std::collections::BTreeMap<u32, String>>)>,
+    v3: Option<(Arc<Api3>, Arc<Fmi3Types>)>,
     cs: Option<Arc<CsApi>>,
     me: Option<Arc<MeApi>>,
     _dir: Arc<TempDir>,

@@ -513,7 +513,7 @@ where
 
     /// The input a later RK4 stage applies at state `z` (the loops' actuators shaped again,
     /// the others as `u0`), with the limits and loop errors.
-    #[allow(clippy::type_complexity)]
+    #[allow(clippy::type_complexity, clippy::too_many_arguments)]
     #[inline(always)]
     fn stage_applied(
         &self,
