@@ -25,9 +25,9 @@ enum Command {
     Forward(forward::ForwardArgs),
     /// Run an inverse simulation case: find the actuator histories that fly a manoeuvre.
     Inverse(inverse::InverseArgs),
-    /// Build the FMUs NpsAuv.fmu (FMI 2.0 Co-Simulation and Model Exchange) and NpsAuvInverse.fmu (Co-Simulation), linux64.
+    /// Build the FMUs NpsAuv.fmu (Co-Simulation and Model Exchange) and NpsAuvInverse.fmu (Co-Simulation), FMI 2.0 or (--fmi 3) FMI 3.0, with every platform's binary built.
     Export(export::ExportArgs),
-    /// Run any FMI 2.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (by RK4), and write its outputs.
+    /// Run any FMI 2.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (by RK4), or FMI 3.0 Co-Simulation FMU, and write its outputs.
     Simulate(simulate::SimulateArgs),
     /// Run a system of connected FMUs from an .ssp, .ssd or OspSystemStructure.xml.
     Cosim(simulate::CosimArgs),

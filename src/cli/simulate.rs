@@ -1,5 +1,5 @@
 //! `invsim simulate` and `invsim cosim`: run any FMI 2.0 FMU (Co-Simulation, or Model Exchange
-//! by RK4), or a system of Co-Simulation FMUs.
+//! by RK4) or FMI 3.0 Co-Simulation FMU, or a system of Co-Simulation FMUs (either version).
 
 use clap::Args;
 use invsim::import::Fmu;
@@ -13,7 +13,7 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// The FMU (FMI 2.0 Co-Simulation or Model Exchange, linux64).
+    /// The FMU (FMI 2.0 Co-Simulation or Model Exchange, FMI 3.0 Co-Simulation; this host's binary).
     #[arg(value_name = "FMU")]
     fmu: PathBuf,
     /// The interface to run: co-simulation (the FMU steps itself) or model-exchange (invsim

@@ -79,10 +79,10 @@ pub(crate) struct Handle {
 macro_rules! with_instance {
     ($h:expr, $i:ident => $body:expr) => {
         match &mut $h.model {
-            Model::Forward($i) => $body,
-            Model::Inverse($i) => $body,
-            Model::Trivial($i) => $body,
-            Model::Plant($i) => $body,
+            $crate::fmi2::abi::Model::Forward($i) => $body,
+            $crate::fmi2::abi::Model::Inverse($i) => $body,
+            $crate::fmi2::abi::Model::Trivial($i) => $body,
+            $crate::fmi2::abi::Model::Plant($i) => $body,
         }
     };
 }
@@ -726,50 +726,49 @@ pub(crate) unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, S
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
+// The FMU state functions, shared by the FMI 2 and FMI 3 APIs (`f`: the calling function's name).
+
+pub(crate) unsafe fn get_fmu_state_as(c: *mut c_void, state: *mut *mut c_void, f: &str) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                if let Err(s) = i.check("fmi2GetFMUstate", legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, "fmi2GetFMUstate", "FMUstate"); }
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                if state.is_null() { return null_error(i, f, "FMUstate"); }
                 match put_state(state, i.snapshot()) {
                     Ok(()) => OK,
-                    Err(e) => i.error(&format!("fmi2GetFMUstate: {e}")) as c_int,
+                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
                 }
             })
         })
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> Fmi2Status {
+pub(crate) unsafe fn set_fmu_state_as(c: *mut c_void, state: *mut c_void, f: &str) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                if let Err(s) = i.check("fmi2SetFMUstate", legal::ALWAYS) { return s as c_int; }
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
                 match get_state(state) {
                     Ok(snap) => i.restore(snap.as_ref()) as c_int,
-                    Err(e) => i.error(&format!("fmi2SetFMUstate: {e}")) as c_int,
+                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
                 }
             })
         })
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
+pub(crate) unsafe fn free_fmu_state_as(c: *mut c_void, state: *mut *mut c_void, f: &str) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                if let Err(s) = i.check("fmi2FreeFMUstate", legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, "fmi2FreeFMUstate", "FMUstate"); }
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                if state.is_null() { return null_error(i, f, "FMUstate"); }
                 let p = *state;
                 if p.is_null() {
                     return OK;
                 }
                 if !STATES.remove(p) {
-                    return i.error(&format!("fmi2FreeFMUstate: FMUstate {p:p} was not made by this FMU or has been freed")) as c_int;
+                    return i.error(&format!("{f}: FMUstate {p:p} was not made by this FMU or has been freed")) as c_int;
                 }
                 // SAFETY: was registered, so made by this library; unregistered now, freed once.
                 drop(Box::from_raw(p as *mut StateBox));
@@ -780,16 +779,15 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_voi
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub(crate) unsafe fn serialized_size_as(
     c: *mut c_void,
     state: *mut c_void,
     size: *mut usize,
-) -> Fmi2Status {
+    f: &str,
+) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                let f = "fmi2SerializedFMUstateSize";
                 if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
                 if size.is_null() { return null_error(i, f, "size"); }
                 let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
@@ -802,17 +800,16 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub(crate) unsafe fn serialize_as(
     c: *mut c_void,
     state: *mut c_void,
     bytes: *mut u8,
     size: usize,
-) -> Fmi2Status {
+    f: &str,
+) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                let f = "fmi2SerializeFMUstate";
                 if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
                 if bytes.is_null() { return null_error(i, f, "serializedState"); }
                 let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
@@ -829,17 +826,16 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub(crate) unsafe fn deserialize_as(
     c: *mut c_void,
     bytes: *const u8,
     size: usize,
     state: *mut *mut c_void,
-) -> Fmi2Status {
+    f: &str,
+) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                let f = "fmi2DeSerializeFMUstate";
                 if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
                 if state.is_null() { return null_error(i, f, "FMUstate"); }
                 let Some(b) = slice(bytes, size) else { return null_error(i, f, "serializedState"); };
@@ -853,6 +849,50 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             })
         })
     }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
+    unsafe { get_fmu_state_as(c, state, "fmi2GetFMUstate") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> Fmi2Status {
+    unsafe { set_fmu_state_as(c, state, "fmi2SetFMUstate") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
+    unsafe { free_fmu_state_as(c, state, "fmi2FreeFMUstate") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: *mut c_void,
+    state: *mut c_void,
+    size: *mut usize,
+) -> Fmi2Status {
+    unsafe { serialized_size_as(c, state, size, "fmi2SerializedFMUstateSize") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: *mut c_void,
+    state: *mut c_void,
+    bytes: *mut u8,
+    size: usize,
+) -> Fmi2Status {
+    unsafe { serialize_as(c, state, bytes, size, "fmi2SerializeFMUstate") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: *mut c_void,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> Fmi2Status {
+    unsafe { deserialize_as(c, bytes, size, state, "fmi2DeSerializeFMUstate") }
 }
 
 #[unsafe(no_mangle)]
@@ -1044,28 +1084,28 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetTime(c: *mut c_void, time: f64) -> Fmi2Status {
+// Model Exchange bodies shared by the FMI 2 and FMI 3 APIs.
+
+pub(crate) unsafe fn set_time_as(c: *mut c_void, time: f64, f: &str) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                if let Err(s) = i.check_me("fmi2SetTime", legal::SET_TIME) { return s as c_int; }
+                if let Err(s) = i.check_me(f, legal::SET_TIME) { return s as c_int; }
                 i.set_time(time) as c_int
             })
         })
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetContinuousStates(
+pub(crate) unsafe fn set_continuous_states_as(
     c: *mut c_void,
     x: *const f64,
     nx: usize,
-) -> Fmi2Status {
+    f: &str,
+) -> c_int {
     unsafe {
         guarded(c, |h| {
             with!(h, i => {
-                let f = "fmi2SetContinuousStates";
                 if let Err(s) = i.check_me(f, legal::CONTINUOUS_MODE) { return s as c_int; }
                 let Some(x) = slice(x, nx) else { return null_error(i, f, "x"); };
                 i.set_continuous_states(x) as c_int
@@ -1074,42 +1114,87 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
     }
 }
 
-macro_rules! me_array {
-    ($fname:ident, $mask:expr, $method:ident, $what:literal) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fname(c: *mut c_void, out: *mut f64, n: usize) -> Fmi2Status {
-            unsafe {
-                guarded(c, |h| {
-                    with!(h, i => {
-                        let f = stringify!($fname);
-                        if let Err(s) = i.check_me(f, $mask) { return s as c_int; }
-                        let Some(out) = slice_mut(out, n) else { return null_error(i, f, $what); };
-                        i.$method(out) as c_int
-                    })
-                })
-            }
-        }
-    };
+/// The state-sized arrays a Model Exchange master reads.
+#[derive(Clone, Copy)]
+pub(crate) enum MeArray {
+    Derivatives,
+    States,
+    Nominals,
 }
 
-me_array!(
-    fmi2GetDerivatives,
-    legal::GET_STATES,
-    derivatives,
-    "derivatives"
-);
-me_array!(
-    fmi2GetContinuousStates,
-    legal::GET_STATES,
-    continuous_states,
-    "x"
-);
-me_array!(
-    fmi2GetNominalsOfContinuousStates,
-    legal::GET_NOMINALS,
-    nominals,
-    "x_nominal"
-);
+pub(crate) unsafe fn me_array_as(
+    c: *mut c_void,
+    out: *mut f64,
+    n: usize,
+    which: MeArray,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                let mask = match which {
+                    MeArray::Nominals => legal::GET_NOMINALS,
+                    _ => legal::GET_STATES,
+                };
+                if let Err(s) = i.check_me(f, mask) { return s as c_int; }
+                let Some(out) = slice_mut(out, n) else { return null_error(i, f, "the array"); };
+                (match which {
+                    MeArray::Derivatives => i.derivatives(out),
+                    MeArray::States => i.continuous_states(out),
+                    MeArray::Nominals => i.nominals(out),
+                }) as c_int
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn event_indicators_as(c: *mut c_void, n: usize, f: &str) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check_me(f, legal::GET_STATES) { return s as c_int; }
+                i.event_indicators(n) as c_int
+            })
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetTime(c: *mut c_void, time: f64) -> Fmi2Status {
+    unsafe { set_time_as(c, time, "fmi2SetTime") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: *mut c_void,
+    x: *const f64,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe { set_continuous_states_as(c, x, nx, "fmi2SetContinuousStates") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDerivatives(c: *mut c_void, out: *mut f64, n: usize) -> Fmi2Status {
+    unsafe { me_array_as(c, out, n, MeArray::Derivatives, "fmi2GetDerivatives") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: *mut c_void,
+    out: *mut f64,
+    n: usize,
+) -> Fmi2Status {
+    unsafe { me_array_as(c, out, n, MeArray::States, "fmi2GetContinuousStates") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: *mut c_void,
+    out: *mut f64,
+    n: usize,
+) -> Fmi2Status {
+    unsafe { me_array_as(c, out, n, MeArray::Nominals, "fmi2GetNominalsOfContinuousStates") }
+}
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetEventIndicators(
@@ -1117,14 +1202,7 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
     _out: *mut f64,
     ni: usize,
 ) -> Fmi2Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check_me("fmi2GetEventIndicators", legal::GET_STATES) { return s as c_int; }
-                i.event_indicators(ni) as c_int
-            })
-        })
-    }
+    unsafe { event_indicators_as(c, ni, "fmi2GetEventIndicators") }
 }
 
 /// fmi2StatusKind values.

@@ -122,33 +122,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     ));
     emit(Event::Empty(cs));
 
-    emit(Event::Start(BytesStart::new("UnitDefinitions")));
-    for u in &info.units {
-        let mut e = BytesStart::new("Unit");
-        e.push_attribute(("name", u.name.as_str()));
-        emit(Event::Start(e));
-        let mut b = BytesStart::new("BaseUnit");
-        let exps: Vec<(String, &str)> = u
-            .dims
-            .iter()
-            .zip(["kg", "m", "s", "rad"])
-            .filter(|(e, _)| **e != 0)
-            .map(|(e, n)| (e.to_string(), n))
-            .collect();
-        for (e, n) in &exps {
-            b.push_attribute((*n, e.as_str()));
-        }
-        emit(Event::Empty(b));
-        for (d, f) in &u.display {
-            let mut du = BytesStart::new("DisplayUnit");
-            let fs = fmt_real(*f);
-            du.push_attribute(("name", *d));
-            du.push_attribute(("factor", fs.as_str()));
-            emit(Event::Empty(du));
-        }
-        emit(Event::End(BytesEnd::new("Unit")));
-    }
-    emit(Event::End(BytesEnd::new("UnitDefinitions")));
+    unit_definitions(&mut emit, info);
 
     if !info.enums.is_empty() {
         emit(Event::Start(BytesStart::new("TypeDefinitions")));
@@ -171,25 +145,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         emit(Event::End(BytesEnd::new("TypeDefinitions")));
     }
 
-    emit(Event::Start(BytesStart::new("LogCategories")));
-    for (name, desc) in &info.log_categories {
-        let mut c = BytesStart::new("Category");
-        c.push_attribute(("name", *name));
-        c.push_attribute(("description", *desc));
-        emit(Event::Empty(c));
-    }
-    emit(Event::End(BytesEnd::new("LogCategories")));
-
-    let mut de = BytesStart::new("DefaultExperiment");
-    let stop = fmt_real(info.default_stop_time);
-    let step = fmt_real(info.default_step);
-    let start = fmt_real(info.default_start_time);
-    de.push_attribute(("startTime", start.as_str()));
-    de.push_attribute(("stopTime", stop.as_str()));
-    let tol = fmt_real(info.default_tolerance);
-    de.push_attribute(("tolerance", tol.as_str()));
-    de.push_attribute(("stepSize", step.as_str()));
-    emit(Event::Empty(de));
+    log_categories_and_experiment(&mut emit, info);
 
     emit(Event::Start(BytesStart::new("ModelVariables")));
     for (vr, v) in info.variables.iter().enumerate() {
@@ -309,4 +265,61 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     let mut s = String::from_utf8(w.into_inner().into_inner()).unwrap_or_default();
     s.push('\n');
     s
+}
+
+/// UnitDefinitions: each unit with its BaseUnit exponents and display units (the same in FMI 2
+/// and FMI 3).
+pub(crate) fn unit_definitions(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
+    emit(Event::Start(BytesStart::new("UnitDefinitions")));
+    for u in &info.units {
+        let mut e = BytesStart::new("Unit");
+        e.push_attribute(("name", u.name.as_str()));
+        emit(Event::Start(e));
+        let mut b = BytesStart::new("BaseUnit");
+        let exps: Vec<(String, &str)> = u
+            .dims
+            .iter()
+            .zip(["kg", "m", "s", "rad"])
+            .filter(|(e, _)| **e != 0)
+            .map(|(e, n)| (e.to_string(), n))
+            .collect();
+        for (e, n) in &exps {
+            b.push_attribute((*n, e.as_str()));
+        }
+        emit(Event::Empty(b));
+        for (d, f) in &u.display {
+            let mut du = BytesStart::new("DisplayUnit");
+            let fs = fmt_real(*f);
+            du.push_attribute(("name", *d));
+            du.push_attribute(("factor", fs.as_str()));
+            emit(Event::Empty(du));
+        }
+        emit(Event::End(BytesEnd::new("Unit")));
+    }
+    emit(Event::End(BytesEnd::new("UnitDefinitions")));
+
+}
+
+/// LogCategories and DefaultExperiment (the same in FMI 2 and FMI 3).
+pub(crate) fn log_categories_and_experiment(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
+    emit(Event::Start(BytesStart::new("LogCategories")));
+    for (name, desc) in &info.log_categories {
+        let mut c = BytesStart::new("Category");
+        c.push_attribute(("name", *name));
+        c.push_attribute(("description", *desc));
+        emit(Event::Empty(c));
+    }
+    emit(Event::End(BytesEnd::new("LogCategories")));
+
+    let mut de = BytesStart::new("DefaultExperiment");
+    let stop = fmt_real(info.default_stop_time);
+    let step = fmt_real(info.default_step);
+    let start = fmt_real(info.default_start_time);
+    de.push_attribute(("startTime", start.as_str()));
+    de.push_attribute(("stopTime", stop.as_str()));
+    let tol = fmt_real(info.default_tolerance);
+    de.push_attribute(("tolerance", tol.as_str()));
+    de.push_attribute(("stepSize", step.as_str()));
+    emit(Event::Empty(de));
+
 }

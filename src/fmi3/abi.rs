@@ -16,8 +16,10 @@
 use super::description::time_vr;
 use crate::fmi2::Described;
 use crate::fmi2::abi::{
-    BUSY, ERROR, Handle, INSTANCES, Model, OK, STATES, StateBox, cstring, get_state, guarded,
-    new_model, null_error, put_state, slice, slice_mut, text, with,
+    BUSY, ERROR, Handle, INSTANCES, MeArray, OK, cstring, deserialize_as, event_indicators_as,
+    free_fmu_state_as, get_fmu_state_as, guarded, me_array_as, new_model, null_error,
+    serialize_as, serialized_size_as, set_continuous_states_as, set_fmu_state_as, set_time_as,
+    slice, slice_mut, text, with,
 };
 use crate::fmi2::component::Intermediate;
 use crate::fmi2::instance::{Instance, Sink, Status, legal};
@@ -957,61 +959,21 @@ pub unsafe extern "C" fn fmi3SetBinary(
     unsafe { no_such_type(c, "fmi3SetBinary", nvr, vr) }
 }
 
+// FMU state: the FMI 2 bodies (fmi2/abi.rs), under the FMI 3 names.
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetFMUState(c: *mut c_void, state: *mut *mut c_void) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3GetFMUState";
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, f, "FMUState"); }
-                match put_state(state, i.snapshot()) {
-                    Ok(()) => OK,
-                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
-                }
-            })
-        })
-    }
+    unsafe { get_fmu_state_as(c, state, "fmi3GetFMUState") }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetFMUState(c: *mut c_void, state: *mut c_void) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3SetFMUState";
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                match get_state(state) {
-                    Ok(snap) => i.restore(snap.as_ref()) as c_int,
-                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
-                }
-            })
-        })
-    }
+    unsafe { set_fmu_state_as(c, state, "fmi3SetFMUState") }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeFMUState(c: *mut c_void, state: *mut *mut c_void) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3FreeFMUState";
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, f, "FMUState"); }
-                let p = *state;
-                if p.is_null() {
-                    return OK;
-                }
-                if !STATES.remove(p) {
-                    return i.error(&format!("{f}: FMUState {p:p} was not made by this FMU or has been freed")) as c_int;
-                }
-                // SAFETY: was registered, so made by this library; unregistered now, freed once.
-                drop(Box::from_raw(p as *mut StateBox));
-                *state = std::ptr::null_mut();
-                OK
-            })
-        })
-    }
+    unsafe { free_fmu_state_as(c, state, "fmi3FreeFMUState") }
 }
 
 #[unsafe(no_mangle)]
@@ -1020,20 +982,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     state: *mut c_void,
     size: *mut usize,
 ) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3SerializedFMUStateSize";
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if size.is_null() { return null_error(i, f, "size"); }
-                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
-                match i.serialize(snap.as_ref()) {
-                    Ok(b) => { *size = b.len(); OK }
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
+    unsafe { serialized_size_as(c, state, size, "fmi3SerializedFMUStateSize") }
 }
 
 #[unsafe(no_mangle)]
@@ -1043,24 +992,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     bytes: *mut u8,
     size: usize,
 ) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3SerializeFMUState";
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if bytes.is_null() { return null_error(i, f, "serializedState"); }
-                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
-                match i.serialize(snap.as_ref()) {
-                    Ok(b) if b.len() == size => {
-                        std::ptr::copy_nonoverlapping(b.as_ptr(), bytes, size);
-                        OK
-                    }
-                    Ok(b) => i.error(&format!("{f}: buffer of {size} bytes, the state needs {}", b.len())) as c_int,
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
+    unsafe { serialize_as(c, state, bytes, size, "fmi3SerializeFMUState") }
 }
 
 #[unsafe(no_mangle)]
@@ -1070,23 +1002,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     state: *mut *mut c_void,
 ) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3DeserializeFMUState";
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, f, "FMUState"); }
-                let Some(b) = slice(bytes, size) else { return null_error(i, f, "serializedState"); };
-                match i.deserialize(b) {
-                    Ok(snap) => match put_state(state, snap) {
-                        Ok(()) => OK,
-                        Err(e) => i.error(&format!("{f}: {e}")) as c_int,
-                    },
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
+    unsafe { deserialize_as(c, bytes, size, state, "fmi3DeserializeFMUState") }
 }
 
 #[unsafe(no_mangle)]
@@ -1348,14 +1264,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(c: *mut c_void, time: f64) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check_me("fmi3SetTime", legal::SET_TIME) { return s as c_int; }
-                i.set_time(time) as c_int
-            })
-        })
-    }
+    unsafe { set_time_as(c, time, "fmi3SetTime") }
 }
 
 #[unsafe(no_mangle)]
@@ -1364,54 +1273,43 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     x: *const f64,
     nx: usize,
 ) -> Fmi3Status {
+    unsafe { set_continuous_states_as(c, x, nx, "fmi3SetContinuousStates") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    c: *mut c_void,
+    out: *mut f64,
+    n: usize,
+) -> Fmi3Status {
     unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3SetContinuousStates";
-                if let Err(s) = i.check_me(f, legal::CONTINUOUS_MODE) { return s as c_int; }
-                let Some(x) = slice(x, nx) else { return null_error(i, f, "continuousStates"); };
-                i.set_continuous_states(x) as c_int
-            })
-        })
+        me_array_as(
+            c,
+            out,
+            n,
+            MeArray::Derivatives,
+            "fmi3GetContinuousStateDerivatives",
+        )
     }
 }
 
-macro_rules! me_array {
-    ($fname:ident, $mask:expr, $method:ident, $what:literal) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fname(c: *mut c_void, out: *mut f64, n: usize) -> Fmi3Status {
-            unsafe {
-                guarded(c, |h| {
-                    with!(h, i => {
-                        let f = stringify!($fname);
-                        if let Err(s) = i.check_me(f, $mask) { return s as c_int; }
-                        let Some(out) = slice_mut(out, n) else { return null_error(i, f, $what); };
-                        i.$method(out) as c_int
-                    })
-                })
-            }
-        }
-    };
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    c: *mut c_void,
+    out: *mut f64,
+    n: usize,
+) -> Fmi3Status {
+    unsafe { me_array_as(c, out, n, MeArray::States, "fmi3GetContinuousStates") }
 }
 
-me_array!(
-    fmi3GetContinuousStateDerivatives,
-    legal::GET_STATES,
-    derivatives,
-    "derivatives"
-);
-me_array!(
-    fmi3GetContinuousStates,
-    legal::GET_STATES,
-    continuous_states,
-    "continuousStates"
-);
-me_array!(
-    fmi3GetNominalsOfContinuousStates,
-    legal::GET_NOMINALS,
-    nominals,
-    "nominals"
-);
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    c: *mut c_void,
+    out: *mut f64,
+    n: usize,
+) -> Fmi3Status {
+    unsafe { me_array_as(c, out, n, MeArray::Nominals, "fmi3GetNominalsOfContinuousStates") }
+}
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetEventIndicators(
@@ -1419,14 +1317,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     _out: *mut f64,
     n: usize,
 ) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check_me("fmi3GetEventIndicators", legal::GET_STATES) { return s as c_int; }
-                i.event_indicators(n) as c_int
-            })
-        })
-    }
+    unsafe { event_indicators_as(c, n, "fmi3GetEventIndicators") }
 }
 
 macro_rules! me_count {

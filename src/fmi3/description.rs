@@ -3,7 +3,9 @@
 //! both), Float64 arrays beside the scalars, the intermediate-update variables marked.
 
 use crate::fmi2::Described;
-use crate::fmi2::description::{causality, fmt_real, variability};
+use crate::fmi2::description::{
+    causality, fmt_real, log_categories_and_experiment, unit_definitions, variability,
+};
 use crate::fmi2::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
@@ -97,33 +99,7 @@ pub fn model_description(d: &Described) -> String {
     emit(Event::Empty(cs));
 
     if !info.units.is_empty() {
-        emit(Event::Start(BytesStart::new("UnitDefinitions")));
-        for u in &info.units {
-            let mut e = BytesStart::new("Unit");
-            e.push_attribute(("name", u.name.as_str()));
-            emit(Event::Start(e));
-            let mut b = BytesStart::new("BaseUnit");
-            let exps: Vec<(String, &str)> = u
-                .dims
-                .iter()
-                .zip(["kg", "m", "s", "rad"])
-                .filter(|(e, _)| **e != 0)
-                .map(|(e, n)| (e.to_string(), n))
-                .collect();
-            for (e, n) in &exps {
-                b.push_attribute((*n, e.as_str()));
-            }
-            emit(Event::Empty(b));
-            for (dn, f) in &u.display {
-                let mut du = BytesStart::new("DisplayUnit");
-                let fs = fmt_real(*f);
-                du.push_attribute(("name", *dn));
-                du.push_attribute(("factor", fs.as_str()));
-                emit(Event::Empty(du));
-            }
-            emit(Event::End(BytesEnd::new("Unit")));
-        }
-        emit(Event::End(BytesEnd::new("UnitDefinitions")));
+        unit_definitions(&mut emit, info);
     }
 
     if !info.enums.is_empty() {
@@ -145,29 +121,7 @@ pub fn model_description(d: &Described) -> String {
         emit(Event::End(BytesEnd::new("TypeDefinitions")));
     }
 
-    emit(Event::Start(BytesStart::new("LogCategories")));
-    for (name, desc) in &info.log_categories {
-        let mut c = BytesStart::new("Category");
-        c.push_attribute(("name", *name));
-        c.push_attribute(("description", *desc));
-        emit(Event::Empty(c));
-    }
-    emit(Event::End(BytesEnd::new("LogCategories")));
-
-    let mut de = BytesStart::new("DefaultExperiment");
-    let (start, stop) = (
-        fmt_real(info.default_start_time),
-        fmt_real(info.default_stop_time),
-    );
-    let (tol, step) = (
-        fmt_real(info.default_tolerance),
-        fmt_real(info.default_step),
-    );
-    de.push_attribute(("startTime", start.as_str()));
-    de.push_attribute(("stopTime", stop.as_str()));
-    de.push_attribute(("tolerance", tol.as_str()));
-    de.push_attribute(("stepSize", step.as_str()));
-    emit(Event::Empty(de));
+    log_categories_and_experiment(&mut emit, info);
 
     emit(Event::Start(BytesStart::new("ModelVariables")));
     let intermediate = |i: usize| info.intermediate.contains(&i);

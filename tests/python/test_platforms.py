@@ -164,6 +164,21 @@ def test_the_linux64_binary_needs_glibc_2_28_at_most():
     assert len(defined) == FMI_FUNCTIONS and all(d.startswith(("fmi2", "fmi3")) for d in defined), defined
 
 
+def test_the_fmi3_export_packs_each_binary_under_its_platform_tuple(tmp_path):
+    if not {"win64", "aarch64-linux", "darwin64"} <= platforms_built():
+        pytest.skip("not every platform is cross-built")
+    import zipfile
+    subprocess.run([str(BIN), "export", "--fmi", "3", "--case", "paper-5.2a", "--out",
+                    str(tmp_path), "--platforms", PLATFORMS], check=True, capture_output=True)
+    names = set(zipfile.ZipFile(tmp_path / "NpsAuvInverse-paper-5.2a.fmu").namelist())
+    binaries = {n for n in names if n.startswith("binaries/")}
+    assert binaries == {"binaries/x86_64-linux/NpsAuvInverse.so",
+                        "binaries/x86_64-windows/NpsAuvInverse.dll",
+                        "binaries/aarch64-linux/NpsAuvInverse.so",
+                        "binaries/x86_64-darwin/NpsAuvInverse.dylib",
+                        "binaries/aarch64-darwin/NpsAuvInverse.dylib"}, binaries
+
+
 def test_the_darwin64_binary_is_universal_with_the_fmi_functions_in_both_slices():
     if "darwin64" not in platforms_built():
         pytest.skip("no darwin64 (scripts/cross-build darwin64 needs cargo-zigbuild and zig)")
