@@ -1193,7 +1193,15 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     out: *mut f64,
     n: usize,
 ) -> Fmi2Status {
-    unsafe { me_array_as(c, out, n, MeArray::Nominals, "fmi2GetNominalsOfContinuousStates") }
+    unsafe {
+        me_array_as(
+            c,
+            out,
+            n,
+            MeArray::Nominals,
+            "fmi2GetNominalsOfContinuousStates",
+        )
+    }
 }
 
 #[unsafe(no_mangle)]

@@ -297,7 +297,6 @@ pub(crate) fn unit_definitions(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
         emit(Event::End(BytesEnd::new("Unit")));
     }
     emit(Event::End(BytesEnd::new("UnitDefinitions")));
-
 }
 
 /// LogCategories and DefaultExperiment (the same in FMI 2 and FMI 3).
@@ -321,5 +320,4 @@ pub(crate) fn log_categories_and_experiment(emit: &mut dyn FnMut(Event), info: &
     de.push_attribute(("tolerance", tol.as_str()));
     de.push_attribute(("stepSize", step.as_str()));
     emit(Event::Empty(de));
-
 }

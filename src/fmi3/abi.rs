@@ -17,9 +17,9 @@ use super::description::time_vr;
 use crate::fmi2::Described;
 use crate::fmi2::abi::{
     BUSY, ERROR, Handle, INSTANCES, MeArray, OK, cstring, deserialize_as, event_indicators_as,
-    free_fmu_state_as, get_fmu_state_as, guarded, me_array_as, new_model, null_error,
-    serialize_as, serialized_size_as, set_continuous_states_as, set_fmu_state_as, set_time_as,
-    slice, slice_mut, text, with,
+    free_fmu_state_as, get_fmu_state_as, guarded, me_array_as, new_model, null_error, serialize_as,
+    serialized_size_as, set_continuous_states_as, set_fmu_state_as, set_time_as, slice, slice_mut,
+    text, with,
 };
 use crate::fmi2::component::Intermediate;
 use crate::fmi2::instance::{Instance, Sink, Status, legal};
@@ -1308,7 +1308,15 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     out: *mut f64,
     n: usize,
 ) -> Fmi3Status {
-    unsafe { me_array_as(c, out, n, MeArray::Nominals, "fmi3GetNominalsOfContinuousStates") }
+    unsafe {
+        me_array_as(
+            c,
+            out,
+            n,
+            MeArray::Nominals,
+            "fmi3GetNominalsOfContinuousStates",
+        )
+    }
 }
 
 #[unsafe(no_mangle)]
