@@ -192,6 +192,22 @@ def test_commands_that_do_not_run_plants_yet_say_so(tmp_path):
     assert "inverse FMUs of co-simulation plants are not exported" in r.stderr, r.stderr
 
 
+def test_the_plant_inverse_fmu_as_fmi3_is_valid_and_equals_the_fmi2_one(tmp_path):
+    from fmpy import simulate_fmu
+    from fmpy.validation import validate_fmu
+
+    case = write_case(tmp_path / "tank.json", tank_case(c_fmus()["Tank"], 100))
+    res = {}
+    for version in ["2", "3"]:
+        out = tmp_path / f"fmu{version}"
+        run_cli("export", "--fmi", version, "--host-only", "--case", case, "--out", str(out))
+        fmu = str(out / "TankInverse-tank-fill-100.fmu")
+        assert validate_fmu(fmu) == [], version
+        res[version] = simulate_fmu(fmu, output_interval=0.1)
+    for name in ["q_in", "h", "loop1_reference", "loop1_error"]:
+        assert np.array_equal(res["2"][name], res["3"][name]), name
+
+
 def test_the_inverse_fmu_of_the_tank_is_valid_and_equals_the_cli(tmp_path):
     # `invsim export --case` on a plant case: TankInverse.fmu carries Tank.fmu and the case in
     # its resources and runs the same inverse simulation in any master.
