@@ -254,3 +254,124 @@ fn intermediate_update_reaches_only_the_intermediate_variables() {
         fmi3FreeInstance(i);
     }
 }
+
+/// The FMI 3 Co-Simulation calling sequence: each function in each state it can be called in
+/// (legal: OK) and in the others (fmi3Error, with nothing changed: the serialized FMU state
+/// before and after is the same), for both FMUs.
+#[test]
+fn the_calling_sequence_matrix() {
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    enum St {
+        Instantiated,
+        Initialization,
+        Step,
+        Terminated,
+    }
+    use St::*;
+    let states = [Instantiated, Initialization, Step, Terminated];
+    let reach = |token: &str, s: St| {
+        let i = cs(token, false, None, ptr::null_mut());
+        assert!(!i.is_null());
+        unsafe {
+            if s != Instantiated {
+                assert_eq!(
+                    fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+                    OK
+                );
+            }
+            if matches!(s, Step | Terminated) {
+                assert_eq!(fmi3ExitInitializationMode(i), OK);
+            }
+            if s == Terminated {
+                assert_eq!(fmi3Terminate(i), OK);
+            }
+        }
+        i
+    };
+    let serialized = |i: *mut c_void| unsafe {
+        let mut st = ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(i, &mut st), OK);
+        let mut n = 0;
+        assert_eq!(fmi3SerializedFMUStateSize(i, st, &mut n), OK);
+        let mut b = vec![0u8; n];
+        assert_eq!(fmi3SerializeFMUState(i, st, b.as_mut_ptr(), n), OK);
+        assert_eq!(fmi3FreeFMUState(i, &mut st), OK);
+        b
+    };
+    type Call = fn(*mut c_void, u32) -> c_int;
+    let calls: [(&str, &[St], Call); 9] = [
+        (
+            "fmi3EnterInitializationMode",
+            &[Instantiated],
+            |i, _| unsafe { fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0) },
+        ),
+        (
+            "fmi3ExitInitializationMode",
+            &[Initialization],
+            |i, _| unsafe { fmi3ExitInitializationMode(i) },
+        ),
+        ("fmi3DoStep", &[Step], |i, _| unsafe {
+            let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
+            fmi3DoStep(i, 0.0, 0.1, true, &mut a, &mut b, &mut c, &mut d)
+        }),
+        ("fmi3Terminate", &[Step], |i, _| unsafe { fmi3Terminate(i) }),
+        (
+            "fmi3GetFloat64",
+            &[Initialization, Step, Terminated],
+            |i, vr| unsafe {
+                let mut v = [0.0];
+                fmi3GetFloat64(i, &vr, 1, v.as_mut_ptr(), 1)
+            },
+        ),
+        ("fmi3EnterStepMode", &[], |i, _| unsafe {
+            fmi3EnterStepMode(i)
+        }),
+        ("fmi3EnterEventMode", &[], |i, _| unsafe {
+            fmi3EnterEventMode(i)
+        }),
+        ("fmi3EnterContinuousTimeMode", &[], |i, _| unsafe {
+            fmi3EnterContinuousTimeMode(i)
+        }),
+        ("fmi3UpdateDiscreteStates", &[], |i, _| unsafe {
+            let (mut a, mut b, mut c, mut d, mut e, mut t) =
+                (false, false, false, false, false, 0.0);
+            fmi3UpdateDiscreteStates(i, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t)
+        }),
+    ];
+    let mut checked = 0;
+    for d in [ForwardFmu::described(), InverseFmu::described()] {
+        let psi = d.info.index("psi").unwrap() as u32;
+        for (name, legal, call) in calls {
+            for s in states {
+                let i = reach(&d.guid, s);
+                let before = serialized(i);
+                let status = call(i, psi);
+                if legal.contains(&s) {
+                    assert_eq!(
+                        status,
+                        OK,
+                        "{} {name} in {s:?}: {}",
+                        d.info.model_name,
+                        last_message()
+                    );
+                } else {
+                    assert_eq!(
+                        status, ERROR,
+                        "{} {name} in {s:?} must be refused",
+                        d.info.model_name
+                    );
+                    assert!(!last_message().is_empty());
+                    assert_eq!(
+                        serialized(i),
+                        before,
+                        "{} {name} in {s:?} changed the state",
+                        d.info.model_name
+                    );
+                }
+                checked += 1;
+                unsafe { fmi3FreeInstance(i) };
+            }
+        }
+    }
+    assert_eq!(checked, 2 * 9 * 4);
+}
