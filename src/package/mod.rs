@@ -160,6 +160,45 @@ pub fn markdown_reference(info: &ModelInfo) -> String {
         ));
     }
     m.push('\n');
+    // What the FMI 3.0 description adds (`invsim export --fmi 3`).
+    let mut extra: Vec<String> = info
+        .arrays
+        .iter()
+        .enumerate()
+        .map(|(k, a)| {
+            let names: Vec<&str> = a
+                .elements
+                .iter()
+                .map(|&i| info.variables[i].name.as_str())
+                .collect();
+            format!(
+                "| {} | `{}` | Float64[{}] of {} |\n",
+                crate::fmi3::description::array_vr(info, k),
+                a.name,
+                a.elements.len(),
+                names.join(", ")
+            )
+        })
+        .collect();
+    extra.push(format!(
+        "| {} | `time` | the independent variable |\n",
+        crate::fmi3::description::time_vr(info)
+    ));
+    m.push_str(&format!(
+        "FMI 3.0 only:\n\n| vr | name | what |\n|---|---|---|\n{}\n",
+        extra.concat()
+    ));
+    if !info.intermediate.is_empty() {
+        let names: Vec<&str> = info
+            .intermediate
+            .iter()
+            .map(|&i| info.variables[i].name.as_str())
+            .collect();
+        m.push_str(&format!(
+            "Intermediate update (FMI 3.0): at every RK4 stage a master may read or set {}.\n\n",
+            names.join(", ")
+        ));
+    }
     m
 }
 
