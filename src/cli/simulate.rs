@@ -82,6 +82,12 @@ pub struct CosimArgs {
     /// component.variable names to record (default: every Real output).
     #[arg(long, value_name = "c.a,c.b", value_delimiter = ',')]
     outputs: Option<Vec<String>>,
+    /// FMI 3: relay connected intermediate variables between FMUs that provide intermediate
+    /// update at every intermediate point inside each step (NpsAuvInverse -> NpsAuv: every RK4
+    /// stage's actuators; the forward model then follows the inverse to the bit). The source
+    /// must come before the target in the system's component order.
+    #[arg(long)]
+    intermediate: bool,
 }
 
 fn pairs(sets: &[String]) -> Result<Vec<(String, String)>, String> {
@@ -152,6 +158,7 @@ pub fn run_cosim(a: CosimArgs) -> Result<(), Box<dyn std::error::Error>> {
         extrapolate: !a.no_extrapolate,
         outputs: a.outputs,
         progress: std::io::stderr().is_terminal(),
+        intermediate: a.intermediate,
     };
     let (r, log) = cosim(&sys, &o)?;
     for l in &log {

@@ -40,6 +40,10 @@ pub struct CosimOptions {
     pub outputs: Option<Vec<String>>,
     /// Draw a progress bar on stderr.
     pub progress: bool,
+    /// Between FMI 3 FMUs that provide intermediate update, relay connected intermediate
+    /// outputs into intermediate inputs at every intermediate point inside each step (the
+    /// source must come first in the system's component order).
+    pub intermediate: bool,
 }
 
 /// One action of an exchange.
@@ -93,9 +97,14 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     }
     let recorded = recorded(system, &fmus, o)?;
 
+    let relaying = |f: &Fmu| o.intermediate && !f.md.fmi3_intermediate.is_empty();
     let mut insts: Vec<Instance> = Vec::new();
     for (c, f) in system.components.iter().zip(&fmus) {
-        let mut i = f.instantiate(&c.name, false, false)?;
+        let mut i = if relaying(f) {
+            f.instantiate_relaying(&c.name)?
+        } else {
+            f.instantiate(&c.name, false, false)?
+        };
         i.setup_experiment(start, Some(stop))?;
         let mut late = Vec::new();
         for (p, text) in &c.parameters {
@@ -116,6 +125,11 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         }
         insts.push(i);
     }
+    let relays = if o.intermediate {
+        relay_routes(system, &fmus, &plan, &mut insts, &mut log)?
+    } else {
+        Vec::new()
+    };
     // The initial exchange in initialisation mode (no derivatives), then leave it.
     let mut memory = vec![None; plan.links.len()];
     exchange(&mut insts, &fmus, &plan, &mut memory, start, None)?;
@@ -153,8 +167,24 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
             // The initial exchange set values only; now the derivatives for the first step.
             exchange(&mut insts, &fmus, &plan, &mut memory, t, Some(next - t))?;
         }
+        for (_, _, q) in &relays {
+            if let Ok(mut q) = q.lock() {
+                q.clear();
+            }
+        }
         for i in insts.iter_mut() {
             i.do_step(t, next - t)?;
+        }
+        for (from, to, q) in &relays {
+            let left = q.lock().map(|q| q.len()).unwrap_or(0);
+            if left > 0 || insts[*to].relay_out_of_step() {
+                return Err(ImportError::Usage(format!(
+                    "--intermediate: the relay {} -> {} went out of step in the step from t = \
+                     {t} s ({left} values left over): their intermediate points differ (other \
+                     internal steps); run without --intermediate",
+                    system.components[*from].name, system.components[*to].name
+                )));
+            }
         }
         k += 1;
         t = next;
@@ -172,6 +202,56 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         i.terminate()?;
     }
     Ok((Results { names, rows }, log))
+}
+
+/// The relays of `--intermediate`: per (source, target) pair of relaying components, the Real
+/// connections whose ends are both intermediate variables, in the same unit, source first.
+#[allow(clippy::type_complexity)]
+fn relay_routes(
+    system: &System,
+    fmus: &[Fmu],
+    plan: &Plan,
+    insts: &mut [Instance],
+    log: &mut Vec<String>,
+) -> Result<Vec<(usize, usize, super::instance::RelayQueue)>, ImportError> {
+    let mut pairs: BTreeMap<(usize, usize), (Vec<u32>, Vec<u32>)> = BTreeMap::new();
+    for l in &plan.links {
+        let ((ci, vi), (cj, vj)) = (l.from, l.to);
+        let (a, b) = (&fmus[ci].md, &fmus[cj].md);
+        let (va, vb) = (&a.variables[vi], &b.variables[vj]);
+        let eligible = ci < cj
+            && va.kind == Kind::Real
+            && vb.kind == Kind::Real
+            && matches!(l.convert, super::coupling::Convert::None)
+            && a.fmi3_intermediate.contains(&va.vr)
+            && b.fmi3_intermediate.contains(&vb.vr);
+        if eligible {
+            let e = pairs.entry((ci, cj)).or_default();
+            e.0.push(va.vr);
+            e.1.push(vb.vr);
+        }
+    }
+    let mut out = Vec::new();
+    for ((ci, cj), (from, to)) in pairs {
+        let q: super::instance::RelayQueue = Default::default();
+        log.push(format!(
+            "intermediate update: {} -> {}: {} values relayed at every intermediate point",
+            system.components[ci].name,
+            system.components[cj].name,
+            from.len()
+        ));
+        insts[ci].relay_outputs(from, q.clone())?;
+        insts[cj].relay_inputs(to, q.clone())?;
+        out.push((ci, cj, q));
+    }
+    if out.is_empty() {
+        log.push(
+            "intermediate update: no connection between intermediate variables of FMI 3 FMUs \
+             that provide it (source before target): nothing relayed"
+                .into(),
+        );
+    }
+    Ok(out)
 }
 
 /// Check every connection, build the feedthrough graph and the exchange order.

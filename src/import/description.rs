@@ -321,6 +321,9 @@ pub struct ModelDescription {
     /// FMI 3.0: each variable's type element by value reference (Float64, Int32, ...; empty
     /// for FMI 2.0), for the typed fmi3Get/Set functions.
     pub fmi3_types: std::collections::BTreeMap<u32, String>,
+    /// FMI 3.0: the value references a master may read (outputs) or set (inputs) in an
+    /// intermediate update (empty when the FMU provides none).
+    pub fmi3_intermediate: BTreeSet<u32>,
 }
 
 fn flag(v: &Option<String>) -> bool {
@@ -343,10 +346,11 @@ impl ModelDescription {
             .map(|v| v.fmi_version)
             .unwrap_or_default();
         if version.starts_with("3.") {
-            let (raw, types) = super::description3::read(xml)?;
+            let (raw, extra) = super::description3::read(xml)?;
             let mut md = Self::from_raw(raw)?;
             md.fmi_version = version;
-            md.fmi3_types = types;
+            md.fmi3_types = extra.types;
+            md.fmi3_intermediate = extra.intermediate;
             return Ok(md);
         }
         let raw: RawMd = quick_xml::de::from_str(xml)
@@ -585,6 +589,7 @@ impl ModelDescription {
             outputs,
             initial_unknowns,
             fmi3_types: std::collections::BTreeMap::new(),
+            fmi3_intermediate: BTreeSet::new(),
         })
     }
 

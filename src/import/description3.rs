@@ -53,6 +53,8 @@ struct Interface3 {
     serialize_state: Option<String>,
     #[serde(rename = "@providesDirectionalDerivatives")]
     directional: Option<String>,
+    #[serde(rename = "@providesIntermediateUpdate")]
+    intermediate_update: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -140,6 +142,8 @@ struct V3 {
     max: Option<String>,
     #[serde(rename = "@derivative")]
     derivative: Option<u32>,
+    #[serde(rename = "@intermediateUpdate")]
+    intermediate_update: Option<String>,
     #[serde(rename = "Dimension", default)]
     dimensions: Vec<Dimension>,
     #[serde(rename = "Start", default)]
@@ -193,12 +197,25 @@ fn bad(m: String) -> ImportError {
     ImportError::Description(m)
 }
 
-/// The FMI 3 description `xml` in FMI 2 raw form, and each scalar's FMI 3 type by value
-/// reference.
-pub(super) fn read(xml: &str) -> Result<(RawMd, BTreeMap<u32, String>), ImportError> {
+/// What FMI 3 says beyond the FMI 2 form.
+pub(super) struct Extra3 {
+    /// Each scalar's FMI 3 type by value reference.
+    pub types: BTreeMap<u32, String>,
+    /// The scalars marked intermediateUpdate="true", where the Co-Simulation interface provides
+    /// intermediate update.
+    pub intermediate: std::collections::BTreeSet<u32>,
+}
+
+/// The FMI 3 description `xml` in FMI 2 raw form, and what FMI 3 adds.
+pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
     let md: Md3 = quick_xml::de::from_str(xml)
         .map_err(|e| bad(format!("not a valid FMI 3.0 model description: {e}")))?;
     let mut types = BTreeMap::new();
+    let mut intermediate = std::collections::BTreeSet::new();
+    let provides = md
+        .co_simulation
+        .as_ref()
+        .is_some_and(|c| matches!(c.intermediate_update.as_deref(), Some("true" | "1")));
     let mut index = BTreeMap::new(); // vr -> 1-based index among the kept variables
     let mut kept = Vec::new();
     for v in md.variables.map(|v| v.vars).unwrap_or_default() {
@@ -228,6 +245,9 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, BTreeMap<u32, String>), ImportEr
             )));
         }
         types.insert(v.vr, ty.to_string());
+        if provides && matches!(v.intermediate_update.as_deref(), Some("true" | "1")) {
+            intermediate.insert(v.vr);
+        }
         kept.push((ty, v));
     }
     let mut vars = Vec::with_capacity(kept.len());
@@ -354,5 +374,11 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, BTreeMap<u32, String>), ImportEr
     if !md.fmi_version.starts_with("3.") {
         return Err(bad(format!("fmiVersion=\"{}\" is not 3.x", md.fmi_version)));
     }
-    Ok((raw, types))
+    Ok((
+        raw,
+        Extra3 {
+            types,
+            intermediate,
+        },
+    ))
 }

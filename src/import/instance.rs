@@ -195,7 +195,7 @@ impl Fmu {
                     self.md.model_name
                 )));
             }
-            return self.instantiate3(api3.clone(), name, logging_on, echo);
+            return self.instantiate3(api3.clone(), name, logging_on, echo, false);
         }
         let api = self
             .api
@@ -251,6 +251,7 @@ impl Fmu {
         LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
         Ok(Instance {
             name: name.to_string(),
+            relay: None,
             api: Some(api),
             v3: None,
             cs,
@@ -267,18 +268,56 @@ impl Fmu {
 
     /// An FMI 3.0 Co-Simulation instance (no event mode, no early return, no intermediate
     /// update: the master steps it as an FMI 2 one).
+    /// A Co-Simulation instance of an FMI 3.0 FMU that provides intermediate update, with this
+    /// importer's intermediate-update callback: values can then be relayed from its intermediate
+    /// outputs, or into its intermediate inputs, at every intermediate point
+    /// ([`Instance::relay_outputs`], [`Instance::relay_inputs`]).
+    pub fn instantiate_relaying(&self, name: &str) -> Result<Instance, ImportError> {
+        match &self.api3 {
+            Some(api3) if !self.md.fmi3_intermediate.is_empty() => {
+                self.instantiate3(api3.clone(), name, false, false, true)
+            }
+            _ => Err(ImportError::Usage(format!(
+                "{} provides no FMI 3 intermediate update",
+                self.md.model_name
+            ))),
+        }
+    }
+
     fn instantiate3(
         &self,
         api3: Arc<Api3>,
         name: &str,
         logging_on: bool,
         echo: bool,
+        relaying: bool,
     ) -> Result<Instance, ImportError> {
         self.md.co_simulation()?;
         let ctx = Box::new(LogContext {
             messages: Mutex::new(Vec::new()),
             echo,
         });
+        let relay = relaying.then(|| {
+            Box::new(Relay {
+                api: api3.clone(),
+                instance: std::sync::atomic::AtomicPtr::new(std::ptr::null_mut()),
+                outputs: Mutex::new(Vec::new()),
+                inputs: Mutex::new(Vec::new()),
+                out_of_step: std::sync::atomic::AtomicBool::new(false),
+                log: 0,
+            })
+        });
+        let mut relay = relay;
+        if let Some(r) = relay.as_mut() {
+            r.log = &*ctx as *const LogContext as usize;
+        }
+        let (callback, relay_env) = match &relay {
+            Some(r) => (
+                relay_update as *const c_void,
+                &**r as *const Relay as *mut c_void,
+            ),
+            None => (std::ptr::null(), std::ptr::null_mut()),
+        };
         let cname = CString::new(name)
             .map_err(|_| ImportError::Usage("instance name contains NUL".into()))?;
         let token = CString::new(self.md.guid.clone()).unwrap_or_default();
@@ -298,9 +337,15 @@ impl Fmu {
                 false,
                 std::ptr::null(),
                 0,
-                &*ctx as *const LogContext as *mut c_void,
-                Some(logger3),
-                std::ptr::null(),
+                // One environment for both callbacks: a relaying instance's is its Relay, whose
+                // logger finds the log context there.
+                if relaying {
+                    relay_env
+                } else {
+                    &*ctx as *const LogContext as *mut c_void
+                },
+                Some(if relaying { relay_logger } else { logger3 }),
+                callback,
             )
         };
         let log = ctx.messages.lock().map(|v| v.clone()).unwrap_or_default();
@@ -320,8 +365,12 @@ impl Fmu {
             step_finished: None,
             component_environment: std::ptr::null_mut(),
         });
+        if let Some(r) = &relay {
+            r.instance.store(c, Ordering::Release);
+        }
         Ok(Instance {
             name: name.to_string(),
+            relay,
             api: None,
             v3: Some((api3, Arc::new(self.md.fmi3_types.clone()))),
             cs: None,
@@ -403,12 +452,100 @@ pub fn file_uri(path: &Path) -> String {
     out
 }
 
+/// Values passed from one FMI 3 instance's intermediate updates to another's, in order: (time,
+/// the values).
+pub type RelayQueue = Arc<Mutex<std::collections::VecDeque<(f64, Vec<f64>)>>>;
+
+/// The intermediate-update callback's environment.
+struct Relay {
+    api: Arc<Api3>,
+    instance: std::sync::atomic::AtomicPtr<c_void>,
+    /// Read these at every intermediate point into the queue.
+    outputs: Mutex<Vec<(Vec<u32>, RelayQueue)>>,
+    /// Set these from the queue's front whenever the FMU asks for inputs.
+    inputs: Mutex<Vec<(Vec<u32>, RelayQueue)>>,
+    /// A value came at another time than asked, or a call failed.
+    out_of_step: std::sync::atomic::AtomicBool,
+    /// The instance's log context (the logger shares this environment).
+    log: usize,
+}
+
+/// The logMessage of a relaying instance: its environment is the Relay.
+unsafe extern "C" fn relay_logger(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    if env.is_null() {
+        return;
+    }
+    // SAFETY: env is the instance's Relay, whose log context lives as long as the instance.
+    let r = unsafe { &*(env as *const Relay) };
+    unsafe { logger3(r.log as *mut c_void, status, category, message) }
+}
+
+/// fmi3IntermediateUpdateCallback of a relaying instance (no panic leaves it).
+unsafe extern "C" fn relay_update(
+    env: *mut c_void,
+    t: f64,
+    set_requested: bool,
+    get_allowed: bool,
+    _step_finished: bool,
+    _can_return_early: bool,
+    _early_return_requested: *mut bool,
+    _early_return_time: *mut f64,
+) {
+    if env.is_null() {
+        return;
+    }
+    // SAFETY: env is the instance's Relay, boxed, alive as long as the instance.
+    let r = unsafe { &*(env as *const Relay) };
+    let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let c = r.instance.load(Ordering::Acquire);
+        if c.is_null() {
+            return;
+        }
+        let fail = || r.out_of_step.store(true, Ordering::Release);
+        if get_allowed && let Ok(outs) = r.outputs.lock() {
+            for (vrs, q) in outs.iter() {
+                let mut v = vec![0.0; vrs.len()];
+                let n = vrs.len();
+                // SAFETY: the FMU's own instance, inside its callback (intermediate outputs).
+                let s = unsafe { (r.api.get_float64)(c, vrs.as_ptr(), n, v.as_mut_ptr(), n) };
+                match q.lock() {
+                    Ok(mut q) if s <= WARNING => q.push_back((t, v)),
+                    _ => fail(),
+                }
+            }
+        }
+        if set_requested && let Ok(ins) = r.inputs.lock() {
+            for (vrs, q) in ins.iter() {
+                let next = q.lock().ok().and_then(|mut q| q.pop_front());
+                match next {
+                    Some((tq, v)) if (tq - t).abs() <= 1e-9 * t.abs().max(1.0) => {
+                        let n = vrs.len();
+                        // SAFETY: as above (intermediate inputs, when the FMU asks).
+                        let s = unsafe { (r.api.set_float64)(c, vrs.as_ptr(), n, v.as_ptr(), n) };
+                        if s > WARNING {
+                            fail();
+                        }
+                    }
+                    _ => fail(),
+                }
+            }
+        }
+    }));
+}
+
 /// Each variable's FMI 3 type by value reference.
 type Fmi3Types = std::collections::BTreeMap<u32, String>;
 
 /// One instance. Not Sync; Send because the FMU must allow stepping from another thread.
 pub struct Instance {
     pub name: String,
+    /// FMI 3 intermediate update: what the callback relays (its environment; None: no callback).
+    relay: Option<Box<Relay>>,
     /// FMI 2.0 (None: an FMI 3.0 instance, `v3`).
     api: Option<Arc<Api>>,
     /// FMI 3.0: the functions and each variable's FMI 3 type by value reference.
@@ -505,6 +642,40 @@ impl Instance {
             status: status_name(s),
             log,
         })
+    }
+
+    /// Relay intermediate outputs `vrs` into `queue` at every intermediate point (a relaying
+    /// instance only).
+    pub fn relay_outputs(&mut self, vrs: Vec<u32>, queue: RelayQueue) -> Result<(), ImportError> {
+        let r = self.relay.as_ref().ok_or_else(|| {
+            ImportError::Usage(format!("{}: not instantiated for relaying", self.name))
+        })?;
+        r.outputs
+            .lock()
+            .map_err(|_| ImportError::Usage("relay lock".into()))?
+            .push((vrs, queue));
+        Ok(())
+    }
+
+    /// Set intermediate inputs `vrs` from `queue`'s front whenever the FMU asks (a relaying
+    /// instance only).
+    pub fn relay_inputs(&mut self, vrs: Vec<u32>, queue: RelayQueue) -> Result<(), ImportError> {
+        let r = self.relay.as_ref().ok_or_else(|| {
+            ImportError::Usage(format!("{}: not instantiated for relaying", self.name))
+        })?;
+        r.inputs
+            .lock()
+            .map_err(|_| ImportError::Usage("relay lock".into()))?
+            .push((vrs, queue));
+        Ok(())
+    }
+
+    /// Whether a relayed value came at another time than the FMU asked for it, or a relay call
+    /// failed, since the last question.
+    pub fn relay_out_of_step(&self) -> bool {
+        self.relay
+            .as_ref()
+            .is_some_and(|r| r.out_of_step.swap(false, Ordering::AcqRel))
     }
 
     /// The log messages so far.

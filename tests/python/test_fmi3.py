@@ -40,6 +40,8 @@ class Fmu3Paths(dict):
 
 @pytest.fixture(scope="module")
 def fmus3():
+    # Fresh: an FMU holds a copy of the library it was exported with.
+    shutil.rmtree(FMU3_DIR, ignore_errors=True)
     subprocess.run([str(BIN), "export", "--fmi", "3", "--host-only", "--out", str(FMU3_DIR)],
                    check=True, capture_output=True)
     return Fmu3Paths({"inverse": str(FMU3_DIR / "NpsAuvInverse.fmu"),
@@ -318,3 +320,28 @@ def test_a_pythonfmu3_fmu_in_invsim_simulate_and_cosim(fmus, fmus3, tmp_path):
     assert results["2"].read_bytes() == results["3"].read_bytes()
     r = read_csv(results["3"])
     assert np.max(np.abs(r["inverse.delta_r"])) * 180 / math.pi == pytest.approx(20.0, abs=1e-6)
+    # --intermediate: invsim's master relays the inverse's actuators of every RK4 stage into
+    # the forward model inside each 0.1 s step: the forward heading follows to rounding.
+    path3 = tmp_path / "guided3.json"
+    relayed = tmp_path / "relayed.csv"
+    run = subprocess.run([str(BIN), "cosim", str(path3), "--intermediate", "--out", str(relayed),
+                          "--outputs", "inverse.psi,forward.psi"], check=True,
+                         capture_output=True, text=True, env=HOST_ENV)
+    assert "inverse -> forward: 6 values relayed" in run.stderr, run.stderr
+    q = read_csv(relayed)
+    deg = 180 / math.pi
+    held = np.max(np.abs(r["forward.psi"] - r["inverse.psi"])) * deg
+    exact = np.max(np.abs(q["forward.psi"] - q["inverse.psi"])) * deg
+    print(f"\nguided zig-zag, 0.1 s steps, FMI 3 under invsim cosim: largest heading difference "
+          f"{held:.3f} deg held, {exact:.1e} deg with --intermediate")
+    assert exact < 1e-9 and held > 0.1, (exact, held)
+    # A forward model on another internal step asks at other times: refused, not mixed up.
+    s = json.loads(path3.read_text())
+    for c in s["components"]:
+        if c["name"] == "forward":
+            c.setdefault("parameters", {})["step"] = 0.005
+    other = tmp_path / "other.json"
+    other.write_text(json.dumps(s))
+    bad = subprocess.run([str(BIN), "cosim", str(other), "--intermediate", "--stop-time", "1"],
+                         capture_output=True, text=True, env=HOST_ENV)
+    assert bad.returncode != 0 and "went out of step" in bad.stderr, bad.stderr
