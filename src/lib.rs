@@ -1,5 +1,5 @@
 //! invsim: inverse simulation of the NPS AUV II underwater vehicle by high-gain feedback, shipped
-//! as FMI 2.0 co-simulation components.
+//! as FMI 2.0 and FMI 3.0 co-simulation components.
 //!
 //! An inverse simulation finds the actuator histories (propeller speed, stern plane, rudder)
 //! that make a model follow required output histories (speed, pitch, heading), by closing one
@@ -11,7 +11,8 @@
 //! [`inverse`] (loops, closed-loop trim, the feedback inverter, replay) -> [`analysis`]
 //! (linearisation, stability, sensitivity models, pairing) -> [`report`] (summaries, plots).
 //! At the edges: [`case`] (case files and the built-in paper cases), [`io`] (CSV), [`fmi2`] (the
-//! FMI 2.0 Co-Simulation export: the C API of the cdylib), [`package`] (the .fmu archives) and
+//! FMI 2.0 Co-Simulation export: the C API of the cdylib), [`fmi3`] (the FMI 3.0 description and
+//! C API over the same instances), [`package`] (the .fmu archives) and
 //! [`import`] (an FMI importer and co-simulation master).
 //!
 //! # A forward run
