@@ -895,6 +895,41 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     unsafe { deserialize_as(c, bytes, size, state, "fmi2DeSerializeFMUstate") }
 }
 
+/// Directional (`adjoint` false: `out[k]` = sum over j of d(unknown k)/d(known j) seed[j]) or
+/// adjoint (`out[j]` = sum over k of seed[k] d(unknown k)/d(known j)) derivatives, for the FMI 2
+/// and FMI 3 functions; `seed` and `out` hold as many values as the knowns and unknowns say.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn derivatives_as(
+    c: *mut c_void,
+    unknowns: *const u32,
+    nu: usize,
+    knowns: *const u32,
+    nk: usize,
+    seed: *const f64,
+    out: *mut f64,
+    adjoint: bool,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::GET) { return s as c_int; }
+                let (n_seed, n_out) = if adjoint { (nu, nk) } else { (nk, nu) };
+                let (Some(u), Some(k), Some(sd), Some(out)) =
+                    (slice(unknowns, nu), slice(knowns, nk), slice(seed, n_seed), slice_mut(out, n_out))
+                else {
+                    return null_error(i, f, "an array");
+                };
+                let r = if adjoint { i.adjoint(u, k, sd) } else { i.directional(u, k, sd) };
+                match r {
+                    Ok(v) => { out.copy_from_slice(&v); OK }
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: *mut c_void,
@@ -906,21 +941,17 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dv_unknown: *mut f64,
 ) -> Fmi2Status {
     unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi2GetDirectionalDerivative";
-                if let Err(s) = i.check(f, legal::GET) { return s as c_int; }
-                let (Some(u), Some(k), Some(seed), Some(out)) =
-                    (slice(unknown, nu), slice(known, nk), slice(dv_known, nk), slice_mut(dv_unknown, nu))
-                else {
-                    return null_error(i, f, "an array");
-                };
-                match i.directional(u, k, seed) {
-                    Ok(v) => { out.copy_from_slice(&v); OK }
-                    Err(s) => s as c_int,
-                }
-            })
-        })
+        derivatives_as(
+            c,
+            unknown,
+            nu,
+            known,
+            nk,
+            dv_known,
+            dv_unknown,
+            false,
+            "fmi2GetDirectionalDerivative",
+        )
     }
 }
 

@@ -33,6 +33,13 @@ pub(crate) fn variability(v: Variability) -> &'static str {
     }
 }
 
+pub(crate) fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Calculated => "calculated",
+    }
+}
+
 /// A 128-bit FNV-1a hash of `text`, formatted as a GUID.
 pub fn guid_of(text: &str) -> String {
     let mut h: u128 = 0x6c62272e07bb014262b821756295c58d;
@@ -157,13 +164,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         sv.push_attribute(("causality", causality(v.causality)));
         sv.push_attribute(("variability", variability(v.variability)));
         if let Some(i) = v.initial {
-            sv.push_attribute((
-                "initial",
-                match i {
-                    Initial::Exact => "exact",
-                    Initial::Calculated => "calculated",
-                },
-            ));
+            sv.push_attribute(("initial", initial(i)));
         }
         emit(Event::Start(sv));
         let (tag, start) = match (&v.ty, &v.start) {

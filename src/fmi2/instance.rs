@@ -728,6 +728,25 @@ impl<C: Component> Instance<C> {
         Ok(out)
     }
 
+    /// FMI 3 adjoint derivatives: `out[j]` = the sum over k of `seed[k] d(unknowns[k])/d(knowns[j])`,
+    /// one directional derivative per known with its unit vector as the seed.
+    pub fn adjoint(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> Result<Vec<f64>, Status> {
+        let mut unit = vec![0.0; knowns.len()];
+        let mut out = Vec::with_capacity(knowns.len());
+        for j in 0..knowns.len() {
+            unit.iter_mut().for_each(|x| *x = 0.0);
+            unit[j] = 1.0;
+            let column = self.directional(unknowns, knowns, &unit)?;
+            out.push(column.iter().zip(seed).map(|(a, b)| a * b).sum());
+        }
+        Ok(out)
+    }
+
     /// fmi2GetDirectionalDerivative in Model Exchange: of state derivatives with respect to
     /// states and inputs, at the current states and inputs.
     fn me_directional(

@@ -16,10 +16,10 @@
 use super::description::time_vr;
 use crate::fmi2::Described;
 use crate::fmi2::abi::{
-    BUSY, ERROR, Handle, INSTANCES, MeArray, OK, cstring, deserialize_as, event_indicators_as,
-    free_fmu_state_as, get_fmu_state_as, guarded, me_array_as, new_model, null_error, serialize_as,
-    serialized_size_as, set_continuous_states_as, set_fmu_state_as, set_time_as, slice, slice_mut,
-    text, with,
+    BUSY, ERROR, Handle, INSTANCES, MeArray, OK, cstring, derivatives_as, deserialize_as,
+    event_indicators_as, free_fmu_state_as, get_fmu_state_as, guarded, me_array_as, new_model,
+    null_error, serialize_as, serialized_size_as, set_continuous_states_as, set_fmu_state_as,
+    set_time_as, slice, slice_mut, text, with,
 };
 use crate::fmi2::component::Intermediate;
 use crate::fmi2::instance::{Instance, Sink, Status, legal};
@@ -152,8 +152,12 @@ fn slot_error(s: &Slot, message: &str) -> Fmi3Status {
 }
 
 /// The scalar variables behind value references: an array's elements in its place.
-fn expand(desc: &Described, vrs: &[u32]) -> Vec<u32> {
+fn expand<'a>(desc: &Described, vrs: &'a [u32]) -> std::borrow::Cow<'a, [u32]> {
     let n = desc.info.variables.len();
+    if vrs.iter().all(|&vr| (vr as usize) < n) {
+        // Scalars only (the usual call): no copy.
+        return std::borrow::Cow::Borrowed(vrs);
+    }
     let mut out = Vec::with_capacity(vrs.len());
     for &vr in vrs {
         match (vr as usize)
@@ -164,7 +168,7 @@ fn expand(desc: &Described, vrs: &[u32]) -> Vec<u32> {
             None => out.push(vr),
         }
     }
-    out
+    std::borrow::Cow::Owned(out)
 }
 
 /// fmi3GetFloat64 / fmi3SetFloat64 inside the intermediate-update callback.
@@ -179,7 +183,8 @@ unsafe fn intermediate_access(
         return ERROR;
     };
     let info = &s.desc.info;
-    let elements = expand(s.desc, vrs);
+    let expanded = expand(s.desc, vrs);
+    let elements: &[u32] = &expanded;
     let n = get.as_ref().map_or(set.map_or(0, |v| v.len()), |v| v.len());
     if elements.len() != n {
         return slot_error(
@@ -190,7 +195,7 @@ unsafe fn intermediate_access(
             ),
         );
     }
-    for &e in &elements {
+    for &e in elements {
         let i = e as usize;
         let ok = info.intermediate.contains(&i)
             && (get.is_some() || (s.settable && info.variables[i].causality == Causality::Input));
@@ -214,13 +219,13 @@ unsafe fn intermediate_access(
     // thread; fmi3DoStep does not touch the store until the callback returns.
     let store = unsafe { &mut *(s.store as *mut Store) };
     if let Some(out) = get {
-        for (o, &e) in out.iter_mut().zip(&elements) {
+        for (o, &e) in out.iter_mut().zip(elements) {
             *o = store.real(e as usize);
         }
         return OK;
     }
     let values = set.unwrap_or(&[]);
-    for (&v, &e) in values.iter().zip(&elements) {
+    for (&v, &e) in values.iter().zip(elements) {
         let var = &info.variables[e as usize];
         if !v.is_finite() || var.min.is_some_and(|m| v < m) || var.max.is_some_and(|m| v > m) {
             return slot_error(
@@ -234,7 +239,7 @@ unsafe fn intermediate_access(
             );
         }
     }
-    for (&v, &e) in values.iter().zip(&elements) {
+    for (&v, &e) in values.iter().zip(elements) {
         store.set_real(e as usize, v);
     }
     OK
@@ -648,7 +653,7 @@ fn get_values<C: crate::fmi2::Component>(
     if types == [VarType::Real] && elements.contains(&time) {
         // The independent variable: the instance's time, the others as usual.
         let mut out = Vec::with_capacity(elements.len());
-        for e in elements {
+        for &e in elements.iter() {
             if e == time {
                 out.push(Value::Real(i.current_time()));
             } else {
@@ -1005,6 +1010,39 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     unsafe { deserialize_as(c, bytes, size, state, "fmi3DeserializeFMUState") }
 }
 
+/// fmi3GetDirectionalDerivative / fmi3GetAdjointDerivative: scalar knowns and unknowns, so the
+/// seed and sensitivity counts must match them; then the FMI 2 body.
+#[allow(clippy::too_many_arguments)]
+unsafe fn derivatives3(
+    c: *mut c_void,
+    unknowns: *const u32,
+    nu: usize,
+    knowns: *const u32,
+    nk: usize,
+    seed: *const f64,
+    n_seed: usize,
+    sensitivity: *mut f64,
+    n_sensitivity: usize,
+    adjoint: bool,
+) -> Fmi3Status {
+    let f = if adjoint {
+        "fmi3GetAdjointDerivative"
+    } else {
+        "fmi3GetDirectionalDerivative"
+    };
+    let (seeds, sens) = if adjoint { (nu, nk) } else { (nk, nu) };
+    if n_seed != seeds || n_sensitivity != sens {
+        return unsafe {
+            guarded(c, |h| {
+                with!(h, i => i.error(&format!(
+                    "{f}: nSeed {n_seed} and nSensitivity {n_sensitivity} must be {seeds} and {sens} (the knowns and unknowns are scalars)"
+                )) as c_int)
+            })
+        };
+    }
+    unsafe { derivatives_as(c, unknowns, nu, knowns, nk, seed, sensitivity, adjoint, f) }
+}
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     c: *mut c_void,
@@ -1018,24 +1056,18 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     n_sensitivity: usize,
 ) -> Fmi3Status {
     unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3GetDirectionalDerivative";
-                if let Err(s) = i.check(f, legal::GET) { return s as c_int; }
-                if n_seed != nk || n_sensitivity != nu {
-                    return i.error(&format!("{f}: nSeed {n_seed} and nSensitivity {n_sensitivity} must equal nKnowns {nk} and nUnknowns {nu} (the knowns and unknowns are scalars)")) as c_int;
-                }
-                let (Some(u), Some(k), Some(sd), Some(out)) =
-                    (slice(unknowns, nu), slice(knowns, nk), slice(seed, nk), slice_mut(sensitivity, nu))
-                else {
-                    return null_error(i, f, "an array");
-                };
-                match i.directional(u, k, sd) {
-                    Ok(v) => { out.copy_from_slice(&v); OK }
-                    Err(s) => s as c_int,
-                }
-            })
-        })
+        derivatives3(
+            c,
+            unknowns,
+            nu,
+            knowns,
+            nk,
+            seed,
+            n_seed,
+            sensitivity,
+            n_sensitivity,
+            false,
+        )
     }
 }
 
@@ -1052,32 +1084,18 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     n_sensitivity: usize,
 ) -> Fmi3Status {
     unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3GetAdjointDerivative";
-                if let Err(s) = i.check(f, legal::GET) { return s as c_int; }
-                if n_seed != nu || n_sensitivity != nk {
-                    return i.error(&format!("{f}: nSeed {n_seed} and nSensitivity {n_sensitivity} must equal nUnknowns {nu} and nKnowns {nk} (the knowns and unknowns are scalars)")) as c_int;
-                }
-                let (Some(u), Some(k), Some(sd), Some(out)) =
-                    (slice(unknowns, nu), slice(knowns, nk), slice(seed, nu), slice_mut(sensitivity, nk))
-                else {
-                    return null_error(i, f, "an array");
-                };
-                // sensitivity[j] = sum over k of seed[k] d(unknown k)/d(known j): one
-                // directional derivative per known, its unit vector as the seed.
-                let mut unit = vec![0.0; nk];
-                for j in 0..nk {
-                    unit.iter_mut().for_each(|x| *x = 0.0);
-                    unit[j] = 1.0;
-                    match i.directional(u, k, &unit) {
-                        Ok(col) => out[j] = col.iter().zip(sd).map(|(a, b)| a * b).sum(),
-                        Err(s) => return s as c_int,
-                    }
-                }
-                OK
-            })
-        })
+        derivatives3(
+            c,
+            unknowns,
+            nu,
+            knowns,
+            nk,
+            seed,
+            n_seed,
+            sensitivity,
+            n_sensitivity,
+            true,
+        )
     }
 }
 

@@ -4,7 +4,7 @@
 
 use crate::fmi2::Described;
 use crate::fmi2::description::{
-    causality, fmt_real, log_categories_and_experiment, unit_definitions, variability,
+    causality, fmt_real, initial, log_categories_and_experiment, unit_definitions, variability,
 };
 use crate::fmi2::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
 use quick_xml::Writer;
@@ -134,13 +134,7 @@ pub fn model_description(d: &Described) -> String {
         e.push_attribute(("causality", causality(v.causality)));
         e.push_attribute(("variability", variability(v.variability)));
         if let Some(i) = v.initial {
-            e.push_attribute((
-                "initial",
-                match i {
-                    Initial::Exact => "exact",
-                    Initial::Calculated => "calculated",
-                },
-            ));
+            e.push_attribute(("initial", initial(i)));
         }
         if intermediate(vr) {
             e.push_attribute(("intermediateUpdate", "true"));
@@ -196,13 +190,7 @@ pub fn model_description(d: &Described) -> String {
         e.push_attribute(("causality", causality(first.causality)));
         e.push_attribute(("variability", variability(first.variability)));
         if let Some(i) = first.initial {
-            e.push_attribute((
-                "initial",
-                match i {
-                    Initial::Exact => "exact",
-                    Initial::Calculated => "calculated",
-                },
-            ));
+            e.push_attribute(("initial", initial(i)));
         }
         if a.elements.iter().all(|&i| intermediate(i)) {
             e.push_attribute(("intermediateUpdate", "true"));

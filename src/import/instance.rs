@@ -239,14 +239,8 @@ impl Fmu {
                 c_int::from(logging_on),
             )
         };
-        let log = ctx.messages.lock().map(|v| v.clone()).unwrap_or_default();
         if c.is_null() {
-            return Err(ImportError::Call {
-                instance: name.to_string(),
-                function: "fmi2Instantiate",
-                status: "NULL",
-                log: log.iter().map(|m| format!("; {}", m.message)).collect(),
-            });
+            return Err(refused(name, "fmi2Instantiate", &ctx));
         }
         LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
         Ok(Instance {
@@ -348,14 +342,8 @@ impl Fmu {
                 callback,
             )
         };
-        let log = ctx.messages.lock().map(|v| v.clone()).unwrap_or_default();
         if c.is_null() {
-            return Err(ImportError::Call {
-                instance: name.to_string(),
-                function: "fmi3InstantiateCoSimulation",
-                status: "NULL",
-                log: log.iter().map(|m| format!("; {}", m.message)).collect(),
-            });
+            return Err(refused(name, "fmi3InstantiateCoSimulation", &ctx));
         }
         LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
         let callbacks = Box::new(Callbacks {
@@ -405,6 +393,17 @@ pub const HOST_PLATFORM3: (&str, &str) = if cfg!(windows) {
 pub fn platform_binary3(dir: &Path, id: &str) -> std::path::PathBuf {
     let (p, ext) = HOST_PLATFORM3;
     dir.join("binaries").join(p).join(format!("{id}.{ext}"))
+}
+
+/// An instantiation that returned NULL, with what the FMU logged.
+fn refused(name: &str, function: &'static str, ctx: &LogContext) -> ImportError {
+    let log = ctx.messages.lock().map(|v| v.clone()).unwrap_or_default();
+    ImportError::Call {
+        instance: name.to_string(),
+        function,
+        status: "NULL",
+        log: log.iter().map(|m| format!("; {}", m.message)).collect(),
+    }
 }
 
 /// The FMI 2.0 platform folders and library suffixes, the host's first: `binaries/win64`
