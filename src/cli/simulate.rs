@@ -5,7 +5,8 @@ use clap::Args;
 use invsim::import::Fmu;
 use invsim::import::cosim::{CosimOptions, cosim};
 use invsim::import::instance::Interface;
-use invsim::import::simulate::{Options, simulate, write_results};
+use invsim::import::simulate::{Options, Outcome, SolverKind, simulate_run, write_results};
+use super::cross_check::CrossCheck;
 use invsim::import::system::System;
 use invsim::io::csv::read_table;
 use std::io::IsTerminal;
@@ -21,10 +22,27 @@ pub struct SimulateArgs {
     /// offers it.
     #[arg(long, value_name = "KIND", value_parser = ["co-simulation", "model-exchange"])]
     interface: Option<String>,
+    /// Model Exchange solver: rk4 (fixed step, the default: exact for polynomial motions and
+    /// the crate's own integrator) or dopri45 (Dormand-Prince 5(4), error-controlled by
+    /// --tolerance: for stiff-ish or tolerance-driven models). Either locates state events.
+    #[arg(long, value_name = "SOLVER", value_parser = ["rk4", "dopri45"], default_value = "rk4")]
+    solver: String,
     /// Model Exchange: the RK4 step [s] (default: the largest of at most 1 ms that divides the
-    /// communication step).
+    /// communication step); with dopri45 the largest step (default: the communication step).
     #[arg(long, value_name = "H")]
     solver_step: Option<f64>,
+    /// Relative tolerance: dopri45's (default 1e-6), and given to the FMU's
+    /// fmi2SetupExperiment (both interfaces) when set.
+    #[arg(long, value_name = "TOL")]
+    tolerance: Option<f64>,
+    /// Model Exchange: locate each state event to this width in time [s] (default 1e-10).
+    #[arg(long, value_name = "DT")]
+    event_tolerance: Option<f64>,
+    /// Run as the FMI Cross-Check rules do, from the files beside the FMU: start, stop, step and
+    /// tolerance from <Model>_ref.opt, inputs from <Model>_in.csv (if there), the outputs named in
+    /// <Model>_ref.csv's header (if there). Options given here override the file's.
+    #[arg(long)]
+    cross_check: bool,
     /// Start time [s] (default: the FMU's DefaultExperiment, or 0).
     #[arg(long, value_name = "T")]
     start_time: Option<f64>,
@@ -100,8 +118,17 @@ fn pairs(sets: &[String]) -> Result<Vec<(String, String)>, String> {
         .collect()
 }
 
-pub fn run_simulate(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
+pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
     let fmu = Fmu::open(&a.fmu)?;
+    if a.cross_check {
+        let c = CrossCheck::beside(&a.fmu)?;
+        a.start_time = a.start_time.or(c.start);
+        a.stop_time = a.stop_time.or(c.stop);
+        a.step = a.step.or(c.step);
+        a.tolerance = a.tolerance.or(c.tolerance);
+        a.input = a.input.or(c.input);
+        a.outputs = a.outputs.or(c.outputs);
+    }
     let input = a.input.as_deref().map(read_table).transpose()?;
     let o = Options {
         start: a.start_time,
@@ -116,8 +143,35 @@ pub fn run_simulate(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
             _ => Interface::CoSimulation,
         }),
         solver_step: a.solver_step,
+        solver: match a.solver.as_str() {
+            "dopri45" => SolverKind::Dopri45,
+            _ => SolverKind::Rk4,
+        },
+        tolerance: a.tolerance,
+        event_tolerance: a.event_tolerance,
     };
-    let r = simulate(&fmu, &o)?;
+    let (r, outcome) = simulate_run(&fmu, &o)?;
+    let failure = match outcome {
+        Outcome::Completed => None,
+        Outcome::Ended(note) => {
+            eprintln!("note: {note}");
+            None
+        }
+        Outcome::Failed(e) => Some(e),
+    };
+    if let Some(e) = failure {
+        if let Some(p) = &a.out {
+            write_results(p, &r)?;
+            let last = r.rows.last().map_or(0.0, |x| x[0]);
+            return Err(format!(
+                "{e}\n(the {} rows up to t = {last} s are in {})",
+                r.rows.len(),
+                p.display()
+            )
+            .into());
+        }
+        return Err(e.into());
+    }
     match &a.out {
         Some(p) => {
             write_results(p, &r)?;

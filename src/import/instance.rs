@@ -95,6 +95,31 @@ unsafe extern "C" fn logger3(
 
 use crate::fmi2_types::status::{WARNING, name as status_name};
 
+// The C runtime's allocator, which every Rust program on these platforms links already.
+unsafe extern "C" {
+    fn calloc(n: usize, size: usize) -> *mut c_void;
+    fn free(p: *mut c_void);
+}
+
+/// fmi2CallbackAllocateMemory: zeroed memory from the C runtime, as the standard asks
+/// (FMUs from Modelica and bond-graph tools refuse to instantiate without it). A request for
+/// nothing returns NULL, which the standard allows.
+unsafe extern "C" fn allocate_memory(n: usize, size: usize) -> *mut c_void {
+    if n == 0 || size == 0 {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: calloc checks n * size for overflow and returns NULL on failure.
+    unsafe { calloc(n, size) }
+}
+
+/// fmi2CallbackFreeMemory: gives back what [`allocate_memory`] returned (NULL is ignored).
+unsafe extern "C" fn free_memory(p: *mut c_void) {
+    if !p.is_null() {
+        // SAFETY: p came from calloc through allocate_memory.
+        unsafe { free(p) }
+    }
+}
+
 impl Fmu {
     /// Open an .fmu: unpack it safely, parse and validate its description, load its binary.
     pub fn open(path: &Path) -> Result<Fmu, ImportError> {
@@ -214,8 +239,8 @@ impl Fmu {
         });
         let callbacks = Box::new(Callbacks {
             logger: Some(logger),
-            allocate_memory: None,
-            free_memory: None,
+            allocate_memory: Some(allocate_memory),
+            free_memory: Some(free_memory),
             step_finished: None,
             component_environment: &*ctx as *const LogContext as *mut c_void,
         });
@@ -225,20 +250,34 @@ impl Fmu {
         let uri = CString::new(file_uri(&self.dir.path.join("resources"))).unwrap_or_default();
         // SAFETY: all pointers are live for the call; the callbacks and their environment are
         // kept by the Instance for its whole life.
-        let c = unsafe {
-            (api.instantiate)(
-                cname.as_ptr(),
-                match interface {
-                    Interface::ModelExchange => 0,
-                    Interface::CoSimulation => 1,
-                },
-                guid.as_ptr(),
-                uri.as_ptr(),
-                &*callbacks,
-                0,
-                c_int::from(logging_on),
-            )
+        let call = |logging: bool| {
+            // SAFETY: all pointers are live for the call; the callbacks and their environment
+            // are kept by the Instance for its whole life.
+            unsafe {
+                (api.instantiate)(
+                    cname.as_ptr(),
+                    match interface {
+                        Interface::ModelExchange => 0,
+                        Interface::CoSimulation => 1,
+                    },
+                    guid.as_ptr(),
+                    uri.as_ptr(),
+                    &*callbacks,
+                    0,
+                    c_int::from(logging),
+                )
+            }
         };
+        let mut c = call(logging_on);
+        if c.is_null() && !logging_on && ctx.messages.lock().is_ok_and(|m| m.is_empty()) {
+            // Many FMUs log nothing with logging off, not even why they refuse: ask again with
+            // logging on, so that the error says what the FMU said.
+            c = call(true);
+            if !c.is_null() {
+                // SAFETY: c was just returned by fmi2Instantiate; set logging back off.
+                unsafe { (api.set_debug_logging)(c, 0, 0, std::ptr::null()) };
+            }
+        }
         if c.is_null() {
             return Err(refused(name, "fmi2Instantiate", &ctx));
         }
@@ -705,6 +744,16 @@ impl Instance {
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), ImportError> {
+        self.setup_experiment_with(start, stop, None)
+    }
+
+    /// fmi2SetupExperiment with a relative tolerance for the FMU's own solver, where one is given.
+    pub fn setup_experiment_with(
+        &mut self,
+        start: f64,
+        stop: Option<f64>,
+        tolerance: Option<f64>,
+    ) -> Result<(), ImportError> {
         if self.v3.is_some() {
             // FMI 3 passes them to fmi3EnterInitializationMode.
             self.experiment = (start, stop);
@@ -714,8 +763,8 @@ impl Instance {
         let s = unsafe {
             (api.setup_experiment)(
                 self.c,
-                0,
-                0.0,
+                c_int::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
                 start,
                 c_int::from(stop.is_some()),
                 stop.unwrap_or(0.0),
@@ -822,25 +871,94 @@ impl Instance {
         self.check("fmi2DoStep", s)
     }
 
+    /// One communication step that the FMU may end the simulation in: `Ok(None)` when the step
+    /// completed, `Ok(Some(t))` when the FMU ended the simulation (FMI 2: fmi2Discard with the
+    /// fmi2Terminated status; FMI 3: terminateSimulation), `t` being its last successful time.
+    pub fn do_step_or_end(&mut self, t: f64, h: f64) -> Result<Option<f64>, ImportError> {
+        if let Some((v3, _)) = self.v3.clone() {
+            let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
+            // SAFETY: a live instance; the out-pointers are locals.
+            let s = unsafe {
+                (v3.do_step)(
+                    self.c,
+                    t,
+                    h,
+                    true,
+                    &mut event,
+                    &mut terminate,
+                    &mut early,
+                    &mut last,
+                )
+            };
+            if terminate && s <= crate::fmi2_types::status::DISCARD {
+                return Ok(Some(last));
+            }
+            self.check("fmi3DoStep", s)?;
+            return Ok(None);
+        }
+        let cs = self.cs("fmi2DoStep")?;
+        // SAFETY: a live Co-Simulation instance.
+        let s = unsafe { (cs.do_step)(self.c, t, h, 1) };
+        if s == crate::fmi2_types::status::DISCARD {
+            // fmi2StatusKind: fmi2LastSuccessfulTime = 2, fmi2Terminated = 3.
+            let mut terminated = 0;
+            // SAFETY: as above; the out-pointers are locals.
+            let q = unsafe { (cs.get_boolean_status)(self.c, 3, &mut terminated) };
+            if q <= WARNING && terminated != 0 {
+                let mut last = t;
+                let q = unsafe { (cs.get_real_status)(self.c, 2, &mut last) };
+                if q > WARNING || !last.is_finite() {
+                    last = t;
+                }
+                return Ok(Some(last));
+            }
+        }
+        self.check("fmi2DoStep", s)?;
+        Ok(None)
+    }
+
     /// Model Exchange: fmi2NewDiscreteStates until the FMU needs no more (at most 100 rounds),
     /// then whether it asks to terminate.
     pub fn settle_discrete_states(&mut self) -> Result<bool, ImportError> {
+        Ok(self.event_iteration(100)?.terminate_simulation != 0)
+    }
+
+    /// Model Exchange, in event mode: fmi2NewDiscreteStates until the FMU needs no new round
+    /// or asks to terminate (at most `rounds` rounds; more is an error that says the events do
+    /// not settle), returning the last event info (next time event, states changed, ...).
+    pub fn event_iteration(&mut self, rounds: usize) -> Result<EventInfo, ImportError> {
         let me = self.me("fmi2NewDiscreteStates")?;
-        for _ in 0..100 {
+        let mut changed = EventInfo::default();
+        for _ in 0..rounds {
             let mut info = EventInfo::default();
+            // SAFETY: a live Model Exchange instance; info is a local.
             let s = unsafe { (me.new_discrete_states)(self.c, &mut info) };
             self.check("fmi2NewDiscreteStates", s)?;
-            if info.terminate_simulation != 0 {
-                return Ok(true);
-            }
-            if info.new_discrete_states_needed == 0 {
-                return Ok(false);
+            // Whether states or nominals changed in any round.
+            changed.values_of_continuous_states_changed |= info.values_of_continuous_states_changed;
+            changed.nominals_of_continuous_states_changed |=
+                info.nominals_of_continuous_states_changed;
+            if info.terminate_simulation != 0 || info.new_discrete_states_needed == 0 {
+                info.values_of_continuous_states_changed =
+                    changed.values_of_continuous_states_changed;
+                info.nominals_of_continuous_states_changed =
+                    changed.nominals_of_continuous_states_changed;
+                return Ok(info);
             }
         }
         Err(ImportError::Usage(format!(
-            "{}: fmi2NewDiscreteStates still asks for another round after 100",
+            "{}: the events do not settle: fmi2NewDiscreteStates still asks for another round \
+             (newDiscreteStatesNeeded) after {rounds} rounds",
             self.name
         )))
+    }
+
+    /// fmi2GetEventIndicators.
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), ImportError> {
+        let f = self.me("fmi2GetEventIndicators")?.get_event_indicators;
+        // SAFETY: a live Model Exchange instance; z has the length passed.
+        let s = unsafe { f(self.c, z.as_mut_ptr(), z.len()) };
+        self.check("fmi2GetEventIndicators", s).map(|_| ())
     }
     pub fn enter_event_mode(&mut self) -> Result<(), ImportError> {
         let f = self.me("fmi2EnterEventMode")?.enter_event_mode;

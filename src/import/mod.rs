@@ -13,6 +13,7 @@ mod description3;
 pub mod graph;
 pub mod instance;
 pub mod library;
+pub mod me_run;
 pub mod plant;
 pub mod progress;
 pub mod simulate;

@@ -1,10 +1,12 @@
 //! Running one FMU the way fmpy's simulate_fmu does (same calling sequence, same communication
 //! points start + k h, inputs interpolated linearly with repeated times as discontinuities), so
-//! the two give the same numbers; a Model Exchange FMU is integrated by fixed-step RK4 (the
-//! crate's), its inputs held over each communication step.
+//! the two give the same numbers. A Co-Simulation FMU that ends the simulation early ends the run
+//! with its result; a Model Exchange FMU is integrated with its events (me_run.rs), its inputs
+//! held over each communication step. A failure after the start keeps the rows recorded so far.
 
 use super::description::{Kind, ModelDescription, Variable};
 use super::instance::{Fmu, Instance, Interface};
+use super::me_run::Solver;
 use crate::error::ImportError;
 use crate::io::csv::Table;
 
@@ -26,8 +28,40 @@ pub struct Options {
     /// Exchange).
     pub interface: Option<Interface>,
     /// Model Exchange: the RK4 step \[s\] (default: the largest step of at most 1 ms that
-    /// divides the communication step).
+    /// divides the communication step); for Dormand-Prince, the largest step (default: the
+    /// communication step).
     pub solver_step: Option<f64>,
+    /// Model Exchange: the solver (default RK4).
+    pub solver: SolverKind,
+    /// Relative tolerance: Dormand-Prince's (default 1e-6), and passed to a Co-Simulation FMU's
+    /// fmi2SetupExperiment where given.
+    pub tolerance: Option<f64>,
+    /// Model Exchange: the width in time to which a state event is located \[s\] (default
+    /// 1e-10 s).
+    pub event_tolerance: Option<f64>,
+}
+
+/// The Model Exchange solver to use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SolverKind {
+    /// Fixed-step classical Runge-Kutta (4th order): exact for the polynomial motions of most
+    /// test models, and the same steps as the crate's own simulation.
+    #[default]
+    Rk4,
+    /// Dormand-Prince 5(4), error-controlled: for models whose accuracy should follow a
+    /// tolerance rather than a chosen step.
+    Dopri45,
+}
+
+/// How a run ended.
+#[derive(Debug)]
+pub enum Outcome {
+    /// At the stop time.
+    Completed,
+    /// Earlier, because the FMU ended the simulation (the note says when and how).
+    Ended(String),
+    /// With an error after the start: the rows so far are kept.
+    Failed(ImportError),
 }
 
 /// Recorded results: a time column and one column per recorded variable.
@@ -37,7 +71,7 @@ pub struct Results {
     pub rows: Vec<Vec<f64>>,
 }
 
-fn isclose(a: f64, b: f64) -> bool {
+pub(crate) fn isclose(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
 }
 
@@ -218,15 +252,26 @@ impl Inputs {
             .unwrap_or(f64::INFINITY)
     }
 
-    fn apply(&self, inst: &mut Instance, time: f64) -> Result<(), ImportError> {
+    pub(crate) fn apply(&self, inst: &mut Instance, time: f64) -> Result<(), ImportError> {
         let vrs: Vec<u32> = self.cols.iter().map(|c| c.0).collect();
         let vals: Vec<f64> = self.cols.iter().map(|c| self.value(&c.1, time)).collect();
         inst.set_real(&vrs, &vals)
     }
 }
 
-/// Run `fmu` as fmpy's simulate_fmu would.
+/// Run `fmu` as fmpy's simulate_fmu would: the results, or the first error (a run that the FMU
+/// ends early is a result).
 pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
+    let (r, outcome) = simulate_run(fmu, o)?;
+    match outcome {
+        Outcome::Failed(e) => Err(e),
+        _ => Ok(r),
+    }
+}
+
+/// Run `fmu`: `Err` when it could not start; otherwise the rows recorded and how the run ended
+/// (a failure after the start keeps the rows before it).
+pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), ImportError> {
     let md = &fmu.md;
     let start = o.start.or(md.default.start).unwrap_or(0.0);
     let stop = o.stop.or(md.default.stop).unwrap_or(start + 1.0);
@@ -239,6 +284,13 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
     if !(h.is_finite() && h > 0.0) {
         return Err(ImportError::Usage(format!(
             "step {h}: expected a finite step > 0"
+        )));
+    }
+    if let Some(t) = o.tolerance
+        && !(t.is_finite() && t > 0.0)
+    {
+        return Err(ImportError::Usage(format!(
+            "tolerance {t}: expected a finite relative tolerance > 0"
         )));
     }
     let recorded: Vec<&Variable> = match &o.outputs {
@@ -286,37 +338,40 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
     }
     let variable_step = md.co_simulation()?.variable_step;
     let mut inst = fmu.instantiate(&md.model_name, false, false)?;
-    inst.setup_experiment(start, Some(stop))?;
+    inst.setup_experiment_with(start, Some(stop), o.tolerance)?;
     enter_initialization(&mut inst, &starts, inputs.as_ref(), start)?;
     inst.exit_initialization_mode()?;
 
     let mut names = vec!["time".to_string()];
     names.extend(recorded.iter().map(|v| v.name.clone()));
-    let mut rows = Vec::new();
-    let record = |inst: &mut Instance,
-                  t: f64,
-                  rows: &mut Vec<Vec<f64>>|
-     -> Result<(), ImportError> {
-        let mut row = vec![t];
-        for v in &recorded {
-            row.push(match v.kind {
-                Kind::Real => inst.get_real(&[v.vr])?[0],
-                Kind::Integer | Kind::Enumeration(_) => f64::from(inst.get_integer(&[v.vr])?[0]),
-                Kind::Boolean => f64::from(u8::from(inst.get_boolean(&[v.vr])?[0])),
-                Kind::String => f64::NAN,
-            });
-        }
-        rows.push(row);
-        Ok(())
+    let mut results = Results {
+        names,
+        rows: vec![record_row(&mut inst, &recorded, start)?],
     };
-    record(&mut inst, start, &mut rows)?;
+    let outcome = match cs_steps(&mut inst, o, &recorded, inputs.as_ref(), (start, stop, h), variable_step, &mut results.rows) {
+        Ok(o) => o,
+        Err(e) => Outcome::Failed(e),
+    };
+    Ok((results, outcome))
+}
+
+/// The Co-Simulation steps from the start to the stop time (or to where the FMU ends them).
+fn cs_steps(
+    inst: &mut Instance,
+    o: &Options,
+    recorded: &[&Variable],
+    inputs: Option<&Inputs>,
+    (start, stop, h): (f64, f64, f64),
+    variable_step: bool,
+    rows: &mut Vec<Vec<f64>>,
+) -> Result<Outcome, ImportError> {
     let mut time = start;
     let mut n: u64 = 0;
     let mut progress = super::progress::Progress::new(o.progress, start, stop);
     while !(time > stop || isclose(time, stop)) {
         let regular = start + (n + 1) as f64 * h;
         let mut next = regular;
-        if let Some(i) = &inputs {
+        if let Some(i) = inputs {
             let ev = i.next_event(time);
             if variable_step && next > ev && !isclose(next, ev) {
                 next = ev;
@@ -329,12 +384,26 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
                 break;
             }
         }
-        if let Some(i) = &inputs {
-            i.apply(&mut inst, time)?;
+        if let Some(i) = inputs {
+            i.apply(inst, time)?;
         }
-        inst.do_step(time, next - time)?;
+        if let Some(last) = inst.do_step_or_end(time, next - time)? {
+            progress.done();
+            // The FMU's values where it stopped, if that is past the last row.
+            if last > time && !isclose(last, time) {
+                rows.push(record_row(inst, recorded, last.min(next))?);
+            }
+            // FMI 2 allows only fmi2Terminate after this (and reading values, done above).
+            inst.terminate()?;
+            return Ok(Outcome::Ended(format!(
+                "{} ended the simulation at t = {} s (in the step from {time} s): its result \
+                 ends there",
+                inst.name,
+                last.min(next)
+            )));
+        }
         time = next;
-        record(&mut inst, time, &mut rows)?;
+        rows.push(record_row(inst, recorded, time)?);
         if isclose(time, regular) {
             n += 1;
         }
@@ -342,7 +411,7 @@ pub fn simulate(fmu: &Fmu, o: &Options) -> Result<Results, ImportError> {
     }
     progress.done();
     inst.terminate()?;
-    Ok(Results { names, rows })
+    Ok(Outcome::Completed)
 }
 
 /// What a Model Exchange run shares with the Co-Simulation one: the times, the recorded
@@ -356,7 +425,7 @@ struct MeRun<'a> {
     inputs: Option<&'a Inputs>,
 }
 
-fn record_row(
+pub(crate) fn record_row(
     inst: &mut Instance,
     recorded: &[&Variable],
     t: f64,
@@ -373,9 +442,9 @@ fn record_row(
     Ok(row)
 }
 
-/// A Model Exchange run: fixed-step RK4 over the FMU's derivatives, results and inputs at each
-/// communication point. FMUs with event indicators are refused (no state-event location here).
-fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<Results, ImportError> {
+/// A Model Exchange run: instantiate and initialise, then the event-aware integration of
+/// me_run.rs.
+fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<(Results, Outcome), ImportError> {
     let md = &fmu.md;
     if md.me.is_none() {
         return Err(ImportError::Usage(format!(
@@ -383,92 +452,57 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<Results, ImportErr
             md.model_name
         )));
     }
-    if md.event_indicators > 0 {
-        return Err(ImportError::Usage(format!(
-            "{} has {} event indicators: this importer integrates Model Exchange FMUs without \
-             locating state events; run its Co-Simulation interface, if it has one",
-            md.model_name, md.event_indicators
-        )));
-    }
     let (start, stop, h) = (run.start, run.stop, run.h);
-    let per = match o.solver_step {
-        Some(s) if s.is_finite() && s > 0.0 => (h / s).round().max(1.0),
-        Some(s) => {
-            return Err(ImportError::Usage(format!(
-                "--solver-step {s}: expected a finite step > 0"
-            )));
+    let positive = |what: &str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(ImportError::Usage(format!(
+                "{what} {v}: expected a finite value > 0"
+            )))
         }
-        None => (h / 1e-3).ceil().max(1.0),
     };
-    let hs = h / per;
-    let nx = md.states().len();
+    let solver = match o.solver {
+        SolverKind::Rk4 => {
+            let per = match o.solver_step {
+                Some(s) => (h / positive("--solver-step", s)?).round().max(1.0),
+                None => (h / 1e-3).ceil().max(1.0),
+            };
+            Solver::Rk4 { step: h / per }
+        }
+        SolverKind::Dopri45 => {
+            let rtol = positive("--tolerance", o.tolerance.unwrap_or(1e-6))?;
+            Solver::Dopri45 {
+                rtol,
+                atol: rtol * 1e-3,
+                max_step: positive("--solver-step", o.solver_step.unwrap_or(h))?,
+            }
+        }
+    };
+    let event_tolerance = positive("--event-tolerance", o.event_tolerance.unwrap_or(1e-10))?;
+    let states = md.states();
+    let state_names = states
+        .iter()
+        .map(|(i, _)| md.variables[*i].name.clone())
+        .collect();
     let mut inst = fmu.instantiate_for(Interface::ModelExchange, &md.model_name, false, false)?;
-    inst.setup_experiment(start, Some(stop))?;
+    inst.setup_experiment_with(start, Some(stop), o.tolerance)?;
     enter_initialization(&mut inst, run.starts, run.inputs, start)?;
     inst.exit_initialization_mode()?;
-    let mut names = vec!["time".to_string()];
-    names.extend(run.recorded.iter().map(|v| v.name.clone()));
-    let mut rows = Vec::new();
-    let terminated = inst.settle_discrete_states()?;
-    inst.enter_continuous_time_mode()?;
-    let mut x = vec![0.0; nx];
-    inst.get_continuous_states(&mut x)?;
-    rows.push(record_row(&mut inst, run.recorded, start)?);
-    let grid = crate::simulation::Grid::new(start, hs);
-    let mut progress = super::progress::Progress::new(o.progress, start, stop);
-    let mut n: u64 = 0;
-    let mut time = start;
-    while !(terminated || time > stop || isclose(time, stop)) {
-        let mut next = start + (n + 1) as f64 * h;
-        if next > stop && !isclose(next, stop) {
-            next = stop;
-        }
-        if let Some(i) = run.inputs {
-            i.apply(&mut inst, time)?;
-        }
-        for sub in grid.substeps(time, next) {
-            let mut dx = vec![0.0; nx];
-            x = crate::simulation::rk4::rk4_dyn(
-                |tau, xs: &[f64]| -> Result<Vec<f64>, ImportError> {
-                    inst.set_time(tau)?;
-                    inst.set_continuous_states(xs)?;
-                    inst.get_derivatives(&mut dx)?;
-                    Ok(dx.clone())
-                },
-                sub.start,
-                &x,
-                sub.len,
-            )?;
-            if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-                return Err(ImportError::Usage(format!(
-                    "at t = {} s the state {} became {}: the step {hs} s is too large or the \
-                     model diverges",
-                    crate::units::time_text(&(sub.start + sub.len)),
-                    md.variables[md.states()[k].0].name,
-                    x[k]
-                )));
-            }
-            inst.set_time(sub.start + sub.len)?;
-            inst.set_continuous_states(&x)?;
-            let (event, stop_now) = inst.completed_integrator_step()?;
-            if stop_now {
-                break;
-            }
-            if event {
-                inst.enter_event_mode()?;
-                inst.settle_discrete_states()?;
-                inst.enter_continuous_time_mode()?;
-                inst.get_continuous_states(&mut x)?;
-            }
-        }
-        time = next;
-        rows.push(record_row(&mut inst, run.recorded, time)?);
-        n += 1;
-        progress.at(time);
-    }
-    progress.done();
-    inst.terminate()?;
-    Ok(Results { names, rows })
+    let settings = super::me_run::MeSettings {
+        start,
+        stop,
+        h,
+        solver,
+        event_tolerance,
+        recorded: run.recorded,
+        inputs: run.inputs,
+        nx: states.len(),
+        nz: md.event_indicators,
+        state_names,
+        progress: o.progress,
+    };
+    Ok(super::me_run::run(&mut inst, &settings))
 }
 
 /// Write results in the cross-check convention: first column time, quoted variable names.
