@@ -1,12 +1,12 @@
 //! `invsim simulate` and `invsim cosim`: run any FMI 2.0 FMU (Co-Simulation, or Model Exchange
 //! by RK4) or FMI 3.0 Co-Simulation FMU, or a system of Co-Simulation FMUs (either version).
 
+use super::cross_check::CrossCheck;
 use clap::Args;
 use invsim::import::Fmu;
 use invsim::import::cosim::{CosimOptions, cosim};
 use invsim::import::instance::Interface;
 use invsim::import::simulate::{Options, Outcome, SolverKind, simulate_run, write_results};
-use super::cross_check::CrossCheck;
 use invsim::import::system::System;
 use invsim::io::csv::read_table;
 use std::io::IsTerminal;

@@ -282,7 +282,9 @@ fn run_inner(
         evaluations: 0,
     };
     let mut z = ode.z(s.start, &x)?;
-    results.rows.push(record_row(ode.inst, s.recorded, s.start)?);
+    results
+        .rows
+        .push(record_row(ode.inst, s.recorded, s.start)?);
     let grid = match s.solver {
         Solver::Rk4 { step } => Some(crate::simulation::Grid::new(s.start, step)),
         Solver::Dopri45 { .. } => None,
@@ -366,7 +368,12 @@ fn run_inner(
                             let t1 = if hh == target - t { target } else { t + hh };
                             break (t1, y);
                         }
-                        h_try = hh * if err.is_finite() { factor.min(0.9) } else { 0.25 };
+                        h_try = hh
+                            * if err.is_finite() {
+                                factor.min(0.9)
+                            } else {
+                                0.25
+                            };
                         if h_try < 1e-14 * t.abs().max(1.0) || tries > 100 {
                             return Err(ImportError::Usage(format!(
                                 "{name}: at t = {t} s the Dormand-Prince step fell to {h_try:e} s \
@@ -387,17 +394,8 @@ fn run_inner(
             }
             let z1 = ode.z(t1, &x1)?;
             let (t1, x1) = if crossed(&z, &z1).is_some() {
-                let (te, xe) = locate(
-                    &mut ode,
-                    s.solver,
-                    t,
-                    &x,
-                    &z,
-                    t1,
-                    x1,
-                    z1,
-                    s.event_tolerance,
-                )?;
+                let (te, xe) =
+                    locate(&mut ode, s.solver, t, &x, &z, t1, x1, z1, s.event_tolerance)?;
                 (te, xe)
             } else {
                 (t1, x1)

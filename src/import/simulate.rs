@@ -348,7 +348,15 @@ pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), Import
         names,
         rows: vec![record_row(&mut inst, &recorded, start)?],
     };
-    let outcome = match cs_steps(&mut inst, o, &recorded, inputs.as_ref(), (start, stop, h), variable_step, &mut results.rows) {
+    let outcome = match cs_steps(
+        &mut inst,
+        o,
+        &recorded,
+        inputs.as_ref(),
+        (start, stop, h),
+        variable_step,
+        &mut results.rows,
+    ) {
         Ok(o) => o,
         Err(e) => Outcome::Failed(e),
     };

@@ -1,0 +1,254 @@
+//! The importer on FMUs it did not build: the FMI Reference FMUs 0.0.39 (tests/reference_fmus,
+//! BSD licence), each interface each offers, run by `invsim simulate`'s code and compared with
+//! fmusim 0.0.39, the Reference FMUs' own master (results committed in
+//! tests/reference_fmus/fmusim by scripts/fmusim-references; CVODE for Model Exchange). The
+//! rule: at every output time of fmusim's result (rows at events excepted), every numeric
+//! output within 1 % of that output's range in fmusim's result. BouncingBall as Model Exchange
+//! is also checked against its analytic solution, which is tighter than fmusim's CVODE run.
+
+use invsim::error::ImportError;
+use invsim::import::Fmu;
+use invsim::import::instance::Interface;
+use invsim::import::simulate::{Options, Outcome, Results, SolverKind, simulate_run};
+use std::path::{Path, PathBuf};
+
+fn dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/reference_fmus")
+}
+
+/// fmusim's CSV: names and rows; a column that is not numeric (a String output) is None.
+fn read_fmusim(path: &Path) -> (Vec<String>, Vec<Vec<Option<f64>>>) {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let names = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|n| n.trim_matches('"').to_string())
+        .collect();
+    let rows = lines
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split(',').map(|x| x.trim().parse().ok()).collect())
+        .collect();
+    (names, rows)
+}
+
+fn run(
+    path: &Path,
+    interface: Interface,
+    solver: SolverKind,
+) -> Result<(Results, Outcome), ImportError> {
+    let fmu = Fmu::open(path)?;
+    let o = Options {
+        interface: Some(interface),
+        solver,
+        ..Options::default()
+    };
+    simulate_run(&fmu, &o)
+}
+
+/// Times that occur once (rows at an event come in pairs).
+fn single(times: &[f64], t: f64) -> bool {
+    times.iter().filter(|&&x| x == t).count() == 1
+}
+
+/// The worst deviation, as a fraction of the output's range, over fmusim's output times up to
+/// `until`; panics on a missing output or too few common times.
+fn worst_deviation(label: &str, ours: &Results, reference: &Path, until: f64) -> f64 {
+    let (names, rows) = read_fmusim(reference);
+    let ref_t: Vec<f64> = rows.iter().map(|r| r[0].unwrap()).collect();
+    let our_t: Vec<f64> = ours.rows.iter().map(|r| r[0]).collect();
+    let mut worst: f64 = 0.0;
+    for (j, name) in names.iter().enumerate().skip(1) {
+        if rows.iter().any(|r| r[j].is_none()) {
+            // A String output: fmusim writes the text, invsim's numeric CSV cannot.
+            assert_eq!(name, "String_output", "{label}: non-numeric column {name}");
+            continue;
+        }
+        let k = ours
+            .names
+            .iter()
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("{label}: invsim recorded no '{name}' ({:?})", ours.names));
+        let col: Vec<f64> = rows.iter().map(|r| r[j].unwrap()).collect();
+        let (lo, hi) = col
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        let range = if hi > lo { hi - lo } else { lo.abs().max(1.0) };
+        let mut matched = 0;
+        let mut candidates = 0;
+        for (i, &t) in ref_t.iter().enumerate() {
+            if t > until || !single(&ref_t, t) {
+                continue;
+            }
+            candidates += 1;
+            let Some(r) = ours
+                .rows
+                .iter()
+                .find(|r| (r[0] - t).abs() <= 1e-9 * t.abs().max(1.0))
+            else {
+                continue;
+            };
+            if !single(&our_t, r[0]) {
+                continue;
+            }
+            matched += 1;
+            worst = worst.max((r[k] - col[i]).abs() / range);
+        }
+        assert!(
+            matched * 10 >= candidates * 9 && matched > 0,
+            "{label}: only {matched} of fmusim's {candidates} output times of {name} are in invsim's result"
+        );
+    }
+    worst
+}
+
+/// Every combination that runs, with how it must end.
+const RUNS: &[(&str, &str, Interface)] = &[
+    ("fmi2", "BouncingBall", Interface::CoSimulation),
+    ("fmi2", "Dahlquist", Interface::CoSimulation),
+    ("fmi2", "Feedthrough", Interface::CoSimulation),
+    ("fmi2", "Resource", Interface::CoSimulation),
+    ("fmi2", "Stair", Interface::CoSimulation),
+    ("fmi2", "VanDerPol", Interface::CoSimulation),
+    ("fmi2", "BouncingBall", Interface::ModelExchange),
+    ("fmi2", "Dahlquist", Interface::ModelExchange),
+    ("fmi2", "Feedthrough", Interface::ModelExchange),
+    ("fmi2", "Resource", Interface::ModelExchange),
+    ("fmi2", "Stair", Interface::ModelExchange),
+    ("fmi2", "VanDerPol", Interface::ModelExchange),
+    ("fmi3", "BouncingBall", Interface::CoSimulation),
+    ("fmi3", "Dahlquist", Interface::CoSimulation),
+    ("fmi3", "Resource", Interface::CoSimulation),
+    ("fmi3", "Stair", Interface::CoSimulation),
+    ("fmi3", "VanDerPol", Interface::CoSimulation),
+];
+
+#[test]
+fn reference_fmus_equal_fmusim_within_one_percent_of_range() {
+    let mut report = Vec::new();
+    for &(v, model, interface) in RUNS {
+        let kind = match interface {
+            Interface::CoSimulation => "cs",
+            Interface::ModelExchange => "me",
+        };
+        let label = format!("{v} {model} {kind}");
+        let fmu = dir().join(v).join(format!("{model}.fmu"));
+        let (r, outcome) =
+            run(&fmu, interface, SolverKind::Rk4).unwrap_or_else(|e| panic!("{label}: {e}"));
+        match (&outcome, model) {
+            (Outcome::Completed, m) if m != "Stair" => {}
+            // Stair ends the simulation itself at 9 s, in both interfaces.
+            (Outcome::Ended(note), "Stair") => assert!(note.contains("t = 9 s"), "{label}: {note}"),
+            (o, _) => panic!("{label}: ended {o:?}"),
+        }
+        let reference = dir().join("fmusim").join(format!("{v}-{model}-{kind}.csv"));
+        // fmusim's CVODE run of BouncingBall drifts from the true bounce times (by 5e-3 s at the
+        // ninth bounce; invsim's are within 1e-8 s of the analytic ones, checked below), so that
+        // the velocity, which jumps at each bounce, is compared up to the fifth bounce only.
+        let until = if model == "BouncingBall" && kind == "me" {
+            2.0
+        } else {
+            f64::INFINITY
+        };
+        let worst = worst_deviation(&label, &r, &reference, until);
+        report.push(format!("{label}: {:.2e} of range", worst));
+        assert!(
+            worst <= 0.01,
+            "{label}: {worst:.3e} of an output's range off fmusim's result"
+        );
+        // The same end time as fmusim.
+        let (_, rows) = read_fmusim(&reference);
+        let last = rows.last().unwrap()[0].unwrap();
+        let ours = r.rows.last().unwrap()[0];
+        assert!(
+            (ours - last).abs() < 1e-9,
+            "{label}: ends at {ours} s, fmusim at {last} s"
+        );
+    }
+    println!("{}", report.join("\n"));
+}
+
+/// The analytic bouncing ball: h0 = 1 m, g = 9.81 m/s2, e = 0.7, stopping once the rebound speed
+/// is under v_min = 0.1 m/s: the bounce times.
+fn analytic_bounces() -> Vec<f64> {
+    let g: f64 = 9.81;
+    let mut t = (2.0 / g).sqrt();
+    let mut v = (2.0 * g).sqrt();
+    let mut out = Vec::new();
+    loop {
+        out.push(t);
+        v *= 0.7;
+        if v < 0.1 {
+            return out;
+        }
+        t += 2.0 * v / g;
+    }
+}
+
+#[test]
+fn bouncing_ball_bounces_at_the_analytic_times_with_either_solver() {
+    let exact = analytic_bounces();
+    assert_eq!(exact.len(), 11);
+    for solver in [SolverKind::Rk4, SolverKind::Dopri45] {
+        let (r, outcome) = run(
+            &dir().join("fmi2/BouncingBall.fmu"),
+            Interface::ModelExchange,
+            solver,
+        )
+        .unwrap();
+        assert!(matches!(outcome, Outcome::Completed), "{outcome:?}");
+        // An event gives a row before and a row after it, at the same time.
+        let bounces: Vec<f64> = r
+            .rows
+            .windows(2)
+            .filter(|w| w[0][0] == w[1][0])
+            .map(|w| w[0][0])
+            .collect();
+        assert_eq!(bounces.len(), exact.len(), "{solver:?}: {bounces:?}");
+        for (k, (a, b)) in bounces.iter().zip(&exact).enumerate() {
+            assert!(
+                (a - b).abs() < 1e-6,
+                "{solver:?}: bounce {k} at {a} s, analytic {b} s"
+            );
+        }
+        // Between bounces, the height of free fall (h exact for RK4, a quadratic).
+        let (hk, vk) = (
+            r.names.iter().position(|n| n == "h").unwrap(),
+            r.names.iter().position(|n| n == "v").unwrap(),
+        );
+        for row in r.rows.iter().filter(|row| row[0] < exact[0]) {
+            let t = row[0];
+            assert!(
+                (row[hk] - (1.0 - 0.5 * 9.81 * t * t)).abs() < 1e-9,
+                "{solver:?}: h({t})"
+            );
+            assert!((row[vk] + 9.81 * t).abs() < 1e-9, "{solver:?}: v({t})");
+        }
+        // At rest after the last bounce.
+        let last = r.rows.last().unwrap();
+        assert!(
+            last[hk].abs() < 1e-9 && last[vk] == 0.0,
+            "{solver:?}: {last:?}"
+        );
+    }
+}
+
+#[test]
+fn interfaces_not_yet_imported_are_refused_with_a_clear_message() {
+    // FMI 3 Model Exchange, arrays with structural parameters and clocks are not imported yet
+    // (their issue is FMI 3 import); each must say so, not crash.
+    for (model, interface, expect) in [
+        ("Dahlquist", Interface::ModelExchange, "not Model Exchange"),
+        ("StateSpace", Interface::CoSimulation, "structuralParameter"),
+        ("Clocks", Interface::CoSimulation, "1001"),
+    ] {
+        let fmu = dir().join("fmi3").join(format!("{model}.fmu"));
+        let e = match run(&fmu, interface, SolverKind::Rk4) {
+            Err(e) => e.to_string(),
+            Ok((_, Outcome::Failed(e))) => e.to_string(),
+            Ok((_, o)) => panic!("{model}: ran ({o:?}); move it to RUNS"),
+        };
+        assert!(e.contains(expect), "{model}: {e}");
+    }
+}
