@@ -213,7 +213,7 @@ fn locate(
         };
         // Inside the bracket, not on its ends; bisection where the secant fails.
         let margin = 0.25 * tol_here;
-        if !(tau > a + margin && tau < b - margin) || !tau.is_finite() {
+        if !(tau > a + margin && tau < b - margin && tau.is_finite()) {
             tau = 0.5 * (a + b);
         }
         let x = ode.step_from(solver, t0, x0, tau - t0)?;
