@@ -320,17 +320,18 @@ fn run_inner(
             let (t1, x1) = match s.solver {
                 Solver::Rk4 { .. } => {
                     let g = grid.as_ref().expect("RK4 has a grid");
-                    let sub = g.substeps(t, target).next();
-                    let (t0, len) = match sub {
+                    // The grid's substeps (their start and length exactly as the crate's own
+                    // runs take them), cut at an event time off the grid.
+                    let (t0, len) = match g.substeps(t, target).next() {
                         Some(sub) => (sub.start, sub.len),
                         None => (t, target - t),
                     };
-                    let len = if isclose(t0 + len, target) {
-                        target - t
+                    let t1 = if isclose(t0 + len, target) {
+                        target
                     } else {
-                        len
+                        t0 + len
                     };
-                    (t + len, ode.rk4(t, &x, len)?)
+                    (t1, ode.rk4(t0, &x, len)?)
                 }
                 Solver::Dopri45 {
                     rtol,
