@@ -52,6 +52,11 @@ pub struct InverseFmu {
     pub(super) inv: Option<Inv>,
     pub(super) stepper: Option<Stepper<12, 6>>,
     pub(super) ref_derivative: [f64; MAX_LOOPS],
+    /// Whether the master gave the derivative of each external reference since it last set it
+    /// (else the FMU extrapolates from the last two samples).
+    pub(super) ref_given: [bool; MAX_LOOPS],
+    /// Each external reference's sample at the last step's start: (time, value), if any.
+    pub(super) ref_sample: [Option<(f64, f64)>; MAX_LOOPS],
     h_int: f64,
     /// Start time: the internal grid is t0 + k h_int.
     t0: f64,
@@ -115,8 +120,38 @@ impl std::fmt::Debug for InverseFmu {
     }
 }
 
-/// The external references from the inputs: their value, ramped from `t` at the derivative the
-/// master gave.
+/// The rate at which each external reference is ramped over the step from `t`: the derivative
+/// the master gave since it set the input, else the slope from the last step's sample to this
+/// one (a reference sampled from a smooth signal then follows it to second order; held, it would
+/// be a staircase whose steps the loops would chase at every point), else 0.
+fn reference_rates(
+    lay: &Layout,
+    given: &[bool; MAX_LOOPS],
+    derivative: &[f64; MAX_LOOPS],
+    sample: &[Option<(f64, f64)>; MAX_LOOPS],
+    store: &Store,
+    t: f64,
+) -> [f64; MAX_LOOPS] {
+    let mut rate = [0.0; MAX_LOOPS];
+    for (k, lv) in lay.loops.iter().enumerate() {
+        if let Some(i) = lv.input {
+            rate[k] = if given[k] {
+                derivative[k]
+            } else {
+                match sample[k] {
+                    Some((tp, vp)) if t > tp => {
+                        let r = (store.real(i) - vp) / (t - tp);
+                        if r.is_finite() { r } else { 0.0 }
+                    }
+                    _ => 0.0,
+                }
+            };
+        }
+    }
+    rate
+}
+
+/// The external references from the inputs: their value, ramped from `t` at `derivative`.
 fn set_external_references(
     lay: &Layout,
     derivative: &[f64; MAX_LOOPS],
@@ -322,6 +357,8 @@ impl Component for InverseFmu {
             inv: None,
             stepper: None,
             ref_derivative: [0.0; MAX_LOOPS],
+            ref_given: [false; MAX_LOOPS],
+            ref_sample: [None; MAX_LOOPS],
             h_int: 0.01,
             t0: 0.0,
             per: 10,
@@ -409,7 +446,20 @@ impl Component for InverseFmu {
         let (Some(inv), Some(s)) = (self.inv.as_mut(), self.stepper.as_mut()) else {
             return Err(NOT_SET_UP.into());
         };
-        set_external_references(lay, &self.ref_derivative, inv, store, t);
+        let rates = reference_rates(
+            lay,
+            &self.ref_given,
+            &self.ref_derivative,
+            &self.ref_sample,
+            store,
+            t,
+        );
+        set_external_references(lay, &rates, inv, store, t);
+        for (k, lv) in lay.loops.iter().enumerate() {
+            if let Some(i) = lv.input {
+                self.ref_sample[k] = Some((t, store.real(i)));
+            }
+        }
         let inv = &*inv;
         copy_stepper(&mut self.backup, s);
         // A reference held over each communication step is a staircase: the actuator jumps up
@@ -610,6 +660,7 @@ impl Component for InverseFmu {
             .position(|l| l.input == Some(index))
             .ok_or("not an input")?;
         self.ref_derivative[k] = value;
+        self.ref_given[k] = true;
         Ok(())
     }
 
@@ -621,6 +672,7 @@ impl Component for InverseFmu {
             .position(|l| l.input == Some(index))
         {
             self.ref_derivative[k] = 0.0;
+            self.ref_given[k] = false;
             self.inputs_changed = true;
             self.reference_set[k] = true;
         }
@@ -632,8 +684,16 @@ impl Component for InverseFmu {
         }
         self.inputs_changed = false;
         let t = self.time;
+        let rates = reference_rates(
+            &self.spec.layout,
+            &self.ref_given,
+            &self.ref_derivative,
+            &self.ref_sample,
+            store,
+            t,
+        );
         if let Some(inv) = self.inv.as_mut() {
-            set_external_references(&self.spec.layout, &self.ref_derivative, inv, store, t);
+            set_external_references(&self.spec.layout, &rates, inv, store, t);
         }
         self.write_outputs(store, t, None, false, &mut |_, _| {})
     }

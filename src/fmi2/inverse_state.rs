@@ -16,6 +16,17 @@ impl InverseFmu {
             write_stepper(w, s);
         }
         w.f64s(&self.ref_derivative);
+        w.f64s(&self.ref_given.map(|b| f64::from(u8::from(b))));
+        w.f64s(&self.ref_sample.map(|p| f64::from(u8::from(p.is_some()))));
+        let samples: Vec<f64> = self
+            .ref_sample
+            .iter()
+            .flat_map(|p| {
+                let (t, v) = p.unwrap_or((0.0, 0.0));
+                [t, v]
+            })
+            .collect();
+        w.f64s(&samples);
         w.f64(self.energy);
         let f = &self.figures;
         w.f64s(&[f.z0, f.min_z, f.max_abs_y]);
@@ -53,6 +64,17 @@ impl InverseFmu {
         sizes(&rd, MAX_LOOPS)?;
         all_finite(&rd)?;
         self.ref_derivative.copy_from_slice(&rd);
+        let given = r.f64s()?;
+        sizes(&given, MAX_LOOPS)?;
+        let has = r.f64s()?;
+        sizes(&has, MAX_LOOPS)?;
+        let samples = r.f64s()?;
+        sizes(&samples, 2 * MAX_LOOPS)?;
+        all_finite(&samples)?;
+        for k in 0..MAX_LOOPS {
+            self.ref_given[k] = given[k] != 0.0;
+            self.ref_sample[k] = (has[k] != 0.0).then(|| (samples[2 * k], samples[2 * k + 1]));
+        }
         self.energy = finite(r.f64()?)?;
         let f = r.f64s()?;
         sizes(&f, 3)?;

@@ -257,7 +257,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
             loop_output_unit(case, k),
             l.reference.value(t0),
             &format!(
-                "Loop {}: the required {} (external reference; ramped within a step when its derivative is given)",
+                "Loop {}: the required {} (external reference; ramped over each step at its derivative when the master gives one, else at the slope from its last sample)",
                 k + 1,
                 l.output
             ),

@@ -98,9 +98,10 @@ def test_guided_chain_follows_the_inverse_as_closely_as_the_cli_replay(system, t
     print(f"\nh = {h} s: " + ", ".join(f"{k} {v:.4f} deg" for k, v in errors.items())
           + f"; CLI replay {replay:.4f} deg")
     assert errors["feedthrough order"] <= 1.5 * replay, (errors, replay)
-    # Ordering by feedthrough is what removes the one-step lag of the rudder on the guidance:
-    # the Jacobi exchange (same derivatives, none for the guidance) is clearly worse.
-    assert errors["jacobi, held"] > 1.3 * errors["feedthrough order, held"], errors
+    # Held by the master (no derivatives), the reference is ramped by the FMU itself at the slope
+    # from its last sample: either exchange then stays as close as the CLI's held replay. (Before
+    # the FMU did so, the held staircase made the Jacobi exchange 1.3 times worse.)
+    assert errors["jacobi, held"] <= 1.5 * replay and errors["feedthrough order, held"] <= 1.5 * replay, errors
 
 
 def test_a_held_reference_staircase_is_not_taken_for_an_instability(system, tmp_path):
@@ -324,3 +325,23 @@ def test_connections_of_every_type(tmp_path):
                        env=HOST_ENV)
     assert r.returncode != 0
     assert "a.count -> b.v: the output is Integer, the input Real" in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("h", [0.01, 0.02, 0.05, 0.1])
+def test_guided_fmu_fed_a_smooth_heading_by_fmpy_gives_the_cli_rudder(fmus, tmp_path, h):
+    # fmpy gives no input derivatives: the FMU ramps the reference over each step at the slope
+    # from the last sample, so that a smooth heading is not a staircase. Held, the loops chased
+    # the staircase's steps and the divergence watch fired at 0.01 s (2.74 s) and 0.02 s
+    # (5.9 s), and at 0.1 s the rudder was 14 % of its range off the CLI's.
+    from fmpy import simulate_fmu
+    cli = tmp_path / "cli.csv"
+    subprocess.run([str(BIN), "inverse", "paper-5.2a", "--out", str(cli), "-q"], check=True)
+    c = read_csv(cli)
+    sig = np.array(list(zip(c["time"], c["loop2_reference"])),
+                   dtype=[("time", float), ("loop2_reference_input", float)])
+    r = simulate_fmu(fmus["paper-5.2a-guided"], stop_time=float(c["time"][-1]), output_interval=h,
+                     input=sig, output=["delta_r"])
+    assert r["time"][-1] == pytest.approx(c["time"][-1]), "the whole manoeuvre"
+    dev = np.max(np.abs(r["delta_r"] - np.interp(r["time"], c["time"], c["delta_r"])))
+    rng = np.ptp(c["delta_r"])
+    assert dev <= 0.01 * rng, f"rudder {dev / rng:.3%} of its range off the CLI's"
