@@ -55,6 +55,8 @@ pub(super) struct RawCs {
 pub(super) struct RawMe {
     #[serde(rename = "@modelIdentifier")]
     pub(super) model_identifier: String,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    pub(super) get_set_state: Option<String>,
     #[serde(rename = "@providesDirectionalDerivative")]
     pub(super) directional: Option<String>,
 }
@@ -287,6 +289,7 @@ pub struct Capabilities {
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct MeCapabilities {
     pub model_identifier: String,
+    pub get_set_state: bool,
     pub directional_derivative: bool,
 }
 
@@ -575,6 +578,7 @@ impl ModelDescription {
             }),
             me: raw.model_exchange.map(|me| MeCapabilities {
                 model_identifier: me.model_identifier,
+                get_set_state: flag(&me.get_set_state),
                 directional_derivative: flag(&me.directional),
             }),
             event_indicators: raw.event_indicators.unwrap_or(0),

@@ -351,6 +351,7 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         event_indicators: Some(indicators),
         model_exchange: md.model_exchange.map(|m| RawMe {
             model_identifier: m.model_identifier,
+            get_set_state: None,
             directional: m.directional,
         }),
         co_simulation: md.co_simulation.map(|c| RawCs {

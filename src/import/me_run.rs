@@ -47,13 +47,10 @@ struct Ode<'a> {
     inst: &'a mut Instance,
     nx: usize,
     nz: usize,
-    /// Derivative evaluations (for the summary).
-    evaluations: u64,
 }
 
 impl Ode<'_> {
     fn f(&mut self, t: f64, x: &[f64]) -> Result<Vec<f64>, ImportError> {
-        self.evaluations += 1;
         self.inst.set_time(t)?;
         if self.nx > 0 {
             self.inst.set_continuous_states(x)?;
@@ -237,6 +234,239 @@ fn locate(
     Ok((b, xb))
 }
 
+/// How an [`Integrator::advance`] ended.
+#[derive(Debug, PartialEq)]
+pub(crate) enum Reached {
+    /// At the end time; `event_there`: an event was handled at the end time itself (its rows,
+    /// before and after, are recorded already).
+    End { event_there: bool },
+    /// The FMU asked to terminate the simulation (a note saying when and how).
+    Terminated(String),
+}
+
+/// The integration of a Model Exchange instance in continuous-time mode, across its events: the
+/// time, the states and the indicators where it stands, the next time event, the solver and its
+/// step. Cloned with the FMU's state, it can be put back.
+#[derive(Clone, Debug)]
+pub(crate) struct Integrator {
+    pub t: f64,
+    pub x: Vec<f64>,
+    z: Vec<f64>,
+    next_event: Option<f64>,
+    solver: Solver,
+    event_tolerance: f64,
+    /// RK4's grid (start + k step).
+    grid: Option<crate::simulation::Grid>,
+    /// Dormand-Prince: the step to try next.
+    h_try: f64,
+    /// Events handled so far.
+    pub events: u64,
+    state_names: Vec<String>,
+    name: String,
+}
+
+impl Integrator {
+    /// Start from an instance that has settled its initial events (`info`, the last event
+    /// iteration's) and entered continuous-time mode.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        inst: &mut Instance,
+        info: &super::library::EventInfo,
+        start: f64,
+        stop: f64,
+        solver: Solver,
+        event_tolerance: f64,
+        (nx, nz): (usize, usize),
+        state_names: Vec<String>,
+    ) -> Result<Integrator, ImportError> {
+        let mut x = vec![0.0; nx];
+        if nx > 0 {
+            inst.get_continuous_states(&mut x)?;
+        }
+        let z = Ode { inst, nx, nz }.z(start, &x)?;
+        Ok(Integrator {
+            t: start,
+            x,
+            z,
+            next_event: (info.next_event_time_defined != 0).then_some(info.next_event_time),
+            solver,
+            event_tolerance,
+            grid: match solver {
+                Solver::Rk4 { step } => Some(crate::simulation::Grid::new(start, step)),
+                Solver::Dopri45 { .. } => None,
+            },
+            h_try: match solver {
+                Solver::Dopri45 { max_step, .. } => max_step.min(1e-3 * (stop - start).max(1e-6)),
+                Solver::Rk4 { step } => step,
+            },
+            events: 0,
+            state_names,
+            name: inst.name.clone(),
+        })
+    }
+
+    /// Integrate to `t_end` (a time after `self.t`), stopping at each event on the way to handle
+    /// it; `row` is called with the instance before and after each event.
+    pub fn advance(
+        &mut self,
+        inst: &mut Instance,
+        t_end: f64,
+        row: &mut dyn FnMut(&mut Instance, f64) -> Result<(), ImportError>,
+    ) -> Result<Reached, ImportError> {
+        let (nx, nz) = (self.x.len(), self.z.len());
+        let mut ode = Ode { inst, nx, nz };
+        let name = self.name.clone();
+        // The indicators where the step starts, with the inputs as they are now.
+        self.z = ode.z(self.t, &self.x)?;
+        while !isclose(self.t, t_end) && self.t < t_end {
+            let t = self.t;
+            let mut target = t_end;
+            if let Some(te) = self.next_event
+                && te > t
+                && !isclose(te, t)
+                && te < target
+            {
+                target = te;
+            }
+            let (t1, x1) = self.solver_step(&mut ode, target)?;
+            if let Some(j) = x1.iter().position(|v| !v.is_finite()) {
+                return Err(ImportError::Usage(format!(
+                    "{name}: at t = {t1} s the state {} became {}: the step is too large or the \
+                     model diverges",
+                    self.state_names.get(j).map_or("?", |n| n.as_str()),
+                    x1[j]
+                )));
+            }
+            let z1 = ode.z(t1, &x1)?;
+            let (t1, x1) = if crossed(&self.z, &z1).is_some() {
+                locate(
+                    &mut ode,
+                    self.solver,
+                    t,
+                    &self.x,
+                    &self.z,
+                    t1,
+                    x1,
+                    z1,
+                    self.event_tolerance,
+                )?
+            } else {
+                (t1, x1)
+            };
+            // Leave the FMU at the accepted point.
+            let z1 = ode.z(t1, &x1)?;
+            let state_event = crossed(&self.z, &z1).is_some();
+            let (step_event, terminate) = ode.inst.completed_integrator_step()?;
+            self.t = t1;
+            self.x = x1;
+            self.z = z1;
+            let t = self.t;
+            if terminate {
+                row(ode.inst, t)?;
+                return Ok(Reached::Terminated(format!(
+                    "{name} asked to terminate the simulation at t = {t} s \
+                     (fmi2CompletedIntegratorStep)"
+                )));
+            }
+            let time_event = self.next_event.is_some_and(|te| t >= te || isclose(t, te));
+            if state_event || step_event || time_event {
+                self.events += 1;
+                row(ode.inst, t)?;
+                ode.inst.enter_event_mode()?;
+                let info = ode.inst.event_iteration(MAX_EVENT_ROUNDS).map_err(|e| {
+                    ImportError::Usage(format!("{e} (at t = {t} s, event {})", self.events))
+                })?;
+                if info.terminate_simulation != 0 {
+                    row(ode.inst, t)?;
+                    return Ok(Reached::Terminated(format!(
+                        "{name} asked to terminate the simulation at t = {t} s (an event)"
+                    )));
+                }
+                self.next_event =
+                    (info.next_event_time_defined != 0).then_some(info.next_event_time);
+                ode.inst.enter_continuous_time_mode()?;
+                if nx > 0 {
+                    ode.inst.get_continuous_states(&mut self.x)?;
+                }
+                self.z = ode.z(t, &self.x)?;
+                row(ode.inst, t)?;
+                if isclose(t, t_end) {
+                    self.t = t_end;
+                    return Ok(Reached::End { event_there: true });
+                }
+            }
+        }
+        self.t = t_end;
+        Ok(Reached::End { event_there: false })
+    }
+
+    /// One accepted step of the solver from `self.t` towards `target` (not past it).
+    fn solver_step(&mut self, ode: &mut Ode, target: f64) -> Result<(f64, Vec<f64>), ImportError> {
+        let (t, x) = (self.t, &self.x);
+        match self.solver {
+            Solver::Rk4 { .. } => {
+                let g = self.grid.as_ref().expect("RK4 has a grid");
+                // The grid's substeps (their start and length exactly as the crate's own runs
+                // take them), cut at an event time off the grid.
+                let (t0, len) = match g.substeps(t, target).next() {
+                    Some(sub) => (sub.start, sub.len),
+                    None => (t, target - t),
+                };
+                let t1 = if isclose(t0 + len, target) {
+                    target
+                } else {
+                    t0 + len
+                };
+                Ok((t1, ode.rk4(t0, x, len)?))
+            }
+            Solver::Dopri45 {
+                rtol,
+                atol,
+                max_step,
+            } => {
+                let k1 = ode.f(t, x)?;
+                let mut tries = 0;
+                loop {
+                    tries += 1;
+                    let mut hh = self.h_try.min(max_step).min(target - t);
+                    if target - t - hh <= 1e-12 * target.abs().max(1.0) {
+                        hh = target - t;
+                    }
+                    let (y, e) = ode.dopri(t, x, hh, &k1)?;
+                    let err = (e
+                        .iter()
+                        .zip(x)
+                        .zip(&y)
+                        .map(|((e, a), b)| (e / (atol + rtol * a.abs().max(b.abs()))).powi(2))
+                        .sum::<f64>()
+                        / (x.len().max(1) as f64))
+                        .sqrt();
+                    let factor = if err == 0.0 {
+                        5.0
+                    } else {
+                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                    };
+                    if err <= 1.0 && y.iter().all(|v| v.is_finite()) {
+                        // Do not grow the step from a shortened last step before a target.
+                        self.h_try = (hh * factor).max(self.h_try.min(hh));
+                        let t1 = if hh == target - t { target } else { t + hh };
+                        return Ok((t1, y));
+                    }
+                    self.h_try = hh * if err.is_finite() { factor.min(0.9) } else { 0.25 };
+                    if self.h_try < 1e-14 * t.abs().max(1.0) || tries > 100 {
+                        return Err(ImportError::Usage(format!(
+                            "{}: at t = {t} s the Dormand-Prince step fell to {:e} s without \
+                             meeting the tolerance (relative {rtol}, absolute {atol}): the \
+                             model is too stiff for this solver",
+                            self.name, self.h_try
+                        )));
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// Run an instance that has just left initialisation mode (so is in event mode) to the stop
 /// time: the recorded rows (one per communication point, and a row before and after each event)
 /// and how the run ended.
@@ -269,190 +499,48 @@ fn run_inner(
             s.start
         )));
     }
-    let mut next_event = (info.next_event_time_defined != 0).then_some(info.next_event_time);
     inst.enter_continuous_time_mode()?;
-    let mut x = vec![0.0; s.nx];
-    if s.nx > 0 {
-        inst.get_continuous_states(&mut x)?;
-    }
-    let mut ode = Ode {
+    let mut integ = Integrator::new(
         inst,
-        nx: s.nx,
-        nz: s.nz,
-        evaluations: 0,
-    };
-    let mut z = ode.z(s.start, &x)?;
-    results
-        .rows
-        .push(record_row(ode.inst, s.recorded, s.start)?);
-    let grid = match s.solver {
-        Solver::Rk4 { step } => Some(crate::simulation::Grid::new(s.start, step)),
-        Solver::Dopri45 { .. } => None,
-    };
-    // Dormand-Prince: the step to try next, and the derivative at the step's start (FSAL).
-    let mut h_try = match s.solver {
-        Solver::Dopri45 { max_step, .. } => max_step.min(1e-3 * (s.stop - s.start).max(1e-6)),
-        Solver::Rk4 { step } => step,
-    };
+        &info,
+        s.start,
+        s.stop,
+        s.solver,
+        s.event_tolerance,
+        (s.nx, s.nz),
+        s.state_names.clone(),
+    )?;
+    results.rows.push(record_row(inst, s.recorded, s.start)?);
     let mut progress = super::progress::Progress::new(s.progress, s.start, s.stop);
-    let mut t = s.start;
     let mut k: u64 = 0;
-    let mut events: u64 = 0;
-    while !(t > s.stop || isclose(t, s.stop)) {
+    while !(integ.t > s.stop || isclose(integ.t, s.stop)) {
         let mut t_out = s.start + (k + 1) as f64 * s.h;
         if t_out > s.stop && !isclose(t_out, s.stop) {
             t_out = s.stop;
         }
         if let Some(i) = s.inputs {
-            i.apply(ode.inst, t)?;
+            i.apply(inst, integ.t)?;
         }
-        // Integrate to the output point, stopping at each event on the way.
-        while !isclose(t, t_out) && t < t_out {
-            let mut target = t_out;
-            if let Some(te) = next_event
-                && te > t
-                && !isclose(te, t)
-                && te < target
-            {
-                target = te;
+        let rows = &mut results.rows;
+        let reached = integ.advance(inst, t_out, &mut |inst, t| {
+            rows.push(record_row(inst, s.recorded, t)?);
+            Ok(())
+        })?;
+        match reached {
+            Reached::Terminated(note) => {
+                inst.terminate()?;
+                return Ok(Outcome::Ended(note));
             }
-            // One accepted solver step from t towards target.
-            let (t1, x1) = match s.solver {
-                Solver::Rk4 { .. } => {
-                    let g = grid.as_ref().expect("RK4 has a grid");
-                    // The grid's substeps (their start and length exactly as the crate's own
-                    // runs take them), cut at an event time off the grid.
-                    let (t0, len) = match g.substeps(t, target).next() {
-                        Some(sub) => (sub.start, sub.len),
-                        None => (t, target - t),
-                    };
-                    let t1 = if isclose(t0 + len, target) {
-                        target
-                    } else {
-                        t0 + len
-                    };
-                    (t1, ode.rk4(t0, &x, len)?)
-                }
-                Solver::Dopri45 {
-                    rtol,
-                    atol,
-                    max_step,
-                } => {
-                    let k1 = ode.f(t, &x)?;
-                    let mut tries = 0;
-                    loop {
-                        tries += 1;
-                        let mut hh = h_try.min(max_step).min(target - t);
-                        if target - t - hh <= 1e-12 * target.abs().max(1.0) {
-                            hh = target - t;
-                        }
-                        let (y, e) = ode.dopri(t, &x, hh, &k1)?;
-                        let err = (e
-                            .iter()
-                            .zip(&x)
-                            .zip(&y)
-                            .map(|((e, a), b)| {
-                                let sc = atol + rtol * a.abs().max(b.abs());
-                                (e / sc).powi(2)
-                            })
-                            .sum::<f64>()
-                            / (s.nx.max(1) as f64))
-                            .sqrt();
-                        let factor = if err == 0.0 {
-                            5.0
-                        } else {
-                            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-                        };
-                        if err <= 1.0 && y.iter().all(|v| v.is_finite()) {
-                            // Do not grow the step from a shortened last step before a target.
-                            h_try = (hh * factor).max(h_try.min(hh));
-                            let t1 = if hh == target - t { target } else { t + hh };
-                            break (t1, y);
-                        }
-                        h_try = hh
-                            * if err.is_finite() {
-                                factor.min(0.9)
-                            } else {
-                                0.25
-                            };
-                        if h_try < 1e-14 * t.abs().max(1.0) || tries > 100 {
-                            return Err(ImportError::Usage(format!(
-                                "{name}: at t = {t} s the Dormand-Prince step fell to {h_try:e} s \
-                                 without meeting the tolerance (relative {rtol}, absolute \
-                                 {atol}): the model is too stiff for this solver"
-                            )));
-                        }
-                    }
-                }
-            };
-            if let Some(j) = x1.iter().position(|v| !v.is_finite()) {
-                return Err(ImportError::Usage(format!(
-                    "{name}: at t = {t1} s the state {} became {}: the step is too large or the \
-                     model diverges",
-                    s.state_names.get(j).map_or("?", |n| n.as_str()),
-                    x1[j]
-                )));
-            }
-            let z1 = ode.z(t1, &x1)?;
-            let (t1, x1) = if crossed(&z, &z1).is_some() {
-                let (te, xe) =
-                    locate(&mut ode, s.solver, t, &x, &z, t1, x1, z1, s.event_tolerance)?;
-                (te, xe)
-            } else {
-                (t1, x1)
-            };
-            // Leave the FMU at the accepted point.
-            let z1 = ode.z(t1, &x1)?;
-            let state_event = crossed(&z, &z1).is_some();
-            let (step_event, terminate) = ode.inst.completed_integrator_step()?;
-            t = t1;
-            x = x1;
-            z = z1;
-            if terminate {
-                results.rows.push(record_row(ode.inst, s.recorded, t)?);
-                ode.inst.terminate()?;
-                return Ok(Outcome::Ended(format!(
-                    "{name} asked to terminate the simulation at t = {t} s \
-                     (fmi2CompletedIntegratorStep)"
-                )));
-            }
-            let time_event = next_event.is_some_and(|te| t >= te || isclose(t, te));
-            if state_event || step_event || time_event {
-                events += 1;
-                results.rows.push(record_row(ode.inst, s.recorded, t)?);
-                ode.inst.enter_event_mode()?;
-                let info = ode.inst.event_iteration(MAX_EVENT_ROUNDS).map_err(|e| {
-                    ImportError::Usage(format!("{e} (at t = {t} s, event {events})"))
-                })?;
-                if info.terminate_simulation != 0 {
-                    results.rows.push(record_row(ode.inst, s.recorded, t)?);
-                    ode.inst.terminate()?;
-                    return Ok(Outcome::Ended(format!(
-                        "{name} asked to terminate the simulation at t = {t} s (an event)"
-                    )));
-                }
-                next_event = (info.next_event_time_defined != 0).then_some(info.next_event_time);
-                ode.inst.enter_continuous_time_mode()?;
-                if s.nx > 0 {
-                    ode.inst.get_continuous_states(&mut x)?;
-                }
-                z = ode.z(t, &x)?;
-                results.rows.push(record_row(ode.inst, s.recorded, t)?);
-                if isclose(t, t_out) {
-                    // The row before the event was this output point's.
-                    t = t_out;
-                    break;
-                }
-            } else if isclose(t, t_out) {
-                t = t_out;
-                results.rows.push(record_row(ode.inst, s.recorded, t)?);
+            // The row before the event was this output point's.
+            Reached::End { event_there: true } => {}
+            Reached::End { event_there: false } => {
+                results.rows.push(record_row(inst, s.recorded, t_out)?);
             }
         }
         k += 1;
-        progress.at(t);
+        progress.at(integ.t);
     }
     progress.done();
-    ode.inst.terminate()?;
-    let _ = ode.evaluations;
+    inst.terminate()?;
     Ok(Outcome::Completed)
 }
