@@ -136,7 +136,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
             info.model_name,
             info.interface,
             info.nx,
-            if info.interface == "co-simulation" {
+            if info.interface != "model-exchange" {
                 "outputs"
             } else {
                 "states"

@@ -1,21 +1,26 @@
-//! An imported Co-Simulation FMU as a plant that integrates itself ([`SteppedPlant`]): the
-//! inverter sets its inputs, steps it over the case's step and reads its Real outputs, which the
-//! loops follow by name. The sampled loop law and the predictor-corrector are in
-//! [`crate::inverse::sampled`].
+//! An imported FMU as a plant that integrates itself ([`SteppedPlant`]): the inverter sets its
+//! inputs, steps it over the case's step and reads its Real outputs, which the loops follow by
+//! name. A Co-Simulation FMU steps itself (fmi2DoStep); a Model Exchange FMU with events, or
+//! whose loops follow outputs that are not states, is stepped by invsim's integrator across its
+//! events (me_run.rs), its states then readable as outputs too. The sampled loop law and the
+//! predictor-corrector are in [`crate::inverse::sampled`].
 
-use super::instance::Instance;
+use super::instance::{Instance, Interface};
+use super::me_run::{Integrator, Reached, Solver};
 use super::plant::{MAX_INPUTS, MAX_STATES, PlantInfo, Setup, plant_loops};
 use crate::case::Case;
 use crate::error::ImportError;
 use crate::inverse::sampled::{SampledInverter, Scheme, SteppedPlant};
 use nalgebra::SVector;
 
-/// One initialised Co-Simulation instance of the plant.
+/// One initialised instance of the plant.
 pub struct CsPlant {
     inst: Instance,
     input_vrs: Vec<u32>,
     output_vrs: Vec<u32>,
-    /// Plant steps taken (fmi2DoStep calls).
+    /// Model Exchange: the integration across events, and its copy kept by `save`.
+    me: Option<(Integrator, Option<Integrator>)>,
+    /// Plant steps taken (fmi2DoStep calls, or integrations over a step).
     pub steps: u64,
 }
 
@@ -39,16 +44,33 @@ impl SteppedPlant<MAX_STATES, MAX_INPUTS> for CsPlant {
     }
     fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
         self.steps += 1;
+        if let Some((integ, _)) = self.me.as_mut() {
+            return match integ.advance(&mut self.inst, t + h, &mut |_, _| Ok(())) {
+                Ok(Reached::End { .. }) => Ok(()),
+                Ok(Reached::Terminated(note)) => Err(format!(
+                    "{note}: the inverse simulation cannot go on past it"
+                )),
+                Err(e) => Err(e.to_string()),
+            };
+        }
         self.inst
             .do_step(t, h)
             .map(|_| ())
             .map_err(|e| e.to_string())
     }
     fn save(&mut self) -> Result<(), String> {
-        self.inst.save_state().map_err(|e| e.to_string())
+        self.inst.save_state().map_err(|e| e.to_string())?;
+        if let Some((integ, saved)) = self.me.as_mut() {
+            *saved = Some(integ.clone());
+        }
+        Ok(())
     }
     fn restore(&mut self) -> Result<(), String> {
-        self.inst.restore_state().map_err(|e| e.to_string())
+        self.inst.restore_state().map_err(|e| e.to_string())?;
+        if let Some((integ, Some(saved))) = self.me.as_mut() {
+            *integ = saved.clone();
+        }
+        Ok(())
     }
 }
 
@@ -91,7 +113,10 @@ impl CsProblem {
             .and_then(|p| p.scheme.as_deref())
             .unwrap_or("sampled");
         let scheme = Scheme::parse(name).map_err(ImportError::Usage)?;
-        let can = md.co_simulation().map(|c| c.get_set_state).unwrap_or(false);
+        let can = match setup.interface {
+            Interface::CoSimulation => md.co_simulation().map(|c| c.get_set_state).unwrap_or(false),
+            Interface::ModelExchange => md.me.as_ref().is_some_and(|m| m.get_set_state),
+        };
         if scheme == Scheme::PredictorCorrector && !can {
             return Err(ImportError::Usage(format!(
                 "plant {}: the predictor-corrector steps each step twice from the same state, \
@@ -102,7 +127,10 @@ impl CsProblem {
         }
         let info = PlantInfo {
             model_name: md.model_name.clone(),
-            interface: "co-simulation",
+            interface: match setup.interface {
+                Interface::CoSimulation => "co-simulation",
+                Interface::ModelExchange => "model-exchange, stepped across its events",
+            },
             nx: outputs.len(),
             nu: setup.inputs.len(),
             state_units: outputs
@@ -129,8 +157,29 @@ impl CsProblem {
 
     /// A fresh instance at the plant's initial state.
     pub fn instance(&self) -> Result<CsPlant, ImportError> {
-        let inst = self.setup.instantiate("plant")?;
+        let (mut inst, info) = self.setup.instantiate_with_events("plant")?;
+        let me = match self.setup.interface {
+            Interface::CoSimulation => None,
+            Interface::ModelExchange => {
+                let md = &self.setup.md;
+                let s = &self.inverter.settings;
+                // RK4 at the largest step of at most 1 ms that divides the inverter's step.
+                let step = s.step / (s.step / 1e-3).ceil().max(1.0);
+                let integ = Integrator::new(
+                    &mut inst,
+                    &info,
+                    s.start,
+                    s.stop,
+                    Solver::Rk4 { step },
+                    1e-10,
+                    (md.states().len(), md.event_indicators),
+                    self.setup.state_names(),
+                )?;
+                Some((integ, None))
+            }
+        };
         Ok(CsPlant {
+            me,
             inst,
             input_vrs: self
                 .setup

@@ -452,7 +452,12 @@ impl Integrator {
                         let t1 = if hh == target - t { target } else { t + hh };
                         return Ok((t1, y));
                     }
-                    self.h_try = hh * if err.is_finite() { factor.min(0.9) } else { 0.25 };
+                    self.h_try = hh
+                        * if err.is_finite() {
+                            factor.min(0.9)
+                        } else {
+                            0.25
+                        };
                     if self.h_try < 1e-14 * t.abs().max(1.0) || tries > 100 {
                         return Err(ImportError::Usage(format!(
                             "{}: at t = {t} s the Dormand-Prince step fell to {:e} s without \

@@ -7,7 +7,9 @@
 //! states have zero derivative and are held, padding inputs drive nothing). Jacobians (the trim,
 //! the loop signs, `invsim analyse`) come from central differences of the FMU's derivatives
 //! where the inverter evaluates the model in dual numbers. The plant must be autonomous (its
-//! derivatives depend on states and inputs, not on time) and have no event indicators.
+//! derivatives depend on states and inputs, not on time) and have no event indicators: a plant
+//! with events, or whose loops follow outputs that are not states, is stepped across its events
+//! instead (cs_plant.rs, with me_run.rs's integrator).
 
 use super::description::{Kind, ModelDescription};
 use super::instance::{Fmu, Instance, Interface};
@@ -323,14 +325,6 @@ impl Setup {
                 }
             )));
         }
-        if interface == Interface::ModelExchange && md.event_indicators > 0 {
-            return Err(usage(format!(
-                "plant {}: {} has {} event indicators; plants with events are not supported",
-                path.display(),
-                md.model_name,
-                md.event_indicators
-            )));
-        }
         let inputs: Vec<usize> = md
             .variables
             .iter()
@@ -420,6 +414,15 @@ impl Setup {
     /// A new instance of the plant, initialised with the case's start values and inputs:
     /// a Model Exchange one in continuous-time mode, a Co-Simulation one ready to step.
     pub fn instantiate(&self, name: &str) -> Result<Instance, ImportError> {
+        self.instantiate_with_events(name).map(|(inst, _)| inst)
+    }
+
+    /// [`Setup::instantiate`], with what the initial event iteration of a Model Exchange plant
+    /// said (its next time event).
+    pub fn instantiate_with_events(
+        &self,
+        name: &str,
+    ) -> Result<(Instance, super::library::EventInfo), ImportError> {
         let mut inst = self
             .fmu
             .instantiate_for(self.interface, name, false, false)?;
@@ -439,22 +442,48 @@ impl Setup {
             inst.set_real(&vrs, &self.default_u.as_slice()[..vrs.len()])?;
         }
         inst.exit_initialization_mode()?;
+        let mut info = super::library::EventInfo::default();
         if self.interface == Interface::ModelExchange {
-            inst.settle_discrete_states()?;
+            info = inst.event_iteration(super::me_run::MAX_EVENT_ROUNDS)?;
+            if info.terminate_simulation != 0 {
+                return Err(usage(format!(
+                    "plant {}: asked to terminate the simulation during initialisation",
+                    self.md.model_name
+                )));
+            }
             inst.enter_continuous_time_mode()?;
         }
-        Ok(inst)
+        Ok((inst, info))
     }
 
-    /// The Real outputs (indices into `md.variables`): what a Co-Simulation plant's loops see.
-    pub fn outputs(&self) -> Vec<usize> {
+    /// The continuous states' names (Model Exchange).
+    pub fn state_names(&self) -> Vec<String> {
         self.md
+            .states()
+            .iter()
+            .map(|&(s, _)| self.md.variables[s].name.clone())
+            .collect()
+    }
+
+    /// The Real outputs (indices into `md.variables`): what a Co-Simulation plant's loops see;
+    /// a Model Exchange plant's continuous states follow them.
+    pub fn outputs(&self) -> Vec<usize> {
+        let mut v: Vec<usize> = self
+            .md
             .variables
             .iter()
             .enumerate()
             .filter(|(_, v)| v.causality == "output" && v.kind == Kind::Real)
             .map(|(i, _)| i)
-            .collect()
+            .collect();
+        if self.interface == Interface::ModelExchange {
+            for (s, _) in self.md.states() {
+                if !v.contains(&s) {
+                    v.push(s);
+                }
+            }
+        }
+        v
     }
 }
 
@@ -505,6 +534,13 @@ pub fn me_inverter(
     setup: Setup,
 ) -> Result<(Inverter<Plant, MAX_STATES, MAX_INPUTS>, PlantInfo), ImportError> {
     let md = &setup.md;
+    if md.event_indicators > 0 {
+        return Err(usage(format!(
+            "plant {}: {} event indicators: a plant with events is inverted by `invsim inverse` \
+             (which steps the plant through its events), not inside an exported inverse FMU",
+            md.model_name, md.event_indicators
+        )));
+    }
     let states = md.states();
     let nx = states.len();
     if nx == 0 || nx > MAX_STATES {
@@ -629,7 +665,23 @@ pub enum PlantProblem {
 /// around its derivatives; Co-Simulation: the sampled loop law around its steps).
 pub fn plant_problem(case: &Case) -> Result<PlantProblem, ImportError> {
     let setup = Setup::open(case)?;
+    // A Model Exchange plant with events, or whose loops follow outputs that are not states,
+    // is stepped across its events (me_run's integrator) under the sampled loop law.
+    let states = setup.state_names();
+    let output_not_state = |name: &str| {
+        !states.iter().any(|s| s == name)
+            && setup
+                .md
+                .variable(name)
+                .is_some_and(|v| v.causality == "output" && v.kind == Kind::Real)
+    };
+    let stepped = setup.interface == Interface::ModelExchange
+        && (setup.md.event_indicators > 0
+            || case.file.loops.iter().any(|l| output_not_state(&l.output)));
     Ok(match setup.interface {
+        Interface::ModelExchange if stepped => {
+            PlantProblem::CoSimulation(Box::new(super::cs_plant::CsProblem::new(case, setup)?))
+        }
         Interface::ModelExchange => {
             let (inv, info) = me_inverter(case, setup)?;
             PlantProblem::ModelExchange(Box::new(inv), info)

@@ -2,7 +2,11 @@
 <fmiModelDescription fmiVersion="2.0" modelName="Recharge" guid="{0d7c5a6e-2b8f-4e61-9c3a-5f1e7b2d4a90}"
     description="A store that discharges as x' = -k x + u and is recharged to 1 when x falls to low (a state event); k switches from k1 to k2 at t_switch (a time event). Strict about its callbacks (C test FMU)"
     numberOfEventIndicators="1">
-  <ModelExchange modelIdentifier="Recharge"/>
+  <ModelExchange modelIdentifier="Recharge" canGetAndSetFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.01"/>
   <ModelVariables>
     <ScalarVariable name="x" valueReference="0" causality="local" variability="continuous" initial="exact"><Real start="1.0"/></ScalarVariable>

@@ -302,3 +302,51 @@ def test_analyse_predicts_the_tank_s_gain_limit_on_both_sides(tmp_path):
         assert (r.returncode == 0) == ok, (gain, r.stderr)
         if not ok:
             assert "the closed loop became unstable" in r.stderr, r.stderr
+
+
+def recharge_case(fmu, gain=40):
+    """y = 2 x of tests/c_fmu/recharge.c (an output, not its state) brought from 2 to 1 by the
+    inflow u, through the plant's time event at 2.5 s (its discharge rate doubles there)."""
+    return {
+        "name": "recharge-down",
+        "plant": {"fmu": fmu},
+        "stop_time": 5, "step": 0.01, "interval": 0.01,
+        "loops": [{"output": "y", "actuator": "u", "gain": gain,
+                   "reference": [{"kind": "constant", "value": 2},
+                                 {"kind": "smooth_step", "start": 0.5, "size": -1,
+                                  "duration": 1.5}]}],
+    }
+
+
+def test_a_plant_with_events_and_an_output_loop_replays_through_fmpy(tmp_path):
+    from fmpy import simulate_fmu
+    fmu = c_fmus()["Recharge"]
+    gain = 40
+    out = tmp_path / "inv.csv"
+    msg = run_cli("inverse", write_case(tmp_path / "r.json", recharge_case(fmu, gain)),
+                  "--out", str(out))
+    assert "model-exchange, stepped across its events" in msg, msg
+    inv = read_csv(out)
+    t, u = inv["time"], inv["u"]
+    # The time event doubles the discharge rate k: the inflow that holds y at r = 1 goes from
+    # k r / 2 = 0.5 to 1, less the proportional law's share (u = K e, y = r - e, so that in the
+    # steady state u = (k r / 2) / (1 + k / (2 K))).
+    steady = lambda k: (k / 2) / (1 + k / (2 * gain))
+    before, after = u[(t > 2.3) & (t < 2.5)], u[(t > 2.8) & (t < 3.0)]
+    assert np.all(np.abs(before - steady(1)) < 1e-3), (before, steady(1))
+    assert np.all(np.abs(after - steady(2)) < 1e-3), (after, steady(2))
+    # Replayed through the plant FMU by fmpy (its own Model Exchange integration and event
+    # handling), the inflow held over each step as the inverse applied it:
+    times = np.repeat(t, 2)[1:]
+    values = np.repeat(u, 2)[:-1]
+    sig = np.array(list(zip(times, values)), dtype=[("time", float), ("u", float)])
+    r = simulate_fmu(fmu, fmi_type="ModelExchange", stop_time=5.0, output_interval=0.01,
+                     input=sig, output=["y", "count"], relative_tolerance=1e-8)
+    y = np.interp(t, r["time"], r["y"])
+    ref = inv["loop1_reference"]
+    # The replay equals the inverse's own output ...
+    assert np.max(np.abs(y - inv["y"])) < 2e-4, np.max(np.abs(y - inv["y"]))
+    # ... and follows the reference to the error the proportional law allows: |e| <= max|u| / K.
+    bound = np.max(np.abs(u)) / gain
+    assert np.max(np.abs(y - ref)) <= 1.2 * bound, (np.max(np.abs(y - ref)), bound)
+    assert r["count"][-1] == 0, "no recharge on this path (x stays above low = 0.3)"
