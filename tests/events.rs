@@ -356,3 +356,34 @@ fn the_cli_writes_the_rows_before_a_failure_and_says_where_they_are() {
         "{err}"
     );
 }
+
+#[test]
+fn an_fmu_that_breaks_down_mid_run_is_named_and_its_rows_kept() {
+    let dir = scratch_dir::Scratch::new("events", "fatal");
+    let fmu = build(&dir, None);
+    for solver in [SolverKind::Rk4, SolverKind::Dopri45] {
+        let (r, outcome) = run(
+            &fmu,
+            Options {
+                solver,
+                start_values: vec![("fail_at".into(), "1.5".into())],
+                ..Options::default()
+            },
+        );
+        let Outcome::Failed(e) = outcome else {
+            panic!("{outcome:?}")
+        };
+        let e = e.to_string();
+        // The FMU, the function, the status and what it logged (with a NULL category).
+        assert!(
+            e.contains("Recharge: fmi2GetDerivatives returned fmi2Fatal")
+                && e.contains("internal solver broke down"),
+            "{e}"
+        );
+        let last = r.rows.last().unwrap()[0];
+        assert!(
+            (1.4..1.5).contains(&last),
+            "{solver:?}: rows kept to {last} s"
+        );
+    }
+}

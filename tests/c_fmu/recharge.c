@@ -4,7 +4,8 @@
  *   and `count` goes up; at t_switch (a time event) k changes from k1 to k2. Every event takes
  *   two rounds of fmi2NewDiscreteStates (the second finds nothing new). y = 2 x is an output that
  *   is not a state. never_settle = 1 makes every event after the start ask for another round for ever;
- *   stop_after = N terminates the simulation at the N-th recharge.
+ *   stop_after = N terminates the simulation at the N-th recharge; fail_at >= 0 makes
+ *   fmi2GetDerivatives fail (fmi2Fatal) from that time on.
  * Strict as FMUs from modelling tools are: it refuses to instantiate without a logger and the
  * memory callbacks, allocates its instance through them, logs only with logging on (but always
  * errors), and refuses a rate k1 <= 0 with a message. Its own declarations of the FMI 2.0 types
@@ -44,8 +45,8 @@ typedef struct {
 
 #define EXPORT __attribute__((visibility("default")))
 #define GUID "{0d7c5a6e-2b8f-4e61-9c3a-5f1e7b2d4a90}"
-enum { X, DX, Y, U, K1, K2, TSW, LOW, NREAL };
-enum { COUNT = 8, NEVER, STOP_AFTER, ROUNDS, NVR };
+enum { X, DX, Y, U, K1, K2, TSW, LOW, FAIL_AT, NREAL };
+enum { COUNT = 9, NEVER, STOP_AFTER, ROUNDS, NVR };
 
 typedef struct {
     fmi2Real r[NREAL];
@@ -61,7 +62,7 @@ static void say(M *m, fmi2Status s, const char *text) {
 }
 static fmi2Real rate(M *m) { return m->switched ? m->r[K2] : m->r[K1]; }
 static void defaults(M *m) {
-    fmi2Real d[NREAL] = {1.0, 0.0, 2.0, 0.0, 1.0, 2.0, 2.5, 0.3};
+    fmi2Real d[NREAL] = {1.0, 0.0, 2.0, 0.0, 1.0, 2.0, 2.5, 0.3, -1.0};
     memcpy(m->r, d, sizeof d);
     m->count = 0; m->never_settle = 0; m->stop_after = 0; m->rounds = 0;
     m->time = 0.0; m->switched = 0; m->round = 0;
@@ -223,6 +224,12 @@ EXPORT fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], s
 EXPORT fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real dx[], size_t n) {
     M *m = c;
     if (n != 1) { say(m, fmi2Error, "fmi2GetDerivatives: 1 state"); return fmi2Error; }
+    if (m->r[FAIL_AT] >= 0.0 && m->time >= m->r[FAIL_AT]) {
+        /* A model that breaks down, as a solver inside an FMU does: a fatal status, and a log
+         * call with a NULL category and instance name, which a master must survive. */
+        m->cb.logger(m->cb.componentEnvironment, NULL, fmi2Fatal, NULL, "the model's internal solver broke down (fail_at reached)");
+        return fmi2Fatal;
+    }
     dx[0] = -rate(m) * m->r[X] + m->r[U];
     return fmi2OK;
 }

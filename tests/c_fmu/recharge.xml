@@ -17,14 +17,15 @@
     <ScalarVariable name="k2" valueReference="5" causality="parameter" variability="fixed" initial="exact"><Real start="2.0" unit="1/s"/></ScalarVariable>
     <ScalarVariable name="t_switch" valueReference="6" causality="parameter" variability="fixed" initial="exact"><Real start="2.5" unit="s"/></ScalarVariable>
     <ScalarVariable name="low" valueReference="7" causality="parameter" variability="fixed" initial="exact"><Real start="0.3"/></ScalarVariable>
-    <ScalarVariable name="count" valueReference="8" causality="output" variability="discrete" initial="calculated" description="recharges so far"><Integer/></ScalarVariable>
-    <ScalarVariable name="never_settle" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="1: every event after the start asks for another round, for ever"><Integer start="0"/></ScalarVariable>
-    <ScalarVariable name="stop_after" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="terminate the simulation at this recharge (0: never)"><Integer start="0"/></ScalarVariable>
-    <ScalarVariable name="rounds" valueReference="11" causality="output" variability="discrete" initial="calculated" description="rounds of fmi2NewDiscreteStates at the last event"><Integer/></ScalarVariable>
+    <ScalarVariable name="fail_at" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="fmi2GetDerivatives fails (fmi2Fatal) from this time on (negative: never)"><Real start="-1.0" unit="s"/></ScalarVariable>
+    <ScalarVariable name="count" valueReference="9" causality="output" variability="discrete" initial="calculated" description="recharges so far"><Integer/></ScalarVariable>
+    <ScalarVariable name="never_settle" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="1: every event after the start asks for another round, for ever"><Integer start="0"/></ScalarVariable>
+    <ScalarVariable name="stop_after" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="terminate the simulation at this recharge (0: never)"><Integer start="0"/></ScalarVariable>
+    <ScalarVariable name="rounds" valueReference="12" causality="output" variability="discrete" initial="calculated" description="rounds of fmi2NewDiscreteStates at the last event"><Integer/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
-    <Outputs><Unknown index="3"/><Unknown index="9"/><Unknown index="12"/></Outputs>
+    <Outputs><Unknown index="3"/><Unknown index="10"/><Unknown index="13"/></Outputs>
     <Derivatives><Unknown index="2"/></Derivatives>
-    <InitialUnknowns><Unknown index="2"/><Unknown index="3"/><Unknown index="9"/><Unknown index="12"/></InitialUnknowns>
+    <InitialUnknowns><Unknown index="2"/><Unknown index="3"/><Unknown index="10"/><Unknown index="13"/></InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
