@@ -95,6 +95,25 @@ fn malicious_and_broken_archives_are_refused_clearly() {
         !outside.exists(),
         "nothing is written outside the temporary folder"
     );
+    // No binary for this host: the .fmu is named, with what was expected and what it has.
+    let p = archive(
+        &d,
+        &[
+            Entry::File("modelDescription.xml", MD.as_bytes()),
+            Entry::File("binaries/win64/M.dll", b"MZ"),
+        ],
+    );
+    let m = message(Fmu::open(&p));
+    let platform = invsim::import::instance::HOST_PLATFORMS[0];
+    assert!(
+        m.starts_with(&p.display().to_string())
+            && m.contains(&format!(
+                "expected binaries/{}/M.{}",
+                platform.0, platform.1
+            ))
+            && m.contains("it has binaries for win64"),
+        "{m}"
+    );
     // Oversized: a limit of 1000 bytes and an entry of 5000.
     let big = vec![b'a'; 5000];
     let p = archive(

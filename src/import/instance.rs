@@ -148,6 +148,7 @@ impl Fmu {
         let id = cs_id.or(me_id).unwrap_or_default();
         if md.fmi_version.starts_with("3.") {
             let lib = platform_binary3(&dir.path, &id);
+            missing_binary(path, &dir.path, &lib)?;
             let api3 = Api3::load(&lib)?;
             let unsupported = |what: &str| {
                 format!(
@@ -165,6 +166,7 @@ impl Fmu {
             });
         }
         let lib = platform_binary(&dir.path, &id);
+        missing_binary(path, &dir.path, &lib)?;
         let api = Api::load(&lib)?;
         let group = |offered: bool, what: &str| {
             if offered {
@@ -411,6 +413,36 @@ impl Fmu {
             experiment: (0.0, None),
         })
     }
+}
+
+/// An FMU without this host's binary: an error naming the .fmu, the file expected and the
+/// platforms it has.
+fn missing_binary(fmu: &Path, dir: &Path, lib: &Path) -> Result<(), ImportError> {
+    if lib.exists() {
+        return Ok(());
+    }
+    let mut has: Vec<String> = std::fs::read_dir(dir.join("binaries"))
+        .map(|r| {
+            r.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    has.sort();
+    let rel = lib.strip_prefix(dir).unwrap_or(lib).display().to_string();
+    Err(ImportError::Archive {
+        path: fmu.to_path_buf(),
+        message: format!(
+            "the FMU has no binary for this platform: expected {}; {}",
+            rel.replace('\\', "/"),
+            if has.is_empty() {
+                "it has no binaries at all (a source-only FMU is not compiled by invsim)"
+                    .to_string()
+            } else {
+                format!("it has binaries for {}", has.join(", "))
+            }
+        ),
+    })
 }
 
 /// The FMI 3.0 platform tuple of this host and its library suffix.
