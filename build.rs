@@ -1,6 +1,7 @@
 //! Records where cargo puts this build's artefacts, so that an installed `invsim` (`cargo
 //! install --path .` copies only the executable) still finds the FMU library libinvsim.so
-//! built beside it in the same build: `invsim export` looks there after its own folder.
+//! built beside it in the same build: `invsim export` looks there after its own folder. And it
+//! compiles the importer's C logger (src/import/logger.c).
 
 fn main() {
     // OUT_DIR is <target dir>/<profile>/build/invsim-<hash>/out (with --target, <target
@@ -13,4 +14,11 @@ fn main() {
         .unwrap_or_default();
     println!("cargo:rustc-env=INVSIM_BUILD_DIR={dir}");
     println!("cargo:rerun-if-changed=build.rs");
+    // The importer's FMI 2.0 logger: C, because FMUs call it C-variadic (printf-like), which
+    // Rust cannot define. Built for the target with its C compiler (cc finds the cross ones).
+    println!("cargo:rerun-if-changed=src/import/logger.c");
+    cc::Build::new()
+        .file("src/import/logger.c")
+        .warnings(true)
+        .compile("invsim_import_logger");
 }

@@ -282,7 +282,7 @@ fn events_that_never_settle_fail_clearly_and_keep_the_rows_before() {
     // The FMU's own message (it logs errors whatever the logging setting).
     assert!(
         err.contains("fmi2ExitInitializationMode returned fmi2Error")
-            && err.contains("k1 = -1, k2 = 2: the rates must be > 0"),
+            && err.contains("k1 = -1, k2 = 2: the rates must be > 0 (Recharge)"),
         "{err}"
     );
 }
@@ -299,7 +299,12 @@ fn a_strict_fmus_refusal_says_what_it_logged() {
         Ok(_) => panic!("instantiated with a wrong GUID"),
     };
     assert!(
-        e.contains("fmi2Instantiate returned NULL") && e.contains("the GUID does not match"),
+        // Formatted with its arguments (a %s each, and a %% as %).
+        e.contains("fmi2Instantiate returned NULL")
+            && e.contains(
+                "the GUID {00000000-0000-0000-0000-000000000000} does not match this binary's \
+                 {0d7c5a6e-2b8f-4e61-9c3a-5f1e7b2d4a90} (100% sure)"
+            ),
         "{e}"
     );
     // And it instantiates (it insists on the memory callbacks) with the right one.

@@ -42,13 +42,51 @@ pub struct LogMessage {
     pub message: String,
 }
 
+/// What an instance's log callbacks write to (their component environment). `sink` comes first:
+/// the C logger (src/import/logger.c) finds it there to hand over the formatted text.
+#[repr(C)]
 struct LogContext {
+    sink: crate::fmi2_types::FixedLogger,
     messages: Mutex<Vec<LogMessage>>,
     echo: bool,
 }
 
-/// The logger passed to every FMU: reads only the fixed arguments (a C-variadic function cannot
-/// be defined in stable Rust), so a message is its format string, shown with "%%" as "%".
+impl LogContext {
+    fn new(echo: bool) -> Box<LogContext> {
+        Box::new(LogContext {
+            sink: logger,
+            messages: Mutex::new(Vec::new()),
+            echo,
+        })
+    }
+}
+
+unsafe extern "C" {
+    /// The C-variadic fmi2CallbackLogger of src/import/logger.c: formats the message with its
+    /// arguments and calls the environment's `sink` with the text.
+    fn invsim_import_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
+}
+
+/// [`invsim_import_logger`] as the callback type the FMU is given (the same function pointer:
+/// the FMU calls it C-variadic, as the standard declares it).
+fn variadic_logger() -> crate::fmi2_types::FixedLogger {
+    let f: crate::fmi2_types::VariadicLogger = invsim_import_logger;
+    // SAFETY: both are C function pointers of one size; the FMU calls it with the variadic
+    // convention it was defined with (fmi2CallbackLogger), never through the fixed type.
+    unsafe {
+        std::mem::transmute::<crate::fmi2_types::VariadicLogger, crate::fmi2_types::FixedLogger>(f)
+    }
+}
+
+/// Where every log message of an instance arrives as text: from the C logger (FMI 2, the message
+/// formatted with its arguments) or from the FMI 3 logMessage (text already).
 unsafe extern "C" fn logger(
     env: *mut c_void,
     _instance: *const c_char,
@@ -72,7 +110,7 @@ unsafe extern "C" fn logger(
     let m = LogMessage {
         status,
         category: text(category),
-        message: text(message).replace("%%", "%"),
+        message: text(message),
     };
     if ctx.echo {
         eprintln!("[{}] {}", m.category, m.message);
@@ -235,12 +273,9 @@ impl Fmu {
             }
             Interface::ModelExchange => (None, Some(self.me.clone().map_err(|m| usage(&m))?)),
         };
-        let ctx = Box::new(LogContext {
-            messages: Mutex::new(Vec::new()),
-            echo,
-        });
+        let ctx = LogContext::new(echo);
         let callbacks = Box::new(Callbacks {
-            logger: Some(logger),
+            logger: Some(variadic_logger()),
             allocate_memory: Some(allocate_memory),
             free_memory: Some(free_memory),
             step_finished: None,
@@ -328,10 +363,7 @@ impl Fmu {
         relaying: bool,
     ) -> Result<Instance, ImportError> {
         self.md.co_simulation()?;
-        let ctx = Box::new(LogContext {
-            messages: Mutex::new(Vec::new()),
-            echo,
-        });
+        let ctx = LogContext::new(echo);
         let relay = relaying.then(|| {
             Box::new(Relay {
                 api: api3.clone(),

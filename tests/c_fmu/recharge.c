@@ -8,12 +8,10 @@
  *   fmi2GetDerivatives fail (fmi2Fatal) from that time on.
  * Strict as FMUs from modelling tools are: it refuses to instantiate without a logger and the
  * memory callbacks, allocates its instance through them, logs only with logging on (but always
- * errors), and refuses a rate k1 <= 0 with a message. Its own declarations of the FMI 2.0 types
+ * errors), and refuses a rate k1 <= 0 with a message; its messages are formats with arguments. Its own declarations of the FMI 2.0 types
  * (no header needed); only what this FMU uses is meaningful, the rest returns fmi2Error. */
 #include <stddef.h>
-#include <stdio.h>
 #include <string.h>
-#include <math.h>
 
 typedef void *fmi2Component;
 typedef void *fmi2ComponentEnvironment;
@@ -82,7 +80,7 @@ EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String 
     }
     if (!guid || strcmp(guid, GUID) != 0) {
         /* As many tools do: the reason only with logging on. */
-        if (log) cb->logger(cb->componentEnvironment, name, fmi2Error, "logStatusError", "fmi2Instantiate: the GUID does not match this binary's " GUID);
+        if (log) cb->logger(cb->componentEnvironment, name, fmi2Error, "logStatusError", "fmi2Instantiate: the GUID %s does not match this binary's %s (100%% sure)", guid ? guid : "(NULL)", GUID);
         return NULL;
     }
     if (type != fmi2ModelExchange) {
@@ -105,9 +103,8 @@ EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return
 EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     M *m = c;
     if (!(m->r[K1] > 0.0) || !(m->r[K2] > 0.0)) {
-        char t[160];
-        snprintf(t, sizeof t, "k1 = %g, k2 = %g: the rates must be > 0", m->r[K1], m->r[K2]);
-        say(m, fmi2Error, t);
+        /* As modelling tools' FMUs log: a format and its arguments. */
+        m->cb.logger(m->cb.componentEnvironment, m->name, fmi2Error, "logStatusError", "k1 = %g, k2 = %g: the rates must be > 0 (%s)", m->r[K1], m->r[K2], m->name);
         return fmi2Error;
     }
     m->round = 0;
