@@ -1,5 +1,6 @@
 """Write the committed seed corpus of the fuzz targets (run from the repository root after
-`cargo build --release --lib`): FMU states serialized by the real library, the committed model
+`cargo build --release --lib`, or with INVSIM_LIB naming another build's libinvsim.so): FMU
+states serialized by the real library, the committed model
 descriptions, the example cases and CSV inputs, and small archives (valid, path traversal,
 symbolic link, over-size)."""
 import ctypes, io, os, shutil, stat, zipfile, re
@@ -16,7 +17,7 @@ def put(target, name, data):
 
 
 # FMU states: first byte = mode (bit 0: the target appends the checksum, bit 1: NpsAuv).
-lib = ctypes.CDLL(os.path.join(root, "target", "release", "libinvsim.so"))
+lib = ctypes.CDLL(os.environ.get("INVSIM_LIB", os.path.join(root, "target", "release", "libinvsim.so")))
 lib.fmi2Instantiate.restype = ctypes.c_void_p
 for c in ("fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
           "fmi2DoStep", "fmi2GetFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate",
@@ -58,7 +59,8 @@ for f in sorted(x for x in os.listdir(os.path.join(root, "modelDescription")) if
     shutil.copy(os.path.join(root, "modelDescription", f), os.path.join(corpus, "model_description", f)) \
         if os.path.isdir(os.path.join(corpus, "model_description")) else put(
             "model_description", f, open(os.path.join(root, "modelDescription", f), "rb").read())
-put("model_description", "oscillator.xml", open(os.path.join(root, "tests", "c_fmu", "modelDescription.xml"), "rb").read())
+for c_fmu in ("oscillator", "tank", "recharge"):
+    put("model_description", f"{c_fmu}.xml", open(os.path.join(root, "tests", "c_fmu", f"{c_fmu}.xml"), "rb").read())
 # FMI 3.0: ours, and one pythonfmu3 generated (examples/guidance/zigzag3.py).
 for f in ("NpsAuv.xml", "NpsAuvInverse.xml"):
     put("model_description", "fmi3-" + f, open(os.path.join(root, "modelDescription", "fmi3", f), "rb").read())

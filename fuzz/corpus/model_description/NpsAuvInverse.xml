@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{a81a63d8-2ab0-8e3f-e6d8-5b7f37f5c399}" description="Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case paper-5.1a: u -&gt; n, psi -&gt; delta_r, theta -&gt; delta_s" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NpsAuvInverse" guid="{870cd86e-d8a7-afc0-457c-2d977c2e4466}" description="Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case paper-5.1a: u -&gt; n, psi -&gt; delta_r, theta -&gt; delta_s" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NpsAuvInverse" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -34,6 +34,9 @@
     </Unit>
     <Unit name="rad/m/s">
       <BaseUnit m="-1" s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad.s/m">
+      <BaseUnit m="-1" s="1" rad="1"/>
     </Unit>
     <Unit name="1">
       <BaseUnit/>
@@ -208,19 +211,19 @@
       <Real unit="m/s" start="1.9994387540339553"/>
     </ScalarVariable>
     <ScalarVariable name="initial_v" valueReference="40" description="Initial v, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="-1.6325297427677695e-18"/>
+      <Real unit="m/s" start="-8.983190508449072e-22"/>
     </ScalarVariable>
     <ScalarVariable name="initial_w" valueReference="41" description="Initial w, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="-2.4051476666985955e-18"/>
+      <Real unit="m/s" start="-4.499830220545793e-22"/>
     </ScalarVariable>
     <ScalarVariable name="initial_p" valueReference="42" description="Initial p, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="-8.341586491082695e-19"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="5.5315758451007965e-21"/>
     </ScalarVariable>
     <ScalarVariable name="initial_q" valueReference="43" description="Initial q, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="-1.8147904816601763e-19"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="-2.5728623753365455e-20"/>
     </ScalarVariable>
     <ScalarVariable name="initial_r" valueReference="44" description="Initial r, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="7.091289125041416e-19"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="2.1951302823498894e-22"/>
     </ScalarVariable>
     <ScalarVariable name="initial_x" valueReference="45" description="Initial x, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
@@ -232,13 +235,13 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="initial_phi" valueReference="48" description="Initial phi, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-7.229430660743608e-20"/>
+      <Real unit="rad" displayUnit="deg" start="-1.7250436200687274e-20"/>
     </ScalarVariable>
     <ScalarVariable name="initial_theta" valueReference="49" description="Initial theta, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-5.282745303024753e-19"/>
+      <Real unit="rad" displayUnit="deg" start="4.502377154282438e-19"/>
     </ScalarVariable>
     <ScalarVariable name="initial_psi" valueReference="50" description="Initial psi, used when start_at_trim = false; the start value is the case&apos;s trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.2039204784146527e-18"/>
+      <Real unit="rad" displayUnit="deg" start="-1.839959875047641e-22"/>
     </ScalarVariable>
     <ScalarVariable name="loop1_gain" valueReference="51" description="Loop 1: gain magnitude (n per u)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/m" min="0.0" start="100000.0"/>
@@ -249,517 +252,526 @@
     <ScalarVariable name="loop1_integral_gain" valueReference="53" description="Loop 1: integral gain (0 = proportional, the paper&apos;s method)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/m/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop1_value" valueReference="54" description="Loop 1: reference constant part (value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop1_rate_gain" valueReference="54" description="Loop 1: output-rate gain, adds rate_gain (reference&apos; - u&apos;) (0 = none, the paper&apos;s method; positions and angles only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop1_value" valueReference="55" description="Loop 1: reference constant part (value)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop2_gain" valueReference="55" description="Loop 2: gain magnitude (delta_r per psi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop2_gain" valueReference="56" description="Loop 2: gain magnitude (delta_r per psi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop2_sign" valueReference="56" description="Loop 2: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop2_sign" valueReference="57" description="Loop 2: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop2_integral_gain" valueReference="57" description="Loop 2: integral gain (0 = proportional, the paper&apos;s method)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop2_integral_gain" valueReference="58" description="Loop 2: integral gain (0 = proportional, the paper&apos;s method)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop2_value" valueReference="58" description="Loop 2: reference constant part (value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop2_rate_gain" valueReference="59" description="Loop 2: output-rate gain, adds rate_gain (reference&apos; - psi&apos;) (0 = none, the paper&apos;s method; positions and angles only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop2_value" valueReference="60" description="Loop 2: reference constant part (value)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop3_gain" valueReference="59" description="Loop 3: gain magnitude (delta_s per theta)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop3_gain" valueReference="61" description="Loop 3: gain magnitude (delta_s per theta)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop3_sign" valueReference="60" description="Loop 3: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop3_sign" valueReference="62" description="Loop 3: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop3_integral_gain" valueReference="61" description="Loop 3: integral gain (0 = proportional, the paper&apos;s method)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop3_integral_gain" valueReference="63" description="Loop 3: integral gain (0 = proportional, the paper&apos;s method)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop3_value" valueReference="62" description="Loop 3: reference constant part (value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop3_rate_gain" valueReference="64" description="Loop 3: output-rate gain, adds rate_gain (reference&apos; - theta&apos;) (0 = none, the paper&apos;s method; positions and angles only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="loop3_value" valueReference="65" description="Loop 3: reference constant part (value)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop3_start" valueReference="63" description="Loop 3: reference start time of its term (start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop3_start" valueReference="66" description="Loop 3: reference start time of its term (start)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="loop3_peak" valueReference="64" description="Loop 3: reference bell peak (peak)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop3_peak" valueReference="67" description="Loop 3: reference bell peak (peak)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="loop3_duration" valueReference="65" description="Loop 3: reference duration of its term (duration)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="loop3_duration" valueReference="68" description="Loop 3: reference duration of its term (duration)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="40.0"/>
     </ScalarVariable>
-    <ScalarVariable name="interval" valueReference="66" description="Sampling interval of the running figures (a multiple of step; the CLI&apos;s output interval)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="interval" valueReference="69" description="Sampling interval of the running figures (a multiple of step; the CLI&apos;s output interval)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="propulsion" valueReference="67" description="Propulsion model: bilinear (default) or original" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="propulsion" valueReference="70" description="Propulsion model: bilinear (default) or original" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Propulsion" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_matrix" valueReference="68" description="Inverse mass matrix: exact (default) or mss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_matrix" valueReference="71" description="Inverse mass matrix: exact (default) or mss" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="MassMatrix" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r_max" valueReference="69" description="Amplitude limit of delta_r: |delta_r| &lt;= this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_r_max" valueReference="72" description="Amplitude limit of delta_r: |delta_r| &lt;= this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r_rate_max" valueReference="70" description="Rate limit of delta_r (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_r_rate_max" valueReference="73" description="Rate limit of delta_r (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r_dead_zone" valueReference="71" description="Dead-zone half-width on the delta_r command (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_r_dead_zone" valueReference="74" description="Dead-zone half-width on the delta_r command (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_s_max" valueReference="72" description="Amplitude limit of delta_s: |delta_s| &lt;= this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_s_max" valueReference="75" description="Amplitude limit of delta_s: |delta_s| &lt;= this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_s_rate_max" valueReference="73" description="Rate limit of delta_s (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_s_rate_max" valueReference="76" description="Rate limit of delta_s (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_s_dead_zone" valueReference="74" description="Dead-zone half-width on the delta_s command (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_s_dead_zone" valueReference="77" description="Dead-zone half-width on the delta_s command (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_bp_max" valueReference="75" description="Amplitude limit of delta_bp: |delta_bp| &lt;= this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_bp_max" valueReference="78" description="Amplitude limit of delta_bp: |delta_bp| &lt;= this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_bp_rate_max" valueReference="76" description="Rate limit of delta_bp (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_bp_rate_max" valueReference="79" description="Rate limit of delta_bp (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_bp_dead_zone" valueReference="77" description="Dead-zone half-width on the delta_bp command (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_bp_dead_zone" valueReference="80" description="Dead-zone half-width on the delta_bp command (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_bs_max" valueReference="78" description="Amplitude limit of delta_bs: |delta_bs| &lt;= this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_bs_max" valueReference="81" description="Amplitude limit of delta_bs: |delta_bs| &lt;= this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_bs_rate_max" valueReference="79" description="Rate limit of delta_bs (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_bs_rate_max" valueReference="82" description="Rate limit of delta_bs (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_bs_dead_zone" valueReference="80" description="Dead-zone half-width on the delta_bs command (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_bs_dead_zone" valueReference="83" description="Dead-zone half-width on the delta_bs command (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_max" valueReference="81" description="Amplitude limit of n: |n| &lt;= this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_max" valueReference="84" description="Amplitude limit of n: |n| &lt;= this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0.0" start="157.07963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="n_rate_max" valueReference="82" description="Rate limit of n (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_rate_max" valueReference="85" description="Rate limit of n (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_dead_zone" valueReference="83" description="Dead-zone half-width on the n command (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_dead_zone" valueReference="86" description="Dead-zone half-width on the n command (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_rate_max" valueReference="84" description="Rate limit of B (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B_rate_max" valueReference="87" description="Rate limit of B (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_dead_zone" valueReference="85" description="Dead-zone half-width on the B command (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="B_dead_zone" valueReference="88" description="Dead-zone half-width on the B command (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="step" valueReference="86" description="Internal fixed RK4 step; the internal grid is start + k step, and a communication step ending off it ends with a shorter step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="step" valueReference="89" description="Internal fixed RK4 step; the internal grid is start + k step, and a communication step ending off it ends with a shorter step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="L" valueReference="87" description="Vehicle length" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="L" valueReference="90" description="Vehicle length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="5.3"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="88" description="Water density (MSS classic; current MSS uses 1025)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho" valueReference="91" description="Water density (MSS classic; current MSS uses 1025)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m" valueReference="89" description="Vehicle mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="92" description="Vehicle mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" start="5454.54"/>
     </ScalarVariable>
-    <ScalarVariable name="W" valueReference="90" description="Vehicle weight (separate from m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="W" valueReference="93" description="Vehicle weight (separate from m)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" start="53400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="xG" valueReference="91" description="Centre of gravity, x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="xG" valueReference="94" description="Centre of gravity, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="yG" valueReference="92" description="Centre of gravity, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="yG" valueReference="95" description="Centre of gravity, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zG" valueReference="93" description="Centre of gravity, z (positive down)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="zG" valueReference="96" description="Centre of gravity, z (positive down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.061"/>
     </ScalarVariable>
-    <ScalarVariable name="xB" valueReference="94" description="Centre of buoyancy, x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="xB" valueReference="97" description="Centre of buoyancy, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="yB" valueReference="95" description="Centre of buoyancy, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="yB" valueReference="98" description="Centre of buoyancy, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zB" valueReference="96" description="Centre of buoyancy, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="zB" valueReference="99" description="Centre of buoyancy, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ix" valueReference="97" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ix" valueReference="100" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" start="2038.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Iy" valueReference="98" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iy" valueReference="101" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" start="13587.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Iz" valueReference="99" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iz" valueReference="102" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" start="13587.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ixy" valueReference="100" description="Product of inertia xy" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ixy" valueReference="103" description="Product of inertia xy" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="-13.58"/>
     </ScalarVariable>
-    <ScalarVariable name="Iyz" valueReference="101" description="Product of inertia yz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iyz" valueReference="104" description="Product of inertia yz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="-13.58"/>
     </ScalarVariable>
-    <ScalarVariable name="Ixz" valueReference="102" description="Product of inertia xz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ixz" valueReference="105" description="Product of inertia xz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="-13.58"/>
     </ScalarVariable>
-    <ScalarVariable name="Cd0" valueReference="103" description="Drag coefficient of the original propulsion model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cd0" valueReference="106" description="Drag coefficient of the original propulsion model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.00385"/>
     </ScalarVariable>
-    <ScalarVariable name="k_eta" valueReference="104" description="Propeller advance ratio constant: eta = k_eta n / u (original: u* = k_eta n)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_eta" valueReference="107" description="Propeller advance ratio constant: eta = k_eta n / u (original: u* = k_eta n)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/rad" min="0.0" start="0.012"/>
     </ScalarVariable>
-    <ScalarVariable name="k_ct" valueReference="105" description="Thrust loading constant: C_t = k_ct L^2 |eta| eta / 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_ct" valueReference="108" description="Thrust loading constant: C_t = k_ct L^2 |eta| eta / 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.008"/>
     </ScalarVariable>
-    <ScalarVariable name="D" valueReference="106" description="Propeller diameter (bilinear model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="D" valueReference="109" description="Propeller diameter (bilinear model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha1" valueReference="107" description="Bilinear thrust coefficient of |n| n: Tm = rho D^4 alpha1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha1" valueReference="110" description="Bilinear thrust coefficient of |n| n: Tm = rho D^4 alpha1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.019"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha2" valueReference="108" description="Bilinear thrust coefficient of |n| u: Tnu = rho D^3 alpha2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha2" valueReference="111" description="Bilinear thrust coefficient of |n| u: Tnu = rho D^3 alpha2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.16"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_p" valueReference="109" description="Propeller efficiency: surge force = eta_p T (bilinear model)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta_p" valueReference="112" description="Propeller efficiency: surge force = eta_p T (bilinear model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="C_D" valueReference="110" description="Propeller shaft torque coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_D" valueReference="113" description="Propeller shaft torque coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="0.001369"/>
     </ScalarVariable>
-    <ScalarVariable name="R_disc" valueReference="111" description="Propeller disc radius for the shaft load (assumed D/2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R_disc" valueReference="114" description="Propeller disc radius for the shaft load (assumed D/2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="I_o" valueReference="112" description="Shaft and propeller rotational inertia (assumed)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="I_o" valueReference="115" description="Shaft and propeller rotational inertia (assumed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="Xpp" valueReference="113" description="Surge coefficient Xpp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xpp" valueReference="116" description="Surge coefficient Xpp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.007"/>
     </ScalarVariable>
-    <ScalarVariable name="Xqq" valueReference="114" description="Surge coefficient Xqq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xqq" valueReference="117" description="Surge coefficient Xqq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="Xrr" valueReference="115" description="Surge coefficient Xrr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xrr" valueReference="118" description="Surge coefficient Xrr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="Xpr" valueReference="116" description="Surge coefficient Xpr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xpr" valueReference="119" description="Surge coefficient Xpr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.00075"/>
     </ScalarVariable>
-    <ScalarVariable name="Xudot" valueReference="117" description="Surge added mass Xudot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xudot" valueReference="120" description="Surge added mass Xudot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0076"/>
     </ScalarVariable>
-    <ScalarVariable name="Xwq" valueReference="118" description="Surge coefficient Xwq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xwq" valueReference="121" description="Surge coefficient Xwq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="Xvp" valueReference="119" description="Surge coefficient Xvp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xvp" valueReference="122" description="Surge coefficient Xvp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.003"/>
     </ScalarVariable>
-    <ScalarVariable name="Xvr" valueReference="120" description="Surge coefficient Xvr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xvr" valueReference="123" description="Surge coefficient Xvr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="Xqds" valueReference="121" description="Surge coefficient Xqds" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xqds" valueReference="124" description="Surge coefficient Xqds" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="Xqdb2" valueReference="122" description="Surge coefficient Xqdb/2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xqdb2" valueReference="125" description="Surge coefficient Xqdb/2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0013"/>
     </ScalarVariable>
-    <ScalarVariable name="Xrdr" valueReference="123" description="Surge coefficient Xrdr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xrdr" valueReference="126" description="Surge coefficient Xrdr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="Xvv" valueReference="124" description="Surge coefficient Xvv" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xvv" valueReference="127" description="Surge coefficient Xvv" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.053"/>
     </ScalarVariable>
-    <ScalarVariable name="Xww" valueReference="125" description="Surge coefficient Xww" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xww" valueReference="128" description="Surge coefficient Xww" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.17"/>
     </ScalarVariable>
-    <ScalarVariable name="Xvdr" valueReference="126" description="Surge coefficient Xvdr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xvdr" valueReference="129" description="Surge coefficient Xvdr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0017"/>
     </ScalarVariable>
-    <ScalarVariable name="Xwds" valueReference="127" description="Surge coefficient Xwds" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xwds" valueReference="130" description="Surge coefficient Xwds" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.046"/>
     </ScalarVariable>
-    <ScalarVariable name="Xwdb2" valueReference="128" description="Surge coefficient Xwdb/2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xwdb2" valueReference="131" description="Surge coefficient Xwdb/2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="Xdsds" valueReference="129" description="Surge coefficient Xdsds" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xdsds" valueReference="132" description="Surge coefficient Xdsds" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="Xdrdr" valueReference="130" description="Surge coefficient Xdrdr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xdrdr" valueReference="133" description="Surge coefficient Xdrdr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="Xqdsn" valueReference="131" description="Surge coefficient Xqdsn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xqdsn" valueReference="134" description="Surge coefficient Xqdsn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="Xwdsn" valueReference="132" description="Surge coefficient Xwdsn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xwdsn" valueReference="135" description="Surge coefficient Xwdsn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="Xdsdsn" valueReference="133" description="Surge coefficient Xdsdsn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Xdsdsn" valueReference="136" description="Surge coefficient Xdsdsn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0016"/>
     </ScalarVariable>
-    <ScalarVariable name="Ypdot" valueReference="134" description="Sway added mass Ypdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ypdot" valueReference="137" description="Sway added mass Ypdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.00012"/>
     </ScalarVariable>
-    <ScalarVariable name="Yrdot" valueReference="135" description="Sway added mass Yrdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yrdot" valueReference="138" description="Sway added mass Yrdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0012"/>
     </ScalarVariable>
-    <ScalarVariable name="Ypq" valueReference="136" description="Sway coefficient Ypq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ypq" valueReference="139" description="Sway coefficient Ypq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="Yqr" valueReference="137" description="Sway coefficient Yqr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yqr" valueReference="140" description="Sway coefficient Yqr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0065"/>
     </ScalarVariable>
-    <ScalarVariable name="Yvdot" valueReference="138" description="Sway added mass Yvdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yvdot" valueReference="141" description="Sway added mass Yvdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.055"/>
     </ScalarVariable>
-    <ScalarVariable name="Yp" valueReference="139" description="Sway coefficient Yp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yp" valueReference="142" description="Sway coefficient Yp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.003"/>
     </ScalarVariable>
-    <ScalarVariable name="Yr" valueReference="140" description="Sway coefficient Yr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yr" valueReference="143" description="Sway coefficient Yr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="Yvq" valueReference="141" description="Sway coefficient Yvq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yvq" valueReference="144" description="Sway coefficient Yvq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.024"/>
     </ScalarVariable>
-    <ScalarVariable name="Ywp" valueReference="142" description="Sway coefficient Ywp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ywp" valueReference="145" description="Sway coefficient Ywp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.23"/>
     </ScalarVariable>
-    <ScalarVariable name="Ywr" valueReference="143" description="Sway coefficient Ywr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ywr" valueReference="146" description="Sway coefficient Ywr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.019"/>
     </ScalarVariable>
-    <ScalarVariable name="Yv" valueReference="144" description="Sway coefficient Yv" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yv" valueReference="147" description="Sway coefficient Yv" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="Yvw" valueReference="145" description="Sway coefficient Yvw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Yvw" valueReference="148" description="Sway coefficient Yvw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.068"/>
     </ScalarVariable>
-    <ScalarVariable name="Ydr" valueReference="146" description="Sway coefficient Ydr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ydr" valueReference="149" description="Sway coefficient Ydr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.027"/>
     </ScalarVariable>
-    <ScalarVariable name="Zqdot" valueReference="147" description="Heave added mass Zqdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zqdot" valueReference="150" description="Heave added mass Zqdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0068"/>
     </ScalarVariable>
-    <ScalarVariable name="Zpp" valueReference="148" description="Heave coefficient Zpp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zpp" valueReference="151" description="Heave coefficient Zpp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.00013"/>
     </ScalarVariable>
-    <ScalarVariable name="Zpr" valueReference="149" description="Heave coefficient Zpr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zpr" valueReference="152" description="Heave coefficient Zpr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0067"/>
     </ScalarVariable>
-    <ScalarVariable name="Zrr" valueReference="150" description="Heave coefficient Zrr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zrr" valueReference="153" description="Heave coefficient Zrr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0074"/>
     </ScalarVariable>
-    <ScalarVariable name="Zwdot" valueReference="151" description="Heave added mass Zwdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zwdot" valueReference="154" description="Heave added mass Zwdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.24"/>
     </ScalarVariable>
-    <ScalarVariable name="Zq" valueReference="152" description="Heave coefficient Zq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zq" valueReference="155" description="Heave coefficient Zq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.14"/>
     </ScalarVariable>
-    <ScalarVariable name="Zvp" valueReference="153" description="Heave coefficient Zvp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zvp" valueReference="156" description="Heave coefficient Zvp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="Zvr" valueReference="154" description="Heave coefficient Zvr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zvr" valueReference="157" description="Heave coefficient Zvr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.045"/>
     </ScalarVariable>
-    <ScalarVariable name="Zw" valueReference="155" description="Heave coefficient Zw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zw" valueReference="158" description="Heave coefficient Zw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="Zvv" valueReference="156" description="Heave coefficient Zvv" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zvv" valueReference="159" description="Heave coefficient Zvv" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.068"/>
     </ScalarVariable>
-    <ScalarVariable name="Zds" valueReference="157" description="Heave coefficient Zds" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zds" valueReference="160" description="Heave coefficient Zds" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.073"/>
     </ScalarVariable>
-    <ScalarVariable name="Zdb2" valueReference="158" description="Heave coefficient Zdb/2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zdb2" valueReference="161" description="Heave coefficient Zdb/2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.013"/>
     </ScalarVariable>
-    <ScalarVariable name="Zqn" valueReference="159" description="Heave coefficient Zqn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zqn" valueReference="162" description="Heave coefficient Zqn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0029"/>
     </ScalarVariable>
-    <ScalarVariable name="Zwn" valueReference="160" description="Heave coefficient Zwn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zwn" valueReference="163" description="Heave coefficient Zwn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0051"/>
     </ScalarVariable>
-    <ScalarVariable name="Zdsn" valueReference="161" description="Heave coefficient Zdsn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Zdsn" valueReference="164" description="Heave coefficient Zdsn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="Kpdot" valueReference="162" description="Roll added inertia Kpdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kpdot" valueReference="165" description="Roll added inertia Kpdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="Krdot" valueReference="163" description="Roll added inertia Krdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Krdot" valueReference="166" description="Roll added inertia Krdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-3.4e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="Kpq" valueReference="164" description="Roll coefficient Kpq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kpq" valueReference="167" description="Roll coefficient Kpq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-6.9e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="Kqr" valueReference="165" description="Roll coefficient Kqr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kqr" valueReference="168" description="Roll coefficient Kqr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.017"/>
     </ScalarVariable>
-    <ScalarVariable name="Kvdot" valueReference="166" description="Roll added inertia Kvdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kvdot" valueReference="169" description="Roll added inertia Kvdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.00012"/>
     </ScalarVariable>
-    <ScalarVariable name="Kp" valueReference="167" description="Roll coefficient Kp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kp" valueReference="170" description="Roll coefficient Kp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.011"/>
     </ScalarVariable>
-    <ScalarVariable name="Kr" valueReference="168" description="Roll coefficient Kr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kr" valueReference="171" description="Roll coefficient Kr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.00084"/>
     </ScalarVariable>
-    <ScalarVariable name="Kvq" valueReference="169" description="Roll coefficient Kvq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kvq" valueReference="172" description="Roll coefficient Kvq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0051"/>
     </ScalarVariable>
-    <ScalarVariable name="Kwp" valueReference="170" description="Roll coefficient Kwp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kwp" valueReference="173" description="Roll coefficient Kwp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.00013"/>
     </ScalarVariable>
-    <ScalarVariable name="Kwr" valueReference="171" description="Roll coefficient Kwr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kwr" valueReference="174" description="Roll coefficient Kwr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.014"/>
     </ScalarVariable>
-    <ScalarVariable name="Kv" valueReference="172" description="Roll coefficient Kv" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kv" valueReference="175" description="Roll coefficient Kv" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0031"/>
     </ScalarVariable>
-    <ScalarVariable name="Kvw" valueReference="173" description="Roll coefficient Kvw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kvw" valueReference="176" description="Roll coefficient Kvw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.19"/>
     </ScalarVariable>
-    <ScalarVariable name="Kdb2" valueReference="174" description="Roll coefficient Kdb/2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kdb2" valueReference="177" description="Roll coefficient Kdb/2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kpn" valueReference="175" description="Roll coefficient Kpn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kpn" valueReference="178" description="Roll coefficient Kpn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.00057"/>
     </ScalarVariable>
-    <ScalarVariable name="Kprop" valueReference="176" description="Roll propeller torque coefficient Kprop (multiplies u^3, as MSS)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kprop" valueReference="179" description="Roll propeller torque coefficient Kprop (multiplies u^3, as MSS)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Mqdot" valueReference="177" description="Pitch added inertia Mqdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mqdot" valueReference="180" description="Pitch added inertia Mqdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.017"/>
     </ScalarVariable>
-    <ScalarVariable name="Mpp" valueReference="178" description="Pitch coefficient Mpp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mpp" valueReference="181" description="Pitch coefficient Mpp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="5.3e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="Mpr" valueReference="179" description="Pitch coefficient Mpr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mpr" valueReference="182" description="Pitch coefficient Mpr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="Mrr" valueReference="180" description="Pitch coefficient Mrr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mrr" valueReference="183" description="Pitch coefficient Mrr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0029"/>
     </ScalarVariable>
-    <ScalarVariable name="Mwdot" valueReference="181" description="Pitch added inertia Mwdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mwdot" valueReference="184" description="Pitch added inertia Mwdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0068"/>
     </ScalarVariable>
-    <ScalarVariable name="Muq" valueReference="182" description="Pitch coefficient Muq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Muq" valueReference="185" description="Pitch coefficient Muq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.068"/>
     </ScalarVariable>
-    <ScalarVariable name="Mvp" valueReference="183" description="Pitch coefficient Mvp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mvp" valueReference="186" description="Pitch coefficient Mvp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0012"/>
     </ScalarVariable>
-    <ScalarVariable name="Mvr" valueReference="184" description="Pitch coefficient Mvr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mvr" valueReference="187" description="Pitch coefficient Mvr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.017"/>
     </ScalarVariable>
-    <ScalarVariable name="Muw" valueReference="185" description="Pitch coefficient Muw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Muw" valueReference="188" description="Pitch coefficient Muw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="Mvv" valueReference="186" description="Pitch coefficient Mvv" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mvv" valueReference="189" description="Pitch coefficient Mvv" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.026"/>
     </ScalarVariable>
-    <ScalarVariable name="Mds" valueReference="187" description="Pitch coefficient Mds" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mds" valueReference="190" description="Pitch coefficient Mds" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.041"/>
     </ScalarVariable>
-    <ScalarVariable name="Mdb2" valueReference="188" description="Pitch coefficient Mdb/2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mdb2" valueReference="191" description="Pitch coefficient Mdb/2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0035"/>
     </ScalarVariable>
-    <ScalarVariable name="Mqn" valueReference="189" description="Pitch coefficient Mqn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mqn" valueReference="192" description="Pitch coefficient Mqn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0016"/>
     </ScalarVariable>
-    <ScalarVariable name="Mwn" valueReference="190" description="Pitch coefficient Mwn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mwn" valueReference="193" description="Pitch coefficient Mwn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0029"/>
     </ScalarVariable>
-    <ScalarVariable name="Mdsn" valueReference="191" description="Pitch coefficient Mdsn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Mdsn" valueReference="194" description="Pitch coefficient Mdsn" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0052"/>
     </ScalarVariable>
-    <ScalarVariable name="Npdot" valueReference="192" description="Yaw added inertia Npdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Npdot" valueReference="195" description="Yaw added inertia Npdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-3.4e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="Nrdot" valueReference="193" description="Yaw added inertia Nrdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nrdot" valueReference="196" description="Yaw added inertia Nrdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0034"/>
     </ScalarVariable>
-    <ScalarVariable name="Npq" valueReference="194" description="Yaw coefficient Npq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Npq" valueReference="197" description="Yaw coefficient Npq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.021"/>
     </ScalarVariable>
-    <ScalarVariable name="Nqr" valueReference="195" description="Yaw coefficient Nqr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nqr" valueReference="198" description="Yaw coefficient Nqr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0027"/>
     </ScalarVariable>
-    <ScalarVariable name="Nvdot" valueReference="196" description="Yaw added inertia Nvdot" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nvdot" valueReference="199" description="Yaw added inertia Nvdot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0012"/>
     </ScalarVariable>
-    <ScalarVariable name="Np" valueReference="197" description="Yaw coefficient Np" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Np" valueReference="200" description="Yaw coefficient Np" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.00084"/>
     </ScalarVariable>
-    <ScalarVariable name="Nr" valueReference="198" description="Yaw coefficient Nr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nr" valueReference="201" description="Yaw coefficient Nr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.016"/>
     </ScalarVariable>
-    <ScalarVariable name="Nvq" valueReference="199" description="Yaw coefficient Nvq" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nvq" valueReference="202" description="Yaw coefficient Nvq" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="Nwp" valueReference="200" description="Yaw coefficient Nwp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nwp" valueReference="203" description="Yaw coefficient Nwp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.017"/>
     </ScalarVariable>
-    <ScalarVariable name="Nwr" valueReference="201" description="Yaw coefficient Nwr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nwr" valueReference="204" description="Yaw coefficient Nwr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0074"/>
     </ScalarVariable>
-    <ScalarVariable name="Nv" valueReference="202" description="Yaw coefficient Nv" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nv" valueReference="205" description="Yaw coefficient Nv" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.0074"/>
     </ScalarVariable>
-    <ScalarVariable name="Nvw" valueReference="203" description="Yaw coefficient Nvw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nvw" valueReference="206" description="Yaw coefficient Nvw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.027"/>
     </ScalarVariable>
-    <ScalarVariable name="Ndr" valueReference="204" description="Yaw coefficient Ndr" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ndr" valueReference="207" description="Yaw coefficient Ndr" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.013"/>
     </ScalarVariable>
-    <ScalarVariable name="Nprop" valueReference="205" description="Yaw propeller torque coefficient Nprop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Nprop" valueReference="208" description="Yaw propeller torque coefficient Nprop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sensitivity_parameter" valueReference="206" description="A model parameter (e.g. Mds, alpha1): the outputs d_&lt;variable&gt;_d_parameter give the inverse solution&apos;s sensitivity to it (sensitivity models, dual numbers); empty = none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sensitivity_parameter" valueReference="209" description="A model parameter (e.g. Mds, alpha1): the outputs d_&lt;variable&gt;_d_parameter give the inverse solution&apos;s sensitivity to it (sensitivity models, dual numbers); empty = none" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="d_delta_r_d_parameter" valueReference="207" description="Sensitivity of delta_r [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_delta_r_d_parameter" valueReference="210" description="Sensitivity of delta_r [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_delta_s_d_parameter" valueReference="208" description="Sensitivity of delta_s [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_delta_s_d_parameter" valueReference="211" description="Sensitivity of delta_s [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_delta_bp_d_parameter" valueReference="209" description="Sensitivity of delta_bp [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_delta_bp_d_parameter" valueReference="212" description="Sensitivity of delta_bp [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_delta_bs_d_parameter" valueReference="210" description="Sensitivity of delta_bs [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_delta_bs_d_parameter" valueReference="213" description="Sensitivity of delta_bs [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_n_d_parameter" valueReference="211" description="Sensitivity of n [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_n_d_parameter" valueReference="214" description="Sensitivity of n [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_B_d_parameter" valueReference="212" description="Sensitivity of B [N] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_B_d_parameter" valueReference="215" description="Sensitivity of B [N] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_u_d_parameter" valueReference="213" description="Sensitivity of u [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_u_d_parameter" valueReference="216" description="Sensitivity of u [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_v_d_parameter" valueReference="214" description="Sensitivity of v [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_v_d_parameter" valueReference="217" description="Sensitivity of v [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_w_d_parameter" valueReference="215" description="Sensitivity of w [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_w_d_parameter" valueReference="218" description="Sensitivity of w [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_p_d_parameter" valueReference="216" description="Sensitivity of p [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_p_d_parameter" valueReference="219" description="Sensitivity of p [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_q_d_parameter" valueReference="217" description="Sensitivity of q [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_q_d_parameter" valueReference="220" description="Sensitivity of q [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_r_d_parameter" valueReference="218" description="Sensitivity of r [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_r_d_parameter" valueReference="221" description="Sensitivity of r [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_x_d_parameter" valueReference="219" description="Sensitivity of x [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_x_d_parameter" valueReference="222" description="Sensitivity of x [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_y_d_parameter" valueReference="220" description="Sensitivity of y [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_y_d_parameter" valueReference="223" description="Sensitivity of y [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_z_d_parameter" valueReference="221" description="Sensitivity of z [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_z_d_parameter" valueReference="224" description="Sensitivity of z [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_phi_d_parameter" valueReference="222" description="Sensitivity of phi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_phi_d_parameter" valueReference="225" description="Sensitivity of phi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_theta_d_parameter" valueReference="223" description="Sensitivity of theta [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_theta_d_parameter" valueReference="226" description="Sensitivity of theta [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="d_psi_d_parameter" valueReference="224" description="Sensitivity of psi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_psi_d_parameter" valueReference="227" description="Sensitivity of psi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
@@ -803,9 +815,6 @@
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
-      <Unknown index="208" dependencies=""/>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
       <Unknown index="211" dependencies=""/>
       <Unknown index="212" dependencies=""/>
       <Unknown index="213" dependencies=""/>
@@ -821,6 +830,9 @@
       <Unknown index="223" dependencies=""/>
       <Unknown index="224" dependencies=""/>
       <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -861,9 +873,6 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
       <Unknown index="211"/>
       <Unknown index="212"/>
       <Unknown index="213"/>
@@ -879,6 +888,9 @@
       <Unknown index="223"/>
       <Unknown index="224"/>
       <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

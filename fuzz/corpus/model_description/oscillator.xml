@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{8c4e810f-3df3-4a00-8276-176fa3c9f000}"
     description="Damped oscillator (C test FMU)" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Oscillator" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="Oscillator" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="m"/>
@@ -15,8 +16,12 @@
     <ScalarVariable name="u" valueReference="2" causality="input" variability="continuous"><Real start="0.0" unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="omega" valueReference="3" causality="parameter" variability="fixed" initial="exact"><Real start="2.0" unit="rad/s" displayUnit="Hz"/></ScalarVariable>
     <ScalarVariable name="zeta" valueReference="4" causality="parameter" variability="fixed" initial="exact"><Real start="0.1"/></ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="5" causality="local" variability="continuous" initial="calculated"><Real unit="m/s" derivative="1"/></ScalarVariable>
+    <ScalarVariable name="der(v)" valueReference="6" causality="local" variability="continuous" initial="calculated"><Real unit="m/s2" derivative="2"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs><Unknown index="1"/><Unknown index="2"/></Outputs>
+    <Derivatives><Unknown index="6"/><Unknown index="7"/></Derivatives>
+    <InitialUnknowns><Unknown index="6"/><Unknown index="7"/></InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
