@@ -14,12 +14,14 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// The FMU (FMI 2.0 Co-Simulation or Model Exchange, FMI 3.0 Co-Simulation; this host's binary).
+    /// The FMU (FMI 2.0 Co-Simulation or Model Exchange, FMI 3.0 Co-Simulation; this host's
+    /// binary). An FMU that ends the simulation early ends the run with its result and a note;
+    /// after a failure the rows so far are still written to --out.
     #[arg(value_name = "FMU")]
     fmu: PathBuf,
     /// The interface to run: co-simulation (the FMU steps itself) or model-exchange (invsim
-    /// integrates its derivatives by fixed-step RK4). Default: co-simulation where the FMU
-    /// offers it.
+    /// integrates its derivatives with --solver, handling its events). Default: co-simulation
+    /// where the FMU offers it.
     #[arg(long, value_name = "KIND", value_parser = ["co-simulation", "model-exchange"])]
     interface: Option<String>,
     /// Model Exchange solver: rk4 (fixed step, the default: exact for polynomial motions and
