@@ -252,3 +252,47 @@ fn interfaces_not_yet_imported_are_refused_with_a_clear_message() {
         assert!(e.contains(expect), "{model}: {e}");
     }
 }
+
+#[test]
+fn a_system_ends_where_a_component_ends_the_simulation() {
+    use invsim::import::cosim::{CosimOptions, cosim};
+    use invsim::import::system::System;
+    let dir = std::env::temp_dir().join(format!("invsim-reference-{}-system", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("stair.json");
+    let fmu = |m: &str| dir_of(m).display().to_string().replace('\\', "/");
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"components": [{{"name": "stair", "fmu": "{}"}}, {{"name": "ode", "fmu": "{}"}}],
+               "connections": [], "stop": 12, "step": 0.2}}"#,
+            fmu("Stair"),
+            fmu("Dahlquist")
+        ),
+    )
+    .unwrap();
+    let sys = System::load(&path).unwrap();
+    let o = CosimOptions {
+        outputs: Some(vec!["stair.counter".into(), "ode.x".into()]),
+        ..CosimOptions::default()
+    };
+    let (r, log) = cosim(&sys, &o).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let last = r.rows.last().unwrap();
+    // Stair completes the step to 9 s and ends there (counter 10); so does the system.
+    assert_eq!((last[0], last[1]), (9.0, 10.0), "{last:?}");
+    assert!(
+        (last[2] - (-9.0f64).exp()).abs() < 1e-3,
+        "Dahlquist x(9) = {}",
+        last[2]
+    );
+    assert!(
+        log.iter()
+            .any(|l| l.contains("stair ended the simulation at t = 9 s")),
+        "{log:?}"
+    );
+}
+
+fn dir_of(model: &str) -> PathBuf {
+    dir().join("fmi2").join(format!("{model}.fmu"))
+}

@@ -172,8 +172,31 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
                 q.clear();
             }
         }
-        for i in insts.iter_mut() {
-            i.do_step(t, next - t)?;
+        let mut ended: Option<(String, f64)> = None;
+        for (ci, i) in insts.iter_mut().enumerate() {
+            if let Some(last) = i.do_step_or_end(t, next - t)? {
+                let reached = ended.as_ref().map_or(next, |e| e.1).min(last);
+                ended = Some((system.components[ci].name.clone(), reached));
+            }
+        }
+        if let Some((who, reached)) = ended {
+            // A component that ended takes no more inputs: stop here. Where it completed the
+            // step, every component reached its end, and the row there is kept.
+            let whole = (next - reached).abs() <= 1e-9 * next.abs().max(1.0);
+            if whole {
+                rows.push(sample(&mut insts, next)?);
+            }
+            let note = format!(
+                "{who} ended the simulation at t = {reached} s (in the step from {t} s): the \
+                 system's result ends at t = {} s, the last point every component reached",
+                if whole { next } else { t }
+            );
+            progress.done();
+            log.push(note);
+            for i in insts.iter_mut() {
+                i.terminate()?;
+            }
+            return Ok((Results { names, rows }, log));
         }
         for (from, to, q) in &relays {
             let left = q.lock().map(|q| q.len()).unwrap_or(0);
