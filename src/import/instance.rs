@@ -905,34 +905,17 @@ impl Instance {
             ))
         })
     }
+    /// One communication step, which must complete: an FMU that ends the simulation in it is an
+    /// error here ([`Instance::do_step_or_end`] takes that as an end).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<c_int, ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
-            let s = unsafe {
-                (v3.do_step)(
-                    self.c,
-                    t,
-                    h,
-                    true,
-                    &mut event,
-                    &mut terminate,
-                    &mut early,
-                    &mut last,
-                )
-            };
-            let s = self.check("fmi3DoStep", s)?;
-            if terminate {
-                return Err(ImportError::Usage(format!(
-                    "{}: fmi3DoStep from t = {t} s asks to terminate the simulation \
-                     (terminateSimulation = true, last successful time {last} s)",
-                    self.name
-                )));
-            }
-            return Ok(s);
+        match self.do_step_or_end(t, h)? {
+            None => Ok(crate::fmi2_types::status::OK),
+            Some(last) => Err(ImportError::Usage(format!(
+                "{}: the step from t = {t} s ended the simulation (the FMU asks to terminate; \
+                 last successful time {last} s)",
+                self.name
+            ))),
         }
-        let cs = self.cs("fmi2DoStep")?;
-        let s = unsafe { (cs.do_step)(self.c, t, h, 1) };
-        self.check("fmi2DoStep", s)
     }
 
     /// One communication step that the FMU may end the simulation in: `Ok(None)` when the step
