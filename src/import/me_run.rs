@@ -255,8 +255,8 @@ pub(crate) struct Integrator {
     next_event: Option<f64>,
     solver: Solver,
     event_tolerance: f64,
-    /// RK4's grid (start + k step).
-    grid: Option<crate::simulation::Grid>,
+    /// Where RK4's grid starts (its points are start + k step).
+    grid_start: f64,
     /// Dormand-Prince: the step to try next.
     h_try: f64,
     /// Events handled so far.
@@ -291,10 +291,7 @@ impl Integrator {
             next_event: (info.next_event_time_defined != 0).then_some(info.next_event_time),
             solver,
             event_tolerance,
-            grid: match solver {
-                Solver::Rk4 { step } => Some(crate::simulation::Grid::new(start, step)),
-                Solver::Dopri45 { .. } => None,
-            },
+            grid_start: start,
             h_try: match solver {
                 Solver::Dopri45 { max_step, .. } => max_step.min(1e-3 * (stop - start).max(1e-6)),
                 Solver::Rk4 { step } => step,
@@ -404,8 +401,8 @@ impl Integrator {
     fn solver_step(&mut self, ode: &mut Ode, target: f64) -> Result<(f64, Vec<f64>), ImportError> {
         let (t, x) = (self.t, &self.x);
         match self.solver {
-            Solver::Rk4 { .. } => {
-                let g = self.grid.as_ref().expect("RK4 has a grid");
+            Solver::Rk4 { step } => {
+                let g = crate::simulation::Grid::new(self.grid_start, step);
                 // The grid's substeps (their start and length exactly as the crate's own runs
                 // take them), cut at an event time off the grid.
                 let (t0, len) = match g.substeps(t, target).next() {
