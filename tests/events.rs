@@ -102,6 +102,17 @@ fn run(fmu: &Path, o: Options) -> (Results, Outcome) {
     simulate_run(&fmu, &o).unwrap()
 }
 
+/// `invsim simulate FMU --set SET --out OUT`, as a user runs it.
+fn simulate_cli(fmu: &Path, set: &str, out: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_invsim"))
+        .args(["simulate", "--set", set])
+        .arg(fmu)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
 fn col(r: &Results, name: &str) -> usize {
     r.names.iter().position(|n| n == name).unwrap()
 }
@@ -269,13 +280,7 @@ fn events_that_never_settle_fail_clearly_and_keep_the_rows_before() {
 
     // Through the CLI: the error names the FMU and the cause, the rows so far are written.
     let out_csv = dir.join("out.csv");
-    let out = Command::new(env!("CARGO_BIN_EXE_invsim"))
-        .args(["simulate", "--set", "k1=-1"])
-        .arg(&fmu)
-        .arg("--out")
-        .arg(&out_csv)
-        .output()
-        .unwrap();
+    let out = simulate_cli(&fmu, "k1=-1", &out_csv);
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
@@ -327,13 +332,7 @@ fn the_cli_writes_the_rows_before_a_failure_and_says_where_they_are() {
     let dir = scratch_dir::Scratch::new("events", "cli");
     let fmu = build(&dir, None);
     let out_csv = dir.join("out.csv");
-    let out = Command::new(env!("CARGO_BIN_EXE_invsim"))
-        .args(["simulate", "--set", "never_settle=1"])
-        .arg(&fmu)
-        .arg("--out")
-        .arg(&out_csv)
-        .output()
-        .unwrap();
+    let out = simulate_cli(&fmu, "never_settle=1", &out_csv);
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
@@ -347,13 +346,7 @@ fn the_cli_writes_the_rows_before_a_failure_and_says_where_they_are() {
     );
     assert!(csv.lines().count() > 100);
     // A run the FMU ends itself: a note, and success.
-    let out = Command::new(env!("CARGO_BIN_EXE_invsim"))
-        .args(["simulate", "--set", "stop_after=1"])
-        .arg(&fmu)
-        .arg("--out")
-        .arg(&out_csv)
-        .output()
-        .unwrap();
+    let out = simulate_cli(&fmu, "stop_after=1", &out_csv);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{err}");
     assert!(

@@ -964,12 +964,6 @@ impl Instance {
         Ok(None)
     }
 
-    /// Model Exchange: fmi2NewDiscreteStates until the FMU needs no more (at most 100 rounds),
-    /// then whether it asks to terminate.
-    pub fn settle_discrete_states(&mut self) -> Result<bool, ImportError> {
-        Ok(self.event_iteration(100)?.terminate_simulation != 0)
-    }
-
     /// Model Exchange, in event mode: fmi2NewDiscreteStates until the FMU needs no new round
     /// or asks to terminate (at most `rounds` rounds; more is an error that says the events do
     /// not settle), returning the last event info (next time event, states changed, ...).

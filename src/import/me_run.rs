@@ -50,11 +50,17 @@ struct Ode<'a> {
 }
 
 impl Ode<'_> {
-    fn f(&mut self, t: f64, x: &[f64]) -> Result<Vec<f64>, ImportError> {
+    /// Put the FMU at (t, x).
+    fn at(&mut self, t: f64, x: &[f64]) -> Result<(), ImportError> {
         self.inst.set_time(t)?;
         if self.nx > 0 {
             self.inst.set_continuous_states(x)?;
         }
+        Ok(())
+    }
+
+    fn f(&mut self, t: f64, x: &[f64]) -> Result<Vec<f64>, ImportError> {
+        self.at(t, x)?;
         let mut dx = vec![0.0; self.nx];
         if self.nx > 0 {
             self.inst.get_derivatives(&mut dx)?;
@@ -64,10 +70,7 @@ impl Ode<'_> {
 
     /// The event indicators at (t, x) (the FMU is left at that point).
     fn z(&mut self, t: f64, x: &[f64]) -> Result<Vec<f64>, ImportError> {
-        self.inst.set_time(t)?;
-        if self.nx > 0 {
-            self.inst.set_continuous_states(x)?;
-        }
+        self.at(t, x)?;
         let mut z = vec![0.0; self.nz];
         if self.nz > 0 {
             self.inst.get_event_indicators(&mut z)?;
