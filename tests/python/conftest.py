@@ -8,8 +8,10 @@ is exported for one case: `fmus["paper-5.2a"]` exports the case's FMU on first u
 import csv
 import math
 import os
+import platform
 import shutil
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -21,6 +23,11 @@ from fmpy.fmi2 import FMU2Slave
 ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(os.environ.get("INVSIM_BIN", ROOT / "target" / "debug" / "invsim")).resolve()
 FMU_DIR = Path(os.environ.get("INVSIM_FMU_DIR", ROOT / "target" / "fmu")).resolve()
+# The FMU Compliance Checker, vendored with its licence (an x86_64 Linux binary).
+CHECKER = ROOT / "tests" / "tools" / "fmuCheck" / "fmuCheck.linux64"
+CHECKER_RUNS = sys.platform.startswith("linux") and platform.machine() == "x86_64"
+needs_checker = pytest.mark.skipif(
+    not CHECKER_RUNS, reason=f"the vendored FMU Compliance Checker runs on x86_64 Linux only ({CHECKER})")
 CASES = ["paper-4.1", "paper-4.2", "paper-4.3", "paper-5.1a", "paper-5.1b",
          "paper-5.2a", "paper-5.2b", "paper-5.3"]
 
@@ -185,3 +192,19 @@ def slave_factory(fmus):
             s.free()
         except Exception:
             pass
+
+
+# The test command (scripts/test, as CI runs it) sets INVSIM_NO_SKIP=1: there a skipped test is a
+# failure, because every tool and platform a test needs is installed or built by the command
+# itself. Run by hand, a skip stays a skip with its reason printed (-rs).
+NO_SKIP = os.environ.get("INVSIM_NO_SKIP") == "1"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if NO_SKIP and report.skipped and not hasattr(report, "wasxfail"):
+        reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+        report.outcome = "failed"
+        report.longrepr = f"skipped under INVSIM_NO_SKIP=1 (the test command allows no skip): {reason}"

@@ -1,7 +1,7 @@
-"""The FMU Compliance Checker (modelica-tools' fmuCheck, beside the checkout in
-../shared/tools) on both FMUs and on per-case exports: with its default options (500 output
-points, time accumulated by the checker: ragged steps) and with -h 0.1 -s 60, no warning, no
-error, and the run reaches its stop time."""
+"""The FMU Compliance Checker (modelica-tools' fmuCheck, vendored in tests/tools/fmuCheck) on
+both FMUs and on per-case exports: with its default options (500 output points, time accumulated
+by the checker: ragged steps) and with -h 0.1 -s 60, no warning, no error, and the run reaches
+its stop time."""
 
 import re
 from pathlib import Path
@@ -9,13 +9,10 @@ from pathlib import Path
 import pytest
 from fmpy import read_model_description
 
-from conftest import ROOT
-
-CHECKER = ROOT.parent / "shared" / "tools" / "fmuCheck.linux64"
+from conftest import CHECKER, needs_checker
 
 
-@pytest.mark.skipif(not CHECKER.exists(),
-                    reason=f"the FMU Compliance Checker is not installed at {CHECKER}")
+@needs_checker
 @pytest.mark.parametrize("kind", ["forward", "inverse", "paper-5.2a-guided", "paper-4.2"])
 @pytest.mark.parametrize("options", [[], ["-h", "0.1", "-s", "60"]], ids=["defaults", "h0.1"])
 def test_fmucheck_finds_nothing_and_reaches_the_stop_time(fmus, kind, options, tmp_path):

@@ -17,7 +17,7 @@ from fmpy import extract
 
 from conftest import ROOT, kept_logger
 
-CHECKER = ROOT.parent / "shared" / "tools" / "fmuCheck.linux64"
+from conftest import CHECKER, needs_checker
 
 RPM = 2 * math.pi / 60
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -166,8 +166,7 @@ def _call(fmu, name, *args):
     return status
 
 
-@pytest.mark.skipif(not CHECKER.exists(),
-                    reason=f"the FMU Compliance Checker is not installed at {CHECKER}")
+@needs_checker
 def test_fmucheck_runs_npsauv_as_model_exchange(fmus, tmp_path):
     out, log = tmp_path / "out.csv", tmp_path / "log.txt"
     unpack = tmp_path / "unpack"

@@ -214,7 +214,7 @@ def test_the_inverse_fmu_of_the_tank_is_valid_and_equals_the_cli(tmp_path):
     from fmpy import read_model_description, simulate_fmu
     from fmpy.validation import validate_fmu
     from conftest import start_values
-    from test_fmucheck import CHECKER
+    from conftest import CHECKER, CHECKER_RUNS
 
     case = write_case(tmp_path / "tank.json", tank_case(c_fmus()["Tank"], 100))
     out = run_cli("export", "--case", case, "--out", str(tmp_path / "fmu"))
@@ -269,14 +269,15 @@ def test_the_inverse_fmu_of_the_tank_is_valid_and_equals_the_cli(tmp_path):
     slave.freeInstance()
     assert runs[0] == runs[1], runs
     assert abs(runs[0] - refs[100]["q_in"][-1]) < 1e-9 * np.ptp(refs[100]["q_in"]), runs
-    if CHECKER.exists():
-        log = tmp_path / "check.txt"
-        r = subprocess.run([str(CHECKER), "-k", "cs", "-l", "3", "-e", str(log),
-                            "-o", str(tmp_path / "check.csv"), fmu],
-                           capture_output=True, text=True, cwd=tmp_path, timeout=600)
-        text = log.read_text()
-        assert r.returncode == 0, text[-3000:]
-        assert "0 warning(s) and error(s)" in text and "0 Error(s)" in text, text[-3000:]
+    if not CHECKER_RUNS:
+        pytest.skip(f"the vendored FMU Compliance Checker runs on x86_64 Linux only ({CHECKER})")
+    log = tmp_path / "check.txt"
+    r = subprocess.run([str(CHECKER), "-k", "cs", "-l", "3", "-e", str(log),
+                        "-o", str(tmp_path / "check.csv"), fmu],
+                       capture_output=True, text=True, cwd=tmp_path, timeout=600)
+    text = log.read_text()
+    assert r.returncode == 0, text[-3000:]
+    assert "0 warning(s) and error(s)" in text and "0 Error(s)" in text, text[-3000:]
 
 
 def test_analyse_predicts_the_tank_s_gain_limit_on_both_sides(tmp_path):

@@ -51,6 +51,16 @@ def platforms_built():
     return {p.name for p in Path(PLATFORMS).iterdir() if p.is_dir()} if PLATFORMS else set()
 
 
+ALL_PLATFORMS = {"linux64", "win64", "aarch64-linux", "darwin64"}
+
+
+def test_every_platform_is_cross_built():
+    """INVSIM_PLATFORMS names a folder scripts/cross-build filled: all four platforms are in it
+    (a missing toolchain is a failure here, not a quietly thinner FMU)."""
+    missing = ALL_PLATFORMS - platforms_built()
+    assert not missing, f"scripts/cross-build did not build {sorted(missing)} into {PLATFORMS}"
+
+
 @pytest.fixture(scope="module")
 def masters(tmp_path_factory):
     """The C master for each platform: (command prefix, master path, unpack folder)."""
@@ -151,8 +161,7 @@ def test_every_paper_case_gives_linux64_s_bits_under_wine_and_qemu(fmus, masters
 
 
 def test_the_linux64_binary_needs_glibc_2_28_at_most():
-    if "linux64" not in platforms_built():
-        pytest.skip("no cross-built linux64 (scripts/cross-build linux64 needs cargo-zigbuild)")
+    assert "linux64" in platforms_built(), "no cross-built linux64 (scripts/cross-build linux64)"
     so = Path(PLATFORMS) / "linux64" / "libinvsim.so"
     dump = subprocess.run(["objdump", "-T", str(so)], capture_output=True, text=True,
                           check=True).stdout
@@ -165,8 +174,7 @@ def test_the_linux64_binary_needs_glibc_2_28_at_most():
 
 
 def test_the_fmi3_export_packs_each_binary_under_its_platform_tuple(tmp_path):
-    if not {"win64", "aarch64-linux", "darwin64"} <= platforms_built():
-        pytest.skip("not every platform is cross-built")
+    assert ALL_PLATFORMS <= platforms_built(), "not every platform is cross-built"
     import zipfile
     subprocess.run([str(BIN), "export", "--fmi", "3", "--case", "paper-5.2a", "--out",
                     str(tmp_path), "--platforms", PLATFORMS], check=True, capture_output=True)
@@ -180,8 +188,7 @@ def test_the_fmi3_export_packs_each_binary_under_its_platform_tuple(tmp_path):
 
 
 def test_the_darwin64_binary_is_universal_with_the_fmi_functions_in_both_slices():
-    if "darwin64" not in platforms_built():
-        pytest.skip("no darwin64 (scripts/cross-build darwin64 needs cargo-zigbuild and zig)")
+    assert "darwin64" in platforms_built(), "no darwin64 (scripts/cross-build darwin64)"
     dylib = Path(PLATFORMS) / "darwin64" / "libinvsim.dylib"
     lipo = shutil.which("llvm-lipo") or "/usr/bin/llvm-lipo-14"
     info = subprocess.run([lipo, "-info", str(dylib)], capture_output=True, text=True,
