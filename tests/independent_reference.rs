@@ -196,5 +196,8 @@ fn a_twenty_percent_error_in_zw_is_caught() {
     let w = worst(&reference, &ours);
     let d = w.iter().map(|x| x.0).fold(0.0, f64::max);
     println!("Zw x 1.2: largest relative difference {d:.3e}");
-    assert!(d > 1e3 * TOLERANCE, "Zw x 1.2 moved the run by only {d:.3e}");
+    assert!(
+        d > 1e3 * TOLERANCE,
+        "Zw x 1.2 moved the run by only {d:.3e}"
+    );
 }
