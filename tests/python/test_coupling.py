@@ -1,14 +1,14 @@
 """NpsAuvInverse driving NpsAuv: the chained verification with held inputs and with the input
 derivatives passed on (first-order hold), and the same systems under libcosim."""
 
+import json
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import CASES
+from conftest import CASES, run_cli
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -39,41 +39,46 @@ def chained(slave_factory, case, derivatives, h=0.1):
     return worst
 
 
-REPORT = {}
-
-
-@pytest.fixture(scope="module", autouse=True)
-def write_report():
-    """The largest differences per case, for the README and the closing note."""
-    yield
-    if REPORT:
-        out = Path(__file__).resolve().parents[2] / "target" / "chained-report.txt"
-        out.parent.mkdir(exist_ok=True)
-        lines = ["case, state: largest |forward - inverse| with held inputs / with input derivatives"]
-        for case, (held, ramp) in REPORT.items():
-            for s in STATES:
-                lines.append(f"{case} {s}: {held[s]:.3e} / {ramp[s]:.3e}")
-        out.write_text("\n".join(lines) + "\n")
+# A bound on each loop output's deviation with the first-order hold (SI units: m/s, rad, rad/s):
+# for u and the angles the loop's a priori error bound (actuator limit / gain) with room for the
+# coupling; for the rates five times the 0.01 rad/s step of the section 4 cases, which no hold
+# follows within an interval (the derivative of the clipped transient is extrapolated: 0.028
+# rad/s measured in 4.1).
+RAMP_BOUND = {"u": 0.01, "q": 0.05, "r": 0.05,
+              "theta": math.radians(1.0), "psi": math.radians(1.0)}
 
 
 @pytest.mark.parametrize("case", CASES)
-def test_chained_inverse_drives_forward(slave_factory, case):
+def test_chained_inverse_drives_forward(slave_factory, case, tmp_path):
     held = chained(slave_factory, case, False)
     ramp = chained(slave_factory, case, True)
-    REPORT[case] = (held, ramp)
     deg = 180 / math.pi
     print(f"\n{case}: largest |forward - inverse|, held / first-order hold: "
           + ", ".join(f"{s} {held[s] * (deg if s in ('phi', 'theta', 'psi') else 1):.2e} / "
                       f"{ramp[s] * (deg if s in ('phi', 'theta', 'psi') else 1):.2e}"
                       for s in ["u", "theta", "psi", "y", "z"]))
-    # The forward model follows the inverse solution.
-    assert held["u"] < 0.05 and ramp["u"] < 0.05
-    if case == "paper-5.1a":
-        assert held["theta"] >= 10 * ramp["theta"], (held["theta"], ramp["theta"])
+    # With held inputs the forward FMU is the CLI's replay with the inputs held over the 0.1 s
+    # interval: each loop output's largest deviation from the inverse solution is the summary's
+    # replay_interval max_vs_inverse (computed by other code: the crate's replay, not an FMU).
+    summary = tmp_path / "summary.json"
+    run_cli("inverse", case, "--out", str(tmp_path / "run.csv"), "--summary", str(summary), "-q")
+    s = json.loads(summary.read_text())
+    for key, loop in s["loops"].items():
+        out = loop["output"]
+        want = s["replay_interval"][key]["max_vs_inverse"]
+        assert abs(held[out] - want) <= 1e-6 * want + 1e-12, (case, out, held[out], want)
+        # The first-order hold keeps every loop output within its a priori bound.
+        assert ramp[out] < RAMP_BOUND[out], (case, out, ramp[out])
+    # Passing the derivatives on removes most of the manoeuvre's coupling error where the
+    # requirement moves smoothly (the section 5 angle loops; 5.1b saturates, so only 5x).
+    better = {"paper-5.1a": ("theta", 10), "paper-5.1b": ("theta", 4), "paper-5.2a": ("psi", 10),
+              "paper-5.2b": ("psi", 10)}
+    if case in better:
+        out, factor = better[case]
+        assert held[out] >= factor * ramp[out], (held[out], ramp[out])
     if case == "paper-5.2a":
-        assert held["psi"] >= 10 * ramp["psi"], (held["psi"], ramp["psi"])
-        # mission: held inputs put the heading about 0.12 deg off.
-        assert 0.05 < held["psi"] * 180 / math.pi < 0.3
+        # Held inputs put the heading about 0.12 deg off (the README's coupling table).
+        assert 0.05 < held["psi"] * deg < 0.3
 
 
 def test_libcosim_runs_the_inverse_alone_like_fmpy(fmus):
