@@ -47,10 +47,15 @@ fn surge_gain_prediction_matches_the_nonlinear_runs() {
     let base = case("paper-4.1", &[]);
     let an = predicted(&base);
     let g = an.max_stable_gain[0].unwrap();
-    // mission.md: fast pole K M^-1_11 eta_p |Tnu| u; limit |lambda h| = 2.785 -> about 1.11e5 at 5 m/s.
+    // docs/method.md: the surge loop's fast pole is K M^-1_11 eta_p |Tnu| u at the trim, and RK4
+    // at h is stable to |lambda h| = 2.7853. With M^-1_11 = 1.662e-4 (MSS classic's 4-digit
+    // inverse, docs/model.md section 7: within 3.5e-4 of the exact one), eta_p = 0.7,
+    // Tnu = rho D^3 alpha2 and the trim u0 = 4.998597 m/s:
+    let pole_per_gain = 1.662e-4 * 0.7 * (1000.0 * 0.3_f64.powi(3) * 0.16) * 4.998597;
+    let g_expected = 2.785293563 / (0.01 * pole_per_gain);
     assert!(
-        (g - 1.109e5).abs() < 0.01e5,
-        "largest stable surge gain {g}"
+        (g - g_expected).abs() < 1e-3 * g_expected,
+        "largest stable surge gain {g}, expected {g_expected}"
     );
     assert!(g > 1e5 && g < 1.2e5, "1e5 is stable but close to the limit");
     outcome(&case(
@@ -105,9 +110,11 @@ fn step_prediction_matches_the_nonlinear_runs() {
     outcome(&case("paper-4.1", &[("step", "0.005".into())])).unwrap();
     // The eigenvalue behind the limit is the surge loop's.
     assert_eq!(an.fastest[0].1, Some(0));
+    // ... and is the fast pole above at the paper's gain, K = 1e5.
+    let pole = -1e5 * 1.662e-4 * 0.7 * (1000.0 * 0.3_f64.powi(3) * 0.16) * 4.998597;
     assert!(
-        (an.fastest[0].0.re + 251.3).abs() < 1.0,
-        "{:?}",
+        (an.fastest[0].0.re - pole).abs() < 1e-3 * pole.abs(),
+        "{:?} vs {pole}",
         an.fastest[0]
     );
 }

@@ -210,6 +210,7 @@ fn help_and_params_listing() {
 fn inverse_writes_histories_summary_and_plot() {
     let d = tmpdir("inverse");
     let (csv, json, png) = (d.join("o.csv"), d.join("s.json"), d.join("p.png"));
+    let started = std::time::Instant::now();
     let (code, stdout, stderr) = invsim(&[
         "inverse",
         "paper-5.2a",
@@ -220,6 +221,7 @@ fn inverse_writes_histories_summary_and_plot() {
         "--plot",
         png.to_str().unwrap(),
     ]);
+    let process_s = started.elapsed().as_secs_f64();
     assert_eq!(code, 0, "{stderr}");
     assert!(
         stdout.contains("paper-5.2a") && stdout.contains("replay"),
@@ -238,7 +240,9 @@ fn inverse_writes_histories_summary_and_plot() {
     assert!(s["loops"]["loop2"]["max_error"].as_f64().unwrap() > 0.0);
     assert!(s["replay_step"]["loop2"]["max_vs_reference"].is_number());
     assert!(s["replay_interval"]["loop2"]["max_vs_inverse"].is_number());
-    assert!(s["wall_time_s"].as_f64().unwrap() > 0.0);
+    // The run's own wall time: positive, and within the whole process's.
+    let wall = s["wall_time_s"].as_f64().unwrap();
+    assert!(wall > 0.0 && wall < process_s, "{wall} s of {process_s} s");
     let y = s["figures"]["max_abs_y_m"].as_f64().unwrap();
     assert!((28.0..36.0).contains(&y));
     let png_bytes = fs::read(&png).unwrap();
@@ -597,16 +601,22 @@ fn the_original_propulsion_trims_from_its_flat_start() {
     let u0 = s["initial_state"]["u"].as_f64().unwrap();
     assert!((u0 - 1.0).abs() < 1e-3, "{u0}");
     assert!((n0 - u0 / 0.012).abs() < 1e-9 * n0, "{n0} {u0}");
-    // At 2 m/s it needs 1592 rpm, above the 1500 rpm limit: an error that says so.
+    // At 2 m/s it needs 1590 rpm, above the 1500 rpm limit: an error that says so. The value is
+    // the closed-loop trim with u* = 0.012 n: u0 = K 2 / (K + 1 / 0.012) at K = 1e5, and
+    // n = K (2 - u0) = 166.5 rad/s.
     let (code, _, err) = invsim(&["inverse", "paper-5.1a", "--set", "propulsion=original"]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("loop 1 needs actuator value 166.5"), "{err}");
+    let k = 1e5;
+    let n_trim = k * (2.0 - k * 2.0 / (k + 1.0 / 0.012));
+    let expected = format!("loop 1 needs actuator value {n_trim:.1}");
+    assert!(err.contains(&expected), "{expected} in {err}");
 }
 
 #[test]
 fn the_stability_warning_looks_along_the_run_not_only_at_the_start() {
     // At a 0.02 s step paper-5.1a is stable at t = 0 and diverges at 8.32 s: the warning comes
-    // from the closed loop linearised along the run, before the divergence.
+    // from the closed loop linearised along the run, before the divergence. (Regression pins:
+    // the times are this model's, the first 1 s check point and the step the run stops at.)
     let (code, _, err) = invsim(&["inverse", "paper-5.1a", "--step", "0.02", "-q"]);
     assert_eq!(code, 2, "{err}");
     let warn = err

@@ -99,7 +99,10 @@ fn guid_follows_the_content() {
     assert_ne!(a.guid, b.guid);
     assert!(a.xml.contains(&format!("guid=\"{}\"", a.guid)));
     assert_ne!(guid_of("x"), guid_of("y"));
-    assert_eq!(guid_of("x"), guid_of("x"));
+    // The GUID is the FNV-1a 128-bit hash of the description: the empty text gives the hash's
+    // offset basis, and "a" its published test vector (both from the FNV specification).
+    assert_eq!(guid_of(""), "{6c62272e-07bb-0142-62b8-21756295c58d}");
+    assert_eq!(guid_of("a"), "{d228cb69-6f1a-8caf-7891-2b704e4a8964}");
     assert_eq!(a.guid.len(), 38);
 }
 

@@ -55,16 +55,18 @@ const MD: &str = r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" m
 
 #[test]
 fn malicious_and_broken_archives_are_refused_clearly() {
+    let _g = SERIAL.lock().unwrap();
     let d = scratch("bad");
-    let outside = std::env::temp_dir().join("invsim-evil.txt");
+    // Named after this process: parallel runs of the suite never share the file.
+    let evil = format!("invsim-evil-{}.txt", std::process::id());
+    let outside = std::env::temp_dir().join(&evil);
     let _ = std::fs::remove_file(&outside);
+    let slip = format!("../../{evil}");
+    let absolute = format!("/tmp/{evil}");
     let v1 = MD.replace("2.0\"", "1.0\"");
     let cases: Vec<(Vec<Entry>, &str)> = vec![
-        (vec![Entry::File("../../invsim-evil.txt", b"x")], "zip-slip"),
-        (
-            vec![Entry::File("/tmp/invsim-evil.txt", b"x")],
-            "absolute path",
-        ),
+        (vec![Entry::File(&slip, b"x")], "zip-slip"),
+        (vec![Entry::File(&absolute, b"x")], "absolute path"),
         (
             vec![Entry::Link("binaries/linux64/M.so", "/etc/passwd")],
             "symbolic link",
@@ -165,11 +167,9 @@ fn own_fmu(dir: &Path) -> PathBuf {
     invsim::package::build_fmu(d, &lib, dir).unwrap()
 }
 
-fn rss_kib() -> u64 {
-    let s = std::fs::read_to_string("/proc/self/statm").unwrap();
-    let pages: u64 = s.split_whitespace().nth(1).unwrap().parse().unwrap();
-    pages * 4
-}
+#[path = "common/rss.rs"]
+mod rss;
+use rss::rss_kib;
 
 #[test]
 fn instances_are_freed_and_the_library_unloaded_on_every_path() {

@@ -51,6 +51,7 @@ fn the_pop_up_with_rate_feedback_saturates_once_and_does_not_swing() {
     let s = &paper.swings;
     assert_eq!(s.len(), 2, "{s:?}");
     assert_eq!((s[0].actuator, s[0].from), (DELTA_S, -1));
+    // Regression pin: the README's swing times (the section on output-rate feedback).
     assert!((s[0].left_at - 18.87).abs() < 0.015 && (s[0].reached_at - 19.10).abs() < 0.015);
     // With the rate term: one interval, no swing, pitch tracked no worse.
     assert_eq!(
@@ -116,8 +117,12 @@ fn the_rate_gain_prediction_matches_the_nonlinear_runs() {
         an.rate[0].is_none(),
         "u -> n: relative degree one, no rate term"
     );
-    // The built-in case uses the suggestion for damping 0.7.
-    assert!((advice.suggested - 30.3).abs() < 0.05, "{advice:?}");
+    // The built-in rate case carries the suggestion for damping 0.7 (to its 3 digits).
+    let built_in = Case::load("paper-5.1b-rate").unwrap().file.loops[2].rate_gain;
+    assert!(
+        (advice.suggested - built_in).abs() < 0.05,
+        "{advice:?} vs {built_in}"
+    );
     assert!(advice.suggested_stable);
     let max = advice.max_stable.expect("a bound at h = 0.01 s");
     let below = format!("{}", 0.8 * max);

@@ -79,11 +79,9 @@ fn sixty_four_instances_on_eight_threads_match_sequential_runs() {
     assert_ne!(sequential[0], sequential[1]);
 }
 
-fn rss_kib() -> u64 {
-    let s = std::fs::read_to_string("/proc/self/statm").unwrap();
-    let pages: u64 = s.split_whitespace().nth(1).unwrap().parse().unwrap();
-    pages * 4
-}
+#[path = "common/rss.rs"]
+mod rss;
+use rss::rss_kib;
 
 /// One full life of an instance: instantiate, initialise, step, save and restore an FMU state,
 /// terminate, free.

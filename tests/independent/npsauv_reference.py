@@ -2,7 +2,8 @@
 """An independent implementation of the NPS AUV II forward model, for the crate's tests.
 
 Written from the model's specification (docs/model.md: Healey & Lienard 1993 in the 12-state form
-of MSS classic npsauv.m, with Murray-Smith's bilinear propeller) without reading the crate's code:
+of MSS classic npsauv.m, with Murray-Smith's bilinear propeller; the 4-digit inverse mass matrix
+below is MSS classic's, as data) without reading the crate's code:
 plain NumPy, one function for the derivative, fixed-step RK4 with the inputs held over each step
 (sampled at the step's start, as a zero-order hold). It exists so that the crate's forward model is
 compared with something that is not itself.

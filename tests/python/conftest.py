@@ -71,6 +71,12 @@ def start_values(md, reverse=False):
     return dict(reversed(list(out.items()))) if reverse else out
 
 
+def surge_trim(u_ref, gain=1e5, d=0.30, alpha1=0.019, alpha2=-0.16):
+    """The surge loop's closed-loop trim speed for a speed requirement u_ref [m/s] with the bilinear
+    propeller: u0 = K u_ref / (K + |alpha2| / (D alpha1)) (docs/method.md, the closed-loop trim)."""
+    return gain * u_ref / (gain + abs(alpha2) / (d * alpha1))
+
+
 def run_cli(*args):
     """Run invsim; return its stdout."""
     return subprocess.run([str(BIN), *args], check=True, capture_output=True, text=True).stdout

@@ -21,31 +21,34 @@ from fmpy.validation import validate_fmu
 
 from conftest import BIN, CASES, FMU_DIR, ROOT, read_csv
 
-FMU3_DIR = FMU_DIR.parent / "fmu3"
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
 
 
 class Fmu3Paths(dict):
-    """FMI 3 FMU paths by kind or case (exported when first asked for)."""
+    """FMI 3 FMU paths by kind or case (exported into `folder` when first asked for)."""
+
+    def __init__(self, folder, paths):
+        super().__init__(paths)
+        self.folder = folder
 
     def __missing__(self, case):
-        path = FMU3_DIR / f"NpsAuvInverse-{case}.fmu"
+        path = self.folder / f"NpsAuvInverse-{case}.fmu"
         if not path.exists():
             subprocess.run([str(BIN), "export", "--fmi", "3", "--host-only", "--case", case,
-                            "--out", str(FMU3_DIR)], check=True, capture_output=True)
+                            "--out", str(self.folder)], check=True, capture_output=True)
         self[case] = str(path)
         return self[case]
 
 
 @pytest.fixture(scope="module")
-def fmus3():
-    # Fresh: an FMU holds a copy of the library it was exported with.
-    shutil.rmtree(FMU3_DIR, ignore_errors=True)
-    subprocess.run([str(BIN), "export", "--fmi", "3", "--host-only", "--out", str(FMU3_DIR)],
+def fmus3(tmp_path_factory):
+    # Fresh, in a folder of this run's own: an FMU holds a copy of the library it was exported with.
+    folder = tmp_path_factory.mktemp("fmu3")
+    subprocess.run([str(BIN), "export", "--fmi", "3", "--host-only", "--out", str(folder)],
                    check=True, capture_output=True)
-    return Fmu3Paths({"inverse": str(FMU3_DIR / "NpsAuvInverse.fmu"),
-                      "forward": str(FMU3_DIR / "NpsAuv.fmu")})
+    return Fmu3Paths(folder, {"inverse": str(folder / "NpsAuvInverse.fmu"),
+                              "forward": str(folder / "NpsAuv.fmu")})
 
 
 class Slave3:
@@ -86,7 +89,7 @@ def test_fmpy_validate_finds_no_problem(fmus3):
         assert md.fmiVersion == "3.0"
     # The instantiation token is the FMI 2 GUID: one content hash for both descriptions.
     for kind in ["NpsAuv.fmu", "NpsAuvInverse.fmu"]:
-        assert (read_model_description(FMU3_DIR / kind).instantiationToken
+        assert (read_model_description(fmus3.folder / kind).instantiationToken
                 == read_model_description(FMU_DIR / kind).guid)
 
 

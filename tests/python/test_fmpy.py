@@ -182,7 +182,16 @@ def test_fmu_state_serialize_and_restore_is_bit_identical(slave_factory):
     b.fmu.freeFMUstate(restored)
     second = run_inverse(b, 20.0, 40.0)
     assert np.array_equal(first, second)
-    # In-memory state: rewind the first instance and repeat.
+    # In-memory state: the first instance saves its state at 40 s, runs on, rewinds to it and
+    # runs the same 40-50 s again, bit for bit.
+    saved = a.fmu.getFMUstate()
+    ahead = run_inverse(a, 40.0, 50.0)
+    a.fmu.setFMUstate(saved)
+    again = run_inverse(a, 40.0, 50.0)
+    a.fmu.freeFMUstate(saved)
+    assert np.array_equal(ahead, again)
+    assert not np.array_equal(ahead[0], ahead[-1]), "the stretch moves"
+    # A damaged serialized state is refused.
     for bad in [data[: len(data) // 2], b"\x00" * len(data), data[:8] + b"\xff" * (len(data) - 8)]:
         with pytest.raises(FMICallException):
             b.fmu.deSerializeFMUstate(bad)

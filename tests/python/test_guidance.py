@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import BIN, ROOT, Slave, read_csv
+from conftest import BIN, ROOT, Slave, read_csv, surge_trim
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 GUIDANCE = ROOT / "examples" / "guidance"
@@ -53,27 +53,13 @@ def cosim(path, out, *flags, env=HOST_ENV):
                            *flags], check=True, capture_output=True, text=True, env=env)
 
 
-def cli_replay_deviation(h):
+def cli_replay_deviation(h, folder):
     """The CLI's own inverse run of the same zig-zag, replayed with inputs held over h [rad]."""
-    summary = Path(os.environ.get("TMPDIR", "/tmp")) / f"zigzag-{h}.json"
+    summary = folder / f"zigzag-{h}.json"
     subprocess.run([str(BIN), "inverse", str(GUIDANCE / "zigzag-case.json"), "--interval",
                     str(h), "--summary", str(summary), "-q"], check=True)
     s = json.loads(summary.read_text())
-    summary.unlink()
     return s["replay_interval"]["loop2"]["max_vs_inverse"]
-
-
-REPORT = {}
-
-
-@pytest.fixture(scope="module", autouse=True)
-def write_report():
-    """The coupling errors per scheme, for the README and the closing note."""
-    yield
-    if REPORT:
-        out = ROOT / "target" / "guidance-report.txt"
-        out.parent.mkdir(exist_ok=True)
-        out.write_text("".join(f"{k}: {v:.4f} deg\n" for k, v in sorted(REPORT.items())))
 
 
 @pytest.mark.parametrize("h", [0.01, 0.1])
@@ -88,13 +74,11 @@ def test_guided_chain_follows_the_inverse_as_closely_as_the_cli_replay(system, t
         cosim(path, out, "--step", str(h), *flags)
         r = read_csv(out)
         errors[label] = np.max(np.abs(r["forward.psi"] - r["inverse.psi"])) * deg
-        REPORT[f"h = {h} s, {label}"] = errors[label]
         if label == "feedthrough order":
             # The zig-zag drives the rudder to its 20 deg limit.
             assert np.max(np.abs(r["inverse.delta_r"])) * deg == pytest.approx(20.0, abs=1e-6)
             assert np.max(r["guidance.psi"]) * deg == pytest.approx(20.0, abs=1e-6)
-    replay = cli_replay_deviation(h) * deg
-    REPORT[f"h = {h} s, CLI replay, inputs held"] = replay
+    replay = cli_replay_deviation(h, tmp_path) * deg
     print(f"\nh = {h} s: " + ", ".join(f"{k} {v:.4f} deg" for k, v in errors.items())
           + f"; CLI replay {replay:.4f} deg")
     assert errors["feedthrough order"] <= 1.5 * replay, (errors, replay)
@@ -126,7 +110,7 @@ def test_guided_chain_equals_a_gauss_seidel_loop_in_fmpy(system, tmp_path):
     try:
         for s in (g, inv, fwd):
             s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
-        fwd.set({"u": 2.999158131050933})
+        fwd.set({"u": surge_trim(3.0)})
         for s in (g, inv, fwd):
             s.fmu.enterInitializationMode()
         ref_vr = inv.vr["loop2_reference_input"]

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import BIN, FMU_DIR, ROOT, read_csv, run_cli
+from conftest import BIN, FMU_DIR, ROOT, read_csv, run_cli, surge_trim
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -109,7 +109,7 @@ def fmpy_chained(fmus, derivatives, stop=60.0, h=0.1):
     inv = Slave(fmus["paper-5.2a"], "inv")
     fwd = Slave(fmus["forward"], "fwd")
     inv.start()
-    fwd.start({"u": 2.999158131050933})
+    fwd.start({"u": surge_trim(3.0)})
     avr = [inv.vr[a] for a in ACTUATORS]
     fvr = [fwd.vr[a] for a in ACTUATORS]
     rows = [inv.get(["psi"]) + fwd.get(["psi", "y"])]
