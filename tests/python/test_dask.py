@@ -53,10 +53,18 @@ def test_a_worker_lost_mid_sweep_loses_no_result(fmus, client):
     points = list(enumerate(dask_sweep.grid_of(axes)))
     futures = [client.submit(dask_sweep.run_chunk, fmus["inverse"], "paper-5.1a", names, 20.0, [p],
                              pure=False, retries=3) for p in points]
-    # Kill one worker process as soon as the first result is in.
-    while not any(f.done() for f in futures):
-        time.sleep(0.05)
+    # Kill one worker process while it holds a task that has not finished: its task is lost with
+    # it and must run again elsewhere.
     victim = list(client.scheduler_info()["workers"])[0]
+    deadline = time.monotonic() + 120
+    while True:
+        on_victim = set(client.processing(workers=[victim]).get(victim, []))
+        in_flight = [f for f in futures if f.key in on_victim and not f.done()]
+        if in_flight:
+            break
+        assert time.monotonic() < deadline, "no task ever in flight on the victim"
+        assert not all(f.done() for f in futures), "the sweep ended before a worker was lost"
+        time.sleep(0.01)
     pid = client.run(os.getpid, workers=[victim])[victim]
     os.kill(pid, signal.SIGKILL)
     got = {}
@@ -66,3 +74,9 @@ def test_a_worker_lost_mid_sweep_loses_no_result(fmus, client):
             got[i] = r
     assert sorted(got) == list(range(len(points)))
     assert all(r["diverged"] == 0.0 for r in got.values())
+    # The tasks in flight on the lost worker were run again, by a worker that is alive.
+    holders = client.who_has(in_flight)
+    alive = set(client.scheduler_info()["workers"])
+    for f in in_flight:
+        assert f.status == "finished", (f.key, f.status)
+        assert holders[f.key] and set(holders[f.key]) <= alive, (victim, holders[f.key])
