@@ -126,6 +126,7 @@
 pub mod analysis;
 pub mod case;
 pub mod error;
+pub mod fmi;
 pub mod fmi2;
 pub mod fmi2_types;
 pub mod fmi3;

@@ -375,3 +375,59 @@ fn the_calling_sequence_matrix() {
     }
     assert_eq!(checked, 2 * 9 * 4);
 }
+
+/// Messages are written in FMI 3's words by the instance itself (no FMI 2 text rewritten): the
+/// function names, the types and the fields are FMI 3's.
+#[test]
+fn messages_name_fmi3_functions_types_and_fields() {
+    let d = ForwardFmu::described();
+    let info = &d.info;
+    let i = cs(&d.guid, false, None, ptr::null_mut());
+    assert!(!i.is_null());
+    let messages = |f: &dyn Fn()| {
+        let before = MESSAGES.lock().unwrap().len();
+        f();
+        MESSAGES.lock().unwrap()[before..].to_vec()
+    };
+    unsafe {
+        let nosuch = CString::new("logNoSuchCategory").unwrap();
+        let got = messages(&|| {
+            assert_eq!(
+                fmi3SetDebugLogging(i, true, 1, [nosuch.as_ptr()].as_ptr()),
+                ERROR
+            );
+        });
+        assert!(
+            got.iter()
+                .any(|m| m.starts_with("fmi3SetDebugLogging: unknown log category")),
+            "{got:?}"
+        );
+        fmi3Reset(i);
+        let got = messages(&|| {
+            assert_eq!(
+                fmi3EnterInitializationMode(i, false, 0.0, f64::NAN, false, 0.0),
+                ERROR
+            );
+        });
+        assert!(
+            got.iter()
+                .any(|m| m.starts_with("fmi3EnterInitializationMode: startTime NaN")),
+            "{got:?}"
+        );
+        fmi3Reset(i);
+        assert_eq!(
+            fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        let vr = [info.index("u").unwrap() as u32];
+        let got = messages(&|| {
+            let mut b = [false];
+            assert_eq!(fmi3GetBoolean(i, vr.as_ptr(), 1, b.as_mut_ptr(), 1), ERROR);
+        });
+        assert!(got.iter().any(|m| m.contains("of type Float64")), "{got:?}");
+        fmi3FreeInstance(i);
+    }
+    let all = MESSAGES.lock().unwrap();
+    let fmi2: Vec<&String> = all.iter().filter(|m| m.contains("fmi2")).collect();
+    assert!(fmi2.is_empty(), "FMI 2 words in FMI 3 messages: {fmi2:?}");
+}

@@ -4,6 +4,7 @@
 use super::inverse::{column_name, display, run_case, setting_display};
 use clap::Args;
 use invsim::case::Case;
+use invsim::error::InverseError;
 use invsim::io::csv::write_table;
 use invsim::report::plot::{Line, Panel, render};
 use rayon::prelude::*;
@@ -152,6 +153,22 @@ fn plant_columns(case: &Case) -> Vec<Column> {
     v
 }
 
+/// Whether a run failed by diverging ([`InverseError::Diverged`] anywhere in its error's chain):
+/// a result of the sweep (a point outside the envelope), not a failure of it.
+fn diverged(e: &(dyn std::error::Error + 'static)) -> bool {
+    let mut cur = Some(e);
+    while let Some(x) = cur {
+        if matches!(
+            x.downcast_ref::<InverseError>(),
+            Some(InverseError::Diverged { .. })
+        ) {
+            return true;
+        }
+        cur = x.source();
+    }
+    false
+}
+
 /// One plant case's row, in the order of [`plant_columns`].
 fn plant_row(c: &Case, n: usize) -> Result<Vec<f64>, String> {
     match super::plant::plant_run(c) {
@@ -169,7 +186,7 @@ fn plant_row(c: &Case, n: usize) -> Result<Vec<f64>, String> {
             }
             Ok(r)
         }
-        Err(e) if e.to_string().contains("unstable") || e.to_string().contains("diverge") => {
+        Err(e) if diverged(e.as_ref()) => {
             let mut r = vec![f64::NAN; n];
             r[0] = 1.0;
             Ok(r)
@@ -286,7 +303,7 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
                             r
                         }
                         // A diverging grid point is a result too (its figures are absent).
-                        Err(e) if e.to_string().contains("unstable") => {
+                        Err(e) if diverged(e.as_ref()) => {
                             let mut r = vec![f64::NAN; columns.len()];
                             r[0] = 1.0;
                             r

@@ -6,6 +6,7 @@
 use super::component::{Component, Intermediate, NoIntermediate};
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Causality, Initial, Store, Value, VarType, Variability};
+use crate::fmi::api::{Api, Func, Word};
 use crate::fmi2_types::status;
 use std::any::Any;
 
@@ -138,35 +139,8 @@ pub struct Instance<C: Component> {
     before: Vec<f64>,
     /// Instantiated for Model Exchange (else Co-Simulation).
     pub model_exchange: bool,
-    /// Instantiated through the FMI 3 API (messages name the FMI 3 functions).
-    pub fmi3: bool,
-}
-
-/// A message of the FMI 2 state machine in FMI 3 terms: the functions by their FMI 3 names.
-fn fmi3_names(message: &str) -> String {
-    const NAMES: [(&str, &str); 16] = [
-        ("fmi2GetRealOutputDerivatives", "fmi3GetOutputDerivatives"),
-        ("fmi2GetReal", "fmi3GetFloat64"),
-        ("fmi2SetReal", "fmi3SetFloat64"),
-        ("fmi2GetInteger", "fmi3GetInt32/Int64"),
-        ("fmi2SetInteger", "fmi3SetInt32/Int64"),
-        ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
-        ("fmi2GetFMUstate", "fmi3GetFMUState"),
-        ("fmi2SetFMUstate", "fmi3SetFMUState"),
-        ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
-        ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
-        ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
-        ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
-        ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
-        ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
-        ("fmi2LastSuccessfulTime", "lastSuccessfulTime"),
-        ("fmi2Terminated = true", "terminateSimulation = true"),
-    ];
-    let mut m = message.to_string();
-    for (a, b) in NAMES {
-        m = m.replace(a, b);
-    }
-    m.replace("fmi2", "fmi3")
+    /// The API the instance was instantiated through (its messages use that API's names).
+    pub api: Api,
 }
 
 const TIME_TOL: f64 = 1e-9;
@@ -223,20 +197,25 @@ impl<C: Component> Instance<C> {
                 .collect(),
             before: Vec::new(),
             model_exchange,
-            fmi3: false,
+            api: Api::Fmi2,
         }
     }
 
     /// Log in `category` if logging is on and the category enabled; discards and errors always go
     /// out.
+    /// A function's name in the instance's API.
+    pub fn name(&self, f: Func) -> &'static str {
+        self.api.name(f)
+    }
+
+    /// A field's or constant's name in the instance's API.
+    pub fn word(&self, w: Word) -> &'static str {
+        self.api.word(w)
+    }
+
     pub fn log(&self, status: Status, category: &str, message: &str) {
         if status >= Status::Discard || (self.logging_on && self.categories.contains(&category)) {
-            if self.fmi3 {
-                self.sink
-                    .log(&self.name, status, category, &fmi3_names(message));
-            } else {
-                self.sink.log(&self.name, status, category, message);
-            }
+            self.sink.log(&self.name, status, category, message);
         }
     }
 
@@ -265,10 +244,11 @@ impl<C: Component> Instance<C> {
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
         let known: Vec<&'static str> = self.desc.info.log_categories.iter().map(|c| c.0).collect();
+        let f = self.name(Func::SetDebugLogging);
         for c in categories {
             if !known.contains(&c.as_str()) {
                 return self.error(&format!(
-                    "fmi2SetDebugLogging: unknown log category '{c}'; declared: {}",
+                    "{f}: unknown log category '{c}'; declared: {}",
                     known.join(", ")
                 ));
             }
@@ -286,16 +266,15 @@ impl<C: Component> Instance<C> {
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        let f = self.name(Func::SetupExperiment);
         if !start.is_finite() {
-            return self.error(&format!(
-                "fmi2SetupExperiment: startTime {start} is not finite"
-            ));
+            return self.error(&format!("{f}: startTime {start} is not finite"));
         }
         if let Some(s) = stop
             && !(s.is_finite() && s >= start)
         {
             return self.error(&format!(
-                "fmi2SetupExperiment: stopTime {s} must be finite and >= startTime {start}"
+                "{f}: stopTime {s} must be finite and >= startTime {start}"
             ));
         }
         self.start_time = start;
@@ -380,8 +359,9 @@ impl<C: Component> Instance<C> {
                 Ok(i)
             }
             Some(v) => Err(self.error(&format!(
-                "{function}: value reference {vr} is {} of type {:?}",
-                v.name, v.ty
+                "{function}: value reference {vr} is {} of type {}",
+                v.name,
+                v.ty.name(self.api)
             ))),
             None => Err(self.error(&format!(
                 "{function}: unknown value reference {vr} (this FMU has 0..{})",
@@ -562,14 +542,15 @@ impl<C: Component> Instance<C> {
     }
 
     fn step_checked(&mut self, t: f64, h: f64, intermediate: &mut dyn Intermediate) -> Status {
+        let f = self.name(Func::DoStep);
         if !(h.is_finite() && h > 0.0) {
             return self.error(&format!(
-                "fmi2DoStep: communicationStepSize {h} must be finite and > 0"
+                "{f}: communicationStepSize {h} must be finite and > 0"
             ));
         }
         if !t.is_finite() || (t - self.time).abs() > TIME_TOL * self.time.abs().max(1.0) {
             return self.error(&format!(
-                "fmi2DoStep: currentCommunicationPoint {t} is not the FMU's time {}",
+                "{f}: currentCommunicationPoint {t} is not the FMU's time {}",
                 self.time
             ));
         }
@@ -577,14 +558,14 @@ impl<C: Component> Instance<C> {
             && self.time + h > stop + TIME_TOL * stop.abs().max(1.0)
         {
             return self.error(&format!(
-                "fmi2DoStep: step to {} goes past the stop time {stop}",
+                "{f}: step to {} goes past the stop time {stop}",
                 self.time + h
             ));
         }
         let steps = (h / self.comp.internal_step()).ceil();
         if steps > MAX_INTERNAL_STEPS {
             return self.error(&format!(
-                "fmi2DoStep: communicationStepSize {h} s needs {steps:.3e} internal steps of {} s; \
+                "{f}: communicationStepSize {h} s needs {steps:.3e} internal steps of {} s; \
                  at most {MAX_INTERNAL_STEPS:.0e} per call (some seconds of computing): use shorter \
                  communication steps",
                 self.comp.internal_step()
@@ -633,10 +614,13 @@ impl<C: Component> Instance<C> {
                     Status::Discard,
                     "logStatusDiscard",
                     &format!(
-                        "fmi2DoStep from t = {t} s by {h} s discarded: {e}. Outputs keep their \
-                         values at fmi2LastSuccessfulTime = {} s; the instance asks to terminate \
-                         (fmi2Terminated = true); fmi2SetFMUstate or fmi2Reset can restart it",
-                        self.last_successful_time
+                        "{f} from t = {t} s by {h} s discarded: {e}. Outputs keep their values \
+                         at {} = {} s; the instance asks to terminate ({}); {} or {} can restart it",
+                        self.word(Word::LastSuccessfulTime),
+                        self.last_successful_time,
+                        self.word(Word::Terminate),
+                        self.name(Func::SetState),
+                        self.name(Func::Reset)
                     ),
                 );
                 Status::Discard
@@ -665,12 +649,13 @@ impl<C: Component> Instance<C> {
     }
 
     pub fn output_derivatives(&mut self, vrs: &[u32], orders: &[i32]) -> Result<Vec<f64>, Status> {
+        let f = self.name(Func::GetOutputDerivatives);
         let mut out = Vec::with_capacity(vrs.len());
         for (&vr, &o) in vrs.iter().zip(orders) {
-            let i = self.lookup(vr, &[VarType::Real], "fmi2GetRealOutputDerivatives")?;
+            let i = self.lookup(vr, &[VarType::Real], f)?;
             match self.comp.output_derivative(&self.store, i, o) {
                 Ok(v) => out.push(v),
-                Err(e) => return Err(self.error(&format!("fmi2GetRealOutputDerivatives: {e}"))),
+                Err(e) => return Err(self.error(&format!("{f}: {e}"))),
             }
         }
         Ok(out)
@@ -683,7 +668,7 @@ impl<C: Component> Instance<C> {
         knowns: &[u32],
         seed: &[f64],
     ) -> Result<Vec<f64>, Status> {
-        let f = "fmi2GetDirectionalDerivative";
+        let f = self.name(Func::GetDirectionalDerivative);
         if self.model_exchange {
             return self.me_directional(unknowns, knowns, seed);
         }
@@ -755,7 +740,7 @@ impl<C: Component> Instance<C> {
         knowns: &[u32],
         seed: &[f64],
     ) -> Result<Vec<f64>, Status> {
-        let f = "fmi2GetDirectionalDerivative";
+        let f = self.name(Func::GetDirectionalDerivative);
         if !matches!(self.phase, Phase::EventMode | Phase::ContinuousTimeMode) {
             return Err(self.error(&format!(
                 "{f}: in Model Exchange only in event or continuous-time mode (now {:?})",
@@ -799,25 +784,23 @@ impl<C: Component> Instance<C> {
 
     pub fn input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
         let info = &self.desc.info;
+        let f = self.name(Func::SetInputDerivatives);
         for ((&vr, &o), &v) in vrs.iter().zip(orders).zip(values) {
-            let i = match self.lookup(vr, &[VarType::Real], "fmi2SetRealInputDerivatives") {
+            let i = match self.lookup(vr, &[VarType::Real], f) {
                 Ok(i) => i,
                 Err(s) => return s,
             };
             if info.variables[i].causality != Causality::Input {
-                return self.error(&format!(
-                    "fmi2SetRealInputDerivatives: {} is not an input",
-                    info.variables[i].name
-                ));
+                return self.error(&format!("{f}: {} is not an input", info.variables[i].name));
             }
             if !v.is_finite() {
                 return self.error(&format!(
-                    "fmi2SetRealInputDerivatives: derivative {v} of {} is not finite",
+                    "{f}: derivative {v} of {} is not finite",
                     info.variables[i].name
                 ));
             }
             if let Err(e) = self.comp.set_input_derivative(i, o, v) {
-                return self.error(&format!("fmi2SetRealInputDerivatives: {e}"));
+                return self.error(&format!("{f}: {e}"));
             }
         }
         Status::Ok
@@ -828,10 +811,16 @@ impl<C: Component> Instance<C> {
         if self.model_exchange {
             Ok(())
         } else {
-            Err(self.error(&format!(
-                "{function}: this instance was instantiated for Co-Simulation (fmuType \
-                 fmi2CoSimulation); Model Exchange functions need fmi2ModelExchange"
-            )))
+            Err(self.error(&match self.api {
+                Api::Fmi2 => format!(
+                    "{function}: this instance was instantiated for Co-Simulation (fmuType \
+                     fmi2CoSimulation); Model Exchange functions need fmi2ModelExchange"
+                ),
+                Api::Fmi3 => format!(
+                    "{function}: this instance was made by fmi3InstantiateCoSimulation; Model \
+                     Exchange functions need one made by fmi3InstantiateModelExchange"
+                ),
+            }))
         }
     }
 
@@ -843,7 +832,7 @@ impl<C: Component> Instance<C> {
 
     /// fmi2EnterEventMode.
     pub fn enter_event_mode(&mut self) -> Status {
-        if let Err(s) = self.require_model_exchange("fmi2EnterEventMode") {
+        if let Err(s) = self.require_model_exchange(self.name(Func::EnterEventMode)) {
             return s;
         }
         self.phase = Phase::EventMode;
@@ -852,13 +841,13 @@ impl<C: Component> Instance<C> {
 
     /// fmi2NewDiscreteStates: no events, nothing changes.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
-        self.require_model_exchange("fmi2NewDiscreteStates")?;
+        self.require_model_exchange(self.name(Func::UpdateDiscreteStates))?;
         Ok(EventInfo::default())
     }
 
     /// fmi2EnterContinuousTimeMode.
     pub fn enter_continuous_time_mode(&mut self) -> Status {
-        if let Err(s) = self.require_model_exchange("fmi2EnterContinuousTimeMode") {
+        if let Err(s) = self.require_model_exchange(self.name(Func::EnterContinuousTimeMode)) {
             return s;
         }
         self.phase = Phase::ContinuousTimeMode;
@@ -867,17 +856,18 @@ impl<C: Component> Instance<C> {
 
     /// fmi2CompletedIntegratorStep: (enter event mode, terminate simulation), never needed.
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Status> {
-        self.require_model_exchange("fmi2CompletedIntegratorStep")?;
+        self.require_model_exchange(self.name(Func::CompletedIntegratorStep))?;
         Ok((false, false))
     }
 
     /// fmi2SetTime.
     pub fn set_time(&mut self, t: f64) -> Status {
-        if let Err(s) = self.require_model_exchange("fmi2SetTime") {
+        if let Err(s) = self.require_model_exchange(self.name(Func::SetTime)) {
             return s;
         }
         if !t.is_finite() {
-            return self.error(&format!("fmi2SetTime: time {t} is not finite"));
+            let f = self.name(Func::SetTime);
+            return self.error(&format!("{f}: time {t} is not finite"));
         }
         self.time = t;
         self.last_successful_time = t;
@@ -921,7 +911,7 @@ impl<C: Component> Instance<C> {
 
     /// fmi2SetContinuousStates.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        let f = "fmi2SetContinuousStates";
+        let f = self.name(Func::SetContinuousStates);
         if let Err(s) = self.state_call(f, x.len(), false) {
             return s;
         }
@@ -931,7 +921,7 @@ impl<C: Component> Instance<C> {
 
     /// fmi2GetContinuousStates.
     pub fn continuous_states(&mut self, out: &mut [f64]) -> Status {
-        let f = "fmi2GetContinuousStates";
+        let f = self.name(Func::GetContinuousStates);
         if let Err(s) = self.state_call(f, out.len(), true) {
             return s;
         }
@@ -941,7 +931,7 @@ impl<C: Component> Instance<C> {
 
     /// fmi2GetDerivatives: an undefined model state is an error naming the variable.
     pub fn derivatives(&mut self, out: &mut [f64]) -> Status {
-        let f = "fmi2GetDerivatives";
+        let f = self.name(Func::GetDerivatives);
         if let Err(s) = self.state_call(f, out.len(), true) {
             return s;
         }
@@ -956,7 +946,7 @@ impl<C: Component> Instance<C> {
 
     /// fmi2GetNominalsOfContinuousStates: 1 for every state.
     pub fn nominals(&mut self, out: &mut [f64]) -> Status {
-        if let Err(s) = self.state_call("fmi2GetNominalsOfContinuousStates", out.len(), false) {
+        if let Err(s) = self.state_call(self.name(Func::GetNominals), out.len(), false) {
             return s;
         }
         out.fill(1.0);
@@ -965,7 +955,7 @@ impl<C: Component> Instance<C> {
 
     /// fmi2GetEventIndicators: this FMU has none.
     pub fn event_indicators(&mut self, n: usize) -> Status {
-        let f = "fmi2GetEventIndicators";
+        let f = self.name(Func::GetEventIndicators);
         if let Err(s) = self.require_model_exchange(f) {
             return s;
         }
@@ -1004,15 +994,21 @@ impl<C: Component> Instance<C> {
                 self.set_up = s.set_up;
                 Status::Ok
             }
-            None => self.error("fmi2SetFMUstate: the state belongs to another FMU"),
+            None => self.error(&format!(
+                "{}: the state belongs to another FMU",
+                self.name(Func::SetState)
+            )),
         }
     }
 
     /// Serialize a snapshot (self-contained bytes).
     pub fn serialize(&self, state: &(dyn Any + Send)) -> Result<Vec<u8>, Status> {
-        let s = state
-            .downcast_ref::<Snapshot<C>>()
-            .ok_or_else(|| self.error("fmi2SerializeFMUstate: the state belongs to another FMU"))?;
+        let s = state.downcast_ref::<Snapshot<C>>().ok_or_else(|| {
+            self.error(&format!(
+                "{}: the state belongs to another FMU",
+                self.name(Func::SerializeState)
+            ))
+        })?;
         let mut w = Writer::header(&self.desc.guid);
         w.u32(match s.phase {
             Phase::Instantiated => 0,
@@ -1057,7 +1053,8 @@ impl<C: Component> Instance<C> {
 
     /// Rebuild a snapshot from bytes; anything wrong is an error, never a crash.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Status> {
-        let fail = |e: String| self.error(&format!("fmi2DeSerializeFMUstate: {e}"));
+        let f = self.name(Func::DeserializeState);
+        let fail = |e: String| self.error(&format!("{f}: {e}"));
         let info = &self.desc.info;
         let mut r = Reader::open(bytes, &self.desc.guid).map_err(fail)?;
         let inner = (|| -> Result<Snapshot<C>, String> {

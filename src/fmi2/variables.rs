@@ -12,6 +12,23 @@ pub enum VarType {
     Enumeration(&'static str),
 }
 
+impl VarType {
+    /// The type's name in an API: its FMI 2 element (Real, Integer, ...) or FMI 3 element
+    /// (Float64, Int32, ...), as messages and descriptions write it.
+    pub fn name(&self, api: crate::fmi::api::Api) -> &'static str {
+        use crate::fmi::api::Api;
+        match (self, api) {
+            (VarType::Real, Api::Fmi2) => "Real",
+            (VarType::Real, Api::Fmi3) => "Float64",
+            (VarType::Integer, Api::Fmi2) => "Integer",
+            (VarType::Integer, Api::Fmi3) => "Int32",
+            (VarType::Boolean, _) => "Boolean",
+            (VarType::String, _) => "String",
+            (VarType::Enumeration(_), _) => "Enumeration",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,

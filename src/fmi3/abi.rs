@@ -14,6 +14,7 @@
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use super::description::time_vr;
+use crate::fmi::api::Api;
 use crate::fmi2::Described;
 use crate::fmi2::abi::{
     BUSY, ERROR, Handle, INSTANCES, MeArray, OK, cstring, derivatives_as, deserialize_as,
@@ -316,7 +317,7 @@ unsafe fn instantiate(
             strings: Vec::new(),
             fmi3: Some(callbacks),
         };
-        with!(handle, i => i.fmi3 = true);
+        with!(handle, i => i.api = Api::Fmi3);
         let p = Box::into_raw(Box::new(handle)) as *mut c_void;
         INSTANCES.add(p);
         p

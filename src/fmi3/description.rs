@@ -28,13 +28,7 @@ fn flag(b: bool) -> &'static str {
 
 /// FMI 3 type element name of a scalar.
 fn tag(ty: &VarType) -> &'static str {
-    match ty {
-        VarType::Real => "Float64",
-        VarType::Integer => "Int32",
-        VarType::Enumeration(_) => "Enumeration",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
+    ty.name(crate::fmi::api::Api::Fmi3)
 }
 
 fn start_text(v: &VarDef) -> String {

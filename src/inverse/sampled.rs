@@ -232,15 +232,16 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
             plant.step(t, h).map_err(fail)?;
             y = plant.outputs().map_err(fail)?;
             if let Some(i) = y.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY) {
-                return Err(plant_err(
-                    t + h,
-                    format!(
-                        "output {} of the plant is {} after the step: the closed loops diverge \
-                         (lower the gains or the step)",
-                        i + 1,
-                        y[i]
-                    ),
-                ));
+                // The likely cause: the loop around that output, else the first loop.
+                let k = self.loops.iter().position(|l| l.output == i).unwrap_or(0);
+                let l = &self.loops[k];
+                return Err(InverseError::Diverged {
+                    time: t + h,
+                    symptom: format!("output {} of the plant is {} after the step", i + 1, y[i]),
+                    loop_name: format!("loop {}", k + 1),
+                    gain: l.gain,
+                    step: h,
+                });
             }
         }
         for i in 0..NU {
