@@ -19,7 +19,13 @@ pub struct ParamsArgs {
 fn case_settings(name: &str) -> Result<(), Box<dyn std::error::Error>> {
     use invsim::fmi2::variables::{Causality, Value};
     let case = invsim::case::Case::load(name)?;
-    let d = invsim::fmi2::inverse_table::described_for_case(&case)?;
+    // A plant case's inverse FMU has its own table (the plant's variables, opened from its FMU).
+    let d = if case.file.plant.is_some() {
+        let text = invsim::fmi2::inverse_table::case_text(&case);
+        invsim::fmi2::plant_table::described_for(&text, &case.dir)?
+    } else {
+        invsim::fmi2::inverse_table::described_for_case(&case)?
+    };
     println!(
         "# {} ({}): settings by name (--set NAME=VALUE, the FMU parameter of the same name)",
         case.file.name, case.file.description

@@ -1,8 +1,10 @@
-//! The FMI 2.0 Co-Simulation C API: all 34 functions (25 common, 9 for Co-Simulation; the
-//! standard's headers declare no more). The only place with raw pointers. Every function catches
-//! panics, checks its instance and state pointers against the registries of live ones and the
-//! calling state, then calls safe code in
-//! instance.rs. The library serves both FMUs: fmi2Instantiate picks the model by its GUID.
+//! The FMI 2.0 C API: 44 functions (25 common, 9 for Co-Simulation, 10 for Model Exchange; the
+//! standard's headers declare no more). With fmi3/abi.rs the only place with raw pointers. Every
+//! function catches panics, checks its instance and state pointers against the registries of live
+//! ones and the calling state, then calls safe code in instance.rs. The library serves four
+//! models, picked by fmi2Instantiate from the GUID and the resources: NpsAuv, NpsAuvInverse (of a
+//! case), the inverse FMU of a plant case, and a trivial benchmark FMU. The registry, the handles
+//! and the `*_as` bodies that FMI 3 shares still live here (issue 28 moves them to a neutral core).
 
 #![allow(clippy::missing_safety_doc)]
 

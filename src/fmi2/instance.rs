@@ -1,7 +1,9 @@
-//! One generic FMU instance: the FMI 2.0 state machine (every call checked against the
-//! standard's table of legal calls), logging, value access through the variable table, stepping
-//! on the instance's own clock (Co-Simulation) or states and derivatives for the master's
-//! integrator (Model Exchange), and FMU states. Safe code: the C ABI layer (abi.rs) wraps it.
+//! One generic FMU instance, for both APIs: the state machine (every call checked against the
+//! standard's table of legal calls; FMI 3 maps its states onto FMI 2's), logging in the words of
+//! the API that made the instance (crate::fmi::api), value access through the variable table,
+//! stepping on the instance's own clock (Co-Simulation) or states and derivatives for the master's
+//! integrator (Model Exchange), and FMU states. Safe code: the C ABI layers (fmi2/abi.rs,
+//! fmi3/abi.rs) wrap it.
 
 use super::component::{Component, Intermediate, NoIntermediate};
 use super::state_bytes::{Reader, Writer};

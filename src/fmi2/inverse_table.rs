@@ -501,8 +501,8 @@ pub fn described_for_text(text: &str) -> Result<&'static Described, String> {
 pub fn described_for_case(case: &Case) -> Result<&'static Described, String> {
     if let Some(p) = &case.file.plant {
         return Err(format!(
-            "case {} names a plant FMU ({}): inverse FMUs of plants are not exported yet; \
-             `invsim inverse` runs the case",
+            "case {} names a plant FMU ({}): its inverse FMU is described by the plant table \
+             (plant_table::described_for), not the vehicle's",
             case.file.name, p.fmu
         ));
     }

@@ -1,8 +1,9 @@
-//! FMI 2.0 Co-Simulation export: the C ABI (abi.rs, the only place with raw pointers), one
-//! generic co-simulation instance (instance.rs), the variable tables of the two FMUs
-//! (forward_fmu.rs: NpsAuv; inverse_fmu.rs: NpsAuvInverse; trivial_fmu.rs: a benchmark
-//! reference) and the model description generated
-//! from them. Never used by the importer.
+//! FMI 2.0 export, and what FMI 3.0 export shares with it: the C ABI (abi.rs), the generic
+//! instance for Co-Simulation and Model Exchange (instance.rs), the components and variable
+//! tables of the FMUs (forward_fmu.rs: NpsAuv; inverse_fmu.rs with inverse_table.rs and
+//! inverse_state.rs: NpsAuvInverse of a case; plant_inverse_fmu.rs with plant_table.rs: the
+//! inverse FMU of a plant case; trivial_fmu.rs: a benchmark reference) and the model description
+//! generated from them (description.rs).
 
 pub mod abi;
 pub mod component;

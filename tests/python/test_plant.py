@@ -351,3 +351,11 @@ def test_a_plant_with_events_and_an_output_loop_replays_through_fmpy(tmp_path):
     bound = np.max(np.abs(u)) / gain
     assert np.max(np.abs(y - ref)) <= 1.2 * bound, (np.max(np.abs(y - ref)), bound)
     assert r["count"][-1] == 0, "no recharge on this path (x stays above low = 0.3)"
+
+
+def test_params_lists_a_plant_case_s_settings(tmp_path):
+    # `invsim params --case` on a plant case: its inverse FMU's own table (the plant's loop).
+    case = write_case(tmp_path / "tank.json", tank_case(c_fmus()["Tank"], 100))
+    out = run_cli("params", "--case", case)
+    assert "loop1_gain" in out and "initial_h" in out, out
+    assert "not exported yet" not in out
