@@ -155,6 +155,12 @@ pub enum InverseError {
     Setup(String),
     #[error("no closed-loop trim for the initial references: {0}")]
     Trim(String),
+    /// The model failed while the trim was being solved (its own error kept).
+    #[error("no closed-loop trim for the initial references: {0}")]
+    TrimModel(#[source] ModelError),
+    /// The model failed elsewhere (linearisation for the analysis, ...).
+    #[error(transparent)]
+    Model(#[from] ModelError),
     #[error(
         "the closed loop became unstable at t = {} s ({symptom}); the likely cause is {loop_name} \
          with gain {gain}: reduce that gain or the internal step (now {step} s)",
@@ -171,12 +177,6 @@ pub enum InverseError {
     OutOfDomain { time: f64, message: String },
     #[error(transparent)]
     Sim(#[from] SimError),
-}
-
-impl From<ModelError> for InverseError {
-    fn from(e: ModelError) -> Self {
-        InverseError::Trim(e.to_string())
-    }
 }
 
 /// A refused or failed FMU import or co-simulation.

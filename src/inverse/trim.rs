@@ -139,9 +139,12 @@ where
     let mut z: Vec<f64> = problem.free.iter().map(|&i| trim.x[i]).collect();
     z.extend(loops.iter().map(|l| trim.u[l.actuator]));
     let phase = Phase::Closed(&trim.signs);
-    let (_, j) = jacobian(|zz| problem.residual(&dm, zz, &phase), &z)?;
+    let (_, j) =
+        jacobian(|zz| problem.residual(&dm, zz, &phase), &z).map_err(InverseError::TrimModel)?;
     let zd: Vec<Dual64> = z.iter().map(|&v| Dual64::from(v)).collect();
-    let rp = problem.residual(model_p, &zd, &phase)?;
+    let rp = problem
+        .residual(model_p, &zd, &phase)
+        .map_err(InverseError::TrimModel)?;
     let rhs = -DVector::from_iterator(rp.len(), rp.iter().map(|d| d.eps));
     if j.iter().any(|v| !v.is_finite()) {
         return Err(InverseError::Trim(
@@ -206,7 +209,7 @@ where
     for l in loops {
         u_guess[l.actuator] = 0.0;
     }
-    let (a0, b0) = linearise(model, &x_guess, &u_guess)?;
+    let (a0, b0) = linearise(model, &x_guess, &u_guess).map_err(InverseError::TrimModel)?;
     for (k, l) in loops.iter().enumerate() {
         let (e, degree) = effectiveness(&a0, &b0, l.output, l.actuator);
         // Within round-off of zero: initial states of 1e-18 (a trim written out and read back)
@@ -232,7 +235,7 @@ where
     let open_x = xo.map(|d| d.re);
     let open_u = uo.map(|d| d.re);
 
-    let (a, b) = linearise(model, &open_x, &open_u)?;
+    let (a, b) = linearise(model, &open_x, &open_u).map_err(InverseError::TrimModel)?;
     let mut eff = Vec::new();
     let mut signs = Vec::new();
     for (k, l) in loops.iter().enumerate() {
@@ -298,7 +301,7 @@ fn solve(
     };
     let mut norm = f64::INFINITY;
     for _ in 0..200 {
-        let (r, j) = jacobian(&res, &z)?;
+        let (r, j) = jacobian(&res, &z).map_err(InverseError::TrimModel)?;
         norm = r.iter().map(|v| v * v).sum::<f64>().sqrt();
         if !norm.is_finite() {
             break;
