@@ -200,3 +200,34 @@ pub enum ImportError {
     #[error(transparent)]
     Csv(#[from] CsvError),
 }
+
+/// A failure inside the component behind an exported FMU (the model, the inverse simulation, a
+/// wrapped plant FMU), kept as its own error; the FMI layer logs its text and returns the status.
+#[derive(Debug, Error)]
+pub enum ComponentError {
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error(transparent)]
+    Inverse(#[from] InverseError),
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    #[error(transparent)]
+    Import(#[from] ImportError),
+    /// A value, call or state the component refuses, in its own words.
+    #[error("{0}")]
+    Refused(String),
+}
+
+impl From<String> for ComponentError {
+    fn from(m: String) -> Self {
+        ComponentError::Refused(m)
+    }
+}
+
+impl From<&str> for ComponentError {
+    fn from(m: &str) -> Self {
+        ComponentError::Refused(m.to_string())
+    }
+}

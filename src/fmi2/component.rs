@@ -52,6 +52,8 @@ impl Intermediate for NoIntermediate {
     fn at(&mut self, _t: f64, _store: &mut Store, _finished: bool) {}
 }
 
+pub use crate::error::ComponentError;
+
 /// A log message: category and text.
 pub type Log<'a> = &'a mut dyn FnMut(&'static str, String);
 
@@ -61,7 +63,9 @@ pub trait Component: Clone + Send + 'static {
     fn described() -> &'static Described;
     /// The description of the FMU unpacked at `resources` (its resources folder): the default
     /// one unless the FMU's resources say otherwise (an inverse FMU exported for a case).
-    fn described_for(_resources: Option<&std::path::Path>) -> Result<&'static Described, String> {
+    fn described_for(
+        _resources: Option<&std::path::Path>,
+    ) -> Result<&'static Described, ComponentError> {
         Ok(Self::described())
     }
     /// A fresh component of the FMU `desc` describes (before set-up).
@@ -70,12 +74,12 @@ pub trait Component: Clone + Send + 'static {
     fn parameter_set(&mut self, _index: usize) {}
     /// Build the model from the store's parameters and start values at time `t0` and fill the
     /// outputs. May run several times in initialisation mode.
-    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String>;
+    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), ComponentError>;
     /// The internal integration step \[s\] (a communication step takes about h / this many).
     fn internal_step(&self) -> f64;
     /// Advance from `t` by `h` and update the outputs. On failure the component's dynamic state
     /// and the store are left as they were before the call.
-    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String>;
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), ComponentError>;
     /// [`Component::step`] with an FMI 3 intermediate update at the start of each internal step
     /// (components that declare intermediate variables in [`ModelInfo::intermediate`] override
     /// it; `step` is then this with [`NoIntermediate`]).
@@ -86,7 +90,7 @@ pub trait Component: Clone + Send + 'static {
         h: f64,
         log: Log,
         _intermediate: &mut dyn Intermediate,
-    ) -> Result<(), String> {
+    ) -> Result<(), ComponentError> {
         self.step(store, t, h, log)
     }
     /// After a failed step: the start of the internal step that failed (the end of the last one
@@ -95,9 +99,19 @@ pub trait Component: Clone + Send + 'static {
         None
     }
     /// The `order`-th time derivative of output `index`.
-    fn output_derivative(&self, store: &Store, index: usize, order: i32) -> Result<f64, String>;
+    fn output_derivative(
+        &self,
+        store: &Store,
+        index: usize,
+        order: i32,
+    ) -> Result<f64, ComponentError>;
     /// The `order`-th time derivative of input `index`, for the next steps.
-    fn set_input_derivative(&mut self, index: usize, order: i32, value: f64) -> Result<(), String>;
+    fn set_input_derivative(
+        &mut self,
+        index: usize,
+        order: i32,
+        value: f64,
+    ) -> Result<(), ComponentError>;
     /// Input `index` was set: forget a derivative given for its previous value.
     fn input_set(&mut self, index: usize);
     /// d(output `unknown`)/d(input `known`) now (direct feedthrough).
@@ -106,24 +120,28 @@ pub trait Component: Clone + Send + 'static {
         _store: &Store,
         _unknown: usize,
         _known: usize,
-    ) -> Result<f64, String> {
+    ) -> Result<f64, ComponentError> {
         Err("this FMU provides no directional derivatives".into())
     }
     /// Bring the outputs up to date with inputs set since the last step (before a Get).
-    fn refresh(&mut self, _store: &mut Store) -> Result<(), String> {
+    fn refresh(&mut self, _store: &mut Store) -> Result<(), ComponentError> {
         Ok(())
     }
     /// Model Exchange: the continuous states now (as many as the description's derivative
     /// variables).
-    fn me_states(&self, _out: &mut [f64]) -> Result<(), String> {
+    fn me_states(&self, _out: &mut [f64]) -> Result<(), ComponentError> {
         Err("this FMU offers no Model Exchange".into())
     }
     /// Model Exchange: set the continuous states (the outputs follow at the next Get).
-    fn me_set_states(&mut self, _store: &mut Store, _x: &[f64]) -> Result<(), String> {
+    fn me_set_states(&mut self, _store: &mut Store, _x: &[f64]) -> Result<(), ComponentError> {
         Err("this FMU offers no Model Exchange".into())
     }
     /// Model Exchange: the states' time derivatives at the current states and inputs.
-    fn me_derivatives(&mut self, _store: &mut Store, _out: &mut [f64]) -> Result<(), String> {
+    fn me_derivatives(
+        &mut self,
+        _store: &mut Store,
+        _out: &mut [f64],
+    ) -> Result<(), ComponentError> {
         Err("this FMU offers no Model Exchange".into())
     }
     /// Model Exchange: `out[k]` = the sum over j of `d(unknowns[k])/d(knowns[j]) * seed[j]` at the current
@@ -136,13 +154,13 @@ pub trait Component: Clone + Send + 'static {
         _knowns: &[usize],
         _seed: &[f64],
         _out: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<(), ComponentError> {
         Err("this FMU provides no directional derivatives in Model Exchange".into())
     }
     /// The dynamic state (the store is written separately).
     fn encode(&self, w: &mut Writer);
     /// Restore the dynamic state into a component set up from the same store.
-    fn decode(&mut self, r: &mut Reader) -> Result<(), String>;
+    fn decode(&mut self, r: &mut Reader) -> Result<(), ComponentError>;
 }
 
 /// The lazily built description of one FMU, freed again when the library is unloaded (see

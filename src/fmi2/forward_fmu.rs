@@ -3,7 +3,9 @@
 //! start values are the initial state, and the shaft load and thrust. The same model is offered
 //! for Model Exchange: the 12 states, their derivatives `der(u)`... from the same kernel.
 
-use super::component::{Component, Described, DescribedCell, Intermediate, Log, NoIntermediate};
+use super::component::{
+    Component, ComponentError, Described, DescribedCell, Intermediate, Log, NoIntermediate,
+};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{self, real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store, Value};
@@ -146,20 +148,18 @@ impl ForwardFmu {
         store: &mut Store,
         u: &Input<f64>,
         dudt: &Input<f64>,
-    ) -> Result<(), String> {
+    ) -> Result<(), ComponentError> {
         let model = self.model.as_ref().ok_or("the model is not set up")?;
         for i in 0..12 {
             store.set_real(STATE0 + i, self.x[i]);
         }
         let mut y = [0.0; 3];
-        model
-            .outputs(&self.x, u, dudt, &mut y)
-            .map_err(|e| e.to_string())?;
+        model.outputs(&self.x, u, dudt, &mut y)?;
         for (i, v) in y.iter().enumerate() {
             store.set_real(OUT0 + i, *v);
         }
         // The state derivatives at the applied input (no rate limit acts within an instant).
-        let f = model.derivative(&self.x, u).map_err(|e| e.to_string())?;
+        let f = model.derivative(&self.x, u)?;
         for i in 0..12 {
             store.set_real(self.der0 + i, f[i]);
         }
@@ -204,16 +204,16 @@ impl Component for ForwardFmu {
         }
     }
 
-    fn setup(&mut self, store: &mut Store, t0: f64, _log: Log) -> Result<(), String> {
+    fn setup(&mut self, store: &mut Store, t0: f64, _log: Log) -> Result<(), ComponentError> {
         self.t0 = t0;
         let cfg = read_config(store)?;
         let h = store.real(Self::described().info.index("step").unwrap_or(PARAM0));
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!("step = {h}: expected a finite step > 0"));
+            return Err(format!("step = {h}: expected a finite step > 0").into());
         }
         self.h_int = h;
         self.prev_h = h;
-        self.model = Some(cfg.build().map_err(|e| e.to_string())?);
+        self.model = Some(cfg.build()?);
         self.x = State::from_fn(|i, _| store.real(STATE0 + i));
         self.prev_u = None;
         let model = self.model.as_ref().ok_or("no model")?;
@@ -225,7 +225,7 @@ impl Component for ForwardFmu {
         self.h_int
     }
 
-    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), ComponentError> {
         self.step_with(store, t, h, log, &mut NoIntermediate)
     }
 
@@ -236,7 +236,7 @@ impl Component for ForwardFmu {
         h: f64,
         _log: Log,
         intermediate: &mut dyn Intermediate,
-    ) -> Result<(), String> {
+    ) -> Result<(), ComponentError> {
         let model = self.model.clone().ok_or("the model is not set up")?;
         let mut u0 = self.inputs(store);
         let du = self.du;
@@ -289,7 +289,8 @@ impl Component for ForwardFmu {
                     "state {} became non-finite at t = {}",
                     STATE_NAMES[i],
                     ts + hs
-                ));
+                )
+                .into());
             }
             model
                 .check_state(&x)
@@ -306,7 +307,7 @@ impl Component for ForwardFmu {
         self.write_outputs(store, &u_end, &dudt)
     }
 
-    fn refresh(&mut self, store: &mut Store) -> Result<(), String> {
+    fn refresh(&mut self, store: &mut Store) -> Result<(), ComponentError> {
         // The shaft outputs follow an input set after a step (direct feedthrough from n).
         if !self.inputs_changed {
             return Ok(());
@@ -323,18 +324,30 @@ impl Component for ForwardFmu {
         self.write_outputs(store, &u, &dudt)
     }
 
-    fn output_derivative(&self, _store: &Store, index: usize, _order: i32) -> Result<f64, String> {
+    fn output_derivative(
+        &self,
+        _store: &Store,
+        index: usize,
+        _order: i32,
+    ) -> Result<f64, ComponentError> {
         Err(format!(
             "NpsAuv provides no output derivatives (maxOutputDerivativeOrder=0); asked for {}",
             Self::described().info.variables[index].name
-        ))
+        )
+        .into())
     }
 
-    fn set_input_derivative(&mut self, index: usize, order: i32, value: f64) -> Result<(), String> {
+    fn set_input_derivative(
+        &mut self,
+        index: usize,
+        order: i32,
+        value: f64,
+    ) -> Result<(), ComponentError> {
         if order != 1 {
             return Err(format!(
                 "derivative order {order}: only first-order input derivatives are used"
-            ));
+            )
+            .into());
         }
         let i = index
             .checked_sub(IN0)
@@ -351,50 +364,43 @@ impl Component for ForwardFmu {
         }
     }
 
-    fn me_states(&self, out: &mut [f64]) -> Result<(), String> {
+    fn me_states(&self, out: &mut [f64]) -> Result<(), ComponentError> {
         if out.len() != 12 {
-            return Err(format!(
-                "NpsAuv has 12 continuous states, asked for {}",
-                out.len()
-            ));
+            return Err(format!("NpsAuv has 12 continuous states, asked for {}", out.len()).into());
         }
         out.copy_from_slice(self.x.as_slice());
         Ok(())
     }
 
-    fn me_set_states(&mut self, _store: &mut Store, x: &[f64]) -> Result<(), String> {
+    fn me_set_states(&mut self, _store: &mut Store, x: &[f64]) -> Result<(), ComponentError> {
         if x.len() != 12 {
-            return Err(format!(
-                "NpsAuv has 12 continuous states, given {}",
-                x.len()
-            ));
+            return Err(format!("NpsAuv has 12 continuous states, given {}", x.len()).into());
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "state {} = {} refused: expected a finite number",
                 STATE_NAMES[i], x[i]
-            ));
+            )
+            .into());
         }
         self.x = State::from_column_slice(x);
         self.inputs_changed = true;
         Ok(())
     }
 
-    fn me_derivatives(&mut self, store: &mut Store, out: &mut [f64]) -> Result<(), String> {
+    fn me_derivatives(&mut self, store: &mut Store, out: &mut [f64]) -> Result<(), ComponentError> {
         if out.len() != 12 {
-            return Err(format!(
-                "NpsAuv has 12 state derivatives, asked for {}",
-                out.len()
-            ));
+            return Err(format!("NpsAuv has 12 state derivatives, asked for {}", out.len()).into());
         }
         let u = self.me_input(store)?;
         let model = self.model.as_ref().ok_or("the model is not set up")?;
-        let f = model.derivative(&self.x, &u).map_err(|e| e.to_string())?;
+        let f = model.derivative(&self.x, &u)?;
         if let Some(i) = f.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "the derivative of {} is {} at this state",
                 STATE_NAMES[i], f[i]
-            ));
+            )
+            .into());
         }
         out.copy_from_slice(f.as_slice());
         Ok(())
@@ -407,7 +413,7 @@ impl Component for ForwardFmu {
         knowns: &[usize],
         seed: &[f64],
         out: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<(), ComponentError> {
         use crate::model::GenericModel;
         use num_dual::Dual64;
         let u = self.inputs(store);
@@ -429,12 +435,13 @@ impl Component for ForwardFmu {
                 return Err(format!(
                     "known {}: expected a state or an input",
                     Self::described().info.variables[k].name
-                ));
+                )
+                .into());
             }
         }
         let dual = model.lift::<Dual64>();
         let (us, _) = model.actuators.shape(&ud, None, self.h_int);
-        let f = dual.derivative(&xd, &us).map_err(|e| e.to_string())?;
+        let f = dual.derivative(&xd, &us)?;
         for (o, &k) in out.iter_mut().zip(unknowns) {
             let i = k
                 .checked_sub(self.der0)
@@ -458,7 +465,7 @@ impl Component for ForwardFmu {
         w.f64s(self.du.as_slice());
     }
 
-    fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+    fn decode(&mut self, r: &mut Reader) -> Result<(), ComponentError> {
         let x = r.f64s()?;
         let has_prev = r.bool()?;
         let p = r.f64s()?;

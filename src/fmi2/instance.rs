@@ -5,7 +5,7 @@
 //! integrator (Model Exchange), and FMU states. Safe code: the C ABI layers (fmi2/abi.rs,
 //! fmi3/abi.rs) wrap it.
 
-use super::component::{Component, Intermediate, NoIntermediate};
+use super::component::{Component, ComponentError, Intermediate, NoIntermediate};
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Causality, Initial, Store, Value, VarType, Variability};
 use crate::fmi::api::{Api, Func, Word};
@@ -310,7 +310,7 @@ impl<C: Component> Instance<C> {
                 self.set_up = true;
                 Ok(())
             }
-            Err(e) => Err(self.error(&e)),
+            Err(e) => Err(self.error(&e.to_string())),
         }
     }
 
@@ -599,7 +599,7 @@ impl<C: Component> Instance<C> {
             self.log(status, c, &m);
         }
         let r = r.and_then(|()| match self.non_finite() {
-            Some(name) => Err(format!("output {name} became non-finite")),
+            Some(name) => Err(format!("output {name} became non-finite").into()),
             None => Ok(()),
         });
         match r {
@@ -904,7 +904,7 @@ impl<C: Component> Instance<C> {
     }
 
     /// A component's answer as a status; its error logged after `what`.
-    fn answer(&self, what: &str, r: Result<(), String>) -> Status {
+    fn answer(&self, what: &str, r: Result<(), ComponentError>) -> Status {
         match r {
             Ok(()) => Status::Ok,
             Err(e) => self.error(&format!("{what}: {e}")),
@@ -1123,9 +1123,10 @@ impl<C: Component> Instance<C> {
                 // Rebuild the model from the parameters, then restore the stored values and
                 // the dynamic state on top.
                 let mut scratch = store.clone();
-                comp.setup(&mut scratch, start_time, &mut |_, _| {})?;
+                comp.setup(&mut scratch, start_time, &mut |_, _| {})
+                    .map_err(|e| e.to_string())?;
             }
-            comp.decode(&mut r)?;
+            comp.decode(&mut r).map_err(|e| e.to_string())?;
             r.finish()?;
             Ok(Snapshot {
                 phase,

@@ -5,7 +5,7 @@
 //! derivatives from the loop law, the states, each loop's reference and error, at-limit flags,
 //! the shaft load and energy, running figures and the sensitivity models.
 
-use super::component::{Component, Described, Intermediate, Log, NoIntermediate};
+use super::component::{Component, ComponentError, Described, Intermediate, Log, NoIntermediate};
 use super::inverse_table::{self, CaseSpec, Layout, MAX_LOOPS};
 use super::state_bytes::{Reader, Writer};
 use super::tables::option_text;
@@ -224,25 +224,23 @@ impl InverseFmu {
 
     /// The run the parameters describe, built as the CLI builds it: the exported case, each
     /// parameter applied by name, the initial states, then [`Case::inverter`].
-    fn case_from(&self, store: &Store, t0: f64) -> Result<Case, String> {
+    fn case_from(&self, store: &Store, t0: f64) -> Result<Case, ComponentError> {
         let info = &self.spec_described().info;
         let lay = self.layout();
         let mut case = self.spec.case.clone();
         for &i in &lay.settings {
             let name = &info.variables[i].name;
-            case.set_number(name, store.real(i))
-                .map_err(|e| e.to_string())?;
+            case.set_number(name, store.real(i))?;
         }
         for &i in &lay.options {
             let name = &info.variables[i].name;
             let text = option_text(name, store.integer(i))?;
-            case.set(name, text).map_err(|e| e.to_string())?;
+            case.set(name, text)?;
         }
         let at_trim = store.boolean(lay.start_at_trim);
         for (i, n) in STATE_NAMES.iter().enumerate() {
             if !at_trim || self.spec.case.file.initial.contains_key(*n) {
-                case.set_number(&format!("initial_{n}"), store.real(lay.initial0 + i))
-                    .map_err(|e| e.to_string())?;
+                case.set_number(&format!("initial_{n}"), store.real(lay.initial0 + i))?;
             }
         }
         // The FMU's own clock: the master's start time; the stop time is the master's too.
@@ -336,16 +334,18 @@ impl Component for InverseFmu {
         inverse_table::default_described()
     }
 
-    fn described_for(resources: Option<&std::path::Path>) -> Result<&'static Described, String> {
+    fn described_for(
+        resources: Option<&std::path::Path>,
+    ) -> Result<&'static Described, ComponentError> {
         let Some(dir) = resources else {
             return Ok(Self::described());
         };
         let file = dir.join("case.json");
         match std::fs::read_to_string(&file) {
-            Ok(text) => inverse_table::described_for_text(&text)
-                .map_err(|e| format!("{}: {e}", file.display())),
+            Ok(text) => Ok(inverse_table::described_for_text(&text)
+                .map_err(|e| format!("{}: {e}", file.display()))?),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Self::described()),
-            Err(e) => Err(format!("{}: {e}", file.display())),
+            Err(e) => Err(format!("{}: {e}", file.display()).into()),
         }
     }
 
@@ -377,13 +377,13 @@ impl Component for InverseFmu {
         }
     }
 
-    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String> {
+    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), ComponentError> {
         let lay = self.layout();
         let case = self.case_from(store, t0)?;
-        let mut inv = case.inverter().map_err(|e| e.to_string())?;
+        let mut inv = case.inverter()?;
         set_external_references(lay, &self.ref_derivative, &mut inv, store, t0);
         self.t0 = t0;
-        let trim = inv.trim().map_err(|e| e.to_string())?;
+        let trim = inv.trim()?;
         self.h_int = inv.settings.step;
         let param = store
             .value(lay.sensitivity_parameter)
@@ -416,14 +416,14 @@ impl Component for InverseFmu {
         self.inv = Some(inv);
         self.energy = 0.0;
         self.limits = [false; N_INPUTS];
-        self.write_outputs(store, t0, None, false, log)
+        Ok(self.write_outputs(store, t0, None, false, log)?)
     }
 
     fn internal_step(&self) -> f64 {
         self.h_int
     }
 
-    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), ComponentError> {
         self.step_with(store, t, h, log, &mut NoIntermediate)
     }
 
@@ -438,7 +438,7 @@ impl Component for InverseFmu {
         h: f64,
         log: Log,
         intermediate: &mut dyn Intermediate,
-    ) -> Result<(), String> {
+    ) -> Result<(), ComponentError> {
         let lay = self.layout();
         self.failed_at = None;
         let listening = intermediate.active();
@@ -579,23 +579,25 @@ impl Component for InverseFmu {
         } else {
             self.inputs_changed = false;
         }
-        result
+        Ok(result?)
     }
 
-    fn output_derivative(&self, store: &Store, index: usize, order: i32) -> Result<f64, String> {
+    fn output_derivative(
+        &self,
+        store: &Store,
+        index: usize,
+        order: i32,
+    ) -> Result<f64, ComponentError> {
         let lay = self.layout();
         let name = &self.spec_described().info.variables[index].name;
         if order != 1 {
-            return Err(format!(
-                "{name}: only first derivatives are provided (order {order})"
-            ));
+            return Err(
+                format!("{name}: only first derivatives are provided (order {order})").into(),
+            );
         }
         let (inv, s) = self.parts()?;
         let t = self.time;
-        let f = inv
-            .model
-            .derivative(&s.z.x, &self.u)
-            .map_err(|e| e.to_string())?;
+        let f = inv.model.derivative(&s.z.x, &self.u)?;
         let ref_rate = |k: usize| {
             if lay.loops[k].input.is_some() {
                 self.ref_derivative[k]
@@ -644,14 +646,20 @@ impl Component for InverseFmu {
                 return Ok(ref_rate(k) - f[inv.loops[k].output]);
             }
         }
-        Err(format!("{name}: no derivative is provided for this output"))
+        Err(format!("{name}: no derivative is provided for this output").into())
     }
 
-    fn set_input_derivative(&mut self, index: usize, order: i32, value: f64) -> Result<(), String> {
+    fn set_input_derivative(
+        &mut self,
+        index: usize,
+        order: i32,
+        value: f64,
+    ) -> Result<(), ComponentError> {
         if order != 1 {
             return Err(format!(
                 "derivative order {order}: only first-order input derivatives are used"
-            ));
+            )
+            .into());
         }
         let k = self
             .layout()
@@ -678,7 +686,7 @@ impl Component for InverseFmu {
         }
     }
 
-    fn refresh(&mut self, store: &mut Store) -> Result<(), String> {
+    fn refresh(&mut self, store: &mut Store) -> Result<(), ComponentError> {
         if !self.inputs_changed || self.inv.is_none() {
             return Ok(());
         }
@@ -695,7 +703,7 @@ impl Component for InverseFmu {
         if let Some(inv) = self.inv.as_mut() {
             set_external_references(&self.spec.layout, &rates, inv, store, t);
         }
-        self.write_outputs(store, t, None, false, &mut |_, _| {})
+        Ok(self.write_outputs(store, t, None, false, &mut |_, _| {})?)
     }
 
     fn directional_derivative(
@@ -703,7 +711,7 @@ impl Component for InverseFmu {
         _store: &Store,
         unknown: usize,
         known: usize,
-    ) -> Result<f64, String> {
+    ) -> Result<f64, ComponentError> {
         let lay = self.layout();
         let (inv, s) = self.parts()?;
         // The only inputs are the external references; each feeds its loop's reference, error
@@ -739,7 +747,7 @@ impl Component for InverseFmu {
         self.encode_state(w)
     }
 
-    fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
-        self.decode_state(r)
+    fn decode(&mut self, r: &mut Reader) -> Result<(), ComponentError> {
+        Ok(self.decode_state(r)?)
     }
 }

@@ -3,7 +3,7 @@
 //! run as `invsim inverse CASE.json` does (the case with the parameters applied by name, then
 //! the plant opened and trimmed); each communication step runs the same RK4 internal steps.
 
-use super::component::{Component, Described, Log};
+use super::component::{Component, ComponentError, Described, Log};
 use super::inverse_state::{read_stepper, write_stepper};
 use super::plant_table::{PlantCaseSpec, PlantLayout};
 use super::state_bytes::{Reader, Writer};
@@ -48,14 +48,13 @@ impl PlantInverseFmu {
 
     /// The case the parameters describe: the exported one, each setting applied by name, the
     /// initial states, the master's start time.
-    fn case_from(&self, store: &Store, t0: f64) -> Result<Case, String> {
+    fn case_from(&self, store: &Store, t0: f64) -> Result<Case, ComponentError> {
         let info = &self.desc.info;
         let lay = self.layout();
         let mut case = self.spec.case.clone();
         for &i in &lay.settings {
             let name = &info.variables[i].name;
-            case.set_number(name, store.real(i))
-                .map_err(|e| e.to_string())?;
+            case.set_number(name, store.real(i))?;
         }
         let at_trim = store.boolean(lay.start_at_trim);
         for (k, n) in self.spec.info.state_names.iter().enumerate() {
@@ -136,13 +135,15 @@ impl Component for PlantInverseFmu {
         super::inverse_table::default_described()
     }
 
-    fn described_for(resources: Option<&std::path::Path>) -> Result<&'static Described, String> {
+    fn described_for(
+        resources: Option<&std::path::Path>,
+    ) -> Result<&'static Described, ComponentError> {
         let dir = resources.ok_or("an inverse FMU of a plant needs its resources folder")?;
         let file = dir.join("case.json");
         let text =
             std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-        super::plant_table::described_for(&text, dir)
-            .map_err(|e| format!("{}: {e}", file.display()))
+        Ok(super::plant_table::described_for(&text, dir)
+            .map_err(|e| format!("{}: {e}", file.display()))?)
     }
 
     fn new(desc: &'static Described) -> Self {
@@ -161,12 +162,12 @@ impl Component for PlantInverseFmu {
         }
     }
 
-    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), String> {
+    fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), ComponentError> {
         let mut case = self.case_from(store, t0)?;
         case.dir = self.spec.dir.clone();
-        let (inv, _) = plant_inverter(&case).map_err(|e| e.to_string())?;
-        inv.validate().map_err(|e| e.to_string())?;
-        let trim = inv.trim().map_err(|e| e.to_string())?;
+        let (inv, _) = plant_inverter(&case)?;
+        inv.validate()?;
+        let trim = inv.trim()?;
         self.h_int = inv.settings.step;
         self.t0 = t0;
         self.per = (inv.settings.interval / self.h_int).round().max(1.0) as u64;
@@ -183,7 +184,7 @@ impl Component for PlantInverseFmu {
         self.h_int
     }
 
-    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), String> {
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, log: Log) -> Result<(), ComponentError> {
         let (Some(inv), Some(s)) = (self.inv.as_ref(), self.stepper.as_mut()) else {
             return Err(NOT_SET_UP.into());
         };
@@ -220,7 +221,7 @@ impl Component for PlantInverseFmu {
             let (st, me) = backup;
             self.stepper = Some(st);
             self.max_error = me;
-            return Err(e);
+            return Err(e.into());
         }
         for err in samples {
             for (m, e) in self.max_error.iter_mut().zip(err.iter()) {
@@ -232,11 +233,17 @@ impl Component for PlantInverseFmu {
         Ok(())
     }
 
-    fn output_derivative(&self, _store: &Store, index: usize, _order: i32) -> Result<f64, String> {
+    fn output_derivative(
+        &self,
+        _store: &Store,
+        index: usize,
+        _order: i32,
+    ) -> Result<f64, ComponentError> {
         Err(format!(
             "{}: this FMU provides no output derivatives",
             self.desc.info.variables[index].name
-        ))
+        )
+        .into())
     }
 
     fn set_input_derivative(
@@ -244,7 +251,7 @@ impl Component for PlantInverseFmu {
         _index: usize,
         _order: i32,
         _value: f64,
-    ) -> Result<(), String> {
+    ) -> Result<(), ComponentError> {
         Err("this FMU has no inputs".into())
     }
 
@@ -260,7 +267,7 @@ impl Component for PlantInverseFmu {
         w.f64(self.time);
     }
 
-    fn decode(&mut self, r: &mut Reader) -> Result<(), String> {
+    fn decode(&mut self, r: &mut Reader) -> Result<(), ComponentError> {
         use super::inverse_state::{all_finite, finite, sizes};
         if r.bool()? {
             let mut s = self

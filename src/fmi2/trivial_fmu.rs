@@ -2,7 +2,7 @@
 //! of the input). It exists to measure a master's own cost per communication step, against which
 //! the cost of NpsAuvInverse is quoted (tests/python/bench_fmpy.py).
 
-use super::component::{Component, Described, DescribedCell, Log};
+use super::component::{Component, ComponentError, Described, DescribedCell, Log};
 use super::state_bytes::{Reader, Writer};
 use super::tables::{real_input, real_output};
 use super::variables::{Initial, ModelInfo, Store};
@@ -45,26 +45,32 @@ impl Component for TrivialFmu {
     fn new(_desc: &'static Described) -> Self {
         TrivialFmu
     }
-    fn setup(&mut self, _store: &mut Store, _t0: f64, _log: Log) -> Result<(), String> {
+    fn setup(&mut self, _store: &mut Store, _t0: f64, _log: Log) -> Result<(), ComponentError> {
         Ok(())
     }
     fn internal_step(&self) -> f64 {
         f64::INFINITY
     }
-    fn step(&mut self, store: &mut Store, _t: f64, h: f64, _log: Log) -> Result<(), String> {
+    fn step(
+        &mut self,
+        store: &mut Store,
+        _t: f64,
+        h: f64,
+        _log: Log,
+    ) -> Result<(), ComponentError> {
         let y = store.real(0) + store.real(1) * h;
         store.set_real(0, y);
         Ok(())
     }
-    fn output_derivative(&self, _s: &Store, _i: usize, _o: i32) -> Result<f64, String> {
+    fn output_derivative(&self, _s: &Store, _i: usize, _o: i32) -> Result<f64, ComponentError> {
         Err("no output derivatives".into())
     }
-    fn set_input_derivative(&mut self, _i: usize, _o: i32, _v: f64) -> Result<(), String> {
+    fn set_input_derivative(&mut self, _i: usize, _o: i32, _v: f64) -> Result<(), ComponentError> {
         Err("no input derivatives".into())
     }
     fn input_set(&mut self, _i: usize) {}
     fn encode(&self, _w: &mut Writer) {}
-    fn decode(&mut self, _r: &mut Reader) -> Result<(), String> {
+    fn decode(&mut self, _r: &mut Reader) -> Result<(), ComponentError> {
         Ok(())
     }
 }
