@@ -97,19 +97,19 @@ pub enum ModelError {
 /// A failed or refused simulation run.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SimError {
-    #[error("at t = {} s: {source}", crate::units::time_text(.time))]
+    #[error("at t = {} s: {source}", time_text(.time))]
     Model {
         time: f64,
         #[source]
         source: ModelError,
     },
-    #[error("at t = {} s the state {variable} became non-finite ({value}); reduce the step", crate::units::time_text(.time))]
+    #[error("at t = {} s the state {variable} became non-finite ({value}); reduce the step", time_text(.time))]
     NonFinite {
         time: f64,
         variable: &'static str,
         value: f64,
     },
-    #[error("at t = {} s: {message}", crate::units::time_text(.time))]
+    #[error("at t = {} s: {message}", time_text(.time))]
     OutOfDomain { time: f64, message: String },
     #[error("bad run setting: {0}")]
     Config(String),
@@ -164,7 +164,7 @@ pub enum InverseError {
     #[error(
         "the closed loop became unstable at t = {} s ({symptom}); the likely cause is {loop_name} \
          with gain {gain}: reduce that gain or the internal step (now {step} s)",
-        crate::units::time_text(.time)
+        time_text(.time)
     )]
     Diverged {
         time: f64,
@@ -173,7 +173,7 @@ pub enum InverseError {
         gain: f64,
         step: f64,
     },
-    #[error("the manoeuvre left the model's valid domain at t = {} s: {message}", crate::units::time_text(.time))]
+    #[error("the manoeuvre left the model's valid domain at t = {} s: {message}", time_text(.time))]
     OutOfDomain { time: f64, message: String },
     #[error(transparent)]
     Sim(#[from] SimError),
@@ -229,5 +229,31 @@ impl From<String> for ComponentError {
 impl From<&str> for ComponentError {
     fn from(m: &str) -> Self {
         ComponentError::Refused(m.to_string())
+    }
+}
+
+/// A time for a message: rounded to the nanosecond, so a grid time start + k h prints as 2.43,
+/// not 2.4299999999999997.
+pub fn time_text(t: &f64) -> String {
+    if t.is_finite() && t.abs() < 1e9 {
+        let r = (t * 1e9).round() / 1e9;
+        format!("{}", if r == 0.0 { 0.0 } else { r })
+    } else {
+        format!("{t}")
+    }
+}
+
+#[cfg(test)]
+mod time_text_tests {
+    use super::time_text;
+
+    #[test]
+    fn grid_times_print_short() {
+        assert_eq!(time_text(&(243.0 * 0.01)), "2.43");
+        assert_eq!(time_text(&2.4299999999999997), "2.43");
+        assert_eq!(time_text(&-0.0), "0");
+        assert_eq!(time_text(&60.0), "60");
+        assert_eq!(time_text(&1.5e-10), "0");
+        assert_eq!(time_text(&f64::INFINITY), "inf");
     }
 }

@@ -2,6 +2,8 @@
 //! converted to SI.
 
 use crate::error::ParamError;
+/// Message times are formatted where messages are (error.rs); re-exported for the callers here.
+pub use crate::error::time_text;
 use std::f64::consts::PI;
 
 /// Display units accepted as suffixes, with their factor to SI (value_SI = value * factor).
@@ -149,31 +151,5 @@ mod unit_tests {
         }
         assert_eq!(dims("W"), Some([1, 2, -3, 0]));
         assert_eq!(dims("furlong"), None);
-    }
-}
-
-/// A time for a message: rounded to the nanosecond, so a grid time start + k h prints as 2.43,
-/// not 2.4299999999999997.
-pub fn time_text(t: &f64) -> String {
-    if t.is_finite() && t.abs() < 1e9 {
-        let r = (t * 1e9).round() / 1e9;
-        format!("{}", if r == 0.0 { 0.0 } else { r })
-    } else {
-        format!("{t}")
-    }
-}
-
-#[cfg(test)]
-mod time_text_tests {
-    use super::time_text;
-
-    #[test]
-    fn grid_times_print_short() {
-        assert_eq!(time_text(&(243.0 * 0.01)), "2.43");
-        assert_eq!(time_text(&2.4299999999999997), "2.43");
-        assert_eq!(time_text(&-0.0), "0");
-        assert_eq!(time_text(&60.0), "60");
-        assert_eq!(time_text(&1.5e-10), "0");
-        assert_eq!(time_text(&f64::INFINITY), "inf");
     }
 }

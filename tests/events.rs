@@ -48,7 +48,7 @@ fn build(dir: &Path, guid: Option<&str>) -> PathBuf {
     let o = zip::write::SimpleFileOptions::default();
     z.start_file("modelDescription.xml", o).unwrap();
     z.write_all(xml.as_bytes()).unwrap();
-    let platform = invsim::import::instance::HOST_PLATFORMS[0].0;
+    let platform = invsim::import::platform::HOST_PLATFORMS[0].0;
     z.start_file(format!("binaries/{platform}/Recharge.so"), o)
         .unwrap();
     z.write_all(&std::fs::read(&so).unwrap()).unwrap();

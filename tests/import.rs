@@ -106,7 +106,7 @@ fn malicious_and_broken_archives_are_refused_clearly() {
         ],
     );
     let m = message(Fmu::open(&p));
-    let platform = invsim::import::instance::HOST_PLATFORMS[0];
+    let platform = invsim::import::platform::HOST_PLATFORMS[0];
     assert!(
         m.starts_with(&p.display().to_string())
             && m.contains(&format!(

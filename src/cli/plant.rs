@@ -3,9 +3,8 @@
 //! names, each loop's reference and error), the summary (JSON) and a plot.
 
 use invsim::case::Case;
-use invsim::import::plant::{
-    MAX_INPUTS, MAX_STATES, PlantInfo, PlantProblem, leak_names, plant_problem,
-};
+use invsim::import::plant::{MAX_INPUTS, MAX_STATES, PlantInfo, leak_names};
+use invsim::import::plant_problem::{PlantProblem, plant_problem};
 use invsim::inverse::replay;
 use invsim::inverse::sampled::replay_stepped;
 use invsim::inverse::{InverseRun, Loop};

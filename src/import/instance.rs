@@ -5,6 +5,7 @@
 use super::archive::{MAX_UNPACKED, TempDir, unpack};
 use super::description::ModelDescription;
 use super::library::{Api, Api3, Callbacks, CsApi, EventInfo, MeApi};
+use super::platform::{platform_binary, platform_binary3};
 use crate::error::ImportError;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::Path;
@@ -477,27 +478,6 @@ fn missing_binary(fmu: &Path, dir: &Path, lib: &Path) -> Result<(), ImportError>
     })
 }
 
-/// The FMI 3.0 platform tuple of this host and its library suffix.
-pub const HOST_PLATFORM3: (&str, &str) = if cfg!(windows) {
-    ("x86_64-windows", "dll")
-} else if cfg!(target_vendor = "apple") {
-    if cfg!(target_arch = "aarch64") {
-        ("aarch64-darwin", "dylib")
-    } else {
-        ("x86_64-darwin", "dylib")
-    }
-} else if cfg!(target_arch = "aarch64") {
-    ("aarch64-linux", "so")
-} else {
-    ("x86_64-linux", "so")
-};
-
-/// The binary of model `id` for this host in an unpacked FMI 3.0 FMU.
-pub fn platform_binary3(dir: &Path, id: &str) -> std::path::PathBuf {
-    let (p, ext) = HOST_PLATFORM3;
-    dir.join("binaries").join(p).join(format!("{id}.{ext}"))
-}
-
 /// An instantiation that returned NULL, with what the FMU logged.
 fn refused(name: &str, function: &'static str, ctx: &LogContext) -> ImportError {
     let log = ctx.messages.lock().map(|v| v.clone()).unwrap_or_default();
@@ -507,33 +487,6 @@ fn refused(name: &str, function: &'static str, ctx: &LogContext) -> ImportError 
         status: "NULL",
         log: log.iter().map(|m| format!("; {}", m.message)).collect(),
     }
-}
-
-/// The FMI 2.0 platform folders and library suffixes, the host's first: `binaries/win64`
-/// (.dll), `darwin64` (.dylib), `linux64` (.so); on Linux ARM `aarch64-linux` (the FMI 3 name,
-/// which invsim's FMUs carry) before `linux64` (where an FMU exported for that host puts it).
-pub const HOST_PLATFORMS: &[(&str, &str)] = if cfg!(windows) {
-    &[("win64", "dll")]
-} else if cfg!(target_vendor = "apple") {
-    &[("darwin64", "dylib")]
-} else if cfg!(target_arch = "aarch64") {
-    &[("aarch64-linux", "so"), ("linux64", "so")]
-} else {
-    &[("linux64", "so")]
-};
-
-/// The binary of model `id` for this host in the unpacked FMU at `dir` (the first platform
-/// folder that has it; the first candidate when none does, for the error message).
-pub fn platform_binary(dir: &Path, id: &str) -> std::path::PathBuf {
-    let candidates: Vec<_> = HOST_PLATFORMS
-        .iter()
-        .map(|(p, ext)| dir.join("binaries").join(p).join(format!("{id}.{ext}")))
-        .collect();
-    candidates
-        .iter()
-        .find(|p| p.exists())
-        .unwrap_or(&candidates[0])
-        .clone()
 }
 
 /// A file URI for a local folder: `file:///tmp/x`, and on Windows `file:///C:/x` (forward

@@ -53,8 +53,8 @@ macro_rules! api {
                 if !path.exists() {
                     return Err(err(format!(
                         "the FMU has no binary for this platform (binaries/{}/<modelIdentifier>.{})",
-                        super::instance::HOST_PLATFORMS[0].0,
-                        super::instance::HOST_PLATFORMS[0].1
+                        super::platform::HOST_PLATFORMS[0].0,
+                        super::platform::HOST_PLATFORMS[0].1
                     )));
                 }
                 // SAFETY: loading a library runs its initialisers; an FMU binary is trusted code

@@ -15,6 +15,8 @@ pub mod instance;
 pub mod library;
 pub mod me_run;
 pub mod plant;
+pub mod plant_problem;
+pub mod platform;
 pub mod progress;
 pub mod simulate;
 pub mod system;

@@ -4,41 +4,24 @@
 
 use super::Model;
 use super::actuators::Actuators;
-use super::config::{MassMatrixKind, Propulsion};
-use super::crossflow::{Stations, crossflow_at};
+use super::crossflow::crossflow_at;
+use super::derived::Derived;
 use super::kernel::Kernel;
 use super::kinematics::{Trig, euler_rates};
 use super::mass::{invert, mass_matrix, mss_inverse};
+use super::options::{MassMatrixKind, Propulsion};
 use super::params::Coeffs;
-use super::propulsion::{Propeller, PropellerConstants, propeller, propeller_with, shaft_torque};
+use super::propulsion::{Propeller, propeller, propeller_with, shaft_torque};
+use super::vectors::check_finite;
 use crate::error::{ModelError, ParamError};
 use crate::scalar::Scalar;
 use nalgebra::{Matrix6, SVector, Vector6};
 use std::any::Any;
 
-pub const N_STATES: usize = 12;
-pub const N_INPUTS: usize = 6;
-/// State names, in state-vector order.
-pub const STATE_NAMES: [&str; N_STATES] = [
-    "u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi",
-];
-/// SI units of the states.
-pub const STATE_UNITS: [&str; N_STATES] = [
-    "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "m", "m", "m", "rad", "rad", "rad",
-];
-/// Input names, in input-vector order.
-pub const INPUT_NAMES: [&str; N_INPUTS] = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"];
-/// SI units of the inputs.
-pub const INPUT_UNITS: [&str; N_INPUTS] = ["rad", "rad", "rad", "rad", "rad/s", "N"];
-/// Further outputs: shaft torque \[N.m\], shaft power \[W\], thrust \[N\].
-pub const OUTPUT_NAMES: [&str; 3] = ["shaft_torque", "shaft_power", "thrust"];
-/// SI units of the further outputs.
-pub const OUTPUT_UNITS: [&str; 3] = ["N.m", "W", "N"];
-
-/// State vector `u v w p q r x y z phi theta psi`.
-pub type State<T> = SVector<T, N_STATES>;
-/// Input vector `delta_r delta_s delta_bp delta_bs n B`.
-pub type Input<T> = SVector<T, N_INPUTS>;
+pub use super::vectors::{
+    INPUT_NAMES, INPUT_UNITS, Input, N_INPUTS, N_STATES, OUTPUT_NAMES, OUTPUT_UNITS, STATE_NAMES,
+    STATE_UNITS, State,
+};
 
 /// The vehicle model with its parameters in scalar type `T` and its mass matrix factored once.
 #[derive(Clone, Debug)]
@@ -51,47 +34,6 @@ pub struct AuvModel<T: Scalar> {
     k: Derived<T>,
     /// The same model folded for fast f64 evaluation (the real parts of the parameters).
     kernel: Kernel,
-}
-
-/// Products of parameters the forces use, computed once per parameter change.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Derived<T> {
-    pub(super) half_rho: T,
-    pub(super) r2: T,
-    pub(super) r3: T,
-    pub(super) r4: T,
-    pub(super) r5: T,
-    /// m' = m / r3, and m' xG / L, m' yG / L, m' zG / L.
-    pub(super) mp: T,
-    pub(super) mp_xg: T,
-    pub(super) mp_yg: T,
-    pub(super) mp_zg: T,
-    pub(super) prop: PropellerConstants<T>,
-    pub(super) stations: Stations<T>,
-}
-
-impl<T: Scalar> Derived<T> {
-    pub(super) fn new(c: &Coeffs<T>) -> Self {
-        let half_rho = c.rho * 0.5;
-        let r2 = half_rho * c.L * c.L;
-        let r3 = r2 * c.L;
-        let r4 = r3 * c.L;
-        let r5 = r4 * c.L;
-        let mp = c.m / r3;
-        Derived {
-            half_rho,
-            r2,
-            r3,
-            r4,
-            r5,
-            mp,
-            mp_xg: mp * c.xG / c.L,
-            mp_yg: mp * c.yG / c.L,
-            mp_zg: mp * c.zG / c.L,
-            prop: PropellerConstants::new(c),
-            stations: Stations::new(c),
-        }
-    }
 }
 
 impl<T: Scalar> AuvModel<T> {
@@ -274,27 +216,6 @@ impl<T: Scalar> AuvModel<T> {
             - half_rho * cn;
         Ok(Vector6::new(fx, fy, fz, fk, fm, fn_))
     }
-}
-
-/// The first non-finite state or input, as the error that names it.
-pub(super) fn non_finite(x: &State<f64>, inp: &Input<f64>) -> Result<(), ModelError> {
-    check_finite(x, &STATE_NAMES)?;
-    check_finite(inp, &INPUT_NAMES)
-}
-
-fn check_finite<T: Scalar, const N: usize>(
-    v: &SVector<T, N>,
-    names: &[&'static str; N],
-) -> Result<(), ModelError> {
-    for (i, name) in names.iter().enumerate() {
-        if !v[i].val().is_finite() {
-            return Err(ModelError::NonFiniteInput {
-                variable: name,
-                value: v[i].val(),
-            });
-        }
-    }
-    Ok(())
 }
 
 /// How close to +-90 deg the pitch angle may come \[deg\]: there the Euler-angle rates divide by

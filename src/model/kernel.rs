@@ -9,12 +9,13 @@
 //! enter the X force only are summed into it first. The cross-flow strip sum and the Euler
 //! angles' sines and cosines run several lanes per instruction too.
 
-use super::auv::{Derived, Input, State, non_finite};
-use super::config::Propulsion;
+use super::derived::Derived;
 use super::kinematics::{Trig, euler_rates};
+use super::options::Propulsion;
 use super::params::Coeffs;
 use super::propulsion::{PropellerConstants, propeller_with};
 use super::simd::{Columns, Isa, ROWS, Strips, matvec, sin_cos3, strip_sums};
+use super::vectors::{Input, State, non_finite};
 use crate::error::ModelError;
 use nalgebra::Matrix6;
 

@@ -6,13 +6,16 @@ pub mod actuators;
 pub mod auv;
 pub mod config;
 pub mod crossflow;
+pub(crate) mod derived;
 pub mod jacobian;
 pub mod kernel;
 pub mod kinematics;
 pub mod mass;
+pub mod options;
 pub mod params;
 pub mod propulsion;
 pub(crate) mod simd;
+pub mod vectors;
 
 use crate::error::ModelError;
 use crate::scalar::Scalar;

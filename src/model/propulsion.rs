@@ -1,7 +1,7 @@
 //! Propulsion: the propeller-loading factor eps and the surge propulsion force of the two models,
 //! `bilinear` (Murray-Smith, the default) and `original` (Healey & Lienard / MSS). docs/model.md section 4.
 
-use super::config::Propulsion;
+use super::options::Propulsion;
 use super::params::Coeffs;
 use crate::error::ModelError;
 use crate::scalar::{Scalar, sign_of};

@@ -1,0 +1,51 @@
+//! The vehicle's state and input vectors: their sizes, names, SI units, and the check that
+//! names the first non-finite value.
+
+use crate::error::ModelError;
+use crate::scalar::Scalar;
+use nalgebra::SVector;
+
+pub const N_STATES: usize = 12;
+pub const N_INPUTS: usize = 6;
+/// State names, in state-vector order.
+pub const STATE_NAMES: [&str; N_STATES] = [
+    "u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi",
+];
+/// SI units of the states.
+pub const STATE_UNITS: [&str; N_STATES] = [
+    "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "m", "m", "m", "rad", "rad", "rad",
+];
+/// Input names, in input-vector order.
+pub const INPUT_NAMES: [&str; N_INPUTS] = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"];
+/// SI units of the inputs.
+pub const INPUT_UNITS: [&str; N_INPUTS] = ["rad", "rad", "rad", "rad", "rad/s", "N"];
+/// Further outputs: shaft torque \[N.m\], shaft power \[W\], thrust \[N\].
+pub const OUTPUT_NAMES: [&str; 3] = ["shaft_torque", "shaft_power", "thrust"];
+/// SI units of the further outputs.
+pub const OUTPUT_UNITS: [&str; 3] = ["N.m", "W", "N"];
+
+/// State vector `u v w p q r x y z phi theta psi`.
+pub type State<T> = SVector<T, N_STATES>;
+/// Input vector `delta_r delta_s delta_bp delta_bs n B`.
+pub type Input<T> = SVector<T, N_INPUTS>;
+
+/// The first non-finite state or input, as the error that names it.
+pub(super) fn non_finite(x: &State<f64>, inp: &Input<f64>) -> Result<(), ModelError> {
+    check_finite(x, &STATE_NAMES)?;
+    check_finite(inp, &INPUT_NAMES)
+}
+
+pub(super) fn check_finite<T: Scalar, const N: usize>(
+    v: &SVector<T, N>,
+    names: &[&'static str; N],
+) -> Result<(), ModelError> {
+    for (i, name) in names.iter().enumerate() {
+        if !v[i].val().is_finite() {
+            return Err(ModelError::NonFiniteInput {
+                variable: name,
+                value: v[i].val(),
+            });
+        }
+    }
+    Ok(())
+}
