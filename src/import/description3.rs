@@ -5,7 +5,7 @@
 //! fmi3Get/Set calls. Arrays, Binary and Clock variables are left out (this importer connects
 //! and records scalars).
 
-use super::description::{
+use super::raw_description::{
     RawCs, RawDefault, RawEnum, RawItem, RawMd, RawMe, RawSimpleType, RawStructure, RawType,
     RawTypes, RawUnits, RawUnknown, RawUnknowns, RawVar, RawVars,
 };

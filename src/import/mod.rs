@@ -18,6 +18,7 @@ pub mod plant;
 pub mod plant_problem;
 pub mod platform;
 pub mod progress;
+mod raw_description;
 pub mod simulate;
 pub mod system;
 
