@@ -3,27 +3,23 @@
 //! function catches panics, checks its instance and state pointers against the registries of live
 //! ones and the calling state, then calls safe code in instance.rs. The library serves four
 //! models, picked by fmi2Instantiate from the GUID and the resources: NpsAuv, NpsAuvInverse (of a
-//! case), the inverse FMU of a plant case, and a trivial benchmark FMU. The registry, the handles
-//! and the `*_as` bodies that FMI 3 shares still live here (issue 28 moves them to a neutral core).
+//! case), the inverse FMU of a plant case, and a trivial benchmark FMU. What FMI 3 shares with it
+//! (the registry, the handles, the shared bodies) is in crate::fmi, beneath both.
 
 #![allow(clippy::missing_safety_doc)]
 
 use super::component::Component;
-use super::forward_fmu::ForwardFmu;
 use super::instance::{Instance, Phase, Sink, Status, legal};
-use super::inverse_fmu::InverseFmu;
-use super::plant_inverse_fmu::PlantInverseFmu;
-use super::trivial_fmu::TrivialFmu;
 use super::variables::{Value, VarType};
-use std::any::Any;
-use std::collections::BTreeSet;
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
+pub use crate::fmi::ffi::{uri_to_path, uri_to_path_on};
+use crate::fmi::registry::{BUSY, Handle, INSTANCES, OK, guarded, with};
+pub use crate::fmi::registry::{live_instances, live_states};
+use crate::fmi::shared::*;
+use std::ffi::{c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::Mutex;
 
 pub(crate) type Fmi2Status = c_int;
-pub(crate) const ERROR: Fmi2Status = Status::Error as c_int;
-pub(crate) const OK: Fmi2Status = Status::Ok as c_int;
 
 /// The logger and callbacks as a master passes them (shared with the importer).
 pub use crate::fmi2_types::VariadicLogger as Logger;
@@ -33,10 +29,6 @@ pub type CallbackFunctions = crate::fmi2_types::CallbackFunctions<Logger>;
 pub(crate) struct CSink {
     logger: Option<Logger>,
     env: usize,
-}
-
-pub(crate) fn cstring(s: &str) -> CString {
-    CString::new(s.replace('\0', " ")).unwrap_or_default()
 }
 
 impl Sink for CSink {
@@ -62,196 +54,6 @@ impl Sink for CSink {
     }
 }
 
-pub(crate) enum Model {
-    Forward(Box<Instance<ForwardFmu>>),
-    Inverse(Box<Instance<InverseFmu>>),
-    Trivial(Box<Instance<TrivialFmu>>),
-    Plant(Box<Instance<PlantInverseFmu>>),
-}
-
-/// What fmi2Component points to.
-pub(crate) struct Handle {
-    pub(crate) model: Model,
-    /// Strings returned by fmi2GetString stay valid until the next call.
-    pub(crate) strings: Vec<CString>,
-    /// What an FMI 3 master passed at instantiation (None: made through the FMI 2 API).
-    pub(crate) fmi3: Option<crate::fmi3::abi::Callbacks>,
-}
-
-macro_rules! with_instance {
-    ($h:expr, $i:ident => $body:expr) => {
-        match &mut $h.model {
-            $crate::fmi2::abi::Model::Forward($i) => $body,
-            $crate::fmi2::abi::Model::Inverse($i) => $body,
-            $crate::fmi2::abi::Model::Trivial($i) => $body,
-            $crate::fmi2::abi::Model::Plant($i) => $body,
-        }
-    };
-}
-
-pub(crate) use with_instance as with;
-
-/// Addresses of the live instances and FMU states this library made: a pointer not in its set
-/// (NULL, freed, or never ours) is refused before it is dereferenced.
-pub(crate) struct Registry(Mutex<BTreeSet<usize>>);
-
-impl Registry {
-    const fn new() -> Self {
-        Registry(Mutex::new(BTreeSet::new()))
-    }
-    fn set(&self) -> std::sync::MutexGuard<'_, BTreeSet<usize>> {
-        self.0.lock().unwrap_or_else(|e| e.into_inner())
-    }
-    pub(crate) fn add(&self, p: *mut c_void) {
-        self.set().insert(p as usize);
-    }
-    pub(crate) fn remove(&self, p: *mut c_void) -> bool {
-        self.set().remove(&(p as usize))
-    }
-    pub(crate) fn contains(&self, p: *mut c_void) -> bool {
-        self.set().contains(&(p as usize))
-    }
-}
-
-pub(crate) static INSTANCES: Registry = Registry::new();
-pub(crate) static STATES: Registry = Registry::new();
-/// Instances inside an FMI 3 intermediate-update callback: only the intermediate Get and Set
-/// reach them (served without touching the instance, which its fmi3DoStep holds).
-pub(crate) static BUSY: Registry = Registry::new();
-
-/// Run when the library is unloaded (dlclose) or the process exits: free the model descriptions
-/// if no instance is alive, so that loading and unloading the FMU for every run loses nothing.
-extern "C" fn release_statics() {
-    // try_lock: at process exit another thread may still be inside a call; then keep everything.
-    let (Ok(mut instances), Ok(mut states)) = (INSTANCES.0.try_lock(), STATES.0.try_lock()) else {
-        return;
-    };
-    if instances.is_empty() && states.is_empty() {
-        // SAFETY: no instance or state is alive, and the library's code is being unloaded: no
-        // reference to a description is used after this.
-        unsafe {
-            super::forward_fmu::DESCRIBED.release();
-            super::inverse_table::release_cases();
-            super::plant_table::release_plants();
-            super::trivial_fmu::DESCRIBED.release();
-        }
-        // An emptied BTreeSet keeps its root node.
-        drop(std::mem::take(&mut *instances));
-        drop(std::mem::take(&mut *states));
-    }
-}
-
-// The cleanup runs when the library is unloaded, on every platform: an ELF destructor (Linux
-// and the other ELF systems), a __cxa_atexit handler tied to this image (macOS: dlclose runs
-// it), DllMain's process detach (Windows).
-#[cfg(all(unix, not(target_vendor = "apple")))]
-#[used]
-#[unsafe(link_section = ".fini_array")]
-static RELEASE_STATICS: extern "C" fn() = release_statics;
-
-#[cfg(target_vendor = "apple")]
-mod apple_cleanup {
-    use std::ffi::{c_int, c_void};
-    unsafe extern "C" {
-        static __dso_handle: u8;
-        fn __cxa_atexit(f: extern "C" fn(*mut c_void), arg: *mut c_void, dso: *const u8) -> c_int;
-    }
-    extern "C" fn run(_: *mut c_void) {
-        super::release_statics();
-    }
-    extern "C" fn register() {
-        // SAFETY: __dso_handle identifies this image; the handler runs at its unload.
-        unsafe { __cxa_atexit(run, std::ptr::null_mut(), &raw const __dso_handle) };
-    }
-    #[used]
-    #[unsafe(link_section = "__DATA,__mod_init_func")]
-    static REGISTER: extern "C" fn() = register;
-}
-
-/// Windows: release the statics when the DLL is unloaded by FreeLibrary (not at process exit,
-/// where `reserved` is non-NULL and other threads may have been stopped inside a call). A TLS
-/// callback sees the same notifications as DllMain without being an export of the DLL.
-#[cfg(windows)]
-mod windows_cleanup {
-    use std::ffi::c_void;
-    extern "system" fn on_notify(_module: *mut c_void, reason: u32, reserved: *mut c_void) {
-        const DLL_PROCESS_DETACH: u32 = 0;
-        if reason == DLL_PROCESS_DETACH && reserved.is_null() {
-            super::release_statics();
-        }
-    }
-    #[used]
-    #[unsafe(link_section = ".CRT$XLB")]
-    static ON_NOTIFY: extern "system" fn(*mut c_void, u32, *mut c_void) = on_notify;
-}
-
-/// The number of live instances in this process (for leak tests).
-pub fn live_instances() -> usize {
-    INSTANCES.set().len()
-}
-
-/// The number of live FMU states in this process (for leak tests).
-pub fn live_states() -> usize {
-    STATES.set().len()
-}
-
-/// Run `f` on the instance behind `c`, catching panics.
-pub(crate) unsafe fn guarded(
-    c: *mut c_void,
-    f: impl FnOnce(&mut Handle) -> Fmi2Status,
-) -> Fmi2Status {
-    if !INSTANCES.contains(c) || BUSY.contains(c) {
-        // NULL, freed or foreign: there is no instance to log through. Busy in a callback of
-        // its own step: the instance is in use.
-        return ERROR;
-    }
-    // SAFETY: a non-NULL fmi2Component is a Handle created by fmi2Instantiate and not yet freed
-    // (the master's obligation); it is used by one thread at a time.
-    let h = unsafe { &mut *(c as *mut Handle) };
-    match catch_unwind(AssertUnwindSafe(|| f(h))) {
-        Ok(s) => s,
-        Err(_) => {
-            with!(h, i => { let _ = i.error("internal error (panic caught); the instance is unusable"); i.phase = Phase::Error; });
-            ERROR
-        }
-    }
-}
-
-pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: the master passes an array of n elements (FMI 2.0 calling convention).
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: as for `slice`, and the array is the master's output buffer.
-        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-pub(crate) unsafe fn text(p: *const c_char) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: a non-NULL fmi2String is a NUL-terminated C string.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    }
-}
-
-pub(crate) fn null_error<C: Component>(i: &Instance<C>, function: &str, what: &str) -> Fmi2Status {
-    i.error(&format!("{function}: {what} is NULL")) as c_int
-}
-
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
@@ -260,118 +62,6 @@ pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
-}
-
-/// Percent-decode a file URI to a path: file:///abs/path or file:/abs/path.
-pub fn uri_to_path(uri: &str) -> Option<String> {
-    uri_to_path_on(uri, cfg!(windows))
-}
-
-/// [`uri_to_path`] as a Windows host reads it (`windows`: `file:///C:/x` is `C:/x`) or a POSIX
-/// one.
-pub fn uri_to_path_on(uri: &str, windows: bool) -> Option<String> {
-    let path = decode_file_uri(uri)?;
-    let b = path.as_bytes();
-    if windows && b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && b[2] == b':' {
-        return Some(path[1..].to_string());
-    }
-    Some(path)
-}
-
-fn decode_file_uri(uri: &str) -> Option<String> {
-    let rest = uri
-        .strip_prefix("file://")
-        .map(|r| r.strip_prefix("localhost").unwrap_or(r))
-        .or_else(|| uri.strip_prefix("file:"))?;
-    if !rest.starts_with('/') {
-        return None;
-    }
-    let bytes = rest.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%' {
-            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
-            out.push(u8::from_str_radix(hex, 16).ok()?);
-            i += 3;
-        } else {
-            out.push(bytes[i]);
-            i += 1;
-        }
-    }
-    String::from_utf8(out).ok()
-}
-
-/// The model a GUID (FMI 3: instantiation token) and resources name: NpsAuv, Trivial, the
-/// inverse FMU of a plant case, else the inverse FMU of the case in the resources. On failure
-/// the sink comes back with the reason, for the caller to log.
-#[allow(clippy::type_complexity, clippy::too_many_arguments)]
-pub(crate) fn new_model(
-    function: &str,
-    token: &str,
-    name: &str,
-    sink: Box<dyn Sink>,
-    on: bool,
-    guid: &str,
-    resources: Option<&std::path::Path>,
-    model_exchange: bool,
-) -> Result<Model, (Box<dyn Sink>, String)> {
-    if model_exchange && guid != ForwardFmu::described().guid {
-        return Err((
-            sink,
-            format!(
-                "{function}: this FMU supports Co-Simulation only (instantiate it for Co-Simulation); NpsAuv offers Model Exchange"
-            ),
-        ));
-    }
-    let model = if guid == ForwardFmu::described().guid {
-        Model::Forward(Box::new(Instance::new_for(
-            name,
-            sink,
-            on,
-            ForwardFmu::described(),
-            model_exchange,
-        )))
-    } else if guid == TrivialFmu::described().guid {
-        Model::Trivial(Box::new(Instance::new(
-            name,
-            sink,
-            on,
-            TrivialFmu::described(),
-        )))
-    } else if super::plant_table::names_a_plant(resources) {
-        let d = match PlantInverseFmu::described_for(resources) {
-            Ok(d) => d,
-            Err(e) => return Err((sink, format!("{function}: {e}"))),
-        };
-        if guid != d.guid {
-            return Err((
-                sink,
-                format!(
-                    "{function}: {token} {guid} does not match the {} of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
-                    d.info.model_name, d.guid
-                ),
-            ));
-        }
-        Model::Plant(Box::new(Instance::new(name, sink, on, d)))
-    } else {
-        let inverse = match InverseFmu::described_for(resources) {
-            Ok(d) => d,
-            Err(e) => return Err((sink, format!("{function}: {e}"))),
-        };
-        if guid != inverse.guid {
-            return Err((
-                sink,
-                format!(
-                    "{function}: {token} {guid} matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
-                    ForwardFmu::described().guid,
-                    inverse.guid
-                ),
-            ));
-        }
-        Model::Inverse(Box::new(Instance::new(name, sink, on, inverse)))
-    };
-    Ok(model)
 }
 
 #[unsafe(no_mangle)]
@@ -448,7 +138,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let p = Box::into_raw(Box::new(Handle {
             model,
             strings: Vec::new(),
-            fmi3: None,
+            api_data: None,
         })) as *mut c_void;
         INSTANCES.add(p);
         p
@@ -692,167 +382,6 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-pub(crate) type StateBox = Box<dyn Any + Send>;
-
-/// Store a new snapshot in `*state`, or overwrite the registered one it points to.
-pub(crate) unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), String> {
-    // SAFETY: `state` is non-NULL (checked by the callers) and points to the master's variable.
-    let old = unsafe { *state };
-    if old.is_null() {
-        let p = Box::into_raw(Box::new(snap)) as *mut c_void;
-        STATES.add(p);
-        unsafe { *state = p };
-        Ok(())
-    } else if STATES.contains(old) {
-        // SAFETY: registered, so made by this library and not freed.
-        unsafe { *(old as *mut StateBox) = snap };
-        Ok(())
-    } else {
-        Err(format!(
-            "FMUstate {old:p} was not made by this FMU or has been freed"
-        ))
-    }
-}
-
-/// The snapshot behind a registered state pointer.
-pub(crate) unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, String> {
-    if state.is_null() {
-        Err("FMUstate is NULL".into())
-    } else if STATES.contains(state) {
-        // SAFETY: registered, so made by this library and not freed.
-        Ok(unsafe { &*(state as *const StateBox) })
-    } else {
-        Err(format!(
-            "FMUstate {state:p} was not made by this FMU or has been freed"
-        ))
-    }
-}
-
-// The FMU state functions, shared by the FMI 2 and FMI 3 APIs (`f`: the calling function's name).
-
-pub(crate) unsafe fn get_fmu_state_as(c: *mut c_void, state: *mut *mut c_void, f: &str) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, f, "FMUstate"); }
-                match put_state(state, i.snapshot()) {
-                    Ok(()) => OK,
-                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
-                }
-            })
-        })
-    }
-}
-
-pub(crate) unsafe fn set_fmu_state_as(c: *mut c_void, state: *mut c_void, f: &str) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                match get_state(state) {
-                    Ok(snap) => i.restore(snap.as_ref()) as c_int,
-                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
-                }
-            })
-        })
-    }
-}
-
-pub(crate) unsafe fn free_fmu_state_as(c: *mut c_void, state: *mut *mut c_void, f: &str) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, f, "FMUstate"); }
-                let p = *state;
-                if p.is_null() {
-                    return OK;
-                }
-                if !STATES.remove(p) {
-                    return i.error(&format!("{f}: FMUstate {p:p} was not made by this FMU or has been freed")) as c_int;
-                }
-                // SAFETY: was registered, so made by this library; unregistered now, freed once.
-                drop(Box::from_raw(p as *mut StateBox));
-                *state = std::ptr::null_mut();
-                OK
-            })
-        })
-    }
-}
-
-pub(crate) unsafe fn serialized_size_as(
-    c: *mut c_void,
-    state: *mut c_void,
-    size: *mut usize,
-    f: &str,
-) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if size.is_null() { return null_error(i, f, "size"); }
-                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
-                match i.serialize(snap.as_ref()) {
-                    Ok(b) => { *size = b.len(); OK }
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
-}
-
-pub(crate) unsafe fn serialize_as(
-    c: *mut c_void,
-    state: *mut c_void,
-    bytes: *mut u8,
-    size: usize,
-    f: &str,
-) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if bytes.is_null() { return null_error(i, f, "serializedState"); }
-                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
-                match i.serialize(snap.as_ref()) {
-                    Ok(b) if b.len() == size => {
-                        std::ptr::copy_nonoverlapping(b.as_ptr(), bytes, size);
-                        OK
-                    }
-                    Ok(b) => i.error(&format!("{f}: buffer of {size} bytes, the state needs {}", b.len())) as c_int,
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
-}
-
-pub(crate) unsafe fn deserialize_as(
-    c: *mut c_void,
-    bytes: *const u8,
-    size: usize,
-    state: *mut *mut c_void,
-    f: &str,
-) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
-                if state.is_null() { return null_error(i, f, "FMUstate"); }
-                let Some(b) = slice(bytes, size) else { return null_error(i, f, "serializedState"); };
-                match i.deserialize(b) {
-                    Ok(snap) => match put_state(state, snap) {
-                        Ok(()) => OK,
-                        Err(e) => i.error(&format!("{f}: {e}")) as c_int,
-                    },
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
-}
-
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
     unsafe { get_fmu_state_as(c, state, "fmi2GetFMUstate") }
@@ -895,41 +424,6 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut *mut c_void,
 ) -> Fmi2Status {
     unsafe { deserialize_as(c, bytes, size, state, "fmi2DeSerializeFMUstate") }
-}
-
-/// Directional (`adjoint` false: `out[k]` = sum over j of d(unknown k)/d(known j) seed[j]) or
-/// adjoint (`out[j]` = sum over k of seed[k] d(unknown k)/d(known j)) derivatives, for the FMI 2
-/// and FMI 3 functions; `seed` and `out` hold as many values as the knowns and unknowns say.
-#[allow(clippy::too_many_arguments)]
-pub(crate) unsafe fn derivatives_as(
-    c: *mut c_void,
-    unknowns: *const u32,
-    nu: usize,
-    knowns: *const u32,
-    nk: usize,
-    seed: *const f64,
-    out: *mut f64,
-    adjoint: bool,
-    f: &str,
-) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check(f, legal::GET) { return s as c_int; }
-                let (n_seed, n_out) = if adjoint { (nu, nk) } else { (nk, nu) };
-                let (Some(u), Some(k), Some(sd), Some(out)) =
-                    (slice(unknowns, nu), slice(knowns, nk), slice(seed, n_seed), slice_mut(out, n_out))
-                else {
-                    return null_error(i, f, "an array");
-                };
-                let r = if adjoint { i.adjoint(u, k, sd) } else { i.directional(u, k, sd) };
-                match r {
-                    Ok(v) => { out.copy_from_slice(&v); OK }
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
 }
 
 #[unsafe(no_mangle)]
@@ -1118,79 +612,6 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 }
 
 // Model Exchange bodies shared by the FMI 2 and FMI 3 APIs.
-
-pub(crate) unsafe fn set_time_as(c: *mut c_void, time: f64, f: &str) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check_me(f, legal::SET_TIME) { return s as c_int; }
-                i.set_time(time) as c_int
-            })
-        })
-    }
-}
-
-pub(crate) unsafe fn set_continuous_states_as(
-    c: *mut c_void,
-    x: *const f64,
-    nx: usize,
-    f: &str,
-) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check_me(f, legal::CONTINUOUS_MODE) { return s as c_int; }
-                let Some(x) = slice(x, nx) else { return null_error(i, f, "x"); };
-                i.set_continuous_states(x) as c_int
-            })
-        })
-    }
-}
-
-/// The state-sized arrays a Model Exchange master reads.
-#[derive(Clone, Copy)]
-pub(crate) enum MeArray {
-    Derivatives,
-    States,
-    Nominals,
-}
-
-pub(crate) unsafe fn me_array_as(
-    c: *mut c_void,
-    out: *mut f64,
-    n: usize,
-    which: MeArray,
-    f: &str,
-) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let mask = match which {
-                    MeArray::Nominals => legal::GET_NOMINALS,
-                    _ => legal::GET_STATES,
-                };
-                if let Err(s) = i.check_me(f, mask) { return s as c_int; }
-                let Some(out) = slice_mut(out, n) else { return null_error(i, f, "the array"); };
-                (match which {
-                    MeArray::Derivatives => i.derivatives(out),
-                    MeArray::States => i.continuous_states(out),
-                    MeArray::Nominals => i.nominals(out),
-                }) as c_int
-            })
-        })
-    }
-}
-
-pub(crate) unsafe fn event_indicators_as(c: *mut c_void, n: usize, f: &str) -> c_int {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check_me(f, legal::GET_STATES) { return s as c_int; }
-                i.event_indicators(n) as c_int
-            })
-        })
-    }
-}
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetTime(c: *mut c_void, time: f64) -> Fmi2Status {

@@ -15,13 +15,14 @@
 
 use super::description::time_vr;
 use crate::fmi::api::Api;
-use crate::fmi2::Described;
-use crate::fmi2::abi::{
-    BUSY, ERROR, Handle, INSTANCES, MeArray, OK, cstring, derivatives_as, deserialize_as,
-    event_indicators_as, free_fmu_state_as, get_fmu_state_as, guarded, me_array_as, new_model,
-    null_error, serialize_as, serialized_size_as, set_continuous_states_as, set_fmu_state_as,
-    set_time_as, slice, slice_mut, text, with,
+use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
+use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
+use crate::fmi::shared::{
+    MeArray, derivatives_as, deserialize_as, event_indicators_as, free_fmu_state_as,
+    get_fmu_state_as, me_array_as, new_model, serialize_as, serialized_size_as,
+    set_continuous_states_as, set_fmu_state_as, set_time_as,
 };
+use crate::fmi2::Described;
 use crate::fmi2::component::Intermediate;
 use crate::fmi2::instance::{Instance, Sink, Status, legal};
 use crate::fmi2::variables::{Causality, Store, Value, VarType};
@@ -315,7 +316,7 @@ unsafe fn instantiate(
         let mut handle = Handle {
             model,
             strings: Vec::new(),
-            fmi3: Some(callbacks),
+            api_data: Some(Box::new(callbacks)),
         };
         with!(handle, i => i.api = Api::Fmi3);
         let p = Box::into_raw(Box::new(handle)) as *mut c_void;
@@ -327,12 +328,16 @@ unsafe fn instantiate(
 
 impl Handle {
     fn callbacks(&self) -> Callbacks {
-        self.fmi3.unwrap_or(Callbacks {
-            env: 0,
-            logger: None,
-            intermediate: None,
-            early_return_allowed: false,
-        })
+        self.api_data
+            .as_ref()
+            .and_then(|d| d.downcast_ref::<Callbacks>())
+            .copied()
+            .unwrap_or(Callbacks {
+                env: 0,
+                logger: None,
+                intermediate: None,
+                early_return_allowed: false,
+            })
     }
 }
 

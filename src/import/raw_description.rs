@@ -209,4 +209,3 @@ pub(super) struct RawUnknown {
     #[serde(rename = "@dependencies")]
     pub(super) dependencies: Option<String>,
 }
-

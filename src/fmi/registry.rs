@@ -1,0 +1,171 @@
+//! The live instances and FMU states of this library, shared by both C APIs: what an
+//! fmi2Component / fmi3Instance points to (a [`Handle`] around one of the four models), the
+//! registries every pointer is checked against before it is dereferenced, the panic guard
+//! around every call, and the release of the model descriptions when the library is unloaded.
+
+use crate::fmi2::forward_fmu::ForwardFmu;
+use crate::fmi2::instance::{Instance, Phase, Status};
+use crate::fmi2::inverse_fmu::InverseFmu;
+use crate::fmi2::plant_inverse_fmu::PlantInverseFmu;
+use crate::fmi2::trivial_fmu::TrivialFmu;
+use std::any::Any;
+use std::collections::BTreeSet;
+use std::ffi::{CString, c_int, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Mutex;
+
+/// The C status codes both APIs share (fmi2OK = fmi3OK = 0, fmi2Error = fmi3Error = 3).
+pub(crate) const ERROR: c_int = Status::Error as c_int;
+pub(crate) const OK: c_int = Status::Ok as c_int;
+
+pub(crate) enum Model {
+    Forward(Box<Instance<ForwardFmu>>),
+    Inverse(Box<Instance<InverseFmu>>),
+    Trivial(Box<Instance<TrivialFmu>>),
+    Plant(Box<Instance<PlantInverseFmu>>),
+}
+
+/// What fmi2Component points to.
+pub(crate) struct Handle {
+    pub(crate) model: Model,
+    /// Strings returned by fmi2GetString stay valid until the next call.
+    pub(crate) strings: Vec<CString>,
+    /// What the API layer keeps with the instance (FMI 3: the master's callbacks; FMI 2: none).
+    pub(crate) api_data: Option<Box<dyn Any + Send>>,
+}
+
+macro_rules! with_instance {
+    ($h:expr, $i:ident => $body:expr) => {
+        match &mut $h.model {
+            $crate::fmi::registry::Model::Forward($i) => $body,
+            $crate::fmi::registry::Model::Inverse($i) => $body,
+            $crate::fmi::registry::Model::Trivial($i) => $body,
+            $crate::fmi::registry::Model::Plant($i) => $body,
+        }
+    };
+}
+
+pub(crate) use with_instance as with;
+
+/// Addresses of the live instances and FMU states this library made: a pointer not in its set
+/// (NULL, freed, or never ours) is refused before it is dereferenced.
+pub(crate) struct Registry(Mutex<BTreeSet<usize>>);
+
+impl Registry {
+    const fn new() -> Self {
+        Registry(Mutex::new(BTreeSet::new()))
+    }
+    fn set(&self) -> std::sync::MutexGuard<'_, BTreeSet<usize>> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
+    }
+    pub(crate) fn add(&self, p: *mut c_void) {
+        self.set().insert(p as usize);
+    }
+    pub(crate) fn remove(&self, p: *mut c_void) -> bool {
+        self.set().remove(&(p as usize))
+    }
+    pub(crate) fn contains(&self, p: *mut c_void) -> bool {
+        self.set().contains(&(p as usize))
+    }
+}
+
+pub(crate) static INSTANCES: Registry = Registry::new();
+pub(crate) static STATES: Registry = Registry::new();
+/// Instances inside an FMI 3 intermediate-update callback: only the intermediate Get and Set
+/// reach them (served without touching the instance, which its fmi3DoStep holds).
+pub(crate) static BUSY: Registry = Registry::new();
+
+/// Run when the library is unloaded (dlclose) or the process exits: free the model descriptions
+/// if no instance is alive, so that loading and unloading the FMU for every run loses nothing.
+extern "C" fn release_statics() {
+    // try_lock: at process exit another thread may still be inside a call; then keep everything.
+    let (Ok(mut instances), Ok(mut states)) = (INSTANCES.0.try_lock(), STATES.0.try_lock()) else {
+        return;
+    };
+    if instances.is_empty() && states.is_empty() {
+        // SAFETY: no instance or state is alive, and the library's code is being unloaded: no
+        // reference to a description is used after this.
+        unsafe {
+            crate::fmi2::forward_fmu::DESCRIBED.release();
+            crate::fmi2::inverse_table::release_cases();
+            crate::fmi2::plant_table::release_plants();
+            crate::fmi2::trivial_fmu::DESCRIBED.release();
+        }
+        // An emptied BTreeSet keeps its root node.
+        drop(std::mem::take(&mut *instances));
+        drop(std::mem::take(&mut *states));
+    }
+}
+
+// The cleanup runs when the library is unloaded, on every platform: an ELF destructor (Linux
+// and the other ELF systems), a __cxa_atexit handler tied to this image (macOS: dlclose runs
+// it), DllMain's process detach (Windows).
+#[cfg(all(unix, not(target_vendor = "apple")))]
+#[used]
+#[unsafe(link_section = ".fini_array")]
+static RELEASE_STATICS: extern "C" fn() = release_statics;
+
+#[cfg(target_vendor = "apple")]
+mod apple_cleanup {
+    use std::ffi::{c_int, c_void};
+    unsafe extern "C" {
+        static __dso_handle: u8;
+        fn __cxa_atexit(f: extern "C" fn(*mut c_void), arg: *mut c_void, dso: *const u8) -> c_int;
+    }
+    extern "C" fn run(_: *mut c_void) {
+        super::release_statics();
+    }
+    extern "C" fn register() {
+        // SAFETY: __dso_handle identifies this image; the handler runs at its unload.
+        unsafe { __cxa_atexit(run, std::ptr::null_mut(), &raw const __dso_handle) };
+    }
+    #[used]
+    #[unsafe(link_section = "__DATA,__mod_init_func")]
+    static REGISTER: extern "C" fn() = register;
+}
+
+/// Windows: release the statics when the DLL is unloaded by FreeLibrary (not at process exit,
+/// where `reserved` is non-NULL and other threads may have been stopped inside a call). A TLS
+/// callback sees the same notifications as DllMain without being an export of the DLL.
+#[cfg(windows)]
+mod windows_cleanup {
+    use std::ffi::c_void;
+    extern "system" fn on_notify(_module: *mut c_void, reason: u32, reserved: *mut c_void) {
+        const DLL_PROCESS_DETACH: u32 = 0;
+        if reason == DLL_PROCESS_DETACH && reserved.is_null() {
+            super::release_statics();
+        }
+    }
+    #[used]
+    #[unsafe(link_section = ".CRT$XLB")]
+    static ON_NOTIFY: extern "system" fn(*mut c_void, u32, *mut c_void) = on_notify;
+}
+
+/// The number of live instances in this process (for leak tests).
+pub fn live_instances() -> usize {
+    INSTANCES.set().len()
+}
+
+/// The number of live FMU states in this process (for leak tests).
+pub fn live_states() -> usize {
+    STATES.set().len()
+}
+
+/// Run `f` on the instance behind `c`, catching panics.
+pub(crate) unsafe fn guarded(c: *mut c_void, f: impl FnOnce(&mut Handle) -> c_int) -> c_int {
+    if !INSTANCES.contains(c) || BUSY.contains(c) {
+        // NULL, freed or foreign: there is no instance to log through. Busy in a callback of
+        // its own step: the instance is in use.
+        return ERROR;
+    }
+    // SAFETY: a non-NULL fmi2Component is a Handle created by fmi2Instantiate and not yet freed
+    // (the master's obligation); it is used by one thread at a time.
+    let h = unsafe { &mut *(c as *mut Handle) };
+    match catch_unwind(AssertUnwindSafe(|| f(h))) {
+        Ok(s) => s,
+        Err(_) => {
+            with!(h, i => { let _ = i.error("internal error (panic caught); the instance is unusable"); i.phase = Phase::Error; });
+            ERROR
+        }
+    }
+}

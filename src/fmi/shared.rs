@@ -1,0 +1,355 @@
+//! The function bodies both C APIs share, each taking the calling API's function name for its
+//! messages: picking the model an instantiation names, FMU states (get, set, free, serialize),
+//! directional derivatives and the Model Exchange state calls.
+
+use super::ffi::{null_error, slice, slice_mut};
+use super::registry::{Model, OK, STATES, guarded, with};
+use crate::fmi2::component::Component;
+use crate::fmi2::forward_fmu::ForwardFmu;
+use crate::fmi2::instance::{Instance, Sink, legal};
+use crate::fmi2::inverse_fmu::InverseFmu;
+use crate::fmi2::plant_inverse_fmu::PlantInverseFmu;
+use crate::fmi2::trivial_fmu::TrivialFmu;
+use std::any::Any;
+use std::ffi::{c_int, c_void};
+
+/// The model a GUID (FMI 3: instantiation token) and resources name: NpsAuv, Trivial, the
+/// inverse FMU of a plant case, else the inverse FMU of the case in the resources. On failure
+/// the sink comes back with the reason, for the caller to log.
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
+pub(crate) fn new_model(
+    function: &str,
+    token: &str,
+    name: &str,
+    sink: Box<dyn Sink>,
+    on: bool,
+    guid: &str,
+    resources: Option<&std::path::Path>,
+    model_exchange: bool,
+) -> Result<Model, (Box<dyn Sink>, String)> {
+    if model_exchange && guid != ForwardFmu::described().guid {
+        return Err((
+            sink,
+            format!(
+                "{function}: this FMU supports Co-Simulation only (instantiate it for Co-Simulation); NpsAuv offers Model Exchange"
+            ),
+        ));
+    }
+    let model = if guid == ForwardFmu::described().guid {
+        Model::Forward(Box::new(Instance::new_for(
+            name,
+            sink,
+            on,
+            ForwardFmu::described(),
+            model_exchange,
+        )))
+    } else if guid == TrivialFmu::described().guid {
+        Model::Trivial(Box::new(Instance::new(
+            name,
+            sink,
+            on,
+            TrivialFmu::described(),
+        )))
+    } else if crate::fmi2::plant_table::names_a_plant(resources) {
+        let d = match PlantInverseFmu::described_for(resources) {
+            Ok(d) => d,
+            Err(e) => return Err((sink, format!("{function}: {e}"))),
+        };
+        if guid != d.guid {
+            return Err((
+                sink,
+                format!(
+                    "{function}: {token} {guid} does not match the {} of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
+                    d.info.model_name, d.guid
+                ),
+            ));
+        }
+        Model::Plant(Box::new(Instance::new(name, sink, on, d)))
+    } else {
+        let inverse = match InverseFmu::described_for(resources) {
+            Ok(d) => d,
+            Err(e) => return Err((sink, format!("{function}: {e}"))),
+        };
+        if guid != inverse.guid {
+            return Err((
+                sink,
+                format!(
+                    "{function}: {token} {guid} matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
+                    ForwardFmu::described().guid,
+                    inverse.guid
+                ),
+            ));
+        }
+        Model::Inverse(Box::new(Instance::new(name, sink, on, inverse)))
+    };
+    Ok(model)
+}
+
+pub(crate) type StateBox = Box<dyn Any + Send>;
+
+/// Store a new snapshot in `*state`, or overwrite the registered one it points to.
+pub(crate) unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), String> {
+    // SAFETY: `state` is non-NULL (checked by the callers) and points to the master's variable.
+    let old = unsafe { *state };
+    if old.is_null() {
+        let p = Box::into_raw(Box::new(snap)) as *mut c_void;
+        STATES.add(p);
+        unsafe { *state = p };
+        Ok(())
+    } else if STATES.contains(old) {
+        // SAFETY: registered, so made by this library and not freed.
+        unsafe { *(old as *mut StateBox) = snap };
+        Ok(())
+    } else {
+        Err(format!(
+            "FMUstate {old:p} was not made by this FMU or has been freed"
+        ))
+    }
+}
+
+/// The snapshot behind a registered state pointer.
+pub(crate) unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, String> {
+    if state.is_null() {
+        Err("FMUstate is NULL".into())
+    } else if STATES.contains(state) {
+        // SAFETY: registered, so made by this library and not freed.
+        Ok(unsafe { &*(state as *const StateBox) })
+    } else {
+        Err(format!(
+            "FMUstate {state:p} was not made by this FMU or has been freed"
+        ))
+    }
+}
+
+// The FMU state functions, shared by the FMI 2 and FMI 3 APIs (`f`: the calling function's name).
+
+pub(crate) unsafe fn get_fmu_state_as(c: *mut c_void, state: *mut *mut c_void, f: &str) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                if state.is_null() { return null_error(i, f, "FMUstate"); }
+                match put_state(state, i.snapshot()) {
+                    Ok(()) => OK,
+                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
+                }
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn set_fmu_state_as(c: *mut c_void, state: *mut c_void, f: &str) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                match get_state(state) {
+                    Ok(snap) => i.restore(snap.as_ref()) as c_int,
+                    Err(e) => i.error(&format!("{f}: {e}")) as c_int,
+                }
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn free_fmu_state_as(c: *mut c_void, state: *mut *mut c_void, f: &str) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                if state.is_null() { return null_error(i, f, "FMUstate"); }
+                let p = *state;
+                if p.is_null() {
+                    return OK;
+                }
+                if !STATES.remove(p) {
+                    return i.error(&format!("{f}: FMUstate {p:p} was not made by this FMU or has been freed")) as c_int;
+                }
+                // SAFETY: was registered, so made by this library; unregistered now, freed once.
+                drop(Box::from_raw(p as *mut StateBox));
+                *state = std::ptr::null_mut();
+                OK
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn serialized_size_as(
+    c: *mut c_void,
+    state: *mut c_void,
+    size: *mut usize,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                if size.is_null() { return null_error(i, f, "size"); }
+                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
+                match i.serialize(snap.as_ref()) {
+                    Ok(b) => { *size = b.len(); OK }
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn serialize_as(
+    c: *mut c_void,
+    state: *mut c_void,
+    bytes: *mut u8,
+    size: usize,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                if bytes.is_null() { return null_error(i, f, "serializedState"); }
+                let snap = match get_state(state) { Ok(s) => s, Err(e) => return i.error(&format!("{f}: {e}")) as c_int };
+                match i.serialize(snap.as_ref()) {
+                    Ok(b) if b.len() == size => {
+                        std::ptr::copy_nonoverlapping(b.as_ptr(), bytes, size);
+                        OK
+                    }
+                    Ok(b) => i.error(&format!("{f}: buffer of {size} bytes, the state needs {}", b.len())) as c_int,
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn deserialize_as(
+    c: *mut c_void,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::ALWAYS) { return s as c_int; }
+                if state.is_null() { return null_error(i, f, "FMUstate"); }
+                let Some(b) = slice(bytes, size) else { return null_error(i, f, "serializedState"); };
+                match i.deserialize(b) {
+                    Ok(snap) => match put_state(state, snap) {
+                        Ok(()) => OK,
+                        Err(e) => i.error(&format!("{f}: {e}")) as c_int,
+                    },
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
+/// Directional (`adjoint` false: `out[k]` = sum over j of d(unknown k)/d(known j) seed[j]) or
+/// adjoint (`out[j]` = sum over k of seed[k] d(unknown k)/d(known j)) derivatives, for the FMI 2
+/// and FMI 3 functions; `seed` and `out` hold as many values as the knowns and unknowns say.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn derivatives_as(
+    c: *mut c_void,
+    unknowns: *const u32,
+    nu: usize,
+    knowns: *const u32,
+    nk: usize,
+    seed: *const f64,
+    out: *mut f64,
+    adjoint: bool,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::GET) { return s as c_int; }
+                let (n_seed, n_out) = if adjoint { (nu, nk) } else { (nk, nu) };
+                let (Some(u), Some(k), Some(sd), Some(out)) =
+                    (slice(unknowns, nu), slice(knowns, nk), slice(seed, n_seed), slice_mut(out, n_out))
+                else {
+                    return null_error(i, f, "an array");
+                };
+                let r = if adjoint { i.adjoint(u, k, sd) } else { i.directional(u, k, sd) };
+                match r {
+                    Ok(v) => { out.copy_from_slice(&v); OK }
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn set_time_as(c: *mut c_void, time: f64, f: &str) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check_me(f, legal::SET_TIME) { return s as c_int; }
+                i.set_time(time) as c_int
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn set_continuous_states_as(
+    c: *mut c_void,
+    x: *const f64,
+    nx: usize,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check_me(f, legal::CONTINUOUS_MODE) { return s as c_int; }
+                let Some(x) = slice(x, nx) else { return null_error(i, f, "x"); };
+                i.set_continuous_states(x) as c_int
+            })
+        })
+    }
+}
+
+/// The state-sized arrays a Model Exchange master reads.
+#[derive(Clone, Copy)]
+pub(crate) enum MeArray {
+    Derivatives,
+    States,
+    Nominals,
+}
+
+pub(crate) unsafe fn me_array_as(
+    c: *mut c_void,
+    out: *mut f64,
+    n: usize,
+    which: MeArray,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                let mask = match which {
+                    MeArray::Nominals => legal::GET_NOMINALS,
+                    _ => legal::GET_STATES,
+                };
+                if let Err(s) = i.check_me(f, mask) { return s as c_int; }
+                let Some(out) = slice_mut(out, n) else { return null_error(i, f, "the array"); };
+                (match which {
+                    MeArray::Derivatives => i.derivatives(out),
+                    MeArray::States => i.continuous_states(out),
+                    MeArray::Nominals => i.nominals(out),
+                }) as c_int
+            })
+        })
+    }
+}
+
+pub(crate) unsafe fn event_indicators_as(c: *mut c_void, n: usize, f: &str) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check_me(f, legal::GET_STATES) { return s as c_int; }
+                i.event_indicators(n) as c_int
+            })
+        })
+    }
+}
