@@ -13,7 +13,6 @@ use super::tables::{self, bool_output, int_param, real_input, real_output, real_
 use super::variables::{Initial, ModelInfo, VarDef, VarType};
 use crate::case::{Case, builtin};
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
-use crate::units::ratio;
 use std::sync::Mutex;
 
 /// Most loops an FMU can run (one per actuator).
@@ -290,83 +289,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
     for (k, l) in case.file.loops.iter().enumerate() {
         let u = loop_output_unit(case, k);
         let a = INPUT_UNITS[actuator_index(case, k)];
-        let p = |f: &str| format!("loop{}_{f}", k + 1);
-        settings.push(v.len());
-        v.push(
-            real_param(
-                &p("gain"),
-                l.gain,
-                &ratio(a, u),
-                &format!(
-                    "Loop {}: gain magnitude ({} per {})",
-                    k + 1,
-                    l.actuator,
-                    l.output
-                ),
-            )
-            .non_negative(),
-        );
-        settings.push(v.len());
-        v.push(
-            int_param(
-                &p("sign"),
-                VarType::Integer,
-                l.sign.map_or(0, |s| s as i32),
-                &format!(
-                    "Loop {}: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it",
-                    k + 1
-                ),
-            )
-            .range(Some(-1.0), Some(1.0)),
-        );
-        settings.push(v.len());
-        v.push(
-            real_param(
-                &p("integral_gain"),
-                l.integral_gain,
-                &ratio(&ratio(a, u), "s"),
-                &format!(
-                    "Loop {}: integral gain (0 = proportional, the paper's method)",
-                    k + 1
-                ),
-            )
-            .non_negative(),
-        );
-        settings.push(v.len());
-        v.push(
-            real_param(
-                &p("rate_gain"),
-                l.rate_gain,
-                &ratio(a, &ratio(u, "s")),
-                &format!(
-                    "Loop {}: output-rate gain, adds rate_gain (reference' - {}') (0 = none, the paper's method; positions and angles only)",
-                    k + 1,
-                    l.output
-                ),
-            )
-            .non_negative(),
-        );
-        if l.external {
-            continue;
-        }
-        for (f, x) in l.reference.fields() {
-            let (unit, what) = match f {
-                "start" => ("s".to_string(), "start time of its term"),
-                "duration" => ("s".to_string(), "duration of its term"),
-                "rate" => (ratio(u, "s"), "ramp rate"),
-                "value" => (u.to_string(), "constant part"),
-                "size" => (u.to_string(), "step size"),
-                _ => (u.to_string(), "bell peak"),
-            };
-            settings.push(v.len());
-            let d = real_param(
-                &p(f),
-                x,
-                &unit,
-                &format!("Loop {}: reference {what} ({f})", k + 1),
-            );
-            v.push(if f == "duration" { d.non_negative() } else { d });
-        }
+        tables::loop_parameters(&mut v, &mut settings, k, l, u, a, true);
     }
     settings.push(v.len());
     v.push(

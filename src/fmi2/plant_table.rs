@@ -159,60 +159,9 @@ pub fn build(case: &Case) -> Result<(ModelInfo, PlantLayout, PlantInfo), String>
     }
     let mut settings = Vec::new();
     for (k, l) in case.file.loops.iter().enumerate() {
-        let p = |f: &str| format!("loop{}_{f}", k + 1);
-        settings.push(v.len());
-        v.push(
-            real_param(
-                &p("gain"),
-                l.gain,
-                "1",
-                &format!(
-                    "Loop {}: gain magnitude ({} per {})",
-                    k + 1,
-                    l.actuator,
-                    l.output
-                ),
-            )
-            .non_negative(),
-        );
-        settings.push(v.len());
-        v.push(
-            int_param(
-                &p("sign"),
-                VarType::Integer,
-                l.sign.map_or(0, |s| s as i32),
-                &format!(
-                    "Loop {}: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it",
-                    k + 1
-                ),
-            )
-            .range(Some(-1.0), Some(1.0)),
-        );
-        settings.push(v.len());
-        v.push(
-            real_param(
-                &p("integral_gain"),
-                l.integral_gain,
-                "1",
-                &format!("Loop {}: integral gain (0 = proportional)", k + 1),
-            )
-            .non_negative(),
-        );
-        for (f, x) in l.reference.fields() {
-            let u = match f {
-                "start" | "duration" => "s".to_string(),
-                "rate" => format!("{}/s", out_unit(k)),
-                _ => out_unit(k),
-            };
-            settings.push(v.len());
-            let d = real_param(
-                &p(f),
-                x,
-                &u,
-                &format!("Loop {}: reference field {f}", k + 1),
-            );
-            v.push(if f == "duration" { d.non_negative() } else { d });
-        }
+        let act = inv.loops[k].actuator;
+        let a = unit(&info.input_units[act]);
+        tables::loop_parameters(&mut v, &mut settings, k, l, &out_unit(k), &a, false);
     }
     for (name, x, what) in [
         (

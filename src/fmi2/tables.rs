@@ -7,6 +7,7 @@ use super::variables::{
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS};
 use crate::model::params::{COEFF_INFO, Check};
 use crate::model::{AuvConfig, MassMatrixKind, Propulsion};
+use crate::units::ratio;
 
 /// The display unit users expect for a variable of SI unit `unit` named `name`: the unit's
 /// first display unit ([`crate::units::display_units`]), rpm for a propeller speed.
@@ -369,4 +370,98 @@ pub fn log_categories() -> Vec<(&'static str, &'static str)> {
         ("logAll", "Everything, including each call"),
         ("logSaturation", "An actuator reaching or leaving a limit"),
     ]
+}
+
+/// The settings of loop `k` of a case, each a parameter whose index goes to `settings`: gain,
+/// sign, integral gain, the output-rate gain (`rate`: the vehicle's loops), and the fields of its
+/// reference profile (none for an external reference), in the units of its output `u` and
+/// actuator `a`. One table for every inverse FMU, the vehicle's and a plant's.
+pub fn loop_parameters(
+    v: &mut Vec<VarDef>,
+    settings: &mut Vec<usize>,
+    k: usize,
+    l: &crate::case::LoopSpec,
+    u: &str,
+    a: &str,
+    rate: bool,
+) {
+    let p = |f: &str| format!("loop{}_{f}", k + 1);
+    settings.push(v.len());
+    v.push(
+        real_param(
+            &p("gain"),
+            l.gain,
+            &ratio(a, u),
+            &format!(
+                "Loop {}: gain magnitude ({} per {})",
+                k + 1,
+                l.actuator,
+                l.output
+            ),
+        )
+        .non_negative(),
+    );
+    settings.push(v.len());
+    v.push(
+        int_param(
+            &p("sign"),
+            VarType::Integer,
+            l.sign.map_or(0, |s| s as i32),
+            &format!(
+                "Loop {}: 0 = sign from the control effectiveness at the trim; +1 or -1 overrides it",
+                k + 1
+            ),
+        )
+        .range(Some(-1.0), Some(1.0)),
+    );
+    settings.push(v.len());
+    v.push(
+        real_param(
+            &p("integral_gain"),
+            l.integral_gain,
+            &ratio(&ratio(a, u), "s"),
+            &format!(
+                "Loop {}: integral gain (0 = proportional, the paper's method)",
+                k + 1
+            ),
+        )
+        .non_negative(),
+    );
+    if rate {
+        settings.push(v.len());
+        v.push(
+            real_param(
+                &p("rate_gain"),
+                l.rate_gain,
+                &ratio(a, &ratio(u, "s")),
+                &format!(
+                    "Loop {}: output-rate gain, adds rate_gain (reference' - {}') (0 = none, the paper's method; positions and angles only)",
+                    k + 1,
+                    l.output
+                ),
+            )
+            .non_negative(),
+        );
+    }
+    if l.external {
+        return;
+    }
+    for (f, x) in l.reference.fields() {
+        let (unit, what) = match f {
+            "start" => ("s".to_string(), "start time of its term"),
+            "duration" => ("s".to_string(), "duration of its term"),
+            "rate" => (ratio(u, "s"), "ramp rate"),
+            "value" => (u.to_string(), "constant part"),
+            "size" => (u.to_string(), "step size"),
+            _ => (u.to_string(), "bell peak"),
+        };
+        settings.push(v.len());
+        let d = real_param(
+            &p(f),
+            x,
+            &unit,
+            &format!("Loop {}: reference {what} ({f})", k + 1),
+        );
+        v.push(if f == "duration" { d.non_negative() } else { d });
+    }
 }
