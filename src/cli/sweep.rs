@@ -7,6 +7,7 @@ use invsim::case::Case;
 use invsim::error::InverseError;
 use invsim::io::csv::write_table;
 use invsim::report::plot::{Line, Panel, render};
+use invsim::report::summary::Summary;
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -169,28 +170,36 @@ fn diverged(e: &(dyn std::error::Error + 'static)) -> bool {
     false
 }
 
+/// A run's row from its summary, in SI, in the order of the columns: `diverged` (0), per loop
+/// its actuator's largest magnitude, time at its limit and first time there, each loop's largest
+/// error, then the named `figures`.
+fn summary_row(c: &Case, s: &Summary, figures: &[&str]) -> Vec<f64> {
+    let mut r = vec![0.0];
+    for l in &c.file.loops {
+        let act = &s.actuators[l.actuator.as_str()];
+        r.push(act.min.abs().max(act.max.abs()));
+        r.push(act.seconds_at_limit);
+        r.push(act.first_at_limit.unwrap_or(f64::NAN));
+    }
+    for k in 1..=c.file.loops.len() {
+        r.push(s.loops[&format!("loop{k}")].max_error);
+    }
+    r.extend(figures.iter().map(|f| s.figures[*f]));
+    r
+}
+
+/// A diverging grid point's row: a result too, with `diverged` = 1 and no figures (NaN).
+fn diverged_row(n: usize) -> Vec<f64> {
+    let mut r = vec![f64::NAN; n];
+    r[0] = 1.0;
+    r
+}
+
 /// One plant case's row, in the order of [`plant_columns`].
 fn plant_row(c: &Case, n: usize) -> Result<Vec<f64>, String> {
     match super::plant::plant_run(c) {
-        Ok(res) => {
-            let s = &res.summary;
-            let mut r = vec![0.0];
-            for l in &c.file.loops {
-                let act = &s.actuators[l.actuator.as_str()];
-                r.push(act.min.abs().max(act.max.abs()));
-                r.push(act.seconds_at_limit);
-                r.push(act.first_at_limit.unwrap_or(f64::NAN));
-            }
-            for k in 1..=c.file.loops.len() {
-                r.push(s.loops[&format!("loop{k}")].max_error);
-            }
-            Ok(r)
-        }
-        Err(e) if diverged(e.as_ref()) => {
-            let mut r = vec![f64::NAN; n];
-            r[0] = 1.0;
-            Ok(r)
-        }
+        Ok(res) => Ok(summary_row(c, &res.summary, &[])),
+        Err(e) if diverged(e.as_ref()) => Ok(diverged_row(n)),
         Err(e) => Err(e.to_string()),
     }
 }
@@ -287,27 +296,9 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
                 } else {
                     match run_case(&c) {
                         Ok((_, s)) => {
-                            let mut r = vec![0.0];
-                            for l in &c.file.loops {
-                                let act = &s.actuators[l.actuator.as_str()];
-                                r.push(act.min.abs().max(act.max.abs()));
-                                r.push(act.seconds_at_limit);
-                                r.push(act.first_at_limit.unwrap_or(f64::NAN));
-                            }
-                            for k in 1..=c.file.loops.len() {
-                                r.push(s.loops[&format!("loop{k}")].max_error);
-                            }
-                            for f in ["rise_m", "max_abs_y_m", "shaft_energy_J"] {
-                                r.push(s.figures[f]);
-                            }
-                            r
+                            summary_row(&c, &s, &["rise_m", "max_abs_y_m", "shaft_energy_J"])
                         }
-                        // A diverging grid point is a result too (its figures are absent).
-                        Err(e) if diverged(e.as_ref()) => {
-                            let mut r = vec![f64::NAN; columns.len()];
-                            r[0] = 1.0;
-                            r
-                        }
+                        Err(e) if diverged(e.as_ref()) => diverged_row(columns.len()),
                         Err(e) => return Err(e.to_string()),
                     }
                 };

@@ -52,14 +52,7 @@ impl InverseFmu {
     pub(super) fn decode_state(&mut self, r: &mut Reader) -> Result<(), String> {
         // What set-up computed at its start time is not this state's.
         self.at_point = None;
-        if r.bool()? {
-            let mut s = self
-                .stepper
-                .clone()
-                .ok_or("FMU state of a set-up instance for one that is not")?;
-            read_stepper(r, &mut s)?;
-            self.stepper = Some(s);
-        }
+        read_set_up_stepper(r, &mut self.stepper)?;
         let rd = r.f64s()?;
         sizes(&rd, MAX_LOOPS)?;
         all_finite(&rd)?;
@@ -142,6 +135,22 @@ pub(super) fn write_stepper<const NX: usize, const NU: usize>(w: &mut Writer, s:
         .flat_map(|a| [a.0, a.1 as f64])
         .collect();
     w.f64s(&alt);
+}
+
+/// Read a set-up instance's stepper (a flag, then what [`write_stepper`] wrote) into `stepper`:
+/// a state of a set-up instance restores only into one that is set up too.
+pub(super) fn read_set_up_stepper<const NX: usize, const NU: usize>(
+    r: &mut Reader,
+    stepper: &mut Option<Stepper<NX, NU>>,
+) -> Result<(), String> {
+    if r.bool()? {
+        let mut s = stepper
+            .clone()
+            .ok_or("FMU state of a set-up instance for one that is not")?;
+        read_stepper(r, &mut s)?;
+        *stepper = Some(s);
+    }
+    Ok(())
 }
 
 /// Read back what [`write_stepper`] wrote into `s` (a stepper of the same loops), checking every

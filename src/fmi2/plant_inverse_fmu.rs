@@ -4,7 +4,7 @@
 //! the plant opened and trimmed); each communication step runs the same RK4 internal steps.
 
 use super::component::{Component, ComponentError, Described, Log};
-use super::inverse_state::{read_stepper, write_stepper};
+use super::inverse_state::write_stepper;
 use super::plant_table::{PlantCaseSpec, PlantLayout};
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Store, Value};
@@ -268,15 +268,8 @@ impl Component for PlantInverseFmu {
     }
 
     fn decode(&mut self, r: &mut Reader) -> Result<(), ComponentError> {
-        use super::inverse_state::{all_finite, finite, sizes};
-        if r.bool()? {
-            let mut s = self
-                .stepper
-                .clone()
-                .ok_or("FMU state of a set-up instance for one that is not")?;
-            read_stepper(r, &mut s)?;
-            self.stepper = Some(s);
-        }
+        use super::inverse_state::{all_finite, finite, read_set_up_stepper, sizes};
+        read_set_up_stepper(r, &mut self.stepper)?;
         let m = r.f64s()?;
         sizes(&m, self.max_error.len())?;
         all_finite(&m)?;
