@@ -68,7 +68,6 @@ fn no_page_refers_to_files_a_user_does_not_have() {
             "../shared",
             "shared/docs",
             "mission.md",
-            "architecture.md",
             "fmi2.md",
         ] {
             assert!(
@@ -83,7 +82,12 @@ fn no_page_refers_to_files_a_user_does_not_have() {
 #[test]
 fn the_readme_points_to_the_model_the_method_and_the_fmu_variables() {
     let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap();
-    for page in ["docs/model.md", "docs/method.md", "docs/fmus.md"] {
+    for page in [
+        "docs/model.md",
+        "docs/method.md",
+        "docs/fmus.md",
+        "docs/architecture.md",
+    ] {
         assert!(
             readme.contains(&format!("]({page})")),
             "README does not link {page}"
