@@ -64,12 +64,7 @@ fn every_link_resolves_inside_the_repository() {
 fn no_page_refers_to_files_a_user_does_not_have() {
     for page in pages() {
         let text = std::fs::read_to_string(&page).unwrap();
-        for bad in [
-            "../shared",
-            "shared/docs",
-            "mission.md",
-            "fmi2.md",
-        ] {
+        for bad in ["../shared", "shared/docs", "mission.md", "fmi2.md"] {
             assert!(
                 !text.contains(bad),
                 "{} mentions {bad}, which is not in the repository",

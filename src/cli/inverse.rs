@@ -70,19 +70,17 @@ pub struct InverseArgs {
 
 const RPM: f64 = 60.0 / (2.0 * PI);
 
-/// Factor and unit to show a state or input in (deg, deg/s, rpm).
+/// Factor and unit to show a state or input in (deg, deg/s, rpm: the model's catalogue,
+/// [`invsim::model::vectors::units_of`]); any other name in SI with no unit.
 pub fn display(name: &str) -> (f64, &'static str) {
-    match name {
-        "u" | "v" | "w" => (1.0, "m/s"),
-        "p" | "q" | "r" => (180.0 / PI, "deg/s"),
-        "x" | "y" | "z" => (1.0, "m"),
-        "phi" | "theta" | "psi" | "delta_r" | "delta_s" | "delta_bp" | "delta_bs" => {
-            (180.0 / PI, "deg")
-        }
-        "n" => (RPM, "rpm"),
-        "B" => (1.0, "N"),
-        _ => (1.0, ""),
-    }
+    let Some((si, shown)) = invsim::model::vectors::units_of(name) else {
+        return (1.0, "");
+    };
+    let factor = invsim::units::display_units(si)
+        .iter()
+        .find(|(n, _)| *n == shown)
+        .map_or(1.0, |(_, f)| *f);
+    (factor, shown)
 }
 
 /// The display factor and unit of a setting as `--set` names it (`loop3_peak` of a pitch loop:

@@ -9,14 +9,25 @@ use crate::model::params::{COEFF_INFO, Check};
 use crate::model::{AuvConfig, MassMatrixKind, Propulsion};
 use crate::units::ratio;
 
-/// The display unit users expect for a variable of SI unit `unit` named `name`: the unit's
-/// first display unit ([`crate::units::display_units`]), rpm for a propeller speed.
+/// The display unit users expect for a variable of SI unit `unit` named `name`: that of the
+/// state or input it measures (itself, `initial_<state>`, `<input>_max`, `<input>_dead_zone`)
+/// from the model's catalogue ([`crate::model::vectors::units_of`]: rpm for n) when the units
+/// agree, else the unit's first display unit ([`crate::units::display_units`]).
 pub fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
-    let d = crate::units::display_units(unit);
-    if unit == "rad/s" && name.starts_with('n') {
-        return d.iter().map(|(n, _)| *n).find(|n| *n == "rpm");
+    let base = name.strip_prefix("initial_").unwrap_or(name);
+    let quantity = [
+        base,
+        base.trim_end_matches("_max"),
+        base.trim_end_matches("_dead_zone"),
+    ]
+    .into_iter()
+    .find_map(crate::model::vectors::units_of);
+    if let Some((si, display)) = quantity
+        && si == unit
+    {
+        return (display != si).then_some(display);
     }
-    d.first().map(|(n, _)| *n)
+    crate::units::display_units(unit).first().map(|(n, _)| *n)
 }
 
 /// Enumerations: the propulsion and mass-matrix options.
@@ -463,5 +474,26 @@ pub fn loop_parameters(
             &format!("Loop {}: reference {what} ({f})", k + 1),
         );
         v.push(if f == "duration" { d.non_negative() } else { d });
+    }
+}
+
+#[cfg(test)]
+mod display_unit_tests {
+    use super::display_unit;
+
+    #[test]
+    fn display_units_come_from_the_quantity_a_variable_measures() {
+        // The propeller speed and its limits in rpm, the rates in deg/s (same SI unit rad/s).
+        assert_eq!(display_unit("n", "rad/s"), Some("rpm"));
+        assert_eq!(display_unit("n_max", "rad/s"), Some("rpm"));
+        assert_eq!(display_unit("n_dead_zone", "rad/s"), Some("rpm"));
+        assert_eq!(display_unit("initial_q", "rad/s"), Some("deg/s"));
+        assert_eq!(display_unit("delta_s_max", "rad"), Some("deg"));
+        // Not a state or input: the unit's first display unit, or none.
+        assert_eq!(display_unit("delta_s_rate_max", "rad/s"), Some("deg/s"));
+        assert_eq!(display_unit("loop3_peak", "rad"), Some("deg"));
+        assert_eq!(display_unit("nonsense", "rad/s"), Some("deg/s"));
+        assert_eq!(display_unit("u", "m/s"), None);
+        assert_eq!(display_unit("loop1_gain", "1"), None);
     }
 }

@@ -19,6 +19,25 @@ pub const STATE_UNITS: [&str; N_STATES] = [
 pub const INPUT_NAMES: [&str; N_INPUTS] = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"];
 /// SI units of the inputs.
 pub const INPUT_UNITS: [&str; N_INPUTS] = ["rad", "rad", "rad", "rad", "rad/s", "N"];
+/// The units users read the states in (display units of [`STATE_UNITS`]).
+pub const STATE_DISPLAY_UNITS: [&str; N_STATES] = [
+    "m/s", "m/s", "m/s", "deg/s", "deg/s", "deg/s", "m", "m", "m", "deg", "deg", "deg",
+];
+/// The units users read the inputs in (display units of [`INPUT_UNITS`]: rpm for n).
+pub const INPUT_DISPLAY_UNITS: [&str; N_INPUTS] = ["deg", "deg", "deg", "deg", "rpm", "N"];
+
+/// A state's or input's SI unit and display unit, by name: the one catalogue the CLI's tables
+/// and both FMUs' descriptions read (None for any other name).
+pub fn units_of(name: &str) -> Option<(&'static str, &'static str)> {
+    if let Some(i) = STATE_NAMES.iter().position(|n| *n == name) {
+        return Some((STATE_UNITS[i], STATE_DISPLAY_UNITS[i]));
+    }
+    INPUT_NAMES
+        .iter()
+        .position(|n| *n == name)
+        .map(|i| (INPUT_UNITS[i], INPUT_DISPLAY_UNITS[i]))
+}
+
 /// Further outputs: shaft torque \[N.m\], shaft power \[W\], thrust \[N\].
 pub const OUTPUT_NAMES: [&str; 3] = ["shaft_torque", "shaft_power", "thrust"];
 /// SI units of the further outputs.
