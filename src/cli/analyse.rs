@@ -57,12 +57,7 @@ pub fn load_case(
     step: Option<f64>,
 ) -> Result<Case, Box<dyn std::error::Error>> {
     let mut case = Case::load(name)?;
-    for item in sets {
-        let (n, v) = item
-            .split_once('=')
-            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
-        case.set(n.trim(), v.trim())?;
-    }
+    super::apply_sets(&mut case, sets)?;
     if let Some(h) = step {
         case.file.step = h;
     }
@@ -262,11 +257,8 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
 
 pub fn run_pairing(a: PairingArgs) -> Result<(), Box<dyn std::error::Error>> {
     let mut cfg = AuvConfig::default();
-    for item in &a.set {
-        let (n, v) = item
-            .split_once('=')
-            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
-        cfg.set(n.trim(), v.trim())?;
+    for (n, v) in super::set_pairs(&a.set)? {
+        cfg.set(&n, &v)?;
     }
     let model = cfg.build()?;
     let outs: Vec<String> = a.outputs.clone().unwrap_or_else(|| {

@@ -47,11 +47,8 @@ pub fn apply_sets(
     cfg: &mut AuvConfig,
     x0: &mut State<f64>,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    for item in sets {
-        let (name, value) = item
-            .split_once('=')
-            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
-        let name = name.trim();
+    for (name, value) in super::set_pairs(sets)? {
+        let (name, value) = (name.as_str(), value.as_str());
         if let Some(i) = STATE_NAMES.iter().position(|s| *s == name) {
             x0[i] = invsim::units::parse_value(name, value)?;
         } else if AuvConfig::has_setting(name) {

@@ -146,12 +146,7 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
         return Err("a CASE is needed (invsim inverse --list names the built-in ones)".into());
     };
     let mut case = Case::load(name)?;
-    for item in &a.set {
-        let (name, value) = item
-            .split_once('=')
-            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
-        case.set(name.trim(), value.trim())?;
-    }
+    super::apply_sets(&mut case, &a.set)?;
     if let Some(h) = a.step {
         case.file.step = h;
     }

@@ -43,6 +43,29 @@ enum Command {
 }
 
 /// Run a parsed command line.
+/// Every `--set NAME=VALUE` of a command, split and trimmed (one parser for all commands), or
+/// an error naming the item without `=`.
+pub(crate) fn set_pairs(sets: &[String]) -> Result<Vec<(String, String)>, String> {
+    sets.iter()
+        .map(|s| {
+            s.split_once('=')
+                .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
+                .ok_or_else(|| format!("--set '{s}': expected NAME=VALUE"))
+        })
+        .collect()
+}
+
+/// Apply every `--set` to a case (each by name, as case files and FMU parameters are).
+pub(crate) fn apply_sets(
+    case: &mut invsim::case::Case,
+    sets: &[String],
+) -> Result<(), Box<dyn std::error::Error>> {
+    for (n, v) in set_pairs(sets)? {
+        case.set(&n, &v)?;
+    }
+    Ok(())
+}
+
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
         Command::Forward(a) => forward::run(a),

@@ -110,16 +110,6 @@ pub struct CosimArgs {
     intermediate: bool,
 }
 
-fn pairs(sets: &[String]) -> Result<Vec<(String, String)>, String> {
-    sets.iter()
-        .map(|s| {
-            s.split_once('=')
-                .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
-                .ok_or_else(|| format!("--set '{s}': expected NAME=VALUE"))
-        })
-        .collect()
-}
-
 pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
     let fmu = Fmu::open(&a.fmu)?;
     if a.cross_check {
@@ -136,7 +126,7 @@ pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error
         start: a.start_time,
         stop: a.stop_time,
         step: a.step,
-        start_values: pairs(&a.set)?,
+        start_values: super::set_pairs(&a.set)?,
         input,
         outputs: a.outputs,
         progress: std::io::stderr().is_terminal(),

@@ -209,12 +209,7 @@ const TABLE_ROWS: usize = 40;
 
 pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
     let mut base = Case::load(&a.case)?;
-    for item in &a.set {
-        let (n, v) = item
-            .split_once('=')
-            .ok_or_else(|| format!("--set '{item}': expected NAME=VALUE"))?;
-        base.set(n.trim(), v.trim())?;
-    }
+    super::apply_sets(&mut base, &a.set)?;
     base.file.sweep = None;
     let axes: Vec<Axis> = a
         .vary
