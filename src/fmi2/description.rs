@@ -6,6 +6,24 @@ use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use std::io::Cursor;
 
+/// A variable's `min` and `max` attributes (as FMI 2 and FMI 3 both write them: a Real's in
+/// full precision, an integer's as an integer).
+pub(crate) fn push_bounds(e: &mut BytesStart, v: &super::variables::VarDef) {
+    let bound = |x: f64| {
+        if v.ty == VarType::Real {
+            fmt_real(x)
+        } else {
+            (x as i64).to_string()
+        }
+    };
+    if let Some(m) = v.min {
+        e.push_attribute(("min", bound(m).as_str()));
+    }
+    if let Some(m) = v.max {
+        e.push_attribute(("max", bound(m).as_str()));
+    }
+}
+
 pub(crate) fn fmt_real(v: f64) -> String {
     if v == v.trunc() && v.abs() < 1e15 {
         format!("{v:.1}")
@@ -195,19 +213,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         if let Some(d) = v.display_unit {
             te.push_attribute(("displayUnit", d));
         }
-        let bound = |x: f64| {
-            if v.ty == VarType::Real {
-                fmt_real(x)
-            } else {
-                (x as i64).to_string()
-            }
-        };
-        if let Some(m) = v.min {
-            te.push_attribute(("min", bound(m).as_str()));
-        }
-        if let Some(m) = v.max {
-            te.push_attribute(("max", bound(m).as_str()));
-        }
+        push_bounds(&mut te, v);
         if v.has_start() {
             te.push_attribute(("start", start.as_str()));
         }

@@ -4,7 +4,8 @@
 
 use crate::fmi2::Described;
 use crate::fmi2::description::{
-    causality, fmt_real, initial, log_categories_and_experiment, unit_definitions, variability,
+    causality, fmt_real, initial, log_categories_and_experiment, push_bounds, unit_definitions,
+    variability,
 };
 use crate::fmi2::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
 use quick_xml::Writer;
@@ -142,19 +143,7 @@ pub fn model_description(d: &Described) -> String {
         if let Some(du) = v.display_unit {
             e.push_attribute(("displayUnit", du));
         }
-        let bound = |x: f64| {
-            if v.ty == VarType::Real {
-                fmt_real(x)
-            } else {
-                (x as i64).to_string()
-            }
-        };
-        if let Some(m) = v.min {
-            e.push_attribute(("min", bound(m).as_str()));
-        }
-        if let Some(m) = v.max {
-            e.push_attribute(("max", bound(m).as_str()));
-        }
+        push_bounds(&mut e, v);
         let start = start_text(v);
         let string_start = v.ty == VarType::String && v.has_start();
         if v.has_start() && !string_start {
