@@ -12,14 +12,16 @@ use super::tables::option_text;
 use super::variables::{Store, Value};
 use crate::analysis::sensitivity::DualRun;
 use crate::case::Case;
+use crate::error::InverseError;
 use crate::inverse::Inverter;
+use crate::inverse::drive::{Applied, Point, StepObserver};
 use crate::inverse::inverter::Stepper;
-use crate::inverse::loops::{Refs, reference_values};
+use crate::inverse::loops::Refs;
 use crate::model::auv::{N_INPUTS, STATE_NAMES};
 use crate::model::propulsion::shaft_torque;
 use crate::model::{AuvModel, Limit, Model};
-use crate::simulation::Grid;
 use crate::simulation::profile::{Reference, Term};
+use crate::simulation::{Grid, Substep};
 use nalgebra::SVector;
 
 /// Running figures over the samples t0 + k interval (as the CLI's summary computes them from
@@ -82,33 +84,9 @@ pub struct InverseFmu {
     /// What the outputs computed at the last communication point: its time, the references and
     /// the applied input of an internal step from there (the next step's first, when it starts
     /// there with a whole step and no input changed).
-    pub(super) at_point: Option<(f64, Refs<6>, Applied)>,
+    pub(super) at_point: Option<Point<6>>,
     /// The start of the internal step the last failed step failed in.
     failed_at: Option<f64>,
-}
-
-type Applied = (SVector<f64, 6>, [Limit; 6], SVector<f64, 6>);
-
-/// `dst = src`, reusing `dst`'s allocations.
-fn copy_stepper(dst: &mut Option<Stepper<12, 6>>, src: &Stepper<12, 6>) {
-    match dst {
-        Some(d) => {
-            d.z = src.z;
-            d.prev_u = src.prev_u;
-            d.prev_h = src.prev_h;
-            d.steps = src.steps;
-            d.signs.clone_from(&src.signs);
-            d.stiffness.clone_from(&src.stiffness);
-            d.time_at_limit = src.time_at_limit;
-            d.chatter.clone_from(&src.chatter);
-            d.spread_run.clone_from(&src.spread_run);
-            d.stuck_run.clone_from(&src.stuck_run);
-            d.alternation.clone_from(&src.alternation);
-            // Every field is copied (a field added to Stepper must be added here).
-            debug_assert_eq!(d, src);
-        }
-        None => *dst = Some(src.clone()),
-    }
 }
 
 impl std::fmt::Debug for InverseFmu {
@@ -259,7 +237,7 @@ impl InverseFmu {
         &mut self,
         store: &mut Store,
         t: f64,
-        refs: Option<Refs<6>>,
+        at: Option<&Point<6>>,
         sample: bool,
         log: Log,
     ) -> Result<(), String> {
@@ -268,9 +246,12 @@ impl InverseFmu {
         let (Some(inv), Some(s)) = (&self.inv, &self.stepper) else {
             return Err(NOT_SET_UP.into());
         };
-        let refs = refs.unwrap_or_else(|| reference_values(&inv.loops, t));
-        let applied = inv.applied_for(s, &refs, self.h_int);
-        self.at_point = Some((t, refs, applied));
+        let (refs, applied) = inv.applied_at(s, at, t, self.h_int);
+        self.at_point = Some(Point {
+            t,
+            refs,
+            next: Some((self.h_int, applied)),
+        });
         let (u, limits, err) = applied;
         if sample {
             self.figures
@@ -288,7 +269,7 @@ impl InverseFmu {
             store.set_real(lv.max_error, self.figures.max_error[k]);
         }
         for (i, l) in limits.iter().enumerate() {
-            let at = matches!(l, Limit::Amplitude | Limit::Rate);
+            let at = l.at_limit();
             if at != self.limits[i] {
                 log(
                     "logSaturation",
@@ -325,6 +306,105 @@ impl InverseFmu {
         }
         self.u = u;
         self.time = t;
+        Ok(())
+    }
+}
+
+/// What the FMU does around each internal step of a communication step: the FMI 3
+/// intermediate update, the shaft energy, the sensitivity run, the swing warnings and the
+/// running figures.
+struct StepWork<'a, 'l> {
+    lay: &'static Layout,
+    inv: &'a Inv,
+    store: &'a mut Store,
+    intermediate: &'a mut dyn Intermediate,
+    log: Log<'l>,
+    energy: &'a mut f64,
+    dual: &'a mut Option<DualRun>,
+    figures: &'a mut Figures,
+    swing_watches: &'a mut Vec<(usize, crate::inverse::swing::SwingWatch)>,
+    per: u64,
+    h_int: f64,
+    /// The communication step's end, where the outputs sample the figures themselves.
+    end: f64,
+    sample_at_end: bool,
+    /// The start of the internal step in progress.
+    current: f64,
+}
+
+impl StepObserver<12, 6> for StepWork<'_, '_> {
+    fn before(
+        &mut self,
+        sub: &Substep,
+        s: &Stepper<12, 6>,
+        _refs: &Refs<6>,
+        applied: &Applied<6>,
+    ) -> Result<(), InverseError> {
+        let (ts, hs) = (sub.start, sub.len);
+        self.current = ts;
+        let (inv, lay) = (self.inv, self.lay);
+        if self.intermediate.active() {
+            // FMI 3 intermediate update: the states at ts and the actuators each RK4 stage
+            // of the internal step from ts applies (what a forward model integrating with
+            // the same RK4 must be given to follow to rounding).
+            for i in 0..12 {
+                self.store.set_real(lay.state0 + i, s.z.x[i]);
+            }
+            let stages = inv.stage_inputs(s, ts, hs, applied)?;
+            for (k, (u, dt)) in stages.iter().zip([0.0, 0.5, 0.5, 1.0]).enumerate() {
+                for i in 0..6 {
+                    self.store.set_real(lay.act0 + i, u[i]);
+                }
+                self.intermediate.at(ts + dt * hs, self.store, k == 0);
+            }
+        }
+        // Shaft energy: the shaft power (torque times n) over the step.
+        let n = applied.0[4];
+        let dndt = s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
+        *self.energy += shaft_torque(&inv.model.coeffs, n, dndt) * n * hs;
+        if let Some(d) = self.dual.as_mut() {
+            d.advance(inv, &s.signs, ts, hs)?;
+        }
+        for (k, (a, w)) in self.swing_watches.iter_mut().enumerate() {
+            if let Some(sw) = w.observe(ts, applied.0[*a]) {
+                let l = &inv.loops[k];
+                (self.log)(
+                    "logStatusWarning",
+                    format!(
+                        "{} swings from its {} limit (t = {:.2} s) to the opposite one at t = {:.2} s, \
+                         faster than loop {} ({} -> {}) moves it smoothly (within {:.2} s): {}",
+                        crate::model::auv::INPUT_NAMES[*a],
+                        if sw.from > 0 { "upper" } else { "lower" },
+                        sw.left_at,
+                        sw.reached_at,
+                        k + 1,
+                        crate::model::auv::STATE_NAMES[l.output],
+                        crate::model::auv::INPUT_NAMES[*a],
+                        sw.window,
+                        crate::inverse::swing::REMEDY
+                    ),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    fn after(
+        &mut self,
+        sub: &Substep,
+        s: &Stepper<12, 6>,
+        end: &Point<6>,
+    ) -> Result<(), InverseError> {
+        if sub.end_index.is_some_and(|k| k % self.per == 0) {
+            if sub.end == self.end {
+                // The outputs at the end compute the same errors: sample there.
+                self.sample_at_end = true;
+            } else {
+                let (_, _, err) = self.inv.applied_for(s, &end.refs, self.h_int);
+                self.figures
+                    .sample(&s.z.x, (0..self.inv.loops.len()).map(|k| err[k]));
+            }
+        }
         Ok(())
     }
 }
@@ -441,7 +521,6 @@ impl Component for InverseFmu {
     ) -> Result<(), ComponentError> {
         let lay = self.layout();
         self.failed_at = None;
-        let listening = intermediate.active();
         // Field borrows, not moves: the inverter holds the model's folded kernel (kilobytes).
         let (Some(inv), Some(s)) = (self.inv.as_mut(), self.stepper.as_mut()) else {
             return Err(NOT_SET_UP.into());
@@ -461,114 +540,54 @@ impl Component for InverseFmu {
             }
         }
         let inv = &*inv;
-        copy_stepper(&mut self.backup, s);
+        self.backup = Some(*s);
         // A reference held over each communication step is a staircase: the actuator jumps up
         // at each point and eases back within the step, a sign flip of its change that is the
         // input's doing, not a numerical oscillation. The step-frequency watch starts afresh.
         for (k, set) in self.reference_set.iter_mut().enumerate() {
-            if std::mem::take(set)
-                && let Some(a) = s.alternation.get_mut(k)
-            {
-                *a = (0.0, 0);
+            if std::mem::take(set) {
+                s.watch.restart_alternation(k);
             }
         }
         let saved = (self.energy, self.dual.clone(), self.figures);
         let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
         let end = grid.end();
-        let mut sample_at_end = false;
-        let mut result = Ok(());
-        // The references at the end of the last internal step (the next one's start).
-        let mut carried: Option<(f64, Refs<6>)> = None;
+        // The outputs at the last point computed the first step's input, unless an input
+        // changed since.
         let reuse = if self.inputs_changed {
             None
         } else {
             self.at_point.take()
         };
-        for sub in grid {
-            let (ts, hs) = (sub.start, sub.len);
-            let applied = match (carried, reuse) {
-                (Some((te, refs)), _) if te == ts => inv.applied_for(s, &refs, hs),
-                (None, Some((tp, _, a))) if tp == ts && hs == self.h_int => a,
-                (None, Some((tp, refs, _))) if tp == ts => inv.applied_for(s, &refs, hs),
-                _ => inv.applied(s, ts, hs),
-            };
-            if listening {
-                // FMI 3 intermediate update: the states at ts and the actuators each RK4 stage
-                // of the internal step from ts applies (what a forward model integrating with
-                // the same RK4 must be given to follow to rounding).
-                for i in 0..12 {
-                    store.set_real(lay.state0 + i, s.z.x[i]);
-                }
-                let stages = match inv.stage_inputs(s, ts, hs, &applied) {
-                    Ok(u) => u,
-                    Err(e) => {
-                        result = Err(e.to_string());
-                        self.failed_at = Some(ts);
-                        break;
-                    }
-                };
-                for (k, (u, dt)) in stages.iter().zip([0.0, 0.5, 0.5, 1.0]).enumerate() {
-                    for i in 0..6 {
-                        store.set_real(lay.act0 + i, u[i]);
-                    }
-                    intermediate.at(ts + dt * hs, store, k == 0);
-                }
-            }
-            // Shaft energy: the shaft power (torque times n) over the step.
-            let n = applied.0[4];
-            let dndt = s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
-            self.energy += shaft_torque(&inv.model.coeffs, n, dndt) * n * hs;
-            if let Some(d) = self.dual.as_mut()
-                && let Err(e) = d.advance(inv, &s.signs, ts, hs)
-            {
-                result = Err(e.to_string());
-                self.failed_at = Some(ts);
-                break;
-            }
-            for (k, (a, w)) in self.swing_watches.iter_mut().enumerate() {
-                if let Some(sw) = w.observe(ts, applied.0[*a]) {
-                    let l = &inv.loops[k];
-                    log(
-                        "logStatusWarning",
-                        format!(
-                            "{} swings from its {} limit (t = {:.2} s) to the opposite one at t = {:.2} s, \
-                             faster than loop {} ({} -> {}) moves it smoothly (within {:.2} s): {}",
-                            crate::model::auv::INPUT_NAMES[*a],
-                            if sw.from > 0 { "upper" } else { "lower" },
-                            sw.left_at,
-                            sw.reached_at,
-                            k + 1,
-                            crate::model::auv::STATE_NAMES[l.output],
-                            crate::model::auv::INPUT_NAMES[*a],
-                            sw.window,
-                            crate::inverse::swing::REMEDY
-                        ),
-                    );
-                }
-            }
-            match inv.advance_carrying(s, ts, hs, applied) {
-                Ok(refs) => carried = Some((sub.end, refs)),
-                Err(e) => {
-                    result = Err(e.to_string());
-                    self.failed_at = Some(ts);
-                    break;
-                }
-            }
-            if sub.end_index.is_some_and(|k| k % self.per == 0) {
-                if sub.end == end {
-                    // The outputs at the end compute the same errors: sample there.
-                    sample_at_end = true;
-                } else if let Some((_, refs)) = carried {
-                    let (_, _, err) = inv.applied_for(s, &refs, self.h_int);
-                    self.figures
-                        .sample(&s.z.x, (0..inv.loops.len()).map(|k| err[k]));
-                }
-            }
-        }
-        let end_refs = carried.filter(|(te, _)| *te == end).map(|(_, r)| r);
+        let mut at = reuse;
+        let mut work = StepWork {
+            lay,
+            inv,
+            store,
+            intermediate,
+            log,
+            energy: &mut self.energy,
+            dual: &mut self.dual,
+            figures: &mut self.figures,
+            swing_watches: &mut self.swing_watches,
+            per: self.per,
+            h_int: self.h_int,
+            end,
+            sample_at_end: false,
+            current: t,
+        };
+        let result = inv.drive(s, grid, &mut at, &mut work);
+        let (current, sample_at_end) = (work.current, work.sample_at_end);
         let limits = self.limits;
-        let result =
-            result.and_then(|()| self.write_outputs(store, end, end_refs, sample_at_end, log));
+        let result = match result {
+            Ok(()) => self
+                .write_outputs(store, end, at.as_ref(), sample_at_end, log)
+                .map_err(ComponentError::from),
+            Err(e) => {
+                self.failed_at = Some(current);
+                Err(e.into())
+            }
+        };
         if result.is_err() {
             // A failed step leaves the instance where it was (the store's Real values are put
             // back by the instance).
@@ -579,7 +598,7 @@ impl Component for InverseFmu {
         } else {
             self.inputs_changed = false;
         }
-        Ok(result?)
+        result
     }
 
     fn output_derivative(

@@ -118,19 +118,29 @@ pub(super) fn write_stepper<const NX: usize, const NU: usize>(w: &mut Writer, s:
     w.f64s(s.prev_u.unwrap_or_else(SVector::zeros).as_slice());
     w.f64(s.prev_h);
     w.u64(s.steps);
-    w.f64s(&s.signs);
-    w.f64s(&s.stiffness);
+    let nl = s.n_loops;
+    let d = &s.watch;
+    w.f64s(s.signs());
+    w.f64s(s.stiffness());
     w.f64s(&s.time_at_limit);
-    let flat: Vec<f64> = s
-        .chatter
+    let flat: Vec<f64> = d.chatter[..nl]
         .iter()
         .flat_map(|c| [c.0, c.1 as f64, c.2 as f64])
         .collect();
     w.f64s(&flat);
-    w.f64s(&s.spread_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
-    w.f64s(&s.stuck_run.iter().map(|v| *v as f64).collect::<Vec<_>>());
-    let alt: Vec<f64> = s
-        .alternation
+    w.f64s(
+        &d.spread_run[..nl]
+            .iter()
+            .map(|v| *v as f64)
+            .collect::<Vec<_>>(),
+    );
+    w.f64s(
+        &d.stuck_run[..nl]
+            .iter()
+            .map(|v| *v as f64)
+            .collect::<Vec<_>>(),
+    );
+    let alt: Vec<f64> = d.alternation[..nl]
         .iter()
         .flat_map(|a| [a.0, a.1 as f64])
         .collect();
@@ -144,9 +154,7 @@ pub(super) fn read_set_up_stepper<const NX: usize, const NU: usize>(
     stepper: &mut Option<Stepper<NX, NU>>,
 ) -> Result<(), String> {
     if r.bool()? {
-        let mut s = stepper
-            .clone()
-            .ok_or("FMU state of a set-up instance for one that is not")?;
+        let mut s = stepper.ok_or("FMU state of a set-up instance for one that is not")?;
         read_stepper(r, &mut s)?;
         *stepper = Some(s);
     }
@@ -159,7 +167,7 @@ pub(super) fn read_stepper<const NX: usize, const NU: usize>(
     r: &mut Reader,
     s: &mut Stepper<NX, NU>,
 ) -> Result<(), String> {
-    let nl = s.signs.len();
+    let nl = s.n_loops;
     let x = r.f64s()?;
     sizes(&x, NX)?;
     let xi = r.f64s()?;
@@ -183,37 +191,39 @@ pub(super) fn read_stepper<const NX: usize, const NU: usize>(
     if signs.iter().any(|v| v.abs() != 1.0) {
         return Err("FMU state corrupt: a loop sign other than +-1".into());
     }
-    s.signs = signs;
+    s.signs[..nl].copy_from_slice(&signs);
     let st = r.f64s()?;
     sizes(&st, nl)?;
     all_finite(&st)?;
-    s.stiffness = st;
+    s.stiffness[..nl].copy_from_slice(&st);
     let tl = r.f64s()?;
     sizes(&tl, NU)?;
     all_finite(&tl)?;
     s.time_at_limit.copy_from_slice(&tl);
+    let d = &mut s.watch;
     let ch = r.f64s()?;
     sizes(&ch, 3 * nl)?;
-    let mut chatter = Vec::with_capacity(nl);
-    for c in ch.chunks(3) {
+    for (k, c) in ch.chunks(3).enumerate() {
         if !(c[0] == 0.0 || c[0].abs() == 1.0) {
             return Err(format!("FMU state corrupt: limit side {}", c[0]));
         }
-        chatter.push((c[0], count(c[1])?, count(c[2])?));
+        d.chatter[k] = (c[0], count(c[1])?, count(c[2])?);
     }
-    s.chatter = chatter;
     let sp = r.f64s()?;
     sizes(&sp, nl)?;
-    s.spread_run = sp.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
+    for (k, v) in sp.iter().enumerate() {
+        d.spread_run[k] = count(*v)?;
+    }
     let su = r.f64s()?;
     sizes(&su, nl)?;
-    s.stuck_run = su.iter().map(|v| count(*v)).collect::<Result<_, _>>()?;
+    for (k, v) in su.iter().enumerate() {
+        d.stuck_run[k] = count(*v)?;
+    }
     let al = r.f64s()?;
     sizes(&al, 2 * nl)?;
-    s.alternation = al
-        .chunks(2)
-        .map(|c| Ok((finite(c[0])?, count(c[1])?)))
-        .collect::<Result<_, String>>()?;
+    for (k, c) in al.chunks(2).enumerate() {
+        d.alternation[k] = (finite(c[0])?, count(c[1])?);
+    }
     Ok(())
 }
 

@@ -9,12 +9,14 @@ use super::plant_table::{PlantCaseSpec, PlantLayout};
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Store, Value};
 use crate::case::Case;
+use crate::error::InverseError;
 use crate::import::plant::{MAX_INPUTS, MAX_STATES, Plant, plant_inverter};
 use crate::inverse::Inverter;
+use crate::inverse::drive::{Point, StepObserver};
 use crate::inverse::inverter::Stepper;
 use crate::inverse::loops::Refs;
-use crate::model::Limit;
-use crate::simulation::Grid;
+use crate::simulation::{Grid, Substep};
+use nalgebra::SVector;
 
 type Inv = Inverter<Plant, MAX_STATES, MAX_INPUTS>;
 
@@ -88,7 +90,7 @@ impl PlantInverseFmu {
         let names = &self.spec.info;
         for i in 0..names.nu {
             store.set_real(lay.act0 + i, u[i]);
-            let at = matches!(limits[i], Limit::Amplitude | Limit::Rate);
+            let at = limits[i].at_limit();
             if at != self.limits[i] {
                 log(
                     "logSaturation",
@@ -125,6 +127,30 @@ impl PlantInverseFmu {
                 *m = m.max(e.abs());
             }
         }
+    }
+}
+
+/// The loops' errors at the sample points inside a communication step (kept until the step
+/// has succeeded, then folded into the running maxima).
+struct ErrorSamples<'a> {
+    inv: &'a Inv,
+    per: u64,
+    h_int: f64,
+    samples: Vec<SVector<f64, MAX_INPUTS>>,
+}
+
+impl StepObserver<MAX_STATES, MAX_INPUTS> for ErrorSamples<'_> {
+    fn after(
+        &mut self,
+        sub: &Substep,
+        s: &Stepper<MAX_STATES, MAX_INPUTS>,
+        end: &Point<MAX_INPUTS>,
+    ) -> Result<(), InverseError> {
+        if sub.end_index.is_some_and(|k| k % self.per == 0) {
+            let (_, _, err) = self.inv.applied_for(s, &end.refs, self.h_int);
+            self.samples.push(err);
+        }
+        Ok(())
     }
 }
 
@@ -188,47 +214,26 @@ impl Component for PlantInverseFmu {
         let (Some(inv), Some(s)) = (self.inv.as_ref(), self.stepper.as_mut()) else {
             return Err(NOT_SET_UP.into());
         };
-        let backup = (s.clone(), self.max_error.clone());
+        let start = *s;
         let grid = Grid::new(self.t0, self.h_int).substeps(t, t + h);
         let end = grid.end();
-        let mut carried: Option<(f64, Refs<MAX_INPUTS>)> = None;
-        let mut samples = Vec::new();
-        let mut result = Ok(());
-        for sub in grid {
-            let applied = match carried {
-                Some((te, refs)) if te == sub.start => inv.applied_for(s, &refs, sub.len),
-                _ => inv.applied(s, sub.start, sub.len),
-            };
-            match inv.advance_carrying(s, sub.start, sub.len, applied) {
-                Ok(refs) => carried = Some((sub.end, refs)),
-                Err(e) => {
-                    result = Err(e.to_string());
-                    break;
-                }
-            }
-            if sub.end_index.is_some_and(|k| k % self.per == 0) {
-                let (_, _, err) = inv.applied_for(
-                    s,
-                    &carried.map(|c| c.1).unwrap_or_else(|| {
-                        crate::inverse::loops::reference_values(&inv.loops, sub.end)
-                    }),
-                    self.h_int,
-                );
-                samples.push(err);
-            }
-        }
-        if let Err(e) = result {
-            let (st, me) = backup;
-            self.stepper = Some(st);
-            self.max_error = me;
+        let mut at = None;
+        let mut errors = ErrorSamples {
+            inv,
+            per: self.per,
+            h_int: self.h_int,
+            samples: Vec::new(),
+        };
+        if let Err(e) = inv.drive(s, grid, &mut at, &mut errors) {
+            *s = start;
             return Err(e.into());
         }
-        for err in samples {
+        for err in errors.samples {
             for (m, e) in self.max_error.iter_mut().zip(err.iter()) {
                 *m = m.max(e.abs());
             }
         }
-        let end_refs = carried.filter(|(te, _)| *te == end).map(|(_, r)| r);
+        let end_refs = at.filter(|p| p.t == end).map(|p| p.refs);
         self.write_outputs(store, end, end_refs, log);
         Ok(())
     }

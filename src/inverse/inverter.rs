@@ -6,6 +6,10 @@
 //! The run is built from a [`Stepper`] (the dynamic state of the closed loops) advanced one
 //! internal step at a time, so a co-simulation component can drive the same code step by step.
 
+use super::at_limit::AtLimitLog;
+use super::divergence::{DivergenceWatch, runaway};
+pub use super::drive::Applied;
+use super::drive::StepObserver;
 #[cfg(doc)]
 use super::loops::closed_loop_rhs;
 use super::loops::{Loop, Refs, commands, output_rates, reference_values};
@@ -13,7 +17,7 @@ use super::trim::{Trim, closed_loop_trim};
 use crate::error::InverseError;
 use crate::model::{GenericModel, Limit};
 use crate::simulation::rk4::Augmented;
-use crate::simulation::{RunSettings, Sample};
+use crate::simulation::{RunSettings, Sample, Substep};
 use nalgebra::SVector;
 
 /// An inverse simulation problem on `model`.
@@ -52,9 +56,9 @@ pub struct InverseRun<const NX: usize, const NU: usize> {
 }
 
 /// The dynamic state of the closed loops between internal steps: the model and integrator
-/// states, the last applied input, the divergence watch. Plain numbers, so it can be copied,
-/// stored and restored (FMU state).
-#[derive(Clone, Debug, PartialEq)]
+/// states, the last applied input, the divergence watch. Plain numbers (Copy), so it can be
+/// copied, stored and restored (FMU state) without allocating.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stepper<const NX: usize, const NU: usize> {
     pub z: Augmented<f64, NX, NU>,
     /// The input applied on the previous internal step (None before the first).
@@ -62,42 +66,26 @@ pub struct Stepper<const NX: usize, const NU: usize> {
     pub prev_h: f64,
     /// Internal steps taken.
     pub steps: u64,
+    /// How many loops there are (the per-loop arrays' used length; at most one per actuator).
+    pub n_loops: usize,
     /// Loop signs and stiffness (gain times effectiveness), per loop.
-    pub signs: Vec<f64>,
-    pub stiffness: Vec<f64>,
+    pub signs: [f64; NU],
+    pub stiffness: [f64; NU],
     /// Time each actuator spent at a limit \[s\].
     pub time_at_limit: [f64; NU],
-    /// Divergence watch, per loop: (side, step, count) of limit flips; runs of wide stage spread,
-    /// of a stuck actuator; (last change, run) of step-to-step alternation.
-    pub chatter: Vec<(f64, u64, u64)>,
-    pub spread_run: Vec<u64>,
-    pub stuck_run: Vec<u64>,
-    pub alternation: Vec<(f64, u64)>,
+    pub watch: DivergenceWatch<NU>,
 }
 
-/// Internal steps within which an actuator going from one amplitude limit to the opposite one
-/// counts as a chatter, and how many chatters in a row mean a limit cycle.
-const CHATTER_STEPS: u64 = 10;
-const CHATTER_COUNT: u64 = 6;
-/// An actuator whose RK4 stage values within one step spread over more than this fraction of
-/// its full range, for `SPREAD_STEPS` steps in a row, is in a numerical limit cycle: the loop is
-/// too stiff for the step (a healthy loop's command changes little within a step).
-const SPREAD_FRACTION: f64 = 0.1;
-const SPREAD_STEPS: u64 = 20;
-/// An actuator whose step-to-step change flips sign on this many steps in a row, each change
-/// above `ALTERNATION_FRACTION` of its range, oscillates at the step frequency: a numerical
-/// instability (no physical response of the model is resolved at that frequency).
-const ALTERNATION_STEPS: u64 = 50;
-const ALTERNATION_FRACTION: f64 = 1e-4;
-/// An unstable loop may also settle on a spurious fixed point of the RK4 map: the actuator then
-/// hardly moves from step to step while its stage values within each step keep spreading. Seen
-/// for `STUCK_STEPS` steps in a row (a stable transient decays well within that), it is a
-/// numerical instability.
-const STUCK_RATIO: f64 = 10.0;
-const STUCK_FRACTION: f64 = 1e-3;
-const STUCK_STEPS: u64 = 100;
-/// A state beyond this magnitude is a runaway.
-const RUNAWAY: f64 = 1e9;
+impl<const NX: usize, const NU: usize> Stepper<NX, NU> {
+    /// The loops' signs (one per loop).
+    pub fn signs(&self) -> &[f64] {
+        &self.signs[..self.n_loops]
+    }
+    /// The loops' stiffness (one per loop).
+    pub fn stiffness(&self) -> &[f64] {
+        &self.stiffness[..self.n_loops]
+    }
+}
 
 impl<M, const NX: usize, const NU: usize> Inverter<M, NX, NU>
 where
@@ -225,42 +213,34 @@ where
             x0[i] = v;
         }
         let nl = self.loops.len();
+        let mut signs = [0.0; NU];
+        let mut stiffness = [0.0; NU];
+        for k in 0..nl {
+            signs[k] = trim.signs[k];
+            stiffness[k] = self.loops[k].gain * trim.effectiveness[k].0.abs();
+        }
         Stepper {
             z: Augmented { x: x0, xi: trim.xi },
             prev_u: None,
             prev_h: self.settings.step,
             steps: 0,
-            signs: trim.signs.clone(),
-            stiffness: (0..nl)
-                .map(|k| self.loops[k].gain * trim.effectiveness[k].0.abs())
-                .collect(),
+            n_loops: nl,
+            signs,
+            stiffness,
             time_at_limit: [0.0; NU],
-            chatter: vec![(0.0, 0, 0); nl],
-            spread_run: vec![0; nl],
-            stuck_run: vec![0; nl],
-            alternation: vec![(0.0, 0); nl],
+            watch: DivergenceWatch::default(),
         }
     }
 
     /// The input applied on the internal step of length `h` that starts at `t`, which limit acts
     /// on each actuator, and each loop's error (indexed by loop).
-    pub fn applied(
-        &self,
-        s: &Stepper<NX, NU>,
-        t: f64,
-        h: f64,
-    ) -> (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>) {
+    pub fn applied(&self, s: &Stepper<NX, NU>, t: f64, h: f64) -> Applied<NU> {
         let refs = reference_values(&self.loops, t);
         self.applied_for(s, &refs, h)
     }
 
     /// [`Inverter::applied`] for the loops' reference values at the step's start.
-    pub fn applied_for(
-        &self,
-        s: &Stepper<NX, NU>,
-        refs: &Refs<NU>,
-        h: f64,
-    ) -> (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>) {
+    pub fn applied_for(&self, s: &Stepper<NX, NU>, refs: &Refs<NU>, h: f64) -> Applied<NU> {
         // The kinematics fail only at pitch +-90 deg, which the step's own derivative then
         // reports; the rate term is 0 there meanwhile.
         let ydot =
@@ -282,45 +262,35 @@ where
     /// divergence.
     pub fn advance(&self, s: &mut Stepper<NX, NU>, t: f64, h: f64) -> Result<(), InverseError> {
         let applied = self.applied(s, t, h);
-        self.advance_from(s, t, h, applied)
-    }
-
-    /// [`Inverter::advance`] for a caller that already has [`Inverter::applied`] at (`t`, `h`).
-    ///
-    /// The RK4 step of [`closed_loop_rhs`] written out for f64 (bit-identical to `rk4` over it;
-    /// a test checks): the first stage reuses the applied input, the references are evaluated
-    /// once per stage time, and only the loops' actuators are shaped again at the later stages
-    /// (the others keep their command, hence their applied value, over the step).
-    pub fn advance_from(
-        &self,
-        s: &mut Stepper<NX, NU>,
-        t: f64,
-        h: f64,
-        applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
-    ) -> Result<(), InverseError> {
         self.step(s, t, h, applied).map(|_| ())
     }
 
-    /// [`Inverter::advance_from`], returning the loops' references at `t + h`: the next step's
-    /// [`Inverter::applied_for`] takes them when it starts exactly there (as the CLI's run does).
+    /// [`Inverter::advance`] for a caller that already has [`Inverter::applied`] at (`t`, `h`),
+    /// returning the loops' references at `t + h` (the next step's [`Inverter::applied_for`]
+    /// takes them when it starts exactly there, as [`Inverter::drive`] does).
     pub fn advance_carrying(
         &self,
         s: &mut Stepper<NX, NU>,
         t: f64,
         h: f64,
-        applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
+        applied: Applied<NU>,
     ) -> Result<Refs<NU>, InverseError> {
         self.step(s, t, h, applied)
     }
 
-    /// [`Inverter::advance_from`], returning the loops' references at `t + h` (the next step's
-    /// start, when the grid puts it exactly there).
-    fn step(
+    /// One internal step of length `h` from `t` with its applied input, watching for
+    /// divergence; returns the loops' references at `t + h`.
+    ///
+    /// The RK4 step of [`closed_loop_rhs`] written out for f64 (bit-identical to `rk4` over it;
+    /// a test checks): the first stage reuses the applied input, the references are evaluated
+    /// once per stage time, and only the loops' actuators are shaped again at the later stages
+    /// (the others keep their command, hence their applied value, over the step).
+    pub(super) fn step(
         &self,
         s: &mut Stepper<NX, NU>,
         t: f64,
         h: f64,
-        applied: (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
+        applied: Applied<NU>,
     ) -> Result<Refs<NU>, InverseError> {
         let model = &self.model;
         let act = model.actuators();
@@ -328,62 +298,15 @@ where
         let k = s.steps;
         let (u, limits, err) = applied;
         for (i, l) in limits.iter().enumerate() {
-            if matches!(l, Limit::Amplitude | Limit::Rate) {
+            if l.at_limit() {
                 s.time_at_limit[i] += h;
             }
         }
-        if let Some(p) = s.prev_u {
-            for (j, l) in loops.iter().enumerate() {
-                let a = l.actuator;
-                let d = u[a] - p[a];
-                let (last, run) = s.alternation[j];
-                let big = d.abs() > ALTERNATION_FRACTION * 2.0 * act.max[a].min(1e300);
-                let run = if big && d * last < 0.0 {
-                    run.saturating_add(1)
-                } else {
-                    0
-                };
-                s.alternation[j] = (if big { d } else { 0.0 }, run);
-                if run >= ALTERNATION_STEPS {
-                    return Err(self.diverged(
-                        j,
-                        t,
-                        format!(
-                            "{} oscillates at the step frequency (its change flips sign every step)",
-                            model.input_names()[a]
-                        ),
-                    ));
-                }
-            }
-        }
-        // Chatter: an actuator flipping between opposite amplitude limits, again and again.
-        for (j, l) in loops.iter().enumerate() {
-            let a = l.actuator;
-            if limits[a] == Limit::Amplitude {
-                let side = u[a].signum();
-                let (last_side, last_k, count) = s.chatter[j];
-                if side != last_side {
-                    let n = if last_side != 0.0 && k.saturating_sub(last_k) <= CHATTER_STEPS {
-                        count.saturating_add(1)
-                    } else {
-                        0
-                    };
-                    s.chatter[j] = (side, k, n);
-                    if n >= CHATTER_COUNT {
-                        return Err(self.diverged(
-                            j,
-                            t,
-                            format!(
-                                "{} chatters between its limits +-{}",
-                                model.input_names()[a],
-                                act.max[a]
-                            ),
-                        ));
-                    }
-                } else {
-                    s.chatter[j].1 = k;
-                }
-            }
+        if let Some((j, symptom)) =
+            s.watch
+                .before_step(loops, act, k, &u, s.prev_u.as_ref(), &limits)
+        {
+            return Err(self.diverged(j, t, symptom.describe(model.input_names())));
         }
 
         // Each loop actuator's lowest and highest value over the RK4 stages.
@@ -427,52 +350,13 @@ where
                 return Err(self.diverged(self.stiffest(s), t, format!("the model failed: {e}")));
             }
         };
-        for (j, l) in loops.iter().enumerate() {
-            let a = l.actuator;
-            let range = 2.0 * act.max[a];
-            if !range.is_finite() {
-                continue;
-            }
-            let spread = hi[a] - lo[a];
-            if spread > SPREAD_FRACTION * range {
-                s.spread_run[j] = s.spread_run[j].saturating_add(1);
-                if s.spread_run[j] >= SPREAD_STEPS {
-                    return Err(self.diverged(
-                        j,
-                        t,
-                        format!(
-                            "{} swings over {:.0} % of its range within each internal step (a numerical limit cycle)",
-                            model.input_names()[a],
-                            100.0 * spread / range
-                        ),
-                    ));
-                }
-            } else {
-                s.spread_run[j] = 0;
-            }
-            let moved = s.prev_u.map_or(f64::INFINITY, |p| (u[a] - p[a]).abs());
-            if spread > STUCK_FRACTION * range && spread > STUCK_RATIO * moved {
-                s.stuck_run[j] = s.stuck_run[j].saturating_add(1);
-                if s.stuck_run[j] >= STUCK_STEPS {
-                    return Err(self.diverged(
-                        j,
-                        t,
-                        format!(
-                            "{} sits on a spurious fixed point of the integrator (its value within each step spreads over {:.2} % of its range while it does not move)",
-                            model.input_names()[a],
-                            100.0 * spread / range
-                        ),
-                    ));
-                }
-            } else {
-                s.stuck_run[j] = 0;
-            }
-        }
-        // One sum of magnitudes first (finite and small in a healthy run), the search after.
-        let size: f64 = z.x.iter().map(|v| v.abs()).sum();
-        if (!size.is_finite() || size > RUNAWAY)
-            && let Some(i) = z.x.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY)
+        if let Some((j, symptom)) =
+            s.watch
+                .after_stages(loops, act, &lo, &hi, &u, s.prev_u.as_ref())
         {
+            return Err(self.diverged(j, t, symptom.describe(model.input_names())));
+        }
+        if let Some(i) = runaway(z.x.as_slice()) {
             return Err(self.diverged(
                 self.stiffest(s),
                 t + h,
@@ -524,7 +408,7 @@ where
         h: f64,
         lo: &mut [f64; NU],
         hi: &mut [f64; NU],
-    ) -> Result<(SVector<f64, NU>, [Limit; NU], SVector<f64, NU>), crate::error::ModelError> {
+    ) -> Result<Applied<NU>, crate::error::ModelError> {
         let act = self.model.actuators();
         let mut u = *u0;
         let mut limits = [Limit::Free; NU];
@@ -568,7 +452,7 @@ where
         s: &Stepper<NX, NU>,
         t: f64,
         h: f64,
-        applied: &(SVector<f64, NU>, [Limit; NU], SVector<f64, NU>),
+        applied: &Applied<NU>,
     ) -> Result<[SVector<f64, NU>; 4], crate::error::ModelError> {
         let (u, limits, err) = applied;
         let (r_mid, r_end) = (
@@ -629,89 +513,35 @@ where
         self.validate()?;
         let st = self.settings;
         let (per, nsteps) = st.grid()?;
-        let model = &self.model;
-        let ny = model.output_names().len();
-        let nl = self.loops.len();
         let mut s = self.start(&trim);
         let x0 = s.z.x;
-        let rows = nsteps / per + 2;
-        let mut samples = Vec::with_capacity(rows);
-        let mut references = Vec::with_capacity(rows);
-        let mut errors = Vec::with_capacity(rows);
-        let mut step_times = Vec::with_capacity(nsteps + 1);
-        let mut step_inputs = Vec::with_capacity(nsteps + 1);
-        let mut at_limit: Vec<Vec<(f64, f64)>> = vec![Vec::new(); NU];
-        let mut limit_since: [Option<f64>; NU] = [None; NU];
-        let mut carried: Option<(f64, Refs<NU>)> = None;
-        let mut watches = self.swing_watches(&trim);
-        let mut swings = Vec::new();
-        for k in 0..=nsteps {
-            let t = st.time(k);
-            let h = st.time(k + 1) - t;
-            let h_rate = if k == nsteps { st.step } else { h };
-            // The references at t: the last step's end values when it ended exactly at t.
-            let refs = match carried {
-                Some((te, r)) if te == t => r,
-                _ => reference_values(&self.loops, t),
-            };
-            let (u, limits, err) = self.applied_for(&s, &refs, h_rate);
-            if k % per == 0 || k == nsteps {
-                let dudt = match s.prev_u {
-                    Some(p) => (u - p) / s.prev_h,
-                    None => SVector::zeros(),
-                };
-                let mut y = vec![0.0; ny];
-                model
-                    .outputs(&s.z.x, &u, &dudt, &mut y)
-                    .map_err(|source| crate::error::SimError::Model { time: t, source })?;
-                references.push(refs.value[..nl].to_vec());
-                errors.push((0..nl).map(|j| err[j]).collect());
-                samples.push(Sample {
-                    t,
-                    x: s.z.x,
-                    u,
-                    limits,
-                    y,
-                });
+        let mut rows = Rows::new(self, &trim, per, nsteps, watch);
+        let steps = (0..nsteps).map(|k| {
+            let (t, end) = (st.time(k), st.time(k + 1));
+            Substep {
+                start: t,
+                len: end - t,
+                end,
+                end_index: Some(k as u64 + 1),
             }
-            step_times.push(t);
-            step_inputs.push(u);
-            for w in watches.iter_mut() {
-                swings.extend(w.1.observe(t, u[w.0]));
-            }
-            for i in 0..NU {
-                let at = matches!(limits[i], Limit::Amplitude | Limit::Rate);
-                match (at, limit_since[i]) {
-                    (true, None) => limit_since[i] = Some(t),
-                    (false, Some(since)) => {
-                        at_limit[i].push((since, t));
-                        limit_since[i] = None;
-                    }
-                    _ => {}
-                }
-            }
-            if k == nsteps {
-                break;
-            }
-            watch(t, &s);
-            carried = Some((t + h, self.step(&mut s, t, h, (u, limits, err))?));
-        }
-        for i in 0..NU {
-            if let Some(since) = limit_since[i] {
-                at_limit[i].push((since, st.stop));
-            }
-        }
+        });
+        let mut at = None;
+        self.drive(&mut s, steps, &mut at, &mut rows)?;
+        // The last row: what a step from the stop time would apply.
+        let t = st.time(nsteps);
+        let (refs, applied) = self.applied_at(&s, at.as_ref(), t, st.step);
+        rows.record(t, &s, &refs, &applied, true)?;
         Ok(InverseRun {
             trim,
             x0,
-            samples,
-            references,
-            errors,
-            step_times,
-            step_inputs,
-            at_limit,
+            samples: rows.samples,
+            references: rows.references,
+            errors: rows.errors,
+            step_times: rows.step_times,
+            step_inputs: rows.step_inputs,
+            at_limit: rows.at_limit.finish(st.stop),
             time_at_limit: s.time_at_limit,
-            swings,
+            swings: rows.swings,
         })
     }
 
@@ -735,7 +565,7 @@ where
 
     /// The loop with the largest gain times effectiveness: the fastest closed-loop pole.
     fn stiffest(&self, s: &Stepper<NX, NU>) -> usize {
-        (0..self.loops.len())
+        (0..s.n_loops)
             .max_by(|&a, &b| s.stiffness[a].total_cmp(&s.stiffness[b]))
             .unwrap_or(0)
     }
@@ -748,6 +578,106 @@ where
             gain: self.loops[k].gain,
             step: self.settings.step,
         }
+    }
+}
+
+/// What the CLI's run records of each internal step: a row every `per` steps, every step's
+/// input, the swing warnings and the at-limit log.
+struct Rows<'a, M, const NX: usize, const NU: usize> {
+    inv: &'a Inverter<M, NX, NU>,
+    per: usize,
+    k: usize,
+    samples: Vec<Sample<NX, NU>>,
+    references: Vec<Vec<f64>>,
+    errors: Vec<Vec<f64>>,
+    step_times: Vec<f64>,
+    step_inputs: Vec<SVector<f64, NU>>,
+    watches: Vec<(usize, super::swing::SwingWatch)>,
+    swings: Vec<super::swing::Swing>,
+    at_limit: AtLimitLog<NU>,
+    watch: &'a mut dyn FnMut(f64, &Stepper<NX, NU>),
+}
+
+impl<'a, M: GenericModel<NX, NU>, const NX: usize, const NU: usize> Rows<'a, M, NX, NU> {
+    fn new(
+        inv: &'a Inverter<M, NX, NU>,
+        trim: &Trim<NX, NU>,
+        per: usize,
+        nsteps: usize,
+        watch: &'a mut dyn FnMut(f64, &Stepper<NX, NU>),
+    ) -> Self {
+        let rows = nsteps / per + 2;
+        Rows {
+            inv,
+            per,
+            k: 0,
+            samples: Vec::with_capacity(rows),
+            references: Vec::with_capacity(rows),
+            errors: Vec::with_capacity(rows),
+            step_times: Vec::with_capacity(nsteps + 1),
+            step_inputs: Vec::with_capacity(nsteps + 1),
+            watches: inv.swing_watches(trim),
+            swings: Vec::new(),
+            at_limit: AtLimitLog::default(),
+            watch,
+        }
+    }
+
+    /// The point `t` at the start of step `self.k` (or the stop time, `last`).
+    fn record(
+        &mut self,
+        t: f64,
+        s: &Stepper<NX, NU>,
+        refs: &Refs<NU>,
+        applied: &Applied<NU>,
+        last: bool,
+    ) -> Result<(), InverseError> {
+        let (u, limits, err) = applied;
+        let nl = self.inv.loops.len();
+        if self.k.is_multiple_of(self.per) || last {
+            let dudt = match s.prev_u {
+                Some(p) => (u - p) / s.prev_h,
+                None => SVector::zeros(),
+            };
+            let model = &self.inv.model;
+            let mut y = vec![0.0; model.output_names().len()];
+            model
+                .outputs(&s.z.x, u, &dudt, &mut y)
+                .map_err(|source| crate::error::SimError::Model { time: t, source })?;
+            self.references.push(refs.value[..nl].to_vec());
+            self.errors.push((0..nl).map(|j| err[j]).collect());
+            self.samples.push(Sample {
+                t,
+                x: s.z.x,
+                u: *u,
+                limits: *limits,
+                y,
+            });
+        }
+        self.step_times.push(t);
+        self.step_inputs.push(*u);
+        for w in self.watches.iter_mut() {
+            self.swings.extend(w.1.observe(t, u[w.0]));
+        }
+        self.at_limit.observe(t, limits.map(|l| l.at_limit()));
+        self.k += 1;
+        Ok(())
+    }
+}
+
+impl<M: GenericModel<NX, NU>, const NX: usize, const NU: usize> StepObserver<NX, NU>
+    for Rows<'_, M, NX, NU>
+{
+    fn before(
+        &mut self,
+        sub: &Substep,
+        s: &Stepper<NX, NU>,
+        refs: &Refs<NU>,
+        applied: &Applied<NU>,
+    ) -> Result<(), InverseError> {
+        self.record(sub.start, s, refs, applied, false)?;
+        (self.watch)(sub.start, s);
+        Ok(())
     }
 }
 

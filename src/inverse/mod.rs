@@ -2,6 +2,9 @@
 //! [`Model`](crate::model::Model) turn required output histories into the actuator histories
 //! that produce them. Knows nothing of the AUV, files or FMI.
 
+pub mod at_limit;
+pub mod divergence;
+pub mod drive;
 pub mod inverter;
 pub mod loops;
 pub mod lstsq;

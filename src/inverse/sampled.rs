@@ -13,6 +13,8 @@
 //!   applied value is then centred on the step and the reported `u_k` (the law at `t_k`) carries
 //!   no half-step lag (O(H^2)), at twice the plant steps.
 
+use super::at_limit::AtLimitLog;
+use super::divergence::runaway;
 use super::inverter::InverseRun;
 use super::loops::Loop;
 use super::replay::{Replay, ReplayError};
@@ -76,9 +78,6 @@ fn plant_err(t: f64, m: String) -> InverseError {
         source: ModelError::Plant(m),
     })
 }
-
-/// A state beyond this magnitude is a runaway (as in the inverter).
-const RUNAWAY: f64 = 1e9;
 
 impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
     /// The loop law at outputs `y` and time `t`: the shaped commands, their limits, the errors.
@@ -173,8 +172,7 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
         let mut samples = Vec::new();
         let (mut references, mut errors) = (Vec::new(), Vec::new());
         let (mut step_times, mut step_inputs) = (Vec::new(), Vec::new());
-        let mut at_limit: Vec<Vec<(f64, f64)>> = vec![Vec::new(); NU];
-        let mut since: [Option<f64>; NU] = [None; NU];
+        let mut at_limit = AtLimitLog::<NU>::default();
         let mut time_at_limit = [0.0; NU];
         for k in 0..=nsteps {
             let t = st.time(k);
@@ -191,17 +189,7 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
                     y: Vec::new(),
                 });
             }
-            for i in 0..NU {
-                let at = limits[i] != Limit::Free;
-                match (at, since[i]) {
-                    (true, None) => since[i] = Some(t),
-                    (false, Some(s)) => {
-                        at_limit[i].push((s, t));
-                        since[i] = None;
-                    }
-                    _ => {}
-                }
-            }
+            at_limit.observe(t, limits.map(|l| l != Limit::Free));
             if k == nsteps {
                 step_times.push(t);
                 step_inputs.push(u);
@@ -231,7 +219,7 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
             plant.set_inputs(&applied).map_err(fail)?;
             plant.step(t, h).map_err(fail)?;
             y = plant.outputs().map_err(fail)?;
-            if let Some(i) = y.iter().position(|v| !v.is_finite() || v.abs() > RUNAWAY) {
+            if let Some(i) = runaway(y.as_slice()) {
                 // The likely cause: the loop around that output, else the first loop.
                 let k = self.loops.iter().position(|l| l.output == i).unwrap_or(0);
                 let l = &self.loops[k];
@@ -242,11 +230,6 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
                     gain: l.gain,
                     step: h,
                 });
-            }
-        }
-        for i in 0..NU {
-            if let Some(s) = since[i] {
-                at_limit[i].push((s, st.stop));
             }
         }
         let trim = Trim {
@@ -266,7 +249,7 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
             errors,
             step_times,
             step_inputs,
-            at_limit,
+            at_limit: at_limit.finish(st.stop),
             time_at_limit,
             swings: Vec::new(),
         })

@@ -16,6 +16,14 @@ pub enum Limit {
     Amplitude,
 }
 
+impl Limit {
+    /// At an amplitude or rate limit (what "time at limit" counts; a dead zone is not).
+    #[inline]
+    pub fn at_limit(self) -> bool {
+        matches!(self, Limit::Amplitude | Limit::Rate)
+    }
+}
+
 /// Limits of `N` actuators. A rate limit of 0 means none; an amplitude limit of infinity means none.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Actuators<const N: usize> {

@@ -190,7 +190,7 @@ impl<M, S> Forward<'_, M, S> {
                 break;
             }
             for (i, l) in limits.iter().enumerate() {
-                if matches!(l, Limit::Amplitude | Limit::Rate) {
+                if l.at_limit() {
                     time_at_limit[i] += h;
                 }
             }
