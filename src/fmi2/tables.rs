@@ -497,3 +497,76 @@ mod display_unit_tests {
         assert_eq!(display_unit("loop1_gain", "1"), None);
     }
 }
+
+/// One catalogue line is all a new model parameter needs: the test build's extra parameter
+/// (`catalogue_probe` in model/params.rs) is a setting `--set` takes and a parameter of both
+/// FMUs, in FMI 2 and FMI 3, with its unit and description.
+#[cfg(test)]
+mod catalogue {
+    use crate::case::Case;
+    use crate::fmi2::component::Component;
+    use crate::fmi2::forward_fmu::ForwardFmu;
+    use crate::model::params::COEFF_INFO;
+
+    const NAME: &str = "catalogue_probe";
+
+    /// The `<ScalarVariable ...>` (FMI 2) or `<Float64 ...>` (FMI 3) element of `name`.
+    fn element<'a>(xml: &'a str, name: &str) -> Option<&'a str> {
+        let at = xml.find(&format!("name=\"{name}\""))?;
+        let start = xml[..at].rfind('<')?;
+        let end = at + xml[at..].find('>')?;
+        Some(&xml[start..=end])
+    }
+
+    fn assert_declared(xml: &str, what: &str) {
+        let e = element(xml, NAME).unwrap_or_else(|| panic!("{what}: no variable {NAME}"));
+        assert!(e.contains("causality=\"parameter\""), "{what}: {e}");
+        assert!(
+            e.contains("A parameter that exists in the test build only"),
+            "{what}: {e}"
+        );
+        // FMI 2 puts the unit on the <Real> child, FMI 3 on the element itself.
+        let after = &xml[xml.find(e).unwrap()..];
+        let upto = after.find("</ScalarVariable>").map_or(e.len(), |i| i);
+        assert!(
+            after[..upto].contains("unit=\"m\""),
+            "{what}: {}",
+            &after[..upto]
+        );
+        assert!(
+            after[..upto].contains("1.5"),
+            "{what}: start value 1.5 in {}",
+            &after[..upto]
+        );
+    }
+
+    #[test]
+    fn a_parameter_added_to_the_catalogue_is_a_setting_and_a_parameter_of_both_fmus() {
+        assert!(COEFF_INFO.iter().any(|p| p.name == NAME));
+        // The settings `--set` takes (cli::apply_sets calls Case::set): accepted, and listed
+        // where a wrong name is refused.
+        let mut case = Case::load("paper-5.1a").unwrap();
+        case.set(NAME, "2.5").unwrap();
+        assert_eq!(case.config.coeffs.get(NAME), Some(2.5));
+        let refused = case.set("no_such_setting", "1").unwrap_err().to_string();
+        assert!(refused.contains(NAME), "{refused}");
+        assert!(
+            crate::model::AuvConfig::setting_names()
+                .iter()
+                .any(|n| n == NAME)
+        );
+        // Both FMUs, both FMI versions.
+        let forward = ForwardFmu::described();
+        assert_declared(&forward.xml, "NpsAuv, FMI 2");
+        assert_declared(
+            &crate::fmi3::description::model_description(forward),
+            "NpsAuv, FMI 3",
+        );
+        let inverse = crate::fmi2::inverse_table::default_described();
+        assert_declared(&inverse.xml, "NpsAuvInverse, FMI 2");
+        assert_declared(
+            &crate::fmi3::description::model_description(inverse),
+            "NpsAuvInverse, FMI 3",
+        );
+    }
+}

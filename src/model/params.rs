@@ -49,24 +49,24 @@ pub struct ParamInfo {
 }
 
 macro_rules! coefficients {
-    ($( $name:ident = $default:expr, $unit:literal, $check:ident, $doc:literal; )*) => {
+    ($( $(#[$attr:meta])* $name:ident = $default:expr, $unit:literal, $check:ident, $doc:literal; )*) => {
         /// The model's parameters, generic over the scalar so that a dual number can carry the
         /// derivative with respect to one of them (sensitivity models).
         #[allow(non_snake_case)]
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct Coeffs<T> {
-            $( #[doc = $doc] pub $name: T, )*
+            $( $(#[$attr])* #[doc = $doc] pub $name: T, )*
         }
 
         /// Name, default, unit, rule and description of every parameter, in declaration order.
         pub const COEFF_INFO: &[ParamInfo] = &[
-            $( ParamInfo { name: stringify!($name), default: $default, unit: $unit,
+            $( $(#[$attr])* ParamInfo { name: stringify!($name), default: $default, unit: $unit,
                            check: Check::$check, description: $doc }, )*
         ];
 
         impl Default for Coeffs<f64> {
             fn default() -> Self {
-                Coeffs { $( $name: $default, )* }
+                Coeffs { $( $(#[$attr])* $name: $default, )* }
             }
         }
 
@@ -74,25 +74,30 @@ macro_rules! coefficients {
             /// The value of the parameter called `name`.
             pub fn get(&self, name: &str) -> Option<T> {
                 match name {
-                    $( stringify!($name) => Some(self.$name), )*
+                    $( $(#[$attr])* stringify!($name) => Some(self.$name), )*
                     _ => None,
                 }
             }
             fn slot(&mut self, name: &str) -> Option<&mut T> {
                 match name {
-                    $( stringify!($name) => Some(&mut self.$name), )*
+                    $( $(#[$attr])* stringify!($name) => Some(&mut self.$name), )*
                     _ => None,
                 }
             }
             /// The same parameters in another scalar type; `f` gets each name and value.
             pub fn map<U>(&self, f: impl Fn(&'static str, T) -> U) -> Coeffs<U> {
-                Coeffs { $( $name: f(stringify!($name), self.$name), )* }
+                Coeffs { $( $(#[$attr])* $name: f(stringify!($name), self.$name), )* }
             }
         }
     };
 }
 
 coefficients! {
+    // A parameter of the test build only (no equation reads it): the tests find it in the
+    // settings `--set` takes and in both FMUs' descriptions, which shows that one line here is
+    // all a new parameter needs (docs/architecture.md).
+    #[cfg(test)]
+    catalogue_probe = 1.5, "m", Positive, "A parameter that exists in the test build only";
     // Section 2: constants.
     L = 5.3, "m", Positive, "Vehicle length";
     rho = 1000.0, "kg/m3", Positive, "Water density (MSS classic; current MSS uses 1025)";
