@@ -4,6 +4,7 @@
 //! fmi2/abi.rs and fmi3/abi.rs are the C symbols over these, in their own words.
 
 pub mod api;
+pub(crate) mod description;
 pub(crate) mod ffi;
 pub(crate) mod registry;
 pub(crate) mod shared;

@@ -2,15 +2,13 @@
 //! the same value references, the FMI 2 GUID as the instantiation token (one content hash for
 //! both), Float64 arrays beside the scalars, the intermediate-update variables marked.
 
-use crate::fmi2::Described;
-use crate::fmi2::description::{
-    causality, fmt_real, initial, log_categories_and_experiment, push_bounds, unit_definitions,
-    variability,
+use crate::fmi::description::{
+    causality, document, enum_items, fmt_real, initial, log_categories_and_experiment, push_bounds,
+    root, unit_definitions, variability, variable_start,
 };
+use crate::fmi2::Described;
 use crate::fmi2::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
-use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
-use std::io::Cursor;
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 
 /// The value reference of array `k` of `info` (after the scalars').
 pub fn array_vr(info: &ModelInfo, k: usize) -> u32 {
@@ -43,26 +41,16 @@ fn start_text(v: &VarDef) -> String {
 
 /// The FMI 3 model description of `d`.
 pub fn model_description(d: &Described) -> String {
+    document(|emit| body(emit, d))
+}
+
+fn body(emit: &mut dyn FnMut(Event), d: &Described) {
     let info = &d.info;
-    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
-    let mut emit = |e: Event| {
-        // Writing into a Vec cannot fail.
-        let _ = w.write_event(e);
-    };
-    emit(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
-    let mut root = BytesStart::new("fmiModelDescription");
-    let version = format!("invsim {}", env!("CARGO_PKG_VERSION"));
-    root.push_attribute(("fmiVersion", "3.0"));
-    root.push_attribute(("modelName", info.model_name));
-    root.push_attribute(("instantiationToken", d.guid.as_str()));
-    root.push_attribute(("description", info.description.as_str()));
-    root.push_attribute(("author", "the invsim authors"));
-    root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
-    root.push_attribute(("copyright", "Copyright (c) 2026 the invsim authors"));
-    root.push_attribute(("license", "MIT (documentation/LICENSE.txt)"));
-    root.push_attribute(("generationTool", version.as_str()));
-    root.push_attribute(("variableNamingConvention", "flat"));
-    emit(Event::Start(root));
+    emit(Event::Start(root(
+        info,
+        "3.0",
+        ("instantiationToken", d.guid.as_str()),
+    )));
 
     let common = |e: &mut BytesStart, directional: bool| {
         e.push_attribute(("modelIdentifier", info.model_identifier));
@@ -94,7 +82,7 @@ pub fn model_description(d: &Described) -> String {
     emit(Event::Empty(cs));
 
     if !info.units.is_empty() {
-        unit_definitions(&mut emit, info);
+        unit_definitions(emit, info);
     }
 
     if !info.enums.is_empty() {
@@ -103,34 +91,18 @@ pub fn model_description(d: &Described) -> String {
             let mut st = BytesStart::new("EnumerationType");
             st.push_attribute(("name", t.name));
             emit(Event::Start(st));
-            for (i, (name, desc)) in t.items.iter().enumerate() {
-                let mut it = BytesStart::new("Item");
-                let v = (i + 1).to_string();
-                it.push_attribute(("name", name.as_str()));
-                it.push_attribute(("value", v.as_str()));
-                it.push_attribute(("description", desc.as_str()));
-                emit(Event::Empty(it));
-            }
+            enum_items(emit, &t.items);
             emit(Event::End(BytesEnd::new("EnumerationType")));
         }
         emit(Event::End(BytesEnd::new("TypeDefinitions")));
     }
 
-    log_categories_and_experiment(&mut emit, info);
+    log_categories_and_experiment(emit, info);
 
     emit(Event::Start(BytesStart::new("ModelVariables")));
     let intermediate = |i: usize| info.intermediate.contains(&i);
     for (vr, v) in info.variables.iter().enumerate() {
-        let mut e = BytesStart::new(tag(&v.ty));
-        let vrs = vr.to_string();
-        e.push_attribute(("name", v.name.as_str()));
-        e.push_attribute(("valueReference", vrs.as_str()));
-        e.push_attribute(("description", v.description.as_str()));
-        e.push_attribute(("causality", causality(v.causality)));
-        e.push_attribute(("variability", variability(v.variability)));
-        if let Some(i) = v.initial {
-            e.push_attribute(("initial", initial(i)));
-        }
+        let mut e = variable_start(tag(&v.ty), v, vr);
         if intermediate(vr) {
             e.push_attribute(("intermediateUpdate", "true"));
         }
@@ -268,7 +240,4 @@ pub fn model_description(d: &Described) -> String {
     }
     emit(Event::End(BytesEnd::new("ModelStructure")));
     emit(Event::End(BytesEnd::new("fmiModelDescription")));
-    let mut s = String::from_utf8(w.into_inner().into_inner()).unwrap_or_default();
-    s.push('\n');
-    s
 }
