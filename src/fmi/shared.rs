@@ -353,3 +353,90 @@ pub(crate) unsafe fn event_indicators_as(c: *mut c_void, n: usize, f: &str) -> c
         })
     }
 }
+
+/// The six FMU-state functions of one API as C symbols, each named as the API names it and
+/// running the shared body above (`get_fmu_state_as` ...) under that name.
+macro_rules! fmu_state_symbols {
+    ($get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: *mut std::ffi::c_void,
+            state: *mut *mut std::ffi::c_void,
+        ) -> std::ffi::c_int {
+            unsafe { $crate::fmi::shared::get_fmu_state_as(c, state, stringify!($get)) }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: *mut std::ffi::c_void,
+            state: *mut std::ffi::c_void,
+        ) -> std::ffi::c_int {
+            unsafe { $crate::fmi::shared::set_fmu_state_as(c, state, stringify!($set)) }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $free(
+            c: *mut std::ffi::c_void,
+            state: *mut *mut std::ffi::c_void,
+        ) -> std::ffi::c_int {
+            unsafe { $crate::fmi::shared::free_fmu_state_as(c, state, stringify!($free)) }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $size(
+            c: *mut std::ffi::c_void,
+            state: *mut std::ffi::c_void,
+            size: *mut usize,
+        ) -> std::ffi::c_int {
+            unsafe { $crate::fmi::shared::serialized_size_as(c, state, size, stringify!($size)) }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $serialize(
+            c: *mut std::ffi::c_void,
+            state: *mut std::ffi::c_void,
+            bytes: *mut u8,
+            size: usize,
+        ) -> std::ffi::c_int {
+            unsafe {
+                $crate::fmi::shared::serialize_as(c, state, bytes, size, stringify!($serialize))
+            }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $deserialize(
+            c: *mut std::ffi::c_void,
+            bytes: *const u8,
+            size: usize,
+            state: *mut *mut std::ffi::c_void,
+        ) -> std::ffi::c_int {
+            unsafe {
+                $crate::fmi::shared::deserialize_as(c, bytes, size, state, stringify!($deserialize))
+            }
+        }
+    };
+}
+
+pub(crate) use fmu_state_symbols;
+
+/// A C symbol of one instance argument: the state check for `$mask` under the symbol's own
+/// name, then `$method` of the instance (fmi2Terminate, fmi3Reset ...).
+macro_rules! transition_symbol {
+    ($fname:ident, $mask:expr, $method:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $fname(c: *mut std::ffi::c_void) -> std::ffi::c_int {
+            unsafe {
+                $crate::fmi::registry::guarded(c, |h| {
+                    $crate::fmi::registry::with!(h, i => {
+                        if let Err(s) = i.check(stringify!($fname), $mask) {
+                            return s as std::ffi::c_int;
+                        }
+                        i.$method() as std::ffi::c_int
+                    })
+                })
+            }
+        }
+    };
+}
+
+pub(crate) use transition_symbol;

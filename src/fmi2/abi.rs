@@ -200,53 +200,18 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> Fmi2Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check("fmi2EnterInitializationMode", legal::SETUP) { return s as c_int; }
-                i.enter_initialization() as c_int
-            })
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> Fmi2Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check("fmi2ExitInitializationMode", legal::EXIT_INIT) { return s as c_int; }
-                i.exit_initialization() as c_int
-            })
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> Fmi2Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check("fmi2Terminate", legal::TERMINATE) { return s as c_int; }
-                i.terminate() as c_int
-            })
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> Fmi2Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                if let Err(s) = i.check("fmi2Reset", legal::RESET) { return s as c_int; }
-                i.reset() as c_int
-            })
-        })
-    }
-}
+transition_symbol!(
+    fmi2EnterInitializationMode,
+    legal::SETUP,
+    enter_initialization
+);
+transition_symbol!(
+    fmi2ExitInitializationMode,
+    legal::EXIT_INIT,
+    exit_initialization
+);
+transition_symbol!(fmi2Terminate, legal::TERMINATE, terminate);
+transition_symbol!(fmi2Reset, legal::RESET, reset);
 
 macro_rules! getter {
     ($fname:ident, $cty:ty, $types:expr, $conv:expr) => {
@@ -382,49 +347,14 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
-    unsafe { get_fmu_state_as(c, state, "fmi2GetFMUstate") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> Fmi2Status {
-    unsafe { set_fmu_state_as(c, state, "fmi2SetFMUstate") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_void) -> Fmi2Status {
-    unsafe { free_fmu_state_as(c, state, "fmi2FreeFMUstate") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: *mut c_void,
-    state: *mut c_void,
-    size: *mut usize,
-) -> Fmi2Status {
-    unsafe { serialized_size_as(c, state, size, "fmi2SerializedFMUstateSize") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: *mut c_void,
-    state: *mut c_void,
-    bytes: *mut u8,
-    size: usize,
-) -> Fmi2Status {
-    unsafe { serialize_as(c, state, bytes, size, "fmi2SerializeFMUstate") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: *mut c_void,
-    bytes: *const u8,
-    size: usize,
-    state: *mut *mut c_void,
-) -> Fmi2Status {
-    unsafe { deserialize_as(c, bytes, size, state, "fmi2DeSerializeFMUstate") }
-}
+crate::fmi::shared::fmu_state_symbols!(
+    fmi2GetFMUstate,
+    fmi2SetFMUstate,
+    fmi2FreeFMUstate,
+    fmi2SerializedFMUstateSize,
+    fmi2SerializeFMUstate,
+    fmi2DeSerializeFMUstate
+);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(

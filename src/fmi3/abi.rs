@@ -18,9 +18,8 @@ use crate::fmi::api::Api;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
 use crate::fmi::shared::{
-    MeArray, derivatives_as, deserialize_as, event_indicators_as, free_fmu_state_as,
-    get_fmu_state_as, me_array_as, new_model, serialize_as, serialized_size_as,
-    set_continuous_states_as, set_fmu_state_as, set_time_as,
+    MeArray, derivatives_as, event_indicators_as, me_array_as, new_model, set_continuous_states_as,
+    set_time_as, transition_symbol,
 };
 use crate::fmi2::Described;
 use crate::fmi2::component::Intermediate;
@@ -497,29 +496,13 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     }
 }
 
-macro_rules! simple {
-    ($fname:ident, $mask:expr, $method:ident) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fname(c: *mut c_void) -> Fmi3Status {
-            unsafe {
-                guarded(c, |h| {
-                    with!(h, i => {
-                        if let Err(s) = i.check(stringify!($fname), $mask) { return s as c_int; }
-                        i.$method() as c_int
-                    })
-                })
-            }
-        }
-    };
-}
-
-simple!(
+transition_symbol!(
     fmi3ExitInitializationMode,
     legal::EXIT_INIT,
     exit_initialization
 );
-simple!(fmi3Terminate, legal::TERMINATE, terminate);
-simple!(fmi3Reset, legal::RESET, reset);
+transition_symbol!(fmi3Terminate, legal::TERMINATE, terminate);
+transition_symbol!(fmi3Reset, legal::RESET, reset);
 
 /// A function for something this FMU does not have (clocks, configuration, event mode in
 /// Co-Simulation): an error saying so, once the instance is known.
@@ -972,49 +955,14 @@ pub unsafe extern "C" fn fmi3SetBinary(
 
 // FMU state: the FMI 2 bodies (fmi2/abi.rs), under the FMI 3 names.
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetFMUState(c: *mut c_void, state: *mut *mut c_void) -> Fmi3Status {
-    unsafe { get_fmu_state_as(c, state, "fmi3GetFMUState") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetFMUState(c: *mut c_void, state: *mut c_void) -> Fmi3Status {
-    unsafe { set_fmu_state_as(c, state, "fmi3SetFMUState") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3FreeFMUState(c: *mut c_void, state: *mut *mut c_void) -> Fmi3Status {
-    unsafe { free_fmu_state_as(c, state, "fmi3FreeFMUState") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
-    c: *mut c_void,
-    state: *mut c_void,
-    size: *mut usize,
-) -> Fmi3Status {
-    unsafe { serialized_size_as(c, state, size, "fmi3SerializedFMUStateSize") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SerializeFMUState(
-    c: *mut c_void,
-    state: *mut c_void,
-    bytes: *mut u8,
-    size: usize,
-) -> Fmi3Status {
-    unsafe { serialize_as(c, state, bytes, size, "fmi3SerializeFMUState") }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3DeserializeFMUState(
-    c: *mut c_void,
-    bytes: *const u8,
-    size: usize,
-    state: *mut *mut c_void,
-) -> Fmi3Status {
-    unsafe { deserialize_as(c, bytes, size, state, "fmi3DeserializeFMUState") }
-}
+crate::fmi::shared::fmu_state_symbols!(
+    fmi3GetFMUState,
+    fmi3SetFMUState,
+    fmi3FreeFMUState,
+    fmi3SerializedFMUStateSize,
+    fmi3SerializeFMUState,
+    fmi3DeserializeFMUState
+);
 
 /// fmi3GetDirectionalDerivative / fmi3GetAdjointDerivative: scalar knowns and unknowns, so the
 /// seed and sensitivity counts must match them; then the FMI 2 body.
