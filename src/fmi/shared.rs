@@ -354,66 +354,34 @@ pub(crate) unsafe fn event_indicators_as(c: *mut c_void, n: usize, f: &str) -> c
     }
 }
 
+/// A C symbol that runs a body (in scope where the symbol is defined) with its arguments and,
+/// last, its own name: `symbol!(fmi2SetTime(c: *mut c_void, time: f64) => set_time_as(c, time))`.
+macro_rules! symbol {
+    ($name:ident($($arg:ident: $ty:ty),*) => $body:ident($($pass:expr),*)) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name($($arg: $ty),*) -> std::ffi::c_int {
+            unsafe { $body($($pass,)* stringify!($name)) }
+        }
+    };
+}
+
+pub(crate) use symbol;
+
 /// The six FMU-state functions of one API as C symbols, each named as the API names it and
 /// running the shared body above (`get_fmu_state_as` ...) under that name.
 macro_rules! fmu_state_symbols {
     ($get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident) => {
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $get(
-            c: *mut std::ffi::c_void,
-            state: *mut *mut std::ffi::c_void,
-        ) -> std::ffi::c_int {
-            unsafe { $crate::fmi::shared::get_fmu_state_as(c, state, stringify!($get)) }
-        }
-
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $set(
-            c: *mut std::ffi::c_void,
-            state: *mut std::ffi::c_void,
-        ) -> std::ffi::c_int {
-            unsafe { $crate::fmi::shared::set_fmu_state_as(c, state, stringify!($set)) }
-        }
-
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $free(
-            c: *mut std::ffi::c_void,
-            state: *mut *mut std::ffi::c_void,
-        ) -> std::ffi::c_int {
-            unsafe { $crate::fmi::shared::free_fmu_state_as(c, state, stringify!($free)) }
-        }
-
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $size(
-            c: *mut std::ffi::c_void,
-            state: *mut std::ffi::c_void,
-            size: *mut usize,
-        ) -> std::ffi::c_int {
-            unsafe { $crate::fmi::shared::serialized_size_as(c, state, size, stringify!($size)) }
-        }
-
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $serialize(
-            c: *mut std::ffi::c_void,
-            state: *mut std::ffi::c_void,
-            bytes: *mut u8,
-            size: usize,
-        ) -> std::ffi::c_int {
-            unsafe {
-                $crate::fmi::shared::serialize_as(c, state, bytes, size, stringify!($serialize))
-            }
-        }
-
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $deserialize(
-            c: *mut std::ffi::c_void,
-            bytes: *const u8,
-            size: usize,
-            state: *mut *mut std::ffi::c_void,
-        ) -> std::ffi::c_int {
-            unsafe {
-                $crate::fmi::shared::deserialize_as(c, bytes, size, state, stringify!($deserialize))
-            }
-        }
+        use std::ffi::c_void as State;
+        use $crate::fmi::shared::{
+            deserialize_as, free_fmu_state_as, get_fmu_state_as, serialize_as, serialized_size_as,
+            set_fmu_state_as,
+        };
+        $crate::fmi::shared::symbol!($get(c: *mut State, s: *mut *mut State) => get_fmu_state_as(c, s));
+        $crate::fmi::shared::symbol!($set(c: *mut State, s: *mut State) => set_fmu_state_as(c, s));
+        $crate::fmi::shared::symbol!($free(c: *mut State, s: *mut *mut State) => free_fmu_state_as(c, s));
+        $crate::fmi::shared::symbol!($size(c: *mut State, s: *mut State, n: *mut usize) => serialized_size_as(c, s, n));
+        $crate::fmi::shared::symbol!($serialize(c: *mut State, s: *mut State, b: *mut u8, n: usize) => serialize_as(c, s, b, n));
+        $crate::fmi::shared::symbol!($deserialize(c: *mut State, b: *const u8, n: usize, s: *mut *mut State) => deserialize_as(c, b, n, s));
     };
 }
 

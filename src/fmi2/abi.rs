@@ -15,6 +15,7 @@ use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 pub use crate::fmi::ffi::{uri_to_path, uri_to_path_on};
 use crate::fmi::registry::{BUSY, Handle, INSTANCES, OK, guarded, with};
 pub use crate::fmi::registry::{live_instances, live_states};
+use crate::fmi::shared::symbol;
 use crate::fmi::shared::*;
 use std::ffi::{c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -356,30 +357,7 @@ crate::fmi::shared::fmu_state_symbols!(
     fmi2DeSerializeFMUstate
 );
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-    c: *mut c_void,
-    unknown: *const u32,
-    nu: usize,
-    known: *const u32,
-    nk: usize,
-    dv_known: *const f64,
-    dv_unknown: *mut f64,
-) -> Fmi2Status {
-    unsafe {
-        derivatives_as(
-            c,
-            unknown,
-            nu,
-            known,
-            nk,
-            dv_known,
-            dv_unknown,
-            false,
-            "fmi2GetDirectionalDerivative",
-        )
-    }
-}
+symbol!(fmi2GetDirectionalDerivative(c: *mut c_void, unknown: *const u32, nu: usize, known: *const u32, nk: usize, dv_known: *const f64, dv_unknown: *mut f64) => derivatives_as(c, unknown, nu, known, nk, dv_known, dv_unknown, false));
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -543,59 +521,17 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 
 // Model Exchange bodies shared by the FMI 2 and FMI 3 APIs.
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetTime(c: *mut c_void, time: f64) -> Fmi2Status {
-    unsafe { set_time_as(c, time, "fmi2SetTime") }
-}
+symbol!(fmi2SetTime(c: *mut c_void, time: f64) => set_time_as(c, time));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetContinuousStates(
-    c: *mut c_void,
-    x: *const f64,
-    nx: usize,
-) -> Fmi2Status {
-    unsafe { set_continuous_states_as(c, x, nx, "fmi2SetContinuousStates") }
-}
+symbol!(fmi2SetContinuousStates(c: *mut c_void, x: *const f64, nx: usize) => set_continuous_states_as(c, x, nx));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDerivatives(c: *mut c_void, out: *mut f64, n: usize) -> Fmi2Status {
-    unsafe { me_array_as(c, out, n, MeArray::Derivatives, "fmi2GetDerivatives") }
-}
+symbol!(fmi2GetDerivatives(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Derivatives));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetContinuousStates(
-    c: *mut c_void,
-    out: *mut f64,
-    n: usize,
-) -> Fmi2Status {
-    unsafe { me_array_as(c, out, n, MeArray::States, "fmi2GetContinuousStates") }
-}
+symbol!(fmi2GetContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::States));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-    c: *mut c_void,
-    out: *mut f64,
-    n: usize,
-) -> Fmi2Status {
-    unsafe {
-        me_array_as(
-            c,
-            out,
-            n,
-            MeArray::Nominals,
-            "fmi2GetNominalsOfContinuousStates",
-        )
-    }
-}
+symbol!(fmi2GetNominalsOfContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Nominals));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetEventIndicators(
-    c: *mut c_void,
-    _out: *mut f64,
-    ni: usize,
-) -> Fmi2Status {
-    unsafe { event_indicators_as(c, ni, "fmi2GetEventIndicators") }
-}
+symbol!(fmi2GetEventIndicators(c: *mut c_void, _out: *mut f64, ni: usize) => event_indicators_as(c, ni));
 
 /// fmi2StatusKind values.
 const DO_STEP_STATUS: c_int = 0;

@@ -17,6 +17,7 @@ use super::description::time_vr;
 use crate::fmi::api::Api;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
+use crate::fmi::shared::symbol;
 use crate::fmi::shared::{
     MeArray, derivatives_as, event_indicators_as, me_array_as, new_model, set_continuous_states_as,
     set_time_as, transition_symbol,
@@ -978,12 +979,8 @@ unsafe fn derivatives3(
     sensitivity: *mut f64,
     n_sensitivity: usize,
     adjoint: bool,
+    f: &str,
 ) -> Fmi3Status {
-    let f = if adjoint {
-        "fmi3GetAdjointDerivative"
-    } else {
-        "fmi3GetDirectionalDerivative"
-    };
     let (seeds, sens) = if adjoint { (nu, nk) } else { (nk, nu) };
     if n_seed != seeds || n_sensitivity != sens {
         return unsafe {
@@ -997,61 +994,9 @@ unsafe fn derivatives3(
     unsafe { derivatives_as(c, unknowns, nu, knowns, nk, seed, sensitivity, adjoint, f) }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    c: *mut c_void,
-    unknowns: *const u32,
-    nu: usize,
-    knowns: *const u32,
-    nk: usize,
-    seed: *const f64,
-    n_seed: usize,
-    sensitivity: *mut f64,
-    n_sensitivity: usize,
-) -> Fmi3Status {
-    unsafe {
-        derivatives3(
-            c,
-            unknowns,
-            nu,
-            knowns,
-            nk,
-            seed,
-            n_seed,
-            sensitivity,
-            n_sensitivity,
-            false,
-        )
-    }
-}
+symbol!(fmi3GetDirectionalDerivative(c: *mut c_void, unknowns: *const u32, nu: usize, knowns: *const u32, nk: usize, seed: *const f64, n_seed: usize, sensitivity: *mut f64, n_sensitivity: usize) => derivatives3(c, unknowns, nu, knowns, nk, seed, n_seed, sensitivity, n_sensitivity, false));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    c: *mut c_void,
-    unknowns: *const u32,
-    nu: usize,
-    knowns: *const u32,
-    nk: usize,
-    seed: *const f64,
-    n_seed: usize,
-    sensitivity: *mut f64,
-    n_sensitivity: usize,
-) -> Fmi3Status {
-    unsafe {
-        derivatives3(
-            c,
-            unknowns,
-            nu,
-            knowns,
-            nk,
-            seed,
-            n_seed,
-            sensitivity,
-            n_sensitivity,
-            true,
-        )
-    }
-}
+symbol!(fmi3GetAdjointDerivative(c: *mut c_void, unknowns: *const u32, nu: usize, knowns: *const u32, nk: usize, seed: *const f64, n_seed: usize, sensitivity: *mut f64, n_sensitivity: usize) => derivatives3(c, unknowns, nu, knowns, nk, seed, n_seed, sensitivity, n_sensitivity, true));
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterStepMode(c: *mut c_void) -> Fmi3Status {
@@ -1234,71 +1179,17 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetTime(c: *mut c_void, time: f64) -> Fmi3Status {
-    unsafe { set_time_as(c, time, "fmi3SetTime") }
-}
+symbol!(fmi3SetTime(c: *mut c_void, time: f64) => set_time_as(c, time));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetContinuousStates(
-    c: *mut c_void,
-    x: *const f64,
-    nx: usize,
-) -> Fmi3Status {
-    unsafe { set_continuous_states_as(c, x, nx, "fmi3SetContinuousStates") }
-}
+symbol!(fmi3SetContinuousStates(c: *mut c_void, x: *const f64, nx: usize) => set_continuous_states_as(c, x, nx));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-    c: *mut c_void,
-    out: *mut f64,
-    n: usize,
-) -> Fmi3Status {
-    unsafe {
-        me_array_as(
-            c,
-            out,
-            n,
-            MeArray::Derivatives,
-            "fmi3GetContinuousStateDerivatives",
-        )
-    }
-}
+symbol!(fmi3GetContinuousStateDerivatives(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Derivatives));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetContinuousStates(
-    c: *mut c_void,
-    out: *mut f64,
-    n: usize,
-) -> Fmi3Status {
-    unsafe { me_array_as(c, out, n, MeArray::States, "fmi3GetContinuousStates") }
-}
+symbol!(fmi3GetContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::States));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-    c: *mut c_void,
-    out: *mut f64,
-    n: usize,
-) -> Fmi3Status {
-    unsafe {
-        me_array_as(
-            c,
-            out,
-            n,
-            MeArray::Nominals,
-            "fmi3GetNominalsOfContinuousStates",
-        )
-    }
-}
+symbol!(fmi3GetNominalsOfContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Nominals));
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetEventIndicators(
-    c: *mut c_void,
-    _out: *mut f64,
-    n: usize,
-) -> Fmi3Status {
-    unsafe { event_indicators_as(c, n, "fmi3GetEventIndicators") }
-}
+symbol!(fmi3GetEventIndicators(c: *mut c_void, _out: *mut f64, n: usize) => event_indicators_as(c, n));
 
 macro_rules! me_count {
     ($fname:ident, $count:expr) => {
