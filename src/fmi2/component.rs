@@ -105,13 +105,9 @@ pub trait Component: Clone + Send + 'static {
         index: usize,
         order: i32,
     ) -> Result<f64, ComponentError>;
-    /// The `order`-th time derivative of input `index`, for the next steps.
-    fn set_input_derivative(
-        &mut self,
-        index: usize,
-        order: i32,
-        value: f64,
-    ) -> Result<(), ComponentError>;
+    /// The first time derivative of input `index`, for the next steps (the instance refuses
+    /// other orders).
+    fn set_input_derivative(&mut self, index: usize, value: f64) -> Result<(), ComponentError>;
     /// Input `index` was set: forget a derivative given for its previous value.
     fn input_set(&mut self, index: usize);
     /// d(output `unknown`)/d(input `known`) now (direct feedthrough).

@@ -337,18 +337,7 @@ impl Component for ForwardFmu {
         .into())
     }
 
-    fn set_input_derivative(
-        &mut self,
-        index: usize,
-        order: i32,
-        value: f64,
-    ) -> Result<(), ComponentError> {
-        if order != 1 {
-            return Err(format!(
-                "derivative order {order}: only first-order input derivatives are used"
-            )
-            .into());
-        }
+    fn set_input_derivative(&mut self, index: usize, value: f64) -> Result<(), ComponentError> {
         let i = index
             .checked_sub(IN0)
             .filter(|&i| i < N_INPUTS)

@@ -7,7 +7,7 @@
 
 use super::component::{Component, ComponentError, Intermediate, NoIntermediate};
 use super::state_bytes::{Reader, Writer};
-use super::variables::{Causality, Initial, Store, Value, VarType, Variability};
+use super::variables::{Causality, Initial, ModelInfo, Store, Value, VarType, Variability};
 use crate::fmi::api::{Api, Func, Word};
 use crate::fmi2_types::status;
 use std::any::Any;
@@ -650,6 +650,28 @@ impl<C: Component> Instance<C> {
         self.last_successful_time
     }
 
+    /// The table indices of the Real variables `vrs`, each passing `fits` (else an error: "`f`:
+    /// `role` <name> is `refused`", role "known" or "unknown").
+    fn lookup_all(
+        &mut self,
+        vrs: &[u32],
+        f: &str,
+        role: &str,
+        refused: &str,
+        fits: impl Fn(&ModelInfo, usize) -> bool,
+    ) -> Result<Vec<usize>, Status> {
+        let mut out = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let i = self.lookup(vr, &[VarType::Real], f)?;
+            if !fits(&self.desc.info, i) {
+                let name = &self.desc.info.variables[i].name;
+                return Err(self.error(&format!("{f}: {role} {name} is {refused}")));
+            }
+            out.push(i);
+        }
+        Ok(out)
+    }
+
     pub fn output_derivatives(&mut self, vrs: &[u32], orders: &[i32]) -> Result<Vec<f64>, Status> {
         let f = self.name(Func::GetOutputDerivatives);
         let mut out = Vec::with_capacity(vrs.len());
@@ -682,27 +704,17 @@ impl<C: Component> Instance<C> {
         if self.phase == Phase::Initialization {
             self.ensure_set_up()?;
         }
-        let info = &self.desc.info;
-        let mut ki = Vec::with_capacity(knowns.len());
-        for &k in knowns {
-            let i = self.lookup(k, &[VarType::Real], f)?;
-            if info.variables[i].causality != Causality::Input {
-                return Err(self.error(&format!(
-                    "{f}: known {} is not an input",
-                    info.variables[i].name
-                )));
-            }
-            ki.push(i);
-        }
+        let causal = |c| move |info: &ModelInfo, i: usize| info.variables[i].causality == c;
+        let ki = self.lookup_all(knowns, f, "known", "not an input", causal(Causality::Input))?;
+        let ui = self.lookup_all(
+            unknowns,
+            f,
+            "unknown",
+            "not an output",
+            causal(Causality::Output),
+        )?;
         let mut out = Vec::with_capacity(unknowns.len());
-        for &u in unknowns {
-            let i = self.lookup(u, &[VarType::Real], f)?;
-            if info.variables[i].causality != Causality::Output {
-                return Err(self.error(&format!(
-                    "{f}: unknown {} is not an output",
-                    info.variables[i].name
-                )));
-            }
+        for i in ui {
             let mut sum = 0.0;
             for (&k, &sd) in ki.iter().zip(seed) {
                 match self.comp.directional_derivative(&self.store, i, k) {
@@ -749,31 +761,23 @@ impl<C: Component> Instance<C> {
                 self.phase
             )));
         }
-        let info = &self.desc.info;
-        let mut ki = Vec::with_capacity(knowns.len());
-        for &k in knowns {
-            let i = self.lookup(k, &[VarType::Real], f)?;
-            let v = &info.variables[i];
-            let is_state = info.variables.iter().any(|d| d.derivative_of == Some(i));
-            if !(is_state || v.causality == Causality::Input) {
-                return Err(self.error(&format!(
-                    "{f}: known {} is neither a continuous state nor an input",
-                    v.name
-                )));
-            }
-            ki.push(i);
-        }
-        let mut ui = Vec::with_capacity(unknowns.len());
-        for &u in unknowns {
-            let i = self.lookup(u, &[VarType::Real], f)?;
-            if info.variables[i].derivative_of.is_none() {
-                return Err(self.error(&format!(
-                    "{f}: unknown {} is not a state derivative (Model Exchange gives those)",
-                    info.variables[i].name
-                )));
-            }
-            ui.push(i);
-        }
+        let ki = self.lookup_all(
+            knowns,
+            f,
+            "known",
+            "neither a continuous state nor an input",
+            |info, i| {
+                info.variables[i].causality == Causality::Input
+                    || info.variables.iter().any(|d| d.derivative_of == Some(i))
+            },
+        )?;
+        let ui = self.lookup_all(
+            unknowns,
+            f,
+            "unknown",
+            "not a state derivative (Model Exchange gives those)",
+            |info, i| info.variables[i].derivative_of.is_some(),
+        )?;
         let mut out = vec![0.0; ui.len()];
         match self
             .comp
@@ -801,7 +805,12 @@ impl<C: Component> Instance<C> {
                     info.variables[i].name
                 ));
             }
-            if let Err(e) = self.comp.set_input_derivative(i, o, v) {
+            if o != 1 {
+                return self.error(&format!(
+                    "{f}: derivative order {o}: only first-order input derivatives are used"
+                ));
+            }
+            if let Err(e) = self.comp.set_input_derivative(i, v) {
                 return self.error(&format!("{f}: {e}"));
             }
         }

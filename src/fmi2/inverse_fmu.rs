@@ -668,18 +668,7 @@ impl Component for InverseFmu {
         Err(format!("{name}: no derivative is provided for this output").into())
     }
 
-    fn set_input_derivative(
-        &mut self,
-        index: usize,
-        order: i32,
-        value: f64,
-    ) -> Result<(), ComponentError> {
-        if order != 1 {
-            return Err(format!(
-                "derivative order {order}: only first-order input derivatives are used"
-            )
-            .into());
-        }
+    fn set_input_derivative(&mut self, index: usize, value: f64) -> Result<(), ComponentError> {
         let k = self
             .layout()
             .loops

@@ -251,12 +251,7 @@ impl Component for PlantInverseFmu {
         .into())
     }
 
-    fn set_input_derivative(
-        &mut self,
-        _index: usize,
-        _order: i32,
-        _value: f64,
-    ) -> Result<(), ComponentError> {
+    fn set_input_derivative(&mut self, _index: usize, _value: f64) -> Result<(), ComponentError> {
         Err("this FMU has no inputs".into())
     }
 

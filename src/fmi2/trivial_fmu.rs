@@ -65,7 +65,7 @@ impl Component for TrivialFmu {
     fn output_derivative(&self, _s: &Store, _i: usize, _o: i32) -> Result<f64, ComponentError> {
         Err("no output derivatives".into())
     }
-    fn set_input_derivative(&mut self, _i: usize, _o: i32, _v: f64) -> Result<(), ComponentError> {
+    fn set_input_derivative(&mut self, _i: usize, _v: f64) -> Result<(), ComponentError> {
         Err("no input derivatives".into())
     }
     fn input_set(&mut self, _i: usize) {}

@@ -339,9 +339,9 @@ where
         let step = (|| {
             let half = 0.5 * h;
             let k1 = self.stage_rhs(s, &z0, &u, &limits, &err)?;
-            let k2 = self.stage(s, &r_mid, &(z0 + k1 * half), &u, h, &mut lo, &mut hi)?;
-            let k3 = self.stage(s, &r_mid, &(z0 + k2 * half), &u, h, &mut lo, &mut hi)?;
-            let k4 = self.stage(s, &r_end, &(z0 + k3 * h), &u, h, &mut lo, &mut hi)?;
+            let (_, k2) = self.stage(s, &r_mid, &(z0 + k1 * half), &u, h, &mut lo, &mut hi)?;
+            let (_, k3) = self.stage(s, &r_mid, &(z0 + k2 * half), &u, h, &mut lo, &mut hi)?;
+            let (_, k4) = self.stage(s, &r_end, &(z0 + k3 * h), &u, h, &mut lo, &mut hi)?;
             Ok::<_, crate::error::ModelError>(z0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
         })();
         let z = match step {
@@ -376,9 +376,10 @@ where
         Ok(r_end)
     }
 
-    /// One later RK4 stage at state `z`, for the loops' references `refs` at its time: the loop
-    /// law and the shaping of the loops' actuators (against the step's start input), the other
-    /// inputs as applied at the step's start (`u0`). Widens `lo`/`hi` by the stage's values.
+    /// One later RK4 stage at state `z`, for the loops' references `refs` at its time: the
+    /// input it applies (the loop law and the shaping of the loops' actuators against the step's
+    /// start input, the other inputs as applied at the step's start, `u0`) and the closed loops'
+    /// derivative under it. Widens `lo`/`hi` by the stage's values.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn stage(
@@ -390,25 +391,7 @@ where
         h: f64,
         lo: &mut [f64; NU],
         hi: &mut [f64; NU],
-    ) -> Result<Augmented<f64, NX, NU>, crate::error::ModelError> {
-        let (u, limits, err) = self.stage_applied(s, refs, z, u0, h, lo, hi)?;
-        self.stage_rhs(s, z, &u, &limits, &err)
-    }
-
-    /// The input a later RK4 stage applies at state `z` (the loops' actuators shaped again,
-    /// the others as `u0`), with the limits and loop errors.
-    #[allow(clippy::type_complexity, clippy::too_many_arguments)]
-    #[inline(always)]
-    fn stage_applied(
-        &self,
-        s: &Stepper<NX, NU>,
-        refs: &Refs<NU>,
-        z: &Augmented<f64, NX, NU>,
-        u0: &SVector<f64, NU>,
-        h: f64,
-        lo: &mut [f64; NU],
-        hi: &mut [f64; NU],
-    ) -> Result<Applied<NU>, crate::error::ModelError> {
+    ) -> Result<(SVector<f64, NU>, Augmented<f64, NX, NU>), crate::error::ModelError> {
         let act = self.model.actuators();
         let mut u = *u0;
         let mut limits = [Limit::Free; NU];
@@ -441,7 +424,8 @@ where
             }
             err[k] = e;
         }
-        Ok((u, limits, err))
+        let dz = self.stage_rhs(s, z, &u, &limits, &err)?;
+        Ok((u, dz))
     }
 
     /// The inputs the four RK4 stages of the internal step from (`t`, `h`) apply, given its
@@ -463,15 +447,10 @@ where
         let z0 = s.z;
         let half = 0.5 * h;
         let k1 = self.stage_rhs(s, &z0, u, limits, err)?;
-        let z2 = z0 + k1 * half;
-        let a2 = self.stage_applied(s, &r_mid, &z2, u, h, &mut lo, &mut hi)?;
-        let k2 = self.stage_rhs(s, &z2, &a2.0, &a2.1, &a2.2)?;
-        let z3 = z0 + k2 * half;
-        let a3 = self.stage_applied(s, &r_mid, &z3, u, h, &mut lo, &mut hi)?;
-        let k3 = self.stage_rhs(s, &z3, &a3.0, &a3.1, &a3.2)?;
-        let z4 = z0 + k3 * h;
-        let a4 = self.stage_applied(s, &r_end, &z4, u, h, &mut lo, &mut hi)?;
-        Ok([*u, a2.0, a3.0, a4.0])
+        let (u2, k2) = self.stage(s, &r_mid, &(z0 + k1 * half), u, h, &mut lo, &mut hi)?;
+        let (u3, k3) = self.stage(s, &r_mid, &(z0 + k2 * half), u, h, &mut lo, &mut hi)?;
+        let (u4, _) = self.stage(s, &r_end, &(z0 + k3 * h), u, h, &mut lo, &mut hi)?;
+        Ok([*u, u2, u3, u4])
     }
 
     /// The closed loops' right-hand side at state `z` under the applied input `u` (limits and
