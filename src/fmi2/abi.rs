@@ -587,91 +587,53 @@ unsafe fn status_call<T>(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(
-    c: *mut c_void,
-    kind: c_int,
-    value: *mut c_int,
-) -> Fmi2Status {
-    unsafe {
-        status_call(
-            c,
-            "fmi2GetStatus",
-            value,
-            |h, _| with!(h, i => unavailable(i.as_ref(), "fmi2GetStatus", kind, "fmi2DoStep is synchronous and never returns fmi2Pending")),
-        )
-    }
+/// A status function: the value of the one `kind` it has (`$get` of the instance `$i`), or
+/// Discard with `$why` for any other.
+macro_rules! status_symbol {
+    ($name:ident, $ty:ty, $why:literal $(, $kind:ident => |$i:ident| $get:expr)?) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: *mut c_void, kind: c_int, value: *mut $ty) -> Fmi2Status {
+            unsafe {
+                status_call(c, stringify!($name), value, |h, _v| {
+                    with!(h, i => {
+                        $(if kind == $kind {
+                            let $i = &*i;
+                            *_v = $get;
+                            return OK;
+                        })?
+                        unavailable(i.as_ref(), stringify!($name), kind, $why)
+                    })
+                })
+            }
+        }
+    };
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(
-    c: *mut c_void,
-    kind: c_int,
-    value: *mut f64,
-) -> Fmi2Status {
-    unsafe {
-        status_call(c, "fmi2GetRealStatus", value, |h, v| {
-            with!(h, i => {
-                if kind == LAST_SUCCESSFUL_TIME {
-                    *v = i.last_successful_time();
-                    OK
-                } else {
-                    unavailable(i.as_ref(), "fmi2GetRealStatus", kind, "the Real status is fmi2LastSuccessfulTime only")
-                }
-            })
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: *mut c_void,
-    kind: c_int,
-    value: *mut c_int,
-) -> Fmi2Status {
-    unsafe {
-        status_call(
-            c,
-            "fmi2GetIntegerStatus",
-            value,
-            |h, _| with!(h, i => unavailable(i.as_ref(), "fmi2GetIntegerStatus", kind, "FMI 2.0 defines no Integer status")),
-        )
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: *mut c_void,
-    kind: c_int,
-    value: *mut c_int,
-) -> Fmi2Status {
-    unsafe {
-        status_call(c, "fmi2GetBooleanStatus", value, |h, v| {
-            with!(h, i => {
-                if kind == TERMINATED {
-                    // After a discarded step the instance cannot go on: it asks the master to stop.
-                    *v = c_int::from(matches!(i.phase, Phase::Terminated | Phase::StepFailed));
-                    OK
-                } else {
-                    unavailable(i.as_ref(), "fmi2GetBooleanStatus", kind, "the Boolean status is fmi2Terminated only")
-                }
-            })
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    c: *mut c_void,
-    kind: c_int,
-    value: *mut *const c_char,
-) -> Fmi2Status {
-    unsafe {
-        status_call(
-            c,
-            "fmi2GetStringStatus",
-            value,
-            |h, _| with!(h, i => unavailable(i.as_ref(), "fmi2GetStringStatus", kind, "fmi2PendingStatus is never set (no asynchronous step)")),
-        )
-    }
-}
+status_symbol!(
+    fmi2GetStatus,
+    c_int,
+    "fmi2DoStep is synchronous and never returns fmi2Pending"
+);
+status_symbol!(
+    fmi2GetRealStatus,
+    f64,
+    "the Real status is fmi2LastSuccessfulTime only",
+    LAST_SUCCESSFUL_TIME => |i| i.last_successful_time()
+);
+status_symbol!(
+    fmi2GetIntegerStatus,
+    c_int,
+    "FMI 2.0 defines no Integer status"
+);
+// After a discarded step the instance cannot go on: its fmi2Terminated asks the master to stop.
+status_symbol!(
+    fmi2GetBooleanStatus,
+    c_int,
+    "the Boolean status is fmi2Terminated only",
+    TERMINATED => |i| c_int::from(matches!(i.phase, Phase::Terminated | Phase::StepFailed))
+);
+status_symbol!(
+    fmi2GetStringStatus,
+    *const c_char,
+    "fmi2PendingStatus is never set (no asynchronous step)"
+);
