@@ -3,10 +3,14 @@
 //! and frees itself on drop (the library unloads when the last instance and the Fmu are gone).
 
 use super::archive::{MAX_UNPACKED, TempDir, unpack};
+use super::binding::{Binding, Call, Experiment};
+use super::binding2::Fmi2Binding;
+use super::binding3::Fmi3Binding;
 use super::description::ModelDescription;
 use super::library::{Api, Api3, Callbacks, CsApi, EventInfo, MeApi};
 use super::platform::{platform_binary, platform_binary3};
 use crate::error::ImportError;
+use crate::fmi::api::Func;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -323,17 +327,14 @@ impl Fmu {
         Ok(Instance {
             name: name.to_string(),
             relay: None,
-            api: Some(api),
-            v3: None,
-            cs,
-            me,
+            b: Box::new(Fmi2Binding { api, cs, me }),
             _dir: self.dir.clone(),
             c,
             ctx,
             _callbacks: callbacks,
             strings: Vec::new(),
             saved: std::ptr::null_mut(),
-            experiment: (0.0, None),
+            experiment: Experiment::default(),
         })
     }
 
@@ -433,17 +434,17 @@ impl Fmu {
         Ok(Instance {
             name: name.to_string(),
             relay,
-            api: None,
-            v3: Some((api3, Arc::new(self.md.fmi3_types.clone()))),
-            cs: None,
-            me: None,
+            b: Box::new(Fmi3Binding {
+                api: api3,
+                types: Arc::new(self.md.fmi3_types.clone()),
+            }),
             _dir: self.dir.clone(),
             c,
             ctx,
             _callbacks: callbacks,
             strings: Vec::new(),
             saved: std::ptr::null_mut(),
-            experiment: (0.0, None),
+            experiment: Experiment::default(),
         })
     }
 }
@@ -593,20 +594,13 @@ unsafe extern "C" fn relay_update(
     }));
 }
 
-/// Each variable's FMI 3 type by value reference.
-type Fmi3Types = std::collections::BTreeMap<u32, String>;
-
 /// One instance. Not Sync; Send because the FMU must allow stepping from another thread.
 pub struct Instance {
     pub name: String,
     /// FMI 3 intermediate update: what the callback relays (its environment; None: no callback).
     relay: Option<Box<Relay>>,
-    /// FMI 2.0 (None: an FMI 3.0 instance, `v3`).
-    api: Option<Arc<Api>>,
-    /// FMI 3.0: the functions and each variable's FMI 3 type by value reference.
-    v3: Option<(Arc<Api3>, Arc<Fmi3Types>)>,
-    cs: Option<Arc<CsApi>>,
-    me: Option<Arc<MeApi>>,
+    /// The functions of the FMU's FMI version.
+    b: Box<dyn Binding>,
     _dir: Arc<TempDir>,
     c: *mut c_void,
     ctx: Box<LogContext>,
@@ -614,8 +608,8 @@ pub struct Instance {
     strings: Vec<CString>,
     /// The FMU state kept by [`Instance::save_state`] (NULL: none).
     saved: *mut c_void,
-    /// Start and stop time, for fmi3EnterInitializationMode (FMI 3 has no SetupExperiment).
-    experiment: (f64, Option<f64>),
+    /// Start, stop and tolerance (FMI 3 passes them at initialisation).
+    experiment: Experiment,
 }
 
 // SAFETY: the instance is used by one thread at a time (no Sync); FMI 2.0 allows an instance to
@@ -624,36 +618,33 @@ unsafe impl Send for Instance {}
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        if let Some((v3, _)) = &self.v3 {
-            // SAFETY: as below, through the FMI 3 functions.
-            if !self.saved.is_null() {
-                unsafe { (v3.free_fmu_state)(self.c, &mut self.saved) };
-            }
-            unsafe { (v3.free_instance)(self.c) };
-        } else if let Some(api) = &self.api {
-            if !self.saved.is_null() {
-                // SAFETY: the state was returned by fmi2GetFMUstate for this instance.
-                unsafe { (api.free_fmu_state)(self.c, &mut self.saved) };
-            }
-            // SAFETY: c was returned by fmi2Instantiate and is freed once, here.
-            unsafe { (api.free_instance)(self.c) };
-        }
+        self.b.free(self.c, &mut self.saved);
         LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
     }
+}
+
+/// `$self.b.$method(&call, args...)`: a binding call on this live instance.
+macro_rules! call {
+    ($self:ident.$method:ident($($arg:expr),*)) => {{
+        let check = |f: &'static str, s: c_int| $self.check(f, s);
+        let k = Call {
+            c: $self.c,
+            name: &$self.name,
+            check: &check,
+        };
+        $self.b.$method(&k, $($arg),*)
+    }};
 }
 
 impl Instance {
     /// Keep the FMU's state (fmi2GetFMUstate into the one slot this instance keeps, reused from
     /// call to call), for [`Instance::restore_state`].
     pub fn save_state(&mut self) -> Result<(), ImportError> {
-        // SAFETY: `saved` is NULL or a state of this instance, which the FMU then overwrites.
-        if let Some((v3, _)) = self.v3.clone() {
-            let s = unsafe { (v3.get_fmu_state)(self.c, &mut self.saved) };
-            return self.check("fmi3GetFMUState", s).map(|_| ());
-        }
-        let api = self.api2("fmi2GetFMUstate")?;
-        let s = unsafe { (api.get_fmu_state)(self.c, &mut self.saved) };
-        self.check("fmi2GetFMUstate", s).map(|_| ())
+        let mut saved = self.saved;
+        // `saved` is NULL or a state of this instance, which the FMU then overwrites.
+        let r = call!(self.save_state(&mut saved));
+        self.saved = saved;
+        r
     }
 
     /// Put back the state kept by the last [`Instance::save_state`].
@@ -664,14 +655,8 @@ impl Instance {
                 self.name
             )));
         }
-        // SAFETY: a state of this instance, alive until Drop.
-        if let Some((v3, _)) = self.v3.clone() {
-            let s = unsafe { (v3.set_fmu_state)(self.c, self.saved) };
-            return self.check("fmi3SetFMUState", s).map(|_| ());
-        }
-        let api = self.api2("fmi2SetFMUstate")?;
-        let s = unsafe { (api.set_fmu_state)(self.c, self.saved) };
-        self.check("fmi2SetFMUstate", s).map(|_| ())
+        let saved = self.saved;
+        call!(self.restore_state(saved))
     }
 
     fn check(&self, function: &'static str, s: c_int) -> Result<c_int, ImportError> {
@@ -742,24 +727,6 @@ impl Instance {
             .unwrap_or_default()
     }
 
-    /// The FMI 2 functions (an error naming `function` on an FMI 3 instance).
-    fn api2(&self, function: &str) -> Result<Arc<Api>, ImportError> {
-        self.api.clone().ok_or_else(|| {
-            ImportError::Usage(format!(
-                "{}: {function} is not called on an FMI 3.0 FMU by this importer",
-                self.name
-            ))
-        })
-    }
-
-    /// The FMI 3 type of the variable `vr` (as the description declares it).
-    fn type3(&self, vr: u32) -> String {
-        self.v3
-            .as_ref()
-            .and_then(|(_, t)| t.get(&vr).cloned())
-            .unwrap_or_default()
-    }
-
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), ImportError> {
         self.setup_experiment_with(start, stop, None)
     }
@@ -771,92 +738,26 @@ impl Instance {
         stop: Option<f64>,
         tolerance: Option<f64>,
     ) -> Result<(), ImportError> {
-        if self.v3.is_some() {
-            // FMI 3 passes them to fmi3EnterInitializationMode.
-            self.experiment = (start, stop);
-            return Ok(());
-        }
-        let api = self.api2("fmi2SetupExperiment")?;
-        let s = unsafe {
-            (api.setup_experiment)(
-                self.c,
-                c_int::from(tolerance.is_some()),
-                tolerance.unwrap_or(0.0),
-                start,
-                c_int::from(stop.is_some()),
-                stop.unwrap_or(0.0),
-            )
+        self.experiment = Experiment {
+            start,
+            stop,
+            tolerance,
         };
-        self.check("fmi2SetupExperiment", s).map(|_| ())
+        let e = self.experiment;
+        call!(self.setup_experiment(&e))
     }
     pub fn enter_initialization_mode(&mut self) -> Result<(), ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let (start, stop) = self.experiment;
-            let s = unsafe {
-                (v3.enter_initialization_mode)(
-                    self.c,
-                    false,
-                    0.0,
-                    start,
-                    stop.is_some(),
-                    stop.unwrap_or(0.0),
-                )
-            };
-            return self.check("fmi3EnterInitializationMode", s).map(|_| ());
-        }
-        let api = self.api2("fmi2EnterInitializationMode")?;
-        let s = unsafe { (api.enter_initialization_mode)(self.c) };
-        self.check("fmi2EnterInitializationMode", s).map(|_| ())
+        let e = self.experiment;
+        call!(self.enter_initialization(&e))
     }
     pub fn exit_initialization_mode(&mut self) -> Result<(), ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let s = unsafe { (v3.exit_initialization_mode)(self.c) };
-            return self.check("fmi3ExitInitializationMode", s).map(|_| ());
-        }
-        let api = self.api2("fmi2ExitInitializationMode")?;
-        let s = unsafe { (api.exit_initialization_mode)(self.c) };
-        self.check("fmi2ExitInitializationMode", s).map(|_| ())
+        call!(self.exit_initialization())
     }
     pub fn terminate(&mut self) -> Result<(), ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let s = unsafe { (v3.terminate)(self.c) };
-            return self.check("fmi3Terminate", s).map(|_| ());
-        }
-        let api = self.api2("fmi2Terminate")?;
-        let s = unsafe { (api.terminate)(self.c) };
-        self.check("fmi2Terminate", s).map(|_| ())
+        call!(self.terminate())
     }
     pub fn reset(&mut self) -> Result<(), ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let s = unsafe { (v3.reset)(self.c) };
-            return self.check("fmi3Reset", s).map(|_| ());
-        }
-        let api = self.api2("fmi2Reset")?;
-        let s = unsafe { (api.reset)(self.c) };
-        self.check("fmi2Reset", s).map(|_| ())
-    }
-    fn cs(&self, function: &str) -> Result<Arc<CsApi>, ImportError> {
-        if self.v3.is_some() {
-            return Err(ImportError::Usage(format!(
-                "{}: {function} does not exist for an FMI 3.0 FMU (FMI 3 has no input or \
-                 output derivative functions of this kind; run without derivatives)",
-                self.name
-            )));
-        }
-        self.cs.clone().ok_or_else(|| {
-            ImportError::Usage(format!(
-                "{}: {function} on a Model Exchange instance",
-                self.name
-            ))
-        })
-    }
-    fn me(&self, function: &str) -> Result<&MeApi, ImportError> {
-        self.me.as_deref().ok_or_else(|| {
-            ImportError::Usage(format!(
-                "{}: {function} on a Co-Simulation instance",
-                self.name
-            ))
-        })
+        call!(self.reset())
     }
     /// One communication step, which must complete: an FMU that ends the simulation in it is an
     /// error here ([`Instance::do_step_or_end`] takes that as an end).
@@ -875,59 +776,18 @@ impl Instance {
     /// completed, `Ok(Some(t))` when the FMU ended the simulation (FMI 2: fmi2Discard with the
     /// fmi2Terminated status; FMI 3: terminateSimulation), `t` being its last successful time.
     pub fn do_step_or_end(&mut self, t: f64, h: f64) -> Result<Option<f64>, ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
-            // SAFETY: a live instance; the out-pointers are locals.
-            let s = unsafe {
-                (v3.do_step)(
-                    self.c,
-                    t,
-                    h,
-                    true,
-                    &mut event,
-                    &mut terminate,
-                    &mut early,
-                    &mut last,
-                )
-            };
-            if terminate && s <= crate::fmi2_types::status::DISCARD {
-                return Ok(Some(last));
-            }
-            self.check("fmi3DoStep", s)?;
-            return Ok(None);
-        }
-        let cs = self.cs("fmi2DoStep")?;
-        // SAFETY: a live Co-Simulation instance.
-        let s = unsafe { (cs.do_step)(self.c, t, h, 1) };
-        if s == crate::fmi2_types::status::DISCARD {
-            // fmi2StatusKind: fmi2LastSuccessfulTime = 2, fmi2Terminated = 3.
-            let mut terminated = 0;
-            // SAFETY: as above; the out-pointers are locals.
-            let q = unsafe { (cs.get_boolean_status)(self.c, 3, &mut terminated) };
-            if q <= WARNING && terminated != 0 {
-                let mut last = t;
-                let q = unsafe { (cs.get_real_status)(self.c, 2, &mut last) };
-                if q > WARNING || !last.is_finite() {
-                    last = t;
-                }
-                return Ok(Some(last));
-            }
-        }
-        self.check("fmi2DoStep", s)?;
-        Ok(None)
+        call!(self.do_step(t, h))
     }
 
-    /// Model Exchange, in event mode: fmi2NewDiscreteStates until the FMU needs no new round
-    /// or asks to terminate (at most `rounds` rounds; more is an error that says the events do
-    /// not settle), returning the last event info (next time event, states changed, ...).
+    /// Model Exchange, in event mode: the discrete-state update until the FMU needs no new
+    /// round or asks to terminate (at most `rounds` rounds; more is an error that says the
+    /// events do not settle), returning the last event info (next time event, states changed,
+    /// ...).
     pub fn event_iteration(&mut self, rounds: usize) -> Result<EventInfo, ImportError> {
-        let me = self.me("fmi2NewDiscreteStates")?;
         let mut changed = EventInfo::default();
         for _ in 0..rounds {
             let mut info = EventInfo::default();
-            // SAFETY: a live Model Exchange instance; info is a local.
-            let s = unsafe { (me.new_discrete_states)(self.c, &mut info) };
-            self.check("fmi2NewDiscreteStates", s)?;
+            call!(self.new_discrete_states(&mut info))?;
             // Whether states or nominals changed in any round.
             changed.values_of_continuous_states_changed |= info.values_of_continuous_states_changed;
             changed.nominals_of_continuous_states_changed |=
@@ -941,61 +801,40 @@ impl Instance {
             }
         }
         Err(ImportError::Usage(format!(
-            "{}: the events do not settle: fmi2NewDiscreteStates still asks for another round \
+            "{}: the events do not settle: {} still asks for another round \
              (newDiscreteStatesNeeded) after {rounds} rounds",
-            self.name
+            self.name,
+            self.b.api().name(Func::UpdateDiscreteStates)
         )))
     }
 
-    /// fmi2GetEventIndicators.
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), ImportError> {
-        let f = self.me("fmi2GetEventIndicators")?.get_event_indicators;
-        // SAFETY: a live Model Exchange instance; z has the length passed.
-        let s = unsafe { f(self.c, z.as_mut_ptr(), z.len()) };
-        self.check("fmi2GetEventIndicators", s).map(|_| ())
+        call!(self.get_event_indicators(z))
     }
     pub fn enter_event_mode(&mut self) -> Result<(), ImportError> {
-        let f = self.me("fmi2EnterEventMode")?.enter_event_mode;
-        let s = unsafe { f(self.c) };
-        self.check("fmi2EnterEventMode", s).map(|_| ())
+        call!(self.enter_event_mode())
     }
     pub fn enter_continuous_time_mode(&mut self) -> Result<(), ImportError> {
-        let f = self
-            .me("fmi2EnterContinuousTimeMode")?
-            .enter_continuous_time_mode;
-        let s = unsafe { f(self.c) };
-        self.check("fmi2EnterContinuousTimeMode", s).map(|_| ())
+        call!(self.enter_continuous_time_mode())
     }
-    /// fmi2CompletedIntegratorStep: (enter event mode, terminate simulation).
+    /// (enter event mode, terminate simulation) after an integrator step.
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), ImportError> {
-        let me = self.me("fmi2CompletedIntegratorStep")?;
-        let (mut e, mut t) = (0, 0);
-        let s = unsafe { (me.completed_integrator_step)(self.c, 1, &mut e, &mut t) };
-        self.check("fmi2CompletedIntegratorStep", s)?;
-        Ok((e != 0, t != 0))
+        call!(self.completed_integrator_step())
     }
     pub fn set_time(&mut self, t: f64) -> Result<(), ImportError> {
-        let f = self.me("fmi2SetTime")?.set_time;
-        let s = unsafe { f(self.c, t) };
-        self.check("fmi2SetTime", s).map(|_| ())
+        call!(self.set_time(t))
     }
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ImportError> {
-        let f = self.me("fmi2SetContinuousStates")?.set_continuous_states;
-        let s = unsafe { f(self.c, x.as_ptr(), x.len()) };
-        self.check("fmi2SetContinuousStates", s).map(|_| ())
+        call!(self.set_continuous_states(x))
     }
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), ImportError> {
-        let f = self.me("fmi2GetContinuousStates")?.get_continuous_states;
-        let s = unsafe { f(self.c, x.as_mut_ptr(), x.len()) };
-        self.check("fmi2GetContinuousStates", s).map(|_| ())
+        call!(self.get_continuous_states(x))
     }
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), ImportError> {
-        let f = self.me("fmi2GetDerivatives")?.get_derivatives;
-        let s = unsafe { f(self.c, dx.as_mut_ptr(), dx.len()) };
-        self.check("fmi2GetDerivatives", s).map(|_| ())
+        call!(self.get_derivatives(dx))
     }
 
-    /// fmi2GetDirectionalDerivative: `out[k]` = the sum over j of `d(unknowns[k])/d(knowns[j]) * seed[j]`.
+    /// `out[k]` = the sum over j of `d(unknowns[k])/d(knowns[j]) * seed[j]`.
     pub fn get_directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -1003,171 +842,53 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<(), ImportError> {
-        let n = knowns.len().min(seed.len());
-        let m = unknowns.len().min(out.len());
-        let api = self.api2("fmi2GetDirectionalDerivative")?;
-        let s = unsafe {
-            (api.get_directional_derivative)(
-                self.c,
-                unknowns.as_ptr(),
-                m,
-                knowns.as_ptr(),
-                n,
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetDirectionalDerivative", s).map(|_| ())
+        call!(self.get_directional_derivative(unknowns, knowns, seed, out))
     }
 
     pub fn get_real(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
         let mut out = vec![0.0; vrs.len()];
-        if let Some((v3, _)) = self.v3.clone() {
-            let n = vrs.len();
-            let s = unsafe { (v3.get_float64)(self.c, vrs.as_ptr(), n, out.as_mut_ptr(), n) };
-            return self.check("fmi3GetFloat64", s).map(|_| out);
-        }
-        let api = self.api2("fmi2GetReal")?;
-        let s = unsafe { (api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetReal", s).map(|_| out)
+        call!(self.get_real(vrs, &mut out)).map(|_| out)
     }
     pub fn get_integer(&mut self, vrs: &[u32]) -> Result<Vec<i32>, ImportError> {
         let mut out = vec![0; vrs.len()];
-        if let Some((v3, _)) = self.v3.clone() {
-            // One call per variable, by its FMI 3 type (Enumerations are Int64).
-            for (o, vr) in out.iter_mut().zip(vrs) {
-                match self.type3(*vr).as_str() {
-                    "Int32" => {
-                        let s = unsafe { (v3.get_int32)(self.c, vr, 1, o, 1) };
-                        self.check("fmi3GetInt32", s)?;
-                    }
-                    "Int64" | "Enumeration" => {
-                        let mut x = 0i64;
-                        let s = unsafe { (v3.get_int64)(self.c, vr, 1, &mut x, 1) };
-                        self.check("fmi3GetInt64", s)?;
-                        *o = i32::try_from(x).map_err(|_| {
-                            ImportError::Usage(format!(
-                                "{}: value reference {vr} = {x} does not fit an Integer",
-                                self.name
-                            ))
-                        })?;
-                    }
-                    t => return Err(self.untyped(*vr, t)),
-                }
-            }
-            return Ok(out);
-        }
-        let api = self.api2("fmi2GetInteger")?;
-        let s = unsafe { (api.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetInteger", s).map(|_| out)
+        call!(self.get_integer(vrs, &mut out)).map(|_| out)
     }
     pub fn get_boolean(&mut self, vrs: &[u32]) -> Result<Vec<bool>, ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let mut out = vec![false; vrs.len()];
-            let n = vrs.len();
-            let s = unsafe { (v3.get_boolean)(self.c, vrs.as_ptr(), n, out.as_mut_ptr(), n) };
-            return self.check("fmi3GetBoolean", s).map(|_| out);
-        }
-        let mut out = vec![0; vrs.len()];
-        let api = self.api2("fmi2GetBoolean")?;
-        let s = unsafe { (api.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetBoolean", s)
-            .map(|_| out.into_iter().map(|b| b != 0).collect())
+        let mut out = vec![false; vrs.len()];
+        call!(self.get_boolean(vrs, &mut out)).map(|_| out)
     }
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, ImportError> {
         let mut out = vec![std::ptr::null::<c_char>(); vrs.len()];
-        if let Some((v3, _)) = self.v3.clone() {
-            let n = vrs.len();
-            let s = unsafe { (v3.get_string)(self.c, vrs.as_ptr(), n, out.as_mut_ptr(), n) };
-            self.check("fmi3GetString", s)?;
-        } else {
-            let api = self.api2("fmi2GetString")?;
-            let s = unsafe { (api.get_string)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-            self.check("fmi2GetString", s)?;
-        }
+        call!(self.get_string(vrs, &mut out))?;
         Ok(out
             .into_iter()
             .map(|p| {
                 if p.is_null() {
                     String::new()
                 } else {
+                    // SAFETY: a NUL-terminated string of the FMU's, valid until its next call.
                     unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
                 }
             })
             .collect())
     }
     pub fn set_real(&mut self, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
-        let n = vrs.len().min(v.len());
-        if let Some((v3, _)) = self.v3.clone() {
-            let s = unsafe { (v3.set_float64)(self.c, vrs.as_ptr(), n, v.as_ptr(), n) };
-            return self.check("fmi3SetFloat64", s).map(|_| ());
-        }
-        let api = self.api2("fmi2SetReal")?;
-        let s = unsafe { (api.set_real)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
-        self.check("fmi2SetReal", s).map(|_| ())
+        call!(self.set_real(vrs, v))
     }
     pub fn set_integer(&mut self, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
-        let n = vrs.len().min(v.len());
-        if let Some((v3, _)) = self.v3.clone() {
-            for (vr, x) in vrs.iter().zip(v) {
-                match self.type3(*vr).as_str() {
-                    "Int32" => {
-                        let s = unsafe { (v3.set_int32)(self.c, vr, 1, x, 1) };
-                        self.check("fmi3SetInt32", s)?;
-                    }
-                    "Int64" | "Enumeration" => {
-                        let x = i64::from(*x);
-                        let s = unsafe { (v3.set_int64)(self.c, vr, 1, &x, 1) };
-                        self.check("fmi3SetInt64", s)?;
-                    }
-                    t => return Err(self.untyped(*vr, t)),
-                }
-            }
-            return Ok(());
-        }
-        let api = self.api2("fmi2SetInteger")?;
-        let s = unsafe { (api.set_integer)(self.c, vrs.as_ptr(), n, v.as_ptr()) };
-        self.check("fmi2SetInteger", s).map(|_| ())
+        call!(self.set_integer(vrs, v))
     }
     pub fn set_boolean(&mut self, vrs: &[u32], v: &[bool]) -> Result<(), ImportError> {
-        if let Some((v3, _)) = self.v3.clone() {
-            let n = vrs.len().min(v.len());
-            let s = unsafe { (v3.set_boolean)(self.c, vrs.as_ptr(), n, v.as_ptr(), n) };
-            return self.check("fmi3SetBoolean", s).map(|_| ());
-        }
-        let b: Vec<c_int> = v.iter().map(|x| c_int::from(*x)).collect();
-        let n = vrs.len().min(b.len());
-        let api = self.api2("fmi2SetBoolean")?;
-        let s = unsafe { (api.set_boolean)(self.c, vrs.as_ptr(), n, b.as_ptr()) };
-        self.check("fmi2SetBoolean", s).map(|_| ())
+        call!(self.set_boolean(vrs, v))
     }
     pub fn set_string(&mut self, vrs: &[u32], v: &[String]) -> Result<(), ImportError> {
+        // Kept until the next call: an FMU may (wrongly) keep the pointers for a while.
         self.strings = v
             .iter()
             .map(|t| CString::new(t.replace('\0', " ")).unwrap_or_default())
             .collect();
         let ptrs: Vec<*const c_char> = self.strings.iter().map(|c| c.as_ptr()).collect();
-        let n = vrs.len().min(ptrs.len());
-        if let Some((v3, _)) = self.v3.clone() {
-            let s = unsafe { (v3.set_string)(self.c, vrs.as_ptr(), n, ptrs.as_ptr(), n) };
-            return self.check("fmi3SetString", s).map(|_| ());
-        }
-        let api = self.api2("fmi2SetString")?;
-        let s = unsafe { (api.set_string)(self.c, vrs.as_ptr(), n, ptrs.as_ptr()) };
-        self.check("fmi2SetString", s).map(|_| ())
-    }
-    /// A variable of an FMI 3 integer type this importer does not call.
-    fn untyped(&self, vr: u32, t: &str) -> ImportError {
-        ImportError::Usage(format!(
-            "{}: value reference {vr} is an FMI 3 {}: this importer reads and writes Int32, \
-             Int64 and Enumeration integers",
-            self.name,
-            if t.is_empty() {
-                "variable of unknown type"
-            } else {
-                t
-            }
-        ))
+        call!(self.set_string(vrs, &ptrs))
     }
 
     pub fn set_real_input_derivatives(
@@ -1175,41 +896,10 @@ impl Instance {
         vrs: &[u32],
         v: &[f64],
     ) -> Result<(), ImportError> {
-        let order = vec![1 as c_int; vrs.len()];
-        let n = vrs.len().min(v.len());
-        let cs = self.cs("fmi2SetRealInputDerivatives")?;
-        let s = unsafe {
-            (cs.set_real_input_derivatives)(self.c, vrs.as_ptr(), n, order.as_ptr(), v.as_ptr())
-        };
-        self.check("fmi2SetRealInputDerivatives", s).map(|_| ())
+        call!(self.set_real_input_derivatives(vrs, v))
     }
     pub fn get_real_output_derivatives(&mut self, vrs: &[u32]) -> Result<Vec<f64>, ImportError> {
-        let order = vec![1 as c_int; vrs.len()];
         let mut out = vec![0.0; vrs.len()];
-        if let Some((v3, _)) = self.v3.clone() {
-            let n = vrs.len();
-            let s = unsafe {
-                (v3.get_output_derivatives)(
-                    self.c,
-                    vrs.as_ptr(),
-                    n,
-                    order.as_ptr(),
-                    out.as_mut_ptr(),
-                    n,
-                )
-            };
-            return self.check("fmi3GetOutputDerivatives", s).map(|_| out);
-        }
-        let cs = self.cs("fmi2GetRealOutputDerivatives")?;
-        let s = unsafe {
-            (cs.get_real_output_derivatives)(
-                self.c,
-                vrs.as_ptr(),
-                vrs.len(),
-                order.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetRealOutputDerivatives", s).map(|_| out)
+        call!(self.get_real_output_derivatives(vrs, &mut out)).map(|_| out)
     }
 }

@@ -5,6 +5,9 @@
 //! FMU.
 
 pub mod archive;
+mod binding;
+mod binding2;
+mod binding3;
 pub mod cosim;
 pub mod coupling;
 pub mod cs_plant;

@@ -1,0 +1,107 @@
+//! What an imported instance calls, one binding per FMI version behind one trait: `binding2.rs`
+//! (FMI 2.0: its common, Co-Simulation and Model Exchange functions) and `binding3.rs` (FMI 3.0).
+//! [`super::instance::Instance`] follows the state machine and reports errors; it never asks
+//! which version it runs. Each binding names the functions in its own API's words.
+
+use super::library::EventInfo;
+use crate::error::ImportError;
+use std::ffi::{c_char, c_int, c_void};
+
+/// One call into a live instance: its component pointer, its name (for refusals), and the check
+/// that turns a function's status into an error carrying the FMU's last messages.
+pub(super) struct Call<'a> {
+    pub c: *mut c_void,
+    pub name: &'a str,
+    pub check: &'a dyn Fn(&'static str, c_int) -> Result<c_int, ImportError>,
+}
+
+impl Call<'_> {
+    /// A refusal before any call: the instance's name, then `message`.
+    pub fn refuse(&self, message: String) -> ImportError {
+        ImportError::Usage(format!("{}: {message}", self.name))
+    }
+    /// The status `s` of `function`, as `Ok(())` or the error.
+    pub fn ok(&self, function: &'static str, s: c_int) -> Result<(), ImportError> {
+        (self.check)(function, s).map(|_| ())
+    }
+}
+
+/// Start, stop and relative tolerance of the experiment (FMI 2 gives them in
+/// fmi2SetupExperiment, FMI 3 in fmi3EnterInitializationMode).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(super) struct Experiment {
+    pub start: f64,
+    pub stop: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+/// The functions of one FMI version, for one instance. Every method is given a [`Call`] on a
+/// live instance of this binding (the instance guarantees it).
+pub(super) trait Binding: Send {
+    /// The API this binding calls (whose words its messages use).
+    fn api(&self) -> crate::fmi::api::Api;
+    /// Free the instance (and the FMU state `saved`, if not NULL). Called once, at drop.
+    fn free(&self, c: *mut c_void, saved: &mut *mut c_void);
+    /// Keep the FMU state in `saved` (NULL: a new one; else overwritten).
+    fn save_state(&self, k: &Call, saved: &mut *mut c_void) -> Result<(), ImportError>;
+    fn restore_state(&self, k: &Call, saved: *mut c_void) -> Result<(), ImportError>;
+    /// The experiment is known (FMI 2 passes it on now; FMI 3 at initialisation).
+    fn setup_experiment(&self, k: &Call, e: &Experiment) -> Result<(), ImportError>;
+    fn enter_initialization(&self, k: &Call, e: &Experiment) -> Result<(), ImportError>;
+    fn exit_initialization(&self, k: &Call) -> Result<(), ImportError>;
+    fn terminate(&self, k: &Call) -> Result<(), ImportError>;
+    fn reset(&self, k: &Call) -> Result<(), ImportError>;
+    /// One communication step: `Ok(None)` when it completed, `Ok(Some(t))` when the FMU ended
+    /// the simulation in it, `t` its last successful time.
+    fn do_step(&self, k: &Call, t: f64, h: f64) -> Result<Option<f64>, ImportError>;
+
+    fn get_real(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError>;
+    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i32]) -> Result<(), ImportError>;
+    fn get_boolean(&self, k: &Call, vrs: &[u32], out: &mut [bool]) -> Result<(), ImportError>;
+    /// The strings' pointers (valid until the next call into the instance).
+    fn get_string(
+        &self,
+        k: &Call,
+        vrs: &[u32],
+        out: &mut [*const c_char],
+    ) -> Result<(), ImportError>;
+    fn set_real(&self, k: &Call, vrs: &[u32], v: &[f64]) -> Result<(), ImportError>;
+    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i32]) -> Result<(), ImportError>;
+    fn set_boolean(&self, k: &Call, vrs: &[u32], v: &[bool]) -> Result<(), ImportError>;
+    fn set_string(&self, k: &Call, vrs: &[u32], v: &[*const c_char]) -> Result<(), ImportError>;
+    /// First derivatives of Real inputs for the next steps.
+    fn set_real_input_derivatives(
+        &self,
+        k: &Call,
+        vrs: &[u32],
+        v: &[f64],
+    ) -> Result<(), ImportError>;
+    /// First derivatives of Real outputs.
+    fn get_real_output_derivatives(
+        &self,
+        k: &Call,
+        vrs: &[u32],
+        out: &mut [f64],
+    ) -> Result<(), ImportError>;
+    /// `out[k]` = the sum over j of d(unknowns[k])/d(knowns[j]) seed[j].
+    fn get_directional_derivative(
+        &self,
+        k: &Call,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ImportError>;
+
+    // Model Exchange.
+    fn new_discrete_states(&self, k: &Call, info: &mut EventInfo) -> Result<(), ImportError>;
+    fn get_event_indicators(&self, k: &Call, z: &mut [f64]) -> Result<(), ImportError>;
+    fn enter_event_mode(&self, k: &Call) -> Result<(), ImportError>;
+    fn enter_continuous_time_mode(&self, k: &Call) -> Result<(), ImportError>;
+    /// (enter event mode, terminate simulation).
+    fn completed_integrator_step(&self, k: &Call) -> Result<(bool, bool), ImportError>;
+    fn set_time(&self, k: &Call, t: f64) -> Result<(), ImportError>;
+    fn set_continuous_states(&self, k: &Call, x: &[f64]) -> Result<(), ImportError>;
+    fn get_continuous_states(&self, k: &Call, x: &mut [f64]) -> Result<(), ImportError>;
+    fn get_derivatives(&self, k: &Call, dx: &mut [f64]) -> Result<(), ImportError>;
+}

@@ -1,0 +1,283 @@
+//! The FMI 3.0 binding of an imported instance: the Co-Simulation functions the importer
+//! calls, each variable's FMI 3 type (integers are read and written by it), and refusals in
+//! FMI 3's words for what this importer does not call on an FMI 3 FMU yet (Model Exchange,
+//! input derivatives, directional derivatives).
+
+use super::binding::{Binding, Call, Experiment};
+use super::library::{Api3, EventInfo};
+use crate::error::ImportError;
+use crate::fmi::api;
+use crate::fmi2_types::status::DISCARD;
+use std::collections::BTreeMap;
+use std::ffi::{c_char, c_void};
+use std::sync::Arc;
+
+/// Each variable's FMI 3 type by value reference.
+pub(super) type Fmi3Types = BTreeMap<u32, String>;
+
+pub(super) struct Fmi3Binding {
+    pub api: Arc<Api3>,
+    pub types: Arc<Fmi3Types>,
+}
+
+impl Fmi3Binding {
+    /// The FMI 3 type of the variable `vr` (as the description declares it).
+    fn type_of(&self, vr: u32) -> &str {
+        self.types.get(&vr).map_or("", |t| t.as_str())
+    }
+    /// A variable of an FMI 3 integer type this importer does not call.
+    fn untyped(&self, k: &Call, vr: u32) -> ImportError {
+        let t = self.type_of(vr);
+        k.refuse(format!(
+            "value reference {vr} is an FMI 3 {}: this importer reads and writes Int32, Int64 \
+             and Enumeration integers",
+            if t.is_empty() {
+                "variable of unknown type"
+            } else {
+                t
+            }
+        ))
+    }
+    /// A function this importer does not call on an FMI 3 FMU.
+    fn not_called(&self, k: &Call, function: &str) -> ImportError {
+        k.refuse(format!(
+            "{function} is not called on an FMI 3.0 FMU by this importer"
+        ))
+    }
+    fn me<T>(&self, k: &Call, function: &str) -> Result<T, ImportError> {
+        Err(k.refuse(format!(
+            "{function}: this importer runs the Co-Simulation interface of an FMI 3.0 FMU, not \
+             Model Exchange"
+        )))
+    }
+}
+
+// SAFETY (every call below): `k.c` is a live instance of this binding's FMU (the Call's
+// guarantee); the pointers passed point into slices at least as long as the count passed with
+// them, alive for the call.
+impl Binding for Fmi3Binding {
+    fn api(&self) -> api::Api {
+        api::Api::Fmi3
+    }
+
+    fn free(&self, c: *mut c_void, saved: &mut *mut c_void) {
+        if !saved.is_null() {
+            // SAFETY: the state was returned by fmi3GetFMUState for this instance.
+            unsafe { (self.api.free_fmu_state)(c, saved) };
+        }
+        // SAFETY: c was returned by fmi3InstantiateCoSimulation and is freed once, here.
+        unsafe { (self.api.free_instance)(c) };
+    }
+
+    fn save_state(&self, k: &Call, saved: &mut *mut c_void) -> Result<(), ImportError> {
+        k.ok("fmi3GetFMUState", unsafe {
+            (self.api.get_fmu_state)(k.c, saved)
+        })
+    }
+    fn restore_state(&self, k: &Call, saved: *mut c_void) -> Result<(), ImportError> {
+        k.ok("fmi3SetFMUState", unsafe {
+            (self.api.set_fmu_state)(k.c, saved)
+        })
+    }
+
+    fn setup_experiment(&self, _k: &Call, _e: &Experiment) -> Result<(), ImportError> {
+        // FMI 3 passes the experiment to fmi3EnterInitializationMode.
+        Ok(())
+    }
+    fn enter_initialization(&self, k: &Call, e: &Experiment) -> Result<(), ImportError> {
+        let s = unsafe {
+            (self.api.enter_initialization_mode)(
+                k.c,
+                false,
+                0.0,
+                e.start,
+                e.stop.is_some(),
+                e.stop.unwrap_or(0.0),
+            )
+        };
+        k.ok("fmi3EnterInitializationMode", s)
+    }
+    fn exit_initialization(&self, k: &Call) -> Result<(), ImportError> {
+        k.ok("fmi3ExitInitializationMode", unsafe {
+            (self.api.exit_initialization_mode)(k.c)
+        })
+    }
+    fn terminate(&self, k: &Call) -> Result<(), ImportError> {
+        k.ok("fmi3Terminate", unsafe { (self.api.terminate)(k.c) })
+    }
+    fn reset(&self, k: &Call) -> Result<(), ImportError> {
+        k.ok("fmi3Reset", unsafe { (self.api.reset)(k.c) })
+    }
+
+    fn do_step(&self, k: &Call, t: f64, h: f64) -> Result<Option<f64>, ImportError> {
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
+        let s = unsafe {
+            (self.api.do_step)(
+                k.c,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        if terminate && s <= DISCARD {
+            return Ok(Some(last));
+        }
+        k.ok("fmi3DoStep", s).map(|_| None)
+    }
+
+    fn get_real(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError> {
+        let n = vrs.len().min(out.len());
+        k.ok("fmi3GetFloat64", unsafe {
+            (self.api.get_float64)(k.c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+        })
+    }
+    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i32]) -> Result<(), ImportError> {
+        // One call per variable, by its FMI 3 type (Enumerations are Int64).
+        for (o, vr) in out.iter_mut().zip(vrs) {
+            match self.type_of(*vr) {
+                "Int32" => k.ok("fmi3GetInt32", unsafe {
+                    (self.api.get_int32)(k.c, vr, 1, o, 1)
+                })?,
+                "Int64" | "Enumeration" => {
+                    let mut x = 0i64;
+                    k.ok("fmi3GetInt64", unsafe {
+                        (self.api.get_int64)(k.c, vr, 1, &mut x, 1)
+                    })?;
+                    *o = i32::try_from(x).map_err(|_| {
+                        k.refuse(format!(
+                            "value reference {vr} = {x} does not fit an Integer"
+                        ))
+                    })?;
+                }
+                _ => return Err(self.untyped(k, *vr)),
+            }
+        }
+        Ok(())
+    }
+    fn get_boolean(&self, k: &Call, vrs: &[u32], out: &mut [bool]) -> Result<(), ImportError> {
+        let n = vrs.len().min(out.len());
+        k.ok("fmi3GetBoolean", unsafe {
+            (self.api.get_boolean)(k.c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+        })
+    }
+    fn get_string(
+        &self,
+        k: &Call,
+        vrs: &[u32],
+        out: &mut [*const c_char],
+    ) -> Result<(), ImportError> {
+        let n = vrs.len().min(out.len());
+        k.ok("fmi3GetString", unsafe {
+            (self.api.get_string)(k.c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+        })
+    }
+    fn set_real(&self, k: &Call, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
+        let n = vrs.len().min(v.len());
+        k.ok("fmi3SetFloat64", unsafe {
+            (self.api.set_float64)(k.c, vrs.as_ptr(), n, v.as_ptr(), n)
+        })
+    }
+    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
+        for (vr, x) in vrs.iter().zip(v) {
+            match self.type_of(*vr) {
+                "Int32" => k.ok("fmi3SetInt32", unsafe {
+                    (self.api.set_int32)(k.c, vr, 1, x, 1)
+                })?,
+                "Int64" | "Enumeration" => {
+                    let x = i64::from(*x);
+                    k.ok("fmi3SetInt64", unsafe {
+                        (self.api.set_int64)(k.c, vr, 1, &x, 1)
+                    })?;
+                }
+                _ => return Err(self.untyped(k, *vr)),
+            }
+        }
+        Ok(())
+    }
+    fn set_boolean(&self, k: &Call, vrs: &[u32], v: &[bool]) -> Result<(), ImportError> {
+        let n = vrs.len().min(v.len());
+        k.ok("fmi3SetBoolean", unsafe {
+            (self.api.set_boolean)(k.c, vrs.as_ptr(), n, v.as_ptr(), n)
+        })
+    }
+    fn set_string(&self, k: &Call, vrs: &[u32], v: &[*const c_char]) -> Result<(), ImportError> {
+        let n = vrs.len().min(v.len());
+        k.ok("fmi3SetString", unsafe {
+            (self.api.set_string)(k.c, vrs.as_ptr(), n, v.as_ptr(), n)
+        })
+    }
+
+    fn set_real_input_derivatives(
+        &self,
+        k: &Call,
+        _vrs: &[u32],
+        _v: &[f64],
+    ) -> Result<(), ImportError> {
+        Err(k.refuse(
+            "FMI 3 has no fmi2SetRealInputDerivatives (its inputs are set at intermediate \
+             points instead); run without input derivatives"
+                .into(),
+        ))
+    }
+    fn get_real_output_derivatives(
+        &self,
+        k: &Call,
+        vrs: &[u32],
+        out: &mut [f64],
+    ) -> Result<(), ImportError> {
+        let n = vrs.len().min(out.len());
+        let order = vec![1; n];
+        k.ok("fmi3GetOutputDerivatives", unsafe {
+            (self.api.get_output_derivatives)(
+                k.c,
+                vrs.as_ptr(),
+                n,
+                order.as_ptr(),
+                out.as_mut_ptr(),
+                n,
+            )
+        })
+    }
+    fn get_directional_derivative(
+        &self,
+        k: &Call,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) -> Result<(), ImportError> {
+        Err(self.not_called(k, "fmi3GetDirectionalDerivative"))
+    }
+
+    fn new_discrete_states(&self, k: &Call, _info: &mut EventInfo) -> Result<(), ImportError> {
+        self.me(k, "fmi3UpdateDiscreteStates")
+    }
+    fn get_event_indicators(&self, k: &Call, _z: &mut [f64]) -> Result<(), ImportError> {
+        self.me(k, "fmi3GetEventIndicators")
+    }
+    fn enter_event_mode(&self, k: &Call) -> Result<(), ImportError> {
+        self.me(k, "fmi3EnterEventMode")
+    }
+    fn enter_continuous_time_mode(&self, k: &Call) -> Result<(), ImportError> {
+        self.me(k, "fmi3EnterContinuousTimeMode")
+    }
+    fn completed_integrator_step(&self, k: &Call) -> Result<(bool, bool), ImportError> {
+        self.me(k, "fmi3CompletedIntegratorStep")
+    }
+    fn set_time(&self, k: &Call, _t: f64) -> Result<(), ImportError> {
+        self.me(k, "fmi3SetTime")
+    }
+    fn set_continuous_states(&self, k: &Call, _x: &[f64]) -> Result<(), ImportError> {
+        self.me(k, "fmi3SetContinuousStates")
+    }
+    fn get_continuous_states(&self, k: &Call, _x: &mut [f64]) -> Result<(), ImportError> {
+        self.me(k, "fmi3GetContinuousStates")
+    }
+    fn get_derivatives(&self, k: &Call, _dx: &mut [f64]) -> Result<(), ImportError> {
+        self.me(k, "fmi3GetContinuousStateDerivatives")
+    }
+}
