@@ -12,19 +12,6 @@ pub mod status {
     pub const ERROR: c_int = 3;
     pub const FATAL: c_int = 4;
     pub const PENDING: c_int = 5;
-
-    /// The name of a status, for messages.
-    pub fn name(s: c_int) -> &'static str {
-        match s {
-            OK => "fmi2OK",
-            WARNING => "fmi2Warning",
-            DISCARD => "fmi2Discard",
-            ERROR => "fmi2Error",
-            FATAL => "fmi2Fatal",
-            PENDING => "fmi2Pending",
-            _ => "an unknown fmi2Status",
-        }
-    }
 }
 
 /// fmi2CallbackLogger as the standard declares it (C-variadic). The FMUs call it with the

@@ -100,6 +100,36 @@ impl Api {
         }
     }
 
+    /// The name of status `s` in this API (fmi2Error, fmi3Error ...), for messages.
+    pub fn status(self, s: std::ffi::c_int) -> &'static str {
+        const FMI2: [&str; 6] = [
+            "fmi2OK",
+            "fmi2Warning",
+            "fmi2Discard",
+            "fmi2Error",
+            "fmi2Fatal",
+            "fmi2Pending",
+        ];
+        const FMI3: [&str; 5] = [
+            "fmi3OK",
+            "fmi3Warning",
+            "fmi3Discard",
+            "fmi3Error",
+            "fmi3Fatal",
+        ];
+        let names: &[&'static str] = match self {
+            Api::Fmi2 => &FMI2,
+            Api::Fmi3 => &FMI3,
+        };
+        usize::try_from(s)
+            .ok()
+            .and_then(|i| names.get(i).copied())
+            .unwrap_or(match self {
+                Api::Fmi2 => "an unknown fmi2Status",
+                Api::Fmi3 => "an unknown fmi3Status",
+            })
+    }
+
     /// The field's or constant's name in this API.
     pub fn word(self, w: Word) -> &'static str {
         match (self, w) {
@@ -112,5 +142,19 @@ impl Api {
             (Api::Fmi2, Word::ModelExchange) => "fmi2ModelExchange",
             (Api::Fmi3, Word::ModelExchange) => "fmi3InstantiateModelExchange",
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn statuses_are_named_in_the_words_of_their_api() {
+        assert_eq!(Api::Fmi2.status(3), "fmi2Error");
+        assert_eq!(Api::Fmi3.status(3), "fmi3Error");
+        assert_eq!(Api::Fmi2.status(5), "fmi2Pending");
+        assert_eq!(Api::Fmi3.status(5), "an unknown fmi3Status");
+        assert_eq!(Api::Fmi3.status(-1), "an unknown fmi3Status");
     }
 }

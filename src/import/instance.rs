@@ -136,7 +136,7 @@ unsafe extern "C" fn logger3(
     unsafe { logger(env, std::ptr::null(), status, category, message) }
 }
 
-use crate::fmi2_types::status::{WARNING, name as status_name};
+use crate::fmi2_types::status::WARNING;
 
 // The C runtime's allocator, which every Rust program on these platforms links already.
 unsafe extern "C" {
@@ -679,7 +679,7 @@ impl Instance {
         Err(ImportError::Call {
             instance: self.name.clone(),
             function,
-            status: status_name(s),
+            status: self.b.api().status(s),
             log,
         })
     }

@@ -19,7 +19,8 @@ pub use invsim::fmi2_types::status::{DISCARD, ERROR, OK};
 
 /// A status as the matrix shows it ("OK", "Discard", ...).
 pub fn status_name(s: i32) -> &'static str {
-    invsim::fmi2_types::status::name(s)
+    invsim::fmi::api::Api::Fmi2
+        .status(s)
         .strip_prefix("fmi2")
         .unwrap_or("?")
 }
