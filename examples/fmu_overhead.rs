@@ -8,8 +8,9 @@
 //! `valgrind --tool=callgrind target/release/examples/fmu_overhead count fmu 600` (and `core`,
 //! and 1200 steps: the difference per 600 steps cancels the set-up; see `--help`).
 use invsim::case::Case;
-use invsim::fmi2::instance::{Instance, Sink, Status};
-use invsim::fmi2::{Component, InverseFmu};
+use invsim::export::InverseFmu;
+use invsim::fmi::Component;
+use invsim::fmi::instance::{Instance, Sink, Status};
 use std::hint::black_box;
 use std::time::Instant;
 

@@ -10,9 +10,10 @@
 //! implements) -> [`simulation`] (RK4, reference profiles, input signals, forward runs) ->
 //! [`inverse`] (loops, closed-loop trim, the feedback inverter, replay) -> [`analysis`]
 //! (linearisation, stability, sensitivity models, pairing) -> [`report`] (summaries, plots).
-//! At the edges: [`case`] (case files and the built-in paper cases), [`io`] (CSV), [`fmi2`] (the
-//! FMI 2.0 Co-Simulation export: the C API of the cdylib), [`fmi3`] (the FMI 3.0 description and
-//! C API over the same instances), [`package`] (the .fmu archives) and
+//! At the edges: [`case`] (case files and the built-in paper cases), [`io`] (CSV), [`export`]
+//! (the exported FMUs' models and variable tables) over [`fmi`] (the runtime both C APIs
+//! share), [`fmi2`] and [`fmi3`] (each API's C symbols and description), [`package`] (the .fmu
+//! archives) and
 //! [`import`] (an FMI importer and co-simulation master).
 //!
 //! # A forward run
@@ -126,6 +127,7 @@
 pub mod analysis;
 pub mod case;
 pub mod error;
+pub mod export;
 pub mod fmi;
 pub mod fmi2;
 pub mod fmi2_types;

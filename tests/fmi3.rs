@@ -3,7 +3,8 @@
 //! intermediate update mode only the intermediate variables are reachable (no other call reaches
 //! the instance its step holds).
 
-use invsim::fmi2::{Component, ForwardFmu, InverseFmu};
+use invsim::export::{ForwardFmu, InverseFmu};
+use invsim::fmi::Component;
 use invsim::fmi3::abi::*;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr;

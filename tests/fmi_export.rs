@@ -1,9 +1,10 @@
 //! The FMI export from Rust: the committed model descriptions are current, the GUID follows the
 //! content, and the C functions refuse NULL pointers and illegal call sequences without crashing.
 
+use invsim::export::{ForwardFmu, InverseFmu};
+use invsim::fmi::Component;
 use invsim::fmi2::abi::*;
 use invsim::fmi2::description::guid_of;
-use invsim::fmi2::{Component, ForwardFmu, InverseFmu};
 use std::ffi::{CString, c_void};
 use std::ptr;
 
@@ -54,7 +55,7 @@ fn the_generated_variable_reference_is_current() {
 #[test]
 fn per_case_exports_declare_their_case() {
     use invsim::case::Case;
-    use invsim::fmi2::inverse_table::described_for_case;
+    use invsim::export::inverse_table::described_for_case;
     // 4.2 holds u at 3.88 m/s: its initial_u starts there; its surge loop's quantities are m/s.
     let d = described_for_case(&Case::load("paper-4.2").unwrap()).unwrap();
     let v = |n: &str| {
@@ -73,7 +74,7 @@ fn per_case_exports_declare_their_case() {
         d.info
             .variables
             .iter()
-            .all(|v| v.causality != invsim::fmi2::variables::Causality::Input)
+            .all(|v| v.causality != invsim::fmi::variables::Causality::Input)
     );
     // The guided side-step: one input; the rudder, its flag and the heading loop's reference
     // and error depend on it, the states on nothing.

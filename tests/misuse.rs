@@ -6,8 +6,8 @@
 //! written to tests/misuse-matrix.md; the test fails if that committed table is out of date
 //! (regenerate with INVSIM_BLESS=1 cargo test --test misuse).
 
+use invsim::fmi::variables::{Causality, Initial, VarDef, VarType, Variability};
 use invsim::fmi2::abi::*;
-use invsim::fmi2::variables::{Causality, Initial, VarDef, VarType, Variability};
 
 use std::ffi::{CString, c_char, c_int, c_void};
 use std::fmt::Write as _;
@@ -1419,7 +1419,7 @@ fn misuse_matrix() {
 /// the C ABI as the fuzz target runs them, without a panic caught at the ABI.
 #[test]
 fn fuzz_seeds_of_fmu_states_replay_without_a_panic() {
-    use invsim::fmi2::state_bytes::fnv1a;
+    use invsim::fmi::state_bytes::fnv1a;
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/fmu_state");
     // The fuzz target's instances: the default inverse FMU (case 5.1a) and the forward one.
     let fmus = [

@@ -4,8 +4,9 @@
 #![no_main]
 
 use invsim::fmi2::abi::*;
-use invsim::fmi2::state_bytes::fnv1a;
-use invsim::fmi2::{Component, ForwardFmu, InverseFmu};
+use invsim::fmi::state_bytes::fnv1a;
+use invsim::export::{ForwardFmu, InverseFmu};
+use invsim::fmi::Component;
 use libfuzzer_sys::fuzz_target;
 use std::ffi::{CString, c_void};
 use std::ptr;

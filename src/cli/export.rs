@@ -75,7 +75,7 @@ fn plant_inverse(
     libs: &[(String, PathBuf)],
     out: &std::path::Path,
 ) -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
-    use invsim::fmi2::plant_table::{PLANT_FILE, described_for, packed_case_text};
+    use invsim::export::plant_table::{PLANT_FILE, described_for, packed_case_text};
     let spec = case.file.plant.as_ref().ok_or("the case names no plant")?;
     let source = case.dir.join(&spec.fmu);
     if spec.kind.as_deref() == Some("co-simulation") {
@@ -218,7 +218,7 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     );
     let inverse_for =
         |case: &invsim::case::Case| -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
-            let d = invsim::fmi2::inverse_table::described_for_case(case)?;
+            let d = invsim::export::inverse_table::described_for_case(case)?;
             let file = invsim::package::inverse_file_name(&case.file.name);
             let p = invsim::package::build_fmu_version(d, fmi, &libs, &a.out, &file)?;
             println!(

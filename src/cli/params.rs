@@ -17,14 +17,14 @@ pub struct ParamsArgs {
 
 /// The case's settings: every parameter of its inverse FMU.
 fn case_settings(name: &str) -> Result<(), Box<dyn std::error::Error>> {
-    use invsim::fmi2::variables::{Causality, Value};
+    use invsim::fmi::variables::{Causality, Value};
     let case = invsim::case::Case::load(name)?;
     // A plant case's inverse FMU has its own table (the plant's variables, opened from its FMU).
     let d = if case.file.plant.is_some() {
-        let text = invsim::fmi2::inverse_table::case_text(&case);
-        invsim::fmi2::plant_table::described_for(&text, &case.dir)?
+        let text = invsim::export::inverse_table::case_text(&case);
+        invsim::export::plant_table::described_for(&text, &case.dir)?
     } else {
-        invsim::fmi2::inverse_table::described_for_case(&case)?
+        invsim::export::inverse_table::described_for_case(&case)?
     };
     println!(
         "# {} ({}): settings by name (--set NAME=VALUE, the FMU parameter of the same name)",

@@ -3,7 +3,7 @@
 //! and the default experiment. Each version's writer (fmi2/description.rs,
 //! fmi3/description.rs) adds only what is its own.
 
-use crate::fmi2::variables::{Causality, Initial, ModelInfo, VarDef, VarType, Variability};
+use crate::fmi::variables::{Causality, Initial, ModelInfo, VarDef, VarType, Variability};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use std::io::Cursor;

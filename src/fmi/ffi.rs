@@ -1,8 +1,8 @@
 //! Reading what a master passes through the C API: arrays, strings and file URIs, each checked
 //! for NULL before use, and C strings for the messages going back.
 
-use crate::fmi2::component::Component;
-use crate::fmi2::instance::Instance;
+use crate::fmi::component::Component;
+use crate::fmi::instance::Instance;
 use std::ffi::{CStr, CString, c_char, c_int};
 
 pub(crate) fn cstring(s: &str) -> CString {

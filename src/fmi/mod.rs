@@ -1,10 +1,20 @@
-//! What the FMI 2.0 and FMI 3.0 export layers share, beneath both: the words of each API
-//! (api.rs), the registry of live instances and states with the panic guard (registry.rs), the
-//! checked reading of C arguments (ffi.rs) and the function bodies both APIs call (shared.rs).
-//! fmi2/abi.rs and fmi3/abi.rs are the C symbols over these, in their own words.
+//! The FMI runtime beneath both C APIs: the generic instance with its state machine
+//! (instance.rs), the component trait the exported models implement (component.rs), the
+//! variable table and value store (variables.rs), FMU-state bytes (state_bytes.rs), the words of
+//! each API (api.rs), the registry of live instances and states with the panic guard
+//! (registry.rs), the checked reading of C arguments (ffi.rs), the function bodies both APIs call
+//! (shared.rs) and what both model descriptions write alike (description.rs). fmi2/ and fmi3/
+//! are the C symbols and descriptions over these, in their own words; src/export holds the
+//! models they serve.
 
 pub mod api;
+pub mod component;
 pub(crate) mod description;
 pub(crate) mod ffi;
+pub mod instance;
 pub(crate) mod registry;
 pub(crate) mod shared;
+pub mod state_bytes;
+pub mod variables;
+
+pub use component::{Component, Described};

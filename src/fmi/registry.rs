@@ -3,11 +3,11 @@
 //! registries every pointer is checked against before it is dereferenced, the panic guard
 //! around every call, and the release of the model descriptions when the library is unloaded.
 
-use crate::fmi2::forward_fmu::ForwardFmu;
-use crate::fmi2::instance::{Instance, Phase, Status};
-use crate::fmi2::inverse_fmu::InverseFmu;
-use crate::fmi2::plant_inverse_fmu::PlantInverseFmu;
-use crate::fmi2::trivial_fmu::TrivialFmu;
+use crate::export::forward_fmu::ForwardFmu;
+use crate::export::inverse_fmu::InverseFmu;
+use crate::export::plant_inverse_fmu::PlantInverseFmu;
+use crate::export::trivial_fmu::TrivialFmu;
+use crate::fmi::instance::{Instance, Phase, Status};
 use std::any::Any;
 use std::collections::BTreeSet;
 use std::ffi::{CString, c_int, c_void};
@@ -86,10 +86,10 @@ extern "C" fn release_statics() {
         // SAFETY: no instance or state is alive, and the library's code is being unloaded: no
         // reference to a description is used after this.
         unsafe {
-            crate::fmi2::forward_fmu::DESCRIBED.release();
-            crate::fmi2::inverse_table::release_cases();
-            crate::fmi2::plant_table::release_plants();
-            crate::fmi2::trivial_fmu::DESCRIBED.release();
+            crate::export::forward_fmu::DESCRIBED.release();
+            crate::export::inverse_table::release_cases();
+            crate::export::plant_table::release_plants();
+            crate::export::trivial_fmu::DESCRIBED.release();
         }
         // An emptied BTreeSet keeps its root node.
         drop(std::mem::take(&mut *instances));

@@ -4,12 +4,12 @@
 
 use super::ffi::{null_error, slice, slice_mut};
 use super::registry::{Model, OK, STATES, guarded, with};
-use crate::fmi2::component::Component;
-use crate::fmi2::forward_fmu::ForwardFmu;
-use crate::fmi2::instance::{Instance, Sink, legal};
-use crate::fmi2::inverse_fmu::InverseFmu;
-use crate::fmi2::plant_inverse_fmu::PlantInverseFmu;
-use crate::fmi2::trivial_fmu::TrivialFmu;
+use crate::export::forward_fmu::ForwardFmu;
+use crate::export::inverse_fmu::InverseFmu;
+use crate::export::plant_inverse_fmu::PlantInverseFmu;
+use crate::export::trivial_fmu::TrivialFmu;
+use crate::fmi::component::Component;
+use crate::fmi::instance::{Instance, Sink, legal};
 use std::any::Any;
 use std::ffi::{c_int, c_void};
 
@@ -50,7 +50,7 @@ pub(crate) fn new_model(
             on,
             TrivialFmu::described(),
         )))
-    } else if crate::fmi2::plant_table::names_a_plant(resources) {
+    } else if crate::export::plant_table::names_a_plant(resources) {
         let d = match PlantInverseFmu::described_for(resources) {
             Ok(d) => d,
             Err(e) => return Err((sink, format!("{function}: {e}"))),

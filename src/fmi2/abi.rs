@@ -8,15 +8,15 @@
 
 #![allow(clippy::missing_safety_doc)]
 
-use super::component::Component;
-use super::instance::{Instance, Phase, Sink, Status, legal};
-use super::variables::{Value, VarType};
+use crate::fmi::component::Component;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 pub use crate::fmi::ffi::{uri_to_path, uri_to_path_on};
+use crate::fmi::instance::{Instance, Phase, Sink, Status, legal};
 use crate::fmi::registry::{BUSY, Handle, INSTANCES, OK, guarded, with};
 pub use crate::fmi::registry::{live_instances, live_states};
 use crate::fmi::shared::symbol;
 use crate::fmi::shared::*;
+use crate::fmi::variables::{Value, VarType};
 use std::ffi::{c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 

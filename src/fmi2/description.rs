@@ -1,12 +1,12 @@
 //! modelDescription.xml from the variable table, and the GUID derived from its content (so a
 //! changed interface can never be loaded with a stale binary).
 
-use super::variables::{Causality, Initial, ModelInfo, Value, VarType};
 pub(crate) use crate::fmi::description::fmt_real;
 use crate::fmi::description::{
     document, enum_items, log_categories_and_experiment, push_bounds, root, unit_definitions,
     variable_start,
 };
+use crate::fmi::variables::{Causality, Initial, ModelInfo, Value, VarType};
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 
 /// A 128-bit FNV-1a hash of `text`, formatted as a GUID.

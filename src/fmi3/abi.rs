@@ -1,7 +1,7 @@
 //! The FMI 3.0 C API of the same library: every function of the standard's headers (Model
 //! Exchange, Co-Simulation, and Scheduled Execution refused), over the same instances as the
-//! FMI 2 API (fmi2/abi.rs: the registries, the panic guard, the model chosen by the token).
-//! Only raw pointers here; the state machine is fmi2/instance.rs, whose messages name the FMI 3
+//! FMI 2 API (src/fmi: the registries, the panic guard, the model chosen by the token).
+//! Only raw pointers here; the state machine is fmi/instance.rs, whose messages name the FMI 3
 //! functions in an instance made through this API.
 //!
 //! What FMI 3 adds on top: Float64 arrays (`states`, `actuators`, value references after the
@@ -14,18 +14,18 @@
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use super::description::time_vr;
+use crate::fmi::Described;
 use crate::fmi::api::Api;
+use crate::fmi::component::Intermediate;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
+use crate::fmi::instance::{Instance, Sink, Status, legal};
 use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
 use crate::fmi::shared::symbol;
 use crate::fmi::shared::{
     MeArray, derivatives_as, event_indicators_as, me_array_as, new_model, set_continuous_states_as,
     set_time_as, transition_symbol,
 };
-use crate::fmi2::Described;
-use crate::fmi2::component::Intermediate;
-use crate::fmi2::instance::{Instance, Sink, Status, legal};
-use crate::fmi2::variables::{Causality, Store, Value, VarType};
+use crate::fmi::variables::{Causality, Store, Value, VarType};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -624,7 +624,7 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 }
 
 /// Get values of `types` for `vrs` (arrays expanded), checking nValues.
-fn get_values<C: crate::fmi2::Component>(
+fn get_values<C: crate::fmi::Component>(
     i: &mut Instance<C>,
     f: &str,
     types: &[VarType],
@@ -656,7 +656,7 @@ fn get_values<C: crate::fmi2::Component>(
 }
 
 /// Set values of `types` for `vrs` (arrays expanded), checking nValues.
-fn set_values<C: crate::fmi2::Component>(
+fn set_values<C: crate::fmi::Component>(
     i: &mut Instance<C>,
     f: &str,
     types: &[VarType],
@@ -1081,7 +1081,7 @@ pub unsafe extern "C" fn fmi3DoStep(
                         };
                         i.do_step_with(t, h, &mut relay, cb.early_return_allowed)
                     }
-                    _ => i.do_step_with(t, h, &mut crate::fmi2::component::NoIntermediate, cb.early_return_allowed),
+                    _ => i.do_step_with(t, h, &mut crate::fmi::component::NoIntermediate, cb.early_return_allowed),
                 };
                 *ev = false;
                 *term = out.terminate;

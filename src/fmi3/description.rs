@@ -2,12 +2,12 @@
 //! the same value references, the FMI 2 GUID as the instantiation token (one content hash for
 //! both), Float64 arrays beside the scalars, the intermediate-update variables marked.
 
+use crate::fmi::Described;
 use crate::fmi::description::{
     causality, document, enum_items, fmt_real, initial, log_categories_and_experiment, push_bounds,
     root, unit_definitions, variability, variable_start,
 };
-use crate::fmi2::Described;
-use crate::fmi2::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
+use crate::fmi::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 
 /// The value reference of array `k` of `info` (after the scalars').

@@ -2,8 +2,9 @@
 //! identifier, documentation generated from the variable table, the licence) and the committed
 //! model descriptions.
 
-use crate::fmi2::variables::{Causality, ModelInfo, Value, VarType};
-use crate::fmi2::{Component, Described, ForwardFmu, InverseFmu, TrivialFmu};
+use crate::export::{ForwardFmu, InverseFmu, TrivialFmu};
+use crate::fmi::variables::{Causality, ModelInfo, Value, VarType};
+use crate::fmi::{Component, Described};
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -27,7 +28,7 @@ fn esc(s: &str) -> String {
 }
 
 /// A variable's type as the documentation shows it: an enumeration with its items' values.
-fn type_text(info: &ModelInfo, v: &crate::fmi2::variables::VarDef) -> String {
+fn type_text(info: &ModelInfo, v: &crate::fmi::variables::VarDef) -> String {
     match &v.ty {
         VarType::Enumeration(t) => {
             let items = info
@@ -205,7 +206,7 @@ pub fn markdown_reference(info: &ModelInfo) -> String {
 /// docs/fmus.md: the variables of NpsAuv, the default NpsAuvInverse and the guided one.
 pub fn reference_page() -> Result<String, String> {
     let guided = crate::case::Case::load("paper-5.2a-guided").map_err(|e| e.to_string())?;
-    let g = crate::fmi2::inverse_table::described_for_case(&guided)?;
+    let g = crate::export::inverse_table::described_for_case(&guided)?;
     let mut page = String::from(
         "# The FMUs' variables\n\nGenerated from the variable tables (`INVSIM_BLESS=1 cargo test --test fmi_export` \
          rewrites it; a test fails when it is stale). Value references are the `vr` column. Units are SI \
@@ -333,7 +334,7 @@ pub fn build_fmu_version(
         match d
             .spec
             .as_ref()
-            .and_then(|s| s.downcast_ref::<crate::fmi2::inverse_table::CaseSpec>())
+            .and_then(|s| s.downcast_ref::<crate::export::inverse_table::CaseSpec>())
         {
             Some(spec) => {
                 z.start_file("resources/case.json", opt)?;
@@ -342,14 +343,14 @@ pub fn build_fmu_version(
             None => match d
                 .spec
                 .as_ref()
-                .and_then(|s| s.downcast_ref::<crate::fmi2::plant_table::PlantCaseSpec>())
+                .and_then(|s| s.downcast_ref::<crate::export::plant_table::PlantCaseSpec>())
             {
                 Some(spec) => {
                     z.start_file("resources/case.json", opt)?;
                     z.write_all(spec.text.as_bytes())?;
-                    let plant = spec.dir.join(crate::fmi2::plant_table::PLANT_FILE);
+                    let plant = spec.dir.join(crate::export::plant_table::PLANT_FILE);
                     z.start_file(
-                        format!("resources/{}", crate::fmi2::plant_table::PLANT_FILE),
+                        format!("resources/{}", crate::export::plant_table::PLANT_FILE),
                         opt,
                     )?;
                     z.write_all(

@@ -3,10 +3,11 @@
 #![allow(dead_code)]
 
 use invsim::case::Case;
+use invsim::export::inverse_table::{case_text, described_for_case};
+use invsim::export::{ForwardFmu, InverseFmu};
+use invsim::fmi::variables::{Causality, VarDef, VarType};
+use invsim::fmi::{Component, Described};
 use invsim::fmi2::abi::*;
-use invsim::fmi2::inverse_table::{case_text, described_for_case};
-use invsim::fmi2::variables::{Causality, VarDef, VarType};
-use invsim::fmi2::{Component, Described, ForwardFmu, InverseFmu};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr;
 use std::sync::Mutex;

@@ -3,13 +3,13 @@
 //! run as `invsim inverse CASE.json` does (the case with the parameters applied by name, then
 //! the plant opened and trimmed); each communication step runs the same RK4 internal steps.
 
-use super::component::{Component, ComponentError, Described, Log};
 use super::inverse_state::write_stepper;
 use super::plant_table::{PlantCaseSpec, PlantLayout};
-use super::state_bytes::{Reader, Writer};
-use super::variables::{Store, Value};
 use crate::case::Case;
 use crate::error::InverseError;
+use crate::fmi::component::{Component, ComponentError, Described, Log};
+use crate::fmi::state_bytes::{Reader, Writer};
+use crate::fmi::variables::{Store, Value};
 use crate::import::plant::{MAX_INPUTS, MAX_STATES, Plant, plant_inverter};
 use crate::inverse::Inverter;
 use crate::inverse::drive::{Point, StepObserver};

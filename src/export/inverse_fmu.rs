@@ -5,14 +5,16 @@
 //! derivatives from the loop law, the states, each loop's reference and error, at-limit flags,
 //! the shaft load and energy, running figures and the sensitivity models.
 
-use super::component::{Component, ComponentError, Described, Intermediate, Log, NoIntermediate};
 use super::inverse_table::{self, CaseSpec, Layout, MAX_LOOPS};
-use super::state_bytes::{Reader, Writer};
 use super::tables::option_text;
-use super::variables::{Store, Value};
 use crate::analysis::sensitivity::DualRun;
 use crate::case::Case;
 use crate::error::InverseError;
+use crate::fmi::component::{
+    Component, ComponentError, Described, Intermediate, Log, NoIntermediate,
+};
+use crate::fmi::state_bytes::{Reader, Writer};
+use crate::fmi::variables::{Store, Value};
 use crate::inverse::Inverter;
 use crate::inverse::drive::{Applied, Point, StepObserver};
 use crate::inverse::inverter::Stepper;

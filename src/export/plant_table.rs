@@ -6,11 +6,11 @@
 //! case (resources/case.json, whose plant path is rewritten to it); the binary builds the same
 //! table from them at instantiation, so the same GUID.
 
-use super::component::Described;
 use super::inverse_table::MAX_LOOPS;
 use super::tables::{self, bool_output, int_param, real_output, real_param};
-use super::variables::{Initial, ModelInfo, VarDef, VarType};
 use crate::case::Case;
+use crate::fmi::component::Described;
+use crate::fmi::variables::{Initial, ModelInfo, VarDef, VarType};
 use crate::import::plant::{PlantInfo, plant_inverter};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;

@@ -4,7 +4,7 @@
 
 use super::inverse_fmu::{Figures, InverseFmu};
 use super::inverse_table::MAX_LOOPS;
-use super::state_bytes::{Reader, Writer};
+use crate::fmi::state_bytes::{Reader, Writer};
 use crate::inverse::inverter::Stepper;
 use crate::model::auv::N_INPUTS;
 use nalgebra::SVector;

@@ -3,12 +3,12 @@
 //! start values are the initial state, and the shaft load and thrust. The same model is offered
 //! for Model Exchange: the 12 states, their derivatives `der(u)`... from the same kernel.
 
-use super::component::{
+use super::tables::{self, real_input, real_output};
+use crate::fmi::component::{
     Component, ComponentError, Described, DescribedCell, Intermediate, Log, NoIntermediate,
 };
-use super::state_bytes::{Reader, Writer};
-use super::tables::{self, real_input, real_output};
-use super::variables::{Initial, ModelInfo, Store, Value};
+use crate::fmi::state_bytes::{Reader, Writer};
+use crate::fmi::variables::{Initial, ModelInfo, Store, Value};
 use crate::model::auv::{
     INPUT_NAMES, INPUT_UNITS, Input, N_INPUTS, OUTPUT_NAMES, OUTPUT_UNITS, STATE_NAMES,
     STATE_UNITS, State,

@@ -19,7 +19,7 @@ pub struct Described {
 
 impl Described {
     pub fn new(info: ModelInfo) -> Self {
-        let (xml, guid) = super::description::model_description(&info);
+        let (xml, guid) = crate::fmi2::description::model_description(&info);
         Described {
             state_count: info.states().len(),
             info,

@@ -8,10 +8,10 @@
 //! The exported case travels in the FMU as resources/case.json; the binary builds the same
 //! table from it (and so the same GUID), once per case and process.
 
-use super::component::Described;
 use super::tables::{self, bool_output, int_param, real_input, real_output, real_param};
-use super::variables::{Initial, ModelInfo, VarDef, VarType};
 use crate::case::{Case, builtin};
+use crate::fmi::component::Described;
+use crate::fmi::variables::{Initial, ModelInfo, VarDef, VarType};
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
 use std::sync::Mutex;
 

@@ -2,10 +2,10 @@
 //! of the input). It exists to measure a master's own cost per communication step, against which
 //! the cost of NpsAuvInverse is quoted (tests/python/bench_fmpy.py).
 
-use super::component::{Component, ComponentError, Described, DescribedCell, Log};
-use super::state_bytes::{Reader, Writer};
 use super::tables::{real_input, real_output};
-use super::variables::{Initial, ModelInfo, Store};
+use crate::fmi::component::{Component, ComponentError, Described, DescribedCell, Log};
+use crate::fmi::state_bytes::{Reader, Writer};
+use crate::fmi::variables::{Initial, ModelInfo, Store};
 
 fn info() -> ModelInfo {
     super::tables::finish(ModelInfo {

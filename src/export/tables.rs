@@ -1,7 +1,7 @@
 //! Pieces of the two variable tables that both FMUs share: units, the model's parameters and
 //! options, actuator limits, the internal step, and reading them back into an [`AuvConfig`].
 
-use super::variables::{
+use crate::fmi::variables::{
     Causality, EnumType, Initial, ModelInfo, Value, VarDef, VarType, Variability,
 };
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS};
@@ -328,7 +328,7 @@ pub fn config_from(value_of: &dyn Fn(&str) -> Option<Value>) -> Result<AuvConfig
 
 /// The model information both FMUs share: log categories, metadata and the unit table.
 pub fn finish(mut info: ModelInfo) -> ModelInfo {
-    info.units = super::variables::UnitDef::used_by(&info.variables);
+    info.units = crate::fmi::variables::UnitDef::used_by(&info.variables);
     info.arrays = auv_arrays(&info);
     info
 }
@@ -336,7 +336,7 @@ pub fn finish(mut info: ModelInfo) -> ModelInfo {
 /// The FMI 3 arrays of an AUV FMU: `states` (u, v, w, p, q, r, x, y, z, phi, theta, psi) and
 /// `actuators` (delta_r, delta_s, delta_bp, delta_bs, n, B), each where all its elements are
 /// variables of one causality.
-fn auv_arrays(info: &ModelInfo) -> Vec<super::variables::ArrayDef> {
+fn auv_arrays(info: &ModelInfo) -> Vec<crate::fmi::variables::ArrayDef> {
     use crate::model::auv::{INPUT_NAMES, STATE_NAMES};
     let mut out = Vec::new();
     for (name, description, names) in [
@@ -356,10 +356,10 @@ fn auv_arrays(info: &ModelInfo) -> Vec<super::variables::ArrayDef> {
             && e.iter().all(|&i| {
                 let v = &info.variables[i];
                 v.causality == info.variables[e[0]].causality
-                    && v.ty == super::variables::VarType::Real
+                    && v.ty == crate::fmi::variables::VarType::Real
             })
         {
-            out.push(super::variables::ArrayDef {
+            out.push(crate::fmi::variables::ArrayDef {
                 name,
                 description,
                 elements: e,
@@ -504,8 +504,8 @@ mod display_unit_tests {
 #[cfg(test)]
 mod catalogue {
     use crate::case::Case;
-    use crate::fmi2::component::Component;
-    use crate::fmi2::forward_fmu::ForwardFmu;
+    use crate::export::forward_fmu::ForwardFmu;
+    use crate::fmi::component::Component;
     use crate::model::params::COEFF_INFO;
 
     const NAME: &str = "catalogue_probe";
@@ -562,7 +562,7 @@ mod catalogue {
             &crate::fmi3::description::model_description(forward),
             "NpsAuv, FMI 3",
         );
-        let inverse = crate::fmi2::inverse_table::default_described();
+        let inverse = crate::export::inverse_table::default_described();
         assert_declared(&inverse.xml, "NpsAuvInverse, FMI 2");
         assert_declared(
             &crate::fmi3::description::model_description(inverse),

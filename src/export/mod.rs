@@ -1,0 +1,18 @@
+//! The FMUs invsim exports, as components of the FMI runtime (src/fmi) with their variable
+//! tables: NpsAuv (forward_fmu.rs), NpsAuvInverse of a case (inverse_fmu.rs, with its table in
+//! inverse_table.rs and its state bytes in inverse_state.rs), the inverse FMU of a plant case
+//! (plant_inverse_fmu.rs, plant_table.rs), a trivial benchmark reference (trivial_fmu.rs), and
+//! the variable rows they share (tables.rs). Both C APIs serve every one of them.
+
+pub mod forward_fmu;
+pub mod inverse_fmu;
+pub mod inverse_state;
+pub mod inverse_table;
+pub mod plant_inverse_fmu;
+pub mod plant_table;
+pub mod tables;
+pub mod trivial_fmu;
+
+pub use forward_fmu::ForwardFmu;
+pub use inverse_fmu::InverseFmu;
+pub use trivial_fmu::TrivialFmu;
