@@ -91,27 +91,19 @@ fn info() -> ModelInfo {
             &format!("Time derivative of {} ({n})", descr[i]),
         ));
     }
-    tables::finish(ModelInfo {
-        model_name: "NpsAuv",
-        model_identifier: "NpsAuv",
-        description: "NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey & Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4".into(),
-        variables: v,
-        enums: tables::enums(),
-        units: Vec::new(),
-        log_categories: tables::log_categories(),
-        default_start_time: 0.0,
-        default_stop_time: 60.0,
-        default_step: 0.1,
-        default_tolerance: 1e-6,
-        max_output_derivative_order: 0,
-        can_interpolate_inputs: true,
-        provides_directional_derivative: false,
-        // The states to read and the actuator commands to set at each internal step.
-        intermediate: (STATE0..STATE0 + 12).chain(IN0..IN0 + 6).collect(),
-        arrays: Vec::new(),
-        returns_early: false,
-        model_exchange: true,
-    })
+    tables::model_info(
+        "NpsAuv",
+        "NpsAuv",
+        "NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey & Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4".into(),
+        v,
+        |i| {
+            i.enums = tables::enums();
+            i.can_interpolate_inputs = true;
+            // The states to read and the actuator commands to set at each internal step.
+            i.intermediate = (STATE0..STATE0 + 12).chain(IN0..IN0 + 6).collect();
+            i.model_exchange = true;
+        },
+    )
 }
 
 pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
@@ -322,19 +314,6 @@ impl Component for ForwardFmu {
             None => Input::zeros(),
         };
         self.write_outputs(store, &u, &dudt)
-    }
-
-    fn output_derivative(
-        &self,
-        _store: &Store,
-        index: usize,
-        _order: i32,
-    ) -> Result<f64, ComponentError> {
-        Err(format!(
-            "NpsAuv provides no output derivatives (maxOutputDerivativeOrder=0); asked for {}",
-            Self::described().info.variables[index].name
-        )
-        .into())
     }
 
     fn set_input_derivative(&mut self, index: usize, value: f64) -> Result<(), ComponentError> {

@@ -603,19 +603,9 @@ impl Component for InverseFmu {
         result
     }
 
-    fn output_derivative(
-        &self,
-        store: &Store,
-        index: usize,
-        order: i32,
-    ) -> Result<f64, ComponentError> {
+    fn output_derivative(&self, store: &Store, index: usize) -> Result<f64, ComponentError> {
         let lay = self.layout();
         let name = &self.spec_described().info.variables[index].name;
-        if order != 1 {
-            return Err(
-                format!("{name}: only first derivatives are provided (order {order})").into(),
-            );
-        }
         let (inv, s) = self.parts()?;
         let t = self.time;
         let f = inv.model.derivative(&s.z.x, &self.u)?;

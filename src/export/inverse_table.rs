@@ -344,30 +344,22 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
             )
         })
         .collect();
-    let info = tables::finish(ModelInfo {
-        model_name: "NpsAuvInverse",
-        model_identifier: "NpsAuvInverse",
-        description: format!(
-            "Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case {}: {}",
-            case.file.name,
-            loops_text.join(", ")
-        ),
-        variables: v,
-        enums,
-        units: Vec::new(),
-        log_categories: tables::log_categories(),
-        default_start_time: t0,
-        default_stop_time: case.file.stop_time,
-        default_step: case.file.interval,
-        default_tolerance: 1e-6,
-        max_output_derivative_order: 1,
-        can_interpolate_inputs: true,
-        provides_directional_derivative: true,
+    let description = format!(
+        "Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case {}: {}",
+        case.file.name,
+        loops_text.join(", ")
+    );
+    let info = tables::model_info("NpsAuvInverse", "NpsAuvInverse", description, v, |i| {
+        i.enums = enums;
+        i.default_start_time = t0;
+        i.default_stop_time = case.file.stop_time;
+        i.default_step = case.file.interval;
+        i.max_output_derivative_order = 1;
+        i.can_interpolate_inputs = true;
+        i.provides_directional_derivative = true;
         // The actuators applied on the internal step that starts, and the states there.
-        intermediate: (act0..act0 + 6).chain(state0..state0 + 12).collect(),
-        arrays: Vec::new(),
-        returns_early: true,
-        model_exchange: false,
+        i.intermediate = (act0..act0 + 6).chain(state0..state0 + 12).collect();
+        i.returns_early = true;
     });
     Ok((
         info,

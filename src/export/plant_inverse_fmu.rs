@@ -238,19 +238,6 @@ impl Component for PlantInverseFmu {
         Ok(())
     }
 
-    fn output_derivative(
-        &self,
-        _store: &Store,
-        index: usize,
-        _order: i32,
-    ) -> Result<f64, ComponentError> {
-        Err(format!(
-            "{}: this FMU provides no output derivatives",
-            self.desc.info.variables[index].name
-        )
-        .into())
-    }
-
     fn set_input_derivative(&mut self, _index: usize, _value: f64) -> Result<(), ComponentError> {
         Err("this FMU has no inputs".into())
     }

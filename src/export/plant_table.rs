@@ -187,30 +187,16 @@ pub fn build(case: &Case) -> Result<(ModelInfo, PlantLayout, PlantInfo), String>
         .iter()
         .map(|l| format!("{} -> {}", l.output, l.actuator))
         .collect();
-    let mut info_md = tables::finish(ModelInfo {
-        model_name,
-        model_identifier,
-        description: format!(
-            "Inverse simulation of the plant FMU {} (packed in the resources, Model Exchange) by high-gain feedback, built by invsim for case {}: {}",
-            info.model_name,
-            case.file.name,
-            loops_text.join(", ")
-        ),
-        variables: v,
-        enums: Vec::new(),
-        units: Vec::new(),
-        log_categories: tables::log_categories(),
-        default_start_time: case.file.start_time,
-        default_stop_time: case.file.stop_time,
-        default_step: case.file.interval,
-        default_tolerance: 1e-6,
-        max_output_derivative_order: 0,
-        can_interpolate_inputs: false,
-        provides_directional_derivative: false,
-        intermediate: Vec::new(),
-        arrays: Vec::new(),
-        returns_early: false,
-        model_exchange: false,
+    let description = format!(
+        "Inverse simulation of the plant FMU {} (packed in the resources, Model Exchange) by high-gain feedback, built by invsim for case {}: {}",
+        info.model_name,
+        case.file.name,
+        loops_text.join(", ")
+    );
+    let mut info_md = tables::model_info(model_name, model_identifier, description, v, |i| {
+        i.default_start_time = case.file.start_time;
+        i.default_stop_time = case.file.stop_time;
+        i.default_step = case.file.interval;
     });
     // Units the plant declares but invsim does not know stay without a base unit.
     info_md.units.retain(|u| !u.name.is_empty());

@@ -326,8 +326,39 @@ pub fn config_from(value_of: &dyn Fn(&str) -> Option<Value>) -> Result<AuvConfig
     Ok(cfg)
 }
 
-/// The model information both FMUs share: log categories, metadata and the unit table.
-pub fn finish(mut info: ModelInfo) -> ModelInfo {
+/// A model's information: its names, description and variables, what every invsim FMU has
+/// unless `differ` says otherwise (the log categories, a DefaultExperiment of 0 to 60 s every
+/// 0.1 s at tolerance 1e-6, Co-Simulation only, no output or directional derivatives, no
+/// intermediate update or early return), then the unit table and the FMI 3 arrays its variables
+/// make.
+pub fn model_info(
+    model_name: &'static str,
+    model_identifier: &'static str,
+    description: String,
+    variables: Vec<VarDef>,
+    differ: impl FnOnce(&mut ModelInfo),
+) -> ModelInfo {
+    let mut info = ModelInfo {
+        model_name,
+        model_identifier,
+        description,
+        variables,
+        enums: Vec::new(),
+        units: Vec::new(),
+        log_categories: log_categories(),
+        default_start_time: 0.0,
+        default_stop_time: 60.0,
+        default_step: 0.1,
+        default_tolerance: 1e-6,
+        max_output_derivative_order: 0,
+        can_interpolate_inputs: false,
+        provides_directional_derivative: false,
+        intermediate: Vec::new(),
+        arrays: Vec::new(),
+        returns_early: false,
+        model_exchange: false,
+    };
+    differ(&mut info);
     info.units = crate::fmi::variables::UnitDef::used_by(&info.variables);
     info.arrays = auv_arrays(&info);
     info

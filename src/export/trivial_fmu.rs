@@ -8,29 +8,16 @@ use crate::fmi::state_bytes::{Reader, Writer};
 use crate::fmi::variables::{Initial, ModelInfo, Store};
 
 fn info() -> ModelInfo {
-    super::tables::finish(ModelInfo {
-        model_name: "Trivial",
-        model_identifier: "Trivial",
-        description: "Benchmark reference: y integrates u (a master's own cost per step)".into(),
-        variables: vec![
+    super::tables::model_info(
+        "Trivial",
+        "Trivial",
+        "Benchmark reference: y integrates u (a master's own cost per step)".into(),
+        vec![
             real_output("y", "1", Initial::Exact, 0.0, "Integral of u"),
             real_input("u", "1", 1.0, "Rate of y"),
         ],
-        enums: vec![],
-        units: Vec::new(),
-        log_categories: super::tables::log_categories(),
-        default_start_time: 0.0,
-        default_stop_time: 60.0,
-        default_step: 0.1,
-        default_tolerance: 1e-6,
-        max_output_derivative_order: 0,
-        can_interpolate_inputs: false,
-        provides_directional_derivative: false,
-        intermediate: Vec::new(),
-        arrays: Vec::new(),
-        returns_early: false,
-        model_exchange: false,
-    })
+        |_| {},
+    )
 }
 
 pub(crate) static DESCRIBED: DescribedCell = DescribedCell::new();
@@ -61,9 +48,6 @@ impl Component for TrivialFmu {
         let y = store.real(0) + store.real(1) * h;
         store.set_real(0, y);
         Ok(())
-    }
-    fn output_derivative(&self, _s: &Store, _i: usize, _o: i32) -> Result<f64, ComponentError> {
-        Err("no output derivatives".into())
     }
     fn set_input_derivative(&mut self, _i: usize, _v: f64) -> Result<(), ComponentError> {
         Err("no input derivatives".into())

@@ -98,13 +98,11 @@ pub trait Component: Clone + Send + 'static {
     fn failed_at(&self) -> Option<f64> {
         None
     }
-    /// The `order`-th time derivative of output `index`.
-    fn output_derivative(
-        &self,
-        store: &Store,
-        index: usize,
-        order: i32,
-    ) -> Result<f64, ComponentError>;
+    /// The first time derivative of output `index` (the instance refuses orders beyond the
+    /// description's maxOutputDerivativeOrder, so a component that declares 0 never gets here).
+    fn output_derivative(&self, _store: &Store, _index: usize) -> Result<f64, ComponentError> {
+        Err("no output derivatives".into())
+    }
     /// The first time derivative of input `index`, for the next steps (the instance refuses
     /// other orders).
     fn set_input_derivative(&mut self, index: usize, value: f64) -> Result<(), ComponentError>;

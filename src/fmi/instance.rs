@@ -675,9 +675,25 @@ impl<C: Component> Instance<C> {
     pub fn output_derivatives(&mut self, vrs: &[u32], orders: &[i32]) -> Result<Vec<f64>, Status> {
         let f = self.name(Func::GetOutputDerivatives);
         let mut out = Vec::with_capacity(vrs.len());
+        let max = self.desc.info.max_output_derivative_order;
         for (&vr, &o) in vrs.iter().zip(orders) {
             let i = self.lookup(vr, &[VarType::Real], f)?;
-            match self.comp.output_derivative(&self.store, i, o) {
+            if !(1..=i64::from(max)).contains(&i64::from(o)) {
+                let info = &self.desc.info;
+                let name = &info.variables[i].name;
+                let m = if max == 0 {
+                    format!(
+                        "{f}: {} provides no output derivatives (maxOutputDerivativeOrder=0); asked for {name}",
+                        info.model_name
+                    )
+                } else {
+                    format!(
+                        "{f}: {name}: only derivatives of order 1 to {max} are provided (order {o})"
+                    )
+                };
+                return Err(self.error(&m));
+            }
+            match self.comp.output_derivative(&self.store, i) {
                 Ok(v) => out.push(v),
                 Err(e) => return Err(self.error(&format!("{f}: {e}"))),
             }
