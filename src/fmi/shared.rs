@@ -50,37 +50,43 @@ pub(crate) fn new_model(
             on,
             TrivialFmu::described(),
         )))
-    } else if crate::export::plant_table::names_a_plant(resources) {
-        let d = match PlantInverseFmu::described_for(resources) {
+    } else {
+        // The inverse FMU of the case in the resources: of a plant, else of the vehicle.
+        let plant = crate::export::plant_table::names_a_plant(resources);
+        let described = if plant {
+            PlantInverseFmu::described_for(resources)
+        } else {
+            InverseFmu::described_for(resources)
+        };
+        let d = match described {
             Ok(d) => d,
             Err(e) => return Err((sink, format!("{function}: {e}"))),
         };
         if guid != d.guid {
-            return Err((
-                sink,
+            let expected = if plant {
                 format!(
-                    "{function}: {token} {guid} does not match the {} of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
+                    "does not match the {} of these resources ({})",
                     d.info.model_name, d.guid
-                ),
-            ));
-        }
-        Model::Plant(Box::new(Instance::new(name, sink, on, d)))
-    } else {
-        let inverse = match InverseFmu::described_for(resources) {
-            Ok(d) => d,
-            Err(e) => return Err((sink, format!("{function}: {e}"))),
-        };
-        if guid != inverse.guid {
+                )
+            } else {
+                format!(
+                    "matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({})",
+                    ForwardFmu::described().guid,
+                    d.guid
+                )
+            };
             return Err((
                 sink,
                 format!(
-                    "{function}: {token} {guid} matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({}): the binary, the resources and modelDescription.xml do not belong together",
-                    ForwardFmu::described().guid,
-                    inverse.guid
+                    "{function}: {token} {guid} {expected}: the binary, the resources and modelDescription.xml do not belong together"
                 ),
             ));
         }
-        Model::Inverse(Box::new(Instance::new(name, sink, on, inverse)))
+        if plant {
+            Model::Plant(Box::new(Instance::new(name, sink, on, d)))
+        } else {
+            Model::Inverse(Box::new(Instance::new(name, sink, on, d)))
+        }
     };
     Ok(model)
 }
