@@ -60,7 +60,7 @@ fn core_steps(steps: usize) -> f64 {
     for k in 0..steps * n {
         let ts = k as f64 * h;
         let applied = inv.applied_for(&s, &refs, h);
-        refs = inv.advance_carrying(&mut s, ts, h, applied).unwrap();
+        refs = inv.step(&mut s, ts, h, applied).unwrap();
     }
     black_box(&s);
     t.elapsed().as_secs_f64()

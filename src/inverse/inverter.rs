@@ -265,27 +265,16 @@ where
         self.step(s, t, h, applied).map(|_| ())
     }
 
-    /// [`Inverter::advance`] for a caller that already has [`Inverter::applied`] at (`t`, `h`),
-    /// returning the loops' references at `t + h` (the next step's [`Inverter::applied_for`]
-    /// takes them when it starts exactly there, as [`Inverter::drive`] does).
-    pub fn advance_carrying(
-        &self,
-        s: &mut Stepper<NX, NU>,
-        t: f64,
-        h: f64,
-        applied: Applied<NU>,
-    ) -> Result<Refs<NU>, InverseError> {
-        self.step(s, t, h, applied)
-    }
-
-    /// One internal step of length `h` from `t` with its applied input, watching for
-    /// divergence; returns the loops' references at `t + h`.
+    /// One internal step of length `h` from `t` with its applied input ([`Inverter::applied`]
+    /// at (`t`, `h`)), watching for divergence; returns the loops' references at `t + h` (the
+    /// next step's [`Inverter::applied_for`] takes them when it starts exactly there, as
+    /// [`Inverter::drive`] does).
     ///
     /// The RK4 step of [`closed_loop_rhs`] written out for f64 (bit-identical to `rk4` over it;
     /// a test checks): the first stage reuses the applied input, the references are evaluated
     /// once per stage time, and only the loops' actuators are shaped again at the later stages
     /// (the others keep their command, hence their applied value, over the step).
-    pub(super) fn step(
+    pub fn step(
         &self,
         s: &mut Stepper<NX, NU>,
         t: f64,
