@@ -11,9 +11,9 @@
 use super::tables::{self, bool_output, int_param, real_input, real_output, real_param};
 use crate::case::{Case, builtin};
 use crate::fmi::component::Described;
+use crate::fmi::component::DescribedCache;
 use crate::fmi::variables::{Initial, ModelInfo, VarDef, VarType};
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
-use std::sync::Mutex;
 
 /// Most loops an FMU can run (one per actuator).
 pub const MAX_LOOPS: usize = 6;
@@ -382,34 +382,24 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
 }
 
 /// The descriptions built so far in this process, one per case text (freed at unload).
-static CASES: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+static CASES: DescribedCache = DescribedCache::new();
 
 /// The description of the FMU exported for the case file `text`: built on first use.
 pub fn described_for_text(text: &str) -> Result<&'static Described, String> {
-    let mut cases = CASES.lock().unwrap_or_else(|e| e.into_inner());
-    for &p in cases.iter() {
-        // SAFETY: every entry is a leaked Box<Described>, freed only by release_cases.
-        let d = unsafe { &*(p as *const Described) };
-        if d.spec
-            .as_ref()
-            .and_then(|s| s.downcast_ref::<CaseSpec>())
-            .is_some_and(|s| s.text == text)
-        {
-            return Ok(d);
-        }
-    }
-    let case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
-    let (info, layout) = build(&case)?;
-    let mut d = Described::new(info);
-    d.spec = Some(Box::new(CaseSpec {
-        text: text.to_string(),
-        case,
-        layout,
-    }));
-    let p = Box::into_raw(Box::new(d));
-    cases.push(p as usize);
-    // SAFETY: just leaked; freed only by release_cases.
-    Ok(unsafe { &*p })
+    CASES.get_or_make(
+        |s: &CaseSpec| s.text == text,
+        || {
+            let case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
+            let (info, layout) = build(&case)?;
+            let mut d = Described::new(info);
+            d.spec = Some(Box::new(CaseSpec {
+                text: text.to_string(),
+                case,
+                layout,
+            }));
+            Ok(d)
+        },
+    )
 }
 
 /// The description of the FMU exported for `case`.
@@ -437,9 +427,5 @@ pub fn default_described() -> &'static Described {
 /// # Safety
 /// No reference returned by [`described_for_text`] may be used afterwards.
 pub unsafe fn release_cases() {
-    let mut cases = CASES.lock().unwrap_or_else(|e| e.into_inner());
-    for p in cases.drain(..) {
-        drop(unsafe { Box::from_raw(p as *mut Described) });
-    }
-    *cases = Vec::new();
+    unsafe { CASES.release() }
 }

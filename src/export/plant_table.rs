@@ -10,10 +10,10 @@ use super::inverse_table::MAX_LOOPS;
 use super::tables::{self, bool_output, int_param, real_output, real_param};
 use crate::case::Case;
 use crate::fmi::component::Described;
+use crate::fmi::component::DescribedCache;
 use crate::fmi::variables::{Initial, ModelInfo, VarDef, VarType};
 use crate::import::plant::{PlantInfo, plant_inverter};
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
 /// The plant FMU's file name in the resources.
 pub const PLANT_FILE: &str = "plant.fmu";
@@ -233,38 +233,28 @@ pub fn packed_case_text(case: &Case) -> String {
 }
 
 /// The descriptions built so far in this process (freed at unload).
-static PLANTS: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+static PLANTS: DescribedCache = DescribedCache::new();
 
 /// The description of the plant inverse FMU whose resources folder is `dir` and whose case
 /// file text is `text`: built on first use (opens the plant FMU and finds the trim).
 pub fn described_for(text: &str, dir: &Path) -> Result<&'static Described, String> {
-    let mut plants = PLANTS.lock().unwrap_or_else(|e| e.into_inner());
-    for &p in plants.iter() {
-        // SAFETY: every entry is a leaked Box<Described>, freed only by release_plants.
-        let d = unsafe { &*(p as *const Described) };
-        if d.spec
-            .as_ref()
-            .and_then(|s| s.downcast_ref::<PlantCaseSpec>())
-            .is_some_and(|s| s.text == text && s.dir == dir)
-        {
-            return Ok(d);
-        }
-    }
-    let mut case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
-    case.dir = dir.to_path_buf();
-    let (info, layout, plant) = build(&case)?;
-    let mut d = Described::new(info);
-    d.spec = Some(Box::new(PlantCaseSpec {
-        text: text.to_string(),
-        dir: dir.to_path_buf(),
-        case,
-        info: plant,
-        layout,
-    }));
-    let p = Box::into_raw(Box::new(d));
-    plants.push(p as usize);
-    // SAFETY: just leaked; freed only by release_plants.
-    Ok(unsafe { &*p })
+    PLANTS.get_or_make(
+        |s: &PlantCaseSpec| s.text == text && s.dir == dir,
+        || {
+            let mut case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
+            case.dir = dir.to_path_buf();
+            let (info, layout, plant) = build(&case)?;
+            let mut d = Described::new(info);
+            d.spec = Some(Box::new(PlantCaseSpec {
+                text: text.to_string(),
+                dir: dir.to_path_buf(),
+                case,
+                info: plant,
+                layout,
+            }));
+            Ok(d)
+        },
+    )
 }
 
 /// Free every description.
@@ -272,9 +262,5 @@ pub fn described_for(text: &str, dir: &Path) -> Result<&'static Described, Strin
 /// # Safety
 /// No reference returned by [`described_for`] may be used afterwards.
 pub unsafe fn release_plants() {
-    let mut plants = PLANTS.lock().unwrap_or_else(|e| e.into_inner());
-    for p in plants.drain(..) {
-        drop(unsafe { Box::from_raw(p as *mut Described) });
-    }
-    *plants = Vec::new();
+    unsafe { PLANTS.release() }
 }

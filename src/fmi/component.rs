@@ -206,3 +206,55 @@ impl Default for DescribedCell {
         Self::new()
     }
 }
+
+/// The descriptions built so far of an FMU kind with many (one per case), each kept until the
+/// library is unloaded: a lookup by the description's spec of type `S`, or a new one.
+pub struct DescribedCache(std::sync::Mutex<Vec<usize>>);
+
+impl DescribedCache {
+    pub const fn new() -> Self {
+        DescribedCache(std::sync::Mutex::new(Vec::new()))
+    }
+
+    /// The description whose spec (an `S`) `matches`, else the one `make` builds, kept.
+    pub fn get_or_make<S: 'static>(
+        &'static self,
+        matches: impl Fn(&S) -> bool,
+        make: impl FnOnce() -> Result<Described, String>,
+    ) -> Result<&'static Described, String> {
+        let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        for &p in kept.iter() {
+            // SAFETY: every entry is a leaked Box<Described>, freed only by `release`.
+            let d = unsafe { &*(p as *const Described) };
+            if d.spec
+                .as_ref()
+                .and_then(|s| s.downcast_ref::<S>())
+                .is_some_and(&matches)
+            {
+                return Ok(d);
+            }
+        }
+        let p = Box::into_raw(Box::new(make()?));
+        kept.push(p as usize);
+        // SAFETY: just leaked; freed only by `release`.
+        Ok(unsafe { &*p })
+    }
+
+    /// Free every description.
+    ///
+    /// # Safety
+    /// No reference returned by [`DescribedCache::get_or_make`] may be used afterwards.
+    pub unsafe fn release(&self) {
+        let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        for p in kept.drain(..) {
+            drop(unsafe { Box::from_raw(p as *mut Described) });
+        }
+        *kept = Vec::new();
+    }
+}
+
+impl Default for DescribedCache {
+    fn default() -> Self {
+        Self::new()
+    }
+}
