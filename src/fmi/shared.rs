@@ -393,6 +393,23 @@ macro_rules! fmu_state_symbols {
 
 pub(crate) use fmu_state_symbols;
 
+/// The Model Exchange functions both APIs share a body for, as C symbols under their names.
+macro_rules! me_symbols {
+    ($set_time:ident, $set_states:ident, $derivatives:ident, $states:ident, $nominals:ident, $indicators:ident) => {
+        use $crate::fmi::shared::{
+            MeArray, event_indicators_as, me_array_as, set_continuous_states_as, set_time_as,
+        };
+        $crate::fmi::shared::symbol!($set_time(c: *mut c_void, time: f64) => set_time_as(c, time));
+        $crate::fmi::shared::symbol!($set_states(c: *mut c_void, x: *const f64, nx: usize) => set_continuous_states_as(c, x, nx));
+        $crate::fmi::shared::symbol!($derivatives(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Derivatives));
+        $crate::fmi::shared::symbol!($states(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::States));
+        $crate::fmi::shared::symbol!($nominals(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Nominals));
+        $crate::fmi::shared::symbol!($indicators(c: *mut c_void, _out: *mut f64, n: usize) => event_indicators_as(c, n));
+    };
+}
+
+pub(crate) use me_symbols;
+
 /// A C symbol of one instance argument: the state check for `$mask` under the symbol's own
 /// name, then `$method` of the instance (fmi2Terminate, fmi3Reset ...).
 macro_rules! transition_symbol {

@@ -521,17 +521,14 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 
 // Model Exchange bodies shared by the FMI 2 and FMI 3 APIs.
 
-symbol!(fmi2SetTime(c: *mut c_void, time: f64) => set_time_as(c, time));
-
-symbol!(fmi2SetContinuousStates(c: *mut c_void, x: *const f64, nx: usize) => set_continuous_states_as(c, x, nx));
-
-symbol!(fmi2GetDerivatives(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Derivatives));
-
-symbol!(fmi2GetContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::States));
-
-symbol!(fmi2GetNominalsOfContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Nominals));
-
-symbol!(fmi2GetEventIndicators(c: *mut c_void, _out: *mut f64, ni: usize) => event_indicators_as(c, ni));
+crate::fmi::shared::me_symbols!(
+    fmi2SetTime,
+    fmi2SetContinuousStates,
+    fmi2GetDerivatives,
+    fmi2GetContinuousStates,
+    fmi2GetNominalsOfContinuousStates,
+    fmi2GetEventIndicators
+);
 
 /// fmi2StatusKind values.
 const DO_STEP_STATUS: c_int = 0;

@@ -21,10 +21,7 @@ use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 use crate::fmi::instance::{Instance, Sink, Status, legal};
 use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
 use crate::fmi::shared::symbol;
-use crate::fmi::shared::{
-    MeArray, derivatives_as, event_indicators_as, me_array_as, new_model, set_continuous_states_as,
-    set_time_as, transition_symbol,
-};
+use crate::fmi::shared::{derivatives_as, new_model, transition_symbol};
 use crate::fmi::variables::{Causality, Store, Value, VarType};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void};
@@ -1179,17 +1176,14 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     }
 }
 
-symbol!(fmi3SetTime(c: *mut c_void, time: f64) => set_time_as(c, time));
-
-symbol!(fmi3SetContinuousStates(c: *mut c_void, x: *const f64, nx: usize) => set_continuous_states_as(c, x, nx));
-
-symbol!(fmi3GetContinuousStateDerivatives(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Derivatives));
-
-symbol!(fmi3GetContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::States));
-
-symbol!(fmi3GetNominalsOfContinuousStates(c: *mut c_void, out: *mut f64, n: usize) => me_array_as(c, out, n, MeArray::Nominals));
-
-symbol!(fmi3GetEventIndicators(c: *mut c_void, _out: *mut f64, n: usize) => event_indicators_as(c, n));
+crate::fmi::shared::me_symbols!(
+    fmi3SetTime,
+    fmi3SetContinuousStates,
+    fmi3GetContinuousStateDerivatives,
+    fmi3GetContinuousStates,
+    fmi3GetNominalsOfContinuousStates,
+    fmi3GetEventIndicators
+);
 
 macro_rules! me_count {
     ($fname:ident, $count:expr) => {
