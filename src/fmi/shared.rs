@@ -252,6 +252,39 @@ pub(crate) unsafe fn deserialize_as(
     }
 }
 
+/// fmi2GetRealOutputDerivatives / fmi3GetOutputDerivatives: `n_values` values (FMI 3 passes
+/// the count; FMI 2's is `n`) of scalar outputs `vr`, of the orders `order`, into `value`;
+/// `arrays` names the three arrays as the API does.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn output_derivatives_as(
+    c: *mut c_void,
+    vr: *const u32,
+    n: usize,
+    order: *const c_int,
+    value: *mut f64,
+    n_values: usize,
+    arrays: &str,
+    f: &str,
+) -> c_int {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                if let Err(s) = i.check(f, legal::OUTPUT_DERIVATIVES) { return s as c_int; }
+                if n_values != n {
+                    return i.error(&format!("{f}: nValues {n_values} must equal nValueReferences {n} (scalar outputs only)")) as c_int;
+                }
+                let (Some(vrs), Some(ord), Some(out)) = (slice(vr, n), slice(order, n), slice_mut(value, n)) else {
+                    return null_error(i, f, arrays);
+                };
+                match i.output_derivatives(vrs, ord) {
+                    Ok(v) => { out.copy_from_slice(&v); OK }
+                    Err(s) => s as c_int,
+                }
+            })
+        })
+    }
+}
+
 /// Directional (`adjoint` false: `out[k]` = sum over j of d(unknown k)/d(known j) seed[j]) or
 /// adjoint (`out[j]` = sum over k of seed[k] d(unknown k)/d(known j)) derivatives, for the FMI 2
 /// and FMI 3 functions; `seed` and `out` hold as many values as the knowns and unknowns say.

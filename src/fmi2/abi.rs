@@ -381,30 +381,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-    c: *mut c_void,
-    vr: *const u32,
-    n: usize,
-    order: *const c_int,
-    value: *mut f64,
-) -> Fmi2Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi2GetRealOutputDerivatives";
-                if let Err(s) = i.check(f, legal::OUTPUT_DERIVATIVES) { return s as c_int; }
-                let (Some(vrs), Some(ord), Some(out)) = (slice(vr, n), slice(order, n), slice_mut(value, n)) else {
-                    return null_error(i, f, "vr, order or value");
-                };
-                match i.output_derivatives(vrs, ord) {
-                    Ok(v) => { out.copy_from_slice(&v); OK }
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
-}
+symbol!(fmi2GetRealOutputDerivatives(c: *mut c_void, vr: *const u32, n: usize, order: *const c_int, value: *mut f64) => output_derivatives_as(c, vr, n, order, value, n, "vr, order or value"));
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DoStep(

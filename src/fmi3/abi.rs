@@ -21,7 +21,7 @@ use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 use crate::fmi::instance::{Instance, Sink, Status, legal};
 use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
 use crate::fmi::shared::symbol;
-use crate::fmi::shared::{derivatives_as, new_model, transition_symbol};
+use crate::fmi::shared::{derivatives_as, new_model, output_derivatives_as, transition_symbol};
 use crate::fmi::variables::{Causality, Store, Value, VarType};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void};
@@ -1006,34 +1006,7 @@ pub unsafe extern "C" fn fmi3EnterStepMode(c: *mut c_void) -> Fmi3Status {
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-    c: *mut c_void,
-    vr: *const u32,
-    nvr: usize,
-    order: *const i32,
-    value: *mut f64,
-    n_values: usize,
-) -> Fmi3Status {
-    unsafe {
-        guarded(c, |h| {
-            with!(h, i => {
-                let f = "fmi3GetOutputDerivatives";
-                if let Err(s) = i.check(f, legal::OUTPUT_DERIVATIVES) { return s as c_int; }
-                if n_values != nvr {
-                    return i.error(&format!("{f}: nValues {n_values} must equal nValueReferences {nvr} (scalar outputs only)")) as c_int;
-                }
-                let (Some(vrs), Some(ord), Some(out)) = (slice(vr, nvr), slice(order, nvr), slice_mut(value, nvr)) else {
-                    return null_error(i, f, "valueReferences, orders or values");
-                };
-                match i.output_derivatives(vrs, ord) {
-                    Ok(v) => { out.copy_from_slice(&v); OK }
-                    Err(s) => s as c_int,
-                }
-            })
-        })
-    }
-}
+symbol!(fmi3GetOutputDerivatives(c: *mut c_void, vr: *const u32, nvr: usize, order: *const i32, value: *mut f64, n_values: usize) => output_derivatives_as(c, vr, nvr, order, value, n_values, "valueReferences, orders or values"));
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3DoStep(
