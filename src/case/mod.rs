@@ -51,6 +51,22 @@ pub struct LoopSpec {
     pub external: bool,
 }
 
+impl LoopSpec {
+    /// The loop in index form, its output and actuator found by the caller (the vehicle's names
+    /// or a plant's).
+    pub fn to_loop(&self, output: usize, actuator: usize) -> Loop {
+        Loop {
+            output,
+            actuator,
+            gain: self.gain,
+            sign: self.sign,
+            integral_gain: self.integral_gain,
+            rate_gain: self.rate_gain,
+            reference: self.reference.clone(),
+        }
+    }
+}
+
 /// A loop's own settings (`loopK_<field>`), besides its profile's.
 pub const LOOP_FIELDS: [&str; 4] = ["gain", "sign", "integral_gain", "rate_gain"];
 
@@ -461,17 +477,7 @@ impl Case {
         self.file
             .loops
             .iter()
-            .map(|l| {
-                Ok(Loop {
-                    output: state_index(&l.output)?,
-                    actuator: input_index(&l.actuator)?,
-                    gain: l.gain,
-                    sign: l.sign,
-                    integral_gain: l.integral_gain,
-                    rate_gain: l.rate_gain,
-                    reference: l.reference.clone(),
-                })
-            })
+            .map(|l| Ok(l.to_loop(state_index(&l.output)?, input_index(&l.actuator)?)))
             .collect()
     }
 

@@ -119,15 +119,9 @@ pub fn plant_run(case: &Case) -> Result<PlantResult, Box<dyn std::error::Error +
 }
 
 pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Error>> {
-    let PlantResult {
-        info,
-        loops,
-        actuators,
-        run,
-        summary,
-        wall,
-        work,
-    } = plant_run(case).map_err(|e| e.to_string())?;
+    let r = plant_run(case).map_err(|e| e.to_string())?;
+    let (info, loops, actuators, run, summary) = (r.info, r.loops, r.actuators, r.run, r.summary);
+    let (wall, work) = (r.wall, r.work);
     if !o.quiet {
         println!(
             "{} on plant {} ({}, {} {}, {} inputs): {} steps in {:.1} ms, {work}",

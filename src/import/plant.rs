@@ -499,15 +499,10 @@ pub fn plant_loops(
         .loops
         .iter()
         .map(|l| {
-            Ok(Loop {
-                output: find(model, outputs, &l.output, output_what)?,
-                actuator: find(model, input_names, &l.actuator, "input")?,
-                gain: l.gain,
-                sign: l.sign,
-                integral_gain: l.integral_gain,
-                rate_gain: l.rate_gain,
-                reference: l.reference.clone(),
-            })
+            Ok(l.to_loop(
+                find(model, outputs, &l.output, output_what)?,
+                find(model, input_names, &l.actuator, "input")?,
+            ))
         })
         .collect()
 }
