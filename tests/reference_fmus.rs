@@ -61,8 +61,12 @@ fn worst_deviation(label: &str, ours: &Results, reference: &Path, until: f64) ->
     let mut worst: f64 = 0.0;
     for (j, name) in names.iter().enumerate().skip(1) {
         if rows.iter().any(|r| r[j].is_none()) {
-            // A String output: fmusim writes the text, invsim's numeric CSV cannot.
-            assert_eq!(name, "String_output", "{label}: non-numeric column {name}");
+            // A String output: fmusim writes the text, invsim's numeric CSV cannot; a Binary
+            // output (FMI 3): fmusim writes hex, invsim does not import Binary variables yet.
+            assert!(
+                name == "String_output" || name == "Binary_output",
+                "{label}: non-numeric column {name}"
+            );
             continue;
         }
         let k = ours
@@ -119,6 +123,7 @@ const RUNS: &[(&str, &str, Interface)] = &[
     ("fmi2", "VanDerPol", Interface::ModelExchange),
     ("fmi3", "BouncingBall", Interface::CoSimulation),
     ("fmi3", "Dahlquist", Interface::CoSimulation),
+    ("fmi3", "Feedthrough", Interface::CoSimulation),
     ("fmi3", "Resource", Interface::CoSimulation),
     ("fmi3", "Stair", Interface::CoSimulation),
     ("fmi3", "VanDerPol", Interface::CoSimulation),

@@ -12,6 +12,20 @@ use std::collections::BTreeMap;
 use std::ffi::{c_char, c_void};
 use std::sync::Arc;
 
+/// One value of variable `vr` through the FMI 3 getter `$f` (named `$name`) into `$out`.
+macro_rules! get_one {
+    ($self:ident, $k:ident, $f:ident, $name:literal, $vr:expr, $out:expr) => {
+        $k.ok($name, unsafe { ($self.api.$f)($k.c, $vr, 1, $out, 1) })?
+    };
+}
+
+/// One value `$v` of variable `vr` through the FMI 3 setter `$f` (named `$name`).
+macro_rules! set_one {
+    ($self:ident, $k:ident, $f:ident, $name:literal, $vr:expr, $v:expr) => {
+        $k.ok($name, unsafe { ($self.api.$f)($k.c, $vr, 1, $v, 1) })?
+    };
+}
+
 /// Each variable's FMI 3 type by value reference.
 pub(super) type Fmi3Types = BTreeMap<u32, String>;
 
@@ -25,16 +39,16 @@ impl Fmi3Binding {
     fn type_of(&self, vr: u32) -> &str {
         self.types.get(&vr).map_or("", |t| t.as_str())
     }
-    /// A variable of an FMI 3 integer type this importer does not call.
-    fn untyped(&self, k: &Call, vr: u32) -> ImportError {
+    /// A variable read or written as a type it does not have (`expected` being the FMI 3
+    /// types that call serves).
+    fn untyped(&self, k: &Call, vr: u32, expected: &str) -> ImportError {
         let t = self.type_of(vr);
         k.refuse(format!(
-            "value reference {vr} is an FMI 3 {}: this importer reads and writes Int32, Int64 \
-             and Enumeration integers",
+            "value reference {vr} is {}: expected one of the {expected}",
             if t.is_empty() {
-                "variable of unknown type"
+                "no scalar variable of the description".to_string()
             } else {
-                t
+                format!("an FMI 3 {t}")
             }
         ))
     }
@@ -131,29 +145,48 @@ impl Binding for Fmi3Binding {
 
     fn get_real(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError> {
         let n = vrs.len().min(out.len());
-        k.ok("fmi3GetFloat64", unsafe {
-            (self.api.get_float64)(k.c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
-        })
-    }
-    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i32]) -> Result<(), ImportError> {
-        // One call per variable, by its FMI 3 type (Enumerations are Int64).
+        if vrs.iter().all(|vr| self.type_of(*vr) == "Float64") {
+            return k.ok("fmi3GetFloat64", unsafe {
+                (self.api.get_float64)(k.c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+            });
+        }
+        // One call per variable, by its FMI 3 type.
         for (o, vr) in out.iter_mut().zip(vrs) {
             match self.type_of(*vr) {
-                "Int32" => k.ok("fmi3GetInt32", unsafe {
-                    (self.api.get_int32)(k.c, vr, 1, o, 1)
-                })?,
-                "Int64" | "Enumeration" => {
-                    let mut x = 0i64;
-                    k.ok("fmi3GetInt64", unsafe {
-                        (self.api.get_int64)(k.c, vr, 1, &mut x, 1)
-                    })?;
-                    *o = i32::try_from(x).map_err(|_| {
-                        k.refuse(format!(
-                            "value reference {vr} = {x} does not fit an Integer"
-                        ))
-                    })?;
+                "Float64" => get_one!(self, k, get_float64, "fmi3GetFloat64", vr, o),
+                "Float32" => {
+                    let mut x = 0f32;
+                    get_one!(self, k, get_float32, "fmi3GetFloat32", vr, &mut x);
+                    *o = f64::from(x);
                 }
-                _ => return Err(self.untyped(k, *vr)),
+                _ => return Err(self.untyped(k, *vr, "Float32 and Float64 reals")),
+            }
+        }
+        Ok(())
+    }
+    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i32]) -> Result<(), ImportError> {
+        // One call per variable, by its FMI 3 type (Enumerations are Int64); a value an
+        // Integer cannot hold is an error naming it.
+        for (o, vr) in out.iter_mut().zip(vrs) {
+            macro_rules! get_as {
+                ($t:ty, $f:ident, $name:literal) => {{
+                    let mut x: $t = Default::default();
+                    get_one!(self, k, $f, $name, vr, &mut x);
+                    *o = i32::try_from(x).map_err(|_| {
+                        k.refuse(format!("value reference {vr} = {x} does not fit an Integer"))
+                    })?;
+                }};
+            }
+            match self.type_of(*vr) {
+                "Int8" => get_as!(i8, get_int8, "fmi3GetInt8"),
+                "UInt8" => get_as!(u8, get_uint8, "fmi3GetUInt8"),
+                "Int16" => get_as!(i16, get_int16, "fmi3GetInt16"),
+                "UInt16" => get_as!(u16, get_uint16, "fmi3GetUInt16"),
+                "Int32" => get_as!(i32, get_int32, "fmi3GetInt32"),
+                "UInt32" => get_as!(u32, get_uint32, "fmi3GetUInt32"),
+                "Int64" | "Enumeration" => get_as!(i64, get_int64, "fmi3GetInt64"),
+                "UInt64" => get_as!(u64, get_uint64, "fmi3GetUInt64"),
+                _ => return Err(self.untyped(k, *vr, "integers and enumerations")),
             }
         }
         Ok(())
@@ -177,23 +210,44 @@ impl Binding for Fmi3Binding {
     }
     fn set_real(&self, k: &Call, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
         let n = vrs.len().min(v.len());
-        k.ok("fmi3SetFloat64", unsafe {
-            (self.api.set_float64)(k.c, vrs.as_ptr(), n, v.as_ptr(), n)
-        })
+        if vrs.iter().all(|vr| self.type_of(*vr) == "Float64") {
+            return k.ok("fmi3SetFloat64", unsafe {
+                (self.api.set_float64)(k.c, vrs.as_ptr(), n, v.as_ptr(), n)
+            });
+        }
+        for (vr, x) in vrs.iter().zip(v) {
+            match self.type_of(*vr) {
+                "Float64" => set_one!(self, k, set_float64, "fmi3SetFloat64", vr, x),
+                // (Rounded to the nearest Float32, as a Float32 variable holds it.)
+                "Float32" => set_one!(self, k, set_float32, "fmi3SetFloat32", vr, &(*x as f32)),
+                _ => return Err(self.untyped(k, *vr, "Float32 and Float64 reals")),
+            }
+        }
+        Ok(())
     }
     fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
         for (vr, x) in vrs.iter().zip(v) {
-            match self.type_of(*vr) {
-                "Int32" => k.ok("fmi3SetInt32", unsafe {
-                    (self.api.set_int32)(k.c, vr, 1, x, 1)
-                })?,
-                "Int64" | "Enumeration" => {
-                    let x = i64::from(*x);
-                    k.ok("fmi3SetInt64", unsafe {
-                        (self.api.set_int64)(k.c, vr, 1, &x, 1)
+            macro_rules! set_as {
+                ($t:ty, $f:ident, $name:literal) => {{
+                    let y = <$t>::try_from(*x).map_err(|_| {
+                        k.refuse(format!(
+                            "{x} for value reference {vr}: out of the range of its FMI 3 type {}",
+                            stringify!($t)
+                        ))
                     })?;
-                }
-                _ => return Err(self.untyped(k, *vr)),
+                    set_one!(self, k, $f, $name, vr, &y);
+                }};
+            }
+            match self.type_of(*vr) {
+                "Int8" => set_as!(i8, set_int8, "fmi3SetInt8"),
+                "UInt8" => set_as!(u8, set_uint8, "fmi3SetUInt8"),
+                "Int16" => set_as!(i16, set_int16, "fmi3SetInt16"),
+                "UInt16" => set_as!(u16, set_uint16, "fmi3SetUInt16"),
+                "Int32" => set_as!(i32, set_int32, "fmi3SetInt32"),
+                "UInt32" => set_as!(u32, set_uint32, "fmi3SetUInt32"),
+                "Int64" | "Enumeration" => set_as!(i64, set_int64, "fmi3SetInt64"),
+                "UInt64" => set_as!(u64, set_uint64, "fmi3SetUInt64"),
+                _ => return Err(self.untyped(k, *vr, "integers and enumerations")),
             }
         }
         Ok(())

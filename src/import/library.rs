@@ -149,6 +149,20 @@ api! {
     reset: "fmi3Reset" => fn(Component) -> Status;
     get_float64: "fmi3GetFloat64" => fn(Component, *const u32, usize, *mut f64, usize) -> Status;
     set_float64: "fmi3SetFloat64" => fn(Component, *const u32, usize, *const f64, usize) -> Status;
+    get_float32: "fmi3GetFloat32" => fn(Component, *const u32, usize, *mut f32, usize) -> Status;
+    set_float32: "fmi3SetFloat32" => fn(Component, *const u32, usize, *const f32, usize) -> Status;
+    get_int8: "fmi3GetInt8" => fn(Component, *const u32, usize, *mut i8, usize) -> Status;
+    set_int8: "fmi3SetInt8" => fn(Component, *const u32, usize, *const i8, usize) -> Status;
+    get_uint8: "fmi3GetUInt8" => fn(Component, *const u32, usize, *mut u8, usize) -> Status;
+    set_uint8: "fmi3SetUInt8" => fn(Component, *const u32, usize, *const u8, usize) -> Status;
+    get_int16: "fmi3GetInt16" => fn(Component, *const u32, usize, *mut i16, usize) -> Status;
+    set_int16: "fmi3SetInt16" => fn(Component, *const u32, usize, *const i16, usize) -> Status;
+    get_uint16: "fmi3GetUInt16" => fn(Component, *const u32, usize, *mut u16, usize) -> Status;
+    set_uint16: "fmi3SetUInt16" => fn(Component, *const u32, usize, *const u16, usize) -> Status;
+    get_uint32: "fmi3GetUInt32" => fn(Component, *const u32, usize, *mut u32, usize) -> Status;
+    set_uint32: "fmi3SetUInt32" => fn(Component, *const u32, usize, *const u32, usize) -> Status;
+    get_uint64: "fmi3GetUInt64" => fn(Component, *const u32, usize, *mut u64, usize) -> Status;
+    set_uint64: "fmi3SetUInt64" => fn(Component, *const u32, usize, *const u64, usize) -> Status;
     get_int32: "fmi3GetInt32" => fn(Component, *const u32, usize, *mut i32, usize) -> Status;
     set_int32: "fmi3SetInt32" => fn(Component, *const u32, usize, *const i32, usize) -> Status;
     get_int64: "fmi3GetInt64" => fn(Component, *const u32, usize, *mut i64, usize) -> Status;
@@ -162,5 +176,21 @@ api! {
     free_fmu_state: "fmi3FreeFMUState" => fn(Component, *mut *mut c_void) -> Status;
     do_step: "fmi3DoStep" => fn(Component, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
     get_output_derivatives: "fmi3GetOutputDerivatives" => fn(Component, *const u32, usize, *const i32, *mut f64, usize) -> Status;
+    }
+}
+
+api! {
+    /// The FMI 3.0 Model Exchange functions (looked up only for a Model Exchange run).
+    Me3Api {
+    instantiate_model_exchange: "fmi3InstantiateModelExchange" => fn(*const c_char, *const c_char, *const c_char, bool, bool, *mut c_void, Option<LogMessage3>) -> Component;
+    enter_event_mode: "fmi3EnterEventMode" => fn(Component) -> Status;
+    update_discrete_states: "fmi3UpdateDiscreteStates" => fn(Component, *mut bool, *mut bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
+    enter_continuous_time_mode: "fmi3EnterContinuousTimeMode" => fn(Component) -> Status;
+    completed_integrator_step: "fmi3CompletedIntegratorStep" => fn(Component, bool, *mut bool, *mut bool) -> Status;
+    set_time: "fmi3SetTime" => fn(Component, f64) -> Status;
+    set_continuous_states: "fmi3SetContinuousStates" => fn(Component, *const f64, usize) -> Status;
+    get_derivatives: "fmi3GetContinuousStateDerivatives" => fn(Component, *mut f64, usize) -> Status;
+    get_event_indicators: "fmi3GetEventIndicators" => fn(Component, *mut f64, usize) -> Status;
+    get_continuous_states: "fmi3GetContinuousStates" => fn(Component, *mut f64, usize) -> Status;
     }
 }
