@@ -239,6 +239,55 @@ fn bouncing_ball_bounces_at_the_analytic_times_with_either_solver() {
     }
 }
 
+/// FMI 3 Feedthrough copies each input to the output of its type: every numeric FMI 3 type set
+/// through `--set` (Float32, Float64, Int8 to UInt64, Boolean, Enumeration) must come back.
+#[test]
+fn every_fmi3_numeric_type_is_set_and_read_back_through_feedthrough() {
+    let fmu = Fmu::open(&dir().join("fmi3/Feedthrough.fmu")).unwrap();
+    let values = [
+        ("Float32_continuous", "1.5", 1.5),
+        ("Float64_continuous", "-2.25", -2.25),
+        ("Int8", "-128", -128.0),
+        ("UInt8", "255", 255.0),
+        ("Int16", "-32768", -32768.0),
+        ("UInt16", "65535", 65535.0),
+        ("Int32", "-2147483648", -2147483648.0),
+        ("UInt32", "2147483647", 2147483647.0),
+        ("Int64", "-9", -9.0),
+        ("UInt64", "7", 7.0),
+        ("Boolean", "1", 1.0),
+        ("Enumeration", "2", 2.0),
+    ];
+    let o = Options {
+        stop: Some(0.01),
+        start_values: values
+            .iter()
+            .map(|(n, v, _)| (format!("{n}_input"), v.to_string()))
+            .collect(),
+        ..Options::default()
+    };
+    let (r, outcome) = simulate_run(&fmu, &o).unwrap();
+    assert!(matches!(outcome, Outcome::Completed), "{outcome:?}");
+    let last = r.rows.last().unwrap();
+    for (n, _, want) in values {
+        let name = format!("{n}_output");
+        let k = r.names.iter().position(|x| *x == name).unwrap_or_else(|| panic!("{name}"));
+        assert_eq!(last[k], want, "{name}");
+    }
+    // A value outside its type's range is refused with the type and its range.
+    let o = Options {
+        stop: Some(0.01),
+        start_values: vec![("Int8_input".into(), "300".into())],
+        ..Options::default()
+    };
+    let e = match simulate_run(&fmu, &o) {
+        Err(e) => e.to_string(),
+        Ok((_, Outcome::Failed(e))) => e.to_string(),
+        Ok((_, o)) => panic!("300 for an Int8 ran: {o:?}"),
+    };
+    assert!(e.contains("300") && e.contains("Int8 (-128 to 127)"), "{e}");
+}
+
 #[test]
 fn interfaces_not_yet_imported_are_refused_with_a_clear_message() {
     // FMI 3 Model Exchange, arrays with structural parameters and clocks are not imported yet

@@ -231,8 +231,10 @@ impl Binding for Fmi3Binding {
                 ($t:ty, $f:ident, $name:literal) => {{
                     let y = <$t>::try_from(*x).map_err(|_| {
                         k.refuse(format!(
-                            "{x} for value reference {vr}: out of the range of its FMI 3 type {}",
-                            stringify!($t)
+                            "{x} for value reference {vr}: out of the range of its FMI 3 type {} ({} to {})",
+                            self.type_of(*vr),
+                            <$t>::MIN,
+                            <$t>::MAX
                         ))
                     })?;
                     set_one!(self, k, $f, $name, vr, &y);
