@@ -127,6 +127,12 @@ const RUNS: &[(&str, &str, Interface)] = &[
     ("fmi3", "Resource", Interface::CoSimulation),
     ("fmi3", "Stair", Interface::CoSimulation),
     ("fmi3", "VanDerPol", Interface::CoSimulation),
+    ("fmi3", "BouncingBall", Interface::ModelExchange),
+    ("fmi3", "Dahlquist", Interface::ModelExchange),
+    ("fmi3", "Feedthrough", Interface::ModelExchange),
+    ("fmi3", "Resource", Interface::ModelExchange),
+    ("fmi3", "Stair", Interface::ModelExchange),
+    ("fmi3", "VanDerPol", Interface::ModelExchange),
 ];
 
 #[test]
@@ -290,10 +296,9 @@ fn every_fmi3_numeric_type_is_set_and_read_back_through_feedthrough() {
 
 #[test]
 fn interfaces_not_yet_imported_are_refused_with_a_clear_message() {
-    // FMI 3 Model Exchange, arrays with structural parameters and clocks are not imported yet
-    // (their issue is FMI 3 import); each must say so, not crash.
+    // Arrays with structural parameters and clocks are not imported yet (their issue is FMI 3
+    // import); each must say so, not crash.
     for (model, interface, expect) in [
-        ("Dahlquist", Interface::ModelExchange, "not Model Exchange"),
         ("StateSpace", Interface::CoSimulation, "structuralParameter"),
         ("Clocks", Interface::CoSimulation, "1001"),
     ] {

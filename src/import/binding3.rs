@@ -1,10 +1,10 @@
-//! The FMI 3.0 binding of an imported instance: the Co-Simulation functions the importer
-//! calls, each variable's FMI 3 type (integers are read and written by it), and refusals in
-//! FMI 3's words for what this importer does not call on an FMI 3 FMU yet (Model Exchange,
-//! input derivatives, directional derivatives).
+//! The FMI 3.0 binding of an imported instance: the common and Co-Simulation functions, the
+//! Model Exchange ones for an instance made for it, each variable's FMI 3 type (every numeric
+//! type is read and written by it), and refusals in FMI 3's words for what this importer does
+//! not call on an FMI 3 FMU (input derivatives, directional derivatives).
 
 use super::binding::{Binding, Call, Experiment};
-use super::library::{Api3, EventInfo};
+use super::library::{Api3, EventInfo, Me3Api};
 use crate::error::ImportError;
 use crate::fmi::api;
 use crate::fmi2_types::status::DISCARD;
@@ -32,6 +32,8 @@ pub(super) type Fmi3Types = BTreeMap<u32, String>;
 pub(super) struct Fmi3Binding {
     pub api: Arc<Api3>,
     pub types: Arc<Fmi3Types>,
+    /// The Model Exchange functions (an instance made for Model Exchange; else None).
+    pub me: Option<Arc<Me3Api>>,
 }
 
 impl Fmi3Binding {
@@ -58,11 +60,10 @@ impl Fmi3Binding {
             "{function} is not called on an FMI 3.0 FMU by this importer"
         ))
     }
-    fn me<T>(&self, k: &Call, function: &str) -> Result<T, ImportError> {
-        Err(k.refuse(format!(
-            "{function}: this importer runs the Co-Simulation interface of an FMI 3.0 FMU, not \
-             Model Exchange"
-        )))
+    fn me(&self, k: &Call, function: &str) -> Result<&Me3Api, ImportError> {
+        self.me
+            .as_deref()
+            .ok_or_else(|| k.refuse(format!("{function} on a Co-Simulation instance")))
     }
 }
 
@@ -309,31 +310,82 @@ impl Binding for Fmi3Binding {
         Err(self.not_called(k, "fmi3GetDirectionalDerivative"))
     }
 
-    fn new_discrete_states(&self, k: &Call, _info: &mut EventInfo) -> Result<(), ImportError> {
-        self.me(k, "fmi3UpdateDiscreteStates")
+    fn new_discrete_states(&self, k: &Call, info: &mut EventInfo) -> Result<(), ImportError> {
+        let f = "fmi3UpdateDiscreteStates";
+        let me = self.me(k, f)?;
+        let (mut update, mut terminate, mut nominals, mut values, mut defined, mut next) =
+            (false, false, false, false, false, 0.0);
+        k.ok(f, unsafe {
+            (me.update_discrete_states)(
+                k.c,
+                &mut update,
+                &mut terminate,
+                &mut nominals,
+                &mut values,
+                &mut defined,
+                &mut next,
+            )
+        })?;
+        *info = EventInfo {
+            new_discrete_states_needed: update.into(),
+            terminate_simulation: terminate.into(),
+            nominals_of_continuous_states_changed: nominals.into(),
+            values_of_continuous_states_changed: values.into(),
+            next_event_time_defined: defined.into(),
+            next_event_time: next,
+        };
+        Ok(())
     }
-    fn get_event_indicators(&self, k: &Call, _z: &mut [f64]) -> Result<(), ImportError> {
-        self.me(k, "fmi3GetEventIndicators")
+    fn get_event_indicators(&self, k: &Call, z: &mut [f64]) -> Result<(), ImportError> {
+        let f = "fmi3GetEventIndicators";
+        let me = self.me(k, f)?;
+        k.ok(f, unsafe {
+            (me.get_event_indicators)(k.c, z.as_mut_ptr(), z.len())
+        })
     }
     fn enter_event_mode(&self, k: &Call) -> Result<(), ImportError> {
-        self.me(k, "fmi3EnterEventMode")
+        let f = "fmi3EnterEventMode";
+        let me = self.me(k, f)?;
+        k.ok(f, unsafe { (me.enter_event_mode)(k.c) })
     }
     fn enter_continuous_time_mode(&self, k: &Call) -> Result<(), ImportError> {
-        self.me(k, "fmi3EnterContinuousTimeMode")
+        let f = "fmi3EnterContinuousTimeMode";
+        let me = self.me(k, f)?;
+        k.ok(f, unsafe { (me.enter_continuous_time_mode)(k.c) })
     }
     fn completed_integrator_step(&self, k: &Call) -> Result<(bool, bool), ImportError> {
-        self.me(k, "fmi3CompletedIntegratorStep")
+        let f = "fmi3CompletedIntegratorStep";
+        let me = self.me(k, f)?;
+        let (mut e, mut t) = (false, false);
+        k.ok(f, unsafe {
+            (me.completed_integrator_step)(k.c, true, &mut e, &mut t)
+        })?;
+        Ok((e, t))
     }
-    fn set_time(&self, k: &Call, _t: f64) -> Result<(), ImportError> {
-        self.me(k, "fmi3SetTime")
+    fn set_time(&self, k: &Call, t: f64) -> Result<(), ImportError> {
+        let f = "fmi3SetTime";
+        let me = self.me(k, f)?;
+        k.ok(f, unsafe { (me.set_time)(k.c, t) })
     }
-    fn set_continuous_states(&self, k: &Call, _x: &[f64]) -> Result<(), ImportError> {
-        self.me(k, "fmi3SetContinuousStates")
+    fn set_continuous_states(&self, k: &Call, x: &[f64]) -> Result<(), ImportError> {
+        let f = "fmi3SetContinuousStates";
+        let me = self.me(k, f)?;
+        k.ok(f, unsafe {
+            (me.set_continuous_states)(k.c, x.as_ptr(), x.len())
+        })
     }
-    fn get_continuous_states(&self, k: &Call, _x: &mut [f64]) -> Result<(), ImportError> {
-        self.me(k, "fmi3GetContinuousStates")
+    fn get_continuous_states(&self, k: &Call, x: &mut [f64]) -> Result<(), ImportError> {
+        let f = "fmi3GetContinuousStates";
+        let me = self.me(k, f)?;
+        k.ok(f, unsafe {
+            (me.get_continuous_states)(k.c, x.as_mut_ptr(), x.len())
+        })
     }
-    fn get_derivatives(&self, k: &Call, _dx: &mut [f64]) -> Result<(), ImportError> {
-        self.me(k, "fmi3GetContinuousStateDerivatives")
+    fn get_derivatives(&self, k: &Call, dx: &mut [f64]) -> Result<(), ImportError> {
+        let f = "fmi3GetContinuousStateDerivatives";
+        let me = self.me(k, f)?;
+        k.ok(f, unsafe {
+            (me.get_derivatives)(k.c, dx.as_mut_ptr(), dx.len())
+        })
     }
 }

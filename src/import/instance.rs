@@ -7,7 +7,7 @@ use super::binding::{Binding, Call, Experiment};
 use super::binding2::Fmi2Binding;
 use super::binding3::Fmi3Binding;
 use super::description::ModelDescription;
-use super::library::{Api, Api3, Callbacks, CsApi, EventInfo, MeApi};
+use super::library::{Api, Api3, Callbacks, CsApi, EventInfo, Me3Api, MeApi};
 use super::platform::{platform_binary, platform_binary3};
 use crate::error::ImportError;
 use crate::fmi::api::Func;
@@ -24,8 +24,10 @@ pub struct Fmu {
     pub md: ModelDescription,
     /// The FMI 2.0 functions every FMU exports (None for an FMI 3.0 FMU).
     api: Option<Arc<Api>>,
-    /// An FMI 3.0 FMU's Co-Simulation functions.
+    /// An FMI 3.0 FMU's common and Co-Simulation functions.
     api3: Option<Arc<Api3>>,
+    /// An FMI 3.0 FMU's Model Exchange functions, or why they could not be loaded.
+    me3: Result<Arc<Me3Api>, String>,
     /// The interfaces' functions, or why they could not be loaded (an error only when used).
     cs: Result<Arc<CsApi>, String>,
     me: Result<Arc<MeApi>, String>,
@@ -193,15 +195,19 @@ impl Fmu {
             let lib = platform_binary3(&dir.path, &id);
             missing_binary(path, &dir.path, &lib)?;
             let api3 = Api3::load(&lib)?;
-            let unsupported = |what: &str| {
-                format!(
-                    "{} is an FMI 3.0 FMU: this importer runs its Co-Simulation interface, not {what}",
+            let me3 = if md.me.is_some() {
+                Me3Api::load(&lib).map(Arc::new).map_err(|e| e.to_string())
+            } else {
+                Err(format!(
+                    "{} does not offer Model Exchange (no ModelExchange element)",
                     md.model_name
-                )
+                ))
             };
+            let fmi2 = format!("{} is an FMI 3.0 FMU: no FMI 2 functions", md.model_name);
             return Ok(Fmu {
-                cs: Err(unsupported("the FMI 2 functions")),
-                me: Err(unsupported("Model Exchange")),
+                cs: Err(fmi2.clone()),
+                me: Err(fmi2),
+                me3,
                 md,
                 api: None,
                 api3: Some(Arc::new(api3)),
@@ -228,6 +234,7 @@ impl Fmu {
             md,
             api: Some(Arc::new(api)),
             api3: None,
+            me3: Err("an FMI 2.0 FMU".into()),
             cs,
             me,
             dir: Arc::new(dir),
@@ -260,10 +267,8 @@ impl Fmu {
         let usage = |m: &String| ImportError::Usage(m.clone());
         if let Some(api3) = &self.api3 {
             if interface == Interface::ModelExchange {
-                return Err(usage(&format!(
-                    "{} is an FMI 3.0 FMU: this importer runs its Co-Simulation interface, not Model Exchange",
-                    self.md.model_name
-                )));
+                let me3 = self.me3.clone().map_err(|m| usage(&m))?;
+                return self.instantiate3_me(api3.clone(), me3, name, logging_on, echo);
             }
             return self.instantiate3(api3.clone(), name, logging_on, echo, false);
         }
@@ -356,6 +361,61 @@ impl Fmu {
         }
     }
 
+    /// An FMI 3.0 Model Exchange instance.
+    fn instantiate3_me(
+        &self,
+        api3: Arc<Api3>,
+        me3: Arc<Me3Api>,
+        name: &str,
+        logging_on: bool,
+        echo: bool,
+    ) -> Result<Instance, ImportError> {
+        let ctx = LogContext::new(echo);
+        let cname = CString::new(name)
+            .map_err(|_| ImportError::Usage("instance name contains NUL".into()))?;
+        let token = CString::new(self.md.guid.clone()).unwrap_or_default();
+        let resources = CString::new(self.resources3()).unwrap_or_default();
+        // SAFETY: all pointers are live for the call; the log context is kept by the Instance.
+        let c = unsafe {
+            (me3.instantiate_model_exchange)(
+                cname.as_ptr(),
+                token.as_ptr(),
+                resources.as_ptr(),
+                false,
+                logging_on,
+                &*ctx as *const LogContext as *mut c_void,
+                Some(logger3),
+            )
+        };
+        if c.is_null() {
+            return Err(refused(name, "fmi3InstantiateModelExchange", &ctx));
+        }
+        LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
+        Ok(Instance {
+            name: name.to_string(),
+            relay: None,
+            b: Box::new(Fmi3Binding {
+                api: api3,
+                types: Arc::new(self.md.fmi3_types.clone()),
+                me: Some(me3),
+            }),
+            _dir: self.dir.clone(),
+            c,
+            ctx,
+            _callbacks: Box::new(no_callbacks()),
+            strings: Vec::new(),
+            saved: std::ptr::null_mut(),
+            experiment: Experiment::default(),
+        })
+    }
+
+    /// FMI 3's resource path: the resources folder with a trailing separator, not a URI.
+    fn resources3(&self) -> String {
+        let mut resources = self.dir.path.join("resources").display().to_string();
+        resources.push(std::path::MAIN_SEPARATOR);
+        resources
+    }
+
     fn instantiate3(
         &self,
         api3: Arc<Api3>,
@@ -390,10 +450,7 @@ impl Fmu {
         let cname = CString::new(name)
             .map_err(|_| ImportError::Usage("instance name contains NUL".into()))?;
         let token = CString::new(self.md.guid.clone()).unwrap_or_default();
-        // FMI 3: a path with a trailing separator, not a URI.
-        let mut resources = self.dir.path.join("resources").display().to_string();
-        resources.push(std::path::MAIN_SEPARATOR);
-        let resources = CString::new(resources).unwrap_or_default();
+        let resources = CString::new(self.resources3()).unwrap_or_default();
         // SAFETY: all pointers are live for the call; the log context is kept by the Instance.
         let c = unsafe {
             (api3.instantiate_co_simulation)(
@@ -421,13 +478,7 @@ impl Fmu {
             return Err(refused(name, "fmi3InstantiateCoSimulation", &ctx));
         }
         LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
-        let callbacks = Box::new(Callbacks {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: std::ptr::null_mut(),
-        });
+        let callbacks = Box::new(no_callbacks());
         if let Some(r) = &relay {
             r.instance.store(c, Ordering::Release);
         }
@@ -437,6 +488,7 @@ impl Fmu {
             b: Box::new(Fmi3Binding {
                 api: api3,
                 types: Arc::new(self.md.fmi3_types.clone()),
+                me: None,
             }),
             _dir: self.dir.clone(),
             c,
@@ -446,6 +498,17 @@ impl Fmu {
             saved: std::ptr::null_mut(),
             experiment: Experiment::default(),
         })
+    }
+}
+
+/// FMI 3 takes no fmi2CallbackFunctions: an empty set, kept by the instance like FMI 2's.
+fn no_callbacks() -> Callbacks {
+    Callbacks {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
     }
 }
 
