@@ -277,7 +277,11 @@ fn every_fmi3_numeric_type_is_set_and_read_back_through_feedthrough() {
     let last = r.rows.last().unwrap();
     for (n, _, want) in values {
         let name = format!("{n}_output");
-        let k = r.names.iter().position(|x| *x == name).unwrap_or_else(|| panic!("{name}"));
+        let k = r
+            .names
+            .iter()
+            .position(|x| *x == name)
+            .unwrap_or_else(|| panic!("{name}"));
         assert_eq!(last[k], want, "{name}");
     }
     // A value outside its type's range is refused with the type and its range.

@@ -52,11 +52,7 @@ pub fn plant_run(case: &Case) -> Result<PlantResult, Box<dyn std::error::Error +
             let ri = replay(&inv.model, &inv.loops, &run, settings, true)?;
             let work = format!(
                 "{calls} derivative evaluations, Jacobians by {}",
-                if inv.model.exact_jacobians() {
-                    "fmi2GetDirectionalDerivative"
-                } else {
-                    "central differences"
-                }
+                inv.model.jacobian_source()
             );
             (
                 info,

@@ -1,7 +1,7 @@
 //! The FMI 3.0 binding of an imported instance: the common and Co-Simulation functions, the
 //! Model Exchange ones for an instance made for it, each variable's FMI 3 type (every numeric
 //! type is read and written by it), and refusals in FMI 3's words for what this importer does
-//! not call on an FMI 3 FMU (input derivatives, directional derivatives).
+//! not call on an FMI 3 FMU (input derivatives, which FMI 3 does not have).
 
 use super::binding::{Binding, Call, Experiment};
 use super::library::{Api3, EventInfo, Me3Api};
@@ -52,12 +52,6 @@ impl Fmi3Binding {
             } else {
                 format!("an FMI 3 {t}")
             }
-        ))
-    }
-    /// A function this importer does not call on an FMI 3 FMU.
-    fn not_called(&self, k: &Call, function: &str) -> ImportError {
-        k.refuse(format!(
-            "{function} is not called on an FMI 3.0 FMU by this importer"
         ))
     }
     fn me(&self, k: &Call, function: &str) -> Result<&Me3Api, ImportError> {
@@ -174,7 +168,9 @@ impl Binding for Fmi3Binding {
                     let mut x: $t = Default::default();
                     get_one!(self, k, $f, $name, vr, &mut x);
                     *o = i32::try_from(x).map_err(|_| {
-                        k.refuse(format!("value reference {vr} = {x} does not fit an Integer"))
+                        k.refuse(format!(
+                            "value reference {vr} = {x} does not fit an Integer"
+                        ))
                     })?;
                 }};
             }
@@ -302,12 +298,27 @@ impl Binding for Fmi3Binding {
     fn get_directional_derivative(
         &self,
         k: &Call,
-        _unknowns: &[u32],
-        _knowns: &[u32],
-        _seed: &[f64],
-        _out: &mut [f64],
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
     ) -> Result<(), ImportError> {
-        Err(self.not_called(k, "fmi3GetDirectionalDerivative"))
+        // Scalar knowns and unknowns: one seed value per known, one result per unknown.
+        let (nu, nk) = (unknowns.len().min(out.len()), knowns.len().min(seed.len()));
+        let s = unsafe {
+            (self.api.get_directional_derivative)(
+                k.c,
+                unknowns.as_ptr(),
+                nu,
+                knowns.as_ptr(),
+                nk,
+                seed.as_ptr(),
+                nk,
+                out.as_mut_ptr(),
+                nu,
+            )
+        };
+        k.ok("fmi3GetDirectionalDerivative", s)
     }
 
     fn new_discrete_states(&self, k: &Call, info: &mut EventInfo) -> Result<(), ImportError> {

@@ -722,6 +722,11 @@ impl Instance {
         call!(self.restore_state(saved))
     }
 
+    /// The FMI API this instance is called through (whose names its messages use).
+    pub fn api(&self) -> crate::fmi::api::Api {
+        self.b.api()
+    }
+
     fn check(&self, function: &'static str, s: c_int) -> Result<c_int, ImportError> {
         if s <= WARNING {
             return Ok(s);

@@ -176,6 +176,7 @@ api! {
     free_fmu_state: "fmi3FreeFMUState" => fn(Component, *mut *mut c_void) -> Status;
     do_step: "fmi3DoStep" => fn(Component, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
     get_output_derivatives: "fmi3GetOutputDerivatives" => fn(Component, *const u32, usize, *const i32, *mut f64, usize) -> Status;
+    get_directional_derivative: "fmi3GetDirectionalDerivative" => fn(Component, *const u32, usize, *const u32, usize, *const f64, usize, *mut f64, usize) -> Status;
     }
 }
 

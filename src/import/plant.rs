@@ -54,7 +54,7 @@ struct Inner {
 }
 
 impl<T> FmuPlant<T> {
-    /// The derivative along (dx, du) at (x, u) from fmi2GetDirectionalDerivative.
+    /// The derivative along (dx, du) at (x, u) from the FMU's directional derivatives.
     fn directional(
         &self,
         x: &SVector<f64, MAX_STATES>,
@@ -84,6 +84,22 @@ impl<T> FmuPlant<T> {
     /// Whether Jacobians come from the FMU's directional derivatives (else from differences).
     pub fn exact_jacobians(&self) -> bool {
         self.shared.directional.is_some()
+    }
+
+    /// Where the Jacobians come from, in words: the FMU's directional-derivative function (by
+    /// its API's name) or central differences.
+    pub fn jacobian_source(&self) -> &'static str {
+        if !self.exact_jacobians() {
+            return "central differences";
+        }
+        let api = self
+            .shared
+            .inner
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .inst
+            .api();
+        api.name(crate::fmi::api::Func::GetDirectionalDerivative)
     }
 }
 

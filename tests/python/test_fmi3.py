@@ -19,7 +19,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Model, FMU3Slave
 from fmpy.validation import validate_fmu
 
-from conftest import BIN, CASES, FMU_DIR, ROOT, read_csv
+from conftest import BIN, CASES, FMU_DIR, ROOT, read_csv, run_cli
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -348,3 +348,27 @@ def test_a_pythonfmu3_fmu_in_invsim_simulate_and_cosim(fmus, fmus3, tmp_path):
     bad = subprocess.run([str(BIN), "cosim", str(other), "--intermediate", "--stop-time", "1"],
                          capture_output=True, text=True, env=HOST_ENV)
     assert bad.returncode != 0 and "went out of step" in bad.stderr, bad.stderr
+
+
+def test_npsauv_fmi3_as_a_model_exchange_plant_gives_the_built_in_inverse(fmus3, tmp_path):
+    """The FMI 3 NpsAuv through invsim's FMI 3 Model Exchange import (fmi3InstantiateModelExchange,
+    fmi3GetDirectionalDerivative for the Jacobians) gives `invsim inverse paper-5.2a`, as the
+    FMI 2 one does (test_plant.py)."""
+    case = json.loads((ROOT / "examples" / "cases" / "paper-5.2a.json").read_text())
+    case["name"] = "npsauv3-plant-5.2a"
+    case["plant"] = {"fmu": str(Path(fmus3["forward"]).resolve()),
+                     "limits": {"n": "1500rpm", "delta_r": "20deg", "delta_s": "20deg"}}
+    path = tmp_path / "plant3.json"
+    path.write_text(json.dumps(case))
+    plant_csv, builtin_csv = tmp_path / "plant.csv", tmp_path / "builtin.csv"
+    out = run_cli("inverse", str(path), "--out", str(plant_csv))
+    assert "on plant NpsAuv (model-exchange, 12 states, 6 inputs)" in out, out
+    assert "Jacobians by fmi3GetDirectionalDerivative" in out, out
+    run_cli("inverse", "paper-5.2a", "-q", "--out", str(builtin_csv))
+    plant, builtin = read_csv(plant_csv), read_csv(builtin_csv)
+    np.testing.assert_array_equal(plant["time"], builtin["time"])
+    for name, values in plant.items():
+        ref = builtin[name]
+        span = max(np.ptp(ref), 1e-300)
+        assert np.max(np.abs(values - ref)) <= 1e-9 * span, name
+    assert len(plant) == 1 + 12 + 6 + 2 * 3
