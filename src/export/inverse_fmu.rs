@@ -346,14 +346,14 @@ impl StepObserver<12, 6> for StepWork<'_, '_> {
         self.current = ts;
         let (inv, lay) = (self.inv, self.lay);
         if self.intermediate.active() {
-            // FMI 3 intermediate update: the states at ts and the actuators each RK4 stage
-            // of the internal step from ts applies (what a forward model integrating with
-            // the same RK4 must be given to follow to rounding).
-            for i in 0..12 {
-                self.store.set_real(lay.state0 + i, s.z.x[i]);
-            }
-            let stages = inv.stage_inputs(s, ts, hs, applied)?;
-            for (k, (u, dt)) in stages.iter().zip([0.0, 0.5, 0.5, 1.0]).enumerate() {
+            // FMI 3 intermediate update, at each RK4 stage of the internal step from ts: the
+            // state the stage evaluates at and the actuators it applies (what a forward model
+            // integrating with the same RK4 must be given to follow to rounding).
+            let stages = inv.stages(s, ts, hs, applied)?;
+            for (k, ((x, u), dt)) in stages.iter().zip([0.0, 0.5, 0.5, 1.0]).enumerate() {
+                for i in 0..12 {
+                    self.store.set_real(lay.state0 + i, x[i]);
+                }
                 for i in 0..6 {
                     self.store.set_real(lay.act0 + i, u[i]);
                 }

@@ -417,29 +417,34 @@ where
         Ok((u, dz))
     }
 
-    /// The inputs the four RK4 stages of the internal step from (`t`, `h`) apply, given its
-    /// [`Inverter::applied`] (the first): what a forward model integrating with the same RK4
-    /// must be given at each stage to follow the inverse to rounding. Changes nothing.
-    pub fn stage_inputs(
+    /// The states and inputs of the four RK4 stages of the internal step from (`t`, `h`), given
+    /// its [`Inverter::applied`] (the first): the state each stage evaluates at, and the input
+    /// a forward model integrating with the same RK4 must be given there to follow the inverse
+    /// to rounding. Changes nothing.
+    #[allow(clippy::type_complexity)]
+    pub fn stages(
         &self,
         s: &Stepper<NX, NU>,
         t: f64,
         h: f64,
         applied: &Applied<NU>,
-    ) -> Result<[SVector<f64, NU>; 4], crate::error::ModelError> {
+    ) -> Result<[(SVector<f64, NX>, SVector<f64, NU>); 4], crate::error::ModelError> {
         let (u, limits, err) = applied;
         let (r_mid, r_end) = (
             reference_values(&self.loops, t + 0.5 * h),
             reference_values(&self.loops, t + h),
         );
         let (mut lo, mut hi) = ([0.0; NU], [0.0; NU]);
-        let z0 = s.z;
+        let z1 = s.z;
         let half = 0.5 * h;
-        let k1 = self.stage_rhs(s, &z0, u, limits, err)?;
-        let (u2, k2) = self.stage(s, &r_mid, &(z0 + k1 * half), u, h, &mut lo, &mut hi)?;
-        let (u3, k3) = self.stage(s, &r_mid, &(z0 + k2 * half), u, h, &mut lo, &mut hi)?;
-        let (u4, _) = self.stage(s, &r_end, &(z0 + k3 * h), u, h, &mut lo, &mut hi)?;
-        Ok([*u, u2, u3, u4])
+        let k1 = self.stage_rhs(s, &z1, u, limits, err)?;
+        let z2 = z1 + k1 * half;
+        let (u2, k2) = self.stage(s, &r_mid, &z2, u, h, &mut lo, &mut hi)?;
+        let z3 = z1 + k2 * half;
+        let (u3, k3) = self.stage(s, &r_mid, &z3, u, h, &mut lo, &mut hi)?;
+        let z4 = z1 + k3 * h;
+        let (u4, _) = self.stage(s, &r_end, &z4, u, h, &mut lo, &mut hi)?;
+        Ok([(z1.x, *u), (z2.x, u2), (z3.x, u3), (z4.x, u4)])
     }
 
     /// The closed loops' right-hand side at state `z` under the applied input `u` (limits and

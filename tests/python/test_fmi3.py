@@ -115,6 +115,7 @@ def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(
     queue = []
     flags = set()
     finished_times = []
+    stage_gap, stage_states = [], []
     # (An exception inside a ctypes callback is printed, not raised: the callbacks record, the
     # test asserts afterwards.)
 
@@ -122,13 +123,19 @@ def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(
         flags.add(("inverse", set_requested, get_allowed, can_return))
         if finished:
             finished_times.append(t)
-        queue.append((t, inv.fmu.getFloat64([inv.vr["actuators"]], nValues=6)))
+        queue.append((t, inv.fmu.getFloat64([inv.vr["actuators"]], nValues=6),
+                      inv.fmu.getFloat64([inv.vr["states"]], nValues=12)))
 
     def on_forward(env, t, set_requested, get_allowed, finished, can_return, early, early_t):
         flags.add(("forward", set_requested, get_allowed, can_return))
-        t_inv, u = queue.pop(0)
+        t_inv, u, x_inv = queue.pop(0)
         if t_inv != t:
             flags.add(("out of step", t_inv, t))
+        # The states each publishes are those of the stage (the forward integrates, the inverse
+        # reports its closed loops' stage): they agree stage by stage.
+        x_fwd = fwd.fmu.getFloat64([fwd.vr["states"]], nValues=12)
+        stage_gap.append(max(abs(a - b) for a, b in zip(x_inv, x_fwd)))
+        stage_states.append(x_inv)
         fwd.fmu.setFloat64([fwd.vr["actuators"]], u)
 
     inv = Slave3(fmus3["paper-5.2a"], "inv", intermediate=on_inverse)
@@ -150,6 +157,13 @@ def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(
         assert flags == {("inverse", False, True, False), ("forward", True, True, False)}
         assert len(finished_times) == 6000
         assert deg < 1e-6, deg
+        # Stage by stage, the inverse's states are the forward's (to rounding), and within an
+        # internal step they move (they are the stage's, not the step's start held).
+        assert len(stage_gap) == 4 * 6000
+        assert max(stage_gap) < 1e-9, max(stage_gap)
+        moved = [max(abs(a - b) for a, b in zip(stage_states[4 * k], stage_states[4 * k + 3]))
+                 for k in range(6000)]
+        assert min(moved) > 0.0
     finally:
         inv.close()
         fwd.close()
