@@ -16,19 +16,54 @@ fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/reference_fmus")
 }
 
-/// fmusim's CSV: names and rows; a column that is not numeric (a String output) is None.
+/// fmusim's CSV: names and rows; a column that is not numeric (a String output) is None. An
+/// array column (its elements separated by spaces, as fmusim writes them) becomes one column
+/// per element, `name[1]`, `name[2]`, ... (as invsim names them).
 fn read_fmusim(path: &Path) -> (Vec<String>, Vec<Vec<Option<f64>>>) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut lines = text.lines();
-    let names = lines
+    let header: Vec<String> = lines
         .next()
         .unwrap()
         .split(',')
         .map(|n| n.trim_matches('"').to_string())
         .collect();
-    let rows = lines
+    let cells: Vec<Vec<String>> = lines
         .filter(|l| !l.is_empty())
-        .map(|l| l.split(',').map(|x| x.trim().parse().ok()).collect())
+        .map(|l| l.split(',').map(|x| x.trim().to_string()).collect())
+        .collect();
+    // A column is an array where its first row's cell holds several numbers.
+    let width: Vec<usize> = (0..header.len())
+        .map(|j| {
+            let parts: Vec<&str> = cells[0][j].split_whitespace().collect();
+            if parts.len() > 1 && parts.iter().all(|p| p.parse::<f64>().is_ok()) {
+                parts.len()
+            } else {
+                1
+            }
+        })
+        .collect();
+    let mut names = Vec::new();
+    for (j, n) in header.iter().enumerate() {
+        if width[j] == 1 {
+            names.push(n.clone());
+        } else {
+            names.extend((1..=width[j]).map(|k| format!("{n}[{k}]")));
+        }
+    }
+    let rows = cells
+        .iter()
+        .map(|r| {
+            let mut row = Vec::new();
+            for (j, c) in r.iter().enumerate() {
+                if width[j] == 1 {
+                    row.push(c.parse().ok());
+                } else {
+                    row.extend(c.split_whitespace().map(|x| x.parse().ok()));
+                }
+            }
+            row
+        })
         .collect();
     (names, rows)
 }
@@ -126,12 +161,14 @@ const RUNS: &[(&str, &str, Interface)] = &[
     ("fmi3", "Feedthrough", Interface::CoSimulation),
     ("fmi3", "Resource", Interface::CoSimulation),
     ("fmi3", "Stair", Interface::CoSimulation),
+    ("fmi3", "StateSpace", Interface::CoSimulation),
     ("fmi3", "VanDerPol", Interface::CoSimulation),
     ("fmi3", "BouncingBall", Interface::ModelExchange),
     ("fmi3", "Dahlquist", Interface::ModelExchange),
     ("fmi3", "Feedthrough", Interface::ModelExchange),
     ("fmi3", "Resource", Interface::ModelExchange),
     ("fmi3", "Stair", Interface::ModelExchange),
+    ("fmi3", "StateSpace", Interface::ModelExchange),
     ("fmi3", "VanDerPol", Interface::ModelExchange),
 ];
 
@@ -300,12 +337,8 @@ fn every_fmi3_numeric_type_is_set_and_read_back_through_feedthrough() {
 
 #[test]
 fn interfaces_not_yet_imported_are_refused_with_a_clear_message() {
-    // Arrays with structural parameters and clocks are not imported yet (their issue is FMI 3
-    // import); each must say so, not crash.
-    for (model, interface, expect) in [
-        ("StateSpace", Interface::CoSimulation, "structuralParameter"),
-        ("Clocks", Interface::CoSimulation, "1001"),
-    ] {
+    // Clocks are not imported yet (their issue is FMI 3 import): it must say so, not crash.
+    for (model, interface, expect) in [("Clocks", Interface::CoSimulation, "1001")] {
         let fmu = dir().join("fmi3").join(format!("{model}.fmu"));
         let e = match run(&fmu, interface, SolverKind::Rk4) {
             Err(e) => e.to_string(),

@@ -29,9 +29,14 @@ macro_rules! set_one {
 /// Each variable's FMI 3 type by value reference.
 pub(super) type Fmi3Types = BTreeMap<u32, String>;
 
+/// Array elements imported as scalars: element value reference -> (array value reference,
+/// index, length).
+pub(super) type Fmi3Elements = BTreeMap<u32, (u32, usize, usize)>;
+
 pub(super) struct Fmi3Binding {
     pub api: Arc<Api3>,
     pub types: Arc<Fmi3Types>,
+    pub elements: Arc<Fmi3Elements>,
     /// The Model Exchange functions (an instance made for Model Exchange; else None).
     pub me: Option<Arc<Me3Api>>,
 }
@@ -54,6 +59,75 @@ impl Fmi3Binding {
             }
         ))
     }
+    /// The whole Real array `vr` of `len` elements.
+    fn get_array(&self, k: &Call, vr: u32, len: usize) -> Result<Vec<f64>, ImportError> {
+        let mut a = vec![0.0; len];
+        match self.type_of(vr) {
+            "Float32" => {
+                let mut b = vec![0f32; len];
+                k.ok("fmi3GetFloat32", unsafe {
+                    (self.api.get_float32)(k.c, &vr, 1, b.as_mut_ptr(), len)
+                })?;
+                a.iter_mut().zip(b).for_each(|(x, y)| *x = f64::from(y));
+            }
+            _ => k.ok("fmi3GetFloat64", unsafe {
+                (self.api.get_float64)(k.c, &vr, 1, a.as_mut_ptr(), len)
+            })?,
+        }
+        Ok(a)
+    }
+    fn set_array(&self, k: &Call, vr: u32, a: &[f64]) -> Result<(), ImportError> {
+        match self.type_of(vr) {
+            "Float32" => {
+                let b: Vec<f32> = a.iter().map(|x| *x as f32).collect();
+                k.ok("fmi3SetFloat32", unsafe {
+                    (self.api.set_float32)(k.c, &vr, 1, b.as_ptr(), b.len())
+                })
+            }
+            _ => k.ok("fmi3SetFloat64", unsafe {
+                (self.api.set_float64)(k.c, &vr, 1, a.as_ptr(), a.len())
+            }),
+        }
+    }
+    /// Reals some of which are array elements: each array read once, in full.
+    fn get_real_elements(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError> {
+        let mut arrays: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
+        for (o, vr) in out.iter_mut().zip(vrs) {
+            match self.elements.get(vr) {
+                Some(&(avr, i, len)) => {
+                    if !arrays.contains_key(&avr) {
+                        arrays.insert(avr, self.get_array(k, avr, len)?);
+                    }
+                    *o = arrays[&avr][i];
+                }
+                None => self.get_real(k, std::slice::from_ref(vr), std::slice::from_mut(o))?,
+            }
+        }
+        Ok(())
+    }
+    /// Reals some of which are array elements: each array read, changed where given, and
+    /// written back once.
+    fn set_real_elements(&self, k: &Call, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
+        let mut arrays: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
+        for (x, vr) in v.iter().zip(vrs) {
+            match self.elements.get(vr) {
+                Some(&(avr, i, len)) => {
+                    if !arrays.contains_key(&avr) {
+                        arrays.insert(avr, self.get_array(k, avr, len)?);
+                    }
+                    if let Some(a) = arrays.get_mut(&avr) {
+                        a[i] = *x;
+                    }
+                }
+                None => self.set_real(k, std::slice::from_ref(vr), std::slice::from_ref(x))?,
+            }
+        }
+        for (avr, a) in arrays {
+            self.set_array(k, avr, &a)?;
+        }
+        Ok(())
+    }
+
     fn me(&self, k: &Call, function: &str) -> Result<&Me3Api, ImportError> {
         self.me
             .as_deref()
@@ -140,6 +214,9 @@ impl Binding for Fmi3Binding {
 
     fn get_real(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError> {
         let n = vrs.len().min(out.len());
+        if vrs.iter().any(|vr| self.elements.contains_key(vr)) {
+            return self.get_real_elements(k, vrs, out);
+        }
         if vrs.iter().all(|vr| self.type_of(*vr) == "Float64") {
             return k.ok("fmi3GetFloat64", unsafe {
                 (self.api.get_float64)(k.c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
@@ -207,6 +284,9 @@ impl Binding for Fmi3Binding {
     }
     fn set_real(&self, k: &Call, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
         let n = vrs.len().min(v.len());
+        if vrs.iter().any(|vr| self.elements.contains_key(vr)) {
+            return self.set_real_elements(k, vrs, v);
+        }
         if vrs.iter().all(|vr| self.type_of(*vr) == "Float64") {
             return k.ok("fmi3SetFloat64", unsafe {
                 (self.api.set_float64)(k.c, vrs.as_ptr(), n, v.as_ptr(), n)

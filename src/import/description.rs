@@ -124,6 +124,9 @@ pub struct ModelDescription {
     /// FMI 3.0: the value references a master may read (outputs) or set (inputs) in an
     /// intermediate update (empty when the FMU provides none).
     pub fmi3_intermediate: BTreeSet<u32>,
+    /// FMI 3 array elements imported as scalars: their own value reference -> (the array's,
+    /// the element's index, the array's length).
+    pub fmi3_elements: std::collections::BTreeMap<u32, (u32, usize, usize)>,
 }
 
 fn flag(v: &Option<String>) -> bool {
@@ -151,6 +154,7 @@ impl ModelDescription {
             md.fmi_version = version;
             md.fmi3_types = extra.types;
             md.fmi3_intermediate = extra.intermediate;
+            md.fmi3_elements = extra.elements;
             return Ok(md);
         }
         let raw: RawMd = quick_xml::de::from_str(xml)
@@ -391,6 +395,7 @@ impl ModelDescription {
             initial_unknowns,
             fmi3_types: std::collections::BTreeMap::new(),
             fmi3_intermediate: BTreeSet::new(),
+            fmi3_elements: std::collections::BTreeMap::new(),
         })
     }
 

@@ -106,7 +106,12 @@ struct Vars3 {
 }
 
 #[derive(Deserialize, Debug)]
-struct Dimension {}
+struct Dimension {
+    #[serde(rename = "@start")]
+    start: Option<u64>,
+    #[serde(rename = "@valueReference")]
+    vr: Option<u32>,
+}
 
 #[derive(Deserialize, Debug)]
 struct StartValue {
@@ -193,6 +198,59 @@ enum Unknown3 {
     EventIndicator(U3),
 }
 
+/// The size of one of `name`'s dimensions: its start, or the start of the structural parameter
+/// its valueReference names.
+fn dimension(
+    ty: &str,
+    name: &str,
+    d: &Dimension,
+    sizes: &BTreeMap<u32, (String, Option<u64>)>,
+) -> Result<usize, ImportError> {
+    let n = match (d.start, d.vr) {
+        (Some(n), _) => n,
+        (None, Some(vr)) => match sizes.get(&vr) {
+            Some((_, Some(n))) => *n,
+            Some((c, None)) => {
+                return Err(bad(format!(
+                    "{ty} '{name}': its Dimension's size, the {c} of valueReference {vr}, has no start value"
+                )));
+            }
+            None => {
+                return Err(bad(format!(
+                    "{ty} '{name}': its Dimension refers to valueReference {vr}, which is no integer variable of the description"
+                )));
+            }
+        },
+        (None, None) => {
+            return Err(bad(format!(
+                "{ty} '{name}': a Dimension with neither start nor valueReference"
+            )));
+        }
+    };
+    usize::try_from(n)
+        .ok()
+        .filter(|&n| n <= 1 << 20)
+        .ok_or_else(|| {
+            bad(format!(
+                "{ty} '{name}': dimension {n} is too large to import"
+            ))
+        })
+}
+
+/// Element `k` of an array of `shape` (row-major) as 1-based indices: "2" or "1,3".
+fn element_label(shape: &[usize], k: usize) -> String {
+    let mut rest = k;
+    let mut idx = vec![0; shape.len()];
+    for (i, &n) in shape.iter().enumerate().rev() {
+        idx[i] = rest % n.max(1) + 1;
+        rest /= n.max(1);
+    }
+    idx.iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
 fn bad(m: String) -> ImportError {
     ImportError::Description(m)
 }
@@ -204,7 +262,15 @@ pub(super) struct Extra3 {
     /// The scalars marked intermediateUpdate="true", where the Co-Simulation interface provides
     /// intermediate update.
     pub intermediate: std::collections::BTreeSet<u32>,
+    /// The array elements imported as scalars: their value reference (one of their own, from
+    /// [`ELEMENT_VR`] up) -> (the array's value reference, the element's index, the array's
+    /// length).
+    pub elements: BTreeMap<u32, (u32, usize, usize)>,
 }
+
+/// The first value reference given to an array element imported as a scalar (above any an FMU
+/// is likely to use; a description that uses one this high is refused).
+pub const ELEMENT_VR: u32 = 0xC000_0000;
 
 /// The FMI 3 description `xml` in FMI 2 raw form, and what FMI 3 adds.
 pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
@@ -216,9 +282,33 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         .co_simulation
         .as_ref()
         .is_some_and(|c| matches!(c.intermediate_update.as_deref(), Some("true" | "1")));
-    let mut index = BTreeMap::new(); // vr -> 1-based index among the kept variables
+    // vr -> 1-based indices among the kept variables (an array's: one per element)
+    let mut index: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
     let mut kept = Vec::new();
-    for v in md.variables.map(|v| v.vars).unwrap_or_default() {
+    let mut elements = BTreeMap::new();
+    let all = md.variables.map(|v| v.vars).unwrap_or_default();
+    // The integer start values by value reference: what a Dimension's valueReference names.
+    let sizes: BTreeMap<u32, (String, Option<u64>)> = all
+        .iter()
+        .filter_map(|v| match v {
+            Var3::Int8(v)
+            | Var3::UInt8(v)
+            | Var3::Int16(v)
+            | Var3::UInt16(v)
+            | Var3::Int32(v)
+            | Var3::UInt32(v)
+            | Var3::Int64(v)
+            | Var3::UInt64(v) => Some((
+                v.vr,
+                (
+                    v.causality.clone().unwrap_or_default(),
+                    v.start.as_deref().and_then(|s| s.trim().parse().ok()),
+                ),
+            )),
+            _ => None,
+        })
+        .collect();
+    for v in all {
         let (ty, v) = match v {
             Var3::Float32(v) => ("Float32", v),
             Var3::Float64(v) => ("Float64", v),
@@ -235,28 +325,91 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             Var3::Enumeration(v) => ("Enumeration", v),
             Var3::Binary(_) | Var3::Clock(_) => continue,
         };
-        if !v.dimensions.is_empty() {
-            continue;
+        if v.vr >= ELEMENT_VR {
+            return Err(bad(format!(
+                "{ty} '{}': valueReference {} is in the range this importer gives array elements",
+                v.name, v.vr
+            )));
         }
-        if index.insert(v.vr, kept.len() + 1).is_some() {
+        if index.contains_key(&v.vr) {
             return Err(bad(format!(
                 "{ty} '{}': valueReference {} is used twice",
                 v.name, v.vr
             )));
         }
-        types.insert(v.vr, ty.to_string());
         if provides && matches!(v.intermediate_update.as_deref(), Some("true" | "1")) {
             intermediate.insert(v.vr);
         }
-        kept.push((ty, v));
+        if v.dimensions.is_empty() {
+            index.insert(v.vr, vec![kept.len() + 1]);
+            types.insert(v.vr, ty.to_string());
+            kept.push((ty, v, None));
+            continue;
+        }
+        if !matches!(ty, "Float32" | "Float64") {
+            // Arrays of other types: not imported (this importer records Real arrays).
+            continue;
+        }
+        let shape = v
+            .dimensions
+            .iter()
+            .map(|d| dimension(ty, &v.name, d, &sizes))
+            .collect::<Result<Vec<usize>, _>>()?;
+        let len: usize = shape.iter().product();
+        let starts: Vec<String> = v
+            .start
+            .as_deref()
+            .map(|s| s.split_whitespace().map(str::to_string).collect())
+            .unwrap_or_default();
+        if !starts.is_empty() && starts.len() != len {
+            return Err(bad(format!(
+                "{ty} '{}': {} start values for an array of {len} elements (dimensions {:?})",
+                v.name,
+                starts.len(),
+                shape
+            )));
+        }
+        let mut idx = Vec::with_capacity(len);
+        for k in 0..len {
+            let evr = ELEMENT_VR + elements.len() as u32;
+            elements.insert(evr, (v.vr, k, len));
+            types.insert(evr, ty.to_string());
+            idx.push(kept.len() + 1);
+            let element = V3 {
+                name: format!("{}[{}]", v.name, element_label(&shape, k)),
+                vr: evr,
+                description: v.description.clone(),
+                causality: v.causality.clone(),
+                variability: v.variability.clone(),
+                initial: v.initial.clone(),
+                start: starts.get(k).cloned(),
+                unit: v.unit.clone(),
+                display_unit: v.display_unit.clone(),
+                declared_type: v.declared_type.clone(),
+                min: v.min.clone(),
+                max: v.max.clone(),
+                derivative: None,
+                intermediate_update: None,
+                dimensions: Vec::new(),
+                starts: Vec::new(),
+            };
+            kept.push((ty, element, v.derivative.map(|d| (d, k))));
+        }
+        index.insert(v.vr, idx);
     }
     let mut vars = Vec::with_capacity(kept.len());
-    for (ty, v) in kept {
-        let derivative = match v.derivative {
+    for (ty, v, of_array) in kept {
+        // A scalar's state, or an array element's: the same element of the state array.
+        let (target, k) = match (v.derivative, of_array) {
+            (Some(d), _) => (Some(d), 0),
+            (None, Some((d, k))) => (Some(d), k),
+            (None, None) => (None, 0),
+        };
+        let derivative = match target {
             None => None,
-            Some(s) => Some(*index.get(&s).ok_or_else(|| {
+            Some(s) => Some(*index.get(&s).and_then(|i| i.get(k)).ok_or_else(|| {
                 bad(format!(
-                    "{ty} '{}': derivative=\"{s}\" is not the value reference of a scalar",
+                    "{ty} '{}': derivative=\"{s}\" is not the value reference of a variable of its shape",
                     v.name
                 ))
             })?),
@@ -276,11 +429,20 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         let slot = |k: &str| (k == ty).then_some(());
         let real = matches!(ty, "Float32" | "Float64");
         let integer = ty.contains("Int");
+        // A structural parameter (an array's size) is read as a parameter (this importer keeps
+        // the sizes the description starts with).
+        let causality = v.causality.map(|c| {
+            if c == "structuralParameter" {
+                "parameter".to_string()
+            } else {
+                c
+            }
+        });
         vars.push(RawVar {
             name: v.name,
             vr: v.vr,
             description: v.description,
-            causality: v.causality,
+            causality,
             variability: v.variability,
             initial: v.initial,
             real: real.then(|| t.clone()),
@@ -290,35 +452,38 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             enumeration: slot("Enumeration").map(|_| t),
         });
     }
-    let unknown = |u: &U3, list: &str| -> Result<Option<RawUnknown>, ImportError> {
-        let Some(&i) = index.get(&u.vr) else {
-            // An array, Binary or Clock output: not imported.
-            return Ok(None);
+    let unknown = |u: &U3, list: &str| -> Result<Vec<RawUnknown>, ImportError> {
+        let Some(is) = index.get(&u.vr) else {
+            // A Binary or Clock output, or an array not imported: not imported.
+            return Ok(Vec::new());
         };
         let dependencies = match &u.dependencies {
             None => None,
             Some(text) => {
                 let mut out = Vec::new();
                 for d in text.split_whitespace() {
-                    let k = d
+                    let ks = d
                         .parse::<u32>()
                         .ok()
                         .and_then(|vr| index.get(&vr))
                         .ok_or_else(|| {
                             bad(format!(
-                                "ModelStructure/{list} valueReference {}: dependency '{d}' is not the value reference of a scalar",
+                                "ModelStructure/{list} valueReference {}: dependency '{d}' is not the value reference of a variable",
                                 u.vr
                             ))
                         })?;
-                    out.push(k.to_string());
+                    out.extend(ks.iter().map(|k| k.to_string()));
                 }
                 Some(out.join(" "))
             }
         };
-        Ok(Some(RawUnknown {
-            index: i,
-            dependencies,
-        }))
+        Ok(is
+            .iter()
+            .map(|&i| RawUnknown {
+                index: i,
+                dependencies: dependencies.clone(),
+            })
+            .collect::<Vec<_>>())
     };
     let (mut outputs, mut initial, mut indicators) = (Vec::new(), Vec::new(), 0);
     for item in md.structure.map(|s| s.items).unwrap_or_default() {
@@ -380,6 +545,73 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         Extra3 {
             types,
             intermediate,
+            elements,
         },
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::description::ModelDescription;
+
+    /// A Co-Simulation FMI 3 description whose variables are `vars`.
+    fn md(vars: &str) -> String {
+        format!(
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="T" instantiationToken="{{1}}">
+  <CoSimulation modelIdentifier="T"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    {vars}
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#
+        )
+    }
+
+    #[test]
+    fn arrays_become_one_scalar_per_element_sized_by_their_structural_parameters() {
+        let d = ModelDescription::parse(&md(
+            r#"<UInt64 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="2"/>
+               <Float64 name="A" valueReference="2" causality="parameter" variability="fixed" start="1 2 3 4 5 6">
+                 <Dimension valueReference="1"/><Dimension start="3"/>
+               </Float64>"#,
+        ))
+        .unwrap();
+        let names: Vec<&str> = d.variables.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "time", "n", "A[1,1]", "A[1,2]", "A[1,3]", "A[2,1]", "A[2,2]", "A[2,3]"
+            ]
+        );
+        let a23 = &d.variables[7];
+        assert_eq!(d.fmi3_elements[&a23.vr], (2, 5, 6));
+        assert_eq!(
+            a23.start.as_ref().map(|s| s.to_string()).as_deref(),
+            Some("6")
+        );
+    }
+
+    #[test]
+    fn a_dimension_that_names_nothing_or_the_wrong_count_of_starts_is_refused_by_name() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float64 name="y" valueReference="5" causality="output"><Dimension valueReference="99"/></Float64>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float64 'y'") && e.contains("valueReference 99"),
+            "{e}"
+        );
+        let e = ModelDescription::parse(&md(
+            r#"<Float64 name="u" valueReference="5" causality="input" start="1 2"><Dimension start="3"/></Float64>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float64 'u'") && e.contains("2 start values") && e.contains("3 elements"),
+            "{e}"
+        );
+    }
 }

@@ -397,6 +397,7 @@ impl Fmu {
             b: Box::new(Fmi3Binding {
                 api: api3,
                 types: Arc::new(self.md.fmi3_types.clone()),
+                elements: Arc::new(self.md.fmi3_elements.clone()),
                 me: Some(me3),
             }),
             _dir: self.dir.clone(),
@@ -488,6 +489,7 @@ impl Fmu {
             b: Box::new(Fmi3Binding {
                 api: api3,
                 types: Arc::new(self.md.fmi3_types.clone()),
+                elements: Arc::new(self.md.fmi3_elements.clone()),
                 me: None,
             }),
             _dir: self.dir.clone(),
