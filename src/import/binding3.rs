@@ -95,10 +95,13 @@ impl Fmi3Binding {
         for (o, vr) in out.iter_mut().zip(vrs) {
             match self.elements.get(vr) {
                 Some(&(avr, i, len)) => {
-                    if !arrays.contains_key(&avr) {
-                        arrays.insert(avr, self.get_array(k, avr, len)?);
-                    }
-                    *o = arrays[&avr][i];
+                    let a = match arrays.entry(avr) {
+                        std::collections::btree_map::Entry::Occupied(e) => e.into_mut(),
+                        std::collections::btree_map::Entry::Vacant(e) => {
+                            e.insert(self.get_array(k, avr, len)?)
+                        }
+                    };
+                    *o = a[i];
                 }
                 None => self.get_real(k, std::slice::from_ref(vr), std::slice::from_mut(o))?,
             }
@@ -112,12 +115,13 @@ impl Fmi3Binding {
         for (x, vr) in v.iter().zip(vrs) {
             match self.elements.get(vr) {
                 Some(&(avr, i, len)) => {
-                    if !arrays.contains_key(&avr) {
-                        arrays.insert(avr, self.get_array(k, avr, len)?);
-                    }
-                    if let Some(a) = arrays.get_mut(&avr) {
-                        a[i] = *x;
-                    }
+                    let a = match arrays.entry(avr) {
+                        std::collections::btree_map::Entry::Occupied(e) => e.into_mut(),
+                        std::collections::btree_map::Entry::Vacant(e) => {
+                            e.insert(self.get_array(k, avr, len)?)
+                        }
+                    };
+                    a[i] = *x;
                 }
                 None => self.set_real(k, std::slice::from_ref(vr), std::slice::from_ref(x))?,
             }
