@@ -337,15 +337,21 @@ fn every_fmi3_numeric_type_is_set_and_read_back_through_feedthrough() {
 
 #[test]
 fn interfaces_not_yet_imported_are_refused_with_a_clear_message() {
-    // Clocks are not imported yet (their issue is FMI 3 import): it must say so, not crash.
-    for (model, interface, expect) in [("Clocks", Interface::CoSimulation, "1001")] {
-        let fmu = dir().join("fmi3").join(format!("{model}.fmu"));
-        let e = match run(&fmu, interface, SolverKind::Rk4) {
-            Err(e) => e.to_string(),
-            Ok((_, Outcome::Failed(e))) => e.to_string(),
-            Ok((_, o)) => panic!("{model}: ran ({o:?}); move it to RUNS"),
-        };
-        assert!(e.contains(expect), "{model}: {e}");
+    // Clocks are not activated (and Scheduled Execution, the only interface of the Clocks
+    // FMU, not run): the refusal names the clock, its kind and the interface.
+    let fmu = dir().join("fmi3/Clocks.fmu");
+    let e = match run(&fmu, Interface::CoSimulation, SolverKind::Rk4) {
+        Err(e) => e.to_string(),
+        Ok((_, Outcome::Failed(e))) => e.to_string(),
+        Ok((_, o)) => panic!("Clocks: ran ({o:?}); move it to RUNS"),
+    };
+    for part in [
+        "Clock 'inClock1'",
+        "intervalVariability=\"constant\"",
+        "time-based",
+        "Scheduled Execution",
+    ] {
+        assert!(e.contains(part), "Clocks: {e}");
     }
 }
 

@@ -27,6 +27,8 @@ struct Md3 {
     model_exchange: Option<Interface3>,
     #[serde(rename = "CoSimulation")]
     co_simulation: Option<Interface3>,
+    #[serde(rename = "ScheduledExecution")]
+    scheduled_execution: Option<serde::de::IgnoredAny>,
     #[serde(rename = "UnitDefinitions")]
     units: Option<RawUnits>,
     #[serde(rename = "TypeDefinitions")]
@@ -156,6 +158,16 @@ struct V3 {
 }
 
 #[derive(Deserialize, Debug)]
+struct Clock3 {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@intervalVariability")]
+    interval_variability: Option<String>,
+}
+
+#[derive(Deserialize, Debug)]
 enum Var3 {
     Float32(V3),
     Float64(V3),
@@ -170,7 +182,7 @@ enum Var3 {
     Boolean(V3),
     String(V3),
     Binary(serde::de::IgnoredAny),
-    Clock(serde::de::IgnoredAny),
+    Clock(Clock3),
     Enumeration(V3),
 }
 
@@ -287,6 +299,38 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
     let mut kept = Vec::new();
     let mut elements = BTreeMap::new();
     let all = md.variables.map(|v| v.vars).unwrap_or_default();
+    let clocks: Vec<&Clock3> = all
+        .iter()
+        .filter_map(|v| match v {
+            Var3::Clock(c) => Some(c),
+            _ => None,
+        })
+        .collect();
+    if let Some(c) = clocks.first() {
+        let kind = c.interval_variability.as_deref().unwrap_or("(none given)");
+        let only_scheduled = md.scheduled_execution.is_some()
+            && md.co_simulation.is_none()
+            && md.model_exchange.is_none();
+        return Err(bad(format!(
+            "Clock '{}' (valueReference {}, intervalVariability=\"{kind}\"){}: this importer \
+             does not activate clocks, of any kind ({} clocks in all){}",
+            c.name,
+            c.vr,
+            match kind {
+                "constant" | "fixed" | "calculated" | "tunable" | "changing" | "countdown" => {
+                    ", a time-based clock"
+                }
+                "triggered" => ", a triggered clock",
+                _ => "",
+            },
+            clocks.len(),
+            if only_scheduled {
+                "; the FMU offers only Scheduled Execution, which it does not run either"
+            } else {
+                ""
+            }
+        )));
+    }
     // The integer start values by value reference: what a Dimension's valueReference names.
     let sizes: BTreeMap<u32, (String, Option<u64>)> = all
         .iter()
