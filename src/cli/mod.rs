@@ -28,7 +28,7 @@ enum Command {
     Inverse(inverse::InverseArgs),
     /// Build the FMUs NpsAuv.fmu (Co-Simulation and Model Exchange) and NpsAuvInverse.fmu (Co-Simulation), FMI 2.0 or (--fmi 3) FMI 3.0, with every platform's binary built.
     Export(export::ExportArgs),
-    /// Run any FMI 2.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (RK4 or Dormand-Prince, with state, time and step events), or FMI 3.0 Co-Simulation FMU, and write its outputs.
+    /// Run any FMI 2.0 or 3.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (RK4 or Dormand-Prince, with state, time and step events), and write its outputs.
     Simulate(simulate::SimulateArgs),
     /// Run a system of connected FMUs from an .ssp, .ssd or OspSystemStructure.xml.
     Cosim(simulate::CosimArgs),

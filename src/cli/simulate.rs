@@ -1,5 +1,5 @@
-//! `invsim simulate` and `invsim cosim`: run any FMI 2.0 FMU (Co-Simulation, or Model Exchange
-//! by RK4) or FMI 3.0 Co-Simulation FMU, or a system of Co-Simulation FMUs (either version).
+//! `invsim simulate` and `invsim cosim`: run any FMI 2.0 or 3.0 FMU (Co-Simulation, or Model
+//! Exchange by RK4 or Dormand-Prince), or a system of Co-Simulation FMUs (either version).
 
 use super::cross_check::CrossCheck;
 use clap::Args;
@@ -14,8 +14,7 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// The FMU (FMI 2.0 Co-Simulation or Model Exchange, FMI 3.0 Co-Simulation; this host's
-    /// binary). An FMU that ends the simulation early ends the run with its result and a note;
+    /// The FMU (FMI 2.0 or 3.0, Co-Simulation or Model Exchange; this host's binary). An FMU that ends the simulation early ends the run with its result and a note;
     /// after a failure the rows so far are still written to --out.
     #[arg(value_name = "FMU")]
     fmu: PathBuf,

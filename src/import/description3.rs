@@ -2,8 +2,10 @@
 //! validates (one set of checks for both versions): the typed variable elements as Real,
 //! Integer, Boolean, String and Enumeration; value references in ModelStructure and
 //! `derivative` turned into FMI 2 indices; each variable's FMI 3 type kept for the typed
-//! fmi3Get/Set calls. Arrays, Binary and Clock variables are left out (this importer connects
-//! and records scalars).
+//! fmi3Get/Set calls. Real arrays become one scalar per element (`y[1]`, `A[2,3]`, given value
+//! references of their own, [`ELEMENT_VR`] up), sized by their fixed dimensions or by the start
+//! values of the structural parameters they name; structural parameters are read as
+//! parameters. Binary variables and arrays of other types are left out; clocks are refused.
 
 use super::raw_description::{
     RawCs, RawDefault, RawEnum, RawItem, RawMd, RawMe, RawSimpleType, RawStructure, RawType,
