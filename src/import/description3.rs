@@ -212,6 +212,64 @@ enum Unknown3 {
     EventIndicator(U3),
 }
 
+/// The element names of FMI 3.0's variable types.
+const VARIABLE_TYPES: [&str; 15] = [
+    "Float32",
+    "Float64",
+    "Int8",
+    "UInt8",
+    "Int16",
+    "UInt16",
+    "Int32",
+    "UInt32",
+    "Int64",
+    "UInt64",
+    "Boolean",
+    "String",
+    "Binary",
+    "Clock",
+    "Enumeration",
+];
+
+/// The first child of ModelVariables that is not a variable type: its tag and name attribute.
+fn unknown_variable_element(xml: &str) -> Option<(String, String)> {
+    use quick_xml::events::Event;
+    let mut r = quick_xml::Reader::from_str(xml);
+    let mut depth_in_vars: Option<usize> = None;
+    let mut depth = 0usize;
+    loop {
+        let (e, empty) = match r.read_event().ok()? {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                depth = depth.saturating_sub(1);
+                if depth_in_vars.is_some_and(|d| depth < d) {
+                    return None;
+                }
+                continue;
+            }
+            Event::Eof => return None,
+            _ => continue,
+        };
+        let tag = e.name().as_ref().to_string();
+        if depth_in_vars == Some(depth) && !VARIABLE_TYPES.contains(&tag.as_str()) {
+            let name = e
+                .attributes()
+                .flatten()
+                .find(|a| a.key.as_ref() == "name")
+                .map(|a| a.value.to_string())
+                .unwrap_or_else(|| "(no name)".into());
+            return Some((tag, name));
+        }
+        if !empty {
+            depth += 1;
+            if tag == "ModelVariables" {
+                depth_in_vars = Some(depth);
+            }
+        }
+    }
+}
+
 /// The size of one of `name`'s dimensions: its start, or the start of the structural parameter
 /// its valueReference names.
 fn dimension(
@@ -288,8 +346,15 @@ pub const ELEMENT_VR: u32 = 0xC000_0000;
 
 /// The FMI 3 description `xml` in FMI 2 raw form, and what FMI 3 adds.
 pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
-    let md: Md3 = quick_xml::de::from_str(xml)
-        .map_err(|e| bad(format!("not a valid FMI 3.0 model description: {e}")))?;
+    let md: Md3 = quick_xml::de::from_str(xml).map_err(|e| {
+        bad(match unknown_variable_element(xml) {
+            Some((tag, name)) => format!(
+                "variable '{name}' is a <{tag}>, which is no FMI 3.0 variable type (expected one of {})",
+                VARIABLE_TYPES.join(", ")
+            ),
+            None => format!("not a valid FMI 3.0 model description: {e}"),
+        })
+    })?;
     let mut types = BTreeMap::new();
     let mut intermediate = std::collections::BTreeSet::new();
     let provides = md
@@ -636,6 +701,19 @@ mod tests {
         assert_eq!(
             a23.start.as_ref().map(|s| s.to_string()).as_deref(),
             Some("6")
+        );
+    }
+
+    #[test]
+    fn a_variable_of_an_unknown_type_is_refused_by_its_name() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float16 name="half" valueReference="3" causality="output"/>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("variable 'half' is a <Float16>") && e.contains("Float64"),
+            "{e}"
         );
     }
 
