@@ -466,7 +466,17 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             .iter()
             .map(|d| dimension(ty, &v.name, d, &sizes))
             .collect::<Result<Vec<usize>, _>>()?;
-        let len: usize = shape.iter().product();
+        let len = shape
+            .iter()
+            .try_fold(1usize, |a, &n| a.checked_mul(n))
+            .filter(|&n| n <= 1 << 20)
+            .ok_or_else(|| {
+                bad(format!(
+                    "{ty} '{}': an array of {shape:?} elements is too large to import (at most {})",
+                    v.name,
+                    1 << 20
+                ))
+            })?;
         let starts: Vec<String> = v
             .start
             .as_deref()
