@@ -490,6 +490,13 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
                 shape
             )));
         }
+        if elements.len() + len > 1 << 24 {
+            return Err(bad(format!(
+                "{ty} '{}': more than {} array elements in all, too many to import",
+                v.name,
+                1 << 24
+            )));
+        }
         let mut idx = Vec::with_capacity(len);
         for k in 0..len {
             let evr = ELEMENT_VR + elements.len() as u32;
