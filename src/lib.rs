@@ -140,6 +140,7 @@ pub mod package;
 pub mod report;
 pub mod scalar;
 pub mod simulation;
+pub mod trig;
 pub mod units;
 
 pub use error::Error;

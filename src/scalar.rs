@@ -26,7 +26,7 @@ impl<T: DualNum<Primitive = f64> + Copy + nalgebra::Scalar> Scalar for T {}
 /// glibc, macOS and Windows, and would make the trim's Jacobians differ with them).
 pub fn sin_cos<T: Scalar>(a: T) -> (T, T) {
     let x = a.val();
-    let (s, c) = crate::model::simd::sin_cos(x);
+    let (s, c) = crate::trig::sin_cos(x);
     let d = a - T::cst(x);
     (T::cst(s) + d * c, T::cst(c) - d * s)
 }

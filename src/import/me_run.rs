@@ -7,7 +7,7 @@
 //! with its result kept.
 
 use super::instance::Instance;
-use super::simulate::{Inputs, Outcome, Results, isclose, record_row};
+use super::record::{Inputs, Outcome, Results, isclose, record_row};
 use crate::error::ImportError;
 use crate::import::description::Variable;
 

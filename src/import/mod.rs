@@ -22,6 +22,7 @@ pub mod plant_problem;
 pub mod platform;
 pub mod progress;
 mod raw_description;
+pub mod record;
 pub mod simulate;
 pub mod system;
 

@@ -341,11 +341,17 @@ impl Setup {
                 }
             )));
         }
+        // The scalar Real inputs: the elements of an FMI 3 input array stay at their start
+        // values (an array may alias scalars, as invsim's own FMI 3 `actuators` does).
         let inputs: Vec<usize> = md
             .variables
             .iter()
             .enumerate()
-            .filter(|(_, v)| v.causality == "input" && v.kind == Kind::Real)
+            .filter(|(_, v)| {
+                v.causality == "input"
+                    && v.kind == Kind::Real
+                    && !md.fmi3_elements.contains_key(&v.vr)
+            })
             .map(|(i, _)| i)
             .collect();
         if inputs.len() > MAX_INPUTS {

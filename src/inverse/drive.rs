@@ -4,15 +4,12 @@
 //! FMU and a plant's inverse FMU all step through [`Inverter::drive`]; what they record around
 //! the steps (rows, running figures, an FMU's outputs) is their observer's business.
 
+pub use super::inverter::Applied;
 use super::inverter::{Inverter, Stepper};
 use super::loops::{Refs, reference_values};
 use crate::error::InverseError;
-use crate::model::{GenericModel, Limit};
+use crate::model::GenericModel;
 use crate::simulation::grid::Substep;
-use nalgebra::SVector;
-
-/// The input an internal step applies, the limit acting on each actuator, each loop's error.
-pub type Applied<const NU: usize> = (SVector<f64, NU>, [Limit; NU], SVector<f64, NU>);
 
 /// Where the loops stand after an internal step: the time its references were evaluated at
 /// (its start plus its length), those references and, when known, the input the next step

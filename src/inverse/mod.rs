@@ -10,11 +10,13 @@ pub mod loops;
 pub mod lstsq;
 pub mod newton;
 pub mod replay;
+pub mod run;
 pub mod sampled;
 pub mod swing;
 pub mod trim;
 
-pub use inverter::{InverseRun, Inverter};
+pub use inverter::Inverter;
 pub use loops::Loop;
 pub use replay::{Replay, ReplayError, replay};
+pub use run::InverseRun;
 pub use trim::Trim;

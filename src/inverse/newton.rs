@@ -6,8 +6,8 @@
 //! actuator must sit at its limit the requirement cannot be met and Newton does not converge:
 //! those intervals are counted, not hidden.
 
-use super::inverter::{InverseRun, Inverter};
 use super::trim::Trim;
+use super::{InverseRun, Inverter};
 use crate::error::{InverseError, SimError};
 use crate::model::{GenericModel, Limit, Model};
 use crate::scalar::Scalar;

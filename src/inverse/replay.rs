@@ -2,8 +2,8 @@
 //! forward model, held over each internal step and over each output interval (as an FMI master
 //! would), compared with the requirements and with the inverse run's own outputs.
 
-use super::inverter::InverseRun;
 use super::loops::Loop;
+use super::run::InverseRun;
 use crate::error::SimError;
 use crate::model::Model;
 use crate::simulation::{Forward, RunSettings, Trajectory, ZohTable};

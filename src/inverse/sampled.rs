@@ -15,9 +15,9 @@
 
 use super::at_limit::AtLimitLog;
 use super::divergence::runaway;
-use super::inverter::InverseRun;
 use super::loops::Loop;
 use super::replay::{Replay, ReplayError};
+use super::run::InverseRun;
 use super::trim::Trim;
 use crate::error::{InverseError, ModelError, SimError};
 use crate::model::{Actuators, Limit};

@@ -297,7 +297,21 @@ def test_invsim_simulate_runs_the_fmi3_inverse_as_the_fmi2_one(fmus, fmus3, tmp_
     for path, out in [(fmus["paper-5.2a"], out2), (fmus3["paper-5.2a"], out3)]:
         subprocess.run([str(BIN), "simulate", path, "--out", str(out), "--set",
                         "propulsion=1"], check=True, capture_output=True)
-    assert out2.read_bytes() == out3.read_bytes()
+    # The same text, column for column; the FMI 3 CSV has the arrays' elements besides (invsim
+    # imports FMI 3 arrays as one column per element), each the text of the scalar it aliases.
+    import csv
+    rows2 = list(csv.reader(out2.open()))
+    rows3 = list(csv.reader(out3.open()))
+    h2, h3 = rows2[0], rows3[0]
+    arrays = {f"states[{k + 1}]": n for k, n in enumerate(STATES)}
+    arrays.update({f"actuators[{k + 1}]": n for k, n in enumerate(ACTUATORS)})
+    assert [n for n in h3 if n not in arrays] == h2
+    assert set(h3) - set(h2) == set(arrays)
+    assert len(rows2) == len(rows3)
+    for r2, r3 in zip(rows2[1:], rows3[1:]):
+        by3 = dict(zip(h3, r3))
+        assert dict(zip(h2, r2)) == {n: by3[n] for n in h2}
+        assert all(by3[a] == by3[n] for a, n in arrays.items())
     # A bad enumeration item through fmi3SetInt64 is refused with the FMU's reason.
     r = subprocess.run([str(BIN), "simulate", fmus3["paper-5.2a"], "--set", "propulsion=7"],
                        capture_output=True, text=True)
