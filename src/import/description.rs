@@ -150,7 +150,7 @@ impl ModelDescription {
             .unwrap_or_default();
         if version.starts_with("3.") {
             let (raw, extra) = super::description3::read(xml)?;
-            let mut md = Self::from_raw(raw)?;
+            let mut md = Self::from_raw(raw, Some(&extra.types))?;
             md.fmi_version = version;
             md.fmi3_types = extra.types;
             md.fmi3_intermediate = extra.intermediate;
@@ -159,10 +159,20 @@ impl ModelDescription {
         }
         let raw: RawMd = quick_xml::de::from_str(xml)
             .map_err(|e| bad(format!("not a valid FMI 2.0 model description: {e}")))?;
-        Self::from_raw(raw)
+        Self::from_raw(raw, None)
     }
 
-    fn from_raw(raw: RawMd) -> Result<Self, ImportError> {
+    /// The checked description from the raw form; `fmi3_types` (an FMI 3 description's types
+    /// by value reference) words the messages as FMI 3 does (`Float64 'x'`, not
+    /// `ScalarVariable 'x'`).
+    fn from_raw(
+        raw: RawMd,
+        fmi3_types: Option<&std::collections::BTreeMap<u32, String>>,
+    ) -> Result<Self, ImportError> {
+        let element = |vr: u32| match fmi3_types {
+            Some(t) => t.get(&vr).cloned().unwrap_or_else(|| "variable".into()),
+            None => "ScalarVariable".to_string(),
+        };
         if raw.fmi_version != "2.0" {
             return Err(bad(format!(
                 "fmiModelDescription fmiVersion=\"{}\": this importer reads FMI 2.0 and 3.0",
@@ -224,7 +234,7 @@ impl ModelDescription {
         let mut variables = Vec::new();
         let mut names = BTreeSet::new();
         for v in raw.variables.map(|v| v.vars).unwrap_or_default() {
-            let where_ = format!("ScalarVariable '{}'", v.name);
+            let where_ = format!("{} '{}'", element(v.vr), v.name);
             let (kind, t) = match (v.real, v.integer, v.boolean, v.string, v.enumeration) {
                 (Some(t), None, None, None, None) => (Kind::Real, t),
                 (None, Some(t), None, None, None) => (Kind::Integer, t),
@@ -304,7 +314,8 @@ impl ModelDescription {
                 && (k >= variables.len() || k == i || variables[k].kind != Kind::Real)
             {
                 return Err(bad(format!(
-                    "ScalarVariable '{}': derivative=\"{}\" is not the index of another Real variable 1..{}",
+                    "{} '{}': derivative=\"{}\" is not the index of another Real variable 1..{}",
+                    element(v.vr),
                     v.name,
                     k.wrapping_add(1),
                     variables.len()

@@ -722,6 +722,20 @@ mod tests {
     }
 
     #[test]
+    fn messages_name_a_variable_in_fmi3_words() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float32 name="x" valueReference="3" causality="sideways"/>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float32 'x': unknown causality 'sideways'"),
+            "{e}"
+        );
+        assert!(!e.contains("ScalarVariable"), "{e}");
+    }
+
+    #[test]
     fn a_variable_of_an_unknown_type_is_refused_by_its_name() {
         let e = ModelDescription::parse(&md(
             r#"<Float16 name="half" valueReference="3" causality="output"/>"#,
