@@ -632,3 +632,16 @@ fn the_stability_warning_looks_along_the_run_not_only_at_the_start() {
     assert_eq!(code, 0, "{err}");
     assert!(!err.contains("warning"), "{err}");
 }
+
+#[test]
+fn a_missing_case_file_is_named_as_missing_with_the_working_directory() {
+    let (code, _, err) = invsim(&["inverse", "nosuch-case.json"]);
+    assert_ne!(code, 0);
+    let cwd = std::env::current_dir().unwrap().display().to_string();
+    assert!(err.contains("'nosuch-case.json'"), "{err}");
+    assert!(err.contains("no such file") && err.contains(&cwd), "{err}");
+    // A bare word is taken for a mistyped built-in case: the built-ins come first.
+    let (code, _, err) = invsim(&["inverse", "paper-9"]);
+    assert_ne!(code, 0);
+    assert!(err.contains("expected a built-in case (paper-4.1"), "{err}");
+}

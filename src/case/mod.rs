@@ -257,13 +257,25 @@ impl Case {
         }
         let p = Path::new(name_or_path);
         if !p.exists() {
+            // A path (it has a folder or an extension) names a missing file; a bare word is
+            // more likely a mistyped built-in case.
+            let looks_like_file = p.extension().is_some() || p.components().count() > 1;
+            let cwd = std::env::current_dir()
+                .map(|d| d.display().to_string())
+                .unwrap_or_else(|_| "the working directory".into());
+            let builtins = builtin::NAMES.join(", ");
             return Err(bad(
                 "CASE",
                 name_or_path,
-                format!(
-                    "a case file, or a built-in case: {}",
-                    builtin::NAMES.join(", ")
-                ),
+                if looks_like_file {
+                    format!(
+                        "an existing case file (there is no such file, relative to {cwd}), or a built-in case: {builtins}"
+                    )
+                } else {
+                    format!(
+                        "a built-in case ({builtins}), or a case file (there is no file of that name in {cwd})"
+                    )
+                },
             ));
         }
         let text = std::fs::read_to_string(p).map_err(|e| bad("CASE", name_or_path, e))?;
