@@ -645,3 +645,45 @@ fn a_missing_case_file_is_named_as_missing_with_the_working_directory() {
     assert_ne!(code, 0);
     assert!(err.contains("expected a built-in case (paper-4.1"), "{err}");
 }
+
+#[test]
+fn an_edited_copy_of_a_built_in_case_is_the_users_own_an_unedited_one_the_built_in() {
+    let dir = tmpdir("own-case");
+    let original = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/cases/paper-5.1a.json"),
+    )
+    .unwrap();
+    let mut edited: serde_json::Value = serde_json::from_str(&original).unwrap();
+    edited["stop_time"] = serde_json::json!(20);
+    let (mine, copy) = (dir.join("my-popup.json"), dir.join("copy.json"));
+    std::fs::write(&mine, serde_json::to_string_pretty(&edited).unwrap()).unwrap();
+    std::fs::write(&copy, &original).unwrap();
+    let run = |case: &Path, tag: &str| {
+        let (csv, summary) = (
+            dir.join(format!("{tag}.csv")),
+            dir.join(format!("{tag}.json")),
+        );
+        let (code, out, err) = invsim(&[
+            "inverse",
+            case.to_str().unwrap(),
+            "--out",
+            csv.to_str().unwrap(),
+            "--summary",
+            summary.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+        (out, s["case"].as_str().unwrap().to_string())
+    };
+    let (out, name) = run(&mine, "mine");
+    assert_eq!(name, "my-popup");
+    assert!(
+        out.contains("edited copy of built-in case paper-5.1a"),
+        "{out}"
+    );
+    assert!(!out.contains("the paper reports"), "{out}");
+    let (out, name) = run(&copy, "copy");
+    assert_eq!(name, "paper-5.1a");
+    assert!(out.contains("the paper reports"), "{out}");
+}

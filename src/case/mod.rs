@@ -279,7 +279,40 @@ impl Case {
             ));
         }
         let text = std::fs::read_to_string(p).map_err(|e| bad("CASE", name_or_path, e))?;
-        Case::parse(&text, name_or_path)
+        let mut case = Case::parse(&text, name_or_path)?;
+        case.own_copy(&text, p);
+        Ok(case)
+    }
+
+    /// A case file that carries a built-in case's name but not its content is the user's own
+    /// edited copy: it takes its file's name, and the built-in's description and the paper's
+    /// figures (which describe the original) give way to a note saying what it was copied from.
+    /// An unedited copy keeps the built-in's name.
+    fn own_copy(&mut self, text: &str, path: &Path) {
+        let Some(original) = builtin::text(&self.file.name) else {
+            return;
+        };
+        let same = match (
+            serde_json::from_str::<Value>(text),
+            serde_json::from_str::<Value>(original),
+        ) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => false,
+        };
+        if same {
+            return;
+        }
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .filter(|s| !s.is_empty() && *s != self.file.name)
+            .unwrap_or_else(|| format!("{}-edited", self.file.name));
+        self.file.description = format!(
+            "edited copy of built-in case {} (whose description was: {})",
+            self.file.name, self.file.description
+        );
+        self.file.paper = None;
+        self.file.name = stem;
     }
 
     /// Parse case-file text (`origin` names it in messages; a table term's `file` is read
