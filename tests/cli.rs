@@ -626,7 +626,36 @@ fn the_stability_warning_looks_along_the_run_not_only_at_the_start() {
         .find("error: the closed loop became unstable at t = 8.32 s")
         .unwrap();
     assert!(warn < fail, "{err}");
-    assert!(err.contains("`invsim analyse paper-5.1a --at 6`"), "{err}");
+    // The command it suggests runs as printed: the run's step goes with it (at the case's own
+    // step the analysis would say "stable").
+    assert!(
+        err.contains("`invsim analyse paper-5.1a --step 0.02 --at 6`"),
+        "{err}"
+    );
+    // So do the run's settings.
+    let (_, _, err) = invsim(&[
+        "inverse",
+        "paper-5.1a",
+        "--set",
+        "loop3_peak=70deg",
+        "--set",
+        "loop1_value=3",
+        "-q",
+    ]);
+    let cmd = "invsim analyse paper-5.1a --set loop3_peak=70deg --set loop1_value=3 --at ";
+    let at = err.find(cmd).unwrap_or_else(|| panic!("{err}")) + cmd.len();
+    let t: String = err[at..].chars().take_while(|c| *c != '`').collect();
+    let (_, out, _) = invsim(&[
+        "analyse",
+        "paper-5.1a",
+        "--set",
+        "loop3_peak=70deg",
+        "--set",
+        "loop1_value=3",
+        "--at",
+        &t,
+    ]);
+    assert!(out.contains("UNSTABLE"), "{out}");
     // At the paper's step: no warning.
     let (code, _, err) = invsim(&["inverse", "paper-5.1a", "-q"]);
     assert_eq!(code, 0, "{err}");

@@ -165,11 +165,13 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
         };
         return super::plant::run_plant(&case, &o);
     }
-    warn_if_unstable(&case);
+    // `invsim analyse` as this run's case and settings: what a stability warning suggests.
+    let analyse = analyse_command(name, &a);
+    warn_if_unstable(&case, &analyse);
     if let Some(sweep) = case.file.sweep.clone() {
         return run_sweep(&a, &case, &sweep.set, &sweep.values);
     }
-    let (run, summary) = run_case_with(&case, a.method == "newton", true)?;
+    let (run, summary) = run_case_with(&case, a.method == "newton", Some(&analyse))?;
     if !a.quiet {
         print_summary(&case, &summary);
     }
@@ -195,16 +197,40 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
 
 /// Run one case: trim, inverse run, both replays, summary.
 pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
-    run_case_with(case, false, false)
+    run_case_with(case, false, None)
+}
+
+/// The `invsim analyse` command for the case as the user named it, with the run's settings:
+/// `invsim analyse my-case.json --set loop3_peak=70deg --step 0.02` (the time is added by the
+/// warning).
+fn analyse_command(case_arg: &str, a: &InverseArgs) -> String {
+    let quote = |s: &str| {
+        if s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_./=+:,".contains(c))
+        {
+            s.to_string()
+        } else {
+            format!("'{}'", s.replace('\'', "'\\''"))
+        }
+    };
+    let mut cmd = format!("invsim analyse {}", quote(case_arg));
+    for s in &a.set {
+        cmd.push_str(&format!(" --set {}", quote(s)));
+    }
+    if let Some(h) = a.step {
+        cmd.push_str(&format!(" --step {h}"));
+    }
+    cmd
 }
 
 /// [`run_case`] with the feedback method or the Newton method.
-/// With `watch_stability`, the closed loop linearised along the run is checked against RK4's
-/// stability region, and a warning printed where it leaves it.
+/// With `watch_stability` (the `invsim analyse` command to suggest), the closed loop linearised
+/// along the run is checked against RK4's stability region, and a warning printed where it
+/// leaves it.
 pub fn run_case_with(
     case: &Case,
     newton: bool,
-    watch_stability: bool,
+    watch_stability: Option<&str>,
 ) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
     let model = case.config.build()?;
     let inv = case.inverter()?;
@@ -215,7 +241,7 @@ pub fn run_case_with(
         let nt = invsim::inverse::newton::newton_inverse(&inv, trim)?;
         failures = Some(nt.failures.len());
         nt.run
-    } else if watch_stability {
+    } else if let Some(analyse) = watch_stability {
         let trim = inv.trim()?;
         let st = inv.settings;
         // Every second, or every fiftieth of the run if longer; the first warning only.
@@ -229,7 +255,7 @@ pub fn run_case_with(
                 && let Ok(Some(h)) = max_stable_step_at(&inv, s, t, st.step)
                 && h < st.step
             {
-                step_warning(case, t, h);
+                step_warning(case, analyse, t, h);
                 warned = true;
             }
             k += 1;
@@ -652,7 +678,7 @@ fn run_sweep(
 /// Warn before running when the linearised closed loop at the start predicts a numerical
 /// instability (gains and step; `run_case_with` checks the step along the run too: a manoeuvre
 /// can leave the stable region later, as paper-5.1a at a 0.02 s step does after 8 s).
-fn warn_if_unstable(case: &Case) {
+fn warn_if_unstable(case: &Case, analyse: &str) {
     let Ok(an) = super::analyse::analyse_case(case, case.file.start_time) else {
         return;
     };
@@ -675,19 +701,19 @@ fn warn_if_unstable(case: &Case) {
     if let Some(h) = an.max_stable_step
         && h < step
     {
-        step_warning(case, case.file.start_time, h);
+        step_warning(case, analyse, case.file.start_time, h);
     }
 }
 
 /// The closed loop linearised at `t` is unstable for RK4 at the case's step: say when, and how
-/// to see why.
-fn step_warning(case: &Case, t: f64, h: f64) {
+/// to see why (`analyse`: the command for this case and its settings).
+fn step_warning(case: &Case, analyse: &str, t: f64, h: f64) {
     let tt = invsim::units::time_text(&t);
     eprintln!(
         "warning: at t = {tt} s the linearised closed loop is unstable for RK4 at step {} s \
          (largest stable step {h:.5} s): expect divergence from about then \
-         (`invsim analyse {} --at {tt}` shows the modes; a smaller --step or gain avoids it)",
-        case.file.step, case.file.name,
+         (`{analyse} --at {tt}` shows the modes; a smaller --step or gain avoids it)",
+        case.file.step,
     );
 }
 
