@@ -548,7 +548,15 @@ fn case_file_errors_give_the_line_the_path_and_the_fix() {
                 &good2.replace("\"gain\": 2", "\"gain\": \"30 degrees\""),
                 "",
             ),
-            ":6: loops[1].gain (loop 2): invalid type: string \"30 degrees\", expected f64: write a number in SI units, or a string of a number and a display unit (\"30deg\", \"1400rpm\")",
+            ":6: loops[1].gain (loop 2): \"30 degrees\": unknown unit 'degrees' (the display units are deg, rpm): write a number in SI units, or a number and one of those",
+        ),
+        (
+            body(&good2.replace("\"gain\": 2", "\"gain\": \"100\""), ""),
+            ":6: loops[1].gain (loop 2): \"100\" is a number in quotes: write 100 without them",
+        ),
+        (
+            body(&good2.replace("\"30deg\"", "\"30degs\""), ""),
+            ":6: loops[1].reference[0] (loop 2): \"30degs\": unknown unit 'degs'",
         ),
         (
             body(&good2.replace("duration", "sise"), ""),

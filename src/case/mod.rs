@@ -231,13 +231,45 @@ fn steps(path: &serde_path_to_error::Path) -> Vec<Step> {
 
 /// serde's message, with the hint a reader needs where a number was written as words.
 fn format_message(message: &str) -> String {
-    if message.starts_with("invalid type: string") && message.ends_with("expected f64") {
-        format!(
+    if !(message.starts_with("invalid type: string") && message.ends_with("expected f64")) {
+        return message.to_string();
+    }
+    let units: Vec<&str> = crate::units::DISPLAY_UNITS
+        .iter()
+        .map(|(u, _)| *u)
+        .collect();
+    // The string serde quotes: `invalid type: string "30degs", expected f64`.
+    let text = message
+        .split_once('"')
+        .and_then(|(_, rest)| rest.rsplit_once('"'))
+        .map(|(t, _)| t.trim());
+    match text {
+        Some(t) if t.parse::<f64>().is_ok() => format!(
+            "\"{t}\" is a number in quotes: write {t} without them, or a number and a display \
+             unit ({})",
+            units.join(", ")
+        ),
+        Some(t) => {
+            let split = t
+                .find(|c: char| c.is_ascii_alphabetic())
+                .filter(|&i| t[..i].trim().parse::<f64>().is_ok());
+            match split {
+                Some(i) => format!(
+                    "\"{t}\": unknown unit '{}' (the display units are {}): write a number in SI \
+                     units, or a number and one of those",
+                    t[i..].trim(),
+                    units.join(", ")
+                ),
+                None => format!(
+                    "\"{t}\" is not a number: write a number in SI units, or a string of a number \
+                     and a display unit (\"30deg\", \"1400rpm\")"
+                ),
+            }
+        }
+        None => format!(
             "{message}: write a number in SI units, or a string of a number and a display unit \
              (\"30deg\", \"1400rpm\")"
-        )
-    } else {
-        message.to_string()
+        ),
     }
 }
 
