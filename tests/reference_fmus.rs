@@ -68,6 +68,29 @@ fn read_fmusim(path: &Path) -> (Vec<String>, Vec<Vec<Option<f64>>>) {
     (names, rows)
 }
 
+/// The text of fmusim's column `name` (a String's or Binary's), one cell per row, unquoted.
+fn fmusim_text(path: &Path, name: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let j = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|n| n.trim_matches('"') == name)
+        .unwrap();
+    lines
+        .filter(|l| !l.is_empty())
+        .map(|l| {
+            l.split(',')
+                .nth(j)
+                .unwrap()
+                .trim()
+                .trim_matches('"')
+                .to_string()
+        })
+        .collect()
+}
+
 fn run(
     path: &Path,
     interface: Interface,
@@ -95,20 +118,33 @@ fn worst_deviation(label: &str, ours: &Results, reference: &Path, until: f64) ->
     let our_t: Vec<f64> = ours.rows.iter().map(|r| r[0]).collect();
     let mut worst: f64 = 0.0;
     for (j, name) in names.iter().enumerate().skip(1) {
-        if rows.iter().any(|r| r[j].is_none()) {
-            // A String output: fmusim writes the text, invsim's numeric CSV cannot; a Binary
-            // output (FMI 3): fmusim writes hex, invsim does not import Binary variables yet.
-            assert!(
-                name == "String_output" || name == "Binary_output",
-                "{label}: non-numeric column {name}"
-            );
-            continue;
-        }
         let k = ours
             .names
             .iter()
             .position(|n| n == name)
             .unwrap_or_else(|| panic!("{label}: invsim recorded no '{name}' ({:?})", ours.names));
+        if let Some(texts) = ours.texts.get(&k) {
+            // A String output (fmusim writes its text) or a Binary one (in hexadecimal): the
+            // same text at every output time of fmusim's.
+            assert!(
+                name == "String_output" || name == "Binary_output",
+                "{label}: non-numeric column {name}"
+            );
+            let theirs = fmusim_text(reference, name);
+            let mut matched = 0;
+            for (i, &t) in ref_t.iter().enumerate() {
+                if let Some(r) = ours
+                    .rows
+                    .iter()
+                    .position(|r| (r[0] - t).abs() <= 1e-9 * t.abs().max(1.0))
+                {
+                    assert_eq!(texts[r], theirs[i], "{label}: {name} at t = {t} s");
+                    matched += 1;
+                }
+            }
+            assert!(matched > 0, "{label}: no output time of {name} in common");
+            continue;
+        }
         let col: Vec<f64> = rows.iter().map(|r| r[j].unwrap()).collect();
         let (lo, hi) = col
             .iter()
@@ -132,6 +168,7 @@ fn worst_deviation(label: &str, ours: &Results, reference: &Path, until: f64) ->
                 continue;
             }
             matched += 1;
+            assert!(r[k].is_finite(), "{label}: {name} = {} at t = {t} s", r[k]);
             worst = worst.max((r[k] - col[i]).abs() / range);
         }
         assert!(

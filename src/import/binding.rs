@@ -56,7 +56,7 @@ pub(super) trait Binding: Send {
     fn do_step(&self, k: &Call, t: f64, h: f64) -> Result<Option<f64>, ImportError>;
 
     fn get_real(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError>;
-    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i32]) -> Result<(), ImportError>;
+    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i64]) -> Result<(), ImportError>;
     fn get_boolean(&self, k: &Call, vrs: &[u32], out: &mut [bool]) -> Result<(), ImportError>;
     /// The strings' pointers (valid until the next call into the instance).
     fn get_string(
@@ -66,9 +66,16 @@ pub(super) trait Binding: Send {
         out: &mut [*const c_char],
     ) -> Result<(), ImportError>;
     fn set_real(&self, k: &Call, vrs: &[u32], v: &[f64]) -> Result<(), ImportError>;
-    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i32]) -> Result<(), ImportError>;
+    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i64]) -> Result<(), ImportError>;
     fn set_boolean(&self, k: &Call, vrs: &[u32], v: &[bool]) -> Result<(), ImportError>;
     fn set_string(&self, k: &Call, vrs: &[u32], v: &[*const c_char]) -> Result<(), ImportError>;
+    /// FMI 3's Binary values (FMI 2 has none).
+    fn get_binary(&self, k: &Call, _vrs: &[u32], _out: &mut [Vec<u8>]) -> Result<(), ImportError> {
+        Err(k.refuse("Binary variables are FMI 3's; this FMU is not".into()))
+    }
+    fn set_binary(&self, k: &Call, _vrs: &[u32], _v: &[Vec<u8>]) -> Result<(), ImportError> {
+        Err(k.refuse("Binary variables are FMI 3's; this FMU is not".into()))
+    }
     /// First derivatives of Real inputs for the next steps.
     fn set_real_input_derivatives(
         &self,

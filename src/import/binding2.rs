@@ -117,11 +117,15 @@ impl Binding for Fmi2Binding {
             (self.api.get_real)(k.c, vrs.as_ptr(), n, out.as_mut_ptr())
         })
     }
-    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i32]) -> Result<(), ImportError> {
-        let n = count(vrs, out);
+    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i64]) -> Result<(), ImportError> {
+        let mut b = vec![0 as c_int; count(vrs, out)];
         k.ok("fmi2GetInteger", unsafe {
-            (self.api.get_integer)(k.c, vrs.as_ptr(), n, out.as_mut_ptr())
-        })
+            (self.api.get_integer)(k.c, vrs.as_ptr(), b.len(), b.as_mut_ptr())
+        })?;
+        for (o, v) in out.iter_mut().zip(b) {
+            *o = i64::from(v);
+        }
+        Ok(())
     }
     fn get_boolean(&self, k: &Call, vrs: &[u32], out: &mut [bool]) -> Result<(), ImportError> {
         let mut b = vec![0 as c_int; count(vrs, out)];
@@ -149,9 +153,23 @@ impl Binding for Fmi2Binding {
             (self.api.set_real)(k.c, vrs.as_ptr(), count(vrs, v), v.as_ptr())
         })
     }
-    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
+    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i64]) -> Result<(), ImportError> {
+        // An FMI 2 Integer is 32 bits: a wider value is refused, naming it.
+        let b = vrs
+            .iter()
+            .zip(v)
+            .map(|(vr, x)| {
+                c_int::try_from(*x).map_err(|_| {
+                    k.refuse(format!(
+                        "{x} for value reference {vr}: out of the range of an FMI 2 Integer ({} to {})",
+                        c_int::MIN,
+                        c_int::MAX
+                    ))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         k.ok("fmi2SetInteger", unsafe {
-            (self.api.set_integer)(k.c, vrs.as_ptr(), count(vrs, v), v.as_ptr())
+            (self.api.set_integer)(k.c, vrs.as_ptr(), count(vrs, &b), b.as_ptr())
         })
     }
     fn set_boolean(&self, k: &Call, vrs: &[u32], v: &[bool]) -> Result<(), ImportError> {

@@ -240,7 +240,7 @@ impl Binding for Fmi3Binding {
         }
         Ok(())
     }
-    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i32]) -> Result<(), ImportError> {
+    fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i64]) -> Result<(), ImportError> {
         // One call per variable, by its FMI 3 type (Enumerations are Int64); a value an
         // Integer cannot hold is an error naming it.
         for (o, vr) in out.iter_mut().zip(vrs) {
@@ -248,9 +248,9 @@ impl Binding for Fmi3Binding {
                 ($t:ty, $f:ident, $name:literal) => {{
                     let mut x: $t = Default::default();
                     get_one!(self, k, $f, $name, vr, &mut x);
-                    *o = i32::try_from(x).map_err(|_| {
+                    *o = i64::try_from(x).map_err(|_| {
                         k.refuse(format!(
-                            "value reference {vr} = {x} does not fit an Integer"
+                            "value reference {vr} = {x}: beyond the 64-bit signed range this importer reads"
                         ))
                     })?;
                 }};
@@ -306,7 +306,7 @@ impl Binding for Fmi3Binding {
         }
         Ok(())
     }
-    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
+    fn set_integer(&self, k: &Call, vrs: &[u32], v: &[i64]) -> Result<(), ImportError> {
         for (vr, x) in vrs.iter().zip(v) {
             macro_rules! set_as {
                 ($t:ty, $f:ident, $name:literal) => {{
@@ -348,6 +348,38 @@ impl Binding for Fmi3Binding {
         })
     }
 
+    fn get_binary(&self, k: &Call, vrs: &[u32], out: &mut [Vec<u8>]) -> Result<(), ImportError> {
+        let n = vrs.len().min(out.len());
+        let mut sizes = vec![0usize; n];
+        let mut ptrs = vec![std::ptr::null::<u8>(); n];
+        k.ok("fmi3GetBinary", unsafe {
+            (self.api.get_binary)(
+                k.c,
+                vrs.as_ptr(),
+                n,
+                sizes.as_mut_ptr(),
+                ptrs.as_mut_ptr(),
+                n,
+            )
+        })?;
+        for ((o, p), s) in out.iter_mut().zip(ptrs).zip(sizes) {
+            *o = if p.is_null() || s == 0 {
+                Vec::new()
+            } else {
+                // SAFETY: `s` bytes of the FMU's, valid until its next call.
+                unsafe { std::slice::from_raw_parts(p, s) }.to_vec()
+            };
+        }
+        Ok(())
+    }
+    fn set_binary(&self, k: &Call, vrs: &[u32], v: &[Vec<u8>]) -> Result<(), ImportError> {
+        let n = vrs.len().min(v.len());
+        let sizes: Vec<usize> = v.iter().map(Vec::len).collect();
+        let ptrs: Vec<*const u8> = v.iter().map(|b| b.as_ptr()).collect();
+        k.ok("fmi3SetBinary", unsafe {
+            (self.api.set_binary)(k.c, vrs.as_ptr(), n, sizes.as_ptr(), ptrs.as_ptr(), n)
+        })
+    }
     fn set_real_input_derivatives(
         &self,
         k: &Call,

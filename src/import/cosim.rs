@@ -17,7 +17,7 @@ use super::description::Kind;
 use super::graph::Graph;
 use super::instance::{Fmu, Instance};
 use super::progress::Progress;
-use super::simulate::{Results, apply_start, parse_start, settable_in_instantiated};
+use super::simulate::{Results, apply_start, settable_in_instantiated, starts_named};
 use super::system::System;
 use crate::error::ImportError;
 use std::collections::BTreeMap;
@@ -108,15 +108,17 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         i.setup_experiment(start, Some(stop))?;
         let mut late = Vec::new();
         for (p, text) in &c.parameters {
-            let v = f.md.variable(p).ok_or_else(|| {
-                ImportError::Usage(format!("component '{}' has no parameter '{p}'", c.name))
-            })?;
-            let value = parse_start(&f.md, v, text)
-                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))?;
-            if settable_in_instantiated(v) {
-                apply_start(&mut i, v, &value)?;
-            } else {
-                late.push((v, value));
+            let values = starts_named(&f.md, p, text)
+                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))?
+                .ok_or_else(|| {
+                    ImportError::Usage(format!("component '{}' has no parameter '{p}'", c.name))
+                })?;
+            for (v, value) in values {
+                if settable_in_instantiated(v) {
+                    apply_start(&mut i, v, &value)?;
+                } else {
+                    late.push((v, value));
+                }
             }
         }
         i.enter_initialization_mode()?;
@@ -145,9 +147,9 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         for (ci, vi, _) in &recorded {
             row.push(match get(&mut insts[*ci], &fmus[*ci].md.variables[*vi])? {
                 Value::Real(x) => x,
-                Value::Integer(k) => f64::from(k),
+                Value::Integer(k) => k as f64,
                 Value::Boolean(b) => f64::from(u8::from(b)),
-                Value::String(_) => f64::NAN,
+                Value::String(_) | Value::Binary(_) => f64::NAN,
             });
         }
         Ok(row)
@@ -196,7 +198,14 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
             for i in insts.iter_mut() {
                 i.terminate()?;
             }
-            return Ok((Results { names, rows }, log));
+            return Ok((
+                Results {
+                    names,
+                    rows,
+                    ..Results::default()
+                },
+                log,
+            ));
         }
         for (from, to, q) in &relays {
             let left = q.lock().map(|q| q.len()).unwrap_or(0);
@@ -224,7 +233,14 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     for i in insts.iter_mut() {
         i.terminate()?;
     }
-    Ok((Results { names, rows }, log))
+    Ok((
+        Results {
+            names,
+            rows,
+            ..Results::default()
+        },
+        log,
+    ))
 }
 
 /// The relays of `--intermediate`: per (source, target) pair of relaying components, the Real
@@ -456,9 +472,9 @@ fn recorded(
                         "--outputs '{n}': component '{c}' has no variable '{v}'"
                     ))
                 })?;
-                if fmus[ci].md.variables[vi].kind == Kind::String {
+                if matches!(fmus[ci].md.variables[vi].kind, Kind::String | Kind::Binary) {
                     return Err(ImportError::Usage(format!(
-                        "--outputs '{n}': a String cannot be recorded in a numeric result"
+                        "--outputs '{n}': a String or Binary cannot be recorded in a numeric result"
                     )));
                 }
                 out.push((ci, vi, n.clone()));

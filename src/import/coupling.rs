@@ -7,13 +7,15 @@ use super::description::{Kind, ModelDescription, Variable};
 use super::instance::Instance;
 use crate::error::ImportError;
 
-/// A value of any FMI 2.0 type (Enumerations travel as their Integer value).
+/// A value of any FMI type this importer reads (Enumerations travel as their Integer value).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     Real(f64),
-    Integer(i32),
+    Integer(i64),
     Boolean(bool),
     String(String),
+    /// FMI 3's Binary.
+    Binary(Vec<u8>),
 }
 
 /// Read variable `v` of an instance.
@@ -24,6 +26,7 @@ pub fn get(inst: &mut Instance, v: &Variable) -> Result<Value, ImportError> {
         Kind::Integer | Kind::Enumeration(_) => Value::Integer(inst.get_integer(&vr)?[0]),
         Kind::Boolean => Value::Boolean(inst.get_boolean(&vr)?[0]),
         Kind::String => Value::String(inst.get_string(&vr)?.remove(0)),
+        Kind::Binary => Value::Binary(inst.get_binary(&vr)?.remove(0)),
     })
 }
 
@@ -35,6 +38,7 @@ pub fn set(inst: &mut Instance, v: &Variable, value: &Value) -> Result<(), Impor
         Value::Integer(k) => inst.set_integer(&vr, &[*k]),
         Value::Boolean(b) => inst.set_boolean(&vr, &[*b]),
         Value::String(s) => inst.set_string(&vr, std::slice::from_ref(s)),
+        Value::Binary(b) => inst.set_binary(&vr, std::slice::from_ref(b)),
     }
 }
 
@@ -92,6 +96,7 @@ fn kind_name(k: &Kind) -> String {
         Kind::Integer => "Integer".into(),
         Kind::Boolean => "Boolean".into(),
         Kind::String => "String".into(),
+        Kind::Binary => "Binary".into(),
         Kind::Enumeration(t) => format!("Enumeration '{t}'"),
     }
 }
@@ -235,8 +240,8 @@ impl Link {
                 Value::Real(factor * x + offset)
             }
             (Convert::Items(items), Value::Integer(k)) => {
-                match items.iter().find(|(v, _, _)| v == k) {
-                    Some((_, _, Some(t))) => Value::Integer(*t),
+                match items.iter().find(|(v, _, _)| i64::from(*v) == *k) {
+                    Some((_, _, Some(t))) => Value::Integer(i64::from(*t)),
                     Some((_, item, None)) => {
                         return Err(ImportError::Usage(format!(
                             "{}: item '{item}' ({k}) has no item of the same name in the input's \

@@ -15,6 +15,8 @@ pub enum Kind {
     Integer,
     Boolean,
     String,
+    /// FMI 3's Binary: bytes (written as hexadecimal, as a description's start value is).
+    Binary,
     /// Enumeration of the named type.
     Enumeration(String),
 }
@@ -127,6 +129,21 @@ pub struct ModelDescription {
     /// FMI 3 array elements imported as scalars: their own value reference -> (the array's,
     /// the element's index, the array's length).
     pub fmi3_elements: std::collections::BTreeMap<u32, (u32, usize, usize)>,
+    /// FMI 3 arrays imported, by name: set whole with `--set NAME="v1 v2 ..."`.
+    pub fmi3_arrays: std::collections::BTreeMap<String, Array3>,
+    /// FMI 3 structural parameters (read as parameters) by value reference, with the arrays
+    /// whose sizes they give: this importer keeps the sizes the description starts with.
+    pub fmi3_structural: std::collections::BTreeMap<u32, Vec<String>>,
+}
+
+/// An FMI 3 array imported as its elements.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Array3 {
+    /// Its FMI 3 type (Float64, Float32).
+    pub ty: String,
+    pub shape: Vec<usize>,
+    /// Its elements' names in row-major order (`A[1,1]`, `A[1,2]`, ...).
+    pub elements: Vec<String>,
 }
 
 fn flag(v: &Option<String>) -> bool {
@@ -155,6 +172,8 @@ impl ModelDescription {
             md.fmi3_types = extra.types;
             md.fmi3_intermediate = extra.intermediate;
             md.fmi3_elements = extra.elements;
+            md.fmi3_arrays = extra.arrays;
+            md.fmi3_structural = extra.structural;
             return Ok(md);
         }
         let raw: RawMd = quick_xml::de::from_str(xml)
@@ -235,12 +254,21 @@ impl ModelDescription {
         let mut names = BTreeSet::new();
         for v in raw.variables.map(|v| v.vars).unwrap_or_default() {
             let where_ = format!("{} '{}'", element(v.vr), v.name);
-            let (kind, t) = match (v.real, v.integer, v.boolean, v.string, v.enumeration) {
-                (Some(t), None, None, None, None) => (Kind::Real, t),
-                (None, Some(t), None, None, None) => (Kind::Integer, t),
-                (None, None, Some(t), None, None) => (Kind::Boolean, t),
-                (None, None, None, Some(t), None) => (Kind::String, t),
-                (None, None, None, None, Some(t)) => {
+            let slots = (
+                v.real,
+                v.integer,
+                v.boolean,
+                v.string,
+                v.enumeration,
+                v.binary,
+            );
+            let (kind, t) = match slots {
+                (Some(t), None, None, None, None, None) => (Kind::Real, t),
+                (None, Some(t), None, None, None, None) => (Kind::Integer, t),
+                (None, None, Some(t), None, None, None) => (Kind::Boolean, t),
+                (None, None, None, Some(t), None, None) => (Kind::String, t),
+                (None, None, None, None, None, Some(t)) => (Kind::Binary, t),
+                (None, None, None, None, Some(t), None) => {
                     let dt = t.declared_type.clone().ok_or_else(|| {
                         bad(format!("{where_}: Enumeration without declaredType"))
                     })?;
@@ -407,6 +435,8 @@ impl ModelDescription {
             fmi3_types: std::collections::BTreeMap::new(),
             fmi3_intermediate: BTreeSet::new(),
             fmi3_elements: std::collections::BTreeMap::new(),
+            fmi3_arrays: std::collections::BTreeMap::new(),
+            fmi3_structural: std::collections::BTreeMap::new(),
         })
     }
 

@@ -1,12 +1,14 @@
 //! An FMI 3.0 modelDescription.xml, read into the FMI 2.0 raw form that description.rs
 //! validates (one set of checks for both versions): the typed variable elements as Real,
-//! Integer, Boolean, String and Enumeration; value references in ModelStructure and
+//! Integer, Boolean, String, Binary and Enumeration; value references in ModelStructure and
 //! `derivative` turned into FMI 2 indices; each variable's FMI 3 type kept for the typed
 //! fmi3Get/Set calls. Real arrays become one scalar per element (`y[1]`, `A[2,3]`, given value
 //! references of their own, [`ELEMENT_VR`] up), sized by their fixed dimensions or by the start
 //! values of the structural parameters they name; structural parameters are read as
-//! parameters. Binary variables and arrays of other types are left out; clocks are refused.
+//! parameters (and listed, with the arrays they size). Arrays of other types are left out;
+//! clocks are refused.
 
+use super::description::Array3;
 use super::raw_description::{
     RawCs, RawDefault, RawEnum, RawItem, RawMd, RawMe, RawSimpleType, RawStructure, RawType,
     RawTypes, RawUnits, RawUnknown, RawUnknowns, RawVar, RawVars,
@@ -183,7 +185,7 @@ enum Var3 {
     UInt64(V3),
     Boolean(V3),
     String(V3),
-    Binary(serde::de::IgnoredAny),
+    Binary(V3),
     Clock(Clock3),
     Enumeration(V3),
 }
@@ -338,6 +340,10 @@ pub(super) struct Extra3 {
     /// [`ELEMENT_VR`] up) -> (the array's value reference, the element's index, the array's
     /// length).
     pub elements: BTreeMap<u32, (u32, usize, usize)>,
+    /// The arrays imported, by name.
+    pub arrays: BTreeMap<String, Array3>,
+    /// The structural parameters by value reference, with the arrays they size.
+    pub structural: BTreeMap<u32, Vec<String>>,
 }
 
 /// The first value reference given to an array element imported as a scalar (above any an FMU
@@ -365,6 +371,8 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
     let mut index: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
     let mut kept = Vec::new();
     let mut elements = BTreeMap::new();
+    let mut arrays = BTreeMap::new();
+    let mut structural: BTreeMap<u32, Vec<String>> = BTreeMap::new();
     let all = md.variables.map(|v| v.vars).unwrap_or_default();
     let clocks: Vec<&Clock3> = all
         .iter()
@@ -434,7 +442,8 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             Var3::Boolean(v) => ("Boolean", v),
             Var3::String(v) => ("String", v),
             Var3::Enumeration(v) => ("Enumeration", v),
-            Var3::Binary(_) | Var3::Clock(_) => continue,
+            Var3::Binary(v) => ("Binary", v),
+            Var3::Clock(_) => continue,
         };
         if v.vr >= ELEMENT_VR {
             return Err(bad(format!(
@@ -497,6 +506,15 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
                 1 << 24
             )));
         }
+        for d in &v.dimensions {
+            if let (None, Some(vr)) = (d.start, d.vr) {
+                let sized = structural.entry(vr).or_insert_with(Vec::new);
+                if !sized.contains(&v.name) {
+                    sized.push(v.name.clone());
+                }
+            }
+        }
+        let mut names = Vec::with_capacity(len);
         let mut idx = Vec::with_capacity(len);
         for k in 0..len {
             let evr = ELEMENT_VR + elements.len() as u32;
@@ -504,7 +522,10 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             types.insert(evr, ty.to_string());
             idx.push(kept.len() + 1);
             let element = V3 {
-                name: format!("{}[{}]", v.name, element_label(&shape, k)),
+                name: {
+                    names.push(format!("{}[{}]", v.name, element_label(&shape, k)));
+                    names[k].clone()
+                },
                 vr: evr,
                 description: v.description.clone(),
                 causality: v.causality.clone(),
@@ -524,6 +545,16 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             kept.push((ty, element, v.derivative.map(|d| (d, k))));
         }
         index.insert(v.vr, idx);
+        // The array's own type: what its whole-array Get and Set call.
+        types.insert(v.vr, ty.to_string());
+        arrays.insert(
+            v.name.clone(),
+            Array3 {
+                ty: ty.to_string(),
+                shape,
+                elements: names,
+            },
+        );
     }
     let mut vars = Vec::with_capacity(kept.len());
     for (ty, v, of_array) in kept {
@@ -561,6 +592,7 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         // the sizes the description starts with).
         let causality = v.causality.map(|c| {
             if c == "structuralParameter" {
+                structural.entry(v.vr).or_default();
                 "parameter".to_string()
             } else {
                 c
@@ -577,7 +609,8 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             integer: integer.then(|| t.clone()),
             boolean: slot("Boolean").map(|_| t.clone()),
             string: slot("String").map(|_| t.clone()),
-            enumeration: slot("Enumeration").map(|_| t),
+            enumeration: slot("Enumeration").map(|_| t.clone()),
+            binary: slot("Binary").map(|_| t),
         });
     }
     let unknown = |u: &U3, list: &str| -> Result<Vec<RawUnknown>, ImportError> {
@@ -674,6 +707,8 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             types,
             intermediate,
             elements,
+            arrays,
+            structural,
         },
     ))
 }

@@ -919,7 +919,7 @@ impl Instance {
         let mut out = vec![0.0; vrs.len()];
         call!(self.get_real(vrs, &mut out)).map(|_| out)
     }
-    pub fn get_integer(&mut self, vrs: &[u32]) -> Result<Vec<i32>, ImportError> {
+    pub fn get_integer(&mut self, vrs: &[u32]) -> Result<Vec<i64>, ImportError> {
         let mut out = vec![0; vrs.len()];
         call!(self.get_integer(vrs, &mut out)).map(|_| out)
     }
@@ -945,11 +945,18 @@ impl Instance {
     pub fn set_real(&mut self, vrs: &[u32], v: &[f64]) -> Result<(), ImportError> {
         call!(self.set_real(vrs, v))
     }
-    pub fn set_integer(&mut self, vrs: &[u32], v: &[i32]) -> Result<(), ImportError> {
+    pub fn set_integer(&mut self, vrs: &[u32], v: &[i64]) -> Result<(), ImportError> {
         call!(self.set_integer(vrs, v))
     }
     pub fn set_boolean(&mut self, vrs: &[u32], v: &[bool]) -> Result<(), ImportError> {
         call!(self.set_boolean(vrs, v))
+    }
+    pub fn get_binary(&mut self, vrs: &[u32]) -> Result<Vec<Vec<u8>>, ImportError> {
+        let mut out = vec![Vec::new(); vrs.len()];
+        call!(self.get_binary(vrs, &mut out)).map(|_| out)
+    }
+    pub fn set_binary(&mut self, vrs: &[u32], v: &[Vec<u8>]) -> Result<(), ImportError> {
+        call!(self.set_binary(vrs, v))
     }
     pub fn set_string(&mut self, vrs: &[u32], v: &[String]) -> Result<(), ImportError> {
         // Kept until the next call: an FMU may (wrongly) keep the pointers for a while.

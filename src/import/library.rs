@@ -171,6 +171,8 @@ api! {
     set_boolean: "fmi3SetBoolean" => fn(Component, *const u32, usize, *const bool, usize) -> Status;
     get_string: "fmi3GetString" => fn(Component, *const u32, usize, *mut *const c_char, usize) -> Status;
     set_string: "fmi3SetString" => fn(Component, *const u32, usize, *const *const c_char, usize) -> Status;
+    get_binary: "fmi3GetBinary" => fn(Component, *const u32, usize, *mut usize, *mut *const u8, usize) -> Status;
+    set_binary: "fmi3SetBinary" => fn(Component, *const u32, usize, *const usize, *const *const u8, usize) -> Status;
     get_fmu_state: "fmi3GetFMUState" => fn(Component, *mut *mut c_void) -> Status;
     set_fmu_state: "fmi3SetFMUState" => fn(Component, *mut c_void) -> Status;
     free_fmu_state: "fmi3FreeFMUState" => fn(Component, *mut *mut c_void) -> Status;

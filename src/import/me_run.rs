@@ -7,7 +7,7 @@
 //! with its result kept.
 
 use super::instance::Instance;
-use super::record::{Inputs, Outcome, Results, isclose, record_row};
+use super::record::{Inputs, Outcome, Results, isclose};
 use crate::error::ImportError;
 use crate::import::description::Variable;
 
@@ -476,12 +476,7 @@ impl Integrator {
 /// time: the recorded rows (one per communication point, and a row before and after each event)
 /// and how the run ended.
 pub(crate) fn run(inst: &mut Instance, s: &MeSettings) -> (Results, Outcome) {
-    let mut names = vec!["time".to_string()];
-    names.extend(s.recorded.iter().map(|v| v.name.clone()));
-    let mut results = Results {
-        names,
-        rows: Vec::new(),
-    };
+    let mut results = Results::new(s.recorded);
     let outcome = match run_inner(inst, s, &mut results) {
         Ok(o) => o,
         Err(e) => Outcome::Failed(e),
@@ -497,7 +492,7 @@ fn run_inner(
     let name = inst.name.clone();
     let info = inst.event_iteration(MAX_EVENT_ROUNDS)?;
     if info.terminate_simulation != 0 {
-        results.rows.push(record_row(inst, s.recorded, s.start)?);
+        results.record(inst, s.recorded, s.start)?;
         inst.terminate()?;
         return Ok(Outcome::Ended(format!(
             "{name} asked to terminate the simulation during initialisation (t = {} s)",
@@ -515,7 +510,7 @@ fn run_inner(
         (s.nx, s.nz),
         s.state_names.clone(),
     )?;
-    results.rows.push(record_row(inst, s.recorded, s.start)?);
+    results.record(inst, s.recorded, s.start)?;
     let mut progress = super::progress::Progress::new(s.progress, s.start, s.stop);
     let mut k: u64 = 0;
     while !(integ.t > s.stop || isclose(integ.t, s.stop)) {
@@ -526,10 +521,8 @@ fn run_inner(
         if let Some(i) = s.inputs {
             i.apply(inst, integ.t)?;
         }
-        let rows = &mut results.rows;
         let reached = integ.advance(inst, t_out, &mut |inst, t| {
-            rows.push(record_row(inst, s.recorded, t)?);
-            Ok(())
+            results.record(inst, s.recorded, t)
         })?;
         match reached {
             Reached::Terminated(note) => {
@@ -539,7 +532,7 @@ fn run_inner(
             // The row before the event was this output point's.
             Reached::End { event_there: true } => {}
             Reached::End { event_there: false } => {
-                results.rows.push(record_row(inst, s.recorded, t_out)?);
+                results.record(inst, s.recorded, t_out)?;
             }
         }
         k += 1;

@@ -171,6 +171,9 @@ pub(super) struct RawVar {
     pub(super) string: Option<RawType>,
     #[serde(rename = "Enumeration")]
     pub(super) enumeration: Option<RawType>,
+    /// FMI 3's Binary (FMI 2 has none; filled in only by the FMI 3 reader).
+    #[serde(skip)]
+    pub(super) binary: Option<RawType>,
 }
 #[derive(Deserialize, Debug, Clone)]
 pub(super) struct RawType {

@@ -19,10 +19,51 @@ pub enum Outcome {
 }
 
 /// Recorded results: a time column and one column per recorded variable.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Results {
     pub names: Vec<String>,
+    /// The numbers, a String's or Binary's cell NaN.
     pub rows: Vec<Vec<f64>>,
+    /// The String and Binary columns by column index: each row's text (a String as it is, a
+    /// Binary in hexadecimal, as fmusim writes them).
+    pub texts: std::collections::BTreeMap<usize, Vec<String>>,
+}
+
+impl Results {
+    /// Empty results with a time column and one column per recorded variable.
+    pub fn new(recorded: &[&Variable]) -> Self {
+        let mut names = vec!["time".to_string()];
+        names.extend(recorded.iter().map(|v| v.name.clone()));
+        Results {
+            names,
+            ..Results::default()
+        }
+    }
+
+    /// Record the row at time `t`.
+    pub(crate) fn record(
+        &mut self,
+        inst: &mut Instance,
+        recorded: &[&Variable],
+        t: f64,
+    ) -> Result<(), ImportError> {
+        let row = record_row(inst, recorded, t)?;
+        for (j, v) in recorded.iter().enumerate() {
+            let text = match v.kind {
+                Kind::String => inst.get_string(&[v.vr])?.remove(0),
+                Kind::Binary => hex(&inst.get_binary(&[v.vr])?[0]),
+                _ => continue,
+            };
+            self.texts.entry(j + 1).or_default().push(text);
+        }
+        self.rows.push(row);
+        Ok(())
+    }
+}
+
+/// Bytes as hexadecimal text (two lower-case digits each).
+pub fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 pub(crate) fn isclose(a: f64, b: f64) -> bool {
@@ -125,7 +166,7 @@ impl Inputs {
     }
 }
 
-/// The row at time `t`: `t`, then each recorded variable's value (a String's as NaN).
+/// The row at time `t`: `t`, then each recorded variable's value (a String's or Binary's as NaN).
 pub(crate) fn record_row(
     inst: &mut Instance,
     recorded: &[&Variable],
@@ -135,9 +176,9 @@ pub(crate) fn record_row(
     for v in recorded {
         row.push(match v.kind {
             Kind::Real => inst.get_real(&[v.vr])?[0],
-            Kind::Integer | Kind::Enumeration(_) => f64::from(inst.get_integer(&[v.vr])?[0]),
+            Kind::Integer | Kind::Enumeration(_) => inst.get_integer(&[v.vr])?[0] as f64,
             Kind::Boolean => f64::from(u8::from(inst.get_boolean(&[v.vr])?[0])),
-            Kind::String => f64::NAN,
+            Kind::String | Kind::Binary => f64::NAN,
         });
     }
     Ok(row)

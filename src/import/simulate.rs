@@ -7,7 +7,7 @@
 use super::description::{Kind, ModelDescription, Variable};
 use super::instance::{Fmu, Instance, Interface};
 use super::me_run::Solver;
-use super::record::{Inputs, isclose, record_row};
+use super::record::{Inputs, isclose};
 pub use super::record::{Outcome, Results};
 use crate::error::ImportError;
 use crate::io::csv::Table;
@@ -63,35 +63,48 @@ pub fn parse_start(md: &ModelDescription, v: &Variable, text: &str) -> Result<St
     let err = |m: String| ImportError::Usage(m);
     Ok(match &v.kind {
         Kind::Real => Start::Real(md.parse_real(v, text).map_err(err)?),
-        Kind::Integer => Start::Integer(
-            text.trim()
-                .parse()
-                .map_err(|_| err(format!("{} = '{text}': expected an integer", v.name)))?,
-        ),
+        Kind::Integer => Start::Integer(integer_in_range(md, v, text)?),
+        Kind::Binary => Start::Binary(parse_hex(text).ok_or_else(|| {
+            err(format!(
+                "{} = '{text}': expected bytes in hexadecimal (two digits each, e.g. 0a1bff)",
+                v.name
+            ))
+        })?),
         Kind::Enumeration(t) => {
-            let e = md.enums.iter().find(|e| &e.name == t);
-            match text.trim().parse() {
-                Ok(k) => Start::Integer(k),
-                Err(_) => {
-                    let items = e.map(|e| e.items.clone()).unwrap_or_default();
-                    let k = items
-                        .iter()
-                        .find(|(n, _)| n == text.trim())
-                        .map(|i| i.1)
-                        .ok_or_else(|| {
-                            err(format!(
-                                "{} = '{text}': expected one of {}",
-                                v.name,
-                                items
-                                    .iter()
-                                    .map(|i| format!("{} ({})", i.0, i.1))
-                                    .collect::<Vec<_>>()
-                                    .join(", ")
-                            ))
-                        })?;
-                    Start::Integer(k)
-                }
+            let items = md
+                .enums
+                .iter()
+                .find(|e| &e.name == t)
+                .map(|e| e.items.clone())
+                .unwrap_or_default();
+            let listed = || {
+                items
+                    .iter()
+                    .map(|i| format!("{} ({})", i.0, i.1))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            // An item's name, or its value.
+            let k = items
+                .iter()
+                .find(|(n, _)| n == text.trim())
+                .map(|i| i64::from(i.1))
+                .or_else(|| text.trim().parse::<i64>().ok())
+                .ok_or_else(|| {
+                    err(format!(
+                        "{} = '{text}': expected one of {}",
+                        v.name,
+                        listed()
+                    ))
+                })?;
+            if !items.is_empty() && !items.iter().any(|i| i64::from(i.1) == k) {
+                return Err(err(format!(
+                    "{} = '{text}': no item of {t} has the value {k}; its items: {}",
+                    v.name,
+                    listed()
+                )));
             }
+            Start::Integer(k)
         }
         Kind::Boolean => Start::Boolean(match text.trim() {
             "true" | "1" => true,
@@ -105,6 +118,143 @@ pub fn parse_start(md: &ModelDescription, v: &Variable, text: &str) -> Result<St
         }),
         Kind::String => Start::String(text.to_string()),
     })
+}
+
+/// An integer for `v` within the range of its type (FMI 2's Integer: 32 bits; FMI 3's by its
+/// type element, an Enumeration's Int64).
+fn integer_in_range(md: &ModelDescription, v: &Variable, text: &str) -> Result<i64, ImportError> {
+    let t = text.trim();
+    let (ty, lo, hi): (&str, i128, i128) = match md.fmi3_types.get(&v.vr).map(String::as_str) {
+        None => ("an FMI 2 Integer", i32::MIN.into(), i32::MAX.into()),
+        Some("Int8") => ("its FMI 3 type Int8", i8::MIN.into(), i8::MAX.into()),
+        Some("UInt8") => ("its FMI 3 type UInt8", 0, u8::MAX.into()),
+        Some("Int16") => ("its FMI 3 type Int16", i16::MIN.into(), i16::MAX.into()),
+        Some("UInt16") => ("its FMI 3 type UInt16", 0, u16::MAX.into()),
+        Some("Int32") => ("its FMI 3 type Int32", i32::MIN.into(), i32::MAX.into()),
+        Some("UInt32") => ("its FMI 3 type UInt32", 0, u32::MAX.into()),
+        Some("UInt64") => ("its FMI 3 type UInt64", 0, u64::MAX.into()),
+        Some(_) => ("its FMI 3 type Int64", i64::MIN.into(), i64::MAX.into()),
+    };
+    let k: i128 = t
+        .parse()
+        .map_err(|_| ImportError::Usage(format!("{} = '{text}': expected an integer", v.name)))?;
+    if k < lo || k > hi {
+        return Err(ImportError::Usage(format!(
+            "{} = '{text}': out of the range of {ty} ({lo} to {hi})",
+            v.name
+        )));
+    }
+    i64::try_from(k).map_err(|_| {
+        ImportError::Usage(format!(
+            "{} = '{text}': beyond the range this importer sets ({} to {})",
+            v.name,
+            i64::MIN,
+            i64::MAX
+        ))
+    })
+}
+
+/// Refuse a start value for a variable the FMU calculates (no start value) or for the
+/// independent variable.
+fn settable(v: &Variable, text: &str) -> Result<(), ImportError> {
+    let calculated = v.start.is_none()
+        && matches!(
+            v.causality.as_str(),
+            "output" | "local" | "calculatedParameter"
+        );
+    if calculated || v.causality == "independent" {
+        let what = match v.causality.as_str() {
+            "independent" => "the independent variable, which the master advances",
+            "output" => "an output with no start value, which the FMU calculates",
+            "local" => "a local variable with no start value, which the FMU calculates",
+            _ => "a calculated parameter, which the FMU calculates",
+        };
+        return Err(ImportError::Usage(format!(
+            "{} = '{text}': {what}; --set gives parameters, inputs and variables with a start value",
+            v.name
+        )));
+    }
+    Ok(())
+}
+
+/// The start values `NAME=text` gives: one variable's, or each element's of an FMI 3 array
+/// (`text` its values in row-major order, separated by spaces or commas); `None` when the
+/// description has nothing of that name. A structural parameter (an FMI 3 array size) may only
+/// be given its start value, and is then not written: this importer keeps the sizes the
+/// description starts with.
+pub fn starts_named<'a>(
+    md: &'a ModelDescription,
+    name: &str,
+    text: &str,
+) -> Result<Option<Vec<(&'a Variable, Start)>>, ImportError> {
+    if let Some(v) = md.variable(name) {
+        settable(v, text)?;
+        let value = parse_start(md, v, text)?;
+        if let Some(arrays) = md.fmi3_structural.get(&v.vr) {
+            let start = v
+                .start
+                .as_deref()
+                .map(|s| parse_start(md, v, s))
+                .transpose()?;
+            if start.as_ref() != Some(&value) {
+                return Err(ImportError::Usage(format!(
+                    "{} = '{text}': a structural parameter{}; this importer keeps the sizes its description starts with ({} = {})",
+                    v.name,
+                    if arrays.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" (the size of {})", arrays.join(", "))
+                    },
+                    v.name,
+                    v.start.as_deref().unwrap_or("no start value")
+                )));
+            }
+            return Ok(Some(Vec::new()));
+        }
+        return Ok(Some(vec![(v, value)]));
+    }
+    let Some(a) = md.fmi3_arrays.get(name) else {
+        return Ok(None);
+    };
+    let values: Vec<&str> = text
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|s| !s.is_empty())
+        .collect();
+    if values.len() != a.elements.len() {
+        return Err(ImportError::Usage(format!(
+            "{} '{name}' {:?} = '{text}': {} values, expected {} (one per element in row-major order, separated by spaces or commas)",
+            a.ty,
+            a.shape,
+            values.len(),
+            a.elements.len()
+        )));
+    }
+    a.elements
+        .iter()
+        .zip(values)
+        .map(|(e, t)| {
+            let v = md.variable(e).ok_or_else(|| {
+                ImportError::Description(format!("{} '{name}': element {e} missing", a.ty))
+            })?;
+            settable(v, t)?;
+            Ok((v, parse_start(md, v, t)?))
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
+}
+
+/// Bytes from hexadecimal text (an optional 0x, two digits per byte, as FMI 3's start values
+/// of Binary variables are written).
+pub fn parse_hex(text: &str) -> Option<Vec<u8>> {
+    let t = text.trim();
+    let t = t.strip_prefix("0x").unwrap_or(t);
+    if t.len() % 2 != 0 || !t.bytes().all(|b| b.is_ascii_hexdigit()) {
+        return None;
+    }
+    (0..t.len())
+        .step_by(2)
+        .map(|i| u8::from_str_radix(&t[i..i + 2], 16).ok())
+        .collect()
 }
 
 /// Set one start value on an instance (as a connection sets an input).
@@ -197,10 +347,9 @@ pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), Import
     };
     let mut starts = Vec::new();
     for (name, text) in &o.start_values {
-        let v = md.variable(name).ok_or_else(|| {
+        starts.extend(starts_named(md, name, text)?.ok_or_else(|| {
             ImportError::Usage(format!("--set: {} has no variable '{name}'", md.model_name))
-        })?;
-        starts.push((v, parse_start(md, v, text)?));
+        })?);
     }
     let inputs = o.input.as_ref().map(|t| Inputs::new(md, t)).transpose()?;
 
@@ -226,12 +375,8 @@ pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), Import
     enter_initialization(&mut inst, &starts, inputs.as_ref(), start)?;
     inst.exit_initialization_mode()?;
 
-    let mut names = vec!["time".to_string()];
-    names.extend(recorded.iter().map(|v| v.name.clone()));
-    let mut results = Results {
-        names,
-        rows: vec![record_row(&mut inst, &recorded, start)?],
-    };
+    let mut results = Results::new(&recorded);
+    results.record(&mut inst, &recorded, start)?;
     let outcome = match cs_steps(
         &mut inst,
         o,
@@ -239,7 +384,7 @@ pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), Import
         inputs.as_ref(),
         (start, stop, h),
         variable_step,
-        &mut results.rows,
+        &mut results,
     ) {
         Ok(o) => o,
         Err(e) => Outcome::Failed(e),
@@ -255,7 +400,7 @@ fn cs_steps(
     inputs: Option<&Inputs>,
     (start, stop, h): (f64, f64, f64),
     variable_step: bool,
-    rows: &mut Vec<Vec<f64>>,
+    results: &mut Results,
 ) -> Result<Outcome, ImportError> {
     let mut time = start;
     let mut n: u64 = 0;
@@ -283,7 +428,7 @@ fn cs_steps(
             progress.done();
             // The FMU's values where it stopped, if that is past the last row.
             if last > time && !isclose(last, time) {
-                rows.push(record_row(inst, recorded, last.min(next))?);
+                results.record(inst, recorded, last.min(next))?;
             }
             // FMI 2 allows only fmi2Terminate after this (and reading values, done above).
             inst.terminate()?;
@@ -295,7 +440,7 @@ fn cs_steps(
             )));
         }
         time = next;
-        rows.push(record_row(inst, recorded, time)?);
+        results.record(inst, recorded, time)?;
         if isclose(time, regular) {
             n += 1;
         }
@@ -384,6 +529,19 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<(Results, Outcome)
 pub fn write_results(path: &std::path::Path, r: &Results) -> Result<(), ImportError> {
     let quoted: Vec<String> = r.names.iter().map(|n| format!("\"{n}\"")).collect();
     let names: Vec<&str> = quoted.iter().map(|s| s.as_str()).collect();
-    crate::io::csv::write_table(path, &names, r.rows.iter().map(|v| v.as_slice()))?;
+    // String and Binary cells quoted (a quote in a string doubled), so that a CSV reader keeps
+    // a Binary's hexadecimal as text.
+    let texts: std::collections::BTreeMap<usize, Vec<String>> = r
+        .texts
+        .iter()
+        .map(|(&j, cells)| {
+            let quoted = cells
+                .iter()
+                .map(|c| format!("\"{}\"", c.replace('"', "\"\"")))
+                .collect();
+            (j, quoted)
+        })
+        .collect();
+    crate::io::csv::write_table_text(path, &names, r.rows.iter().map(|v| v.as_slice()), &texts)?;
     Ok(())
 }

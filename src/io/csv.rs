@@ -133,6 +133,17 @@ pub fn write_table<'a>(
     names: &[&str],
     rows: impl IntoIterator<Item = &'a [f64]>,
 ) -> Result<(), CsvError> {
+    write_table_text(path, names, rows, &std::collections::BTreeMap::new())
+}
+
+/// [`write_table`] with some columns text: `texts[j][i]` is written as it is in column `j` of
+/// row `i` (in place of that row's number).
+pub fn write_table_text<'a>(
+    path: &Path,
+    names: &[&str],
+    rows: impl IntoIterator<Item = &'a [f64]>,
+    texts: &std::collections::BTreeMap<usize, Vec<String>>,
+) -> Result<(), CsvError> {
     let io = |source| CsvError::Io {
         path: path.to_path_buf(),
         source,
@@ -144,14 +155,14 @@ pub fn write_table<'a>(
         let f = fs::File::create(&tmp)?;
         let mut w = std::io::BufWriter::new(f);
         writeln!(w, "{}", names.join(","))?;
-        for row in rows {
-            let mut first = true;
-            for v in row {
-                if !first {
+        for (i, row) in rows.into_iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                if j > 0 {
                     w.write_all(b",")?;
                 }
-                first = false;
-                if !v.is_nan() {
+                if let Some(text) = texts.get(&j).and_then(|c| c.get(i)) {
+                    w.write_all(text.as_bytes())?;
+                } else if !v.is_nan() {
                     write!(w, "{v:?}")?;
                 }
             }

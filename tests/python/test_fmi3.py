@@ -312,10 +312,22 @@ def test_invsim_simulate_runs_the_fmi3_inverse_as_the_fmi2_one(fmus, fmus3, tmp_
         by3 = dict(zip(h3, r3))
         assert dict(zip(h2, r2)) == {n: by3[n] for n in h2}
         assert all(by3[a] == by3[n] for a, n in arrays.items())
-    # A bad enumeration item through fmi3SetInt64 is refused with the FMU's reason.
+    # A value that is no item of the enumeration: invsim's importer refuses it, naming the items,
+    # before the FMU sees it; and the FMU itself refuses it through fmi3SetInt64 (under fmpy).
     r = subprocess.run([str(BIN), "simulate", fmus3["paper-5.2a"], "--set", "propulsion=7"],
                        capture_output=True, text=True)
-    assert r.returncode != 0 and "fmi3SetInt64" in r.stderr, r.stderr
+    assert r.returncode != 0 and "propulsion = '7'" in r.stderr and "bilinear (1)" in r.stderr, r.stderr
+    from fmpy import extract, read_model_description
+    from fmpy.fmi3 import FMU3Slave
+    md = read_model_description(fmus3["paper-5.2a"])
+    vr = next(v.valueReference for v in md.modelVariables if v.name == "propulsion")
+    slave = FMU3Slave(guid=md.instantiationToken, unzipDirectory=extract(fmus3["paper-5.2a"],
+                      unzipdir=str(tmp_path / "unzipped")),
+                      modelIdentifier=md.coSimulation.modelIdentifier)
+    slave.instantiate()
+    with pytest.raises(Exception, match="fmi3SetInt64"):
+        slave.setInt64([vr], [7])
+    slave.freeInstance()
 
 
 def test_a_pythonfmu3_fmu_in_invsim_simulate_and_cosim(fmus, fmus3, tmp_path):
