@@ -508,7 +508,7 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         }
         for d in &v.dimensions {
             if let (None, Some(vr)) = (d.start, d.vr) {
-                let sized = structural.entry(vr).or_insert_with(Vec::new);
+                let sized = structural.entry(vr).or_default();
                 if !sized.contains(&v.name) {
                     sized.push(v.name.clone());
                 }
