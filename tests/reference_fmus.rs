@@ -435,3 +435,101 @@ fn a_system_ends_where_a_component_ends_the_simulation() {
 fn dir_of(model: &str) -> PathBuf {
     dir().join("fmi2").join(format!("{model}.fmu"))
 }
+
+#[test]
+fn fmi3_model_exchange_components_in_a_system_equal_their_own_runs() {
+    use invsim::import::cosim::{CosimOptions, cosim};
+    use invsim::import::system::System;
+    let dir =
+        std::env::temp_dir().join(format!("invsim-reference-{}-me-system", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("me.json");
+    let fmu = |m: &str| {
+        self::dir()
+            .join("fmi3")
+            .join(format!("{m}.fmu"))
+            .display()
+            .to_string()
+            .replace('\\', "/")
+    };
+    // Two FMI 3 FMUs run as Model Exchange (they offer both interfaces), one as Co-Simulation,
+    // the bouncing ball's height passed on to the Feedthrough.
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"components": [
+                 {{"name": "ball", "fmu": "{}", "interface": "model-exchange"}},
+                 {{"name": "ode", "fmu": "{}", "interface": "model-exchange"}},
+                 {{"name": "ft", "fmu": "{}"}}],
+               "connections": ["ball.h -> ft.Float64_continuous_input"],
+               "stop": 3, "step": 0.01}}"#,
+            fmu("BouncingBall"),
+            fmu("Dahlquist"),
+            fmu("Feedthrough")
+        ),
+    )
+    .unwrap();
+    let sys = System::load(&path).unwrap();
+    let o = CosimOptions {
+        outputs: Some(vec![
+            "ball.h".into(),
+            "ode.x".into(),
+            "ft.Float64_continuous_output".into(),
+        ]),
+        ..CosimOptions::default()
+    };
+    let (r, _) = cosim(&sys, &o).unwrap();
+    assert_eq!(r.rows.len(), 301);
+    // Each Model Exchange component as `invsim simulate --interface model-exchange` runs it:
+    // the same states at every communication point (the system records no event rows).
+    for (model, col, name) in [("BouncingBall", 1, "h"), ("Dahlquist", 2, "x")] {
+        let (alone, outcome) = simulate_run(
+            &Fmu::open(Path::new(&fmu(model))).unwrap(),
+            &Options {
+                interface: Some(Interface::ModelExchange),
+                stop: Some(3.0),
+                step: Some(0.01),
+                outputs: Some(vec![name.into()]),
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        assert!(
+            matches!(outcome, Outcome::Completed),
+            "{model}: {outcome:?}"
+        );
+        let times: Vec<f64> = alone.rows.iter().map(|row| row[0]).collect();
+        for row in &r.rows {
+            let t = row[0];
+            let i = alone
+                .rows
+                .iter()
+                .rposition(|a| (a[0] - t).abs() <= 1e-9)
+                .unwrap_or_else(|| panic!("{model}: no row at t = {t} s"));
+            if single(&times, t) {
+                assert_eq!(row[col], alone.rows[i][1], "{model}.{name} at t = {t} s");
+            }
+        }
+    }
+    // The ball bounced (its events were handled inside the system's steps) and the
+    // Co-Simulation component received its height at every point.
+    assert!(r.rows.iter().filter(|row| row[1] < 0.1).count() > 3);
+    for row in &r.rows {
+        assert_eq!(row[3], row[1], "ft output at t = {} s", row[0]);
+    }
+    // An interface of another name is refused, naming the component and the choices.
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"components": [{{"name": "ft", "fmu": "{}", "interface": "me"}}]}}"#,
+            fmu("Feedthrough")
+        ),
+    )
+    .unwrap();
+    let e = System::load(&path).unwrap_err().to_string();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        e.contains("component 'ft', interface 'me': expected co-simulation or model-exchange"),
+        "{e}"
+    );
+}

@@ -291,3 +291,42 @@ fn bad_values_are_refused_naming_the_variable() {
         }
     }
 }
+
+#[test]
+fn a_system_refuses_an_interface_the_fmu_does_not_offer() {
+    use invsim::import::cosim::{CosimOptions, cosim};
+    use invsim::import::system::System;
+    let dir = scratch_dir::Scratch::new("types3", "interface");
+    let fmu = build(&dir);
+    let path = dir.join("system.json");
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"components": [{{"name": "t", "fmu": "{}", "interface": "model-exchange"}}]}}"#,
+            fmu.display().to_string().replace('\\', "/")
+        ),
+    )
+    .unwrap();
+    let e = cosim(&System::load(&path).unwrap(), &CosimOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("component 't': its FMU Types3 does not offer Model Exchange"),
+        "{e}"
+    );
+    // As Co-Simulation (its only interface, the default) the system runs it.
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"components": [{{"name": "t", "fmu": "{}", "parameters": {{"u": "1 2 4"}}}}], "stop": 1, "step": 0.5}}"#,
+            fmu.display().to_string().replace('\\', "/")
+        ),
+    )
+    .unwrap();
+    let o = CosimOptions {
+        outputs: Some(vec!["t.y[3]".into(), "t.steps".into()]),
+        ..CosimOptions::default()
+    };
+    let (r, _) = cosim(&System::load(&path).unwrap(), &o).unwrap();
+    assert_eq!(r.rows, [[0.0, 4.0, 0.0], [0.5, 7.0, 1.0], [1.0, 10.0, 2.0]]);
+}

@@ -10,12 +10,16 @@
 //! Jacobi scheme: a delay of one step on every connection). Where the source provides output
 //! derivatives and the target interpolates inputs, derivatives are passed on (first-order hold),
 //! cut so that they do not carry an input past the declared bounds within the step.
-//! Unconnected inputs keep their start values; errors name the component and variable.
+//! Unconnected inputs keep their start values; errors name the component and variable. A
+//! component whose FMU offers only Model Exchange, or that the system runs as Model Exchange,
+//! is integrated by the master between the communication points (RK4 at the default step of
+//! `invsim simulate`, at most 1 ms, its state and time events located and iterated as there).
 
 use super::coupling::{Convert, End, Link, Value, get, set};
 use super::description::Kind;
 use super::graph::Graph;
-use super::instance::{Fmu, Instance};
+use super::instance::{Fmu, Instance, Interface};
+use super::me_run::{Integrator, MeSettings, Reached, start_integration};
 use super::progress::Progress;
 use super::simulate::{Results, apply_start, settable_in_instantiated, starts_named};
 use super::system::System;
@@ -74,7 +78,7 @@ struct Plan {
 /// Run `system`; returns the recorded results and the master's log lines.
 pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>), ImportError> {
     let mut log = Vec::new();
-    let fmus: Vec<Fmu> = system
+    let mut fmus: Vec<Fmu> = system
         .components
         .iter()
         .map(|c| {
@@ -82,6 +86,29 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
                 .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))
         })
         .collect::<Result<_, _>>()?;
+    // A component run as Model Exchange: its Co-Simulation capabilities (interpolated inputs,
+    // output derivatives, intermediate update) are set aside.
+    for (c, f) in system.components.iter().zip(fmus.iter_mut()) {
+        let offered = |i: Interface| match i {
+            Interface::CoSimulation => f.md.cs.is_some(),
+            Interface::ModelExchange => f.md.me.is_some(),
+        };
+        match c.interface {
+            Some(i) if !offered(i) => {
+                return Err(ImportError::Usage(format!(
+                    "component '{}': its FMU {} does not offer {}",
+                    c.name,
+                    f.md.model_name,
+                    match i {
+                        Interface::CoSimulation => "Co-Simulation",
+                        Interface::ModelExchange => "Model Exchange",
+                    }
+                )));
+            }
+            Some(Interface::ModelExchange) => f.md.cs = None,
+            _ => {}
+        }
+    }
     let plan = plan(system, &fmus, o, &mut log)?;
     let start = o.start.or(system.start).unwrap_or(0.0);
     let stop = o
@@ -97,11 +124,17 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     }
     let recorded = recorded(system, &fmus, o)?;
 
-    let relaying = |f: &Fmu| o.intermediate && !f.md.fmi3_intermediate.is_empty();
+    // A component that offers only Model Exchange (or is to run as it) is integrated by the
+    // master.
+    let exchange_only = |f: &Fmu| f.md.cs.is_none();
+    let relaying =
+        |f: &Fmu| o.intermediate && !exchange_only(f) && !f.md.fmi3_intermediate.is_empty();
     let mut insts: Vec<Instance> = Vec::new();
     for (c, f) in system.components.iter().zip(&fmus) {
         let mut i = if relaying(f) {
             f.instantiate_relaying(&c.name)?
+        } else if exchange_only(f) {
+            f.instantiate_for(Interface::ModelExchange, &c.name, false, false)?
         } else {
             f.instantiate(&c.name, false, false)?
         };
@@ -137,6 +170,20 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     exchange(&mut insts, &fmus, &plan, &mut memory, start, None)?;
     for i in insts.iter_mut() {
         i.exit_initialization_mode()?;
+    }
+    // The Model Exchange components' integrations (None for a Co-Simulation component).
+    let mut integrations: Vec<Option<Integrator>> = Vec::new();
+    for ((c, f), i) in system.components.iter().zip(&fmus).zip(insts.iter_mut()) {
+        integrations.push(if exchange_only(f) {
+            let s = MeSettings::for_component(&f.md, start, stop, h);
+            Some(
+                start_integration(i, &s)?.map_err(|note| {
+                    ImportError::Usage(format!("component '{}': {note}", c.name))
+                })?,
+            )
+        } else {
+            None
+        });
     }
 
     let mut names = vec!["time".to_string()];
@@ -176,7 +223,14 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         }
         let mut ended: Option<(String, f64)> = None;
         for (ci, i) in insts.iter_mut().enumerate() {
-            if let Some(last) = i.do_step_or_end(t, next - t)? {
+            let end = match &mut integrations[ci] {
+                None => i.do_step_or_end(t, next - t)?,
+                Some(integ) => match integ.advance(i, next, &mut |_, _| Ok(()))? {
+                    Reached::Terminated(_) => Some(integ.t),
+                    Reached::End { .. } => None,
+                },
+            };
+            if let Some(last) = end {
                 let reached = ended.as_ref().map_or(next, |e| e.1).min(last);
                 ended = Some((system.components[ci].name.clone(), reached));
             }

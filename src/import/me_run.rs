@@ -9,7 +9,7 @@
 use super::instance::Instance;
 use super::record::{Inputs, Outcome, Results, isclose};
 use crate::error::ImportError;
-use crate::import::description::Variable;
+use crate::import::description::{ModelDescription, Variable};
 
 /// How a Model Exchange FMU's states are integrated.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -484,23 +484,54 @@ pub(crate) fn run(inst: &mut Instance, s: &MeSettings) -> (Results, Outcome) {
     (results, outcome)
 }
 
-fn run_inner(
+/// The RK4 step used unless one is given: the largest of at most 1 ms that divides the
+/// communication step `h`.
+pub(crate) fn default_rk4_step(h: f64) -> f64 {
+    h / (h / 1e-3).ceil().max(1.0)
+}
+
+impl<'a> MeSettings<'a> {
+    /// The settings of a Model Exchange component of a co-simulation system: the default RK4
+    /// step for the communication step `h`, states located to 1e-10 s, nothing recorded.
+    pub(crate) fn for_component(md: &ModelDescription, start: f64, stop: f64, h: f64) -> Self {
+        let states = md.states();
+        MeSettings {
+            start,
+            stop,
+            h,
+            solver: Solver::Rk4 {
+                step: default_rk4_step(h),
+            },
+            event_tolerance: 1e-10,
+            recorded: &[],
+            inputs: None,
+            nx: states.len(),
+            nz: md.event_indicators,
+            state_names: states
+                .iter()
+                .map(|(i, _)| md.variables[*i].name.clone())
+                .collect(),
+            progress: false,
+        }
+    }
+}
+
+/// Settle the events of an instance that has just left initialisation mode, enter
+/// continuous-time mode and start its integration; `Ok(Err(note))` when the FMU asked to
+/// terminate the simulation during initialisation.
+pub(crate) fn start_integration(
     inst: &mut Instance,
     s: &MeSettings,
-    results: &mut Results,
-) -> Result<Outcome, ImportError> {
-    let name = inst.name.clone();
+) -> Result<Result<Integrator, String>, ImportError> {
     let info = inst.event_iteration(MAX_EVENT_ROUNDS)?;
     if info.terminate_simulation != 0 {
-        results.record(inst, s.recorded, s.start)?;
-        inst.terminate()?;
-        return Ok(Outcome::Ended(format!(
-            "{name} asked to terminate the simulation during initialisation (t = {} s)",
-            s.start
+        return Ok(Err(format!(
+            "{} asked to terminate the simulation during initialisation (t = {} s)",
+            inst.name, s.start
         )));
     }
     inst.enter_continuous_time_mode()?;
-    let mut integ = Integrator::new(
+    Integrator::new(
         inst,
         &info,
         s.start,
@@ -509,7 +540,23 @@ fn run_inner(
         s.event_tolerance,
         (s.nx, s.nz),
         s.state_names.clone(),
-    )?;
+    )
+    .map(Ok)
+}
+
+fn run_inner(
+    inst: &mut Instance,
+    s: &MeSettings,
+    results: &mut Results,
+) -> Result<Outcome, ImportError> {
+    let mut integ = match start_integration(inst, s)? {
+        Ok(i) => i,
+        Err(note) => {
+            results.record(inst, s.recorded, s.start)?;
+            inst.terminate()?;
+            return Ok(Outcome::Ended(note));
+        }
+    };
     results.record(inst, s.recorded, s.start)?;
     let mut progress = super::progress::Progress::new(s.progress, s.start, s.stop);
     let mut k: u64 = 0;

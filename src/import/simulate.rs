@@ -484,11 +484,11 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<(Results, Outcome)
     };
     let solver = match o.solver {
         SolverKind::Rk4 => {
-            let per = match o.solver_step {
-                Some(s) => (h / positive("--solver-step", s)?).round().max(1.0),
-                None => (h / 1e-3).ceil().max(1.0),
+            let step = match o.solver_step {
+                Some(s) => h / (h / positive("--solver-step", s)?).round().max(1.0),
+                None => super::me_run::default_rk4_step(h),
             };
-            Solver::Rk4 { step: h / per }
+            Solver::Rk4 { step }
         }
         SolverKind::Dopri45 => {
             let rtol = positive("--tolerance", o.tolerance.unwrap_or(1e-6))?;

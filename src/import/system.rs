@@ -14,6 +14,9 @@ pub struct ComponentSpec {
     pub name: String,
     pub source: PathBuf,
     pub parameters: Vec<(String, String)>,
+    /// The interface to run it through (default: Co-Simulation where its FMU offers it, else
+    /// Model Exchange, integrated by the master).
+    pub interface: Option<super::instance::Interface>,
 }
 
 /// A connection from an output to an input: (component, variable) pairs.
@@ -107,7 +110,9 @@ impl System {
 
     /// A JSON system file: FMU paths relative to the file, parameters as numbers, booleans or
     /// text (display units and Enumeration item names accepted), connections as
-    /// `"component.output -> component.input"` or `{"from": .., "to": .., "delay": true}`:
+    /// `"component.output -> component.input"` or `{"from": .., "to": .., "delay": true}`; a
+    /// component's `"interface"` is `"co-simulation"` or `"model-exchange"` (default: the
+    /// first its FMU offers of these):
     ///
     /// ```json
     /// {
@@ -116,7 +121,7 @@ impl System {
     ///   "components": [
     ///     {"name": "guidance", "fmu": "Guidance.fmu", "parameters": {"amplitude": "20deg"}},
     ///     {"name": "inverse", "fmu": "NpsAuvInverse-paper-5.2a-guided.fmu"},
-    ///     {"name": "forward", "fmu": "NpsAuv.fmu"}
+    ///     {"name": "forward", "fmu": "NpsAuv.fmu", "interface": "model-exchange"}
     ///   ],
     ///   "connections": [
     ///     "guidance.psi -> inverse.loop2_reference_input",
@@ -144,6 +149,7 @@ impl System {
             fmu: PathBuf,
             #[serde(default)]
             parameters: serde_json::Map<String, serde_json::Value>,
+            interface: Option<String>,
         }
         #[derive(serde::Deserialize)]
         #[serde(untagged)]
@@ -195,10 +201,25 @@ impl System {
                 };
                 parameters.push((k, text));
             }
+            let interface = match c.interface.as_deref() {
+                None => None,
+                Some("co-simulation") => Some(super::instance::Interface::CoSimulation),
+                Some("model-exchange") => Some(super::instance::Interface::ModelExchange),
+                Some(other) => {
+                    return Err(err(
+                        path,
+                        format!(
+                            "component '{}', interface '{other}': expected co-simulation or model-exchange",
+                            c.name
+                        ),
+                    ));
+                }
+            };
             sys.components.push(ComponentSpec {
                 name: c.name,
                 source: base.join(c.fmu),
                 parameters,
+                interface,
             });
         }
         let split = |end: &str, what: &str| -> Result<(String, String), ImportError> {
@@ -266,6 +287,7 @@ impl System {
                         name,
                         source: base.join(source),
                         parameters: Vec::new(),
+                        interface: None,
                     });
                 }
                 "Parameter" => param = attr(&e, "name"),
@@ -320,6 +342,7 @@ impl System {
                             name,
                             source: base.join(source),
                             parameters: Vec::new(),
+                            interface: None,
                         });
                     }
                     "InitialValue" => initial = attr(e, "variable"),
