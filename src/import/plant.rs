@@ -274,6 +274,26 @@ fn usage(m: String) -> ImportError {
     ImportError::Usage(m)
 }
 
+/// The Real variables of `causality` a plant case uses: the scalars; the elements of an FMI 3
+/// array only where there is no scalar (an array may alias scalars, as invsim's own FMI 3
+/// `states` and `actuators` do; an FMU of arrays only, such as StateSpace, is used through
+/// their elements).
+fn reals_of(md: &ModelDescription, causality: &str) -> Vec<usize> {
+    let all: Vec<usize> = md
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == causality && v.kind == Kind::Real)
+        .map(|(i, _)| i)
+        .collect();
+    let scalars: Vec<usize> = all
+        .iter()
+        .copied()
+        .filter(|&i| !md.fmi3_elements.contains_key(&md.variables[i].vr))
+        .collect();
+    if scalars.is_empty() { all } else { scalars }
+}
+
 /// What both kinds of plant share: the opened FMU, the interface the case runs it through, its
 /// Real inputs (names, start values with the case's `inputs` applied, limits) and the start
 /// values the case sets (`parameters`, `initial`).
@@ -341,19 +361,7 @@ impl Setup {
                 }
             )));
         }
-        // The scalar Real inputs: the elements of an FMI 3 input array stay at their start
-        // values (an array may alias scalars, as invsim's own FMI 3 `actuators` does).
-        let inputs: Vec<usize> = md
-            .variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| {
-                v.causality == "input"
-                    && v.kind == Kind::Real
-                    && !md.fmi3_elements.contains_key(&v.vr)
-            })
-            .map(|(i, _)| i)
-            .collect();
+        let inputs = reals_of(&md, "input");
         if inputs.len() > MAX_INPUTS {
             return Err(usage(format!(
                 "plant {}: {} Real inputs; expected at most {MAX_INPUTS}",
@@ -490,14 +498,7 @@ impl Setup {
     /// The Real outputs (indices into `md.variables`): what a Co-Simulation plant's loops see;
     /// a Model Exchange plant's continuous states follow them.
     pub fn outputs(&self) -> Vec<usize> {
-        let mut v: Vec<usize> = self
-            .md
-            .variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == "output" && v.kind == Kind::Real)
-            .map(|(i, _)| i)
-            .collect();
+        let mut v = reals_of(&self.md, "output");
         if self.interface == Interface::ModelExchange {
             for (s, _) in self.md.states() {
                 if !v.contains(&s) {

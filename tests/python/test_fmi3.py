@@ -317,8 +317,6 @@ def test_invsim_simulate_runs_the_fmi3_inverse_as_the_fmi2_one(fmus, fmus3, tmp_
     r = subprocess.run([str(BIN), "simulate", fmus3["paper-5.2a"], "--set", "propulsion=7"],
                        capture_output=True, text=True)
     assert r.returncode != 0 and "propulsion = '7'" in r.stderr and "bilinear (1)" in r.stderr, r.stderr
-    from fmpy import extract, read_model_description
-    from fmpy.fmi3 import FMU3Slave
     md = read_model_description(fmus3["paper-5.2a"])
     vr = next(v.valueReference for v in md.modelVariables if v.name == "propulsion")
     slave = FMU3Slave(guid=md.instantiationToken, unzipDirectory=extract(fmus3["paper-5.2a"],
@@ -412,3 +410,22 @@ def test_npsauv_fmi3_as_a_model_exchange_plant_gives_the_built_in_inverse(fmus3,
         span = max(np.ptp(ref), 1e-300)
         assert np.max(np.abs(values - ref)) <= 1e-9 * span, name
     assert len(plant) == 1 + 12 + 6 + 2 * 3
+
+
+def test_npsauv_fmi3_as_a_co_simulation_plant_equals_the_fmi2_one(fmus, fmus3, tmp_path):
+    """The FMI 3 NpsAuv as a Co-Simulation plant (sampled scheme, the speed loop) gives the FMI 2
+    one's result byte for byte: the same outputs (its `states` array left out, as it aliases the
+    scalar states) and inputs (`actuators` likewise)."""
+    case = json.loads((ROOT / "examples" / "cases" / "paper-5.2a.json").read_text())
+    case["loops"] = [dict(case["loops"][0], gain=20, sign=1)]
+    outs = {}
+    for version, fmu in [(2, fmus["forward"]), (3, fmus3["forward"])]:
+        case["name"] = "speed-plant"
+        case["plant"] = {"fmu": str(Path(fmu).resolve()), "kind": "co-simulation",
+                         "limits": {"n": "1500rpm"}}
+        path = tmp_path / f"plant{version}.json"
+        path.write_text(json.dumps(case))
+        outs[version] = tmp_path / f"plant{version}.csv"
+        text = run_cli("inverse", str(path), "--out", str(outs[version]))
+        assert "on plant NpsAuv (co-simulation, 15 outputs, 6 inputs)" in text, text
+    assert outs[2].read_bytes() == outs[3].read_bytes()
