@@ -254,6 +254,69 @@ fn reference_fmus_equal_fmusim_within_one_percent_of_range() {
     println!("{}", report.join("\n"));
 }
 
+#[test]
+fn fmi3_co_simulation_in_event_mode_equals_fmusim_in_event_mode() {
+    // fmusim --event-mode-used --early-return-allowed against `invsim simulate --event-mode`:
+    // the same rows (one where the FMU returned early at an event, one after the event mode),
+    // the same event times, the same values.
+    let mut report = Vec::new();
+    for model in ["BouncingBall", "Feedthrough", "Stair", "StateSpace"] {
+        let label = format!("fmi3 {model} cs with event mode");
+        let fmu = Fmu::open(&dir().join("fmi3").join(format!("{model}.fmu"))).unwrap();
+        let o = Options {
+            interface: Some(Interface::CoSimulation),
+            event_mode: true,
+            ..Options::default()
+        };
+        let (r, outcome) = simulate_run(&fmu, &o).unwrap_or_else(|e| panic!("{label}: {e}"));
+        match (&outcome, model) {
+            (Outcome::Completed, m) if m != "Stair" => {}
+            (Outcome::Ended(note), "Stair") => assert!(note.contains("t = 9 s"), "{label}: {note}"),
+            (o, _) => panic!("{label}: ended {o:?}"),
+        }
+        let reference = dir()
+            .join("fmusim")
+            .join(format!("fmi3-{model}-cs-events.csv"));
+        let worst = worst_deviation(&label, &r, &reference, f64::INFINITY);
+        report.push(format!(
+            "{label}: {worst:.2e} of range, {} rows",
+            r.rows.len()
+        ));
+        assert!(
+            worst <= 0.01,
+            "{label}: {worst:.3e} of an output's range off fmusim's"
+        );
+        let (_, rows) = read_fmusim(&reference);
+        let theirs: Vec<f64> = rows.iter().map(|row| row[0].unwrap()).collect();
+        let ours: Vec<f64> = r.rows.iter().map(|row| row[0]).collect();
+        assert_eq!(ours.len(), theirs.len(), "{label}: rows");
+        for (a, b) in ours.iter().zip(&theirs) {
+            assert!(
+                (a - b).abs() <= 1e-9,
+                "{label}: a row at {a} s, fmusim's at {b} s"
+            );
+        }
+    }
+    // BouncingBall returns early at each bounce: rows before and after it at the same time.
+    assert!(report[0].contains("348 rows"), "{report:?}");
+    println!("{}", report.join("\n"));
+    // Event mode needs the FMU's hasEventMode: Dahlquist has none.
+    let fmu = Fmu::open(&dir().join("fmi3").join("Dahlquist.fmu")).unwrap();
+    let e = simulate_run(
+        &fmu,
+        &Options {
+            event_mode: true,
+            ..Options::default()
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("Dahlquist has no event mode in Co-Simulation"),
+        "{e}"
+    );
+}
+
 /// The analytic bouncing ball: h0 = 1 m, g = 9.81 m/s2, e = 0.7, stopping once the rebound speed
 /// is under v_min = 0.1 m/s: the bounce times.
 fn analytic_bounces() -> Vec<f64> {

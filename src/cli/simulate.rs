@@ -39,6 +39,12 @@ pub struct SimulateArgs {
     /// Model Exchange: locate each state event to this width in time [s] (default 1e-10).
     #[arg(long, value_name = "DT")]
     event_tolerance: Option<f64>,
+    /// FMI 3 Co-Simulation: let the FMU return early at its events (eventModeUsed, and
+    /// earlyReturnAllowed where it might return early) and handle them in event mode, with a row
+    /// before and after each, as fmusim --event-mode-used --early-return-allowed does. Needs the
+    /// FMU's hasEventMode
+    #[arg(long)]
+    event_mode: bool,
     /// Run as the FMI Cross-Check rules do, from the files beside the FMU: start, stop, step and
     /// tolerance from <Model>_ref.opt, inputs from <Model>_in.csv (if there), the outputs named in
     /// <Model>_ref.csv's header (if there). Options given here override the file's.
@@ -140,6 +146,7 @@ pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error
         },
         tolerance: a.tolerance,
         event_tolerance: a.event_tolerance,
+        event_mode: a.event_mode,
     };
     let (r, outcome) = simulate_run(&fmu, &o)?;
     let failure = match outcome {

@@ -35,6 +35,17 @@ pub(super) struct Experiment {
     pub tolerance: Option<f64>,
 }
 
+/// How a communication step ended (FMI 3 with event mode).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepEnd {
+    /// The FMU ended the simulation in the step, at this time.
+    pub ended: Option<f64>,
+    /// The FMU needs event mode before the next step.
+    pub event: bool,
+    /// The FMU returned early, at this time.
+    pub early: Option<f64>,
+}
+
 /// The functions of one FMI version, for one instance. Every method is given a [`Call`] on a
 /// live instance of this binding (the instance guarantees it).
 pub(super) trait Binding: Send {
@@ -54,6 +65,18 @@ pub(super) trait Binding: Send {
     /// One communication step: `Ok(None)` when it completed, `Ok(Some(t))` when the FMU ended
     /// the simulation in it, `t` its last successful time.
     fn do_step(&self, k: &Call, t: f64, h: f64) -> Result<Option<f64>, ImportError>;
+    /// One communication step of an instance made with event mode (FMI 3): where it ended,
+    /// whether it needs event handling, and where it returned early.
+    fn do_step_events(&self, k: &Call, t: f64, h: f64) -> Result<StepEnd, ImportError> {
+        self.do_step(k, t, h).map(|ended| StepEnd {
+            ended,
+            ..StepEnd::default()
+        })
+    }
+    /// FMI 3 Co-Simulation: back to step mode after event mode.
+    fn enter_step_mode(&self, k: &Call) -> Result<(), ImportError> {
+        Err(k.refuse("step mode is FMI 3's; this FMU is not".into()))
+    }
 
     fn get_real(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError>;
     fn get_integer(&self, k: &Call, vrs: &[u32], out: &mut [i64]) -> Result<(), ImportError>;

@@ -3,7 +3,7 @@
 //! type is read and written by it), and refusals in FMI 3's words for what this importer does
 //! not call on an FMI 3 FMU (input derivatives, which FMI 3 does not have).
 
-use super::binding::{Binding, Call, Experiment};
+use super::binding::{Binding, Call, Experiment, StepEnd};
 use super::library::{Api3, EventInfo, Me3Api};
 use crate::error::ImportError;
 use crate::fmi::api;
@@ -197,6 +197,9 @@ impl Binding for Fmi3Binding {
     }
 
     fn do_step(&self, k: &Call, t: f64, h: f64) -> Result<Option<f64>, ImportError> {
+        self.do_step_events(k, t, h).map(|s| s.ended)
+    }
+    fn do_step_events(&self, k: &Call, t: f64, h: f64) -> Result<StepEnd, ImportError> {
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
         let s = unsafe {
             (self.api.do_step)(
@@ -211,9 +214,17 @@ impl Binding for Fmi3Binding {
             )
         };
         if terminate && s <= DISCARD {
-            return Ok(Some(last));
+            return Ok(StepEnd {
+                ended: Some(last),
+                ..StepEnd::default()
+            });
         }
-        k.ok("fmi3DoStep", s).map(|_| None)
+        k.ok("fmi3DoStep", s)?;
+        Ok(StepEnd {
+            ended: None,
+            event,
+            early: early.then_some(last),
+        })
     }
 
     fn get_real(&self, k: &Call, vrs: &[u32], out: &mut [f64]) -> Result<(), ImportError> {
@@ -439,11 +450,10 @@ impl Binding for Fmi3Binding {
 
     fn new_discrete_states(&self, k: &Call, info: &mut EventInfo) -> Result<(), ImportError> {
         let f = "fmi3UpdateDiscreteStates";
-        let me = self.me(k, f)?;
         let (mut update, mut terminate, mut nominals, mut values, mut defined, mut next) =
             (false, false, false, false, false, 0.0);
         k.ok(f, unsafe {
-            (me.update_discrete_states)(
+            (self.api.update_discrete_states)(
                 k.c,
                 &mut update,
                 &mut terminate,
@@ -471,9 +481,14 @@ impl Binding for Fmi3Binding {
         })
     }
     fn enter_event_mode(&self, k: &Call) -> Result<(), ImportError> {
-        let f = "fmi3EnterEventMode";
-        let me = self.me(k, f)?;
-        k.ok(f, unsafe { (me.enter_event_mode)(k.c) })
+        k.ok("fmi3EnterEventMode", unsafe {
+            (self.api.enter_event_mode)(k.c)
+        })
+    }
+    fn enter_step_mode(&self, k: &Call) -> Result<(), ImportError> {
+        k.ok("fmi3EnterStepMode", unsafe {
+            (self.api.enter_step_mode)(k.c)
+        })
     }
     fn enter_continuous_time_mode(&self, k: &Call) -> Result<(), ImportError> {
         let f = "fmi3EnterContinuousTimeMode";

@@ -82,6 +82,10 @@ pub struct Capabilities {
     pub get_set_state: bool,
     pub serialize_state: bool,
     pub directional_derivative: bool,
+    /// FMI 3: hasEventMode (the FMU can leave its events to the master's event mode).
+    pub event_mode: bool,
+    /// FMI 3: mightReturnEarlyFromDoStep.
+    pub early_return: bool,
 }
 
 /// The Model Exchange capabilities.
@@ -415,6 +419,8 @@ impl ModelDescription {
                 get_set_state: flag(&cs.get_set_state),
                 serialize_state: flag(&cs.serialize_state),
                 directional_derivative: flag(&cs.directional),
+                event_mode: flag(&cs.event_mode),
+                early_return: flag(&cs.early_return),
             }),
             me: raw.model_exchange.map(|me| MeCapabilities {
                 model_identifier: me.model_identifier,

@@ -61,6 +61,10 @@ struct Interface3 {
     directional: Option<String>,
     #[serde(rename = "@providesIntermediateUpdate")]
     intermediate_update: Option<String>,
+    #[serde(rename = "@hasEventMode")]
+    event_mode: Option<String>,
+    #[serde(rename = "@mightReturnEarlyFromDoStep")]
+    early_return: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -688,6 +692,8 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             get_set_state: c.get_set_state,
             serialize_state: c.serialize_state,
             directional: c.directional,
+            event_mode: c.event_mode,
+            early_return: c.early_return,
         }),
         units: md.units,
         types: Some(RawTypes { types: enums }),

@@ -3,6 +3,7 @@
 //! and frees itself on drop (the library unloads when the last instance and the Fmu are gone).
 
 use super::archive::{MAX_UNPACKED, TempDir, unpack};
+pub use super::binding::StepEnd;
 use super::binding::{Binding, Call, Experiment};
 use super::binding2::Fmi2Binding;
 use super::binding3::Fmi3Binding;
@@ -270,7 +271,7 @@ impl Fmu {
                 let me3 = self.me3.clone().map_err(|m| usage(&m))?;
                 return self.instantiate3_me(api3.clone(), me3, name, logging_on, echo);
             }
-            return self.instantiate3(api3.clone(), name, logging_on, echo, false);
+            return self.instantiate3(api3.clone(), name, logging_on, echo, false, false);
         }
         let api = self
             .api
@@ -352,7 +353,7 @@ impl Fmu {
     pub fn instantiate_relaying(&self, name: &str) -> Result<Instance, ImportError> {
         match &self.api3 {
             Some(api3) if !self.md.fmi3_intermediate.is_empty() => {
-                self.instantiate3(api3.clone(), name, false, false, true)
+                self.instantiate3(api3.clone(), name, false, false, true, false)
             }
             _ => Err(ImportError::Usage(format!(
                 "{} provides no FMI 3 intermediate update",
@@ -417,6 +418,22 @@ impl Fmu {
         resources
     }
 
+    /// An FMI 3.0 Co-Simulation instance that leaves its events to the master
+    /// (eventModeUsed, and earlyReturnAllowed where it might return early): see
+    /// [`Instance::do_step_events`].
+    pub fn instantiate_event_mode(&self, name: &str) -> Result<Instance, ImportError> {
+        let cs = self.md.co_simulation()?;
+        match &self.api3 {
+            Some(api3) if cs.event_mode => {
+                self.instantiate3(api3.clone(), name, false, false, false, true)
+            }
+            _ => Err(ImportError::Usage(format!(
+                "{} has no event mode in Co-Simulation (it is FMI 3's hasEventMode, which {} does not declare)",
+                self.md.model_name, self.md.model_name
+            ))),
+        }
+    }
+
     fn instantiate3(
         &self,
         api3: Arc<Api3>,
@@ -424,8 +441,10 @@ impl Fmu {
         logging_on: bool,
         echo: bool,
         relaying: bool,
+        event_mode: bool,
     ) -> Result<Instance, ImportError> {
-        self.md.co_simulation()?;
+        let cs = self.md.co_simulation()?;
+        let early_return = event_mode && cs.early_return;
         let ctx = LogContext::new(echo);
         let relay = relaying.then(|| {
             Box::new(Relay {
@@ -460,8 +479,8 @@ impl Fmu {
                 resources.as_ptr(),
                 false,
                 logging_on,
-                false,
-                false,
+                event_mode,
+                early_return,
                 std::ptr::null(),
                 0,
                 // One environment for both callbacks: a relaying instance's is its Relay, whose
@@ -847,6 +866,17 @@ impl Instance {
     /// fmi2Terminated status; FMI 3: terminateSimulation), `t` being its last successful time.
     pub fn do_step_or_end(&mut self, t: f64, h: f64) -> Result<Option<f64>, ImportError> {
         call!(self.do_step(t, h))
+    }
+
+    /// One step of an instance made with event mode ([`Fmu::instantiate_event_mode`]): where
+    /// it ended, whether it needs event mode, and where it returned early.
+    pub fn do_step_events(&mut self, t: f64, h: f64) -> Result<StepEnd, ImportError> {
+        call!(self.do_step_events(t, h))
+    }
+
+    /// FMI 3 Co-Simulation: from event mode back to step mode.
+    pub fn enter_step_mode(&mut self) -> Result<(), ImportError> {
+        call!(self.enter_step_mode())
     }
 
     /// Model Exchange, in event mode: the discrete-state update until the FMU needs no new

@@ -173,6 +173,9 @@ api! {
     set_string: "fmi3SetString" => fn(Component, *const u32, usize, *const *const c_char, usize) -> Status;
     get_binary: "fmi3GetBinary" => fn(Component, *const u32, usize, *mut usize, *mut *const u8, usize) -> Status;
     set_binary: "fmi3SetBinary" => fn(Component, *const u32, usize, *const usize, *const *const u8, usize) -> Status;
+    enter_event_mode: "fmi3EnterEventMode" => fn(Component) -> Status;
+    update_discrete_states: "fmi3UpdateDiscreteStates" => fn(Component, *mut bool, *mut bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
+    enter_step_mode: "fmi3EnterStepMode" => fn(Component) -> Status;
     get_fmu_state: "fmi3GetFMUState" => fn(Component, *mut *mut c_void) -> Status;
     set_fmu_state: "fmi3SetFMUState" => fn(Component, *mut c_void) -> Status;
     free_fmu_state: "fmi3FreeFMUState" => fn(Component, *mut *mut c_void) -> Status;
@@ -186,8 +189,6 @@ api! {
     /// The FMI 3.0 Model Exchange functions (looked up only for a Model Exchange run).
     Me3Api {
     instantiate_model_exchange: "fmi3InstantiateModelExchange" => fn(*const c_char, *const c_char, *const c_char, bool, bool, *mut c_void, Option<LogMessage3>) -> Component;
-    enter_event_mode: "fmi3EnterEventMode" => fn(Component) -> Status;
-    update_discrete_states: "fmi3UpdateDiscreteStates" => fn(Component, *mut bool, *mut bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
     enter_continuous_time_mode: "fmi3EnterContinuousTimeMode" => fn(Component) -> Status;
     completed_integrator_step: "fmi3CompletedIntegratorStep" => fn(Component, bool, *mut bool, *mut bool) -> Status;
     set_time: "fmi3SetTime" => fn(Component, f64) -> Status;

@@ -48,6 +48,11 @@ pub(super) struct RawCs {
     pub(super) serialize_state: Option<String>,
     #[serde(rename = "@providesDirectionalDerivative")]
     pub(super) directional: Option<String>,
+    /// FMI 3's hasEventMode and mightReturnEarlyFromDoStep (filled in by the FMI 3 reader).
+    #[serde(skip)]
+    pub(super) event_mode: Option<String>,
+    #[serde(skip)]
+    pub(super) early_return: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]

@@ -5,7 +5,7 @@
 //! held over each communication step. A failure after the start keeps the rows recorded so far.
 
 use super::description::{Kind, ModelDescription, Variable};
-use super::instance::{Fmu, Instance, Interface};
+use super::instance::{Fmu, Instance, Interface, StepEnd};
 use super::me_run::Solver;
 use super::record::{Inputs, isclose};
 pub use super::record::{Outcome, Results};
@@ -41,6 +41,9 @@ pub struct Options {
     /// Model Exchange: the width in time to which a state event is located \[s\] (default
     /// 1e-10 s).
     pub event_tolerance: Option<f64>,
+    /// FMI 3 Co-Simulation: instantiate with eventModeUsed (and earlyReturnAllowed where the FMU
+    /// might return early), and handle the FMU's events in event mode.
+    pub event_mode: bool,
 }
 
 /// The Model Exchange solver to use.
@@ -370,10 +373,23 @@ pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), Import
         return simulate_me(fmu, o, &run);
     }
     let variable_step = md.co_simulation()?.variable_step;
-    let mut inst = fmu.instantiate(&md.model_name, false, false)?;
+    let mut inst = if o.event_mode {
+        fmu.instantiate_event_mode(&md.model_name)?
+    } else {
+        fmu.instantiate(&md.model_name, false, false)?
+    };
     inst.setup_experiment_with(start, Some(stop), o.tolerance)?;
     enter_initialization(&mut inst, &starts, inputs.as_ref(), start)?;
     inst.exit_initialization_mode()?;
+    // With event mode, the FMU leaves initialisation in event mode.
+    if o.event_mode
+        && let Some(note) = settle_events(&mut inst, start)?
+    {
+        let mut results = Results::new(&recorded);
+        results.record(&mut inst, &recorded, start)?;
+        inst.terminate()?;
+        return Ok((results, Outcome::Ended(note)));
+    }
 
     let mut results = Results::new(&recorded);
     results.record(&mut inst, &recorded, start)?;
@@ -424,7 +440,15 @@ fn cs_steps(
         if let Some(i) = inputs {
             i.apply(inst, time)?;
         }
-        if let Some(last) = inst.do_step_or_end(time, next - time)? {
+        let step = if o.event_mode {
+            inst.do_step_events(time, next - time)?
+        } else {
+            StepEnd {
+                ended: inst.do_step_or_end(time, next - time)?,
+                ..StepEnd::default()
+            }
+        };
+        if let Some(last) = step.ended {
             progress.done();
             // The FMU's values where it stopped, if that is past the last row.
             if last > time && !isclose(last, time) {
@@ -439,8 +463,23 @@ fn cs_steps(
                 last.min(next)
             )));
         }
-        time = next;
+        // Where the FMU returned early (at an event), the next step starts there.
+        time = step
+            .early
+            .filter(|&t| t > time && t < next && !isclose(t, next))
+            .unwrap_or(next);
         results.record(inst, recorded, time)?;
+        if step.event {
+            // The event in event mode, with a row after it at the same time (as fmusim
+            // --event-mode-used records it).
+            let ended = handle_event(inst, time)?;
+            results.record(inst, recorded, time)?;
+            if let Some(note) = ended {
+                progress.done();
+                inst.terminate()?;
+                return Ok(Outcome::Ended(note));
+            }
+        }
         if isclose(time, regular) {
             n += 1;
         }
@@ -449,6 +488,26 @@ fn cs_steps(
     progress.done();
     inst.terminate()?;
     Ok(Outcome::Completed)
+}
+
+/// An event of a Co-Simulation instance in event mode: enter it, settle the discrete states,
+/// back to step mode; `Some(note)` when the FMU asked to terminate the simulation.
+fn handle_event(inst: &mut Instance, time: f64) -> Result<Option<String>, ImportError> {
+    inst.enter_event_mode()?;
+    settle_events(inst, time)
+}
+
+/// In event mode: the discrete-state update until it settles, then step mode.
+fn settle_events(inst: &mut Instance, time: f64) -> Result<Option<String>, ImportError> {
+    let info = inst.event_iteration(super::me_run::MAX_EVENT_ROUNDS)?;
+    if info.terminate_simulation != 0 {
+        return Ok(Some(format!(
+            "{} asked to terminate the simulation at t = {time} s (an event)",
+            inst.name
+        )));
+    }
+    inst.enter_step_mode()?;
+    Ok(None)
 }
 
 /// What a Model Exchange run shares with the Co-Simulation one: the times, the recorded
