@@ -1,18 +1,26 @@
 #!/usr/bin/env bash
-# Build the C test FMUs (Oscillator.fmu from oscillator.c and oscillator.xml, Tank.fmu from
-# tank.c and tank.xml, Recharge.fmu from recharge.c and recharge.xml) with gcc against the FMI 2.0 headers shipped in fmpy; prints each path.
-# Usage: tests/c_fmu/build.sh OUT_DIR [FMI_HEADER_DIR]
+# Build the C test FMUs with gcc against the FMI headers in tests/c_fmu/fmi2 and fmi3 (the
+# Modelica Association's, BSD, with their licence): Oscillator.fmu, Tank.fmu and Recharge.fmu
+# (FMI 2.0, from <model>.c and <model>.xml) and Types3.fmu (FMI 3.0, from types3.c and
+# types3.xml); prints each path. Needs nothing but gcc and Python 3 (for the zip).
+# Usage: tests/c_fmu/build.sh OUT_DIR
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-out="$1"
-inc="${2:-$(cd "$here/../.." && .venv/bin/python -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')}"
+out="${1:?usage: tests/c_fmu/build.sh OUT_DIR}"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
-for model in Oscillator Tank Recharge; do
+fmi2_platform=linux64
+fmi3_platform="$(uname -m)-linux"
+for model in Oscillator Tank Recharge Types3; do
     src="$(echo "$model" | tr '[:upper:]' '[:lower:]')"
+    if [ "$model" = Types3 ]; then
+        inc="$here/fmi3"; platform="$fmi3_platform"
+    else
+        inc="$here/fmi2"; platform="$fmi2_platform"
+    fi
     work="$(mktemp -d)"
-    mkdir -p "$work/binaries/linux64"
-    gcc -shared -fPIC -O2 -Wall -Wextra -Werror -I "$inc" -o "$work/binaries/linux64/$model.so" \
+    mkdir -p "$work/binaries/$platform"
+    gcc -shared -fPIC -O2 -Wall -Wextra -Werror -I "$inc" -o "$work/binaries/$platform/$model.so" \
         "$here/$src.c" -lm
     cp "$here/$src.xml" "$work/modelDescription.xml"
     (cd "$work" && rm -f "$out/$model.fmu" && python3 -c "

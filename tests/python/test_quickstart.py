@@ -24,10 +24,10 @@ START = "<!-- quick start"
 END = "<!-- end of quick start -->"
 
 
-def quick_start_commands():
-    """The commands of the README's quick-start block, comments stripped, the clone first."""
-    text = (ROOT / "README.md").read_text()
-    block = text[text.index(START):text.index(END)]
+def block_commands(page, start, end):
+    """The commands of a page's marked shell block, comments stripped."""
+    text = (ROOT / page).read_text()
+    block = text[text.index(start):text.index(end)]
     body = re.search(r"```sh\n(.*?)```", block, re.S).group(1)
     lines = []
     for line in body.splitlines():
@@ -35,6 +35,11 @@ def quick_start_commands():
         if code:
             lines.append(code)
     return lines
+
+
+def quick_start_commands():
+    """The commands of the README's quick-start block, the clone first."""
+    return block_commands("README.md", START, END)
 
 
 def run(cmd, cwd, env):
@@ -114,3 +119,23 @@ def test_the_demo_takes_built_in_cases_and_relative_case_files(clone):
     assert (repo / "demo-output" / "popup.png").stat().st_size > 0
     assert json.loads((repo / "demo-output" / "popup.json").read_text())["case"] == "my-popup"
     assert (repo / "fmu" / "NpsAuvInverse-my-popup.fmu").is_file()
+
+
+def test_the_plant_example_runs_as_the_guide_says(clone):
+    """docs/guide/plants.md's example, its commands read from the page, in the fresh clone after
+    the quick start: the C test FMUs built with gcc alone, the tank filled by the inverse, and
+    NpsAuv.fmu as a plant."""
+    repo, env, _ = clone
+    commands = block_commands("docs/guide/plants.md", "<!-- plant example",
+                              "<!-- end of plant example -->")
+    assert commands[0].startswith("tests/c_fmu/build.sh fmu"), commands
+    outputs = [run(c, repo, env) for c in commands]
+    assert (repo / "fmu" / "Tank.fmu").is_file()
+    assert "on plant Tank (model-exchange" in outputs[1], outputs[1]
+    t = read_csv(repo / "tank.csv")
+    assert t["time"][-1] == pytest.approx(60.0)
+    # The level follows its smooth step from 1 to 2 m (within the loop's error, 7.4e-3 m).
+    assert abs(t["h"][-1] - 2.0) < 0.01 and abs(t["h"][0] - 1.0) < 0.01
+    assert json.loads((repo / "tank.json").read_text())["case"] == "tank-fill"
+    assert (repo / "tank.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "on plant NpsAuv (model-exchange, 12 states" in outputs[2], outputs[2]
