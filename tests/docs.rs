@@ -1,5 +1,7 @@
 //! The README and docs/ stand on their own: every relative link resolves to a file of the
-//! repository, nothing points outside it, and the pages the README promises exist.
+//! repository (and its #anchor to a heading there), nothing points outside it, the pages the
+//! README promises exist, and the README stays an entry page (at most 3,000 words, the paper and
+//! the test command in its first 60 lines, a link to every guide page).
 
 use std::path::{Path, PathBuf};
 
@@ -7,14 +9,44 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn pages() -> Vec<PathBuf> {
     let mut v = vec![Path::new(ROOT).join("README.md")];
-    for e in std::fs::read_dir(Path::new(ROOT).join("docs")).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "md") {
-            v.push(p);
-        }
-    }
+    v.extend(md_files("docs"));
+    v.extend(md_files("docs/guide"));
     v.sort();
     v
+}
+
+/// The .md files of a folder of the repository.
+fn md_files(dir: &str) -> Vec<PathBuf> {
+    std::fs::read_dir(Path::new(ROOT).join(dir))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .collect()
+}
+
+/// The anchors of a Markdown page's headings, as GitHub makes them (lower case, spaces to
+/// hyphens, other punctuation dropped), outside code blocks.
+fn anchors(text: &str) -> Vec<String> {
+    let mut fence = false;
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.starts_with("```") {
+            fence = !fence;
+        }
+        if fence || !line.starts_with('#') {
+            continue;
+        }
+        let title = line.trim_start_matches('#').trim();
+        out.push(
+            title
+                .to_lowercase()
+                .chars()
+                .filter(|c| c.is_alphanumeric() || *c == ' ' || *c == '-' || *c == '_')
+                .map(|c| if c == ' ' { '-' } else { c })
+                .collect(),
+        );
+    }
+    out
 }
 
 /// The targets of the Markdown links `[text](target)` in `text`.
@@ -49,6 +81,16 @@ fn every_link_resolves_inside_the_repository() {
             let resolved = path
                 .canonicalize()
                 .unwrap_or_else(|_| panic!("{}: link {target} leads nowhere", page.display()));
+            if let Some((_, anchor)) = target.split_once('#')
+                && file.ends_with(".md")
+            {
+                let there = anchors(&std::fs::read_to_string(&resolved).unwrap());
+                assert!(
+                    there.iter().any(|a| a == anchor),
+                    "{}: link {target}: no heading '#{anchor}' there (its anchors: {there:?})",
+                    page.display()
+                );
+            }
             assert!(
                 resolved.starts_with(&root),
                 "{}: link {target} leads outside the repository",
@@ -88,5 +130,29 @@ fn the_readme_points_to_the_model_the_method_and_the_fmu_variables() {
             "README does not link {page}"
         );
         assert!(Path::new(ROOT).join(page).is_file(), "{page} is missing");
+    }
+}
+
+#[test]
+fn the_readme_is_an_entry_page() {
+    let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap();
+    let words = readme.split_whitespace().count();
+    assert!(words <= 3000, "README.md has {words} words; at most 3,000 (the rest goes to docs/guide/)");
+    let head: String = readme.lines().take(60).collect::<Vec<_>>().join("\n");
+    for must in [
+        "Murray-Smith",
+        "Inverse Simulation and Analysis of Underwater Vehicle Dynamics Using",
+        "Mathematical and Computer Modelling of Dynamical Systems",
+        "scripts/test",
+        "scripts/demo",
+    ] {
+        assert!(head.contains(must), "README's first 60 lines lack '{must}'");
+    }
+    for page in md_files("docs/guide") {
+        let name = page.file_name().unwrap().to_str().unwrap();
+        assert!(
+            readme.contains(&format!("](docs/guide/{name}")),
+            "README does not link docs/guide/{name}"
+        );
     }
 }
