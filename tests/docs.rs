@@ -156,3 +156,39 @@ fn the_readme_is_an_entry_page() {
         );
     }
 }
+
+#[test]
+fn every_sample_session_prints_what_the_command_prints() {
+    // A code block line `$ invsim ARGS` and the lines after it, up to the block's end, are the
+    // command's output as a page shows it: they must be what invsim prints now.
+    let mut checked = 0;
+    for page in pages() {
+        let text = std::fs::read_to_string(&page).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        for (i, line) in lines.iter().enumerate() {
+            let Some(args) = line.strip_prefix("$ invsim ") else {
+                continue;
+            };
+            let shown: Vec<&str> = lines[i + 1..]
+                .iter()
+                .take_while(|l| !l.starts_with("```") && !l.starts_with("$ "))
+                .copied()
+                .collect();
+            let out = std::process::Command::new(env!("CARGO_BIN_EXE_invsim"))
+                .args(args.split_whitespace())
+                .current_dir(ROOT)
+                .output()
+                .unwrap();
+            let printed = String::from_utf8_lossy(&out.stdout);
+            let printed: Vec<&str> = printed.lines().collect();
+            assert_eq!(
+                printed,
+                shown,
+                "{}: the sample of `invsim {args}` is not what it prints",
+                page.display()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 2, "only {checked} sample sessions found");
+}
