@@ -318,6 +318,75 @@ fn inverse_set_overrides_and_errors() {
     let (code, stdout, _) = invsim(&["inverse", "--list"]);
     assert_eq!(code, 0);
     assert_eq!(stdout.lines().count(), invsim::case::builtin::NAMES.len());
+    // The descriptions in one column (after the longest name, paper-5.2a-guided).
+    let columns: Vec<usize> = stdout
+        .lines()
+        .map(|l| {
+            l.find("Section")
+                .unwrap_or_else(|| panic!("no description in {l}"))
+        })
+        .collect();
+    assert!(columns.iter().all(|&c| c == columns[0]), "{stdout}");
+}
+
+#[test]
+fn time_settings_are_checked_where_the_user_gave_them() {
+    let d = tmpdir("times");
+    // In a case file: the file, the line and the field.
+    let case = d.join("neg.json");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/cases/paper-5.1a.json"
+    ))
+    .unwrap()
+    .replacen('{', "{\n  \"step\": -0.01,", 1);
+    fs::write(&case, &text).unwrap();
+    let (code, _, stderr) = invsim(&["inverse", case.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains(&format!(
+            "{}:2: step: step = -0.01: expected a finite number of seconds > 0",
+            case.display()
+        )),
+        "{stderr}"
+    );
+    let text = text.replacen("\"step\": -0.01", "\"stop_time\": -5, \"step\": 0.01", 1);
+    fs::write(
+        &case,
+        text.replace("\"stop_time\": 60", "\"interval\": 0.1"),
+    )
+    .unwrap();
+    let (code, _, stderr) = invsim(&["inverse", case.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains(":2: stop_time: stop_time = -5: expected a time after start_time = 0 s"),
+        "{stderr}"
+    );
+    // On the command line a negative number is a value, not an option: the same check, not
+    // clap's tip to write `-- -1`.
+    for args in [
+        &["inverse", "paper-5.1a", "--step", "-1"][..],
+        &["analyse", "paper-5.1a", "--step", "-1"][..],
+    ] {
+        let (code, _, stderr) = invsim(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(!stderr.contains("tip:"), "{args:?}: {stderr}");
+        assert!(stderr.contains("-1"), "{args:?}: {stderr}");
+    }
+    let (_, _, stderr) = invsim(&["inverse", "paper-5.1a", "--step", "-1"]);
+    assert!(
+        stderr.contains("step = -1: expected a finite number of seconds > 0"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn help_says_what_the_commands_take_and_make() {
+    let (_, cosim, _) = invsim(&["cosim", "--help"]);
+    assert!(cosim.contains("JSON system file"), "{cosim}");
+    let (_, top, _) = invsim(&["--help"]);
+    assert!(!top.contains("every platform's binary"), "{top}");
+    assert!(top.contains("scripts/cross-build"), "{top}");
 }
 
 #[test]

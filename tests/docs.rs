@@ -137,7 +137,10 @@ fn the_readme_points_to_the_model_the_method_and_the_fmu_variables() {
 fn the_readme_is_an_entry_page() {
     let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap();
     let words = readme.split_whitespace().count();
-    assert!(words <= 3000, "README.md has {words} words; at most 3,000 (the rest goes to docs/guide/)");
+    assert!(
+        words <= 3000,
+        "README.md has {words} words; at most 3,000 (the rest goes to docs/guide/)"
+    );
     let head: String = readme.lines().take(60).collect::<Vec<_>>().join("\n");
     for must in [
         "Murray-Smith",

@@ -389,11 +389,45 @@ impl Case {
             config,
             dir: dir.to_path_buf(),
         };
+        case.check_times()
+            .map_err(|(field, message)| at(vec![Step::Key(field.into())], message))?;
         if !plant {
             case.check_names()
                 .map_err(|(path, e)| at(path, e.to_string()))?;
         }
         Ok(case)
+    }
+
+    /// The run's times as a case file gives them: finite, a step and an interval > 0, the stop
+    /// after the start; else the field and what is wrong.
+    fn check_times(&self) -> Result<(), (&'static str, String)> {
+        let f = &self.file;
+        for (field, value, positive) in [
+            ("start_time", f.start_time, false),
+            ("stop_time", f.stop_time, false),
+            ("step", f.step, true),
+            ("interval", f.interval, true),
+        ] {
+            if !value.is_finite() || (positive && value <= 0.0) {
+                return Err((
+                    field,
+                    format!(
+                        "{field} = {value}: expected a finite number of seconds{}",
+                        if positive { " > 0" } else { "" }
+                    ),
+                ));
+            }
+        }
+        if f.stop_time <= f.start_time {
+            return Err((
+                "stop_time",
+                format!(
+                    "stop_time = {}: expected a time after start_time = {} s",
+                    f.stop_time, f.start_time
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Every loop's output and actuator, and every initial state and input, is a name the

@@ -9,6 +9,7 @@ use invsim::model::AuvConfig;
 use invsim::model::auv::{INPUT_NAMES, STATE_NAMES};
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct AnalyseArgs {
     /// A built-in case or a case file.
     #[arg(value_name = "CASE")]
@@ -32,6 +33,7 @@ pub struct AnalyseArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct PairingArgs {
     /// Straight-run speed of the trim [m/s].
     #[arg(long, value_name = "V", default_value_t = 3.0)]

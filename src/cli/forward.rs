@@ -12,6 +12,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct ForwardArgs {
     /// Input history: a `time` column [s] and any of delta_r, delta_s, delta_bp, delta_bs [rad],
     /// n [rad/s], B [N]; each value holds until the next row.

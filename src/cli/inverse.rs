@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct InverseArgs {
     /// A built-in case (paper-4.1, paper-4.2, paper-4.3, paper-5.1a, paper-5.1b, paper-5.1b-rate,
     /// paper-5.1-sweep, paper-5.2a, paper-5.2a-guided, paper-5.2b, paper-5.2b-rate, paper-5.3;
@@ -136,9 +137,11 @@ pub fn column_name(name: &str, unit: &str) -> String {
 
 pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     if a.list {
+        // The descriptions in one column, after the longest name.
+        let width = builtin::NAMES.iter().map(|n| n.len()).max().unwrap_or(0);
         for name in builtin::NAMES {
             let c = Case::load(name)?;
-            println!("{name:<16} {}", c.file.description);
+            println!("{name:<width$}  {}", c.file.description);
         }
         return Ok(());
     }

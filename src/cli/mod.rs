@@ -26,11 +26,11 @@ enum Command {
     Forward(forward::ForwardArgs),
     /// Run an inverse simulation case: find the actuator histories that fly a manoeuvre.
     Inverse(inverse::InverseArgs),
-    /// Build the FMUs NpsAuv.fmu (Co-Simulation and Model Exchange) and NpsAuvInverse.fmu (Co-Simulation), FMI 2.0 or (--fmi 3) FMI 3.0, with every platform's binary built.
+    /// Build the FMUs NpsAuv.fmu (Co-Simulation and Model Exchange) and NpsAuvInverse.fmu (Co-Simulation), FMI 2.0 or (--fmi 3) FMI 3.0, with this host's binary and those of the other platforms scripts/cross-build has built.
     Export(export::ExportArgs),
     /// Run any FMI 2.0 or 3.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (RK4 or Dormand-Prince, with state, time and step events), and write its outputs.
     Simulate(simulate::SimulateArgs),
-    /// Run a system of connected FMUs from an .ssp, .ssd or OspSystemStructure.xml.
+    /// Run a system of connected FMUs from an .ssp, .ssd, OspSystemStructure.xml or JSON system file.
     Cosim(simulate::CosimArgs),
     /// Linearise a case's closed loop: eigenvalues, the largest stable step and gains.
     Analyse(analyse::AnalyseArgs),
@@ -42,7 +42,6 @@ enum Command {
     Params(params::ParamsArgs),
 }
 
-/// Run a parsed command line.
 /// Every `--set NAME=VALUE` of a command, split and trimmed (one parser for all commands), or
 /// an error naming the item without `=`.
 pub(crate) fn set_pairs(sets: &[String]) -> Result<Vec<(String, String)>, String> {
@@ -66,6 +65,7 @@ pub(crate) fn apply_sets(
     Ok(())
 }
 
+/// Run a parsed command line.
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
         Command::Forward(a) => forward::run(a),

@@ -13,6 +13,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct SimulateArgs {
     /// The FMU (FMI 2.0 or 3.0, Co-Simulation or Model Exchange; this host's binary). An FMU that ends the simulation early ends the run with its result and a note;
     /// after a failure the rows so far are still written to --out.
@@ -75,6 +76,7 @@ pub struct SimulateArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub struct CosimArgs {
     /// The system: an .ssp, a SystemStructure.ssd, an OspSystemStructure.xml, or a JSON system
     /// file ({"components": [{"name": .., "fmu": ..}], "connections": ["a.y -> b.u"]}).
