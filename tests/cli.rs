@@ -456,20 +456,106 @@ fn inverse_runs_a_case_file_and_a_sweep() {
         (row25[0] - 2.5).abs() < 1e-9 && (row25[col] - 0.025).abs() < 1e-12,
         "{row25:?}"
     );
-    // The sweep: one row per peak pitch.
+    // The sweep case: one row per peak pitch, the same table and CSV as `invsim sweep` of
+    // the same values.
     let out = d.join("sweep.csv");
     let (code, stdout, stderr) =
         invsim(&["inverse", "paper-5.1-sweep", "--out", out.to_str().unwrap()]);
     assert_eq!(code, 0, "{stderr}");
-    assert!(stdout.contains("rise"), "{stdout}");
-    let text = fs::read_to_string(out).unwrap();
+    let text = fs::read_to_string(&out).unwrap();
     assert_eq!(text.lines().count(), 7);
     assert!(
         text.lines()
             .next()
             .unwrap()
-            .starts_with("loop3_peak_deg,rise_m")
+            .starts_with("loop3_peak_deg,diverged,diverged_at_s,diverged_loop,"),
+        "{text}"
     );
+    let out2 = d.join("sweep2.csv");
+    let (code, stdout2, stderr) = invsim(&[
+        "sweep",
+        "paper-5.1-sweep",
+        "--vary",
+        "loop3_peak=10deg:60deg:6",
+        "--out",
+        out2.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    // The same columns (the values agree to round-off: the grid's 20 deg is 10 + 10 deg).
+    let other = fs::read_to_string(&out2).unwrap();
+    assert_eq!(text.lines().next(), other.lines().next());
+    assert_eq!(text.lines().count(), other.lines().count());
+    // The table, after the line that times the sweep.
+    let table = |s: &str| -> Vec<String> {
+        s.lines()
+            .skip_while(|l| !l.contains("manoeuvres in"))
+            .skip(1)
+            .filter(|l| !l.starts_with("wrote "))
+            .map(str::to_string)
+            .collect()
+    };
+    assert_eq!(table(&stdout), table(&stdout2), "{stdout}\n{stdout2}");
+    assert!(stdout.contains("rise [m]"), "{stdout}");
+}
+
+#[test]
+fn a_sweep_says_why_a_point_diverged_and_marks_it_on_the_plot() {
+    let d = tmpdir("sweep-diverged");
+    let (out, plot) = (d.join("env.csv"), d.join("env.png"));
+    // At 5 m/s the surge loop's gain of 1e5 is unstable at the 0.01 s step (invsim analyse).
+    let (code, stdout, stderr) = invsim(&[
+        "sweep",
+        "paper-5.1a",
+        "--vary",
+        "loop3_peak=40deg:60deg:2",
+        "--vary",
+        "loop1_value=4:5:2",
+        "--out",
+        out.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let why: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.starts_with("diverged at "))
+        .collect();
+    assert!(!why.is_empty(), "{stdout}");
+    for l in &why {
+        assert!(
+            l.contains("the closed loop became unstable at t = ") && l.contains("loop 1 (u -> n)"),
+            "{l}"
+        );
+    }
+    // Every 5 m/s point diverges (the surge loop is unstable there).
+    for peak in ["40", "60"] {
+        assert!(
+            why.iter()
+                .any(|l| l.starts_with(&format!("diverged at theta peak = {peak} deg, u = 5 m/s:"))),
+            "{stdout}"
+        );
+    }
+    let csv = fs::read_to_string(&out).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let (dv, at, lp) = (
+        header.iter().position(|h| *h == "diverged").unwrap(),
+        header.iter().position(|h| *h == "diverged_at_s").unwrap(),
+        header.iter().position(|h| *h == "diverged_loop").unwrap(),
+    );
+    let mut diverged = 0;
+    for line in csv.lines().skip(1) {
+        let c: Vec<&str> = line.split(',').collect();
+        if c[dv] == "1.0" {
+            diverged += 1;
+            let t: f64 = c[at].parse().unwrap();
+            assert!(t > 0.0 && t < 60.0, "{line}");
+            assert_eq!(c[lp], "1.0", "{line}");
+        } else {
+            assert!(c[at].is_empty() && c[lp].is_empty(), "{line}");
+        }
+    }
+    assert_eq!(diverged, why.len());
+    assert!(fs::read(&plot).unwrap().starts_with(b"\x89PNG"));
 }
 
 #[test]
@@ -586,7 +672,7 @@ fn sweep_is_full_factorial_deterministic_and_matches_single_runs() {
     assert_eq!(code, 2, "{stderr}");
     assert!(stdout.is_empty(), "{stdout}");
     assert!(
-        stderr.contains("--figure rice: not a column of this sweep; expected one of loop3_peak_deg, diverged, n_max_abs_rpm"),
+        stderr.contains("--figure rice: not a column of this sweep; expected one of loop3_peak_deg, diverged, diverged_at_s, diverged_loop, n_max_abs_rpm"),
         "{stderr}"
     );
 }

@@ -578,102 +578,24 @@ fn run_sweep(
     name: &str,
     values: &[f64],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let (f, unit) = setting_display(case, name);
-    let mut rows = Vec::new();
-    let mut summaries = Vec::new();
+    // The same grid run, table, CSV and envelope plot as `invsim sweep CASE --vary NAME=...`.
     if !a.quiet {
         println!("{}: {}", case.file.name, case.file.description);
-        println!(
-            "{:>12} {:>8} {:>14} {:>16} {:>16}",
-            format!("{name} [{unit}]"),
-            "rise [m]",
-            "max |ds| [deg]",
-            "ds first at lim",
-            "ds at limit [s]"
-        );
     }
-    for &v in values {
-        let mut c = case.clone();
-        c.set(name, &v.to_string())?;
-        let (_, s) = run_case(&c)?;
-        let ds = s.actuators.get("delta_s");
-        let first = ds.and_then(|d| d.first_at_limit).unwrap_or(f64::NAN);
-        let at = ds.map_or(0.0, |d| d.seconds_at_limit);
-        let rise = s.figures["rise_m"];
-        let mds = s.figures["max_abs_delta_s_deg"];
-        if !a.quiet {
-            println!(
-                "{:>12.3} {:>8.2} {:>14.2} {:>16} {:>16.2}",
-                v * f,
-                rise,
-                mds,
-                if first.is_nan() {
-                    "-".to_string()
-                } else {
-                    format!("{first:.2} s")
-                },
-                at
-            );
-        }
-        rows.push(vec![v * f, rise, mds, first, at]);
-        summaries.push(s);
-    }
-    if let Some(p) = &a.out {
-        let col = column_name(name, &unit);
-        write_table(
-            p,
-            &[
-                col.as_str(),
-                "rise_m",
-                "max_abs_delta_s_deg",
-                "delta_s_first_at_limit_s",
-                "delta_s_at_limit_s",
-            ],
-            rows.iter().map(|r| r.as_slice()),
-        )?;
-    }
+    let axes = [super::sweep::Axis {
+        name: name.to_string(),
+        values: values.to_vec(),
+    }];
+    let o = super::sweep::GridRun {
+        out: a.out.as_deref(),
+        plot: a.plot.as_deref(),
+        figure: "rise_m",
+        threads: None,
+        summaries: a.summary.is_some(),
+    };
+    let summaries = super::sweep::sweep_grid(case.clone(), &axes, &o)?;
     if let Some(p) = &a.summary {
         write_json(p, &summaries)?;
-    }
-    if let Some(p) = &a.plot {
-        let x: Vec<f64> = rows.iter().map(|r| r[0]).collect();
-        let panels = vec![
-            Panel {
-                title: "rise against the swept value".into(),
-                y_label: "rise [m]".into(),
-                lines: vec![Line {
-                    label: "rise".into(),
-                    values: rows.iter().map(|r| r[1]).collect(),
-                    secondary: false,
-                }],
-                ..Panel::default()
-            },
-            Panel {
-                title: "largest stern-plane angle".into(),
-                y_label: "max |delta_s| [deg]".into(),
-                lines: vec![
-                    Line {
-                        label: "max |delta_s|".into(),
-                        values: rows.iter().map(|r| r[2]).collect(),
-                        secondary: false,
-                    },
-                    Line {
-                        label: "limit".into(),
-                        values: vec![case.config.actuators.max[1].to_degrees(); rows.len()],
-                        secondary: true,
-                    },
-                ],
-                ..Panel::default()
-            },
-        ];
-        render(
-            p,
-            &format!("{}: {}", case.file.name, case.file.description),
-            &format!("{name} [{unit}]"),
-            &x,
-            &panels,
-            2,
-        )?;
     }
     Ok(())
 }

@@ -44,9 +44,28 @@ pub struct SweepArgs {
     threads: Option<usize>,
 }
 
-struct Axis {
-    name: String,
-    values: Vec<f64>,
+/// One varied setting and its values (SI).
+pub(crate) struct Axis {
+    pub name: String,
+    pub values: Vec<f64>,
+}
+
+/// What a grid run writes and how it runs.
+pub(crate) struct GridRun<'a> {
+    pub out: Option<&'a std::path::Path>,
+    pub plot: Option<&'a std::path::Path>,
+    /// The figure the envelope plot shows (a result column's name).
+    pub figure: &'a str,
+    pub threads: Option<usize>,
+    /// Keep each manoeuvre's summary (None for a diverged or plant one).
+    pub summaries: bool,
+}
+
+/// A diverged manoeuvre: when, which loop (1-based), and the whole message.
+struct Divergence {
+    time: f64,
+    loop_number: f64,
+    message: String,
 }
 
 fn parse_axis(spec: &str) -> Result<Axis, String> {
@@ -91,7 +110,8 @@ struct Column {
     factor: f64,
 }
 
-/// The result columns a case's sweep writes, in order: `diverged`; per loop actuator its
+/// The result columns a case's sweep writes, in order: `diverged` (1 or 0), `diverged_at_s` and
+/// `diverged_loop` (when, and the loop the divergence watch names; empty otherwise); per loop actuator its
 /// largest magnitude, seconds at a limit and first time there; per loop its largest error; the
 /// case figures. Known before any run, so a wrong --figure is refused at once.
 fn result_columns(case: &Case) -> Vec<Column> {
@@ -100,7 +120,11 @@ fn result_columns(case: &Case) -> Vec<Column> {
         heading,
         factor,
     };
-    let mut v = vec![col("diverged".into(), None, 1.0)];
+    let mut v = vec![
+        col("diverged".into(), None, 1.0),
+        col("diverged_at_s".into(), None, 1.0),
+        col("diverged_loop".into(), None, 1.0),
+    ];
     for l in &case.file.loops {
         let (f, u) = display(&l.actuator);
         let a = &l.actuator;
@@ -138,7 +162,11 @@ fn plant_columns(case: &Case) -> Vec<Column> {
         heading,
         factor: 1.0,
     };
-    let mut v = vec![col("diverged".into(), None)];
+    let mut v = vec![
+        col("diverged".into(), None),
+        col("diverged_at_s".into(), None),
+        col("diverged_loop".into(), None),
+    ];
     for l in &case.file.loops {
         let a = &l.actuator;
         v.push(col(format!("{a}_max_abs"), Some(format!("max |{a}|"))));
@@ -157,25 +185,37 @@ fn plant_columns(case: &Case) -> Vec<Column> {
 
 /// Whether a run failed by diverging ([`InverseError::Diverged`] anywhere in its error's chain):
 /// a result of the sweep (a point outside the envelope), not a failure of it.
-fn diverged(e: &(dyn std::error::Error + 'static)) -> bool {
+fn divergence(e: &(dyn std::error::Error + 'static)) -> Option<Divergence> {
     let mut cur = Some(e);
     while let Some(x) = cur {
-        if matches!(
-            x.downcast_ref::<InverseError>(),
-            Some(InverseError::Diverged { .. })
-        ) {
-            return true;
+        if let Some(
+            d @ InverseError::Diverged {
+                time, loop_name, ..
+            },
+        ) = x.downcast_ref::<InverseError>()
+        {
+            // "loop 3 (theta -> delta_s)": its number; NaN for a divergence of no one loop.
+            let loop_number = loop_name
+                .strip_prefix("loop ")
+                .and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next())
+                .and_then(|k| k.parse::<f64>().ok())
+                .unwrap_or(f64::NAN);
+            return Some(Divergence {
+                time: *time,
+                loop_number,
+                message: d.to_string(),
+            });
         }
         cur = x.source();
     }
-    false
+    None
 }
 
 /// A run's row from its summary, in SI, in the order of the columns: `diverged` (0), per loop
 /// its actuator's largest magnitude, time at its limit and first time there, each loop's largest
 /// error, then the named `figures`.
 fn summary_row(c: &Case, s: &Summary, figures: &[&str]) -> Vec<f64> {
-    let mut r = vec![0.0];
+    let mut r = vec![0.0, f64::NAN, f64::NAN];
     for l in &c.file.loops {
         let act = &s.actuators[l.actuator.as_str()];
         r.push(act.min.abs().max(act.max.abs()));
@@ -189,19 +229,27 @@ fn summary_row(c: &Case, s: &Summary, figures: &[&str]) -> Vec<f64> {
     r
 }
 
-/// A diverging grid point's row: a result too, with `diverged` = 1 and no figures (NaN).
-fn diverged_row(n: usize) -> Vec<f64> {
+/// A diverging grid point's row: a result too, with `diverged` = 1, when and in which loop,
+/// and no figures (NaN).
+fn diverged_row(n: usize, d: &Divergence) -> Vec<f64> {
     let mut r = vec![f64::NAN; n];
     r[0] = 1.0;
+    r[1] = d.time;
+    r[2] = d.loop_number;
     r
 }
 
-/// One plant case's row, in the order of [`plant_columns`].
-fn plant_row(c: &Case, n: usize) -> Result<Vec<f64>, String> {
+/// One manoeuvre's outcome: its row, its summary where kept, and why it diverged if it did.
+type Outcome = (Vec<f64>, Option<Summary>, Option<String>);
+
+/// One plant case's outcome, its row in the order of [`plant_columns`].
+fn plant_row(c: &Case, n: usize) -> Result<Outcome, String> {
     match super::plant::plant_run(c) {
-        Ok(res) => Ok(summary_row(c, &res.summary, &[])),
-        Err(e) if diverged(e.as_ref()) => Ok(diverged_row(n)),
-        Err(e) => Err(e.to_string()),
+        Ok(res) => Ok((summary_row(c, &res.summary, &[]), None, None)),
+        Err(e) => match divergence(e.as_ref()) {
+            Some(d) => Ok((diverged_row(n, &d), None, Some(d.message))),
+            None => Err(e.to_string()),
+        },
     }
 }
 
@@ -211,14 +259,32 @@ const TABLE_ROWS: usize = 40;
 pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
     let mut base = Case::load(&a.case)?;
     super::apply_sets(&mut base, &a.set)?;
-    base.file.sweep = None;
     let axes: Vec<Axis> = a
         .vary
         .iter()
         .map(|s| parse_axis(s))
         .collect::<Result<_, _>>()?;
+    let o = GridRun {
+        out: a.out.as_deref(),
+        plot: a.plot.as_deref(),
+        figure: &a.figure,
+        threads: a.threads,
+        summaries: false,
+    };
+    sweep_grid(base, &axes, &o).map(|_| ())
+}
+
+/// Run `base` at every point of the full-factorial grid of `axes` (in parallel), print the
+/// table and the reasons of the points that diverged, write OUT.csv and the envelope plot;
+/// returns each point's summary where `o.summaries` asks for them (the grid in row order).
+pub(crate) fn sweep_grid(
+    mut base: Case,
+    axes: &[Axis],
+    o: &GridRun,
+) -> Result<Vec<Option<Summary>>, Box<dyn std::error::Error>> {
+    base.file.sweep = None;
     // Check every name once before spending any time.
-    for ax in &axes {
+    for ax in axes {
         base.clone().set(&ax.name, &ax.values[0].to_string())?;
     }
     let plant = base.file.plant.is_some();
@@ -250,11 +316,11 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
         result_columns(&base)
     };
     names.extend(columns.iter().map(|c| c.name.clone()));
-    let figure = if a.plot.is_some() {
-        Some(names.iter().position(|n| n == &a.figure).ok_or_else(|| {
+    let figure = if o.plot.is_some() {
+        Some(names.iter().position(|n| n == o.figure).ok_or_else(|| {
             format!(
                 "--figure {}: not a column of this sweep; expected one of {}",
-                a.figure,
+                o.figure,
                 names.join(", ")
             )
         })?)
@@ -262,7 +328,7 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
         None
     };
     let mut grid: Vec<Vec<f64>> = vec![vec![]];
-    for ax in &axes {
+    for ax in axes {
         grid = grid
             .into_iter()
             .flat_map(|p| {
@@ -274,12 +340,12 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     let total = grid.len();
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(a.threads.unwrap_or(0))
+        .num_threads(o.threads.unwrap_or(0))
         .build()?;
     let done = AtomicUsize::new(0);
     let tty = std::io::stderr().is_terminal();
     let clock = Instant::now();
-    let results: Vec<Result<Vec<f64>, String>> = pool.install(|| {
+    let results: Vec<Result<Outcome, String>> = pool.install(|| {
         grid.par_iter()
             .map(|point| {
                 let mut c = base.clone();
@@ -287,15 +353,19 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
                     c.set(&ax.name, &v.to_string()).map_err(|e| e.to_string())?;
                 }
                 // In SI, in the order of result_columns; NaN where there is no value.
-                let row = if plant {
+                let outcome = if plant {
                     plant_row(&c, columns.len())?
                 } else {
                     match run_case(&c) {
-                        Ok((_, s)) => {
-                            summary_row(&c, &s, &["rise_m", "max_abs_y_m", "shaft_energy_J"])
-                        }
-                        Err(e) if diverged(e.as_ref()) => diverged_row(columns.len()),
-                        Err(e) => return Err(e.to_string()),
+                        Ok((_, s)) => (
+                            summary_row(&c, &s, &["rise_m", "max_abs_y_m", "shaft_energy_J"]),
+                            o.summaries.then_some(s),
+                            None,
+                        ),
+                        Err(e) => match divergence(e.as_ref()) {
+                            Some(d) => (diverged_row(columns.len(), &d), None, Some(d.message)),
+                            None => return Err(e.to_string()),
+                        },
                     }
                 };
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
@@ -305,7 +375,7 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
                         100.0 * n as f64 / total as f64
                     );
                 }
-                Ok(row)
+                Ok(outcome)
             })
             .collect()
     });
@@ -313,7 +383,15 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
         eprintln!();
     }
     let wall = clock.elapsed().as_secs_f64();
-    let rows: Vec<Vec<f64>> = results.into_iter().collect::<Result<_, _>>()?;
+    let outcomes: Vec<Outcome> = results.into_iter().collect::<Result<_, _>>()?;
+    let mut rows = Vec::with_capacity(total);
+    let mut summaries = Vec::with_capacity(total);
+    let mut reasons = Vec::with_capacity(total);
+    for (r, s, why) in outcomes {
+        rows.push(r);
+        summaries.push(s);
+        reasons.push(why);
+    }
     // Display units throughout: the varied settings as given (deg, rpm), the results likewise.
     let table: Vec<Vec<f64>> = grid
         .iter()
@@ -334,13 +412,33 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
         total as f64 / wall,
         pool.current_num_threads()
     );
-    print_table(&axes, &axis_display, &columns, &table);
-    if let Some(p) = &a.out {
+    print_table(axes, &axis_display, &columns, &table);
+    // Why each diverged point diverged (the table says only that it did).
+    let labels: Vec<String> = axes
+        .iter()
+        .map(|ax| setting_label(&base, &ax.name))
+        .collect();
+    for ((point, why), _) in grid.iter().zip(&reasons).zip(0..TABLE_ROWS) {
+        if let Some(why) = why {
+            let at: Vec<String> = point
+                .iter()
+                .zip(&labels)
+                .zip(&axis_display)
+                .map(|((v, l), (f, u))| {
+                    format!("{l} = {} {u}", tick_free(v * f))
+                        .trim_end()
+                        .to_string()
+                })
+                .collect();
+            println!("diverged at {}: {why}", at.join(", "));
+        }
+    }
+    if let Some(p) = o.out {
         let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
         write_table(p, &refs, table.iter().map(|r| r.as_slice()))?;
         println!("wrote {}", p.display());
     }
-    if let (Some(p), Some(fi)) = (&a.plot, figure) {
+    if let (Some(p), Some(fi)) = (o.plot, figure) {
         let na = axes.len();
         let sat: Vec<bool> = table
             .iter()
@@ -359,6 +457,13 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
             .map(|r| r[0])
             .collect();
         let groups = if na > 1 { axes[1].values.len() } else { 1 };
+        // Diverged points have no figure: marked by a cross on the plot's floor.
+        let floor = table
+            .iter()
+            .map(|r| r[fi])
+            .filter(|v| v.is_finite())
+            .fold(f64::INFINITY, f64::min);
+        let floor = if floor.is_finite() { floor } else { 0.0 };
         let mut lines = Vec::new();
         for g in 0..groups {
             let pick = |i: usize| {
@@ -370,13 +475,11 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
             };
             let label = if na > 1 {
                 let (f, u) = &axis_display[1];
-                format!(
-                    "{} = {} {u}",
-                    axes[1].name,
-                    tick_free(axes[1].values[g] * f)
-                )
+                format!("{} = {} {u}", labels[1], tick_free(axes[1].values[g] * f))
+                    .trim_end()
+                    .to_string()
             } else {
-                a.figure.clone()
+                o.figure.to_string()
             };
             let ys: Vec<f64> = (0..x.values.len()).map(|i| table[pick(i)][fi]).collect();
             let marks: Vec<f64> = (0..x.values.len())
@@ -406,23 +509,44 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
                     secondary: true,
                 });
             }
+            let crosses: Vec<f64> = (0..x.values.len())
+                .map(|i| {
+                    if table[pick(i)][na] == 1.0 {
+                        floor
+                    } else {
+                        f64::NAN
+                    }
+                })
+                .collect();
+            if crosses.iter().any(|v| v.is_finite()) {
+                let first = !lines.iter().any(|l: &Line| l.is_crosses());
+                lines.push(Line {
+                    label: if first {
+                        "x diverged (no figure)".into()
+                    } else {
+                        "x".into()
+                    },
+                    values: crosses,
+                    secondary: true,
+                });
+            }
         }
         // The figure as the table heads it ("max |delta_r| [deg]"), else its column name.
         let y_label = columns
             .iter()
-            .find(|c| c.name == a.figure)
+            .find(|c| c.name == o.figure)
             .and_then(|c| c.heading.clone())
-            .unwrap_or_else(|| a.figure.clone());
+            .unwrap_or_else(|| o.figure.to_string());
         let panels = vec![Panel {
-            title: format!("{y_label} against {}", x.name),
+            title: format!("{y_label} against {}", labels[0]),
             y_label,
             lines,
             ..Panel::default()
         }];
         let x_label = if ux.is_empty() {
-            x.name.clone()
+            labels[0].clone()
         } else {
-            format!("{} [{ux}]", x.name)
+            format!("{} [{ux}]", labels[0])
         };
         render(
             p,
@@ -434,7 +558,36 @@ pub fn run(a: SweepArgs) -> Result<(), Box<dyn std::error::Error>> {
         )?;
         println!("wrote {}", p.display());
     }
-    Ok(())
+    Ok(summaries)
+}
+
+/// A setting as a label a reader takes in at a glance: a loop's reference fields by the output
+/// they shape ("theta peak", "u" for a constant's value), its gains by the loop; other settings
+/// by name.
+fn setting_label(case: &Case, name: &str) -> String {
+    let Some(rest) = name.strip_prefix("loop") else {
+        return name.to_string();
+    };
+    let Some((k, field)) = rest.split_once('_') else {
+        return name.to_string();
+    };
+    let Some(l) = k
+        .parse::<usize>()
+        .ok()
+        .and_then(|k| case.file.loops.get(k.wrapping_sub(1)))
+    else {
+        return name.to_string();
+    };
+    let o = &l.output;
+    match field {
+        "value" => o.clone(),
+        "peak" | "start" | "duration" | "rate" => format!("{o} {field}"),
+        "size" => format!("{o} step size"),
+        "gain" | "rate_gain" | "integral_gain" | "sign" => {
+            format!("loop {k} ({o}) {}", field.replace('_', " "))
+        }
+        _ => name.to_string(),
+    }
 }
 
 /// A grid value in display units as the user typed it: 40 deg, not 39.99999999999999 (rounded

@@ -19,9 +19,13 @@ pub struct Line {
 }
 
 impl Line {
-    /// Points marked by circles rather than joined (`markers` in the label's legend too).
+    /// Points marked by circles rather than joined (a label starting "o ", or just "o").
     pub fn is_markers(&self) -> bool {
-        self.label.starts_with('o')
+        self.label == "o" || self.label.starts_with("o ")
+    }
+    /// Points marked by crosses (a label starting "x ", or just "x").
+    pub fn is_crosses(&self) -> bool {
+        self.label == "x" || self.label.starts_with("x ")
     }
 }
 
@@ -173,6 +177,11 @@ pub fn render(
                 chart
                     .draw_series(pts.into_iter().map(|p| Circle::new(p, 5, mark)))
                     .map_err(|e| err(&e))?;
+            } else if l.is_crosses() {
+                let mark = RGBColor(0, 0, 0).stroke_width(2);
+                chart
+                    .draw_series(pts.into_iter().map(|p| Cross::new(p, 5, mark)))
+                    .map_err(|e| err(&e))?;
             } else {
                 chart
                     .draw_series(LineSeries::new(pts, style))
@@ -183,26 +192,42 @@ pub fn render(
         let (aw, _) = area.dim_in_pixel();
         let x = aw as i32 - LEGEND_W as i32;
         let mut y = 40;
-        let mut entries: Vec<(String, ShapeStyle, bool)> = panel
+        // (label, style, 'o' circle / 'x' cross / '-' line)
+        let mut entries: Vec<(String, ShapeStyle, char)> = panel
             .lines
             .iter()
             .zip(&styles)
-            .filter(|(l, _)| !l.label.is_empty() && l.label != "o")
+            .filter(|(l, _)| !l.label.is_empty() && l.label != "o" && l.label != "x")
             .map(|(l, s)| {
-                (
-                    l.label.strip_prefix("o ").unwrap_or(&l.label).to_string(),
-                    *s,
-                    l.is_markers(),
-                )
+                let kind = if l.is_markers() {
+                    'o'
+                } else if l.is_crosses() {
+                    'x'
+                } else {
+                    '-'
+                };
+                let text = if kind == '-' {
+                    l.label.clone()
+                } else {
+                    l.label[2..].to_string()
+                };
+                (text, *s, kind)
             })
             .collect();
         if !panel.shaded.is_empty() {
-            entries.push(("at its limit".into(), shade, false));
+            entries.push(("at its limit".into(), shade, '-'));
         }
-        for (text, style, markers) in entries {
-            if markers {
+        for (text, style, kind) in entries {
+            if kind == 'o' {
                 area.draw(&Circle::new((x + 9, y), 4, style))
                     .map_err(|e| err(&e))?;
+            } else if kind == 'x' {
+                area.draw(&Cross::new(
+                    (x + 9, y),
+                    4,
+                    RGBColor(0, 0, 0).stroke_width(2),
+                ))
+                .map_err(|e| err(&e))?;
             } else if style.filled {
                 area.draw(&Rectangle::new([(x, y - 5), (x + 18, y + 5)], style))
                     .map_err(|e| err(&e))?;
