@@ -78,7 +78,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// Where the model's equations are undefined for the given state and input (docs/model.md section 9).
+/// Where the model's equations are undefined for the given state and input (docs/model.md section 8).
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ModelError {
     #[error("{what} is undefined for {variable} = {value}")]

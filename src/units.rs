@@ -6,8 +6,14 @@ use crate::error::ParamError;
 pub use crate::error::time_text;
 use std::f64::consts::PI;
 
-/// Display units accepted as suffixes, with their factor to SI (value_SI = value * factor).
-pub const DISPLAY_UNITS: &[(&str, f64)] = &[("deg", PI / 180.0), ("rpm", 2.0 * PI / 60.0)];
+/// Display units accepted as suffixes, with their factor to SI (value_SI = value * factor); a
+/// rate's (per second) has the same factor as its quantity's.
+pub const DISPLAY_UNITS: &[(&str, f64)] = &[
+    ("deg/s", PI / 180.0),
+    ("rpm/s", 2.0 * PI / 60.0),
+    ("deg", PI / 180.0),
+    ("rpm", 2.0 * PI / 60.0),
+];
 
 /// Parse `text` as the value of `name`: a finite number, optionally followed by a display unit.
 pub fn parse_value(name: &str, text: &str) -> Result<f64, ParamError> {
@@ -19,7 +25,8 @@ pub fn parse_value(name: &str, text: &str) -> Result<f64, ParamError> {
     let v: f64 = num.parse().map_err(|_| ParamError::BadText {
         name: name.to_string(),
         text: text.to_string(),
-        expected: "a number in SI units, or with a unit suffix deg or rpm (e.g. 5deg, 1340rpm)"
+        expected: "a number in SI units, or with a unit suffix deg or rpm, per second for a \
+                   rate (e.g. 5deg, 1340rpm, 30deg/s, 100rpm/s)"
             .to_string(),
     })?;
     if !v.is_finite() {
@@ -129,7 +136,7 @@ pub fn display_units(unit: &str) -> &'static [(&'static str, f64)] {
     match unit {
         "rad" => &[("deg", DEG)],
         "rad/s" => &[("deg/s", DEG), ("rpm", RPM)],
-        "rad/s2" => &[("deg/s2", DEG)],
+        "rad/s2" => &[("deg/s2", DEG), ("rpm/s", RPM)],
         _ => &[],
     }
 }

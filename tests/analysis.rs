@@ -49,7 +49,7 @@ fn surge_gain_prediction_matches_the_nonlinear_runs() {
     let g = an.max_stable_gain[0].unwrap();
     // docs/method.md: the surge loop's fast pole is K M^-1_11 eta_p |Tnu| u at the trim, and RK4
     // at h is stable to |lambda h| = 2.7853. With M^-1_11 = 1.662e-4 (MSS classic's 4-digit
-    // inverse, docs/model.md section 7: within 3.5e-4 of the exact one), eta_p = 0.7,
+    // inverse, docs/model.md section 6: within 3.5e-4 of the exact one), eta_p = 0.7,
     // Tnu = rho D^3 alpha2 and the trim u0 = 4.998597 m/s:
     let pole_per_gain = 1.662e-4 * 0.7 * (1000.0 * 0.3_f64.powi(3) * 0.16) * 4.998597;
     let g_expected = 2.785293563 / (0.01 * pole_per_gain);

@@ -879,3 +879,30 @@ fn an_edited_copy_of_a_built_in_case_is_the_users_own_an_unedited_one_the_built_
     assert_eq!(name, "paper-5.1a");
     assert!(out.contains("the paper reports"), "{out}");
 }
+
+#[test]
+fn the_summary_gives_units_and_times_as_people_write_them() {
+    let d = tmpdir("summary-units");
+    let path = d.join("s.json");
+    let (code, _, stderr) = invsim(&[
+        "inverse",
+        "paper-5.1b",
+        "-q",
+        "--summary",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let text = fs::read_to_string(&path).unwrap();
+    let s: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // Each loop's error and each replay's deviation carry their unit (SI, as the values are).
+    for (k, unit) in [("loop1", "m/s"), ("loop2", "rad"), ("loop3", "rad")] {
+        assert_eq!(s["loops"][k]["unit"], unit, "{k}");
+        assert_eq!(s["replay_step"][k]["unit"], unit, "{k}");
+        assert_eq!(s["replay_interval"][k]["unit"], unit, "{k}");
+    }
+    // Times summed from steps as they are written: 15.43 s at the limit, not 15.429999999999994.
+    let ds = &s["actuators"]["delta_s"];
+    assert_eq!(ds["seconds_at_limit"].as_f64(), Some(15.43), "{ds}");
+    assert!(!text.contains("99999999"), "{text}");
+    assert!(!text.contains("00000000"), "{text}");
+}

@@ -59,7 +59,7 @@ fn rk4_converges_at_fourth_order() {
         ratio > 13.0 && ratio < 19.0,
         "error ratio {ratio} (e1 {e1}, e2 {e2})"
     );
-    // h = 0.01 s is converged (docs/model.md section 10: ~1e-13).
+    // h = 0.01 s is converged (docs/model.md section 9: ~1e-13).
     let d = (end(0.01) - end(0.005)).amax();
     assert!(d < 1e-9, "h=0.01 vs 0.005 differ by {d}");
 }

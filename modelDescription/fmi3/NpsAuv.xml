@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="NpsAuv" instantiationToken="{65fe34c0-5bf3-439e-791d-091e01bc59a3}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="NpsAuv" instantiationToken="{65413b49-18f4-1959-473b-10f8cd85e9c7}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="NpsAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="NpsAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -30,6 +30,7 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm/s" factor="9.549296585513721"/>
     </Unit>
     <Unit name="N/s">
       <BaseUnit kg="1" m="1" s="-3"/>
@@ -111,7 +112,7 @@
     <Float64 name="delta_bs_rate_max" valueReference="33" description="Rate limit of delta_bs (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     <Float64 name="delta_bs_dead_zone" valueReference="34" description="Dead-zone half-width on the delta_bs command (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     <Float64 name="n_max" valueReference="35" description="Amplitude limit of n: |n| &lt;= this" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" min="0.0" start="157.07963267948966"/>
-    <Float64 name="n_rate_max" valueReference="36" description="Rate limit of n (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" displayUnit="deg/s2" min="0.0" start="0.0"/>
+    <Float64 name="n_rate_max" valueReference="36" description="Rate limit of n (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" displayUnit="rpm/s" min="0.0" start="0.0"/>
     <Float64 name="n_dead_zone" valueReference="37" description="Dead-zone half-width on the n command (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" min="0.0" start="0.0"/>
     <Float64 name="B_rate_max" valueReference="38" description="Rate limit of B (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="N/s" min="0.0" start="0.0"/>
     <Float64 name="B_dead_zone" valueReference="39" description="Dead-zone half-width on the B command (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0.0" start="0.0"/>

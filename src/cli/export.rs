@@ -99,11 +99,12 @@ fn plant_inverse(
     );
     let p = invsim::package::build_fmu_version(d, fmi, libs, out, &file)?;
     println!(
-        "{} ({} for case {}, plant {} packed in its resources, GUID {})",
+        "{} ({} for case {}, plant {} packed in its resources, {} {})",
         p.display(),
         d.info.model_name,
         case.file.name,
         source.display(),
+        token_word(fmi),
         d.guid
     );
     Ok(p)
@@ -135,16 +136,14 @@ fn platform_libraries(
 ) -> Result<Vec<(String, PathBuf)>, Box<dyn std::error::Error>> {
     let built = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
     let host_time = built(host);
+    // Each other platform's binary, or why it is left out: not built, or older than this build.
+    let stale = std::cell::RefCell::new(Vec::new());
     let find = |platform: &str, file: &str| {
         let p = dir.join(platform).join(file);
         match (built(&p), host_time) {
             (Some(t), Some(h)) if t >= h => Some(p),
             (Some(_), _) => {
-                eprintln!(
-                    "export: {} is older than {}: not packed (run scripts/cross-build)",
-                    p.display(),
-                    host.display()
-                );
+                stale.borrow_mut().push(platform.to_string());
                 None
             }
             (None, _) => None,
@@ -172,17 +171,42 @@ fn platform_libraries(
                 found.unwrap_or_else(|| host.to_path_buf()),
             )),
             (_, Some(p)) => libs.push((platform.to_string(), p)),
-            (_, None) => missing.push(format!("{platform} (needs {needs})")),
+            (_, None) => missing.push((platform, needs)),
         }
     }
     if !missing.is_empty() {
+        // Not an error: the FMUs run on this host; the note says how to add the others.
+        let stale = stale.borrow();
+        let why: Vec<String> = missing
+            .iter()
+            .map(|(p, needs)| {
+                if stale.iter().any(|s| s == p) {
+                    format!("{p} (its binary is older than this build)")
+                } else {
+                    format!("{p} (needs {needs})")
+                }
+            })
+            .collect();
         eprintln!(
-            "export: not packed: {}; `scripts/cross-build` builds them into {}",
-            missing.join(", "),
+            "note: the FMUs carry {} only; `scripts/cross-build` adds {} (into {})",
+            libs.iter()
+                .map(|l| l.0.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+            why.join(", "),
             dir.display()
         );
     }
     Ok(libs)
+}
+
+/// What the version calls the description's identity: FMI 3's instantiationToken, FMI 2's GUID.
+fn token_word(fmi: invsim::package::Fmi) -> &'static str {
+    if fmi == invsim::package::Fmi::V3 {
+        "instantiationToken"
+    } else {
+        "GUID"
+    }
 }
 
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
@@ -222,9 +246,11 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
             let file = invsim::package::inverse_file_name(&case.file.name);
             let p = invsim::package::build_fmu_version(d, fmi, &libs, &a.out, &file)?;
             println!(
-                "{} (NpsAuvInverse for case {}, GUID {})",
+                "{} (NpsAuvInverse FMI {} for case {}, {} {})",
                 p.display(),
+                a.fmi,
                 case.file.name,
+                token_word(fmi),
                 d.guid
             );
             Ok(p)
@@ -245,11 +271,7 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
             p.display(),
             d.info.model_name,
             a.fmi,
-            if fmi == invsim::package::Fmi::V3 {
-                "instantiationToken"
-            } else {
-                "GUID"
-            },
+            token_word(fmi),
             d.guid
         );
     }

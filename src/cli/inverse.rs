@@ -7,7 +7,7 @@ use invsim::analysis::stability::max_stable_step_at;
 use invsim::case::{Case, builtin};
 use invsim::inverse::{InverseRun, replay};
 use invsim::io::csv::write_table;
-use invsim::model::auv::{INPUT_NAMES, INPUT_UNITS, OUTPUT_NAMES, STATE_NAMES};
+use invsim::model::auv::{INPUT_NAMES, INPUT_UNITS, OUTPUT_NAMES, STATE_NAMES, STATE_UNITS};
 use invsim::model::{AuvModel, Model};
 use invsim::report::plot::{Line, Panel, render};
 use invsim::report::summary::{Names, Summary, summarize};
@@ -272,6 +272,7 @@ pub fn run_case_with(
     let ri = replay(&model, &inv.loops, &run, settings, true)?;
     let names = Names {
         states: &STATE_NAMES,
+        state_units: &STATE_UNITS,
         inputs: &INPUT_NAMES,
         input_units: &INPUT_UNITS,
         limits: &model.actuators().max,

@@ -70,24 +70,35 @@ pub fn run(a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(name) = &a.case {
         return case_settings(name);
     }
+    // One column width for every section: the longest name.
+    let w = STATE_NAMES
+        .iter()
+        .map(|n| n.len())
+        .chain(AuvConfig::limit_names().iter().map(|n| n.len()))
+        .chain(COEFF_INFO.iter().map(|p| p.name.len()))
+        .max()
+        .unwrap_or(16)
+        .max("mass_matrix".len());
     println!("# Initial states (--set NAME=VALUE; default 0)");
     for (n, u) in STATE_NAMES.iter().zip(STATE_UNITS) {
-        println!("{n:<16} {:>12} {u}", 0.0);
+        println!("{n:<w$} {:>12} {u}", 0.0);
     }
     println!("\n# Options");
     println!(
-        "{:<16} {:>12} one of {}",
+        "{:<w$} {:>12} one of {}",
         "propulsion",
         Propulsion::default(),
         Propulsion::NAMES.join(", ")
     );
     println!(
-        "{:<16} {:>12} one of {}",
+        "{:<w$} {:>12} one of {}",
         "mass_matrix",
         MassMatrixKind::default(),
         MassMatrixKind::NAMES.join(", ")
     );
-    println!("\n# Actuator limits (rate_max and dead_zone: 0 = off)");
+    println!(
+        "\n# Actuator limits (SI, and in the unit they are usually given in; rate_max and dead_zone: 0 = off)"
+    );
     let cfg = AuvConfig::default();
     for name in AuvConfig::limit_names() {
         let i = INPUT_NAMES
@@ -96,18 +107,28 @@ pub fn run(a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
             .unwrap_or(0);
         let a = &cfg.actuators;
         let (v, unit) = if name.ends_with("_rate_max") {
-            (a.rate_max[i], format!("{}/s", INPUT_UNITS[i]))
+            (
+                a.rate_max[i],
+                format!("{}/s", INPUT_UNITS[i]).replace("rad/s/s", "rad/s2"),
+            )
         } else if name.ends_with("_dead_zone") {
             (a.dead_zone[i], INPUT_UNITS[i].to_string())
         } else {
             (a.max[i], INPUT_UNITS[i].to_string())
         };
-        println!("{name:<16} {v:>12.6} {unit}");
+        // The same display unit as the FMUs declare (deg, rpm, rpm/s).
+        let shown = invsim::export::tables::display_unit(&name, &unit).and_then(|d| {
+            invsim::units::display_units(&unit)
+                .iter()
+                .find(|(n, _)| *n == d)
+                .map(|(n, f)| format!(" ({} {n})", super::sweep::tick_free(v * f)))
+        });
+        println!("{name:<w$} {v:>12.6} {unit}{}", shown.unwrap_or_default());
     }
     println!("\n# Model parameters (docs/model.md)");
     for p in COEFF_INFO {
         println!(
-            "{:<16} {:>12} {:<6} {}",
+            "{:<w$} {:>12} {:<6} {}",
             p.name, p.default, p.unit, p.description
         );
     }

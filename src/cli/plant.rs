@@ -86,8 +86,14 @@ pub fn plant_run(case: &Case) -> Result<PlantResult, Box<dyn std::error::Error +
         .collect();
     let units: [&'static str; MAX_INPUTS] =
         std::array::from_fn(|k| &*Box::leak(units[k].clone().into_boxed_str()));
+    let state_units: Vec<String> = (0..MAX_STATES)
+        .map(|k| info.state_units.get(k).cloned().unwrap_or_default())
+        .collect();
+    let state_units: [&'static str; MAX_STATES] =
+        std::array::from_fn(|k| &*Box::leak(state_units[k].clone().into_boxed_str()));
     let names = Names::<MAX_STATES, MAX_INPUTS> {
         states: leak_names(&info.state_names),
+        state_units: &state_units,
         inputs: leak_names(&info.input_names),
         input_units: &units,
         limits: &actuators.max,

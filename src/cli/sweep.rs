@@ -597,7 +597,7 @@ fn as_typed(v: f64) -> f64 {
 }
 
 /// A value as a short label: 4 significant digits, no trailing zeros.
-fn tick_free(v: f64) -> String {
+pub(crate) fn tick_free(v: f64) -> String {
     let s = format!("{v:.4}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" { "0".into() } else { s.to_string() }

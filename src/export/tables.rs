@@ -27,6 +27,21 @@ pub fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
     {
         return (display != si).then_some(display);
     }
+    // A rate limit (`<input>_rate_max`): its input's display unit per second where the unit
+    // has it (rpm/s for n, not deg/s2).
+    if let Some((si, display)) = base
+        .strip_suffix("_rate_max")
+        .and_then(crate::model::vectors::units_of)
+    {
+        let per_second = format!("{display}/s");
+        if let Some((d, _)) = crate::units::display_units(unit)
+            .iter()
+            .find(|(d, _)| *d == per_second)
+            .filter(|_| si != display)
+        {
+            return Some(d);
+        }
+    }
     crate::units::display_units(unit).first().map(|(n, _)| *n)
 }
 

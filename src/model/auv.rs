@@ -1,4 +1,4 @@
-//! The NPS AUV II: forces and moments (docs/model.md section 6), accelerations through the mass matrix
+//! The NPS AUV II: forces and moments (docs/model.md section 5), accelerations through the mass matrix
 //! (section 7) and kinematics (section 8). Terms are named after their coefficients so the code
 //! can be read line by line against docs/model.md.
 
@@ -231,7 +231,7 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
         {
             return Err(format!(
                 "pitch angle theta = {:.2} deg is within {PITCH_MARGIN_DEG} deg of +-90 deg, where the \
-                 Euler-angle kinematics are singular (docs/model.md section 9): this manoeuvre cannot be \
+                 Euler-angle kinematics are singular (docs/model.md section 8): this manoeuvre cannot be \
                  flown by this model",
                 theta.to_degrees()
             ));

@@ -1,4 +1,4 @@
-//! Cross-flow drag: the strip sum over a block-shaped body (docs/model.md section 5), as MSS classic
+//! Cross-flow drag: the strip sum over a block-shaped body (docs/model.md section 4), as MSS classic
 //! computes it.
 //!
 //! Note: the C_m integrand uses (w + x_i q) while b_i uses (w - x_i q), and C_z enters Z with a

@@ -1,5 +1,5 @@
 //! ZYX Euler kinematics: Earth-fixed position and attitude rates from body velocities
-//! (docs/model.md section 8).
+//! (docs/model.md section 7).
 
 use crate::error::ModelError;
 use crate::scalar::Scalar;

@@ -1,4 +1,4 @@
-//! The rigid-body plus added mass matrix M = M_RB + M_A and its inverse (docs/model.md section 7), and
+//! The rigid-body plus added mass matrix M = M_RB + M_A and its inverse (docs/model.md section 6), and
 //! the classic MSS hard-coded 4-digit inverse.
 
 use super::params::Coeffs;
@@ -83,7 +83,7 @@ pub fn invert<T: Scalar>(m: &Matrix6<T>) -> Result<Matrix6<T>, ParamError> {
     Ok(inv)
 }
 
-/// The 4-significant-digit M^-1 that MSS classic `npsauv.m` hard-codes (docs/model.md section 7). With
+/// The 4-significant-digit M^-1 that MSS classic `npsauv.m` hard-codes (docs/model.md section 6). With
 /// it, mass and added-mass parameters do not enter the accelerations.
 #[rustfmt::skip]
 pub fn mss_inverse() -> Matrix6<f64> {

@@ -5,7 +5,7 @@ use crate::error::ParamError;
 use std::fmt;
 use std::str::FromStr;
 
-/// The propulsion model (docs/model.md section 4).
+/// The propulsion model (docs/model.md section 3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Propulsion {
     /// Murray-Smith's bilinear thrust T = Tm |n| n + Tnu |n| u (the mission's model).
@@ -15,7 +15,7 @@ pub enum Propulsion {
     Original,
 }
 
-/// Which inverse of the mass matrix the accelerations use (docs/model.md section 7).
+/// Which inverse of the mass matrix the accelerations use (docs/model.md section 6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum MassMatrixKind {
     /// The exact inverse of M_RB + M_A from the parameters.

@@ -1,5 +1,5 @@
 //! Propulsion: the propeller-loading factor eps and the surge propulsion force of the two models,
-//! `bilinear` (Murray-Smith, the default) and `original` (Healey & Lienard / MSS). docs/model.md section 4.
+//! `bilinear` (Murray-Smith, the default) and `original` (Healey & Lienard / MSS). docs/model.md section 3.
 
 use super::options::Propulsion;
 use super::params::Coeffs;

@@ -102,12 +102,12 @@ pub fn documentation(info: &ModelInfo) -> String {
     h
 }
 
-/// A Markdown reference of an FMU's variables (docs/fmus.md is generated from it): name,
-/// causality, type, unit, start, bounds, direct feedthrough, description.
-pub fn markdown_reference(info: &ModelInfo) -> String {
+/// A Markdown reference of an FMU's variables (docs/fmus.md is generated from it), headed
+/// `title`: name, causality, type, unit, start, bounds, direct feedthrough, description.
+pub fn markdown_reference(title: &str, info: &ModelInfo) -> String {
     let mut m = format!(
         "## {} ({} variables)\n\n{}\n\nDefault experiment: {} s to {} s, communication step {} s.\n\n",
-        info.model_name,
+        title,
         info.variables.len(),
         info.description,
         info.default_start_time,
@@ -214,12 +214,18 @@ pub fn reference_page() -> Result<String, String> {
          same communication point (ModelStructure dependencies). An inverse FMU exported for another case \
          (`invsim export --case CASE`) has that case's loops, units and start values.\n\n",
     );
-    for info in [
-        &ForwardFmu::described().info,
-        &InverseFmu::described().info,
-        &g.info,
+    for (title, info) in [
+        ("NpsAuv.fmu", &ForwardFmu::described().info),
+        (
+            "NpsAuvInverse.fmu (case paper-5.1a)",
+            &InverseFmu::described().info,
+        ),
+        (
+            "NpsAuvInverse-paper-5.2a-guided.fmu (case paper-5.2a-guided)",
+            &g.info,
+        ),
     ] {
-        page.push_str(&markdown_reference(info));
+        page.push_str(&markdown_reference(title, info));
     }
     Ok(page)
 }

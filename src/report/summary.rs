@@ -40,6 +40,8 @@ pub struct SwingSummary {
 pub struct LoopSummary {
     pub output: &'static str,
     pub actuator: &'static str,
+    /// The unit of the output, its errors and the replays' deviations (SI: rad for angles).
+    pub unit: &'static str,
     pub gain: f64,
     pub sign: f64,
     pub integral_gain: f64,
@@ -51,6 +53,8 @@ pub struct LoopSummary {
 /// A replay's error for one loop's output.
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct ReplaySummary {
+    /// The output's unit (SI).
+    pub unit: &'static str,
     pub max_vs_reference: f64,
     pub rms_vs_reference: f64,
     pub max_vs_inverse: f64,
@@ -84,6 +88,8 @@ pub struct Summary {
 /// Names and units of the model's states and inputs, and the actuator limits.
 pub struct Names<'a, const NX: usize, const NU: usize> {
     pub states: &'a [&'static str; NX],
+    /// The states' SI units (the units of each loop's error).
+    pub state_units: &'a [&'static str; NX],
     pub inputs: &'a [&'static str; NU],
     pub input_units: &'a [&'static str; NU],
     pub limits: &'a [f64; NU],
@@ -130,9 +136,9 @@ pub fn summarize<const NX: usize, const NU: usize>(
                     min: lo,
                     max: hi,
                     limit: names.limits[a],
-                    seconds_at_limit: run.time_at_limit[a],
-                    first_at_limit: iv.first().map(|p| p.0),
-                    intervals_at_limit: iv,
+                    seconds_at_limit: tidy(run.time_at_limit[a]),
+                    first_at_limit: iv.first().map(|p| tidy(p.0)),
+                    intervals_at_limit: iv.iter().map(|&(a, b)| (tidy(a), tidy(b))).collect(),
                     max_rate,
                 },
             )
@@ -150,6 +156,7 @@ pub fn summarize<const NX: usize, const NU: usize>(
                 LoopSummary {
                     output: names.states[l.output],
                     actuator: names.inputs[l.actuator],
+                    unit: names.state_units[l.output],
                     gain: l.gain,
                     sign: run.trim.signs[k],
                     integral_gain: l.integral_gain,
@@ -168,6 +175,7 @@ pub fn summarize<const NX: usize, const NU: usize>(
                 (
                     format!("loop{}", k + 1),
                     ReplaySummary {
+                        unit: names.state_units[loops[k].output],
                         max_vs_reference: e.max_vs_reference,
                         rms_vs_reference: e.rms_vs_reference,
                         max_vs_inverse: e.max_vs_inverse,
@@ -203,12 +211,22 @@ pub fn summarize<const NX: usize, const NU: usize>(
                     names.inputs[w.actuator]
                 ),
                 from: if w.from > 0 { "upper" } else { "lower" },
-                left_at: w.left_at,
-                reached_at: w.reached_at,
+                left_at: tidy(w.left_at),
+                reached_at: tidy(w.reached_at),
                 window: w.window,
             })
             .collect(),
         warnings: swing_warnings(&run.swings, names, loops),
+    }
+}
+
+/// A time or a duration summed from steps, as the nearest whole nanosecond: 15.43, not the
+/// 15.429999999999994 that adding 1543 steps of 0.01 s gives.
+fn tidy(t: f64) -> f64 {
+    if t.is_finite() && t.abs() < 1e9 {
+        (t * 1e9).round() / 1e9
+    } else {
+        t
     }
 }
 
