@@ -9,10 +9,10 @@ use std::f64::consts::PI;
 /// Display units accepted as suffixes, with their factor to SI (value_SI = value * factor); a
 /// rate's (per second) has the same factor as its quantity's.
 pub const DISPLAY_UNITS: &[(&str, f64)] = &[
-    ("deg/s", PI / 180.0),
-    ("rpm/s", 2.0 * PI / 60.0),
     ("deg", PI / 180.0),
     ("rpm", 2.0 * PI / 60.0),
+    ("deg/s", PI / 180.0),
+    ("rpm/s", 2.0 * PI / 60.0),
 ];
 
 /// Parse `text` as the value of `name`: a finite number, optionally followed by a display unit.

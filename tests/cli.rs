@@ -703,7 +703,7 @@ fn case_file_errors_give_the_line_the_path_and_the_fix() {
                 &good2.replace("\"gain\": 2", "\"gain\": \"30 degrees\""),
                 "",
             ),
-            ":6: loops[1].gain (loop 2): \"30 degrees\": unknown unit 'degrees' (the display units are deg, rpm): write a number in SI units, or a number and one of those",
+            ":6: loops[1].gain (loop 2): \"30 degrees\": unknown unit 'degrees' (the display units are deg, rpm, deg/s, rpm/s): write a number in SI units, or a number and one of those",
         ),
         (
             body(&good2.replace("\"gain\": 2", "\"gain\": \"100\""), ""),

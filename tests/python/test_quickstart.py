@@ -97,6 +97,8 @@ def test_the_quick_start_installs_runs_and_exports(clone):
     listing = outputs[3]
     for case in ["paper-4.1", "paper-5.1b", "paper-5.2a-guided", "paper-5.1b-rate"]:
         assert case in listing, listing
+    # What the quick start writes is ignored by git: the clone stays clean.
+    assert run("git status --porcelain", repo, env) == ""
 
 
 def test_the_demo_takes_built_in_cases_and_relative_case_files(clone):
