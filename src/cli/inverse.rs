@@ -170,11 +170,24 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     // `invsim analyse` as this run's case and settings: what a stability warning suggests.
     let analyse = analyse_command(name, &a);
-    warn_if_unstable(&case, &analyse);
     if let Some(sweep) = case.file.sweep.clone() {
+        for w in unstable_warnings(&case, &analyse) {
+            eprintln!("{w}");
+        }
         return run_sweep(&a, &case, &sweep.set, &sweep.values);
     }
-    let (run, summary) = run_case_with(&case, a.method == "newton", Some(&analyse))?;
+    // The start's stability check on the second core while the run goes; the warnings, the
+    // start's then the run's, before the results (or the error).
+    let mut warnings = Vec::new();
+    let (result, early) = std::thread::scope(|sc| {
+        let early = sc.spawn(|| unstable_warnings(&case, &analyse));
+        let result = run_case_with(&case, a.method == "newton", Some((&analyse, &mut warnings)));
+        (result, early.join().unwrap_or_default())
+    });
+    for w in early.iter().chain(&warnings) {
+        eprintln!("{w}");
+    }
+    let (run, summary) = result?;
     if !a.quiet {
         print_summary(&case, &summary);
     }
@@ -203,6 +216,10 @@ pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std
     run_case_with(case, false, None)
 }
 
+/// The stability watch of a run: the `invsim analyse` command a warning suggests, and where
+/// the warning goes.
+pub type Watch<'a> = (&'a str, &'a mut Vec<String>);
+
 /// The `invsim analyse` command for the case as the user named it, with the run's settings:
 /// `invsim analyse my-case.json --set loop3_peak=70deg --step 0.02` (the time is added by the
 /// warning).
@@ -227,49 +244,81 @@ fn analyse_command(case_arg: &str, a: &InverseArgs) -> String {
 }
 
 /// [`run_case`] with the feedback method or the Newton method.
-/// With `watch_stability` (the `invsim analyse` command to suggest), the closed loop linearised
-/// along the run is checked against RK4's stability region, and a warning printed where it
-/// leaves it.
+/// With `watch_stability` (the `invsim analyse` command to suggest, and where warnings go), the
+/// closed loop linearised along the run is checked against RK4's stability region, and a
+/// warning given where it leaves it (also when the run then fails). The two replays run on two
+/// threads.
 pub fn run_case_with(
     case: &Case,
     newton: bool,
-    watch_stability: Option<&str>,
+    mut watch_stability: Option<Watch>,
 ) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
     let model = case.config.build()?;
     let inv = case.inverter()?;
     let clock = Instant::now();
     let mut failures = None;
+    let settings = case.settings();
+    // The states along the run where the stability watch looks (every second, or every
+    // fiftieth of the run if longer), checked after the run: off its critical path, beside a
+    // replay on the second core.
+    let mut samples = Vec::new();
     let run = if newton {
         let trim = inv.trim()?;
         let nt = invsim::inverse::newton::newton_inverse(&inv, trim)?;
         failures = Some(nt.failures.len());
         nt.run
-    } else if let Some(analyse) = watch_stability {
+    } else if watch_stability.is_some() {
         let trim = inv.trim()?;
-        let st = inv.settings;
-        // Every second, or every fiftieth of the run if longer; the first warning only.
-        let (_, n_steps) = st.grid()?;
-        let every = ((1.0 / st.step).round() as usize).max(n_steps / 50).max(1);
-        let (mut k, mut warned) = (0usize, false);
-        inv.run_watched(trim, &mut |t, s| {
-            if k > 0
-                && k % every == 0
-                && !warned
-                && let Ok(Some(h)) = max_stable_step_at(&inv, s, t, st.step)
-                && h < st.step
-            {
-                step_warning(case, analyse, t, h);
-                warned = true;
+        let (_, n_steps) = inv.settings.grid()?;
+        let every = ((1.0 / inv.settings.step).round() as usize)
+            .max(n_steps / 50)
+            .max(1);
+        let mut k = 0usize;
+        let run = inv.run_watched(trim, &mut |t, s| {
+            if k > 0 && k.is_multiple_of(every) {
+                samples.push((t, *s));
             }
             k += 1;
-        })?
+        });
+        match run {
+            Ok(run) => run,
+            Err(e) => {
+                // The warning is the hint to the divergence: given before the error.
+                if let (Some((analyse, out)), Some((t, h))) =
+                    (watch_stability, first_unstable(&inv, &samples))
+                {
+                    out.push(step_warning(case, analyse, t, h));
+                }
+                return Err(e.into());
+            }
+        }
     } else {
         inv.run()?
     };
     let wall = clock.elapsed().as_secs_f64();
-    let settings = case.settings();
-    let rs = replay(&model, &inv.loops, &run, settings, false)?;
-    let ri = replay(&model, &inv.loops, &run, settings, true)?;
+    // The two replays on two threads, each with half the watch's checks.
+    let (first, second) = samples.split_at(samples.len() / 2);
+    let (rs, ri, unstable) = std::thread::scope(|sc| {
+        let step = sc.spawn(|| {
+            let rs = replay(&model, &inv.loops, &run, settings, false);
+            (rs, first_unstable(&inv, first))
+        });
+        let ri = replay(&model, &inv.loops, &run, settings, true);
+        let later = first_unstable(&inv, second);
+        let (rs, earlier) = step.join().unwrap_or_else(|_| {
+            (
+                Err(invsim::error::SimError::Config(
+                    "the replay's thread panicked".into(),
+                )),
+                None,
+            )
+        });
+        (rs, ri, earlier.or(later))
+    });
+    if let (Some((analyse, out)), Some((t, h))) = (watch_stability.as_mut(), unstable) {
+        out.push(step_warning(case, analyse, t, h));
+    }
+    let (rs, ri) = (rs?, ri?);
     let names = Names {
         states: &STATE_NAMES,
         state_units: &STATE_UNITS,
@@ -601,46 +650,63 @@ fn run_sweep(
     Ok(())
 }
 
-/// Warn before running when the linearised closed loop at the start predicts a numerical
+/// The warnings to give before running when the linearised closed loop at the start predicts a numerical
 /// instability (gains and step; `run_case_with` checks the step along the run too: a manoeuvre
 /// can leave the stable region later, as paper-5.1a at a 0.02 s step does after 8 s).
-fn warn_if_unstable(case: &Case, analyse: &str) {
+fn unstable_warnings(case: &Case, analyse: &str) -> Vec<String> {
     let Ok(an) = super::analyse::analyse_case(case, case.file.start_time) else {
-        return;
+        return Vec::new();
     };
     let step = case.file.step;
+    let mut out = Vec::new();
     for (k, g) in an.max_stable_gain.iter().enumerate() {
         let l = &case.file.loops[k];
         if let Some(g) = g
             && *g > 0.0
             && l.gain > *g
         {
-            eprintln!(
+            out.push(format!(
                 "warning: loop {} ({} -> {}) gain {} is above the largest stable {g:.4e} at step {step} s: expect divergence",
                 k + 1,
                 l.output,
                 l.actuator,
                 l.gain,
-            );
+            ));
         }
     }
     if let Some(h) = an.max_stable_step
         && h < step
     {
-        step_warning(case, analyse, case.file.start_time, h);
+        out.push(step_warning(case, analyse, case.file.start_time, h));
     }
+    out
+}
+
+/// The first sample of the run where the linearised closed loop is unstable for RK4 at the
+/// run's step: its time and the largest stable step there.
+fn first_unstable(
+    inv: &invsim::inverse::Inverter<AuvModel<f64>, 12, 6>,
+    samples: &[(f64, invsim::inverse::inverter::Stepper<12, 6>)],
+) -> Option<(f64, f64)> {
+    let step = inv.settings.step;
+    samples
+        .iter()
+        .find_map(|(t, s)| match max_stable_step_at(inv, s, *t, step) {
+            Ok(Some(h)) if h < step => Some((*t, h)),
+            _ => None,
+        })
 }
 
 /// The closed loop linearised at `t` is unstable for RK4 at the case's step: say when, and how
 /// to see why (`analyse`: the command for this case and its settings).
-fn step_warning(case: &Case, analyse: &str, t: f64, h: f64) {
+fn step_warning(case: &Case, analyse: &str, t: f64, h: f64) -> String {
     let tt = invsim::units::time_text(&t);
-    eprintln!(
+    format!(
         "warning: at t = {tt} s the linearised closed loop is unstable for RK4 at step {} s \
          (largest stable step {h:.5} s): expect divergence from about then \
          (`{analyse} --at {tt}` shows the modes; a smaller --step or gain avoids it)",
         case.file.step,
-    );
+    )
 }
 
 fn plot_sensitivity(
