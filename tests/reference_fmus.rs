@@ -596,3 +596,68 @@ fn fmi3_model_exchange_components_in_a_system_equal_their_own_runs() {
         "{e}"
     );
 }
+
+#[test]
+fn a_system_in_event_mode_equals_fmusim_in_event_mode() {
+    // `invsim cosim --event-mode`: each FMI 3 component with hasEventMode runs with
+    // eventModeUsed and no early return, its events handled in event mode at the end of the
+    // step; fmusim --event-mode-used (without early return) does the same. The system records
+    // one row per communication point, the values after the event: fmusim's last row there.
+    use invsim::import::cosim::{CosimOptions, cosim};
+    use invsim::import::system::System;
+    let dir =
+        std::env::temp_dir().join(format!("invsim-reference-{}-eventmode", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (model, step, outputs) in [
+        ("BouncingBall", 0.01, vec!["h", "v"]),
+        ("Stair", 0.2, vec!["counter"]),
+    ] {
+        let fmu = self::dir().join("fmi3").join(format!("{model}.fmu"));
+        let path = dir.join(format!("{model}.json"));
+        std::fs::write(
+            &path,
+            format!(
+                r#"{{"components": [{{"name": "m", "fmu": "{}"}}], "step": {step}}}"#,
+                fmu.display().to_string().replace('\\', "/")
+            ),
+        )
+        .unwrap();
+        let o = CosimOptions {
+            event_mode: true,
+            outputs: Some(outputs.iter().map(|n| format!("m.{n}")).collect()),
+            ..CosimOptions::default()
+        };
+        let (r, _) = cosim(&System::load(&path).unwrap(), &o).unwrap();
+        let reference = self::dir()
+            .join("fmusim")
+            .join(format!("fmi3-{model}-cs-eventmode.csv"));
+        let (names, rows) = read_fmusim(&reference);
+        let mut compared = 0;
+        for row in &r.rows {
+            let t = row[0];
+            let Some(theirs) = rows
+                .iter()
+                .rev()
+                .find(|f| (f[0].unwrap() - t).abs() <= 1e-9)
+            else {
+                continue;
+            };
+            for (k, n) in outputs.iter().enumerate() {
+                let j = names.iter().position(|x| x == n).unwrap();
+                let want = theirs[j].unwrap();
+                assert!(
+                    (row[k + 1] - want).abs() <= 1e-12 * want.abs().max(1.0),
+                    "{model}.{n} at t = {t} s: {} against fmusim's {want}",
+                    row[k + 1]
+                );
+            }
+            compared += 1;
+        }
+        assert!(
+            compared * 10 >= r.rows.len() * 9,
+            "{model}: {compared} of {} rows compared",
+            r.rows.len()
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

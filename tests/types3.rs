@@ -330,3 +330,55 @@ fn a_system_refuses_an_interface_the_fmu_does_not_offer() {
     let (r, _) = cosim(&System::load(&path).unwrap(), &o).unwrap();
     assert_eq!(r.rows, [[0.0, 4.0, 0.0], [0.5, 7.0, 1.0], [1.0, 10.0, 2.0]]);
 }
+
+#[test]
+fn event_mode_is_used_where_it_is_asked_for() {
+    // With eventModeUsed, Types3 asks for event mode at the end of every step and counts the
+    // fmi3UpdateDiscreteStates calls (`updates`): the master's event handling made visible.
+    use invsim::import::cosim::{CosimOptions, cosim};
+    use invsim::import::system::System;
+    let dir = scratch_dir::Scratch::new("types3", "event-mode");
+    let fmu = build(&dir);
+    // invsim simulate --event-mode: one settlement after initialisation, one per step, each
+    // event with a row before and after it.
+    let f = Fmu::open(&fmu).unwrap();
+    let o = Options {
+        stop: Some(1.0),
+        step: Some(0.25),
+        event_mode: true,
+        ..Options::default()
+    };
+    let (r, outcome) = simulate_run(&f, &o).unwrap();
+    assert!(matches!(outcome, Outcome::Completed), "{outcome:?}");
+    assert_eq!(
+        column(&r, "updates"),
+        [1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 5.0]
+    );
+    assert_eq!(
+        column(&r, "time"),
+        [0.0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1.0, 1.0]
+    );
+    // Without event mode the FMU handles its events itself: no update is asked of the master.
+    let plain = run(&fmu, &[]).unwrap();
+    assert_eq!(column(&plain, "updates"), [0.0; 5]);
+    // invsim cosim --event-mode: the events at each communication point, one row per point.
+    let path = dir.join("system.json");
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"components": [{{"name": "t", "fmu": "{}"}}], "stop": 1, "step": 0.25}}"#,
+            fmu.display().to_string().replace('\\', "/")
+        ),
+    )
+    .unwrap();
+    for (event_mode, want) in [(true, [1.0, 2.0, 3.0, 4.0, 5.0]), (false, [0.0; 5])] {
+        let o = CosimOptions {
+            event_mode,
+            outputs: Some(vec!["t.updates".into()]),
+            ..CosimOptions::default()
+        };
+        let (r, _) = cosim(&System::load(&path).unwrap(), &o).unwrap();
+        let got: Vec<f64> = r.rows.iter().map(|row| row[1]).collect();
+        assert_eq!(got, want, "cosim, event mode {event_mode}");
+    }
+}

@@ -115,6 +115,10 @@ pub struct CosimArgs {
     /// must come before the target in the system's component order.
     #[arg(long)]
     intermediate: bool,
+    /// FMI 3: run the components with an event mode (hasEventMode) with eventModeUsed, their
+    /// events handled by the master in event mode at the end of the step they occur in
+    #[arg(long)]
+    event_mode: bool,
 }
 
 pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
@@ -213,6 +217,7 @@ pub fn run_cosim(a: CosimArgs) -> Result<(), Box<dyn std::error::Error>> {
         outputs: a.outputs,
         progress: std::io::stderr().is_terminal(),
         intermediate: a.intermediate,
+        event_mode: a.event_mode,
     };
     let (r, log) = cosim(&sys, &o)?;
     for l in &log {

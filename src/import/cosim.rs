@@ -21,7 +21,9 @@ use super::graph::Graph;
 use super::instance::{Fmu, Instance, Interface};
 use super::me_run::{Integrator, MeSettings, Reached, start_integration};
 use super::progress::Progress;
-use super::simulate::{Results, apply_start, settable_in_instantiated, starts_named};
+use super::simulate::{
+    Results, apply_start, handle_event, settable_in_instantiated, settle_events, starts_named,
+};
 use super::system::System;
 use crate::error::ImportError;
 use std::collections::BTreeMap;
@@ -48,6 +50,10 @@ pub struct CosimOptions {
     /// outputs into intermediate inputs at every intermediate point inside each step (the
     /// source must come first in the system's component order).
     pub intermediate: bool,
+    /// FMI 3: run the components that have an event mode (hasEventMode) with eventModeUsed,
+    /// their events handled by the master in event mode at the communication point where a
+    /// step ends (no early return: every component reaches each point).
+    pub event_mode: bool,
 }
 
 /// One action of an exchange.
@@ -129,10 +135,14 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     let exchange_only = |f: &Fmu| f.md.cs.is_none();
     let relaying =
         |f: &Fmu| o.intermediate && !exchange_only(f) && !f.md.fmi3_intermediate.is_empty();
+    let evented =
+        |f: &Fmu| o.event_mode && !relaying(f) && f.md.cs.as_ref().is_some_and(|c| c.event_mode);
     let mut insts: Vec<Instance> = Vec::new();
     for (c, f) in system.components.iter().zip(&fmus) {
         let mut i = if relaying(f) {
             f.instantiate_relaying(&c.name)?
+        } else if evented(f) {
+            f.instantiate_event_mode(&c.name, false)?
         } else if exchange_only(f) {
             f.instantiate_for(Interface::ModelExchange, &c.name, false, false)?
         } else {
@@ -170,6 +180,17 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     exchange(&mut insts, &fmus, &plan, &mut memory, start, None)?;
     for i in insts.iter_mut() {
         i.exit_initialization_mode()?;
+    }
+    // Components in event mode leave initialisation in event mode: settle, then step mode.
+    for ((c, f), i) in system.components.iter().zip(&fmus).zip(insts.iter_mut()) {
+        if evented(f)
+            && let Some(note) = settle_events(i, start)?
+        {
+            return Err(ImportError::Usage(format!(
+                "component '{}': {note}",
+                c.name
+            )));
+        }
     }
     // The Model Exchange components' integrations (None for a Co-Simulation component).
     let mut integrations: Vec<Option<Integrator>> = Vec::new();
@@ -224,6 +245,15 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         let mut ended: Option<(String, f64)> = None;
         for (ci, i) in insts.iter_mut().enumerate() {
             let end = match &mut integrations[ci] {
+                None if evented(&fmus[ci]) => {
+                    let s = i.do_step_events(t, next - t)?;
+                    match s.ended {
+                        Some(last) => Some(last),
+                        // Its events at the point the step reached, in event mode.
+                        None if s.event => handle_event(i, next)?.map(|_| next),
+                        None => None,
+                    }
+                }
                 None => i.do_step_or_end(t, next - t)?,
                 Some(integ) => match integ.advance(i, next, &mut |_, _| Ok(()))? {
                     Reached::Terminated(_) => Some(integ.t),

@@ -35,6 +35,13 @@ pub struct Fmu {
     dir: Arc<TempDir>,
 }
 
+/// Whether an instance in event mode may return early from a step (FMI 3's earlyReturnAllowed).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum EarlyReturn {
+    Allowed,
+    Not,
+}
+
 /// The FMI 2.0 interface an instance is made for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Interface {
@@ -271,7 +278,7 @@ impl Fmu {
                 let me3 = self.me3.clone().map_err(|m| usage(&m))?;
                 return self.instantiate3_me(api3.clone(), me3, name, logging_on, echo);
             }
-            return self.instantiate3(api3.clone(), name, logging_on, echo, false, false);
+            return self.instantiate3(api3.clone(), name, logging_on, echo, false, None);
         }
         let api = self
             .api
@@ -353,7 +360,7 @@ impl Fmu {
     pub fn instantiate_relaying(&self, name: &str) -> Result<Instance, ImportError> {
         match &self.api3 {
             Some(api3) if !self.md.fmi3_intermediate.is_empty() => {
-                self.instantiate3(api3.clone(), name, false, false, true, false)
+                self.instantiate3(api3.clone(), name, false, false, true, None)
             }
             _ => Err(ImportError::Usage(format!(
                 "{} provides no FMI 3 intermediate update",
@@ -419,13 +426,22 @@ impl Fmu {
     }
 
     /// An FMI 3.0 Co-Simulation instance that leaves its events to the master
-    /// (eventModeUsed, and earlyReturnAllowed where it might return early): see
-    /// [`Instance::do_step_events`].
-    pub fn instantiate_event_mode(&self, name: &str) -> Result<Instance, ImportError> {
+    /// (eventModeUsed, and earlyReturnAllowed where it might return early and `early_return`
+    /// allows it): see [`Instance::do_step_events`].
+    pub fn instantiate_event_mode(
+        &self,
+        name: &str,
+        early_return: bool,
+    ) -> Result<Instance, ImportError> {
         let cs = self.md.co_simulation()?;
         match &self.api3 {
             Some(api3) if cs.event_mode => {
-                self.instantiate3(api3.clone(), name, false, false, false, true)
+                let early = if early_return {
+                    EarlyReturn::Allowed
+                } else {
+                    EarlyReturn::Not
+                };
+                self.instantiate3(api3.clone(), name, false, false, false, Some(early))
             }
             _ => Err(ImportError::Usage(format!(
                 "{} has no event mode in Co-Simulation (it is FMI 3's hasEventMode, which {} does not declare)",
@@ -441,10 +457,11 @@ impl Fmu {
         logging_on: bool,
         echo: bool,
         relaying: bool,
-        event_mode: bool,
+        event_mode: Option<EarlyReturn>,
     ) -> Result<Instance, ImportError> {
         let cs = self.md.co_simulation()?;
-        let early_return = event_mode && cs.early_return;
+        let early_return = event_mode == Some(EarlyReturn::Allowed) && cs.early_return;
+        let event_mode = event_mode.is_some();
         let ctx = LogContext::new(echo);
         let relay = relaying.then(|| {
             Box::new(Relay {

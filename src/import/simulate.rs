@@ -374,7 +374,7 @@ pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), Import
     }
     let variable_step = md.co_simulation()?.variable_step;
     let mut inst = if o.event_mode {
-        fmu.instantiate_event_mode(&md.model_name)?
+        fmu.instantiate_event_mode(&md.model_name, true)?
     } else {
         fmu.instantiate(&md.model_name, false, false)?
     };
@@ -492,13 +492,13 @@ fn cs_steps(
 
 /// An event of a Co-Simulation instance in event mode: enter it, settle the discrete states,
 /// back to step mode; `Some(note)` when the FMU asked to terminate the simulation.
-fn handle_event(inst: &mut Instance, time: f64) -> Result<Option<String>, ImportError> {
+pub(crate) fn handle_event(inst: &mut Instance, time: f64) -> Result<Option<String>, ImportError> {
     inst.enter_event_mode()?;
     settle_events(inst, time)
 }
 
 /// In event mode: the discrete-state update until it settles, then step mode.
-fn settle_events(inst: &mut Instance, time: f64) -> Result<Option<String>, ImportError> {
+pub(crate) fn settle_events(inst: &mut Instance, time: f64) -> Result<Option<String>, ImportError> {
     let info = inst.event_iteration(super::me_run::MAX_EVENT_ROUNDS)?;
     if info.terminate_simulation != 0 {
         return Ok(Some(format!(

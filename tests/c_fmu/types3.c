@@ -9,6 +9,8 @@
  *   Enumeration:  e_out = e_in
  *   arrays:       y[k] = u[k] + steps (k + 1), u and y of size n (a structural parameter, 3);
  *                 B = A (steps + 1), A and B 2 x 3;  w = v + steps, v and w Float32 of size 2.
+ * With eventModeUsed, every step ends asking for event mode (eventHandlingNeeded), and `updates`
+ * counts the fmi3UpdateDiscreteStates calls: a master's event handling made visible.
  * Strict as FMUs from modelling tools are: it refuses to instantiate without a logMessage
  * callback or with another instantiation token, and refuses, with a message naming the value
  * reference, a Get or Set of a variable of another type, a Set of an output, a value count
@@ -43,6 +45,8 @@ typedef struct {
     size_t bin_len;
     fmi3Int64 e;
     fmi3Int32 steps;
+    fmi3Int32 updates;
+    fmi3Boolean event_mode_used;
     fmi3Float64 time;
     fmi3UInt64 n;
     fmi3Float64 u[N], y[N];
@@ -82,7 +86,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3
                                          const fmi3ValueReference required[], size_t nRequired,
                                          fmi3InstanceEnvironment env, fmi3LogMessageCallback log,
                                          fmi3IntermediateUpdateCallback intermediate) {
-    (void)name; (void)resources; (void)visible; (void)loggingOn; (void)eventModeUsed;
+    (void)name; (void)resources; (void)visible; (void)loggingOn;
     (void)earlyReturnAllowed; (void)required; (void)nRequired; (void)intermediate;
     if (!log) return NULL;
     if (!token || strcmp(token, TOKEN) != 0) {
@@ -93,6 +97,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3
     if (!m) return NULL;
     m->env = env;
     m->log = log;
+    m->event_mode_used = eventModeUsed;
     m->f64 = 0.5;
     m->f32 = 0.25f;
     m->i8 = -3;
@@ -135,7 +140,7 @@ fmi3Status fmi3DoStep(fmi3Instance i, fmi3Float64 t, fmi3Float64 h, fmi3Boolean 
     m->steps++;
     m->time = t + h;
     update(m);
-    *eventNeeded = fmi3False;
+    *eventNeeded = m->event_mode_used;
     *terminate = fmi3False;
     *earlyReturn = fmi3False;
     *lastTime = t + h;
@@ -174,7 +179,57 @@ SCALAR(Int8, fmi3Int8, i8, 5, 0, 0)
 SCALAR(UInt8, fmi3UInt8, u8, 7, 0, 0)
 SCALAR(Int16, fmi3Int16, i16, 9, 0, 0)
 SCALAR(UInt16, fmi3UInt16, u16, 11, 0, 0)
-SCALAR(Int32, fmi3Int32, i32, 13, 29, m->steps)
+/* Int32: i32_in 13, i32_out 14, steps 29 and updates 37 (outputs). */
+fmi3Status fmi3GetInt32(fmi3Instance i, const fmi3ValueReference vr[], size_t nvr,
+                        fmi3Int32 values[], size_t nValues) {
+    Inst *m = i;
+    if (nvr != nValues) return count_error(m, "fmi3GetInt32", nValues, nvr);
+    for (size_t j = 0; j < nvr; j++) {
+        switch (vr[j]) {
+        case 13: values[j] = m->i32; break;
+        case 14: values[j] = m->i32 + m->steps; break;
+        case 29: values[j] = m->steps; break;
+        case 37: values[j] = m->updates; break;
+        default: return fail(m, "fmi3GetInt32", "is not an Int32 variable", vr[j]);
+        }
+    }
+    return fmi3OK;
+}
+
+fmi3Status fmi3SetInt32(fmi3Instance i, const fmi3ValueReference vr[], size_t nvr,
+                        const fmi3Int32 values[], size_t nValues) {
+    Inst *m = i;
+    if (nvr != nValues) return count_error(m, "fmi3SetInt32", nValues, nvr);
+    for (size_t j = 0; j < nvr; j++) {
+        switch (vr[j]) {
+        case 13: m->i32 = values[j]; break;
+        case 14: case 29: case 37: return fail(m, "fmi3SetInt32", "is an output", vr[j]);
+        default: return fail(m, "fmi3SetInt32", "is not an Int32 variable", vr[j]);
+        }
+    }
+    return fmi3OK;
+}
+
+/* Event mode: entered, the discrete states updated (counted), left for step mode. */
+fmi3Status fmi3EnterEventMode(fmi3Instance i) {
+    Inst *m = i;
+    if (!m->event_mode_used) return fail(m, "fmi3EnterEventMode", "(instance) was made without eventModeUsed", 0);
+    return fmi3OK;
+}
+fmi3Status fmi3EnterStepMode(fmi3Instance i) { (void)i; return fmi3OK; }
+fmi3Status fmi3UpdateDiscreteStates(fmi3Instance i, fmi3Boolean *needed, fmi3Boolean *terminate,
+                                    fmi3Boolean *nominals, fmi3Boolean *values,
+                                    fmi3Boolean *defined, fmi3Float64 *next) {
+    Inst *m = i;
+    m->updates++;
+    *needed = fmi3False;
+    *terminate = fmi3False;
+    *nominals = fmi3False;
+    *values = fmi3False;
+    *defined = fmi3False;
+    *next = 0.0;
+    return fmi3OK;
+}
 SCALAR(UInt32, fmi3UInt32, u32, 15, 0, 0)
 
 /* The Float64 variables: time 0, f64_in 1, f64_out 2, u 31 [n], y 32 [n], A 33 [2,3], B 34 [2,3]. */
@@ -452,11 +507,9 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String a, fmi3String b, fmi3S
     (void)a; (void)b; (void)c; (void)d; (void)e; (void)f; (void)g; (void)h; (void)k; (void)l;
     return NULL;
 }
-fmi3Status fmi3EnterEventMode(fmi3Instance i) { (void)i; return fmi3Error; }
 fmi3Status fmi3EnterConfigurationMode(fmi3Instance i) { (void)i; return fmi3Error; }
 fmi3Status fmi3ExitConfigurationMode(fmi3Instance i) { (void)i; return fmi3Error; }
 fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance i) { (void)i; return fmi3Error; }
-fmi3Status fmi3EnterStepMode(fmi3Instance i) { (void)i; return fmi3Error; }
 fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance i) { (void)i; return fmi3Error; }
 UNUSED(fmi3GetClock, const fmi3ValueReference v[], size_t n, fmi3Clock c[])
 UNUSED(fmi3SetClock, const fmi3ValueReference v[], size_t n, const fmi3Clock c[])
@@ -488,8 +541,6 @@ UNUSED(fmi3SetIntervalFraction, const fmi3ValueReference v[], size_t n, const fm
 UNUSED(fmi3SetShiftDecimal, const fmi3ValueReference v[], size_t n, const fmi3Float64 a[])
 UNUSED(fmi3SetShiftFraction, const fmi3ValueReference v[], size_t n, const fmi3UInt64 a[],
        const fmi3UInt64 b[])
-UNUSED(fmi3UpdateDiscreteStates, fmi3Boolean *a, fmi3Boolean *b, fmi3Boolean *c, fmi3Boolean *d,
-       fmi3Boolean *e, fmi3Float64 *f)
 UNUSED(fmi3CompletedIntegratorStep, fmi3Boolean a, fmi3Boolean *b, fmi3Boolean *c)
 UNUSED(fmi3SetTime, fmi3Float64 t)
 UNUSED(fmi3SetContinuousStates, const fmi3Float64 x[], size_t n)

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Types3" instantiationToken="{5b0f3c2e-7d41-4e8a-a6c9-3e2d1f0b7a64}"
     description="One input and one output of every FMI 3 variable type, and arrays of fixed and structural-parameter size: each output its input plus the number of steps taken (C test FMU)">
-  <CoSimulation modelIdentifier="Types3" canHandleVariableCommunicationStepSize="true"/>
+  <CoSimulation modelIdentifier="Types3" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <TypeDefinitions>
     <EnumerationType name="Mode">
       <Item name="low" value="1"/>
@@ -41,6 +41,7 @@
     <Enumeration name="e_in" valueReference="27" declaredType="Mode" causality="input" variability="discrete" start="2"/>
     <Enumeration name="e_out" valueReference="28" declaredType="Mode" causality="output" variability="discrete"/>
     <Int32 name="steps" valueReference="29" causality="output" variability="discrete" description="fmi3DoStep calls so far"/>
+    <Int32 name="updates" valueReference="37" causality="output" variability="discrete" description="fmi3UpdateDiscreteStates calls so far (with eventModeUsed, every step asks for event mode)"/>
     <UInt64 name="n" valueReference="30" causality="structuralParameter" variability="fixed" start="3" description="the size of u and y"/>
     <Float64 name="u" valueReference="31" causality="input" variability="continuous" start="1 2 3"><Dimension valueReference="30"/></Float64>
     <Float64 name="y" valueReference="32" causality="output" variability="continuous" description="u[k] + steps k"><Dimension valueReference="30"/></Float64>
@@ -68,5 +69,6 @@
     <Output valueReference="32"/>
     <Output valueReference="34"/>
     <Output valueReference="36"/>
+    <Output valueReference="37"/>
   </ModelStructure>
 </fmiModelDescription>
