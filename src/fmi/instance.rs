@@ -405,6 +405,9 @@ impl<C: Component> Instance<C> {
         vrs: &[u32],
         value: &dyn Fn(usize) -> Value,
     ) -> Status {
+        if self.set_real_inputs(ty, vrs, value) {
+            return Status::Ok;
+        }
         let info = &self.desc.info;
         // Every value is checked before any is set (a refused call changes nothing); no
         // allocation on the way (a plant's inverter sets inputs at every RK4 stage).
@@ -489,6 +492,49 @@ impl<C: Component> Instance<C> {
             }
         }
         Status::Ok
+    }
+
+    /// The common call of the inner loop (a plant's inverter, a master passing actuators on):
+    /// Real inputs, finite and within their bounds, set as the general path sets them, without
+    /// its per-value checks of type, phase and enumeration. False (nothing set) for anything
+    /// else, which the general path then sets or refuses with its message.
+    fn set_real_inputs(
+        &mut self,
+        ty: &[VarType],
+        vrs: &[u32],
+        value: &dyn Fn(usize) -> Value,
+    ) -> bool {
+        if !matches!(ty, [VarType::Real]) {
+            return false;
+        }
+        let vars = &self.desc.info.variables;
+        let fits = |k: usize, vr: u32| {
+            let Some(v) = vars.get(vr as usize) else {
+                return false;
+            };
+            let Value::Real(x) = value(k) else {
+                return false;
+            };
+            v.causality == Causality::Input
+                && matches!(v.ty, VarType::Real)
+                && x.is_finite()
+                && !v.min.is_some_and(|m| x < m)
+                && !v.max.is_some_and(|m| x > m)
+        };
+        if !vrs.iter().enumerate().all(|(k, &vr)| fits(k, vr)) {
+            return false;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            let i = vr as usize;
+            if let Value::Real(x) = value(k) {
+                self.store.set_real(i, x);
+            }
+            self.comp.input_set(i);
+        }
+        if matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
+            self.set_up = false;
+        }
+        true
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
