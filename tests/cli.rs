@@ -523,7 +523,7 @@ fn a_sweep_says_why_a_point_diverged_and_marks_it_on_the_plot() {
     assert!(!why.is_empty(), "{stdout}");
     for l in &why {
         assert!(
-            l.contains("the closed loop became unstable at t = ") && l.contains("loop 1 (u -> n)"),
+            l.contains(": unstable at t = ") && l.contains("loop 1 (u -> n) with gain 100000: "),
             "{l}"
         );
     }

@@ -188,11 +188,13 @@ fn plant_columns(case: &Case) -> Vec<Column> {
 fn divergence(e: &(dyn std::error::Error + 'static)) -> Option<Divergence> {
     let mut cur = Some(e);
     while let Some(x) = cur {
-        if let Some(
-            d @ InverseError::Diverged {
-                time, loop_name, ..
-            },
-        ) = x.downcast_ref::<InverseError>()
+        if let Some(InverseError::Diverged {
+            time,
+            loop_name,
+            symptom,
+            gain,
+            ..
+        }) = x.downcast_ref::<InverseError>()
         {
             // "loop 3 (theta -> delta_s)": its number; NaN for a divergence of no one loop.
             let loop_number = loop_name
@@ -200,10 +202,15 @@ fn divergence(e: &(dyn std::error::Error + 'static)) -> Option<Divergence> {
                 .and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next())
                 .and_then(|k| k.parse::<f64>().ok())
                 .unwrap_or(f64::NAN);
+            // The run's own message in short: when, which loop, what was seen (the remedy,
+            // the same for every point, is said once after the table).
             return Some(Divergence {
                 time: *time,
                 loop_number,
-                message: d.to_string(),
+                message: format!(
+                    "unstable at t = {} s, {loop_name} with gain {gain}: {symptom}",
+                    invsim::units::time_text(time)
+                ),
             });
         }
         cur = x.source();
@@ -418,7 +425,13 @@ pub(crate) fn sweep_grid(
         .iter()
         .map(|ax| setting_label(&base, &ax.name))
         .collect();
-    for ((point, why), _) in grid.iter().zip(&reasons).zip(0..TABLE_ROWS) {
+    let diverged = reasons.iter().filter(|r| r.is_some()).count();
+    for ((point, why), _) in grid
+        .iter()
+        .zip(&reasons)
+        .filter(|(_, r)| r.is_some())
+        .zip(0..TABLE_ROWS)
+    {
         if let Some(why) = why {
             let at: Vec<String> = point
                 .iter()
@@ -432,6 +445,18 @@ pub(crate) fn sweep_grid(
                 .collect();
             println!("diverged at {}: {why}", at.join(", "));
         }
+    }
+    if diverged > TABLE_ROWS {
+        println!(
+            "... and {} more diverged points (--out marks them all)",
+            diverged - TABLE_ROWS
+        );
+    }
+    if diverged > 0 {
+        println!(
+            "(a diverged point is beyond what the loops fly at this gain and internal step: a \
+             smaller gain or step, or `invsim analyse` of the case at that point, says more)"
+        );
     }
     if let Some(p) = o.out {
         let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
