@@ -4,8 +4,13 @@
 //!
 //! Numbers may be written with a display unit as a string: `"peak": "30deg"`, `"n_max": "1400rpm"`.
 
+pub mod advice;
 pub mod builtin;
+pub mod display;
+pub mod figure;
+pub mod history;
 pub mod locate;
+pub mod run;
 
 use crate::error::ParamError;
 use crate::inverse::{Inverter, Loop};

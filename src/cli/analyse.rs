@@ -66,12 +66,8 @@ pub fn load_case(
     Ok(case)
 }
 
-/// Analyse a case at time `at`.
-pub fn analyse_case(case: &Case, at: f64) -> Result<Analysis, Box<dyn std::error::Error>> {
-    analyse_case_for(case, at, invsim::analysis::stability::DEFAULT_DAMPING)
-}
-
-/// [`analyse_case`], suggesting rate gains for `damping`.
+/// The analysis of a case at time `at`, suggesting rate gains for `damping` (a plant FMU's
+/// case too).
 pub fn analyse_case_for(
     case: &Case,
     at: f64,
@@ -83,9 +79,7 @@ pub fn analyse_case_for(
         let s = stepper_at(&inv, at)?;
         return Ok(analyse_for(&inv, &s, at, case.file.step, damping)?);
     }
-    let inv = case.inverter()?;
-    let s = stepper_at(&inv, at)?;
-    Ok(analyse_for(&inv, &s, at, case.file.step, damping)?)
+    invsim::case::run::analyse_vehicle_case(case, at, damping)
 }
 
 pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
@@ -136,123 +130,8 @@ pub fn run_analyse(a: AnalyseArgs) -> Result<(), Box<dyn std::error::Error>> {
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
-    println!(
-        "{}: closed loop linearised at t = {} s, internal step {} s",
-        case.file.name, an.time, an.step
-    );
-    println!("  fastest eigenvalues [1/s] and the loop that moves each most:");
-    for (l, k) in &an.fastest {
-        let who = k.map_or("no loop (open-loop dynamics)".to_string(), |k| {
-            format!(
-                "loop {} ({} -> {}, gain {})",
-                k + 1,
-                loops[k].output,
-                loops[k].actuator,
-                loops[k].gain
-            )
-        });
-        println!(
-            "    {:>12.4} {:+.4}i   |lambda h| = {:.3}   {who}",
-            l.re,
-            l.im,
-            l.norm() * an.step
-        );
-    }
-    match an.max_stable_step {
-        Some(h) => println!(
-            "  largest stable RK4 step: {h:.5} s ({})",
-            if h >= an.step {
-                "the step is stable"
-            } else {
-                "THE STEP IS UNSTABLE"
-            }
-        ),
-        None => println!("  no eigenvalue limits the RK4 step"),
-    }
-    for (k, g) in an.max_stable_gain.iter().enumerate() {
-        let l = &loops[k];
-        if an.saturated[k] {
-            println!(
-                "  loop {} ({} -> {}): {} sits at a limit at t = {} s: the loop is open there and \
-                 feeds nothing back, so no gain bound applies (analyse another time with --at)",
-                k + 1,
-                l.output,
-                l.actuator,
-                l.actuator,
-                an.time
-            );
-            continue;
-        }
-        match g {
-            Some(g) if *g == 0.0 => println!(
-                "  loop {} ({} -> {}): no gain is stable while the other loops stay as they are",
-                k + 1,
-                l.output,
-                l.actuator
-            ),
-            Some(g) => println!(
-                "  loop {} ({} -> {}): gain {} of a largest stable {:.4e} at h = {} s{}",
-                k + 1,
-                l.output,
-                l.actuator,
-                l.gain,
-                g,
-                an.step,
-                if l.gain > *g {
-                    "  <- UNSTABLE: reduce the gain or the step"
-                } else {
-                    ""
-                }
-            ),
-            None => println!(
-                "  loop {} ({} -> {}): gain {} stable up to at least 1e4 times",
-                k + 1,
-                l.output,
-                l.actuator,
-                l.gain
-            ),
-        }
-    }
-    for (k, r) in an.rate.iter().enumerate() {
-        let Some(r) = r else { continue };
-        if an.saturated[k] {
-            continue;
-        }
-        let l = &loops[k];
-        let max = match r.max_stable {
-            Some(0.0) => "no rate gain is stable at this step".to_string(),
-            Some(m) => format!("largest stable {m:.4}"),
-            None => "stable up to at least 1e4 times that".to_string(),
-        };
-        println!(
-            "  loop {} ({} -> {}): natural frequency {:.3} rad/s, damping {:.2} with rate gain {}; \
-             rate gain {:.4} for damping {} ({} at h = {} s; {max}; --set loop{}_rate_gain={:.4})",
-            k + 1,
-            l.output,
-            l.actuator,
-            r.natural_frequency,
-            r.present_damping,
-            l.rate_gain,
-            r.suggested,
-            r.damping,
-            if r.suggested_stable {
-                "stable"
-            } else {
-                "UNSTABLE"
-            },
-            an.step,
-            k + 1,
-            r.suggested
-        );
-    }
-    if !an.unstable_modes.is_empty() {
-        println!(
-            "  physically unstable modes: {:?}",
-            an.unstable_modes
-                .iter()
-                .map(|l| (l.re, l.im))
-                .collect::<Vec<_>>()
-        );
+    for line in invsim::case::advice::advice_lines(&case, &an) {
+        println!("{line}");
     }
     Ok(())
 }

@@ -3,17 +3,17 @@
 
 use clap::Args;
 use invsim::analysis::sensitivity::{Sensitivity, sensitivity};
-use invsim::analysis::stability::max_stable_step_at;
+pub use invsim::case::display::{display, setting_display};
+use invsim::case::figure::run_panels;
+use invsim::case::history::history_table;
+pub use invsim::case::run::{run_case, run_case_with, unstable_warnings};
 use invsim::case::{Case, builtin};
-use invsim::inverse::{InverseRun, replay};
+use invsim::inverse::InverseRun;
 use invsim::io::csv::write_table;
-use invsim::model::auv::{INPUT_NAMES, INPUT_UNITS, OUTPUT_NAMES, STATE_NAMES, STATE_UNITS};
-use invsim::model::{AuvModel, Model};
+use invsim::model::auv::INPUT_NAMES;
 use invsim::report::plot::{Line, Panel, render};
-use invsim::report::summary::{Names, Summary, summarize};
-use std::f64::consts::PI;
+use invsim::report::summary::Summary;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
@@ -67,63 +67,6 @@ pub struct InverseArgs {
     /// Print nothing but errors.
     #[arg(long, short)]
     quiet: bool,
-}
-
-const RPM: f64 = 60.0 / (2.0 * PI);
-
-/// Factor and unit to show a state or input in (deg, deg/s, rpm: the model's catalogue,
-/// [`invsim::model::vectors::units_of`]); any other name in SI with no unit.
-pub fn display(name: &str) -> (f64, &'static str) {
-    let Some((si, shown)) = invsim::model::vectors::units_of(name) else {
-        return (1.0, "");
-    };
-    let factor = invsim::units::display_units(si)
-        .iter()
-        .find(|(n, _)| *n == shown)
-        .map_or(1.0, |(_, f)| *f);
-    (factor, shown)
-}
-
-/// The display factor and unit of a setting as `--set` names it (`loop3_peak` of a pitch loop:
-/// deg; `loop1_start`: s; `delta_s_max`: deg; `n`: rpm), for sweep columns, tables and axes; a
-/// setting without one (gains, coefficients) is shown in SI with no unit.
-pub fn setting_display(case: &Case, name: &str) -> (f64, String) {
-    let plain = |n: &str| {
-        let (f, u) = display(n);
-        (f, u.to_string())
-    };
-    let per_second = |(f, u): (f64, String)| {
-        let u = if u.is_empty() { u } else { format!("{u}/s") };
-        (f, u)
-    };
-    let name = name.strip_prefix("initial_").unwrap_or(name);
-    if STATE_NAMES.contains(&name) || INPUT_NAMES.contains(&name) {
-        return plain(name);
-    }
-    if ["start_time", "stop_time", "step", "interval"].contains(&name) {
-        return (1.0, "s".into());
-    }
-    if let Some((lp, field)) = name.split_once('_')
-        && let Some(k) = lp
-            .strip_prefix("loop")
-            .and_then(|k| k.parse::<usize>().ok())
-        && let Some(l) = case.file.loops.get(k.wrapping_sub(1))
-    {
-        return match field {
-            "value" | "size" | "peak" => plain(&l.output),
-            "rate" => per_second(plain(&l.output)),
-            "start" | "duration" => (1.0, "s".into()),
-            _ => (1.0, String::new()),
-        };
-    }
-    for act in INPUT_NAMES {
-        match name.strip_prefix(act) {
-            Some("_max") | Some("_dead_zone") => return plain(act),
-            Some("_rate_max") => return per_second(plain(act)),
-            _ => {}
-        }
-    }
-    (1.0, String::new())
 }
 
 /// A column name with its unit: `loop3_peak_deg`, `u_m_per_s`; no unit, no suffix.
@@ -211,15 +154,6 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// Run one case: trim, inverse run, both replays, summary.
-pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
-    run_case_with(case, false, None)
-}
-
-/// The stability watch of a run: the `invsim analyse` command a warning suggests, and where
-/// the warning goes.
-pub type Watch<'a> = (&'a str, &'a mut Vec<String>);
-
 /// The `invsim analyse` command for the case as the user named it, with the run's settings:
 /// `invsim analyse my-case.json --set loop3_peak=70deg --step 0.02` (the time is added by the
 /// warning).
@@ -241,153 +175,6 @@ fn analyse_command(case_arg: &str, a: &InverseArgs) -> String {
         cmd.push_str(&format!(" --step {h}"));
     }
     cmd
-}
-
-/// [`run_case`] with the feedback method or the Newton method.
-/// With `watch_stability` (the `invsim analyse` command to suggest, and where warnings go), the
-/// closed loop linearised along the run is checked against RK4's stability region, and a
-/// warning given where it leaves it (also when the run then fails). The two replays run on two
-/// threads.
-pub fn run_case_with(
-    case: &Case,
-    newton: bool,
-    mut watch_stability: Option<Watch>,
-) -> Result<(InverseRun<12, 6>, Summary), Box<dyn std::error::Error>> {
-    let model = case.config.build()?;
-    let inv = case.inverter()?;
-    let clock = Instant::now();
-    let mut failures = None;
-    let settings = case.settings();
-    // The states along the run where the stability watch looks (every second, or every
-    // fiftieth of the run if longer), checked after the run: off its critical path, beside a
-    // replay on the second core.
-    let mut samples = Vec::new();
-    let run = if newton {
-        let trim = inv.trim()?;
-        let nt = invsim::inverse::newton::newton_inverse(&inv, trim)?;
-        failures = Some(nt.failures.len());
-        nt.run
-    } else if watch_stability.is_some() {
-        let trim = inv.trim()?;
-        let (_, n_steps) = inv.settings.grid()?;
-        let every = ((1.0 / inv.settings.step).round() as usize)
-            .max(n_steps / 50)
-            .max(1);
-        let mut k = 0usize;
-        let run = inv.run_watched(trim, &mut |t, s| {
-            if k > 0 && k.is_multiple_of(every) {
-                samples.push((t, *s));
-            }
-            k += 1;
-        });
-        match run {
-            Ok(run) => run,
-            Err(e) => {
-                // The warning is the hint to the divergence: given before the error.
-                if let (Some((analyse, out)), Some((t, h))) =
-                    (watch_stability, first_unstable(&inv, &samples))
-                {
-                    out.push(step_warning(case, analyse, t, h));
-                }
-                return Err(e.into());
-            }
-        }
-    } else {
-        inv.run()?
-    };
-    let wall = clock.elapsed().as_secs_f64();
-    // The two replays on two threads, each with half the watch's checks.
-    let (first, second) = samples.split_at(samples.len() / 2);
-    let (rs, ri, unstable) = std::thread::scope(|sc| {
-        let step = sc.spawn(|| {
-            let rs = replay(&model, &inv.loops, &run, settings, false);
-            (rs, first_unstable(&inv, first))
-        });
-        let ri = replay(&model, &inv.loops, &run, settings, true);
-        let later = first_unstable(&inv, second);
-        let (rs, earlier) = step.join().unwrap_or_else(|_| {
-            (
-                Err(invsim::error::SimError::Config(
-                    "the replay's thread panicked".into(),
-                )),
-                None,
-            )
-        });
-        (rs, ri, earlier.or(later))
-    });
-    if let (Some((analyse, out)), Some((t, h))) = (watch_stability.as_mut(), unstable) {
-        out.push(step_warning(case, analyse, t, h));
-    }
-    let (rs, ri) = (rs?, ri?);
-    let names = Names {
-        states: &STATE_NAMES,
-        state_units: &STATE_UNITS,
-        inputs: &INPUT_NAMES,
-        input_units: &INPUT_UNITS,
-        limits: &model.actuators().max,
-    };
-    let mut summary = summarize(
-        &case.file.name,
-        &names,
-        &inv.loops,
-        &run,
-        &rs,
-        &ri,
-        settings,
-        wall,
-    );
-    add_figures(&mut summary, &run, &model);
-    if let Some(f) = failures {
-        summary
-            .figures
-            .insert("newton_failed_intervals".into(), f as f64);
-    }
-    Ok((run, summary))
-}
-
-/// The figures the paper quotes: rise, lateral displacement, propeller change, surface maxima.
-fn add_figures(s: &mut Summary, run: &InverseRun<12, 6>, _model: &AuvModel<f64>) {
-    let f = &mut s.figures;
-    let z0 = run.samples[0].x[8];
-    let fold = |g: &dyn Fn(&invsim::simulation::Sample<12, 6>) -> f64| {
-        run.samples.iter().map(g).fold(f64::NEG_INFINITY, f64::max)
-    };
-    f.insert(
-        "rise_m".into(),
-        z0 - run
-            .samples
-            .iter()
-            .map(|p| p.x[8])
-            .fold(f64::INFINITY, f64::min),
-    );
-    f.insert("max_abs_y_m".into(), fold(&|p| p.x[7].abs()));
-    f.insert("max_abs_z_m".into(), fold(&|p| (p.x[8] - z0).abs()));
-    f.insert("n0_rpm".into(), run.samples[0].u[4] * RPM);
-    f.insert("max_n_rpm".into(), fold(&|p| p.u[4]) * RPM);
-    f.insert("min_n_rpm".into(), -fold(&|p| -p.u[4]) * RPM);
-    f.insert(
-        "max_abs_delta_s_deg".into(),
-        fold(&|p| p.u[1].abs()).to_degrees(),
-    );
-    f.insert(
-        "max_abs_delta_r_deg".into(),
-        fold(&|p| p.u[0].abs()).to_degrees(),
-    );
-    f.insert(
-        "max_abs_phi_deg".into(),
-        fold(&|p| p.x[9].abs()).to_degrees(),
-    );
-    f.insert(
-        "max_abs_psi_deg".into(),
-        fold(&|p| p.x[11].abs()).to_degrees(),
-    );
-    f.insert("max_abs_v_m_s".into(), fold(&|p| p.x[1].abs()));
-    let energy: f64 = run
-        .samples
-        .windows(2)
-        .map(|w| 0.5 * (w[0].y[1] + w[1].y[1]) * (w[1].t - w[0].t))
-        .sum();
-    f.insert("shaft_energy_J".into(), energy);
 }
 
 fn print_summary(case: &Case, s: &Summary) {
@@ -472,39 +259,7 @@ fn write_histories(
     run: &InverseRun<12, 6>,
     sens: &[Sensitivity],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let mut names: Vec<String> = vec!["time".into()];
-    names.extend(STATE_NAMES.iter().map(|s| s.to_string()));
-    names.extend(INPUT_NAMES.iter().map(|s| s.to_string()));
-    names.extend(OUTPUT_NAMES.iter().map(|s| s.to_string()));
-    for k in 1..=case.file.loops.len() {
-        names.push(format!("loop{k}_reference"));
-        names.push(format!("loop{k}_error"));
-    }
-    for sv in sens {
-        for n in INPUT_NAMES.iter().chain(STATE_NAMES.iter()) {
-            names.push(format!("d_{n}_d_{}", sv.parameter));
-        }
-    }
-    let rows: Vec<Vec<f64>> = run
-        .samples
-        .iter()
-        .enumerate()
-        .map(|(i, s)| {
-            let mut r = vec![s.t];
-            r.extend(s.x.iter());
-            r.extend(s.u.iter());
-            r.extend(s.y.iter());
-            for (rf, e) in run.references[i].iter().zip(&run.errors[i]) {
-                r.push(*rf);
-                r.push(*e);
-            }
-            for sv in sens {
-                r.extend(sv.d_inputs[i].iter());
-                r.extend(sv.d_states[i].iter());
-            }
-            r
-        })
-        .collect();
+    let (names, rows) = history_table(case, run, sens);
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     write_table(path, &refs, rows.iter().map(|r| r.as_slice()))?;
     Ok(())
@@ -527,97 +282,7 @@ fn plot_run(
     run: &InverseRun<12, 6>,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
-    let model = case.config.build()?;
-    let mut panels = Vec::new();
-    for (k, l) in case.loops()?.iter().enumerate() {
-        let oname = STATE_NAMES[l.output];
-        let (f, unit) = display(oname);
-        panels.push(Panel {
-            title: format!("loop {}: {oname} required and achieved", k + 1),
-            y_label: format!("{oname} [{unit}]"),
-            lines: vec![
-                Line {
-                    label: "required".into(),
-                    values: run.references.iter().map(|r| r[k] * f).collect(),
-                    secondary: true,
-                },
-                Line {
-                    label: "achieved".into(),
-                    values: run.samples.iter().map(|s| s.x[l.output] * f).collect(),
-                    secondary: false,
-                },
-            ],
-            ..Panel::default()
-        });
-        let aname = INPUT_NAMES[l.actuator];
-        let (fa, ua) = display(aname);
-        let lim = model.actuators().max[l.actuator] * fa;
-        let mut lines = vec![Line {
-            label: aname.into(),
-            values: run.samples.iter().map(|s| s.u[l.actuator] * fa).collect(),
-            secondary: false,
-        }];
-        if lim.is_finite() {
-            for sgn in [1.0, -1.0] {
-                lines.push(Line {
-                    label: if sgn > 0.0 {
-                        "limit".into()
-                    } else {
-                        String::new()
-                    },
-                    values: vec![sgn * lim; t.len()],
-                    secondary: true,
-                });
-            }
-        }
-        panels.push(Panel {
-            title: format!("loop {}: actuator {aname}", k + 1),
-            y_label: format!("{aname} [{ua}]"),
-            lines,
-            shaded: run.at_limit[l.actuator].clone(),
-        });
-    }
-    // Depth and track, where the manoeuvre moves the vehicle off its line.
-    let z0 = run.samples.first().map_or(0.0, |s| s.x[8]);
-    let rise: Vec<f64> = run.samples.iter().map(|s| z0 - s.x[8]).collect();
-    let track: Vec<f64> = run.samples.iter().map(|s| s.x[7]).collect();
-    let moved = |v: &[f64]| v.iter().any(|x| x.abs() > 0.5);
-    if moved(&rise) || moved(&track) {
-        let mut lines = Vec::new();
-        if moved(&rise) {
-            lines.push(Line {
-                label: "rise (z0 - z)".into(),
-                values: rise,
-                secondary: false,
-            });
-        }
-        if moved(&track) {
-            lines.push(Line {
-                label: "track offset y".into(),
-                values: track,
-                secondary: false,
-            });
-        }
-        panels.push(Panel {
-            title: "where the vehicle goes".into(),
-            y_label: "[m]".into(),
-            lines,
-            ..Panel::default()
-        });
-    }
-    let title = if case.file.description.is_empty() {
-        case.file.name.clone()
-    } else {
-        format!("{}: {}", case.file.name, case.file.description)
-    };
-    // A title longer than the figure is cut at a word.
-    let width = 2 * 62;
-    let title = if title.chars().count() > width {
-        let cut: String = title.chars().take(width).collect();
-        format!("{}...", cut.rsplit_once(' ').map_or(cut.as_str(), |c| c.0))
-    } else {
-        title
-    };
+    let (title, panels) = run_panels(case, run)?;
     render(path, &title, "time [s]", &t, &panels, 2)?;
     Ok(())
 }
@@ -648,65 +313,6 @@ fn run_sweep(
         write_json(p, &summaries)?;
     }
     Ok(())
-}
-
-/// The warnings to give before running when the linearised closed loop at the start predicts a numerical
-/// instability (gains and step; `run_case_with` checks the step along the run too: a manoeuvre
-/// can leave the stable region later, as paper-5.1a at a 0.02 s step does after 8 s).
-fn unstable_warnings(case: &Case, analyse: &str) -> Vec<String> {
-    let Ok(an) = super::analyse::analyse_case(case, case.file.start_time) else {
-        return Vec::new();
-    };
-    let step = case.file.step;
-    let mut out = Vec::new();
-    for (k, g) in an.max_stable_gain.iter().enumerate() {
-        let l = &case.file.loops[k];
-        if let Some(g) = g
-            && *g > 0.0
-            && l.gain > *g
-        {
-            out.push(format!(
-                "warning: loop {} ({} -> {}) gain {} is above the largest stable {g:.4e} at step {step} s: expect divergence",
-                k + 1,
-                l.output,
-                l.actuator,
-                l.gain,
-            ));
-        }
-    }
-    if let Some(h) = an.max_stable_step
-        && h < step
-    {
-        out.push(step_warning(case, analyse, case.file.start_time, h));
-    }
-    out
-}
-
-/// The first sample of the run where the linearised closed loop is unstable for RK4 at the
-/// run's step: its time and the largest stable step there.
-fn first_unstable(
-    inv: &invsim::inverse::Inverter<AuvModel<f64>, 12, 6>,
-    samples: &[(f64, invsim::inverse::inverter::Stepper<12, 6>)],
-) -> Option<(f64, f64)> {
-    let step = inv.settings.step;
-    samples
-        .iter()
-        .find_map(|(t, s)| match max_stable_step_at(inv, s, *t, step) {
-            Ok(Some(h)) if h < step => Some((*t, h)),
-            _ => None,
-        })
-}
-
-/// The closed loop linearised at `t` is unstable for RK4 at the case's step: say when, and how
-/// to see why (`analyse`: the command for this case and its settings).
-fn step_warning(case: &Case, analyse: &str, t: f64, h: f64) -> String {
-    let tt = invsim::units::time_text(&t);
-    format!(
-        "warning: at t = {tt} s the linearised closed loop is unstable for RK4 at step {} s \
-         (largest stable step {h:.5} s): expect divergence from about then \
-         (`{analyse} --at {tt}` shows the modes; a smaller --step or gain avoids it)",
-        case.file.step,
-    )
 }
 
 fn plot_sensitivity(

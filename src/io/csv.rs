@@ -126,6 +126,41 @@ pub fn parse_table(path: &Path, text: &str) -> Result<Table, CsvError> {
     })
 }
 
+/// A table as the text [`write_table`] writes to its file.
+pub fn table_text<'a>(names: &[&str], rows: impl IntoIterator<Item = &'a [f64]>) -> String {
+    let mut out = Vec::new();
+    let none = std::collections::BTreeMap::new();
+    // Writing to memory cannot fail, and the text is ASCII.
+    let _ = format_table(&mut out, names, rows, &none);
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// The header, then one line per row: shortest round-trip numbers, an empty cell for NaN,
+/// `texts[j][i]` as it is in place of row `i`'s number in column `j`.
+fn format_table<'a>(
+    w: &mut impl Write,
+    names: &[&str],
+    rows: impl IntoIterator<Item = &'a [f64]>,
+    texts: &std::collections::BTreeMap<usize, Vec<String>>,
+) -> std::io::Result<()> {
+    writeln!(w, "{}", names.join(","))?;
+    let mut digits = zmij::Buffer::new();
+    for (i, row) in rows.into_iter().enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            if j > 0 {
+                w.write_all(b",")?;
+            }
+            if let Some(text) = texts.get(&j).and_then(|c| c.get(i)) {
+                w.write_all(text.as_bytes())?;
+            } else if !v.is_nan() {
+                w.write_all(digits.format(*v).as_bytes())?;
+            }
+        }
+        w.write_all(b"\n")?;
+    }
+    Ok(())
+}
+
 /// Write a table atomically: to `<path>.tmp<pid>` first, renamed to `path` when complete. A NaN
 /// is written as an empty cell: no value (an actuator never at its limit, a diverged run).
 pub fn write_table<'a>(
@@ -154,21 +189,7 @@ pub fn write_table_text<'a>(
     let result = (|| {
         let f = fs::File::create(&tmp)?;
         let mut w = std::io::BufWriter::new(f);
-        writeln!(w, "{}", names.join(","))?;
-        let mut digits = zmij::Buffer::new();
-        for (i, row) in rows.into_iter().enumerate() {
-            for (j, v) in row.iter().enumerate() {
-                if j > 0 {
-                    w.write_all(b",")?;
-                }
-                if let Some(text) = texts.get(&j).and_then(|c| c.get(i)) {
-                    w.write_all(text.as_bytes())?;
-                } else if !v.is_nan() {
-                    w.write_all(digits.format(*v).as_bytes())?;
-                }
-            }
-            w.write_all(b"\n")?;
-        }
+        format_table(&mut w, names, rows, texts)?;
         // Written in full, then renamed over the target: a failed run never leaves a
         // half-written or clobbered file. (No fsync: it cost 2 ms of a 20 ms run, and the
         // rename already keeps a crash from mixing old and new.)

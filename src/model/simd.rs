@@ -1,7 +1,8 @@
 //! The vector code of the f64 kernel: the folded matrix times the monomial vector, the cross-flow
 //! strip sums, and the sines and cosines of the three Euler angles. AVX (four lanes) where the
 //! CPU has it, checked once at run time; otherwise SSE2 (two lanes, part of every x86-64 CPU, so
-//! the FMU binaries still run anywhere); plain pairs on other architectures.
+//! the FMU binaries still run anywhere); WebAssembly's SIMD (two lanes) in the browser explorer's build;
+//! plain pairs on other architectures.
 //!
 //! Every path does the same operations in the same order in each lane (no fused multiply-add;
 //! sums split four ways, over columns or stations j mod 4, then added as (s0 + s1) + (s2 + s3)),
@@ -227,39 +228,107 @@ mod pairs {
         }
     }
 
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    // WebAssembly with its 128-bit SIMD (the browser explorer's build): the same IEEE
+    // operations lane by lane as SSE2.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    mod lane {
+        use std::arch::wasm32::*;
+
+        #[derive(Clone, Copy)]
+        pub struct F2(v128);
+
+        impl F2 {
+            #[inline(always)]
+            pub fn splat(v: f64) -> Self {
+                F2(f64x2_splat(v))
+            }
+            /// Elements i and i + 1 of `s`.
+            #[inline(always)]
+            pub fn load(s: &[f64], i: usize) -> Self {
+                F2(f64x2(s[i], s[i + 1]))
+            }
+            #[inline(always)]
+            pub fn add(self, o: Self) -> Self {
+                F2(f64x2_add(self.0, o.0))
+            }
+            #[inline(always)]
+            pub fn sub(self, o: Self) -> Self {
+                F2(f64x2_sub(self.0, o.0))
+            }
+            #[inline(always)]
+            pub fn mul(self, o: Self) -> Self {
+                F2(f64x2_mul(self.0, o.0))
+            }
+            #[inline(always)]
+            pub fn div(self, o: Self) -> Self {
+                F2(f64x2_div(self.0, o.0))
+            }
+            #[inline(always)]
+            pub fn sqrt(self) -> Self {
+                F2(f64x2_sqrt(self.0))
+            }
+            /// 1 in the lanes that are not > 0 (NaN included), 0 elsewhere.
+            #[inline(always)]
+            pub fn one_where_not_positive(self) -> Self {
+                let not_pos = v128_not(f64x2_gt(self.0, f64x2_splat(0.0)));
+                F2(v128_and(not_pos, f64x2_splat(1.0)))
+            }
+            #[inline(always)]
+            pub fn lanes(self) -> [f64; 2] {
+                [
+                    f64x2_extract_lane::<0>(self.0),
+                    f64x2_extract_lane::<1>(self.0),
+                ]
+            }
+        }
+    }
+
+    #[cfg(not(any(
+        all(target_arch = "x86_64", target_feature = "sse2"),
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
     mod lane {
         #[derive(Clone, Copy)]
         pub struct F2([f64; 2]);
 
         impl F2 {
+            #[inline(always)]
             pub fn splat(v: f64) -> Self {
                 F2([v, v])
             }
+            #[inline(always)]
             pub fn load(s: &[f64], i: usize) -> Self {
                 F2([s[i], s[i + 1]])
             }
+            #[inline(always)]
             fn zip(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
                 F2([f(self.0[0], o.0[0]), f(self.0[1], o.0[1])])
             }
+            #[inline(always)]
             pub fn add(self, o: Self) -> Self {
                 self.zip(o, |a, b| a + b)
             }
+            #[inline(always)]
             pub fn sub(self, o: Self) -> Self {
                 self.zip(o, |a, b| a - b)
             }
+            #[inline(always)]
             pub fn mul(self, o: Self) -> Self {
                 self.zip(o, |a, b| a * b)
             }
+            #[inline(always)]
             pub fn div(self, o: Self) -> Self {
                 self.zip(o, |a, b| a / b)
             }
+            #[inline(always)]
             pub fn sqrt(self) -> Self {
                 F2(self.0.map(f64::sqrt))
             }
+            #[inline(always)]
             pub fn one_where_not_positive(self) -> Self {
                 F2(self.0.map(|v| if v > 0.0 { 0.0 } else { 1.0 }))
             }
+            #[inline(always)]
             pub fn lanes(self) -> [f64; 2] {
                 self.0
             }

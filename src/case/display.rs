@@ -1,0 +1,60 @@
+//! The units a setting or variable is shown in: deg for angles, rpm for the propeller, their
+//! rates per second, SI otherwise. Tables, plots, sweeps and the explorer's controls use them.
+
+use super::Case;
+use crate::model::auv::{INPUT_NAMES, STATE_NAMES};
+
+/// Factor and unit to show a state or input in (deg, deg/s, rpm: the model's catalogue,
+/// [`crate::model::vectors::units_of`]); any other name in SI with no unit.
+pub fn display(name: &str) -> (f64, &'static str) {
+    let Some((si, shown)) = crate::model::vectors::units_of(name) else {
+        return (1.0, "");
+    };
+    let factor = crate::units::display_units(si)
+        .iter()
+        .find(|(n, _)| *n == shown)
+        .map_or(1.0, |(_, f)| *f);
+    (factor, shown)
+}
+
+/// The display factor and unit of a setting as `--set` names it (`loop3_peak` of a pitch loop:
+/// deg; `loop1_start`: s; `delta_s_max`: deg; `n`: rpm), for sweep columns, tables and axes; a
+/// setting without one (gains, coefficients) is shown in SI with no unit.
+pub fn setting_display(case: &Case, name: &str) -> (f64, String) {
+    let plain = |n: &str| {
+        let (f, u) = display(n);
+        (f, u.to_string())
+    };
+    let per_second = |(f, u): (f64, String)| {
+        let u = if u.is_empty() { u } else { format!("{u}/s") };
+        (f, u)
+    };
+    let name = name.strip_prefix("initial_").unwrap_or(name);
+    if STATE_NAMES.contains(&name) || INPUT_NAMES.contains(&name) {
+        return plain(name);
+    }
+    if ["start_time", "stop_time", "step", "interval"].contains(&name) {
+        return (1.0, "s".into());
+    }
+    if let Some((lp, field)) = name.split_once('_')
+        && let Some(k) = lp
+            .strip_prefix("loop")
+            .and_then(|k| k.parse::<usize>().ok())
+        && let Some(l) = case.file.loops.get(k.wrapping_sub(1))
+    {
+        return match field {
+            "value" | "size" | "peak" => plain(&l.output),
+            "rate" => per_second(plain(&l.output)),
+            "start" | "duration" => (1.0, "s".into()),
+            _ => (1.0, String::new()),
+        };
+    }
+    for act in INPUT_NAMES {
+        match name.strip_prefix(act) {
+            Some("_max") | Some("_dead_zone") => return plain(act),
+            Some("_rate_max") => return per_second(plain(act)),
+            _ => {}
+        }
+    }
+    (1.0, String::new())
+}

@@ -1,0 +1,112 @@
+//! The figure of an inverse run of a case, as panels (report/panel.rs): what `invsim inverse
+//! --plot` draws to PNG and the browser explorer draws in the page.
+
+use super::Case;
+use super::display::display;
+use crate::error::ParamError;
+use crate::inverse::InverseRun;
+use crate::model::Model;
+use crate::model::auv::{INPUT_NAMES, STATE_NAMES};
+use crate::report::panel::{Line, Panel};
+
+/// The panels of `invsim inverse --plot` (and of the browser explorer) with the figure's
+/// title: for each loop its output required and achieved, then its actuator with its limits and
+/// the intervals at a limit shaded; last, depth and track where the vehicle moves off its line.
+pub fn run_panels(
+    case: &Case,
+    run: &InverseRun<12, 6>,
+) -> Result<(String, Vec<Panel>), ParamError> {
+    let n = run.samples.len();
+    let model = case.config.build()?;
+    let mut panels = Vec::new();
+    for (k, l) in case.loops()?.iter().enumerate() {
+        let oname = STATE_NAMES[l.output];
+        let (f, unit) = display(oname);
+        panels.push(Panel {
+            title: format!("loop {}: {oname} required and achieved", k + 1),
+            y_label: format!("{oname} [{unit}]"),
+            lines: vec![
+                Line {
+                    label: "required".into(),
+                    values: run.references.iter().map(|r| r[k] * f).collect(),
+                    secondary: true,
+                },
+                Line {
+                    label: "achieved".into(),
+                    values: run.samples.iter().map(|s| s.x[l.output] * f).collect(),
+                    secondary: false,
+                },
+            ],
+            ..Panel::default()
+        });
+        let aname = INPUT_NAMES[l.actuator];
+        let (fa, ua) = display(aname);
+        let lim = model.actuators().max[l.actuator] * fa;
+        let mut lines = vec![Line {
+            label: aname.into(),
+            values: run.samples.iter().map(|s| s.u[l.actuator] * fa).collect(),
+            secondary: false,
+        }];
+        if lim.is_finite() {
+            for sgn in [1.0, -1.0] {
+                lines.push(Line {
+                    label: if sgn > 0.0 {
+                        "limit".into()
+                    } else {
+                        String::new()
+                    },
+                    values: vec![sgn * lim; n],
+                    secondary: true,
+                });
+            }
+        }
+        panels.push(Panel {
+            title: format!("loop {}: actuator {aname}", k + 1),
+            y_label: format!("{aname} [{ua}]"),
+            lines,
+            shaded: run.at_limit[l.actuator].clone(),
+        });
+    }
+    // Depth and track, where the manoeuvre moves the vehicle off its line.
+    let z0 = run.samples.first().map_or(0.0, |s| s.x[8]);
+    let rise: Vec<f64> = run.samples.iter().map(|s| z0 - s.x[8]).collect();
+    let track: Vec<f64> = run.samples.iter().map(|s| s.x[7]).collect();
+    let moved = |v: &[f64]| v.iter().any(|x| x.abs() > 0.5);
+    if moved(&rise) || moved(&track) {
+        let mut lines = Vec::new();
+        if moved(&rise) {
+            lines.push(Line {
+                label: "rise (z0 - z)".into(),
+                values: rise,
+                secondary: false,
+            });
+        }
+        if moved(&track) {
+            lines.push(Line {
+                label: "track offset y".into(),
+                values: track,
+                secondary: false,
+            });
+        }
+        panels.push(Panel {
+            title: "where the vehicle goes".into(),
+            y_label: "[m]".into(),
+            lines,
+            ..Panel::default()
+        });
+    }
+    let title = if case.file.description.is_empty() {
+        case.file.name.clone()
+    } else {
+        format!("{}: {}", case.file.name, case.file.description)
+    };
+    // A title longer than the figure is cut at a word.
+    let width = 2 * 62;
+    let title = if title.chars().count() > width {
+        let cut: String = title.chars().take(width).collect();
+        format!("{}...", cut.rsplit_once(' ').map_or(cut.as_str(), |c| c.0))
+    } else {
+        title
+    };
+    Ok((title, panels))
+}

@@ -1,0 +1,281 @@
+//! Running a case of the built-in vehicle: the trim, the inverse run, its two replays, the
+//! summary with the paper's figures, and the stability watch along the run. The command-line
+//! tool, the sweeps and the browser explorer all run a case through here, so all three give
+//! the same numbers.
+
+use super::Case;
+use crate::analysis::linear::stepper_at;
+use crate::analysis::stability::{Analysis, DEFAULT_DAMPING, analyse_for, max_stable_step_at};
+use crate::inverse::inverter::Stepper;
+use crate::inverse::{InverseRun, Inverter, replay};
+use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
+use crate::model::{AuvModel, Model};
+use crate::report::summary::{Names, Summary, summarize};
+use crate::simulation::Sample;
+use std::f64::consts::PI;
+
+type BoxError = Box<dyn std::error::Error>;
+
+/// The stability watch of a run: the `invsim analyse` command a warning suggests, and where
+/// the warning goes.
+pub type Watch<'a> = (&'a str, &'a mut Vec<String>);
+
+const RPM: f64 = 60.0 / (2.0 * PI);
+
+/// Run one case: trim, inverse run, both replays, summary.
+pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+    run_case_with(case, false, None)
+}
+
+/// [`run_case`] with the feedback method or the Newton method.
+/// With `watch_stability` (the `invsim analyse` command to suggest, and where warnings go), the
+/// closed loop linearised along the run is checked against RK4's stability region, and a
+/// warning given where it leaves it (also when the run then fails). The two replays run on two
+/// threads where the platform has them.
+pub fn run_case_with(
+    case: &Case,
+    newton: bool,
+    mut watch_stability: Option<Watch>,
+) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+    let model = case.config.build()?;
+    let inv = case.inverter()?;
+    let clock = now_s();
+    let mut failures = None;
+    let settings = case.settings();
+    // The states along the run where the stability watch looks (every second, or every
+    // fiftieth of the run if longer), checked after the run: off its critical path, beside a
+    // replay on the second core.
+    let mut samples = Vec::new();
+    let run = if newton {
+        let trim = inv.trim()?;
+        let nt = crate::inverse::newton::newton_inverse(&inv, trim)?;
+        failures = Some(nt.failures.len());
+        nt.run
+    } else if watch_stability.is_some() {
+        let trim = inv.trim()?;
+        let (_, n_steps) = inv.settings.grid()?;
+        let every = ((1.0 / inv.settings.step).round() as usize)
+            .max(n_steps / 50)
+            .max(1);
+        let mut k = 0usize;
+        let run = inv.run_watched(trim, &mut |t, s| {
+            if k > 0 && k.is_multiple_of(every) {
+                samples.push((t, *s));
+            }
+            k += 1;
+        });
+        match run {
+            Ok(run) => run,
+            Err(e) => {
+                // The warning is the hint to the divergence: given before the error.
+                if let (Some((analyse, out)), Some((t, h))) =
+                    (watch_stability, first_unstable(&inv, &samples))
+                {
+                    out.push(step_warning(case, analyse, t, h));
+                }
+                return Err(e.into());
+            }
+        }
+    } else {
+        inv.run()?
+    };
+    let wall = now_s() - clock;
+    // The two replays side by side, each with half the watch's checks.
+    let (first, second) = samples.split_at(samples.len() / 2);
+    let ((rs, earlier), (ri, later)) = beside(
+        || {
+            let rs = replay(&model, &inv.loops, &run, settings, false);
+            (rs, first_unstable(&inv, first))
+        },
+        || {
+            let ri = replay(&model, &inv.loops, &run, settings, true);
+            (ri, first_unstable(&inv, second))
+        },
+    );
+    if let (Some((analyse, out)), Some((t, h))) = (watch_stability.as_mut(), earlier.or(later)) {
+        out.push(step_warning(case, analyse, t, h));
+    }
+    let (rs, ri) = (rs?, ri?);
+    let names = Names {
+        states: &STATE_NAMES,
+        state_units: &STATE_UNITS,
+        inputs: &INPUT_NAMES,
+        input_units: &INPUT_UNITS,
+        limits: &model.actuators().max,
+    };
+    let mut summary = summarize(
+        &case.file.name,
+        &names,
+        &inv.loops,
+        &run,
+        &rs,
+        &ri,
+        settings,
+        wall,
+    );
+    add_figures(&mut summary, &run);
+    if let Some(f) = failures {
+        summary
+            .figures
+            .insert("newton_failed_intervals".into(), f as f64);
+    }
+    Ok((run, summary))
+}
+
+/// `a` and `b` at once, `a` on a second thread (a panic in it is raised again here).
+#[cfg(not(target_arch = "wasm32"))]
+fn beside<A: Send, B>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B) -> (A, B) {
+    std::thread::scope(|sc| {
+        let handle = sc.spawn(a);
+        let second = b();
+        match handle.join() {
+            Ok(first) => (first, second),
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    })
+}
+
+/// WebAssembly in a browser has no threads: `a`, then `b`.
+#[cfg(target_arch = "wasm32")]
+fn beside<A: Send, B>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B) -> (A, B) {
+    (a(), b())
+}
+
+/// Seconds on a monotonic clock (the wall time of a run).
+#[cfg(not(target_arch = "wasm32"))]
+fn now_s() -> f64 {
+    use std::sync::OnceLock;
+    use std::time::Instant;
+    static ORIGIN: OnceLock<Instant> = OnceLock::new();
+    ORIGIN.get_or_init(Instant::now).elapsed().as_secs_f64()
+}
+
+/// In a browser, the page's `performance.now()` (wasm32 has no clock of its own): the glue
+/// passes it in as `env.invsim_now_ms`.
+#[cfg(target_arch = "wasm32")]
+fn now_s() -> f64 {
+    #[link(wasm_import_module = "env")]
+    unsafe extern "C" {
+        fn invsim_now_ms() -> f64;
+    }
+    // SAFETY: an imported function of no arguments returning a number.
+    unsafe { invsim_now_ms() * 1e-3 }
+}
+
+/// The figures the paper quotes: rise, lateral displacement, propeller change, surface maxima.
+fn add_figures(s: &mut Summary, run: &InverseRun<12, 6>) {
+    let f = &mut s.figures;
+    let z0 = run.samples[0].x[8];
+    let fold = |g: &dyn Fn(&Sample<12, 6>) -> f64| {
+        run.samples.iter().map(g).fold(f64::NEG_INFINITY, f64::max)
+    };
+    f.insert(
+        "rise_m".into(),
+        z0 - run
+            .samples
+            .iter()
+            .map(|p| p.x[8])
+            .fold(f64::INFINITY, f64::min),
+    );
+    f.insert("max_abs_y_m".into(), fold(&|p| p.x[7].abs()));
+    f.insert("max_abs_z_m".into(), fold(&|p| (p.x[8] - z0).abs()));
+    f.insert("n0_rpm".into(), run.samples[0].u[4] * RPM);
+    f.insert("max_n_rpm".into(), fold(&|p| p.u[4]) * RPM);
+    f.insert("min_n_rpm".into(), -fold(&|p| -p.u[4]) * RPM);
+    f.insert(
+        "max_abs_delta_s_deg".into(),
+        fold(&|p| p.u[1].abs()).to_degrees(),
+    );
+    f.insert(
+        "max_abs_delta_r_deg".into(),
+        fold(&|p| p.u[0].abs()).to_degrees(),
+    );
+    f.insert(
+        "max_abs_phi_deg".into(),
+        fold(&|p| p.x[9].abs()).to_degrees(),
+    );
+    f.insert(
+        "max_abs_psi_deg".into(),
+        fold(&|p| p.x[11].abs()).to_degrees(),
+    );
+    f.insert("max_abs_v_m_s".into(), fold(&|p| p.x[1].abs()));
+    let energy: f64 = run
+        .samples
+        .windows(2)
+        .map(|w| 0.5 * (w[0].y[1] + w[1].y[1]) * (w[1].t - w[0].t))
+        .sum();
+    f.insert("shaft_energy_J".into(), energy);
+}
+
+/// The linearised closed loop of a case of the built-in vehicle at time `at`: its modes, the
+/// largest stable step and gains, and rate gains suggested for `damping`.
+pub fn analyse_vehicle_case(case: &Case, at: f64, damping: f64) -> Result<Analysis, BoxError> {
+    let inv = case.inverter()?;
+    let s = stepper_at(&inv, at)?;
+    Ok(analyse_for(&inv, &s, at, case.file.step, damping)?)
+}
+
+/// The warnings to give before running when the linearised closed loop at the start predicts a
+/// numerical instability (gains and step; [`run_case_with`] checks the step along the run too:
+/// a manoeuvre can leave the stable region later, as paper-5.1a at a 0.02 s step does after
+/// 8 s). `analyse`: the `invsim analyse` command for this case and its settings.
+pub fn unstable_warnings(case: &Case, analyse: &str) -> Vec<String> {
+    match analyse_vehicle_case(case, case.file.start_time, DEFAULT_DAMPING) {
+        Ok(an) => unstable_warnings_from(case, analyse, &an),
+        Err(_) => Vec::new(),
+    }
+}
+
+/// [`unstable_warnings`] from the analysis at the start time, made already.
+pub fn unstable_warnings_from(case: &Case, analyse: &str, an: &Analysis) -> Vec<String> {
+    let step = case.file.step;
+    let mut out = Vec::new();
+    for (k, g) in an.max_stable_gain.iter().enumerate() {
+        let l = &case.file.loops[k];
+        if let Some(g) = g
+            && *g > 0.0
+            && l.gain > *g
+        {
+            out.push(format!(
+                "warning: loop {} ({} -> {}) gain {} is above the largest stable {g:.4e} at step {step} s: expect divergence",
+                k + 1,
+                l.output,
+                l.actuator,
+                l.gain,
+            ));
+        }
+    }
+    if let Some(h) = an.max_stable_step
+        && h < step
+    {
+        out.push(step_warning(case, analyse, case.file.start_time, h));
+    }
+    out
+}
+
+/// The first sample of the run where the linearised closed loop is unstable for RK4 at the
+/// run's step: its time and the largest stable step there.
+fn first_unstable(
+    inv: &Inverter<AuvModel<f64>, 12, 6>,
+    samples: &[(f64, Stepper<12, 6>)],
+) -> Option<(f64, f64)> {
+    let step = inv.settings.step;
+    samples
+        .iter()
+        .find_map(|(t, s)| match max_stable_step_at(inv, s, *t, step) {
+            Ok(Some(h)) if h < step => Some((*t, h)),
+            _ => None,
+        })
+}
+
+/// The closed loop linearised at `t` is unstable for RK4 at the case's step: say when, and how
+/// to see why (`analyse`: the command for this case and its settings).
+fn step_warning(case: &Case, analyse: &str, t: f64, h: f64) -> String {
+    let tt = crate::units::time_text(&t);
+    format!(
+        "warning: at t = {tt} s the linearised closed loop is unstable for RK4 at step {} s \
+         (largest stable step {h:.5} s): expect divergence from about then \
+         (`{analyse} --at {tt}` shows the modes; a smaller --step or gain avoids it)",
+        case.file.step,
+    )
+}
