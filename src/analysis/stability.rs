@@ -25,6 +25,17 @@ const NEUTRAL: f64 = 1e-9;
 /// The largest step h for which lambda h stays in RK4's stability region along the ray from 0
 /// (None for a neutral or physically unstable eigenvalue).
 pub fn max_step_for(lambda: Complex<f64>) -> Option<f64> {
+    max_step_scan(lambda, f64::INFINITY)
+}
+
+/// [`max_step_for`] where it is below `bound`, else None; the same value, found sooner: the scan
+/// stops at the first point at or beyond `bound` (an exit further out bisects to a step of at
+/// least that point's, so at least `bound`).
+pub fn max_step_below(lambda: Complex<f64>, bound: f64) -> Option<f64> {
+    max_step_scan(lambda, bound).filter(|h| *h < bound)
+}
+
+fn max_step_scan(lambda: Complex<f64>, bound: f64) -> Option<f64> {
     let r = lambda.norm();
     if r == 0.0 || lambda.re >= -NEUTRAL * r {
         return None;
@@ -34,6 +45,9 @@ pub fn max_step_for(lambda: Complex<f64>) -> Option<f64> {
     let n = 350;
     let mut prev = 0.0;
     for i in 1..=n {
+        if prev >= bound {
+            return None;
+        }
         let h = 3.5 * i as f64 / n as f64 / r;
         if rk4_amplification(lambda * h) > 1.0 + 1e-12 {
             let (mut lo, mut hi) = (prev, h);
@@ -182,6 +196,27 @@ where
     Ok(eig.iter().filter_map(|l| max_step_for(*l)).reduce(f64::min))
 }
 
+/// [`max_stable_step_at`] where it is below the run's step `h` (the closed loop there is
+/// unstable for RK4), else None: the check along a run, which scans each eigenvalue's ray only
+/// up to `h`.
+pub fn unstable_step_at<M, const NX: usize, const NU: usize>(
+    inv: &Inverter<M, NX, NU>,
+    s: &Stepper<NX, NU>,
+    t: f64,
+    h: f64,
+) -> Result<Option<f64>, ModelError>
+where
+    M: GenericModel<NX, NU>,
+{
+    let gains: Vec<f64> = inv.loops.iter().map(|l| l.gain).collect();
+    let rates: Vec<f64> = inv.loops.iter().map(|l| l.rate_gain).collect();
+    let eig = eigenvalues(&closed_loop_jacobian(inv, s, t, h, &gains, &rates)?);
+    Ok(eig
+        .iter()
+        .filter_map(|l| max_step_below(*l, h))
+        .reduce(f64::min))
+}
+
 pub fn analyse_for<M, const NX: usize, const NU: usize>(
     inv: &Inverter<M, NX, NU>,
     s: &Stepper<NX, NU>,
@@ -294,4 +329,38 @@ where
         rate,
         saturated,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shortened scan gives max_step_for's value wherever that is below the bound, and
+    /// nothing elsewhere: over eigenvalues of every direction in the left half-plane and
+    /// magnitudes from 1e-3 to 1e4, and bounds on both sides of each one's largest step.
+    #[test]
+    fn the_bounded_scan_agrees_with_the_full_one() {
+        let mut checked = 0;
+        let mut below = 0;
+        for a in 0..=90 {
+            let angle = std::f64::consts::FRAC_PI_2 * (1.0 + a as f64 / 90.0);
+            for m in -3..=4 {
+                let r = 10f64.powi(m) * 1.37;
+                let l = Complex::new(r * angle.cos(), r * angle.sin());
+                let full = max_step_for(l);
+                for bound in [1e-4, 1e-3, 0.01, 0.02, 0.1, 1.0, 10.0] {
+                    let expected = full.filter(|h| *h < bound);
+                    assert_eq!(max_step_below(l, bound), expected, "{l} below {bound}");
+                    checked += 1;
+                    below += usize::from(expected.is_some());
+                }
+                if let Some(h) = full {
+                    // Just above and at the value itself.
+                    assert_eq!(max_step_below(l, h * (1.0 + 1e-15)), Some(h));
+                    assert_eq!(max_step_below(l, h), None);
+                }
+            }
+        }
+        assert!(below > 100 && checked - below > 100, "{below} of {checked}");
+    }
 }

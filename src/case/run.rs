@@ -5,7 +5,7 @@
 
 use super::Case;
 use crate::analysis::linear::stepper_at;
-use crate::analysis::stability::{Analysis, DEFAULT_DAMPING, analyse_for, max_stable_step_at};
+use crate::analysis::stability::{Analysis, DEFAULT_DAMPING, analyse_for, unstable_step_at};
 use crate::inverse::inverter::Stepper;
 use crate::inverse::{InverseRun, Inverter, replay};
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
@@ -262,8 +262,8 @@ fn first_unstable(
     let step = inv.settings.step;
     samples
         .iter()
-        .find_map(|(t, s)| match max_stable_step_at(inv, s, *t, step) {
-            Ok(Some(h)) if h < step => Some((*t, h)),
+        .find_map(|(t, s)| match unstable_step_at(inv, s, *t, step) {
+            Ok(Some(h)) => Some((*t, h)),
             _ => None,
         })
 }

@@ -67,6 +67,8 @@ pub struct RunResponse {
     pub description: String,
     /// The CLI command for the same run.
     pub command: String,
+    /// The CLI command for the same run from the downloaded case file.
+    pub file_command: String,
     /// The warnings the CLI prints before its results (stability at the start and along the run).
     pub warnings: Vec<String>,
     /// `invsim analyse`'s advice at the start time for the chosen step and gains.
@@ -216,7 +218,10 @@ fn command(arg: &str, sets: &[String], extra: &str) -> String {
 
 fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError> {
     let (case, arg) = load(r)?;
-    let analyse = command(&arg, &r.set, "analyse");
+    let file_name = format!("{}.json", file_stem(&case.file.name));
+    // A pasted case: the commands name the downloaded case file, which has the settings in it.
+    let sets: &[String] = if r.case_text.is_some() { &[] } else { &r.set };
+    let analyse = command(&arg, sets, "analyse");
     // As the CLI: the start's warnings, then the run's (also when the run fails).
     let start = analyse_vehicle_case(&case, case.file.start_time, DEFAULT_DAMPING);
     if let Ok(an) = &start {
@@ -236,7 +241,8 @@ fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError>
         ok: true,
         name: case.file.name.clone(),
         description: case.file.description.clone(),
-        command: command(&arg, &r.set, "inverse"),
+        command: command(&arg, sets, "inverse"),
+        file_command: command(&file_name, &[], "inverse"),
         warnings: std::mem::take(warnings),
         advice,
         summary,
@@ -245,7 +251,7 @@ fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError>
         panels,
         controls: controls(&case, &rate_advice),
         case_file: case_file_text(&case, &r.set)?,
-        case_file_name: arg,
+        case_file_name: file_name,
     })
 }
 
@@ -406,5 +412,206 @@ fn control(case: &Case, name: &str, label: String, v: f64, lo: f64, hi: f64) -> 
         min,
         max,
         step,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::Value;
+
+    fn ask(request: &str) -> Value {
+        serde_json::from_str(&handle(request)).expect("every answer is JSON")
+    }
+
+    fn error_of(request: &str) -> String {
+        let v = ask(request);
+        assert_eq!(v["ok"], false, "{request}: {v}");
+        v["error"].as_str().unwrap().to_string()
+    }
+
+    #[test]
+    fn a_run_gives_the_summary_of_the_cli_run() {
+        let v = ask(r#"{"case": "paper-5.1a", "set": ["loop3_peak=45deg"]}"#);
+        assert_eq!(v["ok"], true, "{v}");
+        let mut case = Case::load("paper-5.1a").unwrap();
+        case.set("loop3_peak", "45deg").unwrap();
+        let (run, summary) = run_case_with(&case, false, None).unwrap();
+        // (Through JSON text both: serde_json's parser rounds some numbers by an ulp.)
+        let mut expected: Value =
+            serde_json::from_str(&serde_json::to_string(&summary).unwrap()).unwrap();
+        let mut got = v["summary"].clone();
+        for s in [&mut expected, &mut got] {
+            assert!(s["wall_time_s"].as_f64().unwrap() > 0.0);
+            s.as_object_mut().unwrap().remove("wall_time_s");
+        }
+        assert_eq!(got, expected);
+        assert_eq!(
+            v["command"],
+            "invsim inverse paper-5.1a --set loop3_peak=45deg"
+        );
+        assert_eq!(v["file_command"], "invsim inverse paper-5.1a.json");
+        assert_eq!(v["time"].as_array().unwrap().len(), run.samples.len());
+        // Output, actuator for each of the three loops, and where the vehicle goes.
+        assert_eq!(v["panels"].as_array().unwrap().len(), 7);
+        let advice = v["advice"].as_array().unwrap();
+        assert!(
+            advice[0]
+                .as_str()
+                .unwrap()
+                .starts_with("paper-5.1a: closed loop linearised")
+        );
+        // The CSV is the table `invsim inverse --out` writes.
+        let csv = ask(r#"{"op": "csv", "case": "paper-5.1a", "set": ["loop3_peak=45deg"]}"#);
+        let (names, rows) = history_table(&case, &run, &[]);
+        let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+        assert_eq!(
+            csv["csv"],
+            table_text(&refs, rows.iter().map(|r| r.as_slice()))
+        );
+    }
+
+    #[test]
+    fn the_controls_are_the_case_settings_in_display_units() {
+        let v = ask(r#"{"case": "paper-5.1a"}"#);
+        let controls = v["controls"].as_array().unwrap();
+        let find = |n: &str| controls.iter().find(|c| c["name"] == n).unwrap().clone();
+        let peak = find("loop3_peak");
+        assert_eq!(
+            (peak["unit"].as_str(), peak["suffix"].as_str()),
+            (Some("deg"), Some("deg"))
+        );
+        assert!((peak["value"].as_f64().unwrap() - 30.0).abs() < 1e-12);
+        assert_eq!(find("loop3_duration")["unit"], "s");
+        assert_eq!(find("loop3_duration")["suffix"], "");
+        assert_eq!(find("n_max")["unit"], "rpm");
+        assert_eq!(find("step")["value"], 0.01);
+        // Every control's value, written back as the page writes it, leaves the case as it was.
+        let base = Case::load("paper-5.1a").unwrap();
+        for c in controls {
+            let mut case = base.clone();
+            let text = format!(
+                "{}{}",
+                c["value"].as_f64().unwrap(),
+                c["suffix"].as_str().unwrap()
+            );
+            case.set(c["name"].as_str().unwrap(), &text).unwrap();
+            let (a, b) = (case.settings(), base.settings());
+            assert_eq!((a.step, a.stop), (b.step, b.stop), "{}", c["name"]);
+            for (x, y) in case.file.loops.iter().zip(&base.file.loops) {
+                for ((_, p), (_, q)) in x.reference.fields().iter().zip(y.reference.fields()) {
+                    assert!(
+                        (p - q).abs() <= 1e-12 * q.abs(),
+                        "{}: {p} vs {q}",
+                        c["name"]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_case_file_holds_the_settings() {
+        let v = ask(
+            r#"{"case": "paper-5.1a", "set": ["loop3_peak=45deg", "Mds=-0.045", "n_max=1400rpm"]}"#,
+        );
+        let text = v["case_file"].as_str().unwrap();
+        let mut direct = Case::load("paper-5.1a").unwrap();
+        for (n, x) in [
+            ("loop3_peak", "45deg"),
+            ("Mds", "-0.045"),
+            ("n_max", "1400rpm"),
+        ] {
+            direct.set(n, x).unwrap();
+        }
+        let saved = Case::parse(text, "saved.json").unwrap();
+        assert_eq!(saved.config, direct.config);
+        assert_eq!(saved.file.loops, direct.file.loops);
+        // A pasted case: the commands name the saved file, with the settings in it.
+        let pasted = serde_json::json!({"case_text": text, "set": ["loop3_gain=120"]});
+        let p = ask(&pasted.to_string());
+        assert_eq!(p["command"], "invsim inverse paper-5.1a.json");
+        assert!(p["case_file"].as_str().unwrap().contains("\"gain\": 120.0"));
+    }
+
+    #[test]
+    fn bad_input_gets_the_cli_message() {
+        let e = error_of(r#"{"case": "paper-5.1a", "set": ["loop3_peek=45deg"]}"#);
+        assert!(
+            e.starts_with("error: unknown name 'loop3_peek' (did you mean 'loop3_peak'?)"),
+            "{e}"
+        );
+        let e = error_of(r#"{"case": "paper-5.1a", "set": ["loop3_peak"]}"#);
+        assert_eq!(e, "error: --set 'loop3_peak': expected NAME=VALUE");
+        let e = error_of(r#"{"case": "paper-5.1a", "set": ["loop3_peak=lots"]}"#);
+        assert!(
+            e.contains("'lots'") && e.contains("a number in SI units"),
+            "{e}"
+        );
+        let e = error_of(r#"{"case": "paper-9"}"#);
+        assert!(
+            e.contains("case 'paper-9': expected a built-in case (paper-4.1"),
+            "{e}"
+        );
+        let e = error_of(r#"{"case_text": "{\"name\": 3"}"#);
+        assert!(e.starts_with("error: the pasted case:1: "), "{e}");
+        let e = error_of(r#"{"case": "paper-5.1-sweep"}"#);
+        assert!(e.contains("a sweep over loop3_peak"), "{e}");
+        let e = error_of(r#"{"op": "plot"}"#);
+        assert_eq!(e, "error: op 'plot': expected run, csv or cases");
+        let e = error_of(r#"{"case": "paper-5.1a", "colour": "red"}"#);
+        assert!(e.contains("unknown field `colour`"), "{e}");
+        assert!(error_of("{}").contains("no case"));
+        // A gain that makes the pitch loop diverge: the warnings come with the error.
+        let v = ask(r#"{"case": "paper-5.1a", "set": ["loop3_gain=1e6"]}"#);
+        assert_eq!(v["ok"], false);
+        assert!(
+            v["error"]
+                .as_str()
+                .unwrap()
+                .contains("the closed loop became unstable"),
+            "{v}"
+        );
+        let w = v["warnings"].as_array().unwrap();
+        assert!(
+            w[0].as_str()
+                .unwrap()
+                .contains("loop 3 (theta -> delta_s) gain 1000000"),
+            "{v}"
+        );
+    }
+
+    /// Cut requests and random bytes: every answer is JSON, and nothing panics.
+    #[test]
+    fn no_request_makes_the_engine_panic() {
+        let good = r#"{"op": "run", "case": "paper-4.3", "set": ["stop_time=2", "step=0.02"]}"#;
+        for end in 0..good.len() {
+            let _ = ask(&good[..end]);
+        }
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..200 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let alphabet = b"{}[]\":,0 -e1.5runcaset=";
+            let bytes: Vec<u8> = (0..(x % 40))
+                .map(|k| alphabet[((x >> k) % alphabet.len() as u64) as usize])
+                .collect();
+            let _ = ask(&String::from_utf8_lossy(&bytes));
+        }
+        for set in [
+            "step=0",
+            "step=-1",
+            "stop_time=-5",
+            "interval=1e-9",
+            "loop3_duration=0",
+            "u=-3",
+            "n_max=-1",
+        ] {
+            let v = ask(&format!(
+                r#"{{"case": "paper-4.3", "set": ["{set}", "stop_time=2"]}}"#
+            ));
+            assert!(v["ok"] == false || v["summary"].is_object(), "{set}: {v}");
+        }
     }
 }
