@@ -94,25 +94,21 @@
     box.style.display = "block";
   }
 
-  let engineMs = 0;
-  let startedAt = 0;
-  function run() {
-    const start = performance.now();
-    startedAt = start;
+  // The verified run: summary, advice, URL, and the plots unless they are drawn already.
+  function run(drawn) {
     const resp = call(request("run"));
-    engineMs = performance.now() - start;
     if (!resp.ok) {
       showError(resp);
       return false;
     }
     $("error").style.display = "none";
     state.last = resp;
-    render(resp);
+    render(resp, drawn);
     writeUrl();
     return true;
   }
 
-  function render(r) {
+  function render(r, drawn) {
     $("case-title").textContent = r.name;
     $("case-description").textContent = r.description;
     $("summary").textContent = JSON.stringify(r.summary, null, 2);
@@ -128,7 +124,7 @@
       buildControls(r.controls);
       state.controlsFor = key;
     }
-    drawPlots(r);
+    if (!drawn) drawPlots(r);
   }
 
   // Display factors of the summary's SI units.
@@ -217,20 +213,39 @@
     }
   }
 
-  // Moves come faster than runs: a move waits for no frame, and the moves that arrive during a
-  // run are taken together by the next one (the latest value wins).
+  // A move: the run is drawn first (the engine's `plots`), then verified and summarised (its
+  // `run` of the same request, which solves nothing again) unless another move came. Moves that
+  // arrive during a run are taken together by the next one (the latest value wins).
   let pending = null;
+  let verify = null;
   function schedule(what, since) {
     const first = pending === null;
     pending = { what, since: pending ? pending.since : since };
+    if (verify !== null) {
+      clearTimeout(verify);
+      verify = null;
+    }
     if (first) setTimeout(() => {
       const p = pending;
       pending = null;
-      const ok = run();
-      const ms = performance.now() - p.since;
-      window.invsimTimings.push({ what: p.what, ms, engine_ms: engineMs, wait_ms: startedAt - p.since, ok });
-      $("timing").textContent =
-        `${p.what}: run and redraw in ${ms.toFixed(1)} ms (the engine ${engineMs.toFixed(1)} ms)`;
+      const start = performance.now();
+      const resp = call(request("plots"));
+      const engine = performance.now() - start;
+      const timing = { what: p.what, ok: resp.ok, engine_ms: engine };
+      window.invsimTimings.push(timing);
+      if (!resp.ok) {
+        showError(resp); // nothing redrawn: the last good result stays
+        return;
+      }
+      drawPlots(resp);
+      timing.ms = performance.now() - p.since;
+      $("timing").textContent = `${p.what}: plots redrawn in ${timing.ms.toFixed(1)} ms`;
+      verify = setTimeout(() => {
+        verify = null;
+        timing.ok = run(true);
+        timing.summary_ms = performance.now() - p.since;
+        $("timing").textContent += `, summary in ${timing.summary_ms.toFixed(1)} ms`;
+      }, 0);
     }, 0);
   }
 

@@ -37,11 +37,40 @@ pub fn run_case_with(
     newton: bool,
     mut watch_stability: Option<Watch>,
 ) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+    let solved = solve_case(case, newton, reborrow(&mut watch_stability))?;
+    let summary = verify_case(case, &solved, watch_stability)?;
+    Ok((solved.run, summary))
+}
+
+/// The same watch again, for a second use.
+fn reborrow<'a>(w: &'a mut Option<Watch<'_>>) -> Option<Watch<'a>> {
+    w.as_mut().map(|(analyse, out)| (*analyse, &mut **out))
+}
+
+/// The first half of [`run_case_with`]: the inverse run of a case, with what its verification
+/// ([`verify_case`]) needs. The browser explorer draws the run before it verifies it.
+pub struct Solved {
+    pub run: InverseRun<12, 6>,
+    inv: Inverter<AuvModel<f64>, 12, 6>,
+    model: AuvModel<f64>,
+    /// The states along the run where the stability watch looks.
+    samples: Vec<(f64, Stepper<12, 6>)>,
+    /// The run's wall time [s].
+    wall: f64,
+    /// Newton's method: the output intervals that missed their requirement.
+    failures: Option<usize>,
+}
+
+/// Trim and inverse run of a case (see [`run_case_with`]).
+pub fn solve_case(
+    case: &Case,
+    newton: bool,
+    watch_stability: Option<Watch>,
+) -> Result<Solved, BoxError> {
     let model = case.config.build()?;
     let inv = case.inverter()?;
     let clock = now_s();
     let mut failures = None;
-    let settings = case.settings();
     // The states along the run where the stability watch looks (every second, or every
     // fiftieth of the run if longer), checked after the run: off its critical path, beside a
     // replay on the second core.
@@ -80,16 +109,42 @@ pub fn run_case_with(
         inv.run()?
     };
     let wall = now_s() - clock;
+    Ok(Solved {
+        run,
+        inv,
+        model,
+        samples,
+        wall,
+        failures,
+    })
+}
+
+/// The second half of [`run_case_with`]: both replays of a solved run, the stability checks
+/// along it, and the summary.
+pub fn verify_case(
+    case: &Case,
+    solved: &Solved,
+    mut watch_stability: Option<Watch>,
+) -> Result<Summary, BoxError> {
+    let Solved {
+        run,
+        inv,
+        model,
+        samples,
+        wall,
+        failures,
+    } = solved;
+    let settings = case.settings();
     // The two replays side by side, each with half the watch's checks.
     let (first, second) = samples.split_at(samples.len() / 2);
     let ((rs, earlier), (ri, later)) = beside(
         || {
-            let rs = replay(&model, &inv.loops, &run, settings, false);
-            (rs, first_unstable(&inv, first))
+            let rs = replay(model, &inv.loops, run, settings, false);
+            (rs, first_unstable(inv, first))
         },
         || {
-            let ri = replay(&model, &inv.loops, &run, settings, true);
-            (ri, first_unstable(&inv, second))
+            let ri = replay(model, &inv.loops, run, settings, true);
+            (ri, first_unstable(inv, second))
         },
     );
     if let (Some((analyse, out)), Some((t, h))) = (watch_stability.as_mut(), earlier.or(later)) {
@@ -107,19 +162,19 @@ pub fn run_case_with(
         &case.file.name,
         &names,
         &inv.loops,
-        &run,
+        run,
         &rs,
         &ri,
         settings,
-        wall,
+        *wall,
     );
-    add_figures(&mut summary, &run);
+    add_figures(&mut summary, run);
     if let Some(f) = failures {
         summary
             .figures
-            .insert("newton_failed_intervals".into(), f as f64);
+            .insert("newton_failed_intervals".into(), *f as f64);
     }
-    Ok((run, summary))
+    Ok(summary)
 }
 
 /// `a` and `b` at once, `a` on a second thread (a panic in it is raised again here).

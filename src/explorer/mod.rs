@@ -14,13 +14,16 @@ use crate::case::advice::advice_lines;
 use crate::case::display::setting_display;
 use crate::case::figure::run_panels;
 use crate::case::history::history_table;
-use crate::case::run::{analyse_vehicle_case, run_case_with, unstable_warnings_from};
+use crate::case::run::{
+    Solved, analyse_vehicle_case, solve_case, unstable_warnings_from, verify_case,
+};
 use crate::case::{Case, builtin};
 use crate::io::csv::table_text;
 use crate::model::auv::INPUT_NAMES;
 use crate::report::panel::Panel;
 use crate::report::summary::Summary;
 use serde::{Deserialize, Serialize};
+use std::cell::RefCell;
 
 type BoxError = Box<dyn std::error::Error>;
 
@@ -28,8 +31,9 @@ type BoxError = Box<dyn std::error::Error>;
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Request {
-    /// `run` (the default), `csv` (the histories table of the run) or `cases` (the built-in
-    /// cases the explorer can run).
+    /// `run` (the default: the run, verified and summarised), `plots` (the run's panels alone,
+    /// sooner; a `run` of the same request then only verifies it), `csv` (the histories table
+    /// of the run) or `cases` (the built-in cases the explorer can run).
     #[serde(default)]
     pub op: Option<String>,
     /// A built-in case's name.
@@ -108,9 +112,10 @@ pub fn handle(request: &str) -> String {
         .map_err(|e| -> BoxError { format!("the explorer's request: {e}").into() })
         .and_then(|r| match r.op.as_deref().unwrap_or("run") {
             "run" => run(&r, &mut warnings).and_then(|v| Ok(serde_json::to_string(&v)?)),
+            "plots" => plots(&r, &mut warnings).and_then(|v| Ok(serde_json::to_string(&v)?)),
             "csv" => csv(&r, &mut warnings),
             "cases" => Ok(serde_json::to_string(&cases())?),
-            other => Err(format!("op '{other}': expected run, csv or cases").into()),
+            other => Err(format!("op '{other}': expected run, plots, csv or cases").into()),
         });
     match answer {
         Ok(text) => text,
@@ -216,55 +221,138 @@ fn command(arg: &str, sets: &[String], extra: &str) -> String {
     cmd
 }
 
-fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError> {
-    let (case, arg) = load(r)?;
-    let file_name = format!("{}.json", file_stem(&case.file.name));
-    // A pasted case: the commands name the downloaded case file, which has the settings in it.
-    let sets: &[String] = if r.case_text.is_some() { &[] } else { &r.set };
-    let analyse = command(&arg, sets, "analyse");
-    // As the CLI: the start's warnings, then the run's (also when the run fails).
-    let start = analyse_vehicle_case(&case, case.file.start_time, DEFAULT_DAMPING);
-    if let Ok(an) = &start {
-        warnings.extend(unstable_warnings_from(&case, &analyse, an));
-    }
-    let mut along = Vec::new();
-    let result = run_case_with(&case, false, Some((&analyse, &mut along)));
-    warnings.append(&mut along);
-    let (run, summary) = result?;
-    let advice = match &start {
-        Ok(an) => advice_lines(&case, an),
-        Err(e) => vec![format!("no stability analysis at the start: {e}")],
+/// The last solved run, kept between the page's requests for one setting (`plots` first, then
+/// `run`, and `csv` on demand), so that each is solved once.
+struct Kept {
+    key: String,
+    case: Case,
+    /// The case as the CLI names it, and the `invsim analyse` command of its warnings.
+    arg: String,
+    analyse: String,
+    solved: Solved,
+    /// The warnings along the run.
+    warnings: Vec<String>,
+}
+
+thread_local! {
+    static KEPT: RefCell<Option<Kept>> = const { RefCell::new(None) };
+}
+
+/// `f` of the request's solved run: the kept one if it answers the same request, else a new
+/// one, kept afterwards. A run that fails is not kept; its error comes with the warnings the
+/// CLI gives before it (the start's, then those along the run).
+fn with_solved<R>(
+    r: &Request,
+    warnings: &mut Vec<String>,
+    f: impl FnOnce(&Kept, &mut Vec<String>) -> Result<R, BoxError>,
+) -> Result<R, BoxError> {
+    let key = serde_json::json!([r.case, r.case_text, r.set]).to_string();
+    let kept = match KEPT
+        .with(|k| k.borrow_mut().take())
+        .filter(|k| k.key == key)
+    {
+        Some(k) => k,
+        None => {
+            let (case, arg) = load(r)?;
+            // A pasted case: the commands name the downloaded case file, which has the
+            // settings in it.
+            let sets: &[String] = if r.case_text.is_some() { &[] } else { &r.set };
+            let analyse = command(&arg, sets, "analyse");
+            let mut along = Vec::new();
+            match solve_case(&case, false, Some((&analyse, &mut along))) {
+                Ok(solved) => Kept {
+                    key,
+                    case,
+                    arg,
+                    analyse,
+                    solved,
+                    warnings: along,
+                },
+                Err(e) => {
+                    if let Ok(an) =
+                        analyse_vehicle_case(&case, case.file.start_time, DEFAULT_DAMPING)
+                    {
+                        warnings.extend(unstable_warnings_from(&case, &analyse, &an));
+                    }
+                    warnings.append(&mut along);
+                    return Err(e);
+                }
+            }
+        }
     };
-    let rate_advice = start.map(|an| an.rate).unwrap_or_default();
-    let (title, panels) = run_panels(&case, &run)?;
-    Ok(RunResponse {
-        ok: true,
-        name: case.file.name.clone(),
-        description: case.file.description.clone(),
-        command: command(&arg, sets, "inverse"),
-        file_command: command(&file_name, &[], "inverse"),
-        warnings: std::mem::take(warnings),
-        advice,
-        summary,
-        title,
-        time: run.samples.iter().map(|s| s.t).collect(),
-        panels,
-        controls: controls(&case, &rate_advice),
-        case_file: case_file_text(&case, &r.set)?,
-        case_file_name: file_name,
+    let out = f(&kept, warnings);
+    KEPT.with(|k| *k.borrow_mut() = Some(kept));
+    out
+}
+
+/// The answer to a `plots` request: the run drawn before it is verified.
+#[derive(Debug, Serialize)]
+pub struct PlotsResponse {
+    pub ok: bool,
+    pub title: String,
+    pub time: Vec<f64>,
+    pub panels: Vec<Panel>,
+}
+
+fn plots(r: &Request, warnings: &mut Vec<String>) -> Result<PlotsResponse, BoxError> {
+    with_solved(r, warnings, |k, _| {
+        let (title, panels) = run_panels(&k.case, &k.solved.run)?;
+        Ok(PlotsResponse {
+            ok: true,
+            title,
+            time: k.solved.run.samples.iter().map(|s| s.t).collect(),
+            panels,
+        })
+    })
+}
+
+fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError> {
+    with_solved(r, warnings, |k, warnings| {
+        let case = &k.case;
+        // As the CLI: the start's warnings, then the run's.
+        let start = analyse_vehicle_case(case, case.file.start_time, DEFAULT_DAMPING);
+        if let Ok(an) = &start {
+            warnings.extend(unstable_warnings_from(case, &k.analyse, an));
+        }
+        warnings.extend(k.warnings.iter().cloned());
+        let summary = verify_case(case, &k.solved, Some((&k.analyse, warnings)))?;
+        let advice = match &start {
+            Ok(an) => advice_lines(case, an),
+            Err(e) => vec![format!("no stability analysis at the start: {e}")],
+        };
+        let rate_advice = start.map(|an| an.rate).unwrap_or_default();
+        let (title, panels) = run_panels(case, &k.solved.run)?;
+        let file_name = format!("{}.json", file_stem(&case.file.name));
+        let sets: &[String] = if r.case_text.is_some() { &[] } else { &r.set };
+        Ok(RunResponse {
+            ok: true,
+            name: case.file.name.clone(),
+            description: case.file.description.clone(),
+            command: command(&k.arg, sets, "inverse"),
+            file_command: command(&file_name, &[], "inverse"),
+            warnings: std::mem::take(warnings),
+            advice,
+            summary,
+            title,
+            time: k.solved.run.samples.iter().map(|s| s.t).collect(),
+            panels,
+            controls: controls(case, &rate_advice),
+            case_file: case_file_text(case, &r.set)?,
+            case_file_name: file_name,
+        })
     })
 }
 
 /// The CSV `invsim inverse CASE --out x.csv` writes.
 fn csv(r: &Request, warnings: &mut Vec<String>) -> Result<String, BoxError> {
-    let (case, _) = load(r)?;
-    let (run, _) = run_case_with(&case, false, Some(("invsim analyse", warnings)))?;
-    let (names, rows) = history_table(&case, &run, &[]);
-    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
-    let text = table_text(&refs, rows.iter().map(|r| r.as_slice()));
-    Ok(serde_json::to_string(
-        &serde_json::json!({ "ok": true, "csv": text }),
-    )?)
+    with_solved(r, warnings, |k, _| {
+        let (names, rows) = history_table(&k.case, &k.solved.run, &[]);
+        let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+        let text = table_text(&refs, rows.iter().map(|r| r.as_slice()));
+        Ok(serde_json::to_string(
+            &serde_json::json!({ "ok": true, "csv": text }),
+        )?)
+    })
 }
 
 /// The case file with the settings applied: loops, times, initial states and commands in the
@@ -418,6 +506,7 @@ fn control(case: &Case, name: &str, label: String, v: f64, lo: f64, hi: f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::case::run::run_case_with;
     use serde_json::Value;
 
     fn ask(request: &str) -> Value {
@@ -469,6 +558,28 @@ mod tests {
             csv["csv"],
             table_text(&refs, rows.iter().map(|r| r.as_slice()))
         );
+    }
+
+    /// The page's two steps for one setting: the plots, then the verified run of the same
+    /// solution, are what one `run` gives; a different setting is solved anew.
+    #[test]
+    fn plots_first_then_the_run_give_what_the_run_alone_does() {
+        let req = r#"{"case": "paper-4.3", "set": ["stop_time=55", "loop3_size=0.02"]}"#;
+        let alone = ask(req);
+        let plots = ask(&req.replace("{", r#"{"op": "plots", "#));
+        assert_eq!(plots["ok"], true, "{plots}");
+        let then = ask(req);
+        assert_eq!(plots["panels"], alone["panels"]);
+        assert_eq!(then["panels"], alone["panels"]);
+        let strip = |v: &Value| {
+            let mut s = v["summary"].clone();
+            s.as_object_mut().unwrap().remove("wall_time_s");
+            s
+        };
+        assert_eq!(strip(&then), strip(&alone));
+        let other = ask(&req.replace("0.02", "0.03"));
+        assert_ne!(strip(&other), strip(&alone));
+        assert_ne!(other["panels"], alone["panels"]);
     }
 
     #[test]
@@ -558,7 +669,7 @@ mod tests {
         let e = error_of(r#"{"case": "paper-5.1-sweep"}"#);
         assert!(e.contains("a sweep over loop3_peak"), "{e}");
         let e = error_of(r#"{"op": "plot"}"#);
-        assert_eq!(e, "error: op 'plot': expected run, csv or cases");
+        assert_eq!(e, "error: op 'plot': expected run, plots, csv or cases");
         let e = error_of(r#"{"case": "paper-5.1a", "colour": "red"}"#);
         assert!(e.contains("unknown field `colour`"), "{e}");
         assert!(error_of("{}").contains("no case"));

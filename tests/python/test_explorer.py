@@ -159,9 +159,11 @@ def test_a_slider_moves_the_plots_and_the_summary(site, browser, tmp_path):
     time.sleep(1.0)
     assert "loop3_peak=47deg" in browser.current_url
     timings = browser.execute_script("return window.invsimTimings")[n:]
-    print("\nexplorer: slider move to redrawn plots (paper-5.1a, 60 s manoeuvre), in the page: "
-          + ", ".join(f"{t['ms']:.1f}" for t in timings) + " ms, of which the engine "
-          + ", ".join(f"{t['engine_ms']:.1f}" for t in timings) + f" ms ({len(timings)} runs for 4 moves)")
+    print("\nexplorer, paper-5.1a (a 60 s manoeuvre), in the page, per run of 4 slider moves: "
+          "plots redrawn " + ", ".join(f"{t['ms']:.1f}" for t in timings)
+          + " ms (the engine " + ", ".join(f"{t['engine_ms']:.1f}" for t in timings)
+          + " ms); verified and summarised " + ", ".join(f"{t['summary_ms']:.1f}" for t in timings)
+          + " ms after the move")
     assert all(t["ok"] for t in timings)
     after = summary(browser)
     assert after["figures"]["max_abs_delta_s_deg"] != before["figures"]["max_abs_delta_s_deg"]
