@@ -14,7 +14,11 @@
 //! (the exported FMUs' models and variable tables) over [`fmi`] (the runtime both C APIs
 //! share), [`fmi2`] and [`fmi3`] (each API's C symbols and description), [`package`] (the .fmu
 //! archives) and
-//! [`import`] (an FMI importer and co-simulation master).
+//! [`import`] (an FMI importer and co-simulation master), and [`explorer`] (the browser
+//! explorer's engine: JSON in, JSON out).
+//!
+//! The feature `native` (default) holds the FMI edges, PNG plots, threads and the command line;
+//! without it the library builds for `wasm32-unknown-unknown` (the explorer, `scripts/web`).
 //!
 //! # A forward run
 //!

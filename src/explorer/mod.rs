@@ -80,7 +80,7 @@ pub struct RunResponse {
     /// The CLI's `--summary` JSON.
     pub summary: Summary,
     pub title: String,
-    /// The output times [s], the panels' abscissa.
+    /// The output times \[s\], the panels' abscissa.
     pub time: Vec<f64>,
     pub panels: Vec<Panel>,
     pub controls: Vec<Control>,
