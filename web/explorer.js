@@ -179,13 +179,21 @@
       const slider = document.createElement("input");
       slider.type = "range";
       slider.id = `slider-${c.name}`;
-      Object.assign(slider, { min: c.min, max: c.max, step: c.step });
+      // A control with choices (the internal steps that divide the interval): the slider moves
+      // over their indices.
+      const choices = c.choices || null;
+      const nearest = (v) =>
+        choices.reduce((b, x, k) => (Math.abs(x - v) < Math.abs(choices[b] - v) ? k : b), 0);
+      if (choices) Object.assign(slider, { min: 0, max: choices.length - 1, step: 1 });
+      else Object.assign(slider, { min: c.min, max: c.max, step: c.step });
+      label.htmlFor = slider.id;
       const number = document.createElement("input");
       number.type = "number";
       number.id = `value-${c.name}`;
+      number.setAttribute("aria-label", `${c.label} [${c.unit || "1"}]`);
       number.step = c.step;
-      const value = Number(c.value.toFixed(decimals(c.step)));
-      slider.value = value;
+      const value = choices ? c.value : Number(c.value.toFixed(decimals(c.step)));
+      slider.value = choices ? nearest(value) : value;
       number.value = value;
       const unit = document.createElement("span");
       unit.className = "unit";
@@ -193,18 +201,18 @@
       const apply = (text, ev) => {
         const v = Number(text);
         // The engine checks the value; an empty or non-numeric field is sent as typed.
-        const shownValue = Number.isFinite(v) && text !== ""
-          ? Number(v.toFixed(decimals(c.step))).toString()
-          : text;
+        const shownValue = !Number.isFinite(v) || text === ""
+          ? text
+          : choices ? String(v) : Number(v.toFixed(decimals(c.step))).toString();
         state.sets.set(c.name, `${shownValue}${c.suffix}`);
         schedule(c.name, ev.timeStamp);
       };
       slider.addEventListener("input", (ev) => {
-        number.value = slider.value;
-        apply(slider.value, ev);
+        number.value = choices ? choices[Number(slider.value)] : slider.value;
+        apply(number.value, ev);
       });
       number.addEventListener("change", (ev) => {
-        slider.value = number.value;
+        slider.value = choices ? nearest(Number(number.value)) : number.value;
         apply(number.value, ev);
       });
       row.append(slider, number, unit);

@@ -61,6 +61,10 @@ pub struct Control {
     pub min: f64,
     pub max: f64,
     pub step: f64,
+    /// The only values that make sense, where they are few (the internal steps that divide the
+    /// output interval): the slider then moves over these.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub choices: Vec<f64>,
 }
 
 /// The answer to a `run` request.
@@ -446,15 +450,22 @@ pub fn controls(case: &Case, rate_advice: &[Option<RateAdvice>]) -> Vec<Control>
             2.0 * u.max(0.5),
         ));
     }
+    // Internal steps that divide the output interval (any other is refused by the run).
+    let dt = case.file.interval;
+    let mut steps: Vec<f64> = [200, 100, 50, 40, 25, 20, 10, 8, 5, 4, 2, 1]
+        .iter()
+        .map(|k| dt / f64::from(*k))
+        .filter(|h| (1e-4..=0.1).contains(h))
+        .collect();
     let h = case.file.step;
-    out.push(control(
-        case,
-        "step",
-        "internal step".into(),
-        h,
-        0.001,
-        (4.0 * h).max(0.05),
-    ));
+    if !steps.contains(&h) {
+        steps.push(h);
+        steps.sort_by(f64::total_cmp);
+    }
+    let (lo, hi) = (steps[0], steps[steps.len() - 1]);
+    let mut c = control(case, "step", "internal step".into(), h, lo, hi);
+    c.choices = steps;
+    out.push(c);
     out
 }
 
@@ -500,6 +511,7 @@ fn control(case: &Case, name: &str, label: String, v: f64, lo: f64, hi: f64) -> 
         min,
         max,
         step,
+        choices: Vec::new(),
     }
 }
 
@@ -597,6 +609,12 @@ mod tests {
         assert_eq!(find("loop3_duration")["suffix"], "");
         assert_eq!(find("n_max")["unit"], "rpm");
         assert_eq!(find("step")["value"], 0.01);
+        let steps: Vec<f64> = serde_json::from_value(find("step")["choices"].clone()).unwrap();
+        assert!(steps.contains(&0.01) && steps.contains(&0.02) && steps.contains(&0.005));
+        for h in &steps {
+            let k = 0.1 / h;
+            assert!((k - k.round()).abs() < 1e-9, "{h} does not divide 0.1");
+        }
         // Every control's value, written back as the page writes it, leaves the case as it was.
         let base = Case::load("paper-5.1a").unwrap();
         for c in controls {

@@ -405,9 +405,6 @@ impl<C: Component> Instance<C> {
         vrs: &[u32],
         value: &dyn Fn(usize) -> Value,
     ) -> Status {
-        if self.set_real_inputs(ty, vrs, value) {
-            return Status::Ok;
-        }
         let info = &self.desc.info;
         // Every value is checked before any is set (a refused call changes nothing); no
         // allocation on the way (a plant's inverter sets inputs at every RK4 stage).
@@ -494,47 +491,32 @@ impl<C: Component> Instance<C> {
         Status::Ok
     }
 
-    /// The common call of the inner loop (a plant's inverter, a master passing actuators on):
-    /// Real inputs, finite and within their bounds, set as the general path sets them, without
-    /// its per-value checks of type, phase and enumeration. False (nothing set) for anything
-    /// else, which the general path then sets or refuses with its message.
-    fn set_real_inputs(
-        &mut self,
-        ty: &[VarType],
-        vrs: &[u32],
-        value: &dyn Fn(usize) -> Value,
-    ) -> bool {
-        if !matches!(ty, [VarType::Real]) {
-            return false;
-        }
+    /// fmi2SetReal / fmi3SetFloat64 of scalars. Inputs that are finite and within their bounds go
+    /// straight to the store (a plant's inverter sets them at every RK4 stage, so no value is
+    /// wrapped, looked up or called for through a closure); anything else goes through
+    /// [`Instance::set`], its checks and its messages.
+    pub fn set_reals(&mut self, function: &str, vrs: &[u32], vals: &[f64]) -> Status {
         let vars = &self.desc.info.variables;
-        let fits = |k: usize, vr: u32| {
-            let Some(v) = vars.get(vr as usize) else {
-                return false;
-            };
-            let Value::Real(x) = value(k) else {
-                return false;
-            };
-            v.causality == Causality::Input
-                && matches!(v.ty, VarType::Real)
-                && x.is_finite()
-                && !v.min.is_some_and(|m| x < m)
-                && !v.max.is_some_and(|m| x > m)
+        let fits = |vr: u32, x: f64| {
+            vars.get(vr as usize).is_some_and(|v| {
+                v.causality == Causality::Input
+                    && matches!(v.ty, VarType::Real)
+                    && x.is_finite()
+                    && !v.min.is_some_and(|m| x < m)
+                    && !v.max.is_some_and(|m| x > m)
+            })
         };
-        if !vrs.iter().enumerate().all(|(k, &vr)| fits(k, vr)) {
-            return false;
+        if vrs.len() != vals.len() || !vrs.iter().zip(vals).all(|(&vr, &x)| fits(vr, x)) {
+            return self.set(function, &[VarType::Real], vrs, &|k| Value::Real(vals[k]));
         }
-        for (k, &vr) in vrs.iter().enumerate() {
-            let i = vr as usize;
-            if let Value::Real(x) = value(k) {
-                self.store.set_real(i, x);
-            }
-            self.comp.input_set(i);
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            self.store.set_real(vr as usize, x);
+            self.comp.input_set(vr as usize);
         }
         if matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
             self.set_up = false;
         }
-        true
+        Status::Ok
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {

@@ -13,6 +13,7 @@ use std::collections::BTreeSet;
 use std::ffi::{CString, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The C status codes both APIs share (fmi2OK = fmi3OK = 0, fmi2Error = fmi3Error = 3).
 pub(crate) const ERROR: c_int = Status::Error as c_int;
@@ -48,24 +49,59 @@ macro_rules! with_instance {
 pub(crate) use with_instance as with;
 
 /// Addresses of the live instances and FMU states this library made: a pointer not in its set
-/// (NULL, freed, or never ours) is refused before it is dereferenced.
-pub(crate) struct Registry(Mutex<BTreeSet<usize>>);
+/// (NULL, freed, or never ours) is refused before it is dereferenced. The count beside the set
+/// lets the check of an empty registry (BUSY, nearly always) skip the lock: every FMI call
+/// checks BUSY, and a Model Exchange plant makes three calls per RK4 stage.
+pub(crate) struct Registry(Mutex<BTreeSet<usize>>, AtomicUsize);
+
+/// Removals from any registry so far: a thread's remembered check (below) holds while this
+/// has not moved.
+static REMOVALS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// The last pointer this thread found in INSTANCES, and REMOVALS then: the same instance
+    /// called again (three calls per RK4 stage of a Model Exchange plant) is not looked up again.
+    static LAST_FOUND: std::cell::Cell<(usize, usize)> = const { std::cell::Cell::new((0, usize::MAX)) };
+}
 
 impl Registry {
     const fn new() -> Self {
-        Registry(Mutex::new(BTreeSet::new()))
+        Registry(Mutex::new(BTreeSet::new()), AtomicUsize::new(0))
     }
     fn set(&self) -> std::sync::MutexGuard<'_, BTreeSet<usize>> {
         self.0.lock().unwrap_or_else(|e| e.into_inner())
     }
     pub(crate) fn add(&self, p: *mut c_void) {
-        self.set().insert(p as usize);
+        let mut set = self.set();
+        set.insert(p as usize);
+        self.1.store(set.len(), Ordering::Release);
     }
     pub(crate) fn remove(&self, p: *mut c_void) -> bool {
-        self.set().remove(&(p as usize))
+        let mut set = self.set();
+        let removed = set.remove(&(p as usize));
+        REMOVALS.fetch_add(1, Ordering::AcqRel);
+        self.1.store(set.len(), Ordering::Release);
+        removed
     }
     pub(crate) fn contains(&self, p: *mut c_void) -> bool {
-        self.set().contains(&(p as usize))
+        // (An instance is used by one thread at a time: its own adds and removes are seen.)
+        self.1.load(Ordering::Acquire) > 0 && self.set().contains(&(p as usize))
+    }
+    /// [`Registry::contains`] for INSTANCES, remembering the last instance found by this thread
+    /// until anything is removed from any registry.
+    pub(crate) fn contains_instance(&self, p: *mut c_void) -> bool {
+        let removals = REMOVALS.load(Ordering::Acquire);
+        if p.is_null() {
+            return false;
+        }
+        if LAST_FOUND.with(|l| l.get()) == (p as usize, removals) {
+            return true;
+        }
+        let found = self.contains(p);
+        if found {
+            LAST_FOUND.with(|l| l.set((p as usize, removals)));
+        }
+        found
     }
 }
 
@@ -94,6 +130,8 @@ extern "C" fn release_statics() {
         // An emptied BTreeSet keeps its root node.
         drop(std::mem::take(&mut *instances));
         drop(std::mem::take(&mut *states));
+        INSTANCES.1.store(0, Ordering::Release);
+        STATES.1.store(0, Ordering::Release);
     }
 }
 
@@ -153,7 +191,7 @@ pub fn live_states() -> usize {
 
 /// Run `f` on the instance behind `c`, catching panics.
 pub(crate) unsafe fn guarded(c: *mut c_void, f: impl FnOnce(&mut Handle) -> c_int) -> c_int {
-    if !INSTANCES.contains(c) || BUSY.contains(c) {
+    if !INSTANCES.contains_instance(c) || BUSY.contains(c) {
         // NULL, freed or foreign: there is no instance to log through. Busy in a callback of
         // its own step: the instance is in use.
         return ERROR;

@@ -312,7 +312,26 @@ macro_rules! setter {
     };
 }
 
-setter!(fmi2SetReal, f64, [VarType::Real], |v: &f64| Value::Real(*v));
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: *mut c_void,
+    vr: *const u32,
+    n: usize,
+    value: *const f64,
+) -> Fmi2Status {
+    unsafe {
+        guarded(c, |h| {
+            with!(h, i => {
+                let f = "fmi2SetReal";
+                if let Err(s) = i.check(f, legal::SET) { return s as c_int; }
+                let (Some(vrs), Some(vals)) = (slice(vr, n), slice(value, n)) else {
+                    return null_error(i, f, "vr or value");
+                };
+                i.set_reals(f, vrs, vals) as c_int
+            })
+        })
+    }
+}
 setter!(
     fmi2SetInteger,
     c_int,

@@ -671,6 +671,11 @@ fn set_values<C: crate::fmi::Component>(
             elements.len()
         )) as c_int;
     }
+    if let [VarType::Real] = types {
+        // Float64: the short path for inputs (the values are Value::Real).
+        let vals: Vec<f64> = (0..n_values).map(|k| value(k).real()).collect();
+        return i.set_reals(f, &elements, &vals) as c_int;
+    }
     i.set(f, types, &elements, value) as c_int
 }
 
