@@ -210,6 +210,23 @@ def test_bad_input_shows_the_cli_message_and_keeps_the_last_result(site, browser
     assert error_text(browser) == message.replace(str(tmp_path / "broken.json"), "the pasted case")
     assert summary(browser) == good and browser.current_url == url
 
+    # A good case pasted in: run, named by the file the page downloads, as the CLI runs it.
+    mine = json.loads((ROOT / "examples" / "cases" / "paper-5.1a.json").read_text())
+    mine["name"] = "my-popup"
+    mine["stop_time"] = 50
+    text = json.dumps(mine, indent=1)
+    box = browser.find_element(By.ID, "case-text")
+    box.clear()
+    browser.execute_script("arguments[0].value = arguments[1]", box, text)
+    browser.find_element(By.ID, "run-pasted").click()
+    assert error_text(browser) == ""
+    assert browser.find_element(By.ID, "command").text == "invsim inverse my-popup.json"
+    (tmp_path / "my-popup.json").write_text(text)
+    assert without_wall_time(summary(browser)) == without_wall_time(
+        cli_summary(tmp_path, str(tmp_path / "my-popup.json")))
+    open_page(browser, site + "?case=paper-5.1a")
+    good = summary(browser)
+
     # A gain that makes the loop diverge, typed into its field: the CLI's warnings and error.
     field = browser.find_element(By.ID, "value-loop3_gain")
     field.clear()
