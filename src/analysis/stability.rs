@@ -177,28 +177,10 @@ where
 /// The damping `invsim analyse` suggests rate gains for.
 pub const DEFAULT_DAMPING: f64 = 0.7;
 
-/// [`analyse`], suggesting rate gains for `damping`.
 /// The largest stable RK4 step of the closed loop linearised at the stepper's state and time
-/// (None when no mode bounds it): one Jacobian and one eigenvalue problem, cheap enough to check
-/// along a whole run.
-pub fn max_stable_step_at<M, const NX: usize, const NU: usize>(
-    inv: &Inverter<M, NX, NU>,
-    s: &Stepper<NX, NU>,
-    t: f64,
-    h: f64,
-) -> Result<Option<f64>, ModelError>
-where
-    M: GenericModel<NX, NU>,
-{
-    let gains: Vec<f64> = inv.loops.iter().map(|l| l.gain).collect();
-    let rates: Vec<f64> = inv.loops.iter().map(|l| l.rate_gain).collect();
-    let eig = eigenvalues(&closed_loop_jacobian(inv, s, t, h, &gains, &rates)?);
-    Ok(eig.iter().filter_map(|l| max_step_for(*l)).reduce(f64::min))
-}
-
-/// [`max_stable_step_at`] where it is below the run's step `h` (the closed loop there is
-/// unstable for RK4), else None: the check along a run, which scans each eigenvalue's ray only
-/// up to `h`.
+/// where it is below the run's step `h` (the closed loop there is unstable for RK4), else None:
+/// one Jacobian and one eigenvalue problem, and each eigenvalue's ray scanned only up to `h`,
+/// cheap enough to check along a whole run.
 pub fn unstable_step_at<M, const NX: usize, const NU: usize>(
     inv: &Inverter<M, NX, NU>,
     s: &Stepper<NX, NU>,

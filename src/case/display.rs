@@ -58,3 +58,15 @@ pub fn setting_display(case: &Case, name: &str) -> (f64, String) {
     }
     (1.0, String::new())
 }
+
+/// A word of a shell command as people type it: as it is when it is plain
+/// (`loop3_peak=45deg`, `my-case.json`), else in single quotes (`'my case.json'`).
+pub fn shell_word(s: &str) -> String {
+    if s.chars()
+        .all(|c| c.is_ascii_alphanumeric() || "-_./=+:,".contains(c))
+    {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', "'\\''"))
+    }
+}

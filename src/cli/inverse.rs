@@ -158,15 +158,7 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
 /// `invsim analyse my-case.json --set loop3_peak=70deg --step 0.02` (the time is added by the
 /// warning).
 fn analyse_command(case_arg: &str, a: &InverseArgs) -> String {
-    let quote = |s: &str| {
-        if s.chars()
-            .all(|c| c.is_ascii_alphanumeric() || "-_./=+:,".contains(c))
-        {
-            s.to_string()
-        } else {
-            format!("'{}'", s.replace('\'', "'\\''"))
-        }
-    };
+    let quote = invsim::case::display::shell_word;
     let mut cmd = format!("invsim analyse {}", quote(case_arg));
     for s in &a.set {
         cmd.push_str(&format!(" --set {}", quote(s)));

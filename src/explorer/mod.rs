@@ -208,17 +208,9 @@ fn file_stem(name: &str) -> String {
 }
 
 /// `invsim inverse CASE --set ...` with shell quoting where a value needs it.
-fn command(arg: &str, sets: &[String], extra: &str) -> String {
-    let quote = |s: &str| {
-        if s.chars()
-            .all(|c| c.is_ascii_alphanumeric() || "-_./=+:,".contains(c))
-        {
-            s.to_string()
-        } else {
-            format!("'{}'", s.replace('\'', "'\\''"))
-        }
-    };
-    let mut cmd = format!("invsim {extra} {}", quote(arg));
+fn command(arg: &str, sets: &[String], verb: &str) -> String {
+    let quote = crate::case::display::shell_word;
+    let mut cmd = format!("invsim {verb} {}", quote(arg));
     for s in sets {
         cmd.push_str(&format!(" --set {}", quote(s)));
     }
