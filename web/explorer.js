@@ -134,7 +134,7 @@
     let f = 1, u = unit;
     if (unit === "rad") [f, u] = DISPLAY.rad;
     if (unit === "rad/s" && name === "n") [f, u] = DISPLAY["rad/s"];
-    return `${fmt(v * f)} ${u}`;
+    return `${fmt(v * f)} ${esc(u)}`;
   }
   function fmt(v) {
     const a = Math.abs(v);
@@ -142,20 +142,23 @@
     return Number(v.toPrecision(4)).toString();
   }
 
+  // Text for innerHTML (the names come from a validated case, but a page never trusts that).
+  const esc = (t) => String(t).replace(/[&<>"']/g, (ch) => `&#${ch.charCodeAt(0)};`);
+
   function renderSummary(s) {
     let h = "<table><tr><th>actuator</th><th>range</th><th>limit</th><th>at limit</th></tr>";
     for (const [name, a] of Object.entries(s.actuators)) {
       const at = a.first_at_limit === null
         ? "never"
         : `<span class="limit">${fmt(a.seconds_at_limit)} s, from ${fmt(a.first_at_limit)} s</span>`;
-      h += `<tr><td>${name}</td><td>${shown(a.min, a.unit, name)} .. ${shown(a.max, a.unit, name)}</td>` +
+      h += `<tr><td>${esc(name)}</td><td>${shown(a.min, a.unit, name)} .. ${shown(a.max, a.unit, name)}</td>` +
         `<td>${shown(a.limit, a.unit, name)}</td><td>${at}</td></tr>`;
     }
     h += "</table>";
     $("actuators").innerHTML = h;
     let l = "<table><tr><th>loop</th><th>max error</th><th>rms error</th></tr>";
     for (const [name, lp] of Object.entries(s.loops)) {
-      l += `<tr><td>${name} ${lp.output} &rarr; ${lp.actuator}</td>` +
+      l += `<tr><td>${esc(name)} ${esc(lp.output)} &rarr; ${esc(lp.actuator)}</td>` +
         `<td>${shown(lp.max_error, lp.unit, lp.output)}</td><td>${shown(lp.rms_error, lp.unit, lp.output)}</td></tr>`;
     }
     $("loops").innerHTML = l + "</table>";
@@ -377,6 +380,19 @@
     a.remove();
   }
 
+  // The picker says when the case on show is the pasted one.
+  function markPasted() {
+    const select = $("case-select");
+    let o = select.querySelector('option[value=""]');
+    if (!o) {
+      o = document.createElement("option");
+      o.value = "";
+      o.textContent = "(the pasted case)";
+      select.prepend(o);
+    }
+    select.value = "";
+  }
+
   function wire() {
     $("download-case").addEventListener("click", () => {
       if (state.last) download(state.last.case_file_name, state.last.case_file, "application/json");
@@ -390,6 +406,7 @@
       if (navigator.clipboard) navigator.clipboard.writeText(location.href).catch(() => {});
     });
     $("case-select").addEventListener("change", () => {
+      if ($("case-select").value === "") return;
       state.caseName = $("case-select").value;
       state.caseText = null;
       state.sets.clear();
@@ -400,7 +417,8 @@
       state.caseText = text;
       state.caseName = null;
       state.sets.clear();
-      if (!run()) [state.caseName, state.caseText, state.sets] = before;
+      if (run()) markPasted();
+      else [state.caseName, state.caseText, state.sets] = before;
     };
     $("run-pasted").addEventListener("click", () => tryCase($("case-text").value));
     $("case-upload").addEventListener("change", () => {
@@ -428,7 +446,10 @@
       $("case-select").append(o);
     }
     if (state.caseName !== null) $("case-select").value = state.caseName;
-    if (state.caseText !== null) $("case-text").value = state.caseText;
+    if (state.caseText !== null) {
+      $("case-text").value = state.caseText;
+      markPasted();
+    }
     run();
     document.body.dataset.ready = "1";
   }
