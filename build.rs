@@ -17,7 +17,7 @@ fn main() {
     // The importer's FMI 2.0 logger: C, because FMUs call it C-variadic (printf-like), which
     // Rust cannot define. Built for the target with its C compiler (cc finds the cross ones).
     println!("cargo:rerun-if-changed=src/import/logger.c");
-    if std::env::var_os("CARGO_FEATURE_NATIVE").is_none() {
+    if std::env::var_os("CARGO_FEATURE_FMI").is_none() {
         return; // no importer in this build (the browser explorer's)
     }
     cc::Build::new()

@@ -322,7 +322,9 @@ pub fn build_fmu_version(
     };
     fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{file}.fmu"));
-    let tmp = out.join(format!(".{file}.fmu.tmp"));
+    // The process id in the name: two exports of the same FMU at once (parallel tests, two users)
+    // each write their own file, and the last rename wins whole.
+    let tmp = out.join(format!(".{file}.fmu.{}.tmp", std::process::id()));
     let write = || -> Result<(), Box<dyn std::error::Error>> {
         let f = fs::File::create(&tmp)?;
         let mut z = zip::ZipWriter::new(f);

@@ -23,14 +23,18 @@ for model in Oscillator Tank Recharge Types3; do
     gcc -shared -fPIC -O2 -Wall -Wextra -Werror -I "$inc" -o "$work/binaries/$platform/$model.so" \
         "$here/$src.c" -lm
     cp "$here/$src.xml" "$work/modelDescription.xml"
-    (cd "$work" && rm -f "$out/$model.fmu" && python3 -c "
+    # Zipped beside the target and renamed into place: a test reading the FMU while another
+    # (a parallel pytest worker) rebuilds it sees the old file or the new one, whole.
+    part="$out/.$model.fmu.$$"
+    (cd "$work" && python3 -c "
 import zipfile, os
-with zipfile.ZipFile('$out/$model.fmu', 'w', zipfile.ZIP_DEFLATED) as z:
+with zipfile.ZipFile('$part', 'w', zipfile.ZIP_DEFLATED) as z:
     for root, _, files in os.walk('.'):
         for f in files:
             p = os.path.join(root, f)
             z.write(p, os.path.relpath(p, '.'))
 ")
+    mv -f "$part" "$out/$model.fmu"
     rm -rf "$work"
     echo "$out/$model.fmu"
 done
