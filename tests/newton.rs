@@ -35,7 +35,11 @@ fn newton_cannot_meet_the_requirement_while_an_actuator_is_saturated() {
     let case = Case::load("paper-5.1b").unwrap();
     let inv = case.inverter().unwrap();
     let trim = inv.trim().unwrap();
-    let nt = newton_inverse(&inv, trim.clone()).unwrap();
+    // Newton over the first 12 s (the stern plane is at its limit from 4.6 s to 20.6 s; each
+    // interval there fails after every iteration allowed, slow in a debug build).
+    let mut first = case.clone();
+    first.set("stop_time", "12").unwrap();
+    let nt = newton_inverse(&first.inverter().unwrap(), trim.clone()).unwrap();
     assert!(
         nt.failures.len() > 10,
         "{} failed intervals",

@@ -1,12 +1,15 @@
 //! Threads and resources through the exported FMI functions: many instances stepped from many
-//! threads give bit-identical results to one-at-a-time runs, and 10,000 instantiate-run-free
-//! cycles in one process leave memory flat and nothing alive.
+//! threads give bit-identical results to one-at-a-time runs, and 2,000 instantiate-run-free
+//! cycles in one process leave no allocation, instance or state alive (counted by this test's
+//! allocator) and the resident memory flat.
 
 mod common;
 use common::*;
 use invsim::fmi2::abi::*;
+use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::c_void;
 use std::ptr;
+use std::sync::atomic::{AtomicIsize, Ordering};
 
 /// A run of NpsAuvInverse (its default case, the 5.1a pop-up) with the pitch peak `peak_deg`:
 /// every output at every communication point, as bits.
@@ -104,32 +107,84 @@ fn cycle(kind: Kind) {
     }
 }
 
+/// The test process's allocator, counting: the bytes and blocks alive at any moment. The FMU
+/// code is linked into this process, so every allocation it makes or leaks is counted exactly.
+struct Counting;
+static LIVE_BYTES: AtomicIsize = AtomicIsize::new(0);
+static LIVE_BLOCKS: AtomicIsize = AtomicIsize::new(0);
+
+// SAFETY: the system allocator's calls, passed through unchanged; only counters are added.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        let p = unsafe { System.alloc(l) };
+        if !p.is_null() {
+            LIVE_BYTES.fetch_add(l.size() as isize, Ordering::Relaxed);
+            LIVE_BLOCKS.fetch_add(1, Ordering::Relaxed);
+        }
+        p
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) };
+        LIVE_BYTES.fetch_sub(l.size() as isize, Ordering::Relaxed);
+        LIVE_BLOCKS.fetch_sub(1, Ordering::Relaxed);
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, size: usize) -> *mut u8 {
+        let q = unsafe { System.realloc(p, l, size) };
+        if !q.is_null() {
+            LIVE_BYTES.fetch_add(size as isize - l.size() as isize, Ordering::Relaxed);
+        }
+        q
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+fn live() -> (isize, isize) {
+    (
+        LIVE_BYTES.load(Ordering::SeqCst),
+        LIVE_BLOCKS.load(Ordering::SeqCst),
+    )
+}
+
 #[test]
-fn ten_thousand_cycles_keep_memory_flat() {
+fn two_thousand_cycles_leave_no_allocation_alive() {
     let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    // Warm up allocator pools and the lazily built model descriptions.
-    for _ in 0..200 {
+    // Warm up the lazily built model descriptions and the thread's caches.
+    for _ in 0..50 {
         cycle(Kind::Forward);
     }
     cycle(Kind::Popup);
-    let mut rss = vec![rss_kib()];
-    for k in 1..=10_000 {
-        // Every 200th cycle is the inverse FMU (its set-up solves a trim: slower in debug builds).
-        cycle(if k % 200 == 0 {
+    let rss0 = rss_kib();
+    let (bytes0, blocks0) = live();
+    const CYCLES: isize = 2_000;
+    for k in 1..=CYCLES {
+        // Every 50th cycle is the inverse FMU (its set-up solves a trim: slower in debug builds).
+        cycle(if k % 50 == 0 {
             Kind::Popup
         } else {
             Kind::Forward
         });
-        if k % 2_000 == 0 {
-            rss.push(rss_kib());
-        }
     }
-    eprintln!("RSS [KiB] at cycles 0, 2000, ..., 10000: {rss:?}");
+    let (bytes, blocks) = live();
+    let rss = rss_kib();
+    eprintln!(
+        "{CYCLES} cycles: {} bytes in {} blocks more alive, RSS {rss0} -> {rss} KiB",
+        bytes - bytes0,
+        blocks - blocks0
+    );
     assert_eq!(live_instances(), 0, "every instance was freed");
     assert_eq!(live_states(), 0, "every FMU state was freed");
-    let growth = rss.last().unwrap().saturating_sub(rss[0]);
+    // One block lost per cycle would be 2,000 blocks; the slack is for the test harness's own
+    // bookkeeping on its main thread.
     assert!(
-        growth < 1024,
-        "memory grew by {growth} KiB over 10,000 cycles: {rss:?}"
+        blocks - blocks0 < 16 && bytes - bytes0 < 4096,
+        "{} bytes in {} blocks more alive after {CYCLES} cycles",
+        bytes - bytes0,
+        blocks - blocks0
+    );
+    assert!(
+        rss.saturating_sub(rss0) < 1024,
+        "RSS grew from {rss0} to {rss} KiB over {CYCLES} cycles"
     );
 }

@@ -525,10 +525,12 @@ mod tests {
 
     #[test]
     fn a_run_gives_the_summary_of_the_cli_run() {
-        let v = ask(r#"{"case": "paper-5.1a", "set": ["loop3_peak=45deg"]}"#);
+        // (The first 20 s of the manoeuvre: these tests also run under qemu, 16 times slower.)
+        let v = ask(r#"{"case": "paper-5.1a", "set": ["loop3_peak=45deg", "stop_time=20"]}"#);
         assert_eq!(v["ok"], true, "{v}");
         let mut case = Case::load("paper-5.1a").unwrap();
         case.set("loop3_peak", "45deg").unwrap();
+        case.set("stop_time", "20").unwrap();
         let (run, summary) = run_case_with(&case, false, None).unwrap();
         // (Through JSON text both: serde_json's parser rounds some numbers by an ulp.)
         let mut expected: Value =
@@ -541,7 +543,7 @@ mod tests {
         assert_eq!(got, expected);
         assert_eq!(
             v["command"],
-            "invsim inverse paper-5.1a --set loop3_peak=45deg"
+            "invsim inverse paper-5.1a --set loop3_peak=45deg --set stop_time=20"
         );
         assert_eq!(v["file_command"], "invsim inverse paper-5.1a.json");
         assert_eq!(v["time"].as_array().unwrap().len(), run.samples.len());
@@ -555,7 +557,9 @@ mod tests {
                 .starts_with("paper-5.1a: closed loop linearised")
         );
         // The CSV is the table `invsim inverse --out` writes.
-        let csv = ask(r#"{"op": "csv", "case": "paper-5.1a", "set": ["loop3_peak=45deg"]}"#);
+        let csv = ask(
+            r#"{"op": "csv", "case": "paper-5.1a", "set": ["loop3_peak=45deg", "stop_time=20"]}"#,
+        );
         let (names, rows) = history_table(&case, &run, &[]);
         let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
         assert_eq!(
@@ -568,7 +572,8 @@ mod tests {
     /// solution, are what one `run` gives; a different setting is solved anew.
     #[test]
     fn plots_first_then_the_run_give_what_the_run_alone_does() {
-        let req = r#"{"case": "paper-4.3", "set": ["stop_time=55", "loop3_size=0.02"]}"#;
+        let req =
+            r#"{"case": "paper-4.3", "set": ["loop3_start=5", "stop_time=15", "loop3_size=0.02"]}"#;
         let alone = ask(req);
         let plots = ask(&req.replace("{", r#"{"op": "plots", "#));
         assert_eq!(plots["ok"], true, "{plots}");
@@ -588,7 +593,7 @@ mod tests {
 
     #[test]
     fn the_controls_are_the_case_settings_in_display_units() {
-        let v = ask(r#"{"case": "paper-5.1a"}"#);
+        let v = ask(r#"{"case": "paper-5.1a", "set": ["stop_time=10"]}"#);
         let controls = v["controls"].as_array().unwrap();
         let find = |n: &str| controls.iter().find(|c| c["name"] == n).unwrap().clone();
         let peak = find("loop3_peak");
@@ -608,7 +613,8 @@ mod tests {
             assert!((k - k.round()).abs() < 1e-9, "{h} does not divide 0.1");
         }
         // Every control's value, written back as the page writes it, leaves the case as it was.
-        let base = Case::load("paper-5.1a").unwrap();
+        let mut base = Case::load("paper-5.1a").unwrap();
+        base.set("stop_time", "10").unwrap();
         for c in controls {
             let mut case = base.clone();
             let text = format!(
@@ -634,7 +640,7 @@ mod tests {
     #[test]
     fn the_case_file_holds_the_settings() {
         let v = ask(
-            r#"{"case": "paper-5.1a", "set": ["loop3_peak=45deg", "Mds=-0.045", "n_max=1400rpm"]}"#,
+            r#"{"case": "paper-5.1a", "set": ["loop3_peak=45deg", "Mds=-0.045", "n_max=1400rpm", "stop_time=10"]}"#,
         );
         let text = v["case_file"].as_str().unwrap();
         let mut direct = Case::load("paper-5.1a").unwrap();
@@ -642,6 +648,7 @@ mod tests {
             ("loop3_peak", "45deg"),
             ("Mds", "-0.045"),
             ("n_max", "1400rpm"),
+            ("stop_time", "10"),
         ] {
             direct.set(n, x).unwrap();
         }
