@@ -477,11 +477,13 @@ mod tests {
 
     /// Every path this CPU can run.
     fn available() -> Vec<Isa> {
-        let mut v = vec![Isa::Pairs];
+        let v = vec![Isa::Pairs];
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx") {
-            v.push(Isa::Avx);
-        }
+        let v = if std::is_x86_feature_detected!("avx") {
+            [v, vec![Isa::Avx]].concat()
+        } else {
+            v
+        };
         v
     }
 
