@@ -1,9 +1,9 @@
 //! The cost of the plant path: the inverse simulation of case 5.2a on the built-in model and on
 //! NpsAuv.fmu as a Model Exchange plant (the same RK4, loop law and kernel, here behind the FMI
-//! calls), alternated, best of five each:
+//! calls), alternated, best of twenty each:
 //! `cargo run --release --example plant_overhead -- fmu/NpsAuv.fmu` (export the FMUs first with
 //! a release build: `invsim export --out fmu`). Prints each run's time, the derivative
-//! evaluations the plant served, and the overhead per evaluation (an RK4 stage).
+//! evaluations the plant served (and the SetReal calls among them), and the overhead per evaluation (an RK4 stage).
 
 use invsim::case::Case;
 use invsim::import::plant::plant_inverter;
@@ -26,21 +26,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let inv = built_in.inverter()?;
     let (pinv, info) = plant_inverter(&plant_case)?;
     let (mut best_b, mut best_p) = (f64::INFINITY, f64::INFINITY);
-    let mut calls = 0;
-    for _ in 0..5 {
+    let (mut calls, mut sets) = (0, 0);
+    for _ in 0..20 {
         let c = Instant::now();
         inv.run()?;
         best_b = best_b.min(c.elapsed().as_secs_f64());
-        let before = pinv.model.calls();
+        let (before, sets_before) = (pinv.model.calls(), pinv.model.input_sets());
         let c = Instant::now();
         pinv.run()?;
         best_p = best_p.min(c.elapsed().as_secs_f64());
         calls = pinv.model.calls() - before;
+        sets = pinv.model.input_sets() - sets_before;
     }
-    println!("paper-5.2a, 6000 RK4 steps, best of 5 (trim and run)");
+    println!("paper-5.2a, 6000 RK4 steps, best of 20 (trim and run)");
     println!("  built-in model:              {:8.2} ms", best_b * 1e3);
     println!(
-        "  plant {} ({} states):    {:8.2} ms, {calls} derivative evaluations",
+        "  plant {} ({} states):    {:8.2} ms, {calls} derivative evaluations, {sets} SetReal",
         info.model_name,
         info.nx,
         best_p * 1e3

@@ -6,8 +6,9 @@
 use super::Case;
 use crate::analysis::linear::stepper_at;
 use crate::analysis::stability::{Analysis, DEFAULT_DAMPING, analyse_for, unstable_step_at};
+use crate::inverse::feed::Feed;
 use crate::inverse::inverter::Stepper;
-use crate::inverse::{InverseRun, Inverter, replay};
+use crate::inverse::{InverseRun, Inverter, Replay, replay};
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
 use crate::model::{AuvModel, Model};
 use crate::report::summary::{Names, Summary, summarize};
@@ -30,13 +31,18 @@ pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
 /// [`run_case`] with the feedback method or the Newton method.
 /// With `watch_stability` (the `invsim analyse` command to suggest, and where warnings go), the
 /// closed loop linearised along the run is checked against RK4's stability region, and a
-/// warning given where it leaves it (also when the run then fails). The two replays run on two
-/// threads where the platform has them.
+/// warning given where it leaves it (also when the run then fails). The feedback method's two
+/// replays run beside the inverse run, on inputs as it makes them, where the platform has
+/// threads (the same numbers as after it: a test checks); Newton's after it, side by side.
 pub fn run_case_with(
     case: &Case,
     newton: bool,
     mut watch_stability: Option<Watch>,
 ) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+    #[cfg(not(target_arch = "wasm32"))]
+    if !newton {
+        return run_fed(case, watch_stability);
+    }
     let solved = solve_case(case, newton, reborrow(&mut watch_stability))?;
     let summary = verify_case(case, &solved, watch_stability)?;
     Ok((solved.run, summary))
@@ -67,6 +73,16 @@ pub fn solve_case(
     newton: bool,
     watch_stability: Option<Watch>,
 ) -> Result<Solved, BoxError> {
+    solve(case, newton, watch_stability, None)
+}
+
+/// [`solve_case`], the feedback method's inputs published to `feed` as they are made.
+fn solve(
+    case: &Case,
+    newton: bool,
+    watch_stability: Option<Watch>,
+    feed: Option<&Feed<12, 6>>,
+) -> Result<Solved, BoxError> {
     let model = case.config.build()?;
     let inv = case.inverter()?;
     let clock = now_s();
@@ -87,12 +103,16 @@ pub fn solve_case(
             .max(n_steps / 50)
             .max(1);
         let mut k = 0usize;
-        let run = inv.run_watched(trim, &mut |t, s| {
-            if k > 0 && k.is_multiple_of(every) {
-                samples.push((t, *s));
-            }
-            k += 1;
-        });
+        let run = inv.run_fed(
+            trim,
+            &mut |t, s| {
+                if k > 0 && k.is_multiple_of(every) {
+                    samples.push((t, *s));
+                }
+                k += 1;
+            },
+            feed,
+        );
         match run {
             Ok(run) => run,
             Err(e) => {
@@ -106,7 +126,8 @@ pub fn solve_case(
             }
         }
     } else {
-        inv.run()?
+        let trim = inv.trim()?;
+        inv.run_fed(trim, &mut |_, _| {}, feed)?
     };
     let wall = now_s() - clock;
     Ok(Solved {
@@ -131,8 +152,7 @@ pub fn verify_case(
         inv,
         model,
         samples,
-        wall,
-        failures,
+        ..
     } = solved;
     let settings = case.settings();
     // The two replays side by side, each with half the watch's checks.
@@ -150,7 +170,20 @@ pub fn verify_case(
     if let (Some((analyse, out)), Some((t, h))) = (watch_stability.as_mut(), earlier.or(later)) {
         out.push(step_warning(case, analyse, t, h));
     }
-    let (rs, ri) = (rs?, ri?);
+    Ok(summary_of(case, solved, &rs?, &ri?))
+}
+
+/// The summary of a solved case and its two replays (held over each internal step, and over
+/// each output interval).
+fn summary_of(case: &Case, solved: &Solved, rs: &Replay<12, 6>, ri: &Replay<12, 6>) -> Summary {
+    let Solved {
+        run,
+        inv,
+        model,
+        wall,
+        failures,
+        ..
+    } = solved;
     let names = Names {
         states: &STATE_NAMES,
         state_units: &STATE_UNITS,
@@ -163,9 +196,9 @@ pub fn verify_case(
         &names,
         &inv.loops,
         run,
-        &rs,
-        &ri,
-        settings,
+        rs,
+        ri,
+        case.settings(),
         *wall,
     );
     add_figures(&mut summary, run);
@@ -174,7 +207,60 @@ pub fn verify_case(
             .figures
             .insert("newton_failed_intervals".into(), *f as f64);
     }
-    Ok(summary)
+    summary
+}
+
+/// [`run_case_with`] for the feedback method: the replays on two threads of their own, each
+/// taking the run's inputs as the run publishes them, the stability checks after the run
+/// while the replays finish.
+#[cfg(not(target_arch = "wasm32"))]
+fn run_fed(
+    case: &Case,
+    mut watch_stability: Option<Watch>,
+) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+    use crate::inverse::feed::Hold;
+    use crate::inverse::replay::{check_fed, compare, replay_fed};
+    /// Ends the feed however the scope is left (a trim that fails, a panic): no replay waits
+    /// for a run that will not come.
+    struct EndOnDrop<'a>(&'a Feed<12, 6>);
+    impl Drop for EndOnDrop<'_> {
+        fn drop(&mut self) {
+            self.0.end(false);
+        }
+    }
+    let model = case.config.build()?;
+    let settings = case.settings();
+    let feed = Feed::default();
+    std::thread::scope(|sc| {
+        let (m, f) = (&model, &feed);
+        let steps = sc.spawn(move || replay_fed(m, f, settings, Hold::Step));
+        let intervals = sc.spawn(move || replay_fed(m, f, settings, Hold::Interval));
+        let end = EndOnDrop(&feed);
+        let solved = solve(case, false, reborrow(&mut watch_stability), Some(&feed));
+        drop(end);
+        let unstable = solved
+            .as_ref()
+            .ok()
+            .and_then(|s| first_unstable(&s.inv, &s.samples));
+        let join = |h: std::thread::ScopedJoinHandle<'_, _>| {
+            h.join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+        };
+        let (rs, ri) = (join(steps), join(intervals));
+        let solved = solved?;
+        if let (Some((analyse, out)), Some((t, h))) = (watch_stability.as_mut(), unstable) {
+            out.push(step_warning(case, analyse, t, h));
+        }
+        let checked = |hold, r: Result<_, crate::error::SimError>| {
+            check_fed(&solved.run, hold)
+                .and(r)
+                .map(|tr| compare(&solved.inv.loops, &solved.run, tr))
+        };
+        let rs = checked(Hold::Step, rs)?;
+        let ri = checked(Hold::Interval, ri)?;
+        let summary = summary_of(case, &solved, &rs, &ri);
+        Ok((solved.run, summary))
+    })
 }
 
 /// `a` and `b` at once, `a` on a second thread (a panic in it is raised again here).
@@ -333,4 +419,63 @@ fn step_warning(case: &Case, analyse: &str, t: f64, h: f64) -> String {
          (`{analyse} --at {tt}` shows the modes; a smaller --step or gain avoids it)",
         case.file.step,
     )
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    /// The CLI's path (replays beside the run, on its inputs as it makes them) and the
+    /// explorer's (the run, then both replays): `Err` as its message, the summary without the
+    /// wall time, and the warnings.
+    fn both_ways(case: &Case) -> [Result<(Summary, Vec<String>), String>; 2] {
+        let mut fed_warnings = Vec::new();
+        let fed = run_case_with(case, false, Some(("analyse", &mut fed_warnings)))
+            .map(|(_, s)| s)
+            .map_err(|e| e.to_string());
+        let mut warnings = Vec::new();
+        let after = solve_case(case, false, Some(("analyse", &mut warnings)))
+            .and_then(|solved| verify_case(case, &solved, Some(("analyse", &mut warnings))))
+            .map_err(|e| e.to_string());
+        let strip = |r: Result<Summary, String>, w: Vec<String>| {
+            r.map(|mut s| {
+                s.wall_time_s = 0.0;
+                (s, w)
+            })
+        };
+        [strip(fed, fed_warnings), strip(after, warnings)]
+    }
+
+    #[test]
+    fn replays_beside_the_run_give_the_numbers_of_replays_after_it() {
+        // A run with an actuator at its limit (5.1b's stern plane from 4.6 s), and one whose
+        // references step (4.1's pitch-rate step at 50 s).
+        for (name, stop) in [("paper-5.1b", 20.0), ("paper-4.1", 55.0)] {
+            let mut case = Case::load(name).unwrap();
+            case.file.stop_time = stop;
+            let [fed, after] = both_ways(&case);
+            let (summary, _) = fed.as_ref().unwrap();
+            assert!(summary.replay_step.values().all(|r| r.max_vs_inverse > 0.0));
+            assert_eq!(fed, after, "{name}");
+        }
+    }
+
+    #[test]
+    fn a_run_that_fails_ends_its_replays_and_gives_the_same_error() {
+        // Divergence at 0.19 s (the replays have started on its first rows), and a setting
+        // refused before the first step (they never start).
+        let mut diverges = Case::load("paper-4.1").unwrap();
+        diverges.file.initial.insert("u".into(), 50.0);
+        let mut refused = Case::load("paper-4.1").unwrap();
+        refused.file.step = 0.3;
+        for (case, says) in [
+            (diverges, "became unstable at t = 0.19 s"),
+            (refused, "step 0.3"),
+        ] {
+            let [fed, after] = both_ways(&case);
+            let e = fed.as_ref().unwrap_err();
+            assert!(e.contains(says), "{e}");
+            assert_eq!(fed, after);
+        }
+    }
 }

@@ -414,10 +414,15 @@ pub(crate) fn sweep_grid(
         })
         .collect();
     println!(
-        "{}: {total} manoeuvres in {wall:.2} s ({:.1} per second on {} threads)",
+        "{}: {total} manoeuvres in {wall:.2} s ({:.1} per second on {} thread{})",
         base.file.name,
         total as f64 / wall,
-        pool.current_num_threads()
+        pool.current_num_threads(),
+        if pool.current_num_threads() == 1 {
+            ""
+        } else {
+            "s"
+        }
     );
     print_table(axes, &axis_display, &columns, &table);
     // Why each diverged point diverged (the table says only that it did).

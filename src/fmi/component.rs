@@ -15,13 +15,28 @@ pub struct Described {
     pub spec: Option<Box<dyn std::any::Any + Send + Sync>>,
     /// The number of continuous states (Model Exchange; counted once, checked at every call).
     pub state_count: usize,
+    /// By value reference: `[min, max]` of a Real input (infinite where unbounded), NaN for
+    /// every other variable. fmi2SetReal's fast path checks an input against it alone.
+    pub input_range: Vec<[f64; 2]>,
 }
 
 impl Described {
     pub fn new(info: ModelInfo) -> Self {
         let (xml, guid) = crate::fmi2::description::model_description(&info);
+        let input_range = info
+            .variables
+            .iter()
+            .map(|v| match (v.causality, &v.ty) {
+                (super::variables::Causality::Input, super::variables::VarType::Real) => [
+                    v.min.unwrap_or(f64::NEG_INFINITY),
+                    v.max.unwrap_or(f64::INFINITY),
+                ],
+                _ => [f64::NAN; 2],
+            })
+            .collect();
         Described {
             state_count: info.states().len(),
+            input_range,
             info,
             xml,
             guid,

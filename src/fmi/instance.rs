@@ -496,15 +496,12 @@ impl<C: Component> Instance<C> {
     /// wrapped, looked up or called for through a closure); anything else goes through
     /// [`Instance::set`], its checks and its messages.
     pub fn set_reals(&mut self, function: &str, vrs: &[u32], vals: &[f64]) -> Status {
-        let vars = &self.desc.info.variables;
+        let range = &self.desc.input_range;
+        // A NaN bound (not a Real input) and a NaN value fail both comparisons.
         let fits = |vr: u32, x: f64| {
-            vars.get(vr as usize).is_some_and(|v| {
-                v.causality == Causality::Input
-                    && matches!(v.ty, VarType::Real)
-                    && x.is_finite()
-                    && !v.min.is_some_and(|m| x < m)
-                    && !v.max.is_some_and(|m| x > m)
-            })
+            range
+                .get(vr as usize)
+                .is_some_and(|&[lo, hi]| x.is_finite() && x >= lo && x <= hi)
         };
         if vrs.len() != vals.len() || !vrs.iter().zip(vals).all(|(&vr, &x)| fits(vr, x)) {
             return self.set(function, &[VarType::Real], vrs, &|k| Value::Real(vals[k]));

@@ -20,8 +20,13 @@ impl Call<'_> {
     pub fn refuse(&self, message: String) -> ImportError {
         ImportError::Usage(format!("{}: {message}", self.name))
     }
-    /// The status `s` of `function`, as `Ok(())` or the error.
+    /// The status `s` of `function`, as `Ok(())` or the error (OK and Warning, the statuses of
+    /// nearly every call, without calling out).
+    #[inline]
     pub fn ok(&self, function: &'static str, s: c_int) -> Result<(), ImportError> {
+        if s <= crate::fmi2_types::status::WARNING {
+            return Ok(());
+        }
         (self.check)(function, s).map(|_| ())
     }
 }

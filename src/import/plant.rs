@@ -23,7 +23,6 @@ use nalgebra::SVector;
 use num_dual::Dual64;
 use std::any::Any;
 use std::marker::PhantomData;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// The most continuous states a plant may have.
@@ -42,15 +41,19 @@ struct Shared {
     /// Where the FMU provides directional derivatives: the value references of the state
     /// derivatives (unknowns) and of the states then the inputs (knowns).
     directional: Option<(Vec<u32>, Vec<u32>)>,
-    /// Derivative evaluations so far (each: one SetReal, one SetContinuousStates, one
-    /// GetDerivatives).
-    calls: AtomicU64,
 }
 
 struct Inner {
     inst: Instance,
-    /// The derivatives' buffer, reused from call to call.
-    dx: Vec<f64>,
+    /// The inputs' bits the FMU holds (after the last SetReal that succeeded; `None` before the
+    /// first and after a failed one): an FMU keeps a value until it is set again, so an input
+    /// that did not change is not set again.
+    held: Option<[u64; MAX_INPUTS]>,
+    /// Derivative evaluations so far (each: one SetContinuousStates and one GetDerivatives,
+    /// and a SetReal of the inputs that changed since the last), and the SetReal calls among
+    /// them. Counted under the lock: no atomic operation of their own at every RK4 stage.
+    calls: u64,
+    input_sets: u64,
 }
 
 impl<T> FmuPlant<T> {
@@ -71,7 +74,7 @@ impl<T> FmuPlant<T> {
             .copied()
             .collect();
         let mut out = vec![0.0; s.nx];
-        let mut guard = s.inner.lock().unwrap_or_else(|e| e.into_inner());
+        let mut guard = self.lock();
         guard
             .inst
             .get_directional_derivative(unknowns, knowns, &seed, &mut out)
@@ -92,13 +95,7 @@ impl<T> FmuPlant<T> {
         if !self.exact_jacobians() {
             return "central differences";
         }
-        let api = self
-            .shared
-            .inner
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .inst
-            .api();
+        let api = self.lock().inst.api();
         api.name(crate::fmi::api::Func::GetDirectionalDerivative)
     }
 }
@@ -160,15 +157,33 @@ impl<T> FmuPlant<T> {
         u: &SVector<f64, MAX_INPUTS>,
     ) -> Result<SVector<f64, MAX_STATES>, ModelError> {
         let s = &self.shared;
-        s.calls.fetch_add(1, Ordering::Relaxed);
-        let mut guard = s.inner.lock().unwrap_or_else(|e| e.into_inner());
-        let Inner { inst, dx } = &mut *guard;
-        if s.nu > 0 {
-            inst.set_real(&s.input_vrs, &u.as_slice()[..s.nu])
-                .map_err(plant_err)?;
+        let mut guard = self.lock();
+        let Inner {
+            inst,
+            held,
+            calls,
+            input_sets,
+        } = &mut *guard;
+        *calls += 1;
+        // Only the inputs that changed (a plant's loops drive some of its inputs; the others
+        // keep their values from the trim on).
+        let (mut vrs, mut vals, mut k) = ([0u32; MAX_INPUTS], [0.0; MAX_INPUTS], 0);
+        for i in 0..s.nu {
+            if held.is_none_or(|h| h[i] != u[i].to_bits()) {
+                (vrs[k], vals[k]) = (s.input_vrs[i], u[i]);
+                k += 1;
+            }
+        }
+        if k > 0 {
+            *held = None;
+            *input_sets += 1;
+            inst.set_real(&vrs[..k], &vals[..k]).map_err(plant_err)?;
+            *held = Some(std::array::from_fn(|i| u[i].to_bits()));
         }
         inst.set_continuous_states(&x.as_slice()[..s.nx])
             .map_err(plant_err)?;
+        let mut out = SVector::<f64, MAX_STATES>::zeros();
+        let dx = &mut out.as_mut_slice()[..s.nx];
         inst.get_derivatives(dx).map_err(plant_err)?;
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             return Err(plant_err(format!(
@@ -176,14 +191,23 @@ impl<T> FmuPlant<T> {
                 self.state_names[i], dx[i]
             )));
         }
-        let mut out = SVector::<f64, MAX_STATES>::zeros();
-        out.as_mut_slice()[..s.nx].copy_from_slice(&dx[..]);
         Ok(out)
+    }
+
+    /// The instance and its counts, for one use.
+    fn lock(&self) -> std::sync::MutexGuard<'_, Inner> {
+        self.shared.inner.lock().unwrap_or_else(|e| e.into_inner())
     }
 
     /// Derivative evaluations so far.
     pub fn calls(&self) -> u64 {
-        self.shared.calls.load(Ordering::Relaxed)
+        self.lock().calls
+    }
+
+    /// SetReal calls of the inputs so far (at most one per evaluation, of the inputs that
+    /// changed since the evaluation before, none where none did).
+    pub fn input_sets(&self) -> u64 {
+        self.lock().input_sets
     }
 }
 
@@ -585,7 +609,9 @@ pub fn me_inverter(
     let shared = Arc::new(Shared {
         inner: Mutex::new(Inner {
             inst,
-            dx: vec![0.0; nx],
+            held: None,
+            calls: 0,
+            input_sets: 0,
         }),
         nx,
         nu,
@@ -603,7 +629,6 @@ pub fn me_inverter(
                     .collect();
                 (unknowns, knowns)
             }),
-        calls: AtomicU64::new(0),
     });
     let default_u = setup.default_u;
     let mut plant = FmuPlant {

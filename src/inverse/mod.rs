@@ -5,6 +5,7 @@
 pub mod at_limit;
 pub mod divergence;
 pub mod drive;
+pub mod feed;
 pub mod inverter;
 pub mod loops;
 pub mod lstsq;

@@ -2,10 +2,12 @@
 //! forward model, held over each internal step and over each output interval (as an FMI master
 //! would), compared with the requirements and with the inverse run's own outputs.
 
+use super::feed::{FedSignal, Feed, Hold};
 use super::loops::Loop;
 use super::run::InverseRun;
 use crate::error::SimError;
 use crate::model::Model;
+use crate::simulation::signal::check_rows;
 use crate::simulation::{Forward, RunSettings, Trajectory, ZohTable};
 
 /// Per required output: how far a replay strays.
@@ -49,6 +51,49 @@ pub fn replay<M: Model<f64, NX, NU>, const NX: usize, const NU: usize>(
         settings,
     }
     .run_applied(run.x0)?;
+    Ok(compare(loops, run, trajectory))
+}
+
+/// The replay of `run` as it is made, beside it ([`Feed`]): `model` driven by the run's inputs
+/// held as `hold` says. The same trajectory as [`replay`]'s once the run is complete and its
+/// tables valid (the caller checks both: [`check_fed`]).
+pub fn replay_fed<M: Model<f64, NX, NU>, const NX: usize, const NU: usize>(
+    model: &M,
+    feed: &Feed<NX, NU>,
+    settings: RunSettings,
+    hold: Hold,
+) -> Result<Trajectory<NX, NU>, SimError> {
+    let x0 = feed.x0().ok_or_else(|| {
+        SimError::Config("the inverse run ended before its first step: nothing to replay".into())
+    })?;
+    Forward {
+        model,
+        signal: &FedSignal::new(feed, hold),
+        settings,
+    }
+    .run_applied(x0)
+}
+
+/// What [`replay`] checks of `run`'s tables before it runs, for a replay made beside the run.
+pub fn check_fed<const NX: usize, const NU: usize>(
+    run: &InverseRun<NX, NU>,
+    hold: Hold,
+) -> Result<(), SimError> {
+    match hold {
+        Hold::Step => check_rows(&run.step_times, run.step_inputs.len()),
+        Hold::Interval => {
+            let times: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
+            check_rows(&times, run.samples.len())
+        }
+    }
+}
+
+/// A replay's trajectory against the run it replays: its errors per loop.
+pub fn compare<const NX: usize, const NU: usize>(
+    loops: &[Loop],
+    run: &InverseRun<NX, NU>,
+    trajectory: Trajectory<NX, NU>,
+) -> Replay<NX, NU> {
     let errors = loops
         .iter()
         .map(|l| {
@@ -67,5 +112,5 @@ pub fn replay<M: Model<f64, NX, NU>, const NX: usize, const NU: usize>(
             }
         })
         .collect();
-    Ok(Replay { trajectory, errors })
+    Replay { trajectory, errors }
 }

@@ -4,6 +4,7 @@
 
 use super::at_limit::AtLimitLog;
 use super::drive::StepObserver;
+use super::feed::{BATCH, Feed};
 use super::inverter::{Applied, Inverter, Stepper};
 use super::loops::Refs;
 use super::trim::Trim;
@@ -55,12 +56,41 @@ where
         trim: Trim<NX, NU>,
         watch: &mut dyn FnMut(f64, &Stepper<NX, NU>),
     ) -> Result<InverseRun<NX, NU>, InverseError> {
+        self.run_fed(trim, watch, None)
+    }
+
+    /// [`Inverter::run_watched`], publishing its inputs to `feed` as it makes them (for
+    /// replays beside it, [`super::replay::replay_fed`]); the feed is ended, complete or not,
+    /// whichever way the run ends.
+    pub fn run_fed(
+        &self,
+        trim: Trim<NX, NU>,
+        watch: &mut dyn FnMut(f64, &Stepper<NX, NU>),
+        feed: Option<&Feed<NX, NU>>,
+    ) -> Result<InverseRun<NX, NU>, InverseError> {
+        let run = self.run_feeding(trim, watch, feed);
+        if let Some(f) = feed {
+            f.end(run.is_ok());
+        }
+        run
+    }
+
+    fn run_feeding(
+        &self,
+        trim: Trim<NX, NU>,
+        watch: &mut dyn FnMut(f64, &Stepper<NX, NU>),
+        feed: Option<&Feed<NX, NU>>,
+    ) -> Result<InverseRun<NX, NU>, InverseError> {
         self.validate()?;
         let st = self.settings;
         let (per, nsteps) = st.grid()?;
         let mut s = self.start(&trim);
         let x0 = s.z.x;
+        if let Some(f) = feed {
+            f.start(x0);
+        }
         let mut rows = Rows::new(self, &trim, per, nsteps, watch);
+        rows.feed = feed.map(|f| (f, 0, 0));
         let steps = (0..nsteps).map(|k| {
             let (t, end) = (st.time(k), st.time(k + 1));
             Substep {
@@ -106,6 +136,8 @@ struct Rows<'a, M, const NX: usize, const NU: usize> {
     swings: Vec<super::swing::Swing>,
     at_limit: AtLimitLog<NU>,
     watch: &'a mut dyn FnMut(f64, &Stepper<NX, NU>),
+    /// Where the rows go as they are made, and how many steps and output rows went so far.
+    feed: Option<(&'a Feed<NX, NU>, usize, usize)>,
 }
 
 impl<'a, M: GenericModel<NX, NU>, const NX: usize, const NU: usize> Rows<'a, M, NX, NU> {
@@ -130,6 +162,7 @@ impl<'a, M: GenericModel<NX, NU>, const NX: usize, const NU: usize> Rows<'a, M, 
             swings: Vec::new(),
             at_limit: AtLimitLog::default(),
             watch,
+            feed: None,
         }
     }
 
@@ -171,6 +204,15 @@ impl<'a, M: GenericModel<NX, NU>, const NX: usize, const NU: usize> Rows<'a, M, 
         }
         self.at_limit.observe(t, limits.map(|l| l.at_limit()));
         self.k += 1;
+        if let Some((feed, steps, rows)) = &mut self.feed
+            && (self.step_times.len() - *steps >= BATCH || last)
+        {
+            feed.publish(
+                (&self.step_times[*steps..], &self.step_inputs[*steps..]),
+                self.samples[*rows..].iter().map(|p| (p.t, p.u)),
+            );
+            (*steps, *rows) = (self.step_times.len(), self.samples.len());
+        }
         Ok(())
     }
 }
