@@ -233,15 +233,24 @@ impl<C: Component> Instance<C> {
     }
 
     /// Check the phase for `function` against its legal mask.
+    #[inline]
     pub fn check(&self, function: &str, mask: u16) -> Result<(), Status> {
         if self.phase.bit() & mask == 0 {
-            return Err(self.error(&format!(
-                "illegal call sequence: {function} in state {:?}",
-                self.phase
-            )));
+            return Err(self.illegal(function));
         }
-        self.log(Status::Ok, "logAll", function);
+        if self.logging_on {
+            self.log(Status::Ok, "logAll", function);
+        }
         Ok(())
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn illegal(&self, function: &str) -> Status {
+        self.error(&format!(
+            "illegal call sequence: {function} in state {:?}",
+            self.phase
+        ))
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
@@ -859,24 +868,32 @@ impl<C: Component> Instance<C> {
     }
 
     /// A Model Exchange function on an instance made for Co-Simulation: an error saying so.
+    #[inline]
     fn require_model_exchange(&self, function: &str) -> Result<(), Status> {
         if self.model_exchange {
             Ok(())
         } else {
-            Err(self.error(&match self.api {
-                Api::Fmi2 => format!(
-                    "{function}: this instance was instantiated for Co-Simulation (fmuType \
-                     fmi2CoSimulation); Model Exchange functions need fmi2ModelExchange"
-                ),
-                Api::Fmi3 => format!(
-                    "{function}: this instance was made by fmi3InstantiateCoSimulation; Model \
-                     Exchange functions need one made by fmi3InstantiateModelExchange"
-                ),
-            }))
+            Err(self.not_model_exchange(function))
         }
     }
 
+    #[cold]
+    #[inline(never)]
+    fn not_model_exchange(&self, function: &str) -> Status {
+        self.error(&match self.api {
+            Api::Fmi2 => format!(
+                "{function}: this instance was instantiated for Co-Simulation (fmuType \
+                 fmi2CoSimulation); Model Exchange functions need fmi2ModelExchange"
+            ),
+            Api::Fmi3 => format!(
+                "{function}: this instance was made by fmi3InstantiateCoSimulation; Model \
+                 Exchange functions need one made by fmi3InstantiateModelExchange"
+            ),
+        })
+    }
+
     /// [`Instance::check`] for a Model Exchange function: first that the instance is one.
+    #[inline]
     pub fn check_me(&self, function: &str, mask: u16) -> Result<(), Status> {
         self.require_model_exchange(function)?;
         self.check(function, mask)
@@ -931,19 +948,28 @@ impl<C: Component> Instance<C> {
         self.desc.state_count
     }
 
+    #[inline]
     fn check_count(&self, function: &str, n: usize, what: &str) -> Result<(), Status> {
         let want = self.state_count();
         if n != want {
-            return Err(self.error(&format!(
-                "{function}: {what} = {n}, expected {want} (the model's continuous states)"
-            )));
+            return Err(self.wrong_count(function, n, what));
         }
         Ok(())
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn wrong_count(&self, function: &str, n: usize, what: &str) -> Status {
+        self.error(&format!(
+            "{function}: {what} = {n}, expected {} (the model's continuous states)",
+            self.state_count()
+        ))
     }
 
     /// The checks every state-vector function makes: a Model Exchange instance, `n` the number
     /// of states, and (`set_up`, for those that read the model) in initialisation mode the
     /// set-up done.
+    #[inline]
     fn state_call(&mut self, function: &str, n: usize, set_up: bool) -> Result<(), Status> {
         self.require_model_exchange(function)?;
         self.check_count(function, n, "nx")?;
@@ -954,11 +980,18 @@ impl<C: Component> Instance<C> {
     }
 
     /// A component's answer as a status; its error logged after `what`.
+    #[inline]
     fn answer(&self, what: &str, r: Result<(), ComponentError>) -> Status {
         match r {
             Ok(()) => Status::Ok,
-            Err(e) => self.error(&format!("{what}: {e}")),
+            Err(e) => self.refused(what, e),
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refused(&self, what: &str, e: ComponentError) -> Status {
+        self.error(&format!("{what}: {e}"))
     }
 
     /// fmi2SetContinuousStates.
