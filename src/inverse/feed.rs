@@ -140,8 +140,8 @@ impl<const NX: usize, const NU: usize> Feed<NX, NU> {
     }
 
     /// Copy into `local` the rows of `hold` it lacks, waiting for more where it has them all
-    /// and the run goes on; returns whether the run has ended.
-    fn catch_up(&self, hold: Hold, local: &mut Rows<NU>) -> bool {
+    /// and the run goes on; returns how the run ended, if it has.
+    fn catch_up(&self, hold: Hold, local: &mut Rows<NU>) -> Option<bool> {
         let mut s = self.lock();
         loop {
             let rows = match hold {
@@ -150,7 +150,7 @@ impl<const NX: usize, const NU: usize> Feed<NX, NU> {
             };
             if rows.times.len() > local.times.len() || s.ended.is_some() {
                 local.extend_from(rows);
-                return s.ended.is_some();
+                return s.ended;
             }
             s.waiting += 1;
             s = self.more.wait(s).unwrap_or_else(|e| e.into_inner());
@@ -163,7 +163,7 @@ impl<const NX: usize, const NU: usize> Feed<NX, NU> {
 pub struct FedSignal<'a, const NX: usize, const NU: usize> {
     feed: &'a Feed<NX, NU>,
     hold: Hold,
-    local: RefCell<(Rows<NU>, bool)>,
+    local: RefCell<(Rows<NU>, Option<bool>)>,
 }
 
 impl<'a, const NX: usize, const NU: usize> FedSignal<'a, NX, NU> {
@@ -171,7 +171,7 @@ impl<'a, const NX: usize, const NU: usize> FedSignal<'a, NX, NU> {
         FedSignal {
             feed,
             hold,
-            local: RefCell::new((Rows::default(), false)),
+            local: RefCell::new((Rows::default(), None)),
         }
     }
 }
@@ -181,16 +181,21 @@ impl<const NX: usize, const NU: usize> InputSignal<NU> for FedSignal<'_, NX, NU>
         let mut local = self.local.borrow_mut();
         loop {
             let (rows, ended) = &mut *local;
+            // A run that failed: its replays are discarded, so they stop at once (a non-finite
+            // input is refused at the next step) instead of running on to the stop time.
+            if *ended == Some(false) {
+                return SVector::from_element(f64::NAN);
+            }
             let idx = zoh_index(&rows.times, t);
             // A row after `t` is known (so no row still to come changes the answer), or none
             // will come: the whole table's answer.
-            if idx < rows.times.len() || *ended {
-                // A run that failed before its first row: its replay is discarded.
+            if idx < rows.times.len() || *ended == Some(true) {
+                // (A complete run has at least its last row; NaN if not, as for a failure.)
                 return rows
                     .values
                     .get(idx.saturating_sub(1))
                     .copied()
-                    .unwrap_or_else(SVector::zeros);
+                    .unwrap_or_else(|| SVector::from_element(f64::NAN));
             }
             *ended = self.feed.catch_up(self.hold, rows);
         }
@@ -253,29 +258,23 @@ mod tests {
             assert_eq!(waiting.join().unwrap(), None);
         });
         assert!(!feed.complete());
-        // Some rows, then the end: a query past them takes the last, one before them the first.
+        // Some rows, then the run fails: a replay waiting past them gets NaN, as does any query
+        // past them after (the replay stops at its next step and is discarded).
         let feed = Feed::<1, 1>::default();
         let one = nalgebra::Vector1::new(3.0);
         feed.start(nalgebra::Vector1::new(0.0));
         feed.publish((&[0.0, 0.1], &[one, one * 2.0]), std::iter::empty());
         let signal = FedSignal::new(&feed, Hold::Step);
+        assert_eq!(signal.at(0.05), one);
         std::thread::scope(|sc| {
-            let late = sc.spawn(|| signal_at(&feed, 5.0));
+            let late = sc.spawn(|| FedSignal::new(&feed, Hold::Step).at(5.0));
             std::thread::sleep(std::time::Duration::from_millis(5));
             feed.end(false);
-            assert_eq!(late.join().unwrap(), one * 2.0);
+            assert!(late.join().unwrap()[0].is_nan());
         });
-        assert_eq!(signal.at(-1.0), one);
+        // What it knew it still answers; past that, NaN.
         assert_eq!(signal.at(0.05), one);
-        // The interval rows were never published: nothing to hold, zeros (the replay of a
-        // failed run is discarded).
-        assert_eq!(
-            FedSignal::new(&feed, Hold::Interval).at(1.0),
-            nalgebra::Vector1::zeros()
-        );
-    }
-
-    fn signal_at(feed: &Feed<1, 1>, t: f64) -> nalgebra::Vector1<f64> {
-        FedSignal::new(feed, Hold::Step).at(t)
+        assert!(signal.at(0.3)[0].is_nan());
+        assert!(FedSignal::new(&feed, Hold::Interval).at(1.0)[0].is_nan());
     }
 }
