@@ -41,7 +41,7 @@ pub fn run_case_with(
 ) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
     #[cfg(not(target_arch = "wasm32"))]
     if !newton {
-        return run_fed(case, watch_stability);
+        return run_beside(case, watch_stability);
     }
     let solved = solve_case(case, newton, reborrow(&mut watch_stability))?;
     let summary = verify_case(case, &solved, watch_stability)?;
@@ -214,7 +214,7 @@ fn summary_of(case: &Case, solved: &Solved, rs: &Replay<12, 6>, ri: &Replay<12, 
 /// taking the run's inputs as the run publishes them, the stability checks after the run
 /// while the replays finish.
 #[cfg(not(target_arch = "wasm32"))]
-fn run_fed(
+fn run_beside(
     case: &Case,
     mut watch_stability: Option<Watch>,
 ) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
