@@ -626,6 +626,19 @@ fn sweep_is_full_factorial_deterministic_and_matches_single_runs() {
         "{} vs {want}",
         row[rise]
     );
+    // Each manoeuvre's replay (inputs held over each output interval): the single run's figure.
+    let replayed = header
+        .iter()
+        .position(|h| *h == "loop1_replay_max_error_m_per_s")
+        .unwrap();
+    let want = s["replay_interval"]["loop1"]["max_vs_reference"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        want > 0.0 && (row[replayed] - want).abs() < 1e-6 * want,
+        "{} vs {want}",
+        row[replayed]
+    );
     // 60 deg at 2 m/s saturates the stern plane; 20 deg does not.
     let (r60, r20) = (cells(lines[5]), cells(lines[1]));
     assert!(r60[lim] > 0.0 && r20[lim] == 0.0);

@@ -148,6 +148,16 @@ fn result_columns(case: &Case) -> Vec<Column> {
             f,
         ));
     }
+    // The verification each manoeuvre gets: its inputs replayed on the forward model, held
+    // over each output interval (as an FMI master holds them), against the requirement.
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let (f, u) = display(&l.output);
+        v.push(col(
+            column_name(&format!("loop{}_replay_max_error", k + 1), u),
+            None,
+            f,
+        ));
+    }
     v.push(col("rise_m".into(), Some("rise [m]".into()), 1.0));
     v.push(col("max_abs_y_m".into(), Some("max |y| [m]".into()), 1.0));
     v.push(col("shaft_energy_J".into(), None, 1.0));
@@ -179,6 +189,9 @@ fn plant_columns(case: &Case) -> Vec<Column> {
     for k in 1..=case.file.loops.len() {
         let name = format!("loop{k}_max_error");
         v.push(col(name.clone(), Some(name)));
+    }
+    for k in 1..=case.file.loops.len() {
+        v.push(col(format!("loop{k}_replay_max_error"), None));
     }
     v
 }
@@ -220,7 +233,8 @@ fn divergence(e: &(dyn std::error::Error + 'static)) -> Option<Divergence> {
 
 /// A run's row from its summary, in SI, in the order of the columns: `diverged` (0), per loop
 /// its actuator's largest magnitude, time at its limit and first time there, each loop's largest
-/// error, then the named `figures`.
+/// error, each loop's largest error in the replay held over the output interval, then the named
+/// `figures`.
 fn summary_row(c: &Case, s: &Summary, figures: &[&str]) -> Vec<f64> {
     let mut r = vec![0.0, f64::NAN, f64::NAN];
     for l in &c.file.loops {
@@ -231,6 +245,10 @@ fn summary_row(c: &Case, s: &Summary, figures: &[&str]) -> Vec<f64> {
     }
     for k in 1..=c.file.loops.len() {
         r.push(s.loops[&format!("loop{k}")].max_error);
+    }
+    for k in 1..=c.file.loops.len() {
+        let replay = s.replay_interval.get(&format!("loop{k}"));
+        r.push(replay.map_or(f64::NAN, |p| p.max_vs_reference));
     }
     r.extend(figures.iter().map(|f| s.figures[*f]));
     r
