@@ -11,6 +11,10 @@ pub const MAX_STEPS: f64 = 2e7;
 /// Times within this fraction of a step of a grid point are that grid point.
 pub const SNAP: f64 = 1e-9;
 
+/// The last grid index: beyond 2^52 steps from t0, f64 no longer holds every index exactly
+/// (nor, far beyond, a u64). A time past it is off the grid, and a step there one substep.
+const MAX_INDEX: u64 = 1 << 52;
+
 /// The grid t0 + k h.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grid {
@@ -44,7 +48,8 @@ impl Grid {
     /// The grid index `x` lies on (within [`SNAP`] of a step), if any.
     pub fn snap(&self, x: f64) -> Option<u64> {
         let k = ((x - self.t0) / self.h).round();
-        (k >= 0.0 && (x - self.point(k as u64)).abs() <= SNAP * self.h).then_some(k as u64)
+        (k >= 0.0 && k <= MAX_INDEX as f64 && (x - self.point(k as u64)).abs() <= SNAP * self.h)
+            .then_some(k as u64)
     }
 
     /// The time `x` stands for: its grid point if it is on the grid, else itself.
@@ -95,14 +100,18 @@ impl Iterator for Substeps {
             return None;
         }
         let next_k = match self.cur_index {
+            // (At most MAX_INDEX: no overflow.)
             Some(k) => k + 1,
-            // Off the grid by more than SNAP: the next point is strictly later.
-            None => (((self.cur - g.t0) / g.h).floor().max(-1.0) + 1.0) as u64,
+            // Off the grid by more than SNAP: the next point is strictly later (past the last
+            // index: none, and the step goes to the end in one).
+            None => (((self.cur - g.t0) / g.h).floor().max(-1.0) + 1.0).min(MAX_INDEX as f64 + 1.0)
+                as u64,
         };
-        let on_grid_end = match self.end_index {
-            Some(m) => next_k <= m,
-            None => g.point(next_k) < self.end,
-        };
+        let on_grid_end = next_k <= MAX_INDEX
+            && match self.end_index {
+                Some(m) => next_k <= m,
+                None => g.point(next_k) < self.end,
+            };
         let (te, idx) = if on_grid_end {
             (g.point(next_k), Some(next_k))
         } else {
@@ -181,5 +190,29 @@ mod tests {
         let want: Vec<f64> = (1..=5).map(|k| 2.0 + k as f64 * 0.01).collect();
         assert_eq!(ends, want);
         assert_eq!(g.substeps(2.0, 2.055).count(), 6);
+    }
+
+    #[test]
+    fn a_time_beyond_the_grid_s_indices_gives_steps_that_end() {
+        // A restored FMU state may put the time anywhere: beyond 2^52 steps grid indices are
+        // no longer exact in f64 (and beyond 2^64 do not fit a u64). One substep to the end,
+        // or none where the end is the same number; never an overflow or an endless loop.
+        let g = Grid::new(0.0, 0.01);
+        for t in [
+            1.8446744073709552e17,
+            1.8446744073709552e17 * 4.0,
+            1e300,
+            4.5e13,
+            4.6e13,
+        ] {
+            for h in [0.05, 1e3] {
+                let steps: Vec<Substep> = g.substeps(t, t + h).take(1_000_001).collect();
+                assert!(steps.len() <= 1_000_000, "t = {t}, h = {h}");
+                assert!(
+                    steps.iter().all(|s| s.len > 0.0),
+                    "t = {t}, h = {h}: {steps:?}"
+                );
+            }
+        }
     }
 }
