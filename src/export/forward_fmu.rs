@@ -123,10 +123,6 @@ pub struct ForwardFmu {
     inputs_changed: bool,
     /// Index of `der(u)`, the first state derivative.
     der0: usize,
-    /// The input Model Exchange applies ([`ForwardFmu::me_input`]) while no input is set and
-    /// the model stays the same: a master that sets its inputs once per integrator step and
-    /// asks for the derivatives at each stage shapes them once.
-    me_u: Option<Input<f64>>,
 }
 
 fn read_config(store: &Store) -> Result<AuvConfig, String> {
@@ -198,7 +194,6 @@ impl Component for ForwardFmu {
             h_int: 0.01,
             t0: 0.0,
             inputs_changed: false,
-            me_u: None,
             der0: Self::described().info.index("der(u)").unwrap_or(0),
         }
     }
@@ -213,7 +208,6 @@ impl Component for ForwardFmu {
         self.h_int = h;
         self.prev_h = h;
         self.model = Some(cfg.build()?);
-        self.me_u = None;
         self.x = State::from_fn(|i, _| store.real(STATE0 + i));
         self.prev_u = None;
         let model = self.model.as_ref().ok_or("no model")?;
@@ -237,8 +231,6 @@ impl Component for ForwardFmu {
         _log: Log,
         intermediate: &mut dyn Intermediate,
     ) -> Result<(), ComponentError> {
-        // An intermediate update writes inputs into the store unannounced.
-        self.me_u = None;
         let model = self.model.clone().ok_or("the model is not set up")?;
         let mut u0 = self.inputs(store);
         let du = self.du;
@@ -339,7 +331,6 @@ impl Component for ForwardFmu {
         if let Some(i) = index.checked_sub(IN0).filter(|&i| i < N_INPUTS) {
             self.du[i] = 0.0;
             self.inputs_changed = true;
-            self.me_u = None;
         }
     }
 
@@ -371,10 +362,7 @@ impl Component for ForwardFmu {
         if out.len() != 12 {
             return Err(format!("NpsAuv has 12 state derivatives, asked for {}", out.len()).into());
         }
-        let u = match self.me_u {
-            Some(u) => u,
-            None => *self.me_u.insert(self.me_input(store)?),
-        };
+        let u = self.me_input(store)?;
         let model = self.model.as_ref().ok_or("the model is not set up")?;
         let f = model.derivative(&self.x, &u)?;
         if let Some(i) = f.iter().position(|v| !v.is_finite()) {

@@ -27,13 +27,13 @@ pub enum Hold {
 
 /// Times and values of a zero-order-hold table, as far as published.
 #[derive(Clone, Debug, Default)]
-struct Rows<const NU: usize> {
+struct Table<const NU: usize> {
     times: Vec<f64>,
     values: Vec<SVector<f64, NU>>,
 }
 
-impl<const NU: usize> Rows<NU> {
-    fn extend_from(&mut self, other: &Rows<NU>) {
+impl<const NU: usize> Table<NU> {
+    fn extend_from(&mut self, other: &Table<NU>) {
         self.times
             .extend_from_slice(&other.times[self.times.len()..]);
         self.values
@@ -43,8 +43,8 @@ impl<const NU: usize> Rows<NU> {
 
 struct State<const NX: usize, const NU: usize> {
     x0: Option<SVector<f64, NX>>,
-    steps: Rows<NU>,
-    intervals: Rows<NU>,
+    steps: Table<NU>,
+    intervals: Table<NU>,
     /// The run has ended: `Some(true)` complete, `Some(false)` failed (or never started).
     ended: Option<bool>,
     /// Replays waiting for rows, and batches published since they were last woken.
@@ -63,8 +63,8 @@ impl<const NX: usize, const NU: usize> Default for Feed<NX, NU> {
         Feed {
             state: Mutex::new(State {
                 x0: None,
-                steps: Rows::default(),
-                intervals: Rows::default(),
+                steps: Table::default(),
+                intervals: Table::default(),
                 ended: None,
                 waiting: 0,
                 batches: 0,
@@ -121,7 +121,8 @@ impl<const NX: usize, const NU: usize> Feed<NX, NU> {
     }
 
     /// Whether the run ended complete.
-    pub fn complete(&self) -> bool {
+    #[cfg(test)]
+    fn complete(&self) -> bool {
         self.lock().ended == Some(true)
     }
 
@@ -141,7 +142,7 @@ impl<const NX: usize, const NU: usize> Feed<NX, NU> {
 
     /// Copy into `local` the rows of `hold` it lacks, waiting for more where it has them all
     /// and the run goes on; returns how the run ended, if it has.
-    fn catch_up(&self, hold: Hold, local: &mut Rows<NU>) -> Option<bool> {
+    fn catch_up(&self, hold: Hold, local: &mut Table<NU>) -> Option<bool> {
         let mut s = self.lock();
         loop {
             let rows = match hold {
@@ -163,7 +164,7 @@ impl<const NX: usize, const NU: usize> Feed<NX, NU> {
 pub struct FedSignal<'a, const NX: usize, const NU: usize> {
     feed: &'a Feed<NX, NU>,
     hold: Hold,
-    local: RefCell<(Rows<NU>, Option<bool>)>,
+    local: RefCell<(Table<NU>, Option<bool>)>,
 }
 
 impl<'a, const NX: usize, const NU: usize> FedSignal<'a, NX, NU> {
@@ -171,7 +172,7 @@ impl<'a, const NX: usize, const NU: usize> FedSignal<'a, NX, NU> {
         FedSignal {
             feed,
             hold,
-            local: RefCell::new((Rows::default(), None)),
+            local: RefCell::new((Table::default(), None)),
         }
     }
 }
