@@ -292,7 +292,7 @@ pub fn model_parameters(vars: &mut Vec<VarDef>, cfg: &AuvConfig, step: f64) {
         );
         vars.push(match p.check {
             Check::Finite => v,
-            Check::Positive | Check::NonNegative => v.non_negative(),
+            Check::Positive | Check::NonNegative | Check::Current => v.non_negative(),
         });
     }
 }

@@ -5,6 +5,7 @@
 use super::Model;
 use super::actuators::Actuators;
 use super::crossflow::crossflow_at;
+use super::current::{body_current, still};
 use super::derived::Derived;
 use super::kernel::Kernel;
 use super::kinematics::{Trig, euler_rates};
@@ -83,6 +84,21 @@ impl<T: Scalar> AuvModel<T> {
             dx[i + 6] = kin[i];
         }
         Ok(dx)
+    }
+
+    /// The derivative in still water (the current's speed exactly 0): in f64 the folded
+    /// kernel (same equations, arranged for speed; kernel.rs), else term by term.
+    fn still_water_derivative(&self, x: &State<T>, inp: &Input<T>) -> Result<State<T>, ModelError> {
+        if let (Some(x64), Some(u64)) = (
+            (x as &dyn Any).downcast_ref::<State<f64>>(),
+            (inp as &dyn Any).downcast_ref::<Input<f64>>(),
+        ) {
+            let dx = self.kernel.derivative(x64, u64)?;
+            if let Some(dx) = (&dx as &dyn Any).downcast_ref::<State<T>>() {
+                return Ok(*dx);
+            }
+        }
+        self.reference_derivative(x, inp)
     }
 
     /// The f64 kernel (tests compare its vector paths).
@@ -222,21 +238,27 @@ impl<T: Scalar> AuvModel<T> {
 /// cos(theta), and a manoeuvre that needs more pitch cannot be flown in this state space.
 pub const PITCH_MARGIN_DEG: f64 = 1.0;
 
+/// Whether pitch angle `theta` \[rad\] is far enough from +-90 deg for the Euler-angle
+/// kinematics (both vehicles use them); else the error that says why the manoeuvre cannot be
+/// flown.
+pub fn check_pitch(theta: f64) -> Result<(), String> {
+    // (Within 89 deg of level, without the cosine.)
+    if theta.abs() >= (90.0 - PITCH_MARGIN_DEG).to_radians()
+        && theta.cos().abs() < PITCH_MARGIN_DEG.to_radians().sin()
+    {
+        return Err(format!(
+            "pitch angle theta = {:.2} deg is within {PITCH_MARGIN_DEG} deg of +-90 deg, where the \
+             Euler-angle kinematics are singular (docs/model.md section 8): this manoeuvre cannot be \
+             flown by this model",
+            theta.to_degrees()
+        ));
+    }
+    Ok(())
+}
+
 impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
     fn check_state(&self, x: &SVector<f64, N_STATES>) -> Result<(), String> {
-        let theta = x[10];
-        // (Within 89 deg of level, without the cosine.)
-        if theta.abs() >= (90.0 - PITCH_MARGIN_DEG).to_radians()
-            && theta.cos().abs() < PITCH_MARGIN_DEG.to_radians().sin()
-        {
-            return Err(format!(
-                "pitch angle theta = {:.2} deg is within {PITCH_MARGIN_DEG} deg of +-90 deg, where the \
-                 Euler-angle kinematics are singular (docs/model.md section 8): this manoeuvre cannot be \
-                 flown by this model",
-                theta.to_degrees()
-            ));
-        }
-        Ok(())
+        check_pitch(x[10])
     }
     fn state_names(&self) -> &'static [&'static str; N_STATES] {
         &STATE_NAMES
@@ -258,17 +280,26 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
     }
 
     fn derivative(&self, x: &State<T>, inp: &Input<T>) -> Result<State<T>, ModelError> {
-        // In f64, the folded kernel (same equations, arranged for speed; kernel.rs).
-        if let (Some(x64), Some(u64)) = (
-            (x as &dyn Any).downcast_ref::<State<f64>>(),
-            (inp as &dyn Any).downcast_ref::<Input<f64>>(),
-        ) {
-            let dx = self.kernel.derivative(x64, u64)?;
-            if let Some(dx) = (&dx as &dyn Any).downcast_ref::<State<T>>() {
-                return Ok(*dx);
-            }
+        let c = &self.coeffs;
+        if still(c.current_speed) {
+            return self.still_water_derivative(x, inp);
         }
-        self.reference_derivative(x, inp)
+        // In a current: the forces from the velocity relative to the water, the accelerations
+        // plus the turning current's rate, the kinematics from the ground velocity.
+        check_finite(x, &STATE_NAMES)?;
+        let cur = body_current(c.current_speed, c.current_direction, x[11], x[5]);
+        let mut xr = *x;
+        xr[0] -= cur.u;
+        xr[1] -= cur.v;
+        let mut dx = self.still_water_derivative(&xr, inp)?;
+        dx[0] += cur.du;
+        dx[1] += cur.dv;
+        let tr = Trig::of(x[9], x[10], x[11]);
+        let kin = euler_rates([x[0], x[1], x[2], x[3], x[4], x[5]], &tr, x[10].val())?;
+        for (i, k) in kin.into_iter().enumerate() {
+            dx[i + 6] = k;
+        }
+        Ok(dx)
     }
 
     fn drifts(&self, i: usize) -> bool {
@@ -295,7 +326,13 @@ impl<T: Scalar> Model<T, N_STATES, N_INPUTS> for AuvModel<T> {
         let c = self.coeffs.map(|_, v| v.val());
         let n = inp[4];
         let torque = shaft_torque(&c, n, dudt[4]);
-        let prop = propeller(&c, self.propulsion, x[0], n)?;
+        // The propeller sees the water: the surge speed relative to the current.
+        let u_r = if still(c.current_speed) {
+            x[0]
+        } else {
+            x[0] - body_current(c.current_speed, c.current_direction, x[11], x[5]).u
+        };
+        let prop = propeller(&c, self.propulsion, u_r, n)?;
         out[0] = torque;
         out[1] = torque * n;
         out[2] = prop.thrust;

@@ -6,6 +6,7 @@ pub mod actuators;
 pub mod auv;
 pub mod config;
 pub mod crossflow;
+pub mod current;
 pub(crate) mod derived;
 pub mod jacobian;
 pub mod kernel;
@@ -14,6 +15,7 @@ pub mod mass;
 pub mod options;
 pub mod params;
 pub mod propulsion;
+pub mod remus100;
 pub(crate) mod simd;
 pub mod vectors;
 
@@ -55,6 +57,13 @@ pub trait Model<T: Scalar, const NX: usize, const NU: usize> {
     /// why the model breaks there. Integrators check it after each step.
     fn check_state(&self, _x: &SVector<f64, NX>) -> Result<(), String> {
         Ok(())
+    }
+    /// Where input `i`'s applied position is a state of the model (an actuator with dynamics of
+    /// its own, such as a lag): that state's index and its amplitude limit. The inverse then
+    /// reports the input at a limit while that state sits at it. `None` (the default): the
+    /// input is applied as the actuators shape the command.
+    fn actuator_state(&self, _i: usize) -> Option<(usize, f64)> {
+        None
     }
     /// The command an input takes when nothing drives it (no loop, no table column).
     fn default_input(&self) -> SVector<f64, NU> {

@@ -15,7 +15,12 @@ pub enum Check {
     Positive,
     /// Finite and >= 0.
     NonNegative,
+    /// A current speed: finite, 0 to [`MAX_CURRENT`] m/s.
+    Current,
 }
+
+/// The fastest ocean current the models take \[m/s\]: beyond it a small AUV cannot make way.
+pub const MAX_CURRENT: f64 = 3.0;
 
 impl Check {
     /// Whether `v` passes.
@@ -25,6 +30,7 @@ impl Check {
                 Check::Finite => true,
                 Check::Positive => v > 0.0,
                 Check::NonNegative => v >= 0.0,
+                Check::Current => (0.0..=MAX_CURRENT).contains(&v),
             }
     }
     /// What the rule expects, for error messages.
@@ -33,6 +39,7 @@ impl Check {
             Check::Finite => "a finite number",
             Check::Positive => "a finite number > 0",
             Check::NonNegative => "a finite number >= 0",
+            Check::Current => "a current speed from 0 to 3 m/s",
         }
     }
 }
@@ -48,29 +55,57 @@ pub struct ParamInfo {
     pub description: &'static str,
 }
 
+/// A vehicle's parameter table: the struct `$coeffs<T>` (one field per parameter, generic over
+/// the scalar so that a dual number can carry the derivative with respect to one of them), the
+/// table `$info` (name, default, unit, rule, description), defaults, lookup, setting and
+/// validation by name, all from one list.
 macro_rules! coefficients {
-    ($( $(#[$attr:meta])* $name:ident = $default:expr, $unit:literal, $check:ident, $doc:literal; )*) => {
-        /// The model's parameters, generic over the scalar so that a dual number can carry the
-        /// derivative with respect to one of them (sensitivity models).
+    ($(#[$sattr:meta])* struct $coeffs:ident; table $info:ident;
+     $( $(#[$attr:meta])* $name:ident = $default:expr, $unit:literal, $check:ident, $doc:literal; )*) => {
+        $(#[$sattr])*
         #[allow(non_snake_case)]
         #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct Coeffs<T> {
+        pub struct $coeffs<T> {
             $( $(#[$attr])* #[doc = $doc] pub $name: T, )*
         }
 
         /// Name, default, unit, rule and description of every parameter, in declaration order.
-        pub const COEFF_INFO: &[ParamInfo] = &[
-            $( $(#[$attr])* ParamInfo { name: stringify!($name), default: $default, unit: $unit,
-                           check: Check::$check, description: $doc }, )*
+        pub const $info: &[$crate::model::params::ParamInfo] = &[
+            $( $(#[$attr])* $crate::model::params::ParamInfo { name: stringify!($name),
+                default: $default, unit: $unit,
+                check: $crate::model::params::Check::$check, description: $doc }, )*
         ];
 
-        impl Default for Coeffs<f64> {
+        impl Default for $coeffs<f64> {
             fn default() -> Self {
-                Coeffs { $( $(#[$attr])* $name: $default, )* }
+                $coeffs { $( $(#[$attr])* $name: $default, )* }
             }
         }
 
-        impl<T: Copy> Coeffs<T> {
+        impl $coeffs<f64> {
+            /// Set one parameter by name, checking its rule.
+            pub fn set(&mut self, name: &str, value: f64)
+                -> Result<(), $crate::error::ParamError> {
+                let info = $crate::model::params::info_in($info, name)?;
+                $crate::model::params::check_value(info, value)?;
+                // The slot exists: `info_in` found the name in the same generated table.
+                if let Some(slot) = self.slot(name) {
+                    *slot = value;
+                }
+                Ok(())
+            }
+
+            /// Check every parameter against its rule (for values written directly into the
+            /// struct).
+            pub fn validate(&self) -> Result<(), $crate::error::ParamError> {
+                for info in $info {
+                    $crate::model::params::check_value(info, self.get(info.name).unwrap_or(f64::NAN))?;
+                }
+                Ok(())
+            }
+        }
+
+        impl<T: Copy> $coeffs<T> {
             /// The value of the parameter called `name`.
             pub fn get(&self, name: &str) -> Option<T> {
                 match name {
@@ -85,14 +120,18 @@ macro_rules! coefficients {
                 }
             }
             /// The same parameters in another scalar type; `f` gets each name and value.
-            pub fn map<U>(&self, f: impl Fn(&'static str, T) -> U) -> Coeffs<U> {
-                Coeffs { $( $(#[$attr])* $name: f(stringify!($name), self.$name), )* }
+            pub fn map<U>(&self, f: impl Fn(&'static str, T) -> U) -> $coeffs<U> {
+                $coeffs { $( $(#[$attr])* $name: f(stringify!($name), self.$name), )* }
             }
         }
     };
 }
 
+pub(crate) use coefficients;
+
 coefficients! {
+    /// The NPS AUV II's parameters.
+    struct Coeffs; table COEFF_INFO;
     // A parameter of the test build only (no equation reads it): the tests find it in the
     // settings `--set` takes and in both FMUs' descriptions, which shows that one line here is
     // all a new parameter needs (docs/architecture.md).
@@ -225,6 +264,9 @@ coefficients! {
     Nvw = -2.7e-2, "1", Finite, "Yaw coefficient Nvw";
     Ndr = -1.3e-2, "1", Finite, "Yaw coefficient Ndr";
     Nprop = 0.0, "1", Finite, "Yaw propeller torque coefficient Nprop";
+    // The ocean current (docs/model.md, currents): constant, horizontal, irrotational.
+    current_speed = 0.0, "m/s", Current, "Ocean current speed (0 to 3 m/s)";
+    current_direction = 0.0, "rad", Finite, "Direction the current flows towards, from north, clockwise";
 }
 
 /// The static description of parameter `name`.
@@ -232,47 +274,26 @@ pub fn coeff_info(name: &str) -> Option<&'static ParamInfo> {
     COEFF_INFO.iter().find(|p| p.name == name)
 }
 
-impl Coeffs<f64> {
-    /// Set one parameter by name, checking its rule.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
-        let info = coeff_info(name).ok_or_else(|| ParamError::Unknown {
+/// The entry of parameter `name` in `table`, or the error listing the table's names.
+pub fn info_in<'a>(table: &'a [ParamInfo], name: &str) -> Result<&'a ParamInfo, ParamError> {
+    table
+        .iter()
+        .find(|p| p.name == name)
+        .ok_or_else(|| ParamError::Unknown {
             name: name.to_string(),
-            valid: valid_names(),
-        })?;
-        if !info.check.accepts(value) {
-            return Err(ParamError::BadValue {
-                name: name.to_string(),
-                value,
-                expected: info.check.expected().to_string(),
-            });
-        }
-        // The slot exists: `coeff_info` found the name in the same generated table.
-        if let Some(slot) = self.slot(name) {
-            *slot = value;
-        }
-        Ok(())
-    }
-
-    /// Check every parameter against its rule (for values written directly into the struct).
-    pub fn validate(&self) -> Result<(), ParamError> {
-        for info in COEFF_INFO {
-            let v = self.get(info.name).unwrap_or(f64::NAN);
-            if !info.check.accepts(v) {
-                return Err(ParamError::BadValue {
-                    name: info.name.to_string(),
-                    value: v,
-                    expected: info.check.expected().to_string(),
-                });
-            }
-        }
-        Ok(())
-    }
+            valid: table.iter().map(|p| p.name).collect::<Vec<_>>().join(", "),
+        })
 }
 
-fn valid_names() -> String {
-    COEFF_INFO
-        .iter()
-        .map(|p| p.name)
-        .collect::<Vec<_>>()
-        .join(", ")
+/// `value` for parameter `info`, checked against its rule.
+pub fn check_value(info: &ParamInfo, value: f64) -> Result<(), ParamError> {
+    if info.check.accepts(value) {
+        Ok(())
+    } else {
+        Err(ParamError::BadValue {
+            name: info.name.to_string(),
+            value,
+            expected: info.check.expected().to_string(),
+        })
+    }
 }
