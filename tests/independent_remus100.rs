@@ -175,9 +175,10 @@ fn the_reference_manoeuvres_excite_the_model() {
     assert!(at("rudder-turn", 14.0)[11] > 0.5);
     let x = at("rudder-turn", 30.0);
     // (A state crosses its limit within the RK4 step that reaches it, and stays there: the
-    // applied value is the state clipped to the limit.)
+    // applied value is the state clipped to the limit. The propeller's command is its limit,
+    // which the lag approaches from below.)
     assert!(x[12] <= -15.0 * DEG && x[12] > -16.0 * DEG, "rudder {}", x[12]);
-    assert!(x[14] >= 1525.0 * RPM && x[14] < 1530.0 * RPM, "n {}", x[14]);
+    assert!((x[14] - 1525.0 * RPM).abs() < 1e-3, "n {}", x[14]);
     // The dive: +8 deg stern plane pitches the nose down and the vehicle goes deeper.
     assert!(at("dive", 11.0)[8] > 1.0);
     assert!(at("dive", 30.0)[14] < 0.0, "the propeller reversed");
