@@ -5,22 +5,22 @@ use super::Case;
 use super::display::display;
 use crate::error::ParamError;
 use crate::inverse::InverseRun;
-use crate::model::Model;
-use crate::model::auv::{INPUT_NAMES, STATE_NAMES};
 use crate::report::panel::{Line, Panel};
 
 /// The panels of `invsim inverse --plot` (and of the browser explorer) with the figure's
 /// title: for each loop its output required and achieved, then its actuator with its limits and
 /// the intervals at a limit shaded; last, depth and track where the vehicle moves off its line.
-pub fn run_panels(
+pub fn run_panels<const NX: usize, const NU: usize>(
     case: &Case,
-    run: &InverseRun<12, 6>,
+    run: &InverseRun<NX, NU>,
 ) -> Result<(String, Vec<Panel>), ParamError> {
     let n = run.samples.len();
-    let model = case.config.build()?;
+    let limits = case.applied_limits()?;
+    let vehicle = case.file.vehicle;
+    let (state_names, input_names) = (vehicle.state_names(), vehicle.input_names());
     let mut panels = Vec::new();
     for (k, l) in case.loops()?.iter().enumerate() {
-        let oname = STATE_NAMES[l.output];
+        let oname = state_names[l.output];
         let (f, unit) = display(oname);
         panels.push(Panel {
             title: format!("loop {}: {oname} required and achieved", k + 1),
@@ -39,14 +39,31 @@ pub fn run_panels(
             ],
             ..Panel::default()
         });
-        let aname = INPUT_NAMES[l.actuator];
+        let aname = input_names[l.actuator];
         let (fa, ua) = display(aname);
-        let lim = model.actuators().max[l.actuator] * fa;
-        let mut lines = vec![Line {
-            label: aname.into(),
+        let lim = limits[l.actuator] * fa;
+        let mut lines = Vec::new();
+        // Where the actuator lags its command, its own position beside the command.
+        if let Some(i) = vehicle.actuator_state(l.actuator) {
+            lines.push(Line {
+                label: "actual".into(),
+                values: run
+                    .samples
+                    .iter()
+                    .map(|s| s.x[i].clamp(-limits[l.actuator], limits[l.actuator]) * fa)
+                    .collect(),
+                secondary: false,
+            });
+        }
+        lines.push(Line {
+            label: if lines.is_empty() {
+                aname.into()
+            } else {
+                "command".into()
+            },
             values: run.samples.iter().map(|s| s.u[l.actuator] * fa).collect(),
-            secondary: false,
-        }];
+            secondary: !lines.is_empty(),
+        });
         if lim.is_finite() {
             for sgn in [1.0, -1.0] {
                 lines.push(Line {

@@ -11,11 +11,13 @@ pub mod figure;
 pub mod history;
 pub mod locate;
 pub mod run;
+pub mod vehicle;
 
 use crate::error::ParamError;
 use crate::inverse::{Inverter, Loop};
-use crate::model::auv::{INPUT_NAMES, STATE_NAMES, State};
-use crate::model::{AuvConfig, AuvModel, Model};
+use crate::model::auv::{INPUT_NAMES, STATE_NAMES};
+use crate::model::remus100::config::RemusConfig;
+use crate::model::{AuvConfig, AuvModel};
 use crate::simulation::RunSettings;
 use crate::simulation::forward::{DEFAULT_INTERVAL, DEFAULT_STEP};
 use crate::simulation::profile::{PROFILE_FIELDS, Reference};
@@ -25,6 +27,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::Path;
+pub use vehicle::{CaseVehicle, Vehicle};
 
 /// One loop as a case file writes it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -118,6 +121,10 @@ pub struct CaseFile {
     pub name: String,
     #[serde(default)]
     pub description: String,
+    /// The built-in vehicle the case flies (`nps-auv-ii`, the default, or `remus100`);
+    /// `initial`, `inputs`, `parameters` and the loops name its states, inputs and settings.
+    #[serde(default, skip_serializing_if = "is_nps")]
+    pub vehicle: Vehicle,
     /// What the paper reports for this case (documentation only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub paper: Option<String>,
@@ -145,6 +152,10 @@ pub struct CaseFile {
     pub plant: Option<PlantSpec>,
 }
 
+fn is_nps(v: &Vehicle) -> bool {
+    *v == Vehicle::NpsAuv2
+}
+
 fn default_step() -> f64 {
     DEFAULT_STEP
 }
@@ -157,6 +168,8 @@ fn default_interval() -> f64 {
 pub struct Case {
     pub file: CaseFile,
     pub config: AuvConfig,
+    /// The REMUS 100 model's settings (used when the case flies it).
+    pub remus: RemusConfig,
     /// The folder of the case file (a plant FMU's path is relative to it).
     pub dir: std::path::PathBuf,
 }
@@ -375,25 +388,35 @@ impl Case {
             let message = format_message(&e.inner().to_string());
             at(path, message)
         })?;
-        let mut config = AuvConfig::default();
         // A plant case names the plant's variables: they are checked when the plant opens.
         let plant = file.plant.is_some();
-        for (name, value) in file.parameters.iter().filter(|_| !plant) {
+        let parameters = if plant {
+            BTreeMap::new()
+        } else {
+            file.parameters.clone()
+        };
+        let mut case = Case {
+            file,
+            config: AuvConfig::default(),
+            remus: RemusConfig::default(),
+            dir: dir.to_path_buf(),
+        };
+        for (name, value) in &parameters {
             let key = || vec![Step::Key("parameters".into()), Step::Key(name.clone())];
             let text = match value {
                 Value::String(s) => s.clone(),
                 Value::Number(n) => n.to_string(),
                 other => return Err(at(key(), format!("{other} is not a number or a string"))),
             };
-            config
-                .set(name, &text)
+            case.set_model(name, &text)
                 .map_err(|e| at(key(), e.to_string()))?;
         }
-        let case = Case {
-            file,
-            config,
-            dir: dir.to_path_buf(),
-        };
+        if case.file.vehicle == Vehicle::Remus100 {
+            // The hull as a whole (L > diam, zg > zb), before anything runs.
+            case.remus
+                .build()
+                .map_err(|e| at(vec![Step::Key("parameters".into())], e.to_string()))?;
+        }
         case.check_times()
             .map_err(|(field, message)| at(vec![Step::Key(field.into())], message))?;
         if !plant {
@@ -441,14 +464,18 @@ impl Case {
         let key = |k: &str| Step::Key(k.to_string());
         for (i, l) in self.file.loops.iter().enumerate() {
             let at = |field| vec![key("loops"), Step::Index(i), key(field)];
-            state_index(&l.output).map_err(|e| (at("output"), e))?;
-            input_index(&l.actuator).map_err(|e| (at("actuator"), e))?;
+            self.state_index(&l.output)
+                .map_err(|e| (at("output"), e))?;
+            self.input_index(&l.actuator)
+                .map_err(|e| (at("actuator"), e))?;
         }
         for k in self.file.initial.keys() {
-            state_index(k).map_err(|e| (vec![key("initial"), key(k)], e))?;
+            self.state_index(k)
+                .map_err(|e| (vec![key("initial"), key(k)], e))?;
         }
         for k in self.file.inputs.keys() {
-            input_index(k).map_err(|e| (vec![key("inputs"), key(k)], e))?;
+            self.input_index(k)
+                .map_err(|e| (vec![key("inputs"), key(k)], e))?;
         }
         Ok(())
     }
@@ -471,7 +498,7 @@ impl Case {
     /// through the same names ([`Case::set_number`]).
     pub fn set(&mut self, name: &str, text: &str) -> Result<(), ParamError> {
         if name == "propulsion" || name == "mass_matrix" {
-            return self.config.set(name, text);
+            return self.set_model(name, text);
         }
         if self.file.plant.is_some() && loop_setting(name).is_none() {
             // A plant case: `initial_<state>` starts a plant state, any other name that is not
@@ -505,20 +532,60 @@ impl Case {
             return LOOP_FIELDS.contains(&field) || PROFILE_FIELDS.contains(&field);
         }
         let state = name.strip_prefix("initial_").unwrap_or(name);
-        STATE_NAMES.contains(&state)
-            || INPUT_NAMES.contains(&name)
+        let v = self.file.vehicle;
+        v.state_names().contains(&state)
+            || v.input_names().contains(&name)
             || ["start_time", "stop_time", "step", "interval"].contains(&name)
-            || AuvConfig::has_setting(name)
+            || v.has_setting(name)
     }
 
     fn unknown(&self, name: &str) -> ParamError {
+        // A setting of the other vehicle: say whose it is.
+        let here = self.file.vehicle;
+        if let Some(other) = Vehicle::ALL
+            .into_iter()
+            .find(|o| *o != here && o.has_setting(name))
+        {
+            return ParamError::BadText {
+                name: name.to_string(),
+                text: format!("a setting of {}", here.name()),
+                expected: format!(
+                    "a setting of this case's vehicle, {} (`{name}` belongs to {}, \
+                     \"vehicle\": \"{}\"; `invsim params --vehicle {}` lists this one's)",
+                    here.title(),
+                    other.title(),
+                    other.name(),
+                    here.name()
+                ),
+            };
+        }
         let mut valid = self.case_setting_names();
-        valid.extend(STATE_NAMES.iter().map(|s| s.to_string()));
-        valid.extend(INPUT_NAMES.iter().map(|s| s.to_string()));
-        valid.extend(AuvConfig::setting_names());
+        valid.extend(here.state_names().iter().map(|s| s.to_string()));
+        valid.extend(here.input_names().iter().map(|s| s.to_string()));
+        valid.extend(self.model_setting_names());
         ParamError::Unknown {
             name: name.to_string(),
             valid: valid.join(", "),
+        }
+    }
+
+    /// The settings of the case's vehicle's model.
+    pub fn model_setting_names(&self) -> Vec<String> {
+        match self.file.vehicle {
+            Vehicle::NpsAuv2 => AuvConfig::setting_names(),
+            Vehicle::Remus100 => RemusConfig::setting_names(),
+        }
+    }
+
+    /// Set a setting of the case's vehicle's model from text (an option's spelling, or a number
+    /// with an optional display unit); a setting of the other vehicle is refused, naming it.
+    fn set_model(&mut self, name: &str, text: &str) -> Result<(), ParamError> {
+        if !self.file.vehicle.has_setting(name) {
+            return Err(self.unknown(name));
+        }
+        match self.file.vehicle {
+            Vehicle::NpsAuv2 => self.config.set(name, text),
+            Vehicle::Remus100 => self.remus.set(name, text),
         }
     }
 
@@ -552,11 +619,12 @@ impl Case {
             };
         }
         let state = name.strip_prefix("initial_").unwrap_or(name);
-        if STATE_NAMES.contains(&state) {
+        let vehicle = self.file.vehicle;
+        if vehicle.state_names().contains(&state) {
             self.file.initial.insert(state.to_string(), v);
             return Ok(());
         }
-        if INPUT_NAMES.contains(&name) {
+        if vehicle.input_names().contains(&name) {
             self.file.inputs.insert(name.to_string(), v);
             return Ok(());
         }
@@ -572,10 +640,15 @@ impl Case {
             *slot = v;
             return Ok(());
         }
-        if AuvConfig::has_setting(name) {
-            return self.config.set_number(name, v);
+        match vehicle {
+            Vehicle::NpsAuv2 if AuvConfig::has_setting(name) => self.config.set_number(name, v),
+            Vehicle::Remus100 if RemusConfig::has_setting(name) => {
+                self.remus.set_number(name, v)?;
+                // The hull as a whole: a length no longer than the diameter is refused now.
+                self.remus.build().map(|_| ())
+            }
+            _ => Err(self.unknown(name)),
         }
-        Err(self.unknown(name))
     }
 
     /// Run settings of the case.
@@ -593,12 +666,63 @@ impl Case {
         self.file
             .loops
             .iter()
-            .map(|l| Ok(l.to_loop(state_index(&l.output)?, input_index(&l.actuator)?)))
+            .map(|l| {
+                Ok(l.to_loop(
+                    self.state_index(&l.output)?,
+                    self.input_index(&l.actuator)?,
+                ))
+            })
             .collect()
     }
 
-    /// The inverse problem on the model [`Case::config`] describes.
+    /// The amplitude limit of each input's applied value, for the case's vehicle (in input
+    /// order).
+    pub fn applied_limits(&self) -> Result<Vec<f64>, ParamError> {
+        Ok(match self.file.vehicle {
+            Vehicle::NpsAuv2 => self.config.build()?.applied_limits().to_vec(),
+            Vehicle::Remus100 => self.remus.build()?.applied_limits().to_vec(),
+        })
+    }
+
+    /// Index of a state of the case's vehicle by name.
+    pub fn state_index(&self, name: &str) -> Result<usize, ParamError> {
+        index_in(self.file.vehicle.state_names(), name, "output", "a state")
+    }
+
+    /// Index of an input of the case's vehicle by name.
+    pub fn input_index(&self, name: &str) -> Result<usize, ParamError> {
+        index_in(self.file.vehicle.input_names(), name, "actuator", "an input")
+    }
+
+    /// The inverse problem of an NPS AUV II case (the default vehicle), on the model
+    /// [`Case::config`] describes; [`Case::inverter_for`] for any vehicle.
     pub fn inverter(&self) -> Result<Inverter<AuvModel<f64>, 12, 6>, ParamError> {
+        self.require_nps()?;
+        self.inverter_for()
+    }
+
+    /// Refuses a case of another vehicle than NPS AUV II, for the parts of invsim that run
+    /// only those so far.
+    pub fn require_nps(&self) -> Result<(), ParamError> {
+        if self.file.vehicle != Vehicle::NpsAuv2 {
+            return Err(ParamError::CaseFile {
+                origin: self.file.name.clone(),
+                line: None,
+                path: "vehicle".into(),
+                message: format!(
+                    "this case flies {}: this part of invsim (the inverse FMU, sensitivity \
+                     models, pairing and the browser explorer) runs NPS AUV II cases only so far",
+                    self.file.vehicle.title()
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// The inverse problem on the case's vehicle `V` (the model its settings describe).
+    pub fn inverter_for<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+        &self,
+    ) -> Result<Inverter<V, NX, NU>, ParamError> {
         if let Some(p) = &self.file.plant {
             return Err(ParamError::CaseFile {
                 origin: self.file.name.clone(),
@@ -611,15 +735,15 @@ impl Case {
                 ),
             });
         }
-        let model = self.config.build()?;
-        let mut fixed: SVector<f64, 6> = model.default_input();
+        let model = V::from_case(self)?;
+        let mut fixed: SVector<f64, NU> = model.default_input();
         for (k, v) in &self.file.inputs {
-            fixed[input_index(k)?] = *v;
+            fixed[self.input_index(k)?] = *v;
         }
         let mut initial = Vec::new();
-        let mut base = State::<f64>::zeros();
+        let mut base = SVector::<f64, NX>::zeros();
         for (k, v) in &self.file.initial {
-            let i = state_index(k)?;
+            let i = self.state_index(k)?;
             initial.push((i, *v));
             base[i] = *v;
         }
@@ -641,7 +765,20 @@ fn loop_setting(name: &str) -> Option<(usize, &str)> {
     Some((k.parse().ok()?, field))
 }
 
-/// Index of a state by name.
+/// Index of `name` in `names` (the states or inputs of a vehicle), else the error naming them.
+fn index_in(
+    names: &[&str],
+    name: &str,
+    field: &str,
+    what: &str,
+) -> Result<usize, ParamError> {
+    names
+        .iter()
+        .position(|s| *s == name)
+        .ok_or_else(|| bad(field, name, format!("{what}: {}", names.join(", "))))
+}
+
+/// Index of an NPS AUV II state by name.
 pub fn state_index(name: &str) -> Result<usize, ParamError> {
     STATE_NAMES.iter().position(|s| *s == name).ok_or_else(|| {
         bad(
@@ -652,7 +789,7 @@ pub fn state_index(name: &str) -> Result<usize, ParamError> {
     })
 }
 
-/// Index of an input by name.
+/// Index of an NPS AUV II input by name.
 pub fn input_index(name: &str) -> Result<usize, ParamError> {
     INPUT_NAMES.iter().position(|s| *s == name).ok_or_else(|| {
         bad(

@@ -3,14 +3,14 @@
 //! tool, the sweeps and the browser explorer all run a case through here, so all three give
 //! the same numbers.
 
-use super::Case;
+use super::{Case, CaseVehicle, Vehicle};
 use crate::analysis::linear::stepper_at;
 use crate::analysis::stability::{Analysis, DEFAULT_DAMPING, analyse_for, unstable_step_at};
 use crate::inverse::feed::Feed;
 use crate::inverse::inverter::Stepper;
 use crate::inverse::{InverseRun, Inverter, Replay, replay};
-use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
-use crate::model::{AuvModel, Model};
+use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
+use crate::model::AuvModel;
 use crate::report::summary::{Names, Summary, summarize};
 use crate::simulation::Sample;
 use std::f64::consts::PI;
@@ -23,28 +23,48 @@ pub type Watch<'a> = (&'a str, &'a mut Vec<String>);
 
 const RPM: f64 = 60.0 / (2.0 * PI);
 
-/// Run one case: trim, inverse run, both replays, summary.
+/// Run one NPS AUV II case: trim, inverse run, both replays, summary.
 pub fn run_case(case: &Case) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
     run_case_with(case, false, None)
 }
 
-/// [`run_case`] with the feedback method or the Newton method.
+/// The summary of a case of any built-in vehicle ([`run_vehicle_case`] on the case's vehicle):
+/// what the sweeps collect.
+pub fn case_summary(case: &Case) -> Result<Summary, BoxError> {
+    Ok(match case.file.vehicle {
+        Vehicle::NpsAuv2 => run_case(case)?.1,
+        Vehicle::Remus100 => {
+            run_vehicle_case::<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>(case, false, None)?.1
+        }
+    })
+}
+
+/// [`run_vehicle_case`] for an NPS AUV II case.
+pub fn run_case_with(
+    case: &Case,
+    newton: bool,
+    watch_stability: Option<Watch>,
+) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+    run_vehicle_case::<AuvModel<f64>, 12, 6>(case, newton, watch_stability)
+}
+
+/// Run a case of vehicle `V` with the feedback method or the Newton method.
 /// With `watch_stability` (the `invsim analyse` command to suggest, and where warnings go), the
 /// closed loop linearised along the run is checked against RK4's stability region, and a
 /// warning given where it leaves it (also when the run then fails). The feedback method's two
 /// replays run beside the inverse run, on inputs as it makes them, where the platform has
 /// threads (the same numbers as after it: a test checks); Newton's after it, side by side.
-pub fn run_case_with(
+pub fn run_vehicle_case<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     case: &Case,
     newton: bool,
     mut watch_stability: Option<Watch>,
-) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+) -> Result<(InverseRun<NX, NU>, Summary), BoxError> {
     #[cfg(not(target_arch = "wasm32"))]
     if !newton {
-        return run_beside(case, watch_stability);
+        return run_beside::<V, NX, NU>(case, watch_stability);
     }
-    let solved = solve_case(case, newton, reborrow(&mut watch_stability))?;
-    let summary = verify_case(case, &solved, watch_stability)?;
+    let solved = solve::<V, NX, NU>(case, newton, reborrow(&mut watch_stability), None)?;
+    let summary = verify(case, &solved, watch_stability)?;
     Ok((solved.run, summary))
 }
 
@@ -55,36 +75,38 @@ fn reborrow<'a>(w: &'a mut Option<Watch<'_>>) -> Option<Watch<'a>> {
 
 /// The first half of [`run_case_with`]: the inverse run of a case, with what its verification
 /// ([`verify_case`]) needs. The browser explorer draws the run before it verifies it.
-pub struct Solved {
-    pub run: InverseRun<12, 6>,
-    inv: Inverter<AuvModel<f64>, 12, 6>,
-    model: AuvModel<f64>,
+pub struct Solved<V = AuvModel<f64>, const NX: usize = 12, const NU: usize = 6> {
+    pub run: InverseRun<NX, NU>,
+    inv: Inverter<V, NX, NU>,
+    model: V,
     /// The states along the run where the stability watch looks.
-    samples: Vec<(f64, Stepper<12, 6>)>,
+    samples: Vec<(f64, Stepper<NX, NU>)>,
     /// The run's wall time [s].
     wall: f64,
     /// Newton's method: the output intervals that missed their requirement.
     failures: Option<usize>,
 }
 
-/// Trim and inverse run of a case (see [`run_case_with`]).
+/// Trim and inverse run of an NPS AUV II case (see [`run_case_with`]).
 pub fn solve_case(
     case: &Case,
     newton: bool,
     watch_stability: Option<Watch>,
 ) -> Result<Solved, BoxError> {
+    case.require_nps()?;
     solve(case, newton, watch_stability, None)
 }
 
-/// [`solve_case`], the feedback method's inputs published to `feed` as they are made.
-fn solve(
+/// [`solve_case`] for vehicle `V`, the feedback method's inputs published to `feed` as they
+/// are made.
+fn solve<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     case: &Case,
     newton: bool,
     watch_stability: Option<Watch>,
-    feed: Option<&Feed<12, 6>>,
-) -> Result<Solved, BoxError> {
-    let model = case.config.build()?;
-    let inv = case.inverter()?;
+    feed: Option<&Feed<NX, NU>>,
+) -> Result<Solved<V, NX, NU>, BoxError> {
+    let model = V::from_case(case)?;
+    let inv = case.inverter_for::<V, NX, NU>()?;
     let clock = now_s();
     let mut failures = None;
     // The states along the run where the stability watch looks (every second, or every
@@ -145,6 +167,15 @@ fn solve(
 pub fn verify_case(
     case: &Case,
     solved: &Solved,
+    watch_stability: Option<Watch>,
+) -> Result<Summary, BoxError> {
+    verify(case, solved, watch_stability)
+}
+
+/// [`verify_case`] for vehicle `V`.
+fn verify<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    case: &Case,
+    solved: &Solved<V, NX, NU>,
     mut watch_stability: Option<Watch>,
 ) -> Result<Summary, BoxError> {
     let Solved {
@@ -175,7 +206,12 @@ pub fn verify_case(
 
 /// The summary of a solved case and its two replays (held over each internal step, and over
 /// each output interval).
-fn summary_of(case: &Case, solved: &Solved, rs: &Replay<12, 6>, ri: &Replay<12, 6>) -> Summary {
+fn summary_of<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    case: &Case,
+    solved: &Solved<V, NX, NU>,
+    rs: &Replay<NX, NU>,
+    ri: &Replay<NX, NU>,
+) -> Summary {
     let Solved {
         run,
         inv,
@@ -184,12 +220,13 @@ fn summary_of(case: &Case, solved: &Solved, rs: &Replay<12, 6>, ri: &Replay<12, 
         failures,
         ..
     } = solved;
+    let limits = model.applied_limits();
     let names = Names {
-        states: &STATE_NAMES,
-        state_units: &STATE_UNITS,
-        inputs: &INPUT_NAMES,
-        input_units: &INPUT_UNITS,
-        limits: &model.actuators().max,
+        states: model.state_names(),
+        state_units: model.state_units(),
+        inputs: model.input_names(),
+        input_units: model.input_units(),
+        limits: &limits,
     };
     let mut summary = summarize(
         &case.file.name,
@@ -201,7 +238,8 @@ fn summary_of(case: &Case, solved: &Solved, rs: &Replay<12, 6>, ri: &Replay<12, 
         case.settings(),
         *wall,
     );
-    add_figures(&mut summary, run);
+    add_figures::<V, NX, NU>(&mut summary, run);
+    add_actuator_states(&mut summary, model, &inv.loops, run);
     if let Some(f) = failures {
         summary
             .figures
@@ -214,29 +252,29 @@ fn summary_of(case: &Case, solved: &Solved, rs: &Replay<12, 6>, ri: &Replay<12, 
 /// taking the run's inputs as the run publishes them, the stability checks after the run
 /// while the replays finish.
 #[cfg(not(target_arch = "wasm32"))]
-fn run_beside(
+fn run_beside<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     case: &Case,
     mut watch_stability: Option<Watch>,
-) -> Result<(InverseRun<12, 6>, Summary), BoxError> {
+) -> Result<(InverseRun<NX, NU>, Summary), BoxError> {
     use crate::inverse::feed::Hold;
     use crate::inverse::replay::{check_fed, compare, replay_fed};
     /// Ends the feed however the scope is left (a trim that fails, a panic): no replay waits
     /// for a run that will not come.
-    struct EndOnDrop<'a>(&'a Feed<12, 6>);
-    impl Drop for EndOnDrop<'_> {
+    struct EndOnDrop<'a, const NX: usize, const NU: usize>(&'a Feed<NX, NU>);
+    impl<const NX: usize, const NU: usize> Drop for EndOnDrop<'_, NX, NU> {
         fn drop(&mut self) {
             self.0.end(false);
         }
     }
-    let model = case.config.build()?;
+    let model = V::from_case(case)?;
     let settings = case.settings();
-    let feed = Feed::default();
+    let feed = Feed::<NX, NU>::default();
     std::thread::scope(|sc| {
         let (m, f) = (&model, &feed);
         let steps = sc.spawn(move || replay_fed(m, f, settings, Hold::Step));
         let intervals = sc.spawn(move || replay_fed(m, f, settings, Hold::Interval));
         let end = EndOnDrop(&feed);
-        let solved = solve(case, false, reborrow(&mut watch_stability), Some(&feed));
+        let solved = solve::<V, NX, NU>(case, false, reborrow(&mut watch_stability), Some(&feed));
         drop(end);
         let unstable = solved
             .as_ref()
@@ -304,10 +342,15 @@ fn now_s() -> f64 {
 }
 
 /// The figures the paper quotes: rise, lateral displacement, propeller change, surface maxima.
-fn add_figures(s: &mut Summary, run: &InverseRun<12, 6>) {
+fn add_figures<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    s: &mut Summary,
+    run: &InverseRun<NX, NU>,
+) {
     let f = &mut s.figures;
     let z0 = run.samples[0].x[8];
-    let fold = |g: &dyn Fn(&Sample<12, 6>) -> f64| {
+    let prop = V::PROPELLER;
+    let power = V::SHAFT_POWER;
+    let fold = |g: &dyn Fn(&Sample<NX, NU>) -> f64| {
         run.samples.iter().map(g).fold(f64::NEG_INFINITY, f64::max)
     };
     f.insert(
@@ -320,9 +363,9 @@ fn add_figures(s: &mut Summary, run: &InverseRun<12, 6>) {
     );
     f.insert("max_abs_y_m".into(), fold(&|p| p.x[7].abs()));
     f.insert("max_abs_z_m".into(), fold(&|p| (p.x[8] - z0).abs()));
-    f.insert("n0_rpm".into(), run.samples[0].u[4] * RPM);
-    f.insert("max_n_rpm".into(), fold(&|p| p.u[4]) * RPM);
-    f.insert("min_n_rpm".into(), -fold(&|p| -p.u[4]) * RPM);
+    f.insert("n0_rpm".into(), run.samples[0].u[prop] * RPM);
+    f.insert("max_n_rpm".into(), fold(&|p| p.u[prop]) * RPM);
+    f.insert("min_n_rpm".into(), -fold(&|p| -p.u[prop]) * RPM);
     f.insert(
         "max_abs_delta_s_deg".into(),
         fold(&|p| p.u[1].abs()).to_degrees(),
@@ -343,17 +386,60 @@ fn add_figures(s: &mut Summary, run: &InverseRun<12, 6>) {
     let energy: f64 = run
         .samples
         .windows(2)
-        .map(|w| 0.5 * (w[0].y[1] + w[1].y[1]) * (w[1].t - w[0].t))
+        .map(|w| 0.5 * (w[0].y[power] + w[1].y[power]) * (w[1].t - w[0].t))
         .sum();
     f.insert("shaft_energy_J".into(), energy);
 }
 
-/// The linearised closed loop of a case of the built-in vehicle at time `at`: its modes, the
+/// For a vehicle whose actuators have states of their own (REMUS 100's lags), the applied
+/// positions of the loops' actuators as `<input>_actual` entries beside the commands': their
+/// range over the output rows, the limit and the intervals at it (those of the command's
+/// entry, which the state at its limit sets).
+fn add_actuator_states<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    s: &mut Summary,
+    model: &V,
+    loops: &[crate::inverse::Loop],
+    run: &InverseRun<NX, NU>,
+) {
+    for l in loops {
+        let Some((i, _)) = model.actuator_state(l.actuator) else {
+            continue;
+        };
+        let name = model.state_names()[i];
+        let Some(cmd) = s.actuators.get(model.input_names()[l.actuator]) else {
+            continue;
+        };
+        let mut entry = cmd.clone();
+        entry.min = run.samples.iter().map(|p| p.x[i]).fold(f64::INFINITY, f64::min);
+        entry.max = run.samples.iter().map(|p| p.x[i]).fold(f64::NEG_INFINITY, f64::max);
+        entry.min = entry.min.max(-entry.limit);
+        entry.max = entry.max.min(entry.limit);
+        entry.max_rate = run
+            .samples
+            .windows(2)
+            .filter(|w| w[1].t > w[0].t)
+            .map(|w| (w[1].x[i] - w[0].x[i]).abs() / (w[1].t - w[0].t))
+            .fold(0.0, f64::max);
+        s.actuators.insert(name, entry);
+    }
+}
+
+/// The linearised closed loop of a case of a built-in vehicle at time `at`: its modes, the
 /// largest stable step and gains, and rate gains suggested for `damping`.
 pub fn analyse_vehicle_case(case: &Case, at: f64, damping: f64) -> Result<Analysis, BoxError> {
-    let inv = case.inverter()?;
-    let s = stepper_at(&inv, at)?;
-    Ok(analyse_for(&inv, &s, at, case.file.step, damping)?)
+    fn go<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+        case: &Case,
+        at: f64,
+        damping: f64,
+    ) -> Result<Analysis, BoxError> {
+        let inv = case.inverter_for::<V, NX, NU>()?;
+        let s = stepper_at(&inv, at)?;
+        Ok(analyse_for(&inv, &s, at, case.file.step, damping)?)
+    }
+    match case.file.vehicle {
+        Vehicle::NpsAuv2 => go::<AuvModel<f64>, 12, 6>(case, at, damping),
+        Vehicle::Remus100 => go::<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>(case, at, damping),
+    }
 }
 
 /// The warnings to give before running when the linearised closed loop at the start predicts a
@@ -396,9 +482,9 @@ pub fn unstable_warnings_from(case: &Case, analyse: &str, an: &Analysis) -> Vec<
 
 /// The first sample of the run where the linearised closed loop is unstable for RK4 at the
 /// run's step: its time and the largest stable step there.
-fn first_unstable(
-    inv: &Inverter<AuvModel<f64>, 12, 6>,
-    samples: &[(f64, Stepper<12, 6>)],
+fn first_unstable<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    inv: &Inverter<V, NX, NU>,
+    samples: &[(f64, Stepper<NX, NU>)],
 ) -> Option<(f64, f64)> {
     let step = inv.settings.step;
     samples

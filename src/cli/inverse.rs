@@ -6,11 +6,13 @@ use invsim::analysis::sensitivity::{Sensitivity, sensitivity};
 pub use invsim::case::display::{display, setting_display};
 use invsim::case::figure::run_panels;
 use invsim::case::history::history_table;
-pub use invsim::case::run::{run_case, run_case_with, unstable_warnings};
-use invsim::case::{Case, builtin};
+pub use invsim::case::run::{run_vehicle_case, unstable_warnings};
+use invsim::case::{Case, CaseVehicle, Vehicle, builtin};
 use invsim::inverse::InverseRun;
 use invsim::io::csv::write_table;
+use invsim::model::AuvModel;
 use invsim::model::auv::INPUT_NAMES;
+use invsim::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
 use invsim::report::plot::{Line, Panel, render};
 use invsim::report::summary::Summary;
 use std::path::{Path, PathBuf};
@@ -119,12 +121,38 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
         }
         return run_sweep(&a, &case, &sweep.set, &sweep.values);
     }
+    match case.file.vehicle {
+        Vehicle::NpsAuv2 => run_vehicle::<AuvModel<f64>, 12, 6>(&a, &case, &analyse),
+        Vehicle::Remus100 => {
+            if !a.sensitivity.is_empty() {
+                return Err(format!(
+                    "--sensitivity runs NPS AUV II cases only so far; {} flies {}",
+                    case.file.name,
+                    case.file.vehicle.title()
+                )
+                .into());
+            }
+            run_vehicle::<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>(&a, &case, &analyse)
+        }
+    }
+}
+
+/// The inverse run of a case of vehicle `V`, its summary printed and its files written.
+fn run_vehicle<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    a: &InverseArgs,
+    case: &Case,
+    analyse: &str,
+) -> Result<(), Box<dyn std::error::Error>> {
     // The start's stability check on the second core while the run goes; the warnings, the
     // start's then the run's, before the results (or the error).
     let mut warnings = Vec::new();
     let (result, early) = std::thread::scope(|sc| {
-        let early = sc.spawn(|| unstable_warnings(&case, &analyse));
-        let result = run_case_with(&case, a.method == "newton", Some((&analyse, &mut warnings)));
+        let early = sc.spawn(|| unstable_warnings(case, analyse));
+        let result = run_vehicle_case::<V, NX, NU>(
+            case,
+            a.method == "newton",
+            Some((analyse, &mut warnings)),
+        );
         (result, early.join().unwrap_or_default())
     });
     for w in early.iter().chain(&warnings) {
@@ -132,24 +160,24 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     let (run, summary) = result?;
     if !a.quiet {
-        print_summary(&case, &summary);
+        print_summary(case, &summary);
     }
     let sens: Vec<Sensitivity> = a
         .sensitivity
         .iter()
-        .map(|p| sensitivity(&case, p.trim()))
+        .map(|p| sensitivity(case, p.trim()))
         .collect::<Result<_, _>>()?;
     if let Some(p) = &a.out {
-        write_histories(p, &case, &run, &sens)?;
+        write_histories(p, case, &run, &sens)?;
     }
     if let Some(p) = &a.sensitivity_plot {
-        plot_sensitivity(p, &case, &sens)?;
+        plot_sensitivity(p, case, &sens)?;
     }
     if let Some(p) = &a.summary {
         write_json(p, &summary)?;
     }
     if let Some(p) = &a.plot {
-        plot_run(p, &case, &run)?;
+        plot_run(p, case, &run)?;
     }
     Ok(())
 }
@@ -245,10 +273,10 @@ fn print_summary(case: &Case, s: &Summary) {
     }
 }
 
-fn write_histories(
+fn write_histories<const NX: usize, const NU: usize>(
     path: &Path,
     case: &Case,
-    run: &InverseRun<12, 6>,
+    run: &InverseRun<NX, NU>,
     sens: &[Sensitivity],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let (names, rows) = history_table(case, run, sens);
@@ -268,10 +296,10 @@ fn write_json(
     Ok(())
 }
 
-fn plot_run(
+fn plot_run<const NX: usize, const NU: usize>(
     path: &Path,
     case: &Case,
-    run: &InverseRun<12, 6>,
+    run: &InverseRun<NX, NU>,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
     let (title, panels) = run_panels(case, run)?;

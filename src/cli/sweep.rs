@@ -1,7 +1,8 @@
 //! `invsim sweep`: a full-factorial sweep of a case over one or more settings on all cores
 //! (rayon), one row of summary figures per manoeuvre, and an envelope plot.
 
-use super::inverse::{column_name, display, run_case, setting_display};
+use super::inverse::{column_name, display, setting_display};
+use invsim::case::run::case_summary;
 use clap::Args;
 use invsim::case::Case;
 use invsim::error::InverseError;
@@ -381,8 +382,8 @@ pub(crate) fn sweep_grid(
                 let outcome = if plant {
                     plant_row(&c, columns.len())?
                 } else {
-                    match run_case(&c) {
-                        Ok((_, s)) => (
+                    match case_summary(&c) {
+                        Ok(s) => (
                             summary_row(&c, &s, &["rise_m", "max_abs_y_m", "shaft_energy_J"]),
                             o.summaries.then_some(s),
                             None,

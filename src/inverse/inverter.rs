@@ -225,7 +225,17 @@ where
             &s.z.xi,
             &ydot,
         );
-        let (u, limits) = self.model.actuators().shape(&cmd, s.prev_u.as_ref(), h);
+        let (u, mut limits) = self.model.actuators().shape(&cmd, s.prev_u.as_ref(), h);
+        // An actuator with dynamics of its own is at its limit while its state is.
+        for (j, l) in limits.iter_mut().enumerate() {
+            if let Some((i, max)) = self.model.actuator_state(j) {
+                *l = if s.z.x[i].abs() >= max {
+                    Limit::Amplitude
+                } else {
+                    Limit::Free
+                };
+            }
+        }
         (u, limits, err)
     }
 

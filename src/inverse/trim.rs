@@ -209,7 +209,14 @@ where
     for l in loops {
         u_guess[l.actuator] = 0.0;
     }
-    let (a0, b0) = linearise(model, &x_guess, &u_guess).map_err(InverseError::TrimModel)?;
+    let (a0, mut b0) = linearise(model, &x_guess, &u_guess).map_err(InverseError::TrimModel)?;
+    // An actuator with a state of its own (a lag) acts on the output through that state: the
+    // guess looks at the state's column.
+    for l in loops {
+        if let Some((i, _)) = model.actuator_state(l.actuator) {
+            b0.set_column(l.actuator, &a0.column(i));
+        }
+    }
     for (k, l) in loops.iter().enumerate() {
         let (e, degree) = effectiveness(&a0, &b0, l.output, l.actuator);
         // Within round-off of zero: initial states of 1e-18 (a trim written out and read back)
@@ -217,18 +224,34 @@ where
         // `original` propeller: its force goes with |eta| eta, flat at n = 0) starts at half its
         // limit too, or the solver would sit on that stationary point.
         let degenerate = (degree == 1 && a0[(l.output, l.output)].abs() <= 1e-9) || e == 0.0;
-        let m = model.actuators().max[l.actuator];
+        let state = model.actuator_state(l.actuator);
+        let m = state.map_or(model.actuators().max[l.actuator], |(_, lim)| lim);
         z[nf + k] = if degenerate && m.is_finite() {
             0.5 * m
         } else {
             0.0
         };
+        // The actuator's own state starts where its command does.
+        if let Some(j) = state.and_then(|(i, _)| free.iter().position(|&f| f == i)) {
+            z[j] = z[nf + k];
+        }
     }
 
     // States move at most this far per Newton step, so the solver slides to the trim nearest the
-    // initial guess (and not, say, to the vehicle upside down at theta = pi).
+    // initial guess (and not, say, to the vehicle upside down at theta = pi); actuators and
+    // their own states move freely.
+    let actuator_states: Vec<usize> = loops
+        .iter()
+        .filter_map(|l| model.actuator_state(l.actuator).map(|(i, _)| i))
+        .collect();
     let max_move: Vec<f64> = (0..nf + loops.len())
-        .map(|j| if j < nf { STATE_STEP } else { f64::INFINITY })
+        .map(|j| {
+            if j < nf && !actuator_states.contains(&free[j]) {
+                STATE_STEP
+            } else {
+                f64::INFINITY
+            }
+        })
         .collect();
     let z_open = solve(|zz| residual(zz, &Phase::Open), z, &max_move)?;
     let (xo, uo) = unpack(&z_open.iter().map(|&v| Dual64::from(v)).collect::<Vec<_>>());
@@ -261,12 +284,15 @@ where
     let u = uc.map(|d| d.re);
     let mut xi = SVector::<f64, NU>::zeros();
     for (k, l) in loops.iter().enumerate() {
-        let m = model.actuators().max[l.actuator];
-        if u[l.actuator].abs() > m {
+        let (value, m) = match model.actuator_state(l.actuator) {
+            Some((i, lim)) => (x[i], lim),
+            None => (u[l.actuator], model.actuators().max[l.actuator]),
+        };
+        if value.abs() > m {
             return Err(InverseError::Trim(format!(
                 "loop {} needs actuator value {} at the start, beyond its limit {}",
                 k + 1,
-                u[l.actuator],
+                value,
                 m
             )));
         }

@@ -32,10 +32,11 @@ pub fn units_of(name: &str) -> Option<(&'static str, &'static str)> {
     if let Some(i) = STATE_NAMES.iter().position(|n| *n == name) {
         return Some((STATE_UNITS[i], STATE_DISPLAY_UNITS[i]));
     }
-    INPUT_NAMES
-        .iter()
-        .position(|n| *n == name)
-        .map(|i| (INPUT_UNITS[i], INPUT_DISPLAY_UNITS[i]))
+    if let Some(i) = INPUT_NAMES.iter().position(|n| *n == name) {
+        return Some((INPUT_UNITS[i], INPUT_DISPLAY_UNITS[i]));
+    }
+    // The REMUS 100's actuator states, in their inputs' units.
+    name.strip_suffix("_actual").and_then(units_of)
 }
 
 /// Further outputs: shaft torque \[N.m\], shaft power \[W\], thrust \[N\].

@@ -21,3 +21,14 @@ def test_the_script_writes_the_committed_reference(tmp_path):
     assert written == committed and len(written) >= 4, (written, committed)
     for name in written:
         assert (tmp_path / name).read_text() == (FOLDER / name).read_text(), name
+
+
+def test_the_remus100_script_writes_the_committed_reference(tmp_path):
+    folder = FOLDER / "remus100"
+    subprocess.run([sys.executable, str(folder / "remus100_reference.py"), "--out", str(tmp_path)],
+                   check=True, capture_output=True)
+    written = sorted(p.name for p in tmp_path.glob("*.csv"))
+    committed = sorted(p.name for p in folder.glob("*.csv"))
+    assert written == committed and len(written) >= 5, (written, committed)
+    for name in written:
+        assert (tmp_path / name).read_text() == (folder / name).read_text(), name
