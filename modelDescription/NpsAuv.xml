@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NpsAuv" guid="{65413b49-18f4-1959-473b-10f8cd85e9c7}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NpsAuv" guid="{e3d28134-e902-fa0a-b887-c060cd198885}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="NpsAuv" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="NpsAuv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -560,40 +560,46 @@
     <ScalarVariable name="Nprop" valueReference="159" description="Yaw propeller torque coefficient Nprop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="der(u)" valueReference="160" description="Time derivative of surge velocity (u)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="current_speed" valueReference="160" description="Ocean current speed (0 to 3 m/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" max="3.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="current_direction" valueReference="161" description="Direction the current flows towards, from north, clockwise" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(u)" valueReference="162" description="Time derivative of surge velocity (u)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="1"/>
     </ScalarVariable>
-    <ScalarVariable name="der(v)" valueReference="161" description="Time derivative of sway velocity (v)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(v)" valueReference="163" description="Time derivative of sway velocity (v)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(w)" valueReference="162" description="Time derivative of heave velocity (w)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(w)" valueReference="164" description="Time derivative of heave velocity (w)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="3"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p)" valueReference="163" description="Time derivative of roll rate (p)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p)" valueReference="165" description="Time derivative of roll rate (p)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="4" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(q)" valueReference="164" description="Time derivative of pitch rate (q)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(q)" valueReference="166" description="Time derivative of pitch rate (q)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="5" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(r)" valueReference="165" description="Time derivative of yaw rate (r)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(r)" valueReference="167" description="Time derivative of yaw rate (r)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="6" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(x)" valueReference="166" description="Time derivative of North position (x)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(x)" valueReference="168" description="Time derivative of North position (x)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="7"/>
     </ScalarVariable>
-    <ScalarVariable name="der(y)" valueReference="167" description="Time derivative of East position (y)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(y)" valueReference="169" description="Time derivative of East position (y)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="8"/>
     </ScalarVariable>
-    <ScalarVariable name="der(z)" valueReference="168" description="Time derivative of Down position (positive down) (z)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(z)" valueReference="170" description="Time derivative of Down position (positive down) (z)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="9"/>
     </ScalarVariable>
-    <ScalarVariable name="der(phi)" valueReference="169" description="Time derivative of roll angle (phi)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(phi)" valueReference="171" description="Time derivative of roll angle (phi)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="10" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(theta)" valueReference="170" description="Time derivative of pitch angle (theta)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(theta)" valueReference="172" description="Time derivative of pitch angle (theta)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="11" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(psi)" valueReference="171" description="Time derivative of yaw angle (psi)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(psi)" valueReference="173" description="Time derivative of yaw angle (psi)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="12" displayUnit="deg/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -616,8 +622,6 @@
       <Unknown index="15" dependencies="20" dependenciesKind="dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
@@ -628,13 +632,13 @@
       <Unknown index="170"/>
       <Unknown index="171"/>
       <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="13"/>
       <Unknown index="14"/>
       <Unknown index="15"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
@@ -645,6 +649,8 @@
       <Unknown index="170"/>
       <Unknown index="171"/>
       <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -318,14 +318,17 @@ fn inverse_set_overrides_and_errors() {
     let (code, stdout, _) = invsim(&["inverse", "--list"]);
     assert_eq!(code, 0);
     assert_eq!(stdout.lines().count(), invsim::case::builtin::NAMES.len());
-    // The descriptions in one column (after the longest name, paper-5.2a-guided).
+    // The descriptions in one column (after the longest name, remus100-turn-current).
     let columns: Vec<usize> = stdout
         .lines()
         .map(|l| {
-            l.find("Section")
-                .unwrap_or_else(|| panic!("no description in {l}"))
+            let gap = l
+                .find("  ")
+                .unwrap_or_else(|| panic!("no description in {l}"));
+            gap + l[gap..].len() - l[gap..].trim_start().len()
         })
         .collect();
+    assert!(stdout.contains("REMUS 100: 45 deg turn"), "{stdout}");
     assert!(columns.iter().all(|&c| c == columns[0]), "{stdout}");
 }
 

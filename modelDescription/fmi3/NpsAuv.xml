@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="NpsAuv" instantiationToken="{65413b49-18f4-1959-473b-10f8cd85e9c7}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="NpsAuv" instantiationToken="{e3d28134-e902-fa0a-b887-c060cd198885}" description="NPS AUV II underwater vehicle: nonlinear 6-DOF forward model (Healey &amp; Lienard 1993, MSS npsauv.m, bilinear propulsion), fixed-step RK4" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="NpsAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="NpsAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -236,25 +236,27 @@
     <Float64 name="Nvw" valueReference="157" description="Yaw coefficient Nvw" causality="parameter" variability="fixed" initial="exact" unit="1" start="-0.027"/>
     <Float64 name="Ndr" valueReference="158" description="Yaw coefficient Ndr" causality="parameter" variability="fixed" initial="exact" unit="1" start="-0.013"/>
     <Float64 name="Nprop" valueReference="159" description="Yaw propeller torque coefficient Nprop" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.0"/>
-    <Float64 name="der(u)" valueReference="160" description="Time derivative of surge velocity (u)" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="0"/>
-    <Float64 name="der(v)" valueReference="161" description="Time derivative of sway velocity (v)" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="1"/>
-    <Float64 name="der(w)" valueReference="162" description="Time derivative of heave velocity (w)" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="2"/>
-    <Float64 name="der(p)" valueReference="163" description="Time derivative of roll rate (p)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="3"/>
-    <Float64 name="der(q)" valueReference="164" description="Time derivative of pitch rate (q)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="4"/>
-    <Float64 name="der(r)" valueReference="165" description="Time derivative of yaw rate (r)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="5"/>
-    <Float64 name="der(x)" valueReference="166" description="Time derivative of North position (x)" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="6"/>
-    <Float64 name="der(y)" valueReference="167" description="Time derivative of East position (y)" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="7"/>
-    <Float64 name="der(z)" valueReference="168" description="Time derivative of Down position (positive down) (z)" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="8"/>
-    <Float64 name="der(phi)" valueReference="169" description="Time derivative of roll angle (phi)" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="9"/>
-    <Float64 name="der(theta)" valueReference="170" description="Time derivative of pitch angle (theta)" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="10"/>
-    <Float64 name="der(psi)" valueReference="171" description="Time derivative of yaw angle (psi)" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="11"/>
-    <Float64 name="states" valueReference="172" description="The 12 states (u, v, w [m/s], p, q, r [rad/s], x, y, z [m], phi, theta, psi [rad]) as one array" causality="output" variability="continuous" initial="exact" intermediateUpdate="true" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+    <Float64 name="current_speed" valueReference="160" description="Ocean current speed (0 to 3 m/s)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.0" max="3.0" start="0.0"/>
+    <Float64 name="current_direction" valueReference="161" description="Direction the current flows towards, from north, clockwise" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="der(u)" valueReference="162" description="Time derivative of surge velocity (u)" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="0"/>
+    <Float64 name="der(v)" valueReference="163" description="Time derivative of sway velocity (v)" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="1"/>
+    <Float64 name="der(w)" valueReference="164" description="Time derivative of heave velocity (w)" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="2"/>
+    <Float64 name="der(p)" valueReference="165" description="Time derivative of roll rate (p)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="3"/>
+    <Float64 name="der(q)" valueReference="166" description="Time derivative of pitch rate (q)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="4"/>
+    <Float64 name="der(r)" valueReference="167" description="Time derivative of yaw rate (r)" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="5"/>
+    <Float64 name="der(x)" valueReference="168" description="Time derivative of North position (x)" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="6"/>
+    <Float64 name="der(y)" valueReference="169" description="Time derivative of East position (y)" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="7"/>
+    <Float64 name="der(z)" valueReference="170" description="Time derivative of Down position (positive down) (z)" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="8"/>
+    <Float64 name="der(phi)" valueReference="171" description="Time derivative of roll angle (phi)" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="9"/>
+    <Float64 name="der(theta)" valueReference="172" description="Time derivative of pitch angle (theta)" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="10"/>
+    <Float64 name="der(psi)" valueReference="173" description="Time derivative of yaw angle (psi)" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="11"/>
+    <Float64 name="states" valueReference="174" description="The 12 states (u, v, w [m/s], p, q, r [rad/s], x, y, z [m], phi, theta, psi [rad]) as one array" causality="output" variability="continuous" initial="exact" intermediateUpdate="true" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="12"/>
     </Float64>
-    <Float64 name="actuators" valueReference="173" description="The 6 actuators (delta_r, delta_s, delta_bp, delta_bs [rad], n [rad/s], B [N]) as one array" causality="input" variability="continuous" intermediateUpdate="true" start="0.0 0.0 0.0 0.0 0.0 53400.0">
+    <Float64 name="actuators" valueReference="175" description="The 6 actuators (delta_r, delta_s, delta_bp, delta_bs [rad], n [rad/s], B [N]) as one array" causality="input" variability="continuous" intermediateUpdate="true" start="0.0 0.0 0.0 0.0 0.0 53400.0">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="time" valueReference="174" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="176" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>
@@ -272,9 +274,7 @@
     <Output valueReference="12" dependencies="19" dependenciesKind="dependent"/>
     <Output valueReference="13" dependencies="19" dependenciesKind="dependent"/>
     <Output valueReference="14" dependencies="19" dependenciesKind="dependent"/>
-    <Output valueReference="172" dependencies=""/>
-    <ContinuousStateDerivative valueReference="160"/>
-    <ContinuousStateDerivative valueReference="161"/>
+    <Output valueReference="174" dependencies=""/>
     <ContinuousStateDerivative valueReference="162"/>
     <ContinuousStateDerivative valueReference="163"/>
     <ContinuousStateDerivative valueReference="164"/>
@@ -285,11 +285,11 @@
     <ContinuousStateDerivative valueReference="169"/>
     <ContinuousStateDerivative valueReference="170"/>
     <ContinuousStateDerivative valueReference="171"/>
+    <ContinuousStateDerivative valueReference="172"/>
+    <ContinuousStateDerivative valueReference="173"/>
     <InitialUnknown valueReference="12"/>
     <InitialUnknown valueReference="13"/>
     <InitialUnknown valueReference="14"/>
-    <InitialUnknown valueReference="160"/>
-    <InitialUnknown valueReference="161"/>
     <InitialUnknown valueReference="162"/>
     <InitialUnknown valueReference="163"/>
     <InitialUnknown valueReference="164"/>
@@ -300,5 +300,7 @@
     <InitialUnknown valueReference="169"/>
     <InitialUnknown valueReference="170"/>
     <InitialUnknown valueReference="171"/>
+    <InitialUnknown valueReference="172"/>
+    <InitialUnknown valueReference="173"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="NpsAuvInverse" instantiationToken="{f28c36dc-d69b-b9ed-4313-55c877a52680}" description="Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case paper-5.1a: u -&gt; n, psi -&gt; delta_r, theta -&gt; delta_s" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="NpsAuvInverse" instantiationToken="{9f6c7b52-7947-af24-12a4-5ad8daace918}" description="Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case paper-5.1a: u -&gt; n, psi -&gt; delta_r, theta -&gt; delta_s" author="the invsim authors" version="0.1.0" copyright="Copyright (c) 2026 the invsim authors" license="MIT (documentation/LICENSE.txt)" generationTool="invsim 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="NpsAuvInverse" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -296,34 +296,36 @@
     <Float64 name="Nvw" valueReference="206" description="Yaw coefficient Nvw" causality="parameter" variability="fixed" initial="exact" unit="1" start="-0.027"/>
     <Float64 name="Ndr" valueReference="207" description="Yaw coefficient Ndr" causality="parameter" variability="fixed" initial="exact" unit="1" start="-0.013"/>
     <Float64 name="Nprop" valueReference="208" description="Yaw propeller torque coefficient Nprop" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.0"/>
-    <String name="sensitivity_parameter" valueReference="209" description="A model parameter (e.g. Mds, alpha1): the outputs d_&lt;variable&gt;_d_parameter give the inverse solution&apos;s sensitivity to it (sensitivity models, dual numbers); empty = none" causality="parameter" variability="fixed" initial="exact">
+    <Float64 name="current_speed" valueReference="209" description="Ocean current speed (0 to 3 m/s)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0.0" max="3.0" start="0.0"/>
+    <Float64 name="current_direction" valueReference="210" description="Direction the current flows towards, from north, clockwise" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <String name="sensitivity_parameter" valueReference="211" description="A model parameter (e.g. Mds, alpha1): the outputs d_&lt;variable&gt;_d_parameter give the inverse solution&apos;s sensitivity to it (sensitivity models, dual numbers); empty = none" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
-    <Float64 name="d_delta_r_d_parameter" valueReference="210" description="Sensitivity of delta_r [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_delta_s_d_parameter" valueReference="211" description="Sensitivity of delta_s [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_delta_bp_d_parameter" valueReference="212" description="Sensitivity of delta_bp [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_delta_bs_d_parameter" valueReference="213" description="Sensitivity of delta_bs [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_n_d_parameter" valueReference="214" description="Sensitivity of n [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_B_d_parameter" valueReference="215" description="Sensitivity of B [N] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_u_d_parameter" valueReference="216" description="Sensitivity of u [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_v_d_parameter" valueReference="217" description="Sensitivity of v [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_w_d_parameter" valueReference="218" description="Sensitivity of w [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_p_d_parameter" valueReference="219" description="Sensitivity of p [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_q_d_parameter" valueReference="220" description="Sensitivity of q [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_r_d_parameter" valueReference="221" description="Sensitivity of r [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_x_d_parameter" valueReference="222" description="Sensitivity of x [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_y_d_parameter" valueReference="223" description="Sensitivity of y [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_z_d_parameter" valueReference="224" description="Sensitivity of z [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_phi_d_parameter" valueReference="225" description="Sensitivity of phi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_theta_d_parameter" valueReference="226" description="Sensitivity of theta [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="d_psi_d_parameter" valueReference="227" description="Sensitivity of psi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="states" valueReference="228" description="The 12 states (u, v, w [m/s], p, q, r [rad/s], x, y, z [m], phi, theta, psi [rad]) as one array" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true">
+    <Float64 name="d_delta_r_d_parameter" valueReference="212" description="Sensitivity of delta_r [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_delta_s_d_parameter" valueReference="213" description="Sensitivity of delta_s [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_delta_bp_d_parameter" valueReference="214" description="Sensitivity of delta_bp [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_delta_bs_d_parameter" valueReference="215" description="Sensitivity of delta_bs [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_n_d_parameter" valueReference="216" description="Sensitivity of n [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_B_d_parameter" valueReference="217" description="Sensitivity of B [N] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_u_d_parameter" valueReference="218" description="Sensitivity of u [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_v_d_parameter" valueReference="219" description="Sensitivity of v [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_w_d_parameter" valueReference="220" description="Sensitivity of w [m/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_p_d_parameter" valueReference="221" description="Sensitivity of p [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_q_d_parameter" valueReference="222" description="Sensitivity of q [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_r_d_parameter" valueReference="223" description="Sensitivity of r [rad/s] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_x_d_parameter" valueReference="224" description="Sensitivity of x [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_y_d_parameter" valueReference="225" description="Sensitivity of y [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_z_d_parameter" valueReference="226" description="Sensitivity of z [m] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_phi_d_parameter" valueReference="227" description="Sensitivity of phi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_theta_d_parameter" valueReference="228" description="Sensitivity of theta [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="d_psi_d_parameter" valueReference="229" description="Sensitivity of psi [rad] to sensitivity_parameter (per its unit)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="states" valueReference="230" description="The 12 states (u, v, w [m/s], p, q, r [rad/s], x, y, z [m], phi, theta, psi [rad]) as one array" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true">
       <Dimension start="12"/>
     </Float64>
-    <Float64 name="actuators" valueReference="229" description="The 6 actuators (delta_r, delta_s, delta_bp, delta_bs [rad], n [rad/s], B [N]) as one array" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true">
+    <Float64 name="actuators" valueReference="231" description="The 6 actuators (delta_r, delta_s, delta_bp, delta_bs [rad], n [rad/s], B [N]) as one array" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="time" valueReference="230" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="232" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>
@@ -364,8 +366,6 @@
     <Output valueReference="35" dependencies=""/>
     <Output valueReference="36" dependencies=""/>
     <Output valueReference="37" dependencies=""/>
-    <Output valueReference="210" dependencies=""/>
-    <Output valueReference="211" dependencies=""/>
     <Output valueReference="212" dependencies=""/>
     <Output valueReference="213" dependencies=""/>
     <Output valueReference="214" dependencies=""/>
@@ -384,6 +384,8 @@
     <Output valueReference="227" dependencies=""/>
     <Output valueReference="228" dependencies=""/>
     <Output valueReference="229" dependencies=""/>
+    <Output valueReference="230" dependencies=""/>
+    <Output valueReference="231" dependencies=""/>
     <InitialUnknown valueReference="0"/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
@@ -422,8 +424,6 @@
     <InitialUnknown valueReference="35"/>
     <InitialUnknown valueReference="36"/>
     <InitialUnknown valueReference="37"/>
-    <InitialUnknown valueReference="210"/>
-    <InitialUnknown valueReference="211"/>
     <InitialUnknown valueReference="212"/>
     <InitialUnknown valueReference="213"/>
     <InitialUnknown valueReference="214"/>
@@ -442,5 +442,7 @@
     <InitialUnknown valueReference="227"/>
     <InitialUnknown valueReference="228"/>
     <InitialUnknown valueReference="229"/>
+    <InitialUnknown valueReference="230"/>
+    <InitialUnknown valueReference="231"/>
   </ModelStructure>
 </fmiModelDescription>

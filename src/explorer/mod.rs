@@ -132,13 +132,15 @@ pub fn handle(request: &str) -> String {
     }
 }
 
-/// The built-in cases of a single manoeuvre on the built-in vehicle.
+/// The built-in cases of a single manoeuvre on NPS AUV II (the explorer does not fly REMUS 100
+/// yet).
 fn cases() -> Vec<CaseEntry> {
     builtin::NAMES
         .iter()
         .filter_map(|name| {
             let c = Case::load(name).ok()?;
-            (c.file.sweep.is_none() && c.file.plant.is_none()).then_some(CaseEntry {
+            let nps = c.file.vehicle == crate::case::Vehicle::NpsAuv2;
+            (nps && c.file.sweep.is_none() && c.file.plant.is_none()).then_some(CaseEntry {
                 name,
                 description: c.file.description,
             })

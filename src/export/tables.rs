@@ -292,7 +292,8 @@ pub fn model_parameters(vars: &mut Vec<VarDef>, cfg: &AuvConfig, step: f64) {
         );
         vars.push(match p.check {
             Check::Finite => v,
-            Check::Positive | Check::NonNegative | Check::Current => v.non_negative(),
+            Check::Positive | Check::NonNegative => v.non_negative(),
+            Check::Current => v.range(Some(0.0), Some(crate::model::params::MAX_CURRENT)),
         });
     }
 }

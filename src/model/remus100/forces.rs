@@ -25,42 +25,36 @@ pub fn propeller<T: Scalar>(c: &RemusCoeffs<T>, n: T, va: T) -> (T, T) {
     }
 }
 
-/// C(M') nu_r for a mass matrix M' (symmetrised): blocks [0, -S(t1); -S(t1), -S(t2)] with
-/// t1 = M11 nu1 + M12 nu2, t2 = M21 nu1 + M22 nu2. `added`: zero the entries the added mass's
-/// matrix leaves out ([4][0], [0][4], [4][2], [2][4], [5][0], [0][5], [5][1], [1][5]).
+/// C(M') nu_r for a symmetric mass matrix M' ([`Hull`] symmetrises them): C has blocks [0, -S(t1); -S(t1), -S(t2)]
+/// with t1 = M11 nu1 + M12 nu2, t2 = M21 nu1 + M22 nu2, so C nu = [nu2 x t1; nu1 x t1 + nu2 x
+/// t2] (-S(a) b = b x a). `added`: without the entries the added mass's matrix leaves out
+/// ([4][0], [0][4], [4][2], [2][4], [5][0], [0][5], [5][1], [1][5]): each one's product taken
+/// back out.
 pub fn coriolis<T: Scalar>(m: &Matrix6<T>, nu: &[T; 6], added: bool) -> [T; 6] {
-    let sym = |i: usize, j: usize| (m[(i, j)] + m[(j, i)]) * 0.5;
     let mut t = [T::cst(0.0); 6];
     for (i, ti) in t.iter_mut().enumerate() {
         for (j, nj) in nu.iter().enumerate() {
-            *ti += sym(i, j) * *nj;
+            *ti += m[(i, j)] * *nj;
         }
     }
-    let (t1, t2) = ([t[0], t[1], t[2]], [t[3], t[4], t[5]]);
-    // -S(a) b = b x a.
-    let mut cm = Matrix6::<T>::zeros();
-    let neg_skew = |a: [T; 3]| {
-        let z = T::cst(0.0);
-        [[z, a[2], -a[1]], [-a[2], z, a[0]], [a[1], -a[0], z]]
-    };
-    let (s1, s2) = (neg_skew(t1), neg_skew(t2));
-    for i in 0..3 {
-        for j in 0..3 {
-            cm[(i, j + 3)] = s1[i][j];
-            cm[(i + 3, j)] = s1[i][j];
-            cm[(i + 3, j + 3)] = s2[i][j];
-        }
-    }
+    let [u, v, w, p, q, r] = *nu;
+    let [t1x, t1y, t1z, t2x, t2y, t2z] = t;
+    let mut out = [
+        q * t1z - r * t1y,
+        r * t1x - p * t1z,
+        p * t1y - q * t1x,
+        v * t1z - w * t1y + q * t2z - r * t2y,
+        w * t1x - u * t1z + r * t2x - p * t2z,
+        u * t1y - v * t1x + p * t2y - q * t2x,
+    ];
     if added {
-        for (i, j) in [(4, 0), (0, 4), (4, 2), (2, 4), (5, 0), (0, 5), (5, 1), (1, 5)] {
-            cm[(i, j)] = T::cst(0.0);
-        }
-    }
-    let mut out = [T::cst(0.0); 6];
-    for (i, o) in out.iter_mut().enumerate() {
-        for (j, nj) in nu.iter().enumerate() {
-            *o += cm[(i, j)] * *nj;
-        }
+        // The entries of -S(t1): [0][4] = t1z, [0][5] = -t1y, [2][4] = -t1x, [1][5] = t1x and
+        // [4][0] = -t1z, [4][2] = t1x, [5][0] = t1y, [5][1] = -t1x.
+        out[0] -= t1z * q - t1y * r;
+        out[1] -= t1x * r;
+        out[2] -= -(t1x * q);
+        out[4] -= t1x * w - t1z * u;
+        out[5] -= t1y * u - t1x * v;
     }
     out
 }
@@ -95,8 +89,8 @@ pub fn generalized_force<T: Scalar>(
     let (x_prop, k_prop) = propeller(c, i.n, i.speed * c.wake);
 
     // Coriolis and centripetal, damping.
-    let crb = coriolis(&h.mrb, &i.nu_r, false);
-    let ca = coriolis(&h.ma, &i.nu_r, true);
+    let crb = coriolis(&h.mrb_sym, &i.nu_r, false);
+    let ca = coriolis(&h.ma_sym, &i.nu_r, true);
     let fade = (u_rel * -3.0).exp();
     let mut d = h.damping;
     d[0] *= fade;

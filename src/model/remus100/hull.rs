@@ -47,6 +47,9 @@ pub struct Hull<T: Scalar> {
     pub mrb: Matrix6<T>,
     pub ma: Matrix6<T>,
     pub minv: Matrix6<T>,
+    /// (M + M^T)/2 of the rigid-body and added mass matrices, for their Coriolis matrices.
+    pub mrb_sym: Matrix6<T>,
+    pub ma_sym: Matrix6<T>,
     /// The diagonal of the linear damping (surge and sway still to be faded by exp(-3 U_r)).
     pub damping: [T; 6],
     /// Hull lift slope CL_alpha, zero-lift drag CD_0, area S = 0.7 L diam \[m2\] and aspect
@@ -155,9 +158,12 @@ impl<T: Scalar> Hull<T> {
         let cd_0 = c.Cd * PI * b * b / area;
         let dx = c.L / 20.0;
         let strips = std::array::from_fn(|i| c.L * -0.5 + dx * (i as f64));
+        let sym = |a: &Matrix6<T>| (a + a.transpose()) * T::cst(0.5);
         Ok(Hull {
             m,
             weight,
+            mrb_sym: sym(&mrb),
+            ma_sym: sym(&ma),
             mrb,
             ma,
             minv,
@@ -182,6 +188,8 @@ impl Hull<f64> {
             mrb: self.mrb.map(T::cst),
             ma: self.ma.map(T::cst),
             minv: self.minv.map(T::cst),
+            mrb_sym: self.mrb_sym.map(T::cst),
+            ma_sym: self.ma_sym.map(T::cst),
             damping: self.damping.map(T::cst),
             cl_alpha: T::cst(self.cl_alpha),
             cd_0: T::cst(self.cd_0),

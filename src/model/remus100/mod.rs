@@ -60,17 +60,27 @@ pub const ACTUATOR_STATE: usize = 12;
 pub struct Remus100<T: Scalar> {
     pub coeffs: RemusCoeffs<T>,
     pub hull: Hull<T>,
-    /// Limits of the commands (none: the actuator states carry the limits).
+    /// Limits of the commands: twice the actuators' (the states carry the limits; a command at
+    /// twice the limit drives its actuator from rest to the stop within T ln 2).
     commands: Actuators<REMUS_INPUTS>,
 }
+
+/// How far beyond its actuator's limit a command may go (a multiple of the limit).
+pub const COMMAND_RANGE: f64 = 2.0;
 
 impl<T: Scalar> Remus100<T> {
     /// From validated parameters.
     pub fn new(coeffs: RemusCoeffs<T>) -> Result<Self, ParamError> {
+        let mut commands = Actuators::unlimited();
+        commands.max = [
+            coeffs.delta_r_max.val() * COMMAND_RANGE,
+            coeffs.delta_s_max.val() * COMMAND_RANGE,
+            coeffs.n_max.val() * COMMAND_RANGE,
+        ];
         Ok(Remus100 {
             hull: Hull::new(&coeffs)?,
             coeffs,
-            commands: Actuators::unlimited(),
+            commands,
         })
     }
 
