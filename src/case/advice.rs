@@ -86,9 +86,39 @@ pub fn advice_lines(case: &Case, an: &Analysis) -> Vec<String> {
             )),
         }
     }
+    // Loops through an actuator lag: the rate gain that cancels it.
+    let mut lagged = vec![false; loops.len()];
+    for (k, l) in loops.iter().enumerate() {
+        let Some(lag) = case
+            .input_index(&l.actuator)
+            .ok()
+            .and_then(|a| case.actuator_lag(a))
+        else {
+            continue;
+        };
+        lagged[k] = true;
+        let cancel = l.gain * lag;
+        let state = if (l.rate_gain - cancel).abs() <= 1e-9 * cancel {
+            "it has that: the loop acts as if the actuator had no lag".to_string()
+        } else {
+            format!(
+                "it has {}: the lag is not cancelled (--set loop{}_rate_gain={cancel})",
+                l.rate_gain,
+                k + 1
+            )
+        };
+        out.push(format!(
+            "  loop {} ({} -> {}): {} follows its command with a lag of {lag} s; rate gain = gain x \
+             lag = {cancel} cancels it ({state})",
+            k + 1,
+            l.output,
+            l.actuator,
+            l.actuator,
+        ));
+    }
     for (k, r) in an.rate.iter().enumerate() {
         let Some(r) = r else { continue };
-        if an.saturated[k] {
+        if an.saturated[k] || lagged[k] {
             continue;
         }
         let l = &loops[k];

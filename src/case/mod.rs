@@ -684,6 +684,18 @@ impl Case {
         })
     }
 
+    /// The time constant of the lag between input `i`'s command and its actuator \[s\], where
+    /// the case's vehicle has one (REMUS 100: the fins' servos and the propeller's motor).
+    pub fn actuator_lag(&self, i: usize) -> Option<f64> {
+        match self.file.vehicle {
+            Vehicle::NpsAuv2 => None,
+            Vehicle::Remus100 => {
+                let c = &self.remus.coeffs;
+                Some(if i == 2 { c.T_n } else { c.T_delta })
+            }
+        }
+    }
+
     /// Index of a state of the case's vehicle by name.
     pub fn state_index(&self, name: &str) -> Result<usize, ParamError> {
         index_in(self.file.vehicle.state_names(), name, "output", "a state")
