@@ -9,6 +9,18 @@ use thiserror::Error;
 pub enum ParamError {
     #[error("unknown name '{name}'{}; valid names: {valid}", did_you_mean(.name, .valid))]
     Unknown { name: String, valid: String },
+    /// A setting of another built-in vehicle than the case's.
+    #[error(
+        "'{name}' is a setting of {owner} (\"vehicle\": \"{owner_key}\"), not of {vehicle}, \
+         which this case flies; `invsim params --vehicle {vehicle_key}` lists {vehicle}'s settings"
+    )]
+    OtherVehicle {
+        name: String,
+        owner: &'static str,
+        owner_key: &'static str,
+        vehicle: &'static str,
+        vehicle_key: &'static str,
+    },
     /// A case file that is not valid JSON or not a valid case: where (the line, and the JSON path
     /// such as `loops[1].gain`) and what is wrong.
     #[error("{origin}{}: {message}", case_location(.line, .path))]

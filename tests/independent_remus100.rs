@@ -62,7 +62,9 @@ fn crate_run(m: &Value, x0: [f64; 15], extra: &[(&str, f64)]) -> Vec<Row> {
         }
     }
     if let Some(c) = m["current"].as_array() {
-        config.set_number("current_speed", c[0].as_f64().unwrap()).unwrap();
+        config
+            .set_number("current_speed", c[0].as_f64().unwrap())
+            .unwrap();
         config
             .set_number("current_direction", c[1].as_f64().unwrap() * DEG)
             .unwrap();
@@ -168,7 +170,10 @@ fn the_reference_manoeuvres_excite_the_model() {
     };
     // From rest at 1200 rpm: near 2 m/s after 30 s, the propeller at its command.
     let x = at("straight-from-rest", 30.0);
-    assert!((x[0] - 2.0).abs() < 0.1 && (x[14] - 1200.0 * RPM).abs() < 1e-6, "{x:?}");
+    assert!(
+        (x[0] - 2.0).abs() < 0.1 && (x[14] - 1200.0 * RPM).abs() < 1e-6,
+        "{x:?}"
+    );
     // +10 deg rudder: a turn to starboard (psi increasing: the rudder's sway force at the tail
     // is to port); later the rudder command of -25 deg and 1525 rpm saturate at 15 deg and
     // 1525 rpm.
@@ -177,7 +182,11 @@ fn the_reference_manoeuvres_excite_the_model() {
     // (A state crosses its limit within the RK4 step that reaches it, and stays there: the
     // applied value is the state clipped to the limit. The propeller's command is its limit,
     // which the lag approaches from below.)
-    assert!(x[12] <= -15.0 * DEG && x[12] > -16.0 * DEG, "rudder {}", x[12]);
+    assert!(
+        x[12] <= -15.0 * DEG && x[12] > -16.0 * DEG,
+        "rudder {}",
+        x[12]
+    );
     assert!((x[14] - 1525.0 * RPM).abs() < 1e-3, "n {}", x[14]);
     // The dive: +8 deg stern plane pitches the nose down and the vehicle goes deeper.
     assert!(at("dive", 11.0)[8] > 1.0);
@@ -200,5 +209,8 @@ fn a_ten_percent_error_in_the_stern_plane_lift_is_caught() {
         .map(|x| x.0)
         .fold(0.0, f64::max);
     println!("CL_delta_s x 1.1: largest relative difference {d:.3e}");
-    assert!(d > 1e3 * TOLERANCE, "CL_delta_s x 1.1 moved the run by only {d:.3e}");
+    assert!(
+        d > 1e3 * TOLERANCE,
+        "CL_delta_s x 1.1 moved the run by only {d:.3e}"
+    );
 }

@@ -464,8 +464,7 @@ impl Case {
         let key = |k: &str| Step::Key(k.to_string());
         for (i, l) in self.file.loops.iter().enumerate() {
             let at = |field| vec![key("loops"), Step::Index(i), key(field)];
-            self.state_index(&l.output)
-                .map_err(|e| (at("output"), e))?;
+            self.state_index(&l.output).map_err(|e| (at("output"), e))?;
             self.input_index(&l.actuator)
                 .map_err(|e| (at("actuator"), e))?;
         }
@@ -546,17 +545,12 @@ impl Case {
             .into_iter()
             .find(|o| *o != here && o.has_setting(name))
         {
-            return ParamError::BadText {
+            return ParamError::OtherVehicle {
                 name: name.to_string(),
-                text: format!("a setting of {}", here.name()),
-                expected: format!(
-                    "a setting of this case's vehicle, {} (`{name}` belongs to {}, \
-                     \"vehicle\": \"{}\"; `invsim params --vehicle {}` lists this one's)",
-                    here.title(),
-                    other.title(),
-                    other.name(),
-                    here.name()
-                ),
+                owner: other.title(),
+                owner_key: other.name(),
+                vehicle: here.title(),
+                vehicle_key: here.name(),
             };
         }
         let mut valid = self.case_setting_names();
@@ -666,12 +660,7 @@ impl Case {
         self.file
             .loops
             .iter()
-            .map(|l| {
-                Ok(l.to_loop(
-                    self.state_index(&l.output)?,
-                    self.input_index(&l.actuator)?,
-                ))
-            })
+            .map(|l| Ok(l.to_loop(self.state_index(&l.output)?, self.input_index(&l.actuator)?)))
             .collect()
     }
 
@@ -703,7 +692,12 @@ impl Case {
 
     /// Index of an input of the case's vehicle by name.
     pub fn input_index(&self, name: &str) -> Result<usize, ParamError> {
-        index_in(self.file.vehicle.input_names(), name, "actuator", "an input")
+        index_in(
+            self.file.vehicle.input_names(),
+            name,
+            "actuator",
+            "an input",
+        )
     }
 
     /// The inverse problem of an NPS AUV II case (the default vehicle), on the model
@@ -778,12 +772,7 @@ fn loop_setting(name: &str) -> Option<(usize, &str)> {
 }
 
 /// Index of `name` in `names` (the states or inputs of a vehicle), else the error naming them.
-fn index_in(
-    names: &[&str],
-    name: &str,
-    field: &str,
-    what: &str,
-) -> Result<usize, ParamError> {
+fn index_in(names: &[&str], name: &str, field: &str, what: &str) -> Result<usize, ParamError> {
     names
         .iter()
         .position(|s| *s == name)

@@ -9,8 +9,8 @@ use crate::analysis::stability::{Analysis, DEFAULT_DAMPING, analyse_for, unstabl
 use crate::inverse::feed::Feed;
 use crate::inverse::inverter::Stepper;
 use crate::inverse::{InverseRun, Inverter, Replay, replay};
-use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
 use crate::model::AuvModel;
+use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
 use crate::report::summary::{Names, Summary, summarize};
 use crate::simulation::Sample;
 use std::f64::consts::PI;
@@ -410,8 +410,16 @@ fn add_actuator_states<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>
             continue;
         };
         let mut entry = cmd.clone();
-        entry.min = run.samples.iter().map(|p| p.x[i]).fold(f64::INFINITY, f64::min);
-        entry.max = run.samples.iter().map(|p| p.x[i]).fold(f64::NEG_INFINITY, f64::max);
+        entry.min = run
+            .samples
+            .iter()
+            .map(|p| p.x[i])
+            .fold(f64::INFINITY, f64::min);
+        entry.max = run
+            .samples
+            .iter()
+            .map(|p| p.x[i])
+            .fold(f64::NEG_INFINITY, f64::max);
         entry.min = entry.min.max(-entry.limit);
         entry.max = entry.max.min(entry.limit);
         entry.max_rate = run

@@ -2,9 +2,9 @@
 //! response.
 
 use clap::Args;
+use invsim::case::Vehicle;
 use invsim::io::csv::{read_table, write_table};
 use invsim::io::inputs::input_signal;
-use invsim::case::Vehicle;
 use invsim::model::auv::{INPUT_NAMES, OUTPUT_NAMES, STATE_NAMES, State};
 use invsim::model::remus100::config::RemusConfig;
 use invsim::model::remus100::{
@@ -146,7 +146,13 @@ fn run_remus(a: ForwardArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     .run(x0)?;
     let wall = clock.elapsed();
-    write_response(&a, &REMUS_STATE_NAMES, &REMUS_INPUT_NAMES, &REMUS_OUTPUT_NAMES, &traj)?;
+    write_response(
+        &a,
+        &REMUS_STATE_NAMES,
+        &REMUS_INPUT_NAMES,
+        &REMUS_OUTPUT_NAMES,
+        &traj,
+    )?;
     if !a.quiet {
         let last = traj.samples.last().ok_or("no samples")?;
         print_run(&a, settings, last.t, traj.samples.len(), wall);

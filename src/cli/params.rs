@@ -3,9 +3,9 @@
 //! share.
 
 use clap::Args;
+use invsim::case::Vehicle;
 use invsim::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
 use invsim::model::params::COEFF_INFO;
-use invsim::case::Vehicle;
 use invsim::model::remus100::config::RemusConfig;
 use invsim::model::remus100::{REMUS_INFO, REMUS_STATE_NAMES, REMUS_STATE_UNITS};
 use invsim::model::{AuvConfig, MassMatrixKind, Propulsion};
@@ -88,7 +88,10 @@ fn remus_case_settings(case: &invsim::case::Case) -> Result<(), Box<dyn std::err
     for name in case.case_setting_names() {
         println!("{name}");
     }
-    print_remus_table(&case.remus, "# REMUS 100 model parameters, with this case's values");
+    print_remus_table(
+        &case.remus,
+        "# REMUS 100 model parameters, with this case's values",
+    );
     Ok(())
 }
 
@@ -109,13 +112,18 @@ fn print_remus_table(cfg: &RemusConfig, title: &str) {
         let v = cfg.coeffs.get(p.name).unwrap_or(p.default);
         let shown = match p.unit {
             "rad" => format!(" ({} deg)", super::sweep::tick_free(v.to_degrees())),
-            "rad/s" => format!(" ({} rpm)", super::sweep::tick_free(v * 30.0 / std::f64::consts::PI)),
+            "rad/s" => format!(
+                " ({} rpm)",
+                super::sweep::tick_free(v * 30.0 / std::f64::consts::PI)
+            ),
             _ => String::new(),
         };
         println!(
             "{:<w$} {:>12} {:<6} {}{shown}",
             p.name,
-            format!("{v:.6}").trim_end_matches('0').trim_end_matches('.'),
+            format!("{v:.6}")
+                .trim_end_matches('0')
+                .trim_end_matches('.'),
             p.unit,
             p.description
         );
@@ -131,7 +139,10 @@ pub fn run(a: ParamsArgs) -> Result<(), Box<dyn std::error::Error>> {
         None => Vehicle::NpsAuv2,
     };
     if vehicle == Vehicle::Remus100 {
-        print_remus_table(&RemusConfig::default(), "# REMUS 100 model parameters (docs/remus100.md)");
+        print_remus_table(
+            &RemusConfig::default(),
+            "# REMUS 100 model parameters (docs/remus100.md)",
+        );
         return Ok(());
     }
     // One column width for every section: the longest name.

@@ -2,9 +2,9 @@
 //! (rayon), one row of summary figures per manoeuvre, and an envelope plot.
 
 use super::inverse::{column_name, display, setting_display};
-use invsim::case::run::case_summary;
 use clap::Args;
 use invsim::case::Case;
+use invsim::case::run::case_summary;
 use invsim::error::InverseError;
 use invsim::io::csv::write_table;
 use invsim::report::plot::{Line, Panel, render};

@@ -94,17 +94,12 @@ impl<T: Scalar> Remus100<T> {
     /// The actuator states clipped to their limits: the applied rudder, stern plane, propeller.
     pub fn applied(&self, x: &SVector<T, REMUS_STATES>) -> [T; REMUS_INPUTS] {
         let lim = self.limits();
-        std::array::from_fn(|j| {
-            crate::scalar::clamp(x[ACTUATOR_STATE + j], -lim[j], lim[j])
-        })
+        std::array::from_fn(|j| crate::scalar::clamp(x[ACTUATOR_STATE + j], -lim[j], lim[j]))
     }
 
     /// The body accelerations and the propeller (thrust, torque) at state `x`: they depend on
     /// the actuator states, not on the commands.
-    fn accelerations(
-        &self,
-        x: &SVector<T, REMUS_STATES>,
-    ) -> Result<([T; 6], (T, T)), ModelError> {
+    fn accelerations(&self, x: &SVector<T, REMUS_STATES>) -> Result<([T; 6], (T, T)), ModelError> {
         let c = &self.coeffs;
         let mut nu_r = [x[0], x[1], x[2], x[3], x[4], x[5]];
         let mut dnu_c = [T::cst(0.0); 2];
@@ -172,8 +167,7 @@ impl<T: Scalar> Model<T, REMUS_STATES, REMUS_INPUTS> for Remus100<T> {
             let tc = if j == 2 { c.T_n } else { c.T_delta };
             let rate = (cmd[j] - applied[j]) / tc;
             let s = x[ACTUATOR_STATE + j].val();
-            let outwards =
-                (s >= lim[j] && rate.val() > 0.0) || (s <= -lim[j] && rate.val() < 0.0);
+            let outwards = (s >= lim[j] && rate.val() > 0.0) || (s <= -lim[j] && rate.val() < 0.0);
             dx[ACTUATOR_STATE + j] = if outwards { T::cst(0.0) } else { rate };
         }
         Ok(dx)
@@ -183,11 +177,7 @@ impl<T: Scalar> Model<T, REMUS_STATES, REMUS_INPUTS> for Remus100<T> {
         (6..9).contains(&i) // x, y, z
     }
 
-    fn state_rate(
-        &self,
-        x: &SVector<T, REMUS_STATES>,
-        i: usize,
-    ) -> Option<Result<T, ModelError>> {
+    fn state_rate(&self, x: &SVector<T, REMUS_STATES>, i: usize) -> Option<Result<T, ModelError>> {
         // The vehicle's 12 states move with the actuator states, not with the commands: their
         // rates follow from the state alone.
         match i {
