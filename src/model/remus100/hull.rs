@@ -223,12 +223,16 @@ mod tests {
 
     #[test]
     fn a_hull_no_longer_than_wide_or_without_a_righting_moment_is_refused() {
-        let mut c = RemusCoeffs::<f64>::default();
-        c.L = 0.19;
+        let c = RemusCoeffs::<f64> {
+            L: 0.19,
+            ..Default::default()
+        };
         let e = Hull::new(&c).unwrap_err().to_string();
         assert!(e.contains("L") && e.contains("diam"), "{e}");
-        let mut c = RemusCoeffs::<f64>::default();
-        c.zg = 0.0;
+        let c = RemusCoeffs::<f64> {
+            zg: 0.0,
+            ..Default::default()
+        };
         let e = Hull::new(&c).unwrap_err().to_string();
         assert!(e.contains("zg") && e.contains("zb"), "{e}");
     }
