@@ -28,7 +28,7 @@ pub fn propeller<T: Scalar>(c: &RemusCoeffs<T>, n: T, va: T) -> (T, T) {
 /// C(M') nu_r for a symmetric mass matrix M' ([`Hull`] symmetrises them): C has blocks [0, -S(t1); -S(t1), -S(t2)]
 /// with t1 = M11 nu1 + M12 nu2, t2 = M21 nu1 + M22 nu2, so C nu = [nu2 x t1; nu1 x t1 + nu2 x
 /// t2] (-S(a) b = b x a). `added`: without the entries the added mass's matrix leaves out
-/// ([4][0], [0][4], [4][2], [2][4], [5][0], [0][5], [5][1], [1][5]): each one's product taken
+/// (`[4][0]`, `[0][4]`, `[4][2]`, `[2][4]`, `[5][0]`, `[0][5]`, `[5][1]`, `[1][5]`): each one's product taken
 /// back out.
 pub fn coriolis<T: Scalar>(m: &Matrix6<T>, nu: &[T; 6], added: bool) -> [T; 6] {
     let mut t = [T::cst(0.0); 6];
