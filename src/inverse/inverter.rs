@@ -366,10 +366,26 @@ where
         let mut u = *u0;
         let mut limits = [Limit::Free; NU];
         let mut err = SVector::<f64, NU>::zeros();
-        let ydot = if super::loops::any_rate(&self.loops) {
-            output_rates(&self.model, &self.loops, &z.x)?
+        // A model whose derivative splits (state part, input part) gives the output rates from
+        // the state part, which the derivative then completes.
+        let rates = super::loops::any_rate(&self.loops);
+        let part = if rates {
+            self.model.state_part(&z.x).transpose()?
         } else {
-            SVector::zeros()
+            None
+        };
+        let ydot = match &part {
+            Some(p) => {
+                let mut r = SVector::<f64, NU>::zeros();
+                for (k, l) in self.loops.iter().enumerate() {
+                    if l.rate_gain > 0.0 {
+                        r[k] = p[l.output];
+                    }
+                }
+                r
+            }
+            None if rates => output_rates(&self.model, &self.loops, &z.x)?,
+            None => SVector::zeros(),
         };
         for (k, l) in self.loops.iter().enumerate() {
             // As `commands`, then `Actuators::shape`, for this loop's actuator.
@@ -394,7 +410,7 @@ where
             }
             err[k] = e;
         }
-        let dz = self.stage_rhs(s, z, &u, &limits, &err)?;
+        let dz = self.stage_rhs_from(s, z, &u, &limits, &err, part)?;
         Ok((u, dz))
     }
 
@@ -439,7 +455,25 @@ where
         limits: &[Limit; NU],
         err: &SVector<f64, NU>,
     ) -> Result<Augmented<f64, NX, NU>, crate::error::ModelError> {
-        let dx = self.model.derivative(&z.x, u)?;
+        self.stage_rhs_from(s, z, u, limits, err, None)
+    }
+
+    /// [`Inverter::stage_rhs`], the derivative completed from the model's state part at `z`
+    /// where the stage has it.
+    #[inline(always)]
+    fn stage_rhs_from(
+        &self,
+        s: &Stepper<NX, NU>,
+        z: &Augmented<f64, NX, NU>,
+        u: &SVector<f64, NU>,
+        limits: &[Limit; NU],
+        err: &SVector<f64, NU>,
+        part: Option<SVector<f64, NX>>,
+    ) -> Result<Augmented<f64, NX, NU>, crate::error::ModelError> {
+        let dx = match part {
+            Some(p) => self.model.complete_derivative(&z.x, u, p)?,
+            None => self.model.derivative(&z.x, u)?,
+        };
         let mut dxi = SVector::<f64, NU>::zeros();
         for (j, l) in self.loops.iter().enumerate() {
             if l.integral_gain > 0.0 {

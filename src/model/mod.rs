@@ -53,6 +53,24 @@ pub trait Model<T: Scalar, const NX: usize, const NU: usize> {
     fn state_rate(&self, _x: &SVector<T, NX>, _i: usize) -> Option<Result<T, ModelError>> {
         None
     }
+    /// The part of the derivative at `x` that depends on the state alone, where the model's
+    /// derivative splits so: the rates of every state whose [`Model::state_rate`] is `Some`,
+    /// the same numbers (the other slots are completed by [`Model::complete_derivative`]). It
+    /// lets a step share that work between the loops' output rates and the derivative (REMUS
+    /// 100's body accelerations do not depend on its commands). `None` (the default): no split.
+    fn state_part(&self, _x: &SVector<T, NX>) -> Option<Result<SVector<T, NX>, ModelError>> {
+        None
+    }
+    /// The derivative at `x` and input `u` from [`Model::state_part`]'s `part` at `x`: the same
+    /// numbers as [`Model::derivative`].
+    fn complete_derivative(
+        &self,
+        x: &SVector<T, NX>,
+        u: &SVector<T, NU>,
+        _part: SVector<T, NX>,
+    ) -> Result<SVector<T, NX>, ModelError> {
+        self.derivative(x, u)
+    }
     /// Whether state `x` lies where the model is valid; an error names the state, its value and
     /// why the model breaks there. Integrators check it after each step.
     fn check_state(&self, _x: &SVector<f64, NX>) -> Result<(), String> {

@@ -132,6 +132,48 @@ impl<T: Scalar> Remus100<T> {
     }
 }
 
+impl<T: Scalar> Remus100<T> {
+    /// The rates of the vehicle's 12 states (accelerations and kinematics), which depend on the
+    /// state alone; the actuator states' slots 0.
+    fn body_rates(
+        &self,
+        x: &SVector<T, REMUS_STATES>,
+    ) -> Result<SVector<T, REMUS_STATES>, ModelError> {
+        let (acc, _) = self.accelerations(x)?;
+        let tr = Trig::of(x[9], x[10], x[11]);
+        let kin = euler_rates([x[0], x[1], x[2], x[3], x[4], x[5]], &tr, x[10].val())?;
+        let mut dx = SVector::<T, REMUS_STATES>::zeros();
+        for i in 0..6 {
+            dx[i] = acc[i];
+            dx[i + 6] = kin[i];
+        }
+        Ok(dx)
+    }
+
+    /// `part` (from [`Remus100::body_rates`]) with the actuator states' rates: the lags, from
+    /// the applied (clipped) positions; a position at its limit stays there while its command
+    /// pushes outwards.
+    fn with_lags(
+        &self,
+        x: &SVector<T, REMUS_STATES>,
+        cmd: &SVector<T, REMUS_INPUTS>,
+        mut part: SVector<T, REMUS_STATES>,
+    ) -> SVector<T, REMUS_STATES> {
+        let c = &self.coeffs;
+        let applied = self.applied(x);
+        let lim = self.limits();
+        for j in 0..REMUS_INPUTS {
+            let tc = if j == 2 { c.T_n } else { c.T_delta };
+            let rate = (cmd[j] - applied[j]) / tc;
+            let s = x[ACTUATOR_STATE + j].val();
+            let outwards =
+                (s >= lim[j] && rate.val() > 0.0) || (s <= -lim[j] && rate.val() < 0.0);
+            part[ACTUATOR_STATE + j] = if outwards { T::cst(0.0) } else { rate };
+        }
+        part
+    }
+}
+
 impl<T: Scalar> Model<T, REMUS_STATES, REMUS_INPUTS> for Remus100<T> {
     fn state_names(&self) -> &'static [&'static str; REMUS_STATES] {
         &REMUS_STATE_NAMES
@@ -150,27 +192,25 @@ impl<T: Scalar> Model<T, REMUS_STATES, REMUS_INPUTS> for Remus100<T> {
     ) -> Result<SVector<T, REMUS_STATES>, ModelError> {
         check_finite(x, &REMUS_STATE_NAMES)?;
         check_finite(cmd, &REMUS_INPUT_NAMES)?;
-        let (acc, _) = self.accelerations(x)?;
-        let tr = Trig::of(x[9], x[10], x[11]);
-        let kin = euler_rates([x[0], x[1], x[2], x[3], x[4], x[5]], &tr, x[10].val())?;
-        let mut dx = SVector::<T, REMUS_STATES>::zeros();
-        for i in 0..6 {
-            dx[i] = acc[i];
-            dx[i + 6] = kin[i];
-        }
-        // The lags, from the applied (clipped) positions; a position at its limit stays there
-        // while its command pushes outwards.
-        let c = &self.coeffs;
-        let applied = self.applied(x);
-        let lim = self.limits();
-        for j in 0..REMUS_INPUTS {
-            let tc = if j == 2 { c.T_n } else { c.T_delta };
-            let rate = (cmd[j] - applied[j]) / tc;
-            let s = x[ACTUATOR_STATE + j].val();
-            let outwards = (s >= lim[j] && rate.val() > 0.0) || (s <= -lim[j] && rate.val() < 0.0);
-            dx[ACTUATOR_STATE + j] = if outwards { T::cst(0.0) } else { rate };
-        }
-        Ok(dx)
+        let part = self.body_rates(x)?;
+        Ok(self.with_lags(x, cmd, part))
+    }
+
+    fn state_part(
+        &self,
+        x: &SVector<T, REMUS_STATES>,
+    ) -> Option<Result<SVector<T, REMUS_STATES>, ModelError>> {
+        Some(check_finite(x, &REMUS_STATE_NAMES).and_then(|_| self.body_rates(x)))
+    }
+
+    fn complete_derivative(
+        &self,
+        x: &SVector<T, REMUS_STATES>,
+        cmd: &SVector<T, REMUS_INPUTS>,
+        part: SVector<T, REMUS_STATES>,
+    ) -> Result<SVector<T, REMUS_STATES>, ModelError> {
+        check_finite(cmd, &REMUS_INPUT_NAMES)?;
+        Ok(self.with_lags(x, cmd, part))
     }
 
     fn drifts(&self, i: usize) -> bool {
@@ -181,7 +221,10 @@ impl<T: Scalar> Model<T, REMUS_STATES, REMUS_INPUTS> for Remus100<T> {
         // The vehicle's 12 states move with the actuator states, not with the commands: their
         // rates follow from the state alone.
         match i {
-            0..6 => Some(self.accelerations(x).map(|(a, _)| a[i])),
+            0..6 => Some(
+                check_finite(x, &REMUS_STATE_NAMES)
+                    .and_then(|_| self.accelerations(x).map(|(a, _)| a[i])),
+            ),
             6..12 => {
                 let tr = Trig::of(x[9], x[10], x[11]);
                 let nu = [x[0], x[1], x[2], x[3], x[4], x[5]];
