@@ -1,5 +1,6 @@
-//! Benchmarks: one derivative evaluation (f64 and dual), a 100 s forward run at h = 0.01 s, and
-//! the paper-4.1 inverse simulation end to end.
+//! Benchmarks: one derivative evaluation (f64 and dual) of each vehicle, a 100 s forward run at
+//! h = 0.01 s, the paper-4.1 inverse simulation end to end, and REMUS 100's turn (its trim and
+//! its run from the trim).
 //! Run with `cargo bench --bench model`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -68,5 +69,39 @@ fn bench_inverse(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench, bench_inverse);
+fn bench_remus(c: &mut Criterion) {
+    use invsim::model::remus100::config::RemusConfig;
+    use invsim::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
+    use nalgebra::SVector;
+    let cfg = RemusConfig::default();
+    let model = cfg.build().unwrap();
+    let x = SVector::<f64, REMUS_STATES>::from([
+        1.8, 0.05, -0.02, 0.03, -0.02, 0.04, 1.0, 2.0, 3.0, 0.05, -0.1, 0.3, 0.1, -0.05, 110.0,
+    ]);
+    let u = SVector::<f64, REMUS_INPUTS>::from([0.12, -0.06, 115.0]);
+    c.bench_function("remus100 derivative f64", |b| {
+        b.iter(|| model.derivative(black_box(&x), black_box(&u)).unwrap())
+    });
+    let dm = cfg.build_with(|_, v| Dual64::from(v)).unwrap();
+    let xd = SVector::<Dual64, REMUS_STATES>::from_fn(|i, _| {
+        Dual64::new(x[i], if i == 0 { 1.0 } else { 0.0 })
+    });
+    let ud = u.map(Dual64::from);
+    c.bench_function("remus100 derivative dual", |b| {
+        b.iter(|| dm.derivative(black_box(&xd), black_box(&ud)).unwrap())
+    });
+    let case = invsim::case::Case::load("remus100-turn").unwrap();
+    let inv = case
+        .inverter_for::<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>()
+        .unwrap();
+    let trim = inv.trim().unwrap();
+    c.bench_function("inverse remus100-turn run from trim (50 s, 3 loops)", |b| {
+        b.iter(|| inv.run_from(trim.clone()).unwrap())
+    });
+    c.bench_function("closed-loop trim remus100-turn", |b| {
+        b.iter(|| inv.trim().unwrap())
+    });
+}
+
+criterion_group!(benches, bench, bench_inverse, bench_remus);
 criterion_main!(benches);
