@@ -59,6 +59,18 @@ pub fn run_vehicle_case<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize
     newton: bool,
     mut watch_stability: Option<Watch>,
 ) -> Result<(InverseRun<NX, NU>, Summary), BoxError> {
+    if newton && (0..NU).any(|i| case.actuator_lag(i).is_some()) {
+        // Its per-interval Newton step matches each output at the interval's end; through a
+        // lag and two integrations a command barely moves it within 0.1 s, and the iteration
+        // swings from limit to limit (measured on remus100-popup: heading off by 220 deg).
+        return Err(format!(
+            "--method newton: the Newton inverse does not take actuator lags, and {} has them \
+             (its commands reach the outputs through the lags within an output interval too \
+             weakly to solve for); the feedback method cancels them (docs/remus100.md)",
+            case.file.vehicle.title()
+        )
+        .into());
+    }
     #[cfg(not(target_arch = "wasm32"))]
     if !newton {
         return run_beside::<V, NX, NU>(case, watch_stability);

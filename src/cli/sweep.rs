@@ -239,7 +239,12 @@ fn divergence(e: &(dyn std::error::Error + 'static)) -> Option<Divergence> {
 fn summary_row(c: &Case, s: &Summary, figures: &[&str]) -> Vec<f64> {
     let mut r = vec![0.0, f64::NAN, f64::NAN];
     for l in &c.file.loops {
-        let act = &s.actuators[l.actuator.as_str()];
+        // Where the actuator lags its command (REMUS 100), its applied position's figures.
+        let applied = format!("{}_actual", l.actuator);
+        let act = s
+            .actuators
+            .get(applied.as_str())
+            .unwrap_or(&s.actuators[l.actuator.as_str()]);
         r.push(act.min.abs().max(act.max.abs()));
         r.push(act.seconds_at_limit);
         r.push(act.first_at_limit.unwrap_or(f64::NAN));
