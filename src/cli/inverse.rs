@@ -21,12 +21,15 @@ use std::path::{Path, PathBuf};
 #[command(allow_negative_numbers = true)]
 pub struct InverseArgs {
     /// A built-in case (paper-4.1, paper-4.2, paper-4.3, paper-5.1a, paper-5.1b, paper-5.1b-rate,
-    /// paper-5.1-sweep, paper-5.2a, paper-5.2a-guided, paper-5.2b, paper-5.2b-rate, paper-5.3;
-    /// --list describes them) or a case file (JSON, see examples/cases).
+    /// paper-5.1-sweep, paper-5.2a, paper-5.2a-guided, paper-5.2b, paper-5.2b-rate, paper-5.3 of
+    /// NPS AUV II; remus100-turn, remus100-turn-current, remus100-popup of REMUS 100; --list
+    /// describes them) or a case file (JSON, see examples/cases).
     #[arg(value_name = "CASE", required_unless_present = "list")]
     case: Option<String>,
-    /// Histories: time, the 12 states, the 6 inputs (the inverse solution), shaft outputs, and
-    /// each loop's reference and error. For a sweep: one row per swept value.
+    /// Histories (SI units: rad, rad/s for n): time, the vehicle's states (NPS AUV II 12; REMUS
+    /// 100 15, its actuators' own positions last), its inputs (the inverse solution: for REMUS
+    /// 100 the commands), shaft outputs, and each loop's reference and error. For a sweep: one
+    /// row per swept value.
     #[arg(long, value_name = "OUT.csv")]
     out: Option<PathBuf>,
     /// A plot of required against achieved outputs and the actuators with their limits.
