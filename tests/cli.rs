@@ -922,3 +922,106 @@ fn the_summary_gives_units_and_times_as_people_write_them() {
     assert!(!text.contains("99999999"), "{text}");
     assert!(!text.contains("00000000"), "{text}");
 }
+
+#[test]
+fn the_vehicle_is_a_choice_of_forward_params_and_inverse() {
+    let d = tmpdir("vehicle");
+    let input = d.join("in.csv");
+    std::fs::write(
+        &input,
+        "time,delta_r,delta_s,n\n0,0,0,125.66\n2,0.1,0,125.66\n5,0.1,0,125.66\n",
+    )
+    .unwrap();
+    let out = d.join("out.csv");
+    let (i, o) = (input.to_str().unwrap(), out.to_str().unwrap());
+    let (code, _, err) = invsim(&[
+        "forward",
+        "--vehicle",
+        "remus100",
+        "--input",
+        i,
+        "--out",
+        o,
+        "--set",
+        "u=2",
+        "--set",
+        "n_actual=1200rpm",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        text.starts_with(
+            "time,u,v,w,p,q,r,x,y,z,phi,theta,psi,delta_r_actual,delta_s_actual,n_actual,\
+             delta_r,delta_s,n,shaft_torque,shaft_power,thrust\n"
+        ),
+        "{}",
+        &text[..200]
+    );
+    // The rudder follows its 0.1 rad command through its lag: nearly there 3 s later.
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!((last[13] - 0.1).abs() < 1e-6 && last[12] > 0.1, "{last:?}");
+    // Refused, with exit code 2 and nothing written: an unknown vehicle (the valid ones
+    // listed), the other vehicle's setting (named as such), a hull no longer than it is wide, a
+    // current beyond 3 m/s.
+    for (args, says) in [
+        (vec!["--vehicle", "remus"], "nps-auv-ii, remus100"),
+        (
+            vec!["--vehicle", "remus100", "--set", "Zw=-0.3"],
+            "setting of NPS AUV II",
+        ),
+        (vec!["--set", "diam=0.3"], "setting of REMUS 100"),
+        (
+            vec!["--vehicle", "remus100", "--set", "L=0.15"],
+            "greater than the diameter",
+        ),
+        (
+            vec!["--vehicle", "remus100", "--set", "current_speed=3.5"],
+            "0 to 3 m/s",
+        ),
+        (vec!["--vehicle", "remus100", "--set", "diam=-1"], "diam"),
+    ] {
+        let missing = d.join("never.csv");
+        let mut a = vec!["forward", "--input", i, "--out", missing.to_str().unwrap()];
+        a.extend(args.iter());
+        let (code, _, err) = invsim(&a);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!missing.exists(), "{args:?} wrote its output");
+    }
+    let (code, stdout, _) = invsim(&["params", "--vehicle", "remus100"]);
+    assert_eq!(code, 0);
+    for name in [
+        "diam",
+        "S_fin",
+        "T_delta",
+        "KT_0",
+        "current_direction",
+        "n_actual",
+    ] {
+        assert!(stdout.contains(name), "{name} missing from params");
+    }
+    // The inverse of a REMUS case writes the commands and the actuators' own positions.
+    let csv = d.join("turn.csv");
+    let (code, stdout, err) = invsim(&[
+        "inverse",
+        "remus100-turn",
+        "--out",
+        csv.to_str().unwrap(),
+        "--stop-time",
+        "10",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(stdout.contains("delta_r_actual:"), "{stdout}");
+    let header = std::fs::read_to_string(&csv).unwrap();
+    let header = header.lines().next().unwrap();
+    assert!(header.contains("n_actual,delta_r,delta_s,n,"), "{header}");
+    let (code, _, err) = invsim(&["inverse", "remus100-turn", "--method", "newton"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("actuator lags"), "{err}");
+}

@@ -166,8 +166,7 @@ impl<T: Scalar> Remus100<T> {
             let tc = if j == 2 { c.T_n } else { c.T_delta };
             let rate = (cmd[j] - applied[j]) / tc;
             let s = x[ACTUATOR_STATE + j].val();
-            let outwards =
-                (s >= lim[j] && rate.val() > 0.0) || (s <= -lim[j] && rate.val() < 0.0);
+            let outwards = (s >= lim[j] && rate.val() > 0.0) || (s <= -lim[j] && rate.val() < 0.0);
             part[ACTUATOR_STATE + j] = if outwards { T::cst(0.0) } else { rate };
         }
         part
