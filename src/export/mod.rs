@@ -1,5 +1,6 @@
 //! The FMUs invsim exports, as components of the FMI runtime (src/fmi) with their variable
-//! tables: NpsAuv (forward_fmu.rs), NpsAuvInverse of a case (inverse_fmu.rs, with its table in
+//! tables: NpsAuv (forward_fmu.rs, the forward component of both vehicles), Remus100
+//! (remus_fmu.rs), NpsAuvInverse of a case (inverse_fmu.rs, with its table in
 //! inverse_table.rs and its state bytes in inverse_state.rs), the inverse FMU of a plant case
 //! (plant_inverse_fmu.rs, plant_table.rs), a trivial benchmark reference (trivial_fmu.rs), and
 //! the variable rows they share (tables.rs). Both C APIs serve every one of them.
@@ -10,9 +11,11 @@ pub mod inverse_state;
 pub mod inverse_table;
 pub mod plant_inverse_fmu;
 pub mod plant_table;
+pub mod remus_fmu;
 pub mod tables;
 pub mod trivial_fmu;
 
 pub use forward_fmu::ForwardFmu;
 pub use inverse_fmu::InverseFmu;
+pub use remus_fmu::Remus100Fmu;
 pub use trivial_fmu::TrivialFmu;

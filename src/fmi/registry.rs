@@ -6,6 +6,7 @@
 use crate::export::forward_fmu::ForwardFmu;
 use crate::export::inverse_fmu::InverseFmu;
 use crate::export::plant_inverse_fmu::PlantInverseFmu;
+use crate::export::remus_fmu::Remus100Fmu;
 use crate::export::trivial_fmu::TrivialFmu;
 use crate::fmi::instance::{Instance, Phase, Status};
 use std::any::Any;
@@ -21,6 +22,7 @@ pub(crate) const OK: c_int = Status::Ok as c_int;
 
 pub(crate) enum Model {
     Forward(Box<Instance<ForwardFmu>>),
+    Remus(Box<Instance<Remus100Fmu>>),
     Inverse(Box<Instance<InverseFmu>>),
     Trivial(Box<Instance<TrivialFmu>>),
     Plant(Box<Instance<PlantInverseFmu>>),
@@ -39,6 +41,7 @@ macro_rules! with_instance {
     ($h:expr, $i:ident => $body:expr) => {
         match &mut $h.model {
             $crate::fmi::registry::Model::Forward($i) => $body,
+            $crate::fmi::registry::Model::Remus($i) => $body,
             $crate::fmi::registry::Model::Inverse($i) => $body,
             $crate::fmi::registry::Model::Trivial($i) => $body,
             $crate::fmi::registry::Model::Plant($i) => $body,
@@ -123,6 +126,7 @@ extern "C" fn release_statics() {
         // reference to a description is used after this.
         unsafe {
             crate::export::forward_fmu::DESCRIBED.release();
+            crate::export::remus_fmu::release();
             crate::export::inverse_table::release_cases();
             crate::export::plant_table::release_plants();
             crate::export::trivial_fmu::DESCRIBED.release();

@@ -7,6 +7,7 @@ use super::registry::{Model, OK, STATES, guarded, with};
 use crate::export::forward_fmu::ForwardFmu;
 use crate::export::inverse_fmu::InverseFmu;
 use crate::export::plant_inverse_fmu::PlantInverseFmu;
+use crate::export::remus_fmu::Remus100Fmu;
 use crate::export::trivial_fmu::TrivialFmu;
 use crate::fmi::component::Component;
 use crate::fmi::instance::{Instance, Sink, legal};
@@ -27,11 +28,15 @@ pub(crate) fn new_model(
     resources: Option<&std::path::Path>,
     model_exchange: bool,
 ) -> Result<Model, (Box<dyn Sink>, String)> {
-    if model_exchange && guid != ForwardFmu::described().guid {
+    let forward = [
+        ForwardFmu::described().guid.as_str(),
+        Remus100Fmu::described().guid.as_str(),
+    ];
+    if model_exchange && !forward.contains(&guid) {
         return Err((
             sink,
             format!(
-                "{function}: this FMU supports Co-Simulation only (instantiate it for Co-Simulation); NpsAuv offers Model Exchange"
+                "{function}: this FMU supports Co-Simulation only (instantiate it for Co-Simulation); NpsAuv and Remus100 offer Model Exchange"
             ),
         ));
     }
@@ -41,6 +46,14 @@ pub(crate) fn new_model(
             sink,
             on,
             ForwardFmu::described(),
+            model_exchange,
+        )))
+    } else if guid == Remus100Fmu::described().guid {
+        Model::Remus(Box::new(Instance::new_for(
+            name,
+            sink,
+            on,
+            Remus100Fmu::described(),
             model_exchange,
         )))
     } else if guid == TrivialFmu::described().guid {

@@ -2,7 +2,7 @@
 //! identifier, documentation generated from the variable table, the licence) and the committed
 //! model descriptions.
 
-use crate::export::{ForwardFmu, InverseFmu, TrivialFmu};
+use crate::export::{ForwardFmu, InverseFmu, Remus100Fmu, TrivialFmu};
 use crate::fmi::variables::{Causality, ModelInfo, Value, VarType};
 use crate::fmi::{Component, Described};
 use std::fs;
@@ -10,9 +10,14 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
-/// The descriptions of both FMUs.
-pub fn all() -> [&'static Described; 2] {
-    [ForwardFmu::described(), InverseFmu::described()]
+/// The descriptions of the FMUs `invsim export` writes: NpsAuv, NpsAuvInverse (its default
+/// case) and Remus100.
+pub fn all() -> [&'static Described; 3] {
+    [
+        ForwardFmu::described(),
+        InverseFmu::described(),
+        Remus100Fmu::described(),
+    ]
 }
 
 /// The benchmark reference FMU's description.
@@ -216,6 +221,7 @@ pub fn reference_page() -> Result<String, String> {
     );
     for (title, info) in [
         ("NpsAuv.fmu", &ForwardFmu::described().info),
+        ("Remus100.fmu", &Remus100Fmu::described().info),
         (
             "NpsAuvInverse.fmu (case paper-5.1a)",
             &InverseFmu::described().info,

@@ -47,9 +47,10 @@ class FmuPaths(dict):
 @pytest.fixture(scope="session")
 def fmus():
     inv, fwd = FMU_DIR / "NpsAuvInverse.fmu", FMU_DIR / "NpsAuv.fmu"
-    if not (inv.exists() and fwd.exists()):
+    remus = FMU_DIR / "Remus100.fmu"
+    if not (inv.exists() and fwd.exists() and remus.exists()):
         subprocess.run([str(BIN), "export", "--out", str(FMU_DIR)], check=True)
-    return FmuPaths({"inverse": str(inv), "forward": str(fwd)})
+    return FmuPaths({"inverse": str(inv), "forward": str(fwd), "remus": str(remus)})
 
 
 def start_values(md, reverse=False):

@@ -1,5 +1,5 @@
 """The FMU Compliance Checker (modelica-tools' fmuCheck, vendored in tests/tools/fmuCheck) on
-both FMUs and on per-case exports: with its default options (500 output points, time accumulated
+the three FMUs (NpsAuv, NpsAuvInverse, Remus100) and on per-case exports: with its default options (500 output points, time accumulated
 by the checker: ragged steps) and with -h 0.1 -s 60, no warning, no error, and the run reaches
 its stop time."""
 
@@ -13,7 +13,7 @@ from conftest import CHECKER, needs_checker
 
 
 @needs_checker
-@pytest.mark.parametrize("kind", ["forward", "inverse", "paper-5.2a-guided", "paper-4.2"])
+@pytest.mark.parametrize("kind", ["forward", "inverse", "remus", "paper-5.2a-guided", "paper-4.2"])
 @pytest.mark.parametrize("options", [[], ["-h", "0.1", "-s", "60"]], ids=["defaults", "h0.1"])
 def test_fmucheck_finds_nothing_and_reaches_the_stop_time(fmus, kind, options, tmp_path):
     import subprocess

@@ -167,12 +167,13 @@ def _call(fmu, name, *args):
 
 
 @needs_checker
-def test_fmucheck_runs_npsauv_as_model_exchange(fmus, tmp_path):
+@pytest.mark.parametrize("kind", ["forward", "remus"])
+def test_fmucheck_runs_npsauv_as_model_exchange(fmus, kind, tmp_path):
     out, log = tmp_path / "out.csv", tmp_path / "log.txt"
     unpack = tmp_path / "unpack"
     unpack.mkdir()
     r = subprocess.run([str(CHECKER), "-k", "me", "-l", "3", "-t", str(unpack), "-o", str(out),
-                        "-e", str(log), "-h", "0.01", "-s", "20", fmus["forward"]],
+                        "-e", str(log), "-h", "0.01", "-s", "20", fmus[kind]],
                        capture_output=True, text=True, cwd=tmp_path, timeout=600)
     text = log.read_text()
     assert r.returncode == 0, text[-3000:]
