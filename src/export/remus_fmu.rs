@@ -1,5 +1,5 @@
 //! The Remus100 FMU: REMUS 100's forward model (docs/remus100.md) as the forward component of
-//! forward_fmu.rs. Inputs are the commands (delta_r, delta_s [rad], n [rad/s]); outputs the 15
+//! forward_fmu.rs. Inputs are the commands (delta_r, delta_s \[rad\], n \[rad/s\]); outputs the 15
 //! states, the actuators' own positions last, whose start values are the initial state, and the
 //! propeller's torque, power and thrust; parameters every setting of the model and the step.
 //! Co-Simulation and Model Exchange.
