@@ -46,6 +46,7 @@
     caseText: null,
     sets: new Map(), // NAME -> VALUE, in the order given (as --set)
     last: null, // the last good response
+    cases: [], // the built-in cases: {name, description, vehicle, vehicle_title}
     controlsFor: null, // the case the controls were built for
   };
   window.invsimTimings = []; // {what, ms}: a control moved to plots redrawn, in the page
@@ -103,6 +104,11 @@
     }
     $("error").style.display = "none";
     state.last = resp;
+    // A pasted case of the other vehicle: the picker shows that vehicle and its cases.
+    if (resp.vehicle !== $("vehicle-select").value) {
+      fillCases(resp.vehicle);
+      if (state.caseText !== null) markPasted();
+    }
     render(resp, drawn);
     writeUrl();
     return true;
@@ -133,7 +139,7 @@
     if (v === null || v === undefined) return "";
     let f = 1, u = unit;
     if (unit === "rad") [f, u] = DISPLAY.rad;
-    if (unit === "rad/s" && name === "n") [f, u] = DISPLAY["rad/s"];
+    if (unit === "rad/s" && (name === "n" || name === "n_actual")) [f, u] = DISPLAY["rad/s"];
     return `${fmt(v * f)} ${esc(u)}`;
   }
   function fmt(v) {
@@ -393,7 +399,32 @@
     select.value = "";
   }
 
+  // The vehicle picker: the case list holds the chosen vehicle's cases.
+  function fillCases(vehicle) {
+    const select = $("case-select");
+    select.replaceChildren();
+    for (const c of state.cases.filter((c) => c.vehicle === vehicle)) {
+      const o = document.createElement("option");
+      o.value = c.name;
+      o.textContent = c.name;
+      o.title = c.description;
+      select.append(o);
+    }
+    $("vehicle-select").value = vehicle;
+    if (state.caseName !== null) select.value = state.caseName;
+  }
+
   function wire() {
+    $("vehicle-select").addEventListener("change", () => {
+      const vehicle = $("vehicle-select").value;
+      const first = state.cases.find((c) => c.vehicle === vehicle);
+      if (!first) return;
+      state.caseName = first.name;
+      state.caseText = null;
+      state.sets.clear();
+      fillCases(vehicle);
+      run();
+    });
     $("download-case").addEventListener("click", () => {
       if (state.last) download(state.last.case_file_name, state.last.case_file, "application/json");
     });
@@ -438,14 +469,17 @@
     }
     const cases = call({ op: "cases" });
     if (cases.ok === false) return showError(cases);
+    state.cases = cases;
     for (const c of cases) {
+      if ($("vehicle-select").querySelector(`option[value="${c.vehicle}"]`)) continue;
       const o = document.createElement("option");
-      o.value = c.name;
-      o.textContent = c.name;
-      o.title = c.description;
-      $("case-select").append(o);
+      o.value = c.vehicle;
+      o.textContent = c.vehicle_title;
+      $("vehicle-select").append(o);
     }
-    if (state.caseName !== null) $("case-select").value = state.caseName;
+    // The vehicle of the case the link names (a pasted case's is set by its run).
+    const named = cases.find((c) => c.name === state.caseName);
+    fillCases(named ? named.vehicle : cases[0].vehicle);
     if (state.caseText !== null) {
       $("case-text").value = state.caseText;
       markPasted();

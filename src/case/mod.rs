@@ -717,7 +717,7 @@ impl Case {
                 path: "vehicle".into(),
                 message: format!(
                     "this case flies {}: this part of invsim (the inverse FMU, sensitivity \
-                     models, pairing and the browser explorer) runs NPS AUV II cases only so far",
+                     models and pairing) runs NPS AUV II cases only so far",
                     self.file.vehicle.title()
                 ),
             });

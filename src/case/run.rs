@@ -76,7 +76,7 @@ pub fn run_vehicle_case<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize
         return run_beside::<V, NX, NU>(case, watch_stability);
     }
     let solved = solve::<V, NX, NU>(case, newton, reborrow(&mut watch_stability), None)?;
-    let summary = verify(case, &solved, watch_stability)?;
+    let summary = verify_case(case, &solved, watch_stability)?;
     Ok((solved.run, summary))
 }
 
@@ -99,13 +99,13 @@ pub struct Solved<V = AuvModel<f64>, const NX: usize = 12, const NU: usize = 6> 
     failures: Option<usize>,
 }
 
-/// Trim and inverse run of an NPS AUV II case (see [`run_case_with`]).
-pub fn solve_case(
+/// Trim and inverse run of a case of vehicle `V` (see [`run_vehicle_case`]): the case's
+/// vehicle must be `V` (the explorer picks `V` by [`Case::file`]'s `vehicle`).
+pub fn solve_case<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     case: &Case,
     newton: bool,
     watch_stability: Option<Watch>,
-) -> Result<Solved, BoxError> {
-    case.require_nps()?;
+) -> Result<Solved<V, NX, NU>, BoxError> {
     solve(case, newton, watch_stability, None)
 }
 
@@ -176,16 +176,7 @@ fn solve<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
 
 /// The second half of [`run_case_with`]: both replays of a solved run, the stability checks
 /// along it, and the summary.
-pub fn verify_case(
-    case: &Case,
-    solved: &Solved,
-    watch_stability: Option<Watch>,
-) -> Result<Summary, BoxError> {
-    verify(case, solved, watch_stability)
-}
-
-/// [`verify_case`] for vehicle `V`.
-fn verify<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+pub fn verify_case<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     case: &Case,
     solved: &Solved<V, NX, NU>,
     mut watch_stability: Option<Watch>,
@@ -540,9 +531,10 @@ mod tests {
             .map(|(_, s)| s)
             .map_err(|e| e.to_string());
         let mut warnings = Vec::new();
-        let after = solve_case(case, false, Some(("analyse", &mut warnings)))
-            .and_then(|solved| verify_case(case, &solved, Some(("analyse", &mut warnings))))
-            .map_err(|e| e.to_string());
+        let after =
+            solve_case::<AuvModel<f64>, 12, 6>(case, false, Some(("analyse", &mut warnings)))
+                .and_then(|solved| verify_case(case, &solved, Some(("analyse", &mut warnings))))
+                .map_err(|e| e.to_string());
         let strip = |r: Result<Summary, String>, w: Vec<String>| {
             r.map(|mut s| {
                 s.wall_time_s = 0.0;

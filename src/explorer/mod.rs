@@ -17,9 +17,10 @@ use crate::case::history::history_table;
 use crate::case::run::{
     Solved, analyse_vehicle_case, solve_case, unstable_warnings_from, verify_case,
 };
-use crate::case::{Case, builtin};
+use crate::case::{Case, Vehicle, builtin};
 use crate::io::csv::table_text;
-use crate::model::auv::INPUT_NAMES;
+use crate::model::AuvModel;
+use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
 use crate::report::panel::Panel;
 use crate::report::summary::Summary;
 use serde::{Deserialize, Serialize};
@@ -72,6 +73,8 @@ pub struct Control {
 pub struct RunResponse {
     pub ok: bool,
     pub name: String,
+    /// The vehicle the case flies, as case files name it.
+    pub vehicle: String,
     pub description: String,
     /// The CLI command for the same run.
     pub command: String,
@@ -107,6 +110,9 @@ struct ErrorResponse {
 struct CaseEntry {
     name: &'static str,
     description: String,
+    /// The vehicle it flies, as case files name it (`nps-auv-ii`, `remus100`), and its title.
+    vehicle: &'static str,
+    vehicle_title: &'static str,
 }
 
 /// Answer one request (JSON text) with JSON text. Never panics on any input.
@@ -132,17 +138,19 @@ pub fn handle(request: &str) -> String {
     }
 }
 
-/// The built-in cases of a single manoeuvre on NPS AUV II (the explorer does not fly REMUS 100
-/// yet).
+/// The built-in cases of a single manoeuvre, of both vehicles (the page's vehicle picker
+/// chooses among them).
 fn cases() -> Vec<CaseEntry> {
     builtin::NAMES
         .iter()
         .filter_map(|name| {
             let c = Case::load(name).ok()?;
-            let nps = c.file.vehicle == crate::case::Vehicle::NpsAuv2;
-            (nps && c.file.sweep.is_none() && c.file.plant.is_none()).then_some(CaseEntry {
+            let vehicle = c.file.vehicle;
+            (c.file.sweep.is_none() && c.file.plant.is_none()).then_some(CaseEntry {
                 name,
                 description: c.file.description,
+                vehicle: vehicle.name(),
+                vehicle_title: vehicle.title(),
             })
         })
         .collect()
@@ -219,6 +227,53 @@ fn command(arg: &str, sets: &[String], verb: &str) -> String {
     cmd
 }
 
+/// A solved run of either vehicle (boxed: NPS AUV II's folded kernel makes its run the larger).
+enum AnySolved {
+    Nps(Box<Solved<AuvModel<f64>, 12, 6>>),
+    Remus(Box<Solved<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>>),
+}
+
+/// `$body` with `$s` bound to the solved run, whichever vehicle's it is.
+macro_rules! on_solved {
+    ($solved:expr, $s:ident => $body:expr) => {
+        match $solved {
+            AnySolved::Nps($s) => $body,
+            AnySolved::Remus($s) => $body,
+        }
+    };
+}
+
+impl AnySolved {
+    /// The inverse run of the case's vehicle.
+    fn of(case: &Case, watch: Option<crate::case::run::Watch>) -> Result<Self, BoxError> {
+        Ok(match case.file.vehicle {
+            Vehicle::NpsAuv2 => AnySolved::Nps(Box::new(solve_case(case, false, watch)?)),
+            Vehicle::Remus100 => AnySolved::Remus(Box::new(solve_case(case, false, watch)?)),
+        })
+    }
+
+    /// The output times \[s\].
+    fn times(&self) -> Vec<f64> {
+        on_solved!(self, s => s.run.samples.iter().map(|p| p.t).collect())
+    }
+
+    fn panels(&self, case: &Case) -> Result<(String, Vec<Panel>), BoxError> {
+        Ok(on_solved!(self, s => run_panels(case, &s.run)?))
+    }
+
+    fn history(&self, case: &Case) -> (Vec<String>, Vec<Vec<f64>>) {
+        on_solved!(self, s => history_table(case, &s.run, &[]))
+    }
+
+    fn verify(
+        &self,
+        case: &Case,
+        watch: Option<crate::case::run::Watch>,
+    ) -> Result<Summary, BoxError> {
+        on_solved!(self, s => verify_case(case, &**s, watch))
+    }
+}
+
 /// The last solved run, kept between the page's requests for one setting (`plots` first, then
 /// `run`, and `csv` on demand), so that each is solved once.
 struct Kept {
@@ -227,7 +282,7 @@ struct Kept {
     /// The case as the CLI names it, and the `invsim analyse` command of its warnings.
     arg: String,
     analyse: String,
-    solved: Solved,
+    solved: AnySolved,
     /// The warnings along the run.
     warnings: Vec<String>,
 }
@@ -257,7 +312,7 @@ fn with_solved<R>(
             let sets: &[String] = if r.case_text.is_some() { &[] } else { &r.set };
             let analyse = command(&arg, sets, "analyse");
             let mut along = Vec::new();
-            match solve_case(&case, false, Some((&analyse, &mut along))) {
+            match AnySolved::of(&case, Some((&analyse, &mut along))) {
                 Ok(solved) => Kept {
                     key,
                     case,
@@ -294,11 +349,11 @@ pub struct PlotsResponse {
 
 fn plots(r: &Request, warnings: &mut Vec<String>) -> Result<PlotsResponse, BoxError> {
     with_solved(r, warnings, |k, _| {
-        let (title, panels) = run_panels(&k.case, &k.solved.run)?;
+        let (title, panels) = k.solved.panels(&k.case)?;
         Ok(PlotsResponse {
             ok: true,
             title,
-            time: k.solved.run.samples.iter().map(|s| s.t).collect(),
+            time: k.solved.times(),
             panels,
         })
     })
@@ -313,18 +368,19 @@ fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError>
             warnings.extend(unstable_warnings_from(case, &k.analyse, an));
         }
         warnings.extend(k.warnings.iter().cloned());
-        let summary = verify_case(case, &k.solved, Some((&k.analyse, warnings)))?;
+        let summary = k.solved.verify(case, Some((&k.analyse, warnings)))?;
         let advice = match &start {
             Ok(an) => advice_lines(case, an),
             Err(e) => vec![format!("no stability analysis at the start: {e}")],
         };
         let rate_advice = start.map(|an| an.rate).unwrap_or_default();
-        let (title, panels) = run_panels(case, &k.solved.run)?;
+        let (title, panels) = k.solved.panels(case)?;
         let file_name = format!("{}.json", file_stem(&case.file.name));
         let sets: &[String] = if r.case_text.is_some() { &[] } else { &r.set };
         Ok(RunResponse {
             ok: true,
             name: case.file.name.clone(),
+            vehicle: case.file.vehicle.name().to_string(),
             description: case.file.description.clone(),
             command: command(&k.arg, sets, "inverse"),
             file_command: command(&file_name, &[], "inverse"),
@@ -332,7 +388,7 @@ fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError>
             advice,
             summary,
             title,
-            time: k.solved.run.samples.iter().map(|s| s.t).collect(),
+            time: k.solved.times(),
             panels,
             controls: controls(case, &rate_advice),
             case_file: case_file_text(case, &r.set)?,
@@ -344,7 +400,7 @@ fn run(r: &Request, warnings: &mut Vec<String>) -> Result<RunResponse, BoxError>
 /// The CSV `invsim inverse CASE --out x.csv` writes.
 fn csv(r: &Request, warnings: &mut Vec<String>) -> Result<String, BoxError> {
     with_solved(r, warnings, |k, _| {
-        let (names, rows) = history_table(&k.case, &k.solved.run, &[]);
+        let (names, rows) = k.solved.history(&k.case);
         let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
         let text = table_text(&refs, rows.iter().map(|r| r.as_slice()));
         Ok(serde_json::to_string(
@@ -362,7 +418,7 @@ fn case_file_text(case: &Case, sets: &[String]) -> Result<String, BoxError> {
             continue;
         };
         let (name, value) = (name.trim(), value.trim());
-        if crate::model::AuvConfig::has_setting(name) {
+        if case.file.vehicle.has_setting(name) {
             let v = if name == "propulsion" || name == "mass_matrix" {
                 serde_json::Value::from(value)
             } else {
@@ -413,22 +469,30 @@ pub fn controls(case: &Case, rate_advice: &[Option<RateAdvice>]) -> Vec<Control>
             out.push(control(case, &name, label, l.rate_gain, 0.0, top));
         }
     }
-    let limits = &case.config.actuators;
+    // The applied positions' limits (REMUS 100's actuator states'); rate limits are NPS AUV II's.
+    let inputs = case.file.vehicle.input_names();
+    let limits = case.applied_limits().unwrap_or_default();
+    let rate_limits = match case.file.vehicle {
+        Vehicle::NpsAuv2 => case.config.actuators.rate_max.to_vec(),
+        Vehicle::Remus100 => Vec::new(),
+    };
     let mut looped: Vec<usize> = case
         .file
         .loops
         .iter()
-        .filter_map(|l| INPUT_NAMES.iter().position(|n| *n == l.actuator))
+        .filter_map(|l| inputs.iter().position(|n| *n == l.actuator))
         .collect();
     looped.sort_unstable();
     looped.dedup();
     for i in looped {
-        let a = INPUT_NAMES[i];
+        let a = inputs[i];
+        let at = |v: &[f64]| v.get(i).copied().unwrap_or(f64::NAN);
         for (suffix, v, what) in [
-            ("_max", limits.max[i], "limit"),
-            ("_rate_max", limits.rate_max[i], "rate limit"),
+            ("_max", at(&limits), "limit"),
+            ("_rate_max", at(&rate_limits), "rate limit"),
         ] {
-            if v.is_finite() && v > 0.0 && !(i == 5 && suffix == "_max") {
+            // (The buoyancy B has no limit.)
+            if v.is_finite() && v > 0.0 && !(a == "B" && suffix == "_max") {
                 let name = format!("{a}{suffix}");
                 out.push(control(case, &name, format!("{a} {what}"), v, 0.0, 2.0 * v));
             }
@@ -567,6 +631,86 @@ mod tests {
         assert_eq!(
             csv["csv"],
             table_text(&refs, rows.iter().map(|r| r.as_slice()))
+        );
+    }
+
+    /// REMUS 100's cases run in the explorer as in the CLI: the same summary, its commands
+    /// and applied positions in the CSV, its own settings as controls and in the case file.
+    #[test]
+    fn a_remus100_case_runs_as_the_cli_runs_it() {
+        let sets = r#"["stop_time=8", "current_speed=0.3", "loop2_size=30deg"]"#;
+        let v = ask(&format!(r#"{{"case": "remus100-turn", "set": {sets}}}"#));
+        assert_eq!(v["ok"], true, "{v}");
+        let mut case = Case::load("remus100-turn").unwrap();
+        for (n, x) in [
+            ("stop_time", "8"),
+            ("current_speed", "0.3"),
+            ("loop2_size", "30deg"),
+        ] {
+            case.set(n, x).unwrap();
+        }
+        let summary = crate::case::run::case_summary(&case).unwrap();
+        let mut expected: Value =
+            serde_json::from_str(&serde_json::to_string(&summary).unwrap()).unwrap();
+        let mut got = v["summary"].clone();
+        for s in [&mut expected, &mut got] {
+            s.as_object_mut().unwrap().remove("wall_time_s");
+        }
+        assert_eq!(got, expected);
+        assert!(
+            got["actuators"]["delta_r_actual"]["max"].as_f64().unwrap() > 0.0,
+            "{got}"
+        );
+        // Its limits (of the applied positions), in display units; REMUS 100 has no rate limits.
+        let controls = v["controls"].as_array().unwrap();
+        let names: Vec<&str> = controls
+            .iter()
+            .map(|c| c["name"].as_str().unwrap())
+            .collect();
+        let rudder = controls
+            .iter()
+            .find(|c| c["name"] == "delta_r_max")
+            .unwrap();
+        assert_eq!(rudder["unit"], "deg");
+        assert!((rudder["value"].as_f64().unwrap() - 15.0).abs() < 1e-12);
+        assert!(
+            names.contains(&"n_max") && names.contains(&"delta_s_max"),
+            "{names:?}"
+        );
+        assert!(!names.iter().any(|n| n.ends_with("_rate_max")), "{names:?}");
+        // The saved case file is REMUS 100's, with the current among its parameters.
+        let saved = Case::parse(v["case_file"].as_str().unwrap(), "saved.json").unwrap();
+        assert_eq!(saved.file.vehicle, Vehicle::Remus100);
+        assert_eq!(saved.remus, case.remus);
+        assert_eq!(saved.file.loops, case.file.loops);
+        let csv = ask(&format!(
+            r#"{{"op": "csv", "case": "remus100-turn", "set": {sets}}}"#
+        ));
+        let header = csv["csv"]
+            .as_str()
+            .unwrap()
+            .lines()
+            .next()
+            .unwrap()
+            .to_string();
+        assert!(
+            header.contains("delta_r_actual") && header.contains("n_actual"),
+            "{header}"
+        );
+        // The case list names each case's vehicle, REMUS 100's among them.
+        let cases = ask(r#"{"op": "cases"}"#);
+        let cases = cases.as_array().unwrap();
+        let remus: Vec<&Value> = cases
+            .iter()
+            .filter(|c| c["vehicle"] == "remus100")
+            .collect();
+        assert!(remus.len() >= 3, "{cases:?}");
+        assert!(remus.iter().all(|c| c["vehicle_title"] == "REMUS 100"
+            && c["name"].as_str().unwrap().starts_with("remus100-")));
+        assert!(
+            cases
+                .iter()
+                .any(|c| c["name"] == "paper-5.1a" && c["vehicle"] == "nps-auv-ii")
         );
     }
 

@@ -27,6 +27,7 @@ CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
 webdriver = pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
+from selenium.webdriver.support.ui import Select  # noqa: E402
 
 
 class QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -246,4 +247,30 @@ def test_bad_input_shows_the_cli_message_and_keeps_the_last_result(site, browser
     expected = cli("inverse", "paper-5.1a", "--set", "loop3_peek=45deg", check=False)
     assert error_text(browser) == expected.stderr.strip()
     assert "loop3_peek" in error_text(browser)
+    assert console_errors(browser) == []
+
+
+def test_the_vehicle_picker_flies_remus100_as_the_cli_does(site, browser, tmp_path):
+    open_page(browser, site + "?case=paper-5.1a")
+    vehicle = Select(browser.find_element(By.ID, "vehicle-select"))
+    assert [o.text for o in vehicle.options] == ["NPS AUV II", "REMUS 100"]
+    assert vehicle.first_selected_option.text == "NPS AUV II"
+    vehicle.select_by_visible_text("REMUS 100")
+    # The case list is REMUS 100's, and its first case has run.
+    cases = Select(browser.find_element(By.ID, "case-select"))
+    names = [o.get_attribute("value") for o in cases.options]
+    assert names and all(n.startswith("remus100-") for n in names), names
+    assert {"remus100-turn", "remus100-turn-current", "remus100-popup"} <= set(names)
+    deadline = time.time() + 30
+    while summary(browser).get("case") != names[0]:
+        assert time.time() < deadline, f"{names[0]} did not run: {error_text(browser)}"
+        time.sleep(0.05)
+    assert without_wall_time(summary(browser)) == without_wall_time(cli_summary(tmp_path, names[0]))
+    # A link to a REMUS case opens with its vehicle picked; its settings apply as --set.
+    open_page(browser, site + "?case=remus100-turn-current&set=current_speed=0.3")
+    assert Select(browser.find_element(By.ID, "vehicle-select")).first_selected_option.text == "REMUS 100"
+    page = summary(browser)
+    assert without_wall_time(page) == without_wall_time(
+        cli_summary(tmp_path, "remus100-turn-current", "current_speed=0.3"))
+    assert page["actuators"]["delta_r_actual"]["max"] > 0
     assert console_errors(browser) == []
