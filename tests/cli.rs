@@ -919,8 +919,13 @@ fn the_summary_gives_units_and_times_as_people_write_them() {
     // Times summed from steps as they are written: 15.43 s at the limit, not 15.429999999999994.
     let ds = &s["actuators"]["delta_s"];
     assert_eq!(ds["seconds_at_limit"].as_f64(), Some(15.43), "{ds}");
-    assert!(!text.contains("99999999"), "{text}");
-    assert!(!text.contains("00000000"), "{text}");
+    // (The wall time is a measurement, not a sum: it may show any digits.)
+    let figures: String = text
+        .lines()
+        .filter(|l| !l.contains("\"wall_time_s\""))
+        .collect();
+    assert!(!figures.contains("99999999"), "{text}");
+    assert!(!figures.contains("00000000"), "{text}");
 }
 
 #[test]
@@ -1021,6 +1026,34 @@ fn the_vehicle_is_a_choice_of_forward_params_and_inverse() {
     let header = std::fs::read_to_string(&csv).unwrap();
     let header = header.lines().next().unwrap();
     assert!(header.contains("n_actual,delta_r,delta_s,n,"), "{header}");
+    // Its sensitivity models: a column per command and state, and their plot.
+    let (sens_csv, sens_png) = (d.join("sens.csv"), d.join("sens.png"));
+    let (code, _, err) = invsim(&[
+        "inverse",
+        "remus100-turn-current",
+        "--stop-time",
+        "10",
+        "--sensitivity",
+        "current_speed",
+        "--out",
+        sens_csv.to_str().unwrap(),
+        "--sensitivity-plot",
+        sens_png.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&sens_csv).unwrap();
+    let header = text.lines().next().unwrap();
+    for col in ["d_delta_r_d_current_speed", "d_n_actual_d_current_speed"] {
+        assert!(header.contains(col), "{col} missing: {header}");
+    }
+    assert!(std::fs::metadata(&sens_png).unwrap().len() > 1000);
+    let (code, _, err) = invsim(&["inverse", "remus100-turn", "--sensitivity", "Zw"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("'Zw'") && err.contains("current_speed"),
+        "{err}"
+    );
     let (code, _, err) = invsim(&["inverse", "remus100-turn", "--method", "newton"]);
     assert_eq!(code, 2);
     assert!(err.contains("actuator lags"), "{err}");

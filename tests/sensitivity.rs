@@ -85,3 +85,89 @@ fn unknown_sensitivity_parameter_is_refused() {
     let e = sensitivity(&case, "Mdx").unwrap_err().to_string();
     assert!(e.contains("'Mdx'") && e.contains("Mds"), "{e}");
 }
+
+/// REMUS 100's sensitivity models: the same dual-number run through its actuator lags, against
+/// central differences, for a dimension, a lag and the current (the turn in a cross current).
+#[test]
+fn remus100_sensitivities_equal_central_differences() {
+    use invsim::analysis::sensitivity::sensitivity_of;
+    use invsim::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
+    type R = Remus100<f64>;
+    let mut case = Case::load("remus100-turn-current").unwrap();
+    case.set("stop_time", "30").unwrap();
+    let run = |c: &Case| -> Vec<Vec<f64>> {
+        let r = c
+            .inverter_for::<R, REMUS_STATES, REMUS_INPUTS>()
+            .unwrap()
+            .run()
+            .unwrap();
+        r.samples
+            .iter()
+            .map(|s| s.u.iter().chain(s.x.iter()).copied().collect())
+            .collect()
+    };
+    let base = run(&case);
+    for param in ["L", "T_delta", "current_speed"] {
+        let sens = sensitivity_of::<R, REMUS_STATES, REMUS_INPUTS>(&case, param).unwrap();
+        for (a, b) in sens.inputs.iter().zip(&base) {
+            for i in 0..REMUS_INPUTS {
+                assert!(
+                    (a[i] - b[i]).abs() <= 1e-9 * b[i].abs().max(1e-6),
+                    "{param} input {i}: dual {} against f64 {}",
+                    a[i],
+                    b[i]
+                );
+            }
+        }
+        let p = case.remus.coeffs.get(param).unwrap();
+        // A relative step of 1e-4: the smallest differences are then above the round-off the
+        // 8000 gain of the speed loop amplifies (at 1e-5, d u/d T_delta, a tiny coupling, is
+        // 2e-4 off; at 1e-4 the worst of all columns is 1.6e-5).
+        let d = 1e-4 * p.abs();
+        let at = |v: f64| {
+            let mut c = case.clone();
+            c.set(param, &v.to_string()).unwrap();
+            run(&c)
+        };
+        let (plus, minus) = (at(p + d), at(p - d));
+        // Columns: delta_r delta_s n (commands), then the 15 states: u (3), y (10), psi (14),
+        // delta_r_actual (15), n_actual (17).
+        let mut checked = 0;
+        for col in [0usize, 2, 3, 10, 14, 15, 17] {
+            let fd: Vec<f64> = plus
+                .iter()
+                .zip(&minus)
+                .map(|(a, b)| (a[col] - b[col]) / (2.0 * d))
+                .collect();
+            let dual: Vec<f64> = (0..fd.len())
+                .map(|k| {
+                    if col < REMUS_INPUTS {
+                        sens.d_inputs[k][col]
+                    } else {
+                        sens.d_states[k][col - REMUS_INPUTS]
+                    }
+                })
+                .collect();
+            let scale = fd.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let err = fd
+                .iter()
+                .zip(&dual)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            if scale < 1e-12 {
+                assert!(err < 1e-9, "d(col {col})/d{param}: {err}");
+                continue;
+            }
+            checked += 1;
+            assert!(
+                err <= 5e-5 * scale,
+                "d(col {col})/d{param}: max error {err:.3e}, scale {scale:.3e}"
+            );
+        }
+        assert!(checked >= 5, "{param}: only {checked} columns move");
+    }
+    let e = sensitivity_of::<R, REMUS_STATES, REMUS_INPUTS>(&case, "Mds")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("'Mds'") && e.contains("T_delta"), "{e}");
+}

@@ -11,7 +11,7 @@ use crate::inverse::InverseRun;
 pub fn history_table<const NX: usize, const NU: usize>(
     case: &Case,
     run: &InverseRun<NX, NU>,
-    sens: &[Sensitivity],
+    sens: &[Sensitivity<NX, NU>],
 ) -> (Vec<String>, Vec<Vec<f64>>) {
     let v = case.file.vehicle;
     let (state_names, input_names) = (v.state_names(), v.input_names());

@@ -7,10 +7,12 @@
 
 use super::Case;
 use crate::error::ParamError;
+use crate::model::params::{ParamInfo, info_in};
 use crate::model::remus100::{
     REMUS_INPUT_UNITS, REMUS_INPUTS, REMUS_STATE_UNITS, REMUS_STATES, Remus100,
 };
 use crate::model::{AuvModel, GenericModel};
+use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
 
 /// Which built-in vehicle a case flies.
@@ -117,10 +119,20 @@ pub trait CaseVehicle<const NX: usize, const NU: usize>:
                 .map_or(self.actuators().max[j], |(_, lim)| lim)
         })
     }
+    /// The model in dual numbers with model parameter `parameter`'s dual part seeded (a
+    /// sensitivity model); an unknown name is an error listing the vehicle's parameters.
+    fn seeded(case: &Case, parameter: &str) -> Result<Self::In<Dual64>, ParamError>;
+    /// The vehicle's parameter table (names, units, descriptions).
+    fn parameter_info() -> &'static [ParamInfo];
     /// The index of the propeller's input (rad/s) and of the shaft power among the further
     /// outputs.
     const PROPELLER: usize;
     const SHAFT_POWER: usize;
+}
+
+/// Parameter `name` at value `v`, its dual part 1 if it is the one `seeded` follows.
+fn seed(name: &str, v: f64, seeded: &str) -> Dual64 {
+    Dual64::new(v, if name == seeded { 1.0 } else { 0.0 })
 }
 
 impl CaseVehicle<12, 6> for AuvModel<f64> {
@@ -132,6 +144,13 @@ impl CaseVehicle<12, 6> for AuvModel<f64> {
     }
     fn input_units(&self) -> &'static [&'static str; 6] {
         &crate::model::auv::INPUT_UNITS
+    }
+    fn seeded(case: &Case, parameter: &str) -> Result<AuvModel<Dual64>, ParamError> {
+        info_in(Self::parameter_info(), parameter)?;
+        case.config.build_with(|n, v| seed(n, v, parameter))
+    }
+    fn parameter_info() -> &'static [ParamInfo] {
+        crate::model::params::COEFF_INFO
     }
     const PROPELLER: usize = 4;
     const SHAFT_POWER: usize = 1;
@@ -146,6 +165,13 @@ impl CaseVehicle<REMUS_STATES, REMUS_INPUTS> for Remus100<f64> {
     }
     fn input_units(&self) -> &'static [&'static str; REMUS_INPUTS] {
         &REMUS_INPUT_UNITS
+    }
+    fn seeded(case: &Case, parameter: &str) -> Result<Remus100<Dual64>, ParamError> {
+        info_in(Self::parameter_info(), parameter)?;
+        case.remus.build_with(|n, v| seed(n, v, parameter))
+    }
+    fn parameter_info() -> &'static [ParamInfo] {
+        crate::model::remus100::params::REMUS_INFO
     }
     const PROPELLER: usize = 2;
     const SHAFT_POWER: usize = 1;

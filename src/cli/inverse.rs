@@ -2,7 +2,7 @@
 //! and plot (PNG), and verify it by replay.
 
 use clap::Args;
-use invsim::analysis::sensitivity::{Sensitivity, sensitivity};
+use invsim::analysis::sensitivity::{Sensitivity, sensitivity_of};
 pub use invsim::case::display::{display, setting_display};
 use invsim::case::figure::run_panels;
 use invsim::case::history::history_table;
@@ -11,7 +11,6 @@ use invsim::case::{Case, CaseVehicle, Vehicle, builtin};
 use invsim::inverse::InverseRun;
 use invsim::io::csv::write_table;
 use invsim::model::AuvModel;
-use invsim::model::auv::INPUT_NAMES;
 use invsim::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
 use invsim::report::plot::{Line, Panel, render};
 use invsim::report::summary::Summary;
@@ -127,14 +126,6 @@ pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {
     match case.file.vehicle {
         Vehicle::NpsAuv2 => run_vehicle::<AuvModel<f64>, 12, 6>(&a, &case, &analyse),
         Vehicle::Remus100 => {
-            if !a.sensitivity.is_empty() {
-                return Err(format!(
-                    "--sensitivity runs NPS AUV II cases only so far; {} flies {}",
-                    case.file.name,
-                    case.file.vehicle.title()
-                )
-                .into());
-            }
             run_vehicle::<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>(&a, &case, &analyse)
         }
     }
@@ -165,16 +156,16 @@ fn run_vehicle<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     if !a.quiet {
         print_summary(case, &summary);
     }
-    let sens: Vec<Sensitivity> = a
+    let sens: Vec<Sensitivity<NX, NU>> = a
         .sensitivity
         .iter()
-        .map(|p| sensitivity(case, p.trim()))
+        .map(|p| sensitivity_of::<V, NX, NU>(case, p.trim()))
         .collect::<Result<_, _>>()?;
     if let Some(p) = &a.out {
         write_histories(p, case, &run, &sens)?;
     }
     if let Some(p) = &a.sensitivity_plot {
-        plot_sensitivity(p, case, &sens)?;
+        plot_sensitivity::<V, NX, NU>(p, case, &sens)?;
     }
     if let Some(p) = &a.summary {
         write_json(p, &summary)?;
@@ -280,7 +271,7 @@ fn write_histories<const NX: usize, const NU: usize>(
     path: &Path,
     case: &Case,
     run: &InverseRun<NX, NU>,
-    sens: &[Sensitivity],
+    sens: &[Sensitivity<NX, NU>],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let (names, rows) = history_table(case, run, sens);
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
@@ -338,10 +329,10 @@ fn run_sweep(
     Ok(())
 }
 
-fn plot_sensitivity(
+fn plot_sensitivity<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     path: &Path,
     case: &Case,
-    sens: &[Sensitivity],
+    sens: &[Sensitivity<NX, NU>],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let Some(first) = sens.first() else {
         return Err("--sensitivity-plot needs --sensitivity".into());
@@ -349,9 +340,12 @@ fn plot_sensitivity(
     let t = first.times.clone();
     let mut panels = Vec::new();
     for sv in sens {
-        let unit = invsim::model::params::coeff_info(&sv.parameter).map_or("1", |p| p.unit);
+        let unit = V::parameter_info()
+            .iter()
+            .find(|p| p.name == sv.parameter)
+            .map_or("1", |p| p.unit);
         for l in case.loops()? {
-            let a = INPUT_NAMES[l.actuator];
+            let a = case.file.vehicle.input_names()[l.actuator];
             let (f, u) = display(a);
             panels.push(Panel {
                 title: format!("d {a} / d {}", sv.parameter),
