@@ -166,6 +166,37 @@ fn remus100_sensitivities_equal_central_differences() {
         }
         assert!(checked >= 5, "{param}: only {checked} columns move");
     }
+    // In still water too: the sensitivity to a current that is not there yet (a one-sided
+    // difference, since a current's speed cannot be negative: its truncation error is O(d)).
+    let mut still = Case::load("remus100-turn").unwrap();
+    still.set("stop_time", "30").unwrap();
+    still.set("current_direction", "90deg").unwrap();
+    let sens = sensitivity_of::<R, REMUS_STATES, REMUS_INPUTS>(&still, "current_speed").unwrap();
+    let d = 1e-6;
+    let (base, pushed) = (run(&still), {
+        let mut c = still.clone();
+        c.set("current_speed", &d.to_string()).unwrap();
+        run(&c)
+    });
+    let fd: Vec<f64> = pushed
+        .iter()
+        .zip(&base)
+        .map(|(a, b)| (a[0] - b[0]) / d)
+        .collect();
+    let scale = fd.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    assert!(
+        scale > 1e-3,
+        "the rudder does not feel the current: {scale}"
+    );
+    let err = fd
+        .iter()
+        .zip(&sens.d_inputs)
+        .map(|(a, b)| (a - b[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        err <= 1e-4 * scale,
+        "d delta_r/d current_speed at 0: {err:.3e} of {scale:.3e}"
+    );
     let e = sensitivity_of::<R, REMUS_STATES, REMUS_INPUTS>(&case, "Mds")
         .unwrap_err()
         .to_string();

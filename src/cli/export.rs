@@ -92,11 +92,7 @@ fn plant_inverse(
     let text = packed_case_text(case);
     std::fs::write(staging.path.as_path().join("case.json"), &text)?;
     let d = described_for(&text, staging.path.as_path())?;
-    let file = format!(
-        "{}-{}",
-        d.info.model_name,
-        invsim::package::inverse_file_name(&case.file.name).trim_start_matches("NpsAuvInverse-")
-    );
+    let file = invsim::package::inverse_file_name(d.info.model_name, &case.file.name);
     let p = invsim::package::build_fmu_version(d, fmi, libs, out, &file)?;
     println!(
         "{} ({} for case {}, plant {} packed in its resources, {} {})",
@@ -243,11 +239,12 @@ pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
     let inverse_for =
         |case: &invsim::case::Case| -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
             let d = invsim::export::inverse_table::described_for_case(case)?;
-            let file = invsim::package::inverse_file_name(&case.file.name);
+            let file = invsim::package::inverse_file_name(d.info.model_name, &case.file.name);
             let p = invsim::package::build_fmu_version(d, fmi, &libs, &a.out, &file)?;
             println!(
-                "{} (NpsAuvInverse FMI {} for case {}, {} {})",
+                "{} ({} FMI {} for case {}, {} {})",
                 p.display(),
+                d.info.model_name,
                 a.fmi,
                 case.file.name,
                 token_word(fmi),

@@ -1,11 +1,14 @@
-//! The NpsAuvInverse FMU: the feedback inverter around the NPS AUV II, for the case it was
-//! exported for (inverse_table.rs). Set-up builds the run exactly as `invsim inverse` does: the
-//! case, with every parameter applied through [`Case::set_number`] (the path of `--set`), then
-//! [`Case::inverter`]. Outputs: the actuator histories (the inverse solution) with their first
-//! derivatives from the loop law, the states, each loop's reference and error, at-limit flags,
-//! the shaft load and energy, running figures and the sensitivity models.
+//! The inverse FMUs: the feedback inverter around a vehicle (NpsAuvInverse: NPS AUV II;
+//! Remus100Inverse: REMUS 100, through its actuator lags), for the case it was exported for
+//! (inverse_table.rs). Set-up builds the run exactly as `invsim inverse` does: the case, with
+//! every parameter applied through [`Case::set_number`] (the path of `--set`), then
+//! [`Case::inverter_for`]. Outputs: the actuator histories (the inverse solution: REMUS 100's
+//! commands) with their first derivatives from the loop law, the states, each loop's reference
+//! and error, at-limit flags, the shaft load and energy, running figures and the sensitivity
+//! models.
 
 use super::inverse_table::{self, CaseSpec, Layout, MAX_LOOPS};
+use super::inverse_vehicle::InverseVehicle;
 use super::tables::option_text;
 use crate::analysis::sensitivity::DualRun;
 use crate::case::Case;
@@ -19,9 +22,8 @@ use crate::inverse::Inverter;
 use crate::inverse::drive::{Applied, Point, StepObserver};
 use crate::inverse::inverter::Stepper;
 use crate::inverse::loops::Refs;
-use crate::model::auv::{N_INPUTS, STATE_NAMES};
-use crate::model::propulsion::shaft_torque;
-use crate::model::{AuvModel, Limit, Model};
+use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
+use crate::model::{AuvModel, Limit};
 use crate::simulation::profile::{Reference, Term};
 use crate::simulation::{Grid, Substep};
 use nalgebra::SVector;
@@ -37,7 +39,7 @@ pub(super) struct Figures {
 }
 
 impl Figures {
-    fn sample(&mut self, x: &SVector<f64, 12>, errors: impl Iterator<Item = f64>) {
+    fn sample<const NX: usize>(&mut self, x: &SVector<f64, NX>, errors: impl Iterator<Item = f64>) {
         self.min_z = self.min_z.min(x[8]);
         self.max_abs_y = self.max_abs_y.max(x[7].abs());
         for (m, e) in self.max_error.iter_mut().zip(errors) {
@@ -46,15 +48,18 @@ impl Figures {
     }
 }
 
-type Inv = Inverter<AuvModel<f64>, 12, 6>;
+/// The NpsAuvInverse FMU.
+pub type InverseFmu = VehicleInverseFmu<AuvModel<f64>, 12, 6>;
+/// The Remus100Inverse FMU.
+pub type Remus100InverseFmu = VehicleInverseFmu<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>;
 
-/// The inverter's dynamic state in the FMU.
+/// The inverter's dynamic state in the FMU of vehicle `V`.
 #[derive(Clone)]
-pub struct InverseFmu {
+pub struct VehicleInverseFmu<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> {
     desc: &'static Described,
     spec: &'static CaseSpec,
-    pub(super) inv: Option<Inv>,
-    pub(super) stepper: Option<Stepper<12, 6>>,
+    pub(super) inv: Option<Inverter<V, NX, NU>>,
+    pub(super) stepper: Option<Stepper<NX, NU>>,
     pub(super) ref_derivative: [f64; MAX_LOOPS],
     /// Whether the master gave the derivative of each external reference since it last set it
     /// (else the FMU extrapolates from the last two samples).
@@ -68,11 +73,11 @@ pub struct InverseFmu {
     per: u64,
     pub(super) figures: Figures,
     pub(super) energy: f64,
-    pub(super) limits: [bool; N_INPUTS],
-    pub(super) u: SVector<f64, 6>,
+    pub(super) limits: [bool; NU],
+    pub(super) u: SVector<f64, NU>,
     pub(super) time: f64,
     /// The sensitivity run, when a parameter is chosen.
-    pub(super) dual: Option<DualRun>,
+    pub(super) dual: Option<DualRun<V::Dual, NX, NU>>,
     /// An external reference input was set since the outputs were computed.
     inputs_changed: bool,
     /// Loops whose external reference input was set since the last step: the reference may
@@ -82,18 +87,20 @@ pub struct InverseFmu {
     /// it starts afresh after fmi2SetFMUstate).
     swing_watches: Vec<(usize, crate::inverse::swing::SwingWatch)>,
     /// The stepper before the step in progress (put back if it fails; reused, not allocated).
-    backup: Option<Stepper<12, 6>>,
+    backup: Option<Stepper<NX, NU>>,
     /// What the outputs computed at the last communication point: its time, the references and
     /// the applied input of an internal step from there (the next step's first, when it starts
     /// there with a whole step and no input changed).
-    pub(super) at_point: Option<Point<6>>,
+    pub(super) at_point: Option<Point<NU>>,
     /// The start of the internal step the last failed step failed in.
     failed_at: Option<f64>,
 }
 
-impl std::fmt::Debug for InverseFmu {
+impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> std::fmt::Debug
+    for VehicleInverseFmu<V, NX, NU>
+{
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("InverseFmu")
+        f.debug_struct(V::FMU_NAME)
             .field("case", &self.spec.case.file.name)
             .field("time", &self.time)
             .finish_non_exhaustive()
@@ -132,10 +139,10 @@ fn reference_rates(
 }
 
 /// The external references from the inputs: their value, ramped from `t` at `derivative`.
-fn set_external_references(
+fn set_external_references<V, const NX: usize, const NU: usize>(
     lay: &Layout,
     derivative: &[f64; MAX_LOOPS],
-    inv: &mut Inv,
+    inv: &mut Inverter<V, NX, NU>,
     store: &Store,
     t: f64,
 ) {
@@ -157,11 +164,16 @@ fn set_external_references(
 }
 
 /// The second derivative of kinematic state `i` (a position or an angle) along the state
-/// derivative `f`: its rate from the kinematics, differentiated in dual numbers.
-fn output_acceleration(x: &SVector<f64, 12>, f: &SVector<f64, 12>, i: usize) -> f64 {
+/// derivative `f`: its rate from the kinematics, differentiated in dual numbers. (Both
+/// vehicles' first 12 states are the rigid body's: velocities, then positions and angles.)
+fn output_acceleration<const NX: usize>(
+    x: &SVector<f64, NX>,
+    f: &SVector<f64, NX>,
+    i: usize,
+) -> f64 {
     use crate::model::kinematics::{Trig, euler_rates};
     use num_dual::Dual64;
-    if !(6..12).contains(&i) {
+    if !(6..12).contains(&i) || NX < 12 {
         return 0.0;
     }
     let d: [Dual64; 12] = std::array::from_fn(|j| Dual64::new(x[j], f[j]));
@@ -171,8 +183,11 @@ fn output_acceleration(x: &SVector<f64, 12>, f: &SVector<f64, 12>, i: usize) -> 
 
 const NOT_SET_UP: &str = "the model is not set up (set-up failed or has not run)";
 
-/// The description and case spec of an inverse FMU (the default one if `desc` has none).
-fn spec_of(desc: &'static Described) -> (&'static Described, &'static CaseSpec) {
+/// The description and case spec of an inverse FMU (vehicle `V`'s default one if `desc` has
+/// none).
+fn spec_of<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    desc: &'static Described,
+) -> (&'static Described, &'static CaseSpec) {
     match desc
         .spec
         .as_ref()
@@ -180,7 +195,7 @@ fn spec_of(desc: &'static Described) -> (&'static Described, &'static CaseSpec) 
     {
         Some(s) => (desc, s),
         None => {
-            let d = inverse_table::default_described();
+            let d = inverse_table::default_described_for::<V, NX, NU>();
             match d.spec.as_ref().and_then(|s| s.downcast_ref::<CaseSpec>()) {
                 Some(s) => (d, s),
                 None => unreachable!("the default inverse description carries its case"),
@@ -189,13 +204,13 @@ fn spec_of(desc: &'static Described) -> (&'static Described, &'static CaseSpec) 
     }
 }
 
-impl InverseFmu {
+impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> VehicleInverseFmu<V, NX, NU> {
     fn layout(&self) -> &'static Layout {
         &self.spec.layout
     }
 
     /// The inverter and its stepper, once set up.
-    fn parts(&self) -> Result<(&Inv, &Stepper<12, 6>), String> {
+    fn parts(&self) -> Result<(&Inverter<V, NX, NU>, &Stepper<NX, NU>), String> {
         match (&self.inv, &self.stepper) {
             (Some(inv), Some(s)) => Ok((inv, s)),
             _ => Err(NOT_SET_UP.into()),
@@ -218,7 +233,7 @@ impl InverseFmu {
             case.set(name, text)?;
         }
         let at_trim = store.boolean(lay.start_at_trim);
-        for (i, n) in STATE_NAMES.iter().enumerate() {
+        for (i, n) in case.file.vehicle.state_names().iter().enumerate() {
             if !at_trim || self.spec.case.file.initial.contains_key(*n) {
                 case.set_number(&format!("initial_{n}"), store.real(lay.initial0 + i))?;
             }
@@ -239,7 +254,7 @@ impl InverseFmu {
         &mut self,
         store: &mut Store,
         t: f64,
-        at: Option<&Point<6>>,
+        at: Option<&Point<NU>>,
         sample: bool,
         log: Log,
     ) -> Result<(), String> {
@@ -259,10 +274,10 @@ impl InverseFmu {
             self.figures
                 .sample(&s.z.x, (0..inv.loops.len()).map(|k| err[k]));
         }
-        for i in 0..6 {
+        for i in 0..NU {
             store.set_real(lay.act0 + i, u[i]);
         }
-        for i in 0..12 {
+        for i in 0..NX {
             store.set_real(lay.state0 + i, s.z.x[i]);
         }
         for (k, lv) in lay.loops.iter().enumerate() {
@@ -277,7 +292,7 @@ impl InverseFmu {
                     "logSaturation",
                     format!(
                         "{} {} its limit at t = {} s",
-                        crate::model::auv::INPUT_NAMES[i],
+                        inv.model.input_names()[i],
                         if at { "reached" } else { "left" },
                         crate::units::time_text(&t)
                     ),
@@ -286,24 +301,23 @@ impl InverseFmu {
             self.limits[i] = at;
             store.set(lay.limit0 + i, Value::Boolean(at));
         }
-        // The shaft load (the model's shaft outputs, without its thrust, which this FMU does not
-        // report): torque from n and its rate over the last internal step.
-        let n = u[4];
-        let dndt = s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
-        let torque = shaft_torque(&inv.model.coeffs, n, dndt);
+        let (torque, power) = inv
+            .model
+            .shaft_load(&s.z.x, &u, s.prev_u.as_ref(), s.prev_h)
+            .map_err(|e| e.to_string())?;
         store.set_real(lay.shaft0, torque);
-        store.set_real(lay.shaft0 + 1, torque * n);
+        store.set_real(lay.shaft0 + 1, power);
         store.set_real(lay.shaft0 + 2, self.energy);
         let f = &self.figures;
         store.set_real(lay.rise, f.z0 - f.min_z);
         store.set_real(lay.max_abs_y, f.max_abs_y);
         if let Some(d) = &self.dual {
             let du = d.applied(inv, &s.signs, t, self.h_int);
-            for i in 0..6 {
+            for i in 0..NU {
                 store.set_real(lay.sens0 + i, du[i].eps);
             }
-            for i in 0..12 {
-                store.set_real(lay.sens0 + 6 + i, d.z.x[i].eps);
+            for i in 0..NX {
+                store.set_real(lay.sens0 + NU + i, d.z.x[i].eps);
             }
         }
         self.u = u;
@@ -315,14 +329,14 @@ impl InverseFmu {
 /// What the FMU does around each internal step of a communication step: the FMI 3
 /// intermediate update, the shaft energy, the sensitivity run, the swing warnings and the
 /// running figures.
-struct StepWork<'a, 'l> {
+struct StepWork<'a, 'l, V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> {
     lay: &'static Layout,
-    inv: &'a Inv,
+    inv: &'a Inverter<V, NX, NU>,
     store: &'a mut Store,
     intermediate: &'a mut dyn Intermediate,
     log: Log<'l>,
     energy: &'a mut f64,
-    dual: &'a mut Option<DualRun>,
+    dual: &'a mut Option<DualRun<V::Dual, NX, NU>>,
     figures: &'a mut Figures,
     swing_watches: &'a mut Vec<(usize, crate::inverse::swing::SwingWatch)>,
     per: u64,
@@ -334,13 +348,15 @@ struct StepWork<'a, 'l> {
     current: f64,
 }
 
-impl StepObserver<12, 6> for StepWork<'_, '_> {
+impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> StepObserver<NX, NU>
+    for StepWork<'_, '_, V, NX, NU>
+{
     fn before(
         &mut self,
         sub: &Substep,
-        s: &Stepper<12, 6>,
-        _refs: &Refs<6>,
-        applied: &Applied<6>,
+        s: &Stepper<NX, NU>,
+        _refs: &Refs<NU>,
+        applied: &Applied<NU>,
     ) -> Result<(), InverseError> {
         let (ts, hs) = (sub.start, sub.len);
         self.current = ts;
@@ -351,19 +367,20 @@ impl StepObserver<12, 6> for StepWork<'_, '_> {
             // integrating with the same RK4 must be given to follow to rounding).
             let stages = inv.stages(s, ts, hs, applied)?;
             for (k, ((x, u), dt)) in stages.iter().zip([0.0, 0.5, 0.5, 1.0]).enumerate() {
-                for i in 0..12 {
+                for i in 0..NX {
                     self.store.set_real(lay.state0 + i, x[i]);
                 }
-                for i in 0..6 {
+                for i in 0..NU {
                     self.store.set_real(lay.act0 + i, u[i]);
                 }
                 self.intermediate.at(ts + dt * hs, self.store, k == 0);
             }
         }
-        // Shaft energy: the shaft power (torque times n) over the step.
-        let n = applied.0[4];
-        let dndt = s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
-        *self.energy += shaft_torque(&inv.model.coeffs, n, dndt) * n * hs;
+        // Shaft energy: the shaft power over the step.
+        let (_, power) = inv
+            .model
+            .shaft_load(&s.z.x, &applied.0, s.prev_u.as_ref(), s.prev_h)?;
+        *self.energy += power * hs;
         if let Some(d) = self.dual.as_mut() {
             d.advance(inv, &s.signs, ts, hs)?;
         }
@@ -375,13 +392,13 @@ impl StepObserver<12, 6> for StepWork<'_, '_> {
                     format!(
                         "{} swings from its {} limit (t = {:.2} s) to the opposite one at t = {:.2} s, \
                          faster than loop {} ({} -> {}) moves it smoothly (within {:.2} s): {}",
-                        crate::model::auv::INPUT_NAMES[*a],
+                        inv.model.input_names()[*a],
                         if sw.from > 0 { "upper" } else { "lower" },
                         sw.left_at,
                         sw.reached_at,
                         k + 1,
-                        crate::model::auv::STATE_NAMES[l.output],
-                        crate::model::auv::INPUT_NAMES[*a],
+                        inv.model.state_names()[l.output],
+                        inv.model.input_names()[*a],
                         sw.window,
                         crate::inverse::swing::REMEDY
                     ),
@@ -394,8 +411,8 @@ impl StepObserver<12, 6> for StepWork<'_, '_> {
     fn after(
         &mut self,
         sub: &Substep,
-        s: &Stepper<12, 6>,
-        end: &Point<6>,
+        s: &Stepper<NX, NU>,
+        end: &Point<NU>,
     ) -> Result<(), InverseError> {
         if sub.end_index.is_some_and(|k| k % self.per == 0) {
             if sub.end == self.end {
@@ -411,9 +428,11 @@ impl StepObserver<12, 6> for StepWork<'_, '_> {
     }
 }
 
-impl Component for InverseFmu {
+impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> Component
+    for VehicleInverseFmu<V, NX, NU>
+{
     fn described() -> &'static Described {
-        inverse_table::default_described()
+        inverse_table::default_described_for::<V, NX, NU>()
     }
 
     fn described_for(
@@ -432,8 +451,8 @@ impl Component for InverseFmu {
     }
 
     fn new(desc: &'static Described) -> Self {
-        let (desc, spec) = spec_of(desc);
-        InverseFmu {
+        let (desc, spec) = spec_of::<V, NX, NU>(desc);
+        VehicleInverseFmu {
             desc,
             spec,
             inv: None,
@@ -446,7 +465,7 @@ impl Component for InverseFmu {
             per: 10,
             figures: Figures::default(),
             energy: 0.0,
-            limits: [false; N_INPUTS],
+            limits: [false; NU],
             u: SVector::zeros(),
             time: 0.0,
             dual: None,
@@ -462,7 +481,7 @@ impl Component for InverseFmu {
     fn setup(&mut self, store: &mut Store, t0: f64, log: Log) -> Result<(), ComponentError> {
         let lay = self.layout();
         let case = self.case_from(store, t0)?;
-        let mut inv = case.inverter()?;
+        let mut inv = case.inverter_for::<V, NX, NU>()?;
         set_external_references(lay, &self.ref_derivative, &mut inv, store, t0);
         self.t0 = t0;
         let trim = inv.trim()?;
@@ -475,8 +494,10 @@ impl Component for InverseFmu {
         self.dual = if param.is_empty() {
             None
         } else {
+            let model =
+                V::dual(&case, &param).map_err(|e| format!("sensitivity_parameter: {e}"))?;
             Some(
-                DualRun::new(&case.config, &inv, &trim, &param)
+                DualRun::start(model, &inv, &trim, &param)
                     .map_err(|e| format!("sensitivity_parameter: {e}"))?,
             )
         };
@@ -497,7 +518,7 @@ impl Component for InverseFmu {
         self.swing_watches = inv.swing_watches(&trim);
         self.inv = Some(inv);
         self.energy = 0.0;
-        self.limits = [false; N_INPUTS];
+        self.limits = [false; NU];
         Ok(self.write_outputs(store, t0, None, false, log)?)
     }
 
@@ -616,7 +637,7 @@ impl Component for InverseFmu {
                 inv.loops[k].reference.derivative(t)
             }
         };
-        if (lay.act0..lay.act0 + 6).contains(&index) {
+        if (lay.act0..lay.act0 + NU).contains(&index) {
             let a = index - lay.act0;
             let Some(k) = inv.loops.iter().position(|l| l.actuator == a) else {
                 return Ok(0.0);
@@ -646,7 +667,7 @@ impl Component for InverseFmu {
             let rate = inv.model.actuators().rate_max[a];
             return Ok(if rate > 0.0 { d.clamp(-rate, rate) } else { d });
         }
-        if (lay.state0..lay.state0 + 12).contains(&index) {
+        if (lay.state0..lay.state0 + NX).contains(&index) {
             return Ok(f[index - lay.state0]);
         }
         for (k, lv) in lay.loops.iter().enumerate() {
@@ -721,24 +742,33 @@ impl Component for InverseFmu {
         };
         let l = &inv.loops[k];
         let (_, limits, _) = inv.applied(s, self.time, self.h_int);
+        // The loop law's gain on the reference, and on its rate where the rate is the slope
+        // from the last sample to the input (no derivative given): d rate / d input = 1/dt.
+        let mut gain = l.gain;
+        if l.rate_gain > 0.0
+            && !self.ref_given[k]
+            && let Some((tp, _)) = self.ref_sample[k]
+            && self.time > tp
+        {
+            gain += l.rate_gain / (self.time - tp);
+        }
         let dw = if limits[l.actuator] == Limit::Free {
-            s.signs[k] * l.gain
+            s.signs[k] * gain
         } else {
             0.0
         };
-        let c = &inv.model.coeffs;
-        let n = self.u[4];
-        let dtorque_dn = c.I_o / s.prev_h + c.rho * c.C_D * n * c.R_disc.powi(3);
+        let shaft = if l.actuator == V::PROPELLER {
+            inv.model
+                .shaft_feedthrough(&self.u, s.prev_u.as_ref(), s.prev_h)
+        } else {
+            None
+        };
         let lv = &lay.loops[k];
-        Ok(match unknown {
-            i if i == lay.act0 + l.actuator => dw,
-            i if i == lv.reference || i == lv.error => 1.0,
-            i if i == lay.shaft0 && l.actuator == 4 => dtorque_dn * dw,
-            i if i == lay.shaft0 + 1 && l.actuator == 4 => {
-                let torque = 0.5 * c.rho * c.C_D * n * n * c.R_disc.powi(3)
-                    + c.I_o * s.prev_u.map_or(0.0, |p| (n - p[4]) / s.prev_h);
-                (dtorque_dn * n + torque) * dw
-            }
+        Ok(match (unknown, shaft) {
+            (i, _) if i == lay.act0 + l.actuator => dw,
+            (i, _) if i == lv.reference || i == lv.error => 1.0,
+            (i, Some((dtorque, _))) if i == lay.shaft0 => dtorque * dw,
+            (i, Some((_, dpower))) if i == lay.shaft0 + 1 => dpower * dw,
             _ => 0.0,
         })
     }

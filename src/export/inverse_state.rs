@@ -1,15 +1,15 @@
-//! The NpsAuvInverse FMU's dynamic state as bytes (fmi2SerializeFMUstate): the stepper, the
+//! An inverse FMU's dynamic state as bytes (fmi2SerializeFMUstate): the stepper, the
 //! divergence watch, the running figures and the sensitivity run. Decoding validates every
 //! number: a corrupt state is an error, never a crash or a NaN.
 
-use super::inverse_fmu::{Figures, InverseFmu};
+use super::inverse_fmu::{Figures, VehicleInverseFmu};
 use super::inverse_table::MAX_LOOPS;
+use super::inverse_vehicle::InverseVehicle;
 use crate::fmi::state_bytes::{Reader, Writer};
 use crate::inverse::inverter::Stepper;
-use crate::model::auv::N_INPUTS;
 use nalgebra::SVector;
 
-impl InverseFmu {
+impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> VehicleInverseFmu<V, NX, NU> {
     pub(super) fn encode_state(&self, w: &mut Writer) {
         w.bool(self.stepper.is_some());
         if let Some(s) = &self.stepper {
@@ -82,12 +82,12 @@ impl InverseFmu {
             max_error: std::array::from_fn(|k| e[k]),
         };
         let lim = r.f64s()?;
-        sizes(&lim, N_INPUTS)?;
+        sizes(&lim, NU)?;
         for (i, v) in lim.iter().enumerate() {
             self.limits[i] = *v != 0.0;
         }
         let u = r.f64s()?;
-        sizes(&u, 6)?;
+        sizes(&u, NU)?;
         all_finite(&u)?;
         self.u = SVector::from_column_slice(&u);
         self.time = finite(r.f64()?)?;
@@ -97,10 +97,10 @@ impl InverseFmu {
                 .as_mut()
                 .ok_or("FMU state with a sensitivity run for an instance without one")?;
             let zs = r.f64s()?;
-            sizes(&zs, 36)?;
+            sizes(&zs, 2 * (NX + NU))?;
             let has = r.bool()?;
             let p = r.f64s()?;
-            sizes(&p, 12)?;
+            sizes(&p, 2 * NU)?;
             all_finite(&zs)?;
             all_finite(&p)?;
             d.restore(&zs, has.then_some(p.as_slice()));

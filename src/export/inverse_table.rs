@@ -1,4 +1,5 @@
-//! The variable table of an NpsAuvInverse FMU exported for one case: the case's loops, each
+//! The variable table of an inverse FMU (NpsAuvInverse, Remus100Inverse: the case's vehicle
+//! picks it) exported for one case: the case's loops, each
 //! loop's quantities in its output's unit, its gains and profile fields as parameters starting
 //! at the case's values, a reference input only for a loop whose reference is external, the
 //! initial states (the case's closed-loop trim), the model's settings, and the exact direct
@@ -8,18 +9,20 @@
 //! The exported case travels in the FMU as resources/case.json; the binary builds the same
 //! table from it (and so the same GUID), once per case and process.
 
+use super::inverse_vehicle::InverseVehicle;
 use super::tables::{self, bool_output, int_param, real_input, real_output, real_param};
-use crate::case::{Case, builtin};
+use crate::case::{Case, Vehicle, builtin};
 use crate::fmi::component::Described;
 use crate::fmi::component::DescribedCache;
 use crate::fmi::variables::{Initial, ModelInfo, VarDef, VarType};
-use crate::model::auv::{INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS};
+use crate::model::AuvModel;
+use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
 
 /// Most loops an FMU can run (one per actuator).
 pub const MAX_LOOPS: usize = 6;
 
-/// The case an inverse FMU is exported for when none is named.
-pub const DEFAULT_CASE: &str = "paper-5.1a";
+/// The case an NpsAuvInverse FMU is exported for when none is named.
+pub const DEFAULT_CASE: &str = <AuvModel<f64> as InverseVehicle<12, 6>>::DEFAULT_CASE;
 
 /// Where one loop's variables are.
 #[derive(Clone, Debug)]
@@ -34,26 +37,27 @@ pub struct LoopVars {
 /// Where the variables are (value reference = index).
 #[derive(Clone, Debug)]
 pub struct Layout {
-    /// The 6 actuator outputs, in input order.
+    /// The actuator outputs (the vehicle's inputs: 6 of NPS AUV II, REMUS 100's 3 commands),
+    /// in input order.
     pub act0: usize,
-    /// The 12 states.
+    /// The states (12, or REMUS 100's 15).
     pub state0: usize,
     pub loops: Vec<LoopVars>,
-    /// The 6 at-limit flags.
+    /// The at-limit flags, one per input.
     pub limit0: usize,
     /// shaft_torque, shaft_power, shaft_energy.
     pub shaft0: usize,
     pub rise: usize,
     pub max_abs_y: usize,
     pub start_at_trim: usize,
-    /// The 12 `initial_<state>` parameters.
+    /// The `initial_<state>` parameters, one per state.
     pub initial0: usize,
     /// Numeric parameters applied through [`Case::set_number`] under their own names.
     pub settings: Vec<usize>,
-    /// The propulsion and mass-matrix options.
+    /// The enumeration options (NPS AUV II's propulsion and mass matrix).
     pub options: Vec<usize>,
     pub sensitivity_parameter: usize,
-    /// The 18 sensitivity outputs (6 actuators, 12 states).
+    /// The sensitivity outputs (the inputs, then the states).
     pub sens0: usize,
 }
 
@@ -72,21 +76,32 @@ pub fn case_text(case: &Case) -> String {
     t
 }
 
-fn loop_output_unit(case: &Case, k: usize) -> &'static str {
+fn loop_output_unit(case: &Case, units: &[&'static str], k: usize) -> &'static str {
     let out = &case.file.loops[k].output;
-    STATE_NAMES
+    case.file
+        .vehicle
+        .state_names()
         .iter()
         .position(|s| s == out)
-        .map_or("1", |i| STATE_UNITS[i])
+        .map_or("1", |i| units[i])
 }
 
 fn actuator_index(case: &Case, k: usize) -> usize {
-    let a = &case.file.loops[k].actuator;
-    INPUT_NAMES.iter().position(|s| s == a).unwrap_or(0)
+    case.input_index(&case.file.loops[k].actuator).unwrap_or(0)
 }
 
-/// The table and layout of the FMU exported for `case`.
+/// The table and layout of the FMU exported for `case`, of the case's vehicle.
 pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
+    match case.file.vehicle {
+        Vehicle::NpsAuv2 => build_for::<AuvModel<f64>, 12, 6>(case),
+        Vehicle::Remus100 => build_for::<Remus100<f64>, REMUS_STATES, REMUS_INPUTS>(case),
+    }
+}
+
+/// [`build`] for vehicle `V`.
+fn build_for<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    case: &Case,
+) -> Result<(ModelInfo, Layout), String> {
     let nl = case.file.loops.len();
     if !(1..=MAX_LOOPS).contains(&nl) {
         return Err(format!(
@@ -95,7 +110,15 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         ));
     }
     // The initial state the case starts from: its closed-loop trim with its held states.
-    let inv = case.inverter().map_err(|e| e.to_string())?;
+    let inv = case
+        .inverter_for::<V, NX, NU>()
+        .map_err(|e| e.to_string())?;
+    let (state_names, input_names) = (
+        case.file.vehicle.state_names(),
+        case.file.vehicle.input_names(),
+    );
+    let (state_units, input_units) = (inv.model.state_units(), inv.model.input_units());
+    let unit_of = |k: usize| loop_output_unit(case, state_units, k);
     let trim = inv
         .trim()
         .map_err(|e| format!("case {}: {e}", case.file.name))?;
@@ -104,7 +127,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
 
     let mut v: Vec<VarDef> = Vec::new();
     // Inputs are placed after the outputs; their indices are known up front.
-    let n_outputs = 6 + 12 + 2 * nl + 6 + 3 + 2 + nl;
+    let n_outputs = NU + NX + 2 * nl + NU + 3 + 2 + nl;
     let mut inputs = Vec::new();
     for (k, l) in case.file.loops.iter().enumerate() {
         if l.external {
@@ -121,11 +144,11 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
     };
 
     let act0 = v.len();
-    for (i, n) in INPUT_NAMES.iter().enumerate() {
+    for (i, n) in input_names.iter().enumerate() {
         v.push(
             real_output(
                 n,
-                INPUT_UNITS[i],
+                input_units[i],
                 Initial::Calculated,
                 0.0,
                 &format!(
@@ -136,10 +159,10 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         );
     }
     let state0 = v.len();
-    for (i, n) in STATE_NAMES.iter().enumerate() {
+    for (i, n) in state_names.iter().enumerate() {
         v.push(real_output(
             n,
-            STATE_UNITS[i],
+            state_units[i],
             Initial::Calculated,
             0.0,
             &format!("State {n} of the closed loops"),
@@ -147,7 +170,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
     }
     let mut loops = Vec::new();
     for k in 0..nl {
-        let u = loop_output_unit(case, k);
+        let u = unit_of(k);
         let l = &case.file.loops[k];
         let dep: Vec<usize> = input_of(k).into_iter().collect();
         let reference = v.len();
@@ -180,7 +203,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         });
     }
     let limit0 = v.len();
-    for (i, n) in INPUT_NAMES.iter().enumerate() {
+    for (i, n) in input_names.iter().enumerate() {
         v.push(
             bool_output(
                 &format!("{n}_at_limit"),
@@ -190,32 +213,26 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         );
     }
     let shaft0 = v.len();
+    let load_moves = if V::SHAFT_FEEDTHROUGH {
+        moves(V::PROPELLER)
+    } else {
+        Vec::new()
+    };
+    let [torque_text, power_text, energy_text] = V::SHAFT_TEXTS;
     v.push(
-        real_output(
-            "shaft_torque",
-            "N.m",
-            Initial::Calculated,
-            0.0,
-            "Shaft torque the motor must supply",
-        )
-        .depends_on(moves(4)),
+        real_output("shaft_torque", "N.m", Initial::Calculated, 0.0, torque_text)
+            .depends_on(load_moves.clone()),
     );
     v.push(
-        real_output(
-            "shaft_power",
-            "W",
-            Initial::Calculated,
-            0.0,
-            "Shaft power: torque times n",
-        )
-        .depends_on(moves(4)),
+        real_output("shaft_power", "W", Initial::Calculated, 0.0, power_text)
+            .depends_on(load_moves),
     );
     v.push(real_output(
         "shaft_energy",
         "J",
         Initial::Calculated,
         0.0,
-        "Shaft energy since the start",
+        energy_text,
     ));
     // Running figures of the manoeuvre, sampled like `invsim inverse` samples its output rows:
     // a master can run a whole manoeuvre in one fmi2DoStep and read them once (a sweep).
@@ -239,7 +256,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         lv.max_error = v.len();
         v.push(real_output(
             &format!("loop{}_max_error", k + 1),
-            loop_output_unit(case, k),
+            unit_of(k),
             Initial::Calculated,
             0.0,
             &format!(
@@ -253,7 +270,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         let l = &case.file.loops[k];
         v.push(real_input(
             &format!("loop{}_reference_input", k + 1),
-            loop_output_unit(case, k),
+            unit_of(k),
             l.reference.value(t0),
             &format!(
                 "Loop {}: the required {} (external reference; ramped over each step at its derivative when the master gives one, else at the slope from its last sample)",
@@ -273,7 +290,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
     ));
     let held: Vec<&str> = case.file.initial.keys().map(String::as_str).collect();
     let initial0 = v.len();
-    for (i, n) in STATE_NAMES.iter().enumerate() {
+    for (i, n) in state_names.iter().enumerate() {
         let used = if held.contains(n) {
             "always (the case holds it)"
         } else {
@@ -282,13 +299,13 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         v.push(real_param(
             &format!("initial_{n}"),
             x0[i],
-            STATE_UNITS[i],
+            state_units[i],
             &format!("Initial {n}, used {used}; the start value is the case's trim"),
         ));
     }
     for (k, l) in case.file.loops.iter().enumerate() {
-        let u = loop_output_unit(case, k);
-        let a = INPUT_UNITS[actuator_index(case, k)];
+        let u = unit_of(k);
+        let a = input_units[actuator_index(case, k)];
         tables::loop_parameters(&mut v, &mut settings, k, l, u, a, true);
     }
     settings.push(v.len());
@@ -301,10 +318,8 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         )
         .non_negative(),
     );
-    let model0 = v.len();
-    tables::model_parameters(&mut v, &case.config, case.file.step);
-    let options = vec![model0, model0 + 1];
-    settings.extend(model0 + 2..v.len());
+    let (options, model_settings) = V::model_parameters(&mut v, case);
+    settings.extend(model_settings);
     let sensitivity_parameter = v.len();
     v.push(tables::string_param(
         "sensitivity_parameter",
@@ -312,11 +327,11 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         "A model parameter (e.g. Mds, alpha1): the outputs d_<variable>_d_parameter give the inverse solution's sensitivity to it (sensitivity models, dual numbers); empty = none",
     ));
     let sens0 = v.len();
-    for (i, n) in INPUT_NAMES.iter().chain(STATE_NAMES.iter()).enumerate() {
-        let unit = if i < 6 {
-            INPUT_UNITS[i]
+    for (i, n) in input_names.iter().chain(state_names.iter()).enumerate() {
+        let unit = if i < NU {
+            input_units[i]
         } else {
-            STATE_UNITS[i - 6]
+            state_units[i - NU]
         };
         let mut d = real_output(
             &format!("d_{n}_d_parameter"),
@@ -329,8 +344,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         d.display_unit = None;
         v.push(d);
     }
-    let mut enums = tables::enums();
-    enums.retain(|e| e.name == "Propulsion" || e.name == "MassMatrix");
+    let enums = V::enums();
     let loops_text: Vec<String> = case
         .file
         .loops
@@ -345,11 +359,12 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         })
         .collect();
     let description = format!(
-        "Inverse simulation of the NPS AUV II by high-gain feedback: the actuator histories that fly a required manoeuvre, with actuator limits in the loop. Exported for case {}: {}",
+        "{}. Exported for case {}: {}",
+        V::DESCRIPTION,
         case.file.name,
         loops_text.join(", ")
     );
-    let info = tables::model_info("NpsAuvInverse", "NpsAuvInverse", description, v, |i| {
+    let info = tables::model_info(V::FMU_NAME, V::FMU_NAME, description, v, |i| {
         i.enums = enums;
         i.default_start_time = t0;
         i.default_stop_time = case.file.stop_time;
@@ -358,7 +373,7 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
         i.can_interpolate_inputs = true;
         i.provides_directional_derivative = true;
         // The actuators applied on the internal step that starts, and the states there.
-        i.intermediate = (act0..act0 + 6).chain(state0..state0 + 12).collect();
+        i.intermediate = (act0..act0 + NU).chain(state0..state0 + NX).collect();
         i.returns_early = true;
     });
     Ok((
@@ -414,10 +429,16 @@ pub fn described_for_case(case: &Case) -> Result<&'static Described, String> {
     described_for_text(&case_text(case))
 }
 
-/// The default inverse FMU's description (case [`DEFAULT_CASE`]).
+/// The default NpsAuvInverse FMU's description (case [`DEFAULT_CASE`]).
 pub fn default_described() -> &'static Described {
-    let case = builtin::text(DEFAULT_CASE)
-        .and_then(|t| Case::parse(t, DEFAULT_CASE).ok())
+    default_described_for::<AuvModel<f64>, 12, 6>()
+}
+
+/// The default inverse FMU of vehicle `V` (its [`InverseVehicle::DEFAULT_CASE`]).
+pub fn default_described_for<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>()
+-> &'static Described {
+    let case = builtin::text(V::DEFAULT_CASE)
+        .and_then(|t| Case::parse(t, V::DEFAULT_CASE).ok())
         .expect("the default case is built in and valid");
     described_for_case(&case).expect("the default case builds an FMU")
 }

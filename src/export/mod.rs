@@ -9,6 +9,7 @@ pub mod forward_fmu;
 pub mod inverse_fmu;
 pub mod inverse_state;
 pub mod inverse_table;
+pub mod inverse_vehicle;
 pub mod plant_inverse_fmu;
 pub mod plant_table;
 pub mod remus_fmu;
@@ -16,6 +17,6 @@ pub mod tables;
 pub mod trivial_fmu;
 
 pub use forward_fmu::ForwardFmu;
-pub use inverse_fmu::InverseFmu;
+pub use inverse_fmu::{InverseFmu, Remus100InverseFmu};
 pub use remus_fmu::Remus100Fmu;
 pub use trivial_fmu::TrivialFmu;

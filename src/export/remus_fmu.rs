@@ -5,10 +5,9 @@
 //! Co-Simulation and Model Exchange.
 
 use super::forward_fmu::{FmuVehicle, VehicleFmu};
-use super::tables::{self, real_input, real_output, real_param};
+use super::tables::{self, real_input, real_output};
 use crate::fmi::component::DescribedCell;
 use crate::fmi::variables::{Initial, ModelInfo, Store};
-use crate::model::params::Check;
 use crate::model::remus100::config::RemusConfig;
 use crate::model::remus100::{
     REMUS_INFO, REMUS_INPUT_NAMES, REMUS_INPUT_UNITS, REMUS_INPUTS, REMUS_OUTPUT_NAMES,
@@ -84,24 +83,11 @@ fn info() -> ModelInfo {
     for (i, n) in REMUS_INPUT_NAMES.iter().enumerate() {
         v.push(real_input(n, REMUS_INPUT_UNITS[i], 0.0, idesc[i]));
     }
-    v.push(
-        real_param(
-            "step",
-            crate::simulation::forward::DEFAULT_STEP,
-            "s",
-            "Internal fixed RK4 step; the internal grid is start + k step, and a communication \
-             step ending off it ends with a shorter step",
-        )
-        .non_negative(),
+    super::inverse_vehicle::remus_parameters(
+        &mut v,
+        &RemusConfig::default(),
+        crate::simulation::forward::DEFAULT_STEP,
     );
-    for p in REMUS_INFO {
-        let var = real_param(p.name, p.default, p.unit, p.description);
-        v.push(match p.check {
-            Check::Finite => var,
-            Check::Positive | Check::NonNegative => var.non_negative(),
-            Check::Current => var.range(Some(0.0), Some(crate::model::params::MAX_CURRENT)),
-        });
-    }
     for (i, n) in REMUS_STATE_NAMES.iter().enumerate() {
         let unit = format!("{}/s", REMUS_STATE_UNITS[i])
             .replace("m/s/s", "m/s2")

@@ -1,10 +1,10 @@
 //! The live instances and FMU states of this library, shared by both C APIs: what an
-//! fmi2Component / fmi3Instance points to (a [`Handle`] around one of the four models), the
+//! fmi2Component / fmi3Instance points to (a [`Handle`] around one of the models), the
 //! registries every pointer is checked against before it is dereferenced, the panic guard
 //! around every call, and the release of the model descriptions when the library is unloaded.
 
 use crate::export::forward_fmu::ForwardFmu;
-use crate::export::inverse_fmu::InverseFmu;
+use crate::export::inverse_fmu::{InverseFmu, Remus100InverseFmu};
 use crate::export::plant_inverse_fmu::PlantInverseFmu;
 use crate::export::remus_fmu::Remus100Fmu;
 use crate::export::trivial_fmu::TrivialFmu;
@@ -24,6 +24,7 @@ pub(crate) enum Model {
     Forward(Box<Instance<ForwardFmu>>),
     Remus(Box<Instance<Remus100Fmu>>),
     Inverse(Box<Instance<InverseFmu>>),
+    RemusInverse(Box<Instance<Remus100InverseFmu>>),
     Trivial(Box<Instance<TrivialFmu>>),
     Plant(Box<Instance<PlantInverseFmu>>),
 }
@@ -43,6 +44,7 @@ macro_rules! with_instance {
             $crate::fmi::registry::Model::Forward($i) => $body,
             $crate::fmi::registry::Model::Remus($i) => $body,
             $crate::fmi::registry::Model::Inverse($i) => $body,
+            $crate::fmi::registry::Model::RemusInverse($i) => $body,
             $crate::fmi::registry::Model::Trivial($i) => $body,
             $crate::fmi::registry::Model::Plant($i) => $body,
         }

@@ -83,8 +83,9 @@ pub(crate) fn new_model(
                 )
             } else {
                 format!(
-                    "matches neither NpsAuv ({}) nor the NpsAuvInverse of these resources ({})",
+                    "matches neither NpsAuv ({}) nor the {} of these resources ({})",
                     ForwardFmu::described().guid,
+                    d.info.model_name,
                     d.guid
                 )
             };
@@ -95,8 +96,16 @@ pub(crate) fn new_model(
                 ),
             ));
         }
+        // The vehicle of the case the description was built for.
+        let vehicle = d
+            .spec
+            .as_ref()
+            .and_then(|s| s.downcast_ref::<crate::export::inverse_table::CaseSpec>())
+            .map(|s| s.case.file.vehicle);
         if plant {
             Model::Plant(Box::new(Instance::new(name, sink, on, d)))
+        } else if vehicle == Some(crate::case::Vehicle::Remus100) {
+            Model::RemusInverse(Box::new(Instance::new(name, sink, on, d)))
         } else {
             Model::Inverse(Box::new(Instance::new(name, sink, on, d)))
         }

@@ -35,12 +35,25 @@ pub fn body_current<T: Scalar>(speed: T, direction: T, psi: T, r: T) -> BodyCurr
 /// Whether a current of `speed` is still water (a dual number with a derivative part is not:
 /// a sensitivity to the current's speed runs the current's terms).
 pub fn still<T: Scalar>(speed: T) -> bool {
-    speed == T::cst(0.0)
+    // (A dual number compares by its real part alone: its derivative part is looked at here.)
+    let seeded = (&speed as &dyn std::any::Any)
+        .downcast_ref::<num_dual::Dual64>()
+        .is_some_and(|d| d.eps != 0.0);
+    speed == T::cst(0.0) && !seeded
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_seeded_zero_speed_is_not_still_water() {
+        use num_dual::Dual64;
+        assert!(still(0.0));
+        assert!(!still(0.1));
+        assert!(still(Dual64::from(0.0)));
+        assert!(!still(Dual64::new(0.0, 1.0)));
+    }
 
     #[test]
     fn a_current_towards_the_heading_is_a_following_current_and_from_the_side_pushes_to_starboard()

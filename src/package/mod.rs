@@ -2,7 +2,7 @@
 //! identifier, documentation generated from the variable table, the licence) and the committed
 //! model descriptions.
 
-use crate::export::{ForwardFmu, InverseFmu, Remus100Fmu, TrivialFmu};
+use crate::export::{ForwardFmu, InverseFmu, Remus100Fmu, Remus100InverseFmu, TrivialFmu};
 use crate::fmi::variables::{Causality, ModelInfo, Value, VarType};
 use crate::fmi::{Component, Described};
 use std::fs;
@@ -11,12 +11,13 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 /// The descriptions of the FMUs `invsim export` writes: NpsAuv, NpsAuvInverse (its default
-/// case) and Remus100.
-pub fn all() -> [&'static Described; 3] {
+/// case), Remus100 and Remus100Inverse (its default case).
+pub fn all() -> [&'static Described; 4] {
     [
         ForwardFmu::described(),
         InverseFmu::described(),
         Remus100Fmu::described(),
+        Remus100InverseFmu::described(),
     ]
 }
 
@@ -69,7 +70,9 @@ pub fn documentation(info: &ModelInfo) -> String {
                 Internal fixed-step RK4 (parameter <code>step</code>, default 0.01 s) within each communication step.</p>\n");
     h.push_str("<h2>Usage (Python, fmpy)</h2>\n<pre>\nfrom fmpy import simulate_fmu\n");
     if info.model_name.ends_with("Inverse") {
-        h.push_str("res = simulate_fmu('NpsAuvInverse.fmu', output_interval=0.1)   # the case it was exported for\nprint(res['delta_s'].max())   # stern plane [rad]\n");
+        h.push_str(&format!("res = simulate_fmu('{}.fmu', output_interval=0.1)   # the case it was exported for\nprint(res['delta_s'].max())   # stern plane [rad]\n", info.model_identifier));
+    } else if info.model_name == "Remus100" {
+        h.push_str("import numpy as np\nsig = np.array([(0.0, 104.7), (60.0, 104.7)], dtype=[('time', float), ('n', float)])\nres = simulate_fmu('Remus100.fmu', stop_time=60, input=sig, start_values={'u': 1.5, 'n_actual': 104.7})\n");
     } else {
         h.push_str("import numpy as np\nsig = np.array([(0.0, 140.3), (60.0, 140.3)], dtype=[('time', float), ('n', float)])\nres = simulate_fmu('NpsAuv.fmu', stop_time=60, input=sig, start_values={'u': 5.0})\n");
     }
@@ -208,7 +211,7 @@ pub fn markdown_reference(title: &str, info: &ModelInfo) -> String {
     m
 }
 
-/// docs/fmus.md: the variables of NpsAuv, the default NpsAuvInverse and the guided one.
+/// docs/fmus.md: the variables of both forward FMUs, the default inverse ones and the guided one.
 pub fn reference_page() -> Result<String, String> {
     let guided = crate::case::Case::load("paper-5.2a-guided").map_err(|e| e.to_string())?;
     let g = crate::export::inverse_table::described_for_case(&guided)?;
@@ -229,6 +232,10 @@ pub fn reference_page() -> Result<String, String> {
         (
             "NpsAuvInverse-paper-5.2a-guided.fmu (case paper-5.2a-guided)",
             &g.info,
+        ),
+        (
+            "Remus100Inverse.fmu (case remus100-turn)",
+            &Remus100InverseFmu::described().info,
         ),
     ] {
         page.push_str(&markdown_reference(title, info));
@@ -412,8 +419,9 @@ pub const VERIFICATION_CASE: &str = "paper-5.2a";
 /// Its file beside the other FMUs.
 pub const VERIFICATION_INVERSE: &str = "NpsAuvInverse-paper-5.2a.fmu";
 
-/// The file name (without .fmu) of the inverse FMU exported for the case named `name`.
-pub fn inverse_file_name(name: &str) -> String {
+/// The file name (without .fmu) of the inverse FMU `model` (NpsAuvInverse, Remus100Inverse,
+/// ...) exported for the case named `name`.
+pub fn inverse_file_name(model: &str, name: &str) -> String {
     let safe: String = name
         .chars()
         .map(|c| {
@@ -424,7 +432,7 @@ pub fn inverse_file_name(name: &str) -> String {
             }
         })
         .collect();
-    format!("NpsAuvInverse-{safe}")
+    format!("{model}-{safe}")
 }
 
 /// `<out>/verification.ssp`: the SystemStructure.ssd with the FMUs of `out` as resources.

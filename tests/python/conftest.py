@@ -33,10 +33,12 @@ CASES = ["paper-4.1", "paper-4.2", "paper-4.3", "paper-5.1a", "paper-5.1b",
 
 
 class FmuPaths(dict):
-    """FMU paths by kind ("inverse", "forward") or case name (exported when first asked for)."""
+    """FMU paths by kind ("inverse", "forward", "remus", "remus-inverse") or case name (exported
+    when first asked for: NpsAuvInverse-CASE.fmu, Remus100Inverse-CASE.fmu for a REMUS case)."""
 
     def __missing__(self, case):
-        path = FMU_DIR / f"NpsAuvInverse-{case}.fmu"
+        model = "Remus100Inverse" if case.startswith("remus100-") else "NpsAuvInverse"
+        path = FMU_DIR / f"{model}-{case}.fmu"
         if not path.exists():
             subprocess.run([str(BIN), "export", "--case", case, "--out", str(FMU_DIR)],
                            check=True, capture_output=True)
@@ -47,10 +49,11 @@ class FmuPaths(dict):
 @pytest.fixture(scope="session")
 def fmus():
     inv, fwd = FMU_DIR / "NpsAuvInverse.fmu", FMU_DIR / "NpsAuv.fmu"
-    remus = FMU_DIR / "Remus100.fmu"
-    if not (inv.exists() and fwd.exists() and remus.exists()):
+    remus, remus_inv = FMU_DIR / "Remus100.fmu", FMU_DIR / "Remus100Inverse.fmu"
+    if not all(p.exists() for p in (inv, fwd, remus, remus_inv)):
         subprocess.run([str(BIN), "export", "--out", str(FMU_DIR)], check=True)
-    return FmuPaths({"inverse": str(inv), "forward": str(fwd), "remus": str(remus)})
+    return FmuPaths({"inverse": str(inv), "forward": str(fwd), "remus": str(remus),
+                     "remus-inverse": str(remus_inv)})
 
 
 def start_values(md, reverse=False):

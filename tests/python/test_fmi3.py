@@ -48,7 +48,8 @@ def fmus3(tmp_path_factory):
     subprocess.run([str(BIN), "export", "--fmi", "3", "--host-only", "--out", str(folder)],
                    check=True, capture_output=True)
     return Fmu3Paths(folder, {"inverse": str(folder / "NpsAuvInverse.fmu"),
-                              "forward": str(folder / "NpsAuv.fmu")})
+                              "forward": str(folder / "NpsAuv.fmu"),
+                              "remus-inverse": str(folder / "Remus100Inverse.fmu")})
 
 
 class Slave3:
@@ -105,6 +106,17 @@ def test_paper_case_through_fmi3_equals_fmi2_bit_for_bit(fmus, fmus3, case):
     # The arrays hold the scalars.
     assert np.array_equal(r3["actuators"], np.column_stack([r3[a] for a in ACTUATORS]))
     assert np.array_equal(r3["states"], np.column_stack([r3[s] for s in STATES]))
+
+
+def test_remus100_inverse_through_fmi3_equals_fmi2_bit_for_bit(fmus, fmus3):
+    assert validate_fmu(fmus3["remus-inverse"]) == []
+    r2 = simulate_fmu(fmus["remus-inverse"], output_interval=0.1)
+    r3 = simulate_fmu(fmus3["remus-inverse"], output_interval=0.1,
+                      output=list(r2.dtype.names[1:]))
+    assert len(r2) == len(r3) == 501
+    for n in r2.dtype.names:
+        a, b = r2[n].astype(float), r3[n].astype(float)
+        assert np.array_equal(a, b), (n, np.max(np.abs(a - b)))
 
 
 def test_intermediate_update_gives_the_forward_model_the_exact_actuator_history(fmus3):

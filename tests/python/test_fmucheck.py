@@ -13,7 +13,7 @@ from conftest import CHECKER, needs_checker
 
 
 @needs_checker
-@pytest.mark.parametrize("kind", ["forward", "inverse", "remus", "paper-5.2a-guided", "paper-4.2"])
+@pytest.mark.parametrize("kind", ["forward", "inverse", "remus", "remus-inverse", "paper-5.2a-guided", "paper-4.2"])
 @pytest.mark.parametrize("options", [[], ["-h", "0.1", "-s", "60"]], ids=["defaults", "h0.1"])
 def test_fmucheck_finds_nothing_and_reaches_the_stop_time(fmus, kind, options, tmp_path):
     import subprocess

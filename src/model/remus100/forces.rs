@@ -83,7 +83,7 @@ pub fn generalized_force<T: Scalar>(
     let u_rel = (u_r * u_r + v_r * v_r + w_r * w_r).sqrt();
     let u_rh2 = u_r * u_r + v_r * v_r;
     let u_rv2 = u_r * u_r + w_r * w_r;
-    let alpha = w_r.atan2(u_r);
+    let alpha = crate::scalar::atan2(w_r, u_r);
 
     // Propeller, its advance speed from the ground speed.
     let (x_prop, k_prop) = propeller(c, i.n, i.speed * c.wake);
@@ -91,7 +91,7 @@ pub fn generalized_force<T: Scalar>(
     // Coriolis and centripetal, damping.
     let crb = coriolis(&h.mrb_sym, &i.nu_r, false);
     let ca = coriolis(&h.ma_sym, &i.nu_r, true);
-    let fade = (u_rel * -3.0).exp();
+    let fade = crate::scalar::exp(u_rel * -3.0);
     let mut d = h.damping;
     d[0] *= fade;
     d[1] *= fade;

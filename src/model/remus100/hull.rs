@@ -126,7 +126,7 @@ impl<T: Scalar> Hull<T> {
         let e = (one - (b / a) * (b / a)).sqrt();
         let e2 = e * e;
         let e3 = e2 * e;
-        let log = ((one + e) / (one - e)).ln();
+        let log = crate::scalar::ln((one + e) / (one - e));
         let alpha_0 = (one - e2) * two / e3 * (log * 0.5 - e);
         let beta_0 = one / e2 - (one - e2) / (e3 * two) * log;
         let k1 = alpha_0 / (two - alpha_0);
