@@ -716,8 +716,8 @@ impl Case {
                 line: None,
                 path: "vehicle".into(),
                 message: format!(
-                    "this case flies {}: this part of invsim (the inverse FMU, sensitivity \
-                     models and pairing) runs NPS AUV II cases only so far",
+                    "this case flies {}: this call takes NPS AUV II cases (Case::inverter_for \
+                     and sensitivity_of take a case of any vehicle)",
                     self.file.vehicle.title()
                 ),
             });
