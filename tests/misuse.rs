@@ -51,12 +51,15 @@ fn reach(kind: Kind, s: St) -> Fmu {
         }
         St::StepFailed => {
             // A numerical fault: an unstable loop (inverse), a pitch past 90 deg (forward).
+            // (REMUS 100's commands are bounded and its pitch is restored: an internal step too
+            // long for its speed loop makes the fault.)
             match kind {
-                Kind::Inverse | Kind::Popup => assert_eq!(f.set_real("loop3_gain", 1e6), OK),
-                Kind::Forward => {
+                Kind::Forward | Kind::Remus => {
                     assert_eq!(f.set_real("theta", 88.5f64.to_radians()), OK);
                     assert_eq!(f.set_real("q", 0.2), OK);
                 }
+                Kind::RemusInverse => assert_eq!(f.set_real("step", 0.05), OK),
+                Kind::Inverse | Kind::Popup => assert_eq!(f.set_real("loop3_gain", 1e6), OK),
             }
             f.init();
             assert_eq!(f.exit(), OK);
@@ -64,7 +67,10 @@ fn reach(kind: Kind, s: St) -> Fmu {
         }
         St::Error => {
             // Set-up fails on an impossible parameter: the instance is in the error state.
-            assert_eq!(f.set_real("m", 0.0), OK);
+            match kind {
+                Kind::Remus | Kind::RemusInverse => assert_eq!(f.set_real("diam", 0.0), OK),
+                _ => assert_eq!(f.set_real("m", 0.0), OK),
+            }
             f.init();
             assert_eq!(f.exit(), ERROR);
         }
@@ -210,12 +216,10 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
                 fmi2GetString(c, vr.as_ptr(), n, v.as_mut_ptr())
             }
             "fmi2SetReal" => {
-                // An input: settable in the most states; its start value.
-                let vr = vars
-                    .iter()
-                    .position(|v| v.causality == Causality::Input)
-                    .unwrap();
-                fmi2SetReal(c, [vr as u32].as_ptr(), 1, [vars[vr].start.real()].as_ptr())
+                // An input (settable in the most states), else a parameter; its start value.
+                let (vr, n) = one("Real", true);
+                let v = vr.first().map_or(0.0, |&i| vars[i as usize].start.real());
+                fmi2SetReal(c, vr.as_ptr(), n, [v].as_ptr())
             }
             "fmi2SetInteger" => {
                 let (vr, n) = one("Integer", true);
@@ -297,10 +301,7 @@ unsafe fn call(f: &Fmu, function: &str, state: *mut c_void, bytes: &[u8]) -> i32
                 )
             }
             "fmi2GetRealOutputDerivatives" => {
-                let out = match k {
-                    Kind::Inverse | Kind::Popup => k.vr("n"),
-                    Kind::Forward => k.vr("u"),
-                };
+                let out = if k.forward() { k.vr("u") } else { k.vr("n") };
                 let mut d = [0.0];
                 fmi2GetRealOutputDerivatives(c, [out].as_ptr(), 1, [1].as_ptr(), d.as_mut_ptr())
             }
@@ -380,12 +381,13 @@ fn legal_outcome(kind: Kind, function: &str, s: St) -> (i32, &'static str) {
         "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => {
             (DISCARD, "is not available")
         }
-        "fmi2GetDirectionalDerivative" if kind == Kind::Forward => (ERROR, "not provided"),
-        "fmi2GetRealOutputDerivatives" if kind == Kind::Forward => (ERROR, "no output derivatives"),
+        "fmi2GetDirectionalDerivative" if kind.forward() => (ERROR, "not provided"),
+        "fmi2GetRealOutputDerivatives" if kind.forward() => (ERROR, "no output derivatives"),
         // In the error state set-up failed: there is no model to differentiate.
         "fmi2GetDirectionalDerivative" | "fmi2GetRealOutputDerivatives" if s == St::Error => {
             (ERROR, "not set up")
         }
+        "fmi2SetReal" if !probe_settable("Real") => (ERROR, "cannot be set"),
         "fmi2SetInteger" if !probe_settable("Integer") => (ERROR, "cannot be set"),
         "fmi2SetString" if !probe_settable("String") => (ERROR, "cannot be set"),
         "fmi2SetBoolean" if !probe_settable("Boolean") => (ERROR, "cannot be set"),
@@ -626,13 +628,14 @@ fn misuse_cases(kind: Kind) -> String {
             .unwrap_or_else(|| CString::new("file:///tmp").unwrap());
         // An inverse FMU exported for a case needs its resources (resources/case.json).
         let (null_res, null_needle) = match kind {
-            Kind::Inverse => (ERROR, "do not belong together"),
-            Kind::Popup => (OK, ""),
-            Kind::Forward => (OK, ""),
+            Kind::Inverse | Kind::RemusInverse => (ERROR, "do not belong together"),
+            _ => (OK, ""),
         };
         // NpsAuv offers Model Exchange; an inverse FMU does not.
         let (me_what, me_res, me_needle) = match kind {
-            Kind::Forward => ("fmi2Instantiate as Model Exchange: an instance", OK, ""),
+            Kind::Forward | Kind::Remus => {
+                ("fmi2Instantiate as Model Exchange: an instance", OK, "")
+            }
             _ => (
                 "fmi2Instantiate as Model Exchange: NULL",
                 ERROR,
@@ -914,19 +917,21 @@ fn misuse_cases(kind: Kind) -> String {
             Some(&f),
             "cannot be set in state",
         );
-        let enum_vr = vars
+        // (REMUS 100's FMUs have no enumeration.)
+        let fresh = Fmu::new(kind);
+        if let Some(enum_vr) = vars
             .iter()
             .position(|v| matches!(v.ty, VarType::Enumeration(_)))
-            .unwrap();
-        let fresh = Fmu::new(kind);
-        check_case(
-            &mut cases,
-            "fmi2SetInteger of an enumeration to an item it lacks (0)",
-            ERROR,
-            fmi2SetInteger(fresh.c, [enum_vr as u32].as_ptr(), 1, [0].as_ptr()),
-            Some(&fresh),
-            "expected an item",
-        );
+        {
+            check_case(
+                &mut cases,
+                "fmi2SetInteger of an enumeration to an item it lacks (0)",
+                ERROR,
+                fmi2SetInteger(fresh.c, [enum_vr as u32].as_ptr(), 1, [0].as_ptr()),
+                Some(&fresh),
+                "expected an item",
+            );
+        }
         assert_eq!(before, f.bytes(), "refused Set calls changed the instance");
 
         // Non-finite values to every Real input and parameter: refused, value unchanged.
@@ -1389,17 +1394,23 @@ fn faults() -> String {
 #[test]
 fn misuse_matrix() {
     let mut doc = "# Misuse matrix (generated by tests/misuse.rs; do not edit)\n\n\
-         Every FMI 2.0 function of both FMUs in every state, with valid arguments: legal calls \
+         Every FMI 2.0 function of the four FMUs (both vehicles' inverse and forward FMUs) in every state, with valid arguments: legal calls \
          succeed, illegal ones return fmi2Error, log `illegal call sequence: ...` and leave the \
          serialized instance byte for byte unchanged. Then bad arguments, FMU states and numerical \
          faults. fmi2GetTypesPlatform and fmi2GetVersion take no instance and always succeed. Neither FMU \
          has a constant variable (the variable table cannot declare one), so Set of a constant \
          cannot arise; Set of fixed parameters and of outputs after initialisation is below.\n"
         .to_string();
-    for kind in [Kind::Inverse, Kind::Forward] {
+    const KINDS: [Kind; 4] = [
+        Kind::Inverse,
+        Kind::Forward,
+        Kind::RemusInverse,
+        Kind::Remus,
+    ];
+    for kind in KINDS {
         doc.push_str(&matrix(kind));
     }
-    for kind in [Kind::Inverse, Kind::Forward] {
+    for kind in KINDS {
         doc.push_str(&misuse_cases(kind));
     }
     doc.push_str(&faults());

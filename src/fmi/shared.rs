@@ -5,7 +5,7 @@
 use super::ffi::{null_error, slice, slice_mut};
 use super::registry::{Model, OK, STATES, guarded, with};
 use crate::export::forward_fmu::ForwardFmu;
-use crate::export::inverse_fmu::InverseFmu;
+use crate::export::inverse_fmu::{InverseFmu, Remus100InverseFmu};
 use crate::export::plant_inverse_fmu::PlantInverseFmu;
 use crate::export::remus_fmu::Remus100Fmu;
 use crate::export::trivial_fmu::TrivialFmu;
@@ -69,7 +69,18 @@ pub(crate) fn new_model(
         let described = if plant {
             PlantInverseFmu::described_for(resources)
         } else {
-            InverseFmu::described_for(resources)
+            match InverseFmu::described_for(resources) {
+                // No case in the resources (or none given): the default inverse FMU of either
+                // vehicle, by its GUID.
+                Ok(d)
+                    if d.guid != guid
+                        && std::ptr::eq(d, InverseFmu::described())
+                        && guid == Remus100InverseFmu::described().guid =>
+                {
+                    Ok(Remus100InverseFmu::described())
+                }
+                other => other,
+            }
         };
         let d = match described {
             Ok(d) => d,

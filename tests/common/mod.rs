@@ -4,7 +4,7 @@
 
 use invsim::case::Case;
 use invsim::export::inverse_table::{case_text, described_for_case};
-use invsim::export::{ForwardFmu, InverseFmu};
+use invsim::export::{ForwardFmu, InverseFmu, Remus100Fmu};
 use invsim::fmi::variables::{Causality, VarDef, VarType};
 use invsim::fmi::{Component, Described};
 use invsim::fmi2::abi::*;
@@ -61,6 +61,10 @@ pub enum Kind {
     Forward,
     /// The default NpsAuvInverse (case 5.1a, the pop-up: no inputs, needs no resources).
     Popup,
+    /// REMUS 100's forward FMU.
+    Remus,
+    /// Remus100Inverse exported for [`remus_inverse_case`] (it has a reference input).
+    RemusInverse,
 }
 
 /// The case of the inverse FMU these tests drive: one with an external reference, so that it
@@ -72,16 +76,33 @@ pub fn inverse_described() -> &'static Described {
     described_for_case(&Case::load(INVERSE_CASE).unwrap()).unwrap()
 }
 
+/// REMUS 100's inverse FMU these tests drive: remus100-turn with its heading reference from
+/// outside (an input, as [`INVERSE_CASE`] has).
+pub fn remus_inverse_case() -> Case {
+    let mut case = Case::load("remus100-turn").unwrap();
+    case.file.name = "remus100-turn-guided".into();
+    case.file.loops[1].external = true;
+    case
+}
+
 /// A resources folder holding the case (as an exported FMU's), as a file URI.
 pub fn inverse_resources() -> CString {
     static URI: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
-    URI.get_or_init(write_inverse_resources).clone()
+    URI.get_or_init(|| write_resources(&Case::load(INVERSE_CASE).unwrap(), "inverse-resources"))
+        .clone()
 }
 
-fn write_inverse_resources() -> CString {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("inverse-resources");
+/// The resources of [`remus_inverse_case`]'s FMU, as a file URI.
+pub fn remus_inverse_resources() -> CString {
+    static URI: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
+    URI.get_or_init(|| write_resources(&remus_inverse_case(), "remus-inverse-resources"))
+        .clone()
+}
+
+fn write_resources(case: &Case, folder: &str) -> CString {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(folder);
     std::fs::create_dir_all(&dir).unwrap();
-    let text = case_text(&Case::load(INVERSE_CASE).unwrap());
+    let text = case_text(case);
     let file = dir.join("case.json");
     if std::fs::read_to_string(&file).ok().as_deref() != Some(text.as_str()) {
         let tmp = dir.join(format!("case.json.{}", std::process::id()));
@@ -97,6 +118,8 @@ impl Kind {
             Kind::Inverse => inverse_described(),
             Kind::Forward => ForwardFmu::described(),
             Kind::Popup => InverseFmu::described(),
+            Kind::Remus => Remus100Fmu::described(),
+            Kind::RemusInverse => described_for_case(&remus_inverse_case()).unwrap(),
         }
     }
     pub fn guid(self) -> &'static str {
@@ -107,13 +130,23 @@ impl Kind {
     }
     /// The resource location to instantiate with (NULL for the forward FMU).
     pub fn resources(self) -> Option<CString> {
-        (self == Kind::Inverse).then(inverse_resources)
+        match self {
+            Kind::Inverse => Some(inverse_resources()),
+            Kind::RemusInverse => Some(remus_inverse_resources()),
+            _ => None,
+        }
     }
     pub fn name(self) -> &'static str {
         match self {
             Kind::Inverse | Kind::Popup => "NpsAuvInverse",
             Kind::Forward => "NpsAuv",
+            Kind::Remus => "Remus100",
+            Kind::RemusInverse => "Remus100Inverse",
         }
+    }
+    /// A forward FMU (no loops: no output derivatives or directional derivatives).
+    pub fn forward(self) -> bool {
+        matches!(self, Kind::Forward | Kind::Remus)
     }
     /// Value references of every Real output.
     pub fn outputs(self) -> Vec<u32> {
