@@ -60,13 +60,16 @@ pub fn run_vehicle_case<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize
     mut watch_stability: Option<Watch>,
 ) -> Result<(InverseRun<NX, NU>, Summary), BoxError> {
     if newton && (0..NU).any(|i| case.actuator_lag(i).is_some()) {
-        // Its per-interval Newton step matches each output at the interval's end; through a
-        // lag and two integrations a command barely moves it within 0.1 s, and the iteration
-        // swings from limit to limit (measured on remus100-popup: heading off by 220 deg).
+        // Its per-interval Newton step matches each output at the interval's end: the exact
+        // inverse of the sampled vehicle, unstable through a lag (a sampled relative degree of
+        // three has a zero near -2.9 at 0.1 s; measured on remus100-popup: commands swinging
+        // from limit to limit, heading off by 220 deg).
         return Err(format!(
             "--method newton: the Newton inverse does not take actuator lags, and {} has them \
-             (its commands reach the outputs through the lags within an output interval too \
-             weakly to solve for); the feedback method cancels them (docs/remus100.md)",
+             (held over each output interval, its commands reach the heading and pitch through \
+             three integrations, and matching them exactly at each interval's end makes the \
+             commands grow by about 2.9 times per interval with alternating sign); the feedback \
+             method cancels the lags (docs/remus100.md, section 4)",
             case.file.vehicle.title()
         )
         .into());

@@ -178,7 +178,7 @@ def test_a_slider_moves_the_plots_and_the_summary(site, browser, tmp_path):
     assert changed[4] and changed[5], changed  # the pitch loop's panels redrawn
     # A screenshot that is not blank: many pixels differ from their neighbours.
     png = browser.get_screenshot_as_png()
-    (WEB / "screenshot.png").write_bytes(png)  # for people to look at
+    (WEB.parent / "explorer-screenshot.png").write_bytes(png)  # for people to look at
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
     raw = zlib.decompress(b"".join(chunks(png, b"IDAT")))
     busy = sum(1 for b in raw[::7] if b) / len(raw[::7])
@@ -274,3 +274,8 @@ def test_the_vehicle_picker_flies_remus100_as_the_cli_does(site, browser, tmp_pa
         cli_summary(tmp_path, "remus100-turn-current", "current_speed=0.3"))
     assert page["actuators"]["delta_r_actual"]["max"] > 0
     assert console_errors(browser) == []
+
+
+def test_the_served_folder_holds_the_page_and_nothing_else():
+    # scripts/web's output is served as it is: no build artifacts, no test leftovers.
+    assert sorted(p.name for p in WEB.iterdir()) == ["explorer.js", "index.html", "invsim.wasm"]
