@@ -207,8 +207,10 @@ fn required(case: &str, output: usize, t: f64) -> f64 {
 ///   of the paper's cases, first column), wide because our model differs in detail from the authors'; the band's
 ///   width is given with each figure.
 /// - `pin(...)`: a regression pin on invsim's own figure, as the README's table of the paper's
-///   cases prints it (to its last printed digit), which an independent implementation of the same
-///   specification also gave; it fails on any change of the model, the method or the cases.
+///   cases prints it (to its last printed digit); it fails on any change of the model, the method
+///   or the cases. The same figures, recomputed from each case's inverse solution replayed through
+///   the independent NumPy model (tests/independent/replay_cases.py, run by
+///   tests/python/test_replay_cases.py), agree to that digit.
 fn paper(what: &str, value: f64, lo: f64, hi: f64) {
     assert!(
         (lo..=hi).contains(&value),
