@@ -1,10 +1,12 @@
 //! The forward model against an implementation that is not this crate.
 //!
 //! Origin: tests/independent/npsauv_reference.py, a NumPy implementation of the NPS AUV II written
-//! from docs/model.md alone (no code shared with or read from src/), ran the four manoeuvres of
+//! from docs/model.md alone (no code shared with or read from src/), ran the eight manoeuvres of
 //! tests/independent/manoeuvres.json (a straight run from rest, a stern-plane step, a rudder turn
-//! with bow planes, buoyancy and propeller changes and a saturated rudder, and a turn with the
-//! original propulsion and the MSS mass matrix) with RK4 at h = 0.01 s and wrote the 12 states
+//! with bow planes, buoyancy and propeller changes and a saturated rudder, a turn with the
+//! original propulsion and the MSS mass matrix, a reversed propeller, off-centre gravity and
+//! buoyancy, rate limits and dead zones on three actuators, and a turn in a current) with RK4 at
+//! h = 0.01 s and wrote the 12 states
 //! every 0.1 s to the CSVs beside it. tests/python/test_independent.py checks that the script
 //! still writes exactly these files.
 //!
@@ -61,6 +63,11 @@ fn crate_run(m: &Value, x0: [f64; 12], extra: &[(&str, &str)]) -> Vec<(f64, [f64
     for key in ["propulsion", "mass_matrix"] {
         if let Some(s) = m[key].as_str() {
             config.set(key, s).unwrap();
+        }
+    }
+    if let Some(settings) = m["settings"].as_object() {
+        for (k, v) in settings {
+            config.set_number(k, v.as_f64().unwrap()).unwrap();
         }
     }
     for (k, v) in extra {
@@ -130,7 +137,7 @@ fn worst(reference: &[(f64, [f64; 12])], ours: &[(f64, [f64; 12])]) -> [(f64, f6
 #[test]
 fn forward_runs_equal_the_independent_implementation() {
     let all = manoeuvres();
-    assert!(all.len() >= 4, "four manoeuvres in manoeuvres.json");
+    assert!(all.len() >= 8, "eight manoeuvres in manoeuvres.json");
     let mut failures = Vec::new();
     for m in &all {
         let name = m["name"].as_str().unwrap();
@@ -181,6 +188,23 @@ fn the_reference_manoeuvres_excite_the_model() {
     assert!(r18.1[9].abs() > 1e-3 && r18.1[1].abs() > 1e-2);
     let (_, x) = last("original-propulsion-turn");
     assert!(x[7].abs() > 5.0, "y {}", x[7]);
+    // The reversed propeller (-450 rpm from 3 s) brakes the vehicle by over 1 m/s.
+    let u_min = reference("reversed-propeller")
+        .iter()
+        .map(|r| r.1[0])
+        .fold(f64::INFINITY, f64::min);
+    assert!(u_min < 2.7, "u min {u_min}");
+    // The off-centre gravity and buoyancy roll and pitch the vehicle at rest on its trim.
+    let r1 = reference("off-centre-turn")[10].1;
+    assert!(r1[9].abs() > 1e-6 && r1[10].abs() > 1e-6, "{r1:?}");
+    // The rate-limited rudder takes 3 s to its 15 deg (5 deg/s, less its 2 deg dead zone).
+    let rl = reference("rate-limits-and-dead-zones");
+    let r_at = |t: f64| rl.iter().find(|r| (r.0 - t).abs() < 1e-9).unwrap().1[5];
+    assert!(r_at(3.0).abs() < r_at(6.0).abs(), "yaw rate grows as the rudder ramps");
+    // The current (0.8 m/s towards 60 deg) carries the vehicle east while the rudder turns it
+    // to port, west.
+    let (_, x) = last("current-turn");
+    assert!(x[7] > 1.0, "y {}", x[7]);
 }
 
 /// The comparison has teeth: Zw 20 % larger in the crate fails it by orders of magnitude.

@@ -81,9 +81,9 @@ def skew(a):
     return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
 
 
-def mass_matrix(c):
+def mass_matrix(c, rg=(XG, YG, ZG)):
     r3 = RHO * L**3 / 2.0
-    rg = np.array([XG, YG, ZG])
+    rg = np.array(rg)
     ig = np.array([[IX, -IXY, -IXZ], [-IXY, IY, -IYZ], [-IXZ, -IYZ, IZ]])
     m_rb = np.zeros((6, 6))
     m_rb[:3, :3] = MASS * np.eye(3)
@@ -105,14 +105,46 @@ def matlab_sign(v):
     return 1.0 if v > 0 else (-1.0 if v < 0 else 0.0)
 
 
-class Model:
-    """The derivative f(x, u) of section 6 to 8 for one set of coefficients and options."""
+INPUTS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 
-    def __init__(self, coefficients=None, propulsion="bilinear", mass="exact"):
+
+class Model:
+    """The derivative f(x, u) of section 6 to 8 for one set of coefficients and options.
+
+    `settings` (SI): the centres of gravity and buoyancy (xG, yG, zG, xB, yB, zB), the current
+    (current_speed, current_direction: where the water flows to, from north) and the actuators'
+    rate limits and dead zones (<input>_rate_max, <input>_dead_zone), as docs/model.md names them.
+    """
+
+    def __init__(self, coefficients=None, propulsion="bilinear", mass="exact", settings=None):
         self.c = dict(C)
         self.c.update(coefficients or {})
         self.propulsion = propulsion
-        self.minv = MSS_MINV if mass == "mss" else np.linalg.inv(mass_matrix(self.c))
+        s = dict(settings or {})
+        self.xg, self.yg, self.zg = s.pop("xG", XG), s.pop("yG", YG), s.pop("zG", ZG)
+        self.xb, self.yb, self.zb = s.pop("xB", XB), s.pop("yB", YB), s.pop("zB", ZB)
+        self.current = (s.pop("current_speed", 0.0), s.pop("current_direction", 0.0))
+        self.rate_max = [s.pop(f"{n}_rate_max", 0.0) for n in INPUTS]
+        self.dead_zone = [s.pop(f"{n}_dead_zone", 0.0) for n in INPUTS]
+        if s:
+            raise ValueError(f"settings unknown to this model: {sorted(s)}")
+        rg = (self.xg, self.yg, self.zg)
+        self.minv = MSS_MINV if mass == "mss" else np.linalg.inv(mass_matrix(self.c, rg))
+
+    def shape(self, cmd, start, h):
+        """The applied inputs of one RK4 step of length h for the commands `cmd` (section 1):
+        each through its dead zone, its rate limit against `start` (the applied value at the
+        step's start; None: no limit, the run's first step) and its amplitude limit."""
+        out = []
+        for i, c in enumerate(cmd):
+            d = self.dead_zone[i]
+            if d > 0.0:
+                c = 0.0 if abs(c) <= d else c - math.copysign(d, c)
+            rate = self.rate_max[i]
+            if rate > 0.0 and start is not None:
+                c = min(max(c, start[i] - rate * h), start[i] + rate * h)
+            out.append(c)
+        return self.saturate(out)
 
     def saturate(self, cmd):
         dr, ds, dbp, dbs, n, b = cmd
@@ -121,7 +153,37 @@ class Model:
                 clip(dbs, DELTA_MAX), clip(n, N_MAX), b)
 
     def derivative(self, x, cmd):
+        """dx/dt: the body accelerations at the velocity relative to the water (section 5 of
+        docs/remus100.md for the current), plus the turning current's Dnu_c; the kinematics of
+        the velocity over the ground."""
+        speed, direction = self.current
+        if speed == 0.0:
+            acc = self.accelerations(x, cmd)
+        else:
+            psi, r = x[11], x[5]
+            uc, vc = speed * math.cos(direction - psi), speed * math.sin(direction - psi)
+            xr = np.array(x, dtype=float)
+            xr[0] -= uc
+            xr[1] -= vc
+            acc = self.accelerations(xr, cmd)
+            acc[0] += r * vc
+            acc[1] -= r * uc
+        u, v, w, p, q, r, _, _, _, phi, theta, psi = x
+        cph, sph = math.cos(phi), math.sin(phi)
+        cth, sth = math.cos(theta), math.sin(theta)
+        cps, sps = math.cos(psi), math.sin(psi)
+        tth = math.tan(theta)
+        dxe = cps * cth * u + (cps * sth * sph - sps * cph) * v + (sps * sph + cps * cph * sth) * w
+        dye = sps * cth * u + (cph * cps + sph * sth * sps) * v + (cph * sth * sps - cps * sph) * w
+        dze = -sth * u + cth * sph * v + cph * cth * w
+        dphi = p + sph * tth * q + cph * tth * r
+        dtheta = cph * q - sph * r
+        dpsi = sph / cth * q + cph / cth * r
+        return np.concatenate([acc, [dxe, dye, dze, dphi, dtheta, dpsi]])
+
+    def accelerations(self, x, cmd):
         c = self.c
+        XG, YG, ZG, XB, YB, ZB = self.xg, self.yg, self.zg, self.xb, self.yb, self.zb
         u, v, w, p, q, r, _, _, _, phi, theta, psi = x
         dr, ds, dbp, dbs, n, b = self.saturate(cmd)
         r2, r3, r4, r5 = (RHO * L**k / 2.0 for k in (2, 3, 4, 5))
@@ -208,17 +270,7 @@ class Model:
               + (YG * W - YB * B) * sth + (IX - IY) * p * q + (p**2 - q**2) * IXY + IYZ * p * r
               - IXZ * q * r - m * (XG * (u * r - w * p) - YG * (w * q - v * r)) + tau6 - RHO / 2.0 * cn)
 
-        acc = self.minv @ np.array([fx, fy, fz, fk, fm, fn])
-
-        cps, sps = math.cos(psi), math.sin(psi)
-        tth = math.tan(theta)
-        dxe = cps * cth * u + (cps * sth * sph - sps * cph) * v + (sps * sph + cps * cph * sth) * w
-        dye = sps * cth * u + (cph * cps + sph * sth * sps) * v + (cph * sth * sps - cps * sph) * w
-        dze = -sth * u + cth * sph * v + cph * cth * w
-        dphi = p + sph * tth * q + cph * tth * r
-        dtheta = cph * q - sph * r
-        dpsi = sph / cth * q + cph / cth * r
-        return np.concatenate([acc, [dxe, dye, dze, dphi, dtheta, dpsi]])
+        return self.minv @ np.array([fx, fy, fz, fk, fm, fn])
 
 
 def command_at(rows, t):
@@ -229,6 +281,16 @@ def command_at(rows, t):
             current = row
     _, dr, ds, dbp, dbs, n_rpm, b = current
     return (dr * DEG, ds * DEG, dbp * DEG, dbs * DEG, n_rpm * RPM, b)
+
+
+def setting_value(v):
+    """A manoeuvre's setting: SI, or a string ending in deg, deg/s or rpm."""
+    if isinstance(v, str):
+        for suffix, f in (("deg/s", DEG), ("deg", DEG), ("rpm", RPM)):
+            if v.endswith(suffix):
+                return float(v[: -len(suffix)]) * f
+        return float(v)
+    return float(v)
 
 
 def initial_state(spec, model):
@@ -246,15 +308,18 @@ def initial_state(spec, model):
 
 def run(spec, coefficients=None):
     """(times, states) every `interval` s of one manoeuvre of manoeuvres.json."""
-    model = Model(coefficients, spec.get("propulsion", "bilinear"), spec.get("mass_matrix", "exact"))
+    model = Model(coefficients, spec.get("propulsion", "bilinear"), spec.get("mass_matrix", "exact"),
+                  {k: setting_value(v) for k, v in spec.get("settings", {}).items()})
     h, interval, stop = 0.01, 0.1, spec["stop"]
     per_row = round(interval / h)
     steps = round(stop / h)
     x = initial_state(spec, model)
     times, states = [0.0], [x.copy()]
+    start = None
     for k in range(steps):
         t = k * h
-        cmd = command_at(spec["inputs"], t)
+        cmd = model.shape(command_at(spec["inputs"], t), start, h)
+        start = cmd
         k1 = model.derivative(x, cmd)
         k2 = model.derivative(x + h / 2 * k1, cmd)
         k3 = model.derivative(x + h / 2 * k2, cmd)
