@@ -200,7 +200,10 @@ fn the_reference_manoeuvres_excite_the_model() {
     // The rate-limited rudder takes 3 s to its 15 deg (5 deg/s, less its 2 deg dead zone).
     let rl = reference("rate-limits-and-dead-zones");
     let r_at = |t: f64| rl.iter().find(|r| (r.0 - t).abs() < 1e-9).unwrap().1[5];
-    assert!(r_at(3.0).abs() < r_at(6.0).abs(), "yaw rate grows as the rudder ramps");
+    assert!(
+        r_at(3.0).abs() < r_at(6.0).abs(),
+        "yaw rate grows as the rudder ramps"
+    );
     // The current (0.8 m/s towards 60 deg) carries the vehicle east while the rudder turns it
     // to port, west.
     let (_, x) = last("current-turn");
