@@ -376,7 +376,8 @@ fn time_settings_are_checked_where_the_user_gave_them() {
         assert!(!stderr.contains("tip:"), "{args:?}: {stderr}");
         assert!(stderr.contains("-1"), "{args:?}: {stderr}");
     }
-    let (_, _, stderr) = invsim(&["inverse", "paper-5.1a", "--step", "-1"]);
+    let (code, _, stderr) = invsim(&["inverse", "paper-5.1a", "--step", "-1"]);
+    assert_eq!(code, 2, "{stderr}");
     assert!(
         stderr.contains("step = -1: expected a finite number of seconds > 0"),
         "{stderr}"
@@ -385,9 +386,11 @@ fn time_settings_are_checked_where_the_user_gave_them() {
 
 #[test]
 fn help_says_what_the_commands_take_and_make() {
-    let (_, cosim, _) = invsim(&["cosim", "--help"]);
+    let (code, cosim, _) = invsim(&["cosim", "--help"]);
+    assert_eq!(code, 0);
     assert!(cosim.contains("JSON system file"), "{cosim}");
-    let (_, top, _) = invsim(&["--help"]);
+    let (code, top, _) = invsim(&["--help"]);
+    assert_eq!(code, 0);
     assert!(!top.contains("every platform's binary"), "{top}");
     assert!(top.contains("scripts/cross-build"), "{top}");
 }
@@ -812,7 +815,7 @@ fn the_stability_warning_looks_along_the_run_not_only_at_the_start() {
         "{err}"
     );
     // So do the run's settings.
-    let (_, _, err) = invsim(&[
+    let (code, _, err) = invsim(&[
         "inverse",
         "paper-5.1a",
         "--set",
@@ -821,10 +824,13 @@ fn the_stability_warning_looks_along_the_run_not_only_at_the_start() {
         "loop1_value=3",
         "-q",
     ]);
+    // (The warning comes before the run's own error: it diverges a second later.)
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("the closed loop became unstable"), "{err}");
     let cmd = "invsim analyse paper-5.1a --set loop3_peak=70deg --set loop1_value=3 --at ";
     let at = err.find(cmd).unwrap_or_else(|| panic!("{err}")) + cmd.len();
     let t: String = err[at..].chars().take_while(|c| *c != '`').collect();
-    let (_, out, _) = invsim(&[
+    let (code, out, _) = invsim(&[
         "analyse",
         "paper-5.1a",
         "--set",
@@ -834,6 +840,7 @@ fn the_stability_warning_looks_along_the_run_not_only_at_the_start() {
         "--at",
         &t,
     ]);
+    assert_eq!(code, 0);
     assert!(out.contains("UNSTABLE"), "{out}");
     // At the paper's step: no warning.
     let (code, _, err) = invsim(&["inverse", "paper-5.1a", "-q"]);

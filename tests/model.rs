@@ -126,15 +126,21 @@ fn actuators_clip_dead_zone_and_rate_limit() {
 #[test]
 fn model_clips_nothing_itself_but_the_forward_run_does() {
     // The derivative takes applied inputs; saturation happens in the actuators (tested above) and
-    // a forward run applies it before the model sees the input (tests/forward.rs).
+    // a forward run applies it before the model sees the input (tests/forward.rs). Both rudder
+    // angles lie beyond the 20 deg limit (0.35 rad): a model that clipped them would give the
+    // same derivative twice.
     let model = AuvConfig::default().build().unwrap();
     let a = model
-        .derivative(&state(2.0), &input(0.3, 0.0, 1000.0))
+        .derivative(&state(2.0), &input(0.5, 0.0, 1000.0))
         .unwrap();
     let b = model
-        .derivative(&state(2.0), &input(0.2, 0.0, 1000.0))
+        .derivative(&state(2.0), &input(0.4, 0.0, 1000.0))
         .unwrap();
-    assert!(a[5] != b[5]);
+    assert!(a[5] != b[5], "the model clipped the rudder: {a} {b}");
+    // And the forward run does clip them: the same trajectory from either.
+    let (ra, rb) = (input(0.5, 0.0, 1000.0), input(0.4, 0.0, 1000.0));
+    let act = AuvConfig::default().actuators;
+    assert_eq!(act.shape(&ra, None, 0.01).0, act.shape(&rb, None, 0.01).0);
 }
 
 #[test]

@@ -24,7 +24,8 @@ WEB = Path(os.environ.get("INVSIM_WEB_DIR", ROOT / "target" / "web")).resolve()
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
 
-webdriver = pytest.importorskip("selenium.webdriver")
+# (Imported plainly: a missing selenium fails the run, it does not collect zero tests.)
+from selenium import webdriver  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import Select  # noqa: E402
@@ -156,10 +157,16 @@ def test_a_slider_moves_the_plots_and_the_summary(site, browser, tmp_path):
     for _ in range(4):
         slider.send_keys(Keys.ARROW_RIGHT)  # a step of 0.5 deg each
         time.sleep(0.1)  # (a person's pace: one run each)
-    # (No polling while the page runs: a poll is script run in the page, and would be timed.)
-    time.sleep(1.0)
-    assert "loop3_peak=47deg" in browser.current_url
+    # Wait for the last move's run to be recorded (polled every 0.25 s: a poll is a script run
+    # in the page, so not too often).
+    deadline = time.time() + 30
+    while not ("loop3_peak=47deg" in browser.current_url
+               and browser.execute_script("return window.invsimTimings.length") > n):
+        assert time.time() < deadline, f"no run recorded after the moves: {browser.current_url}"
+        time.sleep(0.25)
+    time.sleep(0.25)
     timings = browser.execute_script("return window.invsimTimings")[n:]
+    assert timings, "the page recorded no timing"
     print("\nexplorer, paper-5.1a (a 60 s manoeuvre), in the page, per run of 4 slider moves: "
           "plots redrawn " + ", ".join(f"{t['ms']:.1f}" for t in timings)
           + " ms (the engine " + ", ".join(f"{t['engine_ms']:.1f}" for t in timings)

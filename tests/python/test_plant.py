@@ -136,11 +136,11 @@ def test_a_co_simulation_tank_lags_by_the_hold_and_the_predictor_corrector_remov
     case["plant"].update(kind="co-simulation", scheme="predictor-corrector")
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "osc.json", case)],
                        capture_output=True, text=True)
-    assert r.returncode != 0 and "needs canGetAndSetFMUstate" in r.stderr, r.stderr
+    assert r.returncode == 2 and "needs canGetAndSetFMUstate" in r.stderr, (r.returncode, r.stderr)
     case["plant"]["scheme"] = "sampled"
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "osc2.json", case)],
                        capture_output=True, text=True)
-    assert r.returncode != 0 and "give the loop's \"sign\"" in r.stderr, r.stderr
+    assert r.returncode == 2 and "give the loop's \"sign\"" in r.stderr, (r.returncode, r.stderr)
 
 
 def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
@@ -149,17 +149,19 @@ def test_plant_case_errors_name_the_plant_s_variables(fmus, tmp_path):
     case["loops"][0]["output"] = "level"
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "a.json", case)],
                        capture_output=True, text=True)
-    assert r.returncode != 0
+    assert r.returncode == 2, r.returncode
     assert "plant Tank: no state 'level'; its states: h" in r.stderr, r.stderr
     case = tank_case(tank, 100)
     case["plant"]["kind"] = "cosim"
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "b.json", case)],
                        capture_output=True, text=True)
+    assert r.returncode == 2, r.returncode
     assert "plant kind 'cosim': expected model-exchange or co-simulation" in r.stderr, r.stderr
     case = tank_case(str(Path(fmus["inverse"]).resolve()), 100)
     case["plant"]["kind"] = "model-exchange"
     r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "c.json", case)],
                        capture_output=True, text=True)
+    assert r.returncode == 2, r.returncode
     assert "NpsAuvInverse offers no Model Exchange" in r.stderr, r.stderr
 
 
@@ -189,6 +191,7 @@ def test_commands_that_do_not_run_plants_yet_say_so(tmp_path):
     cs["plant"]["kind"] = "co-simulation"
     r = subprocess.run([str(BIN), "export", "--case", write_case(tmp_path / "cs.json", cs),
                         "--out", str(tmp_path)], capture_output=True, text=True)
+    assert r.returncode == 2, r.returncode
     assert "inverse FMUs of co-simulation plants are not exported" in r.stderr, r.stderr
 
 
@@ -300,7 +303,7 @@ def test_analyse_predicts_the_tank_s_gain_limit_on_both_sides(tmp_path):
     for gain, ok in [(0.97 * k_max, True), (1.04 * k_max, False)]:
         r = subprocess.run([str(BIN), "inverse", case, "-q", "--set", f"loop1_gain={gain}"],
                            capture_output=True, text=True)
-        assert (r.returncode == 0) == ok, (gain, r.stderr)
+        assert r.returncode == (0 if ok else 2), (gain, r.returncode, r.stderr)
         if not ok:
             assert "the closed loop became unstable" in r.stderr, r.stderr
 
