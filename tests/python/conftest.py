@@ -218,3 +218,26 @@ def pytest_runtest_makereport(item, call):
         reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
         report.outcome = "failed"
         report.longrepr = f"skipped under INVSIM_NO_SKIP=1 (the test command allows no skip): {reason}"
+
+
+def libcosim_time_series(execution, observed):
+    """Observe Real variables over the whole run under libcosim: `observed` maps a key to
+    (slave index, value reference); returns a function that, after the run, gives each key's
+    {time [s, rounded to 1e-9]: value}."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimObserver import CosimObserver
+    obs = CosimObserver.create_time_series()
+    execution.add_observer(obs)
+    for slave, vr in observed.values():
+        assert obs.start_time_series(slave, vr, CosimVariableType.REAL)
+
+    def series(max_samples=100000):
+        out = {}
+        for key, (slave, vr) in observed.items():
+            times, _, values = obs.time_series_real_samples(slave, vr, from_step=0,
+                                                             sample_count=max_samples)
+            out[key] = {round(t / 1e9, 9): v for t, v in zip(times, values)}
+        return out
+
+    series.observer = obs
+    return series

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import CASES, run_cli
+from conftest import CASES, libcosim_time_series, run_cli
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -81,27 +81,36 @@ def test_chained_inverse_drives_forward(slave_factory, case, tmp_path):
         assert 0.05 < held["psi"] * deg < 0.3
 
 
+def assert_same_run(series, ref, names, rows):
+    """Each variable observed under libcosim equals fmpy's result at every 0.1 s row."""
+    for n in names:
+        s = series[n]
+        assert len(s) >= rows, (n, len(s))
+        scale = max(np.max(np.abs(ref[n])), 1e-12)
+        for t, v in s.items():
+            k = round(t * 10)
+            assert abs(t - k / 10) < 1e-9 and k < len(ref), (n, t)
+            assert abs(v - ref[n][k]) <= 1e-9 * scale + 1e-12, (n, t, v, ref[n][k])
+
+
 def test_libcosim_runs_the_inverse_alone_like_fmpy(fmus):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_step_size(step_size=int(0.1e9))
     inv = ex.add_local_slave(CosimLocalSlave(fmu_path=fmus["paper-5.1b"], instance_name="alone"))
     vrs = {v.name.decode(): v.reference for v in ex.slave_variables(inv)}
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(obs)
+    series = libcosim_time_series(ex, {n: (inv, vrs[n]) for n in ACTUATORS + STATES})
     assert ex.simulate_until(target_time=int(30e9))
     ref = simulate_fmu(fmus["paper-5.1b"], stop_time=30, output_interval=0.1)
-    got = obs.last_real_values(inv, [vrs[n] for n in ACTUATORS + STATES])
-    np.testing.assert_allclose(got, [ref[n][-1] for n in ACTUATORS + STATES], rtol=1e-9, atol=1e-12)
+    # The whole run, every 0.1 s, not only its end.
+    assert_same_run(series(), ref, ACTUATORS + STATES, 300)
 
 
 def test_libcosim_runs_the_inverse_alone_and_driving_the_forward_model(fmus):
     from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimSlave import CosimLocalSlave
 
@@ -118,12 +127,13 @@ def test_libcosim_runs_the_inverse_alone_and_driving_the_forward_model(fmus):
         ex.real_initial_value(fwd, vars_fwd[s], float(ref[s][0]))
     for a in ACTUATORS:
         ex.connect_real_variables(inv, vars_inv[a], fwd, vars_fwd[a])
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(obs)
+    observed = {n: (inv, vars_inv[n]) for n in ACTUATORS + STATES}
+    observed.update({"forward." + n: (fwd, vars_fwd[n]) for n in ["psi", "y"]})
+    series = libcosim_time_series(ex, observed)
     assert ex.simulate_until(target_time=int(60e9))
-    got = obs.last_real_values(inv, [vars_inv[n] for n in ACTUATORS + STATES])
-    want = [ref[n][-1] for n in ACTUATORS + STATES]
-    np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-12)
-    f = obs.last_real_values(fwd, [vars_fwd[n] for n in ["psi", "y"]])
-    assert abs(f[0] - ref["psi"][-1]) < math.radians(0.3)
-    assert abs(f[1] - ref["y"][-1]) < 0.5
+    got = series()
+    assert_same_run(got, ref, ACTUATORS + STATES, 600)
+    # The forward model, fed the held actuators, stays on the inverse run's track all along.
+    for n, tol in (("psi", math.radians(0.3)), ("y", 0.5)):
+        worst = max(abs(v - ref[n][round(t * 10)]) for t, v in got["forward." + n].items())
+        assert worst < tol, (n, worst)

@@ -99,12 +99,10 @@ def test_a_start_value_changed_changes_the_manoeuvre(fmus):
         assert_close(same[name], base[name], 1e-12, name)
 
 
-@pytest.mark.parametrize("kind", ["forward", "inverse", "paper-5.2a-guided"])
-@pytest.mark.parametrize("steps", ["ragged", "accumulated", "off-grid"])
-def test_any_legal_step_sequence_runs_to_the_end(fmus, kind, steps):
-    s = Slave(fmus[kind], f"steps-{steps}")
+def step_sequence(path, kind, steps, stop=60.0):
+    """Outputs at every communication point of one step sequence: {t: outputs}, and the names."""
+    s = Slave(path, f"steps-{steps}")
     try:
-        stop = 60.0
         s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
         if kind == "forward":
             s.set({"u": 3.0, "n": 100.0})
@@ -112,22 +110,49 @@ def test_any_legal_step_sequence_runs_to_the_end(fmus, kind, steps):
         s.fmu.exitInitializationMode()
         names = [v.name for v in s.md.modelVariables
                  if v.causality == "output" and v.type == "Real"]
-        t, k = 0.0, 0
+        t, k, out = 0.0, 0, {}
         while t < stop - 1e-9:
             if steps == "ragged":   # 0.1 s steps ragged by round-off, as fmuCheck makes them
                 h = 0.1 + (1e-13 if k % 2 else -1e-13)
             elif steps == "accumulated":
                 h = 0.12
-            else:
+            elif steps == "off-grid":
                 h = 0.07
+            else:
+                h = 0.1
             h = min(h, stop - t)
             s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             t += h
             k += 1
-            assert np.all(np.isfinite(s.get(names))), f"{kind}: a non-finite output at t = {t}"
+            y = np.array(s.get(names))
+            assert np.all(np.isfinite(y)), f"{kind}: a non-finite output at t = {t}"
+            out[t] = y
         assert abs(t - stop) < 1e-9
+        return out, names
     finally:
         s.free()
+
+
+@pytest.mark.parametrize("kind", ["forward", "inverse", "paper-5.2a-guided"])
+@pytest.mark.parametrize("steps", ["ragged", "accumulated", "off-grid"])
+def test_any_legal_step_sequence_runs_to_the_end(fmus, kind, steps):
+    # ... and gives the run of 0.1 s steps wherever the two meet (every step when ragged, every
+    # 0.6 s at 0.12 s, every 0.7 s at 0.07 s): the internal grid is start + k step whatever the
+    # communication steps are.
+    ours, names = step_sequence(fmus[kind], kind, steps)
+    grid, _ = step_sequence(fmus[kind], kind, "on-grid")
+    on_grid = {round(t * 10): y for t, y in grid.items()}
+    scale = np.maximum(np.max(np.abs(np.array(list(on_grid.values()))), axis=0), 1e-6)
+    met = 0
+    for t, y in ours.items():
+        k = round(t * 10)
+        if abs(t - k / 10) > 1e-9 or k not in on_grid:
+            continue
+        met += 1
+        bad = np.abs(y - on_grid[k]) > 1e-9 * scale
+        assert not bad.any(), f"{kind} {steps} at t = {t}: " + ", ".join(
+            f"{n} {a!r} against {b!r}" for n, a, b in zip(np.array(names)[bad], y[bad], on_grid[k][bad]))
+    assert met >= 80, (steps, met)
 
 
 def test_forward_fmu_with_an_input_signal_equals_the_cli(fmus, tmp_path):

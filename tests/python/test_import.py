@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import BIN, FMU_DIR, ROOT, read_csv, run_cli, surge_trim
+from conftest import BIN, FMU_DIR, ROOT, libcosim_time_series, read_csv, run_cli, surge_trim
 
 ACTUATORS = ["delta_r", "delta_s", "delta_bp", "delta_bs", "n", "B"]
 STATES = ["u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"]
@@ -146,27 +146,32 @@ def test_cosim_of_the_verification_system_equals_fmpy_chained(fmus, tmp_path, ho
 def test_cosim_of_the_osp_system_equals_libcosim(fmus, tmp_path):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
     log_output_level(CosimLogLevel.WARNING)
     osp = FMU_DIR / "OspSystemStructure.xml"
     ex = CosimExecution.from_osp_config_file(osp_path=str(osp))
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(obs)
-    assert ex.simulate_until(target_time=int(60e9))
     names = {}
     for i, info in enumerate(ex.slave_infos()):
         names[info.name.decode()] = (info.index,
                                      {v.name.decode(): v.reference for v in ex.slave_variables(info.index)})
     fi, fv = names["forward"]
     ii, iv = names["inverse"]
-    lib = obs.last_real_values(fi, [fv["psi"], fv["y"]]) + obs.last_real_values(ii, [iv["psi"]])
+    keys = ["forward.psi", "forward.y", "inverse.psi"]
+    series = libcosim_time_series(ex, {"forward.psi": (fi, fv["psi"]), "forward.y": (fi, fv["y"]),
+                                       "inverse.psi": (ii, iv["psi"])})
+    assert ex.simulate_until(target_time=int(60e9))
+    lib = series()
     out = tmp_path / "o.csv"
-    # libcosim holds inputs over each step: compare with the held run.
+    # libcosim holds inputs over each step: compare with the held run, over the whole run.
     run_cli("cosim", str(osp), "--hold", "--stop-time", "60", "--out", str(out),
-            "--outputs", "forward.psi,forward.y,inverse.psi")
+            "--outputs", ",".join(keys))
     mine = read_csv(out)
-    got = [mine["forward.psi"][-1], mine["forward.y"][-1], mine["inverse.psi"][-1]]
-    np.testing.assert_allclose(got, lib, rtol=1e-9, atol=1e-12)
+    rows = {round(t, 9): i for i, t in enumerate(mine["time"])}
+    for key in keys:
+        assert len(lib[key]) >= 600, (key, len(lib[key]))
+        scale = max(np.max(np.abs(mine[key])), 1e-12)
+        for t, v in lib[key].items():
+            assert t in rows, (key, t)
+            assert abs(mine[key][rows[t]] - v) <= 1e-9 * scale + 1e-12, (key, t, v)
 
 
 def test_fmpy_ssp_runner_runs_the_verification_ssp(fmus):
