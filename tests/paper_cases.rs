@@ -274,7 +274,9 @@ fn case_4_3_yaw_rate_step() {
     let n_before = r.at(49.9).u[4];
     let n_after = r.at(100.0).u[4];
     let change = (n_after - n_before).abs() / n_before * 100.0;
-    paper("steady n change [%], paper: about 0.4", change, 0.05, 1.0);
+    // (The paper's "about 0.4 %" is not this model's 0.12 %: docs/guide/inverse.md says why. No
+    // band is drawn around it; the figure is pinned, and the inverse solution replayed through
+    // the independent model by tests/independent/replay_cases.py.)
     pin("steady n change [%]", change, 0.12, 0.005);
     let ds_before = r.at(49.9).u[1];
     let ds_change = r
@@ -284,6 +286,7 @@ fn case_4_3_yaw_rate_step() {
         .map(|p| (p.1 - ds_before).abs())
         .fold(0.0, f64::max)
         * DEG;
+    // The paper's own bound, to its precision.
     paper("delta_s change [deg], paper: < 0.02", ds_change, 0.0, 0.02);
     pin("delta_s change [deg]", ds_change, 0.019, 0.0005);
     // The rudder's overshoot: at its limit for 3 steps from 50 s, then -1.0 deg at 50.1 s,
@@ -310,18 +313,14 @@ fn case_4_3_yaw_rate_step() {
             .map(|s| s.x[i].abs())
             .fold(0.0, f64::max)
     };
-    paper(
-        "replay roll [deg], paper: about 0.6",
-        max_rep(9) * DEG,
-        0.4,
-        0.8,
-    );
+    // (The paper's roll, "about 0.6 deg", is not this model's 0.54 deg at the paper's precision:
+    // pinned only. Its sway, "about 0.035 m/s", is, to the paper's last digit.)
     pin("replay roll [deg]", max_rep(9) * DEG, 0.54, 0.005);
     paper(
         "replay v [m/s], paper: about 0.035",
         max_rep(1),
-        0.025,
-        0.045,
+        0.0345,
+        0.0355,
     );
     pin("replay v [m/s]", max_rep(1), 0.035, 0.0005);
     let q_step = rep.errors[1].max_vs_inverse * DEG;
@@ -352,21 +351,13 @@ fn case_5_1b_pop_up_saturates_the_stern_plane() {
     let r = run("paper-5.1b", &[]);
     let iv = &r.run.at_limit[1];
     assert!(!iv.is_empty(), "delta_s reaches its limit");
+    // (The paper's "from about 6 s for about 10 s" is this model's at a peak of about 55 deg, not
+    // 60 (docs/guide/inverse.md): at the paper's precision 4.63 s and 15.4 s differ from it, so no
+    // band is drawn; the figures are pinned, and recomputed from the independent replay by
+    // tests/independent/replay_cases.py.)
     let first = iv[0].0;
-    paper(
-        "delta_s first at its limit [s], paper: about 6",
-        first,
-        3.5,
-        9.0,
-    );
     pin("delta_s first at its limit [s]", first, 4.63, 0.005);
     let total = r.run.time_at_limit[1];
-    paper(
-        "delta_s at its limit in all [s], paper: about 10",
-        total,
-        6.0,
-        16.0,
-    );
     pin("delta_s at its limit in all [s]", total, 15.4, 0.05);
     assert!((r.max(|s| s.u[1].abs()) * DEG - 20.0).abs() < 1e-9);
     let pitch_error = r.run.errors.iter().map(|e| e[2].abs()).fold(0.0, f64::max) * DEG;
