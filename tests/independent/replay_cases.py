@@ -23,6 +23,10 @@ when:
    or rpm), equal invsim's summary to the precision they are printed with.
 
 One line per case with its verdict; the exit code is 1 if any case fails. NumPy only.
+
+The check of the check: `--invsim-set Zw=-0.36` gives every invsim run a coefficient the
+independent models do not have, and `--requirement-delay 0.5` makes every requirement 0.5 s late;
+either fails the cases it touches, naming the output (tests/python/test_replay_cases.py).
 """
 import argparse
 import csv
@@ -94,8 +98,12 @@ def term_value(term, t):
     raise ValueError(f"reference term kind {k!r} unknown to this script")
 
 
+# The check of the check (--requirement-delay): every requirement this many seconds late.
+DELAY = 0.0
+
+
 def required(loop, t):
-    return sum(term_value(term, t) for term in loop["reference"])
+    return sum(term_value(term, t - DELAY) for term in loop["reference"])
 
 
 def read_csv(path):
@@ -161,10 +169,14 @@ class Vehicle:
         return np.array(out)
 
 
+# --invsim-set: settings given to every invsim run and not to the independent models.
+INVSIM_SETS = []
+
+
 def invsim_inverse(binary, case_arg, sets, folder, tag, interval=None):
     out, summary = folder / f"{tag}.csv", folder / f"{tag}.json"
     cmd = [binary, "inverse", case_arg, "--out", str(out), "--summary", str(summary), "-q"]
-    for s in sets:
+    for s in sets + INVSIM_SETS:
         cmd += ["--set", s]
     if interval is not None:
         cmd += ["--interval", repr(interval)]
@@ -288,7 +300,15 @@ def main():
     ap.add_argument("--invsim", default=os.environ.get("INVSIM_BIN", str(ROOT / "target" / "debug" / "invsim")),
                     help="the invsim binary (default: $INVSIM_BIN, else target/debug/invsim)")
     ap.add_argument("cases", nargs="*", help="built-in cases (default: all)")
+    ap.add_argument("--invsim-set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a --set for every invsim run only, not for the independent models (to "
+                         "show that an inverse solution of another model fails the replay)")
+    ap.add_argument("--requirement-delay", type=float, default=0.0, metavar="S",
+                    help="every requirement S seconds late (to show that the check fails)")
     args = ap.parse_args()
+    global DELAY
+    DELAY = args.requirement_delay
+    INVSIM_SETS.extend(args.invsim_set)
     names = args.cases or builtin_cases(args.invsim)
     failed = 0
     with tempfile.TemporaryDirectory(prefix="invsim-replay-") as tmp:

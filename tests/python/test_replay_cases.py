@@ -41,3 +41,20 @@ def test_a_wrong_coefficient_in_the_independent_model_fails_it():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     assert r.returncode == 1, r.stdout + r.stderr
     assert r.stdout.startswith("paper-5.1a: FAIL (") and "theta off its requirement" in r.stdout, r.stdout
+
+
+def test_an_inverse_solution_of_another_model_or_a_late_requirement_fails_it():
+    # invsim given Zw 20 % off (the independent model keeps the specification's): the pop-up's
+    # solution no longer flies the manoeuvre in the independent model.
+    r = subprocess.run([sys.executable, str(SCRIPT), "--invsim", str(BIN), "--invsim-set",
+                        "Zw=-0.36", "paper-5.1a"], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert r.stdout.startswith("paper-5.1a: FAIL (u off its requirement"), r.stdout
+    # The requirement 0.5 s late: the pop-up's pitch and the REMUS turn's heading miss it.
+    r = subprocess.run([sys.executable, str(SCRIPT), "--invsim", str(BIN), "--requirement-delay",
+                        "0.5", "paper-5.1a", "remus100-turn"], capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 1, r.stdout + r.stderr
+    lines = r.stdout.splitlines()
+    assert lines[0].startswith("paper-5.1a: FAIL (theta off its requirement"), lines
+    assert lines[1].startswith("remus100-turn: FAIL (psi off its requirement"), lines
