@@ -42,11 +42,11 @@ def quick_start_commands():
     return block_commands("README.md", START, END)
 
 
-def run(cmd, cwd, env):
+def run(cmd, cwd, env, with_stderr=False):
     r = subprocess.run(cmd, cwd=cwd, env=env, shell=True, capture_output=True, text=True,
                        timeout=1200)
     assert r.returncode == 0, f"{cmd}\n--- stdout\n{r.stdout}\n--- stderr\n{r.stderr}"
-    return r.stdout
+    return (r.stdout, r.stderr) if with_stderr else r.stdout
 
 
 @pytest.fixture(scope="module")
@@ -103,8 +103,11 @@ def test_the_quick_start_installs_runs_and_exports(clone):
 
 def test_the_demo_takes_built_in_cases_and_relative_case_files(clone):
     repo, env, _ = clone
-    out = run("scripts/demo paper-5.2a", repo, env)
+    out, err = run("scripts/demo paper-5.2a", repo, env, with_stderr=True)
     assert "wrote demo-output/paper-5.2a.csv, .json and .png" in out, out
+    # Every note once (the demo exports twice).
+    notes = [line for line in err.splitlines() if line.startswith("note:")]
+    assert len(notes) == len(set(notes)), err
     for ext in ["csv", "json", "png"]:
         assert (repo / "demo-output" / f"paper-5.2a.{ext}").stat().st_size > 0
     assert (repo / "fmu" / "NpsAuvInverse-paper-5.2a.fmu").is_file()
