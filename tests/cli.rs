@@ -1065,3 +1065,29 @@ fn the_vehicle_is_a_choice_of_forward_params_and_inverse() {
     assert_eq!(code, 2);
     assert!(err.contains("actuator lags"), "{err}");
 }
+
+/// `invsim analyse` says which damping it reports: the loop law's (0 without a rate term), and
+/// the loop's own mode, with the vehicle's damping, beside it; the two no longer read as a
+/// contradiction.
+#[test]
+fn analyse_says_which_damping_it_reports() {
+    let (code, out, err) = invsim(&["analyse", "paper-5.2a", "--at", "10"]);
+    assert_eq!(code, 0, "{err}");
+    let line = out
+        .lines()
+        .find(|l| l.contains("loop 2 (psi -> delta_r): natural frequency"))
+        .unwrap_or_else(|| panic!("{out}"));
+    assert!(line.contains("damping 0.00 from the loop law"), "{line}");
+    assert!(
+        line.contains("the vehicle's own damping comes on top"),
+        "{line}"
+    );
+    assert!(
+        line.contains("its mode -0.4432 +1.9532i above has 0.22"),
+        "{line}"
+    );
+    assert!(
+        out.contains("-0.4432 +1.9532i"),
+        "the mode is among the eigenvalues: {out}"
+    );
+}

@@ -127,9 +127,31 @@ pub fn advice_lines(case: &Case, an: &Analysis) -> Vec<String> {
             Some(m) => format!("largest stable {m:.4}"),
             None => "stable up to at least 1e4 times that".to_string(),
         };
+        // The loop law's damping treats the output as a double integrator; the closed loop's
+        // own mode (the eigenvalue this loop moves most, nearest its natural frequency) has the
+        // vehicle's damping on top: say both, or the two figures read as a contradiction.
+        let mode = an
+            .fastest
+            .iter()
+            .filter(|(e, who)| *who == Some(k) && e.im > 0.0)
+            .min_by(|a, b| {
+                (a.0.norm() - r.natural_frequency)
+                    .abs()
+                    .total_cmp(&(b.0.norm() - r.natural_frequency).abs())
+            })
+            .map_or(String::new(), |(e, _)| {
+                format!(
+                    ": its mode {:.4} {:+.4}i above has {:.2}",
+                    e.re,
+                    e.im,
+                    -e.re / e.norm()
+                )
+            });
         out.push(format!(
-            "  loop {} ({} -> {}): natural frequency {:.3} rad/s, damping {:.2} with rate gain {}; \
-             rate gain {:.4} for damping {} ({} at h = {} s; {max}; --set loop{}_rate_gain={:.4})",
+            "  loop {} ({} -> {}): natural frequency {:.3} rad/s, damping {:.2} from the loop law \
+             with rate gain {} (its output taken as a double integrator; the vehicle's own damping \
+             comes on top{mode}); rate gain {:.4} for damping {} ({} at h = {} s; {max}; --set \
+             loop{}_rate_gain={:.4})",
             k + 1,
             l.output,
             l.actuator,
