@@ -1091,3 +1091,65 @@ fn analyse_says_which_damping_it_reports() {
         "the mode is among the eigenvalues: {out}"
     );
 }
+
+/// An edited copy is known by its content, whatever its name, and a `--set` of a shaping value
+/// says so in the title: neither prints the paper's figures, which describe the original.
+#[test]
+fn edited_copies_and_shaping_sets_say_what_they_are() {
+    let d = tmpdir("edited-copy");
+    let original: serde_json::Value =
+        serde_json::from_str(invsim::case::builtin::text("paper-5.2a").unwrap()).unwrap();
+    let mut turn = original.clone();
+    turn["name"] = "turn45".into();
+    turn["loops"][1]["reference"][0]["peak"] = "-45deg".into();
+    let (edited, renamed) = (d.join("turn45.json"), d.join("same.json"));
+    fs::write(&edited, turn.to_string()).unwrap();
+    let mut same = original.clone();
+    same["name"] = "same".into();
+    fs::write(&renamed, same.to_string()).unwrap();
+    let first = |args: &[&str]| {
+        let (code, out, err) = invsim(args);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let out = first(&["inverse", edited.to_str().unwrap(), "--stop-time", "2"]);
+    assert!(
+        out.starts_with(
+            "turn45: edited copy of built-in case paper-5.2a (whose description was: Section 5.2"
+        ),
+        "{out}"
+    );
+    assert!(!out.contains("the paper reports"), "{out}");
+    // Renamed only: the same manoeuvre, its description and the paper's figures stand.
+    let out = first(&["inverse", renamed.to_str().unwrap(), "--stop-time", "2"]);
+    assert!(out.starts_with("same: Section 5.2: side-step"), "{out}");
+    assert!(out.contains("the paper reports"), "{out}");
+    let out = first(&[
+        "inverse",
+        "paper-5.1a",
+        "--set",
+        "loop3_peak=45deg",
+        "--set",
+        "loop3_duration=30",
+        "--stop-time",
+        "2",
+    ]);
+    assert!(
+        out.lines().next().unwrap().contains(
+            "peaking at 30 deg, Tm = 40 s, at 2 m/s [as set: loop3_peak=45deg, loop3_duration=30]"
+        ),
+        "{out}"
+    );
+    assert!(!out.contains("the paper reports"), "{out}");
+    // A --set that changes nothing shaping (a gain) keeps the title and the paper's figures.
+    let out = first(&[
+        "inverse",
+        "paper-5.1a",
+        "--set",
+        "loop3_gain=90",
+        "--stop-time",
+        "2",
+    ]);
+    assert!(!out.contains("[as set"), "{out}");
+    assert!(out.contains("the paper reports"), "{out}");
+}

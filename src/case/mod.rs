@@ -334,35 +334,77 @@ impl Case {
         Ok(case)
     }
 
-    /// A case file that carries a built-in case's name but not its content is the user's own
-    /// edited copy: it takes its file's name, and the built-in's description and the paper's
-    /// figures (which describe the original) give way to a note saying what it was copied from.
-    /// An unedited copy keeps the built-in's name.
+    /// A case file that carries a built-in case's name, description or paper text but not its
+    /// manoeuvre is the user's own edited copy: the built-in's description and the paper's
+    /// figures (which describe the original) give way to a note saying what it was copied from;
+    /// it keeps its own name, or takes its file's when it kept the built-in's. A copy that only
+    /// renames the built-in, or does not change it at all, stays as it is.
     fn own_copy(&mut self, text: &str, path: &Path) {
-        let Some(original) = builtin::text(&self.file.name) else {
+        let described_so = |n: &str| -> bool {
+            builtin::text(n)
+                .and_then(|t| Case::parse(t, n).ok())
+                .is_some_and(|b| {
+                    (!self.file.description.is_empty()
+                        && b.file.description == self.file.description)
+                        || (self.file.paper.is_some() && b.file.paper == self.file.paper)
+                })
+        };
+        let Some(original_name) = builtin::text(&self.file.name)
+            .map(|_| self.file.name.clone())
+            .or_else(|| {
+                builtin::NAMES
+                    .iter()
+                    .find(|n| described_so(n))
+                    .map(|n| n.to_string())
+            })
+        else {
             return;
         };
-        let same = match (
-            serde_json::from_str::<Value>(text),
-            serde_json::from_str::<Value>(original),
-        ) {
-            (Ok(a), Ok(b)) => a == b,
-            _ => false,
+        let Some(original) = builtin::text(&original_name) else {
+            return;
         };
-        if same {
+        // The same manoeuvre whatever the name: not an edited copy.
+        let without_name = |t: &str| {
+            serde_json::from_str::<Value>(t).ok().map(|mut v| {
+                if let Some(o) = v.as_object_mut() {
+                    o.remove("name");
+                }
+                v
+            })
+        };
+        if without_name(text).is_some() && without_name(text) == without_name(original) {
             return;
         }
-        let stem = path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .filter(|s| !s.is_empty() && *s != self.file.name)
-            .unwrap_or_else(|| format!("{}-edited", self.file.name));
+        if self.file.name == original_name {
+            self.file.name = path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .filter(|s| !s.is_empty() && *s != original_name)
+                .unwrap_or_else(|| format!("{original_name}-edited"));
+        }
         self.file.description = format!(
-            "edited copy of built-in case {} (whose description was: {})",
-            self.file.name, self.file.description
+            "edited copy of built-in case {original_name} (whose description was: {})",
+            self.file.description
         );
         self.file.paper = None;
-        self.file.name = stem;
+    }
+
+    /// After `--set` changed a loop's reference (a shaping value): the description says so, and
+    /// the paper's figures, which describe the manoeuvre as it was, are not printed.
+    fn note_shaping(&mut self, name: &str, text: &str) {
+        const TAG: &str = "[as set: ";
+        let item = format!("{name}={}", text.trim());
+        let d = &mut self.file.description;
+        if d.ends_with(']') && d.contains(TAG) {
+            d.pop();
+            d.push_str(&format!(", {item}]"));
+        } else {
+            if !d.is_empty() {
+                d.push(' ');
+            }
+            d.push_str(&format!("{TAG}{item}]"));
+        }
+        self.file.paper = None;
     }
 
     /// Parse case-file text (`origin` names it in messages; a table term's `file` is read
@@ -521,7 +563,13 @@ impl Case {
             return Err(self.unknown(name));
         }
         let v = crate::units::parse_value(name, text)?;
-        self.set_number(name, v)
+        let shaping = loop_setting(name).is_some_and(|(_, f)| PROFILE_FIELDS.contains(&f));
+        let before = shaping.then(|| self.file.loops.clone());
+        self.set_number(name, v)?;
+        if before.is_some_and(|b| b != self.file.loops) {
+            self.note_shaping(name, text);
+        }
+        Ok(())
     }
 
     /// Whether [`Case::set`] takes `name`.

@@ -714,6 +714,22 @@ mod tests {
         );
     }
 
+    /// A slider that changes the manoeuvre says so in the title and the description.
+    #[test]
+    fn a_shaping_setting_shows_in_the_title() {
+        let v = ask(r#"{"case": "paper-5.1a", "set": ["loop3_peak=45deg", "stop_time=5"]}"#);
+        assert_eq!(v["ok"], true, "{v}");
+        for key in ["title", "description"] {
+            assert!(
+                v[key]
+                    .as_str()
+                    .unwrap()
+                    .contains("[as set: loop3_peak=45deg]"),
+                "{key}: {v}"
+            );
+        }
+    }
+
     /// The page's two steps for one setting: the plots, then the verified run of the same
     /// solution, are what one `run` gives; a different setting is solved anew.
     #[test]
