@@ -108,6 +108,12 @@ def test_the_demo_takes_built_in_cases_and_relative_case_files(clone):
     # Every note once (the demo exports twice).
     notes = [line for line in err.splitlines() if line.startswith("note:")]
     assert len(notes) == len(set(notes)), err
+    # Its last line puts the binary on the PATH, so that the README's `invsim ...` commands run.
+    last = out.strip().splitlines()[-1]
+    binary, export = last.removeprefix("invsim is ").split("; for the README's other commands: ")
+    assert export.startswith("export PATH="), out
+    assert run(f"{export} && cd / && command -v invsim", repo, env).strip() == binary, last
+    assert "inverse" in run(f"{export} && cd / && invsim --help", repo, env)
     for ext in ["csv", "json", "png"]:
         assert (repo / "demo-output" / f"paper-5.2a.{ext}").stat().st_size > 0
     assert (repo / "fmu" / "NpsAuvInverse-paper-5.2a.fmu").is_file()
