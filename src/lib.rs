@@ -1,5 +1,5 @@
-//! invsim: inverse simulation of the NPS AUV II underwater vehicle by high-gain feedback, shipped
-//! as FMI 2.0 and FMI 3.0 co-simulation components.
+//! invsim: inverse simulation of underwater vehicles (NPS AUV II, REMUS 100 and any torpedo AUV
+//! from its dimensions) by high-gain feedback, shipped as FMI 2.0 and FMI 3.0 components.
 //!
 //! An inverse simulation finds the actuator histories (propeller speed, stern plane, rudder)
 //! that make a model follow required output histories (speed, pitch, heading), by closing one

@@ -12,7 +12,7 @@ mod sweep;
 
 use clap::{Parser, Subcommand};
 
-/// Inverse simulation of the NPS AUV II underwater vehicle (and its forward model).
+/// Inverse simulation of underwater vehicles, NPS AUV II and REMUS 100 (and their forward models).
 #[derive(Parser, Debug)]
 #[command(name = "invsim", version, about, long_about = None)]
 pub struct Cli {
@@ -26,7 +26,7 @@ enum Command {
     Forward(forward::ForwardArgs),
     /// Run an inverse simulation case: find the actuator histories that fly a manoeuvre.
     Inverse(inverse::InverseArgs),
-    /// Build the FMUs NpsAuv.fmu (Co-Simulation and Model Exchange) and NpsAuvInverse.fmu (Co-Simulation), FMI 2.0 or (--fmi 3) FMI 3.0, with this host's binary and those of the other platforms scripts/cross-build has built.
+    /// Build the FMUs NpsAuv.fmu and Remus100.fmu (Co-Simulation and Model Exchange), NpsAuvInverse.fmu and Remus100Inverse.fmu (Co-Simulation), FMI 2.0 or (--fmi 3) FMI 3.0, with this host's binary and those of the other platforms scripts/cross-build has built.
     Export(export::ExportArgs),
     /// Run any FMI 2.0 or 3.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (RK4 or Dormand-Prince, with state, time and step events), and write its outputs.
     Simulate(simulate::SimulateArgs),
