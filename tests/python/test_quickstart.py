@@ -104,7 +104,7 @@ def test_the_quick_start_installs_runs_and_exports(clone):
 def test_the_demo_takes_built_in_cases_and_relative_case_files(clone):
     repo, env, _ = clone
     out, err = run("scripts/demo paper-5.2a", repo, env, with_stderr=True)
-    assert "wrote demo-output/paper-5.2a.csv, .json and .png" in out, out
+    assert f"wrote {repo.resolve()}/demo-output/paper-5.2a.csv, .json and .png" in out, out
     # Every note once (the demo exports twice).
     notes = [line for line in err.splitlines() if line.startswith("note:")]
     assert len(notes) == len(set(notes)), err
@@ -126,7 +126,8 @@ def test_the_demo_takes_built_in_cases_and_relative_case_files(clone):
     case.pop("paper", None)
     (work / "cases" / "popup.json").write_text(json.dumps(case))
     out = run(f"{shlex.quote(str(repo / 'scripts' / 'demo'))} cases/popup.json", work, env)
-    assert "wrote demo-output/popup.csv, .json and .png" in out, out
+    # (Run from another folder, it says where it wrote: the clone's folders, as absolute paths.)
+    assert f"wrote {repo.resolve()}/demo-output/popup.csv, .json and .png, and the FMUs in {repo.resolve()}/fmu/" in out, out
     assert (repo / "demo-output" / "popup.png").stat().st_size > 0
     assert json.loads((repo / "demo-output" / "popup.json").read_text())["case"] == "my-popup"
     assert (repo / "fmu" / "NpsAuvInverse-my-popup.fmu").is_file()
