@@ -1153,3 +1153,58 @@ fn edited_copies_and_shaping_sets_say_what_they_are() {
     assert!(!out.contains("[as set"), "{out}");
     assert!(out.contains("the paper reports"), "{out}");
 }
+
+/// `--units display` writes the console's units into the CSV (deg, deg/s, rpm, each such column
+/// named with its unit); the default stays SI, as `--help` says.
+#[test]
+fn the_csv_is_si_unless_display_units_are_asked_for() {
+    let d = tmpdir("csv-units");
+    let (si, shown) = (d.join("si.csv"), d.join("display.csv"));
+    for (p, units) in [(&si, "si"), (&shown, "display")] {
+        let (code, _, err) = invsim(&[
+            "inverse",
+            "paper-5.1a",
+            "--stop-time",
+            "3",
+            "--units",
+            units,
+            "--out",
+            p.to_str().unwrap(),
+            "-q",
+        ]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let read = |p: &std::path::Path| -> (Vec<String>, Vec<Vec<f64>>) {
+        let text = fs::read_to_string(p).unwrap();
+        let mut lines = text.lines();
+        let names = lines.next().unwrap().split(',').map(String::from).collect();
+        let rows = lines
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        (names, rows)
+    };
+    let ((n1, r1), (n2, r2)) = (read(&si), read(&shown));
+    assert_eq!(n1.len(), n2.len());
+    let deg = 180.0 / std::f64::consts::PI;
+    for (j, (a, b)) in n1.iter().zip(&n2).enumerate() {
+        let factor = match (a.as_str(), b.as_str()) {
+            ("theta", "theta [deg]") | ("delta_s", "delta_s [deg]") => deg,
+            ("loop3_reference", "loop3_reference [deg]") => deg,
+            ("q", "q [deg/s]") => deg,
+            ("n", "n [rpm]") => 30.0 / std::f64::consts::PI,
+            (x, y) if x == y => 1.0,
+            (x, y) if y.starts_with(&format!("{x} [")) => continue,
+            (x, y) => panic!("column {x} became {y}"),
+        };
+        for (p, q) in r1.iter().zip(&r2) {
+            assert!(
+                (p[j] * factor - q[j]).abs() <= 1e-12 * q[j].abs().max(1.0),
+                "{a}"
+            );
+        }
+    }
+    assert!(n2.contains(&"psi [deg]".to_string()) && n2.contains(&"u".to_string()));
+    let (code, _, err) = invsim(&["inverse", "paper-5.1a", "--units", "imperial"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("imperial") && err.contains("display"), "{err}");
+}

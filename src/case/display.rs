@@ -70,3 +70,41 @@ pub fn shell_word(s: &str) -> String {
         format!("'{}'", s.replace('\'', "'\\''"))
     }
 }
+
+/// A table's columns in display units (`--units display`): each column `display` knows (a state,
+/// an input, an actuator's own position) and each loop's `loopK_reference` and `loopK_error` (by
+/// the loop's output, `loop_outputs[K-1]`) converted to deg, deg/s or rpm and named with its unit
+/// (`psi [deg]`); time and the rest (shaft loads, sensitivities) stay SI under their own names.
+/// Returns the new names; `rows` are converted in place.
+pub fn to_display_units(
+    names: &[String],
+    rows: &mut [Vec<f64>],
+    loop_outputs: &[String],
+) -> Vec<String> {
+    let of = |name: &str| -> (f64, &'static str) {
+        let looped = name
+            .strip_prefix("loop")
+            .and_then(|r| r.split_once('_'))
+            .filter(|(_, f)| *f == "reference" || *f == "error")
+            .and_then(|(k, _)| k.parse::<usize>().ok())
+            .and_then(|k| loop_outputs.get(k.wrapping_sub(1)));
+        display(looped.map_or(name, |o| o.as_str()))
+    };
+    let conv: Vec<(f64, &str)> = names.iter().map(|n| of(n)).collect();
+    for r in rows.iter_mut() {
+        for (v, (f, _)) in r.iter_mut().zip(&conv) {
+            *v *= *f;
+        }
+    }
+    names
+        .iter()
+        .zip(&conv)
+        .map(|(n, (f, u))| {
+            if *f != 1.0 && !u.is_empty() {
+                format!("{n} [{u}]")
+            } else {
+                n.clone()
+            }
+        })
+        .collect()
+}

@@ -33,6 +33,10 @@ pub struct ForwardArgs {
     /// after the 12 of the vehicle), the inputs, shaft torque, power and thrust.
     #[arg(long, value_name = "OUT.csv")]
     out: PathBuf,
+    /// The units of OUT.csv: si (the default) or display (angles in deg, their rates in deg/s,
+    /// n in rpm, each such column named with its unit: `psi [deg]`).
+    #[arg(long, value_name = "UNITS", default_value = "si", value_parser = ["si", "display"])]
+    units: String,
     /// Start time [s] (default: the first time in the input).
     #[arg(long, value_name = "T")]
     start_time: Option<f64>,
@@ -196,11 +200,11 @@ fn write_response<const NX: usize, const NU: usize>(
     outputs: &[&str],
     traj: &invsim::simulation::Trajectory<NX, NU>,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let mut names: Vec<&str> = vec!["time"];
-    names.extend(states);
-    names.extend(inputs);
-    names.extend(outputs);
-    let rows: Vec<Vec<f64>> = traj
+    let mut names: Vec<String> = vec!["time".into()];
+    names.extend(states.iter().map(|s| s.to_string()));
+    names.extend(inputs.iter().map(|s| s.to_string()));
+    names.extend(outputs.iter().map(|s| s.to_string()));
+    let mut rows: Vec<Vec<f64>> = traj
         .samples
         .iter()
         .map(|s| {
@@ -212,7 +216,11 @@ fn write_response<const NX: usize, const NU: usize>(
             r
         })
         .collect();
-    write_table(&a.out, &names, rows.iter().map(|r| r.as_slice()))?;
+    if a.units == "display" {
+        names = invsim::case::display::to_display_units(&names, &mut rows, &[]);
+    }
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    write_table(&a.out, &refs, rows.iter().map(|r| r.as_slice()))?;
     Ok(())
 }
 

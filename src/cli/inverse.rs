@@ -31,6 +31,11 @@ pub struct InverseArgs {
     /// row per swept value.
     #[arg(long, value_name = "OUT.csv")]
     out: Option<PathBuf>,
+    /// The units of OUT.csv: si (the default: rad, rad/s, m/s, rad/s for n, as the names say
+    /// nothing) or display (angles in deg, their rates in deg/s, n in rpm, as the console
+    /// prints them, each such column named with its unit: `psi [deg]`).
+    #[arg(long, value_name = "UNITS", default_value = "si", value_parser = ["si", "display"])]
+    units: String,
     /// A plot of required against achieved outputs and the actuators with their limits.
     #[arg(long, value_name = "OUT.png")]
     plot: Option<PathBuf>,
@@ -162,7 +167,7 @@ fn run_vehicle<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
         .map(|p| sensitivity_of::<V, NX, NU>(case, p.trim()))
         .collect::<Result<_, _>>()?;
     if let Some(p) = &a.out {
-        write_histories(p, case, &run, &sens)?;
+        write_histories(p, case, &run, &sens, a.units == "display")?;
     }
     if let Some(p) = &a.sensitivity_plot {
         plot_sensitivity::<V, NX, NU>(p, case, &sens)?;
@@ -272,8 +277,13 @@ fn write_histories<const NX: usize, const NU: usize>(
     case: &Case,
     run: &InverseRun<NX, NU>,
     sens: &[Sensitivity<NX, NU>],
+    display_units: bool,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let (names, rows) = history_table(case, run, sens);
+    let (mut names, mut rows) = history_table(case, run, sens);
+    if display_units {
+        let outputs: Vec<String> = case.file.loops.iter().map(|l| l.output.clone()).collect();
+        names = invsim::case::display::to_display_units(&names, &mut rows, &outputs);
+    }
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     write_table(path, &refs, rows.iter().map(|r| r.as_slice()))?;
     Ok(())
