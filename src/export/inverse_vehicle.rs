@@ -3,11 +3,10 @@
 //! the propeller command within a step. NPS AUV II (NpsAuvInverse) and REMUS 100
 //! (Remus100Inverse) implement it; inverse_fmu.rs and inverse_table.rs are written against it.
 
-use super::tables::{self, real_param};
+use super::tables;
 use crate::case::{Case, CaseVehicle};
 use crate::error::ParamError;
 use crate::fmi::variables::{EnumType, VarDef};
-use crate::model::params::Check;
 use crate::model::remus100::config::RemusConfig;
 use crate::model::remus100::{REMUS_INFO, REMUS_INPUTS, REMUS_STATES, Remus100};
 use crate::model::{AuvModel, Model};
@@ -157,27 +156,11 @@ impl InverseVehicle<REMUS_STATES, REMUS_INPUTS> for Remus100<f64> {
 
 /// REMUS 100's settings as parameters at `cfg`'s values, after the internal step.
 pub fn remus_parameters(v: &mut Vec<VarDef>, cfg: &RemusConfig, step: f64) {
-    v.push(
-        real_param(
-            "step",
-            step,
-            "s",
-            "Internal fixed RK4 step; the internal grid is start + k step, and a communication \
-             step ending off it ends with a shorter step",
-        )
-        .non_negative(),
-    );
+    v.push(tables::step_param(step));
     for p in REMUS_INFO {
-        let var = real_param(
-            p.name,
+        v.push(tables::coefficient_param(
+            p,
             cfg.coeffs.get(p.name).unwrap_or(p.default),
-            p.unit,
-            p.description,
-        );
-        v.push(match p.check {
-            Check::Finite => var,
-            Check::Positive | Check::NonNegative => var.non_negative(),
-            Check::Current => var.range(Some(0.0), Some(crate::model::params::MAX_CURRENT)),
-        });
+        ));
     }
 }

@@ -5,7 +5,7 @@ use crate::fmi::variables::{
     Causality, EnumType, Initial, ModelInfo, Value, VarDef, VarType, Variability,
 };
 use crate::model::auv::{INPUT_NAMES, INPUT_UNITS};
-use crate::model::params::{COEFF_INFO, Check};
+use crate::model::params::{COEFF_INFO, Check, ParamInfo};
 use crate::model::{AuvConfig, MassMatrixKind, Propulsion};
 use crate::units::ratio;
 
@@ -273,28 +273,34 @@ pub fn model_parameters(vars: &mut Vec<VarDef>, cfg: &AuvConfig, step: f64) {
             .non_negative(),
         );
     }
-    vars.push(
-        real_param(
-            "step",
-            step,
-            "s",
-            "Internal fixed RK4 step; the internal grid is start + k step, and a communication \
-             step ending off it ends with a shorter step",
-        )
-        .non_negative(),
-    );
+    vars.push(step_param(step));
     for p in COEFF_INFO {
-        let v = real_param(
-            p.name,
+        vars.push(coefficient_param(
+            p,
             cfg.coeffs.get(p.name).unwrap_or(p.default),
-            p.unit,
-            p.description,
-        );
-        vars.push(match p.check {
-            Check::Finite => v,
-            Check::Positive | Check::NonNegative => v.non_negative(),
-            Check::Current => v.range(Some(0.0), Some(crate::model::params::MAX_CURRENT)),
-        });
+        ));
+    }
+}
+
+/// The internal RK4 step as a parameter (every model FMU has it).
+pub fn step_param(step: f64) -> VarDef {
+    real_param(
+        "step",
+        step,
+        "s",
+        "Internal fixed RK4 step; the internal grid is start + k step, and a communication \
+         step ending off it ends with a shorter step",
+    )
+    .non_negative()
+}
+
+/// A model coefficient as a parameter at `value`, bounded as its check says.
+pub fn coefficient_param(p: &ParamInfo, value: f64) -> VarDef {
+    let v = real_param(p.name, value, p.unit, p.description);
+    match p.check {
+        Check::Finite => v,
+        Check::Positive | Check::NonNegative => v.non_negative(),
+        Check::Current => v.range(Some(0.0), Some(crate::model::params::MAX_CURRENT)),
     }
 }
 
