@@ -4,6 +4,7 @@
 use invsim::case::Case;
 use invsim::inverse::newton::newton_inverse;
 use invsim::inverse::replay;
+use invsim::model::Model;
 
 #[test]
 fn newton_meets_the_requirement_at_each_output_time_without_saturation() {
@@ -59,4 +60,112 @@ fn newton_cannot_meet_the_requirement_while_an_actuator_is_saturated() {
         .map(|(_, e)| e[2].abs())
         .fold(0.0, f64::max);
     assert!(late < 0.5f64.to_radians());
+}
+
+/// |feedback - Newton| for actuator `a` at each output time t >= `from`: the feedback's applied
+/// input averaged over the interval [t, t + dt) that Newton holds its input over (for a
+/// relative-degree-one loop the held input that meets the requirement at the interval's end is
+/// that average to second order in dt).
+fn differences(
+    fb: &invsim::inverse::InverseRun<12, 6>,
+    newton: &invsim::inverse::InverseRun<12, 6>,
+    a: usize,
+    from: f64,
+) -> Vec<(f64, f64)> {
+    let dt = newton.samples[1].t - newton.samples[0].t;
+    let mut out = Vec::new();
+    for s in newton.samples.iter().filter(|s| s.t >= from) {
+        let held: Vec<f64> = fb
+            .step_times
+            .iter()
+            .zip(&fb.step_inputs)
+            .filter(|(t, _)| **t >= s.t - 1e-9 && **t < s.t + dt - 1e-9)
+            .map(|(_, u)| u[a])
+            .collect();
+        if !held.is_empty() {
+            let mean = held.iter().sum::<f64>() / held.len() as f64;
+            out.push((s.t, (s.u[a] - mean).abs()));
+        }
+    }
+    out
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// On a straight run the two methods differ by what docs/method.md derives: the feedback flies
+/// u_ref - e with e = n / K, and the steady propeller speed is proportional to u (thrust and drag
+/// both quadratic), so n_feedback - n_newton = -(n / u) e = -n^2 / (u K).
+#[test]
+fn newton_and_feedback_differ_by_the_derived_offset_on_a_straight_run() {
+    let mut case = Case::load("paper-4.3").unwrap();
+    // The straight part: the yaw-rate step comes at 50 s.
+    case.set("stop_time", "30").unwrap();
+    let inv = case.inverter().unwrap();
+    let trim = inv.trim().unwrap();
+    let nt = newton_inverse(&inv, trim.clone()).unwrap();
+    assert!(nt.failures.is_empty());
+    let fb = inv.run_from(trim).unwrap();
+    let k = case.file.loops[0].gain;
+    for (t, d) in differences(&fb, &nt.run, 4, 1.0) {
+        let s = nt.run.samples.iter().find(|s| s.t == t).unwrap();
+        let (n, u) = (s.u[4], s.x[0]);
+        let predicted = n * n / (u * k);
+        assert!(
+            (d - predicted).abs() < 0.05 * predicted,
+            "t = {t}: |n_feedback - n_newton| = {d:.4e} rad/s, derived n^2/(u K) = {predicted:.4e}"
+        );
+    }
+}
+
+/// The feedback solution converges on Newton's as the gains grow: ten times the gains (and a
+/// tenth of the step, for RK4's stability) bring every actuator's median difference down by
+/// close to ten, on the side-step where all three loops act and nothing saturates.
+#[test]
+fn newton_and_feedback_agree_to_order_one_over_the_gain() {
+    let mut case = Case::load("paper-5.2a").unwrap();
+    case.set("stop_time", "20").unwrap();
+    let inv = case.inverter().unwrap();
+    let trim = inv.trim().unwrap();
+    let nt = newton_inverse(&inv, trim.clone()).unwrap();
+    assert!(nt.failures.is_empty());
+    let fb = inv.run_from(trim).unwrap();
+    let mut high = case.clone();
+    for l in high.file.loops.iter_mut() {
+        l.gain *= 10.0;
+    }
+    high.set("step", "0.001").unwrap();
+    let hinv = high.inverter().unwrap();
+    let fb10 = hinv.run_from(hinv.trim().unwrap()).unwrap();
+    for l in &inv.loops {
+        let a = l.actuator;
+        // From 1 s: the first second is the closed-loop trim's start, where Newton takes its
+        // steady error out in one interval.
+        let at_k = median(
+            differences(&fb, &nt.run, a, 1.0)
+                .into_iter()
+                .map(|d| d.1)
+                .collect(),
+        );
+        let at_10k = median(
+            differences(&fb10, &nt.run, a, 1.0)
+                .into_iter()
+                .map(|d| d.1)
+                .collect(),
+        );
+        let limit = inv.model.actuators().max[a];
+        println!(
+            "actuator {a}: median difference {at_k:.3e} at K, {at_10k:.3e} at 10 K (limit {limit:.3e})"
+        );
+        assert!(
+            at_k < 0.01 * limit,
+            "actuator {a}: {at_k:.3e} against a limit of {limit:.3e}"
+        );
+        assert!(
+            at_10k < at_k / 5.0,
+            "actuator {a}: {at_k:.3e} at K, {at_10k:.3e} at 10 K: not O(1/K)"
+        );
+    }
 }
