@@ -275,3 +275,32 @@ fn loading_and_unloading_the_library_loses_no_memory() {
         "memory grew by {growth} KiB over 100 load/instantiate/free/unload cycles"
     );
 }
+
+/// A Real variable without a unit of its own takes its declared type's unit and display unit
+/// (FMI 2 SimpleType, FMI 3 Float64Type): the Reference FMUs declare every unit that way, and
+/// so do invsim's own FMI 3 descriptions.
+#[test]
+fn units_come_through_declared_types_in_both_fmi_versions() {
+    use invsim::import::description::ModelDescription;
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference_fmus");
+    for version in ["fmi2", "fmi3"] {
+        let fmu = Fmu::open(Path::new(&format!("{dir}/{version}/BouncingBall.fmu"))).unwrap();
+        let v = fmu.md.variables.iter().find(|v| v.name == "v").unwrap();
+        assert_eq!(v.unit.as_deref(), Some("m/s"), "{version} BouncingBall v");
+    }
+    let ours = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/fmi3/NpsAuv.xml"
+    ))
+    .unwrap();
+    assert!(
+        !ours.contains(" unit=\"m/s\" start"),
+        "units on the variables"
+    );
+    let md = ModelDescription::parse(&ours).unwrap();
+    let theta = md.variables.iter().find(|v| v.name == "theta").unwrap();
+    assert_eq!(theta.unit.as_deref(), Some("rad"));
+    assert_eq!(theta.display_unit.as_deref(), Some("deg"));
+    let n = md.variables.iter().find(|v| v.name == "n").unwrap();
+    assert_eq!(n.display_unit.as_deref(), Some("rpm"));
+}

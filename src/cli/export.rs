@@ -43,6 +43,11 @@ pub struct ExportArgs {
     /// return; binaries under the FMI 3 platform tuples). The same library serves both.
     #[arg(long, value_name = "VERSION", default_value = "2", value_parser = ["2", "3"])]
     fmi: String,
+    /// With --fmi 3: leave the `states` and `actuators` arrays out of the description (each
+    /// value keeps its scalar variable), for masters that cannot read FMI 3 arrays (rust-fmi's
+    /// fmi-sim 0.7 asks for one value per array and is refused).
+    #[arg(long)]
+    no_arrays: bool,
 }
 
 /// libinvsim.so beside the executable, else where this executable's build put it.
@@ -198,7 +203,7 @@ fn platform_libraries(
 
 /// What the version calls the description's identity: FMI 3's instantiationToken, FMI 2's GUID.
 fn token_word(fmi: invsim::package::Fmi) -> &'static str {
-    if fmi == invsim::package::Fmi::V3 {
+    if fmi != invsim::package::Fmi::V2 {
         "instantiationToken"
     } else {
         "GUID"
@@ -206,7 +211,12 @@ fn token_word(fmi: invsim::package::Fmi) -> &'static str {
 }
 
 pub fn run(a: ExportArgs) -> Result<(), Box<dyn std::error::Error>> {
-    let fmi = if a.fmi == "3" {
+    if a.no_arrays && a.fmi != "3" {
+        return Err("--no-arrays needs --fmi 3: FMI 2.0 descriptions have no arrays".into());
+    }
+    let fmi = if a.fmi == "3" && a.no_arrays {
+        invsim::package::Fmi::V3Scalars
+    } else if a.fmi == "3" {
         invsim::package::Fmi::V3
     } else {
         invsim::package::Fmi::V2

@@ -578,11 +578,14 @@ mod catalogue {
             e.contains("A parameter that exists in the test build only"),
             "{what}: {e}"
         );
-        // FMI 2 puts the unit on the <Real> child, FMI 3 on the element itself.
+        // FMI 2 puts the unit on the <Real> child, FMI 3 on the element's declared type.
         let after = &xml[xml.find(e).unwrap()..];
         let upto = after.find("</ScalarVariable>").map_or(e.len(), |i| i);
         assert!(
-            after[..upto].contains("unit=\"m\""),
+            after[..upto].contains("unit=\"m\"")
+                || (after[..upto].contains("declaredType=\"Length\"")
+                    && xml
+                        .contains("<Float64Type name=\"Length\" quantity=\"Length\" unit=\"m\"/>")),
             "{what}: {}",
             &after[..upto]
         );

@@ -30,6 +30,63 @@ fn tag(ty: &VarType) -> &'static str {
     ty.name(crate::fmi::api::Api::Fmi3)
 }
 
+/// The physical quantity a unit measures, where it has a common name (the Float64Type's
+/// quantity, and its name when the quantity alone names it).
+fn quantity(unit: &str) -> Option<&'static str> {
+    Some(match unit {
+        "1" => "Dimensionless",
+        "m" => "Length",
+        "m2" => "Area",
+        "s" => "Time",
+        "m/s" => "Velocity",
+        "m/s2" => "Acceleration",
+        "rad" => "Angle",
+        "rad/s" => "AngularVelocity",
+        "rad/s2" => "AngularAcceleration",
+        "kg" => "Mass",
+        "kg.m2" => "MomentOfInertia",
+        "kg/m3" => "Density",
+        "N" => "Force",
+        "N/s" => "ForceRate",
+        "N.m" => "Torque",
+        "W" => "Power",
+        "J" => "Energy",
+        "1/s" => "Frequency",
+        _ => return None,
+    })
+}
+
+/// The Float64Type of a unit and display unit: one per pair, named by its quantity (or by the
+/// unit where it has no common name), with the display unit after a dot ("Angle.deg").
+/// Variables declare units through these types, as the Reference FMUs do: FMI 3 allows a unit
+/// on the variable too, but some importers (rust-fmi's) read only the type's.
+fn float_type_name(unit: &str, display: Option<&str>) -> String {
+    let base = quantity(unit).map_or_else(|| unit.to_string(), str::to_string);
+    match display {
+        Some(d) => format!("{base}.{d}"),
+        None => base,
+    }
+}
+
+/// Every (unit, display unit) pair of the Float64 variables, arrays and time, in first use order.
+fn float_types(info: &ModelInfo) -> Vec<(String, Option<&'static str>)> {
+    let mut out: Vec<(String, Option<&'static str>)> = Vec::new();
+    let mut add = |u: &str, d: Option<&'static str>| {
+        if !out.iter().any(|(ou, od)| ou == u && *od == d) {
+            out.push((u.to_string(), d));
+        }
+    };
+    for v in &info.variables {
+        if let (VarType::Real, Some(u)) = (&v.ty, &v.unit) {
+            add(u, v.display_unit);
+        }
+    }
+    if info.units.iter().any(|u| u.name == "s") {
+        add("s", None);
+    }
+    out
+}
+
 fn start_text(v: &VarDef) -> String {
     match (&v.ty, &v.start) {
         (VarType::Real, val) => fmt_real(val.real()),
@@ -41,11 +98,19 @@ fn start_text(v: &VarDef) -> String {
 
 /// The FMI 3 model description of `d`.
 pub fn model_description(d: &Described) -> String {
-    document(|emit| body(emit, d))
+    document(|emit| body(emit, d, true))
 }
 
-fn body(emit: &mut dyn FnMut(Event), d: &Described) {
+/// The description without the array variables (every value still has its scalar; time keeps
+/// its value reference), for masters that read an array as one value (rust-fmi's fmi-sim 0.7
+/// asks fmi3GetFloat64 for one value per array).
+pub fn model_description_scalars(d: &Described) -> String {
+    document(|emit| body(emit, d, false))
+}
+
+fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
     let info = &d.info;
+    let arrays = if with_arrays { &info.arrays[..] } else { &[] };
     emit(Event::Start(root(
         info,
         "3.0",
@@ -85,8 +150,22 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described) {
         unit_definitions(emit, info);
     }
 
-    if !info.enums.is_empty() {
+    let floats = float_types(info);
+    if !info.enums.is_empty() || !floats.is_empty() {
         emit(Event::Start(BytesStart::new("TypeDefinitions")));
+        for (u, d) in &floats {
+            let mut ft = BytesStart::new("Float64Type");
+            let name = float_type_name(u, *d);
+            ft.push_attribute(("name", name.as_str()));
+            if let Some(q) = quantity(u) {
+                ft.push_attribute(("quantity", q));
+            }
+            ft.push_attribute(("unit", u.as_str()));
+            if let Some(d) = d {
+                ft.push_attribute(("displayUnit", *d));
+            }
+            emit(Event::Empty(ft));
+        }
         for t in &info.enums {
             let mut st = BytesStart::new("EnumerationType");
             st.push_attribute(("name", t.name));
@@ -109,11 +188,12 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described) {
         if let VarType::Enumeration(t) = v.ty {
             e.push_attribute(("declaredType", t));
         }
-        if let Some(u) = &v.unit {
-            e.push_attribute(("unit", u.as_str()));
-        }
-        if let Some(du) = v.display_unit {
-            e.push_attribute(("displayUnit", du));
+        let declared = match (&v.ty, &v.unit) {
+            (VarType::Real, Some(u)) => Some(float_type_name(u, v.display_unit)),
+            _ => None,
+        };
+        if let Some(t) = &declared {
+            e.push_attribute(("declaredType", t.as_str()));
         }
         push_bounds(&mut e, v);
         let start = start_text(v);
@@ -135,7 +215,7 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described) {
             emit(Event::Empty(e));
         }
     }
-    for (k, a) in info.arrays.iter().enumerate() {
+    for (k, a) in arrays.iter().enumerate() {
         let first = &info.variables[a.elements[0]];
         let mut e = BytesStart::new("Float64");
         let vrs = array_vr(info, k).to_string();
@@ -146,6 +226,13 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described) {
         e.push_attribute(("variability", variability(first.variability)));
         if let Some(i) = first.initial {
             e.push_attribute(("initial", initial(i)));
+        }
+        let declared = first
+            .unit
+            .as_ref()
+            .map(|u| float_type_name(u, first.display_unit));
+        if let Some(t) = &declared {
+            e.push_attribute(("declaredType", t.as_str()));
         }
         if a.elements.iter().all(|&i| intermediate(i)) {
             e.push_attribute(("intermediateUpdate", "true"));
@@ -174,7 +261,7 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described) {
     time.push_attribute(("causality", "independent"));
     time.push_attribute(("variability", "continuous"));
     if info.units.iter().any(|u| u.name == "s") {
-        time.push_attribute(("unit", "s"));
+        time.push_attribute(("declaredType", "Time"));
     }
     emit(Event::Empty(time));
     emit(Event::End(BytesEnd::new("ModelVariables")));
@@ -188,7 +275,7 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described) {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| (i as u32, v.initial, v.depends.clone()))
         .collect();
-    for (k, a) in info.arrays.iter().enumerate() {
+    for (k, a) in arrays.iter().enumerate() {
         let first = &info.variables[a.elements[0]];
         if first.causality == Causality::Output {
             let mut deps: Vec<usize> = a

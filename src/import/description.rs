@@ -6,7 +6,7 @@
 use super::raw_description::*;
 use crate::error::ImportError;
 use serde::Deserialize;
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// A variable's type.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -242,10 +242,18 @@ impl ModelDescription {
                     .collect(),
             })
             .collect();
-        let enums: Vec<Enumeration> = raw
-            .types
-            .map(|t| t.types)
-            .unwrap_or_default()
+        let types = raw.types.map(|t| t.types).unwrap_or_default();
+        // Real types' (unit, display unit) by name: a variable naming one as its declaredType
+        // takes them where it declares none itself.
+        let real_types: BTreeMap<String, (Option<String>, Option<String>)> = types
+            .iter()
+            .filter_map(|t| {
+                t.real
+                    .as_ref()
+                    .map(|r| (t.name.clone(), (r.unit.clone(), r.display_unit.clone())))
+            })
+            .collect();
+        let enums: Vec<Enumeration> = types
             .into_iter()
             .filter_map(|t| {
                 t.enumeration.map(|e| Enumeration {
@@ -305,6 +313,18 @@ impl ModelDescription {
             }
             if causality == "input" && t.start.is_none() {
                 return Err(bad(format!("{where_}: an input needs a start value")));
+            }
+            let mut t = t;
+            if kind == Kind::Real
+                && let Some((unit, display)) =
+                    t.declared_type.as_ref().and_then(|d| real_types.get(d))
+            {
+                if t.unit.is_none() {
+                    t.unit = unit.clone();
+                }
+                if t.display_unit.is_none() {
+                    t.display_unit = display.clone();
+                }
             }
             if let Some(u) = &t.unit
                 && !units.is_empty()

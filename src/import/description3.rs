@@ -10,8 +10,8 @@
 
 use super::description::Array3;
 use super::raw_description::{
-    RawCs, RawDefault, RawEnum, RawItem, RawMd, RawMe, RawSimpleType, RawStructure, RawType,
-    RawTypes, RawUnits, RawUnknown, RawUnknowns, RawVar, RawVars,
+    RawCs, RawDefault, RawEnum, RawItem, RawMd, RawMe, RawRealType, RawSimpleType, RawStructure,
+    RawType, RawTypes, RawUnits, RawUnknown, RawUnknowns, RawVar, RawVars,
 };
 use crate::error::ImportError;
 use serde::Deserialize;
@@ -79,6 +79,18 @@ struct Named {
     _name: String,
 }
 
+/// A Float32Type or Float64Type: its unit and display unit, which the variables declaring it
+/// as their type take.
+#[derive(Deserialize, Debug)]
+struct FloatType3 {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@unit")]
+    unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    display_unit: Option<String>,
+}
+
 #[derive(Deserialize, Debug)]
 struct EnumType3 {
     #[serde(rename = "@name")]
@@ -92,8 +104,8 @@ struct EnumType3 {
 #[allow(dead_code, clippy::enum_variant_names)]
 #[derive(Deserialize, Debug)]
 enum TypeDef3 {
-    Float32Type(Named),
-    Float64Type(Named),
+    Float32Type(FloatType3),
+    Float64Type(FloatType3),
     Int8Type(Named),
     UInt8Type(Named),
     Int16Type(Named),
@@ -668,6 +680,15 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             TypeDef3::EnumerationType(e) => Some(RawSimpleType {
                 name: e.name,
                 enumeration: Some(RawEnum { items: e.items }),
+                real: None,
+            }),
+            TypeDef3::Float32Type(f) | TypeDef3::Float64Type(f) => Some(RawSimpleType {
+                name: f.name,
+                enumeration: None,
+                real: Some(RawRealType {
+                    unit: f.unit,
+                    display_unit: f.display_unit,
+                }),
             }),
             _ => None,
         })

@@ -123,6 +123,17 @@ pub(super) struct RawSimpleType {
     pub(super) name: String,
     #[serde(rename = "Enumeration")]
     pub(super) enumeration: Option<RawEnum>,
+    /// A Real type's unit and display unit (FMI 2 `<Real unit=.../>`; FMI 3's Float64Type
+    /// and Float32Type are read into the same place).
+    #[serde(rename = "Real")]
+    pub(super) real: Option<RawRealType>,
+}
+#[derive(Deserialize, Debug, Default)]
+pub(super) struct RawRealType {
+    #[serde(rename = "@unit")]
+    pub(super) unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    pub(super) display_unit: Option<String>,
 }
 #[derive(Deserialize, Debug)]
 pub(super) struct RawEnum {

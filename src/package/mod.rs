@@ -278,6 +278,8 @@ pub fn binary_name(platform: &str, id: &str) -> String {
 pub enum Fmi {
     V2,
     V3,
+    /// FMI 3.0 without the array variables (`invsim export --fmi 3 --no-arrays`).
+    V3Scalars,
 }
 
 /// The FMI 3 platform tuples of an FMI 2 platform folder (the universal macOS library serves
@@ -317,7 +319,7 @@ pub fn build_fmu_version(
         let bytes = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
         let folders: Vec<String> = match fmi {
             Fmi::V2 => vec![platform.clone()],
-            Fmi::V3 => fmi3_platforms(platform)
+            Fmi::V3 | Fmi::V3Scalars => fmi3_platforms(platform)
                 .iter()
                 .map(|s| s.to_string())
                 .collect(),
@@ -332,6 +334,7 @@ pub fn build_fmu_version(
     let xml = match fmi {
         Fmi::V2 => d.xml.clone(),
         Fmi::V3 => crate::fmi3::description::model_description(d),
+        Fmi::V3Scalars => crate::fmi3::description::model_description_scalars(d),
     };
     fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{file}.fmu"));
