@@ -151,3 +151,34 @@ fn pairing_recommends_the_papers_loops() {
     let e = pairing(&model, 3.0, 0.0, &[u, theta, psi], &inputs).unwrap_err();
     assert!(e.contains("psi"), "{e}");
 }
+
+/// A loop whose gain leaves it slower than the run gets a warning in the summary (printed by the
+/// CLI): the heading loop of 5.2a at a gain of 1e-5 answers in about 490 s, so the 60 s
+/// side-step never happens. At the paper's gain nothing is said. (A loop that loses its authority
+/// along the run, a plant that saturates its input inside, is tests/python/test_plant.py's.)
+#[test]
+fn a_loop_without_authority_is_named_in_the_summary() {
+    use invsim::case::run::run_case_with;
+    let quiet = case("paper-5.2a", &[]);
+    let (_, s) = run_case_with(&quiet, false, None).unwrap();
+    assert!(
+        !s.warnings.iter().any(|w| w.contains("authority")),
+        "{:?}",
+        s.warnings
+    );
+    let slow = case("paper-5.2a", &[("loop2_gain", "1e-5".into())]);
+    let (_, s) = run_case_with(&slow, false, None).unwrap();
+    let w: Vec<&String> = s
+        .warnings
+        .iter()
+        .filter(|w| w.contains("authority"))
+        .collect();
+    assert_eq!(w.len(), 1, "{:?}", s.warnings);
+    assert!(
+        w[0].contains("loop 2 (psi -> delta_r)") && w[0].contains("at the start"),
+        "{}",
+        w[0]
+    );
+    // The time constant 1 / sqrt(|c| K): about 490 s against the 60 s run.
+    assert!(w[0].contains("4.9"), "{}", w[0]);
+}

@@ -6,12 +6,13 @@
 use super::{Case, CaseVehicle, Vehicle};
 use crate::analysis::linear::stepper_at;
 use crate::analysis::stability::{Analysis, DEFAULT_DAMPING, analyse_for, unstable_step_at};
+use crate::inverse::authority;
 use crate::inverse::feed::Feed;
 use crate::inverse::inverter::Stepper;
 use crate::inverse::{InverseRun, Inverter, Replay, replay};
 use crate::model::AuvModel;
 use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
-use crate::report::summary::{Names, Summary, summarize};
+use crate::report::summary::{Names, Summary, authority_warnings, summarize};
 use crate::simulation::Sample;
 use std::f64::consts::PI;
 
@@ -246,6 +247,12 @@ fn summary_of<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     );
     add_figures::<V, NX, NU>(&mut summary, run);
     add_actuator_states(&mut summary, model, &inv.loops, run);
+    let duration = case.file.stop_time - case.file.start_time;
+    let mut lacking = authority::at_start(&run.trim, &inv.loops, duration);
+    lacking.extend(authority::along_run(model, &inv.loops, run));
+    summary
+        .warnings
+        .extend(authority_warnings(&lacking, &names, &inv.loops));
     if let Some(f) = failures {
         summary
             .figures

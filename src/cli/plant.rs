@@ -5,6 +5,7 @@
 use invsim::case::Case;
 use invsim::import::plant::{MAX_INPUTS, MAX_STATES, PlantInfo, leak_names};
 use invsim::import::plant_problem::{PlantProblem, plant_problem};
+use invsim::inverse::authority;
 use invsim::inverse::replay;
 use invsim::inverse::sampled::replay_stepped;
 use invsim::inverse::{InverseRun, Loop};
@@ -13,7 +14,7 @@ use invsim::model::Actuators;
 use invsim::model::Model;
 use invsim::report::plot::{Line, Panel, render};
 use invsim::report::summary::Summary;
-use invsim::report::summary::{Names, summarize};
+use invsim::report::summary::{Names, authority_warnings, summarize};
 use std::path::Path;
 use std::time::Instant;
 
@@ -43,9 +44,15 @@ pub fn plant_run(case: &Case) -> Result<PlantResult, Box<dyn std::error::Error +
     let settings = case.settings();
     let clock = Instant::now();
     // The run and both replays on the plant, whichever interface it runs through.
+    // Loops without authority: from the plant's linearisation (Model Exchange only; a
+    // Co-Simulation plant offers no derivatives to linearise).
+    let duration = case.file.stop_time - case.file.start_time;
+    let mut lacking = Vec::new();
     let (info, loops, actuators, run, rs, ri, wall, work) = match plant_problem(case)? {
         PlantProblem::ModelExchange(inv, info) => {
             let run = inv.run()?;
+            lacking = authority::at_start(&run.trim, &inv.loops, duration);
+            lacking.extend(authority::along_run(&inv.model, &inv.loops, &run));
             let wall = clock.elapsed().as_secs_f64();
             let calls = inv.model.calls();
             let rs = replay(&inv.model, &inv.loops, &run, settings, false)?;
@@ -109,6 +116,9 @@ pub fn plant_run(case: &Case) -> Result<PlantResult, Box<dyn std::error::Error +
         wall,
     );
     summary.initial_state.retain(|k, _| !k.starts_with("_pad"));
+    summary
+        .warnings
+        .extend(authority_warnings(&lacking, &names, &loops));
     Ok(PlantResult {
         info,
         loops,
@@ -157,6 +167,9 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                 a.max,
                 a.seconds_at_limit
             );
+        }
+        for w in &summary.warnings {
+            println!("  warning: {w}");
         }
         for (k, _) in loops.iter().enumerate() {
             let r = &summary.replay_interval[&format!("loop{}", k + 1)];

@@ -3,6 +3,7 @@
 //! that produce them. Knows nothing of the AUV, files or FMI.
 
 pub mod at_limit;
+pub mod authority;
 pub mod divergence;
 pub mod drive;
 pub mod feed;

@@ -258,3 +258,63 @@ pub fn swing_warnings<const NX: usize, const NU: usize>(
     }
     out
 }
+
+/// One warning per loop without authority (see [`crate::inverse::authority`]): where, how far
+/// below the trim's effect, and what to do.
+pub fn authority_warnings<const NX: usize, const NU: usize>(
+    lacking: &[crate::inverse::authority::NoAuthority],
+    names: &Names<NX, NU>,
+    loops: &[Loop],
+) -> Vec<String> {
+    use crate::inverse::authority::NoAuthority;
+    let name = |k: usize| {
+        let l = &loops[k];
+        format!(
+            "loop {} ({} -> {})",
+            k + 1,
+            names.states[l.output],
+            names.inputs[l.actuator]
+        )
+    };
+    lacking
+        .iter()
+        .map(|w| match *w {
+            NoAuthority::Slow {
+                loop_index,
+                time_constant,
+                duration,
+            } => format!(
+                "{} has next to no authority at the start: at the trim its output answers the \
+                 actuator with a time constant of {time_constant:.3e} s (1 / (|c| K)^(1/r) from \
+                 the control effectiveness c, the gain K and the relative degree r), longer than \
+                 the {duration} s run: the output cannot follow its reference; raise the gain or \
+                 pair the output with an actuator that moves it",
+                name(loop_index)
+            ),
+            NoAuthority::Lost {
+                loop_index,
+                from,
+                to,
+                ratio,
+            } => {
+                let l = &loops[loop_index];
+                let (a, y) = (names.inputs[l.actuator], names.states[l.output]);
+                let how = if ratio == 0.0 {
+                    format!("did not move {y} at all")
+                } else {
+                    format!(
+                        "moved {y} at most {ratio:.1e} times as much as at the trim the gain was \
+                         chosen for"
+                    )
+                };
+                format!(
+                    "{} has no authority from {from:.2} s to {to:.2} s: {a}, off its limits, \
+                     {how}, so the error goes unchecked while the command runs away (a plant \
+                     that saturates its input inside, an actuator past its working range); \
+                     declare the actuator's real limits or pair the output with another actuator",
+                    name(loop_index),
+                )
+            }
+        })
+        .collect()
+}

@@ -10,7 +10,7 @@
 #include "fmi2Functions.h"
 
 #define GUID "{4f1c2b7e-58a1-4c3e-9d0a-7a1e5c2b9d10}"
-enum { VR_H, VR_Q, VR_A, VR_C, VR_DH, NVARS };
+enum { VR_H, VR_Q, VR_A, VR_C, VR_DH, VR_QV, NVARS };
 
 typedef struct {
     fmi2Real r[NVARS];
@@ -26,6 +26,7 @@ static void logmsg(Tank *t, fmi2Status s, const char *msg) {
 
 static void defaults(Tank *t) {
     t->r[VR_H] = 1.0; t->r[VR_Q] = 0.5; t->r[VR_A] = 2.0; t->r[VR_C] = 0.5; t->r[VR_DH] = 0.0;
+    t->r[VR_QV] = 1e3;
     t->time = 0.0; t->initialised = 0;
 }
 
@@ -37,7 +38,9 @@ static fmi2Status deriv(Tank *t, fmi2Real h, fmi2Real *dh) {
         logmsg(t, fmi2Error, m);
         return fmi2Error;
     }
-    *dh = (t->r[VR_Q] - t->r[VR_C] * sqrt(h)) / t->r[VR_A];
+    /* The valve passes at most q_valve: beyond it the inflow stays put (no authority). */
+    fmi2Real q = t->r[VR_Q] < t->r[VR_QV] ? t->r[VR_Q] : t->r[VR_QV];
+    *dh = (q - t->r[VR_C] * sqrt(h)) / t->r[VR_A];
     return fmi2OK;
 }
 
@@ -78,7 +81,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
 }
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Real v[]) {
     Tank *t = c;
-    for (size_t i = 0; i < n; i++) { if (vr[i] >= VR_DH) { logmsg(t, fmi2Error, "bad vr"); return fmi2Error; } t->r[vr[i]] = v[i]; }
+    for (size_t i = 0; i < n; i++) { if (vr[i] == VR_DH || vr[i] >= NVARS) { logmsg(t, fmi2Error, "bad vr"); return fmi2Error; } t->r[vr[i]] = v[i]; }
     return fmi2OK;
 }
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) { (void)c; (void)vr; (void)v; return n ? fmi2Error : fmi2OK; }

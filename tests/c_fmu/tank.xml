@@ -17,6 +17,7 @@
     <ScalarVariable name="A" valueReference="2" description="Cross-section" causality="parameter" variability="fixed" initial="exact"><Real start="2.0" unit="m2" min="0.0"/></ScalarVariable>
     <ScalarVariable name="c" valueReference="3" description="Orifice coefficient (outflow c sqrt(h))" causality="parameter" variability="fixed" initial="exact"><Real start="0.5" unit="m2.5/s"/></ScalarVariable>
     <ScalarVariable name="der(h)" valueReference="4" causality="local" variability="continuous" initial="calculated"><Real unit="m/s" derivative="1"/></ScalarVariable>
+    <ScalarVariable name="q_valve" valueReference="5" description="The most inflow the valve passes (the inflow saturates inside beyond it)" causality="parameter" variability="fixed" initial="exact"><Real start="1000.0" unit="m3/s"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs><Unknown index="1" dependencies=""/></Outputs>

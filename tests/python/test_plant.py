@@ -362,3 +362,31 @@ def test_params_lists_a_plant_case_s_settings(tmp_path):
     out = run_cli("params", "--case", case)
     assert "loop1_gain" in out and "initial_h" in out, out
     assert "not exported yet" not in out
+
+
+def test_a_plant_that_saturates_its_input_inside_gets_a_no_authority_warning(tmp_path):
+    # The tank's valve passes at most q_valve: at 0.6 m3/s the fill needs more from about 17 s,
+    # the inflow past it moves nothing (1 and 50 m3/s give the same response) and the command
+    # runs away. The run ends with the level off its reference and says why, on the console and
+    # in the summary; with the valve wide open (its default) nothing is said.
+    case = tank_case(c_fmus()["Tank"], 100)
+    case["plant"]["limits"] = {"q_in": 1000}
+    quiet = tmp_path / "quiet.json"
+    r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "open.json", case),
+                        "--summary", str(quiet)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "authority" not in r.stdout, r.stdout
+    assert not json.loads(quiet.read_text())["warnings"]
+    case["parameters"] = {"q_valve": 0.6}
+    summary = tmp_path / "s.json"
+    r = subprocess.run([str(BIN), "inverse", write_case(tmp_path / "valve.json", case),
+                        "--summary", str(summary)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    line = [w for w in r.stdout.splitlines() if "authority" in w]
+    assert len(line) == 1 and line[0].startswith("  warning: loop 1 (h -> q_in) has no authority from"), r.stdout
+    assert "did not move h at all" in line[0], line[0]
+    start = float(line[0].split(" from ")[1].split(" s ")[0])
+    assert 10.0 < start < 25.0, line[0]
+    s = json.loads(summary.read_text())
+    assert any("no authority" in w for w in s["warnings"]), s["warnings"]
+    assert s["loops"]["loop1"]["max_error"] > 0.3
