@@ -182,3 +182,26 @@ fn a_loop_without_authority_is_named_in_the_summary() {
     // The time constant 1 / sqrt(|c| K): about 490 s against the 60 s run.
     assert!(w[0].contains("4.9"), "{}", w[0]);
 }
+
+/// The figure of 5.2b as `--plot` and the explorer draw it: the speed panel spans at least
+/// 0.1 m/s (the loop's 1e-4 m/s error reads as the flat line it is), and the propeller's
+/// +-1500 rpm limits, far from its 260-360 rpm, are marked at the edge instead of flattening
+/// the curve; the rudder, at its limit, has its limits drawn.
+#[test]
+fn the_figure_s_axes_keep_loop_noise_small_and_curves_readable() {
+    use invsim::case::figure::run_panels;
+    let c = case("paper-5.2b", &[]);
+    let run = c.inverter().unwrap().run().unwrap();
+    let (_, panels) = run_panels(&c, &run).unwrap();
+    let by = |title: &str| panels.iter().find(|p| p.title == title).unwrap().layout();
+    let u = by("loop 1: u required and achieved");
+    assert!(u.hi - u.lo >= 0.1, "{u:?}");
+    let n = by("loop 1: actuator n");
+    assert_eq!(n.off_scale.len(), 2, "{n:?}");
+    assert!(n.hi - n.lo < 150.0, "{n:?}");
+    let rudder = by("loop 2: actuator delta_r");
+    assert!(
+        rudder.off_scale.is_empty() && rudder.hi > 20.0,
+        "{rudder:?}"
+    );
+}

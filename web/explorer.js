@@ -304,15 +304,11 @@
     g.fillStyle = "#fff";
     g.fillRect(0, 0, w, h);
     const [L, R, T, B] = [62, 12, 22, 28];
-    let lo = Infinity, hi = -Infinity;
-    for (const line of panel.lines) {
-      for (const v of line.values) {
-        if (v !== null && Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
-      }
-    }
-    if (!(hi > lo)) { lo = (Number.isFinite(lo) ? lo : 0) - 1; hi = lo + 2; }
-    const pad = 0.05 * (hi - lo);
-    lo -= pad; hi += pad;
+    // The vertical range, the limits left off it and the overlapping lines come with the panel
+    // (the same layout as the PNG's: an axis floor per unit, limits that would flatten the
+    // curves marked at the edge instead).
+    const layout = panel.layout;
+    const lo = layout.lo, hi = layout.hi;
     const x0 = t[0], x1 = t[t.length - 1] > x0 ? t[t.length - 1] : x0 + 1;
     const X = (v) => L + ((v - x0) / (x1 - x0)) * (w - L - R);
     const Y = (v) => T + ((hi - v) / (hi - lo)) * (h - T - B);
@@ -341,11 +337,18 @@
     // Lines: limits and requirements thin, grey and dashed.
     let colour = 0;
     const legend = [];
-    for (const line of panel.lines) {
+    const offScale = [];
+    panel.lines.forEach((line, index) => {
       const style = line.secondary ? "#777" : COLOURS[colour++ % COLOURS.length];
+      if (layout.off_scale.includes(index)) {
+        offScale.push(line.values.find((v) => v !== null && Number.isFinite(v)));
+        return;
+      }
+      const over = layout.overlaps[index];
       g.strokeStyle = style;
       g.lineWidth = line.secondary ? 1 : 1.6;
-      g.setLineDash(line.secondary ? [5, 4] : []);
+      // Over an earlier line it runs on: long dashes, so the one beneath shows through.
+      g.setLineDash(line.secondary ? [5, 4] : over !== null ? [9, 6] : []);
       g.beginPath();
       let drawing = false;
       line.values.forEach((v, i) => {
@@ -355,7 +358,20 @@
       });
       g.stroke();
       g.setLineDash([]);
-      if (line.label) legend.push([line.label, style, line.secondary]);
+      const label = over !== null && line.label ? `${line.label} (dashed: on ${panel.lines[over].label})` : line.label;
+      if (label) legend.push([label, style, line.secondary]);
+    });
+    // Limits too far from the curves to draw: a mark at the edge they lie beyond.
+    g.fillStyle = "#666";
+    g.textAlign = "left";
+    g.font = "11px sans-serif";
+    let above = 0, below = 0;
+    for (const v of offScale) {
+      if (v === undefined) continue;
+      const up = v > hi;
+      const y = up ? T + 3 + 13 * above++ : h - B - 15 - 13 * below++;
+      g.textBaseline = "top";
+      g.fillText(`${up ? "\u2191" : "\u2193"} limit ${fmt(v)} (off scale)`, L + 4, y);
     }
     // Title, axis label, legend.
     g.fillStyle = "#222";

@@ -5,7 +5,7 @@ use super::Case;
 use super::display::display;
 use crate::error::ParamError;
 use crate::inverse::InverseRun;
-use crate::report::panel::{Line, Panel};
+use crate::report::panel::{Line, Panel, axis_floor};
 
 /// The panels of `invsim inverse --plot` (and of the browser explorer) with the figure's
 /// title: for each loop its output required and achieved, then its actuator with its limits and
@@ -25,16 +25,19 @@ pub fn run_panels<const NX: usize, const NU: usize>(
         panels.push(Panel {
             title: format!("loop {}: {oname} required and achieved", k + 1),
             y_label: format!("{oname} [{unit}]"),
+            min_span: axis_floor(unit),
             lines: vec![
                 Line {
                     label: "required".into(),
                     values: run.references.iter().map(|r| r[k] * f).collect(),
                     secondary: true,
+                    limit: false,
                 },
                 Line {
                     label: "achieved".into(),
                     values: run.samples.iter().map(|s| s.x[l.output] * f).collect(),
                     secondary: false,
+                    limit: false,
                 },
             ],
             ..Panel::default()
@@ -53,6 +56,7 @@ pub fn run_panels<const NX: usize, const NU: usize>(
                     .map(|s| s.x[i].clamp(-limits[l.actuator], limits[l.actuator]) * fa)
                     .collect(),
                 secondary: false,
+                limit: false,
             });
         }
         lines.push(Line {
@@ -63,6 +67,7 @@ pub fn run_panels<const NX: usize, const NU: usize>(
             },
             values: run.samples.iter().map(|s| s.u[l.actuator] * fa).collect(),
             secondary: !lines.is_empty(),
+            limit: false,
         });
         if lim.is_finite() {
             for sgn in [1.0, -1.0] {
@@ -74,6 +79,7 @@ pub fn run_panels<const NX: usize, const NU: usize>(
                     },
                     values: vec![sgn * lim; n],
                     secondary: true,
+                    limit: true,
                 });
             }
         }
@@ -82,6 +88,7 @@ pub fn run_panels<const NX: usize, const NU: usize>(
             y_label: format!("{aname} [{ua}]"),
             lines,
             shaded: run.at_limit[l.actuator].clone(),
+            min_span: axis_floor(ua),
         });
     }
     // Depth and track, where the manoeuvre moves the vehicle off its line.
@@ -96,6 +103,7 @@ pub fn run_panels<const NX: usize, const NU: usize>(
                 label: "rise (z0 - z)".into(),
                 values: rise,
                 secondary: false,
+                limit: false,
             });
         }
         if moved(&track) {
@@ -103,11 +111,13 @@ pub fn run_panels<const NX: usize, const NU: usize>(
                 label: "track offset y".into(),
                 values: track,
                 secondary: false,
+                limit: false,
             });
         }
         panels.push(Panel {
             title: "where the vehicle goes".into(),
             y_label: "[m]".into(),
+            min_span: axis_floor("m"),
             lines,
             ..Panel::default()
         });

@@ -364,6 +364,7 @@ fn plot_sensitivity<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
                     label: format!("d {a}/d {}", sv.parameter),
                     values: sv.d_inputs.iter().map(|d| d[l.actuator] * f).collect(),
                     secondary: false,
+                    limit: false,
                 }],
                 ..Panel::default()
             });

@@ -231,12 +231,14 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                     Line {
                         label: "required".into(),
                         values: run.references.iter().map(|r| r[k]).collect(),
-                        secondary: false,
+                        secondary: true,
+                        limit: false,
                     },
                     Line {
                         label: "achieved".into(),
                         values: run.samples.iter().map(|s| s.x[l.output]).collect(),
                         secondary: false,
+                        limit: false,
                     },
                 ],
                 ..Panel::default()
@@ -245,6 +247,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                 label: act.clone(),
                 values: run.samples.iter().map(|s| s.u[l.actuator]).collect(),
                 secondary: false,
+                limit: false,
             }];
             let m = actuators.max[l.actuator];
             if m.is_finite() {
@@ -253,6 +256,7 @@ pub fn run_plant(case: &Case, o: &Outputs) -> Result<(), Box<dyn std::error::Err
                         label: format!("limit {v:+}"),
                         values: vec![v; t.len()],
                         secondary: true,
+                        limit: true,
                     });
                 }
             }

@@ -549,6 +549,7 @@ pub(crate) fn sweep_grid(
                 label,
                 values: ys,
                 secondary: false,
+                limit: false,
             });
             if marks.iter().any(|v| v.is_finite()) {
                 let first = !lines.iter().any(|l: &Line| l.is_markers());
@@ -561,6 +562,7 @@ pub(crate) fn sweep_grid(
                     label,
                     values: marks,
                     secondary: true,
+                    limit: false,
                 });
             }
             let crosses: Vec<f64> = (0..x.values.len())
@@ -582,6 +584,7 @@ pub(crate) fn sweep_grid(
                     },
                     values: crosses,
                     secondary: true,
+                    limit: false,
                 });
             }
         }

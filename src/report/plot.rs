@@ -84,17 +84,9 @@ pub fn render(
     let t1 = t.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let (t0, t1) = if t0.is_finite() { (t0, t1) } else { (0.0, 1.0) };
     for (panel, area) in panels.iter().zip(areas.iter()) {
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for l in &panel.lines {
-            for v in l.values.iter().filter(|v| v.is_finite()) {
-                lo = lo.min(*v);
-                hi = hi.max(*v);
-            }
-        }
-        if !lo.is_finite() {
-            (lo, hi) = (-1.0, 1.0);
-        }
-        let pad = ((hi - lo) * 0.08).max(1e-9 * hi.abs().max(1.0)).max(1e-12);
+        let layout = panel.layout();
+        let (lo, hi) = (layout.lo, layout.hi);
+        let pad = 0.0;
         let mut chart = ChartBuilder::on(area)
             .caption(&panel.title, ("sans-serif", 16))
             .margin(8)
@@ -137,7 +129,7 @@ pub fn render(
         let order = (0..panel.lines.len())
             .filter(|&i| !panel.lines[i].secondary)
             .chain((0..panel.lines.len()).filter(|&i| panel.lines[i].secondary));
-        for i in order {
+        for i in order.filter(|i| !layout.off_scale.contains(i)) {
             let (l, style) = (&panel.lines[i], styles[i]);
             let pts: Vec<(f64, f64)> = t
                 .iter()
@@ -155,11 +147,44 @@ pub fn render(
                 chart
                     .draw_series(pts.into_iter().map(|p| Cross::new(p, 5, mark)))
                     .map_err(|e| err(&e))?;
+            } else if layout.overlaps[i].is_some() {
+                // Over an earlier line it runs on: dashed, so the one beneath shows through.
+                chart
+                    .draw_series(DashedLineSeries::new(pts, 10, 8, style))
+                    .map_err(|e| err(&e))?;
             } else {
                 chart
                     .draw_series(LineSeries::new(pts, style))
                     .map_err(|e| err(&e))?;
             }
+        }
+        // Limits too far from the curves to draw without flattening them: a mark at the edge
+        // they lie beyond.
+        let (_, ah) = area.dim_in_pixel();
+        for (n, &i) in layout.off_scale.iter().enumerate() {
+            let v = panel.lines[i]
+                .values
+                .iter()
+                .copied()
+                .find(|v| v.is_finite());
+            let Some(v) = v else { continue };
+            let above = v > hi;
+            let text = format!(
+                "{} limit {} (off scale)",
+                if above { "\u{2191}" } else { "\u{2193}" },
+                tick(v, (hi - lo).abs())
+            );
+            let y = if above {
+                34 + 14 * n as i32
+            } else {
+                ah as i32 - 48 - 14 * n as i32
+            };
+            area.draw(&Text::new(
+                text,
+                (80, y),
+                ("sans-serif", 12).into_font().color(&RGBColor(90, 90, 90)),
+            ))
+            .map_err(|e| err(&e))?;
         }
         // The legend in its own column, right of the plot: it covers no trace.
         let (aw, _) = area.dim_in_pixel();
@@ -170,8 +195,14 @@ pub fn render(
             .lines
             .iter()
             .zip(&styles)
-            .filter(|(l, _)| !l.label.is_empty() && l.label != "o" && l.label != "x")
-            .map(|(l, s)| {
+            .enumerate()
+            .filter(|(i, (l, _))| {
+                !l.label.is_empty()
+                    && l.label != "o"
+                    && l.label != "x"
+                    && !(l.limit && layout.off_scale.contains(i))
+            })
+            .map(|(i, (l, s))| {
                 let kind = if l.is_markers() {
                     'o'
                 } else if l.is_crosses() {
@@ -179,11 +210,14 @@ pub fn render(
                 } else {
                     '-'
                 };
-                let text = if kind == '-' {
+                let mut text = if kind == '-' {
                     l.label.clone()
                 } else {
                     l.label[2..].to_string()
                 };
+                if let Some(j) = layout.overlaps[i] {
+                    text = format!("{text} (dashed: on {})", panel.lines[j].label);
+                }
                 (text, *s, kind)
             })
             .collect();
