@@ -106,11 +106,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|s| s.u[histories[i].1] * deg)
             .collect(),
         secondary: false,
+        limit: false,
     };
     let limit = |v: f64| Line {
         label: format!("limit {v:+.0} deg"),
         values: vec![v; t.len()],
         secondary: true,
+        limit: true,
     };
     let panels = [
         Panel {
