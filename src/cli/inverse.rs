@@ -3,7 +3,7 @@
 
 use clap::Args;
 use invsim::analysis::sensitivity::{Sensitivity, sensitivity_of};
-pub use invsim::case::display::{display, setting_display};
+pub use invsim::case::display::display;
 use invsim::case::figure::run_panels;
 use invsim::case::history::history_table;
 pub use invsim::case::run::{run_vehicle_case, unstable_warnings};
@@ -76,15 +76,6 @@ pub struct InverseArgs {
     /// Print nothing but errors.
     #[arg(long, short)]
     quiet: bool,
-}
-
-/// A column name with its unit: `loop3_peak_deg`, `u_m_per_s`; no unit, no suffix.
-pub fn column_name(name: &str, unit: &str) -> String {
-    if unit.is_empty() {
-        name.to_string()
-    } else {
-        format!("{name}_{}", unit.replace('/', "_per_"))
-    }
 }
 
 pub fn run(a: InverseArgs) -> Result<(), Box<dyn std::error::Error>> {

@@ -1,9 +1,9 @@
 //! `invsim sweep`: a full-factorial sweep of a case over one or more settings on all cores
 //! (rayon), one row of summary figures per manoeuvre, and an envelope plot.
 
-use super::inverse::{column_name, display, setting_display};
 use clap::Args;
 use invsim::case::Case;
+use invsim::case::display::{display, setting_display};
 use invsim::case::run::case_summary;
 use invsim::error::InverseError;
 use invsim::io::csv::write_table;
@@ -43,6 +43,15 @@ pub struct SweepArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+}
+
+/// A column name with its unit: `loop3_peak_deg`, `u_m_per_s`; no unit, no suffix.
+pub fn column_name(name: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name}_{}", unit.replace('/', "_per_"))
+    }
 }
 
 /// One varied setting and its values (SI).

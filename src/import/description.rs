@@ -140,15 +140,7 @@ pub struct ModelDescription {
     pub fmi3_structural: std::collections::BTreeMap<u32, Vec<String>>,
 }
 
-/// An FMI 3 array imported as its elements.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Array3 {
-    /// Its FMI 3 type (Float64, Float32).
-    pub ty: String,
-    pub shape: Vec<usize>,
-    /// Its elements' names in row-major order (`A[1,1]`, `A[1,2]`, ...).
-    pub elements: Vec<String>,
-}
+pub use super::raw_description::Array3;
 
 fn flag(v: &Option<String>) -> bool {
     matches!(v.as_deref(), Some("true") | Some("1"))
@@ -558,5 +550,99 @@ impl ModelDescription {
                 format!(" or with a display unit {}", units.join(", "))
             }
         ))
+    }
+}
+
+/// FMI 3 descriptions through [`ModelDescription::parse`] (read by description3.rs).
+#[cfg(test)]
+mod fmi3_tests {
+    use super::ModelDescription;
+
+    /// A Co-Simulation FMI 3 description whose variables are `vars`.
+    fn md(vars: &str) -> String {
+        format!(
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="T" instantiationToken="{{1}}">
+  <CoSimulation modelIdentifier="T"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    {vars}
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#
+        )
+    }
+
+    #[test]
+    fn arrays_become_one_scalar_per_element_sized_by_their_structural_parameters() {
+        let d = ModelDescription::parse(&md(
+            r#"<UInt64 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="2"/>
+               <Float64 name="A" valueReference="2" causality="parameter" variability="fixed" start="1 2 3 4 5 6">
+                 <Dimension valueReference="1"/><Dimension start="3"/>
+               </Float64>"#,
+        ))
+        .unwrap();
+        let names: Vec<&str> = d.variables.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "time", "n", "A[1,1]", "A[1,2]", "A[1,3]", "A[2,1]", "A[2,2]", "A[2,3]"
+            ]
+        );
+        let a23 = &d.variables[7];
+        assert_eq!(d.fmi3_elements[&a23.vr], (2, 5, 6));
+        assert_eq!(
+            a23.start.as_ref().map(|s| s.to_string()).as_deref(),
+            Some("6")
+        );
+    }
+
+    #[test]
+    fn messages_name_a_variable_in_fmi3_words() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float32 name="x" valueReference="3" causality="sideways"/>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float32 'x': unknown causality 'sideways'"),
+            "{e}"
+        );
+        assert!(!e.contains("ScalarVariable"), "{e}");
+    }
+
+    #[test]
+    fn a_variable_of_an_unknown_type_is_refused_by_its_name() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float16 name="half" valueReference="3" causality="output"/>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("variable 'half' is a <Float16>") && e.contains("Float64"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_dimension_that_names_nothing_or_the_wrong_count_of_starts_is_refused_by_name() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float64 name="y" valueReference="5" causality="output"><Dimension valueReference="99"/></Float64>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float64 'y'") && e.contains("valueReference 99"),
+            "{e}"
+        );
+        let e = ModelDescription::parse(&md(
+            r#"<Float64 name="u" valueReference="5" causality="input" start="1 2"><Dimension start="3"/></Float64>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float64 'u'") && e.contains("2 start values") && e.contains("3 elements"),
+            "{e}"
+        );
     }
 }

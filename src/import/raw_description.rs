@@ -228,3 +228,13 @@ pub(super) struct RawUnknown {
     #[serde(rename = "@dependencies")]
     pub(super) dependencies: Option<String>,
 }
+
+/// An FMI 3 array imported as its elements.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Array3 {
+    /// Its FMI 3 type (Float64, Float32).
+    pub ty: String,
+    pub shape: Vec<usize>,
+    /// Its elements' names in row-major order (`A[1,1]`, `A[1,2]`, ...).
+    pub elements: Vec<String>,
+}
