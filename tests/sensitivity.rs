@@ -1,7 +1,7 @@
 //! Sensitivity models against central finite differences of whole inverse runs.
 
-use invsim::analysis::sensitivity::sensitivity;
 use invsim::case::Case;
+use invsim::case::sensitivity::sensitivity;
 
 fn run_inputs(case: &Case) -> Vec<Vec<f64>> {
     let r = case.inverter().unwrap().run().unwrap();
@@ -90,7 +90,7 @@ fn unknown_sensitivity_parameter_is_refused() {
 /// central differences, for a dimension, a lag and the current (the turn in a cross current).
 #[test]
 fn remus100_sensitivities_equal_central_differences() {
-    use invsim::analysis::sensitivity::sensitivity_of;
+    use invsim::case::sensitivity::sensitivity_of;
     use invsim::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
     type R = Remus100<f64>;
     let mut case = Case::load("remus100-turn-current").unwrap();

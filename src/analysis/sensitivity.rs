@@ -4,7 +4,6 @@
 //! equations through the very same RK4 step, loop law and actuator shaping), from the trim's own
 //! sensitivity (implicit function theorem).
 
-use crate::case::{Case, CaseVehicle};
 use crate::error::InverseError;
 use crate::inverse::loops::{closed_loop_rhs, commands, output_rates, reference_values};
 use crate::inverse::trim::trim_sensitivity;
@@ -153,26 +152,20 @@ impl<M: Model<Dual64, NX, NU>, const NX: usize, const NU: usize> DualRun<M, NX, 
     }
 }
 
-/// The sensitivity of an NPS AUV II case's inverse solution to model parameter `parameter`.
-pub fn sensitivity(case: &Case, parameter: &str) -> Result<Sensitivity, InverseError> {
-    case.require_nps()
-        .map_err(|e| InverseError::Setup(e.to_string()))?;
-    sensitivity_of::<AuvModel<f64>, 12, 6>(case, parameter)
-}
-
-/// The sensitivity of the inverse solution of a case of vehicle `V` to its model parameter
-/// `parameter` (any setting `invsim params --vehicle` lists, the current's too).
-pub fn sensitivity_of<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
-    case: &Case,
+/// The sensitivity of `inv`'s inverse solution to one model parameter: `model` is `inv`'s model
+/// in dual numbers with `parameter`'s dual part seeded (a case builds both:
+/// [`crate::case::sensitivity`]).
+pub fn sensitivity_run<V, M, const NX: usize, const NU: usize>(
+    inv: &Inverter<V, NX, NU>,
+    model: M,
     parameter: &str,
-) -> Result<Sensitivity<NX, NU>, InverseError> {
-    let inv = case
-        .inverter_for::<V, NX, NU>()
-        .map_err(|e| InverseError::Setup(e.to_string()))?;
+) -> Result<Sensitivity<NX, NU>, InverseError>
+where
+    V: GenericModel<NX, NU>,
+    M: Model<Dual64, NX, NU>,
+{
     let trim = inv.trim()?;
-    let model = V::seeded(case, parameter)
-        .map_err(|e| InverseError::Setup(format!("a sensitivity: {e}")))?;
-    let mut d = DualRun::start(model, &inv, &trim, parameter)?;
+    let mut d = DualRun::start(model, inv, &trim, parameter)?;
     let st = inv.settings;
     let (per, nsteps) = st.grid()?;
     let mut out = Sensitivity {
@@ -187,7 +180,7 @@ pub fn sensitivity_of<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
         let h = st.time(k + 1) - t;
         let h_rate = if k == nsteps { st.step } else { h };
         if k % per == 0 || k == nsteps {
-            let u = d.applied(&inv, &trim.signs, t, h_rate);
+            let u = d.applied(inv, &trim.signs, t, h_rate);
             out.times.push(t);
             out.d_inputs.push(u.map(|v| v.eps));
             out.inputs.push(u.map(|v| v.re));
@@ -196,7 +189,7 @@ pub fn sensitivity_of<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
         if k == nsteps {
             break;
         }
-        d.advance(&inv, &trim.signs, t, h)?;
+        d.advance(inv, &trim.signs, t, h)?;
     }
     Ok(out)
 }

@@ -11,6 +11,7 @@ pub mod figure;
 pub mod history;
 pub mod locate;
 pub mod run;
+pub mod sensitivity;
 pub mod vehicle;
 
 use crate::error::ParamError;

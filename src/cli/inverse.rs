@@ -2,11 +2,12 @@
 //! and plot (PNG), and verify it by replay.
 
 use clap::Args;
-use invsim::analysis::sensitivity::{Sensitivity, sensitivity_of};
+use invsim::analysis::sensitivity::Sensitivity;
 pub use invsim::case::display::display;
 use invsim::case::figure::run_panels;
 use invsim::case::history::history_table;
 pub use invsim::case::run::{run_vehicle_case, unstable_warnings};
+use invsim::case::sensitivity::sensitivity_of;
 use invsim::case::{Case, CaseVehicle, Vehicle, builtin};
 use invsim::inverse::InverseRun;
 use invsim::io::csv::write_table;
