@@ -5,6 +5,7 @@
 //! (plant_inverse_fmu.rs, plant_table.rs), a trivial benchmark reference (trivial_fmu.rs), and
 //! the variable rows they share (tables.rs). Both C APIs serve every one of them.
 
+pub mod catalogue;
 pub mod forward_fmu;
 pub mod inverse_fmu;
 pub mod inverse_state;

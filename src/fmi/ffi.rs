@@ -1,8 +1,6 @@
 //! Reading what a master passes through the C API: arrays, strings and file URIs, each checked
 //! for NULL before use, and C strings for the messages going back.
 
-use crate::fmi::component::Component;
-use crate::fmi::instance::Instance;
 use std::ffi::{CStr, CString, c_char, c_int};
 
 pub(crate) fn cstring(s: &str) -> CString {
@@ -39,7 +37,11 @@ pub(crate) unsafe fn text(p: *const c_char) -> Option<String> {
     }
 }
 
-pub(crate) fn null_error<C: Component>(i: &Instance<C>, function: &str, what: &str) -> c_int {
+pub(crate) fn null_error(
+    i: &dyn crate::fmi::live::LiveInstance,
+    function: &str,
+    what: &str,
+) -> c_int {
     i.error(&format!("{function}: {what} is NULL")) as c_int
 }
 

@@ -12,6 +12,7 @@ pub mod component;
 pub(crate) mod description;
 pub(crate) mod ffi;
 pub mod instance;
+pub mod live;
 pub(crate) mod registry;
 pub(crate) mod shared;
 pub mod state_bytes;

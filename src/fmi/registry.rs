@@ -1,14 +1,10 @@
 //! The live instances and FMU states of this library, shared by both C APIs: what an
-//! fmi2Component / fmi3Instance points to (a [`Handle`] around one of the models), the
+//! fmi2Component / fmi3Instance points to (a [`Handle`] around any model's instance), the
 //! registries every pointer is checked against before it is dereferenced, the panic guard
 //! around every call, and the release of the model descriptions when the library is unloaded.
 
-use crate::export::forward_fmu::ForwardFmu;
-use crate::export::inverse_fmu::{InverseFmu, Remus100InverseFmu};
-use crate::export::plant_inverse_fmu::PlantInverseFmu;
-use crate::export::remus_fmu::Remus100Fmu;
-use crate::export::trivial_fmu::TrivialFmu;
-use crate::fmi::instance::{Instance, Phase, Status};
+use crate::fmi::instance::{Phase, Status};
+use crate::fmi::live::LiveInstance;
 use std::any::Any;
 use std::collections::BTreeSet;
 use std::ffi::{CString, c_int, c_void};
@@ -20,35 +16,21 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 pub(crate) const ERROR: c_int = Status::Error as c_int;
 pub(crate) const OK: c_int = Status::Ok as c_int;
 
-pub(crate) enum Model {
-    Forward(Box<Instance<ForwardFmu>>),
-    Remus(Box<Instance<Remus100Fmu>>),
-    Inverse(Box<Instance<InverseFmu>>),
-    RemusInverse(Box<Instance<Remus100InverseFmu>>),
-    Trivial(Box<Instance<TrivialFmu>>),
-    Plant(Box<Instance<PlantInverseFmu>>),
-}
-
 /// What fmi2Component points to.
 pub(crate) struct Handle {
-    pub(crate) model: Model,
+    pub(crate) model: Box<dyn LiveInstance>,
     /// Strings returned by fmi2GetString stay valid until the next call.
     pub(crate) strings: Vec<CString>,
     /// What the API layer keeps with the instance (FMI 3: the master's callbacks; FMI 2: none).
     pub(crate) api_data: Option<Box<dyn Any + Send>>,
 }
 
+/// `with!(handle, i => body)`: `body` with `i` the handle's instance.
 macro_rules! with_instance {
-    ($h:expr, $i:ident => $body:expr) => {
-        match &mut $h.model {
-            $crate::fmi::registry::Model::Forward($i) => $body,
-            $crate::fmi::registry::Model::Remus($i) => $body,
-            $crate::fmi::registry::Model::Inverse($i) => $body,
-            $crate::fmi::registry::Model::RemusInverse($i) => $body,
-            $crate::fmi::registry::Model::Trivial($i) => $body,
-            $crate::fmi::registry::Model::Plant($i) => $body,
-        }
-    };
+    ($h:expr, $i:ident => $body:expr) => {{
+        let $i: &mut dyn $crate::fmi::live::LiveInstance = &mut *$h.model;
+        $body
+    }};
 }
 
 pub(crate) use with_instance as with;
@@ -116,6 +98,16 @@ pub(crate) static STATES: Registry = Registry::new();
 /// reach them (served without touching the instance, which its fmi3DoStep holds).
 pub(crate) static BUSY: Registry = Registry::new();
 
+/// What frees the exported models' descriptions (given by the library's top at the first
+/// instantiation: the runtime names no model).
+static RELEASE: std::sync::OnceLock<unsafe fn()> = std::sync::OnceLock::new();
+
+/// Have `release` run when the library is unloaded with no instance or state alive (the first
+/// call's function is kept).
+pub(crate) fn on_unload(release: unsafe fn()) {
+    let _ = RELEASE.set(release);
+}
+
 /// Run when the library is unloaded (dlclose) or the process exits: free the model descriptions
 /// if no instance is alive, so that loading and unloading the FMU for every run loses nothing.
 extern "C" fn release_statics() {
@@ -126,12 +118,8 @@ extern "C" fn release_statics() {
     if instances.is_empty() && states.is_empty() {
         // SAFETY: no instance or state is alive, and the library's code is being unloaded: no
         // reference to a description is used after this.
-        unsafe {
-            crate::export::forward_fmu::DESCRIBED.release();
-            crate::export::remus_fmu::release();
-            crate::export::inverse_table::release_cases();
-            crate::export::plant_table::release_plants();
-            crate::export::trivial_fmu::DESCRIBED.release();
+        if let Some(release) = RELEASE.get() {
+            unsafe { release() };
         }
         // An emptied BTreeSet keeps its root node.
         drop(std::mem::take(&mut *instances));
@@ -208,7 +196,7 @@ pub(crate) unsafe fn guarded(c: *mut c_void, f: impl FnOnce(&mut Handle) -> c_in
     match catch_unwind(AssertUnwindSafe(|| f(h))) {
         Ok(s) => s,
         Err(_) => {
-            with!(h, i => { let _ = i.error("internal error (panic caught); the instance is unusable"); i.phase = Phase::Error; });
+            with!(h, i => { let _ = i.error("internal error (panic caught); the instance is unusable"); i.set_phase(Phase::Error); });
             ERROR
         }
     }

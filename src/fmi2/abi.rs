@@ -8,10 +8,10 @@
 
 #![allow(clippy::missing_safety_doc)]
 
-use crate::fmi::component::Component;
+use crate::export::catalogue::new_model;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 pub use crate::fmi::ffi::{uri_to_path, uri_to_path_on};
-use crate::fmi::instance::{Instance, Phase, Sink, Status, legal};
+use crate::fmi::instance::{Phase, Sink, Status, legal};
 use crate::fmi::registry::{BUSY, Handle, INSTANCES, OK, guarded, with};
 pub use crate::fmi::registry::{live_instances, live_states};
 use crate::fmi::shared::symbol;
@@ -543,8 +543,8 @@ fn kind_name(kind: c_int) -> String {
 }
 
 /// A status the FMU cannot give: fmi2Discard, as the standard asks (section 4.2.3).
-fn unavailable<C: Component>(
-    i: &Instance<C>,
+fn unavailable(
+    i: &dyn crate::fmi::live::LiveInstance,
     function: &str,
     kind: c_int,
     why: &str,
@@ -594,7 +594,7 @@ macro_rules! status_symbol {
                             *_v = $get;
                             return OK;
                         })?
-                        unavailable(i.as_ref(), stringify!($name), kind, $why)
+                        unavailable(&*i, stringify!($name), kind, $why)
                     })
                 })
             }
@@ -623,7 +623,7 @@ status_symbol!(
     fmi2GetBooleanStatus,
     c_int,
     "the Boolean status is fmi2Terminated only",
-    TERMINATED => |i| c_int::from(matches!(i.phase, Phase::Terminated | Phase::StepFailed))
+    TERMINATED => |i| c_int::from(matches!(i.phase(), Phase::Terminated | Phase::StepFailed))
 );
 status_symbol!(
     fmi2GetStringStatus,

@@ -14,14 +14,16 @@
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use super::description::time_vr;
+use crate::export::catalogue::new_model;
 use crate::fmi::Described;
 use crate::fmi::api::Api;
 use crate::fmi::component::Intermediate;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
-use crate::fmi::instance::{Instance, Sink, Status, legal};
+use crate::fmi::instance::{Sink, Status, legal};
+use crate::fmi::live::LiveInstance;
 use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
 use crate::fmi::shared::symbol;
-use crate::fmi::shared::{derivatives_as, new_model, output_derivatives_as, transition_symbol};
+use crate::fmi::shared::{derivatives_as, output_derivatives_as, transition_symbol};
 use crate::fmi::variables::{Causality, Store, Value, VarType};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void};
@@ -315,7 +317,7 @@ unsafe fn instantiate(
             strings: Vec::new(),
             api_data: Some(Box::new(callbacks)),
         };
-        with!(handle, i => i.api = Api::Fmi3);
+        with!(handle, i => i.set_api(Api::Fmi3));
         let p = Box::into_raw(Box::new(handle)) as *mut c_void;
         INSTANCES.add(p);
         p
@@ -519,7 +521,7 @@ pub unsafe extern "C" fn fmi3EnterEventMode(c: *mut c_void) -> Fmi3Status {
         guarded(c, |h| {
             with!(h, i => {
                 let f = "fmi3EnterEventMode";
-                if !i.model_exchange {
+                if !i.model_exchange() {
                     return i.error(&format!("{f}: this Co-Simulation FMU has no event mode (hasEventMode=\"false\")")) as c_int;
                 }
                 if let Err(s) = i.check_me(f, legal::ENTER_EVENT) { return s as c_int; }
@@ -621,8 +623,8 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 }
 
 /// Get values of `types` for `vrs` (arrays expanded), checking nValues.
-fn get_values<C: crate::fmi::Component>(
-    i: &mut Instance<C>,
+fn get_values(
+    i: &mut dyn crate::fmi::live::LiveInstance,
     f: &str,
     types: &[VarType],
     vrs: &[u32],
@@ -653,8 +655,8 @@ fn get_values<C: crate::fmi::Component>(
 }
 
 /// Set values of `types` for `vrs` (arrays expanded), checking nValues.
-fn set_values<C: crate::fmi::Component>(
-    i: &mut Instance<C>,
+fn set_values(
+    i: &mut dyn crate::fmi::live::LiveInstance,
     f: &str,
     types: &[VarType],
     vrs: &[u32],
@@ -1182,6 +1184,8 @@ macro_rules! me_count {
     };
 }
 
-me_count!(fmi3GetNumberOfContinuousStates, |i: &Instance<_>| i
+me_count!(fmi3GetNumberOfContinuousStates, |i: &dyn LiveInstance| i
     .state_count());
-me_count!(fmi3GetNumberOfEventIndicators, |_i: &Instance<_>| 0usize);
+me_count!(fmi3GetNumberOfEventIndicators, |_i: &dyn LiveInstance| {
+    0usize
+});
