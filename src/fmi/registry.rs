@@ -183,6 +183,22 @@ pub fn live_states() -> usize {
     STATES.set().len()
 }
 
+/// Free the instance behind `c` (fmi2FreeInstance, fmi3FreeInstance). NULL, an instance freed
+/// before, or a pointer that is not ours: nothing to free. One inside a callback of its own step
+/// is in use: not freed.
+///
+/// # Safety
+/// `c` is NULL or a pointer the master got from this library's instantiate functions.
+pub(crate) unsafe fn free_instance(c: *mut c_void) {
+    if BUSY.contains(c) || !INSTANCES.remove(c) {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: created by Box::into_raw at instantiation and still registered, so not freed.
+        drop(unsafe { Box::from_raw(c as *mut Handle) });
+    }));
+}
+
 /// Run `f` on the instance behind `c`, catching panics.
 pub(crate) unsafe fn guarded(c: *mut c_void, f: impl FnOnce(&mut Handle) -> c_int) -> c_int {
     if !INSTANCES.contains_instance(c) || BUSY.contains(c) {

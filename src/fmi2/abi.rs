@@ -12,7 +12,7 @@ use crate::export::catalogue::new_model;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 pub use crate::fmi::ffi::{uri_to_path, uri_to_path_on};
 use crate::fmi::instance::{Phase, Sink, Status, legal};
-use crate::fmi::registry::{BUSY, Handle, INSTANCES, OK, guarded, with};
+use crate::fmi::registry::{Handle, INSTANCES, OK, free_instance, guarded, with};
 pub use crate::fmi::registry::{live_instances, live_states};
 use crate::fmi::shared::symbol;
 use crate::fmi::shared::*;
@@ -149,15 +149,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-    // NULL, an instance freed before, or a pointer that is not ours: nothing to free. One inside
-    // a callback of its own step is in use: not freed.
-    if BUSY.contains(c) || !INSTANCES.remove(c) {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: created by Box::into_raw in fmi2Instantiate and still registered, so not freed.
-        drop(unsafe { Box::from_raw(c as *mut Handle) });
-    }));
+    unsafe { free_instance(c) }
 }
 
 #[unsafe(no_mangle)]

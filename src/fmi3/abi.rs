@@ -21,7 +21,7 @@ use crate::fmi::component::Intermediate;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 use crate::fmi::instance::{Sink, Status, legal};
 use crate::fmi::live::LiveInstance;
-use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, guarded, with};
+use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, free_instance, guarded, with};
 use crate::fmi::shared::symbol;
 use crate::fmi::shared::{derivatives_as, output_derivatives_as, transition_symbol};
 use crate::fmi::variables::{Causality, Store, Value, VarType};
@@ -446,7 +446,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(c: *mut c_void) {
-    unsafe { crate::fmi2::abi::fmi2FreeInstance(c) }
+    unsafe { free_instance(c) }
 }
 
 #[unsafe(no_mangle)]
