@@ -106,8 +106,8 @@ fn arrays_types_and_counts_are_checked() {
     let i = cs(&d.guid, false, None, ptr::null_mut());
     assert!(!i.is_null());
     let vr = |n: &str| info.index(n).unwrap() as u32;
-    let states = invsim::fmi3::description::array_vr(info, 0);
-    let actuators = invsim::fmi3::description::array_vr(info, 1);
+    let states = invsim::fmi::description3::array_vr(info, 0);
+    let actuators = invsim::fmi::description3::array_vr(info, 1);
     unsafe {
         // Before initialisation: no Get.
         let mut x = [0.0; 12];
@@ -154,7 +154,7 @@ fn arrays_types_and_counts_are_checked() {
             OK
         );
         assert!(!ev && !term && !early && last == 0.5);
-        let t = invsim::fmi3::description::time_vr(info);
+        let t = invsim::fmi::description3::time_vr(info);
         let mut tv = [0.0];
         assert_eq!(fmi3GetFloat64(i, &t, 1, tv.as_mut_ptr(), 1), OK);
         assert_eq!(tv[0], 0.5);

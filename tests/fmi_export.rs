@@ -3,8 +3,8 @@
 
 use invsim::export::{ForwardFmu, InverseFmu};
 use invsim::fmi::Component;
+use invsim::fmi::description2::guid_of;
 use invsim::fmi2::abi::*;
-use invsim::fmi2::description::guid_of;
 use std::ffi::{CString, c_void};
 use std::ptr;
 
@@ -27,7 +27,7 @@ fn committed_model_descriptions_are_current() {
             d.info.model_name
         );
         let committed = std::fs::read_to_string(&path3).unwrap_or_default();
-        let xml3 = invsim::fmi3::description::model_description(d);
+        let xml3 = invsim::fmi::description3::model_description(d);
         assert!(
             committed == xml3,
             "{path3} is stale: run `cargo run -- export --descriptions modelDescription` and commit it"

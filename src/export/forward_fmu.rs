@@ -181,7 +181,7 @@ impl<V: FmuVehicle<NX, NU>, const NX: usize, const NU: usize> VehicleFmu<V, NX, 
 
     /// The name of state `i`.
     fn state_name(i: usize) -> &'static str {
-        V::cell().get(V::info).info.variables[STATE0 + i]
+        V::cell().get(|| super::described(V::info())).info.variables[STATE0 + i]
             .name
             .as_str()
     }
@@ -229,7 +229,7 @@ impl<V: FmuVehicle<NX, NU>, const NX: usize, const NU: usize> VehicleFmu<V, NX, 
 
 impl<V: FmuVehicle<NX, NU>, const NX: usize, const NU: usize> Component for VehicleFmu<V, NX, NU> {
     fn described() -> &'static Described {
-        V::cell().get(V::info)
+        V::cell().get(|| super::described(V::info()))
     }
 
     fn new(_desc: &'static Described) -> Self {

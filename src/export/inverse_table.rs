@@ -406,7 +406,7 @@ pub fn described_for_text(text: &str) -> Result<&'static Described, String> {
         || {
             let case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
             let (info, layout) = build(&case)?;
-            let mut d = Described::new(info);
+            let mut d = super::described(info);
             d.spec = Some(Box::new(CaseSpec {
                 text: text.to_string(),
                 case,

@@ -21,3 +21,11 @@ pub use forward_fmu::ForwardFmu;
 pub use inverse_fmu::{InverseFmu, Remus100InverseFmu};
 pub use remus_fmu::Remus100Fmu;
 pub use trivial_fmu::TrivialFmu;
+
+/// The runtime's description of an exported model: its variable table with the FMI 2
+/// modelDescription.xml and the content GUID rendered from it (the FMI 3 description is
+/// rendered from the same table when an FMU is packed).
+pub(crate) fn described(info: crate::fmi::variables::ModelInfo) -> crate::fmi::Described {
+    let rendered = crate::fmi::description2::model_description(&info);
+    crate::fmi::Described::new(info, rendered)
+}

@@ -244,7 +244,7 @@ pub fn described_for(text: &str, dir: &Path) -> Result<&'static Described, Strin
             let mut case = Case::parse(text, "resources/case.json").map_err(|e| e.to_string())?;
             case.dir = dir.to_path_buf();
             let (info, layout, plant) = build(&case)?;
-            let mut d = Described::new(info);
+            let mut d = super::described(info);
             d.spec = Some(Box::new(PlantCaseSpec {
                 text: text.to_string(),
                 dir: dir.to_path_buf(),

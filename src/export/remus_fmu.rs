@@ -128,7 +128,7 @@ impl FmuVehicle<REMUS_STATES, REMUS_INPUTS> for Remus100<f64> {
         &DESCRIBED
     }
     fn from_store(store: &Store) -> Result<Self, String> {
-        let info = &DESCRIBED.get(info).info;
+        let info = &DESCRIBED.get(|| super::described(info())).info;
         let mut cfg = RemusConfig::default();
         for p in REMUS_INFO {
             let i = info

@@ -615,13 +615,13 @@ mod catalogue {
         let forward = ForwardFmu::described();
         assert_declared(&forward.xml, "NpsAuv, FMI 2");
         assert_declared(
-            &crate::fmi3::description::model_description(forward),
+            &crate::fmi::description3::model_description(forward),
             "NpsAuv, FMI 3",
         );
         let inverse = crate::export::inverse_table::default_described();
         assert_declared(&inverse.xml, "NpsAuvInverse, FMI 2");
         assert_declared(
-            &crate::fmi3::description::model_description(inverse),
+            &crate::fmi::description3::model_description(inverse),
             "NpsAuvInverse, FMI 3",
         );
     }

@@ -27,7 +27,7 @@ pub struct TrivialFmu;
 
 impl Component for TrivialFmu {
     fn described() -> &'static Described {
-        DESCRIBED.get(info)
+        DESCRIBED.get(|| super::described(info()))
     }
     fn new(_desc: &'static Described) -> Self {
         TrivialFmu

@@ -21,8 +21,10 @@ pub struct Described {
 }
 
 impl Described {
-    pub fn new(info: ModelInfo) -> Self {
-        let (xml, guid) = crate::fmi2::description::model_description(&info);
+    /// The description of `info`, with its FMI 2 modelDescription.xml and GUID as rendered by
+    /// the exporter (`rendered`: (xml, guid)).
+    pub fn new(info: ModelInfo, rendered: (String, String)) -> Self {
+        let (xml, guid) = rendered;
         let input_range = info
             .variables
             .iter()
@@ -183,13 +185,13 @@ impl DescribedCell {
     }
 
     /// The description, built by `make` on first use.
-    pub fn get(&'static self, make: fn() -> ModelInfo) -> &'static Described {
+    pub fn get(&'static self, make: fn() -> Described) -> &'static Described {
         let p = self.0.load(Ordering::Acquire);
         if !p.is_null() {
             // SAFETY: a non-NULL pointer is a leaked Box, freed only at unload.
             return unsafe { &*p };
         }
-        let b = Box::into_raw(Box::new(Described::new(make())));
+        let b = Box::into_raw(Box::new(make()));
         match self
             .0
             .compare_exchange(std::ptr::null_mut(), b, Ordering::AcqRel, Ordering::Acquire)

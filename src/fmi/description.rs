@@ -1,7 +1,7 @@
 //! What the FMI 2.0 and FMI 3.0 model descriptions write alike: the document and its root, the
 //! head of a variable's element, enumeration items, bounds, unit definitions, log categories
-//! and the default experiment. Each version's writer (fmi2/description.rs,
-//! fmi3/description.rs) adds only what is its own.
+//! and the default experiment. Each version's writer (description2.rs,
+//! description3.rs) adds only what is its own.
 
 use crate::fmi::variables::{Causality, Initial, ModelInfo, VarDef, VarType, Variability};
 use quick_xml::Writer;

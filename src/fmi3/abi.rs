@@ -13,11 +13,11 @@
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use super::description::time_vr;
 use crate::export::catalogue::new_model;
 use crate::fmi::Described;
 use crate::fmi::api::Api;
 use crate::fmi::component::Intermediate;
+use crate::fmi::description3::time_vr;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
 use crate::fmi::instance::{Sink, Status, legal};
 use crate::fmi::live::LiveInstance;

@@ -182,7 +182,7 @@ pub fn markdown_reference(title: &str, info: &ModelInfo) -> String {
                 .collect();
             format!(
                 "| {} | `{}` | Float64[{}] of {} |\n",
-                crate::fmi3::description::array_vr(info, k),
+                crate::fmi::description3::array_vr(info, k),
                 a.name,
                 a.elements.len(),
                 names.join(", ")
@@ -191,7 +191,7 @@ pub fn markdown_reference(title: &str, info: &ModelInfo) -> String {
         .collect();
     extra.push(format!(
         "| {} | `time` | the independent variable |\n",
-        crate::fmi3::description::time_vr(info)
+        crate::fmi::description3::time_vr(info)
     ));
     m.push_str(&format!(
         "FMI 3.0 only:\n\n| vr | name | what |\n|---|---|---|\n{}\n",
@@ -333,8 +333,8 @@ pub fn build_fmu_version(
     }
     let xml = match fmi {
         Fmi::V2 => d.xml.clone(),
-        Fmi::V3 => crate::fmi3::description::model_description(d),
-        Fmi::V3Scalars => crate::fmi3::description::model_description_scalars(d),
+        Fmi::V3 => crate::fmi::description3::model_description(d),
+        Fmi::V3Scalars => crate::fmi::description3::model_description_scalars(d),
     };
     fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{file}.fmu"));
@@ -407,7 +407,7 @@ pub fn write_descriptions(dir: &Path) -> Result<Vec<PathBuf>, String> {
     for d in all() {
         for (folder, xml) in [
             (dir, d.xml.clone()),
-            (v3.as_path(), crate::fmi3::description::model_description(d)),
+            (v3.as_path(), crate::fmi::description3::model_description(d)),
         ] {
             let p = folder.join(format!("{}.xml", d.info.model_name));
             fs::write(&p, xml).map_err(|e| format!("{}: {e}", p.display()))?;
