@@ -143,6 +143,8 @@ pub mod fmi2_types;
 #[cfg(feature = "fmi")]
 pub mod fmi3;
 #[cfg(feature = "fmi")]
+pub mod fmi_schema;
+#[cfg(feature = "fmi")]
 pub mod import;
 pub mod inverse;
 pub mod io;

@@ -99,29 +99,15 @@ pub(crate) fn fmt_real(v: f64) -> String {
 }
 
 pub(crate) fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Independent => "independent",
-        Causality::Local => "local",
-    }
+    c.as_str()
 }
 
 pub(crate) fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
+    v.as_str()
 }
 
 pub(crate) fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Calculated => "calculated",
-    }
+    i.as_str()
 }
 
 /// UnitDefinitions: each unit with its BaseUnit exponents and display units (the same in FMI 2

@@ -29,29 +29,7 @@ impl VarType {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-    Independent,
-    /// Not an interface variable: a state derivative `der(x)` of a Model Exchange FMU.
-    Local,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Calculated,
-}
+pub use crate::fmi_schema::{Causality, Initial, Variability};
 
 /// A value of any variable type.
 #[derive(Clone, Debug, PartialEq)]

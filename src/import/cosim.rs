@@ -26,6 +26,7 @@ use super::simulate::{
 };
 use super::system::System;
 use crate::error::ImportError;
+use crate::fmi_schema::Causality;
 use std::collections::BTreeMap;
 
 /// Settings of a co-simulation run (unset: the system's, then 0 / the first FMU's stop / 0.1).
@@ -567,7 +568,7 @@ fn recorded(
         None => {
             for (ci, f) in fmus.iter().enumerate() {
                 for (vi, v) in f.md.variables.iter().enumerate() {
-                    if v.causality == "output" && v.kind == Kind::Real {
+                    if v.causality == Causality::Output && v.kind == Kind::Real {
                         out.push((ci, vi, format!("{}.{}", system.components[ci].name, v.name)));
                     }
                 }

@@ -6,6 +6,7 @@
 use super::description::{Kind, ModelDescription, Variable};
 use super::instance::Instance;
 use crate::error::ImportError;
+use crate::fmi_schema::Causality;
 
 /// A value of any FMI type this importer reads (Enumerations travel as their Integer value).
 #[derive(Clone, Debug, PartialEq)]
@@ -156,14 +157,14 @@ impl Link {
         estimate_derivatives: bool,
     ) -> Result<Link, ImportError> {
         let name = format!("{} -> {}", a.name(), b.name());
-        if a.var.causality != "output" {
+        if a.var.causality != Causality::Output {
             return Err(ImportError::Usage(format!(
                 "{name}: {} is not an output (causality '{}')",
                 a.name(),
                 a.var.causality
             )));
         }
-        if b.var.causality != "input" {
+        if b.var.causality != Causality::Input {
             return Err(ImportError::Usage(format!(
                 "{name}: {} is not an input (causality '{}')",
                 b.name(),

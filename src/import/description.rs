@@ -5,6 +5,7 @@
 
 use super::raw_description::*;
 use crate::error::ImportError;
+pub use crate::fmi_schema::{Causality, Initial, Variability};
 use serde::Deserialize;
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -27,9 +28,9 @@ pub struct Variable {
     pub name: String,
     pub vr: u32,
     pub kind: Kind,
-    pub causality: String,
-    pub variability: String,
-    pub initial: Option<String>,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
     pub start: Option<String>,
     pub unit: Option<String>,
     pub display_unit: Option<String>,
@@ -143,7 +144,7 @@ pub struct ModelDescription {
 pub use super::raw_description::Array3;
 
 fn flag(v: &Option<String>) -> bool {
-    matches!(v.as_deref(), Some("true") | Some("1"))
+    crate::fmi_schema::xs_flag(v.as_deref())
 }
 
 fn bad(m: String) -> ImportError {
@@ -290,20 +291,26 @@ impl ModelDescription {
             if !names.insert(v.name.clone()) {
                 return Err(bad(format!("{where_}: the name is used twice")));
             }
-            let causality = v.causality.unwrap_or_else(|| "local".into());
-            if ![
-                "parameter",
-                "calculatedParameter",
-                "input",
-                "output",
-                "local",
-                "independent",
-            ]
-            .contains(&causality.as_str())
-            {
-                return Err(bad(format!("{where_}: unknown causality '{causality}'")));
-            }
-            if causality == "input" && t.start.is_none() {
+            let causality = match v.causality.as_deref().map(Causality::parse) {
+                None => Causality::Local,
+                // (FMI 3's structural parameters arrive here as parameters.)
+                Some(Ok(Causality::StructuralParameter)) | Some(Err(_)) => {
+                    return Err(bad(format!(
+                        "{where_}: unknown causality '{}'",
+                        v.causality.unwrap_or_default()
+                    )));
+                }
+                Some(Ok(c)) => c,
+            };
+            let variability = match v.variability.as_deref() {
+                None => Variability::Continuous,
+                Some(w) => Variability::parse(w).map_err(|e| bad(format!("{where_}: {e}")))?,
+            };
+            let initial = match v.initial.as_deref() {
+                None => None,
+                Some(w) => Some(Initial::parse(w).map_err(|e| bad(format!("{where_}: {e}")))?),
+            };
+            if causality == Causality::Input && t.start.is_none() {
                 return Err(bad(format!("{where_}: an input needs a start value")));
             }
             let mut t = t;
@@ -342,8 +349,8 @@ impl ModelDescription {
                 vr: v.vr,
                 kind,
                 causality,
-                variability: v.variability.unwrap_or_else(|| "continuous".into()),
-                initial: v.initial,
+                variability,
+                initial,
                 start: t.start,
                 unit: t.unit,
                 display_unit: t.display_unit,
@@ -498,7 +505,7 @@ impl ModelDescription {
             .iter()
             .find(|o| o.index == index)
             .and_then(|o| o.dependencies.as_ref());
-        let is_input = |k: &usize| self.variables[*k].causality == "input";
+        let is_input = |k: &usize| self.variables[*k].causality == Causality::Input;
         match declared {
             Some(d) => d.iter().copied().filter(is_input).collect(),
             None => (0..self.variables.len()).filter(is_input).collect(),

@@ -13,6 +13,7 @@ use super::raw_description::{
     RawStructure, RawType, RawTypes, RawUnits, RawUnknown, RawUnknowns, RawVar, RawVars,
 };
 use crate::error::ImportError;
+use crate::fmi_schema::xs_flag;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -381,7 +382,7 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
     let provides = md
         .co_simulation
         .as_ref()
-        .is_some_and(|c| matches!(c.intermediate_update.as_deref(), Some("true" | "1")));
+        .is_some_and(|c| xs_flag(c.intermediate_update.as_deref()));
     // vr -> 1-based indices among the kept variables (an array's: one per element)
     let mut index: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
     let mut kept = Vec::new();
@@ -472,7 +473,7 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
                 v.name, v.vr
             )));
         }
-        if provides && matches!(v.intermediate_update.as_deref(), Some("true" | "1")) {
+        if provides && xs_flag(v.intermediate_update.as_deref()) {
             intermediate.insert(v.vr);
         }
         if v.dimensions.is_empty() {

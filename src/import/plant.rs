@@ -16,6 +16,7 @@ use super::instance::{Fmu, Instance, Interface};
 use super::simulate::{Start, enter_initialization, parse_start};
 use crate::case::Case;
 use crate::error::{ImportError, ModelError};
+use crate::fmi_schema::Causality;
 use crate::inverse::{Inverter, Loop};
 use crate::model::{Actuators, GenericModel, Model};
 use crate::scalar::Scalar;
@@ -302,7 +303,7 @@ fn usage(m: String) -> ImportError {
 /// array only where there is no scalar (an array may alias scalars, as invsim's own FMI 3
 /// `states` and `actuators` do; an FMU of arrays only, such as StateSpace, is used through
 /// their elements).
-fn reals_of(md: &ModelDescription, causality: &str) -> Vec<usize> {
+fn reals_of(md: &ModelDescription, causality: Causality) -> Vec<usize> {
     let all: Vec<usize> = md
         .variables
         .iter()
@@ -385,7 +386,7 @@ impl Setup {
                 }
             )));
         }
-        let inputs = reals_of(&md, "input");
+        let inputs = reals_of(&md, Causality::Input);
         if inputs.len() > MAX_INPUTS {
             return Err(usage(format!(
                 "plant {}: {} Real inputs; expected at most {MAX_INPUTS}",
@@ -522,7 +523,7 @@ impl Setup {
     /// The Real outputs (indices into `md.variables`): what a Co-Simulation plant's loops see;
     /// a Model Exchange plant's continuous states follow them.
     pub fn outputs(&self) -> Vec<usize> {
-        let mut v = reals_of(&self.md, "output");
+        let mut v = reals_of(&self.md, Causality::Output);
         if self.interface == Interface::ModelExchange {
             for (s, _) in self.md.states() {
                 if !v.contains(&s) {

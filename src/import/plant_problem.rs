@@ -9,6 +9,7 @@ use super::instance::Interface;
 use super::plant::{MAX_INPUTS, MAX_STATES, Plant, PlantInfo, Setup, me_inverter};
 use crate::case::Case;
 use crate::error::ImportError;
+use crate::fmi_schema::Causality;
 use crate::inverse::Inverter;
 
 /// A plant case's inverse problem, by the interface it runs through.
@@ -29,7 +30,7 @@ pub fn plant_problem(case: &Case) -> Result<PlantProblem, ImportError> {
             && setup
                 .md
                 .variable(name)
-                .is_some_and(|v| v.causality == "output" && v.kind == Kind::Real)
+                .is_some_and(|v| v.causality == Causality::Output && v.kind == Kind::Real)
     };
     let stepped = setup.interface == Interface::ModelExchange
         && (setup.md.event_indicators > 0

@@ -5,6 +5,7 @@
 use super::description::{Kind, ModelDescription, Variable};
 use super::instance::Instance;
 use crate::error::ImportError;
+use crate::fmi_schema::Causality;
 use crate::io::csv::Table;
 
 /// How a run ended.
@@ -102,7 +103,7 @@ impl Inputs {
             }
             let v = md
                 .variable(n)
-                .filter(|v| v.causality == "input" && v.kind == Kind::Real)
+                .filter(|v| v.causality == Causality::Input && v.kind == Kind::Real)
                 .ok_or_else(|| {
                     ImportError::Usage(format!(
                         "{}: column '{n}' is not a Real input of {}; its inputs: {}",
@@ -110,7 +111,7 @@ impl Inputs {
                         md.model_name,
                         md.variables
                             .iter()
-                            .filter(|v| v.causality == "input")
+                            .filter(|v| v.causality == Causality::Input)
                             .map(|v| v.name.as_str())
                             .collect::<Vec<_>>()
                             .join(", ")

@@ -10,6 +10,7 @@ use super::me_run::Solver;
 use super::record::{Inputs, isclose};
 pub use super::record::{Outcome, Results};
 use crate::error::ImportError;
+use crate::fmi_schema::{Causality, Initial, Variability};
 use crate::io::csv::Table;
 
 /// What to run.
@@ -109,10 +110,9 @@ pub fn parse_start(md: &ModelDescription, v: &Variable, text: &str) -> Result<St
             }
             Start::Integer(k)
         }
-        Kind::Boolean => Start::Boolean(match text.trim() {
-            "true" | "1" => true,
-            "false" | "0" => false,
-            _ => {
+        Kind::Boolean => Start::Boolean(match crate::fmi_schema::xs_boolean(text) {
+            Some(b) => b,
+            None => {
                 return Err(err(format!(
                     "{} = '{text}': expected true or false",
                     v.name
@@ -162,14 +162,14 @@ fn integer_in_range(md: &ModelDescription, v: &Variable, text: &str) -> Result<i
 fn settable(v: &Variable, text: &str) -> Result<(), ImportError> {
     let calculated = v.start.is_none()
         && matches!(
-            v.causality.as_str(),
-            "output" | "local" | "calculatedParameter"
+            v.causality,
+            Causality::Output | Causality::Local | Causality::CalculatedParameter
         );
-    if calculated || v.causality == "independent" {
-        let what = match v.causality.as_str() {
-            "independent" => "the independent variable, which the master advances",
-            "output" => "an output with no start value, which the FMU calculates",
-            "local" => "a local variable with no start value, which the FMU calculates",
+    if calculated || v.causality == Causality::Independent {
+        let what = match v.causality {
+            Causality::Independent => "the independent variable, which the master advances",
+            Causality::Output => "an output with no start value, which the FMU calculates",
+            Causality::Local => "a local variable with no start value, which the FMU calculates",
             _ => "a calculated parameter, which the FMU calculates",
         };
         return Err(ImportError::Usage(format!(
@@ -265,10 +265,10 @@ pub use super::coupling::set as apply_start;
 
 /// Whether fmpy would set `v` before fmi2EnterInitializationMode.
 pub fn settable_in_instantiated(v: &Variable) -> bool {
-    v.variability != "constant"
-        && (v.causality == "input"
-            || matches!(v.initial.as_deref(), Some("exact") | Some("approx"))
-            || (v.initial.is_none() && v.causality == "parameter"))
+    v.variability != Variability::Constant
+        && (v.causality == Causality::Input
+            || matches!(v.initial, Some(Initial::Exact) | Some(Initial::Approx))
+            || (v.initial.is_none() && v.causality == Causality::Parameter))
 }
 
 /// Into initialisation mode with the start values as fmpy sets them: those settable in the
@@ -345,7 +345,7 @@ pub fn simulate_run(fmu: &Fmu, o: &Options) -> Result<(Results, Outcome), Import
         None => md
             .variables
             .iter()
-            .filter(|v| v.causality == "output")
+            .filter(|v| v.causality == Causality::Output)
             .collect(),
     };
     let mut starts = Vec::new();
