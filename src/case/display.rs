@@ -33,7 +33,7 @@ pub fn setting_display(case: &Case, name: &str) -> (f64, String) {
     if STATE_NAMES.contains(&name) || INPUT_NAMES.contains(&name) {
         return plain(name);
     }
-    if ["start_time", "stop_time", "step", "interval"].contains(&name) {
+    if super::TIME_SETTINGS.contains(&name) {
         return (1.0, "s".into());
     }
     if let Some((lp, field)) = name.split_once('_')

@@ -30,6 +30,16 @@ use std::collections::BTreeMap;
 use std::path::Path;
 pub use vehicle::{CaseVehicle, Vehicle};
 
+/// The run-time settings every case has (times in s).
+pub const TIME_SETTINGS: [&str; 4] = ["start_time", "stop_time", "step", "interval"];
+
+/// A `--set NAME=VALUE` (CLI, explorer) split and trimmed, or an error naming it.
+pub fn set_pair(s: &str) -> Result<(&str, &str), String> {
+    s.split_once('=')
+        .map(|(a, b)| (a.trim(), b.trim()))
+        .ok_or_else(|| format!("--set '{s}': expected NAME=VALUE"))
+}
+
 /// One loop as a case file writes it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -530,7 +540,7 @@ impl Case {
                 v.push(format!("loop{k}_{f}"));
             }
         }
-        v.extend(["start_time", "stop_time", "step", "interval"].map(String::from));
+        v.extend(TIME_SETTINGS.map(String::from));
         v
     }
 
@@ -539,13 +549,13 @@ impl Case {
     /// setting. Numbers may carry a display unit (`30deg`). The FMU applies its parameters
     /// through the same names ([`Case::set_number`]).
     pub fn set(&mut self, name: &str, text: &str) -> Result<(), ParamError> {
-        if name == "propulsion" || name == "mass_matrix" {
+        if crate::model::options::is_option(name) {
             return self.set_model(name, text);
         }
         if self.file.plant.is_some() && loop_setting(name).is_none() {
             // A plant case: `initial_<state>` starts a plant state, any other name that is not
             // a run setting is a plant parameter (checked against the plant when it opens).
-            if !["start_time", "stop_time", "step", "interval"].contains(&name) {
+            if !TIME_SETTINGS.contains(&name) {
                 let v = crate::units::parse_value(name, text)?;
                 match name.strip_prefix("initial_") {
                     Some(state) => {
@@ -583,7 +593,7 @@ impl Case {
         let v = self.file.vehicle;
         v.state_names().contains(&state)
             || v.input_names().contains(&name)
-            || ["start_time", "stop_time", "step", "interval"].contains(&name)
+            || TIME_SETTINGS.contains(&name)
             || v.has_setting(name)
     }
 

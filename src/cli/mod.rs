@@ -46,11 +46,7 @@ enum Command {
 /// an error naming the item without `=`.
 pub(crate) fn set_pairs(sets: &[String]) -> Result<Vec<(String, String)>, String> {
     sets.iter()
-        .map(|s| {
-            s.split_once('=')
-                .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
-                .ok_or_else(|| format!("--set '{s}': expected NAME=VALUE"))
-        })
+        .map(|s| invsim::case::set_pair(s).map(|(a, b)| (a.to_string(), b.to_string())))
         .collect()
 }
 

@@ -335,7 +335,7 @@ pub(crate) fn sweep_grid(
         .map(|ax| {
             if !plant {
                 setting_display(&base, &ax.name)
-            } else if ["step", "interval", "start_time", "stop_time"].contains(&ax.name.as_str())
+            } else if invsim::case::TIME_SETTINGS.contains(&ax.name.as_str())
                 || ax.name.ends_with("_start")
                 || ax.name.ends_with("_duration")
             {

@@ -193,10 +193,7 @@ fn load(r: &Request) -> Result<(Case, String), BoxError> {
         .into());
     }
     for s in &r.set {
-        let (name, value) = s
-            .split_once('=')
-            .map(|(a, b)| (a.trim(), b.trim()))
-            .ok_or_else(|| format!("--set '{s}': expected NAME=VALUE"))?;
+        let (name, value) = crate::case::set_pair(s)?;
         case.set(name, value)?;
     }
     Ok((case, arg))
@@ -414,12 +411,11 @@ fn csv(r: &Request, warnings: &mut Vec<String>) -> Result<String, BoxError> {
 fn case_file_text(case: &Case, sets: &[String]) -> Result<String, BoxError> {
     let mut file = case.file.clone();
     for s in sets {
-        let Some((name, value)) = s.split_once('=') else {
+        let Ok((name, value)) = crate::case::set_pair(s) else {
             continue;
         };
-        let (name, value) = (name.trim(), value.trim());
         if case.file.vehicle.has_setting(name) {
-            let v = if name == "propulsion" || name == "mass_matrix" {
+            let v = if crate::model::options::is_option(name) {
                 serde_json::Value::from(value)
             } else {
                 serde_json::Value::from(crate::units::parse_value(name, value)?)

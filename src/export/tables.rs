@@ -338,7 +338,7 @@ pub fn config_from(value_of: &dyn Fn(&str) -> Option<Value>) -> Result<AuvConfig
     let mut cfg = AuvConfig::default();
     for name in AuvConfig::setting_names() {
         let Some(v) = value_of(&name) else { continue };
-        if name == "propulsion" || name == "mass_matrix" {
+        if crate::model::options::is_option(&name) {
             cfg.set(&name, option_text(&name, v.integer())?)
                 .map_err(|e| e.to_string())?;
         } else {

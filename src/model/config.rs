@@ -99,8 +99,7 @@ impl AuvConfig {
 
     /// Whether `name` is a setting of this configuration.
     pub fn has_setting(name: &str) -> bool {
-        name == "propulsion"
-            || name == "mass_matrix"
+        super::options::is_option(name)
             || parse_limit_name(name).is_some()
             || COEFF_INFO.iter().any(|p| p.name == name)
     }
@@ -122,7 +121,7 @@ impl AuvConfig {
             }
             return Ok(());
         }
-        if name == "propulsion" || name == "mass_matrix" {
+        if super::options::is_option(name) {
             return Err(ParamError::BadText {
                 name: name.to_string(),
                 text: value.to_string(),

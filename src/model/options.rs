@@ -5,6 +5,14 @@ use crate::error::ParamError;
 use std::fmt;
 use std::str::FromStr;
 
+/// The settings that name a discrete option rather than a number.
+pub const OPTION_SETTINGS: [&str; 2] = ["propulsion", "mass_matrix"];
+
+/// Whether setting `name` is one of the discrete options ([`OPTION_SETTINGS`]).
+pub fn is_option(name: &str) -> bool {
+    OPTION_SETTINGS.contains(&name)
+}
+
 /// The propulsion model (docs/model.md section 3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Propulsion {
