@@ -181,6 +181,8 @@ pub enum InverseError {
     Diverged {
         time: f64,
         symptom: String,
+        /// The loop blamed (0-based), if one is; `loop_name` says it in words.
+        loop_index: Option<usize>,
         loop_name: String,
         gain: f64,
         step: f64,

@@ -213,18 +213,15 @@ fn divergence(e: &(dyn std::error::Error + 'static)) -> Option<Divergence> {
     while let Some(x) = cur {
         if let Some(InverseError::Diverged {
             time,
+            loop_index,
             loop_name,
             symptom,
             gain,
             ..
         }) = x.downcast_ref::<InverseError>()
         {
-            // "loop 3 (theta -> delta_s)": its number; NaN for a divergence of no one loop.
-            let loop_number = loop_name
-                .strip_prefix("loop ")
-                .and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next())
-                .and_then(|k| k.parse::<f64>().ok())
-                .unwrap_or(f64::NAN);
+            // The loop's number; NaN for a divergence of no one loop.
+            let loop_number = loop_index.map_or(f64::NAN, |k| (k + 1) as f64);
             // The run's own message in short: when, which loop, what was seen (the remedy,
             // the same for every point, is said once after the table).
             return Some(Divergence {

@@ -515,6 +515,7 @@ where
         InverseError::Diverged {
             time,
             symptom,
+            loop_index: Some(k),
             loop_name: self.loop_name(k),
             gain: self.loops[k].gain,
             step: self.settings.step,

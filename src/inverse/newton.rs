@@ -207,6 +207,7 @@ where
                     "{} ran away under the Newton inverse",
                     model.state_names()[i]
                 ),
+                loop_index: None,
                 loop_name: "the Newton iteration".into(),
                 gain: 0.0,
                 step: st.step,

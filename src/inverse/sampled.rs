@@ -226,6 +226,7 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
                 return Err(InverseError::Diverged {
                     time: t + h,
                     symptom: format!("output {} of the plant is {} after the step", i + 1, y[i]),
+                    loop_index: Some(k),
                     loop_name: format!("loop {}", k + 1),
                     gain: l.gain,
                     step: h,
