@@ -43,44 +43,58 @@ pub enum Phase {
 impl Phase {
     fn bit(self) -> u16 {
         match self {
-            Phase::Instantiated => 1,
-            Phase::Initialization => 2,
-            Phase::StepComplete => 4,
-            Phase::StepFailed => 8,
-            Phase::Terminated => 16,
-            Phase::Error => 32,
-            Phase::Fatal => 64,
-            Phase::EventMode => 128,
-            Phase::ContinuousTimeMode => 256,
+            Phase::Instantiated => legal::INSTANTIATED,
+            Phase::Initialization => legal::INITIALIZATION,
+            Phase::StepComplete => legal::STEP_COMPLETE,
+            Phase::StepFailed => legal::STEP_FAILED,
+            Phase::Terminated => legal::TERMINATED,
+            Phase::Error => legal::ERROR,
+            Phase::Fatal => legal::FATAL,
+            Phase::EventMode => legal::EVENT,
+            Phase::ContinuousTimeMode => legal::CONTINUOUS,
         }
     }
 }
 
 /// Legal phases per function, as bit masks (FMI 2.0, section 4.2.4 and docs/fmi2.md).
-/// The Model Exchange phases (128 event mode, 256 continuous-time mode) appear only in an
-/// instance made for Model Exchange, the step phases (4, 8) only in one for Co-Simulation.
+/// The Model Exchange phases (EVENT, CONTINUOUS) appear only in an instance made for Model
+/// Exchange, the step phases (STEP_COMPLETE, STEP_FAILED) only in one for Co-Simulation.
 pub mod legal {
-    const EVENT: u16 = 128;
-    const CONTINUOUS: u16 = 256;
-    pub const ALWAYS: u16 = 1 | 2 | 4 | 8 | 16 | 32 | EVENT | CONTINUOUS;
-    pub const SETUP: u16 = 1;
-    pub const EXIT_INIT: u16 = 2;
-    pub const TERMINATE: u16 = 4 | 8 | EVENT | CONTINUOUS;
-    pub const GET: u16 = 2 | 4 | 8 | 16 | 32 | EVENT | CONTINUOUS;
-    pub const SET: u16 = 1 | 2 | 4 | EVENT | CONTINUOUS;
-    pub const DO_STEP: u16 = 4;
-    pub const STATUS: u16 = 4 | 8 | 16;
-    pub const INPUT_DERIVATIVES: u16 = 1 | 2 | 4;
-    pub const OUTPUT_DERIVATIVES: u16 = 4 | 8 | 16 | 32;
-    pub const RESET: u16 = 1 | 2 | 4 | 8 | 16 | 32 | EVENT | CONTINUOUS;
+    /// One bit per [`super::Phase`].
+    pub(super) const INSTANTIATED: u16 = 1;
+    pub(super) const INITIALIZATION: u16 = 2;
+    pub(super) const STEP_COMPLETE: u16 = 4;
+    pub(super) const STEP_FAILED: u16 = 8;
+    pub(super) const TERMINATED: u16 = 16;
+    pub(super) const ERROR: u16 = 32;
+    pub(super) const FATAL: u16 = 64;
+    pub(super) const EVENT: u16 = 128;
+    pub(super) const CONTINUOUS: u16 = 256;
+    const STEPPING: u16 = STEP_COMPLETE | STEP_FAILED;
+    const MODES: u16 = EVENT | CONTINUOUS;
+
+    /// Every phase but Fatal.
+    pub const ALWAYS: u16 = INSTANTIATED | INITIALIZATION | STEPPING | TERMINATED | ERROR | MODES;
+    /// No phase (fmi2CancelStep: steps never run asynchronously).
+    pub const NEVER: u16 = 0;
+    pub const SETUP: u16 = INSTANTIATED;
+    pub const EXIT_INIT: u16 = INITIALIZATION;
+    pub const TERMINATE: u16 = STEPPING | MODES;
+    pub const GET: u16 = INITIALIZATION | STEPPING | TERMINATED | ERROR | MODES;
+    pub const SET: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | MODES;
+    pub const DO_STEP: u16 = STEP_COMPLETE;
+    pub const STATUS: u16 = STEPPING | TERMINATED;
+    pub const INPUT_DERIVATIVES: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE;
+    pub const OUTPUT_DERIVATIVES: u16 = STEPPING | TERMINATED | ERROR;
+    pub const RESET: u16 = ALWAYS;
     /// fmi2EnterEventMode (from continuous-time mode; at an event again: harmless).
     pub const ENTER_EVENT: u16 = EVENT | CONTINUOUS;
     pub const EVENT_MODE: u16 = EVENT;
     pub const CONTINUOUS_MODE: u16 = CONTINUOUS;
     pub const SET_TIME: u16 = EVENT | CONTINUOUS;
     /// fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates.
-    pub const GET_STATES: u16 = 2 | 16 | 32 | EVENT | CONTINUOUS;
-    pub const GET_NOMINALS: u16 = 1 | 2 | 16 | 32 | EVENT | CONTINUOUS;
+    pub const GET_STATES: u16 = INITIALIZATION | TERMINATED | ERROR | MODES;
+    pub const GET_NOMINALS: u16 = INSTANTIATED | INITIALIZATION | TERMINATED | ERROR | MODES;
 }
 
 /// What fmi2NewDiscreteStates reports (this FMU has no events: nothing ever changes).

@@ -417,7 +417,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> Fmi2Status {
         // Legal only in stepInProgress, which this FMU never enters (DoStep is synchronous).
         guarded(
             c,
-            |h| with!(h, i => match i.check("fmi2CancelStep", 0) { Err(s) => s as c_int, Ok(()) => OK }),
+            |h| with!(h, i => match i.check("fmi2CancelStep", legal::NEVER) { Err(s) => s as c_int, Ok(()) => OK }),
         )
     }
 }
