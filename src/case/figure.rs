@@ -5,6 +5,7 @@ use super::Case;
 use super::display::display;
 use crate::error::ParamError;
 use crate::inverse::InverseRun;
+use crate::model::vectors::state;
 use crate::report::panel::{Line, Panel, axis_floor};
 
 /// The panels of `invsim inverse --plot` (and of the browser explorer) with the figure's
@@ -92,9 +93,9 @@ pub fn run_panels<const NX: usize, const NU: usize>(
         });
     }
     // Depth and track, where the manoeuvre moves the vehicle off its line.
-    let z0 = run.samples.first().map_or(0.0, |s| s.x[8]);
-    let rise: Vec<f64> = run.samples.iter().map(|s| z0 - s.x[8]).collect();
-    let track: Vec<f64> = run.samples.iter().map(|s| s.x[7]).collect();
+    let z0 = run.samples.first().map_or(0.0, |s| s.x[state::Z]);
+    let rise: Vec<f64> = run.samples.iter().map(|s| z0 - s.x[state::Z]).collect();
+    let track: Vec<f64> = run.samples.iter().map(|s| s.x[state::Y]).collect();
     let moved = |v: &[f64]| v.iter().any(|x| x.abs() > 0.5);
     if moved(&rise) || moved(&track) {
         let mut lines = Vec::new();

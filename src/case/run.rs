@@ -12,6 +12,7 @@ use crate::inverse::inverter::Stepper;
 use crate::inverse::{InverseRun, Inverter, Replay, replay};
 use crate::model::AuvModel;
 use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
+use crate::model::vectors::state;
 use crate::report::summary::{Names, Summary, authority_warnings, summarize};
 use crate::simulation::Sample;
 use std::f64::consts::PI;
@@ -360,7 +361,7 @@ fn add_figures<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     run: &InverseRun<NX, NU>,
 ) {
     let f = &mut s.figures;
-    let z0 = run.samples[0].x[8];
+    let z0 = run.samples[0].x[state::Z];
     let prop = V::PROPELLER;
     let power = V::SHAFT_POWER;
     let fold = |g: &dyn Fn(&Sample<NX, NU>) -> f64| {
@@ -371,11 +372,11 @@ fn add_figures<V: CaseVehicle<NX, NU>, const NX: usize, const NU: usize>(
         z0 - run
             .samples
             .iter()
-            .map(|p| p.x[8])
+            .map(|p| p.x[state::Z])
             .fold(f64::INFINITY, f64::min),
     );
-    f.insert("max_abs_y_m".into(), fold(&|p| p.x[7].abs()));
-    f.insert("max_abs_z_m".into(), fold(&|p| (p.x[8] - z0).abs()));
+    f.insert("max_abs_y_m".into(), fold(&|p| p.x[state::Y].abs()));
+    f.insert("max_abs_z_m".into(), fold(&|p| (p.x[state::Z] - z0).abs()));
     f.insert("n0_rpm".into(), run.samples[0].u[prop] * RPM);
     f.insert("max_n_rpm".into(), fold(&|p| p.u[prop]) * RPM);
     f.insert("min_n_rpm".into(), -fold(&|p| -p.u[prop]) * RPM);

@@ -23,6 +23,7 @@ use crate::inverse::drive::{Applied, Point, StepObserver};
 use crate::inverse::inverter::Stepper;
 use crate::inverse::loops::Refs;
 use crate::model::remus100::{REMUS_INPUTS, REMUS_STATES, Remus100};
+use crate::model::vectors::state;
 use crate::model::{AuvModel, Limit};
 use crate::simulation::profile::{Reference, Term};
 use crate::simulation::{Grid, Substep};
@@ -40,8 +41,8 @@ pub(super) struct Figures {
 
 impl Figures {
     fn sample<const NX: usize>(&mut self, x: &SVector<f64, NX>, errors: impl Iterator<Item = f64>) {
-        self.min_z = self.min_z.min(x[8]);
-        self.max_abs_y = self.max_abs_y.max(x[7].abs());
+        self.min_z = self.min_z.min(x[state::Z]);
+        self.max_abs_y = self.max_abs_y.max(x[state::Y].abs());
         for (m, e) in self.max_error.iter_mut().zip(errors) {
             *m = m.max(e.abs());
         }
@@ -507,8 +508,8 @@ impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> Component
         let (_, _, err) = inv.applied(&stepper, t0, self.h_int);
         let x = stepper.z.x;
         self.figures = Figures {
-            z0: x[8],
-            min_z: x[8],
+            z0: x[state::Z],
+            min_z: x[state::Z],
             ..Figures::default()
         };
         self.figures

@@ -100,11 +100,10 @@ impl InverseVehicle<12, 6> for AuvModel<f64> {
         prev: Option<&SVector<f64, 6>>,
         h: f64,
     ) -> Option<(f64, f64)> {
-        let c = &self.coeffs;
+        use crate::model::propulsion::{shaft_torque, shaft_torque_slope};
         let n = u[4];
-        let dtorque_dn = c.I_o / h + c.rho * c.C_D * n * c.R_disc.powi(3);
-        let torque = 0.5 * c.rho * c.C_D * n * n * c.R_disc.powi(3)
-            + c.I_o * prev.map_or(0.0, |p| (n - p[4]) / h);
+        let dtorque_dn = shaft_torque_slope(&self.coeffs, n, h);
+        let torque = shaft_torque(&self.coeffs, n, prev.map_or(0.0, |p| (n - p[4]) / h));
         Some((dtorque_dn, dtorque_dn * n + torque))
     }
 }

@@ -108,3 +108,9 @@ pub fn propeller_with<T: Scalar>(
 pub fn shaft_torque(c: &Coeffs<f64>, n: f64, dndt: f64) -> f64 {
     c.I_o * dndt + 0.5 * c.rho * c.C_D * n * n * c.R_disc.powi(3)
 }
+
+/// The slope of [`shaft_torque`] in n when the rate is taken over a step `h` from `n_prev`
+/// (dn/dt = (n - n_prev) / h): I_o / h + rho C_D n R_disc^3 [N.m per rad/s].
+pub fn shaft_torque_slope(c: &Coeffs<f64>, n: f64, h: f64) -> f64 {
+    c.I_o / h + c.rho * c.C_D * n * c.R_disc.powi(3)
+}

@@ -7,6 +7,25 @@ use nalgebra::SVector;
 
 pub const N_STATES: usize = 12;
 pub const N_INPUTS: usize = 6;
+
+/// Where each state sits in the state vector (both vehicles' first twelve states are these).
+pub mod state {
+    pub const U: usize = 0;
+    pub const V: usize = 1;
+    pub const W: usize = 2;
+    pub const P: usize = 3;
+    pub const Q: usize = 4;
+    pub const R: usize = 5;
+    /// North position [m].
+    pub const X: usize = 6;
+    /// East position (the track offset of a run along x) [m].
+    pub const Y: usize = 7;
+    /// Depth, positive down [m].
+    pub const Z: usize = 8;
+    pub const PHI: usize = 9;
+    pub const THETA: usize = 10;
+    pub const PSI: usize = 11;
+}
 /// State names, in state-vector order.
 pub const STATE_NAMES: [&str; N_STATES] = [
     "u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi",
