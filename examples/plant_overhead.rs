@@ -6,7 +6,7 @@
 //! evaluations the plant served (and the SetReal calls among them), and the overhead per evaluation (an RK4 stage).
 
 use invsim::case::Case;
-use invsim::import::plant::plant_inverter;
+use invsim::plant::model::plant_inverter;
 use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

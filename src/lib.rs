@@ -148,9 +148,13 @@ pub mod fmi_schema;
 pub mod import;
 pub mod inverse;
 pub mod io;
+#[cfg(feature = "fmi")]
+pub mod master;
 pub mod model;
 #[cfg(feature = "fmi")]
 pub mod package;
+#[cfg(feature = "fmi")]
+pub mod plant;
 pub mod report;
 pub mod scalar;
 pub mod simulation;

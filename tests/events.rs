@@ -5,7 +5,7 @@
 
 use invsim::import::Fmu;
 use invsim::import::instance::Interface;
-use invsim::import::simulate::{Options, Outcome, Results, SolverKind, simulate_run};
+use invsim::master::simulate::{Options, Outcome, Results, SolverKind, simulate_run};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;

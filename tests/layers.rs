@@ -25,10 +25,12 @@ const LAYERS: &[(&str, u32)] = &[
     ("fmi", 8),
     ("explorer", 8),
     ("import", 9),
-    ("export", 10),
-    ("package", 11),
-    ("fmi2", 11),
-    ("fmi3", 11),
+    ("master", 10),
+    ("plant", 11),
+    ("export", 12),
+    ("package", 13),
+    ("fmi2", 13),
+    ("fmi3", 13),
 ];
 
 /// The code of a file without comments, string contents and its `#[cfg(test)]` module (which

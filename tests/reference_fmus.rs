@@ -9,7 +9,7 @@
 use invsim::error::ImportError;
 use invsim::import::Fmu;
 use invsim::import::instance::Interface;
-use invsim::import::simulate::{Options, Outcome, Results, SolverKind, simulate_run};
+use invsim::master::simulate::{Options, Outcome, Results, SolverKind, simulate_run};
 use std::path::{Path, PathBuf};
 
 fn dir() -> PathBuf {
@@ -457,8 +457,8 @@ fn interfaces_not_yet_imported_are_refused_with_a_clear_message() {
 
 #[test]
 fn a_system_ends_where_a_component_ends_the_simulation() {
-    use invsim::import::cosim::{CosimOptions, cosim};
-    use invsim::import::system::System;
+    use invsim::master::cosim::{CosimOptions, cosim};
+    use invsim::master::system::System;
     let dir = std::env::temp_dir().join(format!("invsim-reference-{}-system", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("stair.json");
@@ -501,8 +501,8 @@ fn dir_of(model: &str) -> PathBuf {
 
 #[test]
 fn fmi3_model_exchange_components_in_a_system_equal_their_own_runs() {
-    use invsim::import::cosim::{CosimOptions, cosim};
-    use invsim::import::system::System;
+    use invsim::master::cosim::{CosimOptions, cosim};
+    use invsim::master::system::System;
     let dir =
         std::env::temp_dir().join(format!("invsim-reference-{}-me-system", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -603,8 +603,8 @@ fn a_system_in_event_mode_equals_fmusim_in_event_mode() {
     // eventModeUsed and no early return, its events handled in event mode at the end of the
     // step; fmusim --event-mode-used (without early return) does the same. The system records
     // one row per communication point, the values after the event: fmusim's last row there.
-    use invsim::import::cosim::{CosimOptions, cosim};
-    use invsim::import::system::System;
+    use invsim::master::cosim::{CosimOptions, cosim};
+    use invsim::master::system::System;
     let dir =
         std::env::temp_dir().join(format!("invsim-reference-{}-eventmode", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

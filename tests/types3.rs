@@ -6,8 +6,8 @@
 //! that are not hexadecimal, a value out of its type's range, an output set.
 
 use invsim::import::Fmu;
-use invsim::import::record::Results;
-use invsim::import::simulate::{Options, Outcome, simulate_run, write_results};
+use invsim::master::record::Results;
+use invsim::master::simulate::{Options, Outcome, simulate_run, write_results};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -294,8 +294,8 @@ fn bad_values_are_refused_naming_the_variable() {
 
 #[test]
 fn a_system_refuses_an_interface_the_fmu_does_not_offer() {
-    use invsim::import::cosim::{CosimOptions, cosim};
-    use invsim::import::system::System;
+    use invsim::master::cosim::{CosimOptions, cosim};
+    use invsim::master::system::System;
     let dir = scratch_dir::Scratch::new("types3", "interface");
     let fmu = build(&dir);
     let path = dir.join("system.json");
@@ -335,8 +335,8 @@ fn a_system_refuses_an_interface_the_fmu_does_not_offer() {
 fn event_mode_is_used_where_it_is_asked_for() {
     // With eventModeUsed, Types3 asks for event mode at the end of every step and counts the
     // fmi3UpdateDiscreteStates calls (`updates`): the master's event handling made visible.
-    use invsim::import::cosim::{CosimOptions, cosim};
-    use invsim::import::system::System;
+    use invsim::master::cosim::{CosimOptions, cosim};
+    use invsim::master::system::System;
     let dir = scratch_dir::Scratch::new("types3", "event-mode");
     let fmu = build(&dir);
     // invsim simulate --event-mode: one settlement after initialisation, one per step, each

@@ -75,7 +75,7 @@ pub fn analyse_case_for(
 ) -> Result<Analysis, Box<dyn std::error::Error>> {
     if case.file.plant.is_some() {
         // A plant FMU: the same analysis, its Jacobians by central differences.
-        let (inv, _) = invsim::import::plant::plant_inverter(case)?;
+        let (inv, _) = invsim::plant::model::plant_inverter(case)?;
         let s = stepper_at(&inv, at)?;
         return Ok(analyse_for(&inv, &s, at, case.file.step, damping)?);
     }

@@ -3,8 +3,6 @@
 //! names, each loop's reference and error), the summary (JSON) and a plot.
 
 use invsim::case::Case;
-use invsim::import::plant::{MAX_INPUTS, MAX_STATES, PlantInfo, leak_names};
-use invsim::import::plant_problem::{PlantProblem, plant_problem};
 use invsim::inverse::authority;
 use invsim::inverse::replay;
 use invsim::inverse::sampled::replay_stepped;
@@ -12,6 +10,8 @@ use invsim::inverse::{InverseRun, Loop};
 use invsim::io::csv::write_table;
 use invsim::model::Actuators;
 use invsim::model::Model;
+use invsim::plant::model::{MAX_INPUTS, MAX_STATES, PlantInfo, leak_names};
+use invsim::plant::plant_problem::{PlantProblem, plant_problem};
 use invsim::report::plot::{Line, Panel, render};
 use invsim::report::summary::Summary;
 use invsim::report::summary::{Names, authority_warnings, summarize};

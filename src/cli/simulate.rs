@@ -4,11 +4,11 @@
 use super::cross_check::CrossCheck;
 use clap::Args;
 use invsim::import::Fmu;
-use invsim::import::cosim::{CosimOptions, cosim};
 use invsim::import::instance::Interface;
-use invsim::import::simulate::{Options, Outcome, SolverKind, simulate_run, write_results};
-use invsim::import::system::System;
 use invsim::io::csv::read_table;
+use invsim::master::cosim::{CosimOptions, cosim};
+use invsim::master::simulate::{Options, Outcome, SolverKind, simulate_run, write_results};
+use invsim::master::system::System;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 

@@ -10,11 +10,11 @@ use crate::error::InverseError;
 use crate::fmi::component::{Component, ComponentError, Described, Log};
 use crate::fmi::state_bytes::{Reader, Writer};
 use crate::fmi::variables::{Store, Value};
-use crate::import::plant::{MAX_INPUTS, MAX_STATES, Plant, plant_inverter};
 use crate::inverse::Inverter;
 use crate::inverse::drive::{Point, StepObserver};
 use crate::inverse::inverter::Stepper;
 use crate::inverse::loops::Refs;
+use crate::plant::model::{MAX_INPUTS, MAX_STATES, Plant, plant_inverter};
 use crate::simulation::{Grid, Substep};
 use nalgebra::SVector;
 

@@ -12,7 +12,7 @@ use crate::case::Case;
 use crate::fmi::component::Described;
 use crate::fmi::component::DescribedCache;
 use crate::fmi::variables::{Initial, ModelInfo, VarDef, VarType};
-use crate::import::plant::{PlantInfo, plant_inverter};
+use crate::plant::model::{PlantInfo, plant_inverter};
 use std::path::{Path, PathBuf};
 
 /// The plant FMU's file name in the resources.

@@ -6,10 +6,10 @@
 //! iteration (newDiscreteStatesNeeded, bounded) are handled; terminateSimulation ends the run
 //! with its result kept.
 
-use super::instance::Instance;
 use super::record::{Inputs, Outcome, Results, isclose};
 use crate::error::ImportError;
 use crate::import::description::{ModelDescription, Variable};
+use crate::import::instance::Instance;
 
 /// How a Model Exchange FMU's states are integrated.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -274,7 +274,7 @@ impl Integrator {
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         inst: &mut Instance,
-        info: &super::library::EventInfo,
+        info: &crate::import::library::EventInfo,
         start: f64,
         stop: f64,
         solver: Solver,

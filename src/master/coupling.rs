@@ -3,10 +3,10 @@
 //! name), Reals converted between the two variables' units through their BaseUnits (SSP allows
 //! `deg` into `rad`), and the bounds a passed-on output derivative must not extrapolate past.
 
-use super::description::{Kind, ModelDescription, Variable};
-use super::instance::Instance;
 use crate::error::ImportError;
 use crate::fmi_schema::Causality;
+use crate::import::description::{Kind, ModelDescription, Variable};
+use crate::import::instance::Instance;
 
 /// A value of any FMI type this importer reads (Enumerations travel as their Integer value).
 #[derive(Clone, Debug, PartialEq)]

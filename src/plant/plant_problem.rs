@@ -4,12 +4,12 @@
 //! events or loops on outputs that are not states).
 
 use super::cs_plant::CsProblem;
-use super::description::Kind;
-use super::instance::Interface;
-use super::plant::{MAX_INPUTS, MAX_STATES, Plant, PlantInfo, Setup, me_inverter};
+use super::model::{MAX_INPUTS, MAX_STATES, Plant, PlantInfo, Setup, me_inverter};
 use crate::case::Case;
 use crate::error::ImportError;
 use crate::fmi_schema::Causality;
+use crate::import::description::Kind;
+use crate::import::instance::Interface;
 use crate::inverse::Inverter;
 
 /// A plant case's inverse problem, by the interface it runs through.

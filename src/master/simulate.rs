@@ -4,13 +4,13 @@
 //! with its result; a Model Exchange FMU is integrated with its events (me_run.rs), its inputs
 //! held over each communication step. A failure after the start keeps the rows recorded so far.
 
-use super::description::{Kind, ModelDescription, Variable};
-use super::instance::{Fmu, Instance, Interface, StepEnd};
 use super::me_run::Solver;
 use super::record::{Inputs, isclose};
 pub use super::record::{Outcome, Results};
 use crate::error::ImportError;
 use crate::fmi_schema::{Causality, Initial, Variability};
+use crate::import::description::{Kind, ModelDescription, Variable};
+use crate::import::instance::{Fmu, Instance, Interface, StepEnd};
 use crate::io::csv::Table;
 
 /// What to run.

@@ -2,10 +2,10 @@
 //! the input signals it is given (fmpy's interpolation, repeated times as discontinuities). The
 //! Co-Simulation run (simulate.rs) and the Model Exchange run (me_run.rs) share them.
 
-use super::description::{Kind, ModelDescription, Variable};
-use super::instance::Instance;
 use crate::error::ImportError;
 use crate::fmi_schema::Causality;
+use crate::import::description::{Kind, ModelDescription, Variable};
+use crate::import::instance::Instance;
 use crate::io::csv::Table;
 
 /// How a run ended.

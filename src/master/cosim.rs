@@ -16,9 +16,7 @@
 //! `invsim simulate`, at most 1 ms, its state and time events located and iterated as there).
 
 use super::coupling::{Convert, End, Link, Value, get, set};
-use super::description::Kind;
 use super::graph::Graph;
-use super::instance::{Fmu, Instance, Interface};
 use super::me_run::{Integrator, MeSettings, Reached, start_integration};
 use super::progress::Progress;
 use super::simulate::{
@@ -27,6 +25,8 @@ use super::simulate::{
 use super::system::System;
 use crate::error::ImportError;
 use crate::fmi_schema::Causality;
+use crate::import::description::Kind;
+use crate::import::instance::{Fmu, Instance, Interface};
 use std::collections::BTreeMap;
 
 /// Settings of a co-simulation run (unset: the system's, then 0 / the first FMU's stop / 0.1).
@@ -337,7 +337,7 @@ fn relay_routes(
     plan: &Plan,
     insts: &mut [Instance],
     log: &mut Vec<String>,
-) -> Result<Vec<(usize, usize, super::instance::RelayQueue)>, ImportError> {
+) -> Result<Vec<(usize, usize, crate::import::instance::RelayQueue)>, ImportError> {
     let mut pairs: BTreeMap<(usize, usize), (Vec<u32>, Vec<u32>)> = BTreeMap::new();
     for l in &plan.links {
         let ((ci, vi), (cj, vj)) = (l.from, l.to);
@@ -357,7 +357,7 @@ fn relay_routes(
     }
     let mut out = Vec::new();
     for ((ci, cj), (from, to)) in pairs {
-        let q: super::instance::RelayQueue = Default::default();
+        let q: crate::import::instance::RelayQueue = Default::default();
         log.push(format!(
             "intermediate update: {} -> {}: {} values relayed at every intermediate point",
             system.components[ci].name,

@@ -3,8 +3,8 @@
 //! or from a short JSON system file (see [`System::load_json`]). XML elements are matched by
 //! local name, whatever their namespace prefix.
 
-use super::archive::{MAX_UNPACKED, TempDir, unpack};
 use crate::error::ImportError;
+use crate::import::archive::{MAX_UNPACKED, TempDir, unpack};
 use quick_xml::events::{BytesStart, Event};
 use std::path::{Path, PathBuf};
 
@@ -16,7 +16,7 @@ pub struct ComponentSpec {
     pub parameters: Vec<(String, String)>,
     /// The interface to run it through (default: Co-Simulation where its FMU offers it, else
     /// Model Exchange, integrated by the master).
-    pub interface: Option<super::instance::Interface>,
+    pub interface: Option<crate::import::instance::Interface>,
 }
 
 /// A connection from an output to an input: (component, variable) pairs.
@@ -203,8 +203,8 @@ impl System {
             }
             let interface = match c.interface.as_deref() {
                 None => None,
-                Some("co-simulation") => Some(super::instance::Interface::CoSimulation),
-                Some("model-exchange") => Some(super::instance::Interface::ModelExchange),
+                Some("co-simulation") => Some(crate::import::instance::Interface::CoSimulation),
+                Some("model-exchange") => Some(crate::import::instance::Interface::ModelExchange),
                 Some(other) => {
                     return Err(err(
                         path,

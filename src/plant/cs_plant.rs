@@ -5,12 +5,12 @@
 //! events (me_run.rs), its states then readable as outputs too. The sampled loop law and the
 //! predictor-corrector are in [`crate::inverse::sampled`].
 
-use super::instance::{Instance, Interface};
-use super::me_run::{Integrator, Reached, Solver};
-use super::plant::{MAX_INPUTS, MAX_STATES, PlantInfo, Setup, plant_loops};
+use super::model::{MAX_INPUTS, MAX_STATES, PlantInfo, Setup, plant_loops};
 use crate::case::Case;
 use crate::error::ImportError;
+use crate::import::instance::{Instance, Interface};
 use crate::inverse::sampled::{SampledInverter, Scheme, SteppedPlant};
+use crate::master::me_run::{Integrator, Reached, Solver};
 use nalgebra::SVector;
 
 /// One initialised instance of the plant.

@@ -11,13 +11,13 @@
 //! with events, or whose loops follow outputs that are not states, is stepped across its events
 //! instead (cs_plant.rs, with me_run.rs's integrator).
 
-use super::description::{Kind, ModelDescription};
-use super::instance::{Fmu, Instance, Interface};
-use super::simulate::{Start, enter_initialization, parse_start};
 use crate::case::Case;
 use crate::error::{ImportError, ModelError};
 use crate::fmi_schema::Causality;
+use crate::import::description::{Kind, ModelDescription};
+use crate::import::instance::{Fmu, Instance, Interface};
 use crate::inverse::{Inverter, Loop};
+use crate::master::simulate::{Start, enter_initialization, parse_start};
 use crate::model::{Actuators, GenericModel, Model};
 use crate::scalar::Scalar;
 use nalgebra::SVector;
@@ -477,12 +477,12 @@ impl Setup {
     pub fn instantiate_with_events(
         &self,
         name: &str,
-    ) -> Result<(Instance, super::library::EventInfo), ImportError> {
+    ) -> Result<(Instance, crate::import::library::EventInfo), ImportError> {
         let mut inst = self
             .fmu
             .instantiate_for(self.interface, name, false, false)?;
         inst.setup_experiment(self.start_time, None)?;
-        let starts: Vec<(&super::description::Variable, Start)> = self
+        let starts: Vec<(&crate::import::description::Variable, Start)> = self
             .starts
             .iter()
             .map(|(i, v)| (&self.md.variables[*i], v.clone()))
@@ -497,9 +497,9 @@ impl Setup {
             inst.set_real(&vrs, &self.default_u.as_slice()[..vrs.len()])?;
         }
         inst.exit_initialization_mode()?;
-        let mut info = super::library::EventInfo::default();
+        let mut info = crate::import::library::EventInfo::default();
         if self.interface == Interface::ModelExchange {
-            info = inst.event_iteration(super::me_run::MAX_EVENT_ROUNDS)?;
+            info = inst.event_iteration(crate::master::me_run::MAX_EVENT_ROUNDS)?;
             if info.terminate_simulation != 0 {
                 return Err(usage(format!(
                     "plant {}: asked to terminate the simulation during initialisation",
