@@ -28,13 +28,13 @@ const SAMPLES: usize = 50;
 #[derive(Clone, Debug, PartialEq)]
 pub enum NoAuthority {
     /// At the trim the loop responds slower than the run lasts: its time constant
-    /// 1 / (|c| K)^(1/r) [s] is longer than the run's `duration` [s].
+    /// 1 / (|c| K)^(1/r), in s, is longer than the run's `duration` (s).
     Slow {
         loop_index: usize,
         time_constant: f64,
         duration: f64,
     },
-    /// From `from` to `to` [s] (samples of the run where the actuator is off its limits) the
+    /// From `from` to `to` (s) (samples of the run where the actuator is off its limits) the
     /// actuator's effect on the output was at most `ratio` of the trim's (0: none; also where
     /// it reaches the output only through more integrations than at the trim).
     Lost {

@@ -16,11 +16,11 @@ pub mod state {
     pub const P: usize = 3;
     pub const Q: usize = 4;
     pub const R: usize = 5;
-    /// North position [m].
+    /// North position (m).
     pub const X: usize = 6;
-    /// East position (the track offset of a run along x) [m].
+    /// East position (the track offset of a run along x) (m).
     pub const Y: usize = 7;
-    /// Depth, positive down [m].
+    /// Depth, positive down (m).
     pub const Z: usize = 8;
     pub const PHI: usize = 9;
     pub const THETA: usize = 10;
