@@ -31,6 +31,38 @@ impl Call<'_> {
     }
 }
 
+/// What the model description declares of the capabilities whose functions are looked up
+/// optionally (the interface the instance was made for).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(super) struct Declared {
+    /// canGetAndSetFMUstate.
+    pub state: bool,
+    /// providesDirectionalDerivative(s).
+    pub directional: bool,
+    /// canInterpolateInputs.
+    pub input_derivatives: bool,
+    /// maxOutputDerivativeOrder > 0.
+    pub output_derivatives: bool,
+}
+
+impl Call<'_> {
+    /// The function `function` that the binary does not export, which this call needs: named
+    /// with the capability flag `flag` the description sets to `declared`.
+    pub fn lacking(&self, function: &str, flag: &str, declared: bool) -> ImportError {
+        if declared {
+            self.refuse(format!(
+                "the model description declares {flag}, but the binary does not export \
+                 {function}: the description and the binary disagree"
+            ))
+        } else {
+            self.refuse(format!(
+                "this run calls {function}, which the binary does not export (the model \
+                 description does not declare {flag}: the FMU does not offer it)"
+            ))
+        }
+    }
+}
+
 /// Start, stop and relative tolerance of the experiment (FMI 2 gives them in
 /// fmi2SetupExperiment, FMI 3 in fmi3EnterInitializationMode).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

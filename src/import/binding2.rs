@@ -2,7 +2,7 @@
 //! the interface the instance was made for (Co-Simulation or Model Exchange; the other is None,
 //! and a call into it is refused with the function's name).
 
-use super::binding::{Binding, Call, Experiment};
+use super::binding::{Binding, Call, Declared, Experiment};
 use super::library::{Api, CsApi, EventInfo, MeApi};
 use crate::error::ImportError;
 use crate::fmi::api;
@@ -14,6 +14,7 @@ pub(super) struct Fmi2Binding {
     pub api: Arc<Api>,
     pub cs: Option<Arc<CsApi>>,
     pub me: Option<Arc<MeApi>>,
+    pub declared: Declared,
 }
 
 impl Fmi2Binding {
@@ -43,23 +44,35 @@ impl Binding for Fmi2Binding {
     }
 
     fn free(&self, c: *mut c_void, saved: &mut *mut c_void) {
-        if !saved.is_null() {
+        if !saved.is_null()
+            && let Some(free) = self.api.free_fmu_state
+        {
             // SAFETY: the state was returned by fmi2GetFMUstate for this instance.
-            unsafe { (self.api.free_fmu_state)(c, saved) };
+            unsafe { free(c, saved) };
         }
         // SAFETY: c was returned by fmi2Instantiate and is freed once, here.
         unsafe { (self.api.free_instance)(c) };
     }
 
     fn save_state(&self, k: &Call, saved: &mut *mut c_void) -> Result<(), ImportError> {
-        k.ok("fmi2GetFMUstate", unsafe {
-            (self.api.get_fmu_state)(k.c, saved)
-        })
+        let f = self.api.get_fmu_state.ok_or_else(|| {
+            k.lacking(
+                "fmi2GetFMUstate",
+                "canGetAndSetFMUstate",
+                self.declared.state,
+            )
+        })?;
+        k.ok("fmi2GetFMUstate", unsafe { f(k.c, saved) })
     }
     fn restore_state(&self, k: &Call, saved: *mut c_void) -> Result<(), ImportError> {
-        k.ok("fmi2SetFMUstate", unsafe {
-            (self.api.set_fmu_state)(k.c, saved)
-        })
+        let f = self.api.set_fmu_state.ok_or_else(|| {
+            k.lacking(
+                "fmi2SetFMUstate",
+                "canGetAndSetFMUstate",
+                self.declared.state,
+            )
+        })?;
+        k.ok("fmi2SetFMUstate", unsafe { f(k.c, saved) })
     }
 
     fn setup_experiment(&self, k: &Call, e: &Experiment) -> Result<(), ImportError> {
@@ -95,13 +108,17 @@ impl Binding for Fmi2Binding {
     fn do_step(&self, k: &Call, t: f64, h: f64) -> Result<Option<f64>, ImportError> {
         let cs = self.cs(k, "fmi2DoStep")?;
         let s = unsafe { (cs.do_step)(k.c, t, h, 1) };
-        if s == DISCARD {
-            // fmi2StatusKind: fmi2LastSuccessfulTime = 2, fmi2Terminated = 3.
+        if s == DISCARD
+            && let (Some(boolean_status), Some(real_status)) =
+                (cs.get_boolean_status, cs.get_real_status)
+        {
+            // fmi2StatusKind: fmi2LastSuccessfulTime = 2, fmi2Terminated = 3. (Without the
+            // status functions the discarded step is reported as it is.)
             let mut terminated = 0;
-            let q = unsafe { (cs.get_boolean_status)(k.c, 3, &mut terminated) };
+            let q = unsafe { boolean_status(k.c, 3, &mut terminated) };
             if q <= WARNING && terminated != 0 {
                 let mut last = t;
-                let q = unsafe { (cs.get_real_status)(k.c, 2, &mut last) };
+                let q = unsafe { real_status(k.c, 2, &mut last) };
                 if q > WARNING || !last.is_finite() {
                     last = t;
                 }
@@ -192,15 +209,12 @@ impl Binding for Fmi2Binding {
     ) -> Result<(), ImportError> {
         let f = "fmi2SetRealInputDerivatives";
         let cs = self.cs(k, f)?;
+        let set = cs
+            .set_real_input_derivatives
+            .ok_or_else(|| k.lacking(f, "canInterpolateInputs", self.declared.input_derivatives))?;
         let order = vec![1 as c_int; vrs.len()];
         k.ok(f, unsafe {
-            (cs.set_real_input_derivatives)(
-                k.c,
-                vrs.as_ptr(),
-                count(vrs, v),
-                order.as_ptr(),
-                v.as_ptr(),
-            )
+            set(k.c, vrs.as_ptr(), count(vrs, v), order.as_ptr(), v.as_ptr())
         })
     }
     fn get_real_output_derivatives(
@@ -211,9 +225,16 @@ impl Binding for Fmi2Binding {
     ) -> Result<(), ImportError> {
         let f = "fmi2GetRealOutputDerivatives";
         let cs = self.cs(k, f)?;
+        let get = cs.get_real_output_derivatives.ok_or_else(|| {
+            k.lacking(
+                f,
+                "maxOutputDerivativeOrder > 0",
+                self.declared.output_derivatives,
+            )
+        })?;
         let order = vec![1 as c_int; vrs.len()];
         k.ok(f, unsafe {
-            (cs.get_real_output_derivatives)(
+            get(
                 k.c,
                 vrs.as_ptr(),
                 count(vrs, out),
@@ -230,8 +251,16 @@ impl Binding for Fmi2Binding {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<(), ImportError> {
+        let f = "fmi2GetDirectionalDerivative";
+        let get = self.api.get_directional_derivative.ok_or_else(|| {
+            k.lacking(
+                f,
+                "providesDirectionalDerivative",
+                self.declared.directional,
+            )
+        })?;
         let s = unsafe {
-            (self.api.get_directional_derivative)(
+            get(
                 k.c,
                 unknowns.as_ptr(),
                 count(unknowns, out),

@@ -35,6 +35,7 @@ pub(super) type Fmi3Elements = BTreeMap<u32, (u32, usize, usize)>;
 
 pub(super) struct Fmi3Binding {
     pub api: Arc<Api3>,
+    pub declared: super::binding::Declared,
     pub types: Arc<Fmi3Types>,
     pub elements: Arc<Fmi3Elements>,
     /// The Model Exchange functions (an instance made for Model Exchange; else None).
@@ -148,23 +149,35 @@ impl Binding for Fmi3Binding {
     }
 
     fn free(&self, c: *mut c_void, saved: &mut *mut c_void) {
-        if !saved.is_null() {
+        if !saved.is_null()
+            && let Some(free) = self.api.free_fmu_state
+        {
             // SAFETY: the state was returned by fmi3GetFMUState for this instance.
-            unsafe { (self.api.free_fmu_state)(c, saved) };
+            unsafe { free(c, saved) };
         }
         // SAFETY: c was returned by fmi3InstantiateCoSimulation and is freed once, here.
         unsafe { (self.api.free_instance)(c) };
     }
 
     fn save_state(&self, k: &Call, saved: &mut *mut c_void) -> Result<(), ImportError> {
-        k.ok("fmi3GetFMUState", unsafe {
-            (self.api.get_fmu_state)(k.c, saved)
-        })
+        let f = self.api.get_fmu_state.ok_or_else(|| {
+            k.lacking(
+                "fmi3GetFMUState",
+                "canGetAndSetFMUState",
+                self.declared.state,
+            )
+        })?;
+        k.ok("fmi3GetFMUState", unsafe { f(k.c, saved) })
     }
     fn restore_state(&self, k: &Call, saved: *mut c_void) -> Result<(), ImportError> {
-        k.ok("fmi3SetFMUState", unsafe {
-            (self.api.set_fmu_state)(k.c, saved)
-        })
+        let f = self.api.set_fmu_state.ok_or_else(|| {
+            k.lacking(
+                "fmi3SetFMUState",
+                "canGetAndSetFMUState",
+                self.declared.state,
+            )
+        })?;
+        k.ok("fmi3SetFMUState", unsafe { f(k.c, saved) })
     }
 
     fn setup_experiment(&self, _k: &Call, _e: &Experiment) -> Result<(), ImportError> {
@@ -409,17 +422,17 @@ impl Binding for Fmi3Binding {
         vrs: &[u32],
         out: &mut [f64],
     ) -> Result<(), ImportError> {
+        let get = self.api.get_output_derivatives.ok_or_else(|| {
+            k.lacking(
+                "fmi3GetOutputDerivatives",
+                "maxOutputDerivativeOrder > 0",
+                self.declared.output_derivatives,
+            )
+        })?;
         let n = vrs.len().min(out.len());
         let order = vec![1; n];
         k.ok("fmi3GetOutputDerivatives", unsafe {
-            (self.api.get_output_derivatives)(
-                k.c,
-                vrs.as_ptr(),
-                n,
-                order.as_ptr(),
-                out.as_mut_ptr(),
-                n,
-            )
+            get(k.c, vrs.as_ptr(), n, order.as_ptr(), out.as_mut_ptr(), n)
         })
     }
     fn get_directional_derivative(
@@ -432,8 +445,15 @@ impl Binding for Fmi3Binding {
     ) -> Result<(), ImportError> {
         // Scalar knowns and unknowns: one seed value per known, one result per unknown.
         let (nu, nk) = (unknowns.len().min(out.len()), knowns.len().min(seed.len()));
+        let get = self.api.get_directional_derivative.ok_or_else(|| {
+            k.lacking(
+                "fmi3GetDirectionalDerivative",
+                "providesDirectionalDerivatives",
+                self.declared.directional,
+            )
+        })?;
         let s = unsafe {
-            (self.api.get_directional_derivative)(
+            get(
                 k.c,
                 unknowns.as_ptr(),
                 nu,

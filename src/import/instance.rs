@@ -249,6 +249,25 @@ impl Fmu {
         })
     }
 
+    /// What the description declares of the optional capabilities, for an instance of Model
+    /// Exchange (`me`) or Co-Simulation.
+    fn declared(&self, me: bool) -> super::binding::Declared {
+        match (me, &self.md.me, &self.md.cs) {
+            (true, Some(m), _) => super::binding::Declared {
+                state: m.get_set_state,
+                directional: m.directional_derivative,
+                ..Default::default()
+            },
+            (false, _, Some(c)) => super::binding::Declared {
+                state: c.get_set_state,
+                directional: c.directional_derivative,
+                input_derivatives: c.interpolate_inputs,
+                output_derivatives: c.max_output_derivative_order > 0,
+            },
+            _ => Default::default(),
+        }
+    }
+
     /// The unpacked folder (valid while this Fmu or one of its instances lives).
     pub fn dir(&self) -> &Path {
         &self.dir.path
@@ -340,7 +359,12 @@ impl Fmu {
         Ok(Instance {
             name: name.to_string(),
             relay: None,
-            b: Box::new(Fmi2Binding { api, cs, me }),
+            b: Box::new(Fmi2Binding {
+                declared: self.declared(me.is_some()),
+                api,
+                cs,
+                me,
+            }),
             _dir: self.dir.clone(),
             c,
             ctx,
@@ -404,6 +428,7 @@ impl Fmu {
             relay: None,
             b: Box::new(Fmi3Binding {
                 api: api3,
+                declared: self.declared(true),
                 types: Arc::new(self.md.fmi3_types.clone()),
                 elements: Arc::new(self.md.fmi3_elements.clone()),
                 me: Some(me3),
@@ -524,6 +549,7 @@ impl Fmu {
             relay,
             b: Box::new(Fmi3Binding {
                 api: api3,
+                declared: self.declared(false),
                 types: Arc::new(self.md.fmi3_types.clone()),
                 elements: Arc::new(self.md.fmi3_elements.clone()),
                 me: None,

@@ -1,7 +1,10 @@
 //! Loading an FMU's binary and resolving its FMI 2.0 functions in three groups (FMI 3.0: the
 //! Co-Simulation functions the importer calls, one group): those every FMU
 //! exports, the Co-Simulation ones and the Model Exchange ones (a missing one is an error naming
-//! it; an interface the run does not use is not looked up). The function pointers stay valid while the library is loaded: the [`Api`] keeps
+//! it; an interface the run does not use is not looked up). The functions of a capability an
+//! FMU need not have (FMU state and its serialisation, directional derivatives, input and output
+//! derivatives, the status queries) are looked up optionally: real exporters omit them when
+//! they declare no such capability, and a run that never calls them has no need of them. The function pointers stay valid while the library is loaded: the [`Api`] keeps
 //! the library and is shared by every instance of the FMU.
 
 use crate::error::ImportError;
@@ -37,17 +40,26 @@ fn loader_message(e: &libloading::Error) -> String {
 }
 
 macro_rules! api {
-    ($(#[$doc:meta])* $api:ident { $($field:ident : $name:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)* }) => {
+    ($(#[$doc:meta])* $api:ident {
+        $($field:ident : $name:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*
+    } $(optional {
+        $($ofield:ident : $oname:literal => fn($($oarg:ty),*) $(-> $oret:ty)?;)*
+    })?) => {
         $(#[$doc])*
         pub struct $api {
             $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
+            $($(
+                /// Looked up optionally: None where the binary does not export it (a run that
+                /// calls it is refused then, naming the function and the capability flag).
+                pub $ofield: Option<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>,
+            )*)?
             pub path: PathBuf,
             _lib: libloading::Library,
         }
 
         impl $api {
             /// Load `path` (a library loaded before is shared, not loaded twice) and resolve
-            /// every function of this group.
+            /// every required function of this group (the optional ones where exported).
             pub fn load(path: &Path) -> Result<$api, ImportError> {
                 let err = |message: String| ImportError::Library { library: path.to_path_buf(), message };
                 if !path.exists() {
@@ -61,11 +73,17 @@ macro_rules! api {
                 // once the user chooses to run it (as in every FMI master).
                 let lib = unsafe { libloading::Library::new(path) }.map_err(|e| err(loader_message(&e)))?;
                 $(
-                    // SAFETY: the symbol has the FMI 2.0 signature declared in fmi2FunctionTypes.h.
+                    // SAFETY: the symbol has the FMI signature declared in the standard's headers.
                     let $field = *unsafe { lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>(concat!($name, "\0").as_bytes()) }
                         .map_err(|_| err(format!("the binary does not export {}", $name)))?;
                 )*
-                Ok($api { $($field,)* path: path.to_path_buf(), _lib: lib })
+                $($(
+                    // SAFETY: as above.
+                    let $ofield = unsafe { lib.get::<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>(concat!($oname, "\0").as_bytes()) }
+                        .ok()
+                        .map(|f| *f);
+                )*)?
+                Ok($api { $($field,)* $($($ofield,)*)? path: path.to_path_buf(), _lib: lib })
             }
         }
     };
@@ -92,6 +110,8 @@ api! {
     set_integer: "fmi2SetInteger" => fn(Component, *const u32, usize, *const c_int) -> Status;
     set_boolean: "fmi2SetBoolean" => fn(Component, *const u32, usize, *const c_int) -> Status;
     set_string: "fmi2SetString" => fn(Component, *const u32, usize, *const *const c_char) -> Status;
+    }
+    optional {
     get_fmu_state: "fmi2GetFMUstate" => fn(Component, *mut *mut c_void) -> Status;
     set_fmu_state: "fmi2SetFMUstate" => fn(Component, *mut c_void) -> Status;
     free_fmu_state: "fmi2FreeFMUstate" => fn(Component, *mut *mut c_void) -> Status;
@@ -105,9 +125,11 @@ api! {
 api! {
     /// The Co-Simulation functions.
     CsApi {
+    do_step: "fmi2DoStep" => fn(Component, f64, f64, c_int) -> Status;
+    }
+    optional {
     set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Component, *const u32, usize, *const c_int, *const f64) -> Status;
     get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Component, *const u32, usize, *const c_int, *mut f64) -> Status;
-    do_step: "fmi2DoStep" => fn(Component, f64, f64, c_int) -> Status;
     cancel_step: "fmi2CancelStep" => fn(Component) -> Status;
     get_status: "fmi2GetStatus" => fn(Component, c_int, *mut c_int) -> Status;
     get_real_status: "fmi2GetRealStatus" => fn(Component, c_int, *mut f64) -> Status;
@@ -176,10 +198,12 @@ api! {
     enter_event_mode: "fmi3EnterEventMode" => fn(Component) -> Status;
     update_discrete_states: "fmi3UpdateDiscreteStates" => fn(Component, *mut bool, *mut bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
     enter_step_mode: "fmi3EnterStepMode" => fn(Component) -> Status;
+    do_step: "fmi3DoStep" => fn(Component, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
+    }
+    optional {
     get_fmu_state: "fmi3GetFMUState" => fn(Component, *mut *mut c_void) -> Status;
     set_fmu_state: "fmi3SetFMUState" => fn(Component, *mut c_void) -> Status;
     free_fmu_state: "fmi3FreeFMUState" => fn(Component, *mut *mut c_void) -> Status;
-    do_step: "fmi3DoStep" => fn(Component, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
     get_output_derivatives: "fmi3GetOutputDerivatives" => fn(Component, *const u32, usize, *const i32, *mut f64, usize) -> Status;
     get_directional_derivative: "fmi3GetDirectionalDerivative" => fn(Component, *const u32, usize, *const u32, usize, *const f64, usize, *mut f64, usize) -> Status;
     }

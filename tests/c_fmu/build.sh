@@ -11,18 +11,31 @@ mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 fmi2_platform=linux64
 fmi3_platform="$(uname -m)-linux"
-for model in Oscillator Tank Recharge Types3; do
+# TankStateless and TankFlagged: tank.c without its FMU-state and derivative functions
+# (-DTANK_STATELESS); the first declares no such capability, the second still declares
+# canGetAndSetFMUstate="true" (a description and binary that disagree).
+for model in Oscillator Tank Recharge Types3 TankStateless TankFlagged; do
     src="$(echo "$model" | tr '[:upper:]' '[:lower:]')"
+    defines=()
     if [ "$model" = Types3 ]; then
         inc="$here/fmi3"; platform="$fmi3_platform"
     else
         inc="$here/fmi2"; platform="$fmi2_platform"
     fi
+    case "$model" in TankStateless | TankFlagged) src=tank; defines=(-DTANK_STATELESS) ;; esac
     work="$(mktemp -d)"
     mkdir -p "$work/binaries/$platform"
-    gcc -shared -fPIC -O2 -Wall -Wextra -Werror -I "$inc" -o "$work/binaries/$platform/$model.so" \
-        "$here/$src.c" -lm
-    cp "$here/$src.xml" "$work/modelDescription.xml"
+    gcc -shared -fPIC -O2 -Wall -Wextra -Werror "${defines[@]}" -I "$inc" \
+        -o "$work/binaries/$platform/$model.so" "$here/$src.c" -lm
+    case "$model" in
+    TankStateless)
+        sed -e 's/modelName="Tank"/modelName="TankStateless"/' -e 's/modelIdentifier="Tank"/modelIdentifier="TankStateless"/g' \
+            -e 's/ canGetAndSetFMUstate="true"//g' "$here/tank.xml" > "$work/modelDescription.xml" ;;
+    TankFlagged)
+        sed -e 's/modelName="Tank"/modelName="TankFlagged"/' -e 's/modelIdentifier="Tank"/modelIdentifier="TankFlagged"/g' \
+            "$here/tank.xml" > "$work/modelDescription.xml" ;;
+    *) cp "$here/$src.xml" "$work/modelDescription.xml" ;;
+    esac
     # Zipped beside the target and renamed into place: a test reading the FMU while another
     # (a parallel pytest worker) rebuilds it sees the old file or the new one, whole.
     part="$out/.$model.fmu.$$"

@@ -90,7 +90,11 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) { (void)c; (void)vr; (void)v; return n ? fmi2Error : fmi2OK; }
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]) { (void)c; (void)vr; (void)v; return n ? fmi2Error : fmi2OK; }
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]) { (void)c; (void)vr; (void)v; return n ? fmi2Error : fmi2OK; }
-/* FMU state: the variables and the time (a copy; a state given back is overwritten). */
+#ifndef TANK_STATELESS
+/* FMU state: the variables and the time (a copy; a state given back is overwritten). Left out
+ * with -DTANK_STATELESS, as exporters leave out what an FMU does not offer (TankStateless and
+ * TankFlagged: no FMU state, no serialisation, no directional derivatives, no input or output
+ * derivatives). */
 typedef struct { fmi2Real r[NVARS]; fmi2Real time; int initialised; } TankState;
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) {
     Tank *t = c;
@@ -118,6 +122,7 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
 /* Co-Simulation. */
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], const fmi2Real v[]) { (void)c; (void)vr; (void)n; (void)o; (void)v; return fmi2Error; }
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], fmi2Real v[]) { (void)c; (void)vr; (void)n; (void)o; (void)v; return fmi2Error; }
+#endif
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t0, fmi2Real h, fmi2Boolean nsp) {
     Tank *t = c; (void)nsp;
     if (!t->initialised || h <= 0) { logmsg(t, fmi2Error, "fmi2DoStep: not initialised or h <= 0"); return fmi2Error; }

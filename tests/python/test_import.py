@@ -183,3 +183,47 @@ def test_fmpy_ssp_runner_runs_the_verification_ssp(fmus):
     peak = np.max(np.abs(res["inverse.delta_r"]))
     assert math.radians(3.5) < peak < math.radians(4.5), math.degrees(peak)
     print(f"fmpy simulate_ssp: {len(res)} rows, max |delta_r| {math.degrees(peak):.2f} deg")
+
+
+def test_an_fmu_without_the_functions_it_need_not_have_runs_and_a_disagreeing_one_is_named(
+        tmp_path):
+    # TankStateless is tank.c without its FMU-state, serialisation and derivative functions,
+    # and declares no such capability; TankFlagged is the same binary with a description that
+    # still declares canGetAndSetFMUstate="true". fmpy refuses both at load (it looks up every
+    # FMI 2 function: "undefined symbol: fmi2DeSerializeFMUstate"); invsim binds those functions
+    # by capability and runs them in both interfaces, equal to the full Tank.
+    fmus = c_fmus()
+    for name in ("TankStateless", "TankFlagged"):
+        for kind in ("CoSimulation", "ModelExchange"):
+            with pytest.raises(Exception, match="undefined symbol: fmi2"):
+                simulate_fmu(fmus[name], fmi_type=kind, stop_time=2.0)
+    for kind in ("co-simulation", "model-exchange"):
+        runs = {}
+        for name in ("Tank", "TankStateless", "TankFlagged"):
+            out = tmp_path / f"{name}-{kind}.csv"
+            r = subprocess.run([str(BIN), "simulate", fmus[name], "--interface", kind,
+                                "--stop-time", "20", "--set", "q_in=0.8", "--out", str(out)],
+                               capture_output=True, text=True)
+            assert r.returncode == 0, (name, kind, r.stderr)
+            runs[name] = read_csv(out)
+        assert np.ptp(runs["Tank"]["h"]) > 0.1, "the tank fills"
+        for name in ("TankStateless", "TankFlagged"):
+            np.testing.assert_array_equal(runs[name]["h"], runs["Tank"]["h"], err_msg=name)
+    # A run that needs the FMU state (the predictor-corrector steps twice from one state, and
+    # finds the loop sign by stepping either way from a saved state).
+    def plant_case(name):
+        case = {"name": "pc", "stop_time": 10,
+                "plant": {"fmu": fmus[name], "kind": "co-simulation",
+                          "scheme": "predictor-corrector"},
+                "loops": [{"output": "h", "actuator": "q_in", "gain": 5,
+                           "reference": [{"kind": "constant", "value": 1}]}]}
+        p = tmp_path / f"pc-{name}.json"
+        p.write_text(__import__("json").dumps(case))
+        return subprocess.run([str(BIN), "inverse", str(p)], capture_output=True, text=True)
+    r = plant_case("TankFlagged")
+    assert r.returncode == 2, r.stderr
+    assert ("the model description declares canGetAndSetFMUstate, but the binary does not "
+            "export fmi2GetFMUstate: the description and the binary disagree") in r.stderr, r.stderr
+    r = plant_case("TankStateless")
+    assert r.returncode == 2, r.stderr
+    assert "needs canGetAndSetFMUstate; this FMU does not declare it" in r.stderr, r.stderr
