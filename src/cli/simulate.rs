@@ -67,11 +67,19 @@ pub struct SimulateArgs {
     /// for a step (as fmpy).
     #[arg(long, value_name = "IN.csv")]
     input: Option<PathBuf>,
-    /// Result CSV (first column time, quoted variable names).
-    #[arg(long, value_name = "OUT.csv")]
+    /// Results: CSV (first column time, quoted variable names), or with a .mat name a MATLAB
+    /// MAT file (v4, the layout Modelica tools write and DyMat, OpenModelica and
+    /// scipy.io.loadmat read: names, descriptions with units, data; String and Binary columns
+    /// are CSV only).
+    #[arg(long, value_name = "OUT.csv|OUT.mat")]
     out: Option<PathBuf>,
-    /// The variables to record (default: every output).
-    #[arg(long, value_name = "a,b,c", value_delimiter = ',')]
+    /// The variables to record (default: every output); `--record` says the same.
+    #[arg(
+        long,
+        visible_alias = "record",
+        value_name = "a,b,c",
+        value_delimiter = ','
+    )]
     outputs: Option<Vec<String>>,
 }
 

@@ -28,6 +28,9 @@ pub struct Results {
     /// The String and Binary columns by column index: each row's text (a String as it is, a
     /// Binary in hexadecimal, as fmusim writes them).
     pub texts: std::collections::BTreeMap<usize, Vec<String>>,
+    /// Each column's description and unit (empty where unknown), for the MAT file.
+    pub descriptions: Vec<String>,
+    pub units: Vec<String>,
 }
 
 impl Results {
@@ -35,8 +38,14 @@ impl Results {
     pub fn new(recorded: &[&Variable]) -> Self {
         let mut names = vec!["time".to_string()];
         names.extend(recorded.iter().map(|v| v.name.clone()));
+        let mut descriptions = vec!["Simulation time".to_string()];
+        descriptions.extend(recorded.iter().map(|v| v.description.clone()));
+        let mut units = vec!["s".to_string()];
+        units.extend(recorded.iter().map(|v| v.unit.clone().unwrap_or_default()));
         Results {
             names,
+            descriptions,
+            units,
             ..Results::default()
         }
     }

@@ -584,8 +584,33 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<(Results, Outcome)
     Ok(super::me_run::run(&mut inst, &settings))
 }
 
+/// [`write_results`] as a MAT v4 file (Modelica tools' layout: names, descriptions with units,
+/// data): every numeric column; String and Binary columns have no place in it and are left out.
+fn write_results_mat(path: &std::path::Path, r: &Results) -> Result<(), ImportError> {
+    use crate::io::mat::{Column, write_mat};
+    let columns: Vec<Column> = r
+        .names
+        .iter()
+        .enumerate()
+        .filter(|(j, _)| !r.texts.contains_key(j))
+        .map(|(j, name)| Column {
+            name,
+            description: r.descriptions.get(j).map_or("", |s| s.as_str()),
+            unit: r.units.get(j).map_or("", |s| s.as_str()),
+            values: r.rows.iter().map(|row| row[j]).collect(),
+        })
+        .collect();
+    write_mat(path, &columns).map_err(|e| ImportError::Usage(format!("{}: {e}", path.display())))
+}
+
 /// Write results in the cross-check convention: first column time, quoted variable names.
 pub fn write_results(path: &std::path::Path, r: &Results) -> Result<(), ImportError> {
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("mat"))
+    {
+        return write_results_mat(path, r);
+    }
     let quoted: Vec<String> = r.names.iter().map(|n| format!("\"{n}\"")).collect();
     let names: Vec<&str> = quoted.iter().map(|s| s.as_str()).collect();
     // String and Binary cells quoted (a quote in a string doubled), so that a CSV reader keeps

@@ -227,3 +227,28 @@ def test_an_fmu_without_the_functions_it_need_not_have_runs_and_a_disagreeing_on
     r = plant_case("TankStateless")
     assert r.returncode == 2, r.stderr
     assert "needs canGetAndSetFMUstate; this FMU does not declare it" in r.stderr, r.stderr
+
+
+def test_results_as_a_mat_file_read_by_dymat_equal_the_csv(tmp_path):
+    # `--out result.mat`: the layout Modelica tools write (Aclass "Atrajectory 1.1 binTrans",
+    # name, description, dataInfo, data_1, data_2), read by DyMat and scipy: the same names and
+    # numbers as the CSV, descriptions with their units, a parameter in data_1 and the
+    # trajectories in data_2; `--record` chooses the columns.
+    import DyMat
+    import scipy.io
+    tank = c_fmus()["Tank"]
+    args = ["simulate", tank, "--stop-time", "20", "--set", "q_in=0.8", "--record", "h,A"]
+    run_cli(*args, "--out", str(tmp_path / "r.csv"))
+    run_cli(*args, "--out", str(tmp_path / "r.mat"))
+    csv = read_csv(tmp_path / "r.csv")
+    assert sorted(csv) == ["A", "h", "time"]
+    d = DyMat.DyMatFile(str(tmp_path / "r.mat"))
+    assert sorted(d.names()) == ["A", "h"]
+    assert d.description("h") == "Level [m]"
+    assert d.description("A") == "Cross-section [m2]"
+    np.testing.assert_array_equal(d.data("h"), csv["h"])
+    np.testing.assert_array_equal(d.abscissa("h", valuesOnly=True), csv["time"])
+    np.testing.assert_array_equal(d.data("A"), [2.0, 2.0])  # a parameter: first and last
+    m = scipy.io.loadmat(str(tmp_path / "r.mat"), chars_as_strings=False)
+    assert [''.join(r).rstrip() for r in m["Aclass"]] == ["Atrajectory", "1.1", "", "binTrans"]
+    assert m["data_2"].shape == (2, len(csv["time"])) and m["data_1"].shape == (2, 2)
