@@ -139,8 +139,6 @@ pub mod fmi;
 #[cfg(feature = "fmi")]
 pub mod fmi2;
 #[cfg(feature = "fmi")]
-pub mod fmi2_types;
-#[cfg(feature = "fmi")]
 pub mod fmi3;
 #[cfg(feature = "fmi")]
 pub mod fmi_schema;

@@ -11,7 +11,6 @@ use std::path::Path;
 const LAYERS: &[(&str, u32)] = &[
     ("error", 1),
     ("trig", 1),
-    ("fmi2_types", 1),
     ("fmi_schema", 1),
     ("scalar", 2),
     ("units", 2),

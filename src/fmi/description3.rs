@@ -27,7 +27,7 @@ fn flag(b: bool) -> &'static str {
 
 /// FMI 3 type element name of a scalar.
 fn tag(ty: &VarType) -> &'static str {
-    ty.name(crate::fmi::api::Api::Fmi3)
+    ty.name(crate::fmi_schema::api::Api::Fmi3)
 }
 
 /// The physical quantity a unit measures, where it has a common name (the Float64Type's

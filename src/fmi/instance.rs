@@ -1,6 +1,6 @@
 //! One generic FMU instance, for both APIs: the state machine (every call checked against the
 //! standard's table of legal calls; FMI 3 maps its states onto FMI 2's), logging in the words of
-//! the API that made the instance (crate::fmi::api), value access through the variable table,
+//! the API that made the instance (crate::fmi_schema::api), value access through the variable table,
 //! stepping on the instance's own clock (Co-Simulation) or states and derivatives for the master's
 //! integrator (Model Exchange), and FMU states. Safe code: the C ABI layers (fmi2/abi.rs,
 //! fmi3/abi.rs) wrap it.
@@ -8,8 +8,8 @@
 use super::component::{Component, ComponentError, Intermediate, NoIntermediate};
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Causality, Initial, ModelInfo, Store, Value, VarType, Variability};
-use crate::fmi::api::{Api, Func, Word};
-use crate::fmi2_types::status;
+use crate::fmi_schema::api::{Api, Func, Word};
+use crate::fmi_schema::fmi2_types::status;
 use std::any::Any;
 
 /// fmi2Status.

@@ -2,11 +2,11 @@
 //! of [`Instance`], is what a C handle holds, so the runtime serves every model without naming
 //! one (the exported models are picked by the library's top, src/export/catalogue.rs).
 
-use super::api::{Api, Func, Word};
 use super::component::Intermediate;
 use super::component::{Component, Described};
 use super::instance::{EventInfo, Instance, Phase, Status, StepOutcome};
 use super::variables::{Value, VarType};
+use crate::fmi_schema::api::{Api, Func, Word};
 use std::any::Any;
 
 /// What the C APIs call on an instance, whatever its model (each method is [`Instance`]'s).

@@ -8,7 +8,6 @@
 //! fmi3/ are the C symbols over these, in their own words; src/export holds the models they
 //! serve.
 
-pub mod api;
 pub mod component;
 pub(crate) mod description;
 pub mod description2;

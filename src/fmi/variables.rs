@@ -15,8 +15,8 @@ pub enum VarType {
 impl VarType {
     /// The type's name in an API: its FMI 2 element (Real, Integer, ...) or FMI 3 element
     /// (Float64, Int32, ...), as messages and descriptions write it.
-    pub fn name(&self, api: crate::fmi::api::Api) -> &'static str {
-        use crate::fmi::api::Api;
+    pub fn name(&self, api: crate::fmi_schema::api::Api) -> &'static str {
+        use crate::fmi_schema::api::Api;
         match (self, api) {
             (VarType::Real, Api::Fmi2) => "Real",
             (VarType::Real, Api::Fmi3) => "Float64",

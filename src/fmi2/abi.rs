@@ -23,8 +23,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 pub(crate) type Fmi2Status = c_int;
 
 /// The logger and callbacks as a master passes them (shared with the importer).
-pub use crate::fmi2_types::VariadicLogger as Logger;
-pub type CallbackFunctions = crate::fmi2_types::CallbackFunctions<Logger>;
+pub use crate::fmi_schema::fmi2_types::VariadicLogger as Logger;
+pub type CallbackFunctions = crate::fmi_schema::fmi2_types::CallbackFunctions<Logger>;
 
 /// The master's logger, copied at instantiation (the callback struct is only valid then).
 pub(crate) struct CSink {
@@ -424,7 +424,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> Fmi2Status {
 
 // Model Exchange (NpsAuv only; an instance made for Co-Simulation refuses these with a message).
 
-pub use crate::fmi2_types::EventInfo as EventInfoC;
+pub use crate::fmi_schema::fmi2_types::EventInfo as EventInfoC;
 
 macro_rules! me_simple {
     ($fname:ident, $mask:expr, $method:ident) => {

@@ -15,7 +15,6 @@
 
 use crate::export::catalogue::new_model;
 use crate::fmi::Described;
-use crate::fmi::api::Api;
 use crate::fmi::component::Intermediate;
 use crate::fmi::description3::time_vr;
 use crate::fmi::ffi::{cstring, null_error, slice, slice_mut, text};
@@ -25,6 +24,7 @@ use crate::fmi::registry::{BUSY, ERROR, Handle, INSTANCES, OK, free_instance, gu
 use crate::fmi::shared::symbol;
 use crate::fmi::shared::{derivatives_as, output_derivatives_as, transition_symbol};
 use crate::fmi::variables::{Causality, Store, Value, VarType};
+use crate::fmi_schema::api::Api;
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -32,11 +32,7 @@ use std::sync::Mutex;
 
 type Fmi3Status = c_int;
 
-/// fmi3LogMessageCallback.
-pub type LogMessage = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
-/// fmi3IntermediateUpdateCallback.
-pub type IntermediateUpdate =
-    unsafe extern "C" fn(*mut c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64);
+pub use crate::fmi_schema::fmi3_types::{IntermediateUpdate, LogMessage};
 
 /// What an FMI 3 master passed at instantiation.
 #[derive(Clone, Copy)]

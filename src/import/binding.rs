@@ -24,7 +24,7 @@ impl Call<'_> {
     /// nearly every call, without calling out).
     #[inline]
     pub fn ok(&self, function: &'static str, s: c_int) -> Result<(), ImportError> {
-        if s <= crate::fmi2_types::status::WARNING {
+        if s <= crate::fmi_schema::fmi2_types::status::WARNING {
             return Ok(());
         }
         (self.check)(function, s).map(|_| ())
@@ -87,7 +87,7 @@ pub struct StepEnd {
 /// live instance of this binding (the instance guarantees it).
 pub(super) trait Binding: Send {
     /// The API this binding calls (whose words its messages use).
-    fn api(&self) -> crate::fmi::api::Api;
+    fn api(&self) -> crate::fmi_schema::api::Api;
     /// Free the instance (and the FMU state `saved`, if not NULL). Called once, at drop.
     fn free(&self, c: *mut c_void, saved: &mut *mut c_void);
     /// Keep the FMU state in `saved` (NULL: a new one; else overwritten).

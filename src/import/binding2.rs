@@ -5,8 +5,8 @@
 use super::binding::{Binding, Call, Declared, Experiment};
 use super::library::{Api, CsApi, EventInfo, MeApi};
 use crate::error::ImportError;
-use crate::fmi::api;
-use crate::fmi2_types::status::{DISCARD, WARNING};
+use crate::fmi_schema::api;
+use crate::fmi_schema::fmi2_types::status::{DISCARD, WARNING};
 use std::ffi::{c_char, c_int, c_void};
 use std::sync::Arc;
 

@@ -6,8 +6,8 @@
 use super::binding::{Binding, Call, Experiment, StepEnd};
 use super::library::{Api3, EventInfo, Me3Api};
 use crate::error::ImportError;
-use crate::fmi::api;
-use crate::fmi2_types::status::DISCARD;
+use crate::fmi_schema::api;
+use crate::fmi_schema::fmi2_types::status::DISCARD;
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_void};
 use std::sync::Arc;

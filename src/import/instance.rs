@@ -11,7 +11,7 @@ use super::description::ModelDescription;
 use super::library::{Api, Api3, Callbacks, CsApi, EventInfo, Me3Api, MeApi};
 use super::platform::{platform_binary, platform_binary3};
 use crate::error::ImportError;
-use crate::fmi::api::Func;
+use crate::fmi_schema::api::Func;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -61,7 +61,7 @@ pub struct LogMessage {
 /// the C logger (src/import/logger.c) finds it there to hand over the formatted text.
 #[repr(C)]
 struct LogContext {
-    sink: crate::fmi2_types::FixedLogger,
+    sink: crate::fmi_schema::fmi2_types::FixedLogger,
     messages: Mutex<Vec<LogMessage>>,
     echo: bool,
 }
@@ -91,12 +91,15 @@ unsafe extern "C" {
 
 /// [`invsim_import_logger`] as the callback type the FMU is given (the same function pointer:
 /// the FMU calls it C-variadic, as the standard declares it).
-fn variadic_logger() -> crate::fmi2_types::FixedLogger {
-    let f: crate::fmi2_types::VariadicLogger = invsim_import_logger;
+fn variadic_logger() -> crate::fmi_schema::fmi2_types::FixedLogger {
+    let f: crate::fmi_schema::fmi2_types::VariadicLogger = invsim_import_logger;
     // SAFETY: both are C function pointers of one size; the FMU calls it with the variadic
     // convention it was defined with (fmi2CallbackLogger), never through the fixed type.
     unsafe {
-        std::mem::transmute::<crate::fmi2_types::VariadicLogger, crate::fmi2_types::FixedLogger>(f)
+        std::mem::transmute::<
+            crate::fmi_schema::fmi2_types::VariadicLogger,
+            crate::fmi_schema::fmi2_types::FixedLogger,
+        >(f)
     }
 }
 
@@ -146,7 +149,7 @@ unsafe extern "C" fn logger3(
     unsafe { logger(env, std::ptr::null(), status, category, message) }
 }
 
-use crate::fmi2_types::status::WARNING;
+use crate::fmi_schema::fmi2_types::status::WARNING;
 
 // The C runtime's allocator, which every Rust program on these platforms links already.
 unsafe extern "C" {
@@ -787,7 +790,7 @@ impl Instance {
     }
 
     /// The FMI API this instance is called through (whose names its messages use).
-    pub fn api(&self) -> crate::fmi::api::Api {
+    pub fn api(&self) -> crate::fmi_schema::api::Api {
         self.b.api()
     }
 
@@ -895,7 +898,7 @@ impl Instance {
     /// error here ([`Instance::do_step_or_end`] takes that as an end).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<c_int, ImportError> {
         match self.do_step_or_end(t, h)? {
-            None => Ok(crate::fmi2_types::status::OK),
+            None => Ok(crate::fmi_schema::fmi2_types::status::OK),
             Some(last) => Err(ImportError::Usage(format!(
                 "{}: the step from t = {t} s ended the simulation (the FMU asks to terminate; \
                  last successful time {last} s)",

@@ -15,10 +15,10 @@ pub type Component = *mut c_void;
 pub type Status = c_int;
 
 /// The non-variadic logger this importer passes (it reads only the fixed arguments).
-pub use crate::fmi2_types::FixedLogger as Logger;
+pub use crate::fmi_schema::fmi2_types::FixedLogger as Logger;
 
 /// fmi2CallbackFunctions with that logger.
-pub type Callbacks = crate::fmi2_types::CallbackFunctions<Logger>;
+pub type Callbacks = crate::fmi_schema::fmi2_types::CallbackFunctions<Logger>;
 
 /// The loader's own reason (libloading keeps dlerror()'s text in the error's source), and what
 /// to do where the reason is a known one.
@@ -139,7 +139,7 @@ api! {
     }
 }
 
-pub use crate::fmi2_types::EventInfo;
+pub use crate::fmi_schema::fmi2_types::EventInfo;
 
 api! {
     /// The Model Exchange functions.
@@ -157,8 +157,7 @@ api! {
     }
 }
 
-/// fmi3LogMessageCallback (FMI 3 passes no format and no instance name).
-pub type LogMessage3 = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
+pub use crate::fmi_schema::fmi3_types::LogMessage as LogMessage3;
 
 api! {
     /// The FMI 3.0 functions this importer calls on a Co-Simulation FMU.

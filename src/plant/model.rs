@@ -97,7 +97,7 @@ impl<T> FmuPlant<T> {
             return "central differences";
         }
         let api = self.lock().inst.api();
-        api.name(crate::fmi::api::Func::GetDirectionalDerivative)
+        api.name(crate::fmi_schema::api::Func::GetDirectionalDerivative)
     }
 }
 

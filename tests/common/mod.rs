@@ -16,11 +16,11 @@ use std::sync::Mutex;
 pub static SERIAL: Mutex<()> = Mutex::new(());
 
 #[allow(unused_imports)]
-pub use invsim::fmi2_types::status::{DISCARD, ERROR, OK};
+pub use invsim::fmi_schema::fmi2_types::status::{DISCARD, ERROR, OK};
 
 /// A status as the matrix shows it ("OK", "Discard", ...).
 pub fn status_name(s: i32) -> &'static str {
-    invsim::fmi::api::Api::Fmi2
+    invsim::fmi_schema::api::Api::Fmi2
         .status(s)
         .strip_prefix("fmi2")
         .unwrap_or("?")
