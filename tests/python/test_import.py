@@ -192,11 +192,14 @@ def test_an_fmu_without_the_functions_it_need_not_have_runs_and_a_disagreeing_on
     # still declares canGetAndSetFMUstate="true". fmpy refuses both at load (it looks up every
     # FMI 2 function: "undefined symbol: fmi2DeSerializeFMUstate"); invsim binds those functions
     # by capability and runs them in both interfaces, equal to the full Tank.
+    from fmpy import extract
     fmus = c_fmus()
     for name in ("TankStateless", "TankFlagged"):
         for kind in ("CoSimulation", "ModelExchange"):
+            # Unpacked into tmp_path: fmpy leaves its own unpacked copy behind when it refuses.
+            unpacked = extract(fmus[name], unzipdir=str(tmp_path / f"{name}-{kind}"))
             with pytest.raises(Exception, match="undefined symbol: fmi2"):
-                simulate_fmu(fmus[name], fmi_type=kind, stop_time=2.0)
+                simulate_fmu(unpacked, fmi_type=kind, stop_time=2.0)
     for kind in ("co-simulation", "model-exchange"):
         runs = {}
         for name in ("Tank", "TankStateless", "TankFlagged"):
