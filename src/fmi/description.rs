@@ -3,7 +3,7 @@
 //! and the default experiment. Each version's writer (description2.rs,
 //! description3.rs) adds only what is its own.
 
-use crate::fmi::variables::{Causality, Initial, ModelInfo, VarDef, VarType, Variability};
+use crate::fmi::variables::{ModelInfo, VarDef, VarType};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use std::io::Cursor;
@@ -52,10 +52,10 @@ pub(crate) fn variable_start(tag: &'static str, v: &VarDef, vr: usize) -> BytesS
     e.push_attribute(("name", v.name.as_str()));
     e.push_attribute(("valueReference", vrs.as_str()));
     e.push_attribute(("description", v.description.as_str()));
-    e.push_attribute(("causality", causality(v.causality)));
-    e.push_attribute(("variability", variability(v.variability)));
+    e.push_attribute(("causality", v.causality.as_str()));
+    e.push_attribute(("variability", v.variability.as_str()));
     if let Some(i) = v.initial {
-        e.push_attribute(("initial", initial(i)));
+        e.push_attribute(("initial", i.as_str()));
     }
     e
 }
@@ -96,18 +96,6 @@ pub(crate) fn fmt_real(v: f64) -> String {
     } else {
         format!("{v:?}")
     }
-}
-
-pub(crate) fn causality(c: Causality) -> &'static str {
-    c.as_str()
-}
-
-pub(crate) fn variability(v: Variability) -> &'static str {
-    v.as_str()
-}
-
-pub(crate) fn initial(i: Initial) -> &'static str {
-    i.as_str()
 }
 
 /// UnitDefinitions: each unit with its BaseUnit exponents and display units (the same in FMI 2

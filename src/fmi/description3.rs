@@ -4,8 +4,8 @@
 
 use crate::fmi::Described;
 use crate::fmi::description::{
-    causality, document, enum_items, fmt_real, initial, log_categories_and_experiment, push_bounds,
-    root, unit_definitions, variability, variable_start,
+    document, enum_items, fmt_real, log_categories_and_experiment, push_bounds, root,
+    unit_definitions, variable_start,
 };
 use crate::fmi::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
 use quick_xml::events::{BytesEnd, BytesStart, Event};
@@ -222,10 +222,10 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
         e.push_attribute(("name", a.name));
         e.push_attribute(("valueReference", vrs.as_str()));
         e.push_attribute(("description", a.description));
-        e.push_attribute(("causality", causality(first.causality)));
-        e.push_attribute(("variability", variability(first.variability)));
+        e.push_attribute(("causality", first.causality.as_str()));
+        e.push_attribute(("variability", first.variability.as_str()));
         if let Some(i) = first.initial {
-            e.push_attribute(("initial", initial(i)));
+            e.push_attribute(("initial", i.as_str()));
         }
         let declared = first
             .unit

@@ -85,22 +85,22 @@ pub fn render(
     let (t0, t1) = if t0.is_finite() { (t0, t1) } else { (0.0, 1.0) };
     for (panel, area) in panels.iter().zip(areas.iter()) {
         let layout = panel.layout();
+        // (The layout's range is padded already.)
         let (lo, hi) = (layout.lo, layout.hi);
-        let pad = 0.0;
         let mut chart = ChartBuilder::on(area)
             .caption(&panel.title, ("sans-serif", 16))
             .margin(8)
             .margin_right(8 + LEGEND_W)
             .x_label_area_size(32)
             .y_label_area_size(64)
-            .build_cartesian_2d(t0..t1.max(t0 + 1e-9), (lo - pad)..(hi + pad))
+            .build_cartesian_2d(t0..t1.max(t0 + 1e-9), lo..hi)
             .map_err(|e| err(&e))?;
         chart
             .configure_mesh()
             .x_desc(x_label)
             .y_desc(panel.y_label.as_str())
             .x_label_formatter(&|v| tick(*v, t1 - t0))
-            .y_label_formatter(&|v| tick(*v, hi - lo + 2.0 * pad))
+            .y_label_formatter(&|v| tick(*v, hi - lo))
             .label_style(("sans-serif", 12))
             .draw()
             .map_err(|e| err(&e))?;
@@ -108,7 +108,7 @@ pub fn render(
         for &(a, b) in &panel.shaded {
             chart
                 .draw_series(std::iter::once(Rectangle::new(
-                    [(a.max(t0), lo - pad), (b.min(t1), hi + pad)],
+                    [(a.max(t0), lo), (b.min(t1), hi)],
                     shade,
                 )))
                 .map_err(|e| err(&e))?;
