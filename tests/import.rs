@@ -304,3 +304,199 @@ fn units_come_through_declared_types_in_both_fmi_versions() {
     let n = md.variables.iter().find(|v| v.name == "n").unwrap();
     assert_eq!(n.display_unit.as_deref(), Some("rpm"));
 }
+
+/// The two readers build one description: the Reference FMUs that exist in both versions read
+/// alike, variable for variable (FMI 3's value references aside), in states, outputs and their
+/// dependencies, units and capabilities.
+#[test]
+fn the_fmi2_and_fmi3_readers_agree_on_the_reference_fmus() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference_fmus");
+    for name in ["BouncingBall", "Dahlquist", "VanDerPol", "Stair"] {
+        let open = |v: &str| Fmu::open(Path::new(&format!("{dir}/{v}/{name}.fmu"))).unwrap();
+        let (two, three) = (open("fmi2"), open("fmi3"));
+        let (a, b) = (&two.md, &three.md);
+        assert_eq!(a.fmi_version, "2.0");
+        assert_eq!(
+            b.fmi_version, "3.0",
+            "{name}: the version is the description's"
+        );
+        // The kinds and words must agree (Feedthrough is left out: its FMI 3 version has types
+        // FMI 2 lacks).
+        let words = |md: &invsim::import::ModelDescription| -> Vec<String> {
+            md.variables
+                .iter()
+                .filter(|v| v.kind != invsim::import::description::Kind::Binary)
+                .map(|v| {
+                    format!(
+                        "{} {:?} {} {} {:?} {:?} {:?} deriv {:?}",
+                        v.name,
+                        v.kind,
+                        v.causality,
+                        v.variability,
+                        v.initial,
+                        v.unit,
+                        v.start,
+                        v.derivative.map(|k| &md.variables[k].name),
+                    )
+                })
+                .collect()
+        };
+        let (wa, wb) = (words(a), words(b));
+        let missing: Vec<&String> = wa.iter().filter(|w| !wb.contains(w)).collect();
+        assert!(
+            missing.is_empty(),
+            "{name}: FMI 3 reads these otherwise: {missing:#?}\nFMI 3 {wb:#?}"
+        );
+        assert_eq!(
+            a.states().len(),
+            b.states().len(),
+            "{name}: the same continuous states"
+        );
+        let outputs = |md: &invsim::import::ModelDescription| -> Vec<String> {
+            md.outputs
+                .iter()
+                .map(|o| {
+                    let deps = o.dependencies.as_ref().map(|d| {
+                        d.iter()
+                            .map(|&k| md.variables[k].name.clone())
+                            .collect::<Vec<_>>()
+                    });
+                    format!("{} <- {deps:?}", md.variables[o.index].name)
+                })
+                .collect()
+        };
+        assert_eq!(outputs(a), outputs(b), "{name}: the same outputs");
+        assert_eq!(a.default, b.default, "{name}: the same default experiment");
+        assert_eq!(
+            a.me.as_ref().map(|m| &m.model_identifier),
+            b.me.as_ref().map(|m| &m.model_identifier)
+        );
+    }
+}
+
+/// What the FMI 2 reader says of a broken description: each message names the element and the
+/// bad value.
+#[test]
+fn a_broken_fmi2_description_is_refused_by_name() {
+    use invsim::import::ModelDescription;
+    let md = |var: &str, structure: &str| {
+        format!(
+            r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" modelName="M" guid="{{1}}">
+<CoSimulation modelIdentifier="M"/>
+<UnitDefinitions><Unit name="m"/></UnitDefinitions>
+<TypeDefinitions><SimpleType name="Mode"><Enumeration><Item name="a" value="1"/></Enumeration></SimpleType></TypeDefinitions>
+<ModelVariables>
+<ScalarVariable name="x" valueReference="1" causality="output"><Real unit="m"/></ScalarVariable>
+{var}
+</ModelVariables>
+<ModelStructure>{structure}</ModelStructure></fmiModelDescription>"#
+        )
+    };
+    let sv = |attrs: &str, ty: &str| {
+        format!(r#"<ScalarVariable name="y" valueReference="2" {attrs}>{ty}</ScalarVariable>"#)
+    };
+    let cases = [
+        (
+            sv(r#"causality="outptu""#, "<Real/>"),
+            "",
+            "ScalarVariable 'y': unknown causality 'outptu'",
+        ),
+        (
+            sv(r#"variability="sometimes""#, "<Real/>"),
+            "",
+            "unknown variability 'sometimes': expected constant",
+        ),
+        (
+            sv(r#"initial="maybe""#, "<Real/>"),
+            "",
+            "ScalarVariable 'y': unknown initial 'maybe'",
+        ),
+        (
+            sv(r#"causality="structuralParameter""#, "<Integer/>"),
+            "",
+            "(an FMI 3.0 word)",
+        ),
+        (
+            sv(r#"causality="input""#, "<Real/>"),
+            "",
+            "ScalarVariable 'y': an input needs a start value",
+        ),
+        (
+            sv("", r#"<Real unit="km"/>"#),
+            "",
+            "ScalarVariable 'y': unit 'km' is not in UnitDefinitions",
+        ),
+        (
+            sv("", r#"<Real min="low"/>"#),
+            "",
+            r#"ScalarVariable 'y': min="low" is not a number"#,
+        ),
+        (
+            sv("", "<Enumeration/>"),
+            "",
+            "ScalarVariable 'y': Enumeration without declaredType",
+        ),
+        (
+            sv("", r#"<Enumeration declaredType="Gear"/>"#),
+            "",
+            "declaredType 'Gear' is not defined",
+        ),
+        (
+            sv("", "<Real/><Integer/>"),
+            "",
+            "needs exactly one of Real, Integer",
+        ),
+        (
+            sv("", r#"<Real derivative="2"/>"#),
+            "",
+            r#"ScalarVariable 'y': derivative="2" is not the index of another Real variable 1..2"#,
+        ),
+        (
+            r#"<ScalarVariable name="x" valueReference="2"><Real/></ScalarVariable>"#.into(),
+            "",
+            "ScalarVariable 'x': the name is used twice",
+        ),
+        (
+            String::new(),
+            r#"<Outputs><Unknown index="3"/></Outputs>"#,
+            "ModelStructure/Outputs: Unknown index 3 out of range 1..1",
+        ),
+        (
+            String::new(),
+            r#"<Outputs><Unknown index="1" dependencies="1 z"/></Outputs>"#,
+            "dependency 'z' is not an index 1..1",
+        ),
+        (
+            String::new(),
+            r#"<Outputs><Unknown index="1" dependencies="7"/></Outputs>"#,
+            "dependency '7' is not an index 1..1",
+        ),
+        (
+            String::new(),
+            r#"<InitialUnknowns><Unknown index="0"/></InitialUnknowns>"#,
+            "ModelStructure/InitialUnknowns: Unknown index 0 out of range",
+        ),
+    ];
+    for (var, structure, expect) in cases {
+        let e = ModelDescription::parse(&md(&var, structure))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(expect), "expected '{expect}' in: {e}");
+    }
+    // The same description unbroken reads, its output's dependency an index.
+    let ok = ModelDescription::parse(&md(
+        "",
+        r#"<Outputs><Unknown index="1" dependencies=""/></Outputs>"#,
+    ))
+    .unwrap();
+    assert_eq!(ok.outputs[0].dependencies, Some(vec![]));
+    let e = ModelDescription::parse(
+        &md("", "").replace("modelIdentifier=\"M\"", "modelIdentifier=\"../M\""),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("CoSimulation modelIdentifier=\"../M\" is not a plain file name"),
+        "{e}"
+    );
+}

@@ -177,9 +177,10 @@ fn body(emit: &mut dyn FnMut(Event), info: &ModelInfo, guid: &str) {
             u.push_attribute(("index", s.as_str()));
             if deps {
                 let d = &info.variables[i].depends;
-                let list: Vec<String> = d.iter().map(|k| (k + 1).to_string()).collect();
+                let one_based: Vec<usize> = d.iter().map(|k| k + 1).collect();
                 let kinds = vec!["dependent"; d.len()].join(" ");
-                u.push_attribute(("dependencies", list.join(" ").as_str()));
+                let list = crate::fmi_schema::dependencies_text(&one_based);
+                u.push_attribute(("dependencies", list.as_str()));
                 if !d.is_empty() {
                     u.push_attribute(("dependenciesKind", kinds.as_str()));
                 }

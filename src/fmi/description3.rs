@@ -292,9 +292,9 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
         let mut u = BytesStart::new("Output");
         let s = vr.to_string();
         u.push_attribute(("valueReference", s.as_str()));
-        let list: Vec<String> = deps.iter().map(|k| k.to_string()).collect();
         let kinds = vec!["dependent"; deps.len()].join(" ");
-        u.push_attribute(("dependencies", list.join(" ").as_str()));
+        let list = crate::fmi_schema::dependencies_text(deps);
+        u.push_attribute(("dependencies", list.as_str()));
         if !deps.is_empty() {
             u.push_attribute(("dependenciesKind", kinds.as_str()));
         }

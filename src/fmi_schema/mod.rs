@@ -9,4 +9,6 @@ pub mod fmi2_types;
 pub mod fmi3_types;
 pub mod vocabulary;
 
-pub use vocabulary::{Causality, Initial, Variability, xs_boolean, xs_flag};
+pub use vocabulary::{
+    Causality, Initial, Variability, dependencies, dependencies_text, xs_boolean, xs_flag,
+};

@@ -1,5 +1,5 @@
 //! Causality, variability and initial of a model variable (FMI 2.0 and 3.0 spell them alike),
-//! each with its word in a model description, and xs:boolean.
+//! each with its word in a model description, xs:boolean and the dependencies lists.
 
 /// What a variable is to the outside (FMI 3 adds `structuralParameter`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -107,6 +107,19 @@ pub fn xs_flag(attribute: Option<&str>) -> bool {
     attribute.and_then(xs_boolean) == Some(true)
 }
 
+/// A `dependencies` attribute: unsigned integers apart by white space (FMI 2.0: 1-based
+/// variable indices; FMI 3.0: value references); the error is the first word that is none.
+pub fn dependencies(text: &str) -> Result<Vec<u64>, String> {
+    text.split_whitespace()
+        .map(|d| d.parse::<u64>().map_err(|_| d.to_string()))
+        .collect()
+}
+
+/// A `dependencies` attribute from its numbers (the inverse of [`dependencies`]).
+pub fn dependencies_text<T: std::fmt::Display>(list: &[T]) -> String {
+    list.iter().map(T::to_string).collect::<Vec<_>>().join(" ")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,5 +139,8 @@ mod tests {
         assert!(e.contains("'inptu'") && e.contains("input, output"), "{e}");
         assert_eq!(xs_boolean(" 1 "), Some(true));
         assert_eq!(xs_boolean("yes"), None);
+        assert_eq!(dependencies(" 3 1\t7 "), Ok(vec![3, 1, 7]));
+        assert_eq!(dependencies("2 x 3"), Err("x".to_string()));
+        assert_eq!(dependencies_text(&[3, 1, 7]), "3 1 7");
     }
 }

@@ -1,21 +1,22 @@
-//! An FMI 3.0 modelDescription.xml, read into the FMI 2.0 raw form that description.rs
-//! validates (one set of checks for both versions): the typed variable elements as Real,
-//! Integer, Boolean, String, Binary and Enumeration; value references in ModelStructure and
-//! `derivative` turned into FMI 2 indices; each variable's FMI 3 type kept for the typed
+//! The FMI 3.0 reader: modelDescription.xml as quick-xml reads it (the serde forms below), then
+//! the typed [`ModelDescription`] built from it and checked: the typed variable elements as
+//! Real, Integer, Boolean, String, Binary and Enumeration; value references in ModelStructure
+//! and `derivative` turned into variable indices; each variable's FMI 3 type kept for the typed
 //! fmi3Get/Set calls. Real arrays become one scalar per element (`y[1]`, `A[2,3]`, given value
 //! references of their own, [`ELEMENT_VR`] up), sized by their fixed dimensions or by the start
 //! values of the structural parameters they name; structural parameters are read as
 //! parameters (and listed, with the arrays they size). Arrays of other types are left out;
 //! clocks are refused.
 
-use super::raw_description::{
-    Array3, RawCs, RawDefault, RawEnum, RawItem, RawMd, RawMe, RawRealType, RawSimpleType,
-    RawStructure, RawType, RawTypes, RawUnits, RawUnknown, RawUnknowns, RawVar, RawVars,
+use super::description::{
+    Array3, Capabilities, Enumeration, Kind, MeCapabilities, ModelDescription, Output, RealTypes,
+    Variable, bad, bound, enumeration, words,
 };
+use super::xml_shared::{self, RawDefault, RawItem, RawUnits};
 use crate::error::ImportError;
-use crate::fmi_schema::xs_flag;
+use crate::fmi_schema::{Causality, dependencies, xs_flag};
 use serde::Deserialize;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 #[derive(Deserialize, Debug)]
 struct Md3 {
@@ -341,33 +342,12 @@ fn element_label(shape: &[usize], k: usize) -> String {
         .join(",")
 }
 
-fn bad(m: String) -> ImportError {
-    ImportError::Description(m)
-}
-
-/// What FMI 3 says beyond the FMI 2 form.
-pub(super) struct Extra3 {
-    /// Each scalar's FMI 3 type by value reference.
-    pub types: BTreeMap<u32, String>,
-    /// The scalars marked intermediateUpdate="true", where the Co-Simulation interface provides
-    /// intermediate update.
-    pub intermediate: std::collections::BTreeSet<u32>,
-    /// The array elements imported as scalars: their value reference (one of their own, from
-    /// [`ELEMENT_VR`] up) -> (the array's value reference, the element's index, the array's
-    /// length).
-    pub elements: BTreeMap<u32, (u32, usize, usize)>,
-    /// The arrays imported, by name.
-    pub arrays: BTreeMap<String, Array3>,
-    /// The structural parameters by value reference, with the arrays they size.
-    pub structural: BTreeMap<u32, Vec<String>>,
-}
-
 /// The first value reference given to an array element imported as a scalar (above any an FMU
 /// is likely to use; a description that uses one this high is refused).
 pub const ELEMENT_VR: u32 = 0xC000_0000;
 
-/// The FMI 3 description `xml` in FMI 2 raw form, and what FMI 3 adds.
-pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
+/// The FMI 3.0 description `xml`, typed and checked.
+pub(super) fn read(xml: &str) -> Result<ModelDescription, ImportError> {
     let md: Md3 = quick_xml::de::from_str(xml).map_err(|e| {
         bad(match unknown_variable_element(xml) {
             Some((tag, name)) => format!(
@@ -377,19 +357,76 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             None => format!("not a valid FMI 3.0 model description: {e}"),
         })
     })?;
-    let mut types = BTreeMap::new();
-    let mut intermediate = std::collections::BTreeSet::new();
+    let all = md.variables.map(|v| v.vars).unwrap_or_default();
+    refuse_clocks(
+        &all,
+        md.scheduled_execution.is_some()
+            && md.co_simulation.is_none()
+            && md.model_exchange.is_none(),
+    )?;
+    if !md.fmi_version.starts_with("3.") {
+        return Err(bad(format!("fmiVersion=\"{}\" is not 3.x", md.fmi_version)));
+    }
     let provides = md
         .co_simulation
         .as_ref()
         .is_some_and(|c| xs_flag(c.intermediate_update.as_deref()));
-    // vr -> 1-based indices among the kept variables (an array's: one per element)
-    let mut index: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
-    let mut kept = Vec::new();
-    let mut elements = BTreeMap::new();
-    let mut arrays = BTreeMap::new();
-    let mut structural: BTreeMap<u32, Vec<String>> = BTreeMap::new();
-    let all = md.variables.map(|v| v.vars).unwrap_or_default();
+    let sizes = integer_starts(&all);
+    let mut found = Found::default();
+    for v in all {
+        found.add(v, provides, &sizes)?;
+    }
+    let variables = found.variables()?;
+    let (outputs, initial_unknowns, indicators) = structure(md.structure, &found.index)?;
+    let (enums, real_types) = type_definitions(md.types);
+    let flag = |v: &Option<String>| xs_flag(v.as_deref());
+    let types = found.types;
+    let description = ModelDescription {
+        fmi_version: md.fmi_version,
+        model_name: md.model_name,
+        guid: md.token,
+        description: md.description,
+        cs: md.co_simulation.map(|c| Capabilities {
+            model_identifier: c.model_identifier,
+            variable_step: flag(&c.variable_step),
+            interpolate_inputs: false,
+            max_output_derivative_order: c.max_output_derivative_order.unwrap_or(0),
+            get_set_state: flag(&c.get_set_state),
+            serialize_state: flag(&c.serialize_state),
+            directional_derivative: flag(&c.directional),
+            event_mode: flag(&c.event_mode),
+            early_return: flag(&c.early_return),
+        }),
+        me: md.model_exchange.map(|m| MeCapabilities {
+            model_identifier: m.model_identifier,
+            get_set_state: flag(&m.get_set_state),
+            directional_derivative: flag(&m.directional),
+        }),
+        event_indicators: indicators,
+        units: xml_shared::units(md.units),
+        enums,
+        default: xml_shared::default_experiment(md.default_experiment),
+        variables,
+        outputs,
+        initial_unknowns,
+        fmi3_intermediate: found.intermediate,
+        fmi3_elements: found.elements,
+        fmi3_arrays: found.arrays,
+        fmi3_structural: found.structural,
+        fmi3_types: BTreeMap::new(),
+    };
+    let element = |v: &Variable| {
+        let ty = types.get(&v.vr).map_or("variable", String::as_str);
+        format!("{ty} '{}'", v.name)
+    };
+    let mut checked = description.checked(&real_types, element)?;
+    checked.fmi3_types = types;
+    Ok(checked)
+}
+
+/// A clock anywhere among the variables refused by name, with its kind (this importer
+/// activates none).
+fn refuse_clocks(all: &[Var3], only_scheduled: bool) -> Result<(), ImportError> {
     let clocks: Vec<&Clock3> = all
         .iter()
         .filter_map(|v| match v {
@@ -397,34 +434,35 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             _ => None,
         })
         .collect();
-    if let Some(c) = clocks.first() {
-        let kind = c.interval_variability.as_deref().unwrap_or("(none given)");
-        let only_scheduled = md.scheduled_execution.is_some()
-            && md.co_simulation.is_none()
-            && md.model_exchange.is_none();
-        return Err(bad(format!(
-            "Clock '{}' (valueReference {}, intervalVariability=\"{kind}\"){}: this importer \
-             does not activate clocks, of any kind ({} clocks in all){}",
-            c.name,
-            c.vr,
-            match kind {
-                "constant" | "fixed" | "calculated" | "tunable" | "changing" | "countdown" => {
-                    ", a time-based clock"
-                }
-                "triggered" => ", a triggered clock",
-                _ => "",
-            },
-            clocks.len(),
-            if only_scheduled {
-                "; the FMU offers only Scheduled Execution, which it does not run either"
-            } else {
-                ""
+    let Some(c) = clocks.first() else {
+        return Ok(());
+    };
+    let kind = c.interval_variability.as_deref().unwrap_or("(none given)");
+    Err(bad(format!(
+        "Clock '{}' (valueReference {}, intervalVariability=\"{kind}\"){}: this importer \
+         does not activate clocks, of any kind ({} clocks in all){}",
+        c.name,
+        c.vr,
+        match kind {
+            "constant" | "fixed" | "calculated" | "tunable" | "changing" | "countdown" => {
+                ", a time-based clock"
             }
-        )));
-    }
-    // The integer start values by value reference: what a Dimension's valueReference names.
-    let sizes: BTreeMap<u32, (String, Option<u64>)> = all
-        .iter()
+            "triggered" => ", a triggered clock",
+            _ => "",
+        },
+        clocks.len(),
+        if only_scheduled {
+            "; the FMU offers only Scheduled Execution, which it does not run either"
+        } else {
+            ""
+        }
+    )))
+}
+
+/// The integer variables' causality and start value by value reference: what a Dimension's
+/// valueReference names.
+fn integer_starts(all: &[Var3]) -> BTreeMap<u32, (String, Option<u64>)> {
+    all.iter()
         .filter_map(|v| match v {
             Var3::Int8(v)
             | Var3::UInt8(v)
@@ -442,24 +480,67 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
             )),
             _ => None,
         })
-        .collect();
-    for v in all {
-        let (ty, v) = match v {
-            Var3::Float32(v) => ("Float32", v),
-            Var3::Float64(v) => ("Float64", v),
-            Var3::Int8(v) => ("Int8", v),
-            Var3::UInt8(v) => ("UInt8", v),
-            Var3::Int16(v) => ("Int16", v),
-            Var3::UInt16(v) => ("UInt16", v),
-            Var3::Int32(v) => ("Int32", v),
-            Var3::UInt32(v) => ("UInt32", v),
-            Var3::Int64(v) => ("Int64", v),
-            Var3::UInt64(v) => ("UInt64", v),
-            Var3::Boolean(v) => ("Boolean", v),
-            Var3::String(v) => ("String", v),
-            Var3::Enumeration(v) => ("Enumeration", v),
-            Var3::Binary(v) => ("Binary", v),
-            Var3::Clock(_) => continue,
+        .collect()
+}
+
+/// A variable element's FMI 3 type and its attributes (None for a clock).
+fn typed(v: Var3) -> Option<(&'static str, V3)> {
+    Some(match v {
+        Var3::Float32(v) => ("Float32", v),
+        Var3::Float64(v) => ("Float64", v),
+        Var3::Int8(v) => ("Int8", v),
+        Var3::UInt8(v) => ("UInt8", v),
+        Var3::Int16(v) => ("Int16", v),
+        Var3::UInt16(v) => ("UInt16", v),
+        Var3::Int32(v) => ("Int32", v),
+        Var3::UInt32(v) => ("UInt32", v),
+        Var3::Int64(v) => ("Int64", v),
+        Var3::UInt64(v) => ("UInt64", v),
+        Var3::Boolean(v) => ("Boolean", v),
+        Var3::String(v) => ("String", v),
+        Var3::Enumeration(v) => ("Enumeration", v),
+        Var3::Binary(v) => ("Binary", v),
+        Var3::Clock(_) => return None,
+    })
+}
+
+/// A scalar as it is imported: its FMI 3 type, its attributes and, for an array element, the
+/// array's derivative target and the element's index.
+type Kept = (&'static str, V3, Option<(u32, usize)>);
+
+/// The variables as they are imported (an array as one scalar per element), and what FMI 3
+/// says beyond FMI 2.
+#[derive(Default)]
+struct Found {
+    kept: Vec<Kept>,
+    /// Each value reference's 0-based indices among `kept` (an array's: one per element).
+    index: BTreeMap<u32, Vec<usize>>,
+    /// Each scalar's FMI 3 type by value reference.
+    types: BTreeMap<u32, String>,
+    /// The scalars marked intermediateUpdate="true", where the Co-Simulation interface provides
+    /// intermediate update.
+    intermediate: BTreeSet<u32>,
+    /// The array elements imported as scalars: their value reference (one of their own, from
+    /// [`ELEMENT_VR`] up) -> (the array's value reference, the element's index, the array's
+    /// length).
+    elements: BTreeMap<u32, (u32, usize, usize)>,
+    /// The arrays imported, by name.
+    arrays: BTreeMap<String, Array3>,
+    /// The structural parameters by value reference, with the arrays they size.
+    structural: BTreeMap<u32, Vec<String>>,
+}
+
+impl Found {
+    /// One variable element: a scalar kept as it is, a Real array as its elements (arrays of
+    /// other types are left out; clocks were refused before).
+    fn add(
+        &mut self,
+        v: Var3,
+        provides: bool,
+        sizes: &BTreeMap<u32, (String, Option<u64>)>,
+    ) -> Result<(), ImportError> {
+        let Some((ty, v)) = typed(v) else {
+            return Ok(());
         };
         if v.vr >= ELEMENT_VR {
             return Err(bad(format!(
@@ -467,29 +548,38 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
                 v.name, v.vr
             )));
         }
-        if index.contains_key(&v.vr) {
+        if self.index.contains_key(&v.vr) {
             return Err(bad(format!(
                 "{ty} '{}': valueReference {} is used twice",
                 v.name, v.vr
             )));
         }
         if provides && xs_flag(v.intermediate_update.as_deref()) {
-            intermediate.insert(v.vr);
+            self.intermediate.insert(v.vr);
         }
         if v.dimensions.is_empty() {
-            index.insert(v.vr, vec![kept.len() + 1]);
-            types.insert(v.vr, ty.to_string());
-            kept.push((ty, v, None));
-            continue;
+            self.index.insert(v.vr, vec![self.kept.len()]);
+            self.types.insert(v.vr, ty.to_string());
+            self.kept.push((ty, v, None));
+            return Ok(());
         }
-        if !matches!(ty, "Float32" | "Float64") {
-            // Arrays of other types: not imported (this importer records Real arrays).
-            continue;
+        if matches!(ty, "Float32" | "Float64") {
+            self.add_array(ty, v, sizes)?;
         }
+        Ok(())
+    }
+
+    /// A Real array as one scalar per element, `A[2,3]`, each with a value reference of its own.
+    fn add_array(
+        &mut self,
+        ty: &'static str,
+        v: V3,
+        sizes: &BTreeMap<u32, (String, Option<u64>)>,
+    ) -> Result<(), ImportError> {
         let shape = v
             .dimensions
             .iter()
-            .map(|d| dimension(ty, &v.name, d, &sizes))
+            .map(|d| dimension(ty, &v.name, d, sizes))
             .collect::<Result<Vec<usize>, _>>()?;
         let len = shape
             .iter()
@@ -515,7 +605,7 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
                 shape
             )));
         }
-        if elements.len() + len > 1 << 24 {
+        if self.elements.len() + len > 1 << 24 {
             return Err(bad(format!(
                 "{ty} '{}': more than {} array elements in all, too many to import",
                 v.name,
@@ -524,7 +614,7 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         }
         for d in &v.dimensions {
             if let (None, Some(vr)) = (d.start, d.vr) {
-                let sized = structural.entry(vr).or_default();
+                let sized = self.structural.entry(vr).or_default();
                 if !sized.contains(&v.name) {
                     sized.push(v.name.clone());
                 }
@@ -533,15 +623,13 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
         let mut names = Vec::with_capacity(len);
         let mut idx = Vec::with_capacity(len);
         for k in 0..len {
-            let evr = ELEMENT_VR + elements.len() as u32;
-            elements.insert(evr, (v.vr, k, len));
-            types.insert(evr, ty.to_string());
-            idx.push(kept.len() + 1);
+            let evr = ELEMENT_VR + self.elements.len() as u32;
+            self.elements.insert(evr, (v.vr, k, len));
+            self.types.insert(evr, ty.to_string());
+            idx.push(self.kept.len());
+            names.push(format!("{}[{}]", v.name, element_label(&shape, k)));
             let element = V3 {
-                name: {
-                    names.push(format!("{}[{}]", v.name, element_label(&shape, k)));
-                    names[k].clone()
-                },
+                name: names[k].clone(),
                 vr: evr,
                 description: v.description.clone(),
                 causality: v.causality.clone(),
@@ -558,12 +646,12 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
                 dimensions: Vec::new(),
                 starts: Vec::new(),
             };
-            kept.push((ty, element, v.derivative.map(|d| (d, k))));
+            self.kept.push((ty, element, v.derivative.map(|d| (d, k))));
         }
-        index.insert(v.vr, idx);
+        self.index.insert(v.vr, idx);
         // The array's own type: what its whole-array Get and Set call.
-        types.insert(v.vr, ty.to_string());
-        arrays.insert(
+        self.types.insert(v.vr, ty.to_string());
+        self.arrays.insert(
             v.name.clone(),
             Array3 {
                 ty: ty.to_string(),
@@ -571,171 +659,231 @@ pub(super) fn read(xml: &str) -> Result<(RawMd, Extra3), ImportError> {
                 elements: names,
             },
         );
+        Ok(())
     }
-    let mut vars = Vec::with_capacity(kept.len());
-    for (ty, v, of_array) in kept {
-        // A scalar's state, or an array element's: the same element of the state array.
-        let (target, k) = match (v.derivative, of_array) {
-            (Some(d), _) => (Some(d), 0),
-            (None, Some((d, k))) => (Some(d), k),
-            (None, None) => (None, 0),
-        };
-        let derivative = match target {
-            None => None,
-            Some(s) => Some(*index.get(&s).and_then(|i| i.get(k)).ok_or_else(|| {
-                bad(format!(
-                    "{ty} '{}': derivative=\"{s}\" is not the value reference of a variable of its shape",
-                    v.name
-                ))
-            })?),
-        };
-        let start = v
-            .start
-            .or_else(|| v.starts.into_iter().next().map(|s| s.value));
-        let t = RawType {
-            start,
-            unit: v.unit,
-            display_unit: v.display_unit,
-            declared_type: v.declared_type,
-            min: v.min,
-            max: v.max,
-            derivative,
-        };
-        let slot = |k: &str| (k == ty).then_some(());
-        let real = matches!(ty, "Float32" | "Float64");
-        let integer = ty.contains("Int");
-        // A structural parameter (an array's size) is read as a parameter (this importer keeps
-        // the sizes the description starts with).
-        let causality = v.causality.map(|c| {
-            if c == "structuralParameter" {
-                structural.entry(v.vr).or_default();
-                "parameter".to_string()
+
+    /// The kept scalars typed, their derivative value references turned into indices; a
+    /// structural parameter becomes a parameter (this importer keeps the sizes the description
+    /// starts with).
+    fn variables(&mut self) -> Result<Vec<Variable>, ImportError> {
+        let mut out = Vec::with_capacity(self.kept.len());
+        for (ty, v, of_array) in std::mem::take(&mut self.kept) {
+            let where_ = format!("{ty} '{}'", v.name);
+            let kind = match ty {
+                "Float32" | "Float64" => Kind::Real,
+                "Boolean" => Kind::Boolean,
+                "String" => Kind::String,
+                "Binary" => Kind::Binary,
+                "Enumeration" => enumeration(&where_, v.declared_type.as_ref())?,
+                _ => Kind::Integer,
+            };
+            let (causality, variability, initial) = words(
+                &where_,
+                v.causality.as_deref(),
+                v.variability.as_deref(),
+                v.initial.as_deref(),
+            )?;
+            let causality = if causality == Causality::StructuralParameter {
+                self.structural.entry(v.vr).or_default();
+                Causality::Parameter
             } else {
-                c
-            }
-        });
-        vars.push(RawVar {
-            name: v.name,
-            vr: v.vr,
-            description: v.description,
-            causality,
-            variability: v.variability,
-            initial: v.initial,
-            real: real.then(|| t.clone()),
-            integer: integer.then(|| t.clone()),
-            boolean: slot("Boolean").map(|_| t.clone()),
-            string: slot("String").map(|_| t.clone()),
-            enumeration: slot("Enumeration").map(|_| t.clone()),
-            binary: slot("Binary").map(|_| t),
-        });
+                causality
+            };
+            // A scalar's state, or an array element's: the same element of the state array.
+            let target = match (v.derivative, of_array) {
+                (Some(d), _) => Some((d, 0)),
+                (None, Some((d, k))) => Some((d, k)),
+                (None, None) => None,
+            };
+            let derivative = match target {
+                None => None,
+                Some((s, k)) => Some(*self.index.get(&s).and_then(|i| i.get(k)).ok_or_else(|| {
+                    bad(format!(
+                        "{where_}: derivative=\"{s}\" is not the value reference of a variable of its shape"
+                    ))
+                })?),
+            };
+            out.push(Variable {
+                min: bound(&where_, v.min.as_deref(), "min")?,
+                max: bound(&where_, v.max.as_deref(), "max")?,
+                name: v.name,
+                vr: v.vr,
+                kind,
+                causality,
+                variability,
+                initial,
+                start: v
+                    .start
+                    .or_else(|| v.starts.into_iter().next().map(|s| s.value)),
+                unit: v.unit,
+                display_unit: v.display_unit,
+                declared_type: v.declared_type,
+                description: v.description,
+                derivative,
+            });
+        }
+        Ok(out)
     }
-    let unknown = |u: &U3, list: &str| -> Result<Vec<RawUnknown>, ImportError> {
-        let Some(is) = index.get(&u.vr) else {
-            // A Binary or Clock output, or an array not imported: not imported.
-            return Ok(Vec::new());
+}
+
+/// ModelStructure: the outputs (an array's: each element) with their dependencies as indices,
+/// the initial unknowns, and the number of event indicators. An unknown that was not imported
+/// (a Binary or clock output, an array of integers) is left out.
+fn structure(
+    s: Option<Structure3>,
+    index: &BTreeMap<u32, Vec<usize>>,
+) -> Result<(Vec<Output>, Vec<usize>, usize), ImportError> {
+    let dependencies_of = |u: &U3, list: &str| -> Result<Option<Vec<usize>>, ImportError> {
+        let Some(text) = &u.dependencies else {
+            return Ok(None);
         };
-        let dependencies = match &u.dependencies {
-            None => None,
-            Some(text) => {
-                let mut out = Vec::new();
-                for d in text.split_whitespace() {
-                    let ks = d
-                        .parse::<u32>()
-                        .ok()
-                        .and_then(|vr| index.get(&vr))
-                        .ok_or_else(|| {
-                            bad(format!(
-                                "ModelStructure/{list} valueReference {}: dependency '{d}' is not the value reference of a variable",
-                                u.vr
-                            ))
-                        })?;
-                    out.extend(ks.iter().map(|k| k.to_string()));
-                }
-                Some(out.join(" "))
-            }
+        let refused = |d: &str| {
+            bad(format!(
+                "ModelStructure/{list} valueReference {}: dependency '{d}' is not the value reference of a variable",
+                u.vr
+            ))
         };
-        Ok(is
-            .iter()
-            .map(|&i| RawUnknown {
-                index: i,
-                dependencies: dependencies.clone(),
-            })
-            .collect::<Vec<_>>())
+        let mut out = Vec::new();
+        for vr in dependencies(text).map_err(|d| refused(&d))? {
+            let ks = u32::try_from(vr)
+                .ok()
+                .and_then(|vr| index.get(&vr))
+                .ok_or_else(|| refused(&vr.to_string()))?;
+            out.extend(ks);
+        }
+        Ok(Some(out))
     };
     let (mut outputs, mut initial, mut indicators) = (Vec::new(), Vec::new(), 0);
-    for item in md.structure.map(|s| s.items).unwrap_or_default() {
+    for item in s.map(|s| s.items).unwrap_or_default() {
         match item {
-            Unknown3::Output(u) => outputs.extend(unknown(&u, "Output")?),
-            Unknown3::InitialUnknown(u) => initial.extend(unknown(&u, "InitialUnknown")?),
+            Unknown3::Output(u) => {
+                let Some(is) = index.get(&u.vr) else { continue };
+                let dependencies = dependencies_of(&u, "Output")?;
+                outputs.extend(is.iter().map(|&index| Output {
+                    index,
+                    dependencies: dependencies.clone(),
+                }));
+            }
+            Unknown3::InitialUnknown(u) => {
+                let Some(is) = index.get(&u.vr) else { continue };
+                dependencies_of(&u, "InitialUnknown")?;
+                initial.extend(is);
+            }
             Unknown3::EventIndicator(_) => indicators += 1,
             Unknown3::ContinuousStateDerivative(_) | Unknown3::ClockedState(_) => {}
         }
     }
-    let enums = md
-        .types
-        .map(|t| t.types)
-        .unwrap_or_default()
-        .into_iter()
-        .filter_map(|t| match t {
-            TypeDef3::EnumerationType(e) => Some(RawSimpleType {
+    Ok((outputs, initial, indicators))
+}
+
+/// The enumerations and the Real types' units of TypeDefinitions.
+fn type_definitions(types: Option<Types3>) -> (Vec<Enumeration>, RealTypes) {
+    let (mut enums, mut reals) = (Vec::new(), RealTypes::new());
+    for t in types.map(|t| t.types).unwrap_or_default() {
+        match t {
+            TypeDef3::EnumerationType(e) => enums.push(Enumeration {
                 name: e.name,
-                enumeration: Some(RawEnum { items: e.items }),
-                real: None,
+                items: e.items.into_iter().map(|i| (i.name, i.value)).collect(),
             }),
-            TypeDef3::Float32Type(f) | TypeDef3::Float64Type(f) => Some(RawSimpleType {
-                name: f.name,
-                enumeration: None,
-                real: Some(RawRealType {
-                    unit: f.unit,
-                    display_unit: f.display_unit,
-                }),
-            }),
-            _ => None,
-        })
-        .collect();
-    let raw = RawMd {
-        // Validated as the FMI 2 form; the caller puts the real version back.
-        fmi_version: "2.0".into(),
-        model_name: md.model_name,
-        guid: md.token,
-        description: md.description,
-        event_indicators: Some(indicators),
-        model_exchange: md.model_exchange.map(|m| RawMe {
-            model_identifier: m.model_identifier,
-            get_set_state: None,
-            directional: m.directional,
-        }),
-        co_simulation: md.co_simulation.map(|c| RawCs {
-            model_identifier: c.model_identifier,
-            variable_step: c.variable_step,
-            interpolate_inputs: None,
-            max_output_derivative_order: c.max_output_derivative_order,
-            get_set_state: c.get_set_state,
-            serialize_state: c.serialize_state,
-            directional: c.directional,
-            event_mode: c.event_mode,
-            early_return: c.early_return,
-        }),
-        units: md.units,
-        types: Some(RawTypes { types: enums }),
-        default_experiment: md.default_experiment,
-        variables: Some(RawVars { vars }),
-        structure: Some(RawStructure {
-            outputs: Some(RawUnknowns { unknowns: outputs }),
-            initial_unknowns: Some(RawUnknowns { unknowns: initial }),
-        }),
-    };
-    if !md.fmi_version.starts_with("3.") {
-        return Err(bad(format!("fmiVersion=\"{}\" is not 3.x", md.fmi_version)));
+            TypeDef3::Float32Type(f) | TypeDef3::Float64Type(f) => {
+                reals.insert(f.name, (f.unit, f.display_unit));
+            }
+            _ => {}
+        }
     }
-    Ok((
-        raw,
-        Extra3 {
-            types,
-            intermediate,
-            elements,
-            arrays,
-            structural,
-        },
-    ))
+    (enums, reals)
+}
+
+/// FMI 3 descriptions through [`ModelDescription::parse`].
+#[cfg(test)]
+mod tests {
+    use crate::import::ModelDescription;
+
+    /// A Co-Simulation FMI 3 description whose variables are `vars`.
+    fn md(vars: &str) -> String {
+        format!(
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="T" instantiationToken="{{1}}">
+  <CoSimulation modelIdentifier="T"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    {vars}
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#
+        )
+    }
+
+    #[test]
+    fn arrays_become_one_scalar_per_element_sized_by_their_structural_parameters() {
+        let d = ModelDescription::parse(&md(
+            r#"<UInt64 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="2"/>
+               <Float64 name="A" valueReference="2" causality="parameter" variability="fixed" start="1 2 3 4 5 6">
+                 <Dimension valueReference="1"/><Dimension start="3"/>
+               </Float64>"#,
+        ))
+        .unwrap();
+        let names: Vec<&str> = d.variables.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "time", "n", "A[1,1]", "A[1,2]", "A[1,3]", "A[2,1]", "A[2,2]", "A[2,3]"
+            ]
+        );
+        let a23 = &d.variables[7];
+        assert_eq!(d.fmi3_elements[&a23.vr], (2, 5, 6));
+        assert_eq!(
+            a23.start.as_ref().map(|s| s.to_string()).as_deref(),
+            Some("6")
+        );
+    }
+
+    #[test]
+    fn messages_name_a_variable_in_fmi3_words() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float32 name="x" valueReference="3" causality="sideways"/>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float32 'x': unknown causality 'sideways'"),
+            "{e}"
+        );
+        assert!(!e.contains("ScalarVariable"), "{e}");
+    }
+
+    #[test]
+    fn a_variable_of_an_unknown_type_is_refused_by_its_name() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float16 name="half" valueReference="3" causality="output"/>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("variable 'half' is a <Float16>") && e.contains("Float64"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_dimension_that_names_nothing_or_the_wrong_count_of_starts_is_refused_by_name() {
+        let e = ModelDescription::parse(&md(
+            r#"<Float64 name="y" valueReference="5" causality="output"><Dimension valueReference="99"/></Float64>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float64 'y'") && e.contains("valueReference 99"),
+            "{e}"
+        );
+        let e = ModelDescription::parse(&md(
+            r#"<Float64 name="u" valueReference="5" causality="input" start="1 2"><Dimension start="3"/></Float64>"#,
+        ))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("Float64 'u'") && e.contains("2 start values") && e.contains("3 elements"),
+            "{e}"
+        );
+    }
 }
