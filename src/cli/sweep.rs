@@ -325,23 +325,7 @@ pub(crate) fn sweep_grid(
         base.clone().set(&ax.name, &ax.values[0].to_string())?;
     }
     let plant = base.file.plant.is_some();
-    // A plant's values are in its own units, shown as they are (the vehicle's deg and rpm
-    // conversions go by the vehicle's variable names).
-    let axis_display: Vec<(f64, String)> = axes
-        .iter()
-        .map(|ax| {
-            if !plant {
-                setting_display(&base, &ax.name)
-            } else if invsim::case::TIME_SETTINGS.contains(&ax.name.as_str())
-                || ax.name.ends_with("_start")
-                || ax.name.ends_with("_duration")
-            {
-                (1.0, "s".into())
-            } else {
-                (1.0, String::new())
-            }
-        })
-        .collect();
+    let axis_display = axis_units(&base, axes, plant);
     let mut names: Vec<String> = axes
         .iter()
         .zip(&axis_display)
@@ -364,63 +348,9 @@ pub(crate) fn sweep_grid(
     } else {
         None
     };
-    let mut grid: Vec<Vec<f64>> = vec![vec![]];
-    for ax in axes {
-        grid = grid
-            .into_iter()
-            .flat_map(|p| {
-                ax.values
-                    .iter()
-                    .map(move |v| [p.clone(), vec![*v]].concat())
-            })
-            .collect();
-    }
+    let grid = full_factorial(axes);
     let total = grid.len();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(o.threads.unwrap_or(0))
-        .build()?;
-    let done = AtomicUsize::new(0);
-    let tty = std::io::stderr().is_terminal();
-    let clock = Instant::now();
-    let results: Vec<Result<Outcome, String>> = pool.install(|| {
-        grid.par_iter()
-            .map(|point| {
-                let mut c = base.clone();
-                for (ax, v) in axes.iter().zip(point) {
-                    c.set(&ax.name, &v.to_string()).map_err(|e| e.to_string())?;
-                }
-                // In SI, in the order of result_columns; NaN where there is no value.
-                let outcome = if plant {
-                    plant_row(&c, columns.len())?
-                } else {
-                    match case_summary(&c) {
-                        Ok(s) => (
-                            summary_row(&c, &s, &["rise_m", "max_abs_y_m", "shaft_energy_J"]),
-                            o.summaries.then_some(s),
-                            None,
-                        ),
-                        Err(e) => match divergence(e.as_ref()) {
-                            Some(d) => (diverged_row(columns.len(), &d), None, Some(d.message)),
-                            None => return Err(e.to_string()),
-                        },
-                    }
-                };
-                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-                if tty {
-                    eprint!(
-                        "\r{n}/{total} manoeuvres ({:.0} %)",
-                        100.0 * n as f64 / total as f64
-                    );
-                }
-                Ok(outcome)
-            })
-            .collect()
-    });
-    if tty {
-        eprintln!();
-    }
-    let wall = clock.elapsed().as_secs_f64();
-    let outcomes: Vec<Outcome> = results.into_iter().collect::<Result<_, _>>()?;
+    let (outcomes, wall, threads) = run_points(&base, axes, &grid, columns.len(), plant, o)?;
     let mut rows = Vec::with_capacity(total);
     let mut summaries = Vec::with_capacity(total);
     let mut reasons = Vec::with_capacity(total);
@@ -444,34 +374,160 @@ pub(crate) fn sweep_grid(
         })
         .collect();
     println!(
-        "{}: {total} manoeuvres in {wall:.2} s ({:.1} per second on {} thread{})",
+        "{}: {total} manoeuvres in {wall:.2} s ({:.1} per second on {threads} thread{})",
         base.file.name,
         total as f64 / wall,
-        pool.current_num_threads(),
-        if pool.current_num_threads() == 1 {
-            ""
-        } else {
-            "s"
-        }
+        if threads == 1 { "" } else { "s" }
     );
     print_table(axes, &axis_display, &columns, &table);
-    // Why each diverged point diverged (the table says only that it did).
     let labels: Vec<String> = axes
         .iter()
         .map(|ax| setting_label(&base, &ax.name))
         .collect();
+    print_reasons(&grid, &reasons, &labels, &axis_display);
+    if let Some(p) = o.out {
+        let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+        write_table(p, &refs, table.iter().map(|r| r.as_slice()))?;
+        println!("wrote {}", p.display());
+    }
+    if let (Some(p), Some(fi)) = (o.plot, figure) {
+        let env = Envelope {
+            axes,
+            axis_display: &axis_display,
+            labels: &labels,
+            names: &names,
+            table: &table,
+            figure: fi,
+        };
+        let y_label = columns
+            .iter()
+            .find(|c| c.name == o.figure)
+            .and_then(|c| c.heading.clone())
+            .unwrap_or_else(|| o.figure.to_string());
+        env.plot(p, &base.file.name, o.figure, y_label)?;
+        println!("wrote {}", p.display());
+    }
+    Ok(summaries)
+}
+
+/// Each axis's display factor and unit. A plant's values are in its own units, shown as they
+/// are (the vehicle's deg and rpm conversions go by the vehicle's variable names).
+fn axis_units(base: &Case, axes: &[Axis], plant: bool) -> Vec<(f64, String)> {
+    axes.iter()
+        .map(|ax| {
+            if !plant {
+                setting_display(base, &ax.name)
+            } else if invsim::case::TIME_SETTINGS.contains(&ax.name.as_str())
+                || ax.name.ends_with("_start")
+                || ax.name.ends_with("_duration")
+            {
+                (1.0, "s".into())
+            } else {
+                (1.0, String::new())
+            }
+        })
+        .collect()
+}
+
+/// Every combination of the axes' values, the last axis varying fastest.
+fn full_factorial(axes: &[Axis]) -> Vec<Vec<f64>> {
+    let mut grid: Vec<Vec<f64>> = vec![vec![]];
+    for ax in axes {
+        grid = grid
+            .into_iter()
+            .flat_map(|p| {
+                ax.values
+                    .iter()
+                    .map(move |v| [p.clone(), vec![*v]].concat())
+            })
+            .collect();
+    }
+    grid
+}
+
+/// Every point of `grid` run on the pool, with progress on a terminal: the outcomes in grid
+/// order, the wall time (s) and the number of threads.
+fn run_points(
+    base: &Case,
+    axes: &[Axis],
+    grid: &[Vec<f64>],
+    n_columns: usize,
+    plant: bool,
+    o: &GridRun,
+) -> Result<(Vec<Outcome>, f64, usize), Box<dyn std::error::Error>> {
+    let total = grid.len();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(o.threads.unwrap_or(0))
+        .build()?;
+    let done = AtomicUsize::new(0);
+    let tty = std::io::stderr().is_terminal();
+    let clock = Instant::now();
+    let results: Vec<Result<Outcome, String>> = pool.install(|| {
+        grid.par_iter()
+            .map(|point| {
+                let mut c = base.clone();
+                for (ax, v) in axes.iter().zip(point) {
+                    c.set(&ax.name, &v.to_string()).map_err(|e| e.to_string())?;
+                }
+                let outcome = point_outcome(&c, n_columns, plant, o.summaries)?;
+                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                if tty {
+                    eprint!(
+                        "\r{n}/{total} manoeuvres ({:.0} %)",
+                        100.0 * n as f64 / total as f64
+                    );
+                }
+                Ok(outcome)
+            })
+            .collect()
+    });
+    if tty {
+        eprintln!();
+    }
+    let wall = clock.elapsed().as_secs_f64();
+    let outcomes = results.into_iter().collect::<Result<_, _>>()?;
+    Ok((outcomes, wall, pool.current_num_threads()))
+}
+
+/// One point's row, in SI and in the order of the result columns (NaN where there is no
+/// value), its summary where kept, and why it diverged where it did.
+fn point_outcome(c: &Case, n_columns: usize, plant: bool, keep: bool) -> Result<Outcome, String> {
+    if plant {
+        return plant_row(c, n_columns);
+    }
+    match case_summary(c) {
+        Ok(s) => Ok((
+            summary_row(c, &s, &["rise_m", "max_abs_y_m", "shaft_energy_J"]),
+            keep.then_some(s),
+            None,
+        )),
+        Err(e) => match divergence(e.as_ref()) {
+            Some(d) => Ok((diverged_row(n_columns, &d), None, Some(d.message))),
+            None => Err(e.to_string()),
+        },
+    }
+}
+
+/// Why each diverged point diverged (the table says only that it did), the first
+/// [`TABLE_ROWS`] of them.
+fn print_reasons(
+    grid: &[Vec<f64>],
+    reasons: &[Option<String>],
+    labels: &[String],
+    axis_display: &[(f64, String)],
+) {
     let diverged = reasons.iter().filter(|r| r.is_some()).count();
     for ((point, why), _) in grid
         .iter()
-        .zip(&reasons)
+        .zip(reasons)
         .filter(|(_, r)| r.is_some())
         .zip(0..TABLE_ROWS)
     {
         if let Some(why) = why {
             let at: Vec<String> = point
                 .iter()
-                .zip(&labels)
-                .zip(&axis_display)
+                .zip(labels)
+                .zip(axis_display)
                 .map(|((v, l), (f, u))| {
                     format!("{l} = {} {u}", tick_free(v * f))
                         .trim_end()
@@ -493,30 +549,95 @@ pub(crate) fn sweep_grid(
              smaller gain or step, or `invsim analyse` of the case at that point, says more)"
         );
     }
-    if let Some(p) = o.out {
-        let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
-        write_table(p, &refs, table.iter().map(|r| r.as_slice()))?;
-        println!("wrote {}", p.display());
-    }
-    if let (Some(p), Some(fi)) = (o.plot, figure) {
-        let na = axes.len();
-        let sat: Vec<bool> = table
-            .iter()
-            .map(|r| {
-                names
-                    .iter()
-                    .zip(r)
-                    .any(|(n, v)| n.ends_with("_at_limit_s") && *v > 0.0)
-            })
-            .collect();
+}
+
+/// The envelope plot of one figure of a sweep's table against the first axis, one line per
+/// value of the second.
+struct Envelope<'a> {
+    axes: &'a [Axis],
+    axis_display: &'a [(f64, String)],
+    labels: &'a [String],
+    names: &'a [String],
+    /// The table in display units, a row per point.
+    table: &'a [Vec<f64>],
+    /// The figure's column.
+    figure: usize,
+}
+
+impl Envelope<'_> {
+    /// Draw it into `p`: the figure's lines, a circle where an actuator sat at its limit, a
+    /// cross on the floor where the point diverged.
+    fn plot(
+        &self,
+        p: &std::path::Path,
+        case_name: &str,
+        figure_name: &str,
+        y_label: String,
+    ) -> Result<(), Box<dyn std::error::Error>> {
+        let (axes, table) = (self.axes, self.table);
+        let total = table.len();
         let x = &axes[0];
-        let ux = &axis_display[0].1;
+        let ux = &self.axis_display[0].1;
         let xs: Vec<f64> = table
             .iter()
             .step_by(total / x.values.len())
             .map(|r| r[0])
             .collect();
-        let groups = if na > 1 { axes[1].values.len() } else { 1 };
+        let groups = if axes.len() > 1 {
+            axes[1].values.len()
+        } else {
+            1
+        };
+        let mut lines = Vec::new();
+        for g in 0..groups {
+            let label = if axes.len() > 1 {
+                let (f, u) = &self.axis_display[1];
+                format!(
+                    "{} = {} {u}",
+                    self.labels[1],
+                    tick_free(axes[1].values[g] * f)
+                )
+                .trim_end()
+                .to_string()
+            } else {
+                figure_name.to_string()
+            };
+            self.group_lines(g, label, &mut lines);
+        }
+        let panels = vec![Panel {
+            title: format!("{y_label} against {}", self.labels[0]),
+            y_label,
+            lines,
+            ..Panel::default()
+        }];
+        let x_label = if ux.is_empty() {
+            self.labels[0].clone()
+        } else {
+            format!("{} [{ux}]", self.labels[0])
+        };
+        render(
+            p,
+            &format!("{case_name}: envelope"),
+            &x_label,
+            &xs,
+            &panels,
+            1,
+        )?;
+        Ok(())
+    }
+
+    /// The lines of group `g` (one value of the second axis): the figure, its at-limit
+    /// circles and its diverged crosses (the legend names each mark once).
+    fn group_lines(&self, g: usize, label: String, lines: &mut Vec<Line>) {
+        let (axes, table, fi) = (self.axes, self.table, self.figure);
+        let (na, total, nx) = (axes.len(), table.len(), axes[0].values.len());
+        let pick = |i: usize| if na > 1 { i * (total / nx) + g } else { i };
+        let sat = |r: &[f64]| {
+            self.names
+                .iter()
+                .zip(r)
+                .any(|(n, v)| n.ends_with("_at_limit_s") && *v > 0.0)
+        };
         // Diverged points have no figure: marked by a cross on the plot's floor.
         let floor = table
             .iter()
@@ -524,104 +645,52 @@ pub(crate) fn sweep_grid(
             .filter(|v| v.is_finite())
             .fold(f64::INFINITY, f64::min);
         let floor = if floor.is_finite() { floor } else { 0.0 };
-        let mut lines = Vec::new();
-        for g in 0..groups {
-            let pick = |i: usize| {
-                if na > 1 {
-                    i * (total / x.values.len()) + g
+        let ys: Vec<f64> = (0..nx).map(|i| table[pick(i)][fi]).collect();
+        let marks: Vec<f64> = (0..nx)
+            .map(|i| {
+                let r = &table[pick(i)];
+                if sat(r) { r[fi] } else { f64::NAN }
+            })
+            .collect();
+        let crosses: Vec<f64> = (0..nx)
+            .map(|i| {
+                if table[pick(i)][na] == 1.0 {
+                    floor
                 } else {
-                    i
+                    f64::NAN
                 }
-            };
-            let label = if na > 1 {
-                let (f, u) = &axis_display[1];
-                format!("{} = {} {u}", labels[1], tick_free(axes[1].values[g] * f))
-                    .trim_end()
-                    .to_string()
-            } else {
-                o.figure.to_string()
-            };
-            let ys: Vec<f64> = (0..x.values.len()).map(|i| table[pick(i)][fi]).collect();
-            let marks: Vec<f64> = (0..x.values.len())
-                .map(|i| {
-                    if sat[pick(i)] {
-                        table[pick(i)][fi]
-                    } else {
-                        f64::NAN
-                    }
-                })
-                .collect();
+            })
+            .collect();
+        lines.push(Line {
+            label,
+            values: ys,
+            secondary: false,
+            limit: false,
+        });
+        if marks.iter().any(|v| v.is_finite()) {
+            let first = !lines.iter().any(|l: &Line| l.is_markers());
             lines.push(Line {
-                label,
-                values: ys,
-                secondary: false,
+                label: if first {
+                    "o an actuator at its limit"
+                } else {
+                    "o"
+                }
+                .into(),
+                values: marks,
+                secondary: true,
                 limit: false,
             });
-            if marks.iter().any(|v| v.is_finite()) {
-                let first = !lines.iter().any(|l: &Line| l.is_markers());
-                let label = if first {
-                    "o an actuator at its limit".into()
-                } else {
-                    "o".into()
-                };
-                lines.push(Line {
-                    label,
-                    values: marks,
-                    secondary: true,
-                    limit: false,
-                });
-            }
-            let crosses: Vec<f64> = (0..x.values.len())
-                .map(|i| {
-                    if table[pick(i)][na] == 1.0 {
-                        floor
-                    } else {
-                        f64::NAN
-                    }
-                })
-                .collect();
-            if crosses.iter().any(|v| v.is_finite()) {
-                let first = !lines.iter().any(|l: &Line| l.is_crosses());
-                lines.push(Line {
-                    label: if first {
-                        "x diverged (no figure)".into()
-                    } else {
-                        "x".into()
-                    },
-                    values: crosses,
-                    secondary: true,
-                    limit: false,
-                });
-            }
         }
-        // The figure as the table heads it ("max |delta_r| [deg]"), else its column name.
-        let y_label = columns
-            .iter()
-            .find(|c| c.name == o.figure)
-            .and_then(|c| c.heading.clone())
-            .unwrap_or_else(|| o.figure.to_string());
-        let panels = vec![Panel {
-            title: format!("{y_label} against {}", labels[0]),
-            y_label,
-            lines,
-            ..Panel::default()
-        }];
-        let x_label = if ux.is_empty() {
-            labels[0].clone()
-        } else {
-            format!("{} [{ux}]", labels[0])
-        };
-        render(
-            p,
-            &format!("{}: envelope", base.file.name),
-            &x_label,
-            &xs,
-            &panels,
-            1,
-        )?;
-        println!("wrote {}", p.display());
+        if crosses.iter().any(|v| v.is_finite()) {
+            let first = !lines.iter().any(|l: &Line| l.is_crosses());
+            lines.push(Line {
+                label: if first { "x diverged (no figure)" } else { "x" }.into(),
+                values: crosses,
+                secondary: true,
+                limit: false,
+            });
+        }
     }
-    Ok(summaries)
 }
 
 /// A setting as a label a reader takes in at a glance: a loop's reference fields by the output

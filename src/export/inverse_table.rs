@@ -98,6 +98,50 @@ pub fn build(case: &Case) -> Result<(ModelInfo, Layout), String> {
     }
 }
 
+/// The variable list as it is built: each variable's index is the one `add` returns; an output
+/// fed through directly by the reference inputs of some loops names those loops, and
+/// [`Table::resolve`] turns them into the inputs' indices once the inputs are placed (after
+/// every output).
+#[derive(Default)]
+struct Table {
+    v: Vec<VarDef>,
+    /// (output, the loops whose external reference moves it).
+    moved_by: Vec<(usize, Vec<usize>)>,
+}
+
+impl Table {
+    fn add(&mut self, d: VarDef) -> usize {
+        self.v.push(d);
+        self.v.len() - 1
+    }
+
+    /// An output moved directly by the references of `loops` (those of them that are external).
+    fn add_moved(&mut self, d: VarDef, loops: Vec<usize>) -> usize {
+        let i = self.add(d);
+        self.moved_by.push((i, loops));
+        i
+    }
+
+    /// Each loop's reference input (None for a loop whose reference is internal) in the
+    /// outputs' dependencies.
+    fn resolve(&mut self, input_of: &[Option<usize>]) {
+        for (i, loops) in std::mem::take(&mut self.moved_by) {
+            self.v[i].depends = loops.iter().filter_map(|&k| input_of[k]).collect();
+        }
+    }
+}
+
+/// Where the outputs are.
+struct Outputs {
+    act0: usize,
+    state0: usize,
+    loops: Vec<LoopVars>,
+    limit0: usize,
+    shaft0: usize,
+    rise: usize,
+    max_abs_y: usize,
+}
+
 /// [`build`] for vehicle `V`.
 fn build_for<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     case: &Case,
@@ -113,213 +157,23 @@ fn build_for<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
     let inv = case
         .inverter_for::<V, NX, NU>()
         .map_err(|e| e.to_string())?;
-    let (state_names, input_names) = (
-        case.file.vehicle.state_names(),
-        case.file.vehicle.input_names(),
-    );
-    let (state_units, input_units) = (inv.model.state_units(), inv.model.input_units());
-    let unit_of = |k: usize| loop_output_unit(case, state_units, k);
+    let units: (&[&'static str], &[&'static str]) =
+        (inv.model.state_units(), inv.model.input_units());
     let trim = inv
         .trim()
         .map_err(|e| format!("case {}: {e}", case.file.name))?;
     let x0 = inv.start(&trim).z.x;
-    let t0 = case.file.start_time;
 
-    let mut v: Vec<VarDef> = Vec::new();
-    // Inputs are placed after the outputs; their indices are known up front.
-    let n_outputs = NU + NX + 2 * nl + NU + 3 + 2 + nl;
-    let mut inputs = Vec::new();
-    for (k, l) in case.file.loops.iter().enumerate() {
-        if l.external {
-            inputs.push((k, n_outputs + inputs.len()));
-        }
+    let mut t = Table::default();
+    let mut out = add_outputs::<V, NX, NU>(&mut t, case, units);
+    let input_of = add_reference_inputs(&mut t, case, units.0);
+    t.resolve(&input_of);
+    for (lv, input) in out.loops.iter_mut().zip(&input_of) {
+        lv.input = *input;
     }
-    let input_of = |k: usize| inputs.iter().find(|(j, _)| *j == k).map(|(_, i)| *i);
-    // Inputs that move actuator `a` directly: the references of the external loops driving it.
-    let moves = |a: usize| -> Vec<usize> {
-        (0..nl)
-            .filter(|&k| actuator_index(case, k) == a)
-            .filter_map(input_of)
-            .collect()
-    };
-
-    let act0 = v.len();
-    for (i, n) in input_names.iter().enumerate() {
-        v.push(
-            real_output(
-                n,
-                input_units[i],
-                Initial::Calculated,
-                0.0,
-                &format!(
-                    "Inverse solution: the {n} the manoeuvre needs (after the actuator limits)"
-                ),
-            )
-            .depends_on(moves(i)),
-        );
-    }
-    let state0 = v.len();
-    for (i, n) in state_names.iter().enumerate() {
-        v.push(real_output(
-            n,
-            state_units[i],
-            Initial::Calculated,
-            0.0,
-            &format!("State {n} of the closed loops"),
-        ));
-    }
-    let mut loops = Vec::new();
-    for k in 0..nl {
-        let u = unit_of(k);
-        let l = &case.file.loops[k];
-        let dep: Vec<usize> = input_of(k).into_iter().collect();
-        let reference = v.len();
-        v.push(
-            real_output(
-                &format!("loop{}_reference", k + 1),
-                u,
-                Initial::Calculated,
-                0.0,
-                &format!("Loop {}: the required {} now", k + 1, l.output),
-            )
-            .depends_on(dep.clone()),
-        );
-        let error = v.len();
-        v.push(
-            real_output(
-                &format!("loop{}_error", k + 1),
-                u,
-                Initial::Calculated,
-                0.0,
-                &format!("Loop {}: required minus achieved {}", k + 1, l.output),
-            )
-            .depends_on(dep),
-        );
-        loops.push(LoopVars {
-            reference,
-            error,
-            max_error: 0,
-            input: input_of(k),
-        });
-    }
-    let limit0 = v.len();
-    for (i, n) in input_names.iter().enumerate() {
-        v.push(
-            bool_output(
-                &format!("{n}_at_limit"),
-                &format!("True while {n} sits at its amplitude or rate limit"),
-            )
-            .depends_on(moves(i)),
-        );
-    }
-    let shaft0 = v.len();
-    let load_moves = if V::SHAFT_FEEDTHROUGH {
-        moves(V::PROPELLER)
-    } else {
-        Vec::new()
-    };
-    let [torque_text, power_text, energy_text] = V::SHAFT_TEXTS;
-    v.push(
-        real_output("shaft_torque", "N.m", Initial::Calculated, 0.0, torque_text)
-            .depends_on(load_moves.clone()),
-    );
-    v.push(
-        real_output("shaft_power", "W", Initial::Calculated, 0.0, power_text)
-            .depends_on(load_moves),
-    );
-    v.push(real_output(
-        "shaft_energy",
-        "J",
-        Initial::Calculated,
-        0.0,
-        energy_text,
-    ));
-    // Running figures of the manoeuvre, sampled like `invsim inverse` samples its output rows:
-    // a master can run a whole manoeuvre in one fmi2DoStep and read them once (a sweep).
-    let rise = v.len();
-    v.push(real_output(
-        "rise",
-        "m",
-        Initial::Calculated,
-        0.0,
-        "Running figure: z(0) minus the least z sampled so far (how far the vehicle rose)",
-    ));
-    let max_abs_y = v.len();
-    v.push(real_output(
-        "max_abs_y",
-        "m",
-        Initial::Calculated,
-        0.0,
-        "Running figure: the largest |y| sampled so far (lateral displacement)",
-    ));
-    for (k, lv) in loops.iter_mut().enumerate() {
-        lv.max_error = v.len();
-        v.push(real_output(
-            &format!("loop{}_max_error", k + 1),
-            unit_of(k),
-            Initial::Calculated,
-            0.0,
-            &format!(
-                "Running figure: the largest |loop{}_error| sampled so far",
-                k + 1
-            ),
-        ));
-    }
-    debug_assert_eq!(v.len(), n_outputs);
-    for &(k, _) in &inputs {
-        let l = &case.file.loops[k];
-        v.push(real_input(
-            &format!("loop{}_reference_input", k + 1),
-            unit_of(k),
-            l.reference.value(t0),
-            &format!(
-                "Loop {}: the required {} (external reference; ramped over each step at its derivative when the master gives one, else at the slope from its last sample)",
-                k + 1,
-                l.output
-            ),
-        ));
-    }
-
-    let mut settings = Vec::new();
-    let start_at_trim = v.len();
-    v.push(int_param(
-        "start_at_trim",
-        VarType::Boolean,
-        1,
-        "Start at the closed-loop trim of the initial references (the states the case holds keep their initial_<state>); false: start at the initial_<state> values",
-    ));
-    let held: Vec<&str> = case.file.initial.keys().map(String::as_str).collect();
-    let initial0 = v.len();
-    for (i, n) in state_names.iter().enumerate() {
-        let used = if held.contains(n) {
-            "always (the case holds it)"
-        } else {
-            "when start_at_trim = false"
-        };
-        v.push(real_param(
-            &format!("initial_{n}"),
-            x0[i],
-            state_units[i],
-            &format!("Initial {n}, used {used}; the start value is the case's trim"),
-        ));
-    }
-    for (k, l) in case.file.loops.iter().enumerate() {
-        let u = unit_of(k);
-        let a = input_units[actuator_index(case, k)];
-        tables::loop_parameters(&mut v, &mut settings, k, l, u, a, true);
-    }
-    settings.push(v.len());
-    v.push(
-        real_param(
-            "interval",
-            case.file.interval,
-            "s",
-            "Sampling interval of the running figures (a multiple of step; the CLI's output interval)",
-        )
-        .non_negative(),
-    );
-    let (options, model_settings) = V::model_parameters(&mut v, case);
-    settings.extend(model_settings);
+    let mut v = t.v;
+    let (start_at_trim, initial0, settings, options) =
+        add_parameters::<V, NX, NU>(&mut v, case, x0.as_slice(), units);
     let sensitivity_parameter = v.len();
     v.push(tables::string_param(
         "sensitivity_parameter",
@@ -327,24 +181,49 @@ fn build_for<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
         "A model parameter (e.g. Mds, alpha1): the outputs d_<variable>_d_parameter give the inverse solution's sensitivity to it (sensitivity models, dual numbers); empty = none",
     ));
     let sens0 = v.len();
-    for (i, n) in input_names.iter().chain(state_names.iter()).enumerate() {
-        let unit = if i < NU {
-            input_units[i]
-        } else {
-            state_units[i - NU]
-        };
-        let mut d = real_output(
-            &format!("d_{n}_d_parameter"),
-            "1",
-            Initial::Calculated,
-            0.0,
-            &format!("Sensitivity of {n} [{unit}] to sensitivity_parameter (per its unit)"),
-        );
-        d.unit = None;
-        d.display_unit = None;
-        v.push(d);
-    }
-    let enums = V::enums();
+    add_sensitivity_outputs(&mut v, case, units);
+    let info = tables::model_info(
+        V::FMU_NAME,
+        V::FMU_NAME,
+        description::<V, NX, NU>(case),
+        v,
+        |i| {
+            i.enums = V::enums();
+            i.default_start_time = case.file.start_time;
+            i.default_stop_time = case.file.stop_time;
+            i.default_step = case.file.interval;
+            i.max_output_derivative_order = 1;
+            i.can_interpolate_inputs = true;
+            i.provides_directional_derivative = true;
+            // The actuators applied on the internal step that starts, and the states there.
+            i.intermediate = (out.act0..out.act0 + NU)
+                .chain(out.state0..out.state0 + NX)
+                .collect();
+            i.returns_early = true;
+        },
+    );
+    Ok((
+        info,
+        Layout {
+            act0: out.act0,
+            state0: out.state0,
+            loops: out.loops,
+            limit0: out.limit0,
+            shaft0: out.shaft0,
+            rise: out.rise,
+            max_abs_y: out.max_abs_y,
+            start_at_trim,
+            initial0,
+            settings,
+            options,
+            sensitivity_parameter,
+            sens0,
+        },
+    ))
+}
+
+/// The FMU's description: the vehicle's, the case and its loops.
+fn description<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(case: &Case) -> String {
     let loops_text: Vec<String> = case
         .file
         .loops
@@ -358,42 +237,257 @@ fn build_for<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
             )
         })
         .collect();
-    let description = format!(
+    format!(
         "{}. Exported for case {}: {}",
         V::DESCRIPTION,
         case.file.name,
         loops_text.join(", ")
+    )
+}
+
+/// Every output: the actuators, the states, each loop's reference and error, the at-limit
+/// flags, the shaft's load and the running figures.
+fn add_outputs<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    t: &mut Table,
+    case: &Case,
+    (state_units, input_units): (&[&'static str], &[&'static str]),
+) -> Outputs {
+    let nl = case.file.loops.len();
+    let (state_names, input_names) = (
+        case.file.vehicle.state_names(),
+        case.file.vehicle.input_names(),
     );
-    let info = tables::model_info(V::FMU_NAME, V::FMU_NAME, description, v, |i| {
-        i.enums = enums;
-        i.default_start_time = t0;
-        i.default_stop_time = case.file.stop_time;
-        i.default_step = case.file.interval;
-        i.max_output_derivative_order = 1;
-        i.can_interpolate_inputs = true;
-        i.provides_directional_derivative = true;
-        // The actuators applied on the internal step that starts, and the states there.
-        i.intermediate = (act0..act0 + NU).chain(state0..state0 + NX).collect();
-        i.returns_early = true;
-    });
-    Ok((
-        info,
-        Layout {
-            act0,
-            state0,
-            loops,
-            limit0,
-            shaft0,
-            rise,
-            max_abs_y,
-            start_at_trim,
-            initial0,
-            settings,
-            options,
-            sensitivity_parameter,
-            sens0,
-        },
-    ))
+    // The loops driving actuator `a`: their external references move it directly.
+    let drive =
+        |a: usize| -> Vec<usize> { (0..nl).filter(|&k| actuator_index(case, k) == a).collect() };
+    let act0 = t.v.len();
+    for (i, n) in input_names.iter().enumerate() {
+        let text =
+            format!("Inverse solution: the {n} the manoeuvre needs (after the actuator limits)");
+        t.add_moved(
+            real_output(n, input_units[i], Initial::Calculated, 0.0, &text),
+            drive(i),
+        );
+    }
+    let state0 = t.v.len();
+    for (i, n) in state_names.iter().enumerate() {
+        let text = format!("State {n} of the closed loops");
+        t.add(real_output(
+            n,
+            state_units[i],
+            Initial::Calculated,
+            0.0,
+            &text,
+        ));
+    }
+    let mut loops = Vec::new();
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let u = loop_output_unit(case, state_units, k);
+        let name = format!("loop{}_reference", k + 1);
+        let text = format!("Loop {}: the required {} now", k + 1, l.output);
+        let reference = t.add_moved(
+            real_output(&name, u, Initial::Calculated, 0.0, &text),
+            vec![k],
+        );
+        let name = format!("loop{}_error", k + 1);
+        let text = format!("Loop {}: required minus achieved {}", k + 1, l.output);
+        let error = t.add_moved(
+            real_output(&name, u, Initial::Calculated, 0.0, &text),
+            vec![k],
+        );
+        loops.push(LoopVars {
+            reference,
+            error,
+            max_error: 0,
+            input: None,
+        });
+    }
+    let limit0 = t.v.len();
+    for (i, n) in input_names.iter().enumerate() {
+        let text = format!("True while {n} sits at its amplitude or rate limit");
+        t.add_moved(bool_output(&format!("{n}_at_limit"), &text), drive(i));
+    }
+    let load = || {
+        if V::SHAFT_FEEDTHROUGH {
+            drive(V::PROPELLER)
+        } else {
+            Vec::new()
+        }
+    };
+    let [torque_text, power_text, energy_text] = V::SHAFT_TEXTS;
+    let shaft0 = t.add_moved(
+        real_output("shaft_torque", "N.m", Initial::Calculated, 0.0, torque_text),
+        load(),
+    );
+    t.add_moved(
+        real_output("shaft_power", "W", Initial::Calculated, 0.0, power_text),
+        load(),
+    );
+    t.add(real_output(
+        "shaft_energy",
+        "J",
+        Initial::Calculated,
+        0.0,
+        energy_text,
+    ));
+    let (rise, max_abs_y) = add_running_figures(t, case, state_units, &mut loops);
+    Outputs {
+        act0,
+        state0,
+        loops,
+        limit0,
+        shaft0,
+        rise,
+        max_abs_y,
+    }
+}
+
+/// The running figures of the manoeuvre, sampled like `invsim inverse` samples its output rows
+/// (a master can run a whole manoeuvre in one fmi2DoStep and read them once, as a sweep does):
+/// rise, max |y| and each loop's largest error. Returns where rise and max_abs_y are.
+fn add_running_figures(
+    t: &mut Table,
+    case: &Case,
+    state_units: &[&'static str],
+    loops: &mut [LoopVars],
+) -> (usize, usize) {
+    let rise = t.add(real_output(
+        "rise",
+        "m",
+        Initial::Calculated,
+        0.0,
+        "Running figure: z(0) minus the least z sampled so far (how far the vehicle rose)",
+    ));
+    let max_abs_y = t.add(real_output(
+        "max_abs_y",
+        "m",
+        Initial::Calculated,
+        0.0,
+        "Running figure: the largest |y| sampled so far (lateral displacement)",
+    ));
+    for (k, lv) in loops.iter_mut().enumerate() {
+        let text = format!(
+            "Running figure: the largest |loop{}_error| sampled so far",
+            k + 1
+        );
+        let u = loop_output_unit(case, state_units, k);
+        lv.max_error = t.add(real_output(
+            &format!("loop{}_max_error", k + 1),
+            u,
+            Initial::Calculated,
+            0.0,
+            &text,
+        ));
+    }
+    (rise, max_abs_y)
+}
+
+/// The reference input of each external loop (after every output): each loop's input index,
+/// None for a loop whose reference is internal.
+fn add_reference_inputs(
+    t: &mut Table,
+    case: &Case,
+    state_units: &[&'static str],
+) -> Vec<Option<usize>> {
+    let t0 = case.file.start_time;
+    let mut input_of = Vec::new();
+    for (k, l) in case.file.loops.iter().enumerate() {
+        if !l.external {
+            input_of.push(None);
+            continue;
+        }
+        input_of.push(Some(t.add(real_input(
+            &format!("loop{}_reference_input", k + 1),
+            loop_output_unit(case, state_units, k),
+            l.reference.value(t0),
+            &format!(
+                "Loop {}: the required {} (external reference; ramped over each step at its derivative when the master gives one, else at the slope from its last sample)",
+                k + 1,
+                l.output
+            ),
+        ))));
+    }
+    input_of
+}
+
+/// The parameters: start_at_trim, the initial states (starting at the trim `x0`), each loop's
+/// settings, the interval and the model's: (start_at_trim, initial0, the numeric settings, the
+/// options).
+fn add_parameters<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize>(
+    v: &mut Vec<VarDef>,
+    case: &Case,
+    x0: &[f64],
+    (state_units, input_units): (&[&'static str], &[&'static str]),
+) -> (usize, usize, Vec<usize>, Vec<usize>) {
+    let mut settings = Vec::new();
+    let start_at_trim = v.len();
+    v.push(int_param(
+        "start_at_trim",
+        VarType::Boolean,
+        1,
+        "Start at the closed-loop trim of the initial references (the states the case holds keep their initial_<state>); false: start at the initial_<state> values",
+    ));
+    let held: Vec<&str> = case.file.initial.keys().map(String::as_str).collect();
+    let initial0 = v.len();
+    for (i, n) in case.file.vehicle.state_names().iter().enumerate() {
+        let used = if held.contains(n) {
+            "always (the case holds it)"
+        } else {
+            "when start_at_trim = false"
+        };
+        v.push(real_param(
+            &format!("initial_{n}"),
+            x0[i],
+            state_units[i],
+            &format!("Initial {n}, used {used}; the start value is the case's trim"),
+        ));
+    }
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let u = loop_output_unit(case, state_units, k);
+        let a = input_units[actuator_index(case, k)];
+        tables::loop_parameters(v, &mut settings, k, l, u, a, true);
+    }
+    settings.push(v.len());
+    v.push(
+        real_param(
+            "interval",
+            case.file.interval,
+            "s",
+            "Sampling interval of the running figures (a multiple of step; the CLI's output interval)",
+        )
+        .non_negative(),
+    );
+    let (options, model_settings) = V::model_parameters(v, case);
+    settings.extend(model_settings);
+    (start_at_trim, initial0, settings, options)
+}
+
+/// The sensitivity outputs d_<variable>_d_parameter: the inputs, then the states.
+fn add_sensitivity_outputs(
+    v: &mut Vec<VarDef>,
+    case: &Case,
+    (state_units, input_units): (&[&'static str], &[&'static str]),
+) {
+    let names = case.file.vehicle.input_names();
+    let states = case.file.vehicle.state_names();
+    let nu = names.len();
+    for (i, n) in names.iter().chain(states.iter()).enumerate() {
+        let unit = if i < nu {
+            input_units[i]
+        } else {
+            state_units[i - nu]
+        };
+        let mut d = real_output(
+            &format!("d_{n}_d_parameter"),
+            "1",
+            Initial::Calculated,
+            0.0,
+            &format!("Sensitivity of {n} [{unit}] to sensitivity_parameter (per its unit)"),
+        );
+        d.unit = None;
+        d.display_unit = None;
+        v.push(d);
+    }
 }
 
 /// The descriptions built so far in this process, one per case text (freed at unload).

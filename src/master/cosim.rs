@@ -82,95 +82,36 @@ struct Plan {
     ops: Vec<Op>,
 }
 
+/// How the master runs a component.
+#[derive(Clone, Copy, PartialEq)]
+enum Mode {
+    /// Co-Simulation, stepped.
+    Stepped,
+    /// Co-Simulation relaying its intermediate values (`--intermediate`).
+    Relaying,
+    /// Co-Simulation with its events left to the master's event mode (`--event-mode`).
+    Evented,
+    /// Model Exchange, integrated by the master.
+    Integrated,
+}
+
+fn mode(f: &Fmu, o: &CosimOptions) -> Mode {
+    match &f.md.cs {
+        None => Mode::Integrated,
+        Some(_) if o.intermediate && !f.md.fmi3_intermediate.is_empty() => Mode::Relaying,
+        Some(c) if o.event_mode && c.event_mode => Mode::Evented,
+        Some(_) => Mode::Stepped,
+    }
+}
+
 /// Run `system`; returns the recorded results and the master's log lines.
 pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>), ImportError> {
     let mut log = Vec::new();
-    let mut fmus: Vec<Fmu> = system
-        .components
-        .iter()
-        .map(|c| {
-            Fmu::open(&c.source)
-                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))
-        })
-        .collect::<Result<_, _>>()?;
-    // A component run as Model Exchange: its Co-Simulation capabilities (interpolated inputs,
-    // output derivatives, intermediate update) are set aside.
-    for (c, f) in system.components.iter().zip(fmus.iter_mut()) {
-        let offered = |i: Interface| match i {
-            Interface::CoSimulation => f.md.cs.is_some(),
-            Interface::ModelExchange => f.md.me.is_some(),
-        };
-        match c.interface {
-            Some(i) if !offered(i) => {
-                return Err(ImportError::Usage(format!(
-                    "component '{}': its FMU {} does not offer {}",
-                    c.name,
-                    f.md.model_name,
-                    match i {
-                        Interface::CoSimulation => "Co-Simulation",
-                        Interface::ModelExchange => "Model Exchange",
-                    }
-                )));
-            }
-            Some(Interface::ModelExchange) => f.md.cs = None,
-            _ => {}
-        }
-    }
+    let fmus = open_components(system)?;
     let plan = plan(system, &fmus, o, &mut log)?;
-    let start = o.start.or(system.start).unwrap_or(0.0);
-    let stop = o
-        .stop
-        .or(system.stop)
-        .or(fmus.first().and_then(|f| f.md.default.stop))
-        .unwrap_or(start + 1.0);
-    let h = o.step.or(system.step).unwrap_or(0.1);
-    if !(h.is_finite() && h > 0.0 && start.is_finite() && stop.is_finite() && stop >= start) {
-        return Err(ImportError::Usage(format!(
-            "step {h}, start {start}, stop {stop}: expected a step > 0 and stop >= start"
-        )));
-    }
+    let (start, stop, h) = time_span(system, &fmus, o)?;
     let recorded = recorded(system, &fmus, o)?;
-
-    // A component that offers only Model Exchange (or is to run as it) is integrated by the
-    // master.
-    let exchange_only = |f: &Fmu| f.md.cs.is_none();
-    let relaying =
-        |f: &Fmu| o.intermediate && !exchange_only(f) && !f.md.fmi3_intermediate.is_empty();
-    let evented =
-        |f: &Fmu| o.event_mode && !relaying(f) && f.md.cs.as_ref().is_some_and(|c| c.event_mode);
-    let mut insts: Vec<Instance> = Vec::new();
-    for (c, f) in system.components.iter().zip(&fmus) {
-        let mut i = if relaying(f) {
-            f.instantiate_relaying(&c.name)?
-        } else if evented(f) {
-            f.instantiate_event_mode(&c.name, false)?
-        } else if exchange_only(f) {
-            f.instantiate_for(Interface::ModelExchange, &c.name, false, false)?
-        } else {
-            f.instantiate(&c.name, false, false)?
-        };
-        i.setup_experiment(start, Some(stop))?;
-        let mut late = Vec::new();
-        for (p, text) in &c.parameters {
-            let values = starts_named(&f.md, p, text)
-                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))?
-                .ok_or_else(|| {
-                    ImportError::Usage(format!("component '{}' has no parameter '{p}'", c.name))
-                })?;
-            for (v, value) in values {
-                if settable_in_instantiated(v) {
-                    apply_start(&mut i, v, &value)?;
-                } else {
-                    late.push((v, value));
-                }
-            }
-        }
-        i.enter_initialization_mode()?;
-        for (v, value) in &late {
-            apply_start(&mut i, v, value)?;
-        }
-        insts.push(i);
-    }
+    let mut insts = instantiate_components(system, &fmus, o, start, stop)?;
     let relays = if o.intermediate {
         relay_routes(system, &fmus, &plan, &mut insts, &mut log)?
     } else {
@@ -182,48 +123,11 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     for i in insts.iter_mut() {
         i.exit_initialization_mode()?;
     }
-    // Components in event mode leave initialisation in event mode: settle, then step mode.
-    for ((c, f), i) in system.components.iter().zip(&fmus).zip(insts.iter_mut()) {
-        if evented(f)
-            && let Some(note) = settle_events(i, start)?
-        {
-            return Err(ImportError::Usage(format!(
-                "component '{}': {note}",
-                c.name
-            )));
-        }
-    }
-    // The Model Exchange components' integrations (None for a Co-Simulation component).
-    let mut integrations: Vec<Option<Integrator>> = Vec::new();
-    for ((c, f), i) in system.components.iter().zip(&fmus).zip(insts.iter_mut()) {
-        integrations.push(if exchange_only(f) {
-            let s = MeSettings::for_component(&f.md, start, stop, h);
-            Some(
-                start_integration(i, &s)?.map_err(|note| {
-                    ImportError::Usage(format!("component '{}': {note}", c.name))
-                })?,
-            )
-        } else {
-            None
-        });
-    }
-
+    let mut integrations = start_components(system, &fmus, o, &mut insts, start, stop, h)?;
     let mut names = vec!["time".to_string()];
     names.extend(recorded.iter().map(|r| r.2.clone()));
-    let mut rows = Vec::new();
-    let sample = |insts: &mut Vec<Instance>, t: f64| -> Result<Vec<f64>, ImportError> {
-        let mut row = vec![t];
-        for (ci, vi, _) in &recorded {
-            row.push(match get(&mut insts[*ci], &fmus[*ci].md.variables[*vi])? {
-                Value::Real(x) => x,
-                Value::Integer(k) => k as f64,
-                Value::Boolean(b) => f64::from(u8::from(b)),
-                Value::String(_) | Value::Binary(_) => f64::NAN,
-            });
-        }
-        Ok(row)
-    };
-    rows.push(sample(&mut insts, start)?);
+    let sample = |insts: &mut Vec<Instance>, t: f64| sample(insts, &fmus, &recorded, t);
+    let mut rows = vec![sample(&mut insts, start)?];
     let mut progress = Progress::new(o.progress, start, stop);
     let mut k: u64 = 0;
     let mut t = start;
@@ -243,29 +147,7 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
                 q.clear();
             }
         }
-        let mut ended: Option<(String, f64)> = None;
-        for (ci, i) in insts.iter_mut().enumerate() {
-            let end = match &mut integrations[ci] {
-                None if evented(&fmus[ci]) => {
-                    let s = i.do_step_events(t, next - t)?;
-                    match s.ended {
-                        Some(last) => Some(last),
-                        // Its events at the point the step reached, in event mode.
-                        None if s.event => handle_event(i, next)?.map(|_| next),
-                        None => None,
-                    }
-                }
-                None => i.do_step_or_end(t, next - t)?,
-                Some(integ) => match integ.advance(i, next, &mut |_, _| Ok(()))? {
-                    Reached::Terminated(_) => Some(integ.t),
-                    Reached::End { .. } => None,
-                },
-            };
-            if let Some(last) = end {
-                let reached = ended.as_ref().map_or(next, |e| e.1).min(last);
-                ended = Some((system.components[ci].name.clone(), reached));
-            }
-        }
+        let ended = step_components(system, &fmus, o, &mut insts, &mut integrations, t, next)?;
         if let Some((who, reached)) = ended {
             // A component that ended takes no more inputs: stop here. Where it completed the
             // step, every component reached its end, and the row there is kept.
@@ -280,17 +162,7 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
             );
             progress.done();
             log.push(note);
-            for i in insts.iter_mut() {
-                i.terminate()?;
-            }
-            return Ok((
-                Results {
-                    names,
-                    rows,
-                    ..Results::default()
-                },
-                log,
-            ));
+            return finish(&mut insts, names, rows, log);
         }
         for (from, to, q) in &relays {
             let left = q.lock().map(|q| q.len()).unwrap_or(0);
@@ -315,6 +187,16 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         let last = rows.len() - 1;
         rows[last] = sample(&mut insts, t)?;
     }
+    finish(&mut insts, names, rows, log)
+}
+
+/// Every instance terminated, and the result.
+fn finish(
+    insts: &mut [Instance],
+    names: Vec<String>,
+    rows: Vec<Vec<f64>>,
+    log: Vec<String>,
+) -> Result<(Results, Vec<String>), ImportError> {
     for i in insts.iter_mut() {
         i.terminate()?;
     }
@@ -326,6 +208,194 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
         },
         log,
     ))
+}
+
+/// The recorded variables' values at `t`, after the time.
+fn sample(
+    insts: &mut [Instance],
+    fmus: &[Fmu],
+    recorded: &[(usize, usize, String)],
+    t: f64,
+) -> Result<Vec<f64>, ImportError> {
+    let mut row = vec![t];
+    for (ci, vi, _) in recorded {
+        row.push(match get(&mut insts[*ci], &fmus[*ci].md.variables[*vi])? {
+            Value::Real(x) => x,
+            Value::Integer(k) => k as f64,
+            Value::Boolean(b) => f64::from(u8::from(b)),
+            Value::String(_) | Value::Binary(_) => f64::NAN,
+        });
+    }
+    Ok(row)
+}
+
+/// Each component's FMU opened, in the interface the system asks of it (one run as Model
+/// Exchange has its Co-Simulation capabilities set aside).
+fn open_components(system: &System) -> Result<Vec<Fmu>, ImportError> {
+    let mut fmus: Vec<Fmu> = system
+        .components
+        .iter()
+        .map(|c| {
+            Fmu::open(&c.source)
+                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))
+        })
+        .collect::<Result<_, _>>()?;
+    for (c, f) in system.components.iter().zip(fmus.iter_mut()) {
+        let offered = |i: Interface| match i {
+            Interface::CoSimulation => f.md.cs.is_some(),
+            Interface::ModelExchange => f.md.me.is_some(),
+        };
+        match c.interface {
+            Some(i) if !offered(i) => {
+                return Err(ImportError::Usage(format!(
+                    "component '{}': its FMU {} does not offer {}",
+                    c.name,
+                    f.md.model_name,
+                    match i {
+                        Interface::CoSimulation => "Co-Simulation",
+                        Interface::ModelExchange => "Model Exchange",
+                    }
+                )));
+            }
+            Some(Interface::ModelExchange) => f.md.cs = None,
+            _ => {}
+        }
+    }
+    Ok(fmus)
+}
+
+/// The run's start, stop and communication step: the options', else the system's, else the
+/// first FMU's stop (else 1 s on) and 0.1 s.
+fn time_span(
+    system: &System,
+    fmus: &[Fmu],
+    o: &CosimOptions,
+) -> Result<(f64, f64, f64), ImportError> {
+    let start = o.start.or(system.start).unwrap_or(0.0);
+    let stop = o
+        .stop
+        .or(system.stop)
+        .or(fmus.first().and_then(|f| f.md.default.stop))
+        .unwrap_or(start + 1.0);
+    let h = o.step.or(system.step).unwrap_or(0.1);
+    if !(h.is_finite() && h > 0.0 && start.is_finite() && stop.is_finite() && stop >= start) {
+        return Err(ImportError::Usage(format!(
+            "step {h}, start {start}, stop {stop}: expected a step > 0 and stop >= start"
+        )));
+    }
+    Ok((start, stop, h))
+}
+
+/// Each component instantiated in its mode, its experiment set up and its parameters applied
+/// (each where it may be set: before or in initialisation mode), left in initialisation mode.
+fn instantiate_components(
+    system: &System,
+    fmus: &[Fmu],
+    o: &CosimOptions,
+    start: f64,
+    stop: f64,
+) -> Result<Vec<Instance>, ImportError> {
+    let mut insts = Vec::new();
+    for (c, f) in system.components.iter().zip(fmus) {
+        let mut i = match mode(f, o) {
+            Mode::Relaying => f.instantiate_relaying(&c.name)?,
+            Mode::Evented => f.instantiate_event_mode(&c.name, false)?,
+            Mode::Integrated => {
+                f.instantiate_for(Interface::ModelExchange, &c.name, false, false)?
+            }
+            Mode::Stepped => f.instantiate(&c.name, false, false)?,
+        };
+        i.setup_experiment(start, Some(stop))?;
+        let mut late = Vec::new();
+        for (p, text) in &c.parameters {
+            let values = starts_named(&f.md, p, text)
+                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))?
+                .ok_or_else(|| {
+                    ImportError::Usage(format!("component '{}' has no parameter '{p}'", c.name))
+                })?;
+            for (v, value) in values {
+                if settable_in_instantiated(v) {
+                    apply_start(&mut i, v, &value)?;
+                } else {
+                    late.push((v, value));
+                }
+            }
+        }
+        i.enter_initialization_mode()?;
+        for (v, value) in &late {
+            apply_start(&mut i, v, value)?;
+        }
+        insts.push(i);
+    }
+    Ok(insts)
+}
+
+/// After initialisation: components in event mode settle their events and enter step mode;
+/// Model Exchange components start their integrations (None for the others).
+fn start_components(
+    system: &System,
+    fmus: &[Fmu],
+    o: &CosimOptions,
+    insts: &mut [Instance],
+    start: f64,
+    stop: f64,
+    h: f64,
+) -> Result<Vec<Option<Integrator>>, ImportError> {
+    let named = |c: &super::system::ComponentSpec, note: String| {
+        ImportError::Usage(format!("component '{}': {note}", c.name))
+    };
+    let mut integrations = Vec::new();
+    for ((c, f), i) in system.components.iter().zip(fmus).zip(insts.iter_mut()) {
+        if mode(f, o) == Mode::Evented
+            && let Some(note) = settle_events(i, start)?
+        {
+            return Err(named(c, note));
+        }
+        integrations.push(if mode(f, o) == Mode::Integrated {
+            let s = MeSettings::for_component(&f.md, start, stop, h);
+            Some(start_integration(i, &s)?.map_err(|note| named(c, note))?)
+        } else {
+            None
+        });
+    }
+    Ok(integrations)
+}
+
+/// Every component over one communication step from `t` to `next`: which one ended the
+/// simulation first, and where (the earliest end), if any did.
+fn step_components(
+    system: &System,
+    fmus: &[Fmu],
+    o: &CosimOptions,
+    insts: &mut [Instance],
+    integrations: &mut [Option<Integrator>],
+    t: f64,
+    next: f64,
+) -> Result<Option<(String, f64)>, ImportError> {
+    let mut ended: Option<(String, f64)> = None;
+    for (ci, i) in insts.iter_mut().enumerate() {
+        let end = match &mut integrations[ci] {
+            None if mode(&fmus[ci], o) == Mode::Evented => {
+                let s = i.do_step_events(t, next - t)?;
+                match s.ended {
+                    Some(last) => Some(last),
+                    // Its events at the point the step reached, in event mode.
+                    None if s.event => handle_event(i, next)?.map(|_| next),
+                    None => None,
+                }
+            }
+            None => i.do_step_or_end(t, next - t)?,
+            Some(integ) => match integ.advance(i, next, &mut |_, _| Ok(()))? {
+                Reached::Terminated(_) => Some(integ.t),
+                Reached::End { .. } => None,
+            },
+        };
+        if let Some(last) = end {
+            let reached = ended.as_ref().map_or(next, |e| e.1).min(last);
+            ended = Some((system.components[ci].name.clone(), reached));
+        }
+    }
+    Ok(ended)
 }
 
 /// The relays of `--intermediate`: per (source, target) pair of relaying components, the Real
@@ -385,31 +455,6 @@ fn plan(
     o: &CosimOptions,
     log: &mut Vec<String>,
 ) -> Result<Plan, ImportError> {
-    let index = |name: &str| {
-        system
-            .components
-            .iter()
-            .position(|c| c.name == name)
-            .ok_or_else(|| {
-                ImportError::Usage(format!(
-                    "a connection names an unknown component '{name}' (the system has {})",
-                    system
-                        .components
-                        .iter()
-                        .map(|c| c.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ))
-            })
-    };
-    let var = |ci: usize, name: &str| {
-        fmus[ci].md.index_of(name).ok_or_else(|| {
-            ImportError::Usage(format!(
-                "component '{}' has no variable '{name}'",
-                system.components[ci].name
-            ))
-        })
-    };
     let mut graph = Graph::default();
     // Graph node -> what the exchange does there.
     let mut node_op: Vec<Op> = Vec::new();
@@ -422,9 +467,7 @@ fn plan(
     let mut delayed = Vec::new();
     let mut fed: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     for c in &system.connections {
-        let (fi, ti) = (index(&c.from.0)?, index(&c.to.0)?);
-        let from = (fi, var(fi, &c.from.1)?);
-        let to = (ti, var(ti, &c.to.1)?);
+        let (from, to) = (end_of(system, fmus, &c.from)?, end_of(system, fmus, &c.to)?);
         let end = |(ci, vi): (usize, usize)| End {
             component: &system.components[ci].name,
             md: &fmus[ci].md,
@@ -438,26 +481,7 @@ fn plan(
             )));
         }
         fed.insert(to, links.len());
-        if link.derivative {
-            log.push(format!(
-                "{}: output derivatives passed on (first-order hold)",
-                link.name
-            ));
-        }
-        if link.estimate {
-            log.push(format!(
-                "{}: the source gives no derivatives; the slope over the last step is passed on",
-                link.name
-            ));
-        }
-        if let Convert::Linear { factor, offset } = link.convert {
-            log.push(format!(
-                "{}: converted from {} to {} (x {factor} + {offset})",
-                link.name,
-                end(from).var.unit.as_deref().unwrap_or("?"),
-                end(to).var.unit.as_deref().unwrap_or("?")
-            ));
-        }
+        log.extend(link_notes(&link, end(from).var, end(to).var));
         let j = match output_of.get(&from) {
             Some(&j) => j,
             None => {
@@ -530,6 +554,69 @@ fn plan(
         delayed,
         ops,
     })
+}
+
+/// A connection's end `(component, variable)` as (component index, variable index).
+fn end_of(
+    system: &System,
+    fmus: &[Fmu],
+    (component, variable): &(String, String),
+) -> Result<(usize, usize), ImportError> {
+    let names = || {
+        system
+            .components
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let ci = system
+        .components
+        .iter()
+        .position(|c| &c.name == component)
+        .ok_or_else(|| {
+            ImportError::Usage(format!(
+                "a connection names an unknown component '{component}' (the system has {})",
+                names()
+            ))
+        })?;
+    let vi = fmus[ci].md.index_of(variable).ok_or_else(|| {
+        ImportError::Usage(format!(
+            "component '{}' has no variable '{variable}'",
+            system.components[ci].name
+        ))
+    })?;
+    Ok((ci, vi))
+}
+
+/// What the log says of a link: derivatives passed on or estimated, a unit converted.
+fn link_notes(
+    link: &Link,
+    from: &crate::import::description::Variable,
+    to: &crate::import::description::Variable,
+) -> Vec<String> {
+    let mut notes = Vec::new();
+    if link.derivative {
+        notes.push(format!(
+            "{}: output derivatives passed on (first-order hold)",
+            link.name
+        ));
+    }
+    if link.estimate {
+        notes.push(format!(
+            "{}: the source gives no derivatives; the slope over the last step is passed on",
+            link.name
+        ));
+    }
+    if let Convert::Linear { factor, offset } = link.convert {
+        notes.push(format!(
+            "{}: converted from {} to {} (x {factor} + {offset})",
+            link.name,
+            from.unit.as_deref().unwrap_or("?"),
+            to.unit.as_deref().unwrap_or("?")
+        ));
+    }
+    notes
 }
 
 /// The variables to record: (component, variable index, column name).
