@@ -6,7 +6,7 @@ use crate::fmi::description::{
     document, enum_items, log_categories_and_experiment, push_bounds, root, unit_definitions,
     variable_start,
 };
-use crate::fmi::variables::{Causality, Initial, ModelInfo, Value, VarType};
+use crate::fmi::variables::{Causality, Initial, ModelInfo, Value, VarDef, VarType};
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 
 /// A 128-bit FNV-1a hash of `text`, formatted as a GUID.
@@ -42,7 +42,23 @@ fn body(emit: &mut dyn FnMut(Event), info: &ModelInfo, guid: &str) {
     let mut root = root(info, "2.0", ("guid", guid));
     root.push_attribute(("numberOfEventIndicators", "0"));
     emit(Event::Start(root));
+    interfaces(emit, info);
+    unit_definitions(emit, info);
+    type_definitions(emit, info);
+    log_categories_and_experiment(emit, info);
+    emit(Event::Start(BytesStart::new("ModelVariables")));
+    for (vr, v) in info.variables.iter().enumerate() {
+        scalar_variable(emit, v, vr);
+    }
+    emit(Event::End(BytesEnd::new("ModelVariables")));
+    emit(Event::Start(BytesStart::new("ModelStructure")));
+    model_structure(emit, info);
+    emit(Event::End(BytesEnd::new("ModelStructure")));
+    emit(Event::End(BytesEnd::new("fmiModelDescription")));
+}
 
+/// The ModelExchange (where the model offers it) and CoSimulation elements.
+fn interfaces(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     if info.model_exchange {
         let mut me = BytesStart::new("ModelExchange");
         me.push_attribute(("modelIdentifier", info.model_identifier));
@@ -84,9 +100,10 @@ fn body(emit: &mut dyn FnMut(Event), info: &ModelInfo, guid: &str) {
         },
     ));
     emit(Event::Empty(cs));
+}
 
-    unit_definitions(emit, info);
-
+/// The TypeDefinitions: the enumerations.
+fn type_definitions(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     if !info.enums.is_empty() {
         emit(Event::Start(BytesStart::new("TypeDefinitions")));
         for t in &info.enums {
@@ -100,50 +117,49 @@ fn body(emit: &mut dyn FnMut(Event), info: &ModelInfo, guid: &str) {
         }
         emit(Event::End(BytesEnd::new("TypeDefinitions")));
     }
+}
 
-    log_categories_and_experiment(emit, info);
-
-    emit(Event::Start(BytesStart::new("ModelVariables")));
-    for (vr, v) in info.variables.iter().enumerate() {
-        emit(Event::Start(variable_start("ScalarVariable", v, vr)));
-        let (tag, start) = match (&v.ty, &v.start) {
-            (VarType::Real, Value::Real(x)) => ("Real", fmt_real(*x)),
-            (VarType::Integer, val) | (VarType::Enumeration(_), val) => (
-                if v.ty == VarType::Integer {
-                    "Integer"
-                } else {
-                    "Enumeration"
-                },
-                val.integer().to_string(),
-            ),
-            (VarType::Boolean, val) => ("Boolean", val.boolean().to_string()),
-            (VarType::String, val) => ("String", val.text().to_string()),
-            (VarType::Real, val) => ("Real", fmt_real(val.real())),
-        };
-        let mut te = BytesStart::new(tag);
-        if let VarType::Enumeration(t) = v.ty {
-            te.push_attribute(("declaredType", t));
-        }
-        if let Some(u) = &v.unit {
-            te.push_attribute(("unit", u.as_str()));
-        }
-        let state = v.derivative_of.map(|s| (s + 1).to_string());
-        if let Some(s) = &state {
-            te.push_attribute(("derivative", s.as_str()));
-        }
-        if let Some(d) = v.display_unit {
-            te.push_attribute(("displayUnit", d));
-        }
-        push_bounds(&mut te, v);
-        if v.has_start() {
-            te.push_attribute(("start", start.as_str()));
-        }
-        emit(Event::Empty(te));
-        emit(Event::End(BytesEnd::new("ScalarVariable")));
+/// One ScalarVariable (value reference `vr`) and its type element.
+fn scalar_variable(emit: &mut dyn FnMut(Event), v: &VarDef, vr: usize) {
+    emit(Event::Start(variable_start("ScalarVariable", v, vr)));
+    let (tag, start) = match (&v.ty, &v.start) {
+        (VarType::Real, Value::Real(x)) => ("Real", fmt_real(*x)),
+        (VarType::Integer, val) | (VarType::Enumeration(_), val) => (
+            if v.ty == VarType::Integer {
+                "Integer"
+            } else {
+                "Enumeration"
+            },
+            val.integer().to_string(),
+        ),
+        (VarType::Boolean, val) => ("Boolean", val.boolean().to_string()),
+        (VarType::String, val) => ("String", val.text().to_string()),
+        (VarType::Real, val) => ("Real", fmt_real(val.real())),
+    };
+    let mut te = BytesStart::new(tag);
+    if let VarType::Enumeration(t) = v.ty {
+        te.push_attribute(("declaredType", t));
     }
-    emit(Event::End(BytesEnd::new("ModelVariables")));
+    if let Some(u) = &v.unit {
+        te.push_attribute(("unit", u.as_str()));
+    }
+    let state = v.derivative_of.map(|s| (s + 1).to_string());
+    if let Some(s) = &state {
+        te.push_attribute(("derivative", s.as_str()));
+    }
+    if let Some(d) = v.display_unit {
+        te.push_attribute(("displayUnit", d));
+    }
+    push_bounds(&mut te, v);
+    if v.has_start() {
+        te.push_attribute(("start", start.as_str()));
+    }
+    emit(Event::Empty(te));
+    emit(Event::End(BytesEnd::new("ScalarVariable")));
+}
 
-    emit(Event::Start(BytesStart::new("ModelStructure")));
+/// The outputs with their dependencies, the derivatives and the initial unknowns.
+fn model_structure(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     let outputs: Vec<usize> = info
         .variables
         .iter()
@@ -189,6 +205,4 @@ fn body(emit: &mut dyn FnMut(Event), info: &ModelInfo, guid: &str) {
         }
         emit(Event::End(BytesEnd::new(tag)));
     }
-    emit(Event::End(BytesEnd::new("ModelStructure")));
-    emit(Event::End(BytesEnd::new("fmiModelDescription")));
 }

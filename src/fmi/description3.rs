@@ -7,7 +7,7 @@ use crate::fmi::description::{
     document, enum_items, fmt_real, log_categories_and_experiment, push_bounds, root,
     unit_definitions, variable_start,
 };
-use crate::fmi::variables::{Causality, Initial, ModelInfo, VarDef, VarType};
+use crate::fmi::variables::{ArrayDef, Causality, Initial, ModelInfo, VarDef, VarType};
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 
 /// The value reference of array `k` of `info` (after the scalars').
@@ -116,7 +116,25 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
         "3.0",
         ("instantiationToken", d.guid.as_str()),
     )));
+    interfaces(emit, info);
+    if !info.units.is_empty() {
+        unit_definitions(emit, info);
+    }
+    type_definitions(emit, info);
+    log_categories_and_experiment(emit, info);
+    emit(Event::Start(BytesStart::new("ModelVariables")));
+    scalar_variables(emit, info);
+    array_variables(emit, info, arrays);
+    time_variable(emit, info);
+    emit(Event::End(BytesEnd::new("ModelVariables")));
+    emit(Event::Start(BytesStart::new("ModelStructure")));
+    model_structure(emit, info, arrays);
+    emit(Event::End(BytesEnd::new("ModelStructure")));
+    emit(Event::End(BytesEnd::new("fmiModelDescription")));
+}
 
+/// The ModelExchange (where the model offers it) and CoSimulation elements.
+fn interfaces(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     let common = |e: &mut BytesStart, directional: bool| {
         e.push_attribute(("modelIdentifier", info.model_identifier));
         e.push_attribute(("needsExecutionTool", "false"));
@@ -145,11 +163,10 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
     cs.push_attribute(("canReturnEarlyAfterIntermediateUpdate", "false"));
     cs.push_attribute(("hasEventMode", "false"));
     emit(Event::Empty(cs));
+}
 
-    if !info.units.is_empty() {
-        unit_definitions(emit, info);
-    }
-
+/// The TypeDefinitions: a Float64Type per unit and display unit, the enumerations.
+fn type_definitions(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     let floats = float_types(info);
     if !info.enums.is_empty() || !floats.is_empty() {
         emit(Event::Start(BytesStart::new("TypeDefinitions")));
@@ -175,10 +192,10 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
         }
         emit(Event::End(BytesEnd::new("TypeDefinitions")));
     }
+}
 
-    log_categories_and_experiment(emit, info);
-
-    emit(Event::Start(BytesStart::new("ModelVariables")));
+/// Every scalar variable, by value reference.
+fn scalar_variables(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     let intermediate = |i: usize| info.intermediate.contains(&i);
     for (vr, v) in info.variables.iter().enumerate() {
         let mut e = variable_start(tag(&v.ty), v, vr);
@@ -215,6 +232,11 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
             emit(Event::Empty(e));
         }
     }
+}
+
+/// The arrays (each over scalars of its own, at a value reference after them).
+fn array_variables(emit: &mut dyn FnMut(Event), info: &ModelInfo, arrays: &[ArrayDef]) {
+    let intermediate = |i: usize| info.intermediate.contains(&i);
     for (k, a) in arrays.iter().enumerate() {
         let first = &info.variables[a.elements[0]];
         let mut e = BytesStart::new("Float64");
@@ -253,6 +275,10 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
         emit(Event::Empty(dim));
         emit(Event::End(BytesEnd::new("Float64")));
     }
+}
+
+/// The independent variable, time, at the value reference after the arrays.
+fn time_variable(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     let mut time = BytesStart::new("Float64");
     let tvr = time_vr(info).to_string();
     time.push_attribute(("name", "time"));
@@ -264,9 +290,11 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
         time.push_attribute(("declaredType", "Time"));
     }
     emit(Event::Empty(time));
-    emit(Event::End(BytesEnd::new("ModelVariables")));
+}
 
-    emit(Event::Start(BytesStart::new("ModelStructure")));
+/// The outputs with their dependencies, the state derivatives (Model Exchange) and the initial
+/// unknowns.
+fn model_structure(emit: &mut dyn FnMut(Event), info: &ModelInfo, arrays: &[ArrayDef]) {
     // (value reference, initial, its direct dependencies) of every output, scalars then arrays.
     let mut outputs: Vec<(u32, Option<Initial>, Vec<usize>)> = info
         .variables
@@ -325,6 +353,4 @@ fn body(emit: &mut dyn FnMut(Event), d: &Described, with_arrays: bool) {
         u.push_attribute(("valueReference", s.as_str()));
         emit(Event::Empty(u));
     }
-    emit(Event::End(BytesEnd::new("ModelStructure")));
-    emit(Event::End(BytesEnd::new("fmiModelDescription")));
 }
