@@ -47,6 +47,118 @@ fn hold<T: Scalar, M: Model<T, NX, NU>, const NX: usize, const NU: usize>(
     Ok(xs)
 }
 
+/// Newton's iteration on the inputs held over one interval (`steps` from `t`): the loops'
+/// actuators in `w` moved, within their limits, until each loop's output at the interval's
+/// end meets its reference `refs`. Returns the iterations and the residual left.
+#[allow(clippy::too_many_arguments)]
+fn held_inputs<M, const NX: usize, const NU: usize>(
+    model: &M,
+    dm: &M::In<Dual64>,
+    loops: &[super::loops::Loop],
+    act: &crate::model::actuators::Actuators<NU>,
+    x: &SVector<f64, NX>,
+    w: &mut SVector<f64, NU>,
+    t: f64,
+    steps: &[f64],
+    refs: &[f64],
+) -> Result<(u32, f64), InverseError>
+where
+    M: GenericModel<NX, NU>,
+{
+    let nl = loops.len();
+    let mut iters = 0;
+    let mut resid;
+    loop {
+        let xe =
+            hold(model, x, w, t, steps).map_err(|source| SimError::Model { time: t, source })?;
+        let f: Vec<f64> = loops
+            .iter()
+            .enumerate()
+            .map(|(i, l)| xe[l.output] - refs[i])
+            .collect();
+        resid = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let scale = refs.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        if resid <= TOL * scale || iters >= MAX_ITER {
+            break;
+        }
+        let mut jac = DMatrix::<f64>::zeros(nl, nl);
+        for (j, lj) in loops.iter().enumerate() {
+            let ud = SVector::<Dual64, NU>::from_fn(|i, _| {
+                Dual64::new(w[i], if i == lj.actuator { 1.0 } else { 0.0 })
+            });
+            let xd = hold(dm, &x.map(Dual64::from), &ud, t, steps)
+                .map_err(|source| SimError::Model { time: t, source })?;
+            for (i, li) in loops.iter().enumerate() {
+                jac[(i, j)] = xd[li.output].eps;
+            }
+        }
+        let rhs = -DVector::from_vec(f);
+        let svd = jac.svd(true, true);
+        let smax = svd.singular_values.max();
+        let Ok(d) = svd.solve(&rhs, 1e-12 * smax.max(1e-300)) else {
+            break;
+        };
+        let before = *w;
+        for (j, l) in loops.iter().enumerate() {
+            let a = l.actuator;
+            let m = act.max[a];
+            w[a] = (w[a] + d[j]).clamp(-m, m);
+        }
+        iters += 1;
+        if (*w - before).amax() == 0.0 {
+            break; // pinned at the limits: nothing more to gain
+        }
+    }
+    Ok((iters, resid))
+}
+
+/// The at-limit stretches and times of the row at `t` (held to `t_end`): a stretch opens where
+/// an actuator reaches its limit and closes where it leaves it.
+fn track_limits<const NX: usize, const NU: usize>(
+    run: &mut InverseRun<NX, NU>,
+    limit_since: &mut [Option<f64>; NU],
+    limits: &[Limit; NU],
+    t: f64,
+    t_end: f64,
+) {
+    for i in 0..NU {
+        let at = limits[i] == Limit::Amplitude;
+        match (at, limit_since[i]) {
+            (true, None) => limit_since[i] = Some(t),
+            (false, Some(s)) => {
+                run.at_limit[i].push((s, t));
+                limit_since[i] = None;
+            }
+            _ => {}
+        }
+        if at {
+            run.time_at_limit[i] += t_end - t;
+        }
+    }
+}
+
+impl<const NX: usize, const NU: usize> NewtonRun<NX, NU> {
+    /// A run with nothing recorded yet, from `trim` and the initial state `x0`.
+    fn starting(trim: Trim<NX, NU>, x0: SVector<f64, NX>) -> Self {
+        NewtonRun {
+            run: InverseRun {
+                trim,
+                x0,
+                samples: Vec::new(),
+                references: Vec::new(),
+                errors: Vec::new(),
+                step_times: Vec::new(),
+                step_inputs: Vec::new(),
+                at_limit: vec![Vec::new(); NU],
+                time_at_limit: [0.0; NU],
+                swings: Vec::new(),
+            },
+            iterations: Vec::new(),
+            failures: Vec::new(),
+        }
+    }
+}
+
 /// Run the Newton inverse of `inv`'s loops (their outputs, actuators and references; gains are
 /// not used) from the trim.
 pub fn newton_inverse<M, const NX: usize, const NU: usize>(
@@ -63,7 +175,6 @@ where
     let dm = model.lift::<Dual64>();
     let act = *model.actuators();
     let loops = &inv.loops;
-    let nl = loops.len();
     let mut x = trim.x;
     for &(i, v) in &inv.initial {
         x[i] = v;
@@ -71,22 +182,7 @@ where
     let x0 = x;
     let mut w = trim.u;
     let ny = model.output_names().len();
-    let mut out = NewtonRun {
-        run: InverseRun {
-            trim: trim.clone(),
-            x0,
-            samples: Vec::new(),
-            references: Vec::new(),
-            errors: Vec::new(),
-            step_times: Vec::new(),
-            step_inputs: Vec::new(),
-            at_limit: vec![Vec::new(); NU],
-            time_at_limit: [0.0; NU],
-            swings: Vec::new(),
-        },
-        iterations: Vec::new(),
-        failures: Vec::new(),
-    };
+    let mut out = NewtonRun::starting(trim, x0);
     let mut prev_w: Option<SVector<f64, NU>> = None;
     let mut limit_since: [Option<f64>; NU] = [None; NU];
     let mut k = 0;
@@ -98,61 +194,22 @@ where
         // Newton on the held inputs of this interval.
         let mut iters = 0;
         if !steps.is_empty() {
-            let mut resid;
             let refs: Vec<f64> = loops.iter().map(|l| l.reference.value(t_end)).collect();
-            loop {
-                let xe = hold(model, &x, &w, t, &steps)
-                    .map_err(|source| SimError::Model { time: t, source })?;
-                let f: Vec<f64> = loops
-                    .iter()
-                    .enumerate()
-                    .map(|(i, l)| xe[l.output] - refs[i])
-                    .collect();
-                resid = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let scale = refs.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-                if resid <= TOL * scale || iters >= MAX_ITER {
-                    break;
-                }
-                let mut jac = DMatrix::<f64>::zeros(nl, nl);
-                for (j, lj) in loops.iter().enumerate() {
-                    let ud = SVector::<Dual64, NU>::from_fn(|i, _| {
-                        Dual64::new(w[i], if i == lj.actuator { 1.0 } else { 0.0 })
-                    });
-                    let xd = hold(&dm, &x.map(Dual64::from), &ud, t, &steps)
-                        .map_err(|source| SimError::Model { time: t, source })?;
-                    for (i, li) in loops.iter().enumerate() {
-                        jac[(i, j)] = xd[li.output].eps;
-                    }
-                }
-                let rhs = -DVector::from_vec(f);
-                let svd = jac.svd(true, true);
-                let smax = svd.singular_values.max();
-                let Ok(d) = svd.solve(&rhs, 1e-12 * smax.max(1e-300)) else {
-                    break;
-                };
-                let before = w;
-                for (j, l) in loops.iter().enumerate() {
-                    let a = l.actuator;
-                    let m = act.max[a];
-                    w[a] = (w[a] + d[j]).clamp(-m, m);
-                }
-                iters += 1;
-                if (w - before).amax() == 0.0 {
-                    break; // pinned at the limits: nothing more to gain
-                }
-            }
+            let resid;
+            (iters, resid) = held_inputs(model, &dm, loops, &act, &x, &mut w, t, &steps, &refs)?;
             let scale = refs.iter().fold(1.0f64, |m, v| m.max(v.abs()));
             if resid > 1e-6 * scale {
                 out.failures.push((t_end, resid));
             }
         }
         // Record the row at t (the input held from t) and the internal steps.
-        let mut limits = [Limit::Free; NU];
-        for (i, l) in limits.iter_mut().enumerate() {
+        let limits: [Limit; NU] = std::array::from_fn(|i| {
             if act.max[i].is_finite() && w[i].abs() >= act.max[i] {
-                *l = Limit::Amplitude;
+                Limit::Amplitude
+            } else {
+                Limit::Free
             }
-        }
+        });
         let dudt = prev_w.map_or(SVector::zeros(), |p| (w - p) / st.step);
         let mut y = vec![0.0; ny];
         model
@@ -175,20 +232,7 @@ where
             y,
         });
         out.iterations.push(iters);
-        for i in 0..NU {
-            let at = limits[i] == Limit::Amplitude;
-            match (at, limit_since[i]) {
-                (true, None) => limit_since[i] = Some(t),
-                (false, Some(s)) => {
-                    out.run.at_limit[i].push((s, t));
-                    limit_since[i] = None;
-                }
-                _ => {}
-            }
-            if at {
-                out.run.time_at_limit[i] += t_end - t;
-            }
-        }
+        track_limits(&mut out.run, &mut limit_since, &limits, t, t_end);
         if steps.is_empty() {
             break;
         }

@@ -111,23 +111,25 @@ pub struct Kernel {
 
 /// The force and moment columns of section 6, term by term in the order of auv.rs.
 fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
-    let Derived {
-        half_rho,
-        r2,
-        r3,
-        r4,
-        r5,
-        mp,
-        mp_xg,
-        mp_yg,
-        mp_zg,
-        ..
-    } = *k;
-    let (m, w) = (c.m, c.W);
     let mut f = [[0.0; 6]; N_MONO];
     let mut set = |mono: usize, row: usize, v: f64| f[mono][row] += v;
+    for terms in [
+        control_terms,
+        surge_terms,
+        sway_terms,
+        heave_terms,
+        roll_terms,
+        pitch_terms,
+        yaw_terms,
+    ] {
+        terms(&mut set, c, k);
+    }
+    f
+}
 
-    // tau1 .. tau6: control forces.
+/// The terms of tau1 .. tau6: the control forces.
+fn control_terms(set: &mut dyn FnMut(usize, usize, f64), c: &Coeffs<f64>, k: &Derived<f64>) {
+    let Derived { r2, r3, r4, .. } = *k;
     set(URDR, X, r3 * c.Xrdr);
     set(UQDS, X, r3 * c.Xqds);
     set(UQDB, X, r3 * c.Xqdb2);
@@ -156,8 +158,21 @@ fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
     set(UUDB, M, r3 * c.Mdb2);
     set(UU, N, r3 * c.Nprop);
     set(UUDR, N, r3 * c.Ndr);
+}
 
-    // X
+/// The terms of X, surge.
+fn surge_terms(set: &mut dyn FnMut(usize, usize, f64), c: &Coeffs<f64>, k: &Derived<f64>) {
+    let Derived {
+        r2,
+        r3,
+        r4,
+        mp_xg,
+        mp_yg,
+        mp_zg,
+        mp,
+        ..
+    } = *k;
+    let w = c.W;
     set(VR, X, r3 * (mp + c.Xvr));
     set(WQ, X, r3 * (c.Xwq - mp));
     set(VP, X, r3 * c.Xvp);
@@ -170,8 +185,19 @@ fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
     set(WW, X, r2 * c.Xww);
     set(STH, X, -w); // - (W - B) sin(theta)
     set(BSTH, X, 1.0);
+}
 
-    // Y
+/// The terms of Y, sway.
+fn sway_terms(set: &mut dyn FnMut(usize, usize, f64), c: &Coeffs<f64>, k: &Derived<f64>) {
+    let Derived {
+        half_rho,
+        r2,
+        r3,
+        r4,
+        ..
+    } = *k;
+    let m = c.m;
+    let w = c.W;
     set(UV, Y, r2 * c.Yv);
     set(VW, Y, r2 * c.Yvw);
     set(UP, Y, r3 * c.Yp);
@@ -191,8 +217,19 @@ fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
     set(RR, Y, m * c.yG);
     set(QR, Y, -m * c.zG);
     set(CY, Y, -half_rho);
+}
 
-    // Z
+/// The terms of Z, heave.
+fn heave_terms(set: &mut dyn FnMut(usize, usize, f64), c: &Coeffs<f64>, k: &Derived<f64>) {
+    let Derived {
+        half_rho,
+        r2,
+        r3,
+        r4,
+        ..
+    } = *k;
+    let m = c.m;
+    let w = c.W;
     set(UW, Z, r2 * c.Zw);
     set(VV, Z, r2 * c.Zvv);
     set(UQ, Z, r3 * c.Zq);
@@ -211,8 +248,13 @@ fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
     set(PP, Z, m * c.zG);
     set(QQ, Z, m * c.zG);
     set(CZ, Z, half_rho); // + as MSS classic (see crossflow.rs)
+}
 
-    // K
+/// The terms of K, roll.
+fn roll_terms(set: &mut dyn FnMut(usize, usize, f64), c: &Coeffs<f64>, k: &Derived<f64>) {
+    let Derived { r3, r4, r5, .. } = *k;
+    let m = c.m;
+    let w = c.W;
     set(UV, K, r3 * c.Kv);
     set(VW, K, r3 * c.Kvw);
     set(UP, K, r4 * c.Kp);
@@ -236,8 +278,19 @@ fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
     set(BCC, K, -c.yB);
     set(CS, K, -c.zG * w); // - (zG W - zB B) cos(theta) sin(phi)
     set(BCS, K, c.zB);
+}
 
-    // M
+/// The terms of M, pitch.
+fn pitch_terms(set: &mut dyn FnMut(usize, usize, f64), c: &Coeffs<f64>, k: &Derived<f64>) {
+    let Derived {
+        half_rho,
+        r3,
+        r4,
+        r5,
+        ..
+    } = *k;
+    let m = c.m;
+    let w = c.W;
     set(UW, M, r3 * c.Muw);
     set(VV, M, r3 * c.Mvv);
     set(UQ, M, r4 * c.Muq);
@@ -261,8 +314,19 @@ fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
     set(WQ, M, -m * c.zG);
     set(VR, M, m * c.zG);
     set(CM, M, -half_rho);
+}
 
-    // N
+/// The terms of N, yaw.
+fn yaw_terms(set: &mut dyn FnMut(usize, usize, f64), c: &Coeffs<f64>, k: &Derived<f64>) {
+    let Derived {
+        half_rho,
+        r3,
+        r4,
+        r5,
+        ..
+    } = *k;
+    let m = c.m;
+    let w = c.W;
     set(UV, N, r3 * c.Nv);
     set(VW, N, r3 * c.Nvw);
     set(UP, N, r4 * c.Np);
@@ -287,7 +351,6 @@ fn force_columns(c: &Coeffs<f64>, k: &Derived<f64>) -> [[f64; 6]; N_MONO] {
     set(WQ, N, m * c.yG);
     set(VR, N, -m * c.yG);
     set(CN, N, -half_rho);
-    f
 }
 
 impl Kernel {
