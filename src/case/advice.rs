@@ -42,6 +42,24 @@ pub fn advice_lines(case: &Case, an: &Analysis) -> Vec<String> {
         )),
         None => out.push("  no eigenvalue limits the RK4 step".to_string()),
     }
+    gain_lines(case, an, &mut out);
+    let lagged = lag_lines(case, &mut out);
+    rate_lines(case, an, &lagged, &mut out);
+    if !an.unstable_modes.is_empty() {
+        out.push(format!(
+            "  physically unstable modes: {:?}",
+            an.unstable_modes
+                .iter()
+                .map(|l| (l.re, l.im))
+                .collect::<Vec<_>>()
+        ));
+    }
+    out
+}
+
+/// Each loop's gain against the largest stable one.
+fn gain_lines(case: &Case, an: &Analysis, out: &mut Vec<String>) {
+    let loops = &case.file.loops;
     for (k, g) in an.max_stable_gain.iter().enumerate() {
         let l = &loops[k];
         if an.saturated[k] {
@@ -86,7 +104,11 @@ pub fn advice_lines(case: &Case, an: &Analysis) -> Vec<String> {
             )),
         }
     }
-    // Loops through an actuator lag: the rate gain that cancels it.
+}
+
+/// Loops through an actuator lag: the rate gain that cancels it. Returns which loops have one.
+fn lag_lines(case: &Case, out: &mut Vec<String>) -> Vec<bool> {
+    let loops = &case.file.loops;
     let mut lagged = vec![false; loops.len()];
     for (k, l) in loops.iter().enumerate() {
         let Some(lag) = case
@@ -116,6 +138,12 @@ pub fn advice_lines(case: &Case, an: &Analysis) -> Vec<String> {
             l.actuator,
         ));
     }
+    lagged
+}
+
+/// The rate gains for the damping asked (loops at a limit or through a lag aside).
+fn rate_lines(case: &Case, an: &Analysis, lagged: &[bool], out: &mut Vec<String>) {
+    let loops = &case.file.loops;
     for (k, r) in an.rate.iter().enumerate() {
         let Some(r) = r else { continue };
         if an.saturated[k] || lagged[k] {
@@ -170,14 +198,4 @@ pub fn advice_lines(case: &Case, an: &Analysis) -> Vec<String> {
             r.suggested
         ));
     }
-    if !an.unstable_modes.is_empty() {
-        out.push(format!(
-            "  physically unstable modes: {:?}",
-            an.unstable_modes
-                .iter()
-                .map(|l| (l.re, l.im))
-                .collect::<Vec<_>>()
-        ));
-    }
-    out
 }
