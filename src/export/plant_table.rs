@@ -76,108 +76,13 @@ pub fn build(case: &Case) -> Result<(ModelInfo, PlantLayout, PlantInfo), String>
         .trim()
         .map_err(|e| format!("case {}: {e}", case.file.name))?;
     let x0 = inv.start(&trim).z.x;
-    let unit = |u: &str| {
-        if u.is_empty() {
-            "1".to_string()
-        } else {
-            u.to_string()
-        }
-    };
-    let mut v: Vec<VarDef> = Vec::new();
-    let act0 = v.len();
-    for (k, n) in info.input_names.iter().enumerate() {
-        v.push(real_output(
-            n,
-            &unit(&info.input_units[k]),
-            Initial::Calculated,
-            0.0,
-            &format!("Inverse solution: the {n} the required outputs need (after its limit)"),
-        ));
-    }
-    let state0 = v.len();
-    for (k, n) in info.state_names.iter().enumerate() {
-        v.push(real_output(
-            n,
-            &unit(&info.state_units[k]),
-            Initial::Calculated,
-            0.0,
-            &format!("State {n} of the plant in the closed loops"),
-        ));
-    }
     let out_unit = |k: usize| unit(&info.state_units[inv.loops[k].output]);
-    let mut loops = Vec::new();
-    for (k, l) in case.file.loops.iter().enumerate() {
-        let r = v.len();
-        v.push(real_output(
-            &format!("loop{}_reference", k + 1),
-            &out_unit(k),
-            Initial::Calculated,
-            0.0,
-            &format!("Loop {}: the required {} now", k + 1, l.output),
-        ));
-        v.push(real_output(
-            &format!("loop{}_error", k + 1),
-            &out_unit(k),
-            Initial::Calculated,
-            0.0,
-            &format!("Loop {}: required minus achieved {}", k + 1, l.output),
-        ));
-        v.push(real_output(
-            &format!("loop{}_max_error", k + 1),
-            &out_unit(k),
-            Initial::Calculated,
-            0.0,
-            &format!(
-                "Running figure: the largest |loop{}_error| sampled so far",
-                k + 1
-            ),
-        ));
-        loops.push([r, r + 1, r + 2]);
-    }
-    let limit0 = v.len();
-    for n in &info.input_names {
-        v.push(bool_output(
-            &format!("{n}_at_limit"),
-            &format!("True while {n} sits at its amplitude limit"),
-        ));
-    }
+    let mut v: Vec<VarDef> = Vec::new();
+    let (act0, state0, loops, limit0) = add_outputs(&mut v, case, &info, &out_unit);
     let start_at_trim = v.len();
-    v.push(int_param(
-        "start_at_trim",
-        VarType::Boolean,
-        1,
-        "Start at the closed-loop trim of the initial references (the states the case holds keep their initial_<state>); false: start at the initial_<state> values",
-    ));
-    let initial0 = v.len();
-    for (k, n) in info.state_names.iter().enumerate() {
-        v.push(real_param(
-            &format!("initial_{n}"),
-            x0[k],
-            &unit(&info.state_units[k]),
-            &format!("Initial {n}; the start value is the case's trim"),
-        ));
-    }
-    let mut settings = Vec::new();
-    for (k, l) in case.file.loops.iter().enumerate() {
-        let act = inv.loops[k].actuator;
-        let a = unit(&info.input_units[act]);
-        tables::loop_parameters(&mut v, &mut settings, k, l, &out_unit(k), &a, false);
-    }
-    for (name, x, what) in [
-        (
-            "step",
-            case.file.step,
-            "Internal RK4 step of the closed loops",
-        ),
-        (
-            "interval",
-            case.file.interval,
-            "Sampling interval of the running figures (a multiple of step)",
-        ),
-    ] {
-        settings.push(v.len());
-        v.push(real_param(name, x, "s", what).non_negative());
-    }
+    let (initial0, settings) = add_parameters(&mut v, case, &info, x0.as_slice(), &|k| {
+        (out_unit(k), unit(&info.input_units[inv.loops[k].actuator]))
+    });
     let model_name: &'static str =
         Box::leak(format!("{}Inverse", info.model_name).into_boxed_str());
     let model_identifier: &'static str = Box::leak(identifier(model_name).into_boxed_str());
@@ -263,4 +168,129 @@ pub fn described_for(text: &str, dir: &Path) -> Result<&'static Described, Strin
 /// No reference returned by [`described_for`] may be used afterwards.
 pub unsafe fn release_plants() {
     unsafe { PLANTS.release() }
+}
+
+/// A unit as a description writes it ("1" for none).
+fn unit(u: &str) -> String {
+    if u.is_empty() {
+        "1".to_string()
+    } else {
+        u.to_string()
+    }
+}
+
+/// The outputs: the plant's inputs (the inverse solution), its states, each loop's reference,
+/// error and largest error, the at-limit flags. Returns (act0, state0, each loop's three,
+/// limit0); `out_unit(k)` is loop k's output unit.
+fn add_outputs(
+    v: &mut Vec<VarDef>,
+    case: &Case,
+    info: &PlantInfo,
+    out_unit: &dyn Fn(usize) -> String,
+) -> (usize, usize, Vec<[usize; 3]>, usize) {
+    let act0 = v.len();
+    for (k, n) in info.input_names.iter().enumerate() {
+        v.push(real_output(
+            n,
+            &unit(&info.input_units[k]),
+            Initial::Calculated,
+            0.0,
+            &format!("Inverse solution: the {n} the required outputs need (after its limit)"),
+        ));
+    }
+    let state0 = v.len();
+    for (k, n) in info.state_names.iter().enumerate() {
+        v.push(real_output(
+            n,
+            &unit(&info.state_units[k]),
+            Initial::Calculated,
+            0.0,
+            &format!("State {n} of the plant in the closed loops"),
+        ));
+    }
+    let mut loops = Vec::new();
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let r = v.len();
+        v.push(real_output(
+            &format!("loop{}_reference", k + 1),
+            &out_unit(k),
+            Initial::Calculated,
+            0.0,
+            &format!("Loop {}: the required {} now", k + 1, l.output),
+        ));
+        v.push(real_output(
+            &format!("loop{}_error", k + 1),
+            &out_unit(k),
+            Initial::Calculated,
+            0.0,
+            &format!("Loop {}: required minus achieved {}", k + 1, l.output),
+        ));
+        v.push(real_output(
+            &format!("loop{}_max_error", k + 1),
+            &out_unit(k),
+            Initial::Calculated,
+            0.0,
+            &format!(
+                "Running figure: the largest |loop{}_error| sampled so far",
+                k + 1
+            ),
+        ));
+        loops.push([r, r + 1, r + 2]);
+    }
+    let limit0 = v.len();
+    for n in &info.input_names {
+        v.push(bool_output(
+            &format!("{n}_at_limit"),
+            &format!("True while {n} sits at its amplitude limit"),
+        ));
+    }
+    (act0, state0, loops, limit0)
+}
+
+/// The parameters: start_at_trim, the initial states (starting at the trim `x0`), each loop's
+/// settings (`units_of(k)`: loop k's output and actuator units), step and interval. Returns
+/// (initial0, the numeric settings).
+fn add_parameters(
+    v: &mut Vec<VarDef>,
+    case: &Case,
+    info: &PlantInfo,
+    x0: &[f64],
+    units_of: &dyn Fn(usize) -> (String, String),
+) -> (usize, Vec<usize>) {
+    v.push(int_param(
+        "start_at_trim",
+        VarType::Boolean,
+        1,
+        "Start at the closed-loop trim of the initial references (the states the case holds keep their initial_<state>); false: start at the initial_<state> values",
+    ));
+    let initial0 = v.len();
+    for (k, n) in info.state_names.iter().enumerate() {
+        v.push(real_param(
+            &format!("initial_{n}"),
+            x0[k],
+            &unit(&info.state_units[k]),
+            &format!("Initial {n}; the start value is the case's trim"),
+        ));
+    }
+    let mut settings = Vec::new();
+    for (k, l) in case.file.loops.iter().enumerate() {
+        let (u, a) = units_of(k);
+        tables::loop_parameters(v, &mut settings, k, l, &u, &a, false);
+    }
+    for (name, x, what) in [
+        (
+            "step",
+            case.file.step,
+            "Internal RK4 step of the closed loops",
+        ),
+        (
+            "interval",
+            case.file.interval,
+            "Sampling interval of the running figures (a multiple of step)",
+        ),
+    ] {
+        settings.push(v.len());
+        v.push(real_param(name, x, "s", what).non_negative());
+    }
+    (initial0, settings)
 }

@@ -168,30 +168,23 @@ where
     Ok((dx, dxi))
 }
 
-/// Solve the trim of `loops` at time `t0`; `base` holds the positions (and any state no loop
-/// or trim determines), `fixed` the commands of inputs no loop drives.
-pub fn closed_loop_trim<M, const NX: usize, const NU: usize>(
+/// The trim's initial guess: outputs on their references, actuators at zero, except where zero
+/// actuation is a degenerate equilibrium of the loop: the output has no restoring or damping
+/// term of its own there (A[y][y] = 0) though the actuator acts on it directly. That is the
+/// surge loop at n = 0 with the bilinear thrust (no surge drag): its actuator starts at half its
+/// range.
+fn initial_guess<M, const NX: usize, const NU: usize>(
     model: &M,
     loops: &[Loop],
     fixed: &SVector<f64, NU>,
     base: &SVector<f64, NX>,
-    t0: f64,
-) -> Result<Trim<NX, NU>, InverseError>
+    free: &[usize],
+    refs: &[f64],
+) -> Result<Vec<f64>, InverseError>
 where
     M: GenericModel<NX, NU>,
 {
-    let dm = model.lift::<Dual64>();
-    let problem = TrimProblem::new(model, loops, fixed, base, t0);
-    let nf = problem.free.len();
-    let free = problem.free.clone();
-    let refs = problem.refs.clone();
-    let unpack = |z: &[Dual64]| problem.unpack(z);
-    let residual = |z: &[Dual64], phase: &Phase| problem.residual(&dm, z, phase);
-
-    // Initial guess: outputs on their references, actuators at zero, except where zero actuation
-    // is a degenerate equilibrium of the loop: the output has no restoring or damping term of
-    // its own there (A[y][y] = 0) though the actuator acts on it directly. That is the surge loop
-    // at n = 0 with the bilinear thrust (no surge drag): start its actuator at half its range.
+    let nf = free.len();
     let mut z = vec![0.0; nf + loops.len()];
     for (j, &i) in free.iter().enumerate() {
         z[j] = base[i];
@@ -236,6 +229,30 @@ where
             z[j] = z[nf + k];
         }
     }
+    Ok(z)
+}
+
+/// Solve the trim of `loops` at time `t0`; `base` holds the positions (and any state no loop
+/// or trim determines), `fixed` the commands of inputs no loop drives.
+pub fn closed_loop_trim<M, const NX: usize, const NU: usize>(
+    model: &M,
+    loops: &[Loop],
+    fixed: &SVector<f64, NU>,
+    base: &SVector<f64, NX>,
+    t0: f64,
+) -> Result<Trim<NX, NU>, InverseError>
+where
+    M: GenericModel<NX, NU>,
+{
+    let dm = model.lift::<Dual64>();
+    let problem = TrimProblem::new(model, loops, fixed, base, t0);
+    let nf = problem.free.len();
+    let free = problem.free.clone();
+    let refs = problem.refs.clone();
+    let unpack = |z: &[Dual64]| problem.unpack(z);
+    let residual = |z: &[Dual64], phase: &Phase| problem.residual(&dm, z, phase);
+
+    let z = initial_guess(model, loops, fixed, base, &free, &refs)?;
 
     // States move at most this far per Newton step, so the solver slides to the trim nearest the
     // initial guess (and not, say, to the vehicle upside down at theta = pi); actuators and
