@@ -137,8 +137,24 @@ pub fn pairing(
     let rga = DMatrix::<Complex<f64>>::from_fn(outputs.len(), inputs.len(), |i, j| {
         gain[(i, j)] * inv[(j, i)]
     });
+    let pairs = best_pairing(&rga)?;
+    let explanation = explain(&pairs, &rga, outputs, inputs);
+    Ok(Pairing {
+        speed,
+        frequency,
+        outputs: outputs.to_vec(),
+        inputs: inputs.to_vec(),
+        gain,
+        rga,
+        pairs,
+        explanation,
+    })
+}
+
+/// The pairing (output i, input j) whose RGA elements are all positive and nearest 1.
+fn best_pairing(rga: &DMatrix<Complex<f64>>) -> Result<Vec<(usize, usize)>, String> {
     let mut best: Option<(f64, Vec<usize>)> = None;
-    for p in permutations(outputs.len()) {
+    for p in permutations(rga.nrows()) {
         if (0..p.len()).any(|i| rga[(i, p[i])].re <= 0.0) {
             continue;
         }
@@ -151,9 +167,18 @@ pub fn pairing(
     }
     let (_, perm) = best
         .ok_or("no pairing has all its RGA elements positive: decentralised loops would fight")?;
-    let pairs: Vec<(usize, usize)> = perm.iter().enumerate().map(|(i, &j)| (i, j)).collect();
+    Ok(perm.iter().enumerate().map(|(i, &j)| (i, j)).collect())
+}
+
+/// Why each pair: its RGA element and the other inputs' for the same output.
+fn explain(
+    pairs: &[(usize, usize)],
+    rga: &DMatrix<Complex<f64>>,
+    outputs: &[usize],
+    inputs: &[usize],
+) -> Vec<String> {
     let mut explanation = Vec::new();
-    for &(i, j) in &pairs {
+    for &(i, j) in pairs {
         let l = rga[(i, j)];
         let others: Vec<String> = (0..inputs.len())
             .filter(|&k| k != j)
@@ -171,14 +196,5 @@ pub fn pairing(
             others.join(", ")
         ));
     }
-    Ok(Pairing {
-        speed,
-        frequency,
-        outputs: outputs.to_vec(),
-        inputs: inputs.to_vec(),
-        gain,
-        rga,
-        pairs,
-        explanation,
-    })
+    explanation
 }

@@ -130,38 +130,6 @@ impl System {
     /// }
     /// ```
     pub fn load_json(path: &Path, text: &str) -> Result<System, ImportError> {
-        #[derive(serde::Deserialize)]
-        #[serde(deny_unknown_fields)]
-        struct RawSystem {
-            #[serde(default)]
-            name: String,
-            start: Option<f64>,
-            stop: Option<f64>,
-            step: Option<f64>,
-            components: Vec<RawComponent>,
-            #[serde(default)]
-            connections: Vec<RawConnection>,
-        }
-        #[derive(serde::Deserialize)]
-        #[serde(deny_unknown_fields)]
-        struct RawComponent {
-            name: String,
-            fmu: PathBuf,
-            #[serde(default)]
-            parameters: serde_json::Map<String, serde_json::Value>,
-            interface: Option<String>,
-        }
-        #[derive(serde::Deserialize)]
-        #[serde(untagged)]
-        enum RawConnection {
-            Text(String),
-            Full {
-                from: String,
-                to: String,
-                #[serde(default)]
-                delay: bool,
-            },
-        }
         let raw: RawSystem = serde_json::from_str(text).map_err(|e| {
             err(
                 path,
@@ -183,78 +151,10 @@ impl System {
             if sys.components.iter().any(|x| x.name == c.name) {
                 return Err(err(path, format!("component '{}' is named twice", c.name)));
             }
-            let mut parameters = Vec::new();
-            for (k, v) in c.parameters {
-                let text = match v {
-                    serde_json::Value::String(s) => s,
-                    serde_json::Value::Number(n) => n.to_string(),
-                    serde_json::Value::Bool(b) => b.to_string(),
-                    other => {
-                        return Err(err(
-                            path,
-                            format!(
-                                "component '{}', parameter '{k}' = {other}: expected a number, true/false or text",
-                                c.name
-                            ),
-                        ));
-                    }
-                };
-                parameters.push((k, text));
-            }
-            let interface = match c.interface.as_deref() {
-                None => None,
-                Some("co-simulation") => Some(crate::import::instance::Interface::CoSimulation),
-                Some("model-exchange") => Some(crate::import::instance::Interface::ModelExchange),
-                Some(other) => {
-                    return Err(err(
-                        path,
-                        format!(
-                            "component '{}', interface '{other}': expected co-simulation or model-exchange",
-                            c.name
-                        ),
-                    ));
-                }
-            };
-            sys.components.push(ComponentSpec {
-                name: c.name,
-                source: base.join(c.fmu),
-                parameters,
-                interface,
-            });
+            sys.components.push(json_component(path, base, c)?);
         }
-        let split = |end: &str, what: &str| -> Result<(String, String), ImportError> {
-            end.trim()
-                .split_once('.')
-                .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
-                .filter(|(a, b)| !a.is_empty() && !b.is_empty())
-                .ok_or_else(|| {
-                    err(
-                        path,
-                        format!(
-                            "connection {what} '{}': expected component.variable",
-                            end.trim()
-                        ),
-                    )
-                })
-        };
         for c in raw.connections {
-            let (from, to, delay) = match c {
-                RawConnection::Text(t) => {
-                    let (a, b) = t.split_once("->").ok_or_else(|| {
-                        err(
-                            path,
-                            format!(
-                                "connection '{t}': expected \"component.output -> component.input\""
-                            ),
-                        )
-                    })?;
-                    (split(a, "source")?, split(b, "target")?, false)
-                }
-                RawConnection::Full { from, to, delay } => {
-                    (split(&from, "source")?, split(&to, "target")?, delay)
-                }
-            };
-            sys.connections.push(Connection { from, to, delay });
+            sys.connections.push(json_connection(path, c)?);
         }
         Ok(sys)
     }
@@ -390,6 +290,116 @@ impl System {
         }
         Ok(sys)
     }
+}
+
+/// The serde form of a JSON system file.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSystem {
+    #[serde(default)]
+    name: String,
+    start: Option<f64>,
+    stop: Option<f64>,
+    step: Option<f64>,
+    components: Vec<RawComponent>,
+    #[serde(default)]
+    connections: Vec<RawConnection>,
+}
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawComponent {
+    name: String,
+    fmu: PathBuf,
+    #[serde(default)]
+    parameters: serde_json::Map<String, serde_json::Value>,
+    interface: Option<String>,
+}
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum RawConnection {
+    Text(String),
+    Full {
+        from: String,
+        to: String,
+        #[serde(default)]
+        delay: bool,
+    },
+}
+
+/// One component of a JSON system file, its FMU's path taken from the file's folder `base`.
+fn json_component(path: &Path, base: &Path, c: RawComponent) -> Result<ComponentSpec, ImportError> {
+    let mut parameters = Vec::new();
+    for (k, v) in c.parameters {
+        let text = match v {
+            serde_json::Value::String(s) => s,
+            serde_json::Value::Number(n) => n.to_string(),
+            serde_json::Value::Bool(b) => b.to_string(),
+            other => {
+                return Err(err(
+                    path,
+                    format!(
+                        "component '{}', parameter '{k}' = {other}: expected a number, true/false or text",
+                        c.name
+                    ),
+                ));
+            }
+        };
+        parameters.push((k, text));
+    }
+    let interface = match c.interface.as_deref() {
+        None => None,
+        Some("co-simulation") => Some(crate::import::instance::Interface::CoSimulation),
+        Some("model-exchange") => Some(crate::import::instance::Interface::ModelExchange),
+        Some(other) => {
+            return Err(err(
+                path,
+                format!(
+                    "component '{}', interface '{other}': expected co-simulation or model-exchange",
+                    c.name
+                ),
+            ));
+        }
+    };
+    Ok(ComponentSpec {
+        name: c.name,
+        source: base.join(c.fmu),
+        parameters,
+        interface,
+    })
+}
+
+/// One connection of a JSON system file: "a.y -> b.u", or {"from", "to", "delay"}.
+fn json_connection(path: &Path, c: RawConnection) -> Result<Connection, ImportError> {
+    let split = |end: &str, what: &str| -> Result<(String, String), ImportError> {
+        end.trim()
+            .split_once('.')
+            .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
+            .filter(|(a, b)| !a.is_empty() && !b.is_empty())
+            .ok_or_else(|| {
+                err(
+                    path,
+                    format!(
+                        "connection {what} '{}': expected component.variable",
+                        end.trim()
+                    ),
+                )
+            })
+    };
+    let (from, to, delay) = match c {
+        RawConnection::Text(t) => {
+            let (a, b) = t.split_once("->").ok_or_else(|| {
+                err(
+                    path,
+                    format!("connection '{t}': expected \"component.output -> component.input\""),
+                )
+            })?;
+            (split(a, "source")?, split(b, "target")?, false)
+        }
+        RawConnection::Full { from, to, delay } => {
+            (split(&from, "source")?, split(&to, "target")?, delay)
+        }
+    };
+    Ok(Connection { from, to, delay })
 }
 
 #[cfg(test)]
