@@ -571,6 +571,59 @@ pub fn plant_inverter(
     me_inverter(case, setup)
 }
 
+/// The plant's instance shared by every copy of the model, with the value references its
+/// inputs and (where the FMU provides directional derivatives) its Jacobian use.
+fn shared_instance(setup: &Setup, inst: Instance, states: &[(usize, usize)]) -> Shared {
+    let md = &setup.md;
+    Shared {
+        inner: Mutex::new(Inner {
+            inst,
+            held: None,
+            calls: 0,
+            input_sets: 0,
+        }),
+        nx: states.len(),
+        nu: setup.inputs.len(),
+        input_vrs: setup.inputs.iter().map(|&i| md.variables[i].vr).collect(),
+        directional: md
+            .me
+            .as_ref()
+            .is_some_and(|m| m.directional_derivative)
+            .then(|| {
+                let unknowns = states.iter().map(|&(_, d)| md.variables[d].vr).collect();
+                let knowns = states
+                    .iter()
+                    .map(|&(s, _)| md.variables[s].vr)
+                    .chain(setup.inputs.iter().map(|&i| md.variables[i].vr))
+                    .collect();
+                (unknowns, knowns)
+            }),
+    }
+}
+
+/// Which states are positions: nothing depends on them (no derivative moves when one does), so
+/// they need not be steady at the trim and the trim holds them. Padding states are such states.
+fn drifting_states(
+    plant: &FmuPlant<f64>,
+    base: &SVector<f64, MAX_STATES>,
+    nx: usize,
+) -> Result<[bool; MAX_STATES], ImportError> {
+    let default_u = plant.default_u;
+    let mut drift = [true; MAX_STATES];
+    let f0 = plant
+        .eval(base, &default_u)
+        .map_err(|e| usage(e.to_string()))?;
+    for i in 0..nx {
+        let mut moved = *base;
+        moved[i] += 1e-3 * base[i].abs().max(1.0);
+        let f = plant
+            .eval(&moved, &default_u)
+            .map_err(|e| usage(e.to_string()))?;
+        drift[i] = f == f0;
+    }
+    Ok(drift)
+}
+
 /// The Model Exchange inverse problem of an opened plant.
 pub fn me_inverter(
     case: &Case,
@@ -607,30 +660,7 @@ pub fn me_inverter(
         .iter()
         .map(|&(s, _)| md.variables[s].unit.clone().unwrap_or_default())
         .collect();
-    let shared = Arc::new(Shared {
-        inner: Mutex::new(Inner {
-            inst,
-            held: None,
-            calls: 0,
-            input_sets: 0,
-        }),
-        nx,
-        nu,
-        input_vrs: setup.inputs.iter().map(|&i| md.variables[i].vr).collect(),
-        directional: md
-            .me
-            .as_ref()
-            .is_some_and(|m| m.directional_derivative)
-            .then(|| {
-                let unknowns = states.iter().map(|&(_, d)| md.variables[d].vr).collect();
-                let knowns = states
-                    .iter()
-                    .map(|&(s, _)| md.variables[s].vr)
-                    .chain(setup.inputs.iter().map(|&i| md.variables[i].vr))
-                    .collect();
-                (unknowns, knowns)
-            }),
-    });
+    let shared = Arc::new(shared_instance(&setup, inst, &states));
     let default_u = setup.default_u;
     let mut plant = FmuPlant {
         shared,
@@ -643,19 +673,7 @@ pub fn me_inverter(
     };
     let mut base = SVector::<f64, MAX_STATES>::zeros();
     base.as_mut_slice()[..nx].copy_from_slice(&x0);
-    // A state nothing depends on (no derivative moves when it does) is a position: it need not
-    // be steady at the trim, and the trim holds it. Padding states are such states.
-    let f0 = plant
-        .eval(&base, &default_u)
-        .map_err(|e| usage(e.to_string()))?;
-    for i in 0..nx {
-        let mut moved = base;
-        moved[i] += 1e-3 * base[i].abs().max(1.0);
-        let f = plant
-            .eval(&moved, &default_u)
-            .map_err(|e| usage(e.to_string()))?;
-        plant.drift[i] = f == f0;
-    }
+    plant.drift = drifting_states(&plant, &base, nx)?;
     let loops = plant_loops(
         case,
         &md.model_name,

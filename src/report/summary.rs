@@ -116,32 +116,7 @@ pub fn summarize<const NX: usize, const NU: usize>(
         .iter()
         .map(|l| {
             let a = l.actuator;
-            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-            for u in &run.step_inputs {
-                lo = lo.min(u[a]);
-                hi = hi.max(u[a]);
-            }
-            let iv = run.at_limit[a].clone();
-            let max_rate = run
-                .step_times
-                .windows(2)
-                .zip(run.step_inputs.windows(2))
-                .filter(|(t, _)| t[1] > t[0])
-                .map(|(t, u)| (u[1][a] - u[0][a]).abs() / (t[1] - t[0]))
-                .fold(0.0f64, f64::max);
-            (
-                names.inputs[a],
-                ActuatorSummary {
-                    unit: names.input_units[a],
-                    min: lo,
-                    max: hi,
-                    limit: names.limits[a],
-                    seconds_at_limit: tidy(run.time_at_limit[a]),
-                    first_at_limit: iv.first().map(|p| tidy(p.0)),
-                    intervals_at_limit: iv.iter().map(|&(a, b)| (tidy(a), tidy(b))).collect(),
-                    max_rate,
-                },
-            )
+            (names.inputs[a], actuator_summary(names, run, a))
         })
         .collect();
     let loop_summaries = loops
@@ -217,6 +192,37 @@ pub fn summarize<const NX: usize, const NU: usize>(
             })
             .collect(),
         warnings: swing_warnings(&run.swings, names, loops),
+    }
+}
+
+/// Actuator `a` over the run: its range, its time and stretches at its limit, its largest rate.
+fn actuator_summary<const NX: usize, const NU: usize>(
+    names: &Names<NX, NU>,
+    run: &InverseRun<NX, NU>,
+    a: usize,
+) -> ActuatorSummary {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for u in &run.step_inputs {
+        lo = lo.min(u[a]);
+        hi = hi.max(u[a]);
+    }
+    let iv = run.at_limit[a].clone();
+    let max_rate = run
+        .step_times
+        .windows(2)
+        .zip(run.step_inputs.windows(2))
+        .filter(|(t, _)| t[1] > t[0])
+        .map(|(t, u)| (u[1][a] - u[0][a]).abs() / (t[1] - t[0]))
+        .fold(0.0f64, f64::max);
+    ActuatorSummary {
+        unit: names.input_units[a],
+        min: lo,
+        max: hi,
+        limit: names.limits[a],
+        seconds_at_limit: tidy(run.time_at_limit[a]),
+        first_at_limit: iv.first().map(|p| tidy(p.0)),
+        intervals_at_limit: iv.iter().map(|&(a, b)| (tidy(a), tidy(b))).collect(),
+        max_rate,
     }
 }
 
