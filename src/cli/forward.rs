@@ -11,8 +11,9 @@ use invsim::model::remus100::{
     REMUS_INPUT_NAMES, REMUS_INPUTS, REMUS_OUTPUT_NAMES, REMUS_STATE_NAMES, REMUS_STATES,
 };
 use invsim::model::{AuvConfig, Limit, Model};
+use invsim::simulation::forward::Trajectory;
 use invsim::simulation::forward::{DEFAULT_INTERVAL, DEFAULT_STEP};
-use invsim::simulation::{Forward, InputSignal, RunSettings};
+use invsim::simulation::{Forward, InputSignal, RunSettings, ZohTable};
 use nalgebra::SVector;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -127,14 +128,27 @@ fn apply_remus_sets(
 }
 
 /// The REMUS 100 on its commanded inputs (each 0 where the table has no column).
-fn run_remus(a: ForwardArgs) -> Result<(), Box<dyn std::error::Error>> {
-    let mut cfg = RemusConfig::default();
-    let mut x0 = SVector::<f64, REMUS_STATES>::zeros();
-    apply_remus_sets(&a.set, &mut cfg, &mut x0)?;
-    let model = cfg.build()?;
+/// The forward run of `model` from `x0` under the input table of `a` (columns `names`,
+/// `defaults` for a column the table lacks), over the table's span unless --start-time or
+/// --stop-time say otherwise; with its wall time, settings and signal.
+#[allow(clippy::type_complexity)]
+fn run_table<M: Model<f64, NX, NU>, const NX: usize, const NU: usize>(
+    a: &ForwardArgs,
+    model: &M,
+    names: &[&str; NU],
+    defaults: &SVector<f64, NU>,
+    x0: SVector<f64, NX>,
+) -> Result<
+    (
+        Trajectory<NX, NU>,
+        std::time::Duration,
+        RunSettings,
+        ZohTable<NU>,
+    ),
+    Box<dyn std::error::Error>,
+> {
     let table = read_table(&a.input)?;
-    let defaults = SVector::<f64, REMUS_INPUTS>::zeros();
-    let signal = input_signal(&table, &REMUS_INPUT_NAMES, &defaults)?;
+    let signal = input_signal(&table, names, defaults)?;
     let (t_first, t_last) = signal.span();
     let settings = RunSettings {
         start: a.start_time.unwrap_or(t_first),
@@ -144,12 +158,21 @@ fn run_remus(a: ForwardArgs) -> Result<(), Box<dyn std::error::Error>> {
     };
     let clock = Instant::now();
     let traj = Forward {
-        model: &model,
+        model,
         signal: &signal,
         settings,
     }
     .run(x0)?;
-    let wall = clock.elapsed();
+    Ok((traj, clock.elapsed(), settings, signal))
+}
+
+fn run_remus(a: ForwardArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let mut cfg = RemusConfig::default();
+    let mut x0 = SVector::<f64, REMUS_STATES>::zeros();
+    apply_remus_sets(&a.set, &mut cfg, &mut x0)?;
+    let model = cfg.build()?;
+    let defaults = SVector::<f64, REMUS_INPUTS>::zeros();
+    let (traj, wall, settings, signal) = run_table(&a, &model, &REMUS_INPUT_NAMES, &defaults, x0)?;
     write_response(
         &a,
         &REMUS_STATE_NAMES,
@@ -262,23 +285,7 @@ fn run_nps(a: ForwardArgs) -> Result<(), Box<dyn std::error::Error>> {
     let model = cfg.build()?;
     let mut defaults = SVector::<f64, 6>::zeros();
     defaults[5] = cfg.coeffs.W; // neutral buoyancy
-    let table = read_table(&a.input)?;
-    let signal = input_signal(&table, &INPUT_NAMES, &defaults)?;
-    let (t_first, t_last) = signal.span();
-    let settings = RunSettings {
-        start: a.start_time.unwrap_or(t_first),
-        stop: a.stop_time.unwrap_or(t_last),
-        step: a.step,
-        interval: a.interval,
-    };
-    let clock = Instant::now();
-    let traj = Forward {
-        model: &model,
-        signal: &signal,
-        settings,
-    }
-    .run(x0)?;
-    let wall = clock.elapsed();
+    let (traj, wall, settings, signal) = run_table(&a, &model, &INPUT_NAMES, &defaults, x0)?;
     write_response(&a, &STATE_NAMES, &INPUT_NAMES, &OUTPUT_NAMES, &traj)?;
 
     if !a.quiet {

@@ -50,20 +50,7 @@ const fn in0(nx: usize) -> usize {
 
 fn info() -> ModelInfo {
     let mut v = Vec::new();
-    let descr = [
-        "surge velocity",
-        "sway velocity",
-        "heave velocity",
-        "roll rate",
-        "pitch rate",
-        "yaw rate",
-        "North position",
-        "East position",
-        "Down position (positive down)",
-        "roll angle",
-        "pitch angle",
-        "yaw angle",
-    ];
+    let descr = crate::model::vectors::STATE_DESCRIPTIONS;
     for (i, n) in STATE_NAMES.iter().enumerate() {
         v.push(real_output(
             n,

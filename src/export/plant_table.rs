@@ -211,30 +211,33 @@ fn add_outputs(
     let mut loops = Vec::new();
     for (k, l) in case.file.loops.iter().enumerate() {
         let r = v.len();
-        v.push(real_output(
-            &format!("loop{}_reference", k + 1),
-            &out_unit(k),
-            Initial::Calculated,
-            0.0,
-            &format!("Loop {}: the required {} now", k + 1, l.output),
-        ));
-        v.push(real_output(
-            &format!("loop{}_error", k + 1),
-            &out_unit(k),
-            Initial::Calculated,
-            0.0,
-            &format!("Loop {}: required minus achieved {}", k + 1, l.output),
-        ));
-        v.push(real_output(
-            &format!("loop{}_max_error", k + 1),
-            &out_unit(k),
-            Initial::Calculated,
-            0.0,
-            &format!(
-                "Running figure: the largest |loop{}_error| sampled so far",
-                k + 1
+        let texts = [
+            (
+                "reference",
+                format!("Loop {}: the required {} now", k + 1, l.output),
             ),
-        ));
+            (
+                "error",
+                format!("Loop {}: required minus achieved {}", k + 1, l.output),
+            ),
+            (
+                "max_error",
+                format!(
+                    "Running figure: the largest |loop{}_error| sampled so far",
+                    k + 1
+                ),
+            ),
+        ];
+        for (what, text) in texts {
+            let name = format!("loop{}_{what}", k + 1);
+            v.push(real_output(
+                &name,
+                &out_unit(k),
+                Initial::Calculated,
+                0.0,
+                &text,
+            ));
+        }
         loops.push([r, r + 1, r + 2]);
     }
     let limit0 = v.len();

@@ -28,23 +28,26 @@ pub(crate) unsafe fn release() {
     unsafe { DESCRIBED.release() }
 }
 
-const STATE_DESCRIPTIONS: [&str; REMUS_STATES] = [
-    "surge velocity",
-    "sway velocity",
-    "heave velocity",
-    "roll rate",
-    "pitch rate",
-    "yaw rate",
-    "North position",
-    "East position",
-    "Down position (positive down)",
-    "roll angle",
-    "pitch angle",
-    "yaw angle",
-    "rudder angle, the servo's own (follows delta_r with lag T_delta)",
-    "stern-plane angle, the servo's own (follows delta_s with lag T_delta)",
-    "propeller speed, the motor's own (follows n with lag T_n)",
-];
+/// What each state is: the 12 rigid-body states, then the actuators' own.
+const STATE_DESCRIPTIONS: [&str; REMUS_STATES] = {
+    let rigid = crate::model::vectors::STATE_DESCRIPTIONS;
+    let own = [
+        "rudder angle, the servo's own (follows delta_r with lag T_delta)",
+        "stern-plane angle, the servo's own (follows delta_s with lag T_delta)",
+        "propeller speed, the motor's own (follows n with lag T_n)",
+    ];
+    let mut all = [""; REMUS_STATES];
+    let mut i = 0;
+    while i < REMUS_STATES {
+        all[i] = if i < rigid.len() {
+            rigid[i]
+        } else {
+            own[i - rigid.len()]
+        };
+        i += 1;
+    }
+    all
+};
 
 fn info() -> ModelInfo {
     let mut v = Vec::new();

@@ -7,6 +7,7 @@ use crate::fmi::description::{
     variable_start,
 };
 use crate::fmi::variables::{Causality, Initial, ModelInfo, Value, VarDef, VarType};
+use crate::fmi_schema::xs_text as flag;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 
 /// A 128-bit FNV-1a hash of `text`, formatted as a GUID.
@@ -77,14 +78,7 @@ fn interfaces(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     cs.push_attribute(("modelIdentifier", info.model_identifier));
     cs.push_attribute(("needsExecutionTool", "false"));
     cs.push_attribute(("canHandleVariableCommunicationStepSize", "true"));
-    cs.push_attribute((
-        "canInterpolateInputs",
-        if info.can_interpolate_inputs {
-            "true"
-        } else {
-            "false"
-        },
-    ));
+    cs.push_attribute(("canInterpolateInputs", flag(info.can_interpolate_inputs)));
     cs.push_attribute(("maxOutputDerivativeOrder", order.as_str()));
     cs.push_attribute(("canRunAsynchronuously", "false"));
     cs.push_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"));
@@ -93,11 +87,7 @@ fn interfaces(emit: &mut dyn FnMut(Event), info: &ModelInfo) {
     cs.push_attribute(("canSerializeFMUstate", "true"));
     cs.push_attribute((
         "providesDirectionalDerivative",
-        if info.provides_directional_derivative {
-            "true"
-        } else {
-            "false"
-        },
+        flag(info.provides_directional_derivative),
     ));
     emit(Event::Empty(cs));
 }

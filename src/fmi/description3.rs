@@ -21,9 +21,7 @@ pub fn time_vr(info: &ModelInfo) -> u32 {
     (info.variables.len() + info.arrays.len()) as u32
 }
 
-fn flag(b: bool) -> &'static str {
-    if b { "true" } else { "false" }
-}
+use crate::fmi_schema::xs_text as flag;
 
 /// FMI 3 type element name of a scalar.
 fn tag(ty: &VarType) -> &'static str {

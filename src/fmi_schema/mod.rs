@@ -10,5 +10,5 @@ pub mod fmi3_types;
 pub mod vocabulary;
 
 pub use vocabulary::{
-    Causality, Initial, Variability, dependencies, dependencies_text, xs_boolean, xs_flag,
+    Causality, Initial, Variability, dependencies, dependencies_text, xs_boolean, xs_flag, xs_text,
 };

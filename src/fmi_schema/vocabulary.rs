@@ -102,6 +102,11 @@ pub fn xs_boolean(text: &str) -> Option<bool> {
     }
 }
 
+/// A bool as an xs:boolean attribute writes it.
+pub fn xs_text(b: bool) -> &'static str {
+    if b { "true" } else { "false" }
+}
+
 /// An optional xs:boolean attribute that defaults to false: true only where it says so.
 pub fn xs_flag(attribute: Option<&str>) -> bool {
     attribute.and_then(xs_boolean) == Some(true)

@@ -31,6 +31,21 @@ pub const STATE_NAMES: [&str; N_STATES] = [
     "u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi",
 ];
 /// SI units of the states.
+/// What each of the 12 rigid-body states is, in words (both vehicles share them).
+pub const STATE_DESCRIPTIONS: [&str; N_STATES] = [
+    "surge velocity",
+    "sway velocity",
+    "heave velocity",
+    "roll rate",
+    "pitch rate",
+    "yaw rate",
+    "North position",
+    "East position",
+    "Down position (positive down)",
+    "roll angle",
+    "pitch angle",
+    "yaw angle",
+];
 pub const STATE_UNITS: [&str; N_STATES] = [
     "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "m", "m", "m", "rad", "rad", "rad",
 ];
