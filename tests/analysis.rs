@@ -189,7 +189,7 @@ fn a_loop_without_authority_is_named_in_the_summary() {
 /// the curve; the rudder, at its limit, has its limits drawn.
 #[test]
 fn the_figure_s_axes_keep_loop_noise_small_and_curves_readable() {
-    use invsim::case::figure::run_panels;
+    use invsim::case::panels::run_panels;
     let c = case("paper-5.2b", &[]);
     let run = c.inverter().unwrap().run().unwrap();
     let (_, panels) = run_panels(&c, &run).unwrap();

@@ -7,9 +7,9 @@
 pub mod advice;
 pub mod builtin;
 pub mod display;
-pub mod figure;
 pub mod history;
 pub mod locate;
+pub mod panels;
 pub mod run;
 pub mod sensitivity;
 pub mod vehicle;
@@ -672,6 +672,11 @@ impl Case {
             };
         }
         let state = name.strip_prefix("initial_").unwrap_or(name);
+        if self.file.plant.is_some() && state != name {
+            // A plant's state: its name is checked against the plant when it opens.
+            self.file.initial.insert(state.to_string(), v);
+            return Ok(());
+        }
         let vehicle = self.file.vehicle;
         if vehicle.state_names().contains(&state) {
             self.file.initial.insert(state.to_string(), v);

@@ -4,8 +4,8 @@
 use clap::Args;
 use invsim::analysis::sensitivity::Sensitivity;
 pub use invsim::case::display::display;
-use invsim::case::figure::run_panels;
 use invsim::case::history::history_table;
+use invsim::case::panels::run_panels;
 pub use invsim::case::run::{run_vehicle_case, unstable_warnings};
 use invsim::case::sensitivity::sensitivity_of;
 use invsim::case::{Case, CaseVehicle, Vehicle, builtin};

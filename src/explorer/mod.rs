@@ -12,8 +12,8 @@ mod wasm;
 use crate::analysis::stability::{DEFAULT_DAMPING, RateAdvice};
 use crate::case::advice::advice_lines;
 use crate::case::display::setting_display;
-use crate::case::figure::run_panels;
 use crate::case::history::history_table;
+use crate::case::panels::run_panels;
 use crate::case::run::{
     Solved, analyse_vehicle_case, solve_case, unstable_warnings_from, verify_case,
 };

@@ -9,7 +9,7 @@
 
 use super::inverse_table::{self, CaseSpec, Layout, MAX_LOOPS};
 use super::inverse_vehicle::InverseVehicle;
-use super::tables::option_text;
+use super::tables::{self, option_text};
 use crate::analysis::sensitivity::DualRun;
 use crate::case::Case;
 use crate::error::InverseError;
@@ -223,25 +223,22 @@ impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> VehicleInverse
     fn case_from(&self, store: &Store, t0: f64) -> Result<Case, ComponentError> {
         let info = &self.spec_described().info;
         let lay = self.layout();
-        let mut case = self.spec.case.clone();
-        for &i in &lay.settings {
-            let name = &info.variables[i].name;
-            case.set_number(name, store.real(i))?;
-        }
+        let states = self.spec.case.file.vehicle.state_names();
+        let mut case = tables::case_at_start(
+            &self.spec.case,
+            info,
+            store,
+            &lay.settings,
+            lay.start_at_trim,
+            lay.initial0,
+            states,
+            t0,
+        )?;
         for &i in &lay.options {
             let name = &info.variables[i].name;
             let text = option_text(name, store.integer(i))?;
             case.set(name, text)?;
         }
-        let at_trim = store.boolean(lay.start_at_trim);
-        for (i, n) in case.file.vehicle.state_names().iter().enumerate() {
-            if !at_trim || self.spec.case.file.initial.contains_key(*n) {
-                case.set_number(&format!("initial_{n}"), store.real(lay.initial0 + i))?;
-            }
-        }
-        // The FMU's own clock: the master's start time; the stop time is the master's too.
-        case.file.start_time = t0;
-        case.file.stop_time = t0;
         Ok(case)
     }
 

@@ -5,6 +5,7 @@
 
 use super::inverse_state::write_stepper;
 use super::plant_table::{PlantCaseSpec, PlantLayout};
+use super::tables;
 use crate::case::Case;
 use crate::error::InverseError;
 use crate::fmi::component::{Component, ComponentError, Described, Log};
@@ -51,24 +52,24 @@ impl PlantInverseFmu {
     /// The case the parameters describe: the exported one, each setting applied by name, the
     /// initial states, the master's start time.
     fn case_from(&self, store: &Store, t0: f64) -> Result<Case, ComponentError> {
-        let info = &self.desc.info;
         let lay = self.layout();
-        let mut case = self.spec.case.clone();
-        for &i in &lay.settings {
-            let name = &info.variables[i].name;
-            case.set_number(name, store.real(i))?;
-        }
-        let at_trim = store.boolean(lay.start_at_trim);
-        for (k, n) in self.spec.info.state_names.iter().enumerate() {
-            if !at_trim || self.spec.case.file.initial.contains_key(n) {
-                case.file
-                    .initial
-                    .insert(n.clone(), store.real(lay.initial0 + k));
-            }
-        }
-        case.file.start_time = t0;
-        case.file.stop_time = t0;
-        Ok(case)
+        let states: Vec<&str> = self
+            .spec
+            .info
+            .state_names
+            .iter()
+            .map(String::as_str)
+            .collect();
+        tables::case_at_start(
+            &self.spec.case,
+            &self.desc.info,
+            store,
+            &lay.settings,
+            lay.start_at_trim,
+            lay.initial0,
+            &states,
+            t0,
+        )
     }
 
     /// Write every output at time `t` (`refs`: the loops' references there, when known).

@@ -626,3 +626,33 @@ mod catalogue {
         );
     }
 }
+
+/// The case an inverse FMU runs from its initialisation: the exported case with the FMU's
+/// numeric settings (`settings`, applied by their names), its initial states (`initial0` on, one
+/// per name of `states`: every one, or with `start_at_trim` only those the case holds) and the
+/// master's start time as start and stop (the master's clock drives the FMU).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn case_at_start(
+    exported: &crate::case::Case,
+    info: &ModelInfo,
+    store: &crate::fmi::variables::Store,
+    settings: &[usize],
+    start_at_trim: usize,
+    initial0: usize,
+    states: &[&str],
+    t0: f64,
+) -> Result<crate::case::Case, crate::error::ComponentError> {
+    let mut case = exported.clone();
+    for &i in settings {
+        case.set_number(&info.variables[i].name, store.real(i))?;
+    }
+    let at_trim = store.boolean(start_at_trim);
+    for (k, n) in states.iter().enumerate() {
+        if !at_trim || exported.file.initial.contains_key(*n) {
+            case.set_number(&format!("initial_{n}"), store.real(initial0 + k))?;
+        }
+    }
+    case.file.start_time = t0;
+    case.file.stop_time = t0;
+    Ok(case)
+}

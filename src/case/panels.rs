@@ -1,4 +1,4 @@
-//! The figure of an inverse run of a case, as panels (report/panel.rs): what `invsim inverse
+//! The plot of an inverse run of a case, as panels (report/panel.rs): what `invsim inverse
 //! --plot` draws to PNG and the browser explorer draws in the page.
 
 use super::Case;
