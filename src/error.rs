@@ -215,6 +215,34 @@ pub enum ImportError {
     Csv(#[from] CsvError),
 }
 
+/// Serialized FMU state bytes, or an FMUstate pointer, that were refused: what was wrong, where.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum StateError {
+    #[error("not an invsim FMU state (bad magic)")]
+    BadMagic,
+    #[error("FMU state truncated: {bytes} bytes")]
+    TooShort { bytes: usize },
+    #[error("FMU state format version {found}, this FMU reads version {expected}")]
+    Version { found: u32, expected: u32 },
+    #[error("FMU state corrupt or truncated: checksum mismatch over {bytes} bytes")]
+    Checksum { bytes: usize },
+    #[error("FMU state of another FMU (GUID {found}, this FMU has {expected})")]
+    OtherFmu { found: String, expected: String },
+    #[error("FMU state truncated: needs {need} more bytes at offset {at}, has {have}")]
+    Truncated { need: usize, at: usize, have: usize },
+    /// A field that holds no value of its type (a boolean byte of 7, a string that is not
+    /// UTF-8, more numbers announced than bytes), or trailing bytes.
+    #[error("FMU state corrupt: {0}")]
+    Corrupt(String),
+    /// Well-formed bytes whose content does not fit this FMU (a count or a size off, a value
+    /// that is not finite), named by the field.
+    #[error("{0}")]
+    Content(String),
+    /// An FMUstate pointer that is NULL or was not made by this FMU.
+    #[error("{0}")]
+    Pointer(String),
+}
+
 /// A failure inside the component behind an exported FMU (the model, the inverse simulation, a
 /// wrapped plant FMU), kept as its own error; the FMI layer logs its text and returns the status.
 #[derive(Debug, Error)]
@@ -229,6 +257,8 @@ pub enum ComponentError {
     Param(#[from] ParamError),
     #[error(transparent)]
     Import(#[from] ImportError),
+    #[error(transparent)]
+    State(#[from] StateError),
     /// A value, call or state the component refuses, in its own words.
     #[error("{0}")]
     Refused(String),

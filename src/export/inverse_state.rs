@@ -5,6 +5,7 @@
 use super::inverse_fmu::{Figures, VehicleInverseFmu};
 use super::inverse_table::MAX_LOOPS;
 use super::inverse_vehicle::InverseVehicle;
+use crate::error::StateError;
 use crate::fmi::state_bytes::{Reader, Writer};
 use crate::inverse::inverter::Stepper;
 use nalgebra::SVector;
@@ -49,7 +50,7 @@ impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> VehicleInverse
         }
     }
 
-    pub(super) fn decode_state(&mut self, r: &mut Reader) -> Result<(), String> {
+    pub(super) fn decode_state(&mut self, r: &mut Reader) -> Result<(), StateError> {
         // What set-up computed at its start time is not this state's.
         self.at_point = None;
         read_set_up_stepper(r, &mut self.stepper)?;
@@ -92,10 +93,11 @@ impl<V: InverseVehicle<NX, NU>, const NX: usize, const NU: usize> VehicleInverse
         self.u = SVector::from_column_slice(&u);
         self.time = finite(r.f64()?)?;
         if r.bool()? {
-            let d = self
-                .dual
-                .as_mut()
-                .ok_or("FMU state with a sensitivity run for an instance without one")?;
+            let d = self.dual.as_mut().ok_or_else(|| {
+                StateError::Content(
+                    "FMU state with a sensitivity run for an instance without one".into(),
+                )
+            })?;
             let zs = r.f64s()?;
             sizes(&zs, 2 * (NX + NU))?;
             let has = r.bool()?;
@@ -152,9 +154,11 @@ pub(super) fn write_stepper<const NX: usize, const NU: usize>(w: &mut Writer, s:
 pub(super) fn read_set_up_stepper<const NX: usize, const NU: usize>(
     r: &mut Reader,
     stepper: &mut Option<Stepper<NX, NU>>,
-) -> Result<(), String> {
+) -> Result<(), StateError> {
     if r.bool()? {
-        let mut s = stepper.ok_or("FMU state of a set-up instance for one that is not")?;
+        let mut s = stepper.ok_or_else(|| {
+            StateError::Content("FMU state of a set-up instance for one that is not".into())
+        })?;
         read_stepper(r, &mut s)?;
         *stepper = Some(s);
     }
@@ -166,7 +170,7 @@ pub(super) fn read_set_up_stepper<const NX: usize, const NU: usize>(
 pub(super) fn read_stepper<const NX: usize, const NU: usize>(
     r: &mut Reader,
     s: &mut Stepper<NX, NU>,
-) -> Result<(), String> {
+) -> Result<(), StateError> {
     let nl = s.n_loops;
     let x = r.f64s()?;
     sizes(&x, NX)?;
@@ -183,13 +187,13 @@ pub(super) fn read_stepper<const NX: usize, const NU: usize>(
     s.prev_u = has_prev.then(|| SVector::from_column_slice(&p));
     s.prev_h = r.f64()?;
     if !(s.prev_h.is_finite() && s.prev_h > 0.0) {
-        return Err(format!("FMU state corrupt: step {}", s.prev_h));
+        return Err(StateError::Corrupt(format!("step {}", s.prev_h)));
     }
     s.steps = r.u64()?;
     let signs = r.f64s()?;
     sizes(&signs, nl)?;
     if signs.iter().any(|v| v.abs() != 1.0) {
-        return Err("FMU state corrupt: a loop sign other than +-1".into());
+        return Err(StateError::Corrupt("a loop sign other than +-1".into()));
     }
     s.signs[..nl].copy_from_slice(&signs);
     let st = r.f64s()?;
@@ -205,7 +209,7 @@ pub(super) fn read_stepper<const NX: usize, const NU: usize>(
     sizes(&ch, 3 * nl)?;
     for (k, c) in ch.chunks(3).enumerate() {
         if !(c[0] == 0.0 || c[0].abs() == 1.0) {
-            return Err(format!("FMU state corrupt: limit side {}", c[0]));
+            return Err(StateError::Corrupt(format!("limit side {}", c[0])));
         }
         d.chatter[k] = (c[0], count(c[1])?, count(c[2])?);
     }
@@ -228,33 +232,33 @@ pub(super) fn read_stepper<const NX: usize, const NU: usize>(
 }
 
 /// A counter is a whole number of steps; anything else is a corrupt state.
-pub(super) fn count(v: f64) -> Result<u64, String> {
+pub(super) fn count(v: f64) -> Result<u64, StateError> {
     if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v < 9.0e15 {
         Ok(v as u64)
     } else {
-        Err(format!("FMU state corrupt: step count {v}"))
+        Err(StateError::Corrupt(format!("step count {v}")))
     }
 }
 
-pub(super) fn finite(v: f64) -> Result<f64, String> {
+pub(super) fn finite(v: f64) -> Result<f64, StateError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(format!("FMU state corrupt: non-finite value {v}"))
+        Err(StateError::Corrupt(format!("non-finite value {v}")))
     }
 }
 
-pub(super) fn all_finite(v: &[f64]) -> Result<(), String> {
+pub(super) fn all_finite(v: &[f64]) -> Result<(), StateError> {
     v.iter().try_for_each(|x| finite(*x).map(|_| ()))
 }
 
-pub(super) fn sizes(v: &[f64], n: usize) -> Result<(), String> {
+pub(super) fn sizes(v: &[f64], n: usize) -> Result<(), StateError> {
     if v.len() == n {
         Ok(())
     } else {
-        Err(format!(
-            "FMU state corrupt: {} numbers where {n} belong",
+        Err(StateError::Corrupt(format!(
+            "{} numbers where {n} belong",
             v.len()
-        ))
+        )))
     }
 }

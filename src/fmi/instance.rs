@@ -8,6 +8,7 @@
 use super::component::{Component, ComponentError, Intermediate, NoIntermediate};
 use super::state_bytes::{Reader, Writer};
 use super::variables::{Causality, Initial, ModelInfo, Store, Value, VarType, Variability};
+use crate::error::StateError;
 use crate::fmi_schema::api::{Api, Func, Word};
 use crate::fmi_schema::fmi2_types::status;
 use std::any::Any;
@@ -1153,10 +1154,10 @@ impl<C: Component> Instance<C> {
     /// Rebuild a snapshot from bytes; anything wrong is an error, never a crash.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Status> {
         let f = self.name(Func::DeserializeState);
-        let fail = |e: String| self.error(&format!("{f}: {e}"));
+        let fail = |e: StateError| self.error(&format!("{f}: {e}"));
         let info = &self.desc.info;
         let mut r = Reader::open(bytes, &self.desc.guid).map_err(fail)?;
-        let inner = (|| -> Result<Snapshot<C>, String> {
+        let inner = (|| -> Result<Snapshot<C>, StateError> {
             let phase = match r.u32()? {
                 0 => Phase::Instantiated,
                 1 => Phase::Initialization,
@@ -1167,27 +1168,27 @@ impl<C: Component> Instance<C> {
                 6 => Phase::Fatal,
                 7 => Phase::EventMode,
                 8 => Phase::ContinuousTimeMode,
-                k => return Err(format!("unknown phase {k}")),
+                k => return Err(StateError::Content(format!("unknown phase {k}"))),
             };
             let time = r.f64()?;
             let start_time = r.f64()?;
             if !(time.is_finite() && start_time.is_finite()) {
-                return Err(format!(
-                    "FMU state corrupt: time {time}, start time {start_time}"
-                ));
+                return Err(StateError::Corrupt(format!(
+                    "time {time}, start time {start_time}"
+                )));
             }
             let has_stop = r.bool()?;
             let stop = r.f64()?;
             if has_stop && !stop.is_finite() {
-                return Err(format!("FMU state corrupt: stop time {stop}"));
+                return Err(StateError::Corrupt(format!("stop time {stop}")));
             }
             let set_up = r.bool()?;
             let n = r.u64()?;
             if n != info.variables.len() as u64 {
-                return Err(format!(
+                return Err(StateError::Content(format!(
                     "{n} variables, this FMU has {}",
                     info.variables.len()
-                ));
+                )));
             }
             let mut store = Store::new(info);
             for i in 0..info.variables.len() {
@@ -1195,23 +1196,23 @@ impl<C: Component> Instance<C> {
                     0 => {
                         let x = r.f64()?;
                         if !x.is_finite() {
-                            return Err(format!(
-                                "FMU state corrupt: {} = {x}",
+                            return Err(StateError::Corrupt(format!(
+                                "{} = {x}",
                                 info.variables[i].name
-                            ));
+                            )));
                         }
                         Value::Real(x)
                     }
                     1 => Value::Integer(r.u64()? as i64 as i32),
                     2 => Value::Boolean(r.bool()?),
                     3 => Value::String(r.str()?),
-                    k => return Err(format!("unknown value tag {k}")),
+                    k => return Err(StateError::Content(format!("unknown value tag {k}"))),
                 };
                 if std::mem::discriminant(&v) != std::mem::discriminant(&store.value(i)) {
-                    return Err(format!(
+                    return Err(StateError::Content(format!(
                         "variable {} has the wrong type",
                         info.variables[i].name
-                    ));
+                    )));
                 }
                 store.set(i, v);
             }
@@ -1221,9 +1222,12 @@ impl<C: Component> Instance<C> {
                 // the dynamic state on top.
                 let mut scratch = store.clone();
                 comp.setup(&mut scratch, start_time, &mut |_, _| {})
-                    .map_err(|e| e.to_string())?;
+                    .map_err(|e| StateError::Content(e.to_string()))?;
             }
-            comp.decode(&mut r).map_err(|e| e.to_string())?;
+            comp.decode(&mut r).map_err(|e| match e {
+                ComponentError::State(s) => s,
+                other => StateError::Content(other.to_string()),
+            })?;
             r.finish()?;
             Ok(Snapshot {
                 phase,

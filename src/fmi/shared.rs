@@ -8,10 +8,12 @@ use crate::fmi::instance::legal;
 use std::any::Any;
 use std::ffi::{c_int, c_void};
 
+use crate::error::StateError;
+
 pub(crate) type StateBox = Box<dyn Any + Send>;
 
 /// Store a new snapshot in `*state`, or overwrite the registered one it points to.
-pub(crate) unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), String> {
+pub(crate) unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Result<(), StateError> {
     // SAFETY: `state` is non-NULL (checked by the callers) and points to the master's variable.
     let old = unsafe { *state };
     if old.is_null() {
@@ -24,23 +26,23 @@ pub(crate) unsafe fn put_state(state: *mut *mut c_void, snap: StateBox) -> Resul
         unsafe { *(old as *mut StateBox) = snap };
         Ok(())
     } else {
-        Err(format!(
+        Err(StateError::Pointer(format!(
             "FMUstate {old:p} was not made by this FMU or has been freed"
-        ))
+        )))
     }
 }
 
 /// The snapshot behind a registered state pointer.
-pub(crate) unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, String> {
+pub(crate) unsafe fn get_state<'a>(state: *mut c_void) -> Result<&'a StateBox, StateError> {
     if state.is_null() {
-        Err("FMUstate is NULL".into())
+        Err(StateError::Pointer("FMUstate is NULL".into()))
     } else if STATES.contains(state) {
         // SAFETY: registered, so made by this library and not freed.
         Ok(unsafe { &*(state as *const StateBox) })
     } else {
-        Err(format!(
+        Err(StateError::Pointer(format!(
             "FMUstate {state:p} was not made by this FMU or has been freed"
-        ))
+        )))
     }
 }
 

@@ -3,6 +3,8 @@
 //! at the end. Reading checks the checksum first and is bounds-checked: corrupt or truncated
 //! bytes give an error, never a crash.
 
+use crate::error::StateError;
+
 /// Magic at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"INVSIMST";
 /// Format version of the serialized state.
@@ -67,29 +69,27 @@ pub struct Reader<'a> {
 
 impl<'a> Reader<'a> {
     /// Check the header: magic, version and GUID.
-    pub fn open(bytes: &'a [u8], guid: &str) -> Result<Self, String> {
+    pub fn open(bytes: &'a [u8], guid: &str) -> Result<Self, StateError> {
         if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-            return Err("not an invsim FMU state (bad magic)".into());
+            return Err(StateError::BadMagic);
         }
         if bytes.len() < MAGIC.len() + 12 + 8 {
-            return Err(format!("FMU state truncated: {} bytes", bytes.len()));
+            return Err(StateError::TooShort { bytes: bytes.len() });
         }
         let mut v = [0u8; 4];
         v.copy_from_slice(&bytes[MAGIC.len()..MAGIC.len() + 4]);
         let v = u32::from_le_bytes(v);
         if v != VERSION {
-            return Err(format!(
-                "FMU state format version {v}, this FMU reads version {VERSION}"
-            ));
+            return Err(StateError::Version {
+                found: v,
+                expected: VERSION,
+            });
         }
         let (body, sum) = bytes.split_at(bytes.len() - 8);
         let mut s = [0u8; 8];
         s.copy_from_slice(sum);
         if u64::from_le_bytes(s) != fnv1a(body) {
-            return Err(format!(
-                "FMU state corrupt or truncated: checksum mismatch over {} bytes",
-                bytes.len()
-            ));
+            return Err(StateError::Checksum { bytes: bytes.len() });
         }
         let mut r = Reader {
             bytes: body,
@@ -98,71 +98,69 @@ impl<'a> Reader<'a> {
         r.u32()?;
         let g = r.str()?;
         if g != guid {
-            return Err(format!(
-                "FMU state of another FMU (GUID {g}, this FMU has {guid})"
-            ));
+            return Err(StateError::OtherFmu {
+                found: g,
+                expected: guid.to_string(),
+            });
         }
         Ok(r)
     }
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], StateError> {
         let end = self
             .pos
             .checked_add(n)
             .filter(|&e| e <= self.bytes.len())
-            .ok_or_else(|| {
-                format!(
-                    "FMU state truncated: needs {} more bytes at offset {}, has {}",
-                    n,
-                    self.pos,
-                    self.bytes.len()
-                )
+            .ok_or(StateError::Truncated {
+                need: n,
+                at: self.pos,
+                have: self.bytes.len(),
             })?;
         let s = &self.bytes[self.pos..end];
         self.pos = end;
         Ok(s)
     }
-    pub fn u32(&mut self) -> Result<u32, String> {
+    pub fn u32(&mut self) -> Result<u32, StateError> {
         let b = self.take(4)?;
         Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
     }
-    pub fn u64(&mut self) -> Result<u64, String> {
+    pub fn u64(&mut self) -> Result<u64, StateError> {
         let b = self.take(8)?;
         let mut a = [0u8; 8];
         a.copy_from_slice(b);
         Ok(u64::from_le_bytes(a))
     }
-    pub fn f64(&mut self) -> Result<f64, String> {
+    pub fn f64(&mut self) -> Result<f64, StateError> {
         Ok(f64::from_bits(self.u64()?))
     }
-    pub fn bool(&mut self) -> Result<bool, String> {
+    pub fn bool(&mut self) -> Result<bool, StateError> {
         match self.take(1)?[0] {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(format!("FMU state corrupt: boolean byte {b}")),
+            b => Err(StateError::Corrupt(format!("boolean byte {b}"))),
         }
     }
-    pub fn str(&mut self) -> Result<String, String> {
+    pub fn str(&mut self) -> Result<String, StateError> {
         let n = self.u64()?;
-        let n = usize::try_from(n).map_err(|_| "FMU state corrupt: string length".to_string())?;
+        let n = usize::try_from(n).map_err(|_| StateError::Corrupt("string length".into()))?;
         let b = self.take(n)?;
-        String::from_utf8(b.to_vec()).map_err(|_| "FMU state corrupt: string not UTF-8".into())
+        String::from_utf8(b.to_vec()).map_err(|_| StateError::Corrupt("string not UTF-8".into()))
     }
-    pub fn f64s(&mut self) -> Result<Vec<f64>, String> {
+    pub fn f64s(&mut self) -> Result<Vec<f64>, StateError> {
         let n = self.u64()?;
         if n > (self.bytes.len() as u64) / 8 {
-            return Err(format!("FMU state corrupt: {n} numbers announced"));
+            return Err(StateError::Corrupt(format!("{n} numbers announced")));
         }
         (0..n).map(|_| self.f64()).collect()
     }
     /// All bytes consumed?
-    pub fn finish(&self) -> Result<(), String> {
+    pub fn finish(&self) -> Result<(), StateError> {
         if self.pos == self.bytes.len() {
             Ok(())
         } else {
-            Err(format!(
-                "FMU state corrupt: {} trailing bytes",
+            Err(StateError::Corrupt(format!(
+                "{} trailing bytes",
                 self.bytes.len() - self.pos
-            ))
+            )))
         }
     }
 }
