@@ -211,6 +211,10 @@ pub enum ImportError {
     },
     #[error("{0}")]
     Usage(String),
+    /// The FMU ended the simulation (a terminate request, fmi2Terminated, an early end) where
+    /// the run needs it to go on.
+    #[error("{0}")]
+    Ended(String),
     #[error(transparent)]
     Csv(#[from] CsvError),
 }

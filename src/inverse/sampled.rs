@@ -19,7 +19,7 @@ use super::loops::Loop;
 use super::replay::{Replay, ReplayError};
 use super::run::InverseRun;
 use super::trim::Trim;
-use crate::error::{InverseError, ModelError, SimError};
+use crate::error::{ImportError, InverseError, ModelError, SimError};
 use crate::model::{Actuators, Limit};
 use crate::simulation::{RunSettings, Sample, Trajectory};
 use nalgebra::SVector;
@@ -27,13 +27,13 @@ use nalgebra::SVector;
 /// A plant that advances itself over a step with its inputs held: the outputs (in the order
 /// the loops index them), set inputs, step, and (for the predictor-corrector) save and restore.
 pub trait SteppedPlant<const NY: usize, const NU: usize> {
-    fn outputs(&mut self) -> Result<SVector<f64, NY>, String>;
-    fn set_inputs(&mut self, u: &SVector<f64, NU>) -> Result<(), String>;
-    fn step(&mut self, t: f64, h: f64) -> Result<(), String>;
+    fn outputs(&mut self) -> Result<SVector<f64, NY>, ImportError>;
+    fn set_inputs(&mut self, u: &SVector<f64, NU>) -> Result<(), ImportError>;
+    fn step(&mut self, t: f64, h: f64) -> Result<(), ImportError>;
     /// Keep the plant's whole state (one slot).
-    fn save(&mut self) -> Result<(), String>;
+    fn save(&mut self) -> Result<(), ImportError>;
     /// Go back to the state kept by `save`.
-    fn restore(&mut self) -> Result<(), String>;
+    fn restore(&mut self) -> Result<(), ImportError>;
 }
 
 /// How the loop law meets a plant that integrates itself.
@@ -72,10 +72,11 @@ pub struct SampledInverter<const NY: usize, const NU: usize> {
     pub scheme: Scheme,
 }
 
-fn plant_err(t: f64, m: String) -> InverseError {
+/// A plant's failure at time `t`, as the inverse run reports it.
+fn plant_err(t: f64, e: ImportError) -> InverseError {
     InverseError::Sim(SimError::Model {
         time: t,
-        source: ModelError::Plant(m),
+        source: ModelError::Plant(e.to_string()),
     })
 }
 
@@ -108,7 +109,7 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
                 signs.push(s);
                 continue;
             }
-            let probe = |plant: &mut P, du: f64| -> Result<f64, String> {
+            let probe = |plant: &mut P, du: f64| -> Result<f64, ImportError> {
                 let mut u = self.u0;
                 u[l.actuator] += du;
                 plant.save()?;
@@ -195,7 +196,7 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
                 step_inputs.push(u);
                 break;
             }
-            let fail = |e: String| plant_err(t, e);
+            let fail = |e: ImportError| plant_err(t, e);
             let applied = match self.scheme {
                 Scheme::Sampled => u,
                 Scheme::PredictorCorrector => {
@@ -268,9 +269,9 @@ pub fn replay_stepped<P: SteppedPlant<NY, NU>, const NY: usize, const NU: usize>
 ) -> Result<Replay<NY, NU>, SimError> {
     let (per, nsteps) = settings.grid()?;
     let mut samples = Vec::with_capacity(run.samples.len());
-    let fail = |t: f64, e: String| SimError::Model {
+    let fail = |t: f64, e: ImportError| SimError::Model {
         time: t,
-        source: ModelError::Plant(e),
+        source: ModelError::Plant(e.to_string()),
     };
     let mut y = plant.outputs().map_err(|e| fail(settings.start, e))?;
     for k in 0..=nsteps {

@@ -25,48 +25,41 @@ pub struct CsPlant {
 }
 
 impl SteppedPlant<MAX_STATES, MAX_INPUTS> for CsPlant {
-    fn outputs(&mut self) -> Result<SVector<f64, MAX_STATES>, String> {
-        let v = self
-            .inst
-            .get_real(&self.output_vrs)
-            .map_err(|e| e.to_string())?;
+    fn outputs(&mut self) -> Result<SVector<f64, MAX_STATES>, ImportError> {
+        let v = self.inst.get_real(&self.output_vrs)?;
         let mut y = SVector::<f64, MAX_STATES>::zeros();
         y.as_mut_slice()[..v.len()].copy_from_slice(&v);
         Ok(y)
     }
-    fn set_inputs(&mut self, u: &SVector<f64, MAX_INPUTS>) -> Result<(), String> {
+    fn set_inputs(&mut self, u: &SVector<f64, MAX_INPUTS>) -> Result<(), ImportError> {
         if self.input_vrs.is_empty() {
             return Ok(());
         }
         self.inst
             .set_real(&self.input_vrs, &u.as_slice()[..self.input_vrs.len()])
-            .map_err(|e| e.to_string())
     }
-    fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn step(&mut self, t: f64, h: f64) -> Result<(), ImportError> {
         self.steps += 1;
         if let Some((integ, _)) = self.me.as_mut() {
             return match integ.advance(&mut self.inst, t + h, &mut |_, _| Ok(())) {
                 Ok(Reached::End { .. }) => Ok(()),
-                Ok(Reached::Terminated(note)) => Err(format!(
+                Ok(Reached::Terminated(note)) => Err(ImportError::Ended(format!(
                     "{note}: the inverse simulation cannot go on past it"
-                )),
-                Err(e) => Err(e.to_string()),
+                ))),
+                Err(e) => Err(e),
             };
         }
-        self.inst
-            .do_step(t, h)
-            .map(|_| ())
-            .map_err(|e| e.to_string())
+        self.inst.do_step(t, h).map(|_| ())
     }
-    fn save(&mut self) -> Result<(), String> {
-        self.inst.save_state().map_err(|e| e.to_string())?;
+    fn save(&mut self) -> Result<(), ImportError> {
+        self.inst.save_state()?;
         if let Some((integ, saved)) = self.me.as_mut() {
             *saved = Some(integ.clone());
         }
         Ok(())
     }
-    fn restore(&mut self) -> Result<(), String> {
-        self.inst.restore_state().map_err(|e| e.to_string())?;
+    fn restore(&mut self) -> Result<(), ImportError> {
+        self.inst.restore_state()?;
         if let Some((integ, Some(saved))) = self.me.as_mut() {
             *integ = saved.clone();
         }
