@@ -211,6 +211,10 @@ pub enum ImportError {
     },
     #[error("{0}")]
     Usage(String),
+    /// What an FMU in its own process (`--isolate`) failed with: its error as that process
+    /// worded it, or how the process ended (a crash, an abort, a call past the timeout).
+    #[error("{0}")]
+    Remote(String),
     /// The FMU ended the simulation (a terminate request, fmi2Terminated, an early end) where
     /// the run needs it to go on.
     #[error("{0}")]

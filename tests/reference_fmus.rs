@@ -335,10 +335,16 @@ fn analytic_bounces() -> Vec<f64> {
 }
 
 #[test]
-fn bouncing_ball_bounces_at_the_analytic_times_with_either_solver() {
+fn bouncing_ball_bounces_at_the_analytic_times_with_every_solver() {
     let exact = analytic_bounces();
     assert_eq!(exact.len(), 11);
-    for solver in [SolverKind::Rk4, SolverKind::Dopri45] {
+    // The default (Rosenbrock, for an FMU invsim did not build), RK4 and Dormand-Prince: each
+    // bounce within 1e-8 s (measured: 3.2e-9 s at worst).
+    for (solver, within) in [
+        (SolverKind::default(), 1e-8),
+        (SolverKind::Rk4, 1e-8),
+        (SolverKind::Dopri45, 1e-8),
+    ] {
         let (r, outcome) = run(
             &dir().join("fmi2/BouncingBall.fmu"),
             Interface::ModelExchange,
@@ -354,9 +360,15 @@ fn bouncing_ball_bounces_at_the_analytic_times_with_either_solver() {
             .map(|w| w[0][0])
             .collect();
         assert_eq!(bounces.len(), exact.len(), "{solver:?}: {bounces:?}");
+        let worst = bounces
+            .iter()
+            .zip(&exact)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        println!("{solver:?}: bounce times within {worst:.2e} s of the analytic ones");
         for (k, (a, b)) in bounces.iter().zip(&exact).enumerate() {
             assert!(
-                (a - b).abs() < 1e-6,
+                (a - b).abs() < within,
                 "{solver:?}: bounce {k} at {a} s, analytic {b} s"
             );
         }
@@ -660,4 +672,41 @@ fn a_system_in_event_mode_equals_fmusim_in_event_mode() {
         );
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Model Exchange under the default solver (Rosenbrock, error-controlled, for FMUs invsim did
+/// not build) against fmusim's CVODE runs: every numeric output within 1e-4 of its range at
+/// every output time (rows at events excepted; BouncingBall up to its fifth bounce, where
+/// fmusim's own bounce times are still true).
+#[test]
+fn model_exchange_under_the_default_solver_equals_fmusim_cvode_within_1e_4_of_range() {
+    let (mut report, mut failed) = (Vec::new(), Vec::new());
+    for &(v, model, interface) in RUNS {
+        if interface != Interface::ModelExchange {
+            continue;
+        }
+        let label = format!("{v} {model} me (default solver)");
+        let fmu = dir().join(v).join(format!("{model}.fmu"));
+        let (r, outcome) =
+            run(&fmu, interface, SolverKind::default()).unwrap_or_else(|e| panic!("{label}: {e}"));
+        assert!(
+            matches!(outcome, Outcome::Completed | Outcome::Ended(_)),
+            "{label}: {outcome:?}"
+        );
+        let reference = dir().join("fmusim").join(format!("{v}-{model}-me.csv"));
+        let until = if model == "BouncingBall" {
+            2.0
+        } else {
+            f64::INFINITY
+        };
+        let worst = worst_deviation(&label, &r, &reference, until);
+        report.push(format!("{label}: {worst:.2e} of range"));
+        if worst > 1e-4 {
+            failed.push(format!(
+                "{label}: {worst:.3e} of an output's range off fmusim's CVODE result"
+            ));
+        }
+    }
+    println!("{}", report.join("\n"));
+    assert!(failed.is_empty(), "{}", failed.join("\n"));
 }

@@ -28,7 +28,7 @@ enum Command {
     Inverse(inverse::InverseArgs),
     /// Build the FMUs NpsAuv.fmu and Remus100.fmu (Co-Simulation and Model Exchange), NpsAuvInverse.fmu and Remus100Inverse.fmu (Co-Simulation), FMI 2.0 or (--fmi 3) FMI 3.0, with this host's binary and those of the other platforms scripts/cross-build has built.
     Export(export::ExportArgs),
-    /// Run any FMI 2.0 or 3.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (RK4 or Dormand-Prince, with state, time and step events), and write its outputs.
+    /// Run any FMI 2.0 or 3.0 FMU, Co-Simulation (fmpy-like) or Model Exchange (a stiff error-controlled solver by default, RK4 for invsim's own FMUs; state, time and step events), optionally in a process of its own (--isolate), and write its outputs.
     Simulate(simulate::SimulateArgs),
     /// Run a system of connected FMUs from an .ssp, .ssd, OspSystemStructure.xml or JSON system file.
     Cosim(simulate::CosimArgs),
@@ -40,6 +40,26 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// List the model's parameters and settings with their defaults and units.
     Params(params::ParamsArgs),
+    /// Host one FMU instance for `--isolate` (started by invsim itself: requests on stdin,
+    /// replies on stdout).
+    #[command(hide = true)]
+    FmuHost(FmuHostArgs),
+}
+
+/// The arguments invsim gives the process an isolated FMU runs in.
+#[derive(clap::Args, Debug)]
+struct FmuHostArgs {
+    /// The FMU.
+    fmu: std::path::PathBuf,
+    /// How to instantiate it (the importer's words).
+    #[arg(long)]
+    mode: String,
+    /// The instance name.
+    #[arg(long)]
+    name: String,
+    /// Print the FMU's log messages to stderr as they come.
+    #[arg(long)]
+    echo: bool,
 }
 
 /// Every `--set NAME=VALUE` of a command, split and trimmed (one parser for all commands), or
@@ -73,6 +93,9 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
         Command::Analyse(a) => analyse::run_analyse(a),
         Command::Pairing(a) => analyse::run_pairing(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::FmuHost(a) => std::process::exit(invsim::import::host::serve(
+            &a.fmu, &a.mode, &a.name, a.echo,
+        )),
     }
 }
 

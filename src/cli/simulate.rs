@@ -3,10 +3,10 @@
 
 use super::cross_check::CrossCheck;
 use clap::Args;
-use invsim::import::Fmu;
 use invsim::import::instance::Interface;
+use invsim::import::{Fmu, Isolation};
 use invsim::io::csv::read_table;
-use invsim::master::cosim::{CosimOptions, cosim};
+use invsim::master::cosim::{CosimOptions, cosim_run};
 use invsim::master::simulate::{Options, Outcome, SolverKind, simulate_run, write_results};
 use invsim::master::system::System;
 use std::io::IsTerminal;
@@ -24,16 +24,21 @@ pub struct SimulateArgs {
     /// where the FMU offers it.
     #[arg(long, value_name = "KIND", value_parser = ["co-simulation", "model-exchange"])]
     interface: Option<String>,
-    /// Model Exchange solver: rk4 (fixed step, the default: exact for polynomial motions and
-    /// the crate's own integrator) or dopri45 (Dormand-Prince 5(4), error-controlled by
-    /// --tolerance: for stiff-ish or tolerance-driven models). Either locates state events.
-    #[arg(long, value_name = "SOLVER", value_parser = ["rk4", "dopri45"], default_value = "rk4")]
+    /// Model Exchange solver. auto (the default): rk4 for the FMUs invsim exported (on the grid
+    /// their Co-Simulation steps on: both interfaces give the same numbers), rosenbrock for
+    /// every other FMU. rosenbrock: Rodas3, stiff (L-stable), order 3, error-controlled by
+    /// --tolerance. rk4: fixed step (--solver-step). dopri45: Dormand-Prince 5(4),
+    /// error-controlled, for smooth non-stiff models. Each locates state events and handles
+    /// time and step events.
+    #[arg(long, value_name = "SOLVER", value_parser = ["auto", "rosenbrock", "rk4", "dopri45"], default_value = "auto")]
     solver: String,
     /// Model Exchange: the RK4 step [s] (default: the largest of at most 1 ms that divides the
-    /// communication step); with dopri45 the largest step (default: the communication step).
+    /// communication step); with rosenbrock or dopri45 the largest step (default: the
+    /// communication step).
     #[arg(long, value_name = "H")]
     solver_step: Option<f64>,
-    /// Relative tolerance: dopri45's (default 1e-6), and given to the FMU's
+    /// Relative tolerance of rosenbrock and dopri45 (default: the FMU's DefaultExperiment
+    /// tolerance, else 1e-6; with --cross-check, the _ref.opt's), and given to the FMU's
     /// fmi2SetupExperiment (both interfaces) when set.
     #[arg(long, value_name = "TOL")]
     tolerance: Option<f64>,
@@ -73,6 +78,16 @@ pub struct SimulateArgs {
     /// are CSV only).
     #[arg(long, value_name = "OUT.csv|OUT.mat")]
     out: Option<PathBuf>,
+    /// Run the FMU in a process of its own: a crash, an abort or a hang (past --fmu-timeout)
+    /// of the FMU ends the run with an error naming the FMU, the FMI function and the time,
+    /// and the rows up to then are still written to --out; invsim is not taken down. Each call
+    /// then crosses a pipe (docs/guide/performance.md has the cost).
+    #[arg(long)]
+    isolate: bool,
+    /// With --isolate: the longest one call into the FMU may take [s] before its process is
+    /// stopped.
+    #[arg(long, value_name = "S", default_value_t = 60.0)]
+    fmu_timeout: f64,
     /// The variables to record (default: every output); `--record` says the same.
     #[arg(
         long,
@@ -127,10 +142,36 @@ pub struct CosimArgs {
     /// events handled by the master in event mode at the end of the step they occur in
     #[arg(long)]
     event_mode: bool,
+    /// Run each component's FMU in a process of its own: a crash, an abort or a hang (past
+    /// --fmu-timeout) of one ends the run with an error naming the component's FMU, the FMI
+    /// function and the time, and the rows up to the last communication point are still
+    /// written to --out.
+    #[arg(long)]
+    isolate: bool,
+    /// With --isolate: the longest one call into an FMU may take [s] before its process is
+    /// stopped.
+    #[arg(long, value_name = "S", default_value_t = 60.0)]
+    fmu_timeout: f64,
+}
+
+/// The isolation `--isolate` and `--fmu-timeout` ask for (None without --isolate).
+fn isolation(isolate: bool, timeout: f64) -> Result<Option<Isolation>, Box<dyn std::error::Error>> {
+    if !isolate {
+        return Ok(None);
+    }
+    if !(timeout.is_finite() && timeout > 0.0) {
+        return Err(format!("--fmu-timeout {timeout}: expected a number of seconds > 0").into());
+    }
+    Ok(Some(Isolation::this_executable(
+        std::time::Duration::from_secs_f64(timeout),
+    )?))
 }
 
 pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
-    let fmu = Fmu::open(&a.fmu)?;
+    let fmu = match isolation(a.isolate, a.fmu_timeout)? {
+        Some(iso) => Fmu::open_isolated(&a.fmu, iso)?,
+        None => Fmu::open(&a.fmu)?,
+    };
     if a.cross_check {
         let c = CrossCheck::beside(&a.fmu)?;
         a.start_time = a.start_time.or(c.start);
@@ -156,7 +197,9 @@ pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error
         solver_step: a.solver_step,
         solver: match a.solver.as_str() {
             "dopri45" => SolverKind::Dopri45,
-            _ => SolverKind::Rk4,
+            "rosenbrock" => SolverKind::Rosenbrock,
+            "rk4" => SolverKind::Rk4,
+            _ => SolverKind::Auto,
         },
         tolerance: a.tolerance,
         event_tolerance: a.event_tolerance,
@@ -174,7 +217,7 @@ pub fn run_simulate(mut a: SimulateArgs) -> Result<(), Box<dyn std::error::Error
     if let Some(e) = failure {
         if let Some(p) = &a.out {
             write_results(p, &r)?;
-            let last = r.rows.last().map_or(0.0, |x| x[0]);
+            let last = invsim::error::time_text(&r.rows.last().map_or(0.0, |x| x[0]));
             return Err(format!(
                 "{e}\n(the {} rows up to t = {last} s are in {})",
                 r.rows.len(),
@@ -226,13 +269,27 @@ pub fn run_cosim(a: CosimArgs) -> Result<(), Box<dyn std::error::Error>> {
         progress: std::io::stderr().is_terminal(),
         intermediate: a.intermediate,
         event_mode: a.event_mode,
+        isolation: isolation(a.isolate, a.fmu_timeout)?,
     };
-    let (r, log) = cosim(&sys, &o)?;
-    for l in &log {
+    let run = cosim_run(&sys, &o)?;
+    let r = run.results;
+    for l in &run.log {
         eprintln!("cosim: {l}");
     }
     if let Some(p) = &a.out {
         write_results(p, &r)?;
+    }
+    if let Some(e) = run.failure {
+        let last = invsim::error::time_text(&r.rows.last().map_or(0.0, |x| x[0]));
+        return Err(match &a.out {
+            Some(p) => format!(
+                "{e}\n(the {} rows up to t = {last} s are in {})",
+                r.rows.len(),
+                p.display()
+            ),
+            None => e.to_string(),
+        }
+        .into());
     }
     println!(
         "{}: {} components, {} connections, {} rows{}",

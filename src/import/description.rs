@@ -103,6 +103,8 @@ pub struct DefaultExperiment {
     pub start: Option<f64>,
     pub stop: Option<f64>,
     pub step: Option<f64>,
+    /// The relative tolerance the FMU's authors suggest for an error-controlled solver.
+    pub tolerance: Option<f64>,
 }
 
 /// A validated model description.
@@ -112,6 +114,8 @@ pub struct ModelDescription {
     pub model_name: String,
     pub guid: String,
     pub description: String,
+    /// The tool that wrote the FMU (generationTool; empty when not given).
+    pub generation_tool: String,
     /// The Co-Simulation interface, where the FMU offers it.
     pub cs: Option<Capabilities>,
     /// The Model Exchange interface, where the FMU offers it.
@@ -284,6 +288,12 @@ impl ModelDescription {
             }
         }
         Ok(self)
+    }
+
+    /// Whether invsim exported this FMU (its own, whose Model Exchange runs are RK4 on the grid
+    /// its Co-Simulation steps on).
+    pub fn is_invsim(&self) -> bool {
+        self.generation_tool.starts_with("invsim")
     }
 
     /// The Co-Simulation capabilities, or an error for an FMU that offers Model Exchange only.

@@ -21,6 +21,8 @@ struct RawMd {
     guid: String,
     #[serde(rename = "@description", default)]
     description: String,
+    #[serde(rename = "@generationTool", default)]
+    generation_tool: String,
     #[serde(rename = "@numberOfEventIndicators")]
     event_indicators: Option<usize>,
     #[serde(rename = "ModelExchange")]
@@ -214,6 +216,7 @@ pub(super) fn read(xml: &str) -> Result<ModelDescription, ImportError> {
         model_name: raw.model_name,
         guid: raw.guid,
         description: raw.description,
+        generation_tool: raw.generation_tool,
         cs: raw.co_simulation.map(|cs| Capabilities {
             model_identifier: cs.model_identifier,
             variable_step: flag(&cs.variable_step),

@@ -28,6 +28,8 @@ struct Md3 {
     token: String,
     #[serde(rename = "@description", default)]
     description: String,
+    #[serde(rename = "@generationTool", default)]
+    generation_tool: String,
     #[serde(rename = "ModelExchange")]
     model_exchange: Option<Interface3>,
     #[serde(rename = "CoSimulation")]
@@ -386,6 +388,7 @@ pub(super) fn read(xml: &str) -> Result<ModelDescription, ImportError> {
         model_name: md.model_name,
         guid: md.token,
         description: md.description,
+        generation_tool: md.generation_tool,
         cs: md.co_simulation.map(|c| Capabilities {
             model_identifier: c.model_identifier,
             variable_step: flag(&c.variable_step),

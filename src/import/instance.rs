@@ -10,6 +10,9 @@ use super::binding3::Fmi3Binding;
 use super::description::ModelDescription;
 use super::library::{Api, Api3, Callbacks, CsApi, EventInfo, Me3Api, MeApi};
 use super::platform::{platform_binary, platform_binary3};
+pub use super::remote::Isolation;
+use super::remote::RemoteBinding;
+use super::wire::Mode;
 use crate::error::ImportError;
 use crate::fmi_schema::api::Func;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
@@ -33,6 +36,11 @@ pub struct Fmu {
     cs: Result<Arc<CsApi>, String>,
     me: Result<Arc<MeApi>, String>,
     dir: Arc<TempDir>,
+    /// The .fmu it was opened from.
+    source: std::path::PathBuf,
+    /// Where set, every instance runs in a process of its own (remote.rs); the binary is not
+    /// loaded into this one.
+    isolation: Option<Isolation>,
 }
 
 /// Whether an instance in event mode may return early from a step (FMI 3's earlyReturnAllowed).
@@ -223,6 +231,8 @@ impl Fmu {
                 api: None,
                 api3: Some(Arc::new(api3)),
                 dir: Arc::new(dir),
+                source: path.to_path_buf(),
+                isolation: None,
             });
         }
         let lib = platform_binary(&dir.path, &id);
@@ -249,6 +259,100 @@ impl Fmu {
             cs,
             me,
             dir: Arc::new(dir),
+            source: path.to_path_buf(),
+            isolation: None,
+        })
+    }
+
+    /// Open an .fmu whose instances each run in a process of their own (`iso`): unpacked and
+    /// its description read here, its binary loaded only in those processes, so that a crash,
+    /// an abort or a hang in the FMU ends the run with an error instead of taking this process
+    /// down.
+    pub fn open_isolated(path: &Path, iso: Isolation) -> Result<Fmu, ImportError> {
+        let dir = unpack(path, MAX_UNPACKED)?;
+        let xml = std::fs::read_to_string(dir.path.join("modelDescription.xml")).map_err(|_| {
+            ImportError::Archive {
+                path: path.to_path_buf(),
+                message: "no modelDescription.xml at the root of the archive".into(),
+            }
+        })?;
+        let md = ModelDescription::parse(&xml)?;
+        let id = md
+            .cs
+            .as_ref()
+            .map(|c| c.model_identifier.clone())
+            .or(md.me.as_ref().map(|m| m.model_identifier.clone()))
+            .unwrap_or_default();
+        let lib = if md.fmi_version.starts_with("3.") {
+            platform_binary3(&dir.path, &id)
+        } else {
+            platform_binary(&dir.path, &id)
+        };
+        missing_binary(path, &dir.path, &lib)?;
+        let not_here = || "the binary is loaded in the FMU's own process (--isolate)".to_string();
+        Ok(Fmu {
+            md,
+            api: None,
+            api3: None,
+            me3: Err(not_here()),
+            cs: Err(not_here()),
+            me: Err(not_here()),
+            dir: Arc::new(dir),
+            source: path.to_path_buf(),
+            isolation: Some(iso),
+        })
+    }
+
+    /// An instance in the FMU's own process (an FMU opened with [`Fmu::open_isolated`]).
+    fn instantiate_remote(
+        &self,
+        mode: Mode,
+        name: &str,
+        echo: bool,
+    ) -> Result<Instance, ImportError> {
+        let iso = self
+            .isolation
+            .as_ref()
+            .ok_or_else(|| ImportError::Usage("not an isolated FMU".into()))?;
+        match mode {
+            Mode::CoSimulation => {
+                self.md.co_simulation()?;
+            }
+            Mode::ModelExchange if self.md.me.is_none() => {
+                return Err(ImportError::Usage(format!(
+                    "{} does not offer Model Exchange (no ModelExchange element)",
+                    self.md.model_name
+                )));
+            }
+            _ => {}
+        }
+        let api = if self.md.fmi_version.starts_with("3.") {
+            crate::fmi_schema::api::Api::Fmi3
+        } else {
+            crate::fmi_schema::api::Api::Fmi2
+        };
+        let b = RemoteBinding::spawn(
+            iso,
+            &self.source,
+            &self.md.model_name,
+            api,
+            mode,
+            name,
+            echo,
+        )?;
+        LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
+        Ok(Instance {
+            name: name.to_string(),
+            relay: None,
+            b: Box::new(b),
+            _dir: self.dir.clone(),
+            // The component lives in the other process; the binding never reads this pointer.
+            c: std::ptr::dangling_mut::<c_void>(),
+            ctx: LogContext::new(echo),
+            _callbacks: Box::new(no_callbacks()),
+            strings: Vec::new(),
+            saved: std::ptr::null_mut(),
+            experiment: Experiment::default(),
         })
     }
 
@@ -294,6 +398,13 @@ impl Fmu {
         logging_on: bool,
         echo: bool,
     ) -> Result<Instance, ImportError> {
+        if self.isolation.is_some() {
+            let mode = match interface {
+                Interface::CoSimulation => Mode::CoSimulation,
+                Interface::ModelExchange => Mode::ModelExchange,
+            };
+            return self.instantiate_remote(mode, name, echo);
+        }
         let usage = |m: &String| ImportError::Usage(m.clone());
         if let Some(api3) = &self.api3 {
             if interface == Interface::ModelExchange {
@@ -385,6 +496,13 @@ impl Fmu {
     /// outputs, or into its intermediate inputs, at every intermediate point
     /// ([`Instance::relay_outputs`], [`Instance::relay_inputs`]).
     pub fn instantiate_relaying(&self, name: &str) -> Result<Instance, ImportError> {
+        if self.isolation.is_some() {
+            return Err(ImportError::Usage(format!(
+                "{}: intermediate update (--intermediate) calls back into invsim from inside \
+                 the FMU's step, which an isolated FMU cannot (run without --isolate)",
+                self.md.model_name
+            )));
+        }
         match &self.api3 {
             Some(api3) if !self.md.fmi3_intermediate.is_empty() => {
                 self.instantiate3(api3.clone(), name, false, false, true, None)
@@ -462,6 +580,15 @@ impl Fmu {
         early_return: bool,
     ) -> Result<Instance, ImportError> {
         let cs = self.md.co_simulation()?;
+        if self.isolation.is_some() && cs.event_mode {
+            return self.instantiate_remote(
+                Mode::Events {
+                    early: early_return,
+                },
+                name,
+                false,
+            );
+        }
         match &self.api3 {
             Some(api3) if cs.event_mode => {
                 let early = if early_return {
@@ -952,6 +1079,12 @@ impl Instance {
             self.name,
             self.b.api().name(Func::UpdateDiscreteStates)
         )))
+    }
+
+    /// One round of fmi2NewDiscreteStates (fmi3UpdateDiscreteStates): what the FMU says of it.
+    pub(crate) fn new_discrete_states(&mut self) -> Result<EventInfo, ImportError> {
+        let mut info = EventInfo::default();
+        call!(self.new_discrete_states(&mut info)).map(|_| info)
     }
 
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), ImportError> {

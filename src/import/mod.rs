@@ -12,11 +12,14 @@ mod binding3;
 pub mod description;
 mod description2;
 mod description3;
+pub mod host;
 pub mod instance;
 pub mod library;
 mod parse;
 pub mod platform;
+mod remote;
+mod wire;
 mod xml_shared;
 
 pub use description::ModelDescription;
-pub use instance::{Fmu, Instance};
+pub use instance::{Fmu, Instance, Isolation};

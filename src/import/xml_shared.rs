@@ -62,6 +62,8 @@ pub(super) struct RawDefault {
     pub(super) stop: Option<f64>,
     #[serde(rename = "@stepSize")]
     pub(super) step: Option<f64>,
+    #[serde(rename = "@tolerance")]
+    pub(super) tolerance: Option<f64>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -99,5 +101,6 @@ pub(super) fn default_experiment(raw: Option<RawDefault>) -> DefaultExperiment {
         start: raw.as_ref().and_then(|d| d.start),
         stop: raw.as_ref().and_then(|d| d.stop),
         step: raw.as_ref().and_then(|d| d.step),
+        tolerance: raw.as_ref().and_then(|d| d.tolerance),
     }
 }

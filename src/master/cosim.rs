@@ -55,6 +55,8 @@ pub struct CosimOptions {
     /// their events handled by the master in event mode at the communication point where a
     /// step ends (no early return: every component reaches each point).
     pub event_mode: bool,
+    /// Run every component in a process of its own (`--isolate`).
+    pub isolation: Option<crate::import::Isolation>,
 }
 
 /// One action of an exchange.
@@ -106,8 +108,26 @@ fn mode(f: &Fmu, o: &CosimOptions) -> Mode {
 
 /// Run `system`; returns the recorded results and the master's log lines.
 pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>), ImportError> {
+    let run = cosim_run(system, o)?;
+    match run.failure {
+        None => Ok((run.results, run.log)),
+        Some(e) => Err(e),
+    }
+}
+
+/// A system's run: what was recorded, the master's log, and the error that stopped it early
+/// (with the rows up to the last communication point every component completed).
+pub struct CosimRun {
+    pub results: Results,
+    pub log: Vec<String>,
+    pub failure: Option<ImportError>,
+}
+
+/// Run `system`: an error before the first step is an `Err`; one during the stepping ends the
+/// run with its rows so far (`failure`).
+pub fn cosim_run(system: &System, o: &CosimOptions) -> Result<CosimRun, ImportError> {
     let mut log = Vec::new();
-    let fmus = open_components(system)?;
+    let fmus = open_components(system, o)?;
     let plan = plan(system, &fmus, o, &mut log)?;
     let (start, stop, h) = time_span(system, &fmus, o)?;
     let recorded = recorded(system, &fmus, o)?;
@@ -128,86 +148,96 @@ pub fn cosim(system: &System, o: &CosimOptions) -> Result<(Results, Vec<String>)
     names.extend(recorded.iter().map(|r| r.2.clone()));
     let sample = |insts: &mut Vec<Instance>, t: f64| sample(insts, &fmus, &recorded, t);
     let mut rows = vec![sample(&mut insts, start)?];
-    let mut progress = Progress::new(o.progress, start, stop);
-    let mut k: u64 = 0;
-    let mut t = start;
-    while t < stop && (stop - t) > 1e-9 * stop.abs().max(1.0) {
-        let next = (start + (k + 1) as f64 * h).min(stop);
+    let mut stepping = || -> Result<(), ImportError> {
+        let mut progress = Progress::new(o.progress, start, stop);
+        let mut k: u64 = 0;
+        let mut t = start;
+        while t < stop && (stop - t) > 1e-9 * stop.abs().max(1.0) {
+            let next = (start + (k + 1) as f64 * h).min(stop);
+            if k > 0 {
+                exchange(&mut insts, &fmus, &plan, &mut memory, t, Some(next - t))?;
+                // The outputs at t after this point's inputs: the row of t.
+                let last = rows.len() - 1;
+                rows[last] = sample(&mut insts, t)?;
+            } else if plan.links.iter().any(|l| l.derivative) {
+                // The initial exchange set values only; now the derivatives for the first step.
+                exchange(&mut insts, &fmus, &plan, &mut memory, t, Some(next - t))?;
+            }
+            for (_, _, q) in &relays {
+                if let Ok(mut q) = q.lock() {
+                    q.clear();
+                }
+            }
+            let ended = step_components(system, &fmus, o, &mut insts, &mut integrations, t, next)?;
+            if let Some((who, reached)) = ended {
+                // A component that ended takes no more inputs: stop here. Where it completed the
+                // step, every component reached its end, and the row there is kept.
+                let whole = (next - reached).abs() <= 1e-9 * next.abs().max(1.0);
+                if whole {
+                    rows.push(sample(&mut insts, next)?);
+                }
+                let note = format!(
+                    "{who} ended the simulation at t = {reached} s (in the step from {t} s): the \
+                     system's result ends at t = {} s, the last point every component reached",
+                    if whole { next } else { t }
+                );
+                progress.done();
+                log.push(note);
+                return Ok(());
+            }
+            for (from, to, q) in &relays {
+                let left = q.lock().map(|q| q.len()).unwrap_or(0);
+                if left > 0 || insts[*to].relay_out_of_step() {
+                    return Err(ImportError::Usage(format!(
+                        "--intermediate: the relay {} -> {} went out of step in the step from t = \
+                         {t} s ({left} values left over): their intermediate points differ (other \
+                         internal steps); run without --intermediate",
+                        system.components[*from].name, system.components[*to].name
+                    )));
+                }
+            }
+            k += 1;
+            t = next;
+            rows.push(sample(&mut insts, t)?);
+            progress.at(t);
+        }
+        progress.done();
+        // The last point's inputs, so that its row shows the outputs they give.
         if k > 0 {
-            exchange(&mut insts, &fmus, &plan, &mut memory, t, Some(next - t))?;
-            // The outputs at t after this point's inputs: the row of t.
+            exchange(&mut insts, &fmus, &plan, &mut memory, t, None)?;
             let last = rows.len() - 1;
             rows[last] = sample(&mut insts, t)?;
-        } else if plan.links.iter().any(|l| l.derivative) {
-            // The initial exchange set values only; now the derivatives for the first step.
-            exchange(&mut insts, &fmus, &plan, &mut memory, t, Some(next - t))?;
         }
-        for (_, _, q) in &relays {
-            if let Ok(mut q) = q.lock() {
-                q.clear();
+        Ok(())
+    };
+    let outcome = stepping();
+    let results = Results {
+        names,
+        rows,
+        ..Results::default()
+    };
+    match outcome {
+        Ok(()) => {
+            for i in insts.iter_mut() {
+                i.terminate()?;
             }
+            Ok(CosimRun {
+                results,
+                log,
+                failure: None,
+            })
         }
-        let ended = step_components(system, &fmus, o, &mut insts, &mut integrations, t, next)?;
-        if let Some((who, reached)) = ended {
-            // A component that ended takes no more inputs: stop here. Where it completed the
-            // step, every component reached its end, and the row there is kept.
-            let whole = (next - reached).abs() <= 1e-9 * next.abs().max(1.0);
-            if whole {
-                rows.push(sample(&mut insts, next)?);
+        Err(e) => {
+            for i in insts.iter_mut() {
+                let _ = i.terminate();
             }
-            let note = format!(
-                "{who} ended the simulation at t = {reached} s (in the step from {t} s): the \
-                 system's result ends at t = {} s, the last point every component reached",
-                if whole { next } else { t }
-            );
-            progress.done();
-            log.push(note);
-            return finish(&mut insts, names, rows, log);
+            Ok(CosimRun {
+                results,
+                log,
+                failure: Some(e),
+            })
         }
-        for (from, to, q) in &relays {
-            let left = q.lock().map(|q| q.len()).unwrap_or(0);
-            if left > 0 || insts[*to].relay_out_of_step() {
-                return Err(ImportError::Usage(format!(
-                    "--intermediate: the relay {} -> {} went out of step in the step from t = \
-                     {t} s ({left} values left over): their intermediate points differ (other \
-                     internal steps); run without --intermediate",
-                    system.components[*from].name, system.components[*to].name
-                )));
-            }
-        }
-        k += 1;
-        t = next;
-        rows.push(sample(&mut insts, t)?);
-        progress.at(t);
     }
-    progress.done();
-    // The last point's inputs, so that its row shows the outputs they give.
-    if k > 0 {
-        exchange(&mut insts, &fmus, &plan, &mut memory, t, None)?;
-        let last = rows.len() - 1;
-        rows[last] = sample(&mut insts, t)?;
-    }
-    finish(&mut insts, names, rows, log)
-}
-
-/// Every instance terminated, and the result.
-fn finish(
-    insts: &mut [Instance],
-    names: Vec<String>,
-    rows: Vec<Vec<f64>>,
-    log: Vec<String>,
-) -> Result<(Results, Vec<String>), ImportError> {
-    for i in insts.iter_mut() {
-        i.terminate()?;
-    }
-    Ok((
-        Results {
-            names,
-            rows,
-            ..Results::default()
-        },
-        log,
-    ))
 }
 
 /// The recorded variables' values at `t`, after the time.
@@ -229,15 +259,19 @@ fn sample(
     Ok(row)
 }
 
-/// Each component's FMU opened, in the interface the system asks of it (one run as Model
+/// Each component's FMU opened (in a process of its own with `--isolate`), in the interface the
+/// system asks of it (one run as Model
 /// Exchange has its Co-Simulation capabilities set aside).
-fn open_components(system: &System) -> Result<Vec<Fmu>, ImportError> {
+fn open_components(system: &System, o: &CosimOptions) -> Result<Vec<Fmu>, ImportError> {
     let mut fmus: Vec<Fmu> = system
         .components
         .iter()
         .map(|c| {
-            Fmu::open(&c.source)
-                .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))
+            match &o.isolation {
+                Some(iso) => Fmu::open_isolated(&c.source, iso.clone()),
+                None => Fmu::open(&c.source),
+            }
+            .map_err(|e| ImportError::Usage(format!("component '{}': {e}", c.name)))
         })
         .collect::<Result<_, _>>()?;
     for (c, f) in system.components.iter().zip(fmus.iter_mut()) {

@@ -1,6 +1,6 @@
 //! Model Exchange with events, as the FMI 2.0 standard's simulation algorithm describes it: the
-//! FMU's derivatives integrated by fixed-step RK4 or by an error-controlled Dormand-Prince 5(4)
-//! pair; after every solver step the event indicators are compared with the step's start and a
+//! FMU's derivatives integrated by fixed-step RK4, by an error-controlled Dormand-Prince 5(4)
+//! pair or by the stiff Rosenbrock method of rosenbrock.rs; after every solver step the event indicators are compared with the step's start and a
 //! sign change (a state event) is located by regula falsi (Illinois) on the indicators, to a time
 //! tolerance; time events (nextEventTime), step events (fmi2CompletedIntegratorStep) and event
 //! iteration (newDiscreteStatesNeeded, bounded) are handled; terminateSimulation ends the run
@@ -19,6 +19,9 @@ pub enum Solver {
     /// Dormand-Prince 5(4) with step-size control: relative and absolute tolerance, and the
     /// largest step \[s\].
     Dopri45 { rtol: f64, atol: f64, max_step: f64 },
+    /// Rodas3 (rosenbrock.rs), L-stable, for stiff models, with step-size control: relative and
+    /// absolute tolerance, and the largest step \[s\].
+    Rosenbrock { rtol: f64, atol: f64, max_step: f64 },
 }
 
 /// Event iteration stops with an error after this many rounds of fmi2NewDiscreteStates.
@@ -159,8 +162,54 @@ impl Ode<'_> {
                 let k1 = self.f(t0, x0)?;
                 Ok(self.dopri(t0, x0, dt, &k1)?.0)
             }
+            Solver::Rosenbrock { .. } => {
+                let lin = self.linearise(t0, x0)?;
+                self.rosenbrock(t0, x0, dt, &lin)?
+                    .map(|(y, _)| y)
+                    .ok_or_else(|| singular(&self.inst.name, t0, dt))
+            }
         }
     }
+
+    /// The right-hand side linearised at (t, x), for the Rosenbrock solver.
+    fn linearise(
+        &mut self,
+        t: f64,
+        x: &[f64],
+    ) -> Result<super::rosenbrock::Linearised, ImportError> {
+        let f0 = self.f(t, x)?;
+        super::rosenbrock::linearise(&mut |tau, xs: &[f64]| self.f(tau, xs), t, x, f0)
+    }
+
+    /// One Rosenbrock step (None where its matrix is singular).
+    fn rosenbrock(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        h: f64,
+        lin: &super::rosenbrock::Linearised,
+    ) -> Result<Option<super::rosenbrock::Stepped>, ImportError> {
+        super::rosenbrock::step(&mut |tau, xs: &[f64]| self.f(tau, xs), t, x, h, lin)
+    }
+}
+
+/// The Rosenbrock step whose matrix stays singular however short the step.
+fn singular(name: &str, t: f64, h: f64) -> ImportError {
+    ImportError::Usage(format!(
+        "{name}: at t = {t} s the Rosenbrock step's matrix I/(h gamma) - J is singular (h = \
+         {h:e} s): the Jacobian of the derivatives is not finite there"
+    ))
+}
+
+/// The weighted RMS norm of an error estimate `e` of a step from `x` to `y`.
+fn error_norm(e: &[f64], x: &[f64], y: &[f64], rtol: f64, atol: f64) -> f64 {
+    (e.iter()
+        .zip(x)
+        .zip(y)
+        .map(|((e, a), b)| (e / (atol + rtol * a.abs().max(b.abs()))).powi(2))
+        .sum::<f64>()
+        / (x.len().max(1) as f64))
+        .sqrt()
 }
 
 /// Whether any indicator is on another side of zero than in `z0` (FMI: z > 0 against z <= 0).
@@ -296,7 +345,9 @@ impl Integrator {
             event_tolerance,
             grid_start: start,
             h_try: match solver {
-                Solver::Dopri45 { max_step, .. } => max_step.min(1e-3 * (stop - start).max(1e-6)),
+                Solver::Dopri45 { max_step, .. } | Solver::Rosenbrock { max_step, .. } => {
+                    max_step.min(1e-3 * (stop - start).max(1e-6))
+                }
                 Solver::Rk4 { step } => step,
             },
             events: 0,
@@ -433,14 +484,7 @@ impl Integrator {
                         hh = target - t;
                     }
                     let (y, e) = ode.dopri(t, x, hh, &k1)?;
-                    let err = (e
-                        .iter()
-                        .zip(x)
-                        .zip(&y)
-                        .map(|((e, a), b)| (e / (atol + rtol * a.abs().max(b.abs()))).powi(2))
-                        .sum::<f64>()
-                        / (x.len().max(1) as f64))
-                        .sqrt();
+                    let err = error_norm(&e, x, &y, rtol, atol);
                     let factor = if err == 0.0 {
                         5.0
                     } else {
@@ -468,7 +512,63 @@ impl Integrator {
                     }
                 }
             }
+            Solver::Rosenbrock {
+                rtol,
+                atol,
+                max_step,
+            } => self.rosenbrock_step(ode, target, rtol, atol, max_step),
         }
+    }
+
+    /// One accepted Rosenbrock step towards `target`: the Jacobian once at the step's start,
+    /// then the step shortened until its error estimate meets the tolerance.
+    fn rosenbrock_step(
+        &mut self,
+        ode: &mut Ode,
+        target: f64,
+        rtol: f64,
+        atol: f64,
+        max_step: f64,
+    ) -> Result<(f64, Vec<f64>), ImportError> {
+        let (t, x) = (self.t, self.x.clone());
+        let lin = ode.linearise(t, &x)?;
+        for _ in 0..100 {
+            let mut hh = self.h_try.min(max_step).min(target - t);
+            if target - t - hh <= 1e-12 * target.abs().max(1.0) {
+                hh = target - t;
+            }
+            let Some((y, e)) = ode.rosenbrock(t, &x, hh, &lin)? else {
+                self.h_try = hh * 0.25;
+                continue;
+            };
+            let err = error_norm(&e, &x, &y, rtol, atol);
+            let exponent = -1.0 / super::rosenbrock::ERROR_ORDER;
+            let factor = if err == 0.0 {
+                6.0
+            } else {
+                (0.9 * err.powf(exponent)).clamp(0.2, 6.0)
+            };
+            if err <= 1.0 && y.iter().all(|v| v.is_finite()) {
+                // Do not grow the step from a shortened last step before a target.
+                self.h_try = (hh * factor).max(self.h_try.min(hh));
+                let t1 = if hh == target - t { target } else { t + hh };
+                return Ok((t1, y));
+            }
+            self.h_try = hh
+                * if err.is_finite() {
+                    factor.min(0.9)
+                } else {
+                    0.25
+                };
+            if self.h_try < 1e-14 * t.abs().max(1.0) {
+                break;
+            }
+        }
+        Err(ImportError::Usage(format!(
+            "{}: at t = {t} s the Rosenbrock step fell to {:e} s without meeting the tolerance \
+             (relative {rtol}, absolute {atol}): the derivatives are not smooth there",
+            self.name, self.h_try
+        )))
     }
 }
 
@@ -491,16 +591,30 @@ pub(crate) fn default_rk4_step(h: f64) -> f64 {
 }
 
 impl<'a> MeSettings<'a> {
-    /// The settings of a Model Exchange component of a co-simulation system: the default RK4
-    /// step for the communication step `h`, states located to 1e-10 s, nothing recorded.
+    /// The settings of a Model Exchange component of a co-simulation system: invsim's own FMUs
+    /// by RK4 at the default step for the communication step `h`, others by Rosenbrock at their
+    /// DefaultExperiment's tolerance (else 1e-6); states located to 1e-10 s, nothing recorded.
     pub(crate) fn for_component(md: &ModelDescription, start: f64, stop: f64, h: f64) -> Self {
         let states = md.states();
+        let rtol = md
+            .default
+            .tolerance
+            .filter(|r| r.is_finite() && *r > 0.0)
+            .unwrap_or(1e-6);
         MeSettings {
             start,
             stop,
             h,
-            solver: Solver::Rk4 {
-                step: default_rk4_step(h),
+            solver: if md.is_invsim() {
+                Solver::Rk4 {
+                    step: default_rk4_step(h),
+                }
+            } else {
+                Solver::Rosenbrock {
+                    rtol,
+                    atol: rtol * 1e-3,
+                    max_step: h,
+                }
             },
             event_tolerance: 1e-10,
             recorded: &[],

@@ -9,5 +9,6 @@ pub mod graph;
 pub mod me_run;
 pub mod progress;
 pub mod record;
+mod rosenbrock;
 pub mod simulate;
 pub mod system;

@@ -50,13 +50,30 @@ pub struct Options {
 /// The Model Exchange solver to use.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum SolverKind {
+    /// RK4 for the FMUs invsim exported (on the grid their Co-Simulation steps on, so that both
+    /// interfaces give the same numbers), Rosenbrock for every other FMU.
+    #[default]
+    Auto,
     /// Fixed-step classical Runge-Kutta (4th order): exact for the polynomial motions of most
     /// test models, and the same steps as the crate's own simulation.
-    #[default]
     Rk4,
     /// Dormand-Prince 5(4), error-controlled: for models whose accuracy should follow a
     /// tolerance rather than a chosen step.
     Dopri45,
+    /// Rodas3, a stiff (L-stable) Rosenbrock method of order 3, error-controlled: stiff and
+    /// switching models as well as smooth ones, at the tolerance asked.
+    Rosenbrock,
+}
+
+impl SolverKind {
+    /// The solver that runs `md` (Auto resolved).
+    pub fn for_fmu(self, md: &ModelDescription) -> SolverKind {
+        match self {
+            SolverKind::Auto if md.is_invsim() => SolverKind::Rk4,
+            SolverKind::Auto => SolverKind::Rosenbrock,
+            k => k,
+        }
+    }
 }
 
 /// A typed start value: a [`Value`](super::coupling::Value) of the variable's type.
@@ -541,8 +558,10 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<(Results, Outcome)
             )))
         }
     };
-    let solver = match o.solver {
-        SolverKind::Rk4 => {
+    // The tolerance asked, else the FMU's DefaultExperiment's, else 1e-6.
+    let rtol = o.tolerance.or(md.default.tolerance).unwrap_or(1e-6);
+    let solver = match o.solver.for_fmu(md) {
+        SolverKind::Auto | SolverKind::Rk4 => {
             let step = match o.solver_step {
                 Some(s) => h / (h / positive("--solver-step", s)?).round().max(1.0),
                 None => super::me_run::default_rk4_step(h),
@@ -550,8 +569,16 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<(Results, Outcome)
             Solver::Rk4 { step }
         }
         SolverKind::Dopri45 => {
-            let rtol = positive("--tolerance", o.tolerance.unwrap_or(1e-6))?;
+            let rtol = positive("--tolerance", rtol)?;
             Solver::Dopri45 {
+                rtol,
+                atol: rtol * 1e-3,
+                max_step: positive("--solver-step", o.solver_step.unwrap_or(h))?,
+            }
+        }
+        SolverKind::Rosenbrock => {
+            let rtol = positive("--tolerance", rtol)?;
+            Solver::Rosenbrock {
                 rtol,
                 atol: rtol * 1e-3,
                 max_step: positive("--solver-step", o.solver_step.unwrap_or(h))?,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Build the C test FMUs with gcc against the FMI headers in tests/c_fmu/fmi2 and fmi3 (the
-# Modelica Association's, BSD, with their licence): Oscillator.fmu, Tank.fmu and Recharge.fmu
+# Modelica Association's, BSD, with their licence): Oscillator.fmu, Tank.fmu, Recharge.fmu and Stiff.fmu
 # (FMI 2.0, from <model>.c and <model>.xml) and Types3.fmu (FMI 3.0, from types3.c and
 # types3.xml); prints each path. Needs nothing but gcc and Python 3 (for the zip).
 # Usage: tests/c_fmu/build.sh OUT_DIR
@@ -14,7 +14,7 @@ fmi3_platform="$(uname -m)-linux"
 # TankStateless and TankFlagged: tank.c without its FMU-state and derivative functions
 # (-DTANK_STATELESS); the first declares no such capability, the second still declares
 # canGetAndSetFMUstate="true" (a description and binary that disagree).
-for model in Oscillator Tank Recharge Types3 TankStateless TankFlagged; do
+for model in Oscillator Tank Recharge Types3 TankStateless TankFlagged Stiff; do
     src="$(echo "$model" | tr '[:upper:]' '[:lower:]')"
     defines=()
     if [ "$model" = Types3 ]; then
