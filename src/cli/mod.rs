@@ -49,7 +49,7 @@ enum Command {
 /// The arguments invsim gives the process an isolated FMU runs in.
 #[derive(clap::Args, Debug)]
 struct FmuHostArgs {
-    /// The FMU.
+    /// The folder the importer unpacked the FMU into.
     fmu: std::path::PathBuf,
     /// How to instantiate it (the importer's words).
     #[arg(long)]

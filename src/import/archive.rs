@@ -15,6 +15,8 @@ pub const MAX_UNPACKED: u64 = 1 << 30;
 #[derive(Debug)]
 pub struct TempDir {
     pub path: PathBuf,
+    /// Removed at drop (false for a folder another process unpacked and removes).
+    owned: bool,
 }
 
 static COUNTER: AtomicU64 = AtomicU64::new(0);
@@ -28,13 +30,24 @@ impl TempDir {
         let path =
             std::env::temp_dir().join(format!("{prefix}-{}-{n}-{nanos}", std::process::id()));
         fs::create_dir_all(&path)?;
-        Ok(TempDir { path })
+        Ok(TempDir { path, owned: true })
+    }
+
+    /// A folder unpacked by another process (an isolated FMU's, by the importer that started
+    /// it), left in place at drop.
+    pub fn borrowed(path: &Path) -> Self {
+        TempDir {
+            path: path.to_path_buf(),
+            owned: false,
+        }
     }
 }
 
 impl Drop for TempDir {
     fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.path);
+        if self.owned {
+            let _ = fs::remove_dir_all(&self.path);
+        }
     }
 }
 

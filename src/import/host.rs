@@ -1,5 +1,6 @@
-//! The process an isolated FMU runs in (`invsim fmu-host`, started by remote.rs): it opens the
-//! FMU, makes one instance, says it is ready, then answers each request from stdin with one
+//! The process an isolated FMU runs in (`invsim fmu-host`, started by remote.rs): it loads the
+//! FMU the importer unpacked (so that nothing is left behind when this process is killed),
+//! makes one instance, says it is ready, then answers each request from stdin with one
 //! call into the instance and a reply on stdout, until stdin ends. A crash, an abort or a hang
 //! of the FMU ends this process only; the importer on the other end of the pipe reports it.
 
@@ -9,16 +10,16 @@ use crate::error::ImportError;
 use std::io::{BufReader, Write};
 use std::path::Path;
 
-/// Serve the FMU at `path` (instantiated as `mode`, the words the importer passes; named
-/// `name`; `echo`: its log messages to stderr as they come) over stdin and stdout; the
-/// process's exit code.
+/// Serve the FMU unpacked in the folder `path` (instantiated as `mode`, the words the importer
+/// passes; named `name`; `echo`: its log messages to stderr as they come) over stdin and
+/// stdout; the process's exit code.
 pub fn serve(path: &Path, mode: &str, name: &str, echo: bool) -> i32 {
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let mode: Result<Mode, ImportError> = serde_json::from_str(mode)
         .map_err(|e| ImportError::Usage(format!("fmu-host --mode {mode}: {e}")));
     let opened = mode
-        .and_then(|mode| Ok((mode, Fmu::open(path)?)))
+        .and_then(|mode| Ok((mode, Fmu::open_unpacked(path)?)))
         .and_then(|(mode, fmu)| {
             let inst = match mode {
                 Mode::CoSimulation => {

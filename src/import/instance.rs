@@ -36,8 +36,6 @@ pub struct Fmu {
     cs: Result<Arc<CsApi>, String>,
     me: Result<Arc<MeApi>, String>,
     dir: Arc<TempDir>,
-    /// The .fmu it was opened from.
-    source: std::path::PathBuf,
     /// Where set, every instance runs in a process of its own (remote.rs); the binary is not
     /// loaded into this one.
     isolation: Option<Isolation>,
@@ -192,7 +190,18 @@ impl Fmu {
 
     /// [`Fmu::open`] with a limit on the unpacked size \[bytes\].
     pub fn open_with_limit(path: &Path, limit: u64) -> Result<Fmu, ImportError> {
-        let dir = unpack(path, limit)?;
+        Self::load(path, unpack(path, limit)?)
+    }
+
+    /// An FMU another process unpacked into `dir` (an isolated FMU's process: the importer that
+    /// started it unpacked the .fmu and removes the folder).
+    pub fn open_unpacked(dir: &Path) -> Result<Fmu, ImportError> {
+        Self::load(dir, TempDir::borrowed(dir))
+    }
+
+    /// The FMU unpacked in `dir` (from `path`, for messages): its description read, its binary
+    /// loaded.
+    fn load(path: &Path, dir: TempDir) -> Result<Fmu, ImportError> {
         let md_path = dir.path.join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path).map_err(|_| ImportError::Archive {
             path: path.to_path_buf(),
@@ -231,7 +240,6 @@ impl Fmu {
                 api: None,
                 api3: Some(Arc::new(api3)),
                 dir: Arc::new(dir),
-                source: path.to_path_buf(),
                 isolation: None,
             });
         }
@@ -259,7 +267,6 @@ impl Fmu {
             cs,
             me,
             dir: Arc::new(dir),
-            source: path.to_path_buf(),
             isolation: None,
         })
     }
@@ -298,7 +305,6 @@ impl Fmu {
             cs: Err(not_here()),
             me: Err(not_here()),
             dir: Arc::new(dir),
-            source: path.to_path_buf(),
             isolation: Some(iso),
         })
     }
@@ -333,7 +339,7 @@ impl Fmu {
         };
         let b = RemoteBinding::spawn(
             iso,
-            &self.source,
+            &self.dir.path,
             &self.md.model_name,
             api,
             mode,

@@ -37,6 +37,9 @@ impl Isolation {
     }
 }
 
+/// How many times a call looks for its reply before it waits on the channel.
+const SPIN: usize = 20_000;
+
 /// The child and its pipes.
 struct Link {
     child: Child,
@@ -61,7 +64,7 @@ pub(super) struct RemoteBinding {
 }
 
 impl RemoteBinding {
-    /// Start the child for the FMU at `fmu` and wait for its instance.
+    /// Start the child for the FMU unpacked in `fmu` and wait for its instance.
     pub(super) fn spawn(
         iso: &Isolation,
         fmu: &Path,
@@ -191,6 +194,15 @@ impl RemoteBinding {
                 None => false,
             };
             if sent {
+                // A reply usually comes within tens of microseconds: look for it a while
+                // before sleeping on the channel (a thread's wake-up costs about as much).
+                for _ in 0..SPIN {
+                    match link.replies.try_recv() {
+                        Ok(reply) => return reply.answer.map_err(ImportError::Remote),
+                        Err(std::sync::mpsc::TryRecvError::Empty) => std::hint::spin_loop(),
+                        Err(std::sync::mpsc::TryRecvError::Disconnected) => break,
+                    }
+                }
                 match link.replies.recv_timeout(self.timeout) {
                     Ok(reply) => return reply.answer.map_err(ImportError::Remote),
                     Err(RecvTimeoutError::Timeout) => {

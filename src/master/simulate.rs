@@ -31,13 +31,14 @@ pub struct Options {
     /// Exchange).
     pub interface: Option<Interface>,
     /// Model Exchange: the RK4 step \[s\] (default: the largest step of at most 1 ms that
-    /// divides the communication step); for Dormand-Prince, the largest step (default: the
-    /// communication step).
+    /// divides the communication step); for Rosenbrock and Dormand-Prince, the largest step
+    /// (default: the communication step).
     pub solver_step: Option<f64>,
-    /// Model Exchange: the solver (default RK4).
+    /// Model Exchange: the solver (default Auto: RK4 for invsim's own FMUs, Rosenbrock for
+    /// others).
     pub solver: SolverKind,
-    /// Relative tolerance: Dormand-Prince's (default 1e-6), and passed to a Co-Simulation FMU's
-    /// fmi2SetupExperiment where given.
+    /// Relative tolerance of Rosenbrock and Dormand-Prince (default: the FMU's DefaultExperiment
+    /// tolerance, else 1e-6), and passed to the FMU's fmi2SetupExperiment where given.
     pub tolerance: Option<f64>,
     /// Model Exchange: the width in time to which a state event is located \[s\] (default
     /// 1e-10 s).
