@@ -132,7 +132,7 @@ fn state_and_time_events_at_the_analytic_times() {
     let fmu = build(&dir, None);
     let exact = recharges(1.0, 2.0, 2.5, 0.3, 5.0);
     assert_eq!(exact.len(), 6, "{exact:?}");
-    for solver in [SolverKind::Rk4, SolverKind::Dopri45] {
+    for solver in [SolverKind::Rk4, SolverKind::Dopri45, SolverKind::Rosenbrock] {
         let (r, outcome) = run(
             &fmu,
             Options {
@@ -182,6 +182,10 @@ fn state_and_time_events_at_the_analytic_times() {
                 } else {
                     x_exact(t, &exact)
                 }
+            } else if after && exact.iter().any(|e| (e - t).abs() < 1e-8) {
+                // The row after a recharge: x back at 1 (whichever side of the analytic time
+                // the located crossing fell, within 1e-8 s).
+                1.0
             } else {
                 x_exact(t, &exact)
             };
@@ -200,23 +204,36 @@ fn a_state_event_is_located_to_the_tolerance_asked_for() {
     let dir = scratch_dir::Scratch::new("events", "tolerance");
     let fmu = build(&dir, None);
     let exact = recharges(1.0, 2.0, 2.5, 0.3, 5.0);
-    for tol in [1e-3, 1e-6, 1e-12] {
-        let (r, _) = run(
-            &fmu,
-            Options {
-                event_tolerance: Some(tol),
-                ..Options::default()
-            },
-        );
-        let ev: Vec<f64> = event_times(&r).into_iter().filter(|t| *t != 2.5).collect();
-        assert_eq!(ev.len(), exact.len());
-        for (a, b) in ev.iter().zip(&exact) {
-            // On the far side of the crossing, at most the tolerance after it (the 1e-11 s is
-            // RK4's own error in the crossing time at the 1 ms step).
-            assert!(
-                *a >= b - 1e-11 && *a <= b + tol + 1e-11,
-                "tolerance {tol}: event at {a} s, analytic {b} s"
+    // The solver's own error in the crossing time: RK4's at the 1 ms step, 1e-11 s; the
+    // default (Rosenbrock) at a relative tolerance of 1e-10, 1e-9 s. (At its default 1e-6 the
+    // sixth recharge is 7.6e-8 s early: the state's error, which location cannot undo.)
+    for (solver, own, rtol) in [
+        (SolverKind::Rk4, 1e-11, None),
+        (SolverKind::default(), 1e-9, Some(1e-10)),
+    ] {
+        for tol in [1e-3, 1e-6, 1e-12] {
+            let (r, _) = run(
+                &fmu,
+                Options {
+                    event_tolerance: Some(tol),
+                    solver,
+                    tolerance: rtol,
+                    ..Options::default()
+                },
             );
+            let ev: Vec<f64> = event_times(&r).into_iter().filter(|t| *t != 2.5).collect();
+            assert_eq!(ev.len(), exact.len());
+            // On the far side of the crossing, at most the tolerance after it; each recharge
+            // starts the next decay, so a late one delays those after it. RK4's 1 ms steps
+            // bracket each crossing far inside the tolerance; Rosenbrock's longer steps give
+            // the located point up to the tolerance, which adds up over the events before.
+            let late = if solver == SolverKind::Rk4 { 1.0 } else { 6.0 };
+            for (a, b) in ev.iter().zip(&exact) {
+                assert!(
+                    *a >= b - own && *a <= b + late * tol + own,
+                    "{solver:?}, tolerance {tol}: event at {a} s, analytic {b} s"
+                );
+            }
         }
     }
 }
@@ -230,6 +247,7 @@ fn terminate_simulation_ends_the_run_with_its_result() {
         &fmu,
         Options {
             start_values: vec![("stop_after".into(), "2".into())],
+            solver: SolverKind::Rk4,
             ..Options::default()
         },
     );
@@ -255,6 +273,7 @@ fn events_that_never_settle_fail_clearly_and_keep_the_rows_before() {
         &fmu,
         Options {
             start_values: vec![("never_settle".into(), "1".into())],
+            solver: SolverKind::Rk4,
             ..Options::default()
         },
     );
@@ -359,7 +378,7 @@ fn the_cli_writes_the_rows_before_a_failure_and_says_where_they_are() {
 fn an_fmu_that_breaks_down_mid_run_is_named_and_its_rows_kept() {
     let dir = scratch_dir::Scratch::new("events", "fatal");
     let fmu = build(&dir, None);
-    for solver in [SolverKind::Rk4, SolverKind::Dopri45] {
+    for solver in [SolverKind::Rk4, SolverKind::Dopri45, SolverKind::Rosenbrock] {
         let (r, outcome) = run(
             &fmu,
             Options {
