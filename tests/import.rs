@@ -498,5 +498,21 @@ fn a_broken_fmi2_description_is_refused_by_name() {
     assert!(
         e.contains("CoSimulation modelIdentifier=\"../M\" is not a plain file name"),
         "{e}"
+    ); // The tolerance an error-controlled solver starts from, and the tool that wrote the FMU.
+    let with = md("", "")
+        .replace(
+            "<ModelVariables>",
+            r#"<DefaultExperiment stopTime="2" tolerance="1e-5"/><ModelVariables>"#,
+        )
+        .replace(
+            r#"guid="{1}""#,
+            r#"guid="{1}" generationTool="Dymola 2024x""#,
+        );
+    let d = ModelDescription::parse(&with).unwrap();
+    assert_eq!(
+        (d.default.stop, d.default.tolerance),
+        (Some(2.0), Some(1e-5))
     );
+    assert_eq!(d.generation_tool, "Dymola 2024x");
+    assert!(!d.is_invsim());
 }

@@ -77,8 +77,8 @@ def test_model_exchange_by_invsim_s_rk4_matches_the_fmus_own_and_fmpy_s_cvode(os
     # the step lengths: invsim's substeps are grid differences), and fmpy's CVode agrees.
     cs, me = tmp_path / "cs.csv", tmp_path / "me.csv"
     run_cli("simulate", oscillator, "--set", "u=0.3", "--out", str(cs))
-    run_cli("simulate", oscillator, "--interface", "model-exchange", "--solver-step", "0.005",
-            "--set", "u=0.3", "--out", str(me))
+    run_cli("simulate", oscillator, "--interface", "model-exchange", "--solver", "rk4",
+            "--solver-step", "0.005", "--set", "u=0.3", "--out", str(me))
     a, b = read_csv(cs), read_csv(me)
     np.testing.assert_array_equal(a["time"], b["time"])
     for n in ["x", "v"]:
