@@ -212,6 +212,20 @@ fn error_norm(e: &[f64], x: &[f64], y: &[f64], rtol: f64, atol: f64) -> f64 {
         .sqrt()
 }
 
+/// The step-size control of an error-controlled method.
+struct Control {
+    rtol: f64,
+    atol: f64,
+    max_step: f64,
+    /// 1 / (the error estimate's order + 1).
+    exponent: f64,
+    /// The most a step may grow after an accepted one.
+    grow: f64,
+    /// Its name, and what a step that cannot meet the tolerance says of the model.
+    method: &'static str,
+    hint: &'static str,
+}
+
 /// Whether any indicator is on another side of zero than in `z0` (FMI: z > 0 against z <= 0).
 fn crossed(z0: &[f64], z: &[f64]) -> Option<usize> {
     z0.iter().zip(z).position(|(a, b)| (*a > 0.0) != (*b > 0.0))
@@ -475,42 +489,20 @@ impl Integrator {
                 atol,
                 max_step,
             } => {
-                let k1 = ode.f(t, x)?;
-                let mut tries = 0;
-                loop {
-                    tries += 1;
-                    let mut hh = self.h_try.min(max_step).min(target - t);
-                    if target - t - hh <= 1e-12 * target.abs().max(1.0) {
-                        hh = target - t;
-                    }
-                    let (y, e) = ode.dopri(t, x, hh, &k1)?;
-                    let err = error_norm(&e, x, &y, rtol, atol);
-                    let factor = if err == 0.0 {
-                        5.0
-                    } else {
-                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-                    };
-                    if err <= 1.0 && y.iter().all(|v| v.is_finite()) {
-                        // Do not grow the step from a shortened last step before a target.
-                        self.h_try = (hh * factor).max(self.h_try.min(hh));
-                        let t1 = if hh == target - t { target } else { t + hh };
-                        return Ok((t1, y));
-                    }
-                    self.h_try = hh
-                        * if err.is_finite() {
-                            factor.min(0.9)
-                        } else {
-                            0.25
-                        };
-                    if self.h_try < 1e-14 * t.abs().max(1.0) || tries > 100 {
-                        return Err(ImportError::Usage(format!(
-                            "{}: at t = {t} s the Dormand-Prince step fell to {:e} s without \
-                             meeting the tolerance (relative {rtol}, absolute {atol}): the \
-                             model is too stiff for this solver",
-                            self.name, self.h_try
-                        )));
-                    }
-                }
+                let (t, x) = (self.t, self.x.clone());
+                let k1 = ode.f(t, &x)?;
+                let control = Control {
+                    rtol,
+                    atol,
+                    max_step,
+                    exponent: 0.2,
+                    grow: 5.0,
+                    method: "Dormand-Prince",
+                    hint: "the model is too stiff for this solver (try --solver rosenbrock)",
+                };
+                self.controlled(target, &control, &mut |h| {
+                    ode.dopri(t, &x, h, &k1).map(Some)
+                })
             }
             Solver::Rosenbrock {
                 rtol,
@@ -532,21 +524,43 @@ impl Integrator {
     ) -> Result<(f64, Vec<f64>), ImportError> {
         let (t, x) = (self.t, self.x.clone());
         let lin = ode.linearise(t, &x)?;
+        let control = Control {
+            rtol,
+            atol,
+            max_step,
+            exponent: 1.0 / super::rosenbrock::ERROR_ORDER,
+            grow: 6.0,
+            method: "Rosenbrock",
+            hint: "the derivatives are not smooth there",
+        };
+        self.controlled(target, &control, &mut |h| ode.rosenbrock(t, &x, h, &lin))
+    }
+
+    /// One accepted step of an error-controlled method towards `target` (not past it):
+    /// `attempt(h)` gives the step of length h from `self.t` and its error estimate (None
+    /// where it cannot be taken); h shrinks until the estimate meets the tolerance, and the
+    /// next step starts from what the last one's error allows.
+    fn controlled(
+        &mut self,
+        target: f64,
+        c: &Control,
+        attempt: &mut dyn FnMut(f64) -> Result<Option<super::rosenbrock::Stepped>, ImportError>,
+    ) -> Result<(f64, Vec<f64>), ImportError> {
+        let (t, x) = (self.t, self.x.clone());
         for _ in 0..100 {
-            let mut hh = self.h_try.min(max_step).min(target - t);
+            let mut hh = self.h_try.min(c.max_step).min(target - t);
             if target - t - hh <= 1e-12 * target.abs().max(1.0) {
                 hh = target - t;
             }
-            let Some((y, e)) = ode.rosenbrock(t, &x, hh, &lin)? else {
+            let Some((y, e)) = attempt(hh)? else {
                 self.h_try = hh * 0.25;
                 continue;
             };
-            let err = error_norm(&e, &x, &y, rtol, atol);
-            let exponent = -1.0 / super::rosenbrock::ERROR_ORDER;
+            let err = error_norm(&e, &x, &y, c.rtol, c.atol);
             let factor = if err == 0.0 {
-                6.0
+                c.grow
             } else {
-                (0.9 * err.powf(exponent)).clamp(0.2, 6.0)
+                (0.9 * err.powf(-c.exponent)).clamp(0.2, c.grow)
             };
             if err <= 1.0 && y.iter().all(|v| v.is_finite()) {
                 // Do not grow the step from a shortened last step before a target.
@@ -565,9 +579,9 @@ impl Integrator {
             }
         }
         Err(ImportError::Usage(format!(
-            "{}: at t = {t} s the Rosenbrock step fell to {:e} s without meeting the tolerance \
-             (relative {rtol}, absolute {atol}): the derivatives are not smooth there",
-            self.name, self.h_try
+            "{}: at t = {t} s the {} step fell to {:e} s without meeting the tolerance \
+             (relative {}, absolute {}): {}",
+            self.name, c.method, self.h_try, c.rtol, c.atol, c.hint
         )))
     }
 }
