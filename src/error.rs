@@ -106,6 +106,41 @@ pub enum ModelError {
     Plant(String),
 }
 
+/// What was seen of a closed loop that diverged, the actuator or state named.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum Symptom {
+    /// The actuator's step-to-step change flips sign every step.
+    #[error("{actuator} oscillates at the step frequency (its change flips sign every step)")]
+    StepFrequency { actuator: String },
+    /// It flips between its amplitude limits +-`limit`.
+    #[error("{actuator} chatters between its limits +-{limit}")]
+    Chatter { actuator: String, limit: f64 },
+    /// Its stage values spread over `fraction` of its range within each step.
+    #[error(
+        "{actuator} swings over {:.0} % of its range within each internal step (a numerical limit cycle)",
+        100.0 * .fraction
+    )]
+    Spread { actuator: String, fraction: f64 },
+    /// It does not move while its stage values spread over `fraction` of its range.
+    #[error(
+        "{actuator} sits on a spurious fixed point of the integrator (its value within each step spreads over {:.2} % of its range while it does not move)",
+        100.0 * .fraction
+    )]
+    Stuck { actuator: String, fraction: f64 },
+    /// A state left every bound (or is not finite).
+    #[error("{state} ran away to {value}")]
+    RanAway { state: String, value: f64 },
+    /// A state ran away under the Newton inverse.
+    #[error("{state} ran away under the Newton inverse")]
+    NewtonRanAway { state: String },
+    /// A plant's output (1-based) is not finite after a step.
+    #[error("output {output} of the plant is {value} after the step")]
+    PlantOutput { output: usize, value: f64 },
+    /// The model failed inside the step.
+    #[error("the model failed: {0}")]
+    ModelFailed(ModelError),
+}
+
 /// A failed or refused simulation run.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SimError {
@@ -180,7 +215,7 @@ pub enum InverseError {
     )]
     Diverged {
         time: f64,
-        symptom: String,
+        symptom: Symptom,
         /// The loop blamed (0-based), if one is; `loop_name` says it in words.
         loop_index: Option<usize>,
         loop_name: String,

@@ -5,6 +5,7 @@
 //! away. Plain numbers per loop, so it is part of the stepper (and of an FMU's state).
 
 use super::loops::Loop;
+use crate::error::Symptom;
 use crate::model::{Actuators, Limit};
 use nalgebra::SVector;
 
@@ -45,9 +46,9 @@ pub struct DivergenceWatch<const NU: usize> {
     pub alternation: [(f64, u64); NU],
 }
 
-/// What the watch saw, on which actuator.
+/// What the watch saw, on which actuator (its index; [`Sign::named`] names it).
 #[derive(Clone, Debug, PartialEq)]
-pub enum Symptom {
+pub enum Sign {
     /// Its step-to-step change flips sign every step.
     StepFrequency { actuator: usize },
     /// It flips between its amplitude limits +-`limit`.
@@ -58,27 +59,30 @@ pub enum Symptom {
     Stuck { actuator: usize, fraction: f64 },
 }
 
-impl Symptom {
-    /// The symptom in words, with the model's input names.
-    pub fn describe(&self, inputs: &[&str]) -> String {
+impl Sign {
+    /// The symptom, the actuator named by the model's input names.
+    pub fn named(&self, inputs: &[&str]) -> Symptom {
+        let name = |a: usize| {
+            inputs
+                .get(a)
+                .map_or_else(|| format!("input {a}"), |n| n.to_string())
+        };
         match *self {
-            Symptom::StepFrequency { actuator } => format!(
-                "{} oscillates at the step frequency (its change flips sign every step)",
-                inputs[actuator]
-            ),
-            Symptom::Chatter { actuator, limit } => {
-                format!("{} chatters between its limits +-{limit}", inputs[actuator])
-            }
-            Symptom::Spread { actuator, fraction } => format!(
-                "{} swings over {:.0} % of its range within each internal step (a numerical limit cycle)",
-                inputs[actuator],
-                100.0 * fraction
-            ),
-            Symptom::Stuck { actuator, fraction } => format!(
-                "{} sits on a spurious fixed point of the integrator (its value within each step spreads over {:.2} % of its range while it does not move)",
-                inputs[actuator],
-                100.0 * fraction
-            ),
+            Sign::StepFrequency { actuator } => Symptom::StepFrequency {
+                actuator: name(actuator),
+            },
+            Sign::Chatter { actuator, limit } => Symptom::Chatter {
+                actuator: name(actuator),
+                limit,
+            },
+            Sign::Spread { actuator, fraction } => Symptom::Spread {
+                actuator: name(actuator),
+                fraction,
+            },
+            Sign::Stuck { actuator, fraction } => Symptom::Stuck {
+                actuator: name(actuator),
+                fraction,
+            },
         }
     }
 }
@@ -113,7 +117,7 @@ impl<const NU: usize> DivergenceWatch<NU> {
         u: &SVector<f64, NU>,
         prev: Option<&SVector<f64, NU>>,
         limits: &[Limit; NU],
-    ) -> Option<(usize, Symptom)> {
+    ) -> Option<(usize, Sign)> {
         if let Some(p) = prev {
             for (j, l) in loops.iter().enumerate() {
                 let a = l.actuator;
@@ -127,7 +131,7 @@ impl<const NU: usize> DivergenceWatch<NU> {
                 };
                 self.alternation[j] = (if big { d } else { 0.0 }, run);
                 if run >= ALTERNATION_STEPS {
-                    return Some((j, Symptom::StepFrequency { actuator: a }));
+                    return Some((j, Sign::StepFrequency { actuator: a }));
                 }
             }
         }
@@ -151,7 +155,7 @@ impl<const NU: usize> DivergenceWatch<NU> {
             if n >= CHATTER_COUNT {
                 return Some((
                     j,
-                    Symptom::Chatter {
+                    Sign::Chatter {
                         actuator: a,
                         limit: act.max[a],
                     },
@@ -172,7 +176,7 @@ impl<const NU: usize> DivergenceWatch<NU> {
         hi: &[f64; NU],
         u: &SVector<f64, NU>,
         prev: Option<&SVector<f64, NU>>,
-    ) -> Option<(usize, Symptom)> {
+    ) -> Option<(usize, Sign)> {
         for (j, l) in loops.iter().enumerate() {
             let a = l.actuator;
             let range = 2.0 * act.max[a];
@@ -186,7 +190,7 @@ impl<const NU: usize> DivergenceWatch<NU> {
                 if self.spread_run[j] >= SPREAD_STEPS {
                     return Some((
                         j,
-                        Symptom::Spread {
+                        Sign::Spread {
                             actuator: a,
                             fraction,
                         },
@@ -201,7 +205,7 @@ impl<const NU: usize> DivergenceWatch<NU> {
                 if self.stuck_run[j] >= STUCK_STEPS {
                     return Some((
                         j,
-                        Symptom::Stuck {
+                        Sign::Stuck {
                             actuator: a,
                             fraction,
                         },
@@ -268,7 +272,7 @@ mod tests {
             "after CHATTER_COUNT flips following the first side"
         );
         assert_eq!(
-            s.1.describe(&["delta_s"]),
+            s.1.named(&["delta_s"]).to_string(),
             "delta_s chatters between its limits +-1"
         );
     }
@@ -313,7 +317,7 @@ mod tests {
             s,
             (
                 0,
-                Symptom::Spread {
+                Sign::Spread {
                     actuator: 0,
                     fraction: 0.3
                 }

@@ -9,7 +9,7 @@ use super::divergence::{DivergenceWatch, runaway};
 use super::loops::closed_loop_rhs;
 use super::loops::{Loop, Refs, commands, output_rates, reference_values};
 use super::trim::{Trim, closed_loop_trim};
-use crate::error::InverseError;
+use crate::error::{InverseError, Symptom};
 use crate::model::{GenericModel, Limit};
 use crate::simulation::RunSettings;
 use crate::simulation::rk4::Augmented;
@@ -276,7 +276,7 @@ where
             s.watch
                 .before_step(loops, act, k, &u, s.prev_u.as_ref(), &limits)
         {
-            return Err(self.diverged(j, t, symptom.describe(model.input_names())));
+            return Err(self.diverged(j, t, symptom.named(model.input_names())));
         }
 
         // Each loop actuator's lowest and highest value over the RK4 stages.
@@ -317,20 +317,23 @@ where
         let z = match step {
             Ok(zn) => zn,
             Err(e) => {
-                return Err(self.diverged(self.stiffest(s), t, format!("the model failed: {e}")));
+                return Err(self.diverged(self.stiffest(s), t, Symptom::ModelFailed(e)));
             }
         };
         if let Some((j, symptom)) =
             s.watch
                 .after_stages(loops, act, &lo, &hi, &u, s.prev_u.as_ref())
         {
-            return Err(self.diverged(j, t, symptom.describe(model.input_names())));
+            return Err(self.diverged(j, t, symptom.named(model.input_names())));
         }
         if let Some(i) = runaway(z.x.as_slice()) {
             return Err(self.diverged(
                 self.stiffest(s),
                 t + h,
-                format!("{} ran away to {}", model.state_names()[i], z.x[i]),
+                Symptom::RanAway {
+                    state: model.state_names()[i].to_string(),
+                    value: z.x[i],
+                },
             ));
         }
         model
@@ -511,7 +514,7 @@ where
             .unwrap_or(0)
     }
 
-    fn diverged(&self, k: usize, time: f64, symptom: String) -> InverseError {
+    fn diverged(&self, k: usize, time: f64, symptom: Symptom) -> InverseError {
         InverseError::Diverged {
             time,
             symptom,

@@ -247,10 +247,9 @@ where
         if let Some(i) = x.iter().position(|v| !v.is_finite() || v.abs() > 1e9) {
             return Err(InverseError::Diverged {
                 time: t_end,
-                symptom: format!(
-                    "{} ran away under the Newton inverse",
-                    model.state_names()[i]
-                ),
+                symptom: crate::error::Symptom::NewtonRanAway {
+                    state: model.state_names()[i].to_string(),
+                },
                 loop_index: None,
                 loop_name: "the Newton iteration".into(),
                 gain: 0.0,

@@ -226,7 +226,10 @@ impl<const NY: usize, const NU: usize> SampledInverter<NY, NU> {
                 let l = &self.loops[k];
                 return Err(InverseError::Diverged {
                     time: t + h,
-                    symptom: format!("output {} of the plant is {} after the step", i + 1, y[i]),
+                    symptom: crate::error::Symptom::PlantOutput {
+                        output: i + 1,
+                        value: y[i],
+                    },
                     loop_index: Some(k),
                     loop_name: format!("loop {}", k + 1),
                     gain: l.gain,

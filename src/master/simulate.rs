@@ -569,20 +569,24 @@ fn simulate_me(fmu: &Fmu, o: &Options, run: &MeRun) -> Result<(Results, Outcome)
             };
             Solver::Rk4 { step }
         }
-        SolverKind::Dopri45 => {
+        kind @ (SolverKind::Dopri45 | SolverKind::Rosenbrock) => {
             let rtol = positive("--tolerance", rtol)?;
-            Solver::Dopri45 {
-                rtol,
-                atol: rtol * 1e-3,
-                max_step: positive("--solver-step", o.solver_step.unwrap_or(h))?,
-            }
-        }
-        SolverKind::Rosenbrock => {
-            let rtol = positive("--tolerance", rtol)?;
-            Solver::Rosenbrock {
-                rtol,
-                atol: rtol * 1e-3,
-                max_step: positive("--solver-step", o.solver_step.unwrap_or(h))?,
+            let (atol, max_step) = (
+                rtol * 1e-3,
+                positive("--solver-step", o.solver_step.unwrap_or(h))?,
+            );
+            if kind == SolverKind::Dopri45 {
+                Solver::Dopri45 {
+                    rtol,
+                    atol,
+                    max_step,
+                }
+            } else {
+                Solver::Rosenbrock {
+                    rtol,
+                    atol,
+                    max_step,
+                }
             }
         }
     };
