@@ -3,8 +3,9 @@
 //! fmusim 0.0.39, the Reference FMUs' own master (results committed in
 //! tests/reference_fmus/fmusim by scripts/fmusim-references; CVODE for Model Exchange). The
 //! rule: at every output time of fmusim's result (rows at events excepted), every numeric
-//! output within 1 % of that output's range in fmusim's result. BouncingBall as Model Exchange
-//! is also checked against its analytic solution, which is tighter than fmusim's CVODE run.
+//! output within 1 % of that output's range in fmusim's result (1e-4 under the default Model
+//! Exchange solver). BouncingBall as Model Exchange is also checked against its analytic
+//! solution.
 
 use invsim::error::ImportError;
 use invsim::import::Fmu;
@@ -110,9 +111,9 @@ fn single(times: &[f64], t: f64) -> bool {
     times.iter().filter(|&&x| x == t).count() == 1
 }
 
-/// The worst deviation, as a fraction of the output's range, over fmusim's output times up to
-/// `until`; panics on a missing output or too few common times.
-fn worst_deviation(label: &str, ours: &Results, reference: &Path, until: f64) -> f64 {
+/// The worst deviation, as a fraction of the output's range, over fmusim's output times; panics
+/// on a missing output or too few common times.
+fn worst_deviation(label: &str, ours: &Results, reference: &Path) -> f64 {
     let (names, rows) = read_fmusim(reference);
     let ref_t: Vec<f64> = rows.iter().map(|r| r[0].unwrap()).collect();
     let our_t: Vec<f64> = ours.rows.iter().map(|r| r[0]).collect();
@@ -153,7 +154,7 @@ fn worst_deviation(label: &str, ours: &Results, reference: &Path, until: f64) ->
         let mut matched = 0;
         let mut candidates = 0;
         for (i, &t) in ref_t.iter().enumerate() {
-            if t > until || !single(&ref_t, t) {
+            if !single(&ref_t, t) {
                 continue;
             }
             candidates += 1;
@@ -228,15 +229,9 @@ fn reference_fmus_equal_fmusim_within_one_percent_of_range() {
             (o, _) => panic!("{label}: ended {o:?}"),
         }
         let reference = dir().join("fmusim").join(format!("{v}-{model}-{kind}.csv"));
-        // fmusim's CVODE run of BouncingBall drifts from the true bounce times (by 5e-3 s at the
-        // ninth bounce; invsim's are within 1e-8 s of the analytic ones, checked below), so that
-        // the velocity, which jumps at each bounce, is compared up to the fifth bounce only.
-        let until = if model == "BouncingBall" && kind == "me" {
-            2.0
-        } else {
-            f64::INFINITY
-        };
-        let worst = worst_deviation(&label, &r, &reference, until);
+        // fmusim's CVODE run (at tolerance 1e-8) keeps every bounce within 1e-6 s of the
+        // analytic ones (invsim's: within 1e-8 s, checked below): the whole run is compared.
+        let worst = worst_deviation(&label, &r, &reference);
         report.push(format!("{label}: {:.2e} of range", worst));
         assert!(
             worst <= 0.01,
@@ -277,7 +272,7 @@ fn fmi3_co_simulation_in_event_mode_equals_fmusim_in_event_mode() {
         let reference = dir()
             .join("fmusim")
             .join(format!("fmi3-{model}-cs-events.csv"));
-        let worst = worst_deviation(&label, &r, &reference, f64::INFINITY);
+        let worst = worst_deviation(&label, &r, &reference);
         report.push(format!(
             "{label}: {worst:.2e} of range, {} rows",
             r.rows.len()
@@ -676,8 +671,7 @@ fn a_system_in_event_mode_equals_fmusim_in_event_mode() {
 
 /// Model Exchange under the default solver (Rosenbrock, error-controlled, for FMUs invsim did
 /// not build) against fmusim's CVODE runs: every numeric output within 1e-4 of its range at
-/// every output time (rows at events excepted; BouncingBall up to its fifth bounce, where
-/// fmusim's own bounce times are still true).
+/// every output time (rows at events excepted).
 #[test]
 fn model_exchange_under_the_default_solver_equals_fmusim_cvode_within_1e_4_of_range() {
     let (mut report, mut failed) = (Vec::new(), Vec::new());
@@ -694,12 +688,7 @@ fn model_exchange_under_the_default_solver_equals_fmusim_cvode_within_1e_4_of_ra
             "{label}: {outcome:?}"
         );
         let reference = dir().join("fmusim").join(format!("{v}-{model}-me.csv"));
-        let until = if model == "BouncingBall" {
-            2.0
-        } else {
-            f64::INFINITY
-        };
-        let worst = worst_deviation(&label, &r, &reference, until);
+        let worst = worst_deviation(&label, &r, &reference);
         report.push(format!("{label}: {worst:.2e} of range"));
         if worst > 1e-4 {
             failed.push(format!(
