@@ -220,7 +220,7 @@ impl RemoteBinding {
     fn api_name(&self, function: &str) -> String {
         match self.api {
             Api::Fmi2 => function.to_string(),
-            Api::Fmi3 => function.replacen("fmi2", "fmi3", 1),
+            Api::Fmi3 => fmi3_name(function),
         }
     }
 
@@ -240,6 +240,25 @@ impl RemoteBinding {
             other => Err(unexpected(&other)),
         }
     }
+}
+
+/// The FMI 3 function that does what FMI 2's `function` does (FMI 3 types its getters and
+/// setters, renames a few functions and passes the experiment at initialisation).
+fn fmi3_name(function: &str) -> String {
+    let renamed = match function {
+        "fmi2GetFMUstate" => "fmi3GetFMUState",
+        "fmi2SetFMUstate" => "fmi3SetFMUState",
+        "fmi2SetupExperiment" => "fmi3EnterInitializationMode",
+        "fmi2GetReal" => "fmi3GetFloat64 (or GetFloat32)",
+        "fmi2SetReal" => "fmi3SetFloat64 (or SetFloat32)",
+        "fmi2GetInteger" => "an fmi3GetInt or GetUInt function",
+        "fmi2SetInteger" => "an fmi3SetInt or SetUInt function",
+        "fmi2NewDiscreteStates" => "fmi3UpdateDiscreteStates",
+        "fmi2GetRealOutputDerivatives" => "fmi3GetOutputDerivatives",
+        "fmi2GetDirectionalDerivative" => "fmi3GetDirectionalDerivative",
+        other => return other.replacen("fmi2", "fmi3", 1),
+    };
+    renamed.to_string()
 }
 
 fn unexpected(a: &Answer) -> ImportError {
@@ -515,5 +534,21 @@ impl Binding for RemoteBinding {
     }
     fn get_derivatives(&self, _k: &Call, dx: &mut [f64]) -> Result<(), ImportError> {
         self.reals_into(Request::GetDerivatives(dx.len()), dx)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmi3_name;
+
+    #[test]
+    fn an_fmi3_call_is_named_in_fmi3_words() {
+        assert_eq!(fmi3_name("fmi2DoStep"), "fmi3DoStep");
+        assert_eq!(fmi3_name("fmi2GetReal"), "fmi3GetFloat64 (or GetFloat32)");
+        assert_eq!(
+            fmi3_name("fmi2NewDiscreteStates"),
+            "fmi3UpdateDiscreteStates"
+        );
+        assert_eq!(fmi3_name("fmi2GetFMUstate"), "fmi3GetFMUState");
     }
 }
